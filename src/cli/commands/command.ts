@@ -1,0 +1,9 @@
+export interface Command {
+  name: string;
+  /** One line for the command list. */
+  summary: string;
+  /** Full --help text. */
+  help: string;
+  /** Returns the exit code (0 when omitted). Throw UsageError / DecorumError for exit 2. */
+  run(argv: string[]): Promise<number | void>;
+}
