@@ -1,0 +1,53 @@
+/**
+ * The run-time face of the trained models, as the pipeline sees them. src/models implements these with
+ * onnxruntime-web sessions over the files in models/; the pipeline depends only on these types.
+ * All features are the raw 75-value pose features of src/core/features (normalisation happens inside).
+ */
+export interface ReliabilityModel {
+  /** Frames per window (30 at 30 fps). */
+  readonly window: number;
+  /**
+   * windows: batch * window * 75 raw features, oldest frame first. Returns batch * 25 per-joint scores,
+   * higher = less suitable, on the same scale as the calibrated thresholds.
+   */
+  score(windows: Float32Array, batch: number): Promise<Float32Array>;
+}
+
+export interface SelectorModel {
+  /** Number of recent output poses it reads (1 = the paper's R(t-1)). */
+  readonly window: number;
+  readonly segmentCount: number;
+  /** poses: window * 75 raw features of the most recent output poses, oldest first -> K probabilities. */
+  probabilities(poses: Float32Array): Promise<Float32Array>;
+}
+
+export interface MotionSegment {
+  index: number;
+  /** e.g. "bow-30-a", "idle-b". */
+  name: string;
+  /** length * 75 raw features. */
+  frames: Float32Array;
+  length: number;
+  /** Suitable as idle motion when nobody is tracked. */
+  idle: boolean;
+}
+
+export interface SegmentLibrary {
+  segments: MotionSegment[];
+  /** Per-channel scale (75) that normalises the L1 distance of eq. 2. */
+  channelScale: Float32Array;
+}
+
+export interface Thresholds {
+  /** Per joint (25), on the ReliabilityModel score scale. */
+  joint: Float32Array;
+}
+
+export interface Models {
+  reliability: ReliabilityModel;
+  selector: SelectorModel;
+  library: SegmentLibrary;
+  thresholds: Thresholds;
+  /** The parsed models/model-card.json. */
+  card: Record<string, unknown>;
+}
