@@ -1,0 +1,75 @@
+"""The two networks. Both take RAW pose features and normalise inside the graph, so the exported ONNX files
+need nothing but the 75 values encodePose gives (see MODEL_CARD.md)."""
+import torch
+from torch import nn
+
+JOINTS = 25
+
+
+class ReliabilityAE(nn.Module):
+    """The paper's LSTM autoencoder: 75 -> LSTM 64 -> LSTM 32 (the window's code) -> repeated over the
+    window -> LSTM 64 -> linear 75. Trained on appropriate motion only.
+
+    Score of joint j for a window (what ONNX output `scores` holds):
+        z = (x - mean) / std                                  per channel, train statistics
+        e[t, c] = (decoder(z)[t, c] - z[t, c])^2              normalised units
+        raw_j = mean over the last `score_frames` frames t and the joint's 3 channels c of e[t, c]
+        score_j = raw_j / joint_scale_j                       joint_scale = mean raw_j on train windows
+    A joint is unsuitable when score_j > threshold_j (thresholds calibrated on held-out appropriate data).
+    """
+
+    def __init__(self, mean, std, window=30, score_frames=10, hidden=(64, 32, 64)):
+        super().__init__()
+        self.window = window
+        self.score_frames = score_frames
+        self.register_buffer('mean', torch.as_tensor(mean, dtype=torch.float32).reshape(1, 1, 75))
+        self.register_buffer('std', torch.as_tensor(std, dtype=torch.float32).reshape(1, 1, 75))
+        self.register_buffer('joint_scale', torch.ones(1, JOINTS))
+        h1, h2, h3 = hidden
+        self.enc1 = nn.LSTM(75, h1, batch_first=True)
+        self.enc2 = nn.LSTM(h1, h2, batch_first=True)
+        self.dec1 = nn.LSTM(h2, h3, batch_first=True)
+        self.out = nn.Linear(h3, 75)
+
+    def normalise(self, x):
+        return (x - self.mean) / self.std
+
+    def reconstruct(self, z):
+        h, _ = self.enc1(z)
+        h, _ = self.enc2(h)
+        code = h[:, -1:, :]
+        rep = code.repeat(1, self.window, 1)
+        d, _ = self.dec1(rep)
+        return self.out(d)
+
+    def raw_joint_error(self, z, r):
+        e = (r - z) ** 2
+        e = e[:, -self.score_frames:, :]
+        b = e.shape[0]
+        return e.reshape(b, self.score_frames, JOINTS, 3).mean(dim=(1, 3))
+
+    def forward(self, windows):
+        z = self.normalise(windows)
+        r = self.reconstruct(z)
+        scores = self.raw_joint_error(z, r) / self.joint_scale
+        return scores, r * self.std + self.mean
+
+
+class Selector(nn.Module):
+    """Motion segment selection: the last `window` output poses -> LSTM -> linear -> softmax over the K
+    library segments."""
+
+    def __init__(self, mean, std, segments, window=10, hidden=64):
+        super().__init__()
+        self.window = window
+        self.register_buffer('mean', torch.as_tensor(mean, dtype=torch.float32).reshape(1, 1, 75))
+        self.register_buffer('std', torch.as_tensor(std, dtype=torch.float32).reshape(1, 1, 75))
+        self.lstm = nn.LSTM(75, hidden, batch_first=True)
+        self.head = nn.Linear(hidden, segments)
+
+    def logits(self, poses):
+        h, _ = self.lstm((poses - self.mean) / self.std)
+        return self.head(h[:, -1, :])
+
+    def forward(self, poses):
+        return torch.softmax(self.logits(poses), dim=-1)

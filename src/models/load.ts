@@ -1,0 +1,56 @@
+import { DecorumError } from '../core/errors.js';
+import type { ModelCard } from './card.js';
+import { MODEL_CARD_FILE, parseModelCard } from './card.js';
+import { parseLibrary } from './library.js';
+import type { OrtOptions } from './ort.js';
+import { SerialSession, createSession } from './ort.js';
+import { OnnxReliabilityModel } from './reliability.js';
+import { OnnxSelectorModel } from './selector.js';
+import type { ModelSource } from './source.js';
+import type { Models } from './types.js';
+
+export interface LoadOptions extends OrtOptions {
+  /** Largest batch per reliability run (default 512). */
+  maxBatch?: number;
+}
+
+/**
+ * Loads the model card, both ONNX models and the segment library from one source. Each file's sha256 is
+ * checked against the card where Web Crypto is available (Node, and browsers on https or localhost), so
+ * a card and models from different training runs are never mixed.
+ */
+export async function loadModels(source: ModelSource, opts: LoadOptions = {}): Promise<Models> {
+  const cardBytes = await source.bytes(MODEL_CARD_FILE);
+  const card: ModelCard = parseModelCard(new TextDecoder().decode(cardBytes), `${source.name.replace(/\/?$/, "/")}${MODEL_CARD_FILE}`);
+  const [relBytes, selBytes, libBytes] = await Promise.all([
+    source.bytes(card.reliability.file), source.bytes(card.selector.file), source.bytes(card.library.file),
+  ]);
+  await Promise.all([
+    checkHash(relBytes, card.reliability.sha256, card.reliability.file),
+    checkHash(selBytes, card.selector.sha256, card.selector.file),
+    checkHash(libBytes, card.library.sha256, card.library.file),
+  ]);
+  const [rel, sel] = await Promise.all([createSession(relBytes, opts), createSession(selBytes, opts)]);
+  const input = (s: typeof rel, name: string, file: string): void => {
+    if (!s.inputNames.includes(name)) throw new DecorumError(`no input "${name}" (has ${s.inputNames.join(', ')})`, { file });
+  };
+  input(rel, card.reliability.inputs[0]!.name, card.reliability.file);
+  input(sel, card.selector.inputs[0]!.name, card.selector.file);
+  return {
+    reliability: new OnnxReliabilityModel(new SerialSession(rel), card.reliability.window, opts.maxBatch ?? 512,
+      card.reliability.inputs[0]!.name, card.reliability.outputs[0]!.name),
+    selector: new OnnxSelectorModel(new SerialSession(sel), card.selector.window, card.library.K,
+      card.selector.inputs[0]!.name, card.selector.outputs[0]!.name),
+    library: parseLibrary(libBytes, card),
+    thresholds: { joint: Float32Array.from(card.thresholds.joint) },
+    card,
+  };
+}
+
+async function checkHash(bytes: Uint8Array, expected: string, file: string): Promise<void> {
+  const subtle = globalThis.crypto?.subtle;
+  if (!subtle) return;
+  const digest = new Uint8Array(await subtle.digest('SHA-256', bytes.slice().buffer));
+  const hex = Array.from(digest, (b) => b.toString(16).padStart(2, '0')).join('');
+  if (hex !== expected) throw new DecorumError(`sha256 ${hex} differs from the model card's ${expected}`, { file });
+}
