@@ -1,0 +1,144 @@
+import { JOINT_NAMES, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/skeleton/joints.js';
+import type { AppStore } from '../app-state.js';
+import { h } from '../dom.js';
+import { t } from '../i18n/i18n.js';
+import type { StringKey } from '../i18n/strings.js';
+import { FLAG_BASELINE, FLAG_PROPOSED } from '../scoring/score-track.js';
+import { BodyMap } from './body-map.js';
+import { ratioCss } from './colour.js';
+import { segmentColour } from './timeline-strip.js';
+
+/**
+ * The explanation for the frame under the playhead: the body map, what is replaced (part, which method
+ * flagged it, the joints with score and threshold) and the replacement segment (name, index, tau).
+ */
+export function methodKeys(flags: number): StringKey[] {
+  const out: StringKey[] = [];
+  if (flags & FLAG_PROPOSED) out.push('method.proposed');
+  if (flags & FLAG_BASELINE) out.push('method.baseline');
+  return out;
+}
+
+export class ExplainPanel {
+  readonly bodyMapSection: HTMLElement;
+  readonly flagsSection: HTMLElement;
+  readonly segmentSection: HTMLElement;
+  private readonly map = new BodyMap();
+  private readonly summary: HTMLElement;
+  private readonly list: HTMLElement;
+  private readonly segBody: HTMLElement;
+  private readonly frameLabel: HTMLElement;
+  private lastSummary = '';
+
+  constructor(private readonly store: AppStore) {
+    this.frameLabel = h('span', { class: 'card-meta' });
+    const legend = h('ul', { class: 'legend', attrs: { 'aria-hidden': 'true' } },
+      legendItem(0.3, 'panel.legend.low'), legendItem(0.9, 'panel.legend.near'), legendItem(1.4, 'panel.legend.over'));
+    this.bodyMapSection = h('section', { class: 'card card-bodymap', attrs: { 'aria-labelledby': 'bm-h' } },
+      h('header', { class: 'card-head' }, h('h2', { id: 'bm-h', i18n: 'panel.bodyMap' }), this.frameLabel),
+      h('div', { class: 'body-map-wrap' }, this.map.element),
+      legend,
+    );
+    this.summary = h('p', { class: 'flags-summary', attrs: { 'aria-live': 'polite', 'data-testid': 'flags-summary' } });
+    this.list = h('ul', { class: 'flag-list', attrs: { 'data-testid': 'flag-list' } });
+    this.flagsSection = h('section', { class: 'card', attrs: { 'aria-labelledby': 'fl-h' } },
+      h('header', { class: 'card-head' }, h('h2', { id: 'fl-h', i18n: 'panel.flags' })),
+      this.summary, this.list);
+    this.segBody = h('div', { class: 'segment-body', attrs: { 'data-testid': 'segment', 'aria-live': 'polite' } });
+    this.segmentSection = h('section', { class: 'card', attrs: { 'aria-labelledby': 'sg-h' } },
+      h('header', { class: 'card-head' }, h('h2', { id: 'sg-h', i18n: 'panel.segment' })),
+      this.segBody);
+
+    store.on('frame', () => this.render());
+    store.on('scores', (r) => {
+      const f = store.frame;
+      if (f >= r.start && f < r.end) this.render();
+    });
+    store.on('recording', () => this.render());
+    store.on('locale', () => {
+      this.map.translate();
+      this.lastSummary = '';
+      this.render();
+    });
+    this.render();
+  }
+
+  render(): void {
+    const track = this.store.track;
+    const f = this.store.frame;
+    this.frameLabel.textContent = this.store.frameCount ? t('panel.frameInfo', { frame: f }) : '';
+    if (!track || !track.has(f)) {
+      this.map.update({ scores: null, thresholds: [], jointFlags: null, partFlags: null });
+      this.setSummary(t('panel.notScored'), 'pending');
+      this.list.replaceChildren();
+      this.segBody.replaceChildren(h('p', { class: 'muted', text: t('panel.notScored') }));
+      return;
+    }
+    const scores = track.scoresAt(f);
+    const jf = track.jointFlagsAt(f);
+    const pf = track.partFlagsAt(f);
+    const thr = track.thresholds;
+    this.map.update({ scores, thresholds: thr, jointFlags: jf, partFlags: pf });
+
+    const flaggedParts: number[] = [];
+    for (let p = 0; p < PART_COUNT; p++) if (pf[p]) flaggedParts.push(p);
+    const idle = track.idle[f] === 1;
+    if (idle) this.setSummary(t('panel.idle'), 'idle');
+    else if (!flaggedParts.length) this.setSummary(t('panel.flags.none'), 'live');
+    else this.setSummary(t('stage.status.replacing', { parts: flaggedParts.map((p) => t(`part.${PART_NAMES[p]!}`)).join(', ') }), 'flagged');
+
+    const items = flaggedParts.map((p) => {
+      const part = PART_NAMES[p]!;
+      const joints = PART_JOINTS[part];
+      // The joints that flagged it; when the part is held by hysteresis or dwell, its highest-scoring joint.
+      let shown = joints.filter((j) => jf[j]);
+      if (!shown.length) shown = [joints.reduce((a, b) => (scores[b]! / thr[b]! > scores[a]! / thr[a]! ? b : a))];
+      const methods = methodKeys(pf[p]!);
+      return h('li', { class: 'flag-item', attrs: { 'data-part': part, 'data-methods': methods.map((m) => m.slice(7)).join(' ') } },
+        h('div', { class: 'flag-head' },
+          h('span', { class: 'flag-part', text: t(`part.${part}`) }),
+          ...methods.map((m) => h('span', { class: `badge badge-${m.slice(7)}`, text: t(m) })),
+        ),
+        h('ul', { class: 'flag-joints' },
+          ...shown.map((j) => {
+            const r = scores[j]! / thr[j]!;
+            return h('li', { class: 'flag-joint' },
+              h('span', { class: 'swatch', attrs: { style: `background:${ratioCss(r)}` } }),
+              h('span', { class: 'flag-joint-name', text: t(`joint.${JOINT_NAMES[j]!}`) }),
+              h('span', { class: 'num', text: t('panel.flags.score', { score: scores[j]!.toFixed(2), threshold: thr[j]!.toFixed(2) }) }),
+            );
+          }),
+        ),
+      );
+    });
+    this.list.replaceChildren(...items);
+
+    const seg = track.segment[f]!;
+    if (seg < 0) {
+      this.segBody.replaceChildren(h('p', { class: 'muted', text: idle ? t('panel.idle') : t('panel.segment.none') }));
+      this.segBody.dataset.segment = '';
+    } else {
+      const name = this.store.segmentNames[seg] ?? `#${seg}`;
+      this.segBody.dataset.segment = name;
+      this.segBody.replaceChildren(
+        h('div', { class: 'segment-name' }, h('span', { class: 'swatch', attrs: { style: `background:${segmentColour(seg)}` } }), h('strong', { text: name })),
+        h('dl', { class: 'segment-facts' },
+          h('div', {}, h('dt', { text: t('panel.segment.index') }), h('dd', { class: 'num', text: String(seg) })),
+          h('div', {}, h('dt', { text: t('panel.segment.tau') }), h('dd', { class: 'num', text: String(track.tau[f]) })),
+        ),
+      );
+    }
+  }
+
+  private setSummary(text: string, state: string): void {
+    const key = `${state}|${text}`;
+    if (key === this.lastSummary) return;
+    this.lastSummary = key;
+    this.summary.textContent = text;
+    this.summary.dataset.state = state;
+  }
+}
+
+function legendItem(ratio: number, key: StringKey): HTMLElement {
+  return h('li', {}, h('span', { class: 'swatch', attrs: { style: `background:${ratioCss(ratio)}` } }), h('span', { i18n: key }));
+}

@@ -1,0 +1,384 @@
+import { JOINT_COUNT, JOINT_NAMES, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/skeleton/joints.js';
+import type { AppStore } from '../app-state.js';
+import { h } from '../dom.js';
+import { fmtTime, t } from '../i18n/i18n.js';
+import { FLAG_BASELINE, FLAG_PROPOSED } from '../scoring/score-track.js';
+import { ratioIndex, ratioLut } from './colour.js';
+
+/**
+ * The timeline: a time ruler with the playhead, a lane of replacement segments, a lane per body part
+ * where it was replaced, and a joints x time heat map of scores against threshold. It is also the
+ * scrubber: click or drag to seek, and as a focusable slider it takes arrows (Shift: 10 frames),
+ * PageUp/PageDown (one second), Home and End.
+ */
+const ROW_ORDER: number[] = PART_NAMES.flatMap((p) => [...PART_JOINTS[p]]);
+const GUTTER = 92;
+const PAD_R = 10;
+const RULER = 20;
+const SEG_LANE = 16;
+const FLAG_LANE = 7;
+const GAP = 6;
+const HEAT_ROW = 4;
+
+const Y_SEG = RULER + 2;
+const Y_FLAGS = Y_SEG + SEG_LANE + GAP;
+const Y_HEAT = Y_FLAGS + PART_COUNT * FLAG_LANE + GAP;
+export const STRIP_HEIGHT = Y_HEAT + JOINT_COUNT * HEAT_ROW + 4;
+
+export class TimelineStrip {
+  readonly element: HTMLElement;
+  private readonly canvas: HTMLCanvasElement;
+  private readonly readout: HTMLElement;
+  private base: HTMLCanvasElement = document.createElement('canvas');
+  private dirty = true;
+  private width = 0;
+  private dpr = 1;
+  private dragging = false;
+  private colours = { ink: '#1d2327', ink2: '#5b6670', line: '#e3e0da', accent: '#1f6f78', proposed: '#6a4fb3', baseline: '#2b7bb9', both: '#3b2a66', surface: '#fff', unscored: '#efede8' };
+
+  constructor(private readonly store: AppStore) {
+    this.canvas = h('canvas', {
+      class: 'strip-canvas',
+      attrs: { role: 'slider', tabindex: 0, 'aria-valuemin': 0, 'aria-valuemax': 0, 'aria-valuenow': 0, 'aria-describedby': 'strip-desc' },
+      aria: 'transport.timeline',
+    });
+    this.readout = h('div', { class: 'strip-readout', attrs: { 'aria-hidden': 'true' } });
+    const desc = h('p', { id: 'strip-desc', class: 'visually-hidden', i18n: 'strip.desc' });
+    this.element = h('div', { class: 'strip' }, this.canvas, this.readout, desc);
+    this.canvas.style.height = `${STRIP_HEIGHT}px`;
+
+    this.canvas.addEventListener('pointerdown', (e) => {
+      if (e.button !== 0) return;
+      this.dragging = true;
+      this.canvas.setPointerCapture(e.pointerId);
+      this.canvas.focus();
+      this.store.pause();
+      this.seekToX(e.offsetX);
+    });
+    this.canvas.addEventListener('pointermove', (e) => {
+      if (this.dragging) this.seekToX(e.offsetX);
+      this.hover(e.offsetX, e.offsetY);
+    });
+    const stop = (): void => {
+      this.dragging = false;
+    };
+    this.canvas.addEventListener('pointerup', stop);
+    this.canvas.addEventListener('pointercancel', stop);
+    this.canvas.addEventListener('pointerleave', () => {
+      this.readout.textContent = '';
+    });
+    this.canvas.addEventListener('keydown', (e) => this.onKey(e));
+
+    new ResizeObserver(() => this.resize()).observe(this.element);
+    store.on('scores', () => {
+      this.dirty = true;
+    });
+    store.on('recording', () => {
+      this.dirty = true;
+      this.updateAria();
+    });
+    store.on('frame', () => this.updateAria());
+    store.on('locale', () => {
+      this.dirty = true;
+      this.updateAria();
+    });
+  }
+
+  /** Called from the render loop: redraws the base when scores changed, then the playhead. */
+  draw(): void {
+    if (!this.width) return;
+    if (this.dirty) {
+      this.readColours();
+      this.drawBase();
+      this.dirty = false;
+    }
+    const ctx = this.canvas.getContext('2d');
+    if (!ctx) return;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    ctx.drawImage(this.base, 0, 0);
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    const view = { x: (f: number) => this.x(f), width: this.width, height: STRIP_HEIGHT, track: this.store.track };
+    for (const layer of this.store.timelineLayers) {
+      ctx.save();
+      layer.draw(ctx, view);
+      ctx.restore();
+    }
+    this.drawPlayhead(ctx);
+  }
+
+  private resize(): void {
+    this.dpr = Math.max(1, Math.min(3, window.devicePixelRatio || 1));
+    this.width = Math.floor(this.element.clientWidth);
+    this.canvas.width = Math.floor(this.width * this.dpr);
+    this.canvas.height = Math.floor(STRIP_HEIGHT * this.dpr);
+    this.canvas.style.width = `${this.width}px`;
+    this.base.width = this.canvas.width;
+    this.base.height = this.canvas.height;
+    this.dirty = true;
+  }
+
+  private readColours(): void {
+    const cs = getComputedStyle(this.element);
+    const v = (name: string, fallback: string): string => cs.getPropertyValue(name).trim() || fallback;
+    this.colours = {
+      ink: v('--ink', this.colours.ink), ink2: v('--ink-2', this.colours.ink2), line: v('--line', this.colours.line),
+      accent: v('--accent', this.colours.accent), proposed: v('--proposed', this.colours.proposed),
+      baseline: v('--baseline', this.colours.baseline), both: v('--both', this.colours.both),
+      surface: v('--surface', this.colours.surface), unscored: v('--unscored', this.colours.unscored),
+    };
+  }
+
+  private get frameCount(): number {
+    return this.store.frameCount;
+  }
+
+  private x(frame: number): number {
+    const n = Math.max(1, this.frameCount - 1);
+    return GUTTER + (frame / n) * (this.width - GUTTER - PAD_R);
+  }
+
+  private frameAtX(x: number): number {
+    const n = Math.max(1, this.frameCount - 1);
+    const u = (x - GUTTER) / Math.max(1, this.width - GUTTER - PAD_R);
+    return Math.round(Math.min(1, Math.max(0, u)) * n);
+  }
+
+  private seekToX(x: number): void {
+    if (!this.frameCount) return;
+    this.store.seek(this.frameAtX(x));
+  }
+
+  private onKey(e: KeyboardEvent): void {
+    const fps = this.store.fps;
+    let d = 0;
+    if (e.key === 'ArrowLeft' || e.key === 'ArrowDown') d = e.shiftKey ? -10 : -1;
+    else if (e.key === 'ArrowRight' || e.key === 'ArrowUp') d = e.shiftKey ? 10 : 1;
+    else if (e.key === 'PageUp') d = fps;
+    else if (e.key === 'PageDown') d = -fps;
+    else if (e.key === 'Home') d = -Infinity;
+    else if (e.key === 'End') d = Infinity;
+    else return;
+    e.preventDefault();
+    e.stopPropagation();
+    this.store.pause();
+    const target = d === -Infinity ? 0 : d === Infinity ? this.frameCount - 1 : this.store.frame + d;
+    this.store.seek(target);
+  }
+
+  private updateAria(): void {
+    const n = this.frameCount;
+    const f = this.store.frame;
+    this.canvas.setAttribute('aria-valuemax', String(Math.max(0, n - 1)));
+    this.canvas.setAttribute('aria-valuenow', String(f));
+    this.canvas.setAttribute(
+      'aria-valuetext',
+      t('transport.time', { time: fmtTime(f / this.store.fps), total: fmtTime(Math.max(0, n - 1) / this.store.fps), frame: f }),
+    );
+  }
+
+  private hover(x: number, y: number): void {
+    const track = this.store.track;
+    if (!track || x < GUTTER) {
+      this.readout.textContent = '';
+      return;
+    }
+    const f = this.frameAtX(x);
+    let text = fmtTime(f / this.store.fps);
+    const row = Math.floor((y - Y_HEAT) / HEAT_ROW);
+    if (row >= 0 && row < JOINT_COUNT && track.has(f)) {
+      const j = ROW_ORDER[row]!;
+      const s = track.scores[f * JOINT_COUNT + j]!;
+      text += ` · ${t(`joint.${JOINT_NAMES[j]!}`)} ${t('panel.flags.score', { score: s.toFixed(2), threshold: track.thresholds[j]!.toFixed(2) })}`;
+    } else if (y >= Y_SEG && y < Y_SEG + SEG_LANE && track.has(f)) {
+      const seg = track.segment[f]!;
+      if (seg >= 0) text += ` · ${this.store.segmentNames[seg] ?? `#${seg}`} (τ ${track.tau[f]})`;
+    }
+    this.readout.textContent = text;
+    this.readout.style.left = `${Math.min(Math.max(GUTTER, x), this.width - 260)}px`;
+  }
+
+  private drawBase(): void {
+    const ctx = this.base.getContext('2d');
+    if (!ctx) return;
+    const c = this.colours;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, this.base.width, this.base.height);
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    ctx.font = '11px Inter Variable, Noto Sans JP Variable, system-ui, sans-serif';
+    ctx.textBaseline = 'middle';
+
+    // Gutter labels.
+    ctx.fillStyle = c.ink2;
+    ctx.textAlign = 'right';
+    ctx.fillText(t('strip.segments'), GUTTER - 8, Y_SEG + SEG_LANE / 2);
+    PART_NAMES.forEach((p, i) => {
+      ctx.fillText(t(`part.${p}`), GUTTER - 8, Y_FLAGS + i * FLAG_LANE + FLAG_LANE / 2);
+    });
+    let row = 0;
+    ctx.strokeStyle = c.line;
+    ctx.lineWidth = 1;
+    for (const p of PART_NAMES) {
+      const n = PART_JOINTS[p].length;
+      if (row > 0) {
+        ctx.beginPath();
+        ctx.moveTo(GUTTER - 4, Y_HEAT + row * HEAT_ROW + 0.5);
+        ctx.lineTo(this.width - PAD_R, Y_HEAT + row * HEAT_ROW + 0.5);
+        ctx.stroke();
+      }
+      row += n;
+    }
+    ctx.fillStyle = c.ink2;
+    ctx.fillText(t('strip.label'), GUTTER - 8, Y_HEAT + (JOINT_COUNT * HEAT_ROW) / 2);
+
+    const n = this.frameCount;
+    const x0 = GUTTER;
+    const x1 = this.width - PAD_R;
+    // Lane backgrounds.
+    ctx.fillStyle = c.unscored;
+    ctx.fillRect(x0, Y_SEG, x1 - x0, SEG_LANE);
+    for (let p = 0; p < PART_COUNT; p++) ctx.fillRect(x0, Y_FLAGS + p * FLAG_LANE + 1, x1 - x0, FLAG_LANE - 2);
+    if (!n) return;
+    this.drawRuler(ctx, x0, x1);
+    const track = this.store.track;
+    if (!track) return;
+
+    this.drawHeat(ctx, x0, x1);
+
+    // Replaced parts, coloured by which method flagged them.
+    for (let p = 0; p < PART_COUNT; p++) {
+      for (const run of track.flaggedRuns(p)) {
+        const both = (run.flags & FLAG_PROPOSED) !== 0 && (run.flags & FLAG_BASELINE) !== 0;
+        ctx.fillStyle = both ? c.both : run.flags & FLAG_BASELINE ? c.baseline : c.proposed;
+        const a = this.x(run.start);
+        const b = Math.max(a + 1.5, this.x(run.end));
+        ctx.fillRect(a, Y_FLAGS + p * FLAG_LANE + 1, b - a, FLAG_LANE - 2);
+      }
+    }
+    // Segments: a block per playing segment, named when there is room; a tick where it changes.
+    const changes = track.segmentChanges();
+    ctx.textAlign = 'left';
+    for (let i = 0; i < changes.length; i++) {
+      const ch = changes[i]!;
+      const end = changes[i + 1]?.frame ?? n;
+      const a = this.x(ch.frame);
+      const b = this.x(end);
+      if (ch.segment >= 0) {
+        ctx.fillStyle = segmentColour(ch.segment);
+        ctx.fillRect(a, Y_SEG, Math.max(1.5, b - a), SEG_LANE);
+        const name = this.store.segmentNames[ch.segment] ?? `#${ch.segment}`;
+        if (b - a > ctx.measureText(name).width + 8) {
+          ctx.fillStyle = '#fff';
+          ctx.fillText(name, a + 4, Y_SEG + SEG_LANE / 2 + 0.5);
+        }
+      }
+      ctx.fillStyle = c.ink;
+      ctx.fillRect(Math.round(a), Y_SEG - 2, 1, SEG_LANE + 4);
+    }
+    // Frames from an earlier scoring job (settings just changed) are veiled until re-scored.
+    ctx.fillStyle = 'rgba(255,255,255,0.55)';
+    let start = -1;
+    for (let f = 0; f <= n; f++) {
+      const stale = f < n && track.has(f) && !track.isFresh(f);
+      if (stale && start < 0) start = f;
+      if (!stale && start >= 0) {
+        ctx.fillRect(this.x(start), Y_SEG, this.x(f) - this.x(start), STRIP_HEIGHT - Y_SEG);
+        start = -1;
+      }
+    }
+  }
+
+  private drawRuler(ctx: CanvasRenderingContext2D, x0: number, x1: number): void {
+    const c = this.colours;
+    const fps = this.store.fps;
+    const total = (this.frameCount - 1) / fps;
+    const pxPerSec = (x1 - x0) / Math.max(1e-6, total);
+    const step = [1, 2, 5, 10, 15, 30, 60, 120, 300, 600].find((s) => s * pxPerSec >= 70) ?? 600;
+    ctx.fillStyle = c.ink2;
+    ctx.strokeStyle = c.line;
+    ctx.textAlign = 'left';
+    for (let s = 0; s <= total + 1e-6; s += step) {
+      const x = Math.round(this.x(s * fps)) + 0.5;
+      ctx.beginPath();
+      ctx.moveTo(x, RULER - 6);
+      ctx.lineTo(x, RULER);
+      ctx.stroke();
+      const label = fmtTime(s).replace(/\.0$/, '');
+      if (x + ctx.measureText(label).width < x1 + PAD_R) ctx.fillText(label, x + 3, RULER / 2 - 1);
+    }
+  }
+
+  private drawHeat(ctx: CanvasRenderingContext2D, x0: number, x1: number): void {
+    const track = this.store.track!;
+    const n = this.frameCount;
+    const cols = Math.max(1, Math.floor((x1 - x0) * this.dpr));
+    const rows = JOINT_COUNT;
+    const img = new ImageData(cols, rows);
+    const lut = ratioLut();
+    const thr = track.thresholds;
+    const un = hexRgb(this.colours.unscored);
+    for (let col = 0; col < cols; col++) {
+      const f0 = Math.floor((col / cols) * n);
+      const f1 = Math.max(f0 + 1, Math.floor(((col + 1) / cols) * n));
+      for (let r = 0; r < rows; r++) {
+        const j = ROW_ORDER[r]!;
+        let best = -1;
+        for (let f = f0; f < f1; f++) {
+          if (!track.has(f)) continue;
+          const v = track.scores[f * JOINT_COUNT + j]! / thr[j]!;
+          if (v > best) best = v;
+        }
+        const o = (r * cols + col) * 4;
+        if (best < 0) {
+          img.data[o] = un[0];
+          img.data[o + 1] = un[1];
+          img.data[o + 2] = un[2];
+        } else {
+          const li = ratioIndex(best) * 3;
+          img.data[o] = lut[li]!;
+          img.data[o + 1] = lut[li + 1]!;
+          img.data[o + 2] = lut[li + 2]!;
+        }
+        img.data[o + 3] = 255;
+      }
+    }
+    const tmp = document.createElement('canvas');
+    tmp.width = cols;
+    tmp.height = rows;
+    tmp.getContext('2d')!.putImageData(img, 0, 0);
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(tmp, x0, Y_HEAT, x1 - x0, rows * HEAT_ROW);
+    ctx.imageSmoothingEnabled = true;
+  }
+
+  private drawPlayhead(ctx: CanvasRenderingContext2D): void {
+    if (!this.frameCount) return;
+    const x = Math.round(this.x(Math.min(this.store.playhead, this.frameCount - 1))) + 0.5;
+    const focused = document.activeElement === this.canvas;
+    ctx.strokeStyle = this.colours.ink;
+    ctx.lineWidth = focused ? 2 : 1.5;
+    ctx.beginPath();
+    ctx.moveTo(x, RULER - 2);
+    ctx.lineTo(x, STRIP_HEIGHT);
+    ctx.stroke();
+    ctx.fillStyle = focused ? this.colours.accent : this.colours.ink;
+    ctx.beginPath();
+    ctx.moveTo(x - 6, RULER - 9);
+    ctx.lineTo(x + 6, RULER - 9);
+    ctx.lineTo(x, RULER - 1);
+    ctx.closePath();
+    ctx.fill();
+  }
+}
+
+const SEGMENT_PALETTE = ['#5b7fa6', '#8a6fb0', '#4f9a8a', '#b07a4f', '#a65b7f', '#6f8f4f', '#4f6fa6', '#9a8a4f'];
+export function segmentColour(index: number): string {
+  return SEGMENT_PALETTE[index % SEGMENT_PALETTE.length]!;
+}
+
+function hexRgb(hex: string): [number, number, number] {
+  const m = /^#?([0-9a-f]{6})$/i.exec(hex.trim());
+  if (!m) return [239, 237, 232];
+  const v = parseInt(m[1]!, 16);
+  return [(v >> 16) & 255, (v >> 8) & 255, v & 255];
+}

@@ -1,0 +1,14 @@
+import type { PipelineSettings } from '../../pipeline/settings.js';
+import { DEFAULT_SETTINGS, validateSettings } from '../../pipeline/settings.js';
+
+/** The app edits the pipeline's own settings object; nothing app-specific is mixed in. */
+export type Settings = PipelineSettings;
+
+export function defaultSettings(): Settings {
+  return validateSettings({ ...DEFAULT_SETTINGS });
+}
+
+/** Applies a partial change, checked by the pipeline's validator (throws DecorumError on bad values). */
+export function changeSettings(s: Settings, change: Partial<Settings>): Settings {
+  return validateSettings({ ...s, ...change }, 'settings');
+}

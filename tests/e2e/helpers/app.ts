@@ -1,0 +1,101 @@
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium, type BrowserContext, type ConsoleMessage, type Page } from 'playwright-core';
+import { inject } from 'vitest';
+
+/**
+ * One browser session against the built app (served by global-setup.ts). Every request the page or its
+ * workers make is recorded; any that would leave the app's origin is aborted and listed in `offOrigin`,
+ * so a test can fail on it.
+ */
+export interface AppSession {
+  page: Page;
+  context: BrowserContext;
+  /** The app's base URL, e.g. http://127.0.0.1:41234/ */
+  url: string;
+  requests: string[];
+  offOrigin: string[];
+  /** Page errors and console errors, for diagnosing a failure. */
+  errors: string[];
+  close(): Promise<void>;
+}
+
+export const CHROMIUM_FLAGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+];
+
+export async function openApp(query = '', opts: { locale?: string; viewport?: { width: number; height: number } } = {}): Promise<AppSession> {
+  const url = inject('appUrl');
+  const origin = new URL(url).origin;
+  const userDir = mkdtempSync(join(tmpdir(), 'decorum-chromium-'));
+  const context = await chromium.launchPersistentContext(userDir, {
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    args: CHROMIUM_FLAGS,
+    viewport: opts.viewport ?? { width: 1440, height: 900 },
+    locale: opts.locale ?? 'en-US',
+  });
+  const requests: string[] = [];
+  const offOrigin: string[] = [];
+  const errors: string[] = [];
+  await context.route('**/*', async (route) => {
+    const u = route.request().url();
+    requests.push(u);
+    if (isSameOrigin(u, origin)) await route.continue();
+    else {
+      offOrigin.push(u);
+      await route.abort('blockedbyclient');
+    }
+  });
+  // Requests that bypass routing (e.g. from workers in some versions) are still seen here.
+  context.on('request', (req) => {
+    const u = req.url();
+    if (!isSameOrigin(u, origin) && !offOrigin.includes(u)) offOrigin.push(u);
+  });
+  const page = context.pages()[0] ?? (await context.newPage());
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  page.on('console', (m: ConsoleMessage) => {
+    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
+  });
+  await page.goto(url + query);
+  return {
+    page,
+    context,
+    url,
+    requests,
+    offOrigin,
+    errors,
+    async close() {
+      await context.close();
+      rmSync(userDir, { recursive: true, force: true });
+    },
+  };
+}
+
+function isSameOrigin(u: string, origin: string): boolean {
+  if (u.startsWith('data:') || u.startsWith('blob:')) return true;
+  try {
+    return new URL(u).origin === origin;
+  } catch {
+    return false;
+  }
+}
+
+/** Waits until the app has a recording loaded and its scores for at least `frames` frames. */
+export async function waitForReady(page: Page, frames = 1): Promise<void> {
+  await page.waitForFunction(
+    (n) => {
+      const el = document.querySelector<HTMLElement>('#app');
+      return !!el && el.dataset.recording !== undefined && Number(el.dataset.scored ?? 0) >= n;
+    },
+    frames,
+    { timeout: 120_000 },
+  );
+}
+
+/** The app's current playhead frame (integer), from the root element's data attribute. */
+export async function currentFrame(page: Page): Promise<number> {
+  return page.evaluate(() => Number(document.querySelector<HTMLElement>('#app')?.dataset.frame ?? NaN));
+}
