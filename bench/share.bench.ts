@@ -74,7 +74,7 @@ for (const seconds of [10, 30, 60]) {
   const w = new ByteWriter();
   encodeMotionV1(w, rec, 0, rec.frameCount);
   const raw = w.finish();
-  const deflated = deflateSync(raw, { level: 9, mem: 12 }).length;
+  const deflated = deflateSync(raw, { level: 9 }).length;
   let link = '';
   const enc = time(() => (link = encodeClipLink(input)), 5);
   const dec = time(() => decodeLink(link), 5);

@@ -198,5 +198,5 @@ function viewFor(input: Omit<ClipLinkInput, 'recording'>, frameCount: number): {
 }
 
 function pack(payload: Uint8Array): string {
-  return encodeBase64url(deflateSync(payload, { level: 9, mem: 12 }));
+  return encodeBase64url(deflateSync(payload, { level: 9 }));
 }
