@@ -1,0 +1,227 @@
+import type { Quat } from '../core/math/quat.js';
+import { angleBetween, conjugate, fromRotationVector, multiply, slerp, toRotationVector } from '../core/math/quat.js';
+import type { RootTransform } from '../core/features/pose-features.js';
+import { FEATURE_SIZE, JOINT_COUNT, JOINT_PART } from '../core/skeleton/joints.js';
+
+/**
+ * Eq. 1, per part: r^j(t) = p^j(t) for joints of live parts, s^j(tau) for joints of flagged parts.
+ * segmentParts[p] !== 0 means part p follows the segment. Without a segment every joint is live.
+ */
+export function composeEq1(
+  input: ArrayLike<number>,
+  segmentFrame: ArrayLike<number> | null,
+  segmentParts: ArrayLike<number>,
+  out: Float64Array,
+): Float64Array {
+  for (let j = 0; j < JOINT_COUNT; j++) {
+    const src = segmentFrame && segmentParts[JOINT_PART[j]!] ? segmentFrame : input;
+    const o = j * 3;
+    out[o] = src[o]!;
+    out[o + 1] = src[o + 1]!;
+    out[o + 2] = src[o + 2]!;
+  }
+  return out;
+}
+
+/** Critically damped decay of (x, v) over dt with the given half-life (Holden's spring, exact form). */
+export function decaySpring(x: number, v: number, halfLife: number, dt: number): [number, number] {
+  const y = (2 * Math.LN2) / halfLife; // damping / 2 of a critically damped spring
+  const j1 = v + x * y;
+  const e = Math.exp(-y * dt);
+  return [e * (x + j1 * dt), e * (v - j1 * y * dt)];
+}
+
+/** Slowest a blend may move a joint, rad per frame, even when both joined motions stand still. */
+export const BLEND_MIN_SPEED = 0.005;
+const SETTLED = 1e-5;
+
+/**
+ * Inertialization at both edges of a replacement. When joint j switches source (input -> segment,
+ * segment -> input, or a new connection inside the library), the offset between what was shown and the
+ * new source is taken (in quaternion space, as a rotation vector, plus its angular velocity) and decayed
+ * to zero by a critically damped spring: output = exp(offset) * source. The new source plays from the
+ * first frame, only the difference fades.
+ *
+ * So that a large offset cannot fade faster than anything in the motions it joins, each blending joint's
+ * frame-to-frame change is held to the larger of the joined motions' peak speed (given at the switch)
+ * and the new source's current speed: the half-life sets the pace, the motions set the speed limit.
+ */
+export class Inertializer {
+  private readonly x = new Float64Array(FEATURE_SIZE);
+  private readonly v = new Float64Array(FEATURE_SIZE);
+  private readonly cap = new Float64Array(JOINT_COUNT);
+  readonly active = new Uint8Array(JOINT_COUNT);
+  /** Output and source of the last two frames. */
+  private readonly out1 = new Float64Array(FEATURE_SIZE);
+  private readonly out2 = new Float64Array(FEATURE_SIZE);
+  private readonly src1 = new Float64Array(FEATURE_SIZE);
+  private frames = 0;
+
+  reset(): void {
+    this.x.fill(0);
+    this.v.fill(0);
+    this.active.fill(0);
+    this.frames = 0;
+  }
+
+  /** True while any joint is still blending. */
+  blending(): boolean {
+    return this.active.some((a) => a !== 0);
+  }
+
+  /**
+   * target: the eq. 1 pose at t. switched[j]: joint j's source changed this frame; for those,
+   * sourcePrev holds the new source at t-1 (its frame before, or the target itself when it has none) and
+   * envelope[j] the joined motions' peak speed (rad/frame). Writes the shown pose to out.
+   */
+  step(
+    target: ArrayLike<number>,
+    switched: ArrayLike<number>,
+    sourcePrev: ArrayLike<number>,
+    envelope: ArrayLike<number>,
+    dt: number,
+    halfLife: number,
+    out: Float64Array,
+  ): Float64Array {
+    const has1 = this.frames >= 1;
+    const has2 = this.frames >= 2;
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const o = j * 3;
+      const qs = rv2q(target, o);
+      let qPrevSrc: Quat | null = has1 ? rv2q(this.src1, o) : null;
+      if (switched[j] && has1) {
+        const qo1 = rv2q(this.out1, o);
+        const qb1 = rv2q(sourcePrev, o);
+        const off = toRotationVector(multiply(qo1, conjugate(qb1)));
+        const wOut = has2 ? toRotationVector(multiply(qo1, conjugate(rv2q(this.out2, o)))) : ([0, 0, 0] as const);
+        const wSrc = toRotationVector(multiply(qs, conjugate(qb1)));
+        for (let a = 0; a < 3; a++) {
+          this.x[o + a] = off[a]!;
+          this.v[o + a] = (wOut[a]! - wSrc[a]!) / dt;
+        }
+        this.active[j] = 1;
+        this.cap[j] = Math.max(BLEND_MIN_SPEED, envelope[j]!);
+        qPrevSrc = qb1;
+      }
+      if (!this.active[j]) {
+        out[o] = target[o]!;
+        out[o + 1] = target[o + 1]!;
+        out[o + 2] = target[o + 2]!;
+        continue;
+      }
+      const x0 = [this.x[o]!, this.x[o + 1]!, this.x[o + 2]!];
+      for (let a = 0; a < 3; a++) {
+        const [xn, vn] = decaySpring(this.x[o + a]!, this.v[o + a]!, halfLife, dt);
+        this.x[o + a] = xn;
+        this.v[o + a] = vn;
+      }
+      let q = multiply(fromRotationVector([this.x[o]!, this.x[o + 1]!, this.x[o + 2]!]), qs);
+      if (has1) {
+        const qo1 = rv2q(this.out1, o);
+        const step = angleBetween(q, qo1);
+        const limit = Math.max(this.cap[j]!, qPrevSrc ? angleBetween(qs, qPrevSrc) : 0);
+        if (step > limit) {
+          q = slerp(qo1, q, limit / step);
+          const off = toRotationVector(multiply(q, conjugate(qs)));
+          for (let a = 0; a < 3; a++) {
+            this.v[o + a] = (off[a]! - x0[a]!) / dt;
+            this.x[o + a] = off[a]!;
+          }
+        }
+      }
+      const r = toRotationVector(q);
+      out[o] = r[0];
+      out[o + 1] = r[1];
+      out[o + 2] = r[2];
+      const xm = Math.hypot(this.x[o]!, this.x[o + 1]!, this.x[o + 2]!);
+      const vm = Math.hypot(this.v[o]!, this.v[o + 1]!, this.v[o + 2]!) * dt;
+      if (xm < SETTLED && vm < SETTLED) {
+        this.active[j] = 0;
+        this.x[o] = this.x[o + 1] = this.x[o + 2] = 0;
+        this.v[o] = this.v[o + 1] = this.v[o + 2] = 0;
+      }
+    }
+    this.out2.set(this.out1);
+    this.out1.set(out);
+    for (let c = 0; c < FEATURE_SIZE; c++) this.src1[c] = target[c]!;
+    this.frames = Math.min(2, this.frames + 1);
+    return out;
+  }
+}
+
+const rv2q = (a: ArrayLike<number>, o: number): Quat => fromRotationVector([a[o]!, a[o + 1]!, a[o + 2]!]);
+
+/** Root speed limits while blending back from idle: a brisk walk and a quick turn. */
+const ROOT_MAX_SPEED = 1.2; // m/s
+const ROOT_MAX_TURN = Math.PI / 2; // rad/s
+
+/**
+ * The root follows the input. While nobody is tracked it holds where the person was; when someone is
+ * tracked again the held-to-new offset decays like the joints' (so the avatar walks over, not jumps),
+ * at most at walking pace. Before anyone was ever tracked the first root is taken as it is.
+ */
+export class RootBlender {
+  private last: RootTransform | null = null;
+  private ox = [0, 0, 0, 0]; // position xyz, heading
+  private ov = [0, 0, 0, 0];
+  private wasHolding = false;
+
+  reset(): void {
+    this.last = null;
+    this.wasHolding = false;
+    this.ox = [0, 0, 0, 0];
+    this.ov = [0, 0, 0, 0];
+  }
+
+  /** target: the input root, or null without a body (the held root is returned). */
+  step(target: RootTransform | null, dt: number, halfLife: number): RootTransform {
+    if (!target) {
+      // Hold what is shown; a blend in progress freezes with it and restarts from here.
+      this.wasHolding = this.last !== null;
+      return this.last ? cloneRoot(this.last) : { position: [0, 0, 0], heading: 0 };
+    }
+    if (this.last && this.wasHolding) {
+      const l = this.last;
+      this.ox = [l.position[0] - target.position[0], l.position[1] - target.position[1], l.position[2] - target.position[2], wrapAngle(l.heading - target.heading)];
+      this.ov = [0, 0, 0, 0];
+    }
+    this.wasHolding = false;
+    const before = this.ox.slice();
+    for (let a = 0; a < 4; a++) [this.ox[a], this.ov[a]] = decaySpring(this.ox[a]!, this.ov[a]!, halfLife, dt);
+    // Speed limits on the offset's own motion.
+    const dp = Math.hypot(this.ox[0]! - before[0]!, this.ox[1]! - before[1]!, this.ox[2]! - before[2]!);
+    const maxP = ROOT_MAX_SPEED * dt;
+    if (dp > maxP) {
+      for (let a = 0; a < 3; a++) {
+        this.ox[a] = before[a]! + ((this.ox[a]! - before[a]!) * maxP) / dp;
+        this.ov[a] = (this.ox[a]! - before[a]!) / dt;
+      }
+    }
+    const dh = this.ox[3]! - before[3]!;
+    const maxH = ROOT_MAX_TURN * dt;
+    if (Math.abs(dh) > maxH) {
+      this.ox[3] = before[3]! + Math.sign(dh) * maxH;
+      this.ov[3] = (this.ox[3]! - before[3]!) / dt;
+    }
+    if (Math.hypot(...this.ox) < SETTLED && Math.hypot(...this.ov) * dt < SETTLED) {
+      this.ox = [0, 0, 0, 0];
+      this.ov = [0, 0, 0, 0];
+    }
+    const r: RootTransform = {
+      position: [target.position[0] + this.ox[0]!, target.position[1] + this.ox[1]!, target.position[2] + this.ox[2]!],
+      heading: wrapAngle(target.heading + this.ox[3]!),
+    };
+    this.last = cloneRoot(r);
+    return r;
+  }
+
+}
+
+const cloneRoot = (r: RootTransform): RootTransform => ({ position: [r.position[0], r.position[1], r.position[2]], heading: r.heading });
+
+export function wrapAngle(a: number): number {
+  let x = a % (2 * Math.PI);
+  if (x > Math.PI) x -= 2 * Math.PI;
+  else if (x < -Math.PI) x += 2 * Math.PI;
+  return x;
+}

@@ -1,0 +1,554 @@
+import { DecorumError } from '../core/errors.js';
+import { angleBetween, fromRotationVector } from '../core/math/quat.js';
+import type { RootTransform } from '../core/features/pose-features.js';
+import { bodyFrame, decodePose, encodePose, headingOf } from '../core/features/pose-features.js';
+import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, JOINT_PART, PART_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
+import type { PartName } from '../core/skeleton/joints.js';
+import { DEFAULT_BONE_LENGTH } from '../core/skeleton/rest.js';
+import type { Models, MotionSegment } from '../models/types.js';
+import { BaselineScorer } from './baseline.js';
+import { Inertializer, RootBlender, composeEq1 } from './compose.js';
+import { inverseScale, tauConnect, tauSimilar } from './connection.js';
+import { FLAG_BASELINE, FLAG_PROPOSED, PartFlagger, methodsOf } from './flags.js';
+import { PoseHistory } from './history.js';
+import { allCandidates, idleCandidates, pickSegment } from './selection.js';
+import type { SelectReason } from './selection.js';
+import type { PipelineSettings } from './settings.js';
+import { effectiveThresholds, validateSettings } from './settings.js';
+
+/** One frame in. Give features or positions (or both); neither, or null, means nobody is tracked. */
+export interface PipelineInput {
+  /** 75 pose features (src/core/features); computed from positions when absent. */
+  features?: Float32Array | null;
+  /** Root transform; computed from positions when absent (identity when only features are given). */
+  root?: RootTransform | null;
+  /** 25 per-joint tracking confidences in [0, 1]; all 1 when absent. */
+  confidence?: ArrayLike<number> | null;
+  /** 75 joint positions, world metres; decoded from the features with adult bone lengths when absent. */
+  positions?: ArrayLike<number> | null;
+}
+
+export interface SegmentRef {
+  index: number;
+  name: string;
+  /** The segment frame shown at this frame. */
+  tau: number;
+}
+
+export interface FrameOutput {
+  i: number;
+  /** A body was tracked (and not lost) in this frame. */
+  present: boolean;
+  /** The avatar plays idle motion: nobody tracked, or every part unreliable. */
+  idle: boolean;
+  /** Proposed (autoencoder) scores, 25; zeros without a body. */
+  scores: Float32Array;
+  /** Baseline (rules) scores, 25; zeros without a body. */
+  baselineScores: Float32Array;
+  /** Per joint, FLAG_PROPOSED | FLAG_BASELINE of the methods in use that flag it. */
+  jointFlags: Uint8Array;
+  /** Per part (PART_NAMES order), the methods holding it flagged (after hysteresis and dwell); 0 = live. */
+  partFlags: Uint8Array;
+  flaggedJoints: number[];
+  flaggedParts: PartName[];
+  segment: SegmentRef | null;
+  /** The output pose: 75 features and the root, ready for the avatar. */
+  features: Float32Array;
+  root: RootTransform;
+  /** Some joint is still inertializing towards its source. */
+  blending: boolean;
+}
+
+export interface Pipeline {
+  step(input: PipelineInput): Promise<FrameOutput>;
+  /** Back to frame 0, forgetting the performer. */
+  reset(): void;
+  /** Takes effect from the next frame (the state so far is kept). */
+  setSettings(s: PipelineSettings): void;
+  readonly settings: PipelineSettings;
+}
+
+/** A validated, ready-to-score input frame. */
+interface Prepared {
+  features: Float32Array;
+  root: RootTransform;
+  positions: ArrayLike<number>;
+  confidence: ArrayLike<number> | null;
+}
+
+/** Frames of motion each side of a switch whose peak speed bounds the blend. */
+const ENVELOPE_FRAMES = 15;
+const SEG = 1;
+const INPUT = 2;
+
+/**
+ * Turns a PipelineInput into features, root, positions and confidence, or null when nobody is tracked
+ * (no data, or mean confidence under the setting). Throws DecorumError for malformed data.
+ */
+function prepare(input: PipelineInput, frame: number, s: PipelineSettings): Prepared | null {
+  const { features, positions, confidence } = input;
+  if (!features && !positions) return null;
+  if (confidence) {
+    if (confidence.length !== JOINT_COUNT) throw new DecorumError(`needs ${JOINT_COUNT} values`, { frame, field: 'confidence' });
+    let sum = 0;
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const c = confidence[j]!;
+      if (!Number.isFinite(c)) throw new DecorumError('not a finite number', { frame, field: `confidence[${j}]` });
+      sum += c;
+    }
+    if (sum / JOINT_COUNT < s.minTrackingConfidence) return null;
+  }
+  if (positions) checkFinite(positions, FEATURE_SIZE, frame, 'positions');
+  let f: Float32Array;
+  let root: RootTransform | null = input.root ?? null;
+  if (features) {
+    checkFinite(features, FEATURE_SIZE, frame, 'features');
+    f = features;
+    if (!root && positions) {
+      root = { position: [positions[0]!, positions[1]!, positions[2]!], heading: headingOf(bodyFrame(positions)) };
+    }
+  } else {
+    const tmp = new Float64Array(FEATURE_SIZE);
+    const r = encodePose(positions!, tmp);
+    f = Float32Array.from(tmp);
+    root ??= r;
+  }
+  root ??= { position: [0, 0, 0], heading: 0 };
+  const pos = positions ?? decodePose(f, root, DEFAULT_BONE_LENGTH);
+  return { features: f, root, positions: pos, confidence: confidence ?? null };
+}
+
+function checkFinite(a: ArrayLike<number>, n: number, frame: number, field: string): void {
+  if (a.length !== n) throw new DecorumError(`needs ${n} values, got ${a.length}`, { frame, field });
+  for (let i = 0; i < n; i++) if (!Number.isFinite(a[i]!)) throw new DecorumError('not a finite number', { frame, field: `${field}[${i}]` });
+}
+
+/**
+ * Everything after the autoencoder, frame by frame: baseline scores, flags, selection, connection,
+ * composition. The autoencoder's scores come in from outside, so a whole recording can batch them.
+ */
+class PipelineCore {
+  settings!: PipelineSettings;
+  private thrP!: Float64Array;
+  private usesP = true;
+  private usesB = false;
+  private readonly dt: number;
+  private readonly segs: MotionSegment[];
+  private readonly invScale: Float64Array;
+  private readonly idleCands: number[];
+  private readonly allCands: number[];
+  private readonly segSpeed = new Map<number, Float32Array>();
+  private readonly baseline: BaselineScorer;
+  private readonly flagger = new PartFlagger();
+  private readonly inert = new Inertializer();
+  private readonly rootBlend = new RootBlender();
+  private readonly outputs: PoseHistory;
+  private readonly selWindow: Float32Array;
+  // Per-frame state.
+  private frame = 0;
+  private seg: number | null = null;
+  private segIdle = false;
+  private tau = 0;
+  private readonly kind = new Uint8Array(JOINT_COUNT);
+  private prevInput: Float32Array | null = null;
+  private readonly inputSpeed = new Float64Array(ENVELOPE_FRAMES * JOINT_COUNT);
+  private inputSpeedHead = 0;
+  // Scratch.
+  private readonly target = new Float64Array(FEATURE_SIZE);
+  private readonly sourcePrev = new Float64Array(FEATURE_SIZE);
+  private readonly switched = new Uint8Array(JOINT_COUNT);
+  private readonly envelope = new Float64Array(JOINT_COUNT);
+  private readonly out = new Float64Array(FEATURE_SIZE);
+  private readonly partMask = new Uint8Array(PART_COUNT);
+  private readonly baseTmp = new Float64Array(JOINT_COUNT);
+  private readonly ratioP = new Float64Array(JOINT_COUNT);
+  private readonly ratioB = new Float64Array(JOINT_COUNT);
+
+  constructor(readonly models: Models, settings: PipelineSettings, fps: number) {
+    this.dt = 1 / fps;
+    this.baseline = new BaselineScorer(fps);
+    const lib = models.library;
+    const K = models.selector.segmentCount;
+    this.segs = new Array<MotionSegment>(K);
+    for (const s of lib.segments) {
+      if (!Number.isInteger(s.index) || s.index < 0 || s.index >= K || this.segs[s.index]) {
+        throw new DecorumError(`segment index ${s.index} is not unique in [0, ${K})`, { field: `library.segments[${s.name}]` });
+      }
+      if (s.frames.length !== s.length * FEATURE_SIZE) {
+        throw new DecorumError(`has ${s.frames.length} values for ${s.length} frames`, { field: `library.segments[${s.name}].frames` });
+      }
+      this.segs[s.index] = s;
+    }
+    const present = lib.segments.filter((s) => s.length > 0);
+    if (!present.length) throw new DecorumError('the segment library is empty', { field: 'library.segments' });
+    this.invScale = inverseScale(lib.channelScale);
+    this.idleCands = idleCandidates(present).sort((a, b) => a - b);
+    this.allCands = allCandidates(present).sort((a, b) => a - b);
+    this.outputs = new PoseHistory(Math.max(2, models.selector.window));
+    this.selWindow = new Float32Array(models.selector.window * FEATURE_SIZE);
+    this.setSettings(settings);
+  }
+
+  setSettings(s: PipelineSettings): void {
+    this.settings = validateSettings(s);
+    this.thrP = effectiveThresholds(this.settings, this.models.thresholds.joint);
+    this.usesP = this.settings.method !== 'baseline';
+    this.usesB = this.settings.method !== 'proposed';
+  }
+
+  reset(): void {
+    this.frame = 0;
+    this.seg = null;
+    this.segIdle = false;
+    this.tau = 0;
+    this.kind.fill(0);
+    this.prevInput = null;
+    this.inputSpeed.fill(0);
+    this.baseline.reset();
+    this.flagger.reset();
+    this.inert.reset();
+    this.rootBlend.reset();
+    this.outputs.clear();
+  }
+
+  async step(p: Prepared | null, proposed: ArrayLike<number> | null): Promise<FrameOutput> {
+    const s = this.settings;
+    const i = this.frame++;
+    const present = p !== null;
+    const scores = new Float32Array(JOINT_COUNT);
+    const baselineScores = new Float32Array(JOINT_COUNT);
+
+    // 1-2. Reliability and flags.
+    if (p) {
+      if (proposed) scores.set(proposed);
+      this.baseline.score(p.positions, p.confidence, this.baseTmp);
+      baselineScores.set(this.baseTmp);
+      for (let j = 0; j < JOINT_COUNT; j++) {
+        this.ratioP[j] = scores[j]! / this.thrP[j]!;
+        this.ratioB[j] = baselineScores[j]! / s.baselineThreshold;
+      }
+      this.flagger.update(this.usesP ? this.ratioP : null, this.usesB ? this.ratioB : null, s);
+      this.trackInputSpeed(p.features);
+    } else {
+      this.baseline.resetMotion();
+      this.flagger.reset();
+      this.inputSpeed.fill(0);
+    }
+    const idle = !present || this.flagger.allFlagged();
+    const needSegment = idle || this.flagger.anyFlagged();
+
+    // 3. Selection and 4. connection (eq. 2).
+    const oldSeg = this.seg;
+    const oldTau = this.tau;
+    let connectedAt = -1; // tau_similar when a new connection was made this frame
+    if (!needSegment) {
+      this.seg = null;
+    } else {
+      let reason: SelectReason | null = null;
+      if (this.seg === null || idle !== this.segIdle) reason = idle ? 'idle' : 'flagged';
+      else if (!idle && this.flagger.entered.some((e) => e !== 0)) reason = 'flagged';
+      else if (this.tau + 1 >= this.segs[this.seg]!.length) reason = 'ended';
+      if (reason) {
+        const k = await this.select(idle ? this.idleCands : this.allCands, p);
+        if (k === this.seg && this.tau + 1 < this.segs[k]!.length) {
+          this.tau++;
+        } else {
+          const seg = this.segs[k]!;
+          const prev = this.outputs.length ? this.outputs.get(0) : p ? p.features : seg.frames.subarray(0, FEATURE_SIZE);
+          const vel = this.outputs.length >= 2 ? velocity(this.outputs.get(0), this.outputs.get(1)) : null;
+          connectedAt = this.outputs.length || p ? tauSimilar(seg, prev, vel, this.invScale, s.velocityWeight, s.segmentTailFrames) : 0;
+          this.seg = k;
+          this.tau = this.outputs.length || p ? tauConnect(seg, connectedAt) : 0;
+        }
+      } else {
+        this.tau++;
+      }
+      this.segIdle = idle;
+    }
+
+    // 5. Composition (eq. 1) and inertialization at every switch.
+    const seg = this.seg === null ? null : this.segs[this.seg]!;
+    const segFrame = seg ? seg.frames.subarray(this.tau * FEATURE_SIZE, (this.tau + 1) * FEATURE_SIZE) : null;
+    for (let q = 0; q < PART_COUNT; q++) this.partMask[q] = seg && (idle || this.flagger.state[q]) ? 1 : 0;
+    composeEq1(p ? p.features : segFrame!, segFrame, this.partMask, this.target);
+    this.switched.fill(0);
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const kind = this.partMask[JOINT_PART[j]!] ? SEG : INPUT;
+      const was = this.kind[j]!;
+      const sw = was !== 0 && (was !== kind || (kind === SEG && connectedAt >= 0));
+      this.kind[j] = kind;
+      if (!sw) continue;
+      this.switched[j] = 1;
+      const o = j * 3;
+      let src: ArrayLike<number>;
+      let srcOff: number;
+      if (kind === SEG) {
+        const prevTau = connectedAt >= 0 ? Math.min(connectedAt, this.tau) : Math.max(0, this.tau - 1);
+        src = seg!.frames;
+        srcOff = prevTau * FEATURE_SIZE + o;
+      } else {
+        src = this.prevInput ?? p!.features;
+        srcOff = o;
+      }
+      this.sourcePrev[o] = src[srcOff]!;
+      this.sourcePrev[o + 1] = src[srcOff + 1]!;
+      this.sourcePrev[o + 2] = src[srcOff + 2]!;
+      const oldPeak = was === SEG && oldSeg !== null ? this.segmentPeak(oldSeg, j, oldTau - ENVELOPE_FRAMES, oldTau) : this.inputPeak(j);
+      const newPeak = kind === SEG ? this.segmentPeak(this.seg!, j, this.tau - 1, this.tau + ENVELOPE_FRAMES) : this.inputPeak(j);
+      this.envelope[j] = Math.max(oldPeak, newPeak);
+    }
+    this.inert.step(this.target, this.switched, this.sourcePrev, this.envelope, this.dt, s.blendHalfLife, this.out);
+    this.outputs.push(this.out);
+    const root = this.rootBlend.step(p ? p.root : null, this.dt, s.blendHalfLife);
+    this.prevInput = p ? p.features : null;
+
+    // 6. The frame's outputs.
+    const jointFlags = new Uint8Array(JOINT_COUNT);
+    const partFlags = new Uint8Array(PART_COUNT);
+    if (p) {
+      jointFlags.set(this.flagger.jointFlags);
+      partFlags.set(this.flagger.state);
+    }
+    const flaggedJoints: number[] = [];
+    for (let j = 0; j < JOINT_COUNT; j++) if (jointFlags[j]) flaggedJoints.push(j);
+    const flaggedParts: PartName[] = [];
+    for (let q = 0; q < PART_COUNT; q++) if (partFlags[q]) flaggedParts.push(PART_NAMES[q]!);
+    return {
+      i,
+      present,
+      idle,
+      scores,
+      baselineScores,
+      jointFlags,
+      partFlags,
+      flaggedJoints,
+      flaggedParts,
+      segment: seg ? { index: seg.index, name: seg.name, tau: this.tau } : null,
+      features: Float32Array.from(this.out),
+      root,
+      blending: this.inert.blending(),
+    };
+  }
+
+  /** Asks the selector with the recent output poses (or, before any output, the input pose). */
+  private async select(candidates: readonly number[], p: Prepared | null): Promise<number> {
+    if (this.outputs.length === 0 && !p) return candidates[0]!;
+    let win: Float32Array;
+    if (this.outputs.length) win = this.outputs.window(this.models.selector.window, this.selWindow);
+    else {
+      win = this.selWindow;
+      for (let k = 0; k < this.models.selector.window; k++) win.set(p!.features, k * FEATURE_SIZE);
+    }
+    const probs = await this.models.selector.probabilities(win);
+    if (probs.length !== this.models.selector.segmentCount) {
+      throw new DecorumError(`selector gave ${probs.length} probabilities for ${this.models.selector.segmentCount} segments`, { field: 'selector' });
+    }
+    return pickSegment(probs, candidates, this.seg, this.settings.reselectMargin);
+  }
+
+  private trackInputSpeed(f: Float32Array): void {
+    this.inputSpeedHead = (this.inputSpeedHead + 1) % ENVELOPE_FRAMES;
+    const o = this.inputSpeedHead * JOINT_COUNT;
+    const prev = this.prevInput;
+    for (let j = 0; j < JOINT_COUNT; j++) this.inputSpeed[o + j] = prev ? rotationStep(prev, f, j * 3, j * 3) : 0;
+  }
+
+  private inputPeak(j: number): number {
+    let m = 0;
+    for (let k = 0; k < ENVELOPE_FRAMES; k++) m = Math.max(m, this.inputSpeed[k * JOINT_COUNT + j]!);
+    return m;
+  }
+
+  /** Peak per-frame rotation of joint j over segment frames [from, to]. */
+  private segmentPeak(k: number, j: number, from: number, to: number): number {
+    const seg = this.segs[k]!;
+    let sp = this.segSpeed.get(k);
+    if (!sp) {
+      sp = new Float32Array(seg.length * JOINT_COUNT);
+      for (let t = 1; t < seg.length; t++) {
+        for (let q = 0; q < JOINT_COUNT; q++) sp[t * JOINT_COUNT + q] = rotationStep(seg.frames, seg.frames, (t - 1) * FEATURE_SIZE + q * 3, t * FEATURE_SIZE + q * 3);
+      }
+      this.segSpeed.set(k, sp);
+    }
+    let m = 0;
+    for (let t = Math.max(1, from); t <= Math.min(seg.length - 1, to); t++) m = Math.max(m, sp[t * JOINT_COUNT + j]!);
+    return m;
+  }
+}
+
+/** Angle (rad) between two rotation vectors stored at a[oa..] and b[ob..]. */
+function rotationStep(a: ArrayLike<number>, b: ArrayLike<number>, oa: number, ob: number): number {
+  return angleBetween(fromRotationVector([a[oa]!, a[oa + 1]!, a[oa + 2]!]), fromRotationVector([b[ob]!, b[ob + 1]!, b[ob + 2]!]));
+}
+
+function velocity(now: ArrayLike<number>, before: ArrayLike<number>): Float64Array {
+  const v = new Float64Array(FEATURE_SIZE);
+  for (let c = 0; c < FEATURE_SIZE; c++) v[c] = now[c]! - before[c]!;
+  return v;
+}
+
+/** Creates a live pipeline: one frame in, one FrameOutput out, in order. */
+export function createPipeline(models: Models, settings: PipelineSettings, fps = 30): Pipeline {
+  const core = new PipelineCore(models, settings, fps);
+  const W = models.reliability.window;
+  const inputs = new PoseHistory(W);
+  const window = new Float32Array(W * FEATURE_SIZE);
+  let frame = 0;
+  let queue: Promise<unknown> = Promise.resolve();
+  const run = async (input: PipelineInput): Promise<FrameOutput> => {
+    const p = prepare(input, frame++, core.settings);
+    let proposed: Float32Array | null = null;
+    if (p) {
+      inputs.push(p.features);
+      proposed = await models.reliability.score(inputs.window(W, window), 1);
+      checkScores(proposed, 1, frame - 1);
+    } else inputs.clear();
+    return core.step(p, proposed);
+  };
+  return {
+    // Calls are chained so overlapping step() calls still see frames in order.
+    step(input) {
+      const r = queue.then(() => run(input));
+      queue = r.catch(() => undefined);
+      return r;
+    },
+    reset() {
+      frame = 0;
+      inputs.clear();
+      core.reset();
+    },
+    setSettings(s) {
+      core.setSettings(s);
+    },
+    get settings() {
+      return core.settings;
+    },
+  };
+}
+
+function checkScores(scores: Float32Array, batch: number, frame: number): void {
+  if (scores.length !== batch * JOINT_COUNT) {
+    throw new DecorumError(`reliability model gave ${scores.length} scores for ${batch} windows`, { frame, field: 'scores' });
+  }
+}
+
+export interface ScoreSummary {
+  frames: number;
+  /** Frames with a tracked body. */
+  present: number;
+  idle: number;
+  /** Frames where any part was flagged. */
+  flagged: number;
+  /** Frames each part was flagged. */
+  parts: Record<PartName, number>;
+  /** Frames where a part was held by each method. */
+  byMethod: { proposed: number; baseline: number };
+  /** Times a replacement began (some part went from live to flagged while none was). */
+  replacements: number;
+  /** Frames each segment was shown, by name. */
+  segments: Record<string, number>;
+  method: PipelineSettings['method'];
+}
+
+export interface ScoreOptions {
+  /** Autoencoder windows per batch (throughput only; the outputs do not depend on it). */
+  batch?: number;
+}
+
+/**
+ * A whole recording through the pipeline. The autoencoder's windows are batched (they depend on the
+ * input alone); everything else runs frame by frame exactly as createPipeline's step, so the outputs are
+ * the same. With onFrame the frames stream out and are not kept; without it they come back in `frames`.
+ */
+export async function scoreRecording(
+  recording: { fps: number; frameCount: number; positions: Float32Array; confidence: Float32Array; present: Uint8Array },
+  models: Models,
+  settings: PipelineSettings,
+  onFrame?: (f: FrameOutput) => void | Promise<void>,
+  options: ScoreOptions = {},
+): Promise<{ frames: FrameOutput[]; summary: ScoreSummary }> {
+  const core = new PipelineCore(models, settings, recording.fps);
+  const W = models.reliability.window;
+  const B = Math.max(1, Math.floor(options.batch ?? 256));
+  const inputs = new PoseHistory(W);
+  const windows = new Float32Array(B * W * FEATURE_SIZE);
+  const frames: FrameOutput[] = [];
+  const summary = emptySummary(core.settings.method);
+  const n = recording.frameCount;
+  let live = true;
+  for (let start = 0; start < n; start += B) {
+    const end = Math.min(n, start + B);
+    const prepared: (Prepared | null)[] = [];
+    let count = 0;
+    for (let f = start; f < end; f++) {
+      const p = recording.present[f]
+        ? prepare({
+          positions: recording.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE),
+          confidence: recording.confidence.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT),
+        }, f, core.settings)
+        : null;
+      prepared.push(p);
+      if (p) {
+        inputs.push(p.features);
+        inputs.window(W, windows.subarray(count * W * FEATURE_SIZE, (count + 1) * W * FEATURE_SIZE));
+        count++;
+      } else inputs.clear();
+    }
+    const scores = count ? await models.reliability.score(windows.subarray(0, count * W * FEATURE_SIZE), count) : new Float32Array(0);
+    checkScores(scores, count, start);
+    let k = 0;
+    for (const p of prepared) {
+      const out = await core.step(p, p ? scores.subarray(k * JOINT_COUNT, ++k * JOINT_COUNT) : null);
+      const any = out.flaggedParts.length > 0;
+      if (any && live) summary.replacements++;
+      live = !any;
+      addToSummary(summary, out);
+      if (onFrame) await onFrame(out);
+      else frames.push(out);
+    }
+  }
+  return { frames, summary };
+}
+
+function emptySummary(method: PipelineSettings['method']): ScoreSummary {
+  return {
+    frames: 0, present: 0, idle: 0, flagged: 0,
+    parts: Object.fromEntries(PART_NAMES.map((p) => [p, 0])) as Record<PartName, number>,
+    byMethod: { proposed: 0, baseline: 0 }, replacements: 0, segments: {}, method,
+  };
+}
+
+function addToSummary(s: ScoreSummary, f: FrameOutput): void {
+  s.frames++;
+  if (f.present) s.present++;
+  if (f.idle) s.idle++;
+  if (f.flaggedParts.length) s.flagged++;
+  let bits = 0;
+  for (let q = 0; q < PART_COUNT; q++) {
+    if (f.partFlags[q]) s.parts[PART_NAMES[q]!]++;
+    bits |= f.partFlags[q]!;
+  }
+  if (bits & FLAG_PROPOSED) s.byMethod.proposed++;
+  if (bits & FLAG_BASELINE) s.byMethod.baseline++;
+  if (f.segment) s.segments[f.segment.name] = (s.segments[f.segment.name] ?? 0) + 1;
+}
+
+/** JSON form of one frame for the CLI: names instead of indices, scores rounded to 1e-5. */
+export function frameToJson(f: FrameOutput): Record<string, unknown> {
+  const round = (a: ArrayLike<number>, k = 1e5): number[] => Array.from(a, (v) => Math.round(v * k) / k);
+  return {
+    i: f.i,
+    present: f.present,
+    idle: f.idle,
+    scores: f.present ? round(f.scores) : null,
+    baselineScores: f.present ? round(f.baselineScores) : null,
+    flaggedJoints: f.flaggedJoints.map((j) => JOINT_NAMES[j]),
+    flaggedParts: f.flaggedParts,
+    flaggedBy: PART_NAMES.flatMap((_, q) => (f.partFlags[q] ? [methodsOf(f.partFlags[q]!)] : [])),
+    segment: f.segment,
+    root: { position: round(f.root.position, 1e6), heading: Math.round(f.root.heading * 1e6) / 1e6 },
+    features: round(f.features, 1e6),
+  };
+}
+
+export { FLAG_BASELINE, FLAG_PROPOSED };
