@@ -36,10 +36,15 @@ const LIMB: Record<(typeof PART_NAMES)[number], number> = {
   head: 14, torso: 30, left_arm: 13, right_arm: 13, left_leg: 17, right_leg: 17,
 };
 
+export interface JointReading {
+  score: number;
+  threshold: number;
+  ratio: number;
+}
+
 export interface BodyMapState {
-  /** 25 scores, or null when the frame is not scored yet. */
-  scores: ArrayLike<number> | null;
-  thresholds: ArrayLike<number>;
+  /** 25 readings (score against the threshold of the method that matters), or null when not scored yet. */
+  joints: readonly JointReading[] | null;
   /** 25 flags (0 = live). */
   jointFlags: ArrayLike<number> | null;
   /** 6 flags (0 = live). */
@@ -128,7 +133,7 @@ export class BodyMap {
     for (let j = 0; j < JOINT_COUNT; j++) {
       const dot = this.dots[j]!;
       const name = t(`joint.${JOINT_NAMES[j]!}`);
-      if (!s.scores) {
+      if (!s.joints) {
         dot.style.fill = '';
         dot.classList.add('unscored');
         this.rings[j]!.classList.remove('on');
@@ -136,9 +141,8 @@ export class BodyMap {
         continue;
       }
       dot.classList.remove('unscored');
-      const score = s.scores[j]!;
-      const thr = s.thresholds[j]!;
-      dot.style.fill = ratioCss(score / thr);
+      const { score, threshold: thr, ratio } = s.joints[j]!;
+      dot.style.fill = ratioCss(ratio);
       const flagged = (s.jointFlags?.[j] ?? 0) !== 0;
       this.rings[j]!.classList.toggle('on', flagged);
       dot.classList.toggle('flagged', flagged);

@@ -68,17 +68,16 @@ export class ExplainPanel {
     const f = this.store.frame;
     this.frameLabel.textContent = this.store.frameCount ? t('panel.frameInfo', { frame: f }) : '';
     if (!track || !track.has(f)) {
-      this.map.update({ scores: null, thresholds: [], jointFlags: null, partFlags: null });
+      this.map.update({ joints: null, jointFlags: null, partFlags: null });
       this.setSummary(t('panel.notScored'), 'pending');
       this.list.replaceChildren();
       this.segBody.replaceChildren(h('p', { class: 'muted', text: t('panel.notScored') }));
       return;
     }
-    const scores = track.scoresAt(f);
+    const joints = JOINT_NAMES.map((_, j) => track.explain(f, j));
     const jf = track.jointFlagsAt(f);
     const pf = track.partFlagsAt(f);
-    const thr = track.thresholds;
-    this.map.update({ scores, thresholds: thr, jointFlags: jf, partFlags: pf });
+    this.map.update({ joints, jointFlags: jf, partFlags: pf });
 
     const flaggedParts: number[] = [];
     for (let p = 0; p < PART_COUNT; p++) if (pf[p]) flaggedParts.push(p);
@@ -89,10 +88,10 @@ export class ExplainPanel {
 
     const items = flaggedParts.map((p) => {
       const part = PART_NAMES[p]!;
-      const joints = PART_JOINTS[part];
+      const partJoints = PART_JOINTS[part];
       // The joints that flagged it; when the part is held by hysteresis or dwell, its highest-scoring joint.
-      let shown = joints.filter((j) => jf[j]);
-      if (!shown.length) shown = [joints.reduce((a, b) => (scores[b]! / thr[b]! > scores[a]! / thr[a]! ? b : a))];
+      let shown = partJoints.filter((j) => jf[j]);
+      if (!shown.length) shown = [partJoints.reduce((a, b) => (joints[b]!.ratio > joints[a]!.ratio ? b : a))];
       const methods = methodKeys(pf[p]!);
       return h('li', { class: 'flag-item', attrs: { 'data-part': part, 'data-methods': methods.map((m) => m.slice(7)).join(' ') } },
         h('div', { class: 'flag-head' },
@@ -101,11 +100,11 @@ export class ExplainPanel {
         ),
         h('ul', { class: 'flag-joints' },
           ...shown.map((j) => {
-            const r = scores[j]! / thr[j]!;
-            return h('li', { class: 'flag-joint' },
-              h('span', { class: 'swatch', attrs: { style: `background:${ratioCss(r)}` } }),
+            const r = joints[j]!;
+            return h('li', { class: 'flag-joint', attrs: { 'data-joint': JOINT_NAMES[j]!, 'data-method': r.method } },
+              h('span', { class: 'swatch', attrs: { style: `background:${ratioCss(r.ratio)}` } }),
               h('span', { class: 'flag-joint-name', text: t(`joint.${JOINT_NAMES[j]!}`) }),
-              h('span', { class: 'num', text: t('panel.flags.score', { score: scores[j]!.toFixed(2), threshold: thr[j]!.toFixed(2) }) }),
+              h('span', { class: 'num', text: t('panel.flags.score', { score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) }) }),
             );
           }),
         ),

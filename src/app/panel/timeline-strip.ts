@@ -188,8 +188,8 @@ export class TimelineStrip {
     const row = Math.floor((y - Y_HEAT) / HEAT_ROW);
     if (row >= 0 && row < JOINT_COUNT && track.has(f)) {
       const j = ROW_ORDER[row]!;
-      const s = track.scores[f * JOINT_COUNT + j]!;
-      text += ` · ${t(`joint.${JOINT_NAMES[j]!}`)} ${t('panel.flags.score', { score: s.toFixed(2), threshold: track.thresholds[j]!.toFixed(2) })}`;
+      const r = track.explain(f, j);
+      text += ` · ${t(`joint.${JOINT_NAMES[j]!}`)} ${t('panel.flags.score', { score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) })}`;
     } else if (y >= Y_SEG && y < Y_SEG + SEG_LANE && track.has(f)) {
       const seg = track.segment[f]!;
       if (seg >= 0) text += ` · ${this.store.segmentNames[seg] ?? `#${seg}`} (τ ${track.tau[f]})`;
@@ -315,7 +315,6 @@ export class TimelineStrip {
     const rows = JOINT_COUNT;
     const img = new ImageData(cols, rows);
     const lut = ratioLut();
-    const thr = track.thresholds;
     const un = hexRgb(this.colours.unscored);
     for (let col = 0; col < cols; col++) {
       const f0 = Math.floor((col / cols) * n);
@@ -325,7 +324,7 @@ export class TimelineStrip {
         let best = -1;
         for (let f = f0; f < f1; f++) {
           if (!track.has(f)) continue;
-          const v = track.scores[f * JOINT_COUNT + j]! / thr[j]!;
+          const v = track.ratio(f, j);
           if (v > best) best = v;
         }
         const o = (r * cols + col) * 4;

@@ -7,13 +7,15 @@ import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../../core/skeleton/joint
  *
  * Flags carry which method raised them: bit 1 = proposed (autoencoder), bit 2 = baseline (rules).
  */
-export const FLAG_PROPOSED = 1;
-export const FLAG_BASELINE = 2;
+export { FLAG_BASELINE, FLAG_PROPOSED } from '../../pipeline/flags.js';
+import type { Method } from '../../pipeline/settings.js';
 
 export interface TrackChunk {
   start: number;
   count: number;
-  scores: Float32Array; // count * 25
+  scores: Float32Array; // count * 25, proposed
+  baselineScores: Float32Array; // count * 25
+  present: Uint8Array; // count
   jointFlags: Uint8Array; // count * 25
   partFlags: Uint8Array; // count * 6
   segment: Int16Array; // count, -1 = none
@@ -26,6 +28,8 @@ export interface TrackChunk {
 
 export class ScoreTrack {
   readonly scores: Float32Array;
+  readonly baselineScores: Float32Array;
+  readonly present: Uint8Array;
   readonly jointFlags: Uint8Array;
   readonly partFlags: Uint8Array;
   readonly segment: Int16Array;
@@ -38,11 +42,15 @@ export class ScoreTrack {
   readonly job: Uint32Array;
   /** Current scoring job; frames written by it are fresh. */
   currentJob = 0;
-  /** Thresholds (25) the current job flags against, for colouring scores. */
+  /** What the current job flags against: its method, the proposed thresholds (25) and the baseline's. */
+  method: Method = 'proposed';
   thresholds = new Float32Array(JOINT_COUNT).fill(1);
+  baselineThreshold = 1;
 
   constructor(readonly frameCount: number) {
     this.scores = new Float32Array(frameCount * JOINT_COUNT);
+    this.baselineScores = new Float32Array(frameCount * JOINT_COUNT);
+    this.present = new Uint8Array(frameCount);
     this.jointFlags = new Uint8Array(frameCount * JOINT_COUNT);
     this.partFlags = new Uint8Array(frameCount * PART_COUNT);
     this.segment = new Int16Array(frameCount).fill(-1);
@@ -60,6 +68,8 @@ export class ScoreTrack {
     if (c.start < 0 || c.start + c.count > this.frameCount) return false;
     const s = c.start;
     this.scores.set(c.scores, s * JOINT_COUNT);
+    this.baselineScores.set(c.baselineScores, s * JOINT_COUNT);
+    this.present.set(c.present, s);
     this.jointFlags.set(c.jointFlags, s * JOINT_COUNT);
     this.partFlags.set(c.partFlags, s * PART_COUNT);
     this.segment.set(c.segment, s);
@@ -94,8 +104,29 @@ export class ScoreTrack {
     return n;
   }
 
-  scoresAt(frame: number): Float32Array {
-    return this.scores.subarray(frame * JOINT_COUNT, (frame + 1) * JOINT_COUNT);
+  /**
+   * The score that matters for joint j at a frame, against its threshold: the method in use, or under
+   * 'both' whichever of the two is further towards its threshold.
+   */
+  explain(frame: number, j: number): { method: 'proposed' | 'baseline'; score: number; threshold: number; ratio: number } {
+    const o = frame * JOINT_COUNT + j;
+    const p = this.scores[o]!;
+    const b = this.baselineScores[o]!;
+    const rp = p / this.thresholds[j]!;
+    const rb = b / this.baselineThreshold;
+    const useB = this.method === 'baseline' || (this.method === 'both' && rb > rp);
+    return useB
+      ? { method: 'baseline', score: b, threshold: this.baselineThreshold, ratio: rb }
+      : { method: 'proposed', score: p, threshold: this.thresholds[j]!, ratio: rp };
+  }
+
+  /** Score / threshold of joint j (see explain), for colour. */
+  ratio(frame: number, j: number): number {
+    const o = frame * JOINT_COUNT + j;
+    const rp = this.scores[o]! / this.thresholds[j]!;
+    if (this.method === 'proposed') return rp;
+    const rb = this.baselineScores[o]! / this.baselineThreshold;
+    return this.method === 'baseline' ? rb : Math.max(rp, rb);
   }
 
   jointFlagsAt(frame: number): Uint8Array {

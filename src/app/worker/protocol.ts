@@ -7,12 +7,17 @@ import type { TrackChunk } from '../scoring/score-track.js';
  * page owns playback. Every scoring job has an id; chunks of an older job are dropped by the page.
  */
 export type ToWorker =
-  /** Read a file or a fetched sample in the worker (big files never block the page), then score it. */
-  | { type: 'open'; request: number; name: string; data: File | Uint8Array; sampleId: string | null; settings: Settings; job: number; from: number }
+  /** Where the model files are (an absolute URL on the app's origin); loads them once. */
+  | { type: 'init'; modelsUrl: string }
+  /**
+   * Read a file, or fetch a sample from the app's origin, in the worker (big files never block the
+   * page), then score it as job `job`. On failure the current recording and its job carry on.
+   */
+  | { type: 'open'; request: number; name: string; data: File | { url: string }; sampleId: string | null; settings: Settings; job: number }
   /** Score a recording the page already holds (e.g. from a replay link). */
-  | { type: 'score'; recording: Recording; settings: Settings; job: number; from: number }
-  /** Settings changed: re-score the current recording, the frames from `from` first. */
-  | { type: 'rescore'; settings: Settings; job: number; from: number };
+  | { type: 'score'; recording: Recording; settings: Settings; job: number }
+  /** Settings changed: re-score the current recording (model scores are cached, so this is quick). */
+  | { type: 'rescore'; settings: Settings; job: number };
 
 export interface ModelInfo {
   segmentNames: string[];
@@ -25,8 +30,6 @@ export type FromWorker =
   | { type: 'models-error'; message: string }
   | { type: 'opened'; request: number; recording: Recording; sampleId: string | null; name: string }
   | { type: 'open-error'; request: number; name: string; message: string }
-  /** thresholds: what the job's scores are shown against (per joint). */
-  | { type: 'job'; job: number; thresholds: Float32Array }
   | { type: 'chunk'; job: number; chunk: TrackChunk }
   | { type: 'done'; job: number }
   | { type: 'error'; job: number; message: string };

@@ -1,0 +1,179 @@
+import '@fontsource-variable/inter';
+import '@fontsource-variable/noto-sans-jp';
+import './styles/app.css';
+import { DecorumError } from '../core/errors.js';
+import { AppStore } from './app-state.js';
+import { h } from './dom.js';
+import { ErrorNotice } from './errors/notice.js';
+import { detectLocale, locale, setLocale, t } from './i18n/i18n.js';
+import type { Locale } from './i18n/strings.js';
+import { createLayout } from './layout.js';
+import { Opener } from './open/opener.js';
+import { loadSampleIndex, sampleUrl, type SampleEntry } from './open/samples.js';
+import { ExplainPanel } from './panel/explain-panel.js';
+import { SettingsPanel } from './panel/settings-panel.js';
+import { TimelineStrip } from './panel/timeline-strip.js';
+import { installKeys } from './playback/keys.js';
+import { StageView } from './playback/stage-view.js';
+import { Transport } from './playback/transport.js';
+import { createPlaceWriter, readPlace } from './playback/url-state.js';
+import { OpenFailed, ScoringClient } from './scoring/scoring-client.js';
+import { defaultSettings } from './scoring/settings.js';
+import { StripKey } from './panel/strip-key.js';
+
+/**
+ * Start-up: language, layout, the scoring worker, the built-in samples, then the render loop. Feature
+ * modules (label mode, sharing, live) receive the store and the client through `startApp`'s result and
+ * plug in with store.addPanel / addKeyHandler / addTimelineLayer.
+ */
+export interface App {
+  store: AppStore;
+  scoring: ScoringClient;
+  stage: StageView;
+}
+
+const LANG_KEY = 'decorum.lang';
+
+export function startApp(root: HTMLElement): App {
+  const place = readPlace(location.href);
+  const stored = safeStorageGet(LANG_KEY);
+  const initial: Locale = place.lang === 'ja' || place.lang === 'en' ? place.lang : stored === 'ja' || stored === 'en' ? stored : detectLocale(navigator.languages ?? [navigator.language]);
+  setLocale(initial);
+
+  const store = new AppStore(defaultSettings());
+  const layout = createLayout(root, store);
+  const base = document.baseURI;
+  const scoring = new ScoringClient(store, new URL('models/', base).href);
+
+  // Top bar.
+  const opener = new Opener(store, {
+    openSample: (s) => void openSample(s, { autoplay: true }),
+    openFile: (f) => void openFile(f),
+    openVrm: (f) => void openVrm(f),
+  });
+  layout.topbarStart.append(opener.element);
+  const lang = h('select', { class: 'select lang-select', aria: 'lang.label', attrs: { 'data-testid': 'lang-select' } },
+    h('option', { attrs: { value: 'en', lang: 'en' }, text: 'English' }),
+    h('option', { attrs: { value: 'ja', lang: 'ja' }, text: '日本語' }));
+  lang.value = initial;
+  lang.addEventListener('change', () => {
+    const l = lang.value as Locale;
+    setLocale(l, root);
+    safeStorageSet(LANG_KEY, l);
+    store.emit('locale', l);
+  });
+  layout.topbarEnd.append(lang);
+
+  // Stage, panel, dock.
+  const stage = new StageView(store, layout.stage, (f) => void openVrm(f));
+  const explain = new ExplainPanel(store);
+  store.addPanel({ id: 'body-map', title: 'panel.bodyMap', element: explain.bodyMapSection, area: 'side', order: 10 });
+  store.addPanel({ id: 'flags', title: 'panel.flags', element: explain.flagsSection, area: 'side', order: 20 });
+  store.addPanel({ id: 'segment', title: 'panel.segment', element: explain.segmentSection, area: 'side', order: 30 });
+  store.addPanel({ id: 'settings', title: 'settings.label', element: new SettingsPanel(store).element, area: 'side', order: 40 });
+  const transport = new Transport(store);
+  const strip = new TimelineStrip(store);
+  layout.transport.append(transport.element, strip.element, new StripKey().element);
+  layout.notices.append(new ErrorNotice(store).element);
+  installKeys(store);
+
+  async function openSample(s: SampleEntry, opts: { at?: number; autoplay?: boolean }): Promise<void> {
+    try {
+      await scoring.open(s.file.split('/').pop() ?? s.id, { url: sampleUrl(base, s) }, s.id, opts);
+    } catch (e) {
+      store.showError({ title: 'error.sampleTitle', message: messageOf(e) });
+    }
+  }
+  async function openFile(f: File): Promise<void> {
+    try {
+      await scoring.open(f.name, f, null, { autoplay: true });
+    } catch (e) {
+      store.showError({ title: 'error.title', message: messageOf(e) });
+    }
+  }
+  async function openVrm(f: File): Promise<void> {
+    if (!stage.stage) return;
+    try {
+      await stage.stage.loadVrm(await f.arrayBuffer(), f.name);
+      stage.onAvatarChanged();
+    } catch (e) {
+      store.showError({ title: 'error.vrmTitle', message: messageOf(e) });
+    }
+  }
+
+  // Samples: the one in the URL (at its time, paused), else the default, playing.
+  loadSampleIndex(base).then((samples) => {
+    opener.setSamples(samples);
+    if (store.recording) return;
+    const fromUrl = place.sample ? samples.find((s) => s.id === place.sample) : undefined;
+    const s = fromUrl ?? samples.find((x) => x.default) ?? samples[0];
+    if (!s) return;
+    if (fromUrl && place.time !== null) void openSample(s, { at: Math.round(place.time * 30), autoplay: false });
+    else void openSample(s, { autoplay: true });
+  }, (e: unknown) => store.showError({ title: 'error.sampleTitle', message: messageOf(e) }));
+
+  // State for tests and for anyone inspecting the page: on the root element, as data attributes.
+  store.on('recording', (o) => {
+    root.dataset.recording = o.key;
+  });
+  store.on('progress', (p) => {
+    root.dataset.scored = String(p.fresh);
+    root.dataset.scoringDone = String(p.done);
+  });
+  store.on('play', (p) => {
+    root.dataset.playing = String(p);
+  });
+  store.on('locale', (l) => {
+    root.dataset.locale = l;
+  });
+  root.dataset.locale = locale();
+  root.dataset.playing = 'false';
+
+  // The render loop: advance the playhead (never into frames the worker has not scored), draw.
+  const writePlace = createPlaceWriter();
+  let last = performance.now();
+  const tick = (now: number): void => {
+    const dt = Math.min(0.1, Math.max(0, (now - last) / 1000));
+    last = now;
+    const track = store.track;
+    let buffering = false;
+    if (store.playing && track) {
+      const next = Math.floor(store.playhead + dt * store.fps * store.speed) + 1;
+      const need = next >= store.frameCount ? 0 : next;
+      if (track.has(need) || track.has(store.frameCount - 1) && next >= store.frameCount) store.advance(dt);
+      else buffering = true;
+    }
+    transport.setBuffering(buffering);
+    stage.render();
+    strip.draw();
+    root.dataset.frame = String(store.frame);
+    writePlace(store.recording?.sampleId ?? null, store.frame / store.fps, now);
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+  return { store, scoring, stage };
+}
+
+function messageOf(e: unknown): string {
+  if (e instanceof OpenFailed || e instanceof DecorumError || e instanceof Error) return e.message;
+  return t('error.title');
+}
+
+function safeStorageGet(k: string): string | null {
+  try {
+    return localStorage.getItem(k);
+  } catch {
+    return null;
+  }
+}
+
+function safeStorageSet(k: string, v: string): void {
+  try {
+    localStorage.setItem(k, v);
+  } catch {
+    // Private mode: the choice lasts for this page only.
+  }
+}
+
+const rootEl = document.getElementById('app');
+if (rootEl) startApp(rootEl);

@@ -1,0 +1,124 @@
+import type { AppStore } from '../app-state.js';
+import { h } from '../dom.js';
+import { locale, t } from '../i18n/i18n.js';
+import { icon } from '../playback/icons.js';
+import type { SampleEntry } from './samples.js';
+
+/**
+ * Ways to open a recording: the sample picker, the file button (a real <input type=file> behind it) and
+ * drag-and-drop anywhere on the page. .vrm files go to the avatar instead.
+ */
+export const RECORDING_ACCEPT = '.json,.csv,.skeleton,.bvh,.txt';
+
+export interface OpenerActions {
+  openSample(s: SampleEntry): void;
+  openFile(f: File): void;
+  openVrm(f: File): void;
+}
+
+export class Opener {
+  readonly element: HTMLElement;
+  private readonly select: HTMLSelectElement;
+  private readonly fileName: HTMLElement;
+  private readonly progress: HTMLElement;
+  private samples: SampleEntry[] = [];
+
+  constructor(private readonly store: AppStore, private readonly actions: OpenerActions) {
+    this.select = h('select', { class: 'select sample-select', aria: 'open.sampleLabel', attrs: { id: 'sample-select', 'data-testid': 'sample-select' } });
+    this.select.addEventListener('change', () => {
+      const s = this.samples.find((x) => x.id === this.select.value);
+      if (s) actions.openSample(s);
+    });
+    const input = h('input', {
+      class: 'visually-hidden',
+      attrs: { type: 'file', accept: `${RECORDING_ACCEPT},.vrm`, id: 'file-input', 'data-testid': 'file-input', tabindex: -1 },
+    });
+    input.addEventListener('change', () => {
+      const f = input.files?.[0];
+      if (f) this.route(f);
+      input.value = '';
+    });
+    const btn = h('button', { class: 'btn', aria: 'open.fileLabel', attrs: { type: 'button', 'data-testid': 'open-file' } }, icon('open', 18), h('span', { i18n: 'open.file' }));
+    btn.addEventListener('click', () => input.click());
+    this.fileName = h('span', { class: 'recording-name', attrs: { 'data-testid': 'recording-name' } });
+    this.progress = h('span', { class: 'progress-chip', attrs: { 'aria-live': 'off' } });
+    this.element = h('div', { class: 'opener' },
+      h('label', { class: 'visually-hidden', i18n: 'open.sampleLabel', attrs: { for: 'sample-select' } }),
+      this.select, btn, input, this.fileName, this.progress);
+
+    store.on('recording', (o) => {
+      if (o.sampleId) {
+        this.select.value = o.sampleId;
+        this.fileName.textContent = '';
+      } else {
+        this.select.value = '';
+        this.fileName.textContent = t('open.custom', { name: o.name });
+      }
+      this.fileName.title = o.name;
+    });
+    store.on('progress', (p) => {
+      this.progress.textContent = p.done || !p.total ? '' : `${t('stage.status.scoring')} ${Math.floor((100 * p.fresh) / p.total)}%`;
+    });
+    store.on('locale', () => this.fillSamples());
+    this.installDrop();
+  }
+
+  setSamples(samples: SampleEntry[]): void {
+    this.samples = samples;
+    this.fillSamples();
+  }
+
+  private fillSamples(): void {
+    const current = this.store.recording?.sampleId ?? '';
+    const l = locale();
+    const groups = new Map<string, SampleEntry[]>();
+    for (const s of this.samples) {
+      const g = s.group ?? '';
+      if (!groups.has(g)) groups.set(g, []);
+      groups.get(g)!.push(s);
+    }
+    const opt = (s: SampleEntry): HTMLOptionElement =>
+      h('option', { attrs: { value: s.id, title: s.description ?? '' }, text: s.titles?.[l] ?? s.title });
+    const children: HTMLElement[] = [h('option', { attrs: { value: '', disabled: true, hidden: true }, text: t('open.sample') })];
+    for (const [g, list] of groups) {
+      if (!g) children.push(...list.map(opt));
+      else children.push(h('optgroup', { attrs: { label: g } }, ...list.map(opt)));
+    }
+    this.select.replaceChildren(...children);
+    this.select.value = current;
+  }
+
+  private route(f: File): void {
+    if (f.name.toLowerCase().endsWith('.vrm')) this.actions.openVrm(f);
+    else this.actions.openFile(f);
+  }
+
+  private installDrop(): void {
+    const overlay = h('div', { class: 'drop-overlay', attrs: { hidden: true, 'aria-hidden': 'true' } }, h('div', { i18n: 'open.drop' }));
+    document.body.append(overlay);
+    let depth = 0;
+    const hasFiles = (e: DragEvent): boolean => !!e.dataTransfer && Array.from(e.dataTransfer.types).includes('Files');
+    window.addEventListener('dragenter', (e) => {
+      if (!hasFiles(e)) return;
+      depth++;
+      overlay.hidden = false;
+    });
+    window.addEventListener('dragleave', () => {
+      depth = Math.max(0, depth - 1);
+      if (!depth) overlay.hidden = true;
+    });
+    window.addEventListener('dragover', (e) => {
+      if (!hasFiles(e)) return;
+      e.preventDefault();
+      if (e.dataTransfer) e.dataTransfer.dropEffect = 'copy';
+    });
+    window.addEventListener('drop', (e) => {
+      if (!hasFiles(e)) return;
+      e.preventDefault();
+      depth = 0;
+      overlay.hidden = true;
+      const f = e.dataTransfer?.files[0];
+      if (f) this.route(f);
+    });
+  }
+}

@@ -1,0 +1,175 @@
+import { encodePose } from '../../core/features/pose-features.js';
+import { medianBoneLengths } from '../../core/features/bone-lengths.js';
+import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT, PART_NAMES } from '../../core/skeleton/joints.js';
+import type { PartName } from '../../core/skeleton/joints.js';
+import type { AppStore } from '../app-state.js';
+import { h } from '../dom.js';
+import { t } from '../i18n/i18n.js';
+import type { StringKey } from '../i18n/strings.js';
+import type { AvatarPose, GhostMode, Stage } from '../stage/stage.js';
+import { createStage, interpolatePose } from '../stage/stage.js';
+
+/**
+ * The avatar on the stage, driven at the display's rate: the pipeline's output pose interpolated between
+ * the two 30 fps frames around the playhead, the raw input as a ghost, the replaced parts highlighted.
+ * Above it, a status chip (live / replacing ... / idle) and the ghost and avatar controls.
+ */
+const GHOST_MODES: GhostMode[] = ['off', 'overlay', 'side'];
+
+export class StageView {
+  readonly canvas: HTMLCanvasElement;
+  readonly stage: Stage | null;
+  private readonly status: HTMLElement;
+  private readonly ghostInputs = new Map<GhostMode, HTMLInputElement>();
+  private boneLengths: Float64Array | null = null;
+  private readonly a: AvatarPose = blankPose();
+  private readonly b: AvatarPose = blankPose();
+  private readonly out: AvatarPose = blankPose();
+  private readonly ga: AvatarPose = blankPose();
+  private readonly gb: AvatarPose = blankPose();
+  private readonly gout: AvatarPose = blankPose();
+  private readonly scratch = new Float64Array(FEATURE_SIZE);
+  private lastHighlight = '';
+  private statusKey = '';
+
+  constructor(private readonly store: AppStore, host: HTMLElement, onVrmFile: (f: File) => void) {
+    this.canvas = h('canvas', { class: 'stage-canvas', attrs: { 'aria-hidden': 'true', 'data-testid': 'stage-canvas' } });
+    this.status = h('div', { class: 'stage-status', attrs: { role: 'status', 'data-testid': 'stage-status' } });
+    let stage: Stage | null = null;
+    try {
+      stage = createStage(this.canvas);
+    } catch (e) {
+      console.error('stage', e);
+    }
+    this.stage = stage;
+    host.append(this.canvas, this.status);
+    if (!stage) {
+      host.append(h('div', { class: 'stage-fallback' }, h('p', { i18n: 'stage.noWebgl' })));
+      return;
+    }
+
+    const ghost = h('fieldset', { class: 'segmented ghost-group' },
+      h('legend', { i18n: 'stage.ghost' }),
+      ...GHOST_MODES.map((m) => {
+        const input = h('input', { attrs: { type: 'radio', name: 'ghost', value: m, id: `ghost-${m}` } });
+        input.addEventListener('change', () => {
+          if (input.checked) this.setGhostMode(m);
+        });
+        this.ghostInputs.set(m, input);
+        return h('label', { class: 'seg-option', attrs: { for: `ghost-${m}` } }, input, h('span', { i18n: `stage.ghost.${m}` as StringKey }));
+      }));
+    const vrmInput = h('input', { class: 'visually-hidden', attrs: { type: 'file', accept: '.vrm', id: 'vrm-input', 'data-testid': 'vrm-input', tabindex: -1 } });
+    vrmInput.addEventListener('change', () => {
+      const f = vrmInput.files?.[0];
+      if (f) onVrmFile(f);
+      vrmInput.value = '';
+    });
+    const vrmBtn = h('button', { class: 'btn btn-quiet', i18n: 'stage.avatar.load', aria: 'stage.avatar.loadLabel', attrs: { type: 'button' } });
+    vrmBtn.addEventListener('click', () => vrmInput.click());
+    const defaultBtn = h('button', { class: 'btn btn-quiet', i18n: 'stage.avatar.default', attrs: { type: 'button', hidden: true } });
+    defaultBtn.addEventListener('click', () => {
+      stage.useDefaultAvatar();
+      defaultBtn.hidden = true;
+    });
+    this.onAvatarChanged = () => {
+      defaultBtn.hidden = stage.inspect().avatar.kind === 'default';
+    };
+    host.append(h('div', { class: 'stage-tools' }, ghost, h('span', { class: 'tools-sep' }), vrmBtn, defaultBtn, vrmInput));
+    this.setGhostMode('overlay');
+
+    new ResizeObserver(() => {
+      const r = host.getBoundingClientRect();
+      stage.resize(Math.max(1, Math.floor(r.width)), Math.max(1, Math.floor(r.height)));
+    }).observe(host);
+    store.on('recording', (o) => {
+      const rec = o.recording;
+      this.boneLengths = medianBoneLengths(rec.positions, rec.present, rec.frameCount);
+    });
+    store.on('locale', () => {
+      this.statusKey = '';
+    });
+  }
+
+  onAvatarChanged: () => void = () => {};
+
+  setGhostMode(m: GhostMode): void {
+    this.stage?.setGhostMode(m);
+    const input = this.ghostInputs.get(m);
+    if (input) input.checked = true;
+  }
+
+  /** One display frame. */
+  render(): void {
+    const track = this.store.track;
+    const rec = this.store.recording?.recording;
+    const n = this.store.frameCount;
+    const ph = Math.min(Math.max(0, this.store.playhead), Math.max(0, n - 1));
+    const f0 = Math.floor(ph);
+    const f1 = Math.min(f0 + 1, n - 1);
+    const u = ph - f0;
+    const stage = this.stage;
+    if (track && rec && track.has(f0)) {
+      if (stage) {
+        this.outputPose(f0, this.a);
+        if (track.has(f1)) {
+          this.outputPose(f1, this.b);
+          stage.setPose(interpolatePose(this.a, this.b, u, this.out));
+        } else stage.setPose(this.a);
+        if (rec.present[f0]) {
+          this.inputPose(f0, this.ga);
+          if (rec.present[f1]) {
+            this.inputPose(f1, this.gb);
+            stage.setGhost(interpolatePose(this.ga, this.gb, u, this.gout));
+          } else stage.setGhost(this.ga);
+        } else stage.setGhost(null);
+        const parts: PartName[] = [];
+        const pf = track.partFlagsAt(f0);
+        for (let p = 0; p < PART_COUNT; p++) if (pf[p]) parts.push(PART_NAMES[p]!);
+        const key = parts.join(',');
+        if (key !== this.lastHighlight) {
+          this.lastHighlight = key;
+          stage.highlightParts(parts);
+        }
+      }
+      const pf = track.partFlagsAt(f0);
+      const names: string[] = [];
+      for (let p = 0; p < PART_COUNT; p++) if (pf[p]) names.push(t(`part.${PART_NAMES[p]!}`));
+      if (track.idle[f0]) this.setStatus('idle', t('stage.status.idle'));
+      else if (names.length) this.setStatus('flagged', t('stage.status.replacing', { parts: names.join(', ') }));
+      else this.setStatus('live', t('stage.status.live'));
+    } else {
+      this.setStatus('pending', rec ? t('stage.status.scoring') : t('app.loading'));
+    }
+    stage?.render();
+  }
+
+  private setStatus(state: string, text: string): void {
+    const key = `${state}|${text}`;
+    if (key === this.statusKey) return;
+    this.statusKey = key;
+    this.status.dataset.state = state;
+    this.status.textContent = text;
+  }
+
+  private outputPose(f: number, into: AvatarPose): void {
+    const track = this.store.track!;
+    into.features.set(track.featuresAt(f));
+    const r = into.root;
+    r.position = [track.rootPos[f * 3]!, track.rootPos[f * 3 + 1]!, track.rootPos[f * 3 + 2]!];
+    r.heading = track.heading[f]!;
+    if (this.boneLengths) into.boneLengths = this.boneLengths;
+  }
+
+  private inputPose(f: number, into: AvatarPose): void {
+    const rec = this.store.recording!.recording;
+    const pos = rec.positions.subarray(f * JOINT_COUNT * 3, (f + 1) * JOINT_COUNT * 3);
+    const root = encodePose(pos, this.scratch);
+    into.features.set(this.scratch);
+    into.root = root;
+    if (this.boneLengths) into.boneLengths = this.boneLengths;
+  }
+}
+
+function blankPose(): AvatarPose {
+  return { features: new Float32Array(FEATURE_SIZE), root: { position: [0, 0, 0], heading: 0 } };
+}
