@@ -1,5 +1,5 @@
 import type { Quat } from '../core/math/quat.js';
-import { angleBetween, conjugate, fromRotationVector, multiply, slerp, toRotationVector } from '../core/math/quat.js';
+import { angleBetween, conjugate, fromRotationVector, multiply, toRotationVector } from '../core/math/quat.js';
 import type { RootTransform } from '../core/features/pose-features.js';
 import { FEATURE_SIZE, JOINT_COUNT, JOINT_PART } from '../core/skeleton/joints.js';
 
@@ -121,7 +121,10 @@ export class Inertializer {
         const step = angleBetween(q, qo1);
         const limit = Math.max(this.cap[j]!, qPrevSrc ? angleBetween(qs, qPrevSrc) : 0);
         if (step > limit) {
-          q = slerp(qo1, q, limit / step);
+          // Along the geodesic from the shown pose, exactly `limit` far.
+          const d = toRotationVector(multiply(q, conjugate(qo1)));
+          const k = limit / step;
+          q = multiply(fromRotationVector([d[0] * k, d[1] * k, d[2] * k]), qo1);
           const off = toRotationVector(multiply(q, conjugate(qs)));
           for (let a = 0; a < 3; a++) {
             this.v[o + a] = (off[a]! - x0[a]!) / dt;

@@ -145,7 +145,8 @@ class PipelineCore {
   private readonly outputs: PoseHistory;
   private readonly selWindow: Float32Array;
   // Per-frame state.
-  private frame = 0;
+  /** Index of the next frame to step. */
+  frame = 0;
   private seg: number | null = null;
   private segIdle = false;
   private tau = 0;
@@ -393,15 +394,15 @@ export function createPipeline(models: Models, settings: PipelineSettings, fps =
   const W = models.reliability.window;
   const inputs = new PoseHistory(W);
   const window = new Float32Array(W * FEATURE_SIZE);
-  let frame = 0;
   let queue: Promise<unknown> = Promise.resolve();
   const run = async (input: PipelineInput): Promise<FrameOutput> => {
-    const p = prepare(input, frame++, core.settings);
+    // A malformed frame throws here, before any state changes, so the pipeline carries on after it.
+    const p = prepare(input, core.frame, core.settings);
     let proposed: Float32Array | null = null;
     if (p) {
       inputs.push(p.features);
       proposed = await models.reliability.score(inputs.window(W, window), 1);
-      checkScores(proposed, 1, frame - 1);
+      checkScores(proposed, 1, core.frame);
     } else inputs.clear();
     return core.step(p, proposed);
   };
@@ -413,7 +414,6 @@ export function createPipeline(models: Models, settings: PipelineSettings, fps =
       return r;
     },
     reset() {
-      frame = 0;
       inputs.clear();
       core.reset();
     },

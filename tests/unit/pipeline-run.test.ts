@@ -1,0 +1,350 @@
+import { describe, expect, it } from 'vitest';
+import { DecorumError } from '../../src/core/errors.js';
+import { angleBetween, fromRotationVector } from '../../src/core/math/quat.js';
+import type { Recording } from '../../src/core/recording/recording.js';
+import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_JOINTS, PART_NAMES } from '../../src/core/skeleton/joints.js';
+import type { Models, MotionSegment, ReliabilityModel, SelectorModel } from '../../src/models/types.js';
+import { BLEND_MIN_SPEED } from '../../src/pipeline/compose.js';
+import type { FrameOutput } from '../../src/pipeline/pipeline.js';
+import { FLAG_BASELINE, FLAG_PROPOSED, createPipeline, scoreRecording } from '../../src/pipeline/pipeline.js';
+import { DEFAULT_SETTINGS, validateSettings } from '../../src/pipeline/settings.js';
+import { FPS, featuresOf, guidingRecording, injectElbowFlip, noseScratchRecording, standingFeatures } from './pipeline-fixtures.js';
+
+// ---- Test doubles of the model ports -------------------------------------------------------------------
+
+/**
+ * Reliability double: a right forearm bent more than 1.9 rad (mean over the window's last 5 frames) is
+ * "unsuitable"; every other joint scores 0.1. The window lag stands in for the LSTM's.
+ */
+class BentArmReliability implements ReliabilityModel {
+  readonly window = 30;
+  calls = 0;
+  async score(windows: Float32Array, batch: number): Promise<Float32Array> {
+    this.calls++;
+    const out = new Float32Array(batch * JOINT_COUNT).fill(0.1);
+    for (let b = 0; b < batch; b++) {
+      let bend = 0;
+      for (let k = this.window - 5; k < this.window; k++) {
+        const o = (b * this.window + k) * FEATURE_SIZE + J.WristRight * 3;
+        bend += Math.hypot(windows[o]!, windows[o + 1]!, windows[o + 2]!) / 5;
+      }
+      for (const j of PART_JOINTS.right_arm) out[b * JOINT_COUNT + j] = bend / 1.9;
+    }
+    return out;
+  }
+}
+
+/** Selector double: softmax of minus the L1 distance from the last output pose to each segment's middle. */
+class NearestSelector implements SelectorModel {
+  readonly window = 1;
+  calls = 0;
+  constructor(private readonly segs: MotionSegment[]) {}
+  get segmentCount(): number {
+    return this.segs.length;
+  }
+  async probabilities(poses: Float32Array): Promise<Float32Array> {
+    this.calls++;
+    const d = this.segs.map((s) => {
+      const o = (s.length >> 1) * FEATURE_SIZE;
+      let sum = 0;
+      for (let c = 0; c < FEATURE_SIZE; c++) sum += Math.abs(poses[c]! - s.frames[o + c]!);
+      return -sum;
+    });
+    const m = Math.max(...d);
+    const e = d.map((v) => Math.exp(v - m));
+    const z = e.reduce((a, b) => a + b, 0);
+    return Float32Array.from(e, (v) => v / z);
+  }
+}
+
+function segmentOf(index: number, name: string, length: number, idle: boolean, pose: (t: number) => Float64Array): MotionSegment {
+  const frames = new Float32Array(length * FEATURE_SIZE);
+  for (let t = 0; t < length; t++) frames.set(pose(t / FPS), t * FEATURE_SIZE);
+  return { index, name, frames, length, idle };
+}
+
+function library(): MotionSegment[] {
+  return [
+    segmentOf(0, 'idle-a', 120, true, (t) => standingFeatures(t + 3)),
+    segmentOf(1, 'bow-15-a', 60, false, (t) => {
+      const f = standingFeatures(t);
+      f[J.SpineMid * 3] += 0.26 * Math.sin((Math.PI * t * FPS) / 59);
+      return f;
+    }),
+    segmentOf(2, 'clasp-a', 90, false, (t) => {
+      const f = standingFeatures(t + 1);
+      // Both forearms forward and in, hands together in front.
+      f[J.WristRight * 3 + 1] = 0.9 + 0.05 * Math.sin(t * 2);
+      f[J.WristLeft * 3 + 1] = -0.9 - 0.05 * Math.sin(t * 2);
+      return f;
+    }),
+    segmentOf(3, 'idle-b', 90, true, (t) => standingFeatures(t + 7)),
+  ];
+}
+
+function models(): Models & { reliability: BentArmReliability; selector: NearestSelector } {
+  const segments = library();
+  return {
+    reliability: new BentArmReliability(),
+    selector: new NearestSelector(segments),
+    library: { segments, channelScale: new Float32Array(FEATURE_SIZE).fill(0.5) },
+    thresholds: { joint: new Float32Array(JOINT_COUNT).fill(1) },
+    card: {},
+  };
+}
+
+// ---- Helpers ----------------------------------------------------------------------------------------
+
+const rot = (f: ArrayLike<number>, o: number) => fromRotationVector([f[o]!, f[o + 1]!, f[o + 2]!]);
+/** Rotation change of joint j between two 75-value poses. */
+const jointStep = (a: ArrayLike<number>, b: ArrayLike<number>, j: number, ao = 0, bo = 0) => angleBetween(rot(a, ao + j * 3), rot(b, bo + j * 3));
+const RA = PART_NAMES.indexOf('right_arm');
+
+async function stepAll(rec: Recording, m: Models, settings = DEFAULT_SETTINGS): Promise<FrameOutput[]> {
+  const p = createPipeline(m, settings);
+  const out: FrameOutput[] = [];
+  for (let i = 0; i < rec.frameCount; i++) {
+    out.push(await p.step(rec.present[i] ? {
+      positions: rec.positions.subarray(i * 75, (i + 1) * 75),
+      confidence: rec.confidence.subarray(i * 25, (i + 1) * 25),
+    } : {}));
+  }
+  return out;
+}
+
+/** Every number of every output, as bytes. */
+function bytesOf(frames: FrameOutput[]): Buffer {
+  return Buffer.concat(frames.map((f) => Buffer.concat([
+    Buffer.from(f.scores.buffer), Buffer.from(f.baselineScores.buffer), Buffer.from(f.features.buffer),
+    Buffer.from(f.jointFlags.buffer), Buffer.from(f.partFlags.buffer),
+    Buffer.from(Float64Array.from([...f.root.position, f.root.heading, f.segment?.index ?? -1, f.segment?.tau ?? -1, f.idle ? 1 : 0]).buffer),
+  ])));
+}
+
+// ---- Tests ------------------------------------------------------------------------------------------
+
+describe('pipeline on a nose scratch (test-double models)', () => {
+  const { rec, atFace } = noseScratchRecording(330, { start: 60, reach: 15, hold: 90 });
+  const [arrive, leave] = atFace;
+
+  it('flags the scratching arm within 0.5 s, frees it within 0.5 s, and leaves the rest live', async () => {
+    const { frames } = await scoreRecording(rec, models(), DEFAULT_SETTINGS);
+    const flagged = frames.map((f) => f.partFlags[RA] !== 0);
+    const first = flagged.indexOf(true);
+    const last = flagged.lastIndexOf(true);
+    expect(first).toBeGreaterThan(60);
+    expect(first).toBeLessThanOrEqual(arrive + 15);
+    expect(last).toBeGreaterThanOrEqual(leave - 1);
+    expect(last).toBeLessThan(leave + 15);
+    for (let i = first; i <= last; i++) expect(flagged[i], `frame ${i}`).toBe(true);
+    for (const f of frames) {
+      expect(f.flaggedParts.filter((p) => p !== 'right_arm')).toEqual([]);
+      expect(f.idle).toBe(false);
+      if (f.partFlags[RA]) expect(f.partFlags[RA]).toBe(FLAG_PROPOSED);
+    }
+  });
+
+  it('composes the arm from the segment and everything else from the input', async () => {
+    const { frames } = await scoreRecording(rec, models(), DEFAULT_SETTINGS);
+    const input = featuresOf(rec);
+    const flagged = frames.filter((f) => f.partFlags[RA]);
+    expect(flagged.length).toBeGreaterThan(60);
+    let following = 0;
+    for (const f of flagged) {
+      expect(f.segment).not.toBeNull();
+      const seg = models().library.segments[f.segment!.index]!;
+      // Live parts are the input, bit for bit, on every frame.
+      for (let j = 0; j < JOINT_COUNT; j++) {
+        if (JOINT_PART[j] === RA) continue;
+        for (let a = 0; a < 3; a++) expect(f.features[j * 3 + a]).toBe(input[f.i * 75 + j * 3 + a]);
+      }
+      // Once the blend has settled the arm is the segment's frame tau.
+      const err = Math.max(...PART_JOINTS.right_arm.map((j) => jointStep(f.features, seg.frames, j, 0, f.segment!.tau * 75)));
+      if (!f.blending) {
+        expect(err).toBeLessThan(1e-4);
+        following++;
+      }
+    }
+    expect(following).toBeGreaterThan(flagged.length / 2);
+    // The root always follows the input.
+    for (const f of frames) expect(f.root.position[1]).toBeCloseTo(rec.positions[f.i * 75 + 1]!, 6);
+    // Segment playback advances one frame at a time between connections.
+    for (let k = 1; k < flagged.length; k++) {
+      const a = flagged[k - 1]!;
+      const b = flagged[k]!;
+      if (a.segment!.index === b.segment!.index && b.i === a.i + 1 && b.segment!.tau !== a.segment!.tau + 1) {
+        expect(b.segment!.tau).toBeLessThan(a.segment!.tau); // only a reconnection at the segment's end jumps
+        expect(a.segment!.tau).toBe(models().library.segments[a.segment!.index]!.length - 1);
+      }
+    }
+  });
+
+  it('does not pop: no joint turns faster across a transition than in the motions it joins', async () => {
+    const m = models();
+    const { frames } = await scoreRecording(rec, m, DEFAULT_SETTINGS);
+    const input = featuresOf(rec);
+    const W = 30;
+    const segs = m.library.segments;
+    const inputPeak = (j: number, from: number, to: number) => {
+      let peak = 0;
+      for (let t = Math.max(1, from); t <= Math.min(rec.frameCount - 1, to); t++) peak = Math.max(peak, jointStep(input.subarray(t * 75), input.subarray((t - 1) * 75), j));
+      return peak;
+    };
+    const segPeak = (k: number, j: number, from: number, to: number) => {
+      const s = segs[k]!;
+      let peak = 0;
+      for (let t = Math.max(1, from); t <= Math.min(s.length - 1, to); t++) peak = Math.max(peak, jointStep(s.frames, s.frames, j, t * 75, (t - 1) * 75));
+      return peak;
+    };
+    // Per joint, the frames where its source changes (input <-> segment, or a new connection).
+    const switches: { t: number; j: number; a: FrameOutput; b: FrameOutput; wasSeg: boolean; isSeg: boolean }[] = [];
+    for (let t = 1; t < frames.length; t++) {
+      const a = frames[t - 1]!;
+      const b = frames[t]!;
+      for (let j = 0; j < JOINT_COUNT; j++) {
+        const p = JOINT_PART[j]!;
+        const wasSeg = a.segment !== null && (a.idle || a.partFlags[p] !== 0);
+        const isSeg = b.segment !== null && (b.idle || b.partFlags[p] !== 0);
+        const reconnect = wasSeg && isSeg && (a.segment!.index !== b.segment!.index || b.segment!.tau !== a.segment!.tau + 1);
+        if (wasSeg !== isSeg || reconnect) switches.push({ t, j, a, b, wasSeg, isSeg });
+      }
+    }
+    for (const { t, j, a, b, wasSeg, isSeg } of switches) {
+      const next = switches.find((s) => s.j === j && s.t > t)?.t ?? frames.length;
+      const oldPeak = wasSeg ? segPeak(a.segment!.index, j, a.segment!.tau - W, a.segment!.tau + W) : inputPeak(j, t - W, t + W);
+      const newPeak = isSeg ? segPeak(b.segment!.index, j, b.segment!.tau - W, b.segment!.tau + W) : inputPeak(j, t - W, t + W);
+      let worst = 0;
+      for (let k = t; k < Math.min(next, t + W); k++) worst = Math.max(worst, jointStep(frames[k]!.features, frames[k - 1]!.features, j));
+      expect(worst, `joint ${j} at frame ${t}`).toBeLessThanOrEqual(Math.max(oldPeak, newPeak, BLEND_MIN_SPEED) + 1e-6);
+    }
+    const transitions = switches.length;
+    expect(transitions).toBeGreaterThanOrEqual(2 * PART_JOINTS.right_arm.length);
+  });
+
+  it('is deterministic, and step-by-step equals the batched recording run bit for bit', async () => {
+    const a = await scoreRecording(rec, models(), DEFAULT_SETTINGS);
+    const b = await scoreRecording(rec, models(), DEFAULT_SETTINGS, undefined, { batch: 7 });
+    const c = await stepAll(rec, models());
+    expect(bytesOf(a.frames).equals(bytesOf(b.frames))).toBe(true);
+    expect(bytesOf(a.frames).equals(bytesOf(c))).toBe(true);
+    expect(JSON.stringify(a.summary)).toBe(JSON.stringify(b.summary));
+    expect(a.summary.parts.right_arm).toBe(a.frames.filter((f) => f.partFlags[RA]).length);
+    expect(a.summary.replacements).toBe(1);
+  });
+
+  it('streams frames to onFrame without keeping them', async () => {
+    const seen: number[] = [];
+    const r = await scoreRecording(rec, models(), DEFAULT_SETTINGS, (f) => void seen.push(f.i));
+    expect(r.frames).toEqual([]);
+    expect(seen).toEqual(Array.from({ length: rec.frameCount }, (_, i) => i));
+  });
+
+  it('batches the autoencoder windows', async () => {
+    const m = models();
+    await scoreRecording(rec, m, DEFAULT_SETTINGS, undefined, { batch: 100 });
+    expect(m.reliability.calls).toBe(Math.ceil(rec.frameCount / 100));
+    // The selector is asked only when something changes, not every frame.
+    expect(m.selector.calls).toBeLessThan(10);
+  });
+});
+
+describe('pipeline methods', () => {
+  const rec = guidingRecording(150);
+  injectElbowFlip(rec, 60, 90);
+
+  it('baseline flags the flipped elbow, the proposed double does not, both flags it by the baseline', async () => {
+    const run = async (method: 'proposed' | 'baseline' | 'both') =>
+      (await scoreRecording(rec, models(), validateSettings({ method }))).frames;
+    const base = await run('baseline');
+    const prop = await run('proposed');
+    const both = await run('both');
+    for (let i = 60; i < 90; i++) {
+      expect(base[i]!.partFlags[RA], `frame ${i}`).toBe(FLAG_BASELINE);
+      expect(both[i]!.partFlags[RA]! & FLAG_BASELINE).toBe(FLAG_BASELINE);
+      expect(base[i]!.segment).not.toBeNull();
+    }
+    expect(prop.every((f) => f.partFlags[RA] === 0)).toBe(true);
+    // Baseline scores are there whatever the method.
+    expect(prop[70]!.baselineScores[J.ElbowRight]!).toBeGreaterThanOrEqual(1);
+    expect(base.slice(100).every((f) => f.flaggedParts.length === 0)).toBe(true);
+  });
+
+  it('applies new settings from the next frame on', async () => {
+    const { rec: scratch } = noseScratchRecording(240);
+    const p = createPipeline(models(), DEFAULT_SETTINGS);
+    let flagged = 0;
+    for (let i = 0; i < scratch.frameCount; i++) {
+      if (i === 50) p.setSettings(validateSettings({ thresholdScale: 10 }));
+      const f = await p.step({ positions: scratch.positions.subarray(i * 75, (i + 1) * 75) });
+      if (f.flaggedParts.length) flagged++;
+    }
+    expect(p.settings.thresholdScale).toBe(10);
+    expect(flagged).toBe(0);
+  });
+});
+
+describe('pipeline idle fallback', () => {
+  it('blends into idle motion when nobody is tracked and back when the person returns', async () => {
+    const { rec } = noseScratchRecording(300, { start: 1000, reach: 15, hold: 10 }); // no scratch: just standing
+    for (let i = 100; i < 200; i++) rec.present[i] = 0;
+    const m = models();
+    const { frames } = await scoreRecording(rec, m, DEFAULT_SETTINGS);
+    const input = featuresOf(rec);
+    for (let i = 100; i < 200; i++) {
+      const f = frames[i]!;
+      expect(f.idle).toBe(true);
+      expect(f.present).toBe(false);
+      expect(f.segment).not.toBeNull();
+      expect(m.library.segments[f.segment!.index]!.idle).toBe(true);
+      // Never a T-pose: the arms stay down.
+      expect(Math.hypot(f.features[J.ElbowLeft * 3]!, f.features[J.ElbowLeft * 3 + 1]!, f.features[J.ElbowLeft * 3 + 2]!)).toBeGreaterThan(1);
+      // The root holds where the person was.
+      expect(f.root.position).toEqual(frames[99]!.root.position);
+    }
+    // Still moving (idle motion, not a freeze).
+    expect(Array.from(frames[150]!.features)).not.toEqual(Array.from(frames[160]!.features));
+    // After the blend, the idle segment is shown as it is.
+    const f = frames[170]!;
+    const seg = m.library.segments[f.segment!.index]!;
+    for (let j = 0; j < JOINT_COUNT; j++) expect(jointStep(f.features, seg.frames, j, 0, f.segment!.tau * 75)).toBeLessThan(1e-4);
+    // Back to the input once the person returns and the blend has settled.
+    expect(frames[200]!.idle).toBe(false);
+    expect(frames[200]!.segment).toBeNull();
+    const g = frames[260]!;
+    for (let c = 0; c < FEATURE_SIZE; c++) expect(g.features[c]).toBe(input[260 * 75 + c]);
+    // No jump on either edge.
+    for (const t of [100, 200]) {
+      for (let j = 0; j < JOINT_COUNT; j++) expect(jointStep(frames[t]!.features, frames[t - 1]!.features, j)).toBeLessThan(0.05);
+    }
+  });
+
+  it('starts in idle motion when the first frames have no body', async () => {
+    const p = createPipeline(models(), DEFAULT_SETTINGS);
+    const f = await p.step({});
+    expect(f.idle).toBe(true);
+    expect(f.segment).toEqual({ index: 0, name: 'idle-a', tau: 0 });
+    expect(Array.from(f.features)).toEqual(Array.from(models().library.segments[0]!.frames.subarray(0, 75)));
+  });
+
+  it('treats a frame with lost tracking (mean confidence under the setting) as nobody', async () => {
+    const p = createPipeline(models(), DEFAULT_SETTINGS);
+    const pos = noseScratchRecording(1).rec.positions;
+    const f = await p.step({ positions: pos, confidence: new Float32Array(25).fill(0.1) });
+    expect(f.present).toBe(false);
+    expect(f.idle).toBe(true);
+  });
+});
+
+describe('pipeline input checks', () => {
+  it('throws DecorumError naming the frame and field for malformed input', async () => {
+    const p = createPipeline(models(), DEFAULT_SETTINGS);
+    const bad = new Float32Array(75);
+    bad[10] = Number.NaN;
+    await expect(p.step({ features: bad })).rejects.toThrow(DecorumError);
+    await expect(p.step({ features: new Float32Array(12) })).rejects.toThrow(/frame 0, field "features"/);
+    // The pipeline carries on after a bad frame.
+    const ok = await p.step({ features: Float32Array.from(standingFeatures(0)) });
+    expect(ok.present).toBe(true);
+    expect(ok.i).toBe(0);
+  });
+});
