@@ -1,7 +1,12 @@
 import type { Command } from './command.js';
+import { convert } from './convert.js';
+import { inspect } from './inspect.js';
 
 /**
  * Every CLI command, by name. Add a command by writing src/cli/commands/<name>.ts exporting a Command
  * and listing it here.
  */
-export const COMMANDS: Record<string, Command> = {};
+export const COMMANDS: Record<string, Command> = {
+  inspect,
+  convert,
+};

@@ -1,0 +1,232 @@
+import { JOINT_COUNT } from '../core/skeleton/joints.js';
+import type { Recording, RecordingInfo } from '../core/recording/recording.js';
+import { CANONICAL_FPS, emptyRecording } from '../core/recording/recording.js';
+import type { WarningLog } from './warnings.js';
+
+/** A reader's frames in world metres and 25 joints, at the source's own times. */
+export interface SourceFrames {
+  /** Seconds, any origin; NaN where a frame's timestamp was unusable (filled in from its neighbours). */
+  times: Float64Array;
+  present: Uint8Array;
+  /** frames * 75 */
+  positions: Float32Array;
+  /** frames * 25 */
+  confidence: Float32Array;
+}
+
+/** A frame counts as on the 30 fps grid when it is this close to a multiple of 1/30 s. */
+const GRID_TOLERANCE_S = 0.002;
+/** Two tracked frames further apart than this are not interpolated across: the gap stays "no body". */
+export const MAX_INTERPOLATION_GAP_S = 0.25;
+
+/**
+ * Every reader ends here: frames at source times -> the canonical 30 fps Recording.
+ * - Timestamps on the 30 fps grid (within 2 ms) are kept as they are. Grid slots with no frame (the
+ *   sensor dropped it) are interpolated between the tracked frames around them, up to 0.25 s, and the
+ *   recording is then marked resampled; longer gaps stay "no body".
+ * - Anything else (15 or 60 fps, Kinect v2's 33/34 ms jitter, irregular clocks) is resampled to 30 fps
+ *   by linear interpolation of positions and confidence; gaps longer than 0.25 s are not bridged.
+ * Throws the "no body in any frame" error when nothing is usable.
+ */
+export function buildRecording(
+  src: SourceFrames,
+  meta: Pick<RecordingInfo, 'format' | 'bodiesSeen' | 'bodyChosen'>,
+  log: WarningLog,
+): Recording {
+  if (!src.present.some((p) => p === 1)) throw log.noBodyError();
+  const times = fillMissingTimes(src.times, log);
+  const keep = increasingFrames(times, log);
+  const t0 = times[keep[0]!]!;
+  const rel = Float64Array.from(keep, (i) => times[i]! - t0);
+
+  const info: RecordingInfo = { ...meta, source: log.file, sourceFps: CANONICAL_FPS, resampled: false, warnings: [] };
+  let rec: Recording;
+  const slots = gridSlots(rel);
+  if (slots) {
+    const count = slots[slots.length - 1]! + 1;
+    rec = emptyRecording(count, info);
+    keep.forEach((src_i, k) => copyFrame(src, src_i, rec, slots[k]!));
+    const { bridged, left } = bridgeDrops(src, keep, slots, rec);
+    if (bridged) {
+      info.resampled = true;
+      log.note(`${bridged} frames dropped by the sensor were filled by interpolating positions`);
+    }
+    if (left) log.note(`${left} frames missing from the timestamps (gaps over ${MAX_INTERPOLATION_GAP_S} s or next to no body) are no body`);
+  } else {
+    info.sourceFps = round2(estimateFps(rel));
+    info.resampled = true;
+    rec = resample(src, keep, rel, info, log);
+  }
+  if (!rec.present.some((p) => p === 1)) throw log.noBodyError();
+  info.warnings = log.list();
+  return rec;
+}
+
+/** Fills grid slots the source skipped, between two tracked frames at most 0.25 s apart. */
+function bridgeDrops(src: SourceFrames, keep: number[], slots: Int32Array, rec: Recording): { bridged: number; left: number } {
+  let bridged = 0;
+  let left = 0;
+  const P = JOINT_COUNT * 3;
+  for (let k = 1; k < keep.length; k++) {
+    const s0 = slots[k - 1]!;
+    const s1 = slots[k]!;
+    if (s1 - s0 < 2) continue;
+    const a = keep[k - 1]!;
+    const b = keep[k]!;
+    if (!src.present[a] || !src.present[b] || (s1 - s0) / CANONICAL_FPS > MAX_INTERPOLATION_GAP_S) {
+      left += s1 - s0 - 1;
+      continue;
+    }
+    for (let s = s0 + 1; s < s1; s++) {
+      const w = (s - s0) / (s1 - s0);
+      for (let i = 0; i < P; i++) rec.positions[s * P + i] = src.positions[a * P + i]! * (1 - w) + src.positions[b * P + i]! * w;
+      for (let j = 0; j < JOINT_COUNT; j++) {
+        rec.confidence[s * JOINT_COUNT + j] = src.confidence[a * JOINT_COUNT + j]! * (1 - w) + src.confidence[b * JOINT_COUNT + j]! * w;
+      }
+      rec.present[s] = 1;
+      bridged++;
+    }
+  }
+  return { bridged, left };
+}
+
+/** Frames whose time is NaN get one by linear interpolation over frame indices (or the median step). */
+function fillMissingTimes(times: Float64Array, log: WarningLog): Float64Array {
+  const out = Float64Array.from(times);
+  const known: number[] = [];
+  out.forEach((t, i) => {
+    if (Number.isFinite(t)) known.push(i);
+  });
+  if (known.length === out.length) return out;
+  const steps: number[] = [];
+  for (let k = 1; k < known.length; k++) steps.push((out[known[k]!]! - out[known[k - 1]!]!) / (known[k]! - known[k - 1]!));
+  steps.sort((a, b) => a - b);
+  const step = steps.length ? steps[steps.length >> 1]! : 1 / CANONICAL_FPS;
+  if (!known.length) {
+    out.forEach((_, i) => (out[i] = i * step));
+    return out;
+  }
+  // Nearest known frame on each side, in one pass each way.
+  const before = new Int32Array(out.length).fill(-1);
+  const after = new Int32Array(out.length).fill(-1);
+  for (let i = 0, last = -1; i < out.length; i++) {
+    if (Number.isFinite(out[i]!)) last = i;
+    before[i] = last;
+  }
+  for (let i = out.length - 1, next = -1; i >= 0; i--) {
+    if (Number.isFinite(out[i]!)) next = i;
+    after[i] = next;
+  }
+  let filled = 0;
+  for (let i = 0; i < out.length; i++) {
+    if (Number.isFinite(out[i]!)) continue;
+    filled++;
+    const b = before[i]!;
+    const a = after[i]!;
+    if (b >= 0 && a >= 0) out[i] = out[b]! + ((out[a]! - out[b]!) * (i - b)) / (a - b);
+    else if (b >= 0) out[i] = out[b]! + (i - b) * step;
+    else out[i] = out[a]! - (a - i) * step;
+  }
+  log.note(`${filled} frames had no usable timestamp; their times were interpolated from the neighbours`);
+  return out;
+}
+
+/** Indices of frames whose time increases; a frame that goes back in time is dropped. */
+function increasingFrames(times: Float64Array, log: WarningLog): number[] {
+  const keep: number[] = [];
+  let dropped = 0;
+  for (let i = 0; i < times.length; i++) {
+    if (keep.length && times[i]! <= times[keep[keep.length - 1]!]!) dropped++;
+    else keep.push(i);
+  }
+  if (dropped) log.note(`${dropped} frames with a timestamp not after the previous frame's were dropped`);
+  return keep;
+}
+
+/** The 30 fps slot of every frame, or null when the timestamps are not on that grid. */
+function gridSlots(rel: Float64Array): Int32Array | null {
+  const slots = new Int32Array(rel.length);
+  for (let k = 0; k < rel.length; k++) {
+    const s = Math.round(rel[k]! * CANONICAL_FPS);
+    if (Math.abs(rel[k]! - s / CANONICAL_FPS) > GRID_TOLERANCE_S) return null;
+    if (k > 0 && s <= slots[k - 1]!) return null;
+    slots[k] = s;
+  }
+  return slots;
+}
+
+/** Mean frame step, leaving out steps over 1.5x the median (dropped frames), as frames per second. */
+function estimateFps(rel: Float64Array): number {
+  if (rel.length < 2) return CANONICAL_FPS;
+  const dt: number[] = [];
+  for (let k = 1; k < rel.length; k++) dt.push(rel[k]! - rel[k - 1]!);
+  const sorted = [...dt].sort((a, b) => a - b);
+  const median = sorted[sorted.length >> 1]!;
+  const regular = dt.filter((d) => d <= 1.5 * median);
+  return regular.length / regular.reduce((a, b) => a + b, 0);
+}
+
+function resample(src: SourceFrames, keep: number[], rel: Float64Array, info: RecordingInfo, log: WarningLog): Recording {
+  const last = rel[rel.length - 1]!;
+  const count = Math.floor(last * CANONICAL_FPS + 1e-6) + 1;
+  const rec = emptyRecording(count, info);
+  const half = 0.5 / CANONICAL_FPS;
+  let a = 0;
+  let longGaps = 0;
+  const P = JOINT_COUNT * 3;
+  for (let k = 0; k < count; k++) {
+    const t = k / CANONICAL_FPS;
+    while (a + 1 < rel.length && rel[a + 1]! <= t + 1e-9) a++;
+    const ia = keep[a]!;
+    if (Math.abs(rel[a]! - t) < 1e-9 || a + 1 >= rel.length) {
+      if (Math.abs(rel[a]! - t) <= half) copyFrame(src, ia, rec, k);
+      continue;
+    }
+    const ib = keep[a + 1]!;
+    const span = rel[a + 1]! - rel[a]!;
+    const w = (t - rel[a]!) / span;
+    if (src.present[ia] && src.present[ib] && span <= MAX_INTERPOLATION_GAP_S) {
+      for (let i = 0; i < P; i++) rec.positions[k * P + i] = src.positions[ia * P + i]! * (1 - w) + src.positions[ib * P + i]! * w;
+      for (let j = 0; j < JOINT_COUNT; j++) {
+        rec.confidence[k * JOINT_COUNT + j] = src.confidence[ia * JOINT_COUNT + j]! * (1 - w) + src.confidence[ib * JOINT_COUNT + j]! * w;
+      }
+      rec.present[k] = 1;
+      continue;
+    }
+    if (src.present[ia] && src.present[ib]) longGaps++;
+    const [near, dist] = w < 0.5 ? [ia, t - rel[a]!] : [ib, rel[a + 1]! - t];
+    if (src.present[near] && dist <= half) copyFrame(src, near, rec, k);
+  }
+  log.note(
+    `resampled from ${round2(info.sourceFps)} fps${irregular(rel) ? ' (irregular timestamps)' : ''} to 30 fps by linear interpolation of positions`,
+  );
+  if (longGaps) log.note(`${longGaps} frames fall in gaps longer than ${MAX_INTERPOLATION_GAP_S} s and are no body`);
+  return rec;
+}
+
+function irregular(rel: Float64Array): boolean {
+  if (rel.length < 3) return false;
+  const mean = rel[rel.length - 1]! / (rel.length - 1);
+  for (let k = 1; k < rel.length; k++) if (Math.abs(rel[k]! - rel[k - 1]! - mean) > 0.1 * mean) return true;
+  return false;
+}
+
+function copyFrame(src: SourceFrames, from: number, rec: Recording, to: number): void {
+  if (!src.present[from]) return;
+  const P = JOINT_COUNT * 3;
+  rec.positions.set(src.positions.subarray(from * P, from * P + P), to * P);
+  rec.confidence.set(src.confidence.subarray(from * JOINT_COUNT, (from + 1) * JOINT_COUNT), to * JOINT_COUNT);
+  rec.present[to] = 1;
+}
+
+const round2 = (x: number): number => Math.round(x * 100) / 100;
+
+/** SourceFrames for n frames, zeroed (no body anywhere yet). */
+export function sourceFrames(n: number): SourceFrames {
+  return {
+    times: new Float64Array(n),
+    present: new Uint8Array(n),
+    positions: new Float32Array(n * JOINT_COUNT * 3),
+    confidence: new Float32Array(n * JOINT_COUNT),
+  };
+}

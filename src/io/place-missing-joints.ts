@@ -1,0 +1,52 @@
+import { bodyFrame } from '../core/features/pose-features.js';
+import { rotate } from '../core/math/quat.js';
+import type { Vec3 } from '../core/math/vec3.js';
+import { add, distance, normalize, readVec3, scale, sub, writeVec3 } from '../core/math/vec3.js';
+import type { JointName } from '../core/skeleton/joints.js';
+import { J } from '../core/skeleton/joints.js';
+import { DEFAULT_BONE_LENGTH } from '../core/skeleton/rest.js';
+
+/**
+ * Joints a source without them (most BVH rigs have no hand tip or thumb point, some no mid spine) can
+ * have placed from their neighbours. Everything else must come from the source.
+ */
+export const PLACEABLE: readonly JointName[] = [
+  'SpineShoulder', 'SpineMid', 'Neck',
+  'HandLeft', 'HandRight', 'HandTipLeft', 'HandTipRight', 'ThumbLeft', 'ThumbRight', 'FootLeft', 'FootRight',
+];
+
+/**
+ * Fills the joints in `missing` (all in PLACEABLE) of one pose, in world metres, in an order where each
+ * placement only uses joints already there: spine points halfway between their neighbours; hand, tip
+ * and thumb continue the forearm with Kinect-like proportions (thumb turned towards the body's front);
+ * the foot points forward and a little down from the ankle, scaled by the shin.
+ */
+export function placeMissingJoints(pos: Float64Array | Float32Array, missing: ReadonlySet<number>): void {
+  const at = (j: number): Vec3 => readVec3(pos, j);
+  const mid = (a: number, b: number): Vec3 => scale(add(at(a), at(b)), 0.5);
+  const set = (j: number, v: Vec3): void => writeVec3(pos, j, v);
+  if (missing.has(J.SpineShoulder)) set(J.SpineShoulder, mid(J.ShoulderLeft, J.ShoulderRight));
+  if (missing.has(J.SpineMid)) set(J.SpineMid, mid(J.SpineBase, J.SpineShoulder));
+  if (missing.has(J.Neck)) set(J.Neck, mid(J.SpineShoulder, J.Head));
+  const forward = rotate(bodyFrame(pos), [0, 0, 1]);
+  const L = DEFAULT_BONE_LENGTH;
+  for (const s of ['Left', 'Right'] as const) {
+    const elbow = at(J[`Elbow${s}`]);
+    const wrist = at(J[`Wrist${s}`]);
+    const forearm = distance(elbow, wrist);
+    const dir = normalize(sub(wrist, elbow));
+    const k = forearm / L[J[`Wrist${s}`]]!;
+    if (missing.has(J[`Hand${s}`])) set(J[`Hand${s}`], add(wrist, scale(dir, L[J[`Hand${s}`]]! * k)));
+    if (missing.has(J[`HandTip${s}`])) {
+      const hand = at(J[`Hand${s}`]);
+      const d = normalize(sub(hand, wrist));
+      set(J[`HandTip${s}`], add(hand, scale(d[0] || d[1] || d[2] ? d : dir, L[J[`HandTip${s}`]]! * k)));
+    }
+    if (missing.has(J[`Thumb${s}`])) set(J[`Thumb${s}`], add(wrist, scale(normalize(add(dir, forward)), L[J[`Thumb${s}`]]! * k)));
+    if (missing.has(J[`Foot${s}`])) {
+      const ankle = at(J[`Ankle${s}`]);
+      const shin = distance(at(J[`Knee${s}`]), ankle) / L[J[`Ankle${s}`]]!;
+      set(J[`Foot${s}`], add(ankle, scale(normalize(add(forward, [0, -0.3, 0])), L[J[`Foot${s}`]]! * shin)));
+    }
+  }
+}
