@@ -68,7 +68,7 @@ function library(): MotionSegment[] {
     segmentOf(0, 'idle-a', 120, true, (t) => standingFeatures(t + 3)),
     segmentOf(1, 'bow-15-a', 60, false, (t) => {
       const f = standingFeatures(t);
-      f[J.SpineMid * 3] += 0.26 * Math.sin((Math.PI * t * FPS) / 59);
+      f[J.SpineMid * 3] = f[J.SpineMid * 3]! + 0.26 * Math.sin((Math.PI * t * FPS) / 59);
       return f;
     }),
     segmentOf(2, 'clasp-a', 90, false, (t) => {
