@@ -21,11 +21,11 @@ export function locale(): Locale {
   return current;
 }
 
-export function setLocale(l: Locale, root: ParentNode = document): void {
+export function setLocale(l: Locale, root?: ParentNode): void {
   current = l;
   if (typeof document !== 'undefined') {
     document.documentElement.lang = l;
-    applyTranslations(root);
+    applyTranslations(root ?? document);
   }
   for (const fn of listeners) fn(l);
 }

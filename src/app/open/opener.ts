@@ -21,6 +21,9 @@ export class Opener {
   private readonly select: HTMLSelectElement;
   private readonly fileName: HTMLElement;
   private readonly progress: HTMLElement;
+  private readonly notes: HTMLDetailsElement;
+  private readonly notesSummary: HTMLElement;
+  private readonly notesList: HTMLElement;
   private samples: SampleEntry[] = [];
 
   constructor(private readonly store: AppStore, private readonly actions: OpenerActions) {
@@ -42,9 +45,13 @@ export class Opener {
     btn.addEventListener('click', () => input.click());
     this.fileName = h('span', { class: 'recording-name', attrs: { 'data-testid': 'recording-name' } });
     this.progress = h('span', { class: 'progress-chip', attrs: { 'aria-live': 'off' } });
+    // What the reader noted about the file (bad frames treated as no body, resampling ...).
+    this.notesSummary = h('summary', { class: 'notes-summary' });
+    this.notesList = h('ul', { class: 'notes-list' });
+    this.notes = h('details', { class: 'notes', attrs: { hidden: true, 'data-testid': 'recording-notes' } }, this.notesSummary, this.notesList);
     this.element = h('div', { class: 'opener' },
       h('label', { class: 'visually-hidden', i18n: 'open.sampleLabel', attrs: { for: 'sample-select' } }),
-      this.select, btn, input, this.fileName, this.progress);
+      this.select, btn, input, this.fileName, this.notes, this.progress);
 
     store.on('recording', (o) => {
       if (o.sampleId) {
@@ -55,17 +62,29 @@ export class Opener {
         this.fileName.textContent = t('open.custom', { name: o.name });
       }
       this.fileName.title = o.name;
+      this.showNotes();
     });
     store.on('progress', (p) => {
       this.progress.textContent = p.done || !p.total ? '' : `${t('stage.status.scoring')} ${Math.floor((100 * p.fresh) / p.total)}%`;
     });
-    store.on('locale', () => this.fillSamples());
+    store.on('locale', () => {
+      this.fillSamples();
+      this.showNotes();
+    });
     this.installDrop();
   }
 
   setSamples(samples: SampleEntry[]): void {
     this.samples = samples;
     this.fillSamples();
+  }
+
+  private showNotes(): void {
+    const w = this.store.recording?.recording.info.warnings ?? [];
+    this.notes.hidden = w.length === 0;
+    this.notes.open = false;
+    this.notesSummary.textContent = t('open.notes', { count: w.length });
+    this.notesList.replaceChildren(...w.map((x) => h('li', { text: x })));
   }
 
   private fillSamples(): void {

@@ -16,7 +16,7 @@ const GUTTER = 92;
 const PAD_R = 10;
 const RULER = 20;
 const SEG_LANE = 16;
-const FLAG_LANE = 7;
+const FLAG_LANE = 11;
 const GAP = 6;
 const HEAT_ROW = 4;
 
@@ -205,7 +205,7 @@ export class TimelineStrip {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, this.base.width, this.base.height);
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
-    ctx.font = '11px Inter Variable, Noto Sans JP Variable, system-ui, sans-serif';
+    ctx.font = '10.5px "Inter Variable", "Noto Sans JP Variable", system-ui, sans-serif';
     ctx.textBaseline = 'middle';
 
     // Gutter labels.
@@ -229,7 +229,7 @@ export class TimelineStrip {
       row += n;
     }
     ctx.fillStyle = c.ink2;
-    ctx.fillText(t('strip.label'), GUTTER - 8, Y_HEAT + (JOINT_COUNT * HEAT_ROW) / 2);
+    ctx.fillText(t('strip.joints'), GUTTER - 8, Y_HEAT + (JOINT_COUNT * HEAT_ROW) / 2);
 
     const n = this.frameCount;
     const x0 = GUTTER;
@@ -237,7 +237,7 @@ export class TimelineStrip {
     // Lane backgrounds.
     ctx.fillStyle = c.unscored;
     ctx.fillRect(x0, Y_SEG, x1 - x0, SEG_LANE);
-    for (let p = 0; p < PART_COUNT; p++) ctx.fillRect(x0, Y_FLAGS + p * FLAG_LANE + 1, x1 - x0, FLAG_LANE - 2);
+    for (let p = 0; p < PART_COUNT; p++) ctx.fillRect(x0, Y_FLAGS + p * FLAG_LANE + 1.5, x1 - x0, FLAG_LANE - 3);
     if (!n) return;
     this.drawRuler(ctx, x0, x1);
     const track = this.store.track;
@@ -252,7 +252,7 @@ export class TimelineStrip {
         ctx.fillStyle = both ? c.both : run.flags & FLAG_BASELINE ? c.baseline : c.proposed;
         const a = this.x(run.start);
         const b = Math.max(a + 1.5, this.x(run.end));
-        ctx.fillRect(a, Y_FLAGS + p * FLAG_LANE + 1, b - a, FLAG_LANE - 2);
+        ctx.fillRect(a, Y_FLAGS + p * FLAG_LANE + 1.5, b - a, FLAG_LANE - 3);
       }
     }
     // Segments: a block per playing segment, named when there is room; a tick where it changes.

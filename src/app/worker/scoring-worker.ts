@@ -1,0 +1,203 @@
+/// <reference lib="webworker" />
+import { DecorumError } from '../../core/errors.js';
+import type { Recording } from '../../core/recording/recording.js';
+import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../../core/skeleton/joints.js';
+import { readRecording } from '../../io/read-recording.js';
+import { loadModels } from '../../models/load.js';
+import { urlModelSource } from '../../models/source.js';
+import type { Models } from '../../models/types.js';
+import type { FrameOutput } from '../../pipeline/pipeline.js';
+import { scoreRecording } from '../../pipeline/pipeline.js';
+import type { Settings } from '../scoring/settings.js';
+import type { TrackChunk } from '../scoring/score-track.js';
+import { CachedReliability } from './cached-reliability.js';
+import type { FromWorker, ToWorker } from './protocol.js';
+
+/**
+ * The scoring worker: reads recordings (so a 200 MB file never blocks the page), loads the models once,
+ * and runs the pipeline over the current recording, streaming per-frame outputs back in chunks. A new
+ * job (settings changed, another recording) cancels the running one at its next chunk boundary.
+ */
+declare const self: DedicatedWorkerGlobalScope;
+
+const CHUNK = 48;
+const BATCH = 256;
+
+let models: Promise<Models> | null = null;
+let cached: CachedReliability | null = null;
+let recording: Recording | null = null;
+let activeJob = 0;
+
+const post = (m: FromWorker, transfer: Transferable[] = []): void => self.postMessage(m, transfer);
+
+class Cancelled extends Error {}
+
+// Yield to the event loop between chunks so a 'rescore' message gets in (MessageChannel: no 4 ms clamp).
+const channel = new MessageChannel();
+const waiting: (() => void)[] = [];
+channel.port1.onmessage = () => waiting.shift()?.();
+const yieldNow = (): Promise<void> =>
+  new Promise((resolve) => {
+    waiting.push(resolve);
+    channel.port2.postMessage(0);
+  });
+
+function messageOf(e: unknown): string {
+  if (e instanceof DecorumError) return e.message;
+  if (e instanceof Error) return e.message;
+  return String(e);
+}
+
+function ensureModels(modelsUrl: string): Promise<Models> {
+  if (!models) {
+    models = loadModels(urlModelSource(modelsUrl)).then((m) => {
+      cached = new CachedReliability(m.reliability);
+      const names: string[] = [];
+      for (const s of m.library.segments) names[s.index] = s.name;
+      post({ type: 'models', info: { segmentNames: names, thresholds: Array.from(m.thresholds.joint) } });
+      return { ...m, reliability: cached };
+    });
+    models.catch((e: unknown) => post({ type: 'models-error', message: messageOf(e) }));
+  }
+  return models;
+}
+
+async function open(msg: Extract<ToWorker, { type: 'open' }>): Promise<void> {
+  let rec: Recording;
+  try {
+    let data: ReadableStream<Uint8Array>;
+    if (msg.data instanceof File) data = msg.data.stream();
+    else {
+      const res = await fetch(msg.data.url);
+      if (!res.ok || !res.body) throw new DecorumError(`HTTP ${res.status}`, { file: msg.name });
+      data = res.body;
+    }
+    rec = await readRecording({ name: msg.name, data });
+    if (rec.frameCount < 1) throw new DecorumError('the file holds no frames', { file: msg.name });
+  } catch (e) {
+    // The current recording and its job carry on untouched.
+    post({ type: 'open-error', request: msg.request, name: msg.name, message: messageOf(e) });
+    return;
+  }
+  recording = rec;
+  cached?.clear();
+  post({ type: 'opened', request: msg.request, recording: rec, sampleId: msg.sampleId, name: msg.name });
+  await run(msg.job, msg.settings);
+}
+
+async function run(job: number, settings: Settings): Promise<void> {
+  activeJob = job;
+  const rec = recording;
+  if (!rec || !models) return;
+  let m: Models;
+  try {
+    m = await models;
+  } catch {
+    return; // models-error was posted already
+  }
+  if (job !== activeJob) return;
+  const chunk = new ChunkBuilder(CHUNK);
+  try {
+    await scoreRecording(rec, m, settings, async (out) => {
+      chunk.add(out);
+      if (chunk.full) {
+        post({ type: 'chunk', job, chunk: chunk.take() }, chunk.transfer);
+        await yieldNow();
+        if (job !== activeJob) throw new Cancelled();
+      }
+    }, { batch: BATCH });
+    if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take() }, chunk.transfer);
+    post({ type: 'done', job });
+  } catch (e) {
+    if (e instanceof Cancelled) return;
+    if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take() }, chunk.transfer);
+    post({ type: 'error', job, message: messageOf(e) });
+  }
+}
+
+/** Packs FrameOutputs into the flat layout of ScoreTrack. */
+class ChunkBuilder {
+  count = 0;
+  private start = -1;
+  transfer: Transferable[] = [];
+  private c: TrackChunk;
+
+  constructor(private readonly size: number) {
+    this.c = this.alloc();
+  }
+
+  get full(): boolean {
+    return this.count >= this.size;
+  }
+
+  add(o: FrameOutput): void {
+    if (this.start < 0) this.start = o.i;
+    const k = this.count++;
+    const c = this.c;
+    c.scores.set(o.scores, k * JOINT_COUNT);
+    c.baselineScores.set(o.baselineScores, k * JOINT_COUNT);
+    c.jointFlags.set(o.jointFlags, k * JOINT_COUNT);
+    c.partFlags.set(o.partFlags, k * PART_COUNT);
+    c.present[k] = o.present ? 1 : 0;
+    c.idle[k] = o.idle ? 1 : 0;
+    c.segment[k] = o.segment ? o.segment.index : -1;
+    c.tau[k] = o.segment ? o.segment.tau : 0;
+    c.features.set(o.features, k * FEATURE_SIZE);
+    c.rootPos[k * 3] = o.root.position[0];
+    c.rootPos[k * 3 + 1] = o.root.position[1];
+    c.rootPos[k * 3 + 2] = o.root.position[2];
+    c.heading[k] = o.root.heading;
+  }
+
+  /** The filled part as a chunk (its buffers in `transfer`), and a fresh one for the next frames. */
+  take(): TrackChunk {
+    const n = this.count;
+    const c = this.c;
+    const out: TrackChunk = {
+      start: this.start, count: n,
+      scores: c.scores.slice(0, n * JOINT_COUNT), baselineScores: c.baselineScores.slice(0, n * JOINT_COUNT),
+      present: c.present.slice(0, n), jointFlags: c.jointFlags.slice(0, n * JOINT_COUNT),
+      partFlags: c.partFlags.slice(0, n * PART_COUNT), segment: c.segment.slice(0, n), tau: c.tau.slice(0, n),
+      idle: c.idle.slice(0, n), features: c.features.slice(0, n * FEATURE_SIZE), rootPos: c.rootPos.slice(0, n * 3),
+      heading: c.heading.slice(0, n),
+    };
+    this.transfer = [
+      out.scores.buffer, out.baselineScores.buffer, out.present.buffer, out.jointFlags.buffer, out.partFlags.buffer,
+      out.segment.buffer, out.tau.buffer, out.idle.buffer, out.features.buffer, out.rootPos.buffer, out.heading.buffer,
+    ];
+    this.count = 0;
+    this.start = -1;
+    return out;
+  }
+
+  private alloc(): TrackChunk {
+    const n = this.size;
+    return {
+      start: 0, count: 0,
+      scores: new Float32Array(n * JOINT_COUNT), baselineScores: new Float32Array(n * JOINT_COUNT),
+      present: new Uint8Array(n), jointFlags: new Uint8Array(n * JOINT_COUNT), partFlags: new Uint8Array(n * PART_COUNT),
+      segment: new Int16Array(n), tau: new Int32Array(n), idle: new Uint8Array(n),
+      features: new Float32Array(n * FEATURE_SIZE), rootPos: new Float32Array(n * 3), heading: new Float32Array(n),
+    };
+  }
+}
+
+self.onmessage = (e: MessageEvent<ToWorker>) => {
+  const msg = e.data;
+  switch (msg.type) {
+    case 'init':
+      void ensureModels(msg.modelsUrl);
+      break;
+    case 'open':
+      void open(msg);
+      break;
+    case 'score':
+      recording = msg.recording;
+      cached?.clear();
+      void run(msg.job, msg.settings);
+      break;
+    case 'rescore':
+      void run(msg.job, msg.settings);
+      break;
+  }
+};
