@@ -1,6 +1,7 @@
 import type { Command } from './command.js';
 import { convert } from './convert.js';
 import { inspect } from './inspect.js';
+import { score } from './score.js';
 
 /**
  * Every CLI command, by name. Add a command by writing src/cli/commands/<name>.ts exporting a Command
@@ -9,4 +10,5 @@ import { inspect } from './inspect.js';
 export const COMMANDS: Record<string, Command> = {
   inspect,
   convert,
+  score,
 };
