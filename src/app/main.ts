@@ -20,6 +20,10 @@ import { createPlaceWriter, readPlace } from './playback/url-state.js';
 import { OpenFailed, ScoringClient } from './scoring/scoring-client.js';
 import { defaultSettings } from './scoring/settings.js';
 import { StripKey } from './panel/strip-key.js';
+import { installLabelMode } from './label/install.js';
+import { labelModeBridge } from './share/label-bridge.js';
+import { installShare } from './share/install.js';
+import { looksLikeLink } from '../share/link.js';
 
 /**
  * Start-up: language, layout, the scoring worker, the built-in samples, then the render loop. Feature
@@ -101,10 +105,12 @@ export function startApp(root: HTMLElement): App {
     }
   }
 
-  // Samples: the one in the URL (at its time, paused), else the default, playing.
+  // Samples: the one in the URL (at its time, paused), else the default, playing. A replay link in the
+  // fragment wins: sharing opens it (and falls back to the default sample itself if it is broken).
+  const linkInUrl = looksLikeLink(location.hash);
   loadSampleIndex(base).then((samples) => {
     opener.setSamples(samples);
-    if (store.recording) return;
+    if (store.recording || linkInUrl) return;
     const fromUrl = place.sample ? samples.find((s) => s.id === place.sample) : undefined;
     const s = fromUrl ?? samples.find((x) => x.default) ?? samples[0];
     if (!s) return;
@@ -175,5 +181,13 @@ function safeStorageSet(k: string, v: string): void {
   }
 }
 
+/** The shell plus the feature modules that plug into it: label mode, evaluation, sharing. */
+function boot(root: HTMLElement): void {
+  const app = startApp(root);
+  const labels = installLabelMode(app.store, new URL('models/', document.baseURI).href);
+  labels.catch((e: unknown) => app.store.showError({ title: 'error.labelsTitle', message: messageOf(e) }));
+  installShare(app, root, labels.then((m) => labelModeBridge(m.labels), () => null));
+}
+
 const rootEl = document.getElementById('app');
-if (rootEl) startApp(rootEl);
+if (rootEl) boot(rootEl);

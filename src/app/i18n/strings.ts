@@ -103,6 +103,7 @@ export const en = {
   'error.vrmTitle': 'Could not load that avatar',
   'error.modelsTitle': 'The models could not be loaded',
   'error.scoringTitle': 'Scoring stopped',
+  'error.labelsTitle': 'Label mode could not start',
   'error.kept': 'The current recording keeps playing.',
   'error.dismiss': 'Dismiss',
 
@@ -374,6 +375,7 @@ export const ja: { readonly [K in StringKey]: string } = {
   'error.vrmTitle': 'アバターを読み込めませんでした',
   'error.modelsTitle': 'モデルを読み込めませんでした',
   'error.scoringTitle': '評価が停止しました',
+  'error.labelsTitle': 'ラベルモードを開始できませんでした',
   'error.kept': '現在の記録はそのまま再生を続けます。',
   'error.dismiss': '閉じる',
 
