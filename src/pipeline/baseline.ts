@@ -47,6 +47,11 @@ const ACCEL_MAX: Record<Group, number> = { core: 80, limb: 160, extremity: 220 }
  * (5-8 cm) vary by 4-7 cm at the 99th percentile on the Labanotation recordings, so they get the most.
  */
 const BONE_TOL: Record<Group, [number, number]> = { core: [0.2, 0.02], limb: [0.25, 0.03], extremity: [0.5, 0.05] };
+/**
+ * Bones shorter than this are rated by how far their tip moves rather than by how far they turn: the
+ * 7 cm neck or a hand bone turns 20 degrees with a centimetre of jitter.
+ */
+const OMEGA_LEVER = 0.2;
 /** The root has no bone: its world acceleration is limited instead. */
 const ROOT_ACCEL_MAX = 40;
 
@@ -57,7 +62,7 @@ const ROOT_ACCEL_MAX = 40;
 const BEND: (readonly [number, number, number, number] | null)[] = new Array(JOINT_COUNT).fill(null);
 for (const s of ['Left', 'Right'] as const) {
   BEND[J[`Wrist${s}`]] = [-1, -1, 160, 178]; // elbow flexion
-  BEND[J[`Hand${s}`]] = [-1, -1, 85, 120]; // wrist flexion
+  BEND[J[`Hand${s}`]] = [-1, -1, 100, 140]; // wrist flexion (the sensor's hand joint wanders by tens of degrees)
   BEND[J[`HandTip${s}`]] = [-1, -1, 95, 140];
   BEND[J[`Thumb${s}`]] = [-1, -1, 115, 160];
   BEND[J[`Ankle${s}`]] = [-1, -1, 150, 175]; // knee flexion
@@ -172,7 +177,8 @@ export class BaselineScorer {
         const l0 = Math.hypot(dx, dy, dz), l1 = Math.hypot(ex, ey, ez);
         if (l0 > 1e-6 && l1 > 1e-6) {
           const cos = Math.min(1, Math.max(-1, (dx * ex + dy * ey + dz * ez) / (l0 * l1)));
-          R[4 * N + j] = (Math.acos(cos) * this.fps) / OMEGA_MAX[GROUP[j]!];
+          const lever = Math.min(1, Math.min(l0, l1) / OMEGA_LEVER);
+          R[4 * N + j] = (Math.acos(cos) * lever * this.fps) / OMEGA_MAX[GROUP[j]!];
         }
         if (this.history >= 2) {
           const a2 = this.prev2;

@@ -59,8 +59,21 @@ export interface FrameOutput {
   blending: boolean;
 }
 
+/** Stages timed when a clock is given (benchmarks only; the outputs never depend on it). */
+export const STAGES = ['features', 'reliability', 'baseline', 'flags', 'selection', 'compose'] as const;
+export type Stage = (typeof STAGES)[number];
+
+export interface PipelineOptions {
+  /** Frame rate of the input (default 30). */
+  fps?: number;
+  /** Milliseconds clock (e.g. performance.now) to time each stage of every step into stageMs. */
+  clock?: () => number;
+}
+
 export interface Pipeline {
   step(input: PipelineInput): Promise<FrameOutput>;
+  /** With a clock: milliseconds each stage (STAGES order) took in the last step. */
+  readonly stageMs: Float64Array | null;
   /** Back to frame 0, forgetting the performer. */
   reset(): void;
   /** Takes effect from the next frame (the state so far is kept). */
@@ -164,6 +177,9 @@ class PipelineCore {
   private readonly baseTmp = new Float64Array(JOINT_COUNT);
   private readonly ratioP = new Float64Array(JOINT_COUNT);
   private readonly ratioB = new Float64Array(JOINT_COUNT);
+  /** Stage timing (benchmarks): clock and the last step's milliseconds per stage. */
+  clock: (() => number) | null = null;
+  readonly stageMs = new Float64Array(STAGES.length);
 
   constructor(readonly models: Models, settings: PipelineSettings, fps: number) {
     this.dt = 1 / fps;
@@ -219,11 +235,20 @@ class PipelineCore {
     const scores = new Float32Array(JOINT_COUNT);
     const baselineScores = new Float32Array(JOINT_COUNT);
 
+    const clock = this.clock;
+    let t0 = clock ? clock() : 0;
+    const lap = (stage: number): void => {
+      if (!clock) return;
+      const t = clock();
+      this.stageMs[stage] = t - t0;
+      t0 = t;
+    };
     // 1-2. Reliability and flags.
     if (p) {
       if (proposed) scores.set(proposed);
       this.baseline.score(p.positions, p.confidence, this.baseTmp);
       baselineScores.set(this.baseTmp);
+      lap(2);
       for (let j = 0; j < JOINT_COUNT; j++) {
         this.ratioP[j] = scores[j]! / this.thrP[j]!;
         this.ratioB[j] = baselineScores[j]! / s.baselineThreshold;
@@ -234,7 +259,9 @@ class PipelineCore {
       this.baseline.resetMotion();
       this.flagger.reset();
       this.inputSpeed.fill(0);
+      lap(2);
     }
+    lap(3);
     const idle = !present || this.flagger.allFlagged();
     const needSegment = idle || this.flagger.anyFlagged();
 
@@ -266,6 +293,7 @@ class PipelineCore {
       }
       this.segIdle = idle;
     }
+    lap(4);
 
     // 5. Composition (eq. 1) and inertialization at every switch.
     const seg = this.seg === null ? null : this.segs[this.seg]!;
@@ -302,6 +330,7 @@ class PipelineCore {
     this.outputs.push(this.out);
     const root = this.rootBlend.step(p ? p.root : null, this.dt, s.blendHalfLife);
     this.prevInput = p ? p.features : null;
+    lap(5);
 
     // 6. The frame's outputs.
     const jointFlags = new Uint8Array(JOINT_COUNT);
@@ -389,21 +418,32 @@ function velocity(now: ArrayLike<number>, before: ArrayLike<number>): Float64Arr
 }
 
 /** Creates a live pipeline: one frame in, one FrameOutput out, in order. */
-export function createPipeline(models: Models, settings: PipelineSettings, fps = 30): Pipeline {
-  const core = new PipelineCore(models, settings, fps);
+export function createPipeline(models: Models, settings: PipelineSettings, options: PipelineOptions = {}): Pipeline {
+  const core = new PipelineCore(models, settings, options.fps ?? 30);
+  const clock = options.clock ?? null;
+  core.clock = clock;
   const W = models.reliability.window;
   const inputs = new PoseHistory(W);
   const window = new Float32Array(W * FEATURE_SIZE);
   let queue: Promise<unknown> = Promise.resolve();
   const run = async (input: PipelineInput): Promise<FrameOutput> => {
     // A malformed frame throws here, before any state changes, so the pipeline carries on after it.
+    const t0 = clock ? clock() : 0;
     const p = prepare(input, core.frame, core.settings);
+    const t1 = clock ? clock() : 0;
     let proposed: Float32Array | null = null;
     if (p) {
       inputs.push(p.features);
       proposed = await models.reliability.score(inputs.window(W, window), 1);
       checkScores(proposed, 1, core.frame);
     } else inputs.clear();
+    if (clock) {
+      const t2 = clock();
+      const out = await core.step(p, proposed);
+      core.stageMs[0] = t1 - t0;
+      core.stageMs[1] = t2 - t1;
+      return out;
+    }
     return core.step(p, proposed);
   };
   return {
@@ -422,6 +462,9 @@ export function createPipeline(models: Models, settings: PipelineSettings, fps =
     },
     get settings() {
       return core.settings;
+    },
+    get stageMs() {
+      return clock ? core.stageMs : null;
     },
   };
 }

@@ -1,0 +1,129 @@
+import type { Recording } from '../core/recording/recording.js';
+import { emptyRecording } from '../core/recording/recording.js';
+import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
+import type { Models } from '../models/types.js';
+import type { PipelineInput, Stage } from './pipeline.js';
+import { STAGES, createPipeline, scoreRecording } from './pipeline.js';
+import type { PipelineSettings } from './settings.js';
+
+/**
+ * Pipeline measurements shared by the Node benchmark (bench/pipeline.bench.ts) and the browser one the
+ * app runs in Chromium: no Node imports, the clock is passed in (performance.now in both). Nothing in the
+ * pipeline imports this module; timing never reaches the outputs.
+ */
+export interface LatencyStats {
+  median: number;
+  p95: number;
+  p99: number;
+  mean: number;
+  max: number;
+}
+
+export function stats(ms: ArrayLike<number>): LatencyStats {
+  const v = Float64Array.from(ms).sort();
+  const q = (p: number): number => v[Math.min(v.length - 1, Math.floor(p * v.length))] ?? NaN;
+  let sum = 0;
+  for (const x of v) sum += x;
+  return { median: q(0.5), p95: q(0.95), p99: q(0.99), mean: sum / Math.max(1, v.length), max: v[v.length - 1] ?? NaN };
+}
+
+function inputOf(rec: Recording, i: number): PipelineInput {
+  const f = i % rec.frameCount;
+  if (!rec.present[f]) return {};
+  return {
+    positions: rec.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE),
+    confidence: rec.confidence.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT),
+  };
+}
+
+/**
+ * Per-frame latency of the live path (createPipeline().step), whole and per stage, over `frames` frames
+ * of the recording (looped), after `warmup` frames that are not counted.
+ */
+export async function measureLatency(
+  models: Models,
+  settings: PipelineSettings,
+  rec: Recording,
+  clock: () => number,
+  frames = 3000,
+  warmup = 300,
+): Promise<{ frames: number; total: LatencyStats; stages: Record<Stage, LatencyStats> }> {
+  const p = createPipeline(models, settings, { fps: rec.fps, clock });
+  for (let i = 0; i < warmup; i++) await p.step(inputOf(rec, i));
+  const total = new Float64Array(frames);
+  const per = STAGES.map(() => new Float64Array(frames));
+  for (let i = 0; i < frames; i++) {
+    const t0 = clock();
+    await p.step(inputOf(rec, warmup + i));
+    total[i] = clock() - t0;
+    const s = p.stageMs!;
+    for (let k = 0; k < STAGES.length; k++) per[k]![i] = s[k]!;
+  }
+  return {
+    frames,
+    total: stats(total),
+    stages: Object.fromEntries(STAGES.map((name, k) => [name, stats(per[k]!)])) as Record<Stage, LatencyStats>,
+  };
+}
+
+/** Frames per second of scoreRecording (batched autoencoder) over the whole recording. */
+export async function measureThroughput(
+  models: Models,
+  settings: PipelineSettings,
+  rec: Recording,
+  clock: () => number,
+  batch = 256,
+): Promise<{ frames: number; ms: number; fps: number }> {
+  const t0 = clock();
+  await scoreRecording(rec, models, settings, () => undefined, { batch });
+  const ms = clock() - t0;
+  return { frames: rec.frameCount, ms, fps: (rec.frameCount / ms) * 1000 };
+}
+
+/**
+ * Live frames for a long while (an hour is 108,000 frames), so the caller can read the heap before and
+ * after; `every` frames, onProgress gets the frame count (to sample memory on the way).
+ */
+export async function simulateLive(
+  models: Models,
+  settings: PipelineSettings,
+  rec: Recording,
+  frames: number,
+  onProgress?: (frame: number) => void,
+  every = 18_000,
+): Promise<void> {
+  const p = createPipeline(models, settings, { fps: rec.fps });
+  for (let i = 0; i < frames; i++) {
+    await p.step(inputOf(rec, i));
+    if (onProgress && (i + 1) % every === 0) onProgress(i + 1);
+  }
+}
+
+/**
+ * A long recording from short ones: each played forward then backward (so it joins itself smoothly),
+ * with a second of nobody between them (people walk off and on), repeated to `frames` frames.
+ */
+export function tileRecordings(parts: readonly Recording[], frames: number, gap = 30): Recording {
+  const rec = emptyRecording(frames, {
+    format: 'bench', bodiesSeen: ['tiled'], bodyChosen: 'tiled', sourceFps: 30, resampled: false, warnings: [],
+  });
+  let f = 0;
+  outer: for (;;) {
+    for (const part of parts) {
+      const forward = [...Array(part.frameCount).keys()];
+      const there = [...forward, ...forward.slice().reverse()];
+      for (const src of there) {
+        if (f >= frames) break outer;
+        if (part.present[src]) {
+          rec.positions.set(part.positions.subarray(src * FEATURE_SIZE, (src + 1) * FEATURE_SIZE), f * FEATURE_SIZE);
+          rec.confidence.set(part.confidence.subarray(src * JOINT_COUNT, (src + 1) * JOINT_COUNT), f * JOINT_COUNT);
+          rec.present[f] = 1;
+        }
+        f++;
+      }
+      f += gap;
+      if (f >= frames) break outer;
+    }
+  }
+  return rec;
+}
