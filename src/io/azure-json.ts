@@ -6,7 +6,7 @@ import { BodyTracks, chooseMainBody } from './body-tracks.js';
 import { buildRecording, sourceFrames } from './build-recording.js';
 import { JsonItemStream } from './json-stream.js';
 import type { TextSink } from './text-input.js';
-import { kind, WarningLog } from './warnings.js';
+import { kind, plural, WarningLog } from './warnings.js';
 
 /**
  * Reader for Azure Kinect Body Tracking offline_processor JSON (see azure-joints.ts for the joint
@@ -53,7 +53,7 @@ export class AzureJsonReader implements TextSink<Recording> {
     if (!choice) throw this.log.noBodyError();
     if (choice.note) this.log.note(choice.note);
     if (this.numBodiesMismatch) {
-      this.log.note(`num_bodies disagrees with the bodies array in ${this.numBodiesMismatch} frames; the array was used`);
+      this.log.note(`num_bodies disagrees with the bodies array in ${plural(this.numBodiesMismatch, 'frame')}; the array was used`);
     }
 
     const n = this.tracks.frameCount;

@@ -80,7 +80,7 @@ export function chooseMainBody(tracks: BodyTracks): MainBodyChoice | null {
   const seen = all.map((t) => `${t.id} (${t.frames.length} frames)`).join(', ');
   return {
     track: best,
-    note: `${all.length} bodies seen: ${seen}; kept body ${best.id} (tracked longest or most moving), the others are ignored`,
+    note: `${all.length} bodies seen: ${seen}; kept body ${best.id} (the most moving of those tracked at least half as long as the longest); the others are ignored`,
   };
 }
 

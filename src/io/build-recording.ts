@@ -2,6 +2,7 @@ import { JOINT_COUNT } from '../core/skeleton/joints.js';
 import type { Recording, RecordingInfo } from '../core/recording/recording.js';
 import { CANONICAL_FPS, emptyRecording } from '../core/recording/recording.js';
 import type { WarningLog } from './warnings.js';
+import { plural } from './warnings.js';
 
 /** A reader's frames in world metres and 25 joints, at the source's own times. */
 export interface SourceFrames {
@@ -24,7 +25,7 @@ export const MAX_INTERPOLATION_GAP_S = 0.25;
  * - Timestamps on the 30 fps grid (within 2 ms) are kept as they are. Grid slots with no frame (the
  *   sensor dropped it) are interpolated between the tracked frames around them, up to 0.25 s, and the
  *   recording is then marked resampled; longer gaps stay "no body".
- * - Anything else (15 or 60 fps, Kinect v2's 33/34 ms jitter, irregular clocks) is resampled to 30 fps
+ * - Anything else (15 fps, even on the grid, or 60 fps, Kinect v2's 33/34 ms jitter, irregular clocks) is resampled to 30 fps
  *   by linear interpolation of positions and confidence; gaps longer than 0.25 s are not bridged.
  * Throws the "no body in any frame" error when nothing is usable.
  */
@@ -42,16 +43,16 @@ export function buildRecording(
   const info: RecordingInfo = { ...meta, source: log.file, sourceFps: CANONICAL_FPS, resampled: false, warnings: [] };
   let rec: Recording;
   const slots = gridSlots(rel);
-  if (slots) {
+  if (slots && medianStep(slots) === 1) {
     const count = slots[slots.length - 1]! + 1;
     rec = emptyRecording(count, info);
     keep.forEach((src_i, k) => copyFrame(src, src_i, rec, slots[k]!));
     const { bridged, left } = bridgeDrops(src, keep, slots, rec);
     if (bridged) {
       info.resampled = true;
-      log.note(`${bridged} frames dropped by the sensor were filled by interpolating positions`);
+      log.note(`${plural(bridged, 'frame')} dropped by the sensor filled by interpolating positions`);
     }
-    if (left) log.note(`${left} frames missing from the timestamps (gaps over ${MAX_INTERPOLATION_GAP_S} s or next to no body) are no body`);
+    if (left) log.note(`${plural(left, 'frame')} missing from the timestamps (gaps over ${MAX_INTERPOLATION_GAP_S} s or next to no body) left as no body`);
   } else {
     info.sourceFps = round2(estimateFps(rel));
     info.resampled = true;
@@ -127,7 +128,7 @@ function fillMissingTimes(times: Float64Array, log: WarningLog): Float64Array {
     else if (b >= 0) out[i] = out[b]! + (i - b) * step;
     else out[i] = out[a]! - (a - i) * step;
   }
-  log.note(`${filled} frames had no usable timestamp; their times were interpolated from the neighbours`);
+  log.note(`${plural(filled, 'frame')} without a usable timestamp placed in time between their neighbours`);
   return out;
 }
 
@@ -139,7 +140,7 @@ function increasingFrames(times: Float64Array, log: WarningLog): number[] {
     if (keep.length && times[i]! <= times[keep[keep.length - 1]!]!) dropped++;
     else keep.push(i);
   }
-  if (dropped) log.note(`${dropped} frames with a timestamp not after the previous frame's were dropped`);
+  if (dropped) log.note(`${plural(dropped, 'frame')} with a timestamp not after the previous frame's dropped`);
   return keep;
 }
 
@@ -153,6 +154,14 @@ function gridSlots(rel: Float64Array): Int32Array | null {
     slots[k] = s;
   }
   return slots;
+}
+
+/** The typical number of grid slots between frames: 1 at 30 fps, 2 at 15 fps. */
+function medianStep(slots: Int32Array): number {
+  if (slots.length < 2) return 1;
+  const d: number[] = [];
+  for (let k = 1; k < slots.length; k++) d.push(slots[k]! - slots[k - 1]!);
+  return d.sort((a, b) => a - b)[d.length >> 1]!;
 }
 
 /** Mean frame step, leaving out steps over 1.5x the median (dropped frames), as frames per second. */
@@ -200,7 +209,7 @@ function resample(src: SourceFrames, keep: number[], rel: Float64Array, info: Re
   log.note(
     `resampled from ${round2(info.sourceFps)} fps${irregular(rel) ? ' (irregular timestamps)' : ''} to 30 fps by linear interpolation of positions`,
   );
-  if (longGaps) log.note(`${longGaps} frames fall in gaps longer than ${MAX_INTERPOLATION_GAP_S} s and are no body`);
+  if (longGaps) log.note(`${plural(longGaps, 'frame')} in gaps longer than ${MAX_INTERPOLATION_GAP_S} s left as no body`);
   return rec;
 }
 

@@ -13,7 +13,7 @@ import { GrowableFloat32, GrowableFloat64 } from './growable.js';
 import { PLACEABLE, placeMissingJoints } from './place-missing-joints.js';
 import type { TextSink } from './text-input.js';
 import { LineSplitter } from './text-input.js';
-import { WarningLog } from './warnings.js';
+import { plural, WarningLog } from './warnings.js';
 
 /**
  * BVH motion capture, read line by line:
@@ -307,7 +307,7 @@ export class BvhReader implements TextSink<Recording> {
     if (this.frames < this.declaredFrames) {
       throw this.fail(`truncated: "Frames: ${this.declaredFrames}" but the file ends after ${this.frames} frames`, this.lastLine, undefined, this.frames);
     }
-    if (this.frames > this.declaredFrames) this.log.note(`${this.frames - this.declaredFrames} motion lines after the declared ${this.declaredFrames} frames were ignored`);
+    if (this.frames > this.declaredFrames) this.log.note(`${plural(this.frames - this.declaredFrames, 'motion line')} after the declared ${this.declaredFrames} frames ignored`);
     if (this.declaredFrames === 0) throw this.fail('the BVH has 0 frames', undefined, 'Frames');
 
     const n = this.declaredFrames;

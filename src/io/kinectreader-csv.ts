@@ -4,7 +4,7 @@ import { BodyTracks } from './body-tracks.js';
 import { buildRecording, sourceFrames } from './build-recording.js';
 import type { TextSink } from './text-input.js';
 import { LineSplitter } from './text-input.js';
-import { WarningLog } from './warnings.js';
+import { plural, WarningLog } from './warnings.js';
 
 /**
  * Microsoft KinectReader CSV (Kinect v2), as in the Labanotation Suite's recordings: one line per
@@ -41,7 +41,7 @@ export class KinectReaderCsvReader implements TextSink<Recording> {
   end(): Recording {
     this.lines.end();
     const n = this.tracks.frameCount;
-    if (this.untracked) this.log.note(`${this.untracked} frames have every joint NotTracked and are no body`);
+    if (this.untracked) this.log.note(`${plural(this.untracked, 'frame')} with every joint NotTracked: no body`);
     const src = sourceFrames(n);
     src.times.set(this.tracks.times.view());
     const t = this.tracks.bodies.get('0');

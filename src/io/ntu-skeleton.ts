@@ -6,7 +6,7 @@ import { BodyTracks, chooseMainBody } from './body-tracks.js';
 import { buildRecording, sourceFrames } from './build-recording.js';
 import type { TextSink } from './text-input.js';
 import { LineSplitter } from './text-input.js';
-import { WarningLog } from './warnings.js';
+import { plural, WarningLog } from './warnings.js';
 
 /**
  * NTU RGB+D `.skeleton` text (Kinect v2, 30 fps), read line by line, LF or CRLF:
@@ -66,7 +66,7 @@ export class NtuSkeletonReader implements TextSink<Recording> {
         { file: this.file, line: this.lines.lines, frame: this.state === S.FrameCount ? undefined : frame },
       );
     }
-    if (this.extraLines) this.log.note(`${this.extraLines} lines after the last frame were ignored`);
+    if (this.extraLines) this.log.note(`${plural(this.extraLines, 'line')} after the last frame ignored`);
     if (this.frameCount === 0) throw new DecorumError('the file holds 0 frames', { file: this.file, field: 'frameCount' });
     const choice = chooseMainBody(this.tracks);
     if (!choice) throw this.log.noBodyError();

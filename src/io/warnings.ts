@@ -33,7 +33,7 @@ export class WarningLog {
 
   list(): string[] {
     const out = [...this.notes];
-    if (this.badFrames > this.maxBadShown) out.push(`${this.badFrames - this.maxBadShown} more bad frames treated as no body`);
+    if (this.badFrames > this.maxBadShown) out.push(`${plural(this.badFrames - this.maxBadShown, 'more bad frame')} treated as no body`);
     return out;
   }
 
@@ -64,3 +64,6 @@ export function kind(v: unknown): string {
   if (typeof v === 'object') return 'an object';
   return String(v);
 }
+
+/** "1 frame", "3 frames". */
+export const plural = (n: number, noun: string): string => `${n} ${noun}${n === 1 ? '' : 's'}`;
