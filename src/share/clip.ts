@@ -1,5 +1,7 @@
 import { DecorumError } from '../core/errors.js';
 import type { Recording } from '../core/recording/recording.js';
+import { emptyRecording } from '../core/recording/recording.js';
+import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
 import { ByteReader, ByteWriter } from './bytes.js';
 import type { ClipLinkInput } from './link.js';
 import { DEFAULT_LINK_CHARS, encodeClipLink } from './link.js';
@@ -70,4 +72,14 @@ export function fitClip(
   }
   const [start, end] = windowOf(lo);
   return { start, end, chars: chars(lo) };
+}
+
+/** Frames [start, end) as their own recording, unquantised (a source link's cut of its file). */
+export function sliceRecording(rec: Recording, start: number, end: number): Recording {
+  if (start === 0 && end === rec.frameCount) return rec;
+  const out = emptyRecording(end - start, { ...rec.info, warnings: [...rec.info.warnings] }, rec.fps);
+  out.positions.set(rec.positions.subarray(start * FEATURE_SIZE, end * FEATURE_SIZE));
+  out.confidence.set(rec.confidence.subarray(start * JOINT_COUNT, end * JOINT_COUNT));
+  out.present.set(rec.present.subarray(start, end));
+  return out;
 }

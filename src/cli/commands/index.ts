@@ -1,6 +1,7 @@
 import type { Command } from './command.js';
 import { convert } from './convert.js';
 import { inspect } from './inspect.js';
+import { link } from './link.js';
 import { score } from './score.js';
 
 /**
@@ -11,4 +12,5 @@ export const COMMANDS: Record<string, Command> = {
   inspect,
   convert,
   score,
+  link,
 };

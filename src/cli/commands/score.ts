@@ -12,11 +12,13 @@ import type { Models } from '../../models/types.js';
 import { frameToJson, scoreRecording } from '../../pipeline/pipeline.js';
 import type { Method, PipelineSettings } from '../../pipeline/settings.js';
 import { METHODS, effectiveThresholds, parseSettings, serializeSettings, validateSettings } from '../../pipeline/settings.js';
+import { looksLikeLink } from '../../share/link.js';
+import { recordingFromLink } from '../../share/node/open-link.js';
 
 export const score: Command = {
   name: 'score',
   summary: 'run the pipeline over a recording: per-frame scores, flags, segment and output pose as JSON',
-  help: `decorum score <file> [--method proposed|baseline|both] [-o out.json] [--settings s.json]
+  help: `decorum score <file|link> [--method proposed|baseline|both] [-o out.json] [--settings s.json]
                 [--models dir] [--no-pose] [--force]
 
 Runs the runtime pipeline (reliability -> part flags -> segment selection -> connection -> composition)
@@ -34,6 +36,8 @@ over any recording \`decorum inspect\` reads and writes one JSON object, streame
   --models      folder with model-card.json and the model files (default: the committed models/)
   --no-pose     leave out "features" and "root" (a much smaller file)
   -o            write to this file instead of stdout (not replaced unless --force)
+In place of a file, a replay link ('#v=1&d=...' or a URL with it, from \`decorum link\` or the app) scores
+exactly the clip its receiver sees, with the link's settings (--settings / --method override them).
 Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad settings or bad usage.`,
   async run(argv) {
     const args = parseArgs(argv, {
@@ -50,8 +54,11 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
       if (existsSync(input) && realpathSync(output) === realpathSync(input)) throw new UsageError('the output is the input file');
       if (!args.flags.has('force')) throw new UsageError(`"${output}" exists (use --force to replace it)`);
     }
-    const settings = await settingsFrom(flagString(args, 'settings'), method as Method | undefined);
-    const rec = await readRecordingFile(input);
+    const linked = looksLikeLink(input) && !existsSync(input) ? await recordingFromLink(input) : null;
+    const settings = linked && !args.flags.has('settings')
+      ? { ...linked.link.view.settings, ...(method ? { method: method as Method } : {}) }
+      : await settingsFrom(flagString(args, 'settings'), method as Method | undefined);
+    const rec = linked ? linked.recording : await readRecordingFile(input);
     const models = await loadCliModels(flagString(args, 'models'));
     const withPose = !args.flags.has('no-pose');
 
