@@ -1,5 +1,6 @@
 import type { Command } from './command.js';
 import { convert } from './convert.js';
+import { evalCommand } from './eval.js';
 import { inspect } from './inspect.js';
 import { link } from './link.js';
 import { score } from './score.js';
@@ -13,4 +14,5 @@ export const COMMANDS: Record<string, Command> = {
   convert,
   score,
   link,
+  eval: evalCommand,
 };

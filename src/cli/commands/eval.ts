@@ -1,0 +1,89 @@
+import { readFile, writeFile } from 'node:fs/promises';
+import { flagNumber, flagString, parseArgs, UsageError } from '../args.js';
+import type { Command } from './command.js';
+import { DecorumError } from '../../core/errors.js';
+import { confusion, metrics } from '../../eval/confusion.js';
+import { EVAL_METHODS, type EvalMethod } from '../../eval/operating-point.js';
+import { evaluateMethod, replacedMask, scoreForEvaluation } from '../../eval/recording-eval.js';
+import { rocToCsv } from '../../eval/roc.js';
+import { readLabels } from '../../labels/formats.js';
+import { frameMask, type LabelFile } from '../../labels/label-file.js';
+import { readRecordingFile } from '../../io/node/read-recording-file.js';
+import { parseSettings, validateSettings, type PipelineSettings } from '../../pipeline/settings.js';
+import { loadCliModels } from './score.js';
+
+export const evalCommand: Command = {
+  name: 'eval',
+  summary: 'measure a method against human labels: confusion matrix, recall, precision, accuracy, AUC',
+  help: `decorum eval <recording> --labels <labels.json> [--method proposed|baseline] [--roc roc.csv]
+               [--threshold k] [--settings s.json] [--annotator name] [--models dir]
+
+Runs the pipeline over the recording and compares each frame with the labels (the label file format is
+in README.md, "Label files"; CSV and ELAN .eaf label files are read too). A frame is inappropriate when
+any body part is; its score is max over joints of score / threshold (src/eval/frame-score.ts), flagged
+when >= the operating threshold. Frames with nobody tracked are left out ("skipped"). Prints one JSON
+object:
+  {"tp","fp","tn","fn","recall","precision","accuracy","auc","threshold","frames","skipped",
+   "method","replaced":{tp,fp,tn,fn,recall,precision,accuracy}}
+Ratios are null where undefined (no positives, nothing flagged). "replaced" counts the frames where the
+pipeline actually replaced a part (after hysteresis and dwell) with this method.
+  --method      proposed (the LSTM autoencoder, default) or baseline (the skeleton rules)
+  --roc         also write the ROC curve as CSV: threshold,fpr,tpr,precision,tp,fp,tn,fn
+  --threshold   operating threshold on the frame score (default: from the settings,
+                hysteresisEnter x thresholdScale, or x baselineThreshold for the baseline; 1 by default)
+  --settings    pipeline settings JSON, e.g. exported from the app's evaluation view
+  --annotator   count only this annotator's segments (default: every segment in the file)
+  --models      folder with model-card.json and the model files (default: the committed models/)
+Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage.`,
+  async run(argv) {
+    const args = parseArgs(argv, { values: ['labels', 'method', 'roc', 'threshold', 'settings', 'annotator', 'models'] });
+    if (args.positional.length !== 1) throw new UsageError('eval takes exactly one recording (see --help)');
+    const labelsPath = flagString(args, 'labels');
+    if (!labelsPath) throw new UsageError('--labels <labels.json> is required');
+    const method = (flagString(args, 'method') ?? 'proposed') as EvalMethod;
+    if (!EVAL_METHODS.includes(method)) throw new UsageError(`--method must be one of ${EVAL_METHODS.join(', ')}, got "${method}"`);
+    const threshold = flagNumber(args, 'threshold');
+    if (threshold !== undefined && !(threshold > 0)) throw new UsageError('--threshold must be > 0');
+
+    const settingsPath = flagString(args, 'settings');
+    const base = settingsPath ? parseSettings(await readText(settingsPath, 'settings'), settingsPath) : validateSettings({});
+    // The method flags the parts for "replaced"; the scores of both methods do not depend on it.
+    const settings: PipelineSettings = { ...base, method };
+    const recPath = args.positional[0]!;
+    const rec = await readRecordingFile(recPath);
+    let labels: LabelFile = readLabels(await readText(labelsPath, 'labels'), labelsPath, rec).labels;
+    const annotator = flagString(args, 'annotator');
+    if (annotator !== undefined) {
+      const segments = labels.segments.filter((s) => (s.annotator ?? '') === annotator);
+      if (!segments.length && !labels.segments.every((s) => !s.annotator)) {
+        throw new DecorumError(`no segments by annotator "${annotator}"`, { file: labelsPath, field: 'annotator' });
+      }
+      labels = { ...labels, segments };
+    }
+
+    const models = await loadCliModels(flagString(args, 'models'));
+    const scores = await scoreForEvaluation(rec, models, settings);
+    // An undefined threshold takes the settings' operating threshold.
+    const r = evaluateMethod(scores, labels, method, settings, threshold, labelsPath);
+    const m = metrics(confusion(replacedMask(scores), frameMask(labels), scores.present));
+    const replaced = { tp: m.tp, fp: m.fp, tn: m.tn, fn: m.fn, recall: m.recall, precision: m.precision, accuracy: m.accuracy };
+
+    const rocPath = flagString(args, 'roc');
+    if (rocPath) {
+      try {
+        await writeFile(rocPath, rocToCsv(r.roc));
+      } catch (e) {
+        throw new DecorumError(`cannot write the ROC (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file: rocPath });
+      }
+    }
+    process.stdout.write(JSON.stringify({ ...r.summary, method, replaced }) + '\n');
+  },
+};
+
+async function readText(path: string, what: string): Promise<string> {
+  try {
+    return await readFile(path, 'utf8');
+  } catch (e) {
+    throw new DecorumError(`cannot read the ${what} (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file: path });
+  }
+}
