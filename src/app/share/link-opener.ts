@@ -103,6 +103,7 @@ export class LinkOpener {
       this.store.setSettings(view.settings);
       this.current = { key, link };
       this.root.dataset.sharedClip = key;
+      this.root.dataset.sharedRange = `${origin.start}-${origin.end}`;
       this.scoring.openRecording(opened, { at: view.playhead, autoplay: false });
       for (const fn of [...this.listeners]) fn({ key, link });
     };
@@ -126,6 +127,7 @@ export class LinkOpener {
     const { url, sameOrigin, host } = resolveSource(src, location.href);
     if (!sameOrigin && !(await confirmHost(host))) {
       this.root.dataset.linkState = 'declined';
+      if (!this.store.recording) await this.openDefaultSample();
       return null;
     }
     const name = origin.name ?? (url.split('/').pop() || 'recording');

@@ -187,9 +187,11 @@ export class SharePanel {
   }
 }
 
+/** Copies to the clipboard; false when the browser refuses or leaves a permission prompt unanswered. */
 async function copyText(text: string): Promise<boolean> {
   try {
-    await navigator.clipboard.writeText(text);
+    const timeout = new Promise<never>((_, reject) => setTimeout(() => reject(new Error('timeout')), 3000));
+    await Promise.race([navigator.clipboard.writeText(text), timeout]);
     return true;
   } catch {
     return false; // no permission or not a secure context: the link stays in the field to copy by hand

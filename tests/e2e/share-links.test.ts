@@ -1,0 +1,132 @@
+import { readFileSync } from 'node:fs';
+import { afterAll, describe, expect, it } from 'vitest';
+import { readRecordingFile } from '../../src/io/node/read-recording-file.js';
+import { DEFAULT_SETTINGS } from '../../src/pipeline/settings.js';
+import { encodeSourceLink } from '../../src/share/link.js';
+import { openApp, waitForReady, type AppSession } from './helpers/app.js';
+
+/**
+ * Replay links in the real app: copy a link in one browser, open it in a fresh one (its own profile, so
+ * nothing is shared but the link), and both show the same clip with the same flags and segment for
+ * every frame, the same playhead and labels. An old-format link still opens; a tampered one shows a
+ * clear message and the app keeps working.
+ */
+const FIXTURE = readFileSync(new URL('../fixtures/links/v1-wavehand.link', import.meta.url), 'utf8').trim();
+const sessions: AppSession[] = [];
+afterAll(async () => {
+  for (const s of sessions) await s.close();
+});
+async function session(fragment = ''): Promise<AppSession> {
+  const s = await openApp(fragment);
+  sessions.push(s);
+  return s;
+}
+
+/** Waits for the link to be open and fully scored; returns the per-frame flags:segment summary. */
+async function sharedTrack(s: AppSession): Promise<string> {
+  await s.page.waitForFunction(() => {
+    const app = document.querySelector<HTMLElement>('#app');
+    const panel = document.querySelector<HTMLElement>('[data-panel=share]');
+    return app?.dataset.linkState === 'open' && !!panel?.dataset.track && app.dataset.recording === app.dataset.sharedClip;
+  }, undefined, { timeout: 180_000 });
+  return (await s.page.locator('[data-panel=share]').getAttribute('data-track'))!;
+}
+
+const labelRows = (s: AppSession): Promise<string[]> =>
+  s.page.locator('[data-panel=labels] li').evaluateAll((els) => els.map((e) => `${e.getAttribute('data-start')}-${e.getAttribute('data-end')}`));
+
+describe('replay links', () => {
+  it('copy a link in one browser, open it in another: same clip, flags and segments on every frame', async () => {
+    const a = await session();
+    await waitForReady(a.page, 60);
+    const page = a.page;
+    // Pause, label a stretch (label mode: hold L while stepping), and put the playhead somewhere.
+    await page.locator('body').click({ position: { x: 5, y: 5 } });
+    if ((await page.locator('#app').getAttribute('data-playing')) === 'true') await page.keyboard.press('Space');
+    const toggle = page.locator('.label-toggle');
+    if ((await page.locator('[data-panel=labels]').getAttribute('data-enabled')) !== 'true') await toggle.click();
+    await page.locator('body').click({ position: { x: 5, y: 5 } });
+    await page.keyboard.down('KeyL');
+    for (let i = 0; i < 12; i++) await page.keyboard.press('ArrowRight');
+    await page.keyboard.up('KeyL');
+    await expect.poll(() => page.locator('[data-panel=labels]').getAttribute('data-segments')).toBe('1');
+    const labelsBefore = await labelRows(a);
+
+    await page.locator('[data-testid=share-copy]').click();
+    const fragment = (await page.locator('[data-panel=share]').getAttribute('data-link'))!;
+    expect(fragment).toMatch(/^#v=1&d=/);
+    expect(page.url()).toContain(fragment);
+    const trackA = await sharedTrack(a);
+    const frameA = await page.locator('#app').getAttribute('data-frame');
+    // The sender now sees the clip as decoded from the link, its labels renumbered from the clip's start.
+    const [start, end] = (await page.locator('#app').getAttribute('data-shared-range'))!.split('-').map(Number) as [number, number];
+    const expected = labelsBefore.flatMap((r) => {
+      const [s0, e0] = r.split('-').map(Number) as [number, number];
+      const s1 = Math.max(s0, start) - start;
+      const e1 = Math.min(e0, end) - start;
+      return e1 > s1 ? [`${s1}-${e1}`] : [];
+    });
+    await expect.poll(() => labelRows(a)).toEqual(expected);
+    const labelsA = await labelRows(a);
+
+    const b = await session(fragment);
+    const trackB = await sharedTrack(b);
+    expect(trackB.split(',').length).toBe(trackA.split(',').length);
+    const diff = trackA.split(',').flatMap((v, i) => (v === trackB.split(',')[i] ? [] : [`frame ${i}: ${v} vs ${trackB.split(',')[i]}`]));
+    expect(diff).toEqual([]);
+    expect(await b.page.locator('#app').getAttribute('data-frame')).toBe(frameA);
+    await expect.poll(() => labelRows(b)).toEqual(labelsA);
+    expect(a.offOrigin).toEqual([]);
+    expect(b.offOrigin).toEqual([]);
+  });
+
+  it('opens a link made by format v1 (the committed fixture)', async () => {
+    const s = await session(FIXTURE);
+    const track = await sharedTrack(s);
+    expect(track.split(',')).toHaveLength(90);
+    expect(await s.page.locator('#app').getAttribute('data-frame')).toBe('34');
+    expect(s.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
+  });
+
+  it('a tampered link shows a clear message, and the app keeps working', async () => {
+    const at = Math.floor(FIXTURE.length / 2);
+    const tampered = FIXTURE.slice(0, at) + (FIXTURE[at] === 'A' ? 'B' : 'A') + FIXTURE.slice(at + 1);
+    const s = await session(tampered);
+    const notice = s.page.locator('[data-testid=error]');
+    await notice.waitFor({ state: 'visible', timeout: 60_000 });
+    expect(await s.page.locator('[data-testid=error-message]').textContent()).toMatch(/link is damaged/);
+    // The app falls back to the default sample and plays it.
+    await waitForReady(s.page, 30);
+    expect(await s.page.locator('#app').getAttribute('data-recording')).toMatch(/^sample:/);
+    // And a good link pasted into the address afterwards opens.
+    await s.page.evaluate((f) => {
+      location.hash = f;
+    }, FIXTURE);
+    await sharedTrack(s);
+    expect(s.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
+  });
+
+  it('asks before fetching a source link\'s file from another host; fetches its own origin\'s file by itself', async () => {
+    const file = 'public/samples/labanotation/Ges02_balancinghands.csv';
+    const whole = await readRecordingFile(file);
+    const make = (src: string): string => encodeSourceLink({
+      src, frameCount: whole.frameCount, start: 20, end: 110, settings: { ...DEFAULT_SETTINGS, method: 'baseline' },
+      labels: null, playhead: 40, name: 'Ges02_balancinghands.csv',
+    });
+    const s = await session(make('https://elsewhere.example/walk.csv'));
+    const dialog = s.page.locator('[data-testid=share-confirm]');
+    await dialog.waitFor({ state: 'visible', timeout: 60_000 });
+    expect(await dialog.textContent()).toContain('elsewhere.example');
+    await s.page.locator('[data-testid=share-confirm-cancel]').click();
+    await expect.poll(() => s.page.locator('#app').getAttribute('data-link-state')).toBe('declined');
+    expect(s.offOrigin).toEqual([]);
+
+    await s.page.evaluate((f) => {
+      location.hash = f;
+    }, make('samples/labanotation/Ges02_balancinghands.csv'));
+    const track = await sharedTrack(s);
+    expect(track.split(',')).toHaveLength(90);
+    expect(await s.page.locator('#app').getAttribute('data-frame')).toBe('20');
+    expect(s.offOrigin).toEqual([]);
+  });
+});
