@@ -25,35 +25,38 @@ const BONE_MIN_SAMPLES = 15;
 const HIST_BIN = 0.002; // metres
 const HIST_BINS = 750; // 0 .. 1.5 m; longer glitches land in the last bin
 
-type Group = 'core' | 'limb' | 'extremity';
+type Group = 'core' | 'limb' | 'extremity' | 'finger';
 const GROUP: Group[] = new Array<Group>(JOINT_COUNT).fill('core');
 for (const s of ['Left', 'Right'] as const) {
-  for (const n of ['Elbow', 'Wrist', 'Knee', 'Ankle'] as const) GROUP[J[`${n}${s}`]] = 'limb';
-  for (const n of ['Hand', 'HandTip', 'Thumb', 'Foot'] as const) GROUP[J[`${n}${s}`]] = 'extremity';
+  for (const n of ['Shoulder', 'Elbow', 'Wrist', 'Knee', 'Ankle'] as const) GROUP[J[`${n}${s}`]] = 'limb';
+  for (const n of ['Hand', 'Foot'] as const) GROUP[J[`${n}${s}`]] = 'extremity';
+  for (const n of ['HandTip', 'Thumb'] as const) GROUP[J[`${n}${s}`]] = 'finger';
 }
 /**
  * Bone angular speed (rad/s) at the limit: a fast wave is ~10 rad/s. Thumbs and tips of real Kinect v2
  * data flick by 2 rad in a frame while the arm is tracked fine, so extremities only flag near-flips.
  */
-const OMEGA_MAX: Record<Group, number> = { core: 12, limb: 30, extremity: 70 };
+const OMEGA_MAX: Record<Group, number> = { core: 12, limb: 30, extremity: 70, finger: 80 };
 /**
  * Bone-vector acceleration (m/s^2) at the limit (160 m/s^2 is 18 cm of second difference in a frame).
  * Measured on the real Labanotation gestures, well-tracked fast forearms reach ~120 at the 99th
  * percentile and ~230 at most; a joint that jumps by 30 cm gives 270 and stretches its bones too.
  */
-const ACCEL_MAX: Record<Group, number> = { core: 80, limb: 160, extremity: 220 };
+const ACCEL_MAX: Record<Group, number> = { core: 80, limb: 160, extremity: 220, finger: 300 };
 /**
  * Bone-length tolerance, relative plus absolute (metres). Real Kinect v2 hand, thumb and tip bones
  * (5-8 cm) vary by 4-7 cm at the 99th percentile on the Labanotation recordings, so they get the most.
  */
-const BONE_TOL: Record<Group, [number, number]> = { core: [0.2, 0.02], limb: [0.25, 0.03], extremity: [0.5, 0.05] };
+const BONE_TOL: Record<Group, [number, number]> = {
+  core: [0.2, 0.03], limb: [0.25, 0.03], extremity: [0.5, 0.05], finger: [0.8, 0.06],
+};
 /**
  * Bones shorter than this are rated by how far their tip moves rather than by how far they turn: the
  * 7 cm neck or a hand bone turns 20 degrees with a centimetre of jitter.
  */
 const OMEGA_LEVER = 0.2;
 /** The root has no bone: its world acceleration is limited instead. */
-const ROOT_ACCEL_MAX = 40;
+const ROOT_ACCEL_MAX = 60;
 
 /**
  * Bend between bone (PARENT[PARENT[j]] -> PARENT[j]) and bone (PARENT[j] -> j), degrees:
@@ -63,10 +66,10 @@ const BEND: (readonly [number, number, number, number] | null)[] = new Array(JOI
 for (const s of ['Left', 'Right'] as const) {
   BEND[J[`Wrist${s}`]] = [-1, -1, 160, 178]; // elbow flexion
   BEND[J[`Hand${s}`]] = [-1, -1, 100, 140]; // wrist flexion (the sensor's hand joint wanders by tens of degrees)
-  BEND[J[`HandTip${s}`]] = [-1, -1, 95, 140];
-  BEND[J[`Thumb${s}`]] = [-1, -1, 115, 160];
+  BEND[J[`HandTip${s}`]] = [-1, -1, 110, 160]; // fingers curl; the sensor's tip flicks
+  BEND[J[`Thumb${s}`]] = [-1, -1, 130, 170];
   BEND[J[`Ankle${s}`]] = [-1, -1, 150, 175]; // knee flexion
-  BEND[J[`Foot${s}`]] = [15, 35, 140, 165]; // ankle dorsi/plantar flexion
+  BEND[J[`Foot${s}`]] = [10, 25, 150, 175]; // ankle dorsi/plantar flexion
   BEND[J[`Shoulder${s}`]] = [45, 65, 130, 150]; // clavicle against the spine: shrugs, drops
 }
 BEND[J.Head] = [-1, -1, 55, 85];
@@ -83,6 +86,23 @@ const HINGE_HARD = 160;
 /** Knee bent forward (hyperextension), degrees. */
 const KNEE_SOFT = 15;
 const KNEE_HARD = 35;
+/**
+ * The hinge rules are smoothed over frames (exponential, this weight on the new frame): a flipped joint
+ * stays flipped, while jitter on a slightly bent arm swings the bend direction from frame to frame.
+ */
+const HINGE_SMOOTHING = 0.4;
+
+/** Hinge chains [root, hinge, end]: arms (0, 1) and legs (2, 3). */
+const CHAINS = [
+  [J.ShoulderLeft, J.ElbowLeft, J.WristLeft], [J.ShoulderRight, J.ElbowRight, J.WristRight],
+  [J.HipLeft, J.KneeLeft, J.AnkleLeft], [J.HipRight, J.KneeRight, J.AnkleRight],
+] as const;
+/** A crossing counts when the hinge is this far (metres) off the line on both frames (~17 degrees bent). */
+const FLIP_MIN_OFFSET = 0.04;
+/** Nearly straight (metres off the line): both sides are the same pose, so a flip is over. */
+const FLIP_STRAIGHT = 0.02;
+const FLIP_MAX_FRAMES = 300;
+const FLIP_SCORE = 1.25;
 
 export interface BaselineDetail {
   /** Per rule, per joint (rule index * 25 + joint). */
@@ -98,6 +118,11 @@ export class BaselineScorer {
   private readonly prev1 = new Float64Array(JOINT_COUNT * 3);
   private readonly prev2 = new Float64Array(JOINT_COUNT * 3);
   private history = 0;
+  /** Per hinge chain: smoothed static rule, last offset of the hinge from its line, flip latch. */
+  private readonly hinge = new Float64Array(CHAINS.length);
+  private readonly chainOffset = new Float64Array(CHAINS.length * 3);
+  private readonly flipped = new Uint8Array(CHAINS.length);
+  private readonly flipAge = new Int32Array(CHAINS.length);
   /** Per rule and joint, the last frame's values (for explaining a flag). */
   readonly detail: BaselineDetail = { rule: new Float64Array(BASELINE_RULES.length * JOINT_COUNT) };
 
@@ -106,11 +131,13 @@ export class BaselineScorer {
   /** Tracking was lost: motion rules restart (the bone-length medians are the performer's and stay). */
   resetMotion(): void {
     this.history = 0;
+    this.hinge.fill(0);
+    this.flipped.fill(0);
   }
 
   /** A new performer: forget everything. */
   reset(): void {
-    this.history = 0;
+    this.resetMotion();
     this.hist.fill(0);
     this.histN.fill(0);
     this.medBin.fill(0);
@@ -214,63 +241,51 @@ export class BaselineScorer {
   }
 
   /**
-   * Elbows and knees are hinges. Elbow: the forearm must bend towards the upper arm's anterior side,
-   * give or take the humerus' own rotation (about +-90 degrees). The anterior side is the body's forward
-   * carried by the shortest swing from arm-hanging-down to the upper arm's direction, in the chest's
-   * frame; it is undefined with the arm overhead, so the rule fades out as the upper arm rises. Knee: the
-   * shank must not bend forward of the thigh about the hips' left-right axis.
+   * Elbows and knees are hinges, judged two ways.
+   * Statically (smoothed over frames): an elbow's forearm must bend towards the upper arm's anterior
+   * side, give or take the humerus' own rotation (about +-90 degrees); the anterior side is the body's
+   * forward carried by the shortest swing from arm-hanging-down to the upper arm, in the chest's frame
+   * (undefined overhead, so the rule fades out as the upper arm rises). A knee must not bend forward of
+   * the thigh about the hips' left-right axis.
+   * By continuity: the middle joint cannot cross to the other side of the line between its neighbours
+   * from one frame to the next (a bent arm would have to turn half a circle in 33 ms). When it does, the
+   * chain is flipped (or flipped back) and stays flagged until it flips back, straightens, or
+   * FLIP_MAX_FRAMES pass.
    */
   private hingeRules(P: ArrayLike<number>, R: Float64Array): void {
     const N = JOINT_COUNT;
-    // Chest frame: x = right shoulder -> left shoulder, y = up the upper spine, z = forward.
     const cx = unit(diff(P, J.ShoulderLeft, J.ShoulderRight));
     const up = unit(diff(P, J.SpineShoulder, J.SpineMid));
     const cz = unit(cross(cx, up));
-    const cy = cross(cz, cx);
-    if (isZero(cx) || isZero(cz)) return;
-    for (const [sh, el, wr] of [[J.ShoulderLeft, J.ElbowLeft, J.WristLeft], [J.ShoulderRight, J.ElbowRight, J.WristRight]] as const) {
-      const uw = unit(diff(P, el, sh));
-      const fw = unit(diff(P, wr, el));
-      if (isZero(uw) || isZero(fw)) continue;
-      // Into chest coordinates.
-      const u = [dot(uw, cx), dot(uw, cy), dot(uw, cz)] as const;
-      const f = [dot(fw, cx), dot(fw, cy), dot(fw, cz)] as const;
-      const bend = Math.acos(clamp(dot(u, f))) / DEG;
-      const wBend = smooth(20, 40, bend);
-      const wLow = 1 - smooth(0, 0.3, u[1]);
-      if (wBend === 0 || wLow === 0) continue;
-      // Anterior: swing from (0,-1,0) to u applied to (0,0,1). Rodrigues with axis (-y) x u.
-      const ax = [-u[2], 0, u[0]] as const; // (0,-1,0) x u
-      const s = Math.hypot(ax[0], ax[2]);
-      const c = -u[1];
-      let a: [number, number, number];
-      if (s < 1e-9) a = c > 0 ? [0, 0, 1] : [0, 0, -1];
-      else {
-        const k = [ax[0] / s, 0, ax[2] / s] as const;
-        // v = (0,0,1): v cos + (k x v) sin + k (k.v)(1 - cos)
-        const kxv = [k[1] * 1 - k[2] * 0, k[2] * 0 - k[0] * 1, 0] as const;
-        a = [kxv[0] * s + k[0] * k[2] * (1 - c), kxv[1] * s, c + kxv[2] * s + k[2] * k[2] * (1 - c)];
+    const frame: Frame = { x: cx, y: cross(cz, cx), z: cz, hips: unit(diff(P, J.HipLeft, J.HipRight)) };
+    const ok = !isZero(cx) && !isZero(cz) && !isZero(frame.hips);
+    CHAINS.forEach(([a, m, e], c) => {
+      const A = at(P, a), M = at(P, m), E = at(P, e);
+      const score = ok ? hingeScore(c, A, M, E, frame) : 0;
+      // Offset of the middle joint from the line between its neighbours.
+      const w = unit(sub3(E, A));
+      const foot = add3(A, scale3(w, dot(sub3(M, A), w)));
+      const o = sub3(M, foot);
+      const len = Math.hypot(o[0], o[1], o[2]);
+      const k = c * 3;
+      const prev: V = [this.chainOffset[k]!, this.chainOffset[k + 1]!, this.chainOffset[k + 2]!];
+      const plen = Math.hypot(prev[0], prev[1], prev[2]);
+      if (this.history >= 1 && len > FLIP_MIN_OFFSET && plen > FLIP_MIN_OFFSET && dot(o, prev) < -0.5 * len * plen) {
+        // Crossed over in one frame: which side is wrong? The static rule says when it can; else toggle.
+        const mirrored = ok ? hingeScore(c, A, sub3(scale3(foot, 2), M), E, frame) : 0;
+        this.flipped[c] = score > mirrored + 0.3 ? 1 : mirrored > score + 0.3 ? 0 : 1 - this.flipped[c]!;
+        this.flipAge[c] = 0;
       }
-      const fu = dot(f, u);
-      const b = unit([f[0] - fu * u[0], f[1] - fu * u[1], f[2] - fu * u[2]]);
-      if (isZero(b)) continue;
-      const d = Math.acos(clamp(dot(unit(a), b))) / DEG;
-      const score = (Math.max(0, d - HINGE_SOFT) / (HINGE_HARD - HINGE_SOFT)) * wBend * wLow;
-      R[3 * N + el] = Math.max(R[3 * N + el]!, score);
-      R[3 * N + wr] = Math.max(R[3 * N + wr]!, score);
-    }
-    const hx = unit(diff(P, J.HipLeft, J.HipRight));
-    if (isZero(hx)) return;
-    for (const [hip, knee, ankle] of [[J.HipLeft, J.KneeLeft, J.AnkleLeft], [J.HipRight, J.KneeRight, J.AnkleRight]] as const) {
-      const t = reject(unit(diff(P, knee, hip)), hx);
-      const sh = reject(unit(diff(P, ankle, knee)), hx);
-      const w = Math.hypot(...t) * Math.hypot(...sh);
-      if (w < 0.25) continue; // the leg is mostly sideways: the hinge says little
-      const signed = Math.atan2(dot(cross(t, sh), hx), dot(t, sh)) / DEG; // > 0: normal flexion
-      const score = (Math.max(0, -signed - KNEE_SOFT) / (KNEE_HARD - KNEE_SOFT)) * Math.min(1, (w - 0.25) / 0.25);
-      R[3 * N + knee] = Math.max(R[3 * N + knee]!, score);
-      R[3 * N + ankle] = Math.max(R[3 * N + ankle]!, score);
-    }
+      if (len < FLIP_STRAIGHT || ++this.flipAge[c]! > FLIP_MAX_FRAMES) this.flipped[c] = 0;
+      this.chainOffset[k] = o[0];
+      this.chainOffset[k + 1] = o[1];
+      this.chainOffset[k + 2] = o[2];
+      // Static part smoothed; the flip latch on top.
+      const h = (this.hinge[c] = this.history === 0 ? score : HINGE_SMOOTHING * score + (1 - HINGE_SMOOTHING) * this.hinge[c]!);
+      const v = Math.max(h, this.flipped[c] ? FLIP_SCORE : 0);
+      R[3 * N + m] = Math.max(R[3 * N + m]!, v);
+      R[3 * N + e] = Math.max(R[3 * N + e]!, v);
+    });
   }
 
   private addLength(j: number, l: number): void {
@@ -304,6 +319,60 @@ export class BaselineScorer {
 }
 
 type V = readonly [number, number, number];
+interface Frame {
+  /** Chest frame: x = right shoulder -> left shoulder, y = up the upper spine, z = forward. */
+  x: V;
+  y: V;
+  z: V;
+  /** Right hip -> left hip. */
+  hips: V;
+}
+
+/** Static hinge rule of chain c with its three joints at A, M, E. */
+function hingeScore(c: number, A: V, M: V, E: V, fr: Frame): number {
+  return c < 2 ? elbowScore(A, M, E, fr) : kneeScore(A, M, E, fr);
+}
+
+function elbowScore(S: V, E: V, W: V, fr: Frame): number {
+  const uw = unit(sub3(E, S));
+  const fw = unit(sub3(W, E));
+  if (isZero(uw) || isZero(fw)) return 0;
+  const u = [dot(uw, fr.x), dot(uw, fr.y), dot(uw, fr.z)] as const;
+  const f = [dot(fw, fr.x), dot(fw, fr.y), dot(fw, fr.z)] as const;
+  const bend = Math.acos(clamp(dot(u, f))) / DEG;
+  const wBend = smooth(10, 25, bend); // a nearly straight arm has no bend direction to judge
+  const wLow = 1 - smooth(0, 0.3, u[1]);
+  if (wBend === 0 || wLow === 0) return 0;
+  // Anterior: swing from (0,-1,0) to u applied to (0,0,1) (Rodrigues about the unit axis k of (-y) x u).
+  const s = Math.hypot(u[2], u[0]);
+  const c = -u[1];
+  let a: V;
+  if (s < 1e-9) a = c > 0 ? [0, 0, 1] : [0, 0, -1];
+  else {
+    const kx = -u[2] / s;
+    const kz = u[0] / s;
+    a = [kx * kz * (1 - c), -kx * s, c + kz * kz * (1 - c)];
+  }
+  const fu = dot(f, u);
+  const b = unit([f[0] - fu * u[0], f[1] - fu * u[1], f[2] - fu * u[2]]);
+  if (isZero(b)) return 0;
+  const d = Math.acos(clamp(dot(unit(a), b))) / DEG;
+  return (Math.max(0, d - HINGE_SOFT) / (HINGE_HARD - HINGE_SOFT)) * wBend * wLow;
+}
+
+function kneeScore(H: V, K: V, A: V, fr: Frame): number {
+  const t = reject(unit(sub3(K, H)), fr.hips);
+  const sh = reject(unit(sub3(A, K)), fr.hips);
+  const w = Math.hypot(...t) * Math.hypot(...sh);
+  if (w < 0.25) return 0; // the leg is mostly sideways: the hinge says little
+  const signed = Math.atan2(dot(cross(t, sh), fr.hips), dot(t, sh)) / DEG; // > 0: normal flexion
+  return (Math.max(0, -signed - KNEE_SOFT) / (KNEE_HARD - KNEE_SOFT)) * Math.min(1, (w - 0.25) / 0.25);
+}
+
+const at = (P: ArrayLike<number>, j: number): V => [P[j * 3]!, P[j * 3 + 1]!, P[j * 3 + 2]!];
+const sub3 = (a: V, b: V): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const add3 = (a: V, b: V): V => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+const scale3 = (a: V, k: number): V => [a[0] * k, a[1] * k, a[2] * k];
 const diff = (P: ArrayLike<number>, a: number, b: number): V => [P[a * 3]! - P[b * 3]!, P[a * 3 + 1]! - P[b * 3 + 1]!, P[a * 3 + 2]! - P[b * 3 + 2]!];
 const dot = (a: V, b: V): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const cross = (a: V, b: V): V => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];

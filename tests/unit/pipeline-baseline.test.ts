@@ -131,7 +131,7 @@ describe('baseline (structure and motion rules)', () => {
       flaggedFrames += n;
       rows.push(`${f}: ${n}/${rec.frameCount}`);
     }
-    // Measured: 26 of 1,067 frames (2.4%), mostly a pointing forearm whose length the sensor gets wrong.
+    // Measured: 23 of 1,067 frames (2.2%), mostly a pointing forearm whose length the sensor gets wrong.
     expect(flaggedFrames / frames, rows.join(', ')).toBeLessThan(0.05);
   });
 });
