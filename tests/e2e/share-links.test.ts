@@ -53,10 +53,11 @@ describe('replay links', () => {
     const labelsBefore = await labelRows(a);
 
     await page.locator('[data-testid=share-copy]').click();
+    await page.waitForFunction(() => !!document.querySelector<HTMLElement>('[data-panel=share]')?.dataset.link);
     const fragment = (await page.locator('[data-panel=share]').getAttribute('data-link'))!;
     expect(fragment).toMatch(/^#v=1&d=/);
-    expect(page.url()).toContain(fragment);
     const trackA = await sharedTrack(a);
+    expect(page.url()).toContain(fragment);
     const frameA = await page.locator('#app').getAttribute('data-frame');
     // The sender now sees the clip as decoded from the link, its labels renumbered from the clip's start.
     const [start, end] = (await page.locator('#app').getAttribute('data-shared-range'))!.split('-').map(Number) as [number, number];

@@ -27,7 +27,6 @@ export interface OpenedLink {
 export class LinkOpener {
   /** The link currently shown (null when the recording did not come from a link). */
   current: OpenedLink | null = null;
-  private readonly listeners = new Set<(o: OpenedLink) => void>();
   private token = 0;
 
   constructor(
@@ -40,11 +39,6 @@ export class LinkOpener {
     store.on('recording', (r) => {
       if (this.current && r.key !== this.current.key) this.current = null;
     });
-  }
-
-  onOpened(fn: (o: OpenedLink) => void): () => void {
-    this.listeners.add(fn);
-    return () => this.listeners.delete(fn);
   }
 
   /** Opens the fragment when it is a replay link; true when it was one (opened or refused). */
@@ -105,7 +99,6 @@ export class LinkOpener {
       this.root.dataset.sharedClip = key;
       this.root.dataset.sharedRange = `${origin.start}-${origin.end}`;
       this.scoring.openRecording(opened, { at: view.playhead, autoplay: false });
-      for (const fn of [...this.listeners]) fn({ key, link });
     };
     const labels = view.labels;
     if (!labels || this.labels.isSettled) {
