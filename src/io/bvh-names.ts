@@ -11,8 +11,9 @@ import { JOINT_NAMES } from '../core/skeleton/joints.js';
  * 1 its child. BVH joints sit at the start of their bone, so e.g. Mixamo's "LeftHand" is at the wrist,
  * and Kinect's Head point (the middle of the head) is halfway along the BVH "Head" bone.
  *
- * Extend by passing more profiles (or pushing onto BVH_NAME_PROFILES): the profile that resolves the
- * most of our joints wins, and within it the first rule found in the file wins for each joint. Joints no
+ * Extend with extendBvhNames (your rules first, then the common table) passed in the reader's
+ * `profiles` option or pushed onto BVH_NAME_PROFILES: the profile that resolves the most of our joints
+ * wins (the first one on a tie), and within it the first rule found in the file wins for each joint. Joints no
  * rule finds are placed from their neighbours (see bvh.ts), at confidence 0.5.
  */
 export interface BvhNameRule {
@@ -87,6 +88,14 @@ const COMMON: BvhNameProfile = {
 };
 
 export const BVH_NAME_PROFILES: BvhNameProfile[] = [KINECT, COMMON];
+
+/**
+ * A profile that tries `rules` first and then everything the common table knows, e.g. for a studio
+ * whose pelvis is called "Becken": `extendBvhNames('studio', [{ joint: 'SpineBase', name: 'becken' }])`.
+ */
+export function extendBvhNames(name: string, rules: BvhNameRule[], base: BvhNameProfile = COMMON): BvhNameProfile {
+  return { name, rules: [...rules.map((r) => ({ ...r, name: normalizeBvhName(r.name) })), ...base.rules] };
+}
 
 export interface ResolvedName {
   bvhIndex: number;
