@@ -1,7 +1,8 @@
 /**
  * Replay link sizes and speed: `npx tsx bench/share.bench.ts`. Prints numbers, asserts nothing.
- * Motion: the real Kinect v2 clips in public/samples/labanotation played back to back (each forwards,
- * then backwards, so only clip changes jump) until the wanted length. Goal: 10 s in <= 16,000 characters.
+ * Motion: (1) the real Kinect v2 clips in public/samples/labanotation played back to back (each forwards,
+ * then backwards, so only clip changes jump) until the wanted length; (2) the generator's "day" scenario
+ * with its Kinect-like sensor noise and its labels. Goal: 10 s in <= 16,000 characters.
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { deflateSync } from 'fflate';
@@ -16,6 +17,8 @@ import { ByteWriter } from '../src/share/bytes.js';
 import { clipForSharing, fitClip } from '../src/share/clip.js';
 import { decodeLink, DEFAULT_LINK_CHARS, encodeClipLink } from '../src/share/link.js';
 import { encodeMotionV1 } from '../src/share/motion-v1.js';
+import { generate } from '../src/synth/generate.js';
+import type { LabelFile } from '../src/labels/label-file.js';
 
 const dir = new URL('../public/samples/labanotation/', import.meta.url);
 const clips = readdirSync(dir).filter((f) => f.endsWith('.csv')).sort()
@@ -66,24 +69,32 @@ function time(fn: () => void, reps: number): number {
   return median(t);
 }
 
-console.log('Replay link size (real Kinect v2 motion, default settings, no labels)');
-console.log('seconds  frames  raw-bytes  deflated  link-chars  chars/s  fits-16k  encode-ms  decode-ms  max-rot-err-deg');
-for (const seconds of [10, 30, 60]) {
-  const rec = realMotion(seconds * 30);
-  const input = { recording: rec, start: 0, end: rec.frameCount, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name: 'bench' };
-  const w = new ByteWriter();
-  encodeMotionV1(w, rec, 0, rec.frameCount);
-  const raw = w.finish();
-  const deflated = deflateSync(raw, { level: 9 }).length;
-  let link = '';
-  const enc = time(() => (link = encodeClipLink(input)), 5);
-  const dec = time(() => decodeLink(link), 5);
-  const err = maxRotationError(rec, clipForSharing(rec, 0, rec.frameCount));
-  console.log(
-    [seconds, rec.frameCount, raw.length, deflated, link.length, Math.round(link.length / seconds), link.length <= 16_000 ? 'yes' : 'no', enc.toFixed(1), dec.toFixed(1), err.toFixed(3)]
-      .map((v) => String(v).padStart(7)).join('  '),
-  );
+function table(title: string, make: (seconds: number) => { rec: Recording; labels: LabelFile | null }): void {
+  console.log(`\n${title}`);
+  console.log('seconds  frames  raw-bytes  deflated  link-chars  chars/s  fits-16k  encode-ms  decode-ms  max-rot-err-deg');
+  for (const seconds of [10, 30, 60]) {
+    const { rec, labels } = make(seconds);
+    const input = { recording: rec, start: 0, end: rec.frameCount, settings: DEFAULT_SETTINGS, labels, playhead: 0, name: 'bench' };
+    const w = new ByteWriter();
+    encodeMotionV1(w, rec, 0, rec.frameCount);
+    const raw = w.finish();
+    const deflated = deflateSync(raw, { level: 9 }).length;
+    let link = '';
+    const enc = time(() => (link = encodeClipLink(input)), 5);
+    const dec = time(() => decodeLink(link), 5);
+    const err = maxRotationError(rec, clipForSharing(rec, 0, rec.frameCount));
+    console.log(
+      [seconds, rec.frameCount, raw.length, deflated, link.length, Math.round(link.length / seconds), link.length <= 16_000 ? 'yes' : 'no', enc.toFixed(1), dec.toFixed(1), err.toFixed(3)]
+        .map((v) => String(v).padStart(7)).join('  '),
+    );
+  }
 }
+
+table('Replay link size: real Kinect v2 motion, default settings, no labels', (seconds) => ({ rec: realMotion(seconds * 30), labels: null }));
+table('Replay link size: generated "day" scenario with sensor noise and its labels', (seconds) => {
+  const g = generate({ scenario: 'day', seconds, seed: 7 });
+  return { rec: g.recording, labels: g.labels };
+});
 const long = realMotion(120 * 30);
 const t0 = performance.now();
 const fit = fitClip({ recording: long, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name: 'bench' }, 1800)!;
