@@ -69,6 +69,7 @@ export class SharePanel {
       this.backButton.hidden = this.previous === null;
       delete this.element.dataset.track;
     });
+    store.on('settings', () => delete this.element.dataset.track); // stale until the new job is done
     store.on('progress', (p) => {
       if (p.done && this.opener.current && store.recording?.key === this.opener.current.key) this.element.dataset.track = this.trackSummary();
     });
