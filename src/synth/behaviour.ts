@@ -26,6 +26,8 @@ export interface Contact {
   landmark: Landmark;
   /** Which joint touches it. */
   effector: 'tip' | 'hand';
+  /** Where exactly, from the landmark: head frame, metres for an average head (mirrored already). */
+  offset: [number, number, number];
   start: number;
   end: number;
 }

@@ -16,7 +16,7 @@ import type { PlanCtx } from './plan.js';
 import { Rig } from './rig.js';
 import { scenarioByName } from './scenarios.js';
 import type { Camera, NoiseOptions } from './sensor.js';
-import { cameraToRoom, DEFAULT_NOISE, makeCamera, NO_NOISE, roomToCamera, simulateSensor } from './sensor.js';
+import { DEFAULT_NOISE, makeCamera, NO_NOISE, roomToCamera, simulateSensor } from './sensor.js';
 
 export interface GenerateOptions extends PerformerOptions {
   scenario: string;
@@ -28,7 +28,7 @@ export interface GenerateOptions extends PerformerOptions {
   distance?: number;
   /** Performer's turn away from facing the camera, degrees, positive to their left (drawn from +-35). */
   yaw?: number;
-  /** Lens height above the floor, metres (drawn from 0.8-1.7). */
+  /** Lens height above the floor, metres (drawn from 0.9-1.6). */
   cameraHeight?: number;
   /** Camera pitch down, degrees (drawn: aimed at the chest, +-4). */
   cameraTilt?: number;
@@ -65,6 +65,8 @@ export interface SynthTruth {
   clean: Float32Array;
   /** Nose tip in the recording's view, frameCount * 3. */
   nose: Float32Array;
+  /** The point on the face a hand is held on (contact landmark + offset), else NaN; frameCount * 3, recording's view. */
+  touch: Float32Array;
 }
 
 export interface SynthResult {
@@ -124,9 +126,10 @@ export function generate(options: GenerateOptions): SynthResult {
   const distance = options.distance ?? camRng.uniform(1.5, 3.5);
   const lateral = camRng.uniform(-1, 1) * Math.min(0.35, 0.15 * distance);
   const yaw = ((options.yaw ?? camRng.uniform(-35, 35)) * Math.PI) / 180;
-  const camHeight = options.cameraHeight ?? camRng.uniform(0.8, 1.7);
+  const camHeight = options.cameraHeight ?? camRng.uniform(0.9, 1.6);
+  // Aimed at about the chest, give or take a few degrees, as people set a sensor up.
   const aim = Math.atan2(camHeight - 0.62 * performer.height, distance);
-  const tilt = options.cameraTilt !== undefined ? (options.cameraTilt * Math.PI) / 180 : clamp(aim + camRng.normal(0, 0.07), -0.3, 0.55);
+  const tilt = options.cameraTilt !== undefined ? (options.cameraTilt * Math.PI) / 180 : clamp(aim + camRng.normal(0, 0.05), -0.17, 0.42);
   const camera = makeCamera(camHeight, tilt, camRng.normal(0, 0.025));
 
   const ctx: PlanCtx = {
@@ -152,6 +155,7 @@ export function generate(options: GenerateOptions): SynthResult {
   const roomClean = new Float32Array(n * JOINT_COUNT * 3);
   const clean = sensorView ? new Float32Array(n * JOINT_COUNT * 3) : roomClean;
   const nose = new Float32Array(n * 3);
+  const touch = new Float32Array(n * 3).fill(NaN);
 
   for (let f = 0; f < n; f++) {
     const t = f / CANONICAL_FPS;
@@ -174,6 +178,10 @@ export function generate(options: GenerateOptions): SynthResult {
       if (sensorView) clean.set(roomToCamera(camera, [roomClean[k]!, roomClean[k + 1]!, roomClean[k + 2]!]), k);
     }
     nose.set(toView(rig.landmark('nose')), f * 3);
+    for (const b of active) {
+      const c = b.contact;
+      if (c && t >= c.start && t <= c.end) touch.set(toView(rig.landmark(c.landmark, c.side === 'left' ? 0 : 1, c.offset)), f * 3);
+    }
   }
 
   const noise = noiseOptions(options.noise);
@@ -189,15 +197,16 @@ export function generate(options: GenerateOptions): SynthResult {
   });
   recording.confidence.set(sensed.confidence);
   recording.present.set(sensed.present);
+  // The sensor's error is added in camera axes, so exact motion (no noise) stays bit-exact.
   for (let f = 0; f < n; f++) {
     if (!sensed.present[f]) continue;
     for (let j = 0; j < JOINT_COUNT; j++) {
       const k = (f * JOINT_COUNT + j) * 3;
-      const c: Vec3 = [sensed.positions[k]!, sensed.positions[k + 1]!, sensed.positions[k + 2]!];
-      const v = sensorView ? c : cameraToRoom(camera, c);
-      recording.positions[k] = v[0];
-      recording.positions[k + 1] = v[1];
-      recording.positions[k + 2] = v[2];
+      const e: Vec3 = [sensed.error[k]!, sensed.error[k + 1]!, sensed.error[k + 2]!];
+      const d = sensorView ? e : rotate(camera.rotation, e);
+      recording.positions[k] = clean[k]! + d[0];
+      recording.positions[k + 1] = clean[k + 1]! + d[1];
+      recording.positions[k + 2] = clean[k + 2]! + d[2];
     }
   }
 
@@ -213,7 +222,7 @@ export function generate(options: GenerateOptions): SynthResult {
   return {
     recording,
     labels: labelsFor(behaviours, n),
-    truth: { performer, camera, placement: { distance, lateral, yaw }, events, clean, nose },
+    truth: { performer, camera, placement: { distance, lateral, yaw }, events, clean, nose, touch },
   };
 }
 

@@ -26,7 +26,7 @@ function claspTarget(side: Side, top: Side, height: number, depth: number): ArmT
     effector: 'hand',
     hand: rig.dir(J.SpineBase, mir([-0.8, -0.45, 0.25], m)),
     palm: rig.dir(J.SpineBase, [0, 0.1, -1]),
-    pole: rig.dir(J.SpineBase, mir([0.6, -1, -0.35], m)),
+    pole: rig.dir(J.SpineBase, mir([0.3, -1, -0.3], m)),
     curl: 0.5,
   });
 }

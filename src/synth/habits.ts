@@ -76,7 +76,7 @@ function faceHabit(
   const t2 = t1 + ph.hold;
   const t3 = t2 + ph.back;
   const target = faceTarget(side, spec, t1, t2);
-  const contact: Contact = { side: SIDE_NAME[side], landmark: spec.landmark, effector: spec.effector, start: t1, end: t2 };
+  const contact: Contact = { side: SIDE_NAME[side], landmark: spec.landmark, effector: spec.effector, offset: mir(spec.offset, sideSign(side)), start: t1, end: t2 };
   const h = head ?? { pitch: 0, roll: 0, yaw: 0 };
   return new TrackBehaviour({
     kind,
@@ -125,7 +125,7 @@ export function faceTouch(ctx: PlanCtx, t0: number, timing: Timing = {}): Behavi
   const side = pickHand(ctx);
   const m = sideSign(side);
   const variant = rng.pick(['cheek-palm', 'cheek-fingers', 'chin', 'chin-stroke', 'mouth'] as const);
-  const pole: Vec3 = [0.35, -1, 0.4];
+  const pole: Vec3 = [0.3, -1, 0.1];
   const specs: Record<typeof variant, FaceTouchSpec> = {
     'cheek-palm': { landmark: 'cheek', effector: 'hand', offset: [0.03, -0.01, 0], hand: [-0.15, 1, -0.05], palm: [-1, 0, 0.1], pole, curl: 0.3, hz: 0.8, amp: 0.006, axis: [0, 1, 0] },
     'cheek-fingers': { landmark: 'cheek', effector: 'tip', offset: [0.012, 0, 0.004], hand: [-0.2, 1, 0.1], palm: [-1, 0, 0.2], pole, curl: 0.2, hz: 1.5, amp: 0.008, axis: [0, 1, 0.2] },
@@ -208,10 +208,11 @@ export function yawn(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour |
   const t2 = t1 + ph.hold;
   const t3 = t2 + ph.back;
   const hEnd = t3 - rng.uniform(0.1, 0.3);
-  const target = faceTarget(side, {
+  const cover: FaceTouchSpec = {
     landmark: 'mouth', effector: 'hand', offset: [0.012, -0.005, 0.045], hand: [-0.85, 0.45, 0.1], palm: [0, 0, -1],
-    pole: [0.45, -1, 0.4], curl: 0.25, hz: 0, amp: 0, axis: [1, 0, 0],
-  }, t1, t2);
+    pole: [0.3, -1, 0.05], curl: 0.25, hz: 0, amp: 0, axis: [1, 0, 0],
+  };
+  const target = faceTarget(side, cover, t1, t2);
   const back = rng.uniform(0.16, 0.32) * ctx.performer.amplitude;
   const up = { headPitch: -0.7 * back, neckPitch: -0.3 * back, spineHighPitch: -0.03, shrugL: 0.07, shrugR: 0.07 };
   return new TrackBehaviour({
@@ -224,7 +225,7 @@ export function yawn(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour |
       { parts: [ARM_PART[side]!], start: t0, end: t3 },
       { parts: ['head'], start: h0, end: hEnd },
     ],
-    contact: { side: SIDE_NAME[side], landmark: 'mouth', effector: 'hand', start: t1, end: t2 },
+    contact: { side: SIDE_NAME[side], landmark: 'mouth', effector: 'hand', offset: mir(cover.offset, sideSign(side)), start: t1, end: t2 },
     quiet: [t0, t1, t2, t3],
   });
 }
@@ -248,7 +249,7 @@ export function armsCrossed(ctx: PlanCtx, t0: number, timing: Timing = {}): Beha
       effector: 'wrist',
       hand: rig.dir(J.SpineShoulder, top ? [-m * 0.45, 0.55, -0.7] : [-m * 0.35, 0.15, -0.92]),
       palm: rig.dir(J.SpineShoulder, mir([-0.3, 0.2, -1], m)),
-      pole: rig.dir(J.SpineShoulder, mir([0.7, -0.75, 0.3], m)),
+      pole: rig.dir(J.SpineShoulder, mir([0.35, -0.8, 0.45], m)),
       curl: top ? 0.6 : 0.2,
       shrug: 0.03,
     });
@@ -355,7 +356,7 @@ export function stretch(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviou
       palm: rig.dir(J.SpineShoulder, v.n),
       pole: rig.dir(J.SpineShoulder, v.pole),
       curl: 0.1,
-      shrug: 0.12,
+      shrug: 0.05,
     });
     return new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }]);
   });
@@ -381,7 +382,7 @@ export function phone(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
   const t1 = t0 + ph.reach;
   const t2 = t1 + ph.hold;
   const t3 = t2 + ph.back;
-  const at: Vec3 = [rng.uniform(-0.04, 0.04), rng.uniform(-0.36, -0.24), rng.uniform(0.24, 0.33)];
+  const at: Vec3 = [rng.uniform(-0.04, 0.04), rng.uniform(-0.3, -0.17), rng.uniform(0.22, 0.32)];
   const tapHz = rng.uniform(1.5, 3.5);
   const arms = hands.map((side) => {
     const m = sideSign(side);
@@ -391,7 +392,7 @@ export function phone(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
       effector: 'hand',
       hand: rig.dir(J.SpineShoulder, two ? [-m * 0.45, 0.5, 0.75] : [-m * 0.2, 0.6, 0.78]),
       palm: rig.dir(J.SpineShoulder, two ? [-m * 0.6, 0.75, 0] : [0, 1, -0.3]),
-      pole: rig.dir(J.SpineShoulder, mir([0.55, -1, -0.1], m)),
+      pole: rig.dir(J.SpineShoulder, mir([0.2, -1, -0.25], m)),
       curl: 0.45,
     });
     return new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }]);

@@ -254,7 +254,7 @@ export class Rig {
     let prot = 0;
     if (upper) {
       const u = rotate(conjugate(chest), upper);
-      elev += 0.45 * Math.pow(clamp((u[1] + 0.25) / 1.25, 0, 1), 1.6);
+      elev += 0.32 * Math.pow(clamp((u[1] + 0.25) / 1.25, 0, 1), 1.6);
       prot = 0.2 * clamp(u[2], 0, 1) + 0.12 * clamp(-m * u[0], 0, 1);
     }
     const rest = REST_DIRECTION[jS]!;

@@ -118,8 +118,8 @@ const CAPSULES: readonly (readonly [number, number, number, number])[] = [
 ];
 
 export interface SensorOutput {
-  /** Camera-local positions, n*75. */
-  positions: Float32Array;
+  /** What the sensor added to each joint, camera-local metres, n*75 (0 where it added nothing). */
+  error: Float32Array;
   confidence: Float32Array;
   present: Uint8Array;
 }
@@ -130,6 +130,7 @@ export interface SensorOutput {
  */
 export function simulateSensor(clean: Float32Array, n: number, cam: Camera, rng: Random, opts: NoiseOptions): SensorOutput {
   const out = new Float32Array(n * JOINT_COUNT * 3);
+  const truth = new Float64Array(JOINT_COUNT * 3);
   const confidence = new Float32Array(n * JOINT_COUNT).fill(1);
   const present = new Uint8Array(n).fill(1);
   const cp = new Float64Array(JOINT_COUNT * 3);
@@ -162,6 +163,7 @@ export function simulateSensor(clean: Float32Array, n: number, cam: Camera, rng:
       cp[j * 3 + 1] = c[1];
       cp[j * 3 + 2] = c[2];
     }
+    truth.set(cp);
     const depth = Math.max(0.3, -cp[J.SpineBase * 3 + 2]!);
 
     // Jitter (always advanced, so a dropout does not reset the wander).
@@ -251,9 +253,9 @@ export function simulateSensor(clean: Float32Array, n: number, cam: Camera, rng:
       confidence.fill(0, i * JOINT_COUNT, (i + 1) * JOINT_COUNT);
       continue;
     }
-    for (let k = 0; k < JOINT_COUNT * 3; k++) out[base + k] = cp[k]!;
+    for (let k = 0; k < JOINT_COUNT * 3; k++) out[base + k] = cp[k]! - truth[k]!;
   }
-  return { positions: out, confidence, present };
+  return { error: out, confidence, present };
 }
 
 function randomUnit(rng: Random): [number, number, number] {

@@ -4,6 +4,7 @@ import { evalCommand } from './eval.js';
 import { inspect } from './inspect.js';
 import { link } from './link.js';
 import { score } from './score.js';
+import { synth } from './synth.js';
 
 /**
  * Every CLI command, by name. Add a command by writing src/cli/commands/<name>.ts exporting a Command
@@ -15,4 +16,5 @@ export const COMMANDS: Record<string, Command> = {
   score,
   link,
   eval: evalCommand,
+  synth,
 };
