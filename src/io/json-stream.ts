@@ -6,7 +6,8 @@ import { DecorumError } from '../core/errors.js';
  * Text arrives in chunks of any size, split anywhere; each item of the streamed array is built as a plain
  * value, handed to `onItem` and dropped, so memory stays at one item plus the other top-level keys.
  *
- * Beyond JSON it accepts the literals NaN, Infinity and -Infinity (Python's json writes them) so that a
+ * Numbers of up to 15 significant digits parse to exactly the double JSON.parse gives, longer ones to
+ * within 2 ulp (see number()). Beyond JSON it accepts the literals NaN, Infinity and -Infinity (Python's json writes them) so that a
  * reader can report a non-finite number as a bad frame instead of failing the whole file. nlohmann::json,
  * which writes the Azure files, writes NaN as null.
  *
@@ -289,8 +290,11 @@ export class JsonItemStream {
     }
     if (j >= n && !final) return null;
     if (digits === 0) throw this.error(`bad number ${show(s, i)}`);
-    // mant < 2^53 and 10^frac exact: the division is correctly rounded, the same double Number() gives.
-    if (simple && digits <= 15) return [(neg ? -mant : mant) / POW10[frac]!, j];
+    // Up to 15 digits mant < 2^53 and 10^frac is exact, so the division is correctly rounded: the same
+    // double Number() gives. Longer mantissas (nlohmann prints float32 values with 17 digits) are
+    // within 2 ulp of it (mant rounds once or twice on the way); parsing them through Number() would
+    // cost a substring per number, a third of the reader's time on a real file.
+    if (simple && frac <= 22 && digits <= (frac > 0 ? 24 : 15)) return [(neg ? -mant : mant) / POW10[frac]!, j];
     const v = Number(s.slice(i, j));
     if (Number.isNaN(v)) throw this.error(`bad number ${show(s, i)}`);
     return [v, j];

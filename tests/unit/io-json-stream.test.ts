@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
+import { Random } from '../../src/core/random.js';
 import { JsonItemStream } from '../../src/io/json-stream.js';
 
 /** Parses `text` fed in pieces of `size` characters; returns the items and the other top-level keys. */
@@ -45,10 +46,19 @@ describe('JsonItemStream', () => {
     }
   });
 
-  it('parses numbers to the same doubles as Number()', () => {
-    const nums = ['0', '-0.0', '1.5', '-123.456', '1e5', '2.5E-3', '-1.25e+2', '0.30000000000000004', '9007199254740993', '1234.5678901234567'];
-    const { items } = parse(`{"frames":[${nums.join(',')}]}`, 3);
-    expect(items).toEqual(nums.map(Number));
+  it('parses numbers to the same doubles as Number(), within 2 ulp beyond 15 digits', () => {
+    const exact = ['0', '-0.0', '1.5', '-123.456', '1e5', '2.5E-3', '-1.25e+2', '9007199254740993', '123456789012345', '-0.000001'];
+    expect(parse(`{"frames":[${exact.join(',')}]}`, 3).items).toEqual(exact.map(Number));
+    // nlohmann's float32-as-double output, and other long mantissas.
+    const rnd = new Random(5);
+    const long = ['0.30000000000000004', '1234.5678901234567', '-2500.0000000000000001', '9.999999999999999999'];
+    const float32 = Array.from({ length: 2000 }, () => String(Math.fround(rnd.uniform(-4000, 4000))));
+    for (let i = 0; i < 2000; i++) long.push(String(rnd.uniform(-1, 1)));
+    const all = [...long, ...float32];
+    const got = parse(`{"frames":[${all.join(',')}]}`, 5).items as number[];
+    all.forEach((s, i) => expect(Math.abs(got[i]! - Number(s))).toBeLessThanOrEqual(2 * Number.EPSILON * Math.abs(Number(s))));
+    // Values that were float32 (what the SDK measures) come back as exactly that float32.
+    float32.forEach((s, i) => expect(Math.fround(got[long.length + i]!)).toBe(Number(s)));
   });
 
   it('accepts NaN and Infinity literals so a reader can report them per frame', () => {
