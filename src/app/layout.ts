@@ -2,8 +2,8 @@ import type { AppStore, PanelSpec } from './app-state.js';
 import { h } from './dom.js';
 
 /**
- * The page: a top bar (brand, recording picker, language), the stage with the avatar, the explanation
- * column on the right, and the transport and timeline along the bottom. Panels registered in the store
+ * The page: a top bar (brand, recording picker, language), the stage with the avatar and, under it, the
+ * transport and timeline; the explanation column on the right runs the full height. Panels registered in the store
  * (built-in or from feature modules) are mounted in their area in order, including ones added later.
  */
 export interface Layout {
@@ -31,8 +31,10 @@ export function createLayout(root: HTMLElement, store: AppStore): Layout {
   const side = h('aside', { class: 'side', aria: 'panel.label' });
   const transport = h('section', { class: 'transport-area', id: 'transport', aria: 'transport.label', attrs: { role: 'region', tabindex: -1 } });
   const bottom = h('div', { class: 'bottom-panels' });
-  const main = h('main', { class: 'workspace' }, stage, side);
-  root.replaceChildren(skip, topbar, notices, main, h('footer', { class: 'dock' }, transport, bottom));
+  // The explanation column runs the full height beside the stage and the dock.
+  const left = h('div', { class: 'main-column' }, stage, h('div', { class: 'dock' }, transport, bottom));
+  const main = h('main', { class: 'workspace' }, left, side);
+  root.replaceChildren(skip, topbar, notices, main);
   root.classList.add('app');
 
   const mounted = new Set<PanelSpec>();

@@ -73,7 +73,6 @@ export function startApp(root: HTMLElement): App {
   const explain = new ExplainPanel(store);
   store.addPanel({ id: 'body-map', title: 'panel.bodyMap', element: explain.bodyMapSection, area: 'side', order: 10 });
   store.addPanel({ id: 'flags', title: 'panel.flags', element: explain.flagsSection, area: 'side', order: 20 });
-  store.addPanel({ id: 'segment', title: 'panel.segment', element: explain.segmentSection, area: 'side', order: 30 });
   store.addPanel({ id: 'settings', title: 'settings.label', element: new SettingsPanel(store).element, area: 'side', order: 40 });
   const transport = new Transport(store);
   const strip = new TimelineStrip(store);

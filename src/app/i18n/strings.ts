@@ -16,7 +16,9 @@ export const en = {
   'open.drop': 'Drop a recording to open it',
   'open.reading': 'Reading {name}…',
   'open.custom': 'File: {name}',
-  'open.notes': '{count} reading notes',
+  'open.notes': 'Reading notes: {count}',
+  'open.group.generated': 'Generated scenarios',
+  'open.group.real': 'Real Kinect v2 recordings',
 
   'lang.label': 'Language',
 
@@ -75,6 +77,9 @@ export const en = {
   'settings.method.proposed': 'Proposed (LSTM autoencoder)',
   'settings.method.baseline': 'Baseline (skeleton rules)',
   'settings.method.both': 'Both',
+  'settings.method.proposedNote': 'The LSTM autoencoder rates each joint over the last second: unsuitable poses that are well tracked (a nose scratch) score high.',
+  'settings.method.baselineNote': 'Rules on the skeleton (tracking confidence, bone lengths, joint limits, speed): catches broken tracking, not unsuitable poses.',
+  'settings.method.bothNote': 'A part is replaced when either method flags it.',
   'settings.threshold': 'Threshold',
   'settings.thresholdLabel': 'Threshold scale: multiplies every joint threshold',
   'settings.thresholdValue': '× {value}',
@@ -211,6 +216,7 @@ export const en = {
   'label.importedOthers': 'Labels of {names} are stored for comparison.',
   'label.importedNone': '{name} holds labels by {names}: stored for comparison. Set your annotator name to one of them to edit theirs.',
   'label.importedSuffix': 'imported',
+  'label.importedEmpty': '{name} holds no labels; nothing changed.',
   'label.skipped': '{count} annotations skipped: {list}',
   'label.unnamed': '(unnamed)',
 
@@ -289,6 +295,8 @@ export const ja: { readonly [K in StringKey]: string } = {
   'open.reading': '{name} を読み込み中…',
   'open.custom': 'ファイル: {name}',
   'open.notes': '読み込みメモ {count} 件',
+  'open.group.generated': '生成したシナリオ',
+  'open.group.real': '実際の Kinect v2 記録',
 
   'lang.label': '言語',
 
@@ -347,6 +355,9 @@ export const ja: { readonly [K in StringKey]: string } = {
   'settings.method.proposed': '提案手法（LSTM オートエンコーダ）',
   'settings.method.baseline': 'ベースライン（骨格ルール）',
   'settings.method.both': '両方',
+  'settings.method.proposedNote': 'LSTM オートエンコーダが直近 1 秒の各関節を評価します。正しくトラッキングされた不適切な姿勢（鼻をかくなど）で高いスコアになります。',
+  'settings.method.baselineNote': '骨格のルール（トラッキングの信頼度、骨の長さ、関節の可動域、速度）で判定します。トラッキングの破綻は検出しますが、不適切な姿勢は検出しません。',
+  'settings.method.bothNote': 'どちらかの手法が検出した部位を置き換えます。',
   'settings.threshold': 'しきい値',
   'settings.thresholdLabel': 'しきい値の倍率: すべての関節のしきい値に掛けます',
   'settings.thresholdValue': '× {value}',
@@ -483,6 +494,7 @@ export const ja: { readonly [K in StringKey]: string } = {
   'label.importedOthers': '{names} のラベルを比較用に保存しました。',
   'label.importedNone': '{name} には {names} のラベルがあり、比較用に保存しました。編集するにはアノテーター名をそのいずれかにしてください。',
   'label.importedSuffix': '読み込み',
+  'label.importedEmpty': '{name} にはラベルがありません。何も変更していません。',
   'label.skipped': '{count} 件の注釈を読み飛ばしました: {list}',
   'label.unnamed': '(名前なし)',
 

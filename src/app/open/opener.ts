@@ -101,7 +101,7 @@ export class Opener {
     const children: HTMLElement[] = [h('option', { attrs: { value: '', disabled: true, hidden: true }, text: t('open.sample') })];
     for (const [g, list] of groups) {
       if (!g) children.push(...list.map(opt));
-      else children.push(h('optgroup', { attrs: { label: g } }, ...list.map(opt)));
+      else children.push(h('optgroup', { attrs: { label: groupLabel(g) } }, ...list.map(opt)));
     }
     this.select.replaceChildren(...children);
     this.select.value = current;
@@ -140,4 +140,11 @@ export class Opener {
       if (f) this.route(f);
     });
   }
+}
+
+/** The index's group ids the app knows get a translated heading; others show as written. */
+function groupLabel(g: string): string {
+  if (g === 'generated') return t('open.group.generated');
+  if (g === 'real') return t('open.group.real');
+  return g;
 }

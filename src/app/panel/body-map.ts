@@ -101,7 +101,7 @@ export class BodyMap {
       const [x, y] = P[j]!;
       const small = JOINT_NAMES[j]!.startsWith('Thumb') || JOINT_NAMES[j]!.startsWith('HandTip');
       const ring = svg('circle', { cx: x, cy: y, r: small ? 6 : 8.5, class: 'bm-ring' });
-      const dot = svg('circle', { cx: x, cy: y, r: small ? 3 : 5, class: 'bm-dot', 'data-joint': JOINT_NAMES[j]! });
+      const dot = svg('circle', { cx: x, cy: y, r: small ? 3.2 : 5.5, class: 'bm-dot', 'data-joint': JOINT_NAMES[j]! });
       const title = svg('title');
       dot.append(title);
       dots.append(ring, dot);
@@ -142,7 +142,8 @@ export class BodyMap {
       }
       dot.classList.remove('unscored');
       const { score, threshold: thr, ratio } = s.joints[j]!;
-      dot.style.fill = ratioCss(ratio);
+      // Dots never fade into the figure: the low end of the scale starts at a visible green.
+      dot.style.fill = ratioCss(Math.max(0.5, ratio));
       const flagged = (s.jointFlags?.[j] ?? 0) !== 0;
       this.rings[j]!.classList.toggle('on', flagged);
       dot.classList.toggle('flagged', flagged);

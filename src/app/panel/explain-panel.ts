@@ -21,8 +21,8 @@ export function methodKeys(flags: number): StringKey[] {
 
 export class ExplainPanel {
   readonly bodyMapSection: HTMLElement;
+  /** What is replaced: the flagged parts and, under them, the segment that replaces them. */
   readonly flagsSection: HTMLElement;
-  readonly segmentSection: HTMLElement;
   private readonly map = new BodyMap();
   private readonly summary: HTMLElement;
   private readonly list: HTMLElement;
@@ -33,7 +33,7 @@ export class ExplainPanel {
   constructor(private readonly store: AppStore) {
     this.frameLabel = h('span', { class: 'card-meta' });
     const legend = h('ul', { class: 'legend', attrs: { 'aria-hidden': 'true' } },
-      legendItem(0.3, 'panel.legend.low'), legendItem(0.9, 'panel.legend.near'), legendItem(1.4, 'panel.legend.over'));
+      legendItem(0.5, 'panel.legend.low'), legendItem(0.97, 'panel.legend.near'), legendItem(1.4, 'panel.legend.over'));
     this.bodyMapSection = h('section', { class: 'card card-bodymap', attrs: { 'aria-labelledby': 'bm-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'bm-h', i18n: 'panel.bodyMap' }), this.frameLabel),
       h('div', { class: 'body-map-wrap' }, this.map.element),
@@ -41,13 +41,12 @@ export class ExplainPanel {
     );
     this.summary = h('p', { class: 'flags-summary', attrs: { 'aria-live': 'polite', 'data-testid': 'flags-summary' } });
     this.list = h('ul', { class: 'flag-list', attrs: { 'data-testid': 'flag-list' } });
-    this.flagsSection = h('section', { class: 'card', attrs: { 'aria-labelledby': 'fl-h' } },
-      h('header', { class: 'card-head' }, h('h2', { id: 'fl-h', i18n: 'panel.flags' })),
-      this.summary, this.list);
     this.segBody = h('div', { class: 'segment-body', attrs: { 'data-testid': 'segment', 'aria-live': 'polite' } });
-    this.segmentSection = h('section', { class: 'card', attrs: { 'aria-labelledby': 'sg-h' } },
-      h('header', { class: 'card-head' }, h('h2', { id: 'sg-h', i18n: 'panel.segment' })),
-      this.segBody);
+    this.flagsSection = h('section', { class: 'card card-flags', attrs: { 'aria-labelledby': 'fl-h' } },
+      h('header', { class: 'card-head' }, h('h2', { id: 'fl-h', i18n: 'panel.flags' })),
+      this.summary, this.list,
+      h('div', { class: 'segment-block', attrs: { role: 'group', 'aria-labelledby': 'sg-h' } },
+        h('h3', { id: 'sg-h', class: 'sub-head', i18n: 'panel.segment' }), this.segBody));
 
     store.on('frame', () => this.render());
     store.on('scores', (r) => {
@@ -114,13 +113,15 @@ export class ExplainPanel {
 
     const seg = track.segment[f]!;
     if (seg < 0) {
-      this.segBody.replaceChildren(h('p', { class: 'muted', text: idle ? t('panel.idle') : t('panel.segment.none') }));
+      this.segBody.replaceChildren(h('p', { class: 'muted', text: t('panel.segment.none') }));
       this.segBody.dataset.segment = '';
     } else {
       const name = this.store.segmentNames[seg] ?? `#${seg}`;
       this.segBody.dataset.segment = name;
       this.segBody.replaceChildren(
-        h('div', { class: 'segment-name' }, h('span', { class: 'swatch', attrs: { style: `background:${segmentColour(seg)}` } }), h('strong', { text: name })),
+        h('div', { class: 'segment-name' },
+          h('span', { class: 'swatch', attrs: { style: `background:${segmentColour(seg)}` } }),
+          h('strong', { text: name })),
         h('dl', { class: 'segment-facts' },
           h('div', {}, h('dt', { text: t('panel.segment.index') }), h('dd', { class: 'num', text: String(seg) })),
           h('div', {}, h('dt', { text: t('panel.segment.tau') }), h('dd', { class: 'num', text: String(track.tau[f]) })),

@@ -33,19 +33,21 @@ export class SettingsPanel {
   private readonly methodInputs = new Map<Method, HTMLInputElement>();
   private readonly sliders = new Map<SliderSpec['key'], { input: HTMLInputElement; out: HTMLOutputElement; spec: SliderSpec }>();
   private pending: ReturnType<typeof setTimeout> | null = null;
+  private readonly methodNote: HTMLElement;
 
   constructor(private readonly store: AppStore) {
-    const methods = h('fieldset', { class: 'segmented method-group' },
-      h('legend', { i18n: 'settings.method' }),
+    this.methodNote = h('p', { class: 'method-note' });
+    const options = h('div', { class: 'segmented method-options' },
       ...METHODS.map((m) => {
         const input = h('input', { attrs: { type: 'radio', name: 'method', value: m, id: `method-${m}` } });
         input.addEventListener('change', () => {
           if (input.checked) this.apply({ method: m });
         });
         this.methodInputs.set(m, input);
-        return h('label', { class: 'seg-option', attrs: { for: `method-${m}` } }, input, h('span', { i18n: `settings.method.${m}` as StringKey }));
+        return h('label', { class: 'seg-option', attrs: { for: `method-${m}` } }, input, h('span', { i18n: `method.${m}` as StringKey }));
       }),
     );
+    const methods = h('fieldset', { class: 'method-group' }, h('legend', { i18n: 'settings.method' }), options, this.methodNote);
     const main = MAIN.map((s) => this.slider(s));
     const adv = h('details', { class: 'advanced' },
       h('summary', { i18n: 'settings.advanced' }),
@@ -98,6 +100,7 @@ export class SettingsPanel {
 
   private show(s: Settings): void {
     for (const [m, input] of this.methodInputs) input.checked = s.method === m;
+    this.methodNote.textContent = t(`settings.method.${s.method}Note` as StringKey);
     for (const { input, out, spec } of this.sliders.values()) {
       const v = s[spec.key];
       if (document.activeElement !== input) input.value = String(v);

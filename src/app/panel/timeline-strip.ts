@@ -14,15 +14,16 @@ import { ratioIndex, ratioLut } from './colour.js';
 const ROW_ORDER: number[] = PART_NAMES.flatMap((p) => [...PART_JOINTS[p]]);
 const GUTTER = 92;
 const PAD_R = 10;
-const RULER = 20;
-const SEG_LANE = 16;
-const FLAG_LANE = 11;
+const RULER = 18;
+const SEG_LANE = 15;
+const FLAG_LANE = 10;
 const GAP = 6;
 const HEAT_ROW = 4;
 
 const Y_SEG = RULER + 2;
 const Y_FLAGS = Y_SEG + SEG_LANE + GAP;
 const Y_HEAT = Y_FLAGS + PART_COUNT * FLAG_LANE + GAP;
+const FONT = '10.5px "Inter Variable", "Noto Sans JP Variable", system-ui, sans-serif';
 export const STRIP_HEIGHT = Y_HEAT + JOINT_COUNT * HEAT_ROW + 4;
 
 export class TimelineStrip {
@@ -34,6 +35,7 @@ export class TimelineStrip {
   private width = 0;
   private dpr = 1;
   private dragging = false;
+  private glyphsAsked = '';
   private colours = { ink: '#1d2327', ink2: '#5b6670', line: '#e3e0da', accent: '#1f6f78', proposed: '#6a4fb3', baseline: '#2b7bb9', both: '#3b2a66', surface: '#fff', unscored: '#efede8' };
 
   constructor(private readonly store: AppStore) {
@@ -205,8 +207,9 @@ export class TimelineStrip {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, this.base.width, this.base.height);
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
-    ctx.font = '10.5px "Inter Variable", "Noto Sans JP Variable", system-ui, sans-serif';
+    ctx.font = FONT;
     ctx.textBaseline = 'middle';
+    this.loadGlyphs([t('strip.segments'), t('strip.joints'), ...PART_NAMES.map((p) => t(`part.${p}`)), ...this.store.segmentNames]);
 
     // Gutter labels.
     ctx.fillStyle = c.ink2;
@@ -215,19 +218,6 @@ export class TimelineStrip {
     PART_NAMES.forEach((p, i) => {
       ctx.fillText(t(`part.${p}`), GUTTER - 8, Y_FLAGS + i * FLAG_LANE + FLAG_LANE / 2);
     });
-    let row = 0;
-    ctx.strokeStyle = c.line;
-    ctx.lineWidth = 1;
-    for (const p of PART_NAMES) {
-      const n = PART_JOINTS[p].length;
-      if (row > 0) {
-        ctx.beginPath();
-        ctx.moveTo(GUTTER - 4, Y_HEAT + row * HEAT_ROW + 0.5);
-        ctx.lineTo(this.width - PAD_R, Y_HEAT + row * HEAT_ROW + 0.5);
-        ctx.stroke();
-      }
-      row += n;
-    }
     ctx.fillStyle = c.ink2;
     ctx.fillText(t('strip.joints'), GUTTER - 8, Y_HEAT + (JOINT_COUNT * HEAT_ROW) / 2);
 
@@ -244,6 +234,13 @@ export class TimelineStrip {
     if (!track) return;
 
     this.drawHeat(ctx, x0, x1);
+    // Thin white rules between the body parts' rows.
+    let row = 0;
+    ctx.fillStyle = 'rgba(255,255,255,0.9)';
+    for (const p of PART_NAMES) {
+      if (row > 0) ctx.fillRect(x0, Y_HEAT + row * HEAT_ROW - 0.5, x1 - x0, 1);
+      row += PART_JOINTS[p].length;
+    }
 
     // Replaced parts, coloured by which method flagged them.
     for (let p = 0; p < PART_COUNT; p++) {
@@ -286,6 +283,20 @@ export class TimelineStrip {
         start = -1;
       }
     }
+  }
+
+  /**
+   * Web fonts load by unicode range when the DOM first uses a glyph; canvas text does not trigger that,
+   * so ask for the glyphs the strip draws and redraw once they are there (Japanese labels otherwise show
+   * as boxes until something else loads them).
+   */
+  private loadGlyphs(texts: string[]): void {
+    const text = texts.join('');
+    if (text === this.glyphsAsked || typeof document.fonts?.load !== 'function') return;
+    this.glyphsAsked = text;
+    document.fonts.load(FONT, text).then(() => {
+      this.dirty = true;
+    }, () => {});
   }
 
   private drawRuler(ctx: CanvasRenderingContext2D, x0: number, x1: number): void {

@@ -48,8 +48,8 @@ export class StageView {
       return;
     }
 
-    const ghost = h('fieldset', { class: 'segmented ghost-group' },
-      h('legend', { i18n: 'stage.ghost' }),
+    const ghostLabel = h('span', { id: 'ghost-label', class: 'tools-label', i18n: 'stage.ghost' });
+    const ghost = h('div', { class: 'segmented ghost-group', attrs: { role: 'radiogroup', 'aria-labelledby': 'ghost-label' } },
       ...GHOST_MODES.map((m) => {
         const input = h('input', { attrs: { type: 'radio', name: 'ghost', value: m, id: `ghost-${m}` } });
         input.addEventListener('change', () => {
@@ -74,7 +74,7 @@ export class StageView {
     this.onAvatarChanged = () => {
       defaultBtn.hidden = stage.inspect().avatar.kind === 'default';
     };
-    host.append(h('div', { class: 'stage-tools' }, ghost, h('span', { class: 'tools-sep' }), vrmBtn, defaultBtn, vrmInput));
+    host.append(h('div', { class: 'stage-tools' }, ghostLabel, ghost, h('span', { class: 'tools-sep' }), vrmBtn, defaultBtn, vrmInput));
     this.setGhostMode('overlay');
 
     new ResizeObserver(() => {

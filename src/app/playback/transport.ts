@@ -75,7 +75,7 @@ export class Transport {
     const key = playing ? 'transport.pause' : 'transport.play';
     this.playBtn.setAttribute('data-i18n-aria-label', key);
     this.playBtn.setAttribute('aria-label', t(key));
-    this.playBtn.setAttribute('aria-pressed', String(playing));
+    this.playBtn.dataset.playing = String(playing);
   }
 
   private showTime(): void {

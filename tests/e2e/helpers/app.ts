@@ -34,7 +34,7 @@ export async function openApp(query = '', opts: { locale?: string; viewport?: { 
     executablePath: '/usr/bin/chromium',
     headless: true,
     args: CHROMIUM_FLAGS,
-    viewport: opts.viewport ?? { width: 1440, height: 900 },
+    viewport: opts.viewport ?? { width: 1280, height: 800 },
     locale: opts.locale ?? 'en-US',
   });
   const requests: string[] = [];
