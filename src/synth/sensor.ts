@@ -196,7 +196,8 @@ export function simulateSensor(clean: Float32Array, n: number, cam: Camera, rng:
             if (lead !== undefined) {
               for (let a = 0; a < 3; a++) wanted[j * 3 + a] = wanted[lead * 3 + a]!;
             } else {
-              const mag = rng.uniform(0.02, 0.09) * (1 + (depth - 1.5) / 4);
+              // The head (behind a hand) is guessed better than a hand or foot is.
+              const mag = (j === J.Head ? rng.uniform(0.015, 0.04) : rng.uniform(0.02, 0.08)) * (1 + (depth - 1.5) / 4);
               const d = randomUnit(rng);
               for (let a = 0; a < 3; a++) wanted[j * 3 + a] = d[a]! * mag;
             }
