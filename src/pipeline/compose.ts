@@ -69,6 +69,14 @@ export class Inertializer {
     return this.active.some((a) => a !== 0);
   }
 
+  /** Per joint, the angle (rad) still between what is shown and its source; 0 once settled. */
+  offsets(out: Float32Array): Float32Array {
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      out[j] = this.active[j] ? Math.hypot(this.x[j * 3]!, this.x[j * 3 + 1]!, this.x[j * 3 + 2]!) : 0;
+    }
+    return out;
+  }
+
   /**
    * target: the eq. 1 pose at t. switched[j]: joint j's source changed this frame; for those,
    * sourcePrev holds the new source at t-1 (its frame before, or the target itself when it has none) and

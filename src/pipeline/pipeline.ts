@@ -57,6 +57,8 @@ export interface FrameOutput {
   root: RootTransform;
   /** Some joint is still inertializing towards its source. */
   blending: boolean;
+  /** Per joint, the inertialization offset (rad) still between the shown pose and its source; 0 = settled. */
+  offsets: Float32Array;
 }
 
 /** Stages timed when a clock is given (benchmarks only; the outputs never depend on it). */
@@ -357,6 +359,7 @@ class PipelineCore {
       features: Float32Array.from(this.out),
       root,
       blending: this.inert.blending(),
+      offsets: this.inert.offsets(new Float32Array(JOINT_COUNT)),
     };
   }
 

@@ -4,12 +4,16 @@
  * baseline must catch (a flipped elbow, a jumping joint). Deterministic, no generator needed.
  */
 import { decodePose, encodePose } from '../../src/core/features/pose-features.js';
+import { angleBetween, fromRotationVector } from '../../src/core/math/quat.js';
 import type { Vec3 } from '../../src/core/math/vec3.js';
 import { add, cross, dot, length, normalize, readVec3, scale, sub, writeVec3 } from '../../src/core/math/vec3.js';
 import type { Recording } from '../../src/core/recording/recording.js';
 import { emptyRecording } from '../../src/core/recording/recording.js';
-import { FEATURE_SIZE, J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
+import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART } from '../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
+import type { MotionSegment } from '../../src/models/types.js';
+import { BLEND_MIN_SPEED } from '../../src/pipeline/compose.js';
+import type { FrameOutput } from '../../src/pipeline/pipeline.js';
 
 export const FPS = 30;
 export const ROOT = { position: [0, 1, 2] as Vec3, heading: 0 };
@@ -153,4 +157,62 @@ export function featuresOf(rec: Recording): Float32Array {
     out.set(tmp, i * FEATURE_SIZE);
   }
   return out;
+}
+
+/** Rotation change of joint j between two 75-value poses (at offsets ao, bo). */
+export const jointStep = (a: ArrayLike<number>, b: ArrayLike<number>, j: number, ao = 0, bo = 0): number =>
+  angleBetween(
+    fromRotationVector([a[ao + j * 3]!, a[ao + j * 3 + 1]!, a[ao + j * 3 + 2]!]),
+    fromRotationVector([b[bo + j * 3]!, b[bo + j * 3 + 1]!, b[bo + j * 3 + 2]!]),
+  );
+
+/**
+ * "No pop": at every switch of a joint's source (input <-> segment, or a new connection in the library),
+ * the largest frame-to-frame rotation of that joint in the output, from the switch until the joint's next
+ * switch (at most W frames), must not exceed the largest frame-to-frame rotation of the two motions being
+ * joined within W frames of the switch (or the blend's minimum speed, for motions that stand still).
+ * Returns the number of switches checked and a description of every one that fails.
+ */
+export function popCheck(frames: FrameOutput[], input: Float32Array, segments: readonly MotionSegment[], W = 30): { transitions: number; violations: string[] } {
+  const n = frames.length;
+  const bySegment = new Map(segments.map((s) => [s.index, s]));
+  const inputPeak = (j: number, from: number, to: number): number => {
+    let peak = 0;
+    for (let t = Math.max(1, from); t <= Math.min(n - 1, to); t++) {
+      if (!frames[t]!.present || !frames[t - 1]!.present) continue;
+      peak = Math.max(peak, jointStep(input, input, j, t * FEATURE_SIZE, (t - 1) * FEATURE_SIZE));
+    }
+    return peak;
+  };
+  const segPeak = (k: number, j: number, from: number, to: number): number => {
+    const s = bySegment.get(k)!;
+    let peak = 0;
+    for (let t = Math.max(1, from); t <= Math.min(s.length - 1, to); t++) peak = Math.max(peak, jointStep(s.frames, s.frames, j, t * FEATURE_SIZE, (t - 1) * FEATURE_SIZE));
+    return peak;
+  };
+  const onSegment = (f: FrameOutput, j: number): boolean => f.segment !== null && (f.idle || f.partFlags[JOINT_PART[j]!] !== 0);
+  const switches: { t: number; j: number }[] = [];
+  for (let t = 1; t < n; t++) {
+    const a = frames[t - 1]!;
+    const b = frames[t]!;
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const was = onSegment(a, j);
+      const is = onSegment(b, j);
+      const reconnect = was && is && (a.segment!.index !== b.segment!.index || b.segment!.tau !== a.segment!.tau + 1);
+      if (was !== is || reconnect) switches.push({ t, j });
+    }
+  }
+  const violations: string[] = [];
+  for (const { t, j } of switches) {
+    const a = frames[t - 1]!;
+    const b = frames[t]!;
+    const next = switches.find((s) => s.j === j && s.t > t)?.t ?? n;
+    const oldPeak = onSegment(a, j) ? segPeak(a.segment!.index, j, a.segment!.tau - W, a.segment!.tau + W) : inputPeak(j, t - W, t + W);
+    const newPeak = onSegment(b, j) ? segPeak(b.segment!.index, j, b.segment!.tau - W, b.segment!.tau + W) : inputPeak(j, t - W, t + W);
+    let worst = 0;
+    for (let k = t; k < Math.min(next, t + W); k++) worst = Math.max(worst, jointStep(frames[k]!.features, frames[k - 1]!.features, j));
+    const bound = Math.max(oldPeak, newPeak, BLEND_MIN_SPEED) + 1e-6;
+    if (worst > bound) violations.push(`joint ${j} at frame ${t}: ${worst.toFixed(4)} rad/frame > ${bound.toFixed(4)}`);
+  }
+  return { transitions: switches.length, violations };
 }

@@ -1,14 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
-import { angleBetween, fromRotationVector } from '../../src/core/math/quat.js';
 import type { Recording } from '../../src/core/recording/recording.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_JOINTS, PART_NAMES } from '../../src/core/skeleton/joints.js';
 import type { Models, MotionSegment, ReliabilityModel, SelectorModel } from '../../src/models/types.js';
-import { BLEND_MIN_SPEED } from '../../src/pipeline/compose.js';
 import type { FrameOutput } from '../../src/pipeline/pipeline.js';
 import { FLAG_BASELINE, FLAG_PROPOSED, createPipeline, scoreRecording } from '../../src/pipeline/pipeline.js';
 import { DEFAULT_SETTINGS, validateSettings } from '../../src/pipeline/settings.js';
-import { FPS, featuresOf, guidingRecording, injectElbowFlip, noseScratchRecording, standingFeatures } from './pipeline-fixtures.js';
+import { FPS, featuresOf, guidingRecording, injectElbowFlip, noseScratchRecording, jointStep, popCheck, standingFeatures } from './pipeline-fixtures.js';
 
 // ---- Test doubles of the model ports -------------------------------------------------------------------
 
@@ -95,9 +93,6 @@ function models(): Models & { reliability: BentArmReliability; selector: Nearest
 
 // ---- Helpers ----------------------------------------------------------------------------------------
 
-const rot = (f: ArrayLike<number>, o: number) => fromRotationVector([f[o]!, f[o + 1]!, f[o + 2]!]);
-/** Rotation change of joint j between two 75-value poses. */
-const jointStep = (a: ArrayLike<number>, b: ArrayLike<number>, j: number, ao = 0, bo = 0) => angleBetween(rot(a, ao + j * 3), rot(b, bo + j * 3));
 const RA = PART_NAMES.indexOf('right_arm');
 
 async function stepAll(rec: Recording, m: Models, settings = DEFAULT_SETTINGS): Promise<FrameOutput[]> {
@@ -182,42 +177,8 @@ describe('pipeline on a nose scratch (test-double models)', () => {
   it('does not pop: no joint turns faster across a transition than in the motions it joins', async () => {
     const m = models();
     const { frames } = await scoreRecording(rec, m, DEFAULT_SETTINGS);
-    const input = featuresOf(rec);
-    const W = 30;
-    const segs = m.library.segments;
-    const inputPeak = (j: number, from: number, to: number) => {
-      let peak = 0;
-      for (let t = Math.max(1, from); t <= Math.min(rec.frameCount - 1, to); t++) peak = Math.max(peak, jointStep(input.subarray(t * 75), input.subarray((t - 1) * 75), j));
-      return peak;
-    };
-    const segPeak = (k: number, j: number, from: number, to: number) => {
-      const s = segs[k]!;
-      let peak = 0;
-      for (let t = Math.max(1, from); t <= Math.min(s.length - 1, to); t++) peak = Math.max(peak, jointStep(s.frames, s.frames, j, t * 75, (t - 1) * 75));
-      return peak;
-    };
-    // Per joint, the frames where its source changes (input <-> segment, or a new connection).
-    const switches: { t: number; j: number; a: FrameOutput; b: FrameOutput; wasSeg: boolean; isSeg: boolean }[] = [];
-    for (let t = 1; t < frames.length; t++) {
-      const a = frames[t - 1]!;
-      const b = frames[t]!;
-      for (let j = 0; j < JOINT_COUNT; j++) {
-        const p = JOINT_PART[j]!;
-        const wasSeg = a.segment !== null && (a.idle || a.partFlags[p] !== 0);
-        const isSeg = b.segment !== null && (b.idle || b.partFlags[p] !== 0);
-        const reconnect = wasSeg && isSeg && (a.segment!.index !== b.segment!.index || b.segment!.tau !== a.segment!.tau + 1);
-        if (wasSeg !== isSeg || reconnect) switches.push({ t, j, a, b, wasSeg, isSeg });
-      }
-    }
-    for (const { t, j, a, b, wasSeg, isSeg } of switches) {
-      const next = switches.find((s) => s.j === j && s.t > t)?.t ?? frames.length;
-      const oldPeak = wasSeg ? segPeak(a.segment!.index, j, a.segment!.tau - W, a.segment!.tau + W) : inputPeak(j, t - W, t + W);
-      const newPeak = isSeg ? segPeak(b.segment!.index, j, b.segment!.tau - W, b.segment!.tau + W) : inputPeak(j, t - W, t + W);
-      let worst = 0;
-      for (let k = t; k < Math.min(next, t + W); k++) worst = Math.max(worst, jointStep(frames[k]!.features, frames[k - 1]!.features, j));
-      expect(worst, `joint ${j} at frame ${t}`).toBeLessThanOrEqual(Math.max(oldPeak, newPeak, BLEND_MIN_SPEED) + 1e-6);
-    }
-    const transitions = switches.length;
+    const { transitions, violations } = popCheck(frames, featuresOf(rec), m.library.segments);
+    expect(violations).toEqual([]);
     expect(transitions).toBeGreaterThanOrEqual(2 * PART_JOINTS.right_arm.length);
   });
 

@@ -1,0 +1,127 @@
+/**
+ * The runtime pipeline's speed and memory in Node: `npx tsx --expose-gc bench/pipeline.bench.ts`.
+ * Prints numbers, asserts nothing. Uses the committed models (models/) in onnxruntime-web (wasm, 1 thread).
+ *   1. per-frame latency of the live path (createPipeline().step), whole and per stage: median/p95/p99
+ *   2. score throughput on a 10-minute generated recording (batched autoencoder); goal >= 3,000 frames/s
+ *   3. heap at the start and end of a simulated hour of live frames (PIPELINE_BENCH_LIVE_FRAMES to change)
+ *   4. eq. 2 with and without the velocity term: how far apart the joined poses are and how long blends run
+ * The Chromium numbers come from the app's browser bench, which calls the same src/pipeline/bench.ts.
+ */
+import { angleBetween, fromRotationVector } from '../src/core/math/quat.js';
+import type { Recording } from '../src/core/recording/recording.js';
+import { JOINT_COUNT, JOINT_PART } from '../src/core/skeleton/joints.js';
+import { loadCliModels } from '../src/cli/commands/score.js';
+import type { Models } from '../src/models/types.js';
+import type { LatencyStats } from '../src/pipeline/bench.js';
+import { measureLatency, measureThroughput, simulateLive } from '../src/pipeline/bench.js';
+import type { FrameOutput } from '../src/pipeline/pipeline.js';
+import { scoreRecording } from '../src/pipeline/pipeline.js';
+import { validateSettings } from '../src/pipeline/settings.js';
+import { generate } from '../src/synth/generate.js';
+
+const clock = (): number => performance.now();
+const fmt = (s: LatencyStats): string =>
+  `median ${s.median.toFixed(3)}  p95 ${s.p95.toFixed(3)}  p99 ${s.p99.toFixed(3)}  max ${s.max.toFixed(2)} ms`;
+const mb = (b: number): string => `${(b / 2 ** 20).toFixed(1)} MB`;
+const gc = (globalThis as { gc?: () => void }).gc;
+const heap = (): number => {
+  gc?.();
+  return process.memoryUsage().heapUsed;
+};
+
+let models: Models;
+try {
+  models = await loadCliModels(process.env.DECORUM_MODELS);
+} catch (e) {
+  console.log(`pipeline bench: skipped (${(e as Error).message})`);
+  process.exit(0);
+}
+const settings = validateSettings({});
+
+console.log('# pipeline (Node, onnxruntime-web wasm, 1 thread)');
+// A minute of the scripted receptionist demo (bow, wave, nose scratch, face touch) with sensor noise.
+const demo = generate({ scenario: 'receptionist', seconds: 60, seed: 7 }).recording;
+
+// 1. Latency.
+const lat = await measureLatency(models, settings, demo, clock, 3000, 300);
+console.log(`live step, ${lat.frames} frames:  ${fmt(lat.total)}`);
+for (const [stage, s] of Object.entries(lat.stages)) console.log(`  ${stage.padEnd(12)} ${fmt(s)}`);
+const both = await measureLatency(models, validateSettings({ method: 'both' }), demo, clock, 1500, 150);
+console.log(`live step, method both:  ${fmt(both.total)}`);
+
+// 2. Throughput on 10 minutes.
+const t0 = clock();
+const day = generate({ scenario: 'day', seconds: 600, seed: 11 }).recording;
+console.log(`generated a 10-minute day (${day.frameCount} frames) in ${((clock() - t0) / 1000).toFixed(1)} s`);
+for (const batch of [64, 256, 512]) {
+  const tp = await measureThroughput(models, settings, day, clock, batch);
+  console.log(`score, batch ${String(batch).padStart(3)}: ${tp.fps.toFixed(0)} frames/s (${(tp.ms / 1000).toFixed(2)} s, ${(tp.fps / 30).toFixed(0)}x real time)`);
+}
+
+// 3. Memory over a simulated hour of live frames.
+const liveFrames = Number(process.env.PIPELINE_BENCH_LIVE_FRAMES ?? 108_000);
+const h0 = heap();
+const l0 = clock();
+const samples: string[] = [];
+await simulateLive(models, settings, day, liveFrames, (f) => samples.push(`${(f / 1800).toFixed(0)} min ${mb(heap())}`));
+console.log(`live, ${liveFrames} frames (${(liveFrames / 108_000).toFixed(2)} h) in ${((clock() - l0) / 1000).toFixed(0)} s:` +
+  ` heap ${mb(h0)} at the start, ${mb(heap())} at the end${gc ? '' : ' (run with --expose-gc for exact numbers)'}`);
+console.log(`  on the way: ${samples.join(', ')}`);
+
+// 4. Eq. 2's velocity term.
+console.log('eq. 2 velocity weight (nose scratches, 6 recordings; per replacement edge into the library):');
+const recs: Recording[] = [1, 2, 3].flatMap((seed) => [
+  generate({ scenario: 'nose-scratch', seconds: 40, seed }).recording,
+  generate({ scenario: 'receptionist', seconds: 40, seed }).recording,
+]);
+for (const w of [0, 0.5, 1, 2]) {
+  const s = validateSettings({ velocityWeight: w });
+  let edges = 0;
+  let offset = 0;
+  let blend = 0;
+  let worst = 0;
+  for (const rec of recs) {
+    const { frames } = await scoreRecording(rec, models, s);
+    const e = connections(frames);
+    edges += e.count;
+    offset += e.offset;
+    blend += e.blendFrames;
+    worst = Math.max(worst, e.worstStep);
+  }
+  console.log(`  w=${w}: ${edges} connections, mean joined-pose gap ${(offset / Math.max(1, edges)).toFixed(3)} rad/joint,` +
+    ` mean blend ${(blend / Math.max(1, edges)).toFixed(1)} frames, largest joint step in a blend ${worst.toFixed(3)} rad`);
+}
+
+/** Connections into the library: gap between the shown pose and the connected frame, and blend length. */
+function connections(frames: FrameOutput[]): { count: number; offset: number; blendFrames: number; worstStep: number } {
+  let count = 0;
+  let offset = 0;
+  let blendFrames = 0;
+  let worstStep = 0;
+  const q = (f: Float32Array, j: number) => fromRotationVector([f[j * 3]!, f[j * 3 + 1]!, f[j * 3 + 2]!]);
+  for (let t = 1; t < frames.length; t++) {
+    const a = frames[t - 1]!;
+    const b = frames[t]!;
+    if (!b.segment) continue;
+    const fresh = !a.segment || a.segment.index !== b.segment.index || b.segment.tau !== a.segment.tau + 1;
+    if (!fresh) continue;
+    count++;
+    const seg = models.library.segments[b.segment.index]!;
+    const o = (b.segment.tau - 1 < 0 ? 0 : b.segment.tau - 1) * 75;
+    let gap = 0;
+    let n = 0;
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      if (!b.idle && !b.partFlags[JOINT_PART[j]!]) continue;
+      gap += angleBetween(q(a.features, j), fromRotationVector([seg.frames[o + j * 3]!, seg.frames[o + j * 3 + 1]!, seg.frames[o + j * 3 + 2]!]));
+      n++;
+    }
+    offset += n ? gap / n : 0;
+    let k = t;
+    while (k < frames.length && frames[k]!.blending) {
+      for (let j = 0; j < JOINT_COUNT; j++) worstStep = Math.max(worstStep, angleBetween(q(frames[k]!.features, j), q(frames[k - 1]!.features, j)));
+      k++;
+    }
+    blendFrames += k - t;
+  }
+  return { count, offset, blendFrames, worstStep };
+}
