@@ -150,7 +150,7 @@ export function point(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
   const el = rng.uniform(-0.3, 0.25);
   const aim: Vec3 = [m * Math.sin(az) * Math.cos(el), Math.sin(el), Math.cos(az) * Math.cos(el)];
   const [jS] = ARM_SLOTS[side]!;
-  const reach = rng.uniform(0.9, 0.97);
+  const reach = rng.uniform(0.95, 1.0);
   const target: ArmTarget = (_t, rig) => {
     const L = rig.L;
     const len = (L[ARM_SLOTS[side]![1]!]! + L[ARM_SLOTS[side]![2]!]! + L[ARM_SLOTS[side]![3]!]! + L[ARM_SLOTS[side]![4]!]!) * reach;
@@ -230,7 +230,7 @@ export function talk(ctx: PlanCtx, t0: number): Behaviour | null {
       effector: 'hand',
       hand: rig.dir(J.SpineShoulder, mir([-0.3, 0.2, 1], m)),
       palm: rig.dir(J.SpineShoulder, mir([-0.7, 0.6, 0], m)),
-      pole: rig.dir(J.SpineShoulder, mir([0.6, -1, -0.2], m)),
+      pole: rig.dir(J.SpineShoulder, mir([0.3, -1, -0.25], m)),
       curl: 0.3,
     });
     return new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }]);
