@@ -126,6 +126,7 @@ export class EvalView {
   open(): void {
     const d = this.element as HTMLDialogElement;
     if (!d.open) d.showModal();
+    void this.ensureThresholds().then(() => this.render());
     void this.refreshAnnotators();
     this.schedule();
   }

@@ -43,7 +43,7 @@ export class LabelMode {
   private recordingKey: string | null = null;
   private loadToken = 0;
   private saves = Promise.resolve();
-  private savedCount = 0;
+  private pendingSaves = 0;
   private unsubscribe: (() => void) | null = null;
   private readonly listeners = new Set<() => void>();
   private readonly body: HTMLElement;
@@ -150,6 +150,11 @@ export class LabelMode {
     });
     // A held key never gets its keyup when the window loses focus: end the stroke there.
     window.addEventListener('blur', () => this.endPaint());
+    // Leaving while a change is still being written would lose it: ask first.
+    window.addEventListener('beforeunload', (e) => {
+      this.endPaint();
+      if (this.pendingSaves > 0) e.preventDefault();
+    });
     store.addTimelineLayer({ id: 'labels', draw: (ctx, view) => this.drawLayer(ctx, view) });
     store.on('recording', (r) => void this.openRecording(r));
     store.on('frame', (f) => this.onFrame(f));
@@ -242,15 +247,16 @@ export class LabelMode {
 
   private changed(key: string, name: string, editor: LabelEditor): void {
     const file = editor.toLabelFile();
+    this.pendingSaves++;
     this.setStatus('label.saving');
     this.saves = this.saves
       .then(() => this.labelStore.save(key, name, file))
       .then(() => {
-        this.savedCount++;
-        this.element.dataset.saved = String(this.savedCount);
-        this.setStatus(this.labelStore.persistent ? 'label.saved' : 'label.savedMemory');
+        // "Saved" only once the last change is written, not an earlier one.
+        if (--this.pendingSaves === 0) this.setStatus(this.labelStore.persistent ? 'label.saved' : 'label.savedMemory');
       })
       .catch((e: unknown) => {
+        this.pendingSaves--;
         this.setStatus('label.saveFailed');
         this.store.showError({ title: 'label.saveError', message: (e as Error).message });
       });
@@ -395,12 +401,19 @@ export class LabelMode {
       ({ labels, warnings } = readLabels(await file.text(), file.name, { frameCount: r.recording.frameCount, fps: r.recording.fps }));
     } catch (e) {
       // Nothing has been touched yet: the labels being edited stay exactly as they were.
-      this.store.showError({ title: 'label.importError', message: `${(e as Error).message} ${t('label.unchanged')}` });
+      this.store.showError({ title: 'label.importError', message: `${(e as Error).message} — ${t('label.unchanged')}` });
       return;
     }
     if (editor !== this.editor) return;
+    // Into the editor: this annotator's labels, or, while the editor is still empty, a file of one
+    // annotator (continuing someone's labels). Every other annotator's labels are kept for comparison.
     const groups = annotatorsOf(labels);
-    const mine = groups.length <= 1 ? (groups[0] ?? '') : groups.includes(this.annotatorName) ? this.annotatorName : null;
+    if (!groups.length) {
+      this.message.textContent = t('label.importedEmpty', { name: file.name });
+      return;
+    }
+    const mine = groups.includes(this.annotatorName) ? this.annotatorName
+      : groups.length <= 1 && editor.segments.length === 0 ? (groups[0] ?? '') : null;
     const lines: string[] = [];
     if (mine !== null) {
       const segs = labels.segments.filter((s) => (s.annotator ?? '') === mine);
