@@ -117,7 +117,7 @@ export function createDefaultAvatar(): Avatar {
     highlight(parts: readonly PartName[]) {
       for (const m of meshes) {
         const on = parts.includes(m.part);
-        m.material.emissiveIntensity = on ? 0.22 : 0;
+        m.material.emissiveIntensity = on ? 0.07 : 0;
         m.outline.set(on ? [m.part] : []);
       }
     },

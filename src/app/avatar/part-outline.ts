@@ -8,17 +8,17 @@ import type { PartName } from '../../core/skeleton/joints.js';
  * flagged. It works the same on the built-in avatar and on any VRM, whose meshes are not split by part:
  * each vertex gets the part of the bone that moves it most.
  */
-export const HIGHLIGHT_COLOR = 0xffb347;
+export const HIGHLIGHT_COLOR = 0xff9f2e;
 
 export class PartOutline {
   readonly mesh: THREE.SkinnedMesh;
   private readonly mask = new Float32Array(PART_NAMES.length);
   private readonly material: THREE.MeshBasicMaterial;
-  private readonly uniforms = { uMask: { value: this.mask }, uThickness: { value: 0.011 }, uTime: { value: 0 } };
+  private readonly uniforms = { uMask: { value: this.mask }, uThickness: { value: 0.015 }, uTime: { value: 0 } };
   private readonly partsPresent = new Set<number>();
 
   /** `vertexPart`: part index (PART_NAMES order) of each vertex of `source`, -1 for none. */
-  constructor(source: THREE.SkinnedMesh, vertexPart: Float32Array, thickness = 0.011) {
+  constructor(source: THREE.SkinnedMesh, vertexPart: Float32Array, thickness = 0.015) {
     const geometry = new THREE.BufferGeometry();
     for (const name of ['position', 'normal', 'skinIndex', 'skinWeight']) {
       const a = source.geometry.getAttribute(name);
@@ -29,7 +29,7 @@ export class PartOutline {
     for (const p of vertexPart) if (p >= 0) this.partsPresent.add(p);
     this.uniforms.uThickness.value = thickness;
     this.material = new THREE.MeshBasicMaterial({
-      color: HIGHLIGHT_COLOR, side: THREE.BackSide, transparent: true, opacity: 0.85, depthWrite: false,
+      color: HIGHLIGHT_COLOR, side: THREE.BackSide, transparent: true, opacity: 1, depthWrite: false, toneMapped: false,
     });
     this.material.onBeforeCompile = (shader) => {
       Object.assign(shader.uniforms, this.uniforms);
@@ -45,7 +45,7 @@ export class PartOutline {
         .replace('#include <dithering_fragment>', [
           '#include <dithering_fragment>',
           'if (vFlag < 0.5) discard;',
-          'gl_FragColor.a *= 0.75 + 0.25 * sin(uTime * 3.0);',
+          'gl_FragColor.a *= 0.85 + 0.15 * sin(uTime * 3.0);',
         ].join('\n'));
     };
     this.mesh = new THREE.SkinnedMesh(geometry, this.material);

@@ -192,7 +192,7 @@ class VrmAvatar implements Avatar {
         for (let k = 1; k < 4; k++) if (sw.getComponent(i, k) > sw.getComponent(i, best)) best = k;
         vp[i] = boneParts[si.getComponent(i, best)] ?? -1;
       }
-      out.push(new PartOutline(m, vp, 0.009 * scale));
+      out.push(new PartOutline(m, vp, 0.013 * scale));
     }
     return out;
   }

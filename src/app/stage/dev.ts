@@ -19,7 +19,7 @@ import { createStage } from './stage.js';
 const q = new URLSearchParams(location.search);
 if (q.get('clean')) document.body.classList.add('clean');
 const canvas = document.getElementById('stage') as HTMLCanvasElement;
-const stage = createStage(canvas, { preserveDrawingBuffer: true });
+const stage = createStage(canvas, { preserveDrawingBuffer: true, ...(q.get('ease') ? { cameraEase: Number(q.get('ease')) } : {}) });
 const fit = (): void => stage.resize(canvas.clientWidth, canvas.clientHeight);
 fit();
 addEventListener('resize', fit);

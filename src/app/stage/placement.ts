@@ -13,9 +13,10 @@ export class FloorTracker {
   elevation(lowestFoot: number, dt = 1 / 60): number {
     if (this.floor === null || lowestFoot - this.floor > 0.6 || !Number.isFinite(this.floor)) this.floor = lowestFoot;
     else if (lowestFoot < this.floor) this.floor = lowestFoot;
-    else this.floor += (lowestFoot - this.floor) * Math.min(1, dt / 1.5);
     // A couple of centimetres of tracking noise should not make the figure hover.
-    return Math.max(0, lowestFoot - this.floor - 0.02);
+    const lift = Math.max(0, lowestFoot - this.floor - 0.02);
+    this.floor += (lowestFoot - this.floor) * Math.min(1, dt / 1.5);
+    return lift;
   }
 
   reset(): void {

@@ -46,6 +46,8 @@ export interface StageOptions {
   maxPixelRatio?: number;
   /** Keep the drawing buffer after compositing, for reading pixels back (tests). Default false. */
   preserveDrawingBuffer?: boolean;
+  /** Time constant of the camera's easing into a new framing, seconds (0 snaps). Default 0.35. */
+  cameraEase?: number;
 }
 
 export interface StageInspection {
@@ -240,7 +242,8 @@ export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}):
       lastRender = t;
       avatar.update(dt);
       // The camera drifts after the avatar when it walks, and eases into a new framing.
-      const k = cameraSnapped ? 1 - Math.exp(-dt / 0.35) : 1;
+      const ease = opts.cameraEase ?? 0.35;
+      const k = cameraSnapped && ease > 0 ? 1 - Math.exp(-dt / ease) : 1;
       const follow = avatar.object.position.x - baseX();
       const tgt = goalTarget.clone().add(new THREE.Vector3(followRoot ? follow * 0.6 : 0, 0, 0));
       target.lerp(tgt, k);
