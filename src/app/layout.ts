@@ -32,9 +32,10 @@ export function createLayout(root: HTMLElement, store: AppStore): Layout {
   const transport = h('section', { class: 'transport-area', id: 'transport', aria: 'transport.label', attrs: { role: 'region', tabindex: -1 } });
   const bottom = h('div', { class: 'bottom-panels' });
   // The explanation column runs the full height beside the stage and the dock.
-  const left = h('div', { class: 'main-column' }, stage, h('div', { class: 'dock' }, transport, bottom));
+  // Messages sit above the stage in the flow, so they cover nothing while they are shown.
+  const left = h('div', { class: 'main-column' }, notices, stage, h('div', { class: 'dock' }, transport, bottom));
   const main = h('main', { class: 'workspace' }, left, side);
-  root.replaceChildren(skip, topbar, notices, main);
+  root.replaceChildren(skip, topbar, main);
   root.classList.add('app');
 
   const mounted = new Set<PanelSpec>();

@@ -34,6 +34,7 @@ export const en = {
   'stage.status.live': 'Live: following the person',
   'stage.status.replacing': 'Replacing {parts}',
   'stage.status.idle': 'Nobody tracked: idle motion',
+  'stage.status.allFlagged': 'Every part unreliable: idle motion',
   'stage.status.scoring': 'Scoring…',
   'stage.noWebgl': 'This browser cannot draw the 3D avatar (WebGL2 is unavailable). The panel still works.',
 
@@ -63,7 +64,6 @@ export const en = {
   'panel.segment.name': 'Segment',
   'panel.segment.index': 'Index',
   'panel.segment.tau': 'Frame (τ)',
-  'panel.idle': 'Idle motion (nobody tracked)',
   'panel.notScored': 'Not scored yet',
   'panel.legend.low': 'Suitable',
   'panel.legend.near': 'Near threshold',
@@ -312,6 +312,7 @@ export const ja: { readonly [K in StringKey]: string } = {
   'stage.status.live': 'ライブ: 人の動きに追従中',
   'stage.status.replacing': '{parts} を置き換え中',
   'stage.status.idle': '人物なし: 待機モーション',
+  'stage.status.allFlagged': 'すべての部位が不適切: 待機モーション',
   'stage.status.scoring': '評価中…',
   'stage.noWebgl': 'このブラウザでは3Dアバターを描画できません（WebGL2 が使えません）。パネルは使えます。',
 
@@ -341,7 +342,6 @@ export const ja: { readonly [K in StringKey]: string } = {
   'panel.segment.name': 'セグメント',
   'panel.segment.index': '番号',
   'panel.segment.tau': 'フレーム (τ)',
-  'panel.idle': '待機モーション（人物なし）',
   'panel.notScored': 'まだ評価されていません',
   'panel.legend.low': '適切',
   'panel.legend.near': 'しきい値付近',

@@ -81,7 +81,7 @@ export class ExplainPanel {
     const flaggedParts: number[] = [];
     for (let p = 0; p < PART_COUNT; p++) if (pf[p]) flaggedParts.push(p);
     const idle = track.idle[f] === 1;
-    if (idle) this.setSummary(t('panel.idle'), 'idle');
+    if (idle) this.setSummary(t(track.present[f] ? 'stage.status.allFlagged' : 'stage.status.idle'), 'idle');
     else if (!flaggedParts.length) this.setSummary(t('panel.flags.none'), 'live');
     else this.setSummary(t('stage.status.replacing', { parts: flaggedParts.map((p) => t(`part.${PART_NAMES[p]!}`)).join(', ') }), 'flagged');
 

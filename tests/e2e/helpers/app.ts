@@ -26,8 +26,18 @@ export const CHROMIUM_FLAGS = [
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
 ];
 
-export async function openApp(query = '', opts: { locale?: string; viewport?: { width: number; height: number } } = {}): Promise<AppSession> {
-  const url = inject('appUrl');
+export interface OpenOptions {
+  locale?: string;
+  viewport?: { width: number; height: number };
+}
+
+/** A fresh browser on the app served for this test run (global-setup.ts). */
+export function openApp(query = '', opts: OpenOptions = {}): Promise<AppSession> {
+  return openAppAt(inject('appUrl'), query, opts);
+}
+
+/** A fresh browser (new user-data dir) on the app at `url` + `query`. */
+export async function openAppAt(url: string, query = '', opts: OpenOptions = {}): Promise<AppSession> {
   const origin = new URL(url).origin;
   const userDir = mkdtempSync(join(tmpdir(), 'decorum-chromium-'));
   const context = await chromium.launchPersistentContext(userDir, {
