@@ -30,7 +30,10 @@ export async function readRecording(input: RecordingInput, options: ReadOptions 
   const chunks = textChunks(input.data)[Symbol.asyncIterator]();
   const { head, rest } = await peek(chunks, DETECT_CHARS);
   const format = detectFormat(head);
-  if (!format) throw new DecorumError(describeUnknown(head), { file: input.name });
+  if (!format) {
+    await chunks.return?.(undefined); // releases a browser stream's lock, closes a generator
+    throw new DecorumError(describeUnknown(head), { file: input.name });
+  }
   return drain(rest, createReader(format, input.name, options));
 }
 

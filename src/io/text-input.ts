@@ -67,12 +67,17 @@ export async function peek(
   }
   const head = taken.join('');
   async function* rest(): AsyncGenerator<string> {
-    if (head) yield head;
-    if (done) return;
-    for (;;) {
-      const r = await chunks.next();
-      if (r.done) return;
-      yield r.value;
+    try {
+      if (head) yield head;
+      if (done) return;
+      for (;;) {
+        const r = await chunks.next();
+        if (r.done) return;
+        yield r.value;
+      }
+    } finally {
+      // A reader that stops early (bad file) must release the source: a browser stream's lock, a file.
+      await chunks.return?.();
     }
   }
   return { head, rest: rest() };

@@ -78,6 +78,22 @@ describe('readRecording', () => {
     for (const [data, message] of cases) expect((await rejection(readRecording({ name: 'x', data }))).message).toMatch(message);
   });
 
+  it('releases a browser stream when it stops early on a bad file', async () => {
+    const good = readFileSync(new URL('azure-two-bodies.json', FIXTURES), 'utf8');
+    for (const text of ['not a recording', good.slice(0, 5000) + ']]]' + good.slice(5000)]) {
+      const bytes = new TextEncoder().encode(text);
+      let at = 0;
+      const stream = new ReadableStream<Uint8Array>({
+        // The text, then spaces forever: the stream never closes, only the reader letting go ends it.
+        pull(c) {
+          c.enqueue(at < bytes.length ? bytes.slice(at, (at += 1000)) : new Uint8Array(1000).fill(32));
+        },
+      });
+      await rejection(readRecording({ name: 's', data: stream }));
+      expect(stream.locked).toBe(false);
+    }
+  });
+
   it('detectFormat looks only at the start of the content', () => {
     expect(detectFormat('  \n{\n    "bone_list": [')).toBe('azure-json');
     expect(detectFormat('HIERARCHY\r\nROOT Hips')).toBe('bvh');
