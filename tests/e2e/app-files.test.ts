@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { currentFrame, openApp, waitForReady, type AppSession } from './helpers/app.js';
+import { decodePng } from './helpers/png.js';
 
 /**
  * Opening recordings: a real Kinect file through the file input plays; a broken file shows one clear
@@ -77,6 +78,30 @@ describe('opening files', () => {
     }, text);
     await expect.poll(recordingKey, { timeout: 30_000 }).toMatch(/^file:Ges01_wavehand\.csv:/);
     expect(await s.page.locator('.drop-overlay').isHidden()).toBe(true);
+  });
+
+  it('wears a generated VRM avatar picked through the avatar button, and it moves', async () => {
+    const page = s.page;
+    await page.locator('[data-testid=vrm-input]').setInputFiles(`${ROOT}tests/fixtures/vrm/test-avatar-1.0.vrm`);
+    await page.getByRole('button', { name: 'Default avatar' }).waitFor({ state: 'visible', timeout: 30_000 });
+    if ((await page.locator('#app').getAttribute('data-playing')) !== 'true') await page.locator('[data-action=play]').click();
+    const canvas = page.locator('[data-testid=stage-canvas]');
+    const a = decodePng(await canvas.screenshot());
+    await page.waitForTimeout(1200);
+    const b = decodePng(await canvas.screenshot());
+    let changed = 0;
+    for (let i = 0; i < a.data.length; i += 4) {
+      if (Math.abs(a.data[i]! - b.data[i]!) + Math.abs(a.data[i + 1]! - b.data[i + 1]!) + Math.abs(a.data[i + 2]! - b.data[i + 2]!) > 30) changed++;
+    }
+    // The avatar moves with the recording: a visible share of the stage changes between two moments.
+    expect(changed / (a.width * a.height)).toBeGreaterThan(0.002);
+    await page.screenshot({ path: '/tmp/decorum-e2e-vrm.png' });
+    // A file that is not an avatar: one message, and the VRM stays.
+    await page.locator('[data-testid=vrm-input]').setInputFiles({ name: 'notes.vrm', mimeType: 'application/octet-stream', buffer: Buffer.from('hello, not a model') });
+    await expect.poll(() => page.locator('[data-testid=error-message]').textContent()).toContain('notes.vrm');
+    expect(await page.getByRole('button', { name: 'Default avatar' }).isVisible()).toBe(true);
+    await page.getByRole('button', { name: 'Default avatar' }).click();
+    await page.getByRole('button', { name: 'Default avatar' }).waitFor({ state: 'hidden' });
   });
 
   it('made no request outside its origin', () => {
