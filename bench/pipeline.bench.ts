@@ -89,7 +89,7 @@ for (const w of [0, 0.5, 1, 2]) {
     worst = Math.max(worst, e.worstStep);
   }
   console.log(`  w=${w}: ${edges} connections, mean joined-pose gap ${(offset / Math.max(1, edges)).toFixed(3)} rad/joint,` +
-    ` mean blend ${(blend / Math.max(1, edges)).toFixed(1)} frames, largest joint step in a blend ${worst.toFixed(3)} rad`);
+    ` mean blend ${(blend / Math.max(1, edges)).toFixed(1)} frames, largest step of a blending joint ${worst.toFixed(3)} rad`);
 }
 
 /** Connections into the library: gap between the shown pose and the connected frame, and blend length. */
@@ -118,7 +118,10 @@ function connections(frames: FrameOutput[]): { count: number; offset: number; bl
     offset += n ? gap / n : 0;
     let k = t;
     while (k < frames.length && frames[k]!.blending) {
-      for (let j = 0; j < JOINT_COUNT; j++) worstStep = Math.max(worstStep, angleBetween(q(frames[k]!.features, j), q(frames[k - 1]!.features, j)));
+      for (let j = 0; j < JOINT_COUNT; j++) {
+        if (frames[k]!.offsets[j] === 0) continue; // only joints in a blend (live thumbs flick on their own)
+        worstStep = Math.max(worstStep, angleBetween(q(frames[k]!.features, j), q(frames[k - 1]!.features, j)));
+      }
       k++;
     }
     blendFrames += k - t;

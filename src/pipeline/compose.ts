@@ -173,6 +173,8 @@ const ROOT_MAX_TURN = Math.PI / 2; // rad/s
  */
 export class RootBlender {
   private last: RootTransform | null = null;
+  /** Shown before anyone was ever tracked. */
+  initial: RootTransform = { position: [0, 0, 0], heading: 0 };
   private ox = [0, 0, 0, 0]; // position xyz, heading
   private ov = [0, 0, 0, 0];
   private wasHolding = false;
@@ -189,7 +191,7 @@ export class RootBlender {
     if (!target) {
       // Hold what is shown; a blend in progress freezes with it and restarts from here.
       this.wasHolding = this.last !== null;
-      return this.last ? cloneRoot(this.last) : { position: [0, 0, 0], heading: 0 };
+      return cloneRoot(this.last ?? this.initial);
     }
     if (this.last && this.wasHolding) {
       const l = this.last;

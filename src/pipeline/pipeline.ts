@@ -70,6 +70,8 @@ export interface PipelineOptions {
   fps?: number;
   /** Milliseconds clock (e.g. performance.now) to time each stage of every step into stageMs. */
   clock?: () => number;
+  /** Root shown before anyone is tracked (default: the origin, facing +Z). */
+  initialRoot?: RootTransform;
 }
 
 export interface Pipeline {
@@ -156,7 +158,7 @@ class PipelineCore {
   private readonly baseline: BaselineScorer;
   private readonly flagger = new PartFlagger();
   private readonly inert = new Inertializer();
-  private readonly rootBlend = new RootBlender();
+  readonly rootBlend = new RootBlender();
   private readonly outputs: PoseHistory;
   private readonly selWindow: Float32Array;
   // Per-frame state.
@@ -425,6 +427,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   const core = new PipelineCore(models, settings, options.fps ?? 30);
   const clock = options.clock ?? null;
   core.clock = clock;
+  if (options.initialRoot) core.rootBlend.initial = options.initialRoot;
   const W = models.reliability.window;
   const inputs = new PoseHistory(W);
   const window = new Float32Array(W * FEATURE_SIZE);
@@ -499,12 +502,14 @@ export interface ScoreSummary {
 export interface ScoreOptions {
   /** Autoencoder windows per batch (throughput only; the outputs do not depend on it). */
   batch?: number;
+  /** Root shown before the first tracked frame (default: that frame's root, so the avatar waits there). */
+  initialRoot?: RootTransform;
 }
 
 /**
  * A whole recording through the pipeline. The autoencoder's windows are batched (they depend on the
  * input alone); everything else runs frame by frame exactly as createPipeline's step, so the outputs are
- * the same. With onFrame the frames stream out and are not kept; without it they come back in `frames`.
+ * the same (bit for bit, given the same initialRoot: here the first tracked frame's by default). With onFrame the frames stream out and are not kept; without it they come back in `frames`.
  */
 export async function scoreRecording(
   recording: { fps: number; frameCount: number; positions: Float32Array; confidence: Float32Array; present: Uint8Array },
@@ -514,6 +519,7 @@ export async function scoreRecording(
   options: ScoreOptions = {},
 ): Promise<{ frames: FrameOutput[]; summary: ScoreSummary }> {
   const core = new PipelineCore(models, settings, recording.fps);
+  core.rootBlend.initial = options.initialRoot ?? firstTrackedRoot(recording);
   const W = models.reliability.window;
   const B = Math.max(1, Math.floor(options.batch ?? 256));
   const inputs = new PoseHistory(W);
@@ -554,6 +560,16 @@ export async function scoreRecording(
     }
   }
   return { frames, summary };
+}
+
+/** Root of the first frame with a body (the origin when there is none). */
+export function firstTrackedRoot(rec: { frameCount: number; positions: Float32Array; present: Uint8Array }): RootTransform {
+  for (let f = 0; f < rec.frameCount; f++) {
+    if (!rec.present[f]) continue;
+    const p = rec.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE);
+    return { position: [p[0]!, p[1]!, p[2]!], heading: headingOf(bodyFrame(p)) };
+  }
+  return { position: [0, 0, 0], heading: 0 };
 }
 
 function emptySummary(method: PipelineSettings['method']): ScoreSummary {

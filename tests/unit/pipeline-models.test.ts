@@ -9,7 +9,7 @@ import { loadModels } from '../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../src/models/node/fs-source.js';
 import type { Models } from '../../src/models/types.js';
 import type { FrameOutput } from '../../src/pipeline/pipeline.js';
-import { createPipeline, scoreRecording } from '../../src/pipeline/pipeline.js';
+import { createPipeline, firstTrackedRoot, scoreRecording } from '../../src/pipeline/pipeline.js';
 import { DEFAULT_SETTINGS, validateSettings } from '../../src/pipeline/settings.js';
 import { generate } from '../../src/synth/generate.js';
 import type { SynthResult } from '../../src/synth/generate.js';
@@ -104,7 +104,7 @@ describe.skipIf(!HAVE_MODELS)(`pipeline with the trained models (${DIR})`, () =>
     const m = await models();
     const a = await scoreRecording(rec, m, DEFAULT_SETTINGS);
     const b = await scoreRecording(rec, m, DEFAULT_SETTINGS, undefined, { batch: 37 });
-    const p = createPipeline(m, DEFAULT_SETTINGS);
+    const p = createPipeline(m, DEFAULT_SETTINGS, { initialRoot: firstTrackedRoot(rec) });
     const c: FrameOutput[] = [];
     for (let i = 0; i < rec.frameCount; i++) {
       c.push(await p.step(rec.present[i] ? {

@@ -15,7 +15,7 @@ export const convert: Command = {
   name: 'convert',
   summary: 'convert a recording to Azure Kinect JSON, BVH or KinectReader CSV',
   help: `decorum convert <file> -o <out.json|out.bvh|out.csv> [--force]
-                  [--motion input|composed] [--method proposed|baseline|both]
+                  [--motion input|composed] [--method proposed|baseline|both] [--models dir]
 
 Reads any recording \`decorum inspect\` reads and writes it, as the canonical 30 fps 25-joint skeleton,
 in the format of the output's extension:
@@ -26,10 +26,10 @@ An existing output is not replaced unless --force is given; the output is writte
 and renamed, so a failed write leaves nothing half-written.
 --motion composed writes the pipeline's corrected motion instead of the input (unsuitable parts replaced
 by library motion, idle motion where nobody was tracked; FK with the recording's median bone lengths),
-flagged by --method (default proposed) with the committed models.
+flagged by --method (default proposed) with the committed models (or those in --models).
 Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage.`,
   async run(argv) {
-    const args = parseArgs(argv, { values: ['output', 'motion', 'method'], booleans: ['force'], aliases: { o: 'output' } });
+    const args = parseArgs(argv, { values: ['output', 'motion', 'method', 'models'], booleans: ['force'], aliases: { o: 'output' } });
     const motion = flagString(args, 'motion') ?? 'input';
     if (motion !== 'input' && motion !== 'composed') throw new UsageError(`--motion must be input or composed, got "${motion}"`);
     const method = flagString(args, 'method') ?? 'proposed';
@@ -44,7 +44,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage
       if (!args.flags.has('force')) throw new UsageError(`"${output}" exists (use --force to replace it)`);
     }
     let rec = await readRecordingFile(input);
-    if (motion === 'composed') rec = (await composeRecording(rec, await loadCliModels(undefined), validateSettings({ method }))).recording;
+    if (motion === 'composed') rec = (await composeRecording(rec, await loadCliModels(flagString(args, 'models')), validateSettings({ method }))).recording;
     await writeRecording(rec, output);
     process.stdout.write(`wrote ${resolve(output)} (${writerFor(output)!.format}, ${rec.frameCount} frames)\n`);
   },
