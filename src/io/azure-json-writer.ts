@@ -101,7 +101,11 @@ function azureJoints(pos: ArrayLike<number>, F: BoneFrames): { positions: Vec3[]
     positions[a] = p;
     orientations[a] = q;
   };
-  const lerp = (a: Vec3, b: Vec3, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
+  const lerp = (a: Vec3, b: Vec3, t: number): Vec3 => [
+    a[0] + (b[0] - a[0]) * t,
+    a[1] + (b[1] - a[1]) * t,
+    a[2] + (b[2] - a[2]) * t,
+  ];
   const inHead = (x: number, y: number, z: number): Vec3 => {
     const d = rotate(Fh, [x, y, z]);
     return [head[0] + d[0], head[1] + d[1], head[2] + d[2]];

@@ -45,7 +45,8 @@ export class AzureJsonReader implements TextSink<Recording> {
   end(): Recording {
     this.parser.end();
     if (!this.parser.streamSeen) {
-      throw new DecorumError('not an Azure Kinect offline_processor JSON: no "frames" array', { file: this.file, field: 'frames' });
+      const message = 'not an Azure Kinect offline_processor JSON: no "frames" array';
+      throw new DecorumError(message, { file: this.file, field: 'frames' });
     }
     if (this.tracks.frameCount === 0) throw new DecorumError('the "frames" array is empty', { file: this.file, field: 'frames' });
     const index = this.sourceIndex();
@@ -53,7 +54,8 @@ export class AzureJsonReader implements TextSink<Recording> {
     if (!choice) throw this.log.noBodyError();
     if (choice.note) this.log.note(choice.note);
     if (this.numBodiesMismatch) {
-      this.log.note(`num_bodies disagrees with the bodies array in ${plural(this.numBodiesMismatch, 'frame')}; the array was used`);
+      const n = plural(this.numBodiesMismatch, 'frame');
+      this.log.note(`num_bodies disagrees with the bodies array in ${n}; the array was used`);
     }
 
     const n = this.tracks.frameCount;
@@ -119,7 +121,8 @@ export class AzureJsonReader implements TextSink<Recording> {
       }
       const id = bodyId((bodies[b] as Record<string, unknown>).body_id)!;
       if (!this.tracks.addBody(id, this.pos, this.conf)) {
-        this.log.badFrame({ frame: index, field: `bodies[${b}].body_id`, message: `body_id ${id} appears twice in the frame; the second was ignored` });
+        const message = `body_id ${id} appears twice in the frame; the second was ignored`;
+        this.log.badFrame({ frame: index, field: `bodies[${b}].body_id`, message });
       }
     }
   }
@@ -138,11 +141,17 @@ export class AzureJsonReader implements TextSink<Recording> {
     }
     for (let j = 0; j < AZURE_JOINT_COUNT; j++) {
       const p = jp[j];
-      if (!Array.isArray(p) || p.length !== 3) return { field: `${field}[${j}]`, message: `body ${id}: a joint position must be [x, y, z], got ${kind(p)}` };
+      if (!Array.isArray(p) || p.length !== 3) {
+        return { field: `${field}[${j}]`, message: `body ${id}: a joint position must be [x, y, z], got ${kind(p)}` };
+      }
       for (let k = 0; k < 3; k++) {
         const x = p[k];
-        if (typeof x !== 'number') return { field: `${field}[${j}][${k}]`, message: `body ${id}: coordinate is ${kind(x)}${x === null ? ' (NaN or missing)' : ''}, expected a number` };
-        if (!Number.isFinite(x)) return { field: `${field}[${j}][${k}]`, message: `body ${id}: coordinate is ${x}` };
+        const where = `${field}[${j}][${k}]`;
+        if (typeof x !== 'number') {
+          const hint = x === null ? ' (NaN or missing)' : '';
+          return { field: where, message: `body ${id}: coordinate is ${kind(x)}${hint}, expected a number` };
+        }
+        if (!Number.isFinite(x)) return { field: where, message: `body ${id}: coordinate is ${x}` };
         this.pos[j * 3 + k] = x;
       }
     }
@@ -152,7 +161,9 @@ export class AzureJsonReader implements TextSink<Recording> {
       return null;
     }
     const cf = `${at}.confidence_level`;
-    if (!Array.isArray(cl) || cl.length !== AZURE_JOINT_COUNT) return { field: cf, message: `body ${id}: confidence_level must list ${AZURE_JOINT_COUNT} levels` };
+    if (!Array.isArray(cl) || cl.length !== AZURE_JOINT_COUNT) {
+      return { field: cf, message: `body ${id}: confidence_level must list ${AZURE_JOINT_COUNT} levels` };
+    }
     for (let j = 0; j < AZURE_JOINT_COUNT; j++) {
       const c = cl[j];
       if (typeof c !== 'number' || !Number.isInteger(c) || c < 0 || c > 3) {

@@ -36,7 +36,12 @@ export class BodyTracks {
     const frame = this.times.length - 1;
     let t = this.bodies.get(id);
     if (!t) {
-      t = { id, frames: new GrowableInt32(256), positions: new GrowableFloat32(256 * this.jointCount * 3), confidence: new GrowableFloat32(256 * this.jointCount) };
+      t = {
+        id,
+        frames: new GrowableInt32(256),
+        positions: new GrowableFloat32(256 * this.jointCount * 3),
+        confidence: new GrowableFloat32(256 * this.jointCount),
+      };
       this.bodies.set(id, t);
     }
     const n = t.frames.length;
@@ -80,7 +85,9 @@ export function chooseMainBody(tracks: BodyTracks): MainBodyChoice | null {
   const seen = all.map((t) => `${t.id} (${t.frames.length} frames)`).join(', ');
   return {
     track: best,
-    note: `${all.length} bodies seen: ${seen}; kept body ${best.id} (the most moving of those tracked at least half as long as the longest); the others are ignored`,
+    note:
+      `${all.length} bodies seen: ${seen}; kept body ${best.id} ` +
+      '(the most moving of those tracked at least half as long as the longest); the others are ignored',
   };
 }
 

@@ -52,7 +52,10 @@ export function buildRecording(
       info.resampled = true;
       log.note(`${plural(bridged, 'frame')} dropped by the sensor filled by interpolating positions`);
     }
-    if (left) log.note(`${plural(left, 'frame')} missing from the timestamps (gaps over ${MAX_INTERPOLATION_GAP_S} s or next to no body) left as no body`);
+    if (left) {
+      const why = `gaps over ${MAX_INTERPOLATION_GAP_S} s or next to no body`;
+      log.note(`${plural(left, 'frame')} missing from the timestamps (${why}) left as no body`);
+    }
   } else {
     info.sourceFps = round2(estimateFps(rel));
     info.resampled = true;
@@ -82,7 +85,8 @@ function bridgeDrops(src: SourceFrames, keep: number[], slots: Int32Array, rec: 
       const w = (s - s0) / (s1 - s0);
       for (let i = 0; i < P; i++) rec.positions[s * P + i] = src.positions[a * P + i]! * (1 - w) + src.positions[b * P + i]! * w;
       for (let j = 0; j < JOINT_COUNT; j++) {
-        rec.confidence[s * JOINT_COUNT + j] = src.confidence[a * JOINT_COUNT + j]! * (1 - w) + src.confidence[b * JOINT_COUNT + j]! * w;
+        const ca = src.confidence[a * JOINT_COUNT + j]!;
+        rec.confidence[s * JOINT_COUNT + j] = ca + (src.confidence[b * JOINT_COUNT + j]! - ca) * w;
       }
       rec.present[s] = 1;
       bridged++;
@@ -195,9 +199,12 @@ function resample(src: SourceFrames, keep: number[], rel: Float64Array, info: Re
     const span = rel[a + 1]! - rel[a]!;
     const w = (t - rel[a]!) / span;
     if (src.present[ia] && src.present[ib] && span <= MAX_INTERPOLATION_GAP_S) {
-      for (let i = 0; i < P; i++) rec.positions[k * P + i] = src.positions[ia * P + i]! * (1 - w) + src.positions[ib * P + i]! * w;
+      for (let i = 0; i < P; i++) {
+        rec.positions[k * P + i] = src.positions[ia * P + i]! * (1 - w) + src.positions[ib * P + i]! * w;
+      }
       for (let j = 0; j < JOINT_COUNT; j++) {
-        rec.confidence[k * JOINT_COUNT + j] = src.confidence[ia * JOINT_COUNT + j]! * (1 - w) + src.confidence[ib * JOINT_COUNT + j]! * w;
+        const ca = src.confidence[ia * JOINT_COUNT + j]!;
+        rec.confidence[k * JOINT_COUNT + j] = ca + (src.confidence[ib * JOINT_COUNT + j]! - ca) * w;
       }
       rec.present[k] = 1;
       continue;
@@ -207,7 +214,8 @@ function resample(src: SourceFrames, keep: number[], rel: Float64Array, info: Re
     if (src.present[near] && dist <= half) copyFrame(src, near, rec, k);
   }
   log.note(
-    `resampled from ${round2(info.sourceFps)} fps${irregular(rel) ? ' (irregular timestamps)' : ''} to 30 fps by linear interpolation of positions`,
+    `resampled from ${round2(info.sourceFps)} fps${irregular(rel) ? ' (irregular timestamps)' : ''} ` +
+      'to 30 fps by linear interpolation of positions',
   );
   if (longGaps) log.note(`${plural(longGaps, 'frame')} in gaps longer than ${MAX_INTERPOLATION_GAP_S} s left as no body`);
   return rec;

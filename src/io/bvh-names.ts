@@ -64,7 +64,9 @@ const COMMON_SIDE: [string, (string | [string, number])[]][] = [
   ['Elbow', ['forearm', 'lowerarm', 'loarm', 'elbow', 'radius']],
   ['Wrist', ['hand', 'wrist']],
   ['Hand', ['handmiddle1', 'middle1', 'middle01', 'fingerbase', 'handindex1']],
-  ['HandTip', ['handmiddle4', ['handmiddle3', 1], ['middle3', 1], ['middle03', 1], ['handmiddle1', 1], ['handindex1', 1], ['fingers', 1]]],
+  ['HandTip', [
+    'handmiddle4', ['handmiddle3', 1], ['middle3', 1], ['middle03', 1], ['handmiddle1', 1], ['handindex1', 1], ['fingers', 1],
+  ]],
   ['Thumb', ['handthumb4', ['handthumb3', 1], ['thumb3', 1], ['thumb03', 1], ['thumb', 1]]],
   ['Hip', ['upleg', 'thigh', 'upperleg', 'femur', 'hip']],
   ['Knee', ['leg', 'shin', 'calf', 'lowerleg', 'tibia', 'knee']],

@@ -55,7 +55,8 @@ export function* writeBvh(rec: Recording, options: BvhWriteOptions = {}): Genera
     lines.push(`${pad}  CHANNELS ${rigid[j] ? '3' : '6 Xposition Yposition Zposition'} Zrotation Xrotation Yrotation`);
     const kids = CHILDREN[j]!;
     if (!kids.length) {
-      lines.push(`${pad}  End Site`, `${pad}  {`, `${pad}    OFFSET ${REST_DIRECTION[j]!.map((d) => fmt((d * END_SITE_M) / unit)).join(' ')}`, `${pad}  }`);
+      const end = REST_DIRECTION[j]!.map((d) => fmt((d * END_SITE_M) / unit)).join(' ');
+      lines.push(`${pad}  End Site`, `${pad}  {`, `${pad}    OFFSET ${end}`, `${pad}  }`);
     }
     for (const c of kids) joint(c, depth + 1);
     lines.push(`${pad}}`);

@@ -109,7 +109,9 @@ export class BvhReader implements TextSink<Recording> {
         return;
       case S.Frames: {
         const m = /^Frames:\s*(\S+)$/i.exec(text);
-        if (!m || !/^\d+$/.test(m[1]!)) throw this.fail(`expected "Frames: <count>", got ${JSON.stringify(text.slice(0, 30))}`, lineNo, 'Frames');
+        if (!m || !/^\d+$/.test(m[1]!)) {
+          throw this.fail(`expected "Frames: <count>", got ${JSON.stringify(text.slice(0, 30))}`, lineNo, 'Frames');
+        }
         this.declaredFrames = Number(m[1]);
         this.state = S.FrameTime;
         return;
@@ -117,7 +119,10 @@ export class BvhReader implements TextSink<Recording> {
       case S.FrameTime: {
         const m = /^Frame\s+Time:\s*(\S+)$/i.exec(text);
         const t = m ? Number(m[1]) : NaN;
-        if (!(t > 0) || !Number.isFinite(t)) throw this.fail(`expected "Frame Time: <seconds>", got ${JSON.stringify(text.slice(0, 30))}`, lineNo, 'Frame Time');
+        if (!(t > 0) || !Number.isFinite(t)) {
+          const got = JSON.stringify(text.slice(0, 30));
+          throw this.fail(`expected "Frame Time: <seconds>", got ${got}`, lineNo, 'Frame Time');
+        }
         // 0.0333333 means 30 fps: snap near-integer rates so long files do not drift off the grid.
         const fps = 1 / t;
         this.frameTime = Math.abs(fps - Math.round(fps)) < 0.01 ? 1 / Math.round(fps) : t;
@@ -178,7 +183,9 @@ export class BvhReader implements TextSink<Recording> {
         if (t === 'OFFSET') j.offset = vec(`${name} OFFSET`);
         else if (t === 'CHANNELS') {
           const n = num(`${name} CHANNELS`);
-          if (!Number.isInteger(n) || n < 0 || n > 6) throw this.fail(`${name}: a joint has 0 to 6 channels, got ${n}`, tokens[k - 1]!.line, 'CHANNELS');
+          if (!Number.isInteger(n) || n < 0 || n > 6) {
+            throw this.fail(`${name}: a joint has 0 to 6 channels, got ${n}`, tokens[k - 1]!.line, 'CHANNELS');
+          }
           j.channelStart = this.channelCount;
           for (let c = 0; c < n; c++) {
             const ch = next('a channel name');
@@ -199,7 +206,7 @@ export class BvhReader implements TextSink<Recording> {
       }
     };
 
-    if (!tokens.length || tokens[0]!.t.toUpperCase() !== 'HIERARCHY') throw this.fail('not a BVH file: no HIERARCHY', tokens[0]?.line ?? 1);
+    if (tokens[0]?.t.toUpperCase() !== 'HIERARCHY') throw this.fail('not a BVH file: no HIERARCHY', tokens[0]?.line ?? 1);
     k = 1;
     while (k < tokens.length) {
       expect('ROOT');
@@ -305,9 +312,13 @@ export class BvhReader implements TextSink<Recording> {
     }
     if (this.state !== S.Motion) throw this.fail('truncated: the file ends before "Frames:" and "Frame Time:"', this.lastLine);
     if (this.frames < this.declaredFrames) {
-      throw this.fail(`truncated: "Frames: ${this.declaredFrames}" but the file ends after ${this.frames} frames`, this.lastLine, undefined, this.frames);
+      const message = `truncated: "Frames: ${this.declaredFrames}" but the file ends after ${this.frames} frames`;
+      throw this.fail(message, this.lastLine, undefined, this.frames);
     }
-    if (this.frames > this.declaredFrames) this.log.note(`${plural(this.frames - this.declaredFrames, 'motion line')} after the declared ${this.declaredFrames} frames ignored`);
+    if (this.frames > this.declaredFrames) {
+      const extra = plural(this.frames - this.declaredFrames, 'motion line');
+      this.log.note(`${extra} after the declared ${this.declaredFrames} frames ignored`);
+    }
     if (this.declaredFrames === 0) throw this.fail('the BVH has 0 frames', undefined, 'Frames');
 
     const n = this.declaredFrames;
@@ -324,19 +335,21 @@ export class BvhReader implements TextSink<Recording> {
 
   /** Our 25 joints in the BVH skeleton, and its units; right after the hierarchy, before any frame. */
   private mapJoints(): void {
-    const { profile, joints: names } = resolveBvhNames(this.joints.map((j) => j.name), this.options.profiles ?? BVH_NAME_PROFILES);
+    const bvhNames = this.joints.map((j) => j.name);
+    const { profile, joints: names } = resolveBvhNames(bvhNames, this.options.profiles ?? BVH_NAME_PROFILES);
     names.forEach((r, j) => {
       if (r) return;
       if (!PLACEABLE.includes(JOINT_NAMES[j]!)) {
         throw this.fail(
-          `no BVH joint for ${JOINT_NAMES[j]} (joints: ${this.joints.map((x) => x.name).join(', ')}); add its name to the BVH name table`,
+          `no BVH joint for ${JOINT_NAMES[j]} (joints: ${bvhNames.join(', ')}); add its name to the BVH name table`,
           undefined, JOINT_NAMES[j],
         );
       }
       this.missing.add(j);
     });
     if (this.missing.size) {
-      this.log.note(`no BVH joint for ${[...this.missing].map((j) => JOINT_NAMES[j]).join(', ')}: placed from neighbouring joints (confidence 0.5)`);
+      const placed = [...this.missing].map((j) => JOINT_NAMES[j]).join(', ');
+      this.log.note(`no BVH joint for ${placed}: placed from neighbouring joints (confidence 0.5)`);
     }
     if (profile !== 'kinect') this.log.note(`BVH joint names read with the "${profile}" name table`);
     this.names = names;
@@ -364,7 +377,8 @@ export class BvhReader implements TextSink<Recording> {
     const extent = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     if (!(extent > 0)) return 1;
     const units: [string, number][] = [['m', 1], ['cm', 0.01], ['mm', 0.001]];
-    const [name, s] = units.reduce((best, u) => (Math.abs(Math.log((extent * u[1]) / 1.7)) < Math.abs(Math.log((extent * best[1]) / 1.7)) ? u : best));
+    const misfit = (u: [string, number]): number => Math.abs(Math.log((extent * u[1]) / 1.7));
+    const [name, s] = units.reduce((best, u) => (misfit(u) < misfit(best) ? u : best));
     this.log.note(`BVH units taken as ${name} (rest skeleton ${Math.round(extent * s * 100) / 100} m across)`);
     return s;
   }

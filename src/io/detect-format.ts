@@ -38,6 +38,8 @@ export function describeUnknown(head: string): string {
   if (/[\u0000-\u0008\u000e-\u001f]/.test(text.slice(0, 4096)) || text.includes('\uFFFD')) {
     return 'unknown format: the file is binary (a .mkv needs Azure Kinect offline_processor first)';
   }
-  if (text.startsWith('{') || text.startsWith('[')) return 'unknown format: JSON, but not Azure Kinect offline_processor output (no "frames", "joint_names" or "bone_list")';
+  if (text.startsWith('{') || text.startsWith('[')) {
+    return 'unknown format: JSON, but not Azure Kinect offline_processor output (no "frames", "joint_names" or "bone_list")';
+  }
   return `unknown format: expected ${Object.values(FORMAT_NAMES).join(', ')}`;
 }

@@ -7,11 +7,12 @@ import { DecorumError } from '../core/errors.js';
  * value, handed to `onItem` and dropped, so memory stays at one item plus the other top-level keys.
  *
  * Numbers of up to 15 significant digits parse to exactly the double JSON.parse gives, longer ones to
- * within 2 ulp (see number()). Beyond JSON it accepts the literals NaN, Infinity and -Infinity (Python's json writes them) so that a
- * reader can report a non-finite number as a bad frame instead of failing the whole file. nlohmann::json,
- * which writes the Azure files, writes NaN as null.
+ * within 2 ulp (see number()). Beyond JSON it accepts the literals NaN, Infinity and -Infinity (Python's
+ * json writes them) so that a reader can report a non-finite number as a bad frame instead of failing
+ * the whole file. nlohmann::json, which writes the Azure files, writes NaN as null.
  *
- * No streaming JSON package is in the dependency set; this shape needs ~250 lines, not a library.
+ * No streaming JSON package is in the dependency set; this one shape needs a few hundred lines, not a
+ * library.
  */
 export interface JsonStreamHandlers {
   /** Each element of the streamed array, in order. */
@@ -218,8 +219,9 @@ export class JsonItemStream {
     }
     const obj = parent.value as Record<string, unknown>;
     // A "__proto__" key must become an own property, as JSON.parse does, not the prototype.
-    if (parent.key === '__proto__') Object.defineProperty(obj, parent.key, { value, enumerable: true, writable: true, configurable: true });
-    else obj[parent.key] = value;
+    if (parent.key === '__proto__') {
+      Object.defineProperty(obj, parent.key, { value, enumerable: true, writable: true, configurable: true });
+    } else obj[parent.key] = value;
     if (this.stack.length === 1) this.handlers.onTopKey?.(parent.key, value);
   }
 

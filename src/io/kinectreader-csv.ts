@@ -67,18 +67,24 @@ export class KinectReaderCsvReader implements TextSink<Recording> {
     const bad = (field: string, message: string): void => this.log.badFrame({ line: lineNo, frame, field, message });
     if (!timeOk) return bad('Timestamp', `timestamp must be an integer (100 ns ticks), got ${JSON.stringify(ts.slice(0, 20))}`);
     if (f.length !== CSV_FIELDS) {
-      return bad('', `wrong joint count: ${f.length} fields, expected ${CSV_FIELDS} (timestamp + 25 joints x X,Y,Z,TrackingState)`);
+      const expected = `${CSV_FIELDS} (timestamp + 25 joints x X,Y,Z,TrackingState)`;
+      return bad('', `wrong joint count: ${f.length} fields, expected ${expected}`);
     }
     let tracked = 0;
     for (let j = 0; j < JOINT_COUNT; j++) {
       for (let k = 0; k < 3; k++) {
         const s = f[1 + j * 4 + k]!;
         const v = Number(s);
-        if (s.trim() === '' || !Number.isFinite(v)) return bad(`${JOINT_NAMES[j]}.${AXES[k]}`, `not a finite number: ${JSON.stringify(s.slice(0, 20))}`);
+        if (s.trim() === '' || !Number.isFinite(v)) {
+          return bad(`${JOINT_NAMES[j]}.${AXES[k]}`, `not a finite number: ${JSON.stringify(s.slice(0, 20))}`);
+        }
         this.pos[j * 3 + k] = k === 1 ? v : -v;
       }
       const s = f[4 + j * 4]!.trim();
-      if (s !== '0' && s !== '1' && s !== '2') return bad(`${JOINT_NAMES[j]}.TrackingState`, `tracking state must be 0, 1 or 2, got ${JSON.stringify(s.slice(0, 20))}`);
+      if (s !== '0' && s !== '1' && s !== '2') {
+        const got = JSON.stringify(s.slice(0, 20));
+        return bad(`${JOINT_NAMES[j]}.TrackingState`, `tracking state must be 0, 1 or 2, got ${got}`);
+      }
       const state = Number(s);
       if (state > 0) tracked++;
       this.conf[j] = state / 2;
@@ -111,7 +117,8 @@ export function* writeKinectReaderCsv(rec: Recording): Generator<string> {
     for (let j = 0; j < JOINT_COUNT; j++) {
       const o = (i * JOINT_COUNT + j) * 3;
       const c = rec.confidence[i * JOINT_COUNT + j]!;
-      line += `${g(-rec.positions[o]!)},${g(rec.positions[o + 1]!)},${g(-rec.positions[o + 2]!)},${c >= 0.75 ? 2 : c >= 0.25 ? 1 : 0},`;
+      const state = c >= 0.75 ? 2 : c >= 0.25 ? 1 : 0;
+      line += `${g(-rec.positions[o]!)},${g(rec.positions[o + 1]!)},${g(-rec.positions[o + 2]!)},${state},`;
     }
     yield line + '\n';
   }

@@ -62,7 +62,9 @@ export class NtuSkeletonReader implements TextSink<Recording> {
     if (this.state !== S.Done) {
       const frame = this.tracks.frameCount - (this.state === S.BodyCount ? 0 : 1);
       throw new DecorumError(
-        this.state === S.FrameCount ? 'empty .skeleton file' : `truncated: the header says ${this.frameCount} frames and the file ends in frame ${frame}`,
+        this.state === S.FrameCount
+          ? 'empty .skeleton file'
+          : `truncated: the header says ${this.frameCount} frames and the file ends in frame ${frame}`,
         { file: this.file, line: this.lines.lines, frame: this.state === S.FrameCount ? undefined : frame },
       );
     }
@@ -80,14 +82,21 @@ export class NtuSkeletonReader implements TextSink<Recording> {
       src.positions.set(t.positions.data.subarray(k * JOINT_COUNT * 3, (k + 1) * JOINT_COUNT * 3), f * JOINT_COUNT * 3);
       src.confidence.set(t.confidence.data.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT), f * JOINT_COUNT);
     }
-    return buildRecording(src, { format: 'ntu-skeleton', bodiesSeen: [...this.tracks.bodies.keys()], bodyChosen: t.id }, this.log);
+    const meta = { format: 'ntu-skeleton', bodiesSeen: [...this.tracks.bodies.keys()], bodyChosen: t.id };
+    return buildRecording(src, meta, this.log);
+  }
+
+  /** The frame being read: the next one while waiting for its bodyCount, none before the first. */
+  private currentFrame(): number | undefined {
+    if (this.state === S.FrameCount) return undefined;
+    return this.tracks.frameCount - (this.state === S.BodyCount ? 0 : 1);
   }
 
   private count(line: string, lineNo: number, field: string): number {
     const s = line.trim();
     if (!/^\d+$/.test(s)) {
       throw new DecorumError(`${field} must be a whole number, got ${JSON.stringify(s.slice(0, 30))}`, {
-        file: this.file, line: lineNo, frame: this.state === S.FrameCount ? undefined : this.tracks.frameCount - (this.state === S.BodyCount ? 0 : 1), field,
+        file: this.file, line: lineNo, frame: this.currentFrame(), field,
       });
     }
     return Number(s);
@@ -108,14 +117,16 @@ export class NtuSkeletonReader implements TextSink<Recording> {
       case S.BodyHeader: {
         const v = raw.trim().split(/\s+/);
         this.bodyId = v[0]!;
-        this.bodyProblem = v.length === 10 ? null : { line: lineNo, field: 'body', message: `body ${this.bodyId}: the body line has ${v.length} values, expected 10` };
+        const message = `body ${this.bodyId}: the body line has ${v.length} values, expected 10`;
+        this.bodyProblem = v.length === 10 ? null : { line: lineNo, field: 'body', message };
         this.state = S.JointCount;
         return;
       }
       case S.JointCount:
         this.jointCount = this.jointsLeft = this.count(raw, lineNo, 'jointCount');
         if (this.jointCount !== JOINT_COUNT) {
-          this.bodyProblem ??= { line: lineNo, field: 'jointCount', message: `body ${this.bodyId}: wrong joint count: ${this.jointCount}, expected ${JOINT_COUNT}` };
+          const message = `body ${this.bodyId}: wrong joint count: ${this.jointCount}, expected ${JOINT_COUNT}`;
+          this.bodyProblem ??= { line: lineNo, field: 'jointCount', message };
         }
         this.state = this.jointsLeft > 0 ? S.Joint : this.endBody();
         return;
@@ -132,20 +143,23 @@ export class NtuSkeletonReader implements TextSink<Recording> {
     const v = raw.trim().split(/\s+/);
     const name = JOINT_NAMES[j]!;
     if (v.length !== 12) {
-      this.bodyProblem = { line: lineNo, field: name, message: `body ${this.bodyId}: joint ${name} has ${v.length} values, expected 12` };
+      const message = `body ${this.bodyId}: joint ${name} has ${v.length} values, expected 12`;
+      this.bodyProblem = { line: lineNo, field: name, message };
       return;
     }
     for (let k = 0; k < 3; k++) {
       const x = Number(v[k]);
       if (!Number.isFinite(x)) {
-        this.bodyProblem = { line: lineNo, field: `${name}.${'xyz'[k]}`, message: `body ${this.bodyId}: not a finite number: ${JSON.stringify(v[k]!.slice(0, 20))}` };
+        const message = `body ${this.bodyId}: not a finite number: ${JSON.stringify(v[k]!.slice(0, 20))}`;
+        this.bodyProblem = { line: lineNo, field: `${name}.${'xyz'[k]}`, message };
         return;
       }
       this.pos[j * 3 + k] = k === 1 ? x : -x;
     }
     const st = v[11]!;
     if (st !== '0' && st !== '1' && st !== '2') {
-      this.bodyProblem = { line: lineNo, field: `${name}.trackingState`, message: `body ${this.bodyId}: tracking state must be 0, 1 or 2, got ${JSON.stringify(st.slice(0, 20))}` };
+      const message = `body ${this.bodyId}: tracking state must be 0, 1 or 2, got ${JSON.stringify(st.slice(0, 20))}`;
+      this.bodyProblem = { line: lineNo, field: `${name}.trackingState`, message };
       return;
     }
     this.conf[j] = Number(st) / 2;
@@ -155,7 +169,8 @@ export class NtuSkeletonReader implements TextSink<Recording> {
     const frame = this.tracks.frameCount - 1;
     if (this.bodyProblem) this.log.badFrame({ frame, ...this.bodyProblem });
     else if (!this.tracks.addBody(this.bodyId, this.pos, this.conf)) {
-      this.log.badFrame({ frame, field: 'bodyID', message: `body ${this.bodyId} appears twice in the frame; the second was ignored` });
+      const message = `body ${this.bodyId} appears twice in the frame; the second was ignored`;
+      this.log.badFrame({ frame, field: 'bodyID', message });
     }
     return --this.bodiesLeft > 0 ? S.BodyHeader : this.nextFrame();
   }

@@ -33,7 +33,8 @@ export class WarningLog {
 
   list(): string[] {
     const out = [...this.notes];
-    if (this.badFrames > this.maxBadShown) out.push(`${plural(this.badFrames - this.maxBadShown, 'more bad frame')} treated as no body`);
+    const hidden = this.badFrames - this.maxBadShown;
+    if (hidden > 0) out.push(`${plural(hidden, 'more bad frame')} treated as no body`);
     return out;
   }
 

@@ -16,7 +16,8 @@ export async function writeTextFile(path: string, chunks: Iterable<string>): Pro
   } catch (e) {
     await rm(tmp, { force: true });
     if (e instanceof DecorumError) throw e;
-    throw new DecorumError(`cannot write the file (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file: path });
+    const why = (e as NodeJS.ErrnoException).code ?? (e as Error).message;
+    throw new DecorumError(`cannot write the file (${why})`, { file: path });
   }
 }
 
