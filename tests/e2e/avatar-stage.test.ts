@@ -13,7 +13,7 @@ import { FEATURE_SIZE, J } from '../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
 import type { AvatarPose } from '../../src/app/avatar/types.js';
 import { interpolatePose } from '../../src/app/stage/interpolate.js';
-import { armsDownPose, bowPose, tPose, wavePose } from '../../src/app/stage/poses.js';
+import { armsDownPose, bowPose, kneeUpPose, tPose, wavePose } from '../../src/app/stage/poses.js';
 import type { StageInspection } from '../../src/app/stage/stage.js';
 import { CHROMIUM_FLAGS } from './helpers/app.js';
 import { decodePng, type Image } from './helpers/png.js';
@@ -143,14 +143,6 @@ const degreesBetween = (a: number[], b: number[]): number =>
 const rotationChange = (a: StageInspection, b: StageInspection, bone: string): number =>
   angleBetween(a.bones[bone]! as Quat, b.bones[bone]! as Quat);
 
-/** A pose with the right knee raised (thigh forward, shin down), to test legs as well as arms. */
-function kneeUpPose(): AvatarPose {
-  const p = armsDownPose();
-  p.features[J.KneeRight * 3] = -1.2;
-  p.features[J.AnkleRight * 3] = 1.1;
-  return p;
-}
-
 describe('the stage in Chromium', () => {
   it('draws the built-in avatar standing on a lit floor, not a blank canvas', async () => {
     const info = await show(armsDownPose());
@@ -179,6 +171,19 @@ describe('the stage in Chromium', () => {
     const wave = wavePose();
     const w = await show(wave);
     expect(degreesBetween(direction(w.joints, 'ElbowRight', 'WristRight'), ourDirection(wave, J.ElbowRight, J.WristRight))).toBeLessThan(0.5);
+  });
+
+  it('sets a foot that stands on the floor flat, and leaves a raised foot as tracked', async () => {
+    const p = armsDownPose();
+    p.features[J.FootLeft * 3] = 0.45; // toes 26 degrees down, as depth cameras report standing feet
+    const planted = await show(p);
+    expect(angleBetween(planted.bones.FootLeft! as Quat, [0, 0, 0, 1])).toBeLessThan(0.01);
+    const k = kneeUpPose();
+    k.features[J.FootRight * 3] = 0.45;
+    const raised = await show(k);
+    const shin = fromRotationVector([k.features[J.KneeRight * 3]! + k.features[J.AnkleRight * 3]!, 0, 0]);
+    const tracked = angleBetween(raised.bones.FootRight! as Quat, shin);
+    expect(tracked).toBeCloseTo(0.45, 2);
   });
 
   it('loads the generated VRM 1.0, retargets our bone directions onto its proportions and moves it', async () => {

@@ -78,6 +78,46 @@ function segmentWeights(bone: number, parentBone: number | null, childBone: numb
   };
 }
 
+/**
+ * Weights along a chain of bones laid end to end on one axis: bone i+1 takes over from bone i around
+ * distance `ends[i]` from `origin`, over +-widths[i].
+ */
+function chainWeights(origin: V3, dir: V3, bones: readonly number[], ends: readonly number[], widths: readonly number[]) {
+  return (p: V3): Influences => {
+    const s = dot3(sub3(p, origin), dir);
+    const out: Influences = [];
+    let carried = 1;
+    for (let i = 0; i < bones.length; i++) {
+      const next = i < ends.length ? smooth(ends[i]! - widths[i]!, ends[i]! + widths[i]!, s) : 1;
+      const w = i < ends.length ? carried * (1 - next) : carried;
+      out.push([bones[i]!, w]);
+      carried -= w;
+    }
+    return out;
+  };
+}
+
+/**
+ * A limb: a round loft through (distance, radius) pairs, closed at both ends by hemispheres centred on the
+ * first and last point, so the joint at either end turns inside a ball.
+ */
+function limb(b: SkinBuilder, origin: V3, dir: V3, u: V3, profile: readonly [number, number][], radial: number, style: SurfaceStyle): void {
+  const st: Station[] = [];
+  const [s0, r0] = profile[0]!;
+  const [s1, r1] = profile[profile.length - 1]!;
+  const cap = 6;
+  for (let i = 0; i < cap; i++) {
+    const t = (i / cap) * (Math.PI / 2);
+    st.push({ s: s0 - r0 * Math.cos(t), ru: r0 * Math.sin(t), rv: r0 * Math.sin(t) });
+  }
+  for (const [s, r] of profile) st.push({ s, ru: r, rv: r });
+  for (let i = 1; i <= cap; i++) {
+    const t = (i / cap) * (Math.PI / 2);
+    st.push({ s: s1 + r1 * Math.sin(t), ru: r1 * Math.cos(t), rv: r1 * Math.cos(t) });
+  }
+  b.loft({ origin, dir, u }, st, radial, style, 160);
+}
+
 const rigid = (bone: number) => (): Influences => [[bone, 1]];
 const solid = (c: RGB) => (): RGB => c;
 
@@ -278,8 +318,15 @@ function arm(side: 'Left' | 'Right', s: number): THREE.BufferGeometry {
     if (along > -0.03) return PALETTE.shirt; // cuff
     return PALETTE.jacket;
   };
-  b.capsule(sh, el, 0.054, 0.044, { color: solid(PALETTE.jacket), weights: segmentWeights(upper, clav, fore, 0.03, 0.05) }, { radial: 28 });
-  b.capsule(el, add3(wr, [s * -0.005, 0, 0]), 0.043, 0.033, { color: sleeve, weights: segmentWeights(fore, upper, palm, 0.05, 0.035) }, { radial: 28 });
+  // Upper arm and forearm are one surface, weighted across the elbow, so a bent arm stays smooth.
+  const L1 = BONE_LENGTH[upper]!;
+  const L2 = BONE_LENGTH[fore]!;
+  limb(b, sh, [s, 0, 0], [0, 0, 1], [
+    [0, 0.054], [0.06, 0.052], [0.16, 0.047], [L1, 0.043], [L1 + 0.07, 0.042], [L1 + L2 - 0.05, 0.035], [L1 + L2 - 0.004, 0.033],
+  ], 32, {
+    color: sleeve,
+    weights: chainWeights(sh, [s, 0, 0], [clav, upper, fore, palm], [0, L1, L1 + L2], [0.035, 0.055, 0.03]),
+  });
   // Mitten hand: palm down in the T-pose, so it is flat in Y and wide in Z.
   const mitten = segmentWeights(palm, fore, fingers, 0.03, 0.03);
   b.loft({ origin: wr, dir: [s, 0, 0], u: [0, 0, 1] }, [
@@ -309,8 +356,16 @@ function leg(side: 'Left' | 'Right', s: number): THREE.BufferGeometry {
   const thigh = J[`Knee${side}`];
   const shin = J[`Ankle${side}`];
   const foot = J[`Foot${side}`];
-  b.capsule(add3(hip, [0, 0.045, 0]), kn, 0.09, 0.057, { color: solid(PALETTE.trousers), weights: segmentWeights(thigh, J.SpineBase, shin, 0.06, 0.06) }, { radial: 28 });
-  b.capsule(kn, add3(an, [0, 0.01, 0]), 0.056, 0.042, { color: solid(PALETTE.trousers), weights: segmentWeights(shin, thigh, foot, 0.06, 0.04) }, { radial: 28 });
+  // Thigh and shin: one surface from the hip to the ankle, weighted across the knee.
+  const top = add3(hip, [0, 0.045, 0]);
+  const k = 0.045 + BONE_LENGTH[thigh]!;
+  const a = k + BONE_LENGTH[shin]!;
+  limb(b, top, [0, -1, 0], [1, 0, 0], [
+    [0, 0.09], [0.12, 0.082], [0.3, 0.068], [k - 0.02, 0.056], [k + 0.04, 0.054], [k + 0.12, 0.055], [a - 0.1, 0.045], [a - 0.01, 0.041],
+  ], 32, {
+    color: solid(PALETTE.trousers),
+    weights: chainWeights(top, [0, -1, 0], [J.SpineBase, thigh, shin, foot], [0.03, k, a], [0.06, 0.065, 0.035]),
+  });
   // Shoe: a rounded, flat-soled loft along +Z from heel to toe.
   const soleY = an[1] - SOLE_DEPTH;
   const shoe: SurfaceStyle = {

@@ -12,7 +12,7 @@ import type { Recording } from '../../core/recording/recording.js';
 import { readKinectReaderCsvText } from '../../io/kinectreader-csv.js';
 import type { AvatarPose } from '../avatar/types.js';
 import { interpolatePose } from './interpolate.js';
-import { armsDownPose, bowPose, tPose, wavePose } from './poses.js';
+import { armsDownPose, bowPose, kneeUpPose, tPose, wavePose } from './poses.js';
 import type { GhostMode } from './stage.js';
 import { createStage } from './stage.js';
 
@@ -46,6 +46,7 @@ async function poseByName(name: string): Promise<AvatarPose> {
     case 'tpose': return tPose();
     case 'bow': return bowPose();
     case 'wave': return wavePose();
+    case 'kneeup': return kneeUpPose();
     case 'laban': await loadRecording(); return recordingPose(Number(q.get('frame') ?? 60));
     default: return armsDownPose();
   }
@@ -60,7 +61,9 @@ async function setPose(name: string): Promise<void> {
     playStart = performance.now();
     return;
   }
-  stage.setPose(await poseByName(name));
+  const p = await poseByName(name);
+  p.root.heading += Number(q.get('heading') ?? 0);
+  stage.setPose(p);
 }
 
 async function setAvatar(name: string): Promise<void> {
@@ -99,7 +102,7 @@ const button = (label: string, fn: () => unknown): void => {
   b.onclick = () => void fn();
   bar.append(b);
 };
-for (const p of ['tpose', 'armsdown', 'bow', 'wave', 'laban', 'play']) button(p, () => setPose(p));
+for (const p of ['tpose', 'armsdown', 'bow', 'wave', 'kneeup', 'laban', 'play']) button(p, () => setPose(p));
 for (const a of ['default', 'vrm1', 'vrm0']) button(a, () => setAvatar(a));
 for (const g of ['overlay', 'side', 'off'] as GhostMode[]) button(`ghost ${g}`, () => stage.setGhostMode(g));
 button('highlight right arm', () => stage.highlightParts(['right_arm']));

@@ -1,4 +1,8 @@
+import type { BoneFrames } from '../../core/features/pose-features.js';
+import type { Quat } from '../../core/math/quat.js';
+import { rotate, rotationY, slerp } from '../../core/math/quat.js';
 import { J } from '../../core/skeleton/joints.js';
+import { REST_DIRECTION } from '../../core/skeleton/rest.js';
 
 /**
  * Where a figure stands. Recordings put the floor anywhere (Kinect: camera height below the sensor,
@@ -19,8 +23,32 @@ export class FloorTracker {
     return lift;
   }
 
+  /** The current floor estimate (world Y of the lowest foot joint when standing), or null before any pose. */
+  get level(): number | null {
+    return this.floor;
+  }
+
   reset(): void {
     this.floor = null;
+  }
+}
+
+/**
+ * A foot standing on the floor is flat: depth cameras put the foot joint low, so raw feet point their
+ * toes down by 20-30 degrees, which reads as tiptoeing. Within a few centimetres of the floor the foot's
+ * frame is blended to the flat one with the same heading; a raised foot keeps its tracked rotation.
+ */
+export function flattenPlantedFeet(frames: BoneFrames, positions: ArrayLike<number>, floor: number): void {
+  for (const [ankle, foot] of [[J.AnkleLeft, J.FootLeft], [J.AnkleRight, J.FootRight]] as const) {
+    const f = frames[foot];
+    if (!f) continue;
+    const height = Math.min(positions[ankle * 3 + 1]!, positions[foot * 3 + 1]!) - floor;
+    const w = 1 - Math.min(1, Math.max(0, (height - 0.04) / 0.1));
+    if (w <= 0) continue;
+    const d = rotate(f, REST_DIRECTION[foot]!);
+    if (Math.hypot(d[0], d[2]) < 1e-3) continue;
+    const flat: Quat = rotationY(Math.atan2(d[0], d[2]));
+    frames[foot] = slerp(f, flat, w);
   }
 }
 

@@ -49,3 +49,13 @@ export const wavePose = (): AvatarPose => pose((f) => {
   put(f, J.WristRight, 0, 0, -1.7);
   put(f, J.Head, 0, 0, -0.08);
 });
+
+/** Right knee raised: thigh forward and up, shin hanging down (a step onto a stair). */
+export const kneeUpPose = (): AvatarPose => pose((f) => {
+  put(f, J.ElbowLeft, 0.06, 0, -1.32);
+  put(f, J.ElbowRight, 0.06, 0, 1.32);
+  put(f, J.WristLeft, 0, -0.22, 0);
+  put(f, J.WristRight, 0, 0.22, 0);
+  put(f, J.KneeRight, -1.2, 0, 0);
+  put(f, J.AnkleRight, 1.1, 0, 0);
+});

@@ -31,7 +31,7 @@ import type { Avatar, AvatarPose } from '../avatar/types.js';
 import { loadVrmAvatar } from '../avatar/vrm-avatar.js';
 import { buildEnvironment } from './environment.js';
 import { Ghost } from './ghost.js';
-import { Anchor, FloorTracker, lowestFootJoint, performerLegLength } from './placement.js';
+import { Anchor, FloorTracker, flattenPlantedFeet, lowestFootJoint, performerLegLength } from './placement.js';
 import { armsDownPose } from './poses.js';
 
 export type { AvatarPose } from '../avatar/types.js';
@@ -135,10 +135,11 @@ export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}):
   function placeAvatar(dt: number): void {
     const L = pose.boneLengths ?? DEFAULT_BONE_LENGTH;
     decodePose(pose.features, pose.root, L, positions, frames);
+    const lift = floor.elevation(lowestFootJoint(positions), dt) * avatar.legLength / performerLegLength(L);
+    flattenPlantedFeet(frames, positions, floor.level ?? -Infinity);
     avatar.applyFrames(frames);
     const scale = avatar.legLength / performerLegLength(L);
     const [dx, dz] = followRoot ? anchor.offset(pose.root.position[0], pose.root.position[2], scale) : [0, 0];
-    const lift = floor.elevation(lowestFootJoint(positions), dt) * scale;
     const o = avatar.object;
     o.position.set(baseX() + dx, 0, dz);
     o.updateMatrixWorld(true);
