@@ -29,33 +29,36 @@ const heap = (): number => {
   return process.memoryUsage().heapUsed;
 };
 
-let models: Models;
+let loaded: Models | null = null;
 try {
-  models = await loadCliModels(process.env.DECORUM_MODELS);
+  loaded = await loadCliModels(process.env.DECORUM_MODELS);
 } catch (e) {
+  // Not an exit: bench/run.ts goes on with the other benchmarks.
   console.log(`pipeline bench: skipped (${(e as Error).message})`);
-  process.exit(0);
 }
-const settings = validateSettings({});
+if (loaded) await run(loaded);
 
-console.log('# pipeline (Node, onnxruntime-web wasm, 1 thread)');
-// A minute of the scripted receptionist demo (bow, wave, nose scratch, face touch) with sensor noise.
-const demo = generate({ scenario: 'receptionist', seconds: 60, seed: 7 }).recording;
+async function run(models: Models): Promise<void> {
+  const settings = validateSettings({});
 
-// 1. Latency.
-const lat = await measureLatency(models, settings, demo, clock, 3000, 300);
-console.log(`live step, ${lat.frames} frames:  ${fmt(lat.total)}`);
-for (const [stage, s] of Object.entries(lat.stages)) console.log(`  ${stage.padEnd(12)} ${fmt(s)}`);
-const both = await measureLatency(models, validateSettings({ method: 'both' }), demo, clock, 1500, 150);
-console.log(`live step, method both:  ${fmt(both.total)}`);
+  console.log('# pipeline (Node, onnxruntime-web wasm, 1 thread)');
+  // A minute of the scripted receptionist demo (bow, wave, nose scratch, face touch) with sensor noise.
+  const demo = generate({ scenario: 'receptionist', seconds: 60, seed: 7 }).recording;
 
-// 2. Throughput on 10 minutes.
-const t0 = clock();
-const day = generate({ scenario: 'day', seconds: 600, seed: 11 }).recording;
-console.log(`generated a 10-minute day (${day.frameCount} frames) in ${((clock() - t0) / 1000).toFixed(1)} s`);
-for (const batch of [64, 256, 512]) {
-  const tp = await measureThroughput(models, settings, day, clock, batch);
-  console.log(`score, batch ${String(batch).padStart(3)}: ${tp.fps.toFixed(0)} frames/s (${(tp.ms / 1000).toFixed(2)} s, ${(tp.fps / 30).toFixed(0)}x real time)`);
+  // 1. Latency.
+  const lat = await measureLatency(models, settings, demo, clock, 3000, 300);
+  console.log(`live step, ${lat.frames} frames:  ${fmt(lat.total)}`);
+  for (const [stage, s] of Object.entries(lat.stages)) console.log(`  ${stage.padEnd(12)} ${fmt(s)}`);
+  const both = await measureLatency(models, validateSettings({ method: 'both' }), demo, clock, 1500, 150);
+  console.log(`live step, method both:  ${fmt(both.total)}`);
+
+  // 2. Throughput on 10 minutes.
+  const t0 = clock();
+  const day = generate({ scenario: 'day', seconds: 600, seed: 11 }).recording;
+  console.log(`generated a 10-minute day (${day.frameCount} frames) in ${((clock() - t0) / 1000).toFixed(1)} s`);
+  for (const batch of [64, 256, 512]) {
+    const tp = await measureThroughput(models, settings, day, clock, batch);
+    console.log(`score, batch ${String(batch).padStart(3)}: ${tp.fps.toFixed(0)} frames/s (${(tp.ms / 1000).toFixed(2)} s, ${(tp.fps / 30).toFixed(0)}x real time)`);
 }
 
 // 3. Memory over a simulated hour of live frames.
@@ -82,7 +85,7 @@ for (const w of [0, 0.5, 1, 2]) {
   let worst = 0;
   for (const rec of recs) {
     const { frames } = await scoreRecording(rec, models, s);
-    const e = connections(frames);
+    const e = connections(models, frames);
     edges += e.count;
     offset += e.offset;
     blend += e.blendFrames;
@@ -92,8 +95,10 @@ for (const w of [0, 0.5, 1, 2]) {
     ` mean blend ${(blend / Math.max(1, edges)).toFixed(1)} frames, largest step of a blending joint ${worst.toFixed(3)} rad`);
 }
 
+}
+
 /** Connections into the library: gap between the shown pose and the connected frame, and blend length. */
-function connections(frames: FrameOutput[]): { count: number; offset: number; blendFrames: number; worstStep: number } {
+function connections(models: Models, frames: FrameOutput[]): { count: number; offset: number; blendFrames: number; worstStep: number } {
   let count = 0;
   let offset = 0;
   let blendFrames = 0;
