@@ -92,7 +92,10 @@ export class StageView {
 
   onAvatarChanged: () => void = () => {};
 
+  private ghostMode: GhostMode = 'overlay';
+
   setGhostMode(m: GhostMode): void {
+    this.ghostMode = m;
     this.stage?.setGhostMode(m);
     const input = this.ghostInputs.get(m);
     if (input) input.checked = true;
@@ -115,7 +118,8 @@ export class StageView {
           this.outputPose(f1, this.b);
           stage.setPose(interpolatePose(this.a, this.b, u, this.out));
         } else stage.setPose(this.a);
-        if (rec.present[f0]) {
+        if (this.ghostMode === 'off') stage.setGhost(null);
+        else if (rec.present[f0]) {
           this.inputPose(f0, this.ga);
           if (rec.present[f1]) {
             this.inputPose(f1, this.gb);

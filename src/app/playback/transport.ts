@@ -48,6 +48,7 @@ export class Transport {
       this.time,
       this.status,
       h('label', { class: 'speed' }, h('span', { i18n: 'transport.speed' }), this.speed),
+      keysHelp(),
     );
     store.on('play', () => this.showPlay());
     store.on('frame', () => this.showTime());
@@ -86,4 +87,20 @@ export class Transport {
     this.total.textContent = fmtTime(Math.max(0, n - 1) / fps);
     this.frameNo.textContent = `#${f}`;
   }
+}
+
+/** A small disclosure listing the playback keys (native <details>: keyboard and screen reader friendly). */
+function keysHelp(): HTMLElement {
+  const row = (keys: string[], what: 'keys.play' | 'keys.step' | 'keys.step10' | 'keys.ends' | 'keys.second'): HTMLElement =>
+    h('div', { class: 'keys-row' }, h('dt', {}, ...keys.map((k) => h('kbd', { text: k }))), h('dd', { i18n: what }));
+  return h('details', { class: 'keys-help' },
+    h('summary', { class: 'btn btn-icon btn-quiet', aria: 'keys.title', title: 'keys.title', text: '⌨' }),
+    h('div', { class: 'keys-pop' },
+      h('h3', { class: 'sub-head', i18n: 'keys.title' }),
+      h('dl', {},
+        row(['Space'], 'keys.play'),
+        row(['←', '→'], 'keys.step'),
+        row(['Shift', '←', '→'], 'keys.step10'),
+        row(['Home', 'End'], 'keys.ends'),
+        row(['PgUp', 'PgDn'], 'keys.second'))));
 }
