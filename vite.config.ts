@@ -20,9 +20,10 @@ export default defineConfig({
 /**
  * The trained models live in models/ (committed beside their training code); the app fetches them from
  * models/ on its own origin. Only the files the model card names are served (dev) and copied (build).
+ * DECORUM_MODELS_DIR=<folder> serves another training run's output instead (e.g. `npm run train -- --quick`).
  */
 function serveModels(): Plugin {
-  const dir = join(import.meta.dirname, 'models');
+  const dir = process.env.DECORUM_MODELS_DIR ?? join(import.meta.dirname, 'models');
   const files = (): string[] => {
     const cardPath = join(dir, 'model-card.json');
     if (!existsSync(cardPath)) return [];
