@@ -3,67 +3,72 @@
  * render numbers are a floor, not what a display with a GPU does): time to first scored frame and to
  * the whole default sample scored (worker, onnxruntime-web wasm, 1 thread), scoring throughput, the
  * render loop's frame rate while playing, and how fast a settings change re-scores.
- * Numbers are printed, never asserted.
+ * Numbers are printed, never asserted. DECORUM_BENCH_URL=<url> measures an app you serve yourself.
  */
 import { buildIfStale, serveDist } from '../tests/e2e/helpers/serve.js';
 import { openAppAt } from '../tests/e2e/helpers/app.js';
 
-buildIfStale();
-const server = await serveDist();
-const s = await openAppAt(server.url, '', { viewport: { width: 1440, height: 900 } });
+// In-page code is passed as text: tsx would otherwise wrap named functions in helpers the page lacks.
+// Installed before the page's scripts: notes when the first frame is scored and when the sample is done.
+const INIT = `window.__bench = new Promise((resolve) => {
+  let first = 0;
+  const poll = () => {
+    const root = document.querySelector('#app');
+    const now = performance.now();
+    if (root && !first && Number(root.dataset.scored || 0) > 0) first = now;
+    if (root && root.dataset.scoringDone === 'true' && root.dataset.recording) resolve({ first, done: now, frames: Number(root.dataset.scored) });
+    else setTimeout(poll, 5);
+  };
+  poll();
+})`;
+const WAIT_SCORED = 'window.__bench';
+
+const FRAME_RATE = `new Promise((resolve) => {
+  const gaps = [];
+  let last = performance.now();
+  const end = last + 4000;
+  const step = (now) => {
+    gaps.push(now - last);
+    last = now;
+    if (now < end) { requestAnimationFrame(step); return; }
+    gaps.sort((a, b) => a - b);
+    const q = (p) => gaps[Math.min(gaps.length - 1, Math.floor(p * gaps.length))];
+    resolve({ fps: gaps.length / 4, p50: q(0.5), p95: q(0.95), max: gaps[gaps.length - 1] });
+  };
+  requestAnimationFrame(step);
+})`;
+
+const RESCORE = (method: string): string => `new Promise((resolve) => {
+  const root = document.querySelector('#app');
+  const t0 = performance.now();
+  document.querySelector('#method-${method}').click();
+  let follow = 0;
+  const poll = () => {
+    const now = performance.now();
+    const scored = Number(root.dataset.scored || 0);
+    if (!follow && root.dataset.scoringDone !== 'true' && scored > Number(root.dataset.frame || 0)) follow = now - t0;
+    if (root.dataset.scoringDone === 'true') resolve({ follow: follow || now - t0, done: now - t0 });
+    else setTimeout(poll, 2);
+  };
+  setTimeout(poll, 2);
+})`;
+
+const given = process.env.DECORUM_BENCH_URL;
+if (!given) buildIfStale();
+const server = given ? { url: given, close: async () => {} } : await serveDist();
+const s = await openAppAt(server.url, '', { viewport: { width: 1440, height: 900 }, init: INIT });
 const page = s.page;
 try {
-  const t = await page.evaluate(() => new Promise<{ first: number; done: number; frames: number }>((resolve) => {
-    const root = document.querySelector<HTMLElement>('#app')!;
-    let first = 0;
-    const poll = (): void => {
-      const now = performance.now();
-      if (!first && Number(root.dataset.scored ?? 0) > 0) first = now;
-      if (root.dataset.scoringDone === 'true' && root.dataset.recording) resolve({ first, done: now, frames: Number(root.dataset.scored) });
-      else requestAnimationFrame(poll);
-    };
-    poll();
-  }));
+  const t = (await page.evaluate(WAIT_SCORED)) as { first: number; done: number; frames: number };
   const rec = await page.locator('#app').getAttribute('data-recording');
   console.log(`default sample ${rec}: ${t.frames} frames`);
-  console.log(`  first scored frame ${(t.first / 1000).toFixed(2)} s after navigation start (page, worker, models, file)`);
-  console.log(`  whole sample scored ${(t.done / 1000).toFixed(2)} s after navigation start; scoring ${(t.frames / Math.max(1e-3, (t.done - t.first) / 1000)).toFixed(0)} frames/s`);
-
-  const fr = await page.evaluate(() => new Promise<{ fps: number; p50: number; p95: number; max: number }>((resolve) => {
-    const gaps: number[] = [];
-    let last = performance.now();
-    const end = last + 4000;
-    const step = (now: number): void => {
-      gaps.push(now - last);
-      last = now;
-      if (now < end) requestAnimationFrame(step);
-      else {
-        gaps.sort((a, b) => a - b);
-        const q = (p: number): number => gaps[Math.min(gaps.length - 1, Math.floor(p * gaps.length))]!;
-        resolve({ fps: gaps.length / 4, p50: q(0.5), p95: q(0.95), max: gaps[gaps.length - 1]! });
-      }
-    };
-    requestAnimationFrame(step);
-  }));
-  console.log(`render loop while playing: ${fr.fps.toFixed(1)} frames/s, frame interval p50 ${fr.p50.toFixed(1)} ms, p95 ${fr.p95.toFixed(1)} ms, max ${fr.max.toFixed(1)} ms`);
-
+  console.log(`  first scored frame ${(t.first / 1000).toFixed(2)} s after navigation (page, worker, models, file)`);
+  console.log(`  whole sample scored ${(t.done / 1000).toFixed(2)} s after navigation: ${(t.frames / Math.max(1e-3, (t.done - t.first) / 1000)).toFixed(0)} frames/s`);
+  const fr = (await page.evaluate(FRAME_RATE)) as { fps: number; p50: number; p95: number; max: number };
+  console.log(`render loop while playing: ${fr.fps.toFixed(1)} frames/s; frame interval p50 ${fr.p50.toFixed(1)} ms, p95 ${fr.p95.toFixed(1)} ms, max ${fr.max.toFixed(1)} ms`);
   for (const method of ['baseline', 'both', 'proposed']) {
-    const r = await page.evaluate((m) => new Promise<{ follow: number; done: number }>((resolve) => {
-      const root = document.querySelector<HTMLElement>('#app')!;
-      const t0 = performance.now();
-      document.querySelector<HTMLInputElement>(`#method-${m}`)!.click();
-      let follow = 0;
-      const startScored = Number(root.dataset.scored ?? 0);
-      const poll = (): void => {
-        const now = performance.now();
-        const scored = Number(root.dataset.scored ?? 0);
-        if (!follow && scored > Number(root.dataset.frame ?? 0) && scored !== startScored) follow = now - t0;
-        if (root.dataset.scoringDone === 'true' && scored > 0 && now - t0 > 20) resolve({ follow: follow || now - t0, done: now - t0 });
-        else requestAnimationFrame(poll);
-      };
-      requestAnimationFrame(poll);
-    }), method);
-    console.log(`method -> ${method}: playhead frame re-scored in ${r.follow.toFixed(0)} ms, whole sample in ${r.done.toFixed(0)} ms`);
+    const r = (await page.evaluate(RESCORE(method))) as { follow: number; done: number };
+    console.log(`method -> ${method}: playhead frame re-scored after ${r.follow.toFixed(0)} ms, whole sample after ${r.done.toFixed(0)} ms (autoencoder scores cached)`);
   }
   console.log(`requests: ${s.requests.length}, outside the origin: ${s.offOrigin.length}`);
 } finally {

@@ -24,6 +24,7 @@ import { installLabelMode } from './label/install.js';
 import { labelModeBridge } from './share/label-bridge.js';
 import { installShare } from './share/install.js';
 import { looksLikeLink } from '../share/link.js';
+import { installLive } from '../live/install.js';
 
 /**
  * Start-up: language, layout, the scoring worker, the built-in samples, then the render loop. Feature
@@ -138,7 +139,10 @@ export function startApp(root: HTMLElement): App {
   const writePlace = createPlaceWriter();
   let last = performance.now();
   const tick = (now: number): void => {
-    const dt = Math.min(0.1, Math.max(0, (now - last) / 1000));
+    // Real time even when frames are slow (a software renderer); a gap over a second is a hidden tab
+    // coming back, not time that played.
+    const gap = Math.max(0, (now - last) / 1000);
+    const dt = gap > 1 ? 0 : gap;
     last = now;
     const track = store.track;
     let buffering = false;
@@ -186,6 +190,7 @@ function boot(root: HTMLElement): void {
   const labels = installLabelMode(app.store, new URL('models/', document.baseURI).href);
   labels.catch((e: unknown) => app.store.showError({ title: 'error.labelsTitle', message: messageOf(e) }));
   installShare(app, root, labels.then((m) => labelModeBridge(m.labels), () => null));
+  installLive(app, root);
 }
 
 const rootEl = document.getElementById('app');

@@ -29,6 +29,8 @@ export const CHROMIUM_FLAGS = [
 export interface OpenOptions {
   locale?: string;
   viewport?: { width: number; height: number };
+  /** Script text run in the page before any of its own (measurements that must start at navigation). */
+  init?: string;
 }
 
 /** A fresh browser on the app served for this test run (global-setup.ts). */
@@ -64,6 +66,7 @@ export async function openAppAt(url: string, query = '', opts: OpenOptions = {})
     const u = req.url();
     if (!isSameOrigin(u, origin) && !offOrigin.includes(u)) offOrigin.push(u);
   });
+  if (opts.init) await context.addInitScript(opts.init);
   const page = context.pages()[0] ?? (await context.newPage());
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   page.on('console', (m: ConsoleMessage) => {
