@@ -173,7 +173,7 @@ function torso(): THREE.BufferGeometry {
     },
   };
   // u = +X (width), v = up x X = -Z: cv = -forward.
-  b.loft({ origin: sb, dir: [0, 1, 0], u: [1, 0, 0] }, stations, 120, style, 300);
+  b.loft({ origin: sb, dir: [0, 1, 0], u: [1, 0, 0] }, stations, 80, style, 130);
 
   shirtFront(b, stations, sb);
 
@@ -271,28 +271,45 @@ function head(): THREE.BufferGeometry {
 export const HEAD_CENTER: V3 = add3(at(J.Head), [0, -0.014, 0.008]);
 export const HEAD_RADII: V3 = [0.104, 0.124, 0.11];
 
-/** Hair: a shell over the head cut along a hairline with a side-swept fringe, and a low bun at the back. */
+/**
+ * Hair: a shell over the head from the crown down to a hairline that is a smooth function of the angle
+ * round the head (a side-swept fringe in front, above the ears, down to the nape behind), so its edge is
+ * a clean curve; plus a low bun at the back.
+ */
 function hair(b: SkinBuilder, c: V3): void {
-  const g = new THREE.SphereGeometry(1, 112, 72);
-  g.scale(HEAD_RADII[0] + 0.007, HEAD_RADII[1] + 0.009, HEAD_RADII[2] + 0.008);
-  const pos = g.getAttribute('position');
-  const keep = (i: number): boolean => {
-    const x = pos.getX(i);
-    const y = pos.getY(i);
-    const z = pos.getZ(i);
-    if (z < -0.02) return y > -0.085; // the back, down to the nape
-    if (Math.abs(x) > 0.085 && z < 0.03) return y > -0.02; // over the ears' tops
-    const fringe = 0.05 - 0.03 * smooth(-0.08, 0.08, x) + 0.012 * Math.sin(x * 60); // swept to one side
-    return y > fringe;
+  const cols = 96;
+  const rows = 28;
+  const hairline = (phi: number): number => {
+    // Polar angle from the crown where the hair ends; phi = 0 is the face, +-pi the back of the head.
+    const back = (1 - Math.cos(phi)) / 2; // 0 in front, 1 behind
+    const ears = Math.exp(-(((Math.abs(phi) - Math.PI / 2) / 0.45) ** 2));
+    const fringe = Math.exp(-((phi / 0.9) ** 2));
+    const sweep = 0.24 * Math.sin(phi) * fringe + 0.03 * Math.sin(phi * 9) * fringe;
+    return 1.38 + 0.8 * back ** 1.6 - 0.15 * ears - 0.07 * fringe + sweep;
   };
-  const idx = g.index!;
-  const faces: number[] = [];
-  for (let f = 0; f < idx.count; f += 3) {
-    const a = idx.getX(f), bb = idx.getX(f + 1), cc = idx.getX(f + 2);
-    if (keep(a) && keep(bb) && keep(cc)) faces.push(a, bb, cc);
+  const geo: number[] = [...add3(c, [0, HEAD_RADII[1] + 0.012, 0])];
+  for (let r = 1; r <= rows; r++) {
+    const t = r / rows;
+    for (let k = 0; k < cols; k++) {
+      const phi = (k / cols) * Math.PI * 2 - Math.PI;
+      const pol = hairline(phi) * t;
+      const lift = 0.012 - 0.008 * t ** 2; // fuller on top, hugging the head at the hairline
+      geo.push(
+        c[0] + (HEAD_RADII[0] + lift) * Math.sin(pol) * Math.sin(phi),
+        c[1] + (HEAD_RADII[1] + lift) * Math.cos(pol),
+        c[2] + (HEAD_RADII[2] + lift) * Math.sin(pol) * Math.cos(phi),
+      );
+    }
   }
+  const faces: number[] = [];
+  const ring = (r: number, k: number): number => 1 + (r - 1) * cols + (k % cols);
+  for (let k = 0; k < cols; k++) faces.push(0, ring(1, k + 1), ring(1, k));
+  for (let r = 1; r < rows; r++) {
+    for (let k = 0; k < cols; k++) faces.push(ring(r, k), ring(r, k + 1), ring(r + 1, k + 1), ring(r, k), ring(r + 1, k + 1), ring(r + 1, k));
+  }
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.Float32BufferAttribute(geo, 3));
   g.setIndex(faces);
-  g.translate(c[0], c[1], c[2]);
   b.addGeometry(g, { color: solid(PALETTE.hair), weights: rigid(J.Head) });
   g.dispose();
   b.ellipsoid(add3(c, [0, -0.02, -0.115]), [0.045, 0.04, 0.035], { color: solid(PALETTE.hair), weights: rigid(J.Head) }, 20);

@@ -140,12 +140,11 @@ export class SkinBuilder {
 
   /** Any indexed triangle mesh (three geometry), e.g. a torus for a collar. */
   addGeometry(g: THREE.BufferGeometry, style: SurfaceStyle): void {
-    const ng = g.index ? g : g;
-    const p = ng.getAttribute('position');
+    const p = g.getAttribute('position');
     const geo: number[] = [];
     for (let i = 0; i < p.count; i++) geo.push(p.getX(i), p.getY(i), p.getZ(i));
-    const faces = ng.index ? Array.from(ng.index.array) : [...Array(p.count).keys()];
-    this.addIndexed(geo, faces, style, ng.getAttribute('normal') as THREE.BufferAttribute | undefined);
+    const faces = g.index ? Array.from(g.index.array) : [...Array(p.count).keys()];
+    this.addIndexed(geo, faces, style, g.getAttribute('normal') as THREE.BufferAttribute | undefined);
   }
 
   private addIndexed(geo: number[], faces: number[], style: SurfaceStyle, normals?: THREE.BufferAttribute): void {
