@@ -31,6 +31,8 @@ class Split:
         self.features = _read(data_dir, m['features'])
         self.parts = _read(data_dir, m['parts'])
         self.tracked = _read(data_dir, m['tracked'])
+        self.clean = _read(data_dir, m['clean'])
+        self.activity = _read(data_dir, m['activity'])
         self.recordings = m['recordings']
         self.bad = self.parts.max(axis=1) > 0.5  # a frame is inappropriate when any part is
 

@@ -57,14 +57,25 @@ def gaussian_smooth(x, sigma):
     return np.stack([np.convolve(xp[:, c], w, mode='valid') for c in range(x.shape[1])], axis=1)
 
 
-def build_library(split, mean, std, k=27, seed=27, min_len=30, max_len=90, smooth=9, sigma=1.5,
-                  idle_scenarios=(), sample_stride=2):
-    """Returns a list of dicts: name, scenario, recording, start, length, idle, frames (length x 75)."""
-    recs = [(r, s) for r, s in split.recording_slices(appropriate=True) if r['source'] == 'synth']
-    if not recs:  # no generator data (only real recordings): use what there is
+def build_library(split, mean, std, kinds, k=27, seed=27, min_len=30, max_len=90, smooth=9, sigma=1.0,
+                  per_kind=4000):
+    """Returns a list of dicts: name, scenario, recording, start, length, idle, frames (length x 75).
+
+    Sources: the appropriate synthetic training recordings made in the floor-aligned 'room' view (so a
+    segment's root tilt is the performer's, not a camera's), noise-free (`clean`) features. The k-means
+    sample takes at most `per_kind` frames of each behaviour (idle counting as one), so the clusters are not
+    all variants of standing idle. A segment is named after the behaviour most of its frames belong to
+    ("idle" when none) and is idle when no behaviour moves the body in it."""
+    recs = [(r, s) for r, s in split.recording_slices(appropriate=True)
+            if r['source'] == 'synth' and r.get('view') == 'room']
+    if not recs:  # no room-view generator data (e.g. only real recordings): use what there is
         recs = list(split.recording_slices(appropriate=True))
-    z = (split.features - mean) / std
-    sample = np.concatenate([np.arange(s.start, s.stop, sample_stride) for _, s in recs])
+    rng = np.random.default_rng(seed)
+    x = split.clean
+    z = (x - mean) / std
+    rows = np.concatenate([np.arange(s.start, s.stop) for _, s in recs])
+    act = split.activity[rows].astype(np.int64)
+    sample = np.concatenate([rng.permutation(rows[act == a])[:per_kind] for a in np.unique(act)])
     centres, _ = kmeans(z[sample], k, seed)
     best = [None] * k  # (length, recording, start, stop) of the longest run per cluster
     for r, s in recs:
@@ -80,7 +91,7 @@ def build_library(split, mean, std, k=27, seed=27, min_len=30, max_len=90, smoot
     counters = {}
     for c in range(k):
         if best[c] is None:
-            continue  # an empty cluster after smoothing: fewer than k segments, said in the card
+            continue  # a cluster that never wins a run after smoothing: fewer than k segments, said in the card
         _, r, a, b = best[c]
         lo, hi = r['start'], r['start'] + r['frames']
         if b - a > max_len:
@@ -91,14 +102,16 @@ def build_library(split, mean, std, k=27, seed=27, min_len=30, max_len=90, smoot
                 a -= 1
             if b - a < min_len and b < hi:
                 b += 1
-        frames = gaussian_smooth(split.features[a:b].astype(np.float64), sigma).astype(np.float32)
-        scen = r['scenario']
-        n = counters.get(scen, 0)
-        counters[scen] = n + 1
+        frames = gaussian_smooth(x[a:b].astype(np.float64), sigma).astype(np.float32)
+        seg_act = split.activity[a:b].astype(np.int64)
+        moving = seg_act[seg_act >= 0]
+        kind = kinds[int(np.bincount(moving).argmax())] if len(moving) * 2 > len(seg_act) else 'idle'
+        n = counters.get(kind, 0)
+        counters[kind] = n + 1
         motion = float(np.abs(np.diff((frames - mean) / std, axis=0)).mean()) if b - a > 1 else 0.0
         segments.append({
-            'name': f'{scen}-{chr(ord("a") + n)}' if n < 26 else f'{scen}-{n}',
-            'scenario': scen, 'recording': r['name'], 'start': int(a - r['start']), 'length': int(b - a),
-            'cluster': int(c), 'idle': scen in idle_scenarios, 'motion': motion, 'frames': frames,
+            'name': f'{kind}-{chr(ord("a") + n)}' if n < 26 else f'{kind}-{n}',
+            'scenario': r['scenario'], 'recording': r['name'], 'start': int(a - r['start']), 'length': int(b - a),
+            'cluster': int(c), 'idle': bool(len(moving) == 0), 'motion': motion, 'frames': frames,
         })
     return segments

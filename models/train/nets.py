@@ -7,19 +7,22 @@ JOINTS = 25
 
 
 class ReliabilityAE(nn.Module):
-    """The paper's LSTM autoencoder: 75 -> LSTM 64 -> LSTM 32 (the window's code) -> repeated over the
-    window -> LSTM 64 -> linear 75. Trained on appropriate motion only.
+    """The paper's LSTM autoencoder, 75 -> LSTM 64 -> LSTM 32 -> LSTM 64 -> linear 75, trained on appropriate
+    motion only. code='frame' (the trained models): the 32-unit layer's state at every frame is the code;
+    code='window': only its last state, repeated over the window (measured worse, see MODEL_CARD.md).
 
     Score of joint j for a window (what ONNX output `scores` holds):
         z = (x - mean) / std                                  per channel, train statistics
-        e[t, c] = (decoder(z)[t, c] - z[t, c])^2              normalised units
-        raw_j = mean over the last `score_frames` frames t and the joint's 3 channels c of e[t, c]
+        d[c] = mean over the last `score_frames` frames t of (decoder(z)[t, c] - z[t, c])
+        raw_j = mean over the joint's 3 channels c of d[c]^2   (squared mean residual, normalised units)
         score_j = raw_j / joint_scale_j                       joint_scale = mean raw_j on train windows
-    A joint is unsuitable when score_j > threshold_j (thresholds calibrated on held-out appropriate data).
+    Averaging the residual before squaring cancels zero-mean sensor jitter but keeps a pose the decoder
+    cannot reproduce. A joint is unsuitable when score_j >= threshold_j (calibrated on held-out data).
     """
 
-    def __init__(self, mean, std, window=30, score_frames=10, hidden=(64, 32, 64)):
+    def __init__(self, mean, std, window=30, score_frames=10, hidden=(64, 32, 64), code='frame'):
         super().__init__()
+        self.code = code  # 'window': one 32-value code per window (repeated); 'frame': the 32-value state per frame
         self.window = window
         self.score_frames = score_frames
         self.register_buffer('mean', torch.as_tensor(mean, dtype=torch.float32).reshape(1, 1, 75))
@@ -37,16 +40,14 @@ class ReliabilityAE(nn.Module):
     def reconstruct(self, z):
         h, _ = self.enc1(z)
         h, _ = self.enc2(h)
-        code = h[:, -1:, :]
-        rep = code.repeat(1, self.window, 1)
-        d, _ = self.dec1(rep)
+        if self.code == 'window':
+            h = h[:, -1:, :].repeat(1, self.window, 1)
+        d, _ = self.dec1(h)
         return self.out(d)
 
     def raw_joint_error(self, z, r):
-        e = (r - z) ** 2
-        e = e[:, -self.score_frames:, :]
-        b = e.shape[0]
-        return e.reshape(b, self.score_frames, JOINTS, 3).mean(dim=(1, 3))
+        d = (r - z)[:, -self.score_frames:, :].mean(dim=1)
+        return (d * d).reshape(d.shape[0], JOINTS, 3).mean(dim=2)
 
     def forward(self, windows):
         z = self.normalise(windows)

@@ -28,7 +28,7 @@ def appropriate_windows(split, window, real_weight):
 def train_autoencoder(train, val, mean, std, cfg, log):
     torch.manual_seed(cfg['seed'])
     rng = np.random.default_rng(cfg['seed'])
-    model = ReliabilityAE(mean, std, window=cfg['window'], score_frames=cfg['score_frames'])
+    model = ReliabilityAE(mean, std, window=cfg['window'], score_frames=cfg['score_frames'], code=cfg.get('code', 'window'))
     ends = appropriate_windows(train, cfg['window'], cfg['real_weight'])
     val_ends = window_ends(val, cfg['window'], True)
     val_ends = val_ends[rng.permutation(len(val_ends))[:cfg['val_windows']]]
@@ -44,7 +44,7 @@ def train_autoencoder(train, val, mean, std, cfg, log):
     for step in range(1, steps + 1):
         model.train()
         b = torch.from_numpy(ends[rng.integers(0, len(ends), cfg['batch'])])
-        x = feats[b[:, None] + offs[None, :]]
+        x = pad_like_runtime(feats[b[:, None] + offs[None, :]], cfg['pad_prob'])
         if cfg['noise'] > 0:  # sensor-like jitter on the input only: a denoising autoencoder
             xin = x + torch.randn_like(x) * cfg['noise'] * model.std
         else:
@@ -66,6 +66,19 @@ def train_autoencoder(train, val, mean, std, cfg, log):
     model.load_state_dict(best[1])
     return model, {'steps': steps, 'best_val_loss': best[0], 'history': history,
                    'train_windows': int(len(ends)), 'seconds': time.time() - t0}
+
+
+def pad_like_runtime(x, prob):
+    """For a share `prob` of the windows, the first m frames (m random) repeat frame m: the windows the
+    pipeline feeds at the start of tracking and after a dropout, when fewer than 30 frames exist."""
+    if prob <= 0:
+        return x
+    b, t, _ = x.shape
+    sel = torch.rand(b) < prob
+    m = torch.randint(1, t, (b,))
+    idx = torch.arange(t)[None, :].expand(b, t)
+    src = torch.where(sel[:, None] & (idx < m[:, None]), m[:, None].expand(b, t), idx)
+    return x.gather(1, src[:, :, None].expand(b, t, x.shape[2]))
 
 
 @torch.no_grad()
@@ -103,29 +116,42 @@ def set_joint_scale(model, train, cfg, rng):
     model.joint_scale.copy_(torch.from_numpy(np.maximum(s.mean(0), 1e-6)).reshape(1, 25))
 
 
-def calibrate(model, val, target_rate, log):
-    """Per-joint thresholds at one common percentile q of the held-out appropriate frames' scores, q chosen
-    (bisection) so that at most `target_rate` of those frames have any joint over its threshold, in the
-    synthetic and in the real calibration recordings alike."""
-    groups = {}
-    for r, _ in val.recording_slices(appropriate=True):
-        groups.setdefault(r['source'], []).append(recording_scores(model, val, r))
-    groups = {k: np.concatenate(v) for k, v in groups.items()}
-    pooled = np.concatenate(list(groups.values()))
-
-    def rates(q):
-        thr = np.percentile(pooled, q, axis=0)
-        return thr, {k: float((s > thr).any(1).mean()) for k, s in groups.items()}
-
-    lo, hi = 90.0, 100.0
-    for _ in range(30):
+def _lowest_passing(lo, hi, passes, iters=30):
+    """Bisection for the lowest value in [lo, hi] with passes(value) true (passes is monotone)."""
+    for _ in range(iters):
         mid = (lo + hi) / 2
-        _, r = rates(mid)
-        if max(r.values()) > target_rate:
-            lo = mid
-        else:
+        if passes(mid):
             hi = mid
-    thr, r = rates(hi)
-    log(f'  thresholds at percentile {hi:.3f}: flag rate {r}')
-    return thr.astype(np.float32), {'percentile': hi, 'target_rate': target_rate, 'rates': r,
-                                    'frames': {k: int(len(s)) for k, s in groups.items()}}
+        else:
+            lo = mid
+    return hi
+
+
+def calibrate(model, val, synth_rate, real_rate, log):
+    """Per-joint thresholds from held-out appropriate data, in two steps:
+    1. one common percentile q of every joint's scores on the synthetic appropriate validation recordings,
+       q the lowest with at most `synth_rate` of those frames having any joint at or over its threshold;
+    2. each joint's threshold raised to at least the p-th percentile of that joint's scores on the real
+       validation recordings, p the lowest with at most `real_rate` of the real frames flagged.
+    Step 2 only lifts the joints real sensors and real people move in ways the generator does not."""
+    synth, real = [], []
+    for r, _ in val.recording_slices(appropriate=True):
+        (real if r['source'] == 'labanotation' else synth).append(recording_scores(model, val, r))
+    synth = np.concatenate(synth)
+    rate = lambda s, thr: float((s >= thr).any(1).mean())  # noqa: E731
+    q = _lowest_passing(90.0, 100.0, lambda q: rate(synth, np.percentile(synth, q, axis=0)) <= synth_rate)
+    thr = np.percentile(synth, q, axis=0)
+    info = {'synthPercentile': q, 'synthTargetRate': synth_rate, 'realTargetRate': real_rate,
+            'frames': {'synth': int(len(synth))}}
+    if real:
+        real = np.concatenate(real)
+        p = _lowest_passing(50.0, 100.0, lambda p: rate(real, np.maximum(thr, np.percentile(real, p, axis=0))) <= real_rate)
+        lifted = np.maximum(thr, np.percentile(real, p, axis=0))
+        info.update({'realPercentile': p, 'liftedJoints': [int(j) for j in np.nonzero(lifted > thr)[0]],
+                     'frames': {**info['frames'], 'real': int(len(real))}})
+        thr = lifted
+        info['rates'] = {'synth': rate(synth, thr), 'real': rate(real, thr)}
+    else:
+        info['rates'] = {'synth': rate(synth, thr)}
+    log(f'  thresholds: synthetic percentile {q:.3f}, real percentile {info.get("realPercentile", "-")}, rates {info["rates"]}')
+    return thr.astype(np.float32), info

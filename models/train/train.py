@@ -23,12 +23,12 @@ from selector import train_selector  # noqa: E402
 
 FULL = {
     'seed': 20240601, 'std_floor': 0.05,
-    'ae': {'window': 30, 'score_frames': 10, 'batch': 256, 'lr': 2e-3, 'steps': 6000, 'eval_every': 500,
-           'real_weight': 10, 'noise': 0.0, 'val_windows': 6000, 'scale_windows': 20000},
-    'target_rate': 0.01,
-    'library': {'k': 27, 'min_len': 30, 'max_len': 90, 'smooth': 9, 'sigma': 1.5},
+    'ae': {'window': 30, 'score_frames': 10, 'code': 'frame', 'batch': 256, 'lr': 2e-3, 'steps': 3000, 'eval_every': 500,
+           'real_weight': 10, 'noise': 0.0, 'pad_prob': 0.1, 'val_windows': 6000, 'scale_windows': 20000},
+    'synth_rate': 0.01, 'real_rate': 0.02,
+    'library': {'k': 27, 'min_len': 30, 'max_len': 90, 'smooth': 9, 'sigma': 1.0, 'per_kind': 4000},
     'selector': {'window': 10, 'lookahead': 3, 'stride': 2, 'hidden': 64, 'batch': 256, 'lr': 2e-3,
-                 'steps': 3000, 'eval_every': 500, 'noise': 0.05},
+                 'steps': 2000, 'eval_every': 500, 'noise': 0.05},
 }
 QUICK = {
     **FULL,
@@ -69,7 +69,7 @@ def validation_report(model, val, thr, log):
     report = {}
     for scen, row in sorted(out.items()):
         score, bad = np.concatenate(row['score']), np.concatenate(row['bad'])
-        flag = score > 1
+        flag = score >= 1  # as src/eval: flagged when frame score >= threshold
         tp, fp = int((flag & bad).sum()), int((flag & ~bad).sum())
         fn, tn = int((~flag & bad).sum()), int((~flag & ~bad).sum())
         report[scen] = {'tp': tp, 'fp': fp, 'tn': tn, 'fn': fn, 'auc': auc(score, bad),
@@ -86,15 +86,25 @@ def main():
     ap.add_argument('--data', required=True)
     ap.add_argument('--out', required=True)
     ap.add_argument('--quick', action='store_true')
-    ap.add_argument('--threads', type=int, default=2)
+    ap.add_argument('--threads', type=int, default=1)  # 2 threads ran 15x slower on a shared, busy 2-core machine
+    ap.add_argument('--ae-code', choices=['window', 'frame'], help='override (development runs)')
+    ap.add_argument('--save-torch', help='also save the PyTorch state dicts here (development)')
+    ap.add_argument('--ae-steps', type=int, help='override (development runs)')
+    ap.add_argument('--selector-steps', type=int, help='override (development runs)')
     args = ap.parse_args()
     cfg = QUICK if args.quick else FULL
+    if args.ae_steps:
+        cfg = {**cfg, 'ae': {**cfg['ae'], 'steps': args.ae_steps}}
+    if args.ae_code:
+        cfg = {**cfg, 'ae': {**cfg['ae'], 'code': args.ae_code}}
+    if args.selector_steps:
+        cfg = {**cfg, 'selector': {**cfg['selector'], 'steps': args.selector_steps}}
     torch.set_num_threads(args.threads)
     torch.manual_seed(cfg['seed'])
     np.random.seed(cfg['seed'] % 2**32)
     rng = np.random.default_rng(cfg['seed'])
-    log = lambda s: print(s, flush=True)  # noqa: E731
     t0 = time.time()
+    log = lambda s: print(f'[{time.time() - t0:6.0f}s] {s}', flush=True)  # noqa: E731
     os.makedirs(args.out, exist_ok=True)
 
     manifest = load_manifest(args.data)
@@ -105,17 +115,20 @@ def main():
     log('reliability autoencoder')
     ae, ae_info = train_autoencoder(train, val, mean, std, {**cfg['ae'], 'seed': cfg['seed']}, log)
     set_joint_scale(ae, train, cfg['ae'], rng)
-    thresholds, calib = calibrate(ae, val, cfg['target_rate'], log)
+    thresholds, calib = calibrate(ae, val, cfg['synth_rate'], cfg['real_rate'], log)
     val_report = validation_report(ae, val, thresholds, log)
 
     log('segment library')
-    segments = build_library(train, mean, std, seed=cfg['seed'] % 100000, idle_scenarios=set(manifest.get('idleScenarios', [])),
-                             **cfg['library'])
+    segments = build_library(train, mean, std, manifest['behaviourKinds'], seed=cfg['seed'] % 100000, **cfg['library'])
     log(f'  {len(segments)} segments: ' + ', '.join(f'{s["name"]}({s["length"]})' for s in segments))
 
     log('selector')
     sel, sel_info = train_selector(train, val, segments, mean, std, {**cfg['selector'], 'seed': cfg['seed']}, log)
 
+    if args.save_torch:
+        os.makedirs(args.save_torch, exist_ok=True)
+        torch.save(ae.state_dict(), os.path.join(args.save_torch, 'ae.pt'))
+        torch.save(sel.state_dict(), os.path.join(args.save_torch, 'selector.pt'))
     log('export')
     rel_io = export_reliability(ae, os.path.join(args.out, 'reliability.onnx'))
     sel_io = export_selector(sel, os.path.join(args.out, 'selector.onnx'))
@@ -143,12 +156,15 @@ def main():
         },
         'reliability': {
             **rel_io,
-            'architecture': 'LSTM(75->64) -> LSTM(64->32), last state = code -> repeated 30x -> LSTM(32->64) -> Linear(64->75)',
+            'architecture': ('LSTM(75->64) -> LSTM(64->32) -> LSTM(32->64) -> Linear(64->75), per frame'
+                             if ae.code == 'frame' else
+                             'LSTM(75->64) -> LSTM(64->32), last state = code -> repeated 30x -> LSTM(32->64) -> Linear(64->75)'),
+            'code': ae.code,
             'window': ae.window,
             'scoreFrames': ae.score_frames,
             'windowPadding': 'before a full window exists, the first frame is repeated in front',
-            'score': ('z=(x-mean)/std; e=(decoder(z)-z)^2; raw_j = mean of e over the last scoreFrames frames '
-                      'and joint j\'s 3 channels; score_j = raw_j / jointScale_j (ONNX output "scores")'),
+            'score': ('z=(x-mean)/std; d_c = mean over the last scoreFrames frames of (decoder(z)-z)_c; '
+                      'raw_j = mean over joint j\'s 3 channels of d_c^2; score_j = raw_j / jointScale_j (ONNX output "scores")'),
             'jointScale': [float(v) for v in ae.joint_scale.reshape(-1)],
             'training': {**{k: v for k, v in cfg['ae'].items()}, **{k: v for k, v in ae_info.items() if k != 'history'},
                          'loss': 'MSE over the whole window, normalised units', 'optimiser': 'Adam, cosine decay',
@@ -156,20 +172,25 @@ def main():
         },
         'thresholds': {
             'joint': [float(v) for v in thresholds],
-            'rule': 'joint j is unsuitable when score_j > joint[j]',
-            'calibration': {**calib, 'how': ('one common percentile q of the per-joint scores on held-out appropriate '
-                                             'validation frames, q the lowest with at most targetRate of frames '
-                                             'having any joint over, in synthetic and real recordings alike')},
+            'rule': 'joint j is unsuitable when score_j >= joint[j]',
+            'calibration': {**calib, 'how': ('1) one common percentile q of every joint\'s scores on the synthetic appropriate '
+                                             'validation frames, q the lowest with at most synthTargetRate of them having any joint '
+                                             'at or over threshold; 2) each joint raised to at least the p-th percentile of its scores '
+                                             'on the real validation recordings (and their mirror images), p the lowest with at most '
+                                             'realTargetRate of the real frames flagged')},
         },
         'library': {
             **lib,
             'K': len(segments),
             'requestedK': cfg['library']['k'],
             'channelScale': [float(v) for v in std],
-            'method': ('k-means (k-means++, fixed seed) on normalised poses of appropriate synthetic training frames; '
-                       f'cluster labels majority-filtered over {cfg["library"]["smooth"]} frames; the longest '
-                       f'contiguous run per cluster, clipped to {cfg["library"]["min_len"]}..{cfg["library"]["max_len"]} '
-                       f'frames; frames Gaussian-smoothed (sigma {cfg["library"]["sigma"]})'),
+            'method': ('k-means (k-means++, fixed seed) on normalised noise-free poses of the appropriate synthetic '
+                       f'training recordings in the floor-aligned view, sampled at most {cfg["library"]["per_kind"]} frames '
+                       'per behaviour (idle counting as one); cluster labels majority-filtered over '
+                       f'{cfg["library"]["smooth"]} frames; per cluster the longest contiguous run in one recording, '
+                       f'clipped to {cfg["library"]["min_len"]}..{cfg["library"]["max_len"]} frames; frames Gaussian-smoothed '
+                       f'(sigma {cfg["library"]["sigma"]} frames). Named after the behaviour most of its frames belong '
+                       'to ("idle" when none); idle = no behaviour moves the body in it'),
         },
         'selector': {
             **sel_io,
@@ -185,9 +206,9 @@ def main():
             'generator': manifest.get('generator'),
             'splits': {name: {
                 'frames': m['frames'],
-                'sha256': {k: m[k]['sha256'] for k in ('features', 'parts', 'tracked')},
-                'recordings': [{k: r[k] for k in ('name', 'source', 'scenario', 'seed', 'bodySeed', 'seconds', 'frames',
-                                                  'inappropriateFrames') if k in r} for r in m['recordings']],
+                'sha256': {k: m[k]['sha256'] for k in ('features', 'parts', 'tracked', 'clean', 'activity')},
+                'recordings': [{k: r[k] for k in ('name', 'source', 'scenario', 'seed', 'seconds', 'height', 'view', 'jitter',
+                                                  'frames', 'inappropriateFrames') if k in r} for r in m['recordings']],
             } for name, m in manifest['splits'].items()},
         },
         'validation': val_report,

@@ -1,59 +1,70 @@
 /**
  * The model card's evaluation (table 1 and fig. 3 of the paper, on our held-out synthetic test split, plus
  * false positives on the real Labanotation gestures). Test recordings are regenerated from the dataset
- * plan (the same code the export used; their features are checked against the exported hashes) and scored
- * with the trained ONNX files in onnxruntime-web, exactly as the app runs them.
+ * plan (the same code the export used; their features are checked against the exported hashes) and run
+ * through the runtime pipeline (src/eval/recording-eval.ts -> src/pipeline) with the trained ONNX files in
+ * onnxruntime-web, exactly as the app and the `eval` CLI run them, for both methods on the same frames.
  *
  *   npx tsx src/training/evaluate.ts --models models --data models/build/data [--quick]
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { PART_COUNT } from '../core/skeleton/joints.js';
-import { frameScores, partScores } from '../eval/frame-score.js';
+import { FEATURE_SIZE, PART_COUNT } from '../core/skeleton/joints.js';
+import { confusion, metrics, type Confusion } from '../eval/confusion.js';
 import { evaluateScores, type EvalSummary } from '../eval/evaluate.js';
+import { frameScores, partScores } from '../eval/frame-score.js';
+import { baseThresholds, operatingThreshold, type EvalMethod } from '../eval/operating-point.js';
+import { replacedMask, scoreForEvaluation, type RecordingScores } from '../eval/recording-eval.js';
 import type { Roc } from '../eval/roc.js';
+import { frameMask } from '../labels/label-file.js';
 import { loadModels } from '../models/load.js';
 import { fsModelSource } from '../models/node/fs-source.js';
-import type { Models } from '../models/types.js';
+import { DEFAULT_SETTINGS, validateSettings, type PipelineSettings } from '../pipeline/settings.js';
 import type { DatasetItem, LoadedItem } from './dataset-plan.js';
 import { loadItem, planDataset } from './dataset-plan.js';
 import type { DatasetManifest } from './export-dataset.js';
 import { float32LE, sha256 } from './flat-file.js';
 import { renderModelCard } from './model-card-md.js';
-import { scoreRows } from './score-recording.js';
 
 /** The paper's row (table 1, fig. 3): the floor for nose scratching. */
 export const PAPER_FLOOR = { recall: 0.83, precision: 0.96, accuracy: 0.89, auc: 0.92, realFlaggedBelow: 0.02 };
 
 export interface EvalRow {
-  method: 'proposed' | 'baseline';
+  method: EvalMethod;
   group: string;
   scenarios: string[];
   recordings: number;
-  summary: EvalSummary | null;
-  /** Why a row has no numbers. */
-  missing?: string;
-  /** Labelled (frame, part) pairs whose part was flagged / all labelled pairs: is the right limb caught? */
-  partRecall?: number | null;
+  /** Raw per-frame decision: frame score (max_j score_j / threshold_j) >= the operating threshold. */
+  summary: EvalSummary;
+  /** Frames where the pipeline actually replaced a part (after hysteresis and dwell); the pipeline runs once,
+   * with the default method (proposed), so the baseline has no such row. */
+  replaced: (Confusion & { recall: number | null; precision: number | null; accuracy: number | null }) | null;
+  /** Labelled (frame, part) pairs whose part was over threshold / all labelled pairs: the right limb? */
+  partRecall: number | null;
 }
 
 export interface RealRow {
   group: string;
+  method: EvalMethod;
   recordings: string[];
   frames: number;
+  /** Frames whose raw frame score reaches the operating threshold. */
   flagged: number;
   fraction: number;
+  /** Frames where the pipeline replaced some part (proposed only, see EvalRow.replaced). */
+  replaced: number | null;
+  replacedFraction: number | null;
   seenInTraining: boolean;
 }
 
 export interface Evaluation {
   split: 'test';
   flagging: string;
-  threshold: number;
+  settings: PipelineSettings;
   rows: EvalRow[];
   real: RealRow[];
-  roc: { group: string; auc: number | null; points: [number, number, number][] } | null;
+  roc: { group: string; method: EvalMethod; auc: number | null; points: [number, number, number][] }[];
   floor: typeof PAPER_FLOOR;
   meetsFloor: Record<string, boolean | null>;
 }
@@ -61,80 +72,70 @@ export interface Evaluation {
 interface Scored {
   item: DatasetItem;
   loaded: LoadedItem;
-  joint: Float32Array;
+  /** Pipeline output (both methods' joint scores; part flags of the proposed method). */
+  scores: RecordingScores;
 }
+
+const METHODS: readonly EvalMethod[] = ['proposed', 'baseline'];
 
 /** Groups of the table: nose scratching alone (as the paper), then each other inappropriate scenario. */
 export function groupOf(item: DatasetItem): string {
-  if (/nose/.test(item.scenario)) return 'nose scratching';
-  return item.scenario;
+  return item.scenario === 'nose-scratch' ? 'nose scratching' : item.scenario;
 }
 
 export async function evaluate(modelsDir: string, dataDir: string, quick: boolean, log = (_: string) => {}): Promise<Evaluation> {
   const models = await loadModels(fsModelSource(modelsDir));
   const manifest = JSON.parse(readFileSync(join(dataDir, 'manifest.json'), 'utf8')) as DatasetManifest;
   const plan = planDataset(quick);
-  const thresholds = models.thresholds.joint;
+  const settings = validateSettings({ ...DEFAULT_SETTINGS });
 
   const scoreItems = async (items: DatasetItem[]): Promise<Scored[]> => {
     const out: Scored[] = [];
     for (const item of items) {
       const loaded = loadItem(item);
-      out.push({ item, loaded, joint: await scoreRows(models.reliability, loaded.rows) });
+      const scores = await scoreForEvaluation(loaded.recording, models, { ...settings, method: 'proposed' });
+      out.push({ item, loaded, scores });
+      log(`  scored ${item.name} (${loaded.rows.frames} frames)`);
     }
     return out;
   };
-  const test = await scoreItems(plan.filter((i) => i.split === 'test'));
-  checkAgainstManifest(test, manifest);
-  log(`scored ${test.length} test recordings`);
+  const test = await scoreItems(plan.filter((i) => i.split === 'test' && i.source === 'synth'));
+  const realAll = await scoreItems(plan.filter((i) => i.source === 'labanotation' && !i.mirror));
+  checkAgainstManifest([...test, ...realAll.filter((s) => s.item.split === 'test')], plan, manifest);
 
-  const synthBad = test.filter((s) => s.item.source === 'synth' && !s.item.appropriate);
-  const groups = [...new Set(synthBad.map((s) => groupOf(s.item)))].sort((a, b) =>
-    a === 'nose scratching' ? -1 : b === 'nose scratching' ? 1 : a.localeCompare(b));
   const rows: EvalRow[] = [];
-  let noseRoc: Roc | null = null;
+  const rocs: Evaluation['roc'] = [];
   const addRows = (group: string, members: Scored[]): void => {
-    const { summary, roc, partRecall } = summarise(members, thresholds);
-    if (group === 'nose scratching') noseRoc = roc;
-    const common = { group, scenarios: [...new Set(members.map((m) => m.item.scenario))], recordings: members.length };
-    rows.push({ method: 'proposed', ...common, summary, partRecall });
-    rows.push({ method: 'baseline', ...common, summary: null, missing: BASELINE_MISSING });
-  };
-  for (const g of groups) addRows(g, synthBad.filter((s) => groupOf(s.item) === g));
-  if (synthBad.length) addRows('all inappropriate behaviours', synthBad);
-  const synthGood = test.filter((s) => s.item.source === 'synth' && s.item.appropriate);
-  if (synthGood.length) addRows('appropriate scenarios only', synthGood);
-
-  // real recordings: held-out ones (test split) and, for reference, all of them (some trained on)
-  const realAll = await scoreItems(plan.filter((i) => i.source === 'labanotation'));
-  const real: RealRow[] = [];
-  const realRow = (group: string, members: Scored[], seen: boolean): void => {
-    let frames = 0;
-    let flagged = 0;
-    for (const m of members) {
-      const fs = frameScores(m.joint, thresholds);
-      for (const v of fs) {
-        if (Number.isNaN(v)) continue;
-        frames++;
-        if (v >= 1) flagged++;
-      }
+    for (const method of METHODS) {
+      const r = summarise(members, method, settings);
+      rows.push({ method, group, scenarios: [...new Set(members.map((m) => m.item.scenario))], recordings: members.length, ...r.row });
+      if (group === 'nose scratching' || group === 'all inappropriate behaviours') rocs.push({ group, method, auc: r.roc.auc, points: thinRoc(r.roc) });
     }
-    real.push({ group, recordings: members.map((m) => m.item.name), frames, flagged, fraction: frames ? flagged / frames : 0, seenInTraining: seen });
   };
-  realRow('labanotation held out (test split)', realAll.filter((s) => s.item.split === 'test'), false);
-  realRow('labanotation, all 7 (train/validation ones included)', realAll, true);
+  const bad = test.filter((s) => !s.item.appropriate);
+  const groups = [...new Set(bad.map((s) => groupOf(s.item)))].sort((a, b) =>
+    a === 'nose scratching' ? -1 : b === 'nose scratching' ? 1 : a.localeCompare(b));
+  for (const g of groups) addRows(g, bad.filter((s) => groupOf(s.item) === g));
+  if (bad.length) addRows('all inappropriate behaviours', bad.filter((s) => s.item.scenario !== 'day'));
+  const good = test.filter((s) => s.item.appropriate);
+  if (good.length) addRows('appropriate scenarios only', good);
+
+  const real: RealRow[] = [];
+  for (const method of METHODS) {
+    real.push(realRow('labanotation held out (test split)', method, realAll.filter((s) => s.item.split === 'test'), false, settings));
+    real.push(realRow('labanotation, all 7 (train and validation ones included)', method, realAll, true, settings));
+  }
 
   const nose = rows.find((r) => r.method === 'proposed' && r.group === 'nose scratching')?.summary ?? null;
-  const heldOut = real[0]!;
+  const heldOut = real.find((r) => r.method === 'proposed' && !r.seenInTraining)!;
   const meets = (v: number | null | undefined, floor: number): boolean | null => (v === null || v === undefined ? null : v >= floor);
-  const roc = noseRoc as Roc | null;
   return {
     split: 'test',
     flagging: FLAGGING,
-    threshold: 1,
+    settings,
     rows,
     real,
-    roc: roc ? { group: 'nose scratching', auc: roc.auc, points: thinRoc(roc) } : null,
+    roc: rocs,
     floor: PAPER_FLOOR,
     meetsFloor: {
       recall: meets(nose?.recall, PAPER_FLOOR.recall),
@@ -147,44 +148,86 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
 }
 
 const FLAGGING =
-  'raw per-frame scores vs the calibrated thresholds: frame score = max_j score_j / threshold_j (src/eval/frame-score.ts), ' +
-  'flagged when >= 1; no hysteresis or dwell (the src/pipeline flagging did not exist when this was written)';
-const BASELINE_MISSING = 'the structure/physics baseline (src/pipeline) did not exist when these models were trained';
+  'each test recording runs through the runtime pipeline (src/pipeline via src/eval/recording-eval.ts, default settings). ' +
+  'Raw figures: frame score = max_j score_j / threshold_j (src/eval/frame-score.ts), flagged when >= the operating ' +
+  'threshold (1 = as calibrated); AUC over that score. "Replaced": the frames in which the pipeline actually replaced a ' +
+  'part after hysteresis and minimum dwell, with the default method (proposed); the pipeline runs once per ' +
+  'recording, so the baseline row has raw figures only. Frames with nobody tracked are left out.';
 
-function summarise(members: Scored[], thresholds: Float32Array): { summary: EvalSummary; roc: Roc; partRecall: number | null } {
+function summarise(members: Scored[], method: EvalMethod, settings: PipelineSettings): { row: Omit<EvalRow, 'method' | 'group' | 'scenarios' | 'recordings'>; roc: Roc } {
   const scores: number[] = [];
   const truth: number[] = [];
+  const repl: number[] = [];
+  const incl: number[] = [];
   let partHit = 0;
   let partAll = 0;
+  const threshold = operatingThreshold(method, settings);
   for (const m of members) {
-    const fs = frameScores(m.joint, thresholds);
-    const ps = partScores(m.joint, thresholds);
+    const rs = m.scores;
+    const joint = method === 'proposed' ? rs.proposed : rs.baseline;
+    const base = baseThresholds(method, settings, rs.modelThresholds);
+    const fs = frameScores(joint, base);
+    const ps = partScores(joint, base);
+    const mask = frameMask(m.loaded.labels);
     const parts = m.loaded.parts;
+    const replaced = replacedMask(rs);
     for (let f = 0; f < fs.length; f++) {
-      let bad = 0;
       for (let p = 0; p < PART_COUNT; p++) {
-        if (!parts[f * PART_COUNT + p]) continue;
-        bad = 1;
-        if (Number.isNaN(ps[f * PART_COUNT + p]!)) continue;
+        if (!parts[f * PART_COUNT + p] || Number.isNaN(ps[f * PART_COUNT + p]!)) continue;
         partAll++;
-        if (ps[f * PART_COUNT + p]! >= 1) partHit++;
+        if (ps[f * PART_COUNT + p]! >= threshold) partHit++;
       }
       scores.push(fs[f]!);
-      truth.push(bad);
+      truth.push(mask[f]!);
+      repl.push(replaced[f]!);
+      incl.push(rs.present[f]!);
     }
   }
-  const { summary, roc } = evaluateScores(scores, truth, 1);
-  return { summary, roc, partRecall: partAll ? partHit / partAll : null };
+  const { summary, roc } = evaluateScores(scores, truth, threshold);
+  const rm = metrics(confusion(repl, truth, incl));
+  return {
+    row: {
+      summary,
+      replaced: method === 'proposed'
+        ? { tp: rm.tp, fp: rm.fp, tn: rm.tn, fn: rm.fn, recall: rm.recall, precision: rm.precision, accuracy: rm.accuracy }
+        : null,
+      partRecall: partAll ? partHit / partAll : null,
+    },
+    roc,
+  };
 }
 
-/** ROC thinned to at most ~100 points for the card: [fpr, tpr, threshold]. */
+function realRow(group: string, method: EvalMethod, members: Scored[], seen: boolean, settings: PipelineSettings): RealRow {
+  let frames = 0;
+  let flagged = 0;
+  let replaced = 0;
+  const threshold = operatingThreshold(method, settings);
+  for (const m of members) {
+    const rs = m.scores;
+    const fs = frameScores(method === 'proposed' ? rs.proposed : rs.baseline, baseThresholds(method, settings, rs.modelThresholds));
+    const rm = replacedMask(rs);
+    for (let f = 0; f < fs.length; f++) {
+      if (Number.isNaN(fs[f]!)) continue;
+      frames++;
+      if (fs[f]! >= threshold) flagged++;
+      if (rm[f]) replaced++;
+    }
+  }
+  return {
+    group, method, recordings: members.map((m) => m.item.name), frames, flagged, fraction: frames ? flagged / frames : 0,
+    replaced: method === 'proposed' ? replaced : null,
+    replacedFraction: method === 'proposed' ? (frames ? replaced / frames : 0) : null,
+    seenInTraining: seen,
+  };
+}
+
+/** ROC thinned for the card: [fpr, tpr, threshold], a point at least every 0.01 of either axis. */
 function thinRoc(roc: Roc): [number, number, number][] {
   const out: [number, number, number][] = [];
   let lastF = -1;
   let lastT = -1;
   roc.points.forEach((p, i) => {
-    const end = i === roc.points.length - 1;
-    if (i === 0 || end || p.fpr - lastF >= 0.01 || p.tpr - lastT >= 0.01) {
+    if (i === 0 || i === roc.points.length - 1 || p.fpr - lastF >= 0.01 || p.tpr - lastT >= 0.01) {
       out.push([round(p.fpr), round(p.tpr), p.threshold === Infinity ? 1e9 : round(p.threshold)]);
       lastF = p.fpr;
       lastT = p.tpr;
@@ -196,17 +239,18 @@ function thinRoc(roc: Roc): [number, number, number][] {
 const round = (v: number): number => Math.round(v * 1e5) / 1e5;
 
 /** The regenerated test data must be the data the manifest describes (same code, same seeds). */
-function checkAgainstManifest(test: Scored[], manifest: DatasetManifest): void {
+function checkAgainstManifest(test: Scored[], plan: DatasetItem[], manifest: DatasetManifest): void {
   const rows = manifest.splits.test.recordings;
-  if (rows.length !== test.length) throw new Error(`evaluate: ${test.length} test recordings, manifest lists ${rows.length}`);
-  const all = new Float32Array(manifest.splits.test.features.shape[0]! * 75);
-  test.forEach((s, i) => {
-    const r = rows[i]!;
-    if (r.name !== s.item.name || r.frames !== s.loaded.rows.frames) throw new Error(`evaluate: test recording ${i} is ${s.item.name}, manifest says ${r.name}`);
-    all.set(s.loaded.rows.features, r.start * 75);
-  });
+  const planned = plan.filter((i) => i.split === 'test').map((i) => i.name);
+  if (rows.map((r) => r.name).join('\n') !== planned.join('\n')) throw new Error('evaluate: the test plan differs from the exported manifest');
+  const all = new Float32Array(manifest.splits.test.features.shape[0]! * FEATURE_SIZE);
+  for (const s of test) {
+    const r = rows.find((x) => x.name === s.item.name)!;
+    if (r.frames !== s.loaded.rows.frames) throw new Error(`evaluate: ${s.item.name} has ${s.loaded.rows.frames} frames, the manifest ${r.frames}`);
+    all.set(s.loaded.rows.features, r.start * FEATURE_SIZE);
+  }
   if (sha256(float32LE(all)) !== manifest.splits.test.features.sha256) {
-    throw new Error('evaluate: regenerated test features differ from the exported ones (generator or encoder changed?)');
+    throw new Error('evaluate: regenerated test features differ from the exported ones (generator or encoder changed since the export?)');
   }
 }
 
@@ -217,8 +261,6 @@ export async function writeEvaluation(modelsDir: string, evaluation: Evaluation)
   writeFileSync(path, JSON.stringify(card, null, 1) + '\n');
   writeFileSync(join(modelsDir, 'MODEL_CARD.md'), renderModelCard(card));
 }
-
-export type { Models };
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
   const args = process.argv.slice(2);
@@ -233,17 +275,13 @@ if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.ur
     process.exit(2);
   }
   const ev = await evaluate(modelsDir, dataDir, args.includes('--quick'), (s) => console.log(s));
+  const fmt = (v: number | null): string => (v === null ? 'n/a' : v.toFixed(3));
   for (const r of ev.rows) {
     const s = r.summary;
-    console.log(`${r.method.padEnd(8)} ${r.group.padEnd(30)} ` + (s
-      ? `tp ${s.tp} fp ${s.fp} tn ${s.tn} fn ${s.fn} recall ${fmt(s.recall)} precision ${fmt(s.precision)} accuracy ${fmt(s.accuracy)} auc ${fmt(s.auc)}`
-      : `missing: ${r.missing}`));
+    console.log(`${r.method.padEnd(8)} ${r.group.padEnd(28)} tp ${s.tp} fp ${s.fp} tn ${s.tn} fn ${s.fn} recall ${fmt(s.recall)} ` +
+      `precision ${fmt(s.precision)} accuracy ${fmt(s.accuracy)} auc ${fmt(s.auc)} | replaced recall ${fmt(r.replaced?.recall ?? null)} precision ${fmt(r.replaced?.precision ?? null)}`);
   }
-  for (const r of ev.real) console.log(`real     ${r.group}: ${r.flagged}/${r.frames} frames flagged (${fmt(r.fraction)})`);
+  for (const r of ev.real) console.log(`real ${r.method.padEnd(8)} ${r.group}: ${r.flagged}/${r.frames} flagged (${fmt(r.fraction)}), replaced ${fmt(r.replacedFraction)}`);
   await writeEvaluation(modelsDir, ev);
   console.log(`evaluation written to ${join(modelsDir, 'model-card.json')} and MODEL_CARD.md`);
-}
-
-function fmt(v: number | null): string {
-  return v === null ? 'n/a' : v.toFixed(3);
 }

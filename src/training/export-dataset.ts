@@ -13,7 +13,7 @@ import { FEATURE_SIZE, JOINT_NAMES, PART_COUNT, PART_NAMES } from '../core/skele
 import type { FlatFileEntry } from './flat-file.js';
 import { writeFlatFloat32 } from './flat-file.js';
 import type { DatasetItem, LoadedItem } from './dataset-plan.js';
-import { SPLITS, loadItem, planDataset } from './dataset-plan.js';
+import { BEHAVIOUR_KINDS, IDLE_SCENARIOS, SPLITS, loadItem, planDataset } from './dataset-plan.js';
 import type { Split } from './labanotation.js';
 
 export const MANIFEST_VERSION = 1;
@@ -33,6 +33,10 @@ export interface SplitManifest {
   parts: FlatFileEntry;
   /** frames: 1 where a body was tracked (untracked rows repeat the last tracked pose). */
   tracked: FlatFileEntry;
+  /** frames x 75: the same motion without sensor noise (synthetic; real recordings: as tracked). */
+  clean: FlatFileEntry;
+  /** frames: index into behaviourKinds of the behaviour moving the body, -1 where only idle motion runs. */
+  activity: FlatFileEntry;
   recordings: ManifestRecording[];
 }
 
@@ -44,6 +48,8 @@ export interface DatasetManifest {
   jointNames: readonly string[];
   partNames: readonly string[];
   generator: string;
+  behaviourKinds: readonly string[];
+  idleScenarios: readonly string[];
   splits: Record<Split, SplitManifest>;
 }
 
@@ -58,6 +64,8 @@ export function exportDataset(outDir: string, opts: { quick: boolean; log?: (s: 
     const features = new Float32Array(frames * FEATURE_SIZE);
     const parts = new Float32Array(frames * PART_COUNT);
     const tracked = new Float32Array(frames);
+    const clean = new Float32Array(frames * FEATURE_SIZE);
+    const activity = new Float32Array(frames);
     const recordings: ManifestRecording[] = [];
     let at = 0;
     loaded.forEach((l, k) => {
@@ -65,6 +73,8 @@ export function exportDataset(outDir: string, opts: { quick: boolean; log?: (s: 
       const n = l.rows.frames;
       features.set(l.rows.features, at * FEATURE_SIZE);
       parts.set(l.parts, at * PART_COUNT);
+      clean.set(l.clean, at * FEATURE_SIZE);
+      activity.set(l.activity, at);
       let trackedFrames = 0;
       let bad = 0;
       for (let f = 0; f < n; f++) {
@@ -82,6 +92,8 @@ export function exportDataset(outDir: string, opts: { quick: boolean; log?: (s: 
       features: writeFlatFloat32(outDir, `${split}.features.f32`, features, [frames, FEATURE_SIZE]),
       parts: writeFlatFloat32(outDir, `${split}.parts.f32`, parts, [frames, PART_COUNT]),
       tracked: writeFlatFloat32(outDir, `${split}.tracked.f32`, tracked, [frames]),
+      clean: writeFlatFloat32(outDir, `${split}.clean.f32`, clean, [frames, FEATURE_SIZE]),
+      activity: writeFlatFloat32(outDir, `${split}.activity.f32`, activity, [frames]),
       recordings,
     };
     opts.log?.(`${split}: ${recordings.length} recordings, ${frames} frames`);
@@ -94,6 +106,8 @@ export function exportDataset(outDir: string, opts: { quick: boolean; log?: (s: 
     jointNames: JOINT_NAMES,
     partNames: PART_NAMES,
     generator: 'src/synth/generate.ts',
+    behaviourKinds: BEHAVIOUR_KINDS,
+    idleScenarios: IDLE_SCENARIOS,
     splits,
   };
   writeFileSync(join(outDir, 'manifest.json'), JSON.stringify(manifest, null, 1) + '\n');

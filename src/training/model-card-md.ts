@@ -49,7 +49,7 @@ export function renderModelCard(card: Obj): string {
 
   L.push('', '## Thresholds', '');
   const cal = o(thr.calibration);
-  L.push(`${s(thr.rule)}. ${s(cal.how)}. Percentile q = ${n(cal.percentile, 3)}, target ${n(cal.target_rate, 3)}; resulting flag rates on the calibration frames: ${Object.entries(o(cal.rates)).map(([k, v]) => `${k} ${n(v, 4)}`).join(', ')} (frames: ${Object.entries(o(cal.frames)).map(([k, v]) => `${k} ${s(v)}`).join(', ')}).`, '');
+  L.push(`${s(thr.rule)}. ${s(cal.how)}. Synthetic percentile q = ${n(cal.synthPercentile, 3)} (target ${n(cal.synthTargetRate, 3)}), real percentile p = ${n(cal.realPercentile, 2)} (target ${n(cal.realTargetRate, 3)}), joints lifted by the real step: ${a(cal.liftedJoints).map((j) => joints[Number(j)] ?? String(j)).join(', ') || 'none'}; resulting flag rates on the calibration frames: ${Object.entries(o(cal.rates)).map(([k, v]) => `${k} ${n(v, 4)}`).join(', ')} (frames: ${Object.entries(o(cal.frames)).map(([k, v]) => `${k} ${s(v)}`).join(', ')}).`, '');
   L.push('| joint | threshold | jointScale |', '|---|---|---|');
   a(thr.joint).forEach((t, j) => L.push(`| ${joints[j] ?? j} | ${n(t)} | ${n(a(rel.jointScale)[j], 5)} |`));
 
@@ -87,24 +87,24 @@ export function renderModelCard(card: Obj): string {
     L.push('Not evaluated yet.');
   } else {
     L.push(`Flagging: ${s(ev.flagging)}. Frame level: a frame is inappropriate when any body part is labelled so. Test seeds and bodies never occur in training or calibration.`, '');
-    L.push('| method | behaviour | recordings | tp | fp | tn | fn | recall | precision | accuracy | AUC | part recall |', '|---|---|---|---|---|---|---|---|---|---|---|---|');
+    L.push('| method | behaviour | recordings | tp | fp | tn | fn | recall | precision | accuracy | AUC | part recall | replaced: recall | precision | accuracy |',
+      '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|');
     for (const r of a(ev.rows).map(o)) {
       const m = o(r.summary);
-      if (!r.summary) L.push(`| ${s(r.method)} | ${s(r.group)} | ${s(r.recordings)} | missing: ${s(r.missing)} ||||||||`);
-      else L.push(`| ${s(r.method)} | ${s(r.group)} | ${s(r.recordings)} | ${s(m.tp)} | ${s(m.fp)} | ${s(m.tn)} | ${s(m.fn)} | ${n(m.recall)} | ${n(m.precision)} | ${n(m.accuracy)} | ${n(m.auc)} | ${n(r.partRecall)} |`);
+      const rp = o(r.replaced);
+      L.push(`| ${s(r.method)} | ${s(r.group)} | ${s(r.recordings)} | ${s(m.tp)} | ${s(m.fp)} | ${s(m.tn)} | ${s(m.fn)} | ${n(m.recall)} | ${n(m.precision)} | ${n(m.accuracy)} | ${n(m.auc)} | ${n(r.partRecall)} | ${n(rp.recall)} | ${n(rp.precision)} | ${n(rp.accuracy)} |`);
     }
-    L.push('', '"part recall": of the labelled (frame, body part) pairs, the share whose own part was flagged.', '');
-    L.push('Real appropriate gestures (Labanotation, Kinect v2):', '');
-    L.push('| recordings | frames | flagged | fraction | seen in training |', '|---|---|---|---|---|');
-    for (const r of a(ev.real).map(o)) L.push(`| ${s(r.group)} | ${s(r.frames)} | ${s(r.flagged)} | ${n(r.fraction, 4)} | ${r.seenInTraining ? 'some' : 'no'} |`);
+    L.push('', '"part recall": of the labelled (frame, body part) pairs, the share whose own part was over threshold. "replaced": what the avatar actually did (pipeline flags after hysteresis and dwell) against the same labels.', '');
+    L.push('Real appropriate gestures (Labanotation, Kinect v2), every frame appropriate, so every flag is a false positive:', '');
+    L.push('| method | recordings | frames | flagged (raw) | fraction | replaced fraction | seen in training |', '|---|---|---|---|---|---|---|');
+    for (const r of a(ev.real).map(o)) L.push(`| ${s(r.method)} | ${s(r.group)} | ${s(r.frames)} | ${s(r.flagged)} | ${n(r.fraction, 4)} | ${n(r.replacedFraction, 4)} | ${r.seenInTraining ? 'some' : 'no'} |`);
     const floor = o(ev.floor);
     const meets = o(ev.meetsFloor);
-    L.push('', `Against the paper's row (nose scratching: recall >= ${s(floor.recall)}, precision >= ${s(floor.precision)}, accuracy >= ${s(floor.accuracy)}, AUC >= ${s(floor.auc)}; real frames flagged < ${s(floor.realFlaggedBelow)}):`, '');
+    L.push('', `Against the paper's row (nose scratching, proposed, raw: recall >= ${s(floor.recall)}, precision >= ${s(floor.precision)}, accuracy >= ${s(floor.accuracy)}, AUC >= ${s(floor.auc)}; held-out real frames flagged < ${s(floor.realFlaggedBelow)}):`, '');
     for (const [k, v] of Object.entries(meets)) L.push(`- ${k}: ${v === null ? 'not measurable' : v ? 'meets' : '**falls short**'}`);
-    const roc = o(ev.roc);
-    if (ev.roc) {
-      L.push('', `ROC (fig. 3) for ${s(roc.group)}, AUC ${n(roc.auc)}; [fpr, tpr, frame-score threshold] (thinned; all points in model-card.json):`, '');
-      const pts = a(roc.points).map((p) => a(p));
+    for (const rc of a(ev.roc).map(o)) {
+      L.push('', `ROC (fig. 3), ${s(rc.method)}, ${s(rc.group)}: AUC ${n(rc.auc)}. [fpr, tpr, frame-score threshold], thinned (all points in model-card.json):`, '');
+      const pts = a(rc.points).map((p) => a(p));
       const pick = pts.filter((_, i) => i % Math.max(1, Math.ceil(pts.length / 12)) === 0 || i === pts.length - 1);
       L.push('| fpr | tpr | threshold |', '|---|---|---|');
       for (const p of pick) L.push(`| ${n(p[0])} | ${n(p[1])} | ${Number(p[2]) >= 1e9 ? 'inf' : n(p[2])} |`);

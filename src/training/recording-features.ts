@@ -41,3 +41,14 @@ export function recordingFeatures(rec: Recording): FeatureRows {
   }
   return { frames: n, features, tracked };
 }
+
+/** Features of positions with a body in every frame (the generator's noise-free truth). */
+export function featuresOfPositions(positions: Float32Array, frames: number): Float32Array {
+  const out = new Float32Array(frames * FEATURE_SIZE);
+  const row = new Float64Array(FEATURE_SIZE);
+  for (let f = 0; f < frames; f++) {
+    encodePose(positions.subarray(f * JOINT_COUNT * 3, (f + 1) * JOINT_COUNT * 3), row);
+    out.set(row, f * FEATURE_SIZE);
+  }
+  return out;
+}

@@ -1,0 +1,36 @@
+import { J, JOINT_COUNT } from '../core/skeleton/joints.js';
+
+/**
+ * Skeleton-structure variety for training. Real Kinect v2 skeletons put the hip joints about level with
+ * SpineBase, while the generator's rig hangs them ~30 degrees below it: measured on the seven real
+ * recordings, the SpineBase->hip bone's rotation sat ~4.7 standard deviations away from the synthetic
+ * mean, and every real frame looked unusual in the leg slots. Lifting the hips by a random share of their
+ * drop (along the spine's up direction, knees left where they are) lets the models see both structures.
+ * Frames whose positions are all zero (no body) are left alone.
+ */
+export function liftHips(positions: Float32Array, frames: number, fraction: number): Float32Array {
+  const out = Float32Array.from(positions);
+  for (let f = 0; f < frames; f++) {
+    const o = f * JOINT_COUNT * 3;
+    const bx = out[o + J.SpineBase * 3]!;
+    const by = out[o + J.SpineBase * 3 + 1]!;
+    const bz = out[o + J.SpineBase * 3 + 2]!;
+    let ux = out[o + J.SpineMid * 3]! - bx;
+    let uy = out[o + J.SpineMid * 3 + 1]! - by;
+    let uz = out[o + J.SpineMid * 3 + 2]! - bz;
+    const len = Math.hypot(ux, uy, uz);
+    if (len < 1e-6) continue;
+    ux /= len;
+    uy /= len;
+    uz /= len;
+    for (const h of [J.HipLeft, J.HipRight]) {
+      const k = o + h * 3;
+      const drop = -((out[k]! - bx) * ux + (out[k + 1]! - by) * uy + (out[k + 2]! - bz) * uz);
+      if (drop <= 0) continue;
+      out[k] = out[k]! + ux * drop * fraction;
+      out[k + 1] = out[k + 1]! + uy * drop * fraction;
+      out[k + 2] = out[k + 2]! + uz * drop * fraction;
+    }
+  }
+  return out;
+}
