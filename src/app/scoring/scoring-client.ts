@@ -50,7 +50,7 @@ export class ScoringClient {
     const job = this.nextJob++;
     return new Promise((resolve, reject) => {
       this.pending.set(request, { job, opts, resolve, reject });
-      this.send({ type: 'open', request, name, data, sampleId, settings: this.store.settings, job });
+      this.send({ type: 'open', request, name, data, sampleId, settings: this.store.settings, job, from: Math.max(0, Math.round(opts.at ?? 0)) });
     });
   }
 
@@ -58,19 +58,20 @@ export class ScoringClient {
   openRecording(opened: OpenedRecording, opts: OpenOptions = {}): void {
     const job = this.nextJob++;
     this.accept(opened, job, opts);
-    this.send({ type: 'score', recording: opened.recording, settings: this.store.settings, job });
+    this.send({ type: 'score', recording: opened.recording, settings: this.store.settings, job, from: this.store.frame });
   }
 
   private rescore(s: Settings): void {
     const track = this.store.track;
-    if (!track) return;
+    // A live view (src/live) is scored frame by frame by its own worker, which takes the settings itself.
+    if (!track || this.store.recording?.recording.info.format === 'live') return;
     const job = this.nextJob++;
     track.currentJob = job;
     this.applyThresholds(track, s);
     this.fresh = 0;
     this.store.emit('scores', { start: 0, end: track.frameCount });
     this.store.emit('progress', { fresh: 0, total: track.frameCount, done: false });
-    this.send({ type: 'rescore', settings: s, job });
+    this.send({ type: 'rescore', settings: s, job, from: this.store.frame });
   }
 
   private accept(opened: OpenedRecording, job: number, opts: OpenOptions): void {
@@ -121,7 +122,8 @@ export class ScoringClient {
       case 'chunk': {
         const track = store.track;
         if (!track || !track.write(m.job, m.chunk)) break;
-        this.fresh += m.chunk.count;
+        // Progress counts the full pass only; the preview's frames will be written again.
+        if (!m.provisional) this.fresh += m.chunk.count;
         store.emit('scores', { start: m.chunk.start, end: m.chunk.start + m.chunk.count });
         store.emit('progress', { fresh: this.fresh, total: track.frameCount, done: false });
         break;

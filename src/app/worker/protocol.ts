@@ -13,11 +13,14 @@ export type ToWorker =
    * Read a file, or fetch a sample from the app's origin, in the worker (big files never block the
    * page), then score it as job `job`. On failure the current recording and its job carry on.
    */
-  | { type: 'open'; request: number; name: string; data: File | { url: string }; sampleId: string | null; settings: Settings; job: number }
+  | { type: 'open'; request: number; name: string; data: File | { url: string }; sampleId: string | null; settings: Settings; job: number; from: number }
   /** Score a recording the page already holds (e.g. from a replay link). */
-  | { type: 'score'; recording: Recording; settings: Settings; job: number }
-  /** Settings changed: re-score the current recording (model scores are cached, so this is quick). */
-  | { type: 'rescore'; settings: Settings; job: number };
+  | { type: 'score'; recording: Recording; settings: Settings; job: number; from: number }
+  /**
+   * Settings changed: re-score the current recording (model scores are cached, so this is quick).
+   * `from` (the playhead) gets a provisional preview first when it is far in.
+   */
+  | { type: 'rescore'; settings: Settings; job: number; from: number };
 
 export interface ModelInfo {
   segmentNames: string[];
@@ -30,6 +33,7 @@ export type FromWorker =
   | { type: 'models-error'; message: string }
   | { type: 'opened'; request: number; recording: Recording; sampleId: string | null; name: string }
   | { type: 'open-error'; request: number; name: string; message: string }
-  | { type: 'chunk'; job: number; chunk: TrackChunk }
+  /** provisional: from the preview around the playhead; the job's full pass overwrites it. */
+  | { type: 'chunk'; job: number; chunk: TrackChunk; provisional: boolean }
   | { type: 'done'; job: number }
   | { type: 'error'; job: number; message: string };

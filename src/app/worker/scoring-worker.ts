@@ -7,7 +7,7 @@ import { loadModels } from '../../models/load.js';
 import { urlModelSource } from '../../models/source.js';
 import type { Models } from '../../models/types.js';
 import type { FrameOutput } from '../../pipeline/pipeline.js';
-import { scoreRecording } from '../../pipeline/pipeline.js';
+import { createPipeline, scoreRecording } from '../../pipeline/pipeline.js';
 import type { Settings } from '../scoring/settings.js';
 import type { TrackChunk } from '../scoring/score-track.js';
 import { CachedReliability } from './cached-reliability.js';
@@ -17,13 +17,26 @@ import type { FromWorker, ToWorker } from './protocol.js';
  * The scoring worker: reads recordings (so a 200 MB file never blocks the page), loads the models once,
  * and runs the pipeline over the current recording, streaming per-frame outputs back in chunks. A new
  * job (settings changed, another recording) cancels the running one at its next chunk boundary.
+ *
+ * A job is one deterministic pass from frame 0 (what the CLI's `score` and a replay link's receiver get,
+ * frame for frame). When the playhead is far into the recording, a preview comes first so the panel
+ * follows at once: a pipeline warmed up on the WARM frames before the playhead scores the next AHEAD
+ * frames; those chunks are marked provisional and the full pass overwrites them when it gets there.
  */
 declare const self: DedicatedWorkerGlobalScope;
 
 const CHUNK = 48;
 const BATCH = 256;
+/** Frames before the playhead a preview pipeline runs to fill its window and settle its flags. */
+const WARM = 90;
+/** Frames from the playhead the preview scores. */
+const AHEAD = 150;
+/** Below this playhead frame the full pass gets there about as fast: no preview. */
+const PREVIEW_FROM = 240;
 
 let models: Promise<Models> | null = null;
+/** The models without the score cache (the preview's one-window calls would only crowd it). */
+let plainModels: Models | null = null;
 let cached: CachedReliability | null = null;
 let recording: Recording | null = null;
 let activeJob = 0;
@@ -55,6 +68,7 @@ function ensureModels(modelsUrl: string): Promise<Models> {
       const names: string[] = [];
       for (const s of m.library.segments) names[s.index] = s.name;
       post({ type: 'models', info: { segmentNames: names, thresholds: Array.from(m.thresholds.joint) } });
+      plainModels = m;
       return { ...m, reliability: cached };
     });
     models.catch((e: unknown) => post({ type: 'models-error', message: messageOf(e) }));
@@ -82,10 +96,10 @@ async function open(msg: Extract<ToWorker, { type: 'open' }>): Promise<void> {
   recording = rec;
   cached?.clear();
   post({ type: 'opened', request: msg.request, recording: rec, sampleId: msg.sampleId, name: msg.name });
-  await run(msg.job, msg.settings);
+  await run(msg.job, msg.settings, msg.from);
 }
 
-async function run(job: number, settings: Settings): Promise<void> {
+async function run(job: number, settings: Settings, from: number): Promise<void> {
   activeJob = job;
   const rec = recording;
   if (!rec || !models) return;
@@ -98,21 +112,47 @@ async function run(job: number, settings: Settings): Promise<void> {
   if (job !== activeJob) return;
   const chunk = new ChunkBuilder(CHUNK);
   try {
+    if (from >= PREVIEW_FROM && plainModels) await preview(job, rec, plainModels, settings, from);
     await scoreRecording(rec, m, settings, async (out) => {
-      chunk.add(out);
+      chunk.add(out, out.i);
       if (chunk.full) {
-        post({ type: 'chunk', job, chunk: chunk.take() }, chunk.transfer);
+        post({ type: 'chunk', job, chunk: chunk.take(), provisional: false }, chunk.transfer);
         await yieldNow();
         if (job !== activeJob) throw new Cancelled();
       }
     }, { batch: BATCH });
-    if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take() }, chunk.transfer);
+    if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take(), provisional: false }, chunk.transfer);
     post({ type: 'done', job });
   } catch (e) {
     if (e instanceof Cancelled) return;
-    if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take() }, chunk.transfer);
+    if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take(), provisional: false }, chunk.transfer);
     post({ type: 'error', job, message: messageOf(e) });
   }
+}
+
+/** The frames around the playhead first, from a pipeline warmed up just before it (see the top). */
+async function preview(job: number, rec: Recording, m: Models, settings: Settings, from: number): Promise<void> {
+  const start = Math.max(0, from - WARM);
+  const end = Math.min(rec.frameCount, from + AHEAD);
+  const p = createPipeline(m, settings, { fps: rec.fps });
+  const chunk = new ChunkBuilder(CHUNK);
+  for (let f = start; f < end; f++) {
+    const out = await p.step(rec.present[f]
+      ? {
+        positions: rec.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE),
+        confidence: rec.confidence.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT),
+      }
+      : {});
+    if (f >= from) chunk.add(out, f);
+    if (chunk.full || (f === from && chunk.count)) {
+      post({ type: 'chunk', job, chunk: chunk.take(), provisional: true }, chunk.transfer);
+    }
+    if ((f - start) % 16 === 15) {
+      await yieldNow();
+      if (job !== activeJob) throw new Cancelled();
+    }
+  }
+  if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take(), provisional: true }, chunk.transfer);
 }
 
 /** Packs FrameOutputs into the flat layout of ScoreTrack. */
@@ -130,8 +170,9 @@ class ChunkBuilder {
     return this.count >= this.size;
   }
 
-  add(o: FrameOutput): void {
-    if (this.start < 0) this.start = o.i;
+  /** Frames must come in order without gaps; `frame` is the recording's frame index. */
+  add(o: FrameOutput, frame: number): void {
+    if (this.start < 0) this.start = frame;
     const k = this.count++;
     const c = this.c;
     c.scores.set(o.scores, k * JOINT_COUNT);
@@ -194,10 +235,10 @@ self.onmessage = (e: MessageEvent<ToWorker>) => {
     case 'score':
       recording = msg.recording;
       cached?.clear();
-      void run(msg.job, msg.settings);
+      void run(msg.job, msg.settings, msg.from);
       break;
     case 'rescore':
-      void run(msg.job, msg.settings);
+      void run(msg.job, msg.settings, msg.from);
       break;
   }
 };
