@@ -40,6 +40,8 @@ export interface AppEvents {
   speed: number;
   locale: Locale;
   error: ErrorNotice;
+  /** A panel was added (the layout mounts it). */
+  panel: PanelSpec;
 }
 
 type Listener<T> = (value: T) => void;
@@ -184,7 +186,7 @@ export class AppStore {
   addPanel(panel: PanelSpec): void {
     this.panels.push(panel);
     this.panels.sort((a, b) => (a.order ?? 50) - (b.order ?? 50));
-    this.emitPanels();
+    this.emit('panel', panel);
   }
 
   addKeyHandler(fn: KeyHandler): () => void {
@@ -203,12 +205,6 @@ export class AppStore {
   addTimelineLayer(layer: TimelineLayer): void {
     this.timelineLayers.push(layer);
     this.emit('scores', { start: 0, end: 0 });
-  }
-
-  /** The layout subscribes to this to mount panels added after start-up. */
-  onPanels?: () => void;
-  private emitPanels(): void {
-    this.onPanels?.();
   }
 
   private emitFrame(): void {

@@ -49,7 +49,7 @@ export function createLayout(root: HTMLElement, store: AppStore): Layout {
     for (const p of store.panels) (p.area === 'side' ? side : bottom).append(p.element);
     bottom.hidden = !store.panels.some((p) => p.area === 'bottom');
   };
-  store.onPanels = mount;
+  store.on('panel', mount);
   mount();
   return { root, topbarStart, topbarEnd, stage, side, transport, bottom, notices };
 }

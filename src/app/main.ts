@@ -2,6 +2,7 @@ import '@fontsource-variable/inter';
 import '@fontsource-variable/noto-sans-jp';
 import './styles/app.css';
 import { DecorumError } from '../core/errors.js';
+import { CANONICAL_FPS } from '../core/recording/recording.js';
 import { AppStore } from './app-state.js';
 import { h } from './dom.js';
 import { ErrorNotice } from './errors/notice.js';
@@ -63,7 +64,7 @@ export function startApp(root: HTMLElement): App {
   lang.value = initial;
   lang.addEventListener('change', () => {
     const l = lang.value as Locale;
-    setLocale(l, root);
+    setLocale(l);
     safeStorageSet(LANG_KEY, l);
     store.emit('locale', l);
   });
@@ -114,7 +115,7 @@ export function startApp(root: HTMLElement): App {
     const fromUrl = place.sample ? samples.find((s) => s.id === place.sample) : undefined;
     const s = fromUrl ?? samples.find((x) => x.default) ?? samples[0];
     if (!s) return;
-    if (fromUrl && place.time !== null) void openSample(s, { at: Math.round(place.time * 30), autoplay: false });
+    if (fromUrl && place.time !== null) void openSample(s, { at: Math.round(place.time * CANONICAL_FPS), autoplay: false });
     else void openSample(s, { autoplay: true });
   }, (e: unknown) => store.showError({ title: 'error.sampleTitle', message: messageOf(e) }));
 
