@@ -1,5 +1,5 @@
 import { readFileSync } from 'node:fs';
-import { afterAll, describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it } from 'vitest';
 import { readRecordingFile } from '../../src/io/node/read-recording-file.js';
 import { DEFAULT_SETTINGS } from '../../src/pipeline/settings.js';
 import { encodeSourceLink } from '../../src/share/link.js';
@@ -13,8 +13,9 @@ import { openApp, waitForReady, type AppSession } from './helpers/app.js';
  */
 const FIXTURE = readFileSync(new URL('../fixtures/links/v1-wavehand.link', import.meta.url), 'utf8').trim();
 const sessions: AppSession[] = [];
-afterAll(async () => {
-  for (const s of sessions) await s.close();
+// Each test's browsers close after it: a few Chromiums at once are too much for a small machine.
+afterEach(async () => {
+  for (const s of sessions.splice(0)) await s.close();
 });
 async function session(fragment = ''): Promise<AppSession> {
   const s = await openApp(fragment);
@@ -37,27 +38,42 @@ const labelRows = (s: AppSession): Promise<string[]> =>
 
 describe('replay links', () => {
   it('copy a link in one browser, open it in another: same clip, flags and segments on every frame', async () => {
-    const a = await session();
+    // The receptionist sample, paused at 11 s, just before its nose scratch (about 12-16 s).
+    const a = await session('?sample=receptionist&t=11');
     await waitForReady(a.page, 60);
     const page = a.page;
-    // Pause, label a stretch (label mode: hold L while stepping), and put the playhead somewhere.
+    // Label a stretch (label mode: hold L while stepping) and share 9-17 s: flags, a segment and labels.
     await page.locator('body').click({ position: { x: 5, y: 5 } });
     if ((await page.locator('#app').getAttribute('data-playing')) === 'true') await page.keyboard.press('Space');
     const toggle = page.locator('.label-toggle');
     if ((await page.locator('[data-panel=labels]').getAttribute('data-enabled')) !== 'true') await toggle.click();
     await page.locator('body').click({ position: { x: 5, y: 5 } });
+    const unpainted = await labelRows(a);
     await page.keyboard.down('KeyL');
     for (let i = 0; i < 12; i++) await page.keyboard.press('ArrowRight');
     await page.keyboard.up('KeyL');
-    await expect.poll(() => page.locator('[data-panel=labels]').getAttribute('data-segments')).toBe('1');
+    await expect.poll(() => labelRows(a)).not.toEqual(unpainted);
     const labelsBefore = await labelRows(a);
 
+    // Both methods, thresholds halved (the link carries the settings; the receiver must use them too).
+    await page.locator('label[for=method-both]').click();
+    await page.locator('#set-thresholdScale').evaluate((el) => {
+      const input = el as HTMLInputElement;
+      input.value = '0.5';
+      input.dispatchEvent(new Event('change'));
+    });
+    await page.locator('#share-from').fill('9');
+    await page.locator('#share-to').fill('17');
     await page.locator('[data-testid=share-copy]').click();
     await page.waitForFunction(() => !!document.querySelector<HTMLElement>('[data-panel=share]')?.dataset.link);
     const fragment = (await page.locator('[data-panel=share]').getAttribute('data-link'))!;
     expect(fragment).toMatch(/^#v=1&d=/);
     const trackA = await sharedTrack(a);
     expect(page.url()).toContain(fragment);
+    expect(trackA.split(',')).toHaveLength(240);
+    // The clip has replacements in it, so the comparison below is about something.
+    expect(trackA.split(',').filter((v) => /[123]/.test(v.split(':')[0]!)).length).toBeGreaterThan(0);
+    expect(trackA.split(',').filter((v) => !v.endsWith(':-1')).length).toBeGreaterThan(0);
     const frameA = await page.locator('#app').getAttribute('data-frame');
     // The sender now sees the clip as decoded from the link, its labels renumbered from the clip's start.
     const [start, end] = (await page.locator('#app').getAttribute('data-shared-range'))!.split('-').map(Number) as [number, number];
@@ -77,6 +93,8 @@ describe('replay links', () => {
     expect(diff).toEqual([]);
     expect(await b.page.locator('#app').getAttribute('data-frame')).toBe(frameA);
     await expect.poll(() => labelRows(b)).toEqual(labelsA);
+    expect(await b.page.locator('#method-both').isChecked()).toBe(true);
+    expect(await b.page.locator('#set-thresholdScale').inputValue()).toBe('0.5');
     expect(a.offOrigin).toEqual([]);
     expect(b.offOrigin).toEqual([]);
   });
