@@ -1,0 +1,130 @@
+import type { App } from '../app/main.js';
+import { h } from '../app/dom.js';
+import { onLocale } from '../app/i18n/i18n.js';
+import { enterKiosk } from './kiosk.js';
+import { LiveMode } from './live-mode.js';
+import type { LiveStats } from './live-mode.js';
+import { LiveOverlay } from './live-overlay.js';
+import { LivePanel, loadPrefs } from './live-panel.js';
+import { lt } from './live-strings.js';
+import type { Delegate } from './protocol.js';
+import { downloadBlob, takeBlob, takeFileName } from './save-take.js';
+import type { TakeRecorder } from './take.js';
+import './live.css';
+
+/**
+ * Plugs the live camera into the app. Call right after startApp (before the default sample loads, so
+ * the live view wins in kiosk mode). URL switches:
+ *   ?live=1          start the camera at once (the app around it stays)
+ *   ?kiosk=1         the store display: full screen, no controls, camera on by itself, ghost off
+ *   ?stats=1         with kiosk: show the fps / latency chip anyway
+ *   ?delegate=cpu    run pose estimation on the CPU (default: GPU, falling back to the CPU)
+ *   ?camera=<text>   prefer the camera whose name contains <text> (or whose device id is <text>)
+ * The root element carries the state for tests and monitoring: data-live (phase), data-live-person.
+ * window.decorumLive exposes the mode (stats, stage inspection, simulateUnplug) for tests.
+ */
+declare global {
+  interface Window {
+    decorumLive?: {
+      live: LiveMode;
+      stats(): LiveStats & { phase: string };
+      inspect(): unknown;
+      simulateUnplug(): boolean;
+    };
+  }
+}
+
+export function installLive(app: App, root: HTMLElement): LiveMode | null {
+  const params = new URL(location.href).searchParams;
+  const kiosk = flag(params.get('kiosk'));
+  const host = app.stage.canvas.parentElement;
+  if (!host) return null;
+  const prefs = loadPrefs();
+  const d = params.get('delegate')?.toUpperCase();
+  const delegate: Delegate = d === 'CPU' || d === 'GPU' ? d : prefs.delegate;
+  const live = new LiveMode(app, host, { delegate, deviceId: prefs.deviceId });
+
+  const overlay = new LiveOverlay(live, !kiosk || flag(params.get('stats')));
+  host.append(overlay.element);
+  let lastTake: TakeRecorder | null = null;
+  const save = (take: TakeRecorder): void => {
+    const file = takeFileName(new Date());
+    downloadBlob(file, takeBlob(take, file));
+    lastTake = take;
+    panel.showSaved(lt('live.saved', { file, frames: take.frames }), true);
+  };
+  const panel = new LivePanel(live, prefs, {
+    stop: () => live.stop(),
+    saveTake: () => {
+      const take = live.stopTake();
+      if (take && take.frames) save(take);
+    },
+    openTake: () => {
+      if (!lastTake) return;
+      const rec = lastTake.recording(lt('live.name'));
+      // Opening it replaces the live view (the camera stops) with the take, scored like any file.
+      app.scoring.openRecording({ recording: rec, name: takeFileName(new Date()), sampleId: null, key: `file:live-take:${rec.frameCount}` }, { autoplay: true });
+    },
+  });
+  live.onTakeFull = (take) => {
+    save(take);
+    panel.showSaved(lt('live.recordFull', { minutes: Math.round(take.maxFrames / 1800) }), true);
+  };
+  app.store.addPanel({ id: 'live', title: 'live.title', element: panel.element, area: 'side', order: 5 });
+
+  const button = h('button', { class: 'btn btn-live', attrs: { type: 'button', 'aria-pressed': 'false', 'data-testid': 'live-toggle' } });
+  button.addEventListener('click', () => (live.active ? live.stop() : live.start()));
+  root.querySelector('.topbar-end')?.prepend(button);
+
+  const render = (): void => {
+    button.textContent = live.active ? lt('live.stop') : lt('live.start');
+    button.title = lt('live.startLabel');
+    button.setAttribute('aria-pressed', String(live.active));
+    root.dataset.live = live.phase;
+    root.dataset.livePerson = String(live.stats.person);
+    overlay.render();
+    panel.render();
+  };
+  let lastPhase = live.phase;
+  live.onChange = () => {
+    render();
+    // Camera names appear once the camera is allowed and running.
+    if (live.phase !== lastPhase && (live.phase === 'running' || live.phase === 'loading')) void panel.refreshDevices();
+    lastPhase = live.phase;
+  };
+  onLocale(() => {
+    overlay.invalidate();
+    panel.translate();
+    render();
+  });
+
+  const wanted = params.get('camera');
+  if (wanted) void preferCamera(live, wanted);
+
+  window.decorumLive = {
+    live,
+    stats: () => ({ ...live.stats, phase: live.phase }),
+    inspect: () => app.stage.stage?.inspect() ?? null,
+    simulateUnplug: () => live.camera.simulateUnplug(),
+  };
+
+  if (kiosk) {
+    enterKiosk(root);
+    app.stage.setGhostMode('off');
+  }
+  if (kiosk || flag(params.get('live'))) live.start();
+  render();
+  return live;
+}
+
+function flag(v: string | null): boolean {
+  return v !== null && v !== '0' && v !== 'false';
+}
+
+/** ?camera=<text>: a device whose id equals it or whose label contains it (labels need permission). */
+async function preferCamera(live: LiveMode, wanted: string): Promise<void> {
+  const devices = await live.camera.devices();
+  const w = wanted.toLowerCase();
+  const hit = devices.find((d) => d.deviceId === wanted) ?? devices.find((d) => d.label.toLowerCase().includes(w));
+  if (hit) live.setDevice(hit.deviceId);
+}

@@ -1,0 +1,257 @@
+/// <reference lib="webworker" />
+// First: no request may leave the app's origin from this worker (see the module).
+import { blocked } from './same-origin-fetch.js';
+import { FilesetResolver, PoseLandmarker } from '@mediapipe/tasks-vision';
+import { DecorumError } from '../core/errors.js';
+import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
+import { mapPoseLandmarks } from '../io/mediapipe-landmarks.js';
+import type { MappedPose } from '../io/mediapipe-landmarks.js';
+import { loadModels } from '../models/load.js';
+import { urlModelSource } from '../models/source.js';
+import type { Pipeline } from '../pipeline/pipeline.js';
+import { createPipeline } from '../pipeline/pipeline.js';
+import { LiveChunkBuilder } from './live-chunk.js';
+import type { Delegate, FromLive, LiveInit, ToLive } from './protocol.js';
+import { LiveResampler } from './resampler.js';
+
+/**
+ * The live worker: camera frame -> MediaPipe Pose Landmarker (VIDEO mode) -> our 25 joints -> 30 fps
+ * ticks -> pipeline.step per tick -> outputs back to the page. Pose estimation takes tens of
+ * milliseconds on a CPU; here it never blocks the page's render loop. Images are closed as soon as the
+ * landmarks are out and never leave this worker.
+ */
+declare const self: DedicatedWorkerGlobalScope;
+
+const post = (m: FromLive, transfer: Transferable[] = []): void => self.postMessage(m, transfer);
+const messageOf = (e: unknown): string => (e instanceof Error ? e.message : String(e));
+
+let landmarker: PoseLandmarker | null = null;
+let pipeline: Pipeline | null = null;
+const resampler = new LiveResampler();
+const mapped: MappedPose = { positions: new Float32Array(FEATURE_SIZE), confidence: new Float32Array(JOINT_COUNT) };
+let lastTimestamp = -1;
+let frameErrors = 0;
+/** The first few errors of a kind, then one in a thousand: a kiosk must not pile up messages. */
+const reportError = (): boolean => ++frameErrors <= 5 || frameErrors % 1000 === 0;
+
+async function createLandmarker(init: LiveInit): Promise<void> {
+  const fileset = await FilesetResolver.forVisionTasks(init.wasmUrl.replace(/\/$/, ''), true);
+  const make = (delegate: Delegate): Promise<PoseLandmarker> =>
+    PoseLandmarker.createFromOptions(fileset, {
+      baseOptions: { modelAssetPath: init.poseModelUrl, delegate },
+      runningMode: 'VIDEO',
+      numPoses: 1,
+      minPoseDetectionConfidence: 0.5,
+      minPosePresenceConfidence: 0.5,
+      minTrackingConfidence: 0.5,
+      outputSegmentationMasks: false,
+      ...(delegate === 'GPU' && typeof OffscreenCanvas !== 'undefined' ? { canvas: new OffscreenCanvas(1, 1) } : {}),
+    });
+  let delegate = init.delegate;
+  try {
+    landmarker = await make(delegate);
+  } catch (e) {
+    if (delegate !== 'GPU') throw e;
+    // No usable WebGL in this worker: the CPU delegate always works.
+    delegate = 'CPU';
+    landmarker = await make(delegate);
+  }
+  post({ type: 'pose-ready', delegate });
+}
+
+async function init(msg: LiveInit): Promise<void> {
+  const models = loadModels(urlModelSource(msg.modelsUrl)).then((m) => {
+    const names: string[] = [];
+    for (const s of m.library.segments) names[s.index] = s.name;
+    post({ type: 'models', info: { segmentNames: names, thresholds: Array.from(m.thresholds.joint) } });
+    pipeline = createPipeline(m, msg.settings, { fps: resampler.fps });
+  }, (e: unknown) => post({ type: 'error', part: 'models', message: messageOf(e) }));
+  const pose = createLandmarker(msg).catch((e: unknown) => post({ type: 'error', part: 'pose', message: messageOf(e) }));
+  await Promise.all([models, pose]);
+}
+
+/** The page's clock: every time this worker posts or receives is on it. */
+let originDelta = 0;
+const pageNow = (): number => performance.now() + originDelta;
+/** Page time of the last camera frame processed, and whether the page is visible (idle ticks). */
+let lastCameraAt = Number.NEGATIVE_INFINITY;
+let visible = true;
+const counters = { cameraFrames: 0, droppedFrames: 0 };
+
+/** Pipeline steps for the ticks a sample released; posts them. */
+async function run(time: number, pose: MappedPose | null, camera: boolean, detectMs: number): Promise<void> {
+  const ticks = resampler.push(time / 1000, pose?.positions ?? null, pose?.confidence ?? null);
+  const builder = new LiveChunkBuilder(Math.max(1, ticks.length));
+  const t0 = performance.now();
+  if (pipeline) {
+    for (const t of ticks) {
+      try {
+        const out = await pipeline.step({ positions: t.positions, confidence: t.confidence });
+        builder.add(t, out, camera);
+      } catch (e) {
+        // A malformed frame leaves the pipeline's state untouched (see createPipeline); report, go on.
+        if (reportError()) post({ type: 'error', part: 'pipeline', message: messageOf(e) });
+      }
+    }
+  }
+  const stepMs = ticks.length ? (performance.now() - t0) / ticks.length : 0;
+  const { chunk, transfer } = builder.take();
+  post({ type: 'frames', chunk, camera, detectMs, stepMs, person: pose !== null, ...counters, blocked: blocked.count }, transfer);
+}
+
+/** One camera image (ImageBitmap or VideoFrame) taken at page time `time`: pose, then the pipeline. */
+async function onFrame(image: ImageBitmap | ImageData, time: number): Promise<void> {
+  let pose: MappedPose | null = null;
+  let detectMs = 0;
+  counters.cameraFrames++;
+  lastCameraAt = pageNow();
+  try {
+    if (landmarker) {
+      // VIDEO mode needs strictly increasing timestamps (ms).
+      const ts = Math.max(lastTimestamp + 1, Math.round(time));
+      lastTimestamp = ts;
+      const t0 = performance.now();
+      const result = landmarker.detectForVideo(image, ts);
+      detectMs = performance.now() - t0;
+      const world = result.worldLandmarks[0];
+      // Hips at the origin: the avatar keeps its mark on the stage (the sideways estimate from the image,
+      // mapPoseLandmarks' `image` option, would walk it about and apart from its ghost).
+      if (world) pose = mapPoseLandmarks(world, { out: mapped });
+    }
+  } catch (e) {
+    pose = null;
+    if (reportError()) post({ type: 'error', part: 'frame', message: e instanceof DecorumError ? e.message : messageOf(e) });
+  } finally {
+    if ('close' in image) image.close();
+  }
+  await run(time, pose, true, detectMs);
+}
+
+/**
+ * A camera VideoFrame (YUV) as RGBA pixels for MediaPipe, which reads RGBA far faster than a YUV frame
+ * (measured ~10x on a software GL). VideoFrame.copyTo converts it; createImageBitmap is the fallback
+ * where copyTo cannot (it was twice as slow when the page's WebGL kept a software GPU busy).
+ */
+let rgbaBuffer: Uint8ClampedArray<ArrayBuffer> | null = null;
+async function rgbaOf(frame: VideoFrame): Promise<ImageData | ImageBitmap> {
+  const w = frame.displayWidth;
+  const h = frame.displayHeight;
+  try {
+    // A fresh buffer each frame only when the size changes; ImageData wraps it without copying.
+    if (!rgbaBuffer || rgbaBuffer.length !== w * h * 4) rgbaBuffer = new Uint8ClampedArray(w * h * 4);
+    await frame.copyTo(rgbaBuffer, { format: 'RGBA', rect: { x: 0, y: 0, width: w, height: h } });
+    return new ImageData(rgbaBuffer, w, h);
+  } catch {
+    const s = Math.min(1, 640 / Math.max(w, h));
+    return createImageBitmap(frame, s < 1 ? { resizeWidth: Math.round(w * s), resizeHeight: Math.round(h * s) } : {});
+  }
+}
+
+/**
+ * Reads a camera track's frames. The processor keeps one frame, so after each estimate the next read
+ * gets the newest: frames that came meanwhile were dropped (counted from the timestamps' gaps).
+ */
+let streamSession = 0;
+let streamReader: ReadableStreamDefaultReader<VideoFrame> | null = null;
+async function readStream(readable: ReadableStream<VideoFrame>, session: number, fps: number): Promise<void> {
+  void streamReader?.cancel().catch(() => undefined);
+  streamSession = session;
+  const reader = readable.getReader();
+  streamReader = reader;
+  let minOffset = Number.POSITIVE_INFINITY;
+  let prevTs = Number.NaN;
+  try {
+    for (;;) {
+      const { value: frame, done } = await reader.read();
+      if (done) break;
+      if (session !== streamSession || !landmarker) {
+        frame.close();
+        if (session !== streamSession) break;
+        continue;
+      }
+      // VideoFrame timestamps (us) run on the capture clock: its offset to ours is the smallest gap
+      // seen between a frame's timestamp and its arrival.
+      const tsMs = frame.timestamp / 1000;
+      minOffset = Math.min(minOffset, performance.now() - tsMs);
+      if (Number.isFinite(prevTs) && fps > 0) counters.droppedFrames += Math.max(0, Math.round(((tsMs - prevTs) * fps) / 1000) - 1);
+      prevTs = tsMs;
+      const time = tsMs + minOffset + originDelta;
+      let image: ImageData | ImageBitmap;
+      try {
+        image = await rgbaOf(frame);
+      } finally {
+        frame.close();
+      }
+      await enqueue(() => onFrame(image, time));
+    }
+  } catch {
+    // The track ended or the reader was cancelled: the page reopens the camera and sends a new stream.
+  } finally {
+    if (streamReader === reader) streamReader = null;
+  }
+}
+
+// One job at a time, in order: a frame's pipeline steps finish before the next one starts.
+let queue: Promise<void> = Promise.resolve();
+let pending = 0;
+function enqueue(job: () => Promise<void>): Promise<void> {
+  pending++;
+  const next = queue.then(job).catch((err: unknown) => post({ type: 'error', part: 'pipeline', message: messageOf(err) })).finally(() => {
+    pending--;
+  });
+  queue = next;
+  return next;
+}
+
+// Nobody in view when no camera frame comes (no camera, camera lost, pose still loading): keep the
+// pipeline ticking so the avatar plays its idle motion. Only after a clear pause in camera frames (an
+// idle tick between two camera frames would make the resampler drop the later one), and never while
+// a job runs (no pile-up).
+const IDLE_AFTER_MS = 1500;
+setInterval(() => {
+  if (!visible || pending > 0 || !pipeline) return;
+  const now = pageNow();
+  if (now - lastCameraAt < IDLE_AFTER_MS) return;
+  void enqueue(() => run(now, null, false, 0));
+}, 100);
+
+self.onmessage = (e: MessageEvent<ToLive>) => {
+  const msg = e.data;
+  switch (msg.type) {
+    case 'init':
+      originDelta = performance.timeOrigin - msg.pageTimeOrigin;
+      // Loading takes seconds; nothing waits behind it.
+      void init(msg);
+      break;
+    case 'frame':
+      void enqueue(async () => {
+        if (!landmarker) {
+          msg.image.close();
+          await run(msg.time, null, true, 0);
+        } else await onFrame(msg.image, msg.time);
+      });
+      break;
+    case 'stream':
+      void readStream(msg.readable, msg.session, msg.fps);
+      break;
+    case 'stream-end':
+      if (msg.session === streamSession) {
+        streamSession = -1;
+        void streamReader?.cancel().catch(() => undefined);
+      }
+      break;
+    case 'visible':
+      visible = msg.visible;
+      break;
+    case 'settings':
+      pipeline?.setSettings(msg.settings);
+      break;
+    case 'reset':
+      void enqueue(async () => {
+        resampler.reset();
+        pipeline?.reset();
+        lastTimestamp = -1;
+      });
+      break;
+  }
+};
