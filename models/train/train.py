@@ -38,6 +38,22 @@ QUICK = {
 }
 
 
+# What was measured while choosing the design, on the VALIDATION split of an earlier export (same
+# generator, before the mirror and hip-structure variety), 1000 training steps each; never the test split.
+DEVELOPMENT_NOTES = [
+    'Code per window (last 32-unit state repeated over the window, the usual LSTM-AE template): validation MSE 0.57; '
+    'nose-scratch frame recall 0.37 at thresholds giving 1% of synthetic appropriate frames flagged.',
+    'Code per frame (the 32-unit state at every frame; chosen): validation MSE 0.08; the same recall 0.73.',
+    'Score over the last 10 frames as the squared MEAN residual beat the mean squared residual (0.73 vs 0.69 recall at 1%) '
+    'and cancels zero-mean jitter; 20 frames gained little recall (0.74) but flagged more real frames, 5 frames lost recall.',
+    'Real Kinect v2 recordings differ from the generator\'s rig in the hip joints (about 4.7 feature standard deviations in '
+    'the SpineBase->hip slot), hence the hip-lift variety; real gestures outside the generator\'s repertoire (drawing lines '
+    'in the air) still score higher than synthetic nose scratches on the upper-arm joints, hence the real-data step of '
+    'the calibration.',
+    'torch.set_num_threads(2) ran 15x slower than 1 thread on the shared, busy 2-core machine: training uses 1 thread.',
+]
+
+
 def auc(scores, labels):
     """Area under the ROC (Mann-Whitney, ties counted half)."""
     pos, neg = scores[labels], scores[~labels]
@@ -150,7 +166,9 @@ def main():
         'featureSize': 75,
         'features': {
             'source': 'encodePose (src/core/features/pose-features.ts): 25 joints x 3 rotation-vector values, radians',
-            'untrackedFrames': 'repeat the last tracked pose; before any, the first tracked pose',
+            'untrackedFrames': ('training windows: untracked rows repeat the last tracked pose; at run time the pipeline restarts '
+                                'its window after a gap (first pose repeated in front), which training covers by padding '
+                                '10% of windows that way'),
             'normalisation': 'z = (x - mean) / std per channel, inside both ONNX graphs; std floored',
             'mean': [float(v) for v in mean], 'std': [float(v) for v in std], 'stdFloor': cfg['std_floor'],
         },
@@ -212,6 +230,7 @@ def main():
             } for name, m in manifest['splits'].items()},
         },
         'validation': val_report,
+        'development': DEVELOPMENT_NOTES,
         'seed': cfg['seed'],
         'trainingSeconds': round(time.time() - t0, 1),
     }

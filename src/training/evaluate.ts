@@ -67,6 +67,12 @@ export interface Evaluation {
   roc: { group: string; method: EvalMethod; auc: number | null; points: [number, number, number][] }[];
   floor: typeof PAPER_FLOOR;
   meetsFloor: Record<string, boolean | null>;
+  /**
+   * The trade-off an operator makes with the pipeline's thresholdScale setting: raw nose-scratching figures
+   * and the held-out real frames flagged, at multiples of the calibrated thresholds. Reported, not used to
+   * pick the defaults (that would be tuning on the test set).
+   */
+  thresholdScaleSweep: { scale: number; noseRecall: number | null; nosePrecision: number | null; realHeldOutFlagged: number }[];
 }
 
 interface Scored {
@@ -129,9 +135,17 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
   const nose = rows.find((r) => r.method === 'proposed' && r.group === 'nose scratching')?.summary ?? null;
   const heldOut = real.find((r) => r.method === 'proposed' && !r.seenInTraining)!;
   const meets = (v: number | null | undefined, floor: number): boolean | null => (v === null || v === undefined ? null : v >= floor);
+  const noseMembers = bad.filter((s) => groupOf(s.item) === 'nose scratching');
+  const heldOutReal = realAll.filter((s) => s.item.split === 'test');
+  const thresholdScaleSweep = [1, 1.5, 2, 3, 5, 8].map((scale) => {
+    const scaled = { ...settings, thresholdScale: scale };
+    const nose = summarise(noseMembers, 'proposed', scaled).row.summary;
+    return { scale, noseRecall: nose.recall, nosePrecision: nose.precision, realHeldOutFlagged: realRow('', 'proposed', heldOutReal, false, scaled).fraction };
+  });
   return {
     split: 'test',
     flagging: FLAGGING,
+    thresholdScaleSweep,
     settings,
     rows,
     real,
@@ -281,6 +295,7 @@ if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.ur
     console.log(`${r.method.padEnd(8)} ${r.group.padEnd(28)} tp ${s.tp} fp ${s.fp} tn ${s.tn} fn ${s.fn} recall ${fmt(s.recall)} ` +
       `precision ${fmt(s.precision)} accuracy ${fmt(s.accuracy)} auc ${fmt(s.auc)} | replaced recall ${fmt(r.replaced?.recall ?? null)} precision ${fmt(r.replaced?.precision ?? null)}`);
   }
+  for (const r of ev.thresholdScaleSweep) console.log(`thresholdScale ${r.scale}: nose recall ${fmt(r.noseRecall)} precision ${fmt(r.nosePrecision)}, held-out real flagged ${fmt(r.realHeldOutFlagged)}`);
   for (const r of ev.real) console.log(`real ${r.method.padEnd(8)} ${r.group}: ${r.flagged}/${r.frames} flagged (${fmt(r.fraction)}), replaced ${fmt(r.replacedFraction)}`);
   await writeEvaluation(modelsDir, ev);
   console.log(`evaluation written to ${join(modelsDir, 'model-card.json')} and MODEL_CARD.md`);

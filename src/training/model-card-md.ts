@@ -102,6 +102,11 @@ export function renderModelCard(card: Obj): string {
     const meets = o(ev.meetsFloor);
     L.push('', `Against the paper's row (nose scratching, proposed, raw: recall >= ${s(floor.recall)}, precision >= ${s(floor.precision)}, accuracy >= ${s(floor.accuracy)}, AUC >= ${s(floor.auc)}; held-out real frames flagged < ${s(floor.realFlaggedBelow)}):`, '');
     for (const [k, v] of Object.entries(meets)) L.push(`- ${k}: ${v === null ? 'not measurable' : v ? 'meets' : '**falls short**'}`);
+    if (a(ev.thresholdScaleSweep).length) {
+      L.push('', 'The operator\'s trade-off (pipeline setting thresholdScale; reported only, the defaults were not chosen from it):', '');
+      L.push('| thresholdScale | nose recall | nose precision | held-out real frames flagged |', '|---|---|---|---|');
+      for (const r of a(ev.thresholdScaleSweep).map(o)) L.push(`| ${s(r.scale)} | ${n(r.noseRecall)} | ${n(r.nosePrecision)} | ${n(r.realHeldOutFlagged, 4)} |`);
+    }
     for (const rc of a(ev.roc).map(o)) {
       L.push('', `ROC (fig. 3), ${s(rc.method)}, ${s(rc.group)}: AUC ${n(rc.auc)}. [fpr, tpr, frame-score threshold], thinned (all points in model-card.json):`, '');
       const pts = a(rc.points).map((p) => a(p));
@@ -119,10 +124,19 @@ export function renderModelCard(card: Obj): string {
     L.push(`| ${k} | ${n(m.recall)} | ${n(m.precision)} | ${n(m.accuracy)} | ${n(m.auc)} |`);
   }
 
+  if (a(card.development).length) {
+    L.push('', '## Design choices (measured on validation while developing)', '');
+    for (const d of a(card.development)) L.push(`- ${s(d)}`);
+  }
+
   L.push('', '## Known limits', '');
   L.push('- Trained almost entirely on synthetic motion; the only real data are seven short Kinect v2 gesture recordings (about 1,400 frames). Real performers will differ; the thresholds are calibrated, not proven, on real people.');
   L.push('- The labels are the generator\'s own (exact frames), so the synthetic figures are optimistic against human-labelled real recordings.');
   L.push('- Reconstruction error flags anything unusual, not only impolite motion: unusual but harmless gestures are flagged too.');
+  const heldOut = a(ev.real).map(o).find((r) => r.method === 'proposed' && !r.seenInTraining);
+  if (heldOut) {
+    L.push(`- Measured: ${n(Number(heldOut.fraction) * 100, 1)}% of the held-out real gesture frames are flagged (the floor is 2%). Real conversational gestures outside the generator's repertoire (balancing hands, beckoning, "chicken wing") score higher than synthetic nose scratches, so no thresholdScale gives both (see the sweep). More real appropriate recordings, in training and in calibration, are what would fix this; the generator alone does not.`);
+  }
 
   L.push('', '## Reproduce', '', '```', 'npm run train            # full run, writes models/', 'npm run train -- --quick # tiny model into a temp folder (CI)', '```', '');
   return L.join('\n');
