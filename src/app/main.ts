@@ -154,9 +154,11 @@ export function startApp(root: HTMLElement): App {
       else buffering = true;
     }
     transport.setBuffering(buffering);
-    stage.render();
+    stage.render(now);
     strip.draw();
     root.dataset.frame = String(store.frame);
+    root.dataset.stageFrameMs = stage.drawGapMs.toFixed(0);
+    root.dataset.stageDraws = String(stage.draws);
     writePlace(store.recording?.sampleId ?? null, store.frame / store.fps, now);
     requestAnimationFrame(tick);
   };

@@ -86,8 +86,13 @@ describe('opening files', () => {
     await page.getByRole('button', { name: 'Default avatar' }).waitFor({ state: 'visible', timeout: 30_000 });
     if ((await page.locator('#app').getAttribute('data-playing')) !== 'true') await page.locator('[data-action=play]').click();
     const canvas = page.locator('[data-testid=stage-canvas]');
+    // Two moments a second or more apart, with the stage drawn in between (a software renderer draws it
+    // only every few seconds: see StageView.render).
+    const draws = async (): Promise<number> => Number(await page.locator('#app').getAttribute('data-stage-draws'));
     const a = decodePng(await canvas.screenshot());
-    await page.waitForTimeout(1200);
+    const d0 = await draws();
+    await page.waitForTimeout(1000);
+    await expect.poll(draws, { timeout: 60_000 }).toBeGreaterThan(d0 + 1);
     const b = decodePng(await canvas.screenshot());
     let changed = 0;
     for (let i = 0; i < a.data.length; i += 4) {

@@ -15,6 +15,8 @@ import { createStage, interpolatePose } from '../stage/stage.js';
  * Above it, a status chip (live / replacing ... / idle) and the ghost and avatar controls.
  */
 const GHOST_MODES: GhostMode[] = ['off', 'overlay', 'side'];
+/** A frame after drawing the stage this slow (under 12 fps) means the renderer is the bottleneck. */
+const SLOW_FRAME_MS = 80;
 
 export class StageView {
   readonly canvas: HTMLCanvasElement;
@@ -101,8 +103,17 @@ export class StageView {
     if (input) input.checked = true;
   }
 
-  /** One display frame. */
-  render(): void {
+  /**
+   * One display frame. The 3D stage is drawn every frame unless drawing it is what holds frames up (a
+   * software renderer can take most of a second per frame): then it is drawn at most every other such
+   * interval, so the panel, the timeline and the controls stay responsive.
+   */
+  render(now = performance.now()): void {
+    if (this.lastDrawAt && this.gapPending) {
+      this.drawGapMs = this.drawGapMs ? this.drawGapMs * 0.7 + (now - this.lastDrawAt) * 0.3 : now - this.lastDrawAt;
+      this.gapPending = false;
+    }
+    const draw = this.drawGapMs < SLOW_FRAME_MS || now - this.lastDrawAt >= 2 * this.drawGapMs;
     const track = this.store.track;
     const rec = this.store.recording?.recording;
     const n = this.store.frameCount;
@@ -110,7 +121,7 @@ export class StageView {
     const f0 = Math.floor(ph);
     const f1 = Math.min(f0 + 1, n - 1);
     const u = ph - f0;
-    const stage = this.stage;
+    const stage = draw ? this.stage : null;
     if (track && rec && track.has(f0)) {
       if (stage) {
         this.outputPose(f0, this.a);
@@ -144,8 +155,20 @@ export class StageView {
     } else {
       this.setStatus('pending', rec ? t('stage.status.scoring') : t('app.loading'));
     }
-    stage?.render();
+    if (stage) {
+      stage.render();
+      this.draws++;
+      this.lastDrawAt = now;
+      this.gapPending = true;
+    }
   }
+
+  /** Smoothed interval from drawing the stage to the next display frame, ms (16.7 at 60 Hz). */
+  drawGapMs = 0;
+  /** Stage frames drawn so far. */
+  draws = 0;
+  private lastDrawAt = 0;
+  private gapPending = false;
 
   private setStatus(state: string, text: string): void {
     const key = `${state}|${text}`;

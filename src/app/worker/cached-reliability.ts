@@ -13,6 +13,11 @@ export class CachedReliability implements ReliabilityModel {
 
   constructor(private readonly inner: ReliabilityModel, private readonly maxEntries = 4096) {}
 
+  /** Batches remembered (0 right after a new recording). */
+  get size(): number {
+    return this.cache.size;
+  }
+
   get window(): number {
     return this.inner.window;
   }

@@ -7,7 +7,7 @@ import { loadModels } from '../../models/load.js';
 import { urlModelSource } from '../../models/source.js';
 import type { Models } from '../../models/types.js';
 import type { FrameOutput } from '../../pipeline/pipeline.js';
-import { createPipeline, scoreRecording } from '../../pipeline/pipeline.js';
+import { scoreRecording } from '../../pipeline/pipeline.js';
 import type { Settings } from '../scoring/settings.js';
 import type { TrackChunk } from '../scoring/score-track.js';
 import { CachedReliability } from './cached-reliability.js';
@@ -20,8 +20,8 @@ import type { FromWorker, ToWorker } from './protocol.js';
  *
  * A job is one deterministic pass from frame 0 (what the CLI's `score` and a replay link's receiver get,
  * frame for frame). When the playhead is far into the recording, a preview comes first so the panel
- * follows at once: a pipeline warmed up on the WARM frames before the playhead scores the next AHEAD
- * frames; those chunks are marked provisional and the full pass overwrites them when it gets there.
+ * follows at once: the pipeline run on a slice from WARM frames before the playhead to AHEAD frames
+ * after it; those chunks are marked provisional and the full pass overwrites them when it gets there.
  */
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -31,8 +31,13 @@ const BATCH = 256;
 const WARM = 90;
 /** Frames from the playhead the preview scores. */
 const AHEAD = 150;
-/** Below this playhead frame the full pass gets there about as fast: no preview. */
-const PREVIEW_FROM = 240;
+/**
+ * Playhead frames from which a preview pays: measured in Node with the committed models, a full pass
+ * costs ~0.35 ms a frame with the autoencoder to run and ~0.13 ms with its scores cached, a preview
+ * ~90 ms; so it helps a fresh recording from ~300 frames in, a re-score from ~900.
+ */
+const PREVIEW_COLD = 300;
+const PREVIEW_WARM = 900;
 
 let models: Promise<Models> | null = null;
 /** The models without the score cache (the preview's one-window calls would only crowd it). */
@@ -112,7 +117,8 @@ async function run(job: number, settings: Settings, from: number): Promise<void>
   if (job !== activeJob) return;
   const chunk = new ChunkBuilder(CHUNK);
   try {
-    if (from >= PREVIEW_FROM && plainModels) await preview(job, rec, plainModels, settings, from);
+    const warm = (cached?.size ?? 0) > 0;
+    if (plainModels && from >= (warm ? PREVIEW_WARM : PREVIEW_COLD)) await preview(job, rec, plainModels, settings, from);
     await scoreRecording(rec, m, settings, async (out) => {
       chunk.add(out, out.i);
       if (chunk.full) {
@@ -130,28 +136,31 @@ async function run(job: number, settings: Settings, from: number): Promise<void>
   }
 }
 
-/** The frames around the playhead first, from a pipeline warmed up just before it (see the top). */
+/**
+ * The frames around the playhead first (see the top): the pipeline over the slice [from - WARM,
+ * from + AHEAD) on its own, batched like the full pass, its outputs from `from` on sent as provisional.
+ */
 async function preview(job: number, rec: Recording, m: Models, settings: Settings, from: number): Promise<void> {
   const start = Math.max(0, from - WARM);
   const end = Math.min(rec.frameCount, from + AHEAD);
-  const p = createPipeline(m, settings, { fps: rec.fps });
+  const slice = {
+    fps: rec.fps,
+    frameCount: end - start,
+    positions: rec.positions.subarray(start * FEATURE_SIZE, end * FEATURE_SIZE),
+    confidence: rec.confidence.subarray(start * JOINT_COUNT, end * JOINT_COUNT),
+    present: rec.present.subarray(start, end),
+  };
   const chunk = new ChunkBuilder(CHUNK);
-  for (let f = start; f < end; f++) {
-    const out = await p.step(rec.present[f]
-      ? {
-        positions: rec.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE),
-        confidence: rec.confidence.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT),
-      }
-      : {});
-    if (f >= from) chunk.add(out, f);
-    if (chunk.full || (f === from && chunk.count)) {
+  await scoreRecording(slice, m, settings, async (out) => {
+    const f = start + out.i;
+    if (f < from) return;
+    chunk.add(out, f);
+    if (chunk.full || f === from) {
       post({ type: 'chunk', job, chunk: chunk.take(), provisional: true }, chunk.transfer);
-    }
-    if ((f - start) % 16 === 15) {
       await yieldNow();
       if (job !== activeJob) throw new Cancelled();
     }
-  }
+  }, { batch: BATCH });
   if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take(), provisional: true }, chunk.transfer);
 }
 
