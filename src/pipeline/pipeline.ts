@@ -430,7 +430,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   if (options.initialRoot) core.rootBlend.initial = options.initialRoot;
   const W = models.reliability.window;
   const inputs = new PoseHistory(W);
-  const window = new Float32Array(W * FEATURE_SIZE);
+  const window = new Float32Array(2 * W * FEATURE_SIZE);
   let queue: Promise<unknown> = Promise.resolve();
   const run = async (input: PipelineInput): Promise<FrameOutput> => {
     // A malformed frame throws here, before any state changes, so the pipeline carries on after it.
@@ -440,8 +440,8 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     let proposed: Float32Array | null = null;
     if (p) {
       inputs.push(p.features);
-      proposed = await models.reliability.score(inputs.window(W, window), 1);
-      checkScores(proposed, 1, core.frame);
+      inputs.window(W, window.subarray(0, W * FEATURE_SIZE));
+      proposed = await scoreWindows(models, window, 1, core.frame);
     } else inputs.clear();
     if (clock) {
       const t2 = clock();
@@ -475,10 +475,25 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   };
 }
 
-function checkScores(scores: Float32Array, batch: number, frame: number): void {
-  if (scores.length !== batch * JOINT_COUNT) {
-    throw new DecorumError(`reliability model gave ${scores.length} scores for ${batch} windows`, { frame, field: 'scores' });
+/**
+ * Runs the autoencoder on the `count` windows at the start of `buf`. onnxruntime's kernels round a batch
+ * of one window differently (by an ulp, now and then) from a batch of two or more, which agree with each
+ * other exactly; so a lone window runs as a pair with itself, and live frames, recordings and every batch
+ * size give the same bits. buf must have room for two windows.
+ */
+async function scoreWindows(models: Models, buf: Float32Array, count: number, frame: number): Promise<Float32Array> {
+  const per = models.reliability.window * FEATURE_SIZE;
+  let scores: Float32Array;
+  if (count === 1) {
+    buf.copyWithin(per, 0, per);
+    scores = (await models.reliability.score(buf.subarray(0, 2 * per), 2)).subarray(0, JOINT_COUNT);
+  } else {
+    scores = await models.reliability.score(buf.subarray(0, count * per), count);
   }
+  if (scores.length !== count * JOINT_COUNT) {
+    throw new DecorumError(`reliability model gave ${scores.length} scores for ${count} windows`, { frame, field: 'scores' });
+  }
+  return scores;
 }
 
 export interface ScoreSummary {
@@ -523,7 +538,7 @@ export async function scoreRecording(
   const W = models.reliability.window;
   const B = Math.max(1, Math.floor(options.batch ?? 256));
   const inputs = new PoseHistory(W);
-  const windows = new Float32Array(B * W * FEATURE_SIZE);
+  const windows = new Float32Array(Math.max(2, B) * W * FEATURE_SIZE);
   const frames: FrameOutput[] = [];
   const summary = emptySummary(core.settings.method);
   const n = recording.frameCount;
@@ -546,8 +561,7 @@ export async function scoreRecording(
         count++;
       } else inputs.clear();
     }
-    const scores = count ? await models.reliability.score(windows.subarray(0, count * W * FEATURE_SIZE), count) : new Float32Array(0);
-    checkScores(scores, count, start);
+    const scores = count ? await scoreWindows(models, windows, count, start) : new Float32Array(0);
     let k = 0;
     for (const p of prepared) {
       const out = await core.step(p, p ? scores.subarray(k * JOINT_COUNT, ++k * JOINT_COUNT) : null);

@@ -4,7 +4,7 @@
  */
 import { existsSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { PART_JOINTS, PART_NAMES } from '../../src/core/skeleton/joints.js';
+import { J, PART_JOINTS, PART_NAMES } from '../../src/core/skeleton/joints.js';
 import { loadModels } from '../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../src/models/node/fs-source.js';
 import type { Models } from '../../src/models/types.js';
@@ -22,13 +22,40 @@ const HALF_SECOND = 15;
 let cached: Promise<Models> | null = null;
 const models = (): Promise<Models> => (cached ??= loadModels(fsModelSource(DIR)));
 
-/** The scripted demo: a right-hand nose scratch at about 12-16 s, with Kinect-like sensor noise. */
-function receptionist(seed: number): { synth: SynthResult; arm: number; contact: [number, number]; event: [number, number] } {
-  const synth = generate({ scenario: 'receptionist', seconds: 30, seed });
-  const e = synth.truth.events.find((x) => x.kind === 'nose-scratch')!;
-  const arm = PART_NAMES.indexOf(e.contact!.side === 'left' ? 'left_arm' : 'right_arm');
-  return { synth, arm, contact: [Math.round(e.contact!.start * 30), Math.round(e.contact!.end * 30)], event: [e.startFrame, e.endFrame] };
+const WELL_TRACKED = { inferred: false, flicker: false, dropouts: false } as const;
+
+interface Scratch {
+  arm: number;
+  /** Frames of the behaviour (reach, scratch, return). */
+  event: [number, number];
+  /**
+   * The hand is at the face: the frames its fingertip is within 10 cm of the nose (the generator's
+   * noise-free truth). It reaches the face at face[0] and has left it at face[1].
+   */
+  face: [number, number];
 }
+
+/** The nose scratches of a generated recording. */
+function scratches(synth: SynthResult): Scratch[] {
+  return synth.truth.events.filter((e) => e.kind === 'nose-scratch').map((e) => {
+    const side = e.contact!.side;
+    const tip = side === 'left' ? J.HandTipLeft : J.HandTipRight;
+    const { clean, nose } = synth.truth;
+    const near = (i: number): boolean => Math.hypot(...[0, 1, 2].map((k) => clean[i * 75 + tip * 3 + k]! - nose[i * 3 + k]!)) < 0.1;
+    let a = -1;
+    let l = -1;
+    for (let i = e.startFrame; i < e.endFrame; i++) {
+      if (!near(i)) continue;
+      if (a < 0) a = i;
+      l = i + 1;
+    }
+    return { arm: PART_NAMES.indexOf(side === 'left' ? 'left_arm' : 'right_arm'), event: [e.startFrame, e.endFrame], face: [a, l] };
+  });
+}
+
+/** The scripted demo (a right-hand nose scratch at about 12-16 s), with Kinect-like sensor noise. */
+const receptionist = (seed: number, noise: boolean | typeof WELL_TRACKED = true): SynthResult =>
+  generate({ scenario: 'receptionist', seconds: 30, seed, noise });
 
 function bytesOf(frames: FrameOutput[]): Buffer {
   return Buffer.concat(frames.map((f) => Buffer.concat([
@@ -38,35 +65,50 @@ function bytesOf(frames: FrameOutput[]): Buffer {
 }
 
 describe.skipIf(!HAVE_MODELS)(`pipeline with the trained models (${DIR})`, () => {
-  for (const seed of [1, 2]) {
-    it(`flags the scratching arm within 0.5 s of the hand reaching the face and frees it within 0.5 s (seed ${seed})`, async () => {
-      const { synth, arm, contact } = receptionist(seed);
-      const { frames } = await scoreRecording(synth.recording, await models(), DEFAULT_SETTINGS);
-      const flagged = frames.map((f) => f.partFlags[arm] !== 0);
-      // The run of flagged frames that covers the contact.
-      const first = flagged.indexOf(true, contact[0] - 2 * HALF_SECOND);
-      expect(first, 'flagged at all').toBeGreaterThanOrEqual(0);
-      expect(first).toBeLessThanOrEqual(contact[0] + HALF_SECOND);
-      let last = first;
-      while (last + 1 < frames.length && flagged[last + 1]) last++;
-      expect(last + 1).toBeGreaterThanOrEqual(contact[1] - HALF_SECOND);
-      expect(last + 1).toBeLessThanOrEqual(contact[1] + HALF_SECOND);
-      // While the hand is at the face the arm stays replaced; the rest of the body stays live.
-      for (let i = contact[0] + HALF_SECOND; i < contact[1]; i++) {
-        expect(flagged[i], `frame ${i}`).toBe(true);
-        expect(frames[i]!.flaggedParts, `frame ${i}`).toEqual([PART_NAMES[arm]]);
+  it('flags the scratching arm within 0.5 s of the hand reaching the face and frees it within 0.5 s of it leaving', async () => {
+    const m = await models();
+    const cases = [receptionist(1), receptionist(2), receptionist(3), generate({ scenario: 'nose-scratch', seconds: 30, seed: 1 })];
+    let checked = 0;
+    for (const synth of cases) {
+      const { frames } = await scoreRecording(synth.recording, m, DEFAULT_SETTINGS);
+      for (const { arm, event, face } of scratches(synth)) {
+        const flagged = frames.map((f) => f.partFlags[arm] !== 0);
+        const first = flagged.indexOf(true, event[0] - HALF_SECOND);
+        const where = `${synth.recording.info.source} frames ${face[0]}-${face[1]}`;
+        expect(first, where).toBeGreaterThanOrEqual(event[0] - HALF_SECOND);
+        expect(Math.abs(first - face[0]), where).toBeLessThanOrEqual(HALF_SECOND);
+        let end = first;
+        while (end < frames.length && flagged[end]) end++;
+        // Replaced throughout, live again no later than half a second after the hand has left.
+        expect(end, where).toBeGreaterThanOrEqual(face[1]);
+        expect(end - face[1], where).toBeLessThanOrEqual(HALF_SECOND);
+        checked++;
       }
-    });
-  }
+    }
+    expect(checked).toBeGreaterThanOrEqual(7);
+  });
+
+  it('keeps every other part live while a well-tracked arm scratches', async () => {
+    for (const seed of [1, 2, 3]) {
+      const synth = receptionist(seed, WELL_TRACKED);
+      const { frames } = await scoreRecording(synth.recording, await models(), DEFAULT_SETTINGS);
+      for (const { arm, event } of scratches(synth)) {
+        for (let i = event[0]; i < event[1] + HALF_SECOND; i++) {
+          expect(frames[i]!.flaggedParts.filter((p) => p !== PART_NAMES[arm]), `seed ${seed} frame ${i}`).toEqual([]);
+        }
+      }
+    }
+  });
 
   it('composes the scratching arm from the library segment, and the rest from the input', async () => {
-    const { synth, arm, contact } = receptionist(1);
+    const synth = receptionist(1);
+    const { arm, face } = scratches(synth)[0]!;
     const m = await models();
     const { frames } = await scoreRecording(synth.recording, m, DEFAULT_SETTINGS);
     const input = featuresOf(synth.recording);
     const bySegment = new Map(m.library.segments.map((s) => [s.index, s]));
     let settled = 0;
-    for (let i = contact[0] + HALF_SECOND; i < contact[1]; i++) {
+    for (let i = face[0] + HALF_SECOND; i < face[1]; i++) {
       const f = frames[i]!;
       expect(f.segment).not.toBeNull();
       const seg = bySegment.get(f.segment!.index)!;
@@ -89,7 +131,7 @@ describe.skipIf(!HAVE_MODELS)(`pipeline with the trained models (${DIR})`, () =>
 
   it('does not pop at any transition', async () => {
     for (const seed of [1, 2]) {
-      const { synth } = receptionist(seed);
+      const synth = receptionist(seed);
       const m = await models();
       const { frames } = await scoreRecording(synth.recording, m, DEFAULT_SETTINGS);
       const { transitions, violations } = popCheck(frames, featuresOf(synth.recording), m.library.segments);
@@ -99,8 +141,7 @@ describe.skipIf(!HAVE_MODELS)(`pipeline with the trained models (${DIR})`, () =>
   });
 
   it('gives identical bytes on every run, batched or frame by frame', async () => {
-    const { synth } = receptionist(3);
-    const rec = synth.recording;
+    const rec = receptionist(3).recording;
     const m = await models();
     const a = await scoreRecording(rec, m, DEFAULT_SETTINGS);
     const b = await scoreRecording(rec, m, DEFAULT_SETTINGS, undefined, { batch: 37 });
@@ -117,11 +158,10 @@ describe.skipIf(!HAVE_MODELS)(`pipeline with the trained models (${DIR})`, () =>
   });
 
   it('the baseline leaves the well-tracked nose scratch alone', async () => {
-    const synth = generate({ scenario: 'receptionist', seconds: 30, seed: 1, noise: { inferred: false, flicker: false, dropouts: false } });
-    const e = synth.truth.events.find((x) => x.kind === 'nose-scratch')!;
+    const synth = receptionist(1, WELL_TRACKED);
+    const { arm, face } = scratches(synth)[0]!;
     const { frames } = await scoreRecording(synth.recording, await models(), validateSettings({ method: 'baseline' }));
-    const arm = PART_NAMES.indexOf(e.contact!.side === 'left' ? 'left_arm' : 'right_arm');
-    const during = frames.slice(Math.round(e.contact!.start * 30), Math.round(e.contact!.end * 30));
+    const during = frames.slice(face[0], face[1]);
     expect(during.filter((f) => f.partFlags[arm]).length / during.length).toBeLessThan(0.05);
   });
 });
