@@ -130,11 +130,15 @@ export function startApp(root: HTMLElement): App {
   store.on('play', (p) => {
     root.dataset.playing = String(p);
   });
+  store.on('frame', (f) => {
+    root.dataset.frame = String(f);
+  });
   store.on('locale', (l) => {
     root.dataset.locale = l;
   });
   root.dataset.locale = locale();
   root.dataset.playing = 'false';
+  root.dataset.frame = '0';
 
   // The render loop: advance the playhead (never into frames the worker has not scored), draw.
   const writePlace = createPlaceWriter();
@@ -156,7 +160,6 @@ export function startApp(root: HTMLElement): App {
     transport.setBuffering(buffering);
     stage.render(now);
     strip.draw();
-    root.dataset.frame = String(store.frame);
     root.dataset.stageFrameMs = stage.drawGapMs.toFixed(0);
     root.dataset.stageDraws = String(stage.draws);
     writePlace(store.recording?.sampleId ?? null, store.frame / store.fps, now);

@@ -31,6 +31,7 @@ describe('app playback', () => {
   });
 
   it('draws the avatar: the canvas is not blank', async () => {
+    await s.page.waitForFunction(() => Number(document.querySelector<HTMLElement>('#app')?.dataset.stageDraws ?? 0) > 1);
     const shot = await s.page.locator('[data-testid=stage-canvas]').screenshot();
     const stats = pixelStats(decodePng(shot));
     // A blank or single-colour canvas has a handful of colours and no contrast; the lit avatar, floor and
@@ -83,7 +84,7 @@ describe('app playback', () => {
   it('keeps the sample and time in the URL, and a reload comes back there', async () => {
     const page = s.page;
     await page.keyboard.press('Escape');
-    await page.locator('[data-action=play]').click();
+    if ((await page.locator('#app').getAttribute('data-playing')) === 'true') await page.locator('[data-action=play]').click();
     await expect.poll(() => page.locator('#app').getAttribute('data-playing')).toBe('false');
     await page.locator('.strip-canvas').focus();
     await page.keyboard.press('Home');

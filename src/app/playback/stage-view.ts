@@ -82,6 +82,8 @@ export class StageView {
     new ResizeObserver(() => {
       const r = host.getBoundingClientRect();
       stage.resize(Math.max(1, Math.floor(r.width)), Math.max(1, Math.floor(r.height)));
+      // Resizing clears the canvas: draw again at the next frame, however slow drawing is.
+      this.forceDraw = true;
     }).observe(host);
     store.on('recording', (o) => {
       const rec = o.recording;
@@ -109,11 +111,12 @@ export class StageView {
    * interval, so the panel, the timeline and the controls stay responsive.
    */
   render(now = performance.now()): void {
-    if (this.lastDrawAt && this.gapPending) {
+    if (this.gapPending) {
       this.drawGapMs = this.drawGapMs ? this.drawGapMs * 0.7 + (now - this.lastDrawAt) * 0.3 : now - this.lastDrawAt;
       this.gapPending = false;
     }
-    const draw = this.drawGapMs < SLOW_FRAME_MS || now - this.lastDrawAt >= 2 * this.drawGapMs;
+    const draw = this.forceDraw || this.drawGapMs < SLOW_FRAME_MS || now - this.lastDrawAt >= 2 * this.drawGapMs;
+    this.forceDraw = false;
     const track = this.store.track;
     const rec = this.store.recording?.recording;
     const n = this.store.frameCount;
@@ -169,6 +172,7 @@ export class StageView {
   draws = 0;
   private lastDrawAt = 0;
   private gapPending = false;
+  private forceDraw = true;
 
   private setStatus(state: string, text: string): void {
     const key = `${state}|${text}`;
