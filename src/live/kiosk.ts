@@ -43,10 +43,9 @@ export function enterKiosk(root: HTMLElement, opts: KioskOptions = {}): () => vo
 
   let cursorTimer: ReturnType<typeof setTimeout> | null = null;
   const rest = (): void => {
-    root.classList.remove('kiosk-cursor');
+    root.classList.remove('kiosk-cursor-hidden');
     if (cursorTimer !== null) clearTimeout(cursorTimer);
     cursorTimer = setTimeout(() => root.classList.add('kiosk-cursor-hidden'), opts.cursorMs ?? 3000);
-    root.classList.remove('kiosk-cursor-hidden');
   };
   on('pointermove', rest);
   rest();

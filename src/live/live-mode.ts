@@ -80,6 +80,13 @@ export class LiveMode {
   private readonly detect = new RecentSamples(30);
   private readonly step = new RecentSamples(30);
   private readonly cameraRate = new CounterRate();
+  /** Camera frames the worker estimated poses on (all tracks), and the split at the current track. */
+  private processed = 0;
+  private processedAtTrack = 0;
+  private droppedBefore = 0;
+  private framesBefore = 0;
+  private lastTotal = 0;
+  private workerDropped = 0;
   private readonly poseRate = new RateMeter();
   private newestTick = Number.NaN;
   private lastMeasured = -1;
@@ -95,6 +102,10 @@ export class LiveMode {
       if (this.active) this.setPhase(this.derivedPhase());
     };
     this.camera.onTrack = (track) => {
+      this.droppedBefore = this.stats.dropped;
+      this.processedAtTrack = this.processed;
+      this.framesBefore += this.lastTotal;
+      this.lastTotal = 0;
       this.track = track;
       this.sendTrack();
     };
@@ -293,8 +304,8 @@ export class LiveMode {
           this.camera.frameSeen();
           const now = performance.now();
           // Camera fps: frames the worker read plus those it (or the pump) dropped.
-          this.cameraRate.push(now, m.cameraFrames + m.droppedFrames + this.pump.dropped);
-          this.stats.dropped = m.droppedFrames + this.pump.dropped;
+          this.processed = m.cameraFrames;
+          this.workerDropped = m.droppedFrames + this.pump.dropped;
           this.poseRate.tick(now);
           if (m.detectMs > 0) this.detect.push(m.detectMs);
           if (m.person !== this.stats.person) {
@@ -364,6 +375,7 @@ export class LiveMode {
       }
       if (this.active) store.emit('progress', { fresh: win.length, total: win.capacity, done: true });
       const s = this.stats;
+      this.countCameraFrames(now);
       s.cameraFps = this.camera.state === 'running' ? this.cameraRate.rate(now) : 0;
       s.poseFps = this.camera.state === 'running' ? this.poseRate.rate(now) : 0;
       s.latencyMs = this.latency.quantile(0.5, now);
@@ -371,6 +383,23 @@ export class LiveMode {
       s.stepMs = this.step.quantile(0.5);
       s.bufferMs = this.delayMs;
       this.onChange();
+    }
+  }
+
+  /**
+   * The camera's own frame count where the browser reports it (MediaStreamTrack.stats: every frame the
+   * camera produced), so fps and drops are exact; else the worker's estimate from timestamp gaps.
+   */
+  private countCameraFrames(now: number): void {
+    const stats = (this.track as (MediaStreamTrack & { stats?: { totalFrames?: number } }) | null)?.stats;
+    const total = stats?.totalFrames;
+    if (typeof total === 'number' && Number.isFinite(total)) {
+      this.lastTotal = total;
+      this.cameraRate.push(now, this.framesBefore + total);
+      this.stats.dropped = this.droppedBefore + Math.max(0, total - (this.processed - this.processedAtTrack));
+    } else {
+      this.cameraRate.push(now, this.processed + this.workerDropped);
+      this.stats.dropped = this.workerDropped;
     }
   }
 

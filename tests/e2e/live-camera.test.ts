@@ -1,0 +1,132 @@
+/**
+ * The live webcam in Chromium, with a fake camera playing a clip made from a real photo of a person
+ * (tests/fixtures/camera/person-video.ts): MediaPipe finds him, his skeleton arrives in our world axes,
+ * the pipeline scores every 30 fps frame and the avatar moves; the overlay shows the rates and the
+ * latency; a take is recorded as Azure Kinect JSON that the readers open; unplugging the camera shows
+ * a clear state and it recovers by itself; nothing leaves the app's origin.
+ */
+import { existsSync, readFileSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { inject } from 'vitest';
+import { J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
+import { readRecording } from '../../src/io/read-recording.js';
+import { openLiveApp, waitForPhase, type LiveSession } from '../fixtures/camera/chromium.js';
+import { personVideo } from '../fixtures/camera/person-video.js';
+
+const ROOT = new URL('../..', import.meta.url).pathname;
+// DECORUM_MODELS: the tests run against a server (DECORUM_E2E_URL) whose app has models from elsewhere.
+const HAVE_MODELS = existsSync(`${ROOT}models/model-card.json`) || process.env.DECORUM_MODELS !== undefined;
+if (!HAVE_MODELS) console.warn('live-camera: models/ has no trained models; the pipeline checks are skipped');
+
+let s: LiveSession;
+
+beforeAll(async () => {
+  s = await openLiveApp(inject('appUrl'), '?live=1&delegate=cpu', { video: personVideo() });
+  await waitForPhase(s.page, 'running');
+});
+
+afterAll(async () => {
+  await s?.page.screenshot({ path: '/tmp/decorum-e2e-live.png' }).catch(() => undefined);
+  await s?.close();
+});
+
+/** What the live window holds now (copied out of the page). */
+async function windowState(): Promise<{ length: number; present: number[]; idle: number[]; trackPresent: number[]; scores: number[]; positions: number[] }> {
+  return s.page.evaluate(() => {
+    const w = window.decorumLive!.live.window!;
+    const n = w.length;
+    return {
+      length: n,
+      present: Array.from(w.recording.present.subarray(0, n)),
+      idle: Array.from(w.track.idle.subarray(0, n)),
+      trackPresent: Array.from(w.track.present.subarray(0, n)),
+      scores: Array.from(w.track.scores.subarray(0, n * 25)),
+      positions: Array.from(w.recording.positions.subarray(0, n * 75)),
+    };
+  });
+}
+
+describe('live camera', () => {
+  it('finds the person in the camera and brings his skeleton in upright, facing the camera', async () => {
+    await s.page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.livePerson === 'true', null, { timeout: 180_000, polling: 250 });
+    await expect.poll(async () => (await windowState()).present.filter((p) => p === 1).length, { timeout: 60_000 }).toBeGreaterThan(10);
+    const w = await windowState();
+    const frames = w.present.flatMap((p, i) => (p ? [i] : []));
+    for (const f of frames.slice(-10)) {
+      const at = (j: number, k: number): number => w.positions[f * 75 + j * 3 + k]!;
+      // Y up: head well above the hips, knees below them.
+      expect(at(J.Head, 1) - at(J.SpineBase, 1)).toBeGreaterThan(0.35);
+      expect(at(J.KneeLeft, 1)).toBeLessThan(at(J.SpineBase, 1) - 0.2);
+      // Facing the camera (+Z towards it): his left shoulder and hip are at +X of his right ones.
+      expect(at(J.ShoulderLeft, 0)).toBeGreaterThan(at(J.ShoulderRight, 0));
+      expect(at(J.HipLeft, 0)).toBeGreaterThan(at(J.HipRight, 0));
+    }
+  });
+
+  it.skipIf(!HAVE_MODELS)('runs the pipeline on every 30 fps frame and moves the avatar', async () => {
+    const a = await s.page.evaluate(() => window.decorumLive!.inspect() as { joints: Record<string, [number, number, number]> });
+    await s.page.waitForTimeout(3000);
+    const b = await s.page.evaluate(() => window.decorumLive!.inspect() as { joints: Record<string, [number, number, number]> });
+    const moved = Object.keys(a.joints).reduce((m, k) => Math.max(m, Math.hypot(...a.joints[k]!.map((v, i) => v - b.joints[k]![i]!))), 0);
+    expect(moved).toBeGreaterThan(0.005);
+    const w = await windowState();
+    const tracked = w.trackPresent.flatMap((p, i) => (p ? [i] : []));
+    expect(tracked.length).toBeGreaterThan(10);
+    // The autoencoder scored the tracked frames (scores are > 0 for a real pose), and the avatar follows
+    // the person there rather than the idle motion.
+    for (const f of tracked.slice(-10)) {
+      const sc = w.scores.slice(f * JOINT_COUNT, (f + 1) * JOINT_COUNT);
+      expect(Math.max(...sc)).toBeGreaterThan(0);
+    }
+    expect(tracked.some((f) => w.idle[f] === 0)).toBe(true);
+    // The panel explains the live frame like a recording's.
+    await expect.poll(() => s.page.locator('[data-testid=flags-summary]').getAttribute('data-state')).toMatch(/live|flagged|idle/);
+  });
+
+  it('shows the camera rate, the pose rate and the camera-to-avatar latency', async () => {
+    await expect.poll(async () => s.page.locator('[data-testid=live-stats]').textContent(), { timeout: 30_000 })
+      .toMatch(/[1-9]\d* fps camera · \d+ fps pose · \d+ ms to avatar/);
+    const st = await s.page.evaluate(() => window.decorumLive!.stats());
+    expect(st.cameraFps).toBeGreaterThan(5); // the clip is 15 fps
+    expect(st.latencyMs).toBeGreaterThan(0);
+    expect(st.delegate).toBe('CPU');
+  });
+
+  it('records the skeleton (not video) to Azure Kinect JSON that the readers open', async () => {
+    const page = s.page;
+    await page.locator('[data-testid=live-record]').click();
+    await expect.poll(() => page.locator('[data-testid=live-record-status]').textContent()).toMatch(/Recording 0:0[1-9]/);
+    await page.waitForTimeout(2500);
+    const download = page.waitForEvent('download');
+    await page.locator('[data-testid=live-record]').click();
+    const d = await download;
+    expect(d.suggestedFilename()).toMatch(/^decorum-live-\d{8}-\d{6}\.json$/);
+    const path = await d.path();
+    const text = readFileSync(path, 'utf8');
+    const rec = await readRecording({ name: d.suggestedFilename(), data: text });
+    expect(rec.info.format).toBe('azure-json');
+    expect(rec.frameCount).toBeGreaterThan(30);
+    // Skeleton only: a few kilobytes a frame, no image data.
+    expect(text.length / rec.frameCount).toBeLessThan(8000);
+    expect(text).not.toMatch(/data:image|base64/);
+    await expect.poll(() => page.locator('[data-testid=live-record-status]').textContent()).toMatch(/Saved decorum-live-.*frames/);
+  });
+
+  it('says the camera is gone when it is unplugged, and picks it up again by itself', async () => {
+    const page = s.page;
+    expect(await page.evaluate(() => window.decorumLive!.simulateUnplug())).toBe(true);
+    await waitForPhase(page, 'lost', 10_000);
+    await expect(page.locator('[data-testid=live-banner-text]').textContent()).resolves.toMatch(/disconnected/);
+    const framesAtLoss = await page.evaluate(() => window.decorumLive!.stats().frames);
+    // Recovery: the camera is retried every 2 s; meanwhile the avatar keeps moving (idle ticks).
+    await waitForPhase(page, /running|loading/, 30_000);
+    await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.livePerson === 'true', null, { timeout: 120_000, polling: 250 });
+    expect(await page.evaluate(() => window.decorumLive!.stats().frames)).toBeGreaterThan(framesAtLoss);
+    expect(await page.locator('[data-testid=live-banner]').isHidden()).toBe(true);
+  });
+
+  it('sends nothing off the origin (camera frames never leave the page)', async () => {
+    expect(s.offOrigin).toEqual([]);
+    expect(s.errors.filter((e) => !/GL Driver|WebGL/.test(e))).toEqual([]);
+  });
+});
