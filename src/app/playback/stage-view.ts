@@ -115,8 +115,6 @@ export class StageView {
       this.drawGapMs = this.drawGapMs ? this.drawGapMs * 0.7 + (now - this.lastDrawAt) * 0.3 : now - this.lastDrawAt;
       this.gapPending = false;
     }
-    const draw = this.forceDraw || this.drawGapMs < SLOW_FRAME_MS || now - this.lastDrawAt >= 2 * this.drawGapMs;
-    this.forceDraw = false;
     const track = this.store.track;
     const rec = this.store.recording?.recording;
     const n = this.store.frameCount;
@@ -124,8 +122,21 @@ export class StageView {
     const f0 = Math.floor(ph);
     const f1 = Math.min(f0 + 1, n - 1);
     const u = ph - f0;
+    const scored = !!track && track.has(f0);
+    // What is on screen while paused; a change (a seek, the first scores, another recording) is drawn
+    // within one slow interval, and at once when the stage shows no scored pose yet.
+    const shown = `${this.store.recording?.key ?? ''}|${ph}|${scored}|${this.ghostMode}`;
+    const stale = shown !== this.drawnState;
+    const gap = this.drawGapMs;
+    const draw = this.forceDraw || gap < SLOW_FRAME_MS || now - this.lastDrawAt >= 2 * gap ||
+      (stale && !this.store.playing && (now - this.lastDrawAt >= gap || (scored && !this.drawnScored)));
+    this.forceDraw = false;
+    if (draw) {
+      this.drawnState = shown;
+      this.drawnScored = scored;
+    }
     const stage = draw ? this.stage : null;
-    if (track && rec && track.has(f0)) {
+    if (track && rec && scored) {
       if (stage) {
         this.outputPose(f0, this.a);
         if (track.has(f1)) {
@@ -173,6 +184,8 @@ export class StageView {
   private lastDrawAt = 0;
   private gapPending = false;
   private forceDraw = true;
+  private drawnState = '';
+  private drawnScored = false;
 
   private setStatus(state: string, text: string): void {
     const key = `${state}|${text}`;
