@@ -220,3 +220,54 @@ export function sidewaysOffset(image: ArrayLike<LandmarkLike>, aspect: number, w
   if (torsoImage < 0.02 || !(torsoWorld > 0)) return 0;
   return (hx - 0.5) * (torsoWorld / torsoImage);
 }
+
+/**
+ * The inverse, for benchmarks and tests: 33 world landmarks (MediaPipe's axes) that map back onto the
+ * given 25 joints (exactly, where the pose keeps the hips and shoulders at their rest slopes and the
+ * spine, neck and fingers straight, as the rules above assume). Face points and heels are placed, not
+ * measured. `visibility` is given to every landmark.
+ */
+export function landmarksFromSkeleton(positions: ArrayLike<number>, visibility = 1): LandmarkLike[] {
+  const lm: LandmarkLike[] = Array.from({ length: MP_LANDMARK_COUNT }, () => ({ x: 0, y: 0, z: 0, visibility }));
+  const at = (j: number): [number, number, number] => [positions[j * 3]!, positions[j * 3 + 1]!, positions[j * 3 + 2]!];
+  const put = (i: number, v: readonly number[]): void => {
+    lm[i] = { x: v[0]!, y: -v[1]!, z: -v[2]!, visibility };
+  };
+  const plus = (a: readonly number[], b: readonly number[], s = 1): number[] => [a[0]! + s * b[0]!, a[1]! + s * b[1]!, a[2]! + s * b[2]!];
+  const minus = (a: readonly number[], b: readonly number[]): number[] => plus(a, b, -1);
+  const unit = (a: readonly number[]): number[] => {
+    const n = Math.hypot(a[0]!, a[1]!, a[2]!) || 1;
+    return [a[0]! / n, a[1]! / n, a[2]! / n];
+  };
+  const cross = (a: readonly number[], b: readonly number[]): number[] => [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
+  const side = unit(minus(at(J.HipLeft), at(J.HipRight)));
+  const up = unit(minus(at(J.Head), at(J.Neck)));
+  const forward = unit(cross(side, up));
+  put(MP.leftEar, plus(at(J.Head), side, 0.07));
+  put(MP.rightEar, plus(at(J.Head), side, -0.07));
+  put(MP.nose, plus(at(J.Head), forward, 0.1));
+  for (const [i, dx, dy] of [[MP.leftEyeInner, 0.015, 0.03], [MP.leftEye, 0.03, 0.03], [MP.leftEyeOuter, 0.045, 0.03], [MP.rightEyeInner, -0.015, 0.03],
+    [MP.rightEye, -0.03, 0.03], [MP.rightEyeOuter, -0.045, 0.03], [MP.mouthLeft, 0.025, -0.04], [MP.mouthRight, -0.025, -0.04]] as const) {
+    put(i, plus(plus(plus(at(J.Head), forward, 0.08), side, dx), up, dy));
+  }
+  for (const s of ['Left', 'Right'] as const) {
+    const o = s === 'Left' ? 0 : 1;
+    put(MP.leftShoulder + o, at(J[`Shoulder${s}`]));
+    put(MP.leftElbow + o, at(J[`Elbow${s}`]));
+    put(MP.leftWrist + o, at(J[`Wrist${s}`]));
+    put(MP.leftThumb + o, at(J[`Thumb${s}`]));
+    put(MP.leftHip + o, at(J[`Hip${s}`]));
+    put(MP.leftKnee + o, at(J[`Knee${s}`]));
+    put(MP.leftAnkle + o, at(J[`Ankle${s}`]));
+    const w = at(J[`Wrist${s}`]);
+    const k = plus(w, minus(at(J[`Hand${s}`]), w), 1 / HAND_AT);
+    const spread = unit(cross(minus(k, w), minus(at(J[`Thumb${s}`]), w)));
+    put(MP.leftIndex + o, plus(k, spread, 0.02));
+    put(MP.leftPinky + o, plus(k, spread, -0.02));
+    const a = at(J[`Ankle${s}`]);
+    const toe = plus(a, minus(at(J[`Foot${s}`]), a), 1 / FOOT_AT);
+    put(MP.leftFootIndex + o, toe);
+    put(MP.leftHeel + o, plus(a, minus(a, toe), 0.3));
+  }
+  return lm;
+}

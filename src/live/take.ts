@@ -32,8 +32,11 @@ export class TakeRecorder {
         this.full = true;
         return false;
       }
-      this.positions.data.set(c.inputPositions.subarray(k * FEATURE_SIZE, (k + 1) * FEATURE_SIZE), this.positions.reserve(FEATURE_SIZE));
-      this.confidence.data.set(c.inputConfidence.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT), this.confidence.reserve(JOINT_COUNT));
+      // reserve() first: it may replace `data`.
+      const p = this.positions.reserve(FEATURE_SIZE);
+      this.positions.data.set(c.inputPositions.subarray(k * FEATURE_SIZE, (k + 1) * FEATURE_SIZE), p);
+      const q = this.confidence.reserve(JOINT_COUNT);
+      this.confidence.data.set(c.inputConfidence.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT), q);
       this.present.push(c.inputPresent[k]!);
       this.frames++;
     }

@@ -11,7 +11,7 @@ import type { Vec3 } from '../../src/core/math/vec3.js';
 import { FEATURE_SIZE, J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
 import {
-  FOOT_AT, HAND_AT, HIP_DROP, SHOULDER_DROP, HAND_TIP_AT, MP, MP_LANDMARK_COUNT, NECK_AT, SPINE_MID_AT, landmarkConfidence, mapPoseLandmarks,
+  FOOT_AT, HAND_AT, HIP_DROP, SHOULDER_DROP, HAND_TIP_AT, MP, MP_LANDMARK_COUNT, NECK_AT, SPINE_MID_AT, landmarkConfidence, landmarksFromSkeleton, mapPoseLandmarks,
 } from '../../src/io/mediapipe-landmarks.js';
 import type { LandmarkLike } from '../../src/io/mediapipe-landmarks.js';
 import { Random } from '../../src/core/random.js';
@@ -204,6 +204,9 @@ describe('mapPoseLandmarks: round trip', () => {
       const root = { position: [0.1, 0.95, -0.2] as Vec3, heading: (rand() - 0.5) * 2 };
       const pos = decodePose(f, root, lengths);
       const mapped = mapPoseLandmarks(landmarksOf(pos));
+      // The module's own inverse (benchmarks use it) lands on the same joints.
+      const viaModule = mapPoseLandmarks(landmarksFromSkeleton(pos));
+      for (let i = 0; i < FEATURE_SIZE; i++) expect(viaModule.positions[i]).toBeCloseTo(pos[i]!, 5);
       for (let i = 0; i < FEATURE_SIZE; i++) expect(mapped.positions[i]).toBeCloseTo(pos[i]!, 5);
       // Same positions, same features: the live input encodes exactly as a recording of that pose would.
       const want = new Float64Array(FEATURE_SIZE);

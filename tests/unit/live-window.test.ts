@@ -131,6 +131,15 @@ describe('TakeRecorder', () => {
     }
   });
 
+  it('grows past its first allocation without losing frames', () => {
+    const take = new TakeRecorder();
+    for (const c of chunks(0, 1000, 64, marked)) take.add(c);
+    const rec = take.recording();
+    expect(rec.frameCount).toBe(1000);
+    for (const i of [0, 299, 300, 777, 999]) expect(rec.positions[i * FEATURE_SIZE + 7]).toBe(i);
+    expect(rec.confidence[999 * JOINT_COUNT]).toBeCloseTo(0.9, 6);
+  });
+
   it('stops taking frames at its limit', () => {
     const take = new TakeRecorder(50);
     const pos = decodePose(new Float64Array(FEATURE_SIZE), { position: [0, 1, 0], heading: 0 }, DEFAULT_BONE_LENGTH);
