@@ -7,6 +7,7 @@
  *   4. eq. 2 with and without the velocity term: how far apart the joined poses are and how long blends run
  * The Chromium numbers come from the app's browser bench, which calls the same src/pipeline/bench.ts.
  */
+import { encodePose } from '../src/core/features/pose-features.js';
 import { angleBetween, fromRotationVector } from '../src/core/math/quat.js';
 import type { Recording } from '../src/core/recording/recording.js';
 import { JOINT_COUNT, JOINT_PART } from '../src/core/skeleton/joints.js';
@@ -59,51 +60,65 @@ async function run(models: Models): Promise<void> {
   for (const batch of [64, 256, 512]) {
     const tp = await measureThroughput(models, settings, day, clock, batch);
     console.log(`score, batch ${String(batch).padStart(3)}: ${tp.fps.toFixed(0)} frames/s (${(tp.ms / 1000).toFixed(2)} s, ${(tp.fps / 30).toFixed(0)}x real time)`);
-}
-
-// 3. Memory over a simulated hour of live frames.
-const liveFrames = Number(process.env.PIPELINE_BENCH_LIVE_FRAMES ?? 108_000);
-const h0 = heap();
-const l0 = clock();
-const samples: string[] = [];
-await simulateLive(models, settings, day, liveFrames, (f) => samples.push(`${(f / 1800).toFixed(0)} min ${mb(heap())}`));
-console.log(`live, ${liveFrames} frames (${(liveFrames / 108_000).toFixed(2)} h) in ${((clock() - l0) / 1000).toFixed(0)} s:` +
-  ` heap ${mb(h0)} at the start, ${mb(heap())} at the end${gc ? '' : ' (run with --expose-gc for exact numbers)'}`);
-console.log(`  on the way: ${samples.join(', ')}`);
-
-// 4. Eq. 2's velocity term.
-console.log('eq. 2 velocity weight (nose scratches, 6 recordings; per replacement edge into the library):');
-const recs: Recording[] = [1, 2, 3].flatMap((seed) => [
-  generate({ scenario: 'nose-scratch', seconds: 40, seed }).recording,
-  generate({ scenario: 'receptionist', seconds: 40, seed }).recording,
-]);
-for (const w of [0, 0.5, 1, 2]) {
-  const s = validateSettings({ velocityWeight: w });
-  let edges = 0;
-  let offset = 0;
-  let blend = 0;
-  let worst = 0;
-  for (const rec of recs) {
-    const { frames } = await scoreRecording(rec, models, s);
-    const e = connections(models, frames);
-    edges += e.count;
-    offset += e.offset;
-    blend += e.blendFrames;
-    worst = Math.max(worst, e.worstStep);
   }
-  console.log(`  w=${w}: ${edges} connections, mean joined-pose gap ${(offset / Math.max(1, edges)).toFixed(3)} rad/joint,` +
-    ` mean blend ${(blend / Math.max(1, edges)).toFixed(1)} frames, largest step of a blending joint ${worst.toFixed(3)} rad`);
+
+  // 3. Memory over a simulated hour of live frames.
+  const liveFrames = Number(process.env.PIPELINE_BENCH_LIVE_FRAMES ?? 108_000);
+  const h0 = heap();
+  const l0 = clock();
+  const samples: string[] = [];
+  await simulateLive(models, settings, day, liveFrames, (f) => samples.push(`${(f / 1800).toFixed(0)} min ${mb(heap())}`));
+  console.log(`live, ${liveFrames} frames (${(liveFrames / 108_000).toFixed(2)} h) in ${((clock() - l0) / 1000).toFixed(0)} s:` +
+    ` heap ${mb(h0)} at the start, ${mb(heap())} at the end${gc ? '' : ' (run with --expose-gc for exact numbers)'}`);
+  console.log(`  on the way: ${samples.join(', ')}`);
+
+  // 4. Eq. 2's velocity term.
+  console.log('eq. 2 velocity weight (nose scratches, 6 recordings; per replacement edge into the library):');
+  const recs: Recording[] = [1, 2, 3].flatMap((seed) => [
+    generate({ scenario: 'nose-scratch', seconds: 40, seed }).recording,
+    generate({ scenario: 'receptionist', seconds: 40, seed }).recording,
+  ]);
+  for (const w of [0, 0.5, 1, 2]) {
+    const s = validateSettings({ velocityWeight: w });
+    let edges = 0;
+    let offset = 0;
+    let blend = 0;
+    let worst = 0;
+    for (const rec of recs) {
+      const { frames } = await scoreRecording(rec, models, s);
+      const e = connections(models, frames, inputFeatures(rec));
+      edges += e.count;
+      offset += e.offset;
+      blend += e.blendFrames;
+      worst = Math.max(worst, e.worstStep);
+    }
+    console.log(`  w=${w}: ${edges} connections, mean joined-pose gap ${(offset / Math.max(1, edges)).toFixed(3)} rad/joint,` +
+      ` mean blend ${(blend / Math.max(1, edges)).toFixed(1)} frames, largest step of a blending joint beyond its source's own ${worst.toFixed(3)} rad`);
+  }
 }
 
+function inputFeatures(rec: Recording): Float32Array {
+  const out = new Float32Array(rec.frameCount * 75);
+  const tmp = new Float64Array(75);
+  for (let i = 0; i < rec.frameCount; i++) {
+    encodePose(rec.positions.subarray(i * 75, (i + 1) * 75), tmp);
+    out.set(tmp, i * 75);
+  }
+  return out;
 }
 
-/** Connections into the library: gap between the shown pose and the connected frame, and blend length. */
-function connections(models: Models, frames: FrameOutput[]): { count: number; offset: number; blendFrames: number; worstStep: number } {
+/**
+ * Connections into the library: gap between the shown pose and the connected frame, blend length, and
+ * how much faster a blending joint turned than its source did that frame (the source's own motion, e.g.
+ * a flicking thumb, is not the blend's doing).
+ */
+function connections(models: Models, frames: FrameOutput[], input: Float32Array): { count: number; offset: number; blendFrames: number; worstStep: number } {
   let count = 0;
   let offset = 0;
   let blendFrames = 0;
   let worstStep = 0;
   const q = (f: Float32Array, j: number) => fromRotationVector([f[j * 3]!, f[j * 3 + 1]!, f[j * 3 + 2]!]);
+  const qAt = (f: Float32Array, o: number, j: number) => fromRotationVector([f[o + j * 3]!, f[o + j * 3 + 1]!, f[o + j * 3 + 2]!]);
   for (let t = 1; t < frames.length; t++) {
     const a = frames[t - 1]!;
     const b = frames[t]!;
@@ -123,9 +138,17 @@ function connections(models: Models, frames: FrameOutput[]): { count: number; of
     offset += n ? gap / n : 0;
     let k = t;
     while (k < frames.length && frames[k]!.blending) {
+      const f = frames[k]!;
+      const g = frames[k - 1]!;
       for (let j = 0; j < JOINT_COUNT; j++) {
-        if (frames[k]!.offsets[j] === 0) continue; // only joints in a blend (live thumbs flick on their own)
-        worstStep = Math.max(worstStep, angleBetween(q(frames[k]!.features, j), q(frames[k - 1]!.features, j)));
+        if (f.offsets[j] === 0) continue;
+        const onSeg = f.segment !== null && (f.idle || f.partFlags[JOINT_PART[j]!] !== 0);
+        let src = 0;
+        if (onSeg && f.segment!.tau > 0) {
+          const sf = models.library.segments[f.segment!.index]!.frames;
+          src = angleBetween(qAt(sf, f.segment!.tau * 75, j), qAt(sf, (f.segment!.tau - 1) * 75, j));
+        } else if (!onSeg && f.present && g.present) src = angleBetween(qAt(input, k * 75, j), qAt(input, (k - 1) * 75, j));
+        worstStep = Math.max(worstStep, angleBetween(q(f.features, j), q(g.features, j)) - src);
       }
       k++;
     }
