@@ -18,14 +18,22 @@ export interface GeneratedSample {
   default?: boolean;
 }
 
+/**
+ * The demo samples carry a well-tracked sensor's noise (a twelfth of the training jitter, no hand-tip
+ * flicker): at full training noise a 7 cm neck bone swings ~10 degrees a frame, which a store display
+ * would show as a shaking head, while real Kinect v2 files move it ~0.02 degrees. Training keeps the
+ * heavy noise for robustness (src/training/dataset-plan.ts).
+ */
+const SAMPLE_NOISE = { jitter: 0.08, flicker: false } as const;
+
 export const GENERATED_SAMPLES: readonly GeneratedSample[] = [
   {
     id: 'receptionist',
     title: 'Receptionist: bow, greeting, nose scratch, face touch',
     titles: { ja: '受付: お辞儀・挨拶・鼻をかく・顔に触れる' },
     description:
-      'Generated, 40 s: idle, a 30-degree bow, a greeting wave, a right-hand nose scratch (about 12-16 s), idle, a face touch, idle. Kinect-like noise. Labels mark the inappropriate spans.',
-    options: { scenario: 'receptionist', seconds: 40, seed: 1, noise: true, distance: 2.2, yaw: 12, height: 1.68, cameraHeight: 1.2 },
+      'Generated, 40 s: idle, a 30-degree bow, a greeting wave, a right-hand nose scratch (about 12-16 s), idle, a face touch, idle. Light Kinect-like noise. Labels mark the inappropriate spans.',
+    options: { scenario: 'receptionist', seconds: 40, seed: 1, noise: SAMPLE_NOISE, distance: 2.2, yaw: 12, height: 1.68, cameraHeight: 1.2 },
     default: true,
   },
   {
@@ -33,14 +41,14 @@ export const GENERATED_SAMPLES: readonly GeneratedSample[] = [
     title: "Nose scratching with the left hand (the paper's case)",
     titles: { ja: '左手で鼻をかく（論文の例）' },
     description: 'Generated, 20 s: left-hand nose scratches between idle and polite gestures, as in the paper\'s test input.',
-    options: { scenario: 'nose-scratch', seconds: 20, seed: 7, noise: true, hand: 'left', distance: 2.6, yaw: -8, cameraHeight: 1.3 },
+    options: { scenario: 'nose-scratch', seconds: 20, seed: 7, noise: SAMPLE_NOISE, hand: 'left', distance: 2.6, yaw: -8, cameraHeight: 1.3 },
   },
   {
     id: 'cross-legs',
     title: 'Crossing the legs while standing',
     titles: { ja: '立ったまま足を組む' },
     description: 'Generated, 20 s: standing with the legs crossed, between idle periods and polite gestures.',
-    options: { scenario: 'cross-legs', seconds: 20, seed: 11, noise: true, distance: 2.8, yaw: 20, cameraHeight: 1.0 },
+    options: { scenario: 'cross-legs', seconds: 20, seed: 11, noise: SAMPLE_NOISE, distance: 2.8, yaw: 20, cameraHeight: 1.0 },
   },
 ];
 
