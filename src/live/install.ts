@@ -20,6 +20,8 @@ import './live.css';
  *   ?stats=1         with kiosk: show the fps / latency chip anyway
  *   ?delegate=cpu    run pose estimation on the CPU (default: GPU, falling back to the CPU)
  *   ?camera=<text>   prefer the camera whose name contains <text> (or whose device id is <text>)
+ *   ?frames=copy     copy camera frames on the page instead of streaming them to the worker (the path
+ *                    browsers without MediaStreamTrackProcessor take; for tests and diagnosis)
  * The root element carries the state for tests and monitoring: data-live (phase), data-live-person.
  * window.decorumLive exposes the mode (stats, stage inspection, simulateUnplug) for tests.
  */
@@ -42,7 +44,7 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
   const prefs = loadPrefs();
   const d = params.get('delegate')?.toUpperCase();
   const delegate: Delegate = d === 'CPU' || d === 'GPU' ? d : prefs.delegate;
-  const live = new LiveMode(app, host, { delegate, deviceId: prefs.deviceId });
+  const live = new LiveMode(app, host, { delegate, deviceId: prefs.deviceId, frames: params.get('frames') === 'copy' ? 'copy' : 'auto' });
 
   const overlay = new LiveOverlay(live, !kiosk || flag(params.get('stats')));
   host.append(overlay.element);

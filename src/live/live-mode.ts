@@ -47,6 +47,8 @@ export interface LiveOptions {
   deviceId: string | null;
   /** Ring of the live view, frames (default 60 s). */
   capacity?: number;
+  /** 'copy' always copies frames through a hidden video (the path of browsers without MediaStreamTrackProcessor). */
+  frames?: 'auto' | 'copy';
 }
 
 let streamCounter = 0;
@@ -96,7 +98,7 @@ export class LiveMode {
   private readonly opts: Required<LiveOptions>;
 
   constructor(private readonly app: App, host: HTMLElement, opts: LiveOptions) {
-    this.opts = { capacity: 60 * 30, ...opts };
+    this.opts = { capacity: 60 * 30, frames: 'auto', ...opts };
     this.camera = new Camera({ deviceId: opts.deviceId });
     this.camera.onState = () => {
       if (this.active) this.setPhase(this.derivedPhase());
@@ -236,7 +238,7 @@ export class LiveMode {
     this.pump.detach();
     if (!track || !this.worker) return;
     const Ctor = (globalThis as { MediaStreamTrackProcessor?: ProcessorCtor }).MediaStreamTrackProcessor;
-    if (Ctor) {
+    if (Ctor && this.opts.frames !== 'copy') {
       try {
         // The processor reads a clone, so ending the stream never ends the camera's own track.
         const clone = track.clone();

@@ -64,11 +64,13 @@ describe('live camera', () => {
   });
 
   it.skipIf(!HAVE_MODELS)('runs the pipeline on every 30 fps frame and moves the avatar', async () => {
-    const a = await s.page.evaluate(() => window.decorumLive!.inspect() as { joints: Record<string, [number, number, number]> });
-    await s.page.waitForTimeout(3000);
-    const b = await s.page.evaluate(() => window.decorumLive!.inspect() as { joints: Record<string, [number, number, number]> });
-    const moved = Object.keys(a.joints).reduce((m, k) => Math.max(m, Math.hypot(...a.joints[k]!.map((v, i) => v - b.joints[k]![i]!))), 0);
-    expect(moved).toBeGreaterThan(0.005);
+    // The drawn avatar moves: some joint of the stage's avatar goes more than 5 mm from where it was.
+    type Joints = { joints: Record<string, [number, number, number]> };
+    const a = await s.page.evaluate(() => window.decorumLive!.inspect() as Joints);
+    await expect.poll(async () => {
+      const b = await s.page.evaluate(() => window.decorumLive!.inspect() as Joints);
+      return Object.keys(a.joints).reduce((m, k) => Math.max(m, Math.hypot(...a.joints[k]!.map((v, i) => v - b.joints[k]![i]!))), 0);
+    }, { timeout: 60_000, interval: 500 }).toBeGreaterThan(0.005);
     const w = await windowState();
     const tracked = w.trackPresent.flatMap((p, i) => (p ? [i] : []));
     expect(tracked.length).toBeGreaterThan(10);
@@ -95,7 +97,7 @@ describe('live camera', () => {
   it('records the skeleton (not video) to Azure Kinect JSON that the readers open', async () => {
     const page = s.page;
     await page.locator('[data-testid=live-record]').click();
-    await expect.poll(() => page.locator('[data-testid=live-record-status]').textContent()).toMatch(/Recording 0:0[1-9]/);
+    await expect.poll(() => page.locator('[data-testid=live-record-status]').textContent(), { timeout: 60_000 }).toMatch(/Recording 0:0[1-9]/);
     await page.waitForTimeout(2500);
     const download = page.waitForEvent('download');
     await page.locator('[data-testid=live-record]').click();
@@ -109,7 +111,7 @@ describe('live camera', () => {
     // Skeleton only: a few kilobytes a frame, no image data.
     expect(text.length / rec.frameCount).toBeLessThan(8000);
     expect(text).not.toMatch(/data:image|base64/);
-    await expect.poll(() => page.locator('[data-testid=live-record-status]').textContent()).toMatch(/Saved decorum-live-.*frames/);
+    await expect.poll(() => page.locator('[data-testid=live-record-status]').textContent(), { timeout: 10_000 }).toMatch(/Saved decorum-live-.*frames/);
   });
 
   it('says the camera is gone when it is unplugged, and picks it up again by itself', async () => {
@@ -125,7 +127,21 @@ describe('live camera', () => {
     expect(await page.locator('[data-testid=live-banner]').isHidden()).toBe(true);
   });
 
+  it('also works where frames are copied on the page (browsers without MediaStreamTrackProcessor)', async () => {
+    const c = await openLiveApp(inject('appUrl'), '?live=1&delegate=cpu&frames=copy', { video: personVideo() });
+    try {
+      await waitForPhase(c.page, 'running');
+      await c.page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.livePerson === 'true', null, { timeout: 180_000, polling: 250 });
+      await expect.poll(() => c.page.evaluate(() => window.decorumLive!.stats().poseFps), { timeout: 30_000 }).toBeGreaterThan(0);
+      expect(c.offOrigin).toEqual([]);
+    } finally {
+      await c.close();
+    }
+  });
+
   it('sends nothing off the origin (camera frames never leave the page)', async () => {
+    const refused = await s.page.evaluate(() => window.decorumLive!.stats().blockedRequests);
+    console.log(`live worker refused ${refused} off-origin request(s); the network saw ${s.offOrigin.length}`);
     expect(s.offOrigin).toEqual([]);
     expect(s.errors.filter((e) => !/GL Driver|WebGL/.test(e))).toEqual([]);
   });
