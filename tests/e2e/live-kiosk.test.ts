@@ -119,7 +119,9 @@ describe('kiosk', () => {
     expect(await page.locator('[data-testid=live-banner]').isHidden()).toBe(true);
   });
 
-  it('sends nothing off the origin', () => {
+  it('stops MediaPipe\'s usage logger in the worker (it posts after a minute): nothing reaches the network', async () => {
+    // MediaPipe Tasks flushes usage logs to a Google endpoint every 60 s; the worker's guard refuses it.
+    await expect.poll(() => s.page.evaluate(() => window.decorumLive!.stats().blockedRequests), { timeout: 150_000, interval: 2000 }).toBeGreaterThan(0);
     expect(s.offOrigin).toEqual([]);
   });
 });
