@@ -51,7 +51,7 @@ const ja: { readonly [K in LiveStringKey]: string } = {
   'live.title': 'ライブカメラ',
   'live.start': 'ライブカメラ',
   'live.startLabel': 'Web カメラでアバターを動かす',
-  'live.stop': 'カメラを止める',
+  'live.stop': 'カメラ停止',
   'live.name': 'ライブカメラ',
   'live.camera': 'カメラ',
   'live.cameraDefault': '既定のカメラ',
