@@ -29,9 +29,11 @@ export class ScoringClient {
   private readonly worker: Worker;
   private nextJob = 1;
   private nextRequest = 1;
-  private readonly pending = new Map<number, { job: number; opts: OpenOptions; resolve: () => void; reject: (e: OpenFailed) => void }>();
+  private readonly pending = new Map<number, { job: number; opts: OpenOptions; resolve: (accepted: boolean) => void; reject: (e: OpenFailed) => void }>();
   private modelInfo: ModelInfo | null = null;
   private fresh = 0;
+  /** The job of the newest open or openRecording: an older open that finishes later must not replace it. */
+  private latestJob = 0;
   modelsReady = false;
 
   constructor(private readonly store: AppStore, modelsUrl: string) {
@@ -44,10 +46,14 @@ export class ScoringClient {
     store.on('settings', (s) => this.rescore(s));
   }
 
-  /** Reads and opens a file or a sample URL in the worker. Rejects with OpenFailed; the current recording stays. */
-  open(name: string, data: File | { url: string }, sampleId: string | null, opts: OpenOptions = {}): Promise<void> {
+  /**
+   * Reads and opens a file or a sample URL in the worker. Resolves true once it is the current recording,
+   * false when a newer open replaced it while it loaded. Rejects with OpenFailed; the current recording stays.
+   */
+  open(name: string, data: File | { url: string }, sampleId: string | null, opts: OpenOptions = {}): Promise<boolean> {
     const request = this.nextRequest++;
     const job = this.nextJob++;
+    this.latestJob = job;
     return new Promise((resolve, reject) => {
       this.pending.set(request, { job, opts, resolve, reject });
       this.send({ type: 'open', request, name, data, sampleId, settings: this.store.settings, job, from: Math.max(0, Math.round(opts.at ?? 0)) });
@@ -57,6 +63,7 @@ export class ScoringClient {
   /** Opens a recording the page already holds (a replay link, a live take). */
   openRecording(opened: OpenedRecording, opts: OpenOptions = {}): void {
     const job = this.nextJob++;
+    this.latestJob = job;
     this.accept(opened, job, opts);
     this.send({ type: 'score', recording: opened.recording, settings: this.store.settings, job, from: this.store.frame });
   }
@@ -109,8 +116,14 @@ export class ScoringClient {
         const p = this.pending.get(m.request);
         this.pending.delete(m.request);
         if (!p) break;
+        // Something newer was asked for while this file loaded (a link opened over the default sample,
+        // a second pick): the newer one stays; this open settles without taking the stage.
+        if (p.job !== this.latestJob) {
+          p.resolve(false);
+          break;
+        }
         this.accept({ recording: m.recording, name: m.name, sampleId: m.sampleId, key: recordingKey(m.sampleId, m.name, m.recording) }, p.job, p.opts);
-        p.resolve();
+        p.resolve(true);
         break;
       }
       case 'open-error': {

@@ -125,8 +125,8 @@ export class LinkOpener {
     }
     const name = origin.name ?? (url.split('/').pop() || 'recording');
     // The worker reads the file (big ones never block the page); it becomes current only for a moment.
-    await this.scoring.open(name, { url }, null, { at: 0 });
-    if (token !== this.token) return null;
+    const accepted = await this.scoring.open(name, { url }, null, { at: 0 });
+    if (!accepted || token !== this.token) return null;
     const whole = this.store.recording?.recording;
     if (!whole) throw new DecorumError('the linked recording did not open', { file: name });
     if (whole.frameCount !== origin.frameCount) {
