@@ -8,7 +8,8 @@ import { LiveOverlay } from './live-overlay.js';
 import { LivePanel, loadPrefs } from './live-panel.js';
 import { lt } from './live-strings.js';
 import type { Delegate } from './protocol.js';
-import { downloadBlob, takeBlob, takeFileName } from './save-take.js';
+import { downloadBlob } from '../app/label/download.js';
+import { takeBlob, takeFileName } from './save-take.js';
 import type { TakeRecorder } from './take.js';
 import './live.css';
 

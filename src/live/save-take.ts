@@ -22,16 +22,3 @@ export function takeBlob(take: TakeRecorder, name: string): Blob {
   parts.push(piece);
   return new Blob(parts, { type: 'application/json' });
 }
-
-export function downloadBlob(fileName: string, blob: Blob): void {
-  const url = URL.createObjectURL(blob);
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = fileName;
-  a.hidden = true;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  // Revoking at once can cancel the download in some browsers.
-  setTimeout(() => URL.revokeObjectURL(url), 60_000);
-}

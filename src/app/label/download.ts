@@ -1,6 +1,6 @@
-/** Saves text as a file through the browser's download (nothing leaves the machine). */
-export function downloadText(fileName: string, text: string, mime: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type: `${mime};charset=utf-8` }));
+/** Saves a blob as a file through the browser's download (nothing leaves the machine). */
+export function downloadBlob(fileName: string, blob: Blob): void {
+  const url = URL.createObjectURL(blob);
   const a = document.createElement('a');
   a.href = url;
   a.download = fileName;
@@ -9,7 +9,12 @@ export function downloadText(fileName: string, text: string, mime: string): void
   a.click();
   a.remove();
   // Revoking at once can cancel the download in some browsers.
-  setTimeout(() => URL.revokeObjectURL(url), 30_000);
+  setTimeout(() => URL.revokeObjectURL(url), 60_000);
+}
+
+/** Saves text as a file through the browser's download. */
+export function downloadText(fileName: string, text: string, mime: string): void {
+  downloadBlob(fileName, new Blob([text], { type: `${mime};charset=utf-8` }));
 }
 
 /** A file-name-safe stem from a recording name and an annotator, e.g. "walk.kim". */
