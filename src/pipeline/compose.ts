@@ -80,7 +80,9 @@ export class Inertializer {
   /**
    * target: the eq. 1 pose at t. switched[j]: joint j's source changed this frame; for those,
    * sourcePrev holds the new source at t-1 (its frame before, or the target itself when it has none) and
-   * envelope[j] the joined motions' peak speed (rad/frame). Writes the shown pose to out.
+   * envelope[j] the joined motions' peak speed (rad/frame). timed[j] > 0 (live blending, see
+   * LiveBlend in pipeline.ts): that switch's blend may also go as fast as its offset / timed[j] per
+   * frame, so it ends in about timed[j] frames. Writes the shown pose to out.
    */
   step(
     target: ArrayLike<number>,
@@ -90,6 +92,7 @@ export class Inertializer {
     dt: number,
     halfLife: number,
     out: Float64Array,
+    timed: ArrayLike<number> | null = null,
   ): Float64Array {
     const has1 = this.frames >= 1;
     const has2 = this.frames >= 2;
@@ -109,6 +112,8 @@ export class Inertializer {
         }
         this.active[j] = 1;
         this.cap[j] = Math.max(BLEND_MIN_SPEED, envelope[j]!);
+        const frames = timed ? timed[j]! : 0;
+        if (frames > 0) this.cap[j] = Math.max(this.cap[j]!, Math.hypot(off[0], off[1], off[2]) / frames);
         qPrevSrc = qb1;
       }
       if (!this.active[j]) {

@@ -72,6 +72,25 @@ export interface PipelineOptions {
   clock?: () => number;
   /** Root shown before anyone is tracked (default: the origin, facing +Z). */
   initialRoot?: RootTransform;
+  /** Blending for a live display (LIVE_BLEND); default off. See LiveBlend. */
+  liveBlend?: LiveBlend;
+}
+
+/**
+ * Blending for a live display, where the input is a webcam's pose estimates and people come and go.
+ * Off (recordings, the CLI) the pipeline's blends are never faster than the motions they join and its
+ * live joints are the input exactly. On:
+ * - a live joint whose input turns more than `inputJump` (rad) in one frame has jumped (a tracking
+ *   glitch): it is inertialized like a switch of source, so the shown joint never jumps with the
+ *   tracking; scores and flags still see the raw input;
+ * - the blends at a presence edge (someone steps in, or leaves for the idle motion) and out of a jump
+ *   are timed: they may go as fast as their offset / `frames` per frame, so they end in about `frames`
+ *   frames even when the person and the idle motion stand still (the motions' own speed would take
+ *   seconds).
+ */
+export interface LiveBlend {
+  inputJump: number;
+  frames: number;
 }
 
 export interface Pipeline {
@@ -95,6 +114,14 @@ interface Prepared {
 
 /** Frames of motion each side of a switch whose peak speed bounds the blend. */
 const ENVELOPE_FRAMES = 15;
+/**
+ * The live view's blending. inputJump 0.35 rad a frame (10.5 rad/s) is faster than a person at a store
+ * counter turns a joint; webcam pose estimation jumps by more (a wrist flipped from one estimate to the
+ * next, the first estimates of someone stepping in half out of view, a held estimate catching up after
+ * a stall). 15 frames: a step-in blend takes about half a second; a full turn (pi) then moves at most
+ * 0.21 rad a frame, under inputJump.
+ */
+export const LIVE_BLEND: Readonly<LiveBlend> = Object.freeze({ inputJump: 0.35, frames: 15 });
 const SEG = 1;
 const INPUT = 2;
 
@@ -171,6 +198,11 @@ class PipelineCore {
   private prevInput: Float32Array | null = null;
   private readonly inputSpeed = new Float64Array(ENVELOPE_FRAMES * JOINT_COUNT);
   private inputSpeedHead = 0;
+  /** Live blending (null: off); per joint whether the input jumped this frame; presence last frame. */
+  liveBlend: LiveBlend | null = null;
+  private readonly jumped = new Uint8Array(JOINT_COUNT);
+  private readonly timed = new Float64Array(JOINT_COUNT);
+  private wasPresent = false;
   // Scratch.
   private readonly target = new Float64Array(FEATURE_SIZE);
   private readonly sourcePrev = new Float64Array(FEATURE_SIZE);
@@ -225,6 +257,8 @@ class PipelineCore {
     this.kind.fill(0);
     this.prevInput = null;
     this.inputSpeed.fill(0);
+    this.jumped.fill(0);
+    this.wasPresent = false;
     this.baseline.reset();
     this.flagger.reset();
     this.inert.reset();
@@ -263,6 +297,7 @@ class PipelineCore {
       this.baseline.resetMotion();
       this.flagger.reset();
       this.inputSpeed.fill(0);
+      this.jumped.fill(0);
       lap(2);
     }
     lap(3);
@@ -305,14 +340,30 @@ class PipelineCore {
     for (let q = 0; q < PART_COUNT; q++) this.partMask[q] = seg && (idle || this.flagger.state[q]) ? 1 : 0;
     composeEq1(p ? p.features : segFrame!, segFrame, this.partMask, this.target);
     this.switched.fill(0);
+    this.timed.fill(0);
+    const live = this.liveBlend;
+    const edge = live !== null && i > 0 && present !== this.wasPresent;
+    this.wasPresent = present;
     for (let j = 0; j < JOINT_COUNT; j++) {
       const kind = this.partMask[JOINT_PART[j]!] ? SEG : INPUT;
       const was = this.kind[j]!;
       const sw = was !== 0 && (was !== kind || (kind === SEG && connectedAt >= 0));
+      // A live joint whose input jumped: blend from what was shown to the input's new place.
+      const jump = !sw && was === INPUT && kind === INPUT && this.jumped[j] !== 0;
       this.kind[j] = kind;
-      if (!sw) continue;
+      if (!sw && !jump) continue;
       this.switched[j] = 1;
+      if (live && (edge || jump)) this.timed[j] = live.frames;
       const o = j * 3;
+      if (jump) {
+        // The input as its own previous frame: the offset is the whole jump, and the shown joint keeps
+        // its own velocity into the blend; its pace is the input's speed before the jump (or timed).
+        this.sourcePrev[o] = p!.features[o]!;
+        this.sourcePrev[o + 1] = p!.features[o + 1]!;
+        this.sourcePrev[o + 2] = p!.features[o + 2]!;
+        this.envelope[j] = this.inputPeak(j);
+        continue;
+      }
       let src: ArrayLike<number>;
       let srcOff: number;
       if (kind === SEG) {
@@ -330,7 +381,7 @@ class PipelineCore {
       const newPeak = kind === SEG ? this.segmentPeak(this.seg!, j, this.tau - 1, this.tau + ENVELOPE_FRAMES) : this.inputPeak(j);
       this.envelope[j] = Math.max(oldPeak, newPeak);
     }
-    this.inert.step(this.target, this.switched, this.sourcePrev, this.envelope, this.dt, s.blendHalfLife, this.out);
+    this.inert.step(this.target, this.switched, this.sourcePrev, this.envelope, this.dt, s.blendHalfLife, this.out, live ? this.timed : null);
     this.outputs.push(this.out);
     const root = this.rootBlend.step(p ? p.root : null, this.dt, s.blendHalfLife);
     this.prevInput = p ? p.features : null;
@@ -385,7 +436,13 @@ class PipelineCore {
     this.inputSpeedHead = (this.inputSpeedHead + 1) % ENVELOPE_FRAMES;
     const o = this.inputSpeedHead * JOINT_COUNT;
     const prev = this.prevInput;
-    for (let j = 0; j < JOINT_COUNT; j++) this.inputSpeed[o + j] = prev ? rotationStep(prev, f, j * 3, j * 3) : 0;
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const step = prev ? rotationStep(prev, f, j * 3, j * 3) : 0;
+      // A jump is a glitch, not motion: it never widens the speed a later blend may take.
+      const jump = this.liveBlend !== null && step > this.liveBlend.inputJump;
+      this.jumped[j] = jump ? 1 : 0;
+      this.inputSpeed[o + j] = jump ? 0 : step;
+    }
   }
 
   private inputPeak(j: number): number {
@@ -428,6 +485,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   const clock = options.clock ?? null;
   core.clock = clock;
   if (options.initialRoot) core.rootBlend.initial = options.initialRoot;
+  core.liveBlend = checkLiveBlend(options.liveBlend);
   const W = models.reliability.window;
   const inputs = new PoseHistory(W);
   const window = new Float32Array(2 * W * FEATURE_SIZE);
@@ -519,6 +577,15 @@ export interface ScoreOptions {
   batch?: number;
   /** Root shown before the first tracked frame (default: that frame's root, so the avatar waits there). */
   initialRoot?: RootTransform;
+  /** As PipelineOptions.liveBlend (default off); the same value gives createPipeline's outputs. */
+  liveBlend?: LiveBlend;
+}
+
+function checkLiveBlend(b: LiveBlend | undefined): LiveBlend | null {
+  if (b === undefined) return null;
+  if (!(b.inputJump > 0)) throw new DecorumError('must be a positive number of radians per frame', { field: 'liveBlend.inputJump' });
+  if (!(b.frames >= 1)) throw new DecorumError('must be at least 1', { field: 'liveBlend.frames' });
+  return { inputJump: b.inputJump, frames: b.frames };
 }
 
 /**
@@ -535,6 +602,7 @@ export async function scoreRecording(
 ): Promise<{ frames: FrameOutput[]; summary: ScoreSummary }> {
   const core = new PipelineCore(models, settings, recording.fps);
   core.rootBlend.initial = options.initialRoot ?? firstTrackedRoot(recording);
+  core.liveBlend = checkLiveBlend(options.liveBlend);
   const W = models.reliability.window;
   const B = Math.max(1, Math.floor(options.batch ?? 256));
   const inputs = new PoseHistory(W);

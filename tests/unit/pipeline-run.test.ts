@@ -4,9 +4,10 @@ import type { Recording } from '../../src/core/recording/recording.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_JOINTS, PART_NAMES } from '../../src/core/skeleton/joints.js';
 import type { Models, MotionSegment, ReliabilityModel, SelectorModel } from '../../src/models/types.js';
 import type { FrameOutput } from '../../src/pipeline/pipeline.js';
-import { FLAG_BASELINE, FLAG_PROPOSED, createPipeline, scoreRecording } from '../../src/pipeline/pipeline.js';
+import { FLAG_BASELINE, FLAG_PROPOSED, LIVE_BLEND, createPipeline, scoreRecording } from '../../src/pipeline/pipeline.js';
 import { DEFAULT_SETTINGS, validateSettings } from '../../src/pipeline/settings.js';
-import { FPS, featuresOf, guidingRecording, injectElbowFlip, noseScratchRecording, jointStep, popCheck, standingFeatures } from './pipeline-fixtures.js';
+import { FPS, featuresOf, guidingRecording, injectElbowFlip, noseScratchRecording, jointStep, popCheck, positionsOf, standingFeatures } from './pipeline-fixtures.js';
+import { emptyRecording } from '../../src/core/recording/recording.js';
 
 // ---- Test doubles of the model ports -------------------------------------------------------------------
 
@@ -293,6 +294,85 @@ describe('pipeline idle fallback', () => {
     const f = await p.step({ positions: pos, confidence: new Float32Array(25).fill(0.1) });
     expect(f.present).toBe(false);
     expect(f.idle).toBe(true);
+  });
+});
+
+/**
+ * What a webcam gives a kiosk: nobody, then a person steps in whose first estimates are wild (a wrist
+ * flipped for a frame), a stall (the estimate held for 12 frames, then it catches up with a forearm
+ * flipped by 1.2 rad, which stays), the person leaves and comes back.
+ */
+function webcamStepIn(): { rec: Recording; glitch: number; stall: [number, number] } {
+  const n = 270;
+  const rec = emptyRecording(n, { format: 'test', source: 'test', bodiesSeen: ['1'], bodyChosen: '1', sourceFps: FPS, resampled: false, warnings: [] });
+  const glitch = 62;
+  const stall: [number, number] = [90, 102];
+  for (let i = 0; i < n; i++) {
+    const here = (i >= 60 && i < 150) || i >= 210;
+    if (!here) continue;
+    const t = i >= stall[0] && i < stall[1] ? stall[0] / FPS : i / FPS;
+    const f = standingFeatures(t);
+    if (i === glitch) f[J.WristLeft * 3] = f[J.WristLeft * 3]! + 1.3;
+    if (i >= stall[1] && i < 150) f[J.ElbowLeft * 3 + 1] = f[J.ElbowLeft * 3 + 1]! + 1.2;
+    rec.positions.set(positionsOf(f), i * FEATURE_SIZE);
+    rec.confidence.fill(1, i * JOINT_COUNT, (i + 1) * JOINT_COUNT);
+    rec.present[i] = 1;
+  }
+  return { rec, glitch, stall };
+}
+
+const largestStep = (frames: FrameOutput[], from = 1, to = frames.length): { step: number; at: number } => {
+  let step = 0;
+  let at = -1;
+  for (let t = Math.max(1, from); t < to; t++) {
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const s = jointStep(frames[t]!.features, frames[t - 1]!.features, j);
+      if (s > step) [step, at] = [s, t];
+    }
+  }
+  return { step, at };
+};
+
+describe('pipeline live blending (liveBlend): input that jumps, people who come and go', () => {
+  it('never moves a joint more than the jump limit in a frame: step-in, glitch, stall, leaving, return', async () => {
+    const { rec, glitch, stall } = webcamStepIn();
+    // Off (recordings): the shown live joints are the input, glitches included: the fixture pops.
+    const raw = await stepAll(rec, models());
+    expect(largestStep(raw, glitch, glitch + 2).step).toBeGreaterThan(0.5);
+    expect(largestStep(raw, stall[1], stall[1] + 1).step).toBeGreaterThan(1);
+    // On (the live view): bounded everywhere, the step-in, both glitches and both edges of leaving.
+    const p = createPipeline(models(), DEFAULT_SETTINGS, { liveBlend: LIVE_BLEND });
+    const live: FrameOutput[] = [];
+    for (let i = 0; i < rec.frameCount; i++) {
+      live.push(await p.step(rec.present[i] ? { positions: rec.positions.subarray(i * 75, (i + 1) * 75), confidence: rec.confidence.subarray(i * 25, (i + 1) * 25) } : {}));
+    }
+    const worst = largestStep(live);
+    expect(worst.step, `frame ${worst.at}`).toBeLessThanOrEqual(LIVE_BLEND.inputJump + 1e-6);
+    expect(live[59]!.idle && !live[60]!.idle && live[150]!.idle && !live[210]!.idle).toBe(true);
+    // Timed, and it still follows him: within a second of the flip, of leaving and of stepping back in
+    // the avatar shows the input (the flipped forearm, then the idle motion, then him again).
+    const input = featuresOf(rec);
+    for (const i of [stall[1] + 30, 140, 240, 269]) {
+      for (let j = 0; j < JOINT_COUNT; j++) expect(jointStep(live[i]!.features, input, j, 0, i * 75), `frame ${i} joint ${j}`).toBeLessThan(1e-3);
+    }
+    const idle = live[180]!;
+    const seg = models().library.segments[idle.segment!.index]!;
+    for (let j = 0; j < JOINT_COUNT; j++) expect(jointStep(idle.features, seg.frames, j, 0, idle.segment!.tau * 75)).toBeLessThan(1e-3);
+    // Off, the same step-in crawls at the motions' own speed: still far from him a second later.
+    expect(Math.max(...Array.from({ length: JOINT_COUNT }, (_, j) => jointStep(raw[240]!.features, input, j, 0, 240 * 75)))).toBeGreaterThan(0.1);
+    // Only the shown pose changes: scores and flags see the raw input.
+    for (let i = 0; i < rec.frameCount; i++) {
+      expect(Array.from(live[i]!.scores)).toEqual(Array.from(raw[i]!.scores));
+      expect(Array.from(live[i]!.partFlags)).toEqual(Array.from(raw[i]!.partFlags));
+    }
+    // Batched with the same option: the same bits.
+    const { frames } = await scoreRecording(rec, models(), DEFAULT_SETTINGS, undefined, { liveBlend: LIVE_BLEND, initialRoot: { position: [0, 0, 0], heading: 0 } });
+    expect(bytesOf(frames).equals(bytesOf(live))).toBe(true);
+  });
+
+  it('refuses a limit that is not a positive number', () => {
+    expect(() => createPipeline(models(), DEFAULT_SETTINGS, { liveBlend: { inputJump: 0, frames: 15 } })).toThrow(DecorumError);
+    expect(() => createPipeline(models(), DEFAULT_SETTINGS, { liveBlend: { inputJump: 0.35, frames: Number.NaN } })).toThrow(DecorumError);
   });
 });
 
