@@ -9,7 +9,7 @@ import type { MappedPose } from '../io/mediapipe-landmarks.js';
 import { loadModels } from '../models/load.js';
 import { urlModelSource } from '../models/source.js';
 import type { Pipeline } from '../pipeline/pipeline.js';
-import { createPipeline } from '../pipeline/pipeline.js';
+import { LIVE_BLEND, createPipeline } from '../pipeline/pipeline.js';
 import { LiveChunkBuilder } from './live-chunk.js';
 import type { Delegate, FromLive, LiveInit, ToLive } from './protocol.js';
 import { LiveResampler } from './resampler.js';
@@ -64,7 +64,8 @@ async function init(msg: LiveInit): Promise<void> {
     const names: string[] = [];
     for (const s of m.library.segments) names[s.index] = s.name;
     post({ type: 'models', info: { segmentNames: names, thresholds: Array.from(m.thresholds.joint) } });
-    pipeline = createPipeline(m, msg.settings, { fps: resampler.fps });
+    // Webcam estimates jump now and then, and people step in and leave: timed blends (see LIVE_BLEND).
+    pipeline = createPipeline(m, msg.settings, { fps: resampler.fps, liveBlend: LIVE_BLEND });
   }, (e: unknown) => post({ type: 'error', part: 'models', message: messageOf(e) }));
   const pose = createLandmarker(msg).catch((e: unknown) => post({ type: 'error', part: 'pose', message: messageOf(e) }));
   await Promise.all([models, pose]);

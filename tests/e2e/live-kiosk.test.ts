@@ -52,10 +52,10 @@ describe('kiosk', () => {
     await page.screenshot({ path: '/tmp/decorum-e2e-kiosk.png' });
   });
 
-  // Skipped: the step-in blend measured a largest per-frame joint step of 1.3-1.4 rad (limit 0.5) on
-  // the clean CI clone and locally: a visible pop when a person steps in. Known open defect, noted on
-  // issue 6; re-enable once the live blend caps it.
-  it.skip('plays idle motion while nobody is in view and blends to the person who steps in', async () => {
+  // The pops this once measured (1.1-1.6 rad a frame) were webcam estimates jumping while he was in
+  // view (a held estimate catching up after a stall, a flipped wrist); the live pipeline's LIVE_BLEND
+  // now blends over them, and times the step-in blend (tests/unit/pipeline-run.test.ts).
+  it('plays idle motion while nobody is in view and blends to the person who steps in', async () => {
     // Wait for a step-in: a run of frames without anyone, then frames with him.
     const found = await s.page.waitForFunction(() => {
       const w = window.decorumLive!.live.window!;
