@@ -125,10 +125,7 @@ describe('replay links', () => {
     expect(s.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
   });
 
-  // Skipped: after a declined cross-host link falls back to the default sample, the same-origin link
-  // that follows opens (link state "open", the clip is the current recording) but the Share panel's
-  // per-frame summary never appears, so this wait times out. Known open defect, noted on issue 8.
-  it.skip('asks before fetching a source link\'s file from another host; fetches its own origin\'s file by itself', async () => {
+  it('asks before fetching a source link\'s file from another host; fetches its own origin\'s file by itself', async () => {
     const file = 'public/samples/labanotation/Ges02_balancinghands.csv';
     const whole = await readRecordingFile(file);
     const make = (src: string): string => encodeSourceLink({
@@ -151,4 +148,52 @@ describe('replay links', () => {
     expect(await s.page.locator('#app').getAttribute('data-frame')).toBe('20');
     expect(s.offOrigin).toEqual([]);
   });
+
+  it('a link opened while a declined link\'s fallback loads is not replaced by the default sample', async () => {
+    const whole = await readRecordingFile('public/samples/labanotation/Ges02_balancinghands.csv');
+    const make = (src: string): string => encodeSourceLink({
+      src, frameCount: whole.frameCount, start: 20, end: 110, settings: DEFAULT_SETTINGS,
+      labels: null, playhead: 40, name: 'Ges02_balancinghands.csv',
+    });
+    const s = await session(make('https://elsewhere.example/walk.csv'));
+    await s.page.locator('[data-testid=share-confirm]').waitFor({ state: 'visible', timeout: 60_000 });
+    // Force the order: the fallback's sample index answers while the next link's file is still loading.
+    const index = await hold(s, '**/samples/index.json');
+    const linked = await hold(s, '**/samples/labanotation/Ges02_balancinghands.csv');
+    await s.page.locator('[data-testid=share-confirm-cancel]').click();
+    await index.seen;
+    await s.page.evaluate((f) => {
+      location.hash = f;
+    }, make('samples/labanotation/Ges02_balancinghands.csv'));
+    await linked.seen;
+    const indexDone = new Promise<void>((resolve) => s.context.on('requestfinished', (r) => {
+      if (r.url().endsWith('/samples/index.json')) resolve();
+    }));
+    index.release();
+    await indexDone;
+    // A moment for the page to act on the index (only the order matters, nothing here is timed).
+    await s.page.evaluate(() => new Promise((r) => setTimeout(r, 200)));
+    linked.release();
+    // The first recording shown is the linked file (then its clip), never the sample.
+    await s.page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.recording !== undefined, undefined, { timeout: 120_000 });
+    expect(await s.page.locator('#app').getAttribute('data-recording')).not.toMatch(/^sample:/);
+    const track = await sharedTrack(s);
+    expect(track.split(',')).toHaveLength(90);
+    expect(s.requests.filter((u) => u.includes('/samples/generated/'))).toEqual([]);
+    expect(s.offOrigin).toEqual([]);
+  });
 });
+
+/** Holds the next request matching `pattern` (routes after the session's own) until released. */
+async function hold(s: AppSession, pattern: string): Promise<{ seen: Promise<void>; release(): void }> {
+  let seen!: () => void;
+  let release!: () => void;
+  const seenP = new Promise<void>((r) => (seen = r));
+  const released = new Promise<void>((r) => (release = r));
+  await s.context.route(pattern, async (route) => {
+    seen();
+    await released;
+    await route.fallback();
+  }, { times: 1 });
+  return { seen: seenP, release };
+}

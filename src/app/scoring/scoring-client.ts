@@ -126,6 +126,12 @@ export class ScoringClient {
         p.resolve(true);
         break;
       }
+      case 'open-superseded': {
+        const p = this.pending.get(m.request);
+        this.pending.delete(m.request);
+        p?.resolve(false);
+        break;
+      }
       case 'open-error': {
         const p = this.pending.get(m.request);
         this.pending.delete(m.request);

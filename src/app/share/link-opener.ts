@@ -70,16 +70,20 @@ export class LinkOpener {
       const message = e instanceof DecorumError || e instanceof Error ? e.message : String(e);
       this.store.showError({ title: 'share.openError', message });
       // A page opened with a broken link still gets something to play (the shell waits for the link).
-      if (!this.store.recording) await this.openDefaultSample();
+      if (!this.store.recording) await this.openDefaultSample(token);
     }
   }
 
-  private async openDefaultSample(): Promise<void> {
+  /**
+   * The fallback for a page whose link did not open. Only while that link is still the newest: another
+   * link opened meanwhile (while the sample index loads) must not be replaced by the sample.
+   */
+  private async openDefaultSample(token: number): Promise<void> {
     try {
       const base = document.baseURI;
       const samples = await loadSampleIndex(base);
       const s = samples.find((x) => x.default) ?? samples[0];
-      if (s && !this.store.recording) await this.scoring.open(s.file.split('/').pop() ?? s.id, { url: sampleUrl(base, s) }, s.id, { autoplay: true });
+      if (s && !this.store.recording && token === this.token) await this.scoring.open(s.file.split('/').pop() ?? s.id, { url: sampleUrl(base, s) }, s.id, { autoplay: true });
     } catch {
       // The error about the link is already shown; the sample picker still works.
     }
@@ -120,7 +124,7 @@ export class LinkOpener {
     const { url, sameOrigin, host } = resolveSource(src, location.href);
     if (!sameOrigin && !(await confirmHost(host))) {
       this.root.dataset.linkState = 'declined';
-      if (!this.store.recording) await this.openDefaultSample();
+      if (!this.store.recording) await this.openDefaultSample(token);
       return null;
     }
     const name = origin.name ?? (url.split('/').pop() || 'recording');

@@ -33,6 +33,8 @@ export type FromWorker =
   | { type: 'models-error'; message: string }
   | { type: 'opened'; request: number; recording: Recording; sampleId: string | null; name: string }
   | { type: 'open-error'; request: number; name: string; message: string }
+  /** The file was read, but a newer open or score came meanwhile: it is dropped, the newer one stays. */
+  | { type: 'open-superseded'; request: number }
   /** provisional: from the preview around the playhead; the job's full pass overwrites it. */
   | { type: 'chunk'; job: number; chunk: TrackChunk; provisional: boolean }
   | { type: 'done'; job: number }

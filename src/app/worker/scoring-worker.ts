@@ -45,6 +45,15 @@ let plainModels: Models | null = null;
 let cached: CachedReliability | null = null;
 let recording: Recording | null = null;
 let activeJob = 0;
+/**
+ * The job of the newest 'open' or 'score' message received. Reading a file takes a while and two opens can
+ * be in flight at once (the default sample, then a link the user opened meanwhile): one that finishes after
+ * a newer recording was asked for must not replace it here, nor start its job (that would cancel the
+ * newer one's job, whose 'done' the page then never gets).
+ */
+let newestRecordingJob = 0;
+/** The settings of the newest message: a settings change while a file loads applies to it too. */
+let newestSettings: Settings | null = null;
 
 const post = (m: FromWorker, transfer: Transferable[] = []): void => self.postMessage(m, transfer);
 
@@ -98,10 +107,15 @@ async function open(msg: Extract<ToWorker, { type: 'open' }>): Promise<void> {
     post({ type: 'open-error', request: msg.request, name: msg.name, message: messageOf(e) });
     return;
   }
+  if (msg.job !== newestRecordingJob) {
+    // Superseded while it loaded: the newer recording, its cache and its job carry on untouched.
+    post({ type: 'open-superseded', request: msg.request });
+    return;
+  }
   recording = rec;
   cached?.clear();
   post({ type: 'opened', request: msg.request, recording: rec, sampleId: msg.sampleId, name: msg.name });
-  await run(msg.job, msg.settings, msg.from);
+  await run(msg.job, newestSettings ?? msg.settings, msg.from);
 }
 
 async function run(job: number, settings: Settings, from: number): Promise<void> {
@@ -239,14 +253,19 @@ self.onmessage = (e: MessageEvent<ToWorker>) => {
       void ensureModels(msg.modelsUrl);
       break;
     case 'open':
+      newestRecordingJob = msg.job;
+      newestSettings = msg.settings;
       void open(msg);
       break;
     case 'score':
+      newestRecordingJob = msg.job;
+      newestSettings = msg.settings;
       recording = msg.recording;
       cached?.clear();
       void run(msg.job, msg.settings, msg.from);
       break;
     case 'rescore':
+      newestSettings = msg.settings;
       void run(msg.job, msg.settings, msg.from);
       break;
   }
