@@ -1,11 +1,10 @@
 import { readFile } from 'node:fs/promises';
 import { flagNumber, flagString, parseArgs, UsageError } from '../args.js';
+import { methodFlag, settingsFromFlags } from '../settings-flags.js';
 import type { Command } from './command.js';
 import { DecorumError } from '../../core/errors.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import { readLabels } from '../../labels/formats.js';
-import type { Method, PipelineSettings } from '../../pipeline/settings.js';
-import { METHODS, parseSettings, validateSettings } from '../../pipeline/settings.js';
 import { DEFAULT_LINK_CHARS, encodeClipLink, encodeSourceLink } from '../../share/link.js';
 
 export const link: Command = {
@@ -30,12 +29,9 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, range or us
     const args = parseArgs(argv, { values: ['start', 'end', 'playhead', 'labels', 'settings', 'method', 'src', 'max-chars'] });
     if (args.positional.length !== 1) throw new UsageError('link takes exactly one recording file (see --help)');
     const file = args.positional[0]!;
-    const method = flagString(args, 'method');
-    if (method !== undefined && !METHODS.includes(method as Method)) {
-      throw new UsageError(`--method must be one of ${METHODS.join(', ')}, got "${method}"`);
-    }
+    const method = methodFlag(args);
     const maxChars = flagNumber(args, 'max-chars', DEFAULT_LINK_CHARS)!;
-    const settings = await readSettings(flagString(args, 'settings'), method as Method | undefined);
+    const settings = await settingsFromFlags(args, method);
     const rec = await readRecordingFile(file);
     const toFrame = (name: string, fallback: number): number => {
       const s = flagNumber(args, name);
@@ -75,17 +71,3 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, range or us
     process.stderr.write(`${fragment.length} characters, ${((end - start) / rec.fps).toFixed(2)} s (frames ${start}..${end})\n`);
   },
 };
-
-async function readSettings(file: string | undefined, method: Method | undefined): Promise<PipelineSettings> {
-  let s = validateSettings({});
-  if (file) {
-    let text: string;
-    try {
-      text = await readFile(file, 'utf8');
-    } catch (e) {
-      throw new DecorumError(`cannot read the settings (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file });
-    }
-    s = parseSettings(text, file);
-  }
-  return method ? { ...s, method } : s;
-}

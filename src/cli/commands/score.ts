@@ -1,7 +1,8 @@
 import { createWriteStream, existsSync, realpathSync } from 'node:fs';
-import { readFile, rename, rm } from 'node:fs/promises';
+import { rename, rm } from 'node:fs/promises';
 import type { Writable } from 'node:stream';
 import { flagString, parseArgs, UsageError } from '../args.js';
+import { methodFlag, settingsFromFlags } from '../settings-flags.js';
 import type { Command } from './command.js';
 import { DecorumError } from '../../core/errors.js';
 import { JOINT_NAMES } from '../../core/skeleton/joints.js';
@@ -10,8 +11,7 @@ import { loadModels } from '../../models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../models/node/fs-source.js';
 import type { Models } from '../../models/types.js';
 import { frameToJson, scoreRecording } from '../../pipeline/pipeline.js';
-import type { Method, PipelineSettings } from '../../pipeline/settings.js';
-import { METHODS, effectiveThresholds, parseSettings, serializeSettings, validateSettings } from '../../pipeline/settings.js';
+import { effectiveThresholds, serializeSettings } from '../../pipeline/settings.js';
 import { looksLikeLink } from '../../share/link.js';
 import { recordingFromLink } from '../../share/node/open-link.js';
 
@@ -46,18 +46,15 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
     if (args.positional.length !== 1) throw new UsageError('score takes exactly one input file (see --help)');
     const input = args.positional[0]!;
     const output = flagString(args, 'output');
-    const method = flagString(args, 'method');
-    if (method !== undefined && !METHODS.includes(method as Method)) {
-      throw new UsageError(`--method must be one of ${METHODS.join(', ')}, got "${method}"`);
-    }
+    const method = methodFlag(args);
     if (output && existsSync(output)) {
       if (existsSync(input) && realpathSync(output) === realpathSync(input)) throw new UsageError('the output is the input file');
       if (!args.flags.has('force')) throw new UsageError(`"${output}" exists (use --force to replace it)`);
     }
     const linked = looksLikeLink(input) && !existsSync(input) ? await recordingFromLink(input) : null;
     const settings = linked && !args.flags.has('settings')
-      ? { ...linked.link.view.settings, ...(method ? { method: method as Method } : {}) }
-      : await settingsFrom(flagString(args, 'settings'), method as Method | undefined);
+      ? { ...linked.link.view.settings, ...(method ? { method } : {}) }
+      : await settingsFromFlags(args, method);
     const rec = linked ? linked.recording : await readRecordingFile(input);
     const models = await loadCliModels(flagString(args, 'models'));
     const withPose = !args.flags.has('no-pose');
@@ -88,20 +85,6 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
     if (output) process.stderr.write(`wrote ${output} (${rec.frameCount} frames)\n`);
   },
 };
-
-async function settingsFrom(file: string | undefined, method: Method | undefined): Promise<PipelineSettings> {
-  let s: PipelineSettings = validateSettings({});
-  if (file) {
-    let text: string;
-    try {
-      text = await readFile(file, 'utf8');
-    } catch (e) {
-      throw new DecorumError(`cannot read the settings (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file });
-    }
-    s = parseSettings(text, file);
-  }
-  return method ? { ...s, method } : s;
-}
 
 /** The models for the CLI: the committed ones unless --models names a folder. */
 export async function loadCliModels(dir: string | undefined): Promise<Models> {

@@ -1,0 +1,35 @@
+import { readFile } from 'node:fs/promises';
+import { DecorumError } from '../core/errors.js';
+import type { Method, PipelineSettings } from '../pipeline/settings.js';
+import { METHODS, parseSettings, validateSettings } from '../pipeline/settings.js';
+import { flagString, type ParsedArgs, UsageError } from './args.js';
+
+/**
+ * The pipeline-settings flags that `score` and `link` share: `--method` (checked against METHODS) and
+ * `--settings s.json` (any subset of the settings, validated; --method overrides its method).
+ */
+
+/** `--method`, checked; undefined when not given. A bad value is a UsageError (exit 2). */
+export function methodFlag(args: ParsedArgs): Method | undefined {
+  const method = flagString(args, 'method');
+  if (method !== undefined && !METHODS.includes(method as Method)) {
+    throw new UsageError(`--method must be one of ${METHODS.join(', ')}, got "${method}"`);
+  }
+  return method as Method | undefined;
+}
+
+/** The settings from `--settings` (the defaults without it), with `method` (from methodFlag) over them. */
+export async function settingsFromFlags(args: ParsedArgs, method: Method | undefined): Promise<PipelineSettings> {
+  const file = flagString(args, 'settings');
+  let s: PipelineSettings = validateSettings({});
+  if (file) {
+    let text: string;
+    try {
+      text = await readFile(file, 'utf8');
+    } catch (e) {
+      throw new DecorumError(`cannot read the settings (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file });
+    }
+    s = parseSettings(text, file);
+  }
+  return method ? { ...s, method } : s;
+}
