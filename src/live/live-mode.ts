@@ -111,7 +111,13 @@ export class LiveMode {
       this.track = track;
       this.sendTrack();
     };
-    this.pump = new VideoPump(host, (image, time) => this.post({ type: 'frame', image, time }, [image]));
+    this.pump = new VideoPump(host, (image, time) => {
+      // No worker to take it (restarting): the copy is closed here, and the pump may send the next.
+      if (!this.post({ type: 'frame', image, time }, [image])) {
+        image.close();
+        this.pump.done();
+      }
+    });
     this.pump.onHung = () => this.restartWorker(0);
     document.addEventListener('visibilitychange', () => this.post({ type: 'visible', visible: document.visibilityState === 'visible' }));
     const store = app.store;
@@ -242,15 +248,18 @@ export class LiveMode {
       try {
         // The processor reads a clone, so ending the stream never ends the camera's own track.
         const clone = track.clone();
-        const processor = new Ctor({ track: clone, maxBufferSize: 1 });
         this.streamTrack = clone;
+        const processor = new Ctor({ track: clone, maxBufferSize: 1 });
         this.streamSession = ++streamCounter;
         const fps = track.getSettings().frameRate ?? 30;
-        this.post({ type: 'stream', readable: processor.readable, session: this.streamSession, fps }, [processor.readable as unknown as Transferable]);
-        return;
+        if (this.post({ type: 'stream', readable: processor.readable, session: this.streamSession, fps }, [processor.readable as unknown as Transferable])) return;
       } catch {
-        // No transferable streams here: fall back to copying frames.
+        // No processor for this track.
       }
+      // No transferable streams here: fall back to copying frames.
+      this.streamTrack?.stop();
+      this.streamTrack = null;
+      this.streamSession = 0;
     }
     this.pump.attach(track);
   }
@@ -273,8 +282,15 @@ export class LiveMode {
     }, afterMs);
   }
 
-  private post(m: ToLive, transfer: Transferable[] = []): void {
-    this.worker?.postMessage(m, transfer);
+  /** False when there is no worker or the message could not be sent (its transferables stay here). */
+  private post(m: ToLive, transfer: Transferable[] = []): boolean {
+    if (!this.worker) return false;
+    try {
+      this.worker.postMessage(m, transfer);
+      return true;
+    } catch {
+      return false;
+    }
   }
 
   private onMessage(m: FromLive): void {

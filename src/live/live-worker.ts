@@ -151,11 +151,22 @@ async function rgbaOf(frame: VideoFrame): Promise<ImageData | ImageBitmap> {
 /**
  * Reads a camera track's frames. The processor keeps one frame, so after each estimate the next read
  * gets the newest: frames that came meanwhile were dropped (counted from the timestamps' gaps).
+ *
+ * Every frame read is closed here, on every path (a frame left to the garbage collector holds a camera
+ * buffer until then, and Chromium warns). A stream that is replaced or ended is drained rather than
+ * dropped: the page stops its track, the stream then closes after the frames it still holds, and each
+ * is closed as it comes; one that has not closed within DRAIN_MS is cancelled. A frame that cannot be
+ * converted is skipped, and reading goes on.
  */
 let streamSession = 0;
 let streamReader: ReadableStreamDefaultReader<VideoFrame> | null = null;
+const DRAIN_MS = 3000;
+function retire(reader: ReadableStreamDefaultReader<VideoFrame> | null): void {
+  if (!reader) return;
+  setTimeout(() => void reader.cancel().catch(() => undefined), DRAIN_MS);
+}
 async function readStream(readable: ReadableStream<VideoFrame>, session: number, fps: number): Promise<void> {
-  void streamReader?.cancel().catch(() => undefined);
+  retire(streamReader);
   streamSession = session;
   const reader = readable.getReader();
   streamReader = reader;
@@ -166,8 +177,8 @@ async function readStream(readable: ReadableStream<VideoFrame>, session: number,
       const { value: frame, done } = await reader.read();
       if (done) break;
       if (session !== streamSession || !landmarker) {
+        // Retired (draining) or the pose model still loading.
         frame.close();
-        if (session !== streamSession) break;
         continue;
       }
       // VideoFrame timestamps (us) run on the capture clock: its offset to ours is the smallest gap
@@ -177,13 +188,18 @@ async function readStream(readable: ReadableStream<VideoFrame>, session: number,
       if (Number.isFinite(prevTs) && fps > 0) counters.droppedFrames += Math.max(0, Math.round(((tsMs - prevTs) * fps) / 1000) - 1);
       prevTs = tsMs;
       const time = tsMs + minOffset + originDelta;
-      let image: ImageData | ImageBitmap;
+      let image: ImageData | ImageBitmap | null = null;
       try {
         image = await rgbaOf(frame);
+      } catch (e) {
+        if (reportError()) post({ type: 'error', part: 'frame', message: messageOf(e) });
       } finally {
         frame.close();
       }
-      await enqueue(() => onFrame(image, time));
+      if (image) {
+        const img = image;
+        await enqueue(() => onFrame(img, time));
+      }
     }
   } catch {
     // The track ended or the reader was cancelled: the page reopens the camera and sends a new stream.
@@ -238,7 +254,8 @@ self.onmessage = (e: MessageEvent<ToLive>) => {
     case 'stream-end':
       if (msg.session === streamSession) {
         streamSession = -1;
-        void streamReader?.cancel().catch(() => undefined);
+        retire(streamReader);
+        streamReader = null;
       }
       break;
     case 'visible':
