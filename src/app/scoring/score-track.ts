@@ -8,23 +8,11 @@ import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../../core/skeleton/joint
  * Flags carry which method raised them: bit 1 = proposed (autoencoder), bit 2 = baseline (rules).
  */
 export { FLAG_BASELINE, FLAG_PROPOSED } from '../../pipeline/flags.js';
+import type { FrameChunk } from '../../pipeline/chunk.js';
 import type { Method } from '../../pipeline/settings.js';
 
-export interface TrackChunk {
-  start: number;
-  count: number;
-  scores: Float32Array; // count * 25, proposed
-  baselineScores: Float32Array; // count * 25
-  present: Uint8Array; // count
-  jointFlags: Uint8Array; // count * 25
-  partFlags: Uint8Array; // count * 6
-  segment: Int16Array; // count, -1 = none
-  tau: Int32Array; // count
-  idle: Uint8Array; // count
-  features: Float32Array; // count * 75 (output pose)
-  rootPos: Float32Array; // count * 3
-  heading: Float32Array; // count
-}
+/** A worker's chunk of frames: the pure core's FrameChunk (src/pipeline/chunk.ts). */
+export type TrackChunk = FrameChunk;
 
 export class ScoreTrack {
   readonly scores: Float32Array;

@@ -1,15 +1,14 @@
 /// <reference lib="webworker" />
 import { DecorumError } from '../../core/errors.js';
 import type { Recording } from '../../core/recording/recording.js';
-import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../../core/skeleton/joints.js';
+import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
 import { readRecording } from '../../io/read-recording.js';
 import { loadModels } from '../../models/load.js';
 import { urlModelSource } from '../../models/source.js';
 import type { Models } from '../../models/types.js';
-import type { FrameOutput } from '../../pipeline/pipeline.js';
+import { FrameChunkBuilder } from '../../pipeline/chunk.js';
 import { scoreRecording } from '../../pipeline/pipeline.js';
 import type { Settings } from '../scoring/settings.js';
-import type { TrackChunk } from '../scoring/score-track.js';
 import { CachedReliability } from './cached-reliability.js';
 import type { FromWorker, ToWorker } from './protocol.js';
 
@@ -58,6 +57,12 @@ let newestSettings: Settings | null = null;
 const post = (m: FromWorker, transfer: Transferable[] = []): void => self.postMessage(m, transfer);
 
 class Cancelled extends Error {}
+
+/** Posts the frames a builder holds as one chunk of `job` (its buffers transferred). */
+function send(job: number, b: FrameChunkBuilder, provisional: boolean): void {
+  const { chunk, transfer } = b.take();
+  post({ type: 'chunk', job, chunk, provisional }, transfer);
+}
 
 // Yield to the event loop between chunks so a 'rescore' message gets in (MessageChannel: no 4 ms clamp).
 const channel = new MessageChannel();
@@ -129,23 +134,23 @@ async function run(job: number, settings: Settings, from: number): Promise<void>
     return; // models-error was posted already
   }
   if (job !== activeJob) return;
-  const chunk = new ChunkBuilder(CHUNK);
+  const chunk = new FrameChunkBuilder(CHUNK);
   try {
     const warm = (cached?.size ?? 0) > 0;
     if (plainModels && from >= (warm ? PREVIEW_WARM : PREVIEW_COLD)) await preview(job, rec, plainModels, settings, from);
     await scoreRecording(rec, m, settings, async (out) => {
       chunk.add(out, out.i);
       if (chunk.full) {
-        post({ type: 'chunk', job, chunk: chunk.take(), provisional: false }, chunk.transfer);
+        send(job, chunk, false);
         await yieldNow();
         if (job !== activeJob) throw new Cancelled();
       }
     }, { batch: BATCH });
-    if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take(), provisional: false }, chunk.transfer);
+    if (chunk.count) send(job, chunk, false);
     post({ type: 'done', job });
   } catch (e) {
     if (e instanceof Cancelled) return;
-    if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take(), provisional: false }, chunk.transfer);
+    if (chunk.count) send(job, chunk, false);
     post({ type: 'error', job, message: messageOf(e) });
   }
 }
@@ -164,86 +169,18 @@ async function preview(job: number, rec: Recording, m: Models, settings: Setting
     confidence: rec.confidence.subarray(start * JOINT_COUNT, end * JOINT_COUNT),
     present: rec.present.subarray(start, end),
   };
-  const chunk = new ChunkBuilder(CHUNK);
+  const chunk = new FrameChunkBuilder(CHUNK);
   await scoreRecording(slice, m, settings, async (out) => {
     const f = start + out.i;
     if (f < from) return;
     chunk.add(out, f);
     if (chunk.full || f === from) {
-      post({ type: 'chunk', job, chunk: chunk.take(), provisional: true }, chunk.transfer);
+      send(job, chunk, true);
       await yieldNow();
       if (job !== activeJob) throw new Cancelled();
     }
   }, { batch: BATCH });
-  if (chunk.count) post({ type: 'chunk', job, chunk: chunk.take(), provisional: true }, chunk.transfer);
-}
-
-/** Packs FrameOutputs into the flat layout of ScoreTrack. */
-class ChunkBuilder {
-  count = 0;
-  private start = -1;
-  transfer: Transferable[] = [];
-  private c: TrackChunk;
-
-  constructor(private readonly size: number) {
-    this.c = this.alloc();
-  }
-
-  get full(): boolean {
-    return this.count >= this.size;
-  }
-
-  /** Frames must come in order without gaps; `frame` is the recording's frame index. */
-  add(o: FrameOutput, frame: number): void {
-    if (this.start < 0) this.start = frame;
-    const k = this.count++;
-    const c = this.c;
-    c.scores.set(o.scores, k * JOINT_COUNT);
-    c.baselineScores.set(o.baselineScores, k * JOINT_COUNT);
-    c.jointFlags.set(o.jointFlags, k * JOINT_COUNT);
-    c.partFlags.set(o.partFlags, k * PART_COUNT);
-    c.present[k] = o.present ? 1 : 0;
-    c.idle[k] = o.idle ? 1 : 0;
-    c.segment[k] = o.segment ? o.segment.index : -1;
-    c.tau[k] = o.segment ? o.segment.tau : 0;
-    c.features.set(o.features, k * FEATURE_SIZE);
-    c.rootPos[k * 3] = o.root.position[0];
-    c.rootPos[k * 3 + 1] = o.root.position[1];
-    c.rootPos[k * 3 + 2] = o.root.position[2];
-    c.heading[k] = o.root.heading;
-  }
-
-  /** The filled part as a chunk (its buffers in `transfer`), and a fresh one for the next frames. */
-  take(): TrackChunk {
-    const n = this.count;
-    const c = this.c;
-    const out: TrackChunk = {
-      start: this.start, count: n,
-      scores: c.scores.slice(0, n * JOINT_COUNT), baselineScores: c.baselineScores.slice(0, n * JOINT_COUNT),
-      present: c.present.slice(0, n), jointFlags: c.jointFlags.slice(0, n * JOINT_COUNT),
-      partFlags: c.partFlags.slice(0, n * PART_COUNT), segment: c.segment.slice(0, n), tau: c.tau.slice(0, n),
-      idle: c.idle.slice(0, n), features: c.features.slice(0, n * FEATURE_SIZE), rootPos: c.rootPos.slice(0, n * 3),
-      heading: c.heading.slice(0, n),
-    };
-    this.transfer = [
-      out.scores.buffer, out.baselineScores.buffer, out.present.buffer, out.jointFlags.buffer, out.partFlags.buffer,
-      out.segment.buffer, out.tau.buffer, out.idle.buffer, out.features.buffer, out.rootPos.buffer, out.heading.buffer,
-    ];
-    this.count = 0;
-    this.start = -1;
-    return out;
-  }
-
-  private alloc(): TrackChunk {
-    const n = this.size;
-    return {
-      start: 0, count: 0,
-      scores: new Float32Array(n * JOINT_COUNT), baselineScores: new Float32Array(n * JOINT_COUNT),
-      present: new Uint8Array(n), jointFlags: new Uint8Array(n * JOINT_COUNT), partFlags: new Uint8Array(n * PART_COUNT),
-      segment: new Int16Array(n), tau: new Int32Array(n), idle: new Uint8Array(n),
-      features: new Float32Array(n * FEATURE_SIZE), rootPos: new Float32Array(n * 3), heading: new Float32Array(n),
-    };
-  }
+  if (chunk.count) send(job, chunk, true);
 }
 
 self.onmessage = (e: MessageEvent<ToWorker>) => {
