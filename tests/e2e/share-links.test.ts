@@ -1,8 +1,8 @@
-import { readFileSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import { afterEach, describe, expect, it } from 'vitest';
 import { readRecordingFile } from '../../src/io/node/read-recording-file.js';
 import { DEFAULT_SETTINGS } from '../../src/pipeline/settings.js';
-import { encodeSourceLink } from '../../src/share/link.js';
+import { encodeClipLink, encodeSourceLink } from '../../src/share/link.js';
 import { openApp, waitForReady, type AppSession } from './helpers/app.js';
 
 /**
@@ -181,6 +181,62 @@ describe('replay links', () => {
     expect(track.split(',')).toHaveLength(90);
     expect(s.requests.filter((u) => u.includes('/samples/generated/'))).toEqual([]);
     expect(s.offOrigin).toEqual([]);
+  });
+});
+
+describe('the top bar with a long shared clip name', () => {
+  it('truncates the name (whole in its title) and keeps every control on screen: 1280 and 1024 px, English and Japanese', async () => {
+    const rec = await readRecordingFile('public/samples/labanotation/Ges01_wavehand.csv');
+    const name = 'Receptionist_front_desk_morning_shift_camera2_take07_greeting_and_nose_scratch_final.json';
+    const s = await session(encodeClipLink({ recording: rec, start: 0, end: 60, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name }));
+    await s.page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.linkState === 'open', undefined, { timeout: 120_000 });
+    const measure = (): Promise<{ bar: number[]; page: number[]; name: number[]; title: string; text: string; boxes: Record<string, number[]> }> =>
+      s.page.evaluate(() => {
+        const bar = document.querySelector<HTMLElement>('.topbar')!;
+        const nameEl = document.querySelector<HTMLElement>('[data-testid=recording-name]')!;
+        const boxes: Record<string, number[]> = {};
+        for (const id of ['sample-select', 'open-file', 'recording-name', 'live-toggle', 'lang-select']) {
+          const b = document.querySelector(`[data-testid=${id}]`)!.getBoundingClientRect();
+          boxes[id] = [b.left, b.right, b.top, b.bottom];
+        }
+        return {
+          bar: [bar.scrollWidth, bar.clientWidth],
+          page: [document.documentElement.scrollWidth, window.innerWidth],
+          name: [nameEl.scrollWidth, nameEl.clientWidth],
+          title: nameEl.title,
+          text: nameEl.textContent ?? '',
+          boxes,
+        };
+      });
+    for (const lang of ['en', 'ja']) {
+      if (lang === 'ja') await s.page.locator('[data-testid=lang-select]').selectOption('ja');
+      for (const width of [1280, 1024]) {
+        await s.page.setViewportSize({ width, height: 800 });
+        await s.page.waitForFunction((w) => window.innerWidth === w, width);
+        const m = await measure();
+        const where = `${width} px, ${lang}`;
+        expect(m.bar[0], where).toBeLessThanOrEqual(m.bar[1]!);
+        expect(m.page[0], where).toBeLessThanOrEqual(m.page[1]!);
+        // The name is cut (it is longer than its box), in this language, and whole in the tooltip.
+        expect(m.name[0], where).toBeGreaterThan(m.name[1]!);
+        expect(m.name[1], where).toBeGreaterThan(60);
+        expect(m.text.startsWith(lang === 'ja' ? 'ファイル' : 'File'), where).toBe(true);
+        expect(m.title, where).toContain(name);
+        // Every control lies inside the viewport, left to right, none on top of another.
+        const order = ['sample-select', 'open-file', 'recording-name', 'live-toggle', 'lang-select'];
+        for (const [i, id] of order.entries()) {
+          const [left, right, top, bottom] = m.boxes[id]!;
+          expect(left, `${id} at ${where}`).toBeGreaterThanOrEqual(0);
+          expect(right, `${id} at ${where}`).toBeLessThanOrEqual(width);
+          expect(top, `${id} at ${where}`).toBeGreaterThanOrEqual(0);
+          expect(bottom, `${id} at ${where}`).toBeLessThanOrEqual(120);
+          if (i > 0) expect(left, `${id} after ${order[i - 1]} at ${where}`).toBeGreaterThanOrEqual(m.boxes[order[i - 1]!]![1]!);
+        }
+        mkdirSync('test-results', { recursive: true });
+        await s.page.screenshot({ path: `test-results/topbar-${width}-${lang}.png`, clip: { x: 0, y: 0, width, height: 120 } });
+      }
+    }
+    expect(s.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
   });
 });
 

@@ -54,14 +54,8 @@ export class Opener {
       this.select, btn, input, this.fileName, this.notes, this.progress);
 
     store.on('recording', (o) => {
-      if (o.sampleId) {
-        this.select.value = o.sampleId;
-        this.fileName.textContent = '';
-      } else {
-        this.select.value = '';
-        this.fileName.textContent = t('open.custom', { name: o.name });
-      }
-      this.fileName.title = o.name;
+      this.select.value = o.sampleId ?? '';
+      this.showName();
       this.showNotes();
     });
     store.on('progress', (p) => {
@@ -69,6 +63,7 @@ export class Opener {
     });
     store.on('locale', () => {
       this.fillSamples();
+      this.showName();
       this.showNotes();
     });
     this.installDrop();
@@ -77,6 +72,13 @@ export class Opener {
   setSamples(samples: SampleEntry[]): void {
     this.samples = samples;
     this.fillSamples();
+  }
+
+  /** A file's or shared clip's name (a sample shows in the picker instead); truncated by CSS, whole in the title. */
+  private showName(): void {
+    const o = this.store.recording;
+    this.fileName.textContent = o && !o.sampleId ? t('open.custom', { name: o.name }) : '';
+    this.fileName.title = o?.name ?? '';
   }
 
   private showNotes(): void {
