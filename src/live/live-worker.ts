@@ -34,6 +34,21 @@ let frameErrors = 0;
 /** The first few errors of a kind, then one in a thousand: a kiosk must not pile up messages. */
 const reportError = (): boolean => ++frameErrors <= 5 || frameErrors % 1000 === 0;
 
+/** True when this worker's WebGL renders in software (SwiftShader, llvmpipe), or has none. */
+function softwareWebGl(): boolean {
+  try {
+    if (typeof OffscreenCanvas === 'undefined') return true;
+    const gl = new OffscreenCanvas(1, 1).getContext('webgl2');
+    if (!gl) return true;
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    return /swiftshader|llvmpipe|softpipe|software/i.test(renderer);
+  } catch {
+    return false;
+  }
+}
+
 async function createLandmarker(init: LiveInit): Promise<void> {
   const fileset = await FilesetResolver.forVisionTasks(init.wasmUrl.replace(/\/$/, ''), true);
   const make = (delegate: Delegate): Promise<PoseLandmarker> =>
@@ -47,7 +62,9 @@ async function createLandmarker(init: LiveInit): Promise<void> {
       outputSegmentationMasks: false,
       ...(delegate === 'GPU' && typeof OffscreenCanvas !== 'undefined' ? { canvas: new OffscreenCanvas(1, 1) } : {}),
     });
-  let delegate = init.delegate;
+  // WebGL on a software rasterizer (no GPU, or a blocked one) runs the GPU delegate 20x slower than the
+  // CPU delegate (bench/live-camera.bench.ts: ~1 s against ~50 ms a frame): use the CPU there.
+  let delegate = init.delegate === 'GPU' && softwareWebGl() ? 'CPU' : init.delegate;
   try {
     landmarker = await make(delegate);
   } catch (e) {

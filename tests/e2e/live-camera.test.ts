@@ -139,6 +139,25 @@ describe('live camera', () => {
     }
   });
 
+  it('runs pose estimation on the CPU where WebGL is a software renderer, even when the GPU is asked for', async () => {
+    // The GPU delegate on SwiftShader took ~1 s a frame against ~50 ms on the CPU (bench/live-camera.bench.ts).
+    const g = await openLiveApp(inject('appUrl'), '?live=1&delegate=gpu', { video: personVideo() });
+    try {
+      const renderer = await g.page.evaluate(`(() => {
+        const gl = new OffscreenCanvas(1, 1).getContext('webgl2');
+        if (!gl) return 'none';
+        const info = gl.getExtension('WEBGL_debug_renderer_info');
+        return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+      })()`) as string;
+      await g.page.waitForFunction(() => window.decorumLive!.stats().delegate !== null, null, { timeout: 120_000, polling: 250 });
+      const software = renderer === 'none' || /swiftshader|llvmpipe|softpipe|software/i.test(renderer);
+      console.log(`WebGL renderer: ${renderer}; pose delegate: ${await g.page.evaluate(() => window.decorumLive!.stats().delegate)}`);
+      expect(await g.page.evaluate(() => window.decorumLive!.stats().delegate)).toBe(software ? 'CPU' : 'GPU');
+    } finally {
+      await g.close();
+    }
+  });
+
   it('sends nothing off the origin (camera frames never leave the page)', async () => {
     const refused = await s.page.evaluate(() => window.decorumLive!.stats().blockedRequests);
     console.log(`live worker refused ${refused} off-origin request(s); the network saw ${s.offOrigin.length}`);
