@@ -1,0 +1,64 @@
+/**
+ * The live view end to end in headless Chromium: `npx tsx bench/live-camera.bench.ts` (or
+ * `npm run bench -- live-camera`). The built app in kiosk mode with Chromium's fake camera playing the
+ * test clip of a real person (tests/fixtures/camera/person-video.ts, 15 fps); for each pose delegate it
+ * reads the stats the overlay chip shows (camera fps, pose fps, camera-to-avatar latency, pose
+ * estimation and pipeline time per frame, dropped frames) once a second and prints their medians and
+ * worst. Prints numbers, asserts nothing.
+ *
+ * The delegate that actually ran is printed: without a usable GPU in the worker (this build machine:
+ * SwiftShader, --disable-gpu) a GPU request falls back to the CPU, and its numbers are CPU numbers.
+ *   LIVE_BENCH_SECONDS   seconds measured per delegate (default 20)
+ *   LIVE_BENCH_DELEGATES comma-separated, default "cpu,gpu"
+ */
+import { openLiveApp, waitForPhase } from '../tests/fixtures/camera/chromium.js';
+import { personVideo } from '../tests/fixtures/camera/person-video.js';
+import { buildIfStale, serveDist } from '../tests/e2e/helpers/serve.js';
+
+interface Sample {
+  cameraFps: number;
+  poseFps: number;
+  latencyMs: number;
+  detectMs: number;
+  stepMs: number;
+  dropped: number;
+  frames: number;
+  delegate: string | null;
+}
+
+const seconds = Number(process.env.LIVE_BENCH_SECONDS ?? 20);
+const delegates = (process.env.LIVE_BENCH_DELEGATES ?? 'cpu,gpu').split(',').map((d) => d.trim()).filter(Boolean);
+const quantile = (xs: number[], p: number): number => {
+  const v = xs.filter(Number.isFinite).sort((a, b) => a - b);
+  return v.length ? v[Math.min(v.length - 1, Math.floor(p * v.length))]! : Number.NaN;
+};
+const f1 = (x: number): string => (Number.isFinite(x) ? x.toFixed(1) : '-');
+
+buildIfStale();
+const server = await serveDist();
+try {
+  for (const d of delegates) {
+    // A small screen keeps the software renderer from starving pose estimation (as in the e2e tests).
+    const s = await openLiveApp(server.url, `?kiosk=1&stats=1&delegate=${d}`, { video: personVideo(), viewport: { width: 800, height: 500 } });
+    try {
+      await waitForPhase(s.page, 'running', 180_000);
+      await s.page.waitForFunction('window.decorumLive.stats().poseFps > 0 && window.decorumLive.stats().latencyMs > 0', null, { timeout: 180_000, polling: 500 });
+      const samples: Sample[] = [];
+      for (let k = 0; k < seconds; k++) {
+        await s.page.waitForTimeout(1000);
+        samples.push(await s.page.evaluate('window.decorumLive.stats()') as Sample);
+      }
+      const col = (key: keyof Sample): number[] => samples.map((x) => x[key] as number);
+      const last = samples[samples.length - 1]!;
+      const first = samples[0]!;
+      console.log(`delegate ${d} (ran on ${last.delegate ?? '?'}), ${seconds} s:`);
+      console.log(`  camera ${f1(quantile(col('cameraFps'), 0.5))} fps, pose ${f1(quantile(col('poseFps'), 0.5))} fps (worst ${f1(quantile(col('poseFps'), 0))}), avatar frames ${((last.frames - first.frames) / Math.max(1, seconds - 1)).toFixed(1)}/s`);
+      console.log(`  camera to avatar: median ${f1(quantile(col('latencyMs'), 0.5))} ms, worst ${f1(quantile(col('latencyMs'), 1))} ms`);
+      console.log(`  pose estimation ${f1(quantile(col('detectMs'), 0.5))} ms a frame, pipeline ${quantile(col('stepMs'), 0.5).toFixed(2)} ms a 30 fps frame, ${last.dropped - first.dropped} camera frames dropped`);
+    } finally {
+      await s.close();
+    }
+  }
+} finally {
+  await server.close();
+}
