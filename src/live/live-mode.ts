@@ -10,6 +10,7 @@ import type { Delegate, FromLive, LiveModelInfo, ToLive } from './protocol.js';
 import { CounterRate, RateMeter, RecentSamples } from './stats.js';
 import { TakeRecorder } from './take.js';
 import { lt } from './live-strings.js';
+import { PlayoutFollower } from './playout.js';
 import { VideoPump } from './video-pump.js';
 
 type Processor = { readable: ReadableStream<VideoFrame> };
@@ -95,6 +96,7 @@ export class LiveMode {
   private dirty: [number, number] | null = null;
   private lastFlush = 0;
   private delayMs = 120;
+  private readonly playout = new PlayoutFollower();
   private readonly opts: Required<LiveOptions>;
 
   constructor(private readonly app: App, host: HTMLElement, opts: LiveOptions) {
@@ -149,6 +151,7 @@ export class LiveMode {
     this.window = win;
     this.newestTick = Number.NaN;
     this.lastMeasured = -1;
+    this.playout.reset();
     this.staleness.clear();
     this.latency.clear();
     this.stats.frames = 0;
@@ -350,6 +353,7 @@ export class LiveMode {
     const store = this.app.store;
     if (shifted) {
       this.lastMeasured = Math.max(-1, this.lastMeasured - shifted);
+      this.playout.shift(shifted);
       if (store.recording?.recording === win.recording) store.seek(Math.max(0, store.playhead - shifted));
       this.dirty = [0, win.capacity];
     } else this.dirty = this.dirty ? [Math.min(this.dirty[0], start), win.length] : [start, win.length];
@@ -373,8 +377,9 @@ export class LiveMode {
       // Adapt down slowly, up at once (a starved playhead stutters; a long one only lags).
       this.delayMs = want > this.delayMs ? want : this.delayMs + (want - this.delayMs) * 0.02;
       this.delayMs = Math.min(600, Math.max(35, this.delayMs));
+      // Towards that moment at a pace close to real time, so a late batch never makes the avatar leap.
       const f = win.frameAtTime(now - this.delayMs);
-      if (f !== null) store.seek(f);
+      if (f !== null) store.seek(this.playout.next(f, win.newest, now));
     }
     // Latency of what is on screen now: from its camera capture to this frame.
     const shown = Math.floor(store.playhead);
