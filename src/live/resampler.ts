@@ -25,7 +25,11 @@ export interface LiveTick {
 
 export interface ResamplerOptions {
   fps?: number;
-  /** Two tracked detections further apart than this (s) are not blended: nearest wins. Default 0.5. */
+  /**
+   * Two tracked detections further apart than this (s) are not blended: nearest wins. Default 1 s (the
+   * backlog limit): a stall in pose estimation (a busy machine gives 2 poses a second) plays as motion
+   * between the estimates either side, not a held pose and then a jump.
+   */
   maxBlendGap?: number;
   /** More than this many seconds of ticks owed at once: jump to the present. Default 1. */
   maxBacklog?: number;
@@ -50,7 +54,7 @@ export class LiveResampler {
 
   constructor(opts: ResamplerOptions = {}) {
     this.fps = opts.fps ?? 30;
-    this.maxBlendGap = opts.maxBlendGap ?? 0.5;
+    this.maxBlendGap = opts.maxBlendGap ?? 1;
     this.maxBacklog = opts.maxBacklog ?? 1;
   }
 

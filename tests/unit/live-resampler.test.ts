@@ -55,6 +55,15 @@ describe('LiveResampler', () => {
     expect(t.map((x) => x.positions![0])).toEqual([0, 0, 0, 0, 0, 0, 10, 10, 10, 10, 10, 10, 10]);
   });
 
+  it('blends across a stall in pose estimation by default (a held pose and a jump would pop)', () => {
+    const r = new LiveResampler();
+    r.push(0, pose(0), null);
+    const t = r.push(0.8, pose(24), null); // 24 ticks owed
+    const xs = t.map((x) => x.positions![0]!);
+    expect(xs).toHaveLength(24);
+    for (let k = 1; k < xs.length; k++) expect(xs[k]! - xs[k - 1]!).toBeCloseTo(1, 4);
+  });
+
   it('jumps to the present after a long silence instead of running the backlog', () => {
     const r = new LiveResampler({ maxBacklog: 1 });
     r.push(0, pose(0), null);
