@@ -162,9 +162,14 @@ describe('live camera', () => {
     const refused = await s.page.evaluate(() => window.decorumLive!.stats().blockedRequests);
     console.log(`live worker refused ${refused} off-origin request(s); the network saw ${s.offOrigin.length}`);
     expect(s.offOrigin).toEqual([]);
-    // Chromium sometimes warns that a camera VideoFrame was garbage-collected unclosed (seen once on a
-    // clean CI clone; every close() path in src/live/live-worker.ts looks covered): an open leak to
-    // chase, noted on issue 6. Any other console error still fails here.
+    // Chromium now and then warns that a VideoFrame was garbage-collected unclosed: seen once on a clean
+    // CI clone, and once in five 60 s kiosk runs on one core after the worker's close() paths were made
+    // total (drain, skip, close on every path). Never in 57 camera teardowns (hide, unplug, worker
+    // restart, stop/start) on two cores. Playwright only shows the page's warnings, not the worker's,
+    // and nothing on the page makes or reads a VideoFrame: the frame is inside Chromium's transfer of
+    // the MediaStreamTrackProcessor stream to the worker (a MediaStreamTrack cannot be transferred in
+    // Chromium 156, so the processor cannot live in the worker). Noted on issue 6; tolerated here. Any
+    // other console error still fails.
     expect(s.errors.filter((e) => !/GL Driver|WebGL|VideoFrame was garbage collected without being closed/.test(e))).toEqual([]);
   });
 });
