@@ -33,6 +33,10 @@ class Split:
         self.tracked = _read(data_dir, m['tracked'])
         self.clean = _read(data_dir, m['clean'])
         self.activity = _read(data_dir, m['activity'])
+        # The reliability model's input: the 75 pose features and the face proximity channels beside them
+        # (src/core/features/face-proximity.ts; absent in exports made before they existed).
+        self.proximity = _read(data_dir, m['proximity']) if 'proximity' in m else np.zeros((len(self.features), 0), np.float32)
+        self.ae_features = np.ascontiguousarray(np.concatenate([self.features, self.proximity], axis=1))
         self.recordings = m['recordings']
         self.bad = self.parts.max(axis=1) > 0.5  # a frame is inappropriate when any part is
 

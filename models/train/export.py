@@ -7,6 +7,8 @@ import numpy as np
 import onnx
 import torch
 
+from nets import ReliabilityGraph
+
 OPSET = 17
 
 
@@ -16,17 +18,28 @@ def sha256_file(path):
 
 
 def export_reliability(model, path):
+    """reliability.onnx: inputs `windows` (pose features) and, when the model has them, `proximity` (face
+    proximity channels, src/core/features/face-proximity.ts); outputs per-joint scores and the
+    reconstructed pose features."""
     model.eval()
     x = torch.zeros(1, model.window, 75)  # batch 1 at export: the batch axis is dynamic
-    torch.onnx.export(model, (x,), path, input_names=['windows'], output_names=['scores', 'reconstruction'],
-                      dynamic_axes={'windows': {0: 'batch'}, 'scores': {0: 'batch'}, 'reconstruction': {0: 'batch'}},
-                      opset_version=OPSET, dynamo=False)
+    outputs = [{'name': 'scores', 'dtype': 'float32', 'shape': ['batch', 25]},
+               {'name': 'reconstruction', 'dtype': 'float32', 'shape': ['batch', model.window, 75]}]
+    axes = {'windows': {0: 'batch'}, 'scores': {0: 'batch'}, 'reconstruction': {0: 'batch'}}
+    if model.extra:
+        graph, args, names = ReliabilityGraph(model), (x, torch.zeros(1, model.window, model.extra)), ['windows', 'proximity']
+        axes['proximity'] = {0: 'batch'}
+    else:
+        graph, args, names = model, (x,), ['windows']
+    torch.onnx.export(graph, args, path, input_names=names, output_names=['scores', 'reconstruction'],
+                      dynamic_axes=axes, opset_version=OPSET, dynamo=False)
     onnx.checker.check_model(onnx.load(path))
+    inputs = [{'name': 'windows', 'dtype': 'float32', 'shape': ['batch', model.window, 75]}]
+    if model.extra:
+        inputs.append({'name': 'proximity', 'dtype': 'float32', 'shape': ['batch', model.window, model.extra]})
     return {
         'file': os.path.basename(path), 'sha256': sha256_file(path), 'bytes': os.path.getsize(path), 'opset': OPSET,
-        'inputs': [{'name': 'windows', 'dtype': 'float32', 'shape': ['batch', model.window, 75]}],
-        'outputs': [{'name': 'scores', 'dtype': 'float32', 'shape': ['batch', 25]},
-                    {'name': 'reconstruction', 'dtype': 'float32', 'shape': ['batch', model.window, 75]}],
+        'inputs': inputs, 'outputs': outputs,
     }
 
 
@@ -64,12 +77,17 @@ def _flat(a):
 
 @torch.no_grad()
 def write_parity(ae, selector, windows, poses, out_dir):
-    """Small reference inputs and the PyTorch outputs for the onnxruntime-web parity test."""
+    """Small reference inputs and the PyTorch outputs for the onnxruntime-web parity test. `windows` are
+    reliability inputs (pose features, then the proximity channels)."""
     os.makedirs(out_dir, exist_ok=True)
     s, r = ae(torch.from_numpy(windows))
+    ref = {'input': 'windows', 'shape': [windows.shape[0], windows.shape[1], 75], 'windows': _flat(windows[..., :75]),
+           'scores': _flat(s), 'reconstructionLastFrame': _flat(r[:, -1, :])}
+    if ae.extra:
+        ref['proximity'] = _flat(windows[..., 75:])
+        ref['proximityShape'] = [windows.shape[0], windows.shape[1], ae.extra]
     with open(os.path.join(out_dir, 'reliability.json'), 'w', encoding='utf-8') as f:
-        json.dump({'input': 'windows', 'shape': list(windows.shape), 'windows': _flat(windows),
-                   'scores': _flat(s), 'reconstructionLastFrame': _flat(r[:, -1, :])}, f)
+        json.dump(ref, f)
     p = selector(torch.from_numpy(poses))
     with open(os.path.join(out_dir, 'selector.json'), 'w', encoding='utf-8') as f:
         json.dump({'input': 'poses', 'shape': list(poses.shape), 'poses': _flat(poses), 'probabilities': _flat(p)}, f)

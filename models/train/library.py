@@ -58,16 +58,18 @@ def gaussian_smooth(x, sigma):
 
 
 def build_library(split, mean, std, kinds, k=27, seed=27, min_len=30, max_len=90, smooth=9, sigma=1.0,
-                  per_kind=4000):
+                  per_kind=4000, exclude=('gesture',)):
     """Returns a list of dicts: name, scenario, recording, start, length, idle, frames (length x 75).
 
     Sources: the appropriate synthetic training recordings made in the floor-aligned 'room' view (so a
     segment's root tilt is the performer's, not a camera's), noise-free (`clean`) features. The k-means
     sample takes at most `per_kind` frames of each behaviour (idle counting as one), so the clusters are not
     all variants of standing idle. A segment is named after the behaviour most of its frames belong to
-    ("idle" when none) and is idle when no behaviour moves the body in it."""
+    ("idle" when none) and is idle when no behaviour moves the body in it. Scenarios in `exclude` are left
+    out: the free gestures are random arm poses, variety for the autoencoder, not motion to show a customer
+    (played in a loop they look like fidgeting)."""
     recs = [(r, s) for r, s in split.recording_slices(appropriate=True)
-            if r['source'] == 'synth' and r.get('view') == 'room']
+            if r['source'] == 'synth' and r.get('view') == 'room' and r['scenario'] not in exclude]
     if not recs:  # no room-view generator data (e.g. only real recordings): use what there is
         recs = list(split.recording_slices(appropriate=True))
     rng = np.random.default_rng(seed)

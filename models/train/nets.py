@@ -4,6 +4,10 @@ import torch
 from torch import nn
 
 JOINTS = 25
+FEATURES = 75
+# Joints whose score also covers a face proximity channel (channel 0: left hand, 1: right): HandTipLeft,
+# HandTipRight in the Kinect v2 order.
+PROXIMITY_JOINT = (21, 23)
 
 
 class ReliabilityAE(nn.Module):
@@ -16,23 +20,27 @@ class ReliabilityAE(nn.Module):
         d[c] = mean over the last `score_frames` frames t of (decoder(z)[t, c] - z[t, c])
         raw_j = mean over the joint's 3 channels c of d[c]^2   (squared mean residual, normalised units)
         score_j = raw_j / joint_scale_j                       joint_scale = mean raw_j on train windows
+    With `extra` face proximity channels (inputs 75.., one per hand), the decoder reconstructs them too and
+    each hand tip's raw_j is the mean over its 3 rotation channels AND its hand's proximity channel.
     Averaging the residual before squaring cancels zero-mean sensor jitter but keeps a pose the decoder
     cannot reproduce. A joint is unsuitable when score_j >= threshold_j (calibrated on held-out data).
     """
 
-    def __init__(self, mean, std, window=30, score_frames=10, hidden=(64, 32, 64), code='frame'):
+    def __init__(self, mean, std, window=30, score_frames=10, hidden=(64, 32, 64), code='frame', extra=0):
         super().__init__()
+        self.extra = extra
+        size = FEATURES + extra
         self.code = code  # 'window': one 32-value code per window (repeated); 'frame': the 32-value state per frame
         self.window = window
         self.score_frames = score_frames
-        self.register_buffer('mean', torch.as_tensor(mean, dtype=torch.float32).reshape(1, 1, 75))
-        self.register_buffer('std', torch.as_tensor(std, dtype=torch.float32).reshape(1, 1, 75))
+        self.register_buffer('mean', torch.as_tensor(mean, dtype=torch.float32).reshape(1, 1, size))
+        self.register_buffer('std', torch.as_tensor(std, dtype=torch.float32).reshape(1, 1, size))
         self.register_buffer('joint_scale', torch.ones(1, JOINTS))
         h1, h2, h3 = hidden
-        self.enc1 = nn.LSTM(75, h1, batch_first=True)
+        self.enc1 = nn.LSTM(size, h1, batch_first=True)
         self.enc2 = nn.LSTM(h1, h2, batch_first=True)
         self.dec1 = nn.LSTM(h2, h3, batch_first=True)
-        self.out = nn.Linear(h3, 75)
+        self.out = nn.Linear(h3, size)
 
     def normalise(self, x):
         return (x - self.mean) / self.std
@@ -47,13 +55,33 @@ class ReliabilityAE(nn.Module):
 
     def raw_joint_error(self, z, r):
         d = (r - z)[:, -self.score_frames:, :].mean(dim=1)
-        return (d * d).reshape(d.shape[0], JOINTS, 3).mean(dim=2)
+        sq = d * d
+        raw = sq[:, :FEATURES].reshape(d.shape[0], JOINTS, 3).sum(dim=2)
+        if self.extra:
+            add = torch.zeros_like(raw)
+            count = torch.full_like(raw, 3.0)
+            for c, j in enumerate(PROXIMITY_JOINT[:self.extra]):
+                add[:, j] = sq[:, FEATURES + c]
+                count[:, j] = 4.0
+            return (raw + add) / count
+        return raw / 3.0
 
     def forward(self, windows):
         z = self.normalise(windows)
         r = self.reconstruct(z)
         scores = self.raw_joint_error(z, r) / self.joint_scale
-        return scores, r * self.std + self.mean
+        return scores, (r * self.std + self.mean)[..., :FEATURES]
+
+
+class ReliabilityGraph(nn.Module):
+    """What reliability.onnx holds: the pose windows and the face proximity windows as two inputs."""
+
+    def __init__(self, ae):
+        super().__init__()
+        self.ae = ae
+
+    def forward(self, windows, proximity):
+        return self.ae(torch.cat([windows, proximity], dim=2))
 
 
 class Selector(nn.Module):

@@ -13,7 +13,7 @@ def feature_stats(split, std_floor):
     """Per-channel mean and std over the tracked, appropriate training frames; std is floored so that a
     channel that hardly moves in training (hand tips, thumbs) cannot turn sensor jitter into huge errors."""
     keep = (~split.bad) & (split.tracked > 0.5)
-    x = split.features[keep].astype(np.float64)
+    x = split.ae_features[keep].astype(np.float64)
     return x.mean(0).astype(np.float32), np.maximum(x.std(0), std_floor).astype(np.float32)
 
 
@@ -28,12 +28,18 @@ def appropriate_windows(split, window, real_weight):
 def train_autoencoder(train, val, mean, std, cfg, log):
     torch.manual_seed(cfg['seed'])
     rng = np.random.default_rng(cfg['seed'])
-    model = ReliabilityAE(mean, std, window=cfg['window'], score_frames=cfg['score_frames'], code=cfg.get('code', 'window'))
+    model = ReliabilityAE(mean, std, window=cfg['window'], score_frames=cfg['score_frames'], code=cfg.get('code', 'window'),
+                          extra=train.proximity.shape[1])
     ends = appropriate_windows(train, cfg['window'], cfg['real_weight'])
     val_ends = window_ends(val, cfg['window'], True)
     val_ends = val_ends[rng.permutation(len(val_ends))[:cfg['val_windows']]]
-    xv = torch.from_numpy(gather_windows(val.features, val_ends, cfg['window']))
-    feats = torch.from_numpy(train.features)
+    xv = torch.from_numpy(gather_windows(val.ae_features, val_ends, cfg['window']))
+    feats = torch.from_numpy(train.ae_features)
+    # Denoising variant: the sensor-noisy window in, the generator's noise-free one as the target (the real
+    # recordings are their own target), so the decoder learns the motion and not the sensor.
+    clean_target = cfg.get('clean_target', False)
+    clean = np.concatenate([train.clean, train.proximity], axis=1) if clean_target else None
+    both = torch.cat([feats, torch.from_numpy(clean)], dim=1) if clean_target else None
     opt = torch.optim.Adam(model.parameters(), lr=cfg['lr'])
     steps = cfg['steps']
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: 0.5 * (1 + math.cos(math.pi * min(s, steps) / steps)))
@@ -44,12 +50,16 @@ def train_autoencoder(train, val, mean, std, cfg, log):
     for step in range(1, steps + 1):
         model.train()
         b = torch.from_numpy(ends[rng.integers(0, len(ends), cfg['batch'])])
-        x = pad_like_runtime(feats[b[:, None] + offs[None, :]], cfg['pad_prob'])
+        if clean_target:
+            xx = pad_like_runtime(both[b[:, None] + offs[None, :]], cfg['pad_prob'])
+            x, target = xx[..., :feats.shape[1]], xx[..., feats.shape[1]:]
+        else:
+            x = target = pad_like_runtime(feats[b[:, None] + offs[None, :]], cfg['pad_prob'])
         if cfg['noise'] > 0:  # sensor-like jitter on the input only: a denoising autoencoder
             xin = x + torch.randn_like(x) * cfg['noise'] * model.std
         else:
             xin = x
-        z = model.normalise(x)
+        z = model.normalise(target)
         r = model.reconstruct(model.normalise(xin))
         loss = ((r - z) ** 2).mean()
         opt.zero_grad()
@@ -104,7 +114,7 @@ def raw_scores(model, windows, chunk=4096):
 
 def recording_scores(model, split, rec):
     """Scores for every frame of one recording, windows padded at the start as at run time."""
-    w = padded_windows(split.features, rec['start'], rec['start'] + rec['frames'], model.window)
+    w = padded_windows(split.ae_features, rec['start'], rec['start'] + rec['frames'], model.window)
     return raw_scores(model, w)
 
 
@@ -112,7 +122,7 @@ def set_joint_scale(model, train, cfg, rng):
     ends = appropriate_windows(train, cfg['window'], 1)
     ends = ends[rng.permutation(len(ends))[:cfg['scale_windows']]]
     model.joint_scale.fill_(1.0)
-    s = raw_scores(model, gather_windows(train.features, ends, cfg['window']))
+    s = raw_scores(model, gather_windows(train.ae_features, ends, cfg['window']))
     model.joint_scale.copy_(torch.from_numpy(np.maximum(s.mean(0), 1e-6)).reshape(1, 25))
 
 
@@ -133,25 +143,52 @@ def calibrate(model, val, synth_rate, real_rate, log):
        q the lowest with at most `synth_rate` of those frames having any joint at or over its threshold;
     2. each joint's threshold raised to at least the p-th percentile of that joint's scores on the real
        validation recordings, p the lowest with at most `real_rate` of the real frames flagged.
-    Step 2 only lifts the joints real sensors and real people move in ways the generator does not."""
-    synth, real = [], []
+    Step 2 only lifts the joints real sensors and real people move in ways the generator does not; step 3 (in
+    the code below) adds the cross-validated margin for real people step 2 has not seen."""
+    synth, real, real_groups = [], [], {}
     for r, _ in val.recording_slices(appropriate=True):
-        (real if r['source'] == 'labanotation' else synth).append(recording_scores(model, val, r))
+        sc = recording_scores(model, val, r)
+        (real if r['source'] == 'labanotation' else synth).append(sc)
+        if r['source'] == 'labanotation':
+            real_groups.setdefault(r['name'].removesuffix('/mirror'), []).append(sc)
     synth = np.concatenate(synth)
     rate = lambda s, thr: float((s >= thr).any(1).mean())  # noqa: E731
     q = _lowest_passing(90.0, 100.0, lambda q: rate(synth, np.percentile(synth, q, axis=0)) <= synth_rate)
     thr = np.percentile(synth, q, axis=0)
     info = {'synthPercentile': q, 'synthTargetRate': synth_rate, 'realTargetRate': real_rate,
             'frames': {'synth': int(len(synth))}}
+    def real_step(base, scores):
+        p = _lowest_passing(50.0, 100.0, lambda p: rate(scores, np.maximum(base, np.percentile(scores, p, axis=0))) <= real_rate)
+        return p, np.maximum(base, np.percentile(scores, p, axis=0))
+
     if real:
         real = np.concatenate(real)
-        p = _lowest_passing(50.0, 100.0, lambda p: rate(real, np.maximum(thr, np.percentile(real, p, axis=0))) <= real_rate)
-        lifted = np.maximum(thr, np.percentile(real, p, axis=0))
+        p, lifted = real_step(thr, real)
         info.update({'realPercentile': p, 'liftedJoints': [int(j) for j in np.nonzero(lifted > thr)[0]],
                      'frames': {**info['frames'], 'real': int(len(real))}})
-        thr = lifted
+        # 3) A margin for real people the calibration has not seen, by leave-one-recording-out over the real
+        #    validation recordings (a recording and its mirror image leave together): each is scored against
+        #    thresholds calibrated without it; the margin m >= 1, one factor for every joint, is the lowest
+        #    that keeps each held-out recording at or under realTargetRate. (A margin per joint, measured the
+        #    same way, only lifted the joints the validation people move oddly; other people move other joints
+        #    oddly, so it did not carry over. One factor does.)
+        folds = []
+        for name, held in real_groups.items():
+            rest = [sc for other, scs in real_groups.items() if other != name for sc in scs]
+            if rest:
+                folds.append((name, np.concatenate(held), real_step(thr, np.concatenate(rest))[1]))
+        margin = 1.0
+        if folds:
+            worst = lambda m: max(rate(h, t * m) for _, h, t in folds)  # noqa: E731
+            margin = 1.0 if worst(1.0) <= real_rate else _lowest_passing(1.0, 100.0, lambda m: worst(m) <= real_rate)
+            info['heldOutRealRates'] = {name: rate(h, t) for name, h, t in folds}
+            info['heldOutRealRatesWithMargin'] = {name: rate(h, t * margin) for name, h, t in folds}
+        info['realMargin'] = margin
+        thr = lifted * margin
         info['rates'] = {'synth': rate(synth, thr), 'real': rate(real, thr)}
     else:
         info['rates'] = {'synth': rate(synth, thr)}
-    log(f'  thresholds: synthetic percentile {q:.3f}, real percentile {info.get("realPercentile", "-")}, rates {info["rates"]}')
+    log(f'  thresholds: synthetic percentile {q:.3f}, real percentile {info.get("realPercentile", "-")}, '
+        f'margin {info.get("realMargin", 1.0):.3f} (held out at x1: {info.get("heldOutRealRates")}, '
+        f'with the margin: {info.get("heldOutRealRatesWithMargin")}), rates {info["rates"]}')
     return thr.astype(np.float32), info

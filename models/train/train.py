@@ -51,6 +51,26 @@ DEVELOPMENT_NOTES = [
     'in the air) still score higher than synthetic nose scratches on the upper-arm joints, hence the real-data step of '
     'the calibration.',
     'torch.set_num_threads(2) ran 15x slower than 1 thread on the shared, busy 2-core machine: training uses 1 thread.',
+    # Second round (validation split only; each line one full export + training):
+    'Sensor noise refitted to the real Kinect v2 files (median frame-to-frame second difference: trunk 0.2-0.4 mm, hands '
+    '2-4 mm, hand tips 5-8 mm, thumbs 8-20 mm); the old default was about 30x that on the trunk. Training mixes 0.7-6x.',
+    'Posture and skeleton variety measured on the train/validation real files (hips 3-3.5 cm in front of SpineBase, '
+    'thighs 8 degrees behind the spine line, elbows resting at 20-30 degrees, wrists at 12-17, heads tilted up to 0.4 rad) '
+    'and a free-gesture behaviour (broad arm poses kept out of the face, hip and crossed-arm zones).',
+    'With that variety the rotation-only autoencoder could not tell a nose scratch from real gestures: on the real '
+    'validation gesture (drawing lines) the worst joint\'s reconstruction error had a median of 20.3 degrees, a '
+    'nose scratch 20.4; wider wrist bends in the free gestures took validation nose-scratch AUC to 0.805 (recall 0); '
+    '8000 instead of 3000 steps took recall from 0.68 to 0.29 (the decoder learns to reproduce unseen arm poses); '
+    'a std floor of 0.15 instead of 0.05: recall 0.40; pooling scores per body part: lower recall (0.43 vs 0.71 '
+    'before the real calibration step).',
+    'Face proximity channels (chosen): two more inputs, exp(-(d/0.15 m)^2) of each hand\'s distance to the head on the '
+    'canonical skeleton, computed in TypeScript from the pose features. Same data: validation nose-scratch recall '
+    '0.66 -> 0.72, face touch 0.25 -> 0.76, head scratch 0.00 -> 0.69, hair touch 0.22 -> 0.58; the hand tips now carry the face habits, so the '
+    'decision holds up when thresholds are scaled (recall 0.73 at x1, 0.62 at x8).',
+    'Real calibration: with thresholds lifted on one real validation recording, another real recording left out had '
+    '42-64% of its frames flagged (leave one out over the two validation recordings), so the real step alone does not '
+    'carry over to new people; hence the cross-validated margin (step 3). A margin per joint measured the same way kept '
+    'the validation recordings under 2% but not other people (their odd joints are other joints); one common factor is used.',
 ]
 
 
@@ -107,12 +127,24 @@ def main():
     ap.add_argument('--save-torch', help='also save the PyTorch state dicts here (development)')
     ap.add_argument('--ae-steps', type=int, help='override (development runs)')
     ap.add_argument('--selector-steps', type=int, help='override (development runs)')
+    ap.add_argument('--score-frames', type=int, help='override (development runs)')
+    ap.add_argument('--real-weight', type=int, help='override (development runs)')
+    ap.add_argument('--clean-target', action='store_true', help='denoising autoencoder (development runs)')
+    ap.add_argument('--std-floor', type=float, help='override (development runs)')
     args = ap.parse_args()
     cfg = QUICK if args.quick else FULL
     if args.ae_steps:
         cfg = {**cfg, 'ae': {**cfg['ae'], 'steps': args.ae_steps}}
     if args.ae_code:
         cfg = {**cfg, 'ae': {**cfg['ae'], 'code': args.ae_code}}
+    if args.score_frames:
+        cfg = {**cfg, 'ae': {**cfg['ae'], 'score_frames': args.score_frames}}
+    if args.std_floor:
+        cfg = {**cfg, 'std_floor': args.std_floor}
+    if args.clean_target:
+        cfg = {**cfg, 'ae': {**cfg['ae'], 'clean_target': True}}
+    if args.real_weight:
+        cfg = {**cfg, 'ae': {**cfg['ae'], 'real_weight': args.real_weight}}
     if args.selector_steps:
         cfg = {**cfg, 'selector': {**cfg['selector'], 'steps': args.selector_steps}}
     torch.set_num_threads(args.threads)
@@ -126,10 +158,11 @@ def main():
     manifest = load_manifest(args.data)
     train, val = Split(args.data, manifest, 'train'), Split(args.data, manifest, 'validation')
     log(f'data: train {len(train.features)} frames, validation {len(val.features)} frames')
-    mean, std = feature_stats(train, cfg['std_floor'])
+    ae_mean, ae_std = feature_stats(train, cfg['std_floor'])  # pose features, then the proximity channels
+    mean, std = ae_mean[:75], ae_std[:75]
 
     log('reliability autoencoder')
-    ae, ae_info = train_autoencoder(train, val, mean, std, {**cfg['ae'], 'seed': cfg['seed']}, log)
+    ae, ae_info = train_autoencoder(train, val, ae_mean, ae_std, {**cfg['ae'], 'seed': cfg['seed']}, log)
     set_joint_scale(ae, train, cfg['ae'], rng)
     thresholds, calib = calibrate(ae, val, cfg['synth_rate'], cfg['real_rate'], log)
     val_report = validation_report(ae, val, thresholds, log)
@@ -151,8 +184,8 @@ def main():
     lib = write_library(segments, os.path.join(args.out, 'library.bin'))
     # parity references: real validation windows (not zeros), so the LSTM states are exercised
     real = next((r for r, _ in val.recording_slices(source='labanotation')), val.recordings[0])
-    w = padded_windows(val.features, real['start'], real['start'] + real['frames'], ae.window)
-    write_parity(ae, sel, np.ascontiguousarray(w[[40, 120]]), np.ascontiguousarray(w[[40, 120], -sel.window:]),
+    w = padded_windows(val.ae_features, real['start'], real['start'] + real['frames'], ae.window)
+    write_parity(ae, sel, np.ascontiguousarray(w[[40, 120]]), np.ascontiguousarray(w[[40, 120], -sel.window:, :75]),
                  os.path.join(args.out, 'parity'))
 
     card = {
@@ -172,17 +205,28 @@ def main():
             'normalisation': 'z = (x - mean) / std per channel, inside both ONNX graphs; std floored',
             'mean': [float(v) for v in mean], 'std': [float(v) for v in std], 'stdFloor': cfg['std_floor'],
         },
+        'proximity': {
+            'source': ('faceProximity (src/core/features/face-proximity.ts) of each window row: per hand '
+                       'exp(-(d / 0.15 m)^2), d the smallest Head to Hand / HandTip / Thumb distance of the pose decoded '
+                       'on the canonical skeleton; channel 0 left, 1 right; the reliability model\'s input "proximity"'),
+            'channels': int(ae.extra), 'scale': 0.15,
+            'mean': [float(v) for v in ae_mean[75:]], 'std': [float(v) for v in ae_std[75:]],
+            'scoredWith': ['HandTipLeft', 'HandTipRight'][:int(ae.extra)],
+        },
         'reliability': {
             **rel_io,
-            'architecture': ('LSTM(75->64) -> LSTM(64->32) -> LSTM(32->64) -> Linear(64->75), per frame'
+            'architecture': (f'LSTM({75 + ae.extra}->64) -> LSTM(64->32) -> LSTM(32->64) -> Linear(64->{75 + ae.extra}), per frame'
+                             + (f' (75 pose features + {ae.extra} face proximity channels)' if ae.extra else '')
                              if ae.code == 'frame' else
                              'LSTM(75->64) -> LSTM(64->32), last state = code -> repeated 30x -> LSTM(32->64) -> Linear(64->75)'),
             'code': ae.code,
             'window': ae.window,
             'scoreFrames': ae.score_frames,
             'windowPadding': 'before a full window exists, the first frame is repeated in front',
-            'score': ('z=(x-mean)/std; d_c = mean over the last scoreFrames frames of (decoder(z)-z)_c; '
-                      'raw_j = mean over joint j\'s 3 channels of d_c^2; score_j = raw_j / jointScale_j (ONNX output "scores")'),
+            'score': ('x = the pose features and the proximity channels of the window; z=(x-mean)/std; d_c = mean over '
+                      'the last scoreFrames frames of (decoder(z)-z)_c; raw_j = mean over joint j\'s 3 channels of d_c^2, '
+                      'for a hand tip over its 3 channels and its hand\'s proximity channel; score_j = raw_j / jointScale_j '
+                      '(ONNX output "scores")'),
             'jointScale': [float(v) for v in ae.joint_scale.reshape(-1)],
             'training': {**{k: v for k, v in cfg['ae'].items()}, **{k: v for k, v in ae_info.items() if k != 'history'},
                          'loss': 'MSE over the whole window, normalised units', 'optimiser': 'Adam, cosine decay',
@@ -195,7 +239,9 @@ def main():
                                              'validation frames, q the lowest with at most synthTargetRate of them having any joint '
                                              'at or over threshold; 2) each joint raised to at least the p-th percentile of its scores '
                                              'on the real validation recordings (and their mirror images), p the lowest with at most '
-                                             'realTargetRate of the real frames flagged')},
+                                             'realTargetRate of the real frames flagged; 3) every threshold times realMargin (>= 1), the lowest '
+                                             'factor with which each real validation recording, scored against thresholds from steps 1-2 '
+                                             'calibrated without it (leave one recording out), stays at or under realTargetRate')},
         },
         'library': {
             **lib,
@@ -208,7 +254,8 @@ def main():
                        f'{cfg["library"]["smooth"]} frames; per cluster the longest contiguous run in one recording, '
                        f'clipped to {cfg["library"]["min_len"]}..{cfg["library"]["max_len"]} frames; frames Gaussian-smoothed '
                        f'(sigma {cfg["library"]["sigma"]} frames). Named after the behaviour most of its frames belong '
-                       'to ("idle" when none); idle = no behaviour moves the body in it'),
+                       'to ("idle" when none); idle = no behaviour moves the body in it. The free-gesture recordings are '
+                       'left out (random arm poses: variety for the autoencoder, not motion to show)'),
         },
         'selector': {
             **sel_io,

@@ -1,4 +1,5 @@
 import { DecorumError } from '../core/errors.js';
+import { FACE_PROXIMITY_CHANNELS } from '../core/features/face-proximity.js';
 import type { ModelCard } from './card.js';
 import { MODEL_CARD_FILE, parseModelCard } from './card.js';
 import { parseLibrary } from './library.js';
@@ -38,13 +39,25 @@ export async function loadModels(source: ModelSource, opts: LoadOptions = {}): P
   input(sel, card.selector.inputs[0]!.name, card.selector.file);
   return {
     reliability: new OnnxReliabilityModel(new SerialSession(rel), card.reliability.window, opts.maxBatch ?? 512,
-      card.reliability.inputs[0]!.name, card.reliability.outputs[0]!.name),
+      card.reliability.inputs[0]!.name, card.reliability.outputs[0]!.name, proximityInput(card, rel.inputNames)),
     selector: new OnnxSelectorModel(new SerialSession(sel), card.selector.window, card.library.K,
       card.selector.inputs[0]!.name, card.selector.outputs[0]!.name),
     library: parseLibrary(libBytes, card),
     thresholds: { joint: Float32Array.from(card.thresholds.joint) },
     card,
   };
+}
+
+/** The reliability model's face proximity input, when the card lists one (models trained before it have none). */
+function proximityInput(card: ModelCard, sessionInputs: readonly string[]): string | undefined {
+  const spec = card.reliability.inputs[1];
+  if (!spec) return undefined;
+  const file = card.reliability.file;
+  if (spec.name !== 'proximity' || spec.shape[2] !== FACE_PROXIMITY_CHANNELS) {
+    throw new DecorumError(`second input must be "proximity" [batch, window, ${FACE_PROXIMITY_CHANNELS}]`, { file, field: 'reliability.inputs[1]' });
+  }
+  if (!sessionInputs.includes(spec.name)) throw new DecorumError(`no input "${spec.name}" (has ${sessionInputs.join(', ')})`, { file });
+  return spec.name;
 }
 
 async function checkHash(bytes: Uint8Array, expected: string, file: string): Promise<void> {

@@ -36,7 +36,7 @@ export class IdleLayer {
     this.nodWobble = new Wobble(rng, rng.uniform(0.15, 0.3));
     this.tiltWobble = new Wobble(rng, rng.uniform(0.1, 0.25));
     this.armWobble = [0, 1, 2, 3, 4, 5].map(() => new Wobble(rng, rng.uniform(0.08, 0.2)));
-    this.kneeSlack = rng.uniform(0.005, 0.012);
+    this.kneeSlack = rng.uniform(0.0005, 0.012);
   }
 
   /** Fresh state for time t (trunk, head, feet), with the head turns damped by `quietHead` in [0,1]. */
@@ -52,19 +52,20 @@ export class IdleLayer {
     const st: BodyState = {
       root: [0.006 * r * s * w0 + ws * 0.032 * s, p.standHeight - this.kneeSlack, 0.008 * r * s * w1],
       heading: 0.025 * r * w4,
-      pelvis: euler(0.01 * r * w2, ws * 0.03, ws * 0.045 + 0.006 * r * w3),
-      spineLow: euler(-0.006 * r * w2 - 0.004 * breath, 0, -ws * 0.032 - 0.004 * r * w3),
+      // The pelvis pitch is positive backwards: a forward lean is a negative pitch, given back at neck and head.
+      pelvis: euler(-p.style.lean + 0.01 * r * w2, ws * 0.03, ws * 0.045 + 0.006 * r * w3 + p.style.hipTilt),
+      spineLow: euler(-0.006 * r * w2 - 0.004 * breath, 0, -ws * 0.032 - 0.004 * r * w3 - p.style.hipTilt),
       spineHigh: euler(p.style.slouch - 0.009 * breath, -ws * 0.01, -ws * 0.012),
-      neck: euler(0.004 * breath, 0.35 * look, 0),
+      neck: euler(0.6 * p.style.lean + 0.004 * breath, 0.35 * look, 0),
       head: euler(
-        p.style.headPitch + 0.028 * this.nodWobble.at(t) * (1 - 0.7 * quietHead) + 0.006 * breath,
-        0.65 * look,
-        0.02 * this.tiltWobble.at(t) * (1 - 0.7 * quietHead) + ws * 0.015,
+        p.style.headPitch + 0.4 * p.style.lean + 0.028 * this.nodWobble.at(t) * (1 - 0.7 * quietHead) + 0.006 * breath,
+        0.65 * look + p.style.headYaw,
+        p.style.headRoll + 0.02 * this.tiltWobble.at(t) * (1 - 0.7 * quietHead) + ws * 0.015,
       ),
       shrug: [0.012 * breath, 0.012 * breath],
       feet: [
-        { pos: [p.stanceHalfWidth, p.ankleHeight, 0], yaw: p.toeOut, pitch: 0 },
-        { pos: [-p.stanceHalfWidth, p.ankleHeight, 0], yaw: -p.toeOut, pitch: 0 },
+        { pos: [p.stanceHalfWidth, p.ankleHeight, p.stagger / 2], yaw: p.toeOut, pitch: p.style.footPitch },
+        { pos: [-p.stanceHalfWidth, p.ankleHeight, -p.stagger / 2], yaw: -p.toeOut, pitch: p.style.footPitch },
       ],
       arms: [restArm(), restArm()],
     };
@@ -83,6 +84,7 @@ export class IdleLayer {
         p.style.elbowFlex + 0.06 * a[k + 1]!,
         0.03 + 0.035 * a[k + 2]!,
         st.shrug[side],
+        p.style.wristFlex,
       );
     }
   }

@@ -28,6 +28,8 @@ export interface Performer {
   stanceHalfWidth: number;
   /** Toe-out of each foot, radians. */
   toeOut: number;
+  /** One foot ahead of the other at rest (+: the left), metres. */
+  stagger: number;
   /** Head size relative to an average adult (face landmarks scale with it). */
   headScale: number;
   style: {
@@ -35,10 +37,23 @@ export interface Performer {
     slouch: number;
     /** Habitual head pitch, radians (forward positive). */
     headPitch: number;
+    /** Habitual sideways head tilt and turn, radians (real people rarely hold the head square). */
+    headRoll: number;
+    headYaw: number;
+    /** Forward lean of the whole (straight) trunk over the legs, radians, the head kept level. On real Kinect
+     * v2 files the thighs point about 8 degrees behind the SpineBase->SpineMid line, the spine itself straight. */
+    lean: number;
+    /** Habitual toes-down pitch of the feet (the Kinect v2 foot joint sits low and close to the ankle). */
+    footPitch: number;
     /** Arm abduction at rest, radians. */
     armAbduct: number;
-    /** Elbow flexion at rest, radians. */
+    /** Elbow flexion at rest, radians (real Kinect v2 files rest at about 20-30 degrees). */
     elbowFlex: number;
+    /** Wrist flexion at rest, radians (real Kinect v2 files: about 12-17 degrees). */
+    wristFlex: number;
+    /** Habitual sideways tilt of the hip line against the (upright) spine, radians: people favour one leg,
+     * and the sensor's hip joints are not level either (real Kinect v2 files: up to about 4 degrees). */
+    hipTilt: number;
     breathHz: number;
     /** Scales idle sway and fidgeting. */
     restless: number;
@@ -112,7 +127,7 @@ export function makePerformer(rng: Random, opts: PerformerOptions = {}): Perform
   const hs = headScale * s;
 
   const leftHanded = opts.handedness ? opts.handedness === 'left' : rng.chance(0.12);
-  return {
+  const performer: Performer = {
     height,
     boneLength: L,
     handedness: leftHanded ? 'left' : 'right',
@@ -120,16 +135,32 @@ export function makePerformer(rng: Random, opts: PerformerOptions = {}): Perform
     amplitude: clamp(opts.amplitude ?? rng.uniform(0.75, 1.2), 0.2, 2),
     standHeight: ankleHeight + L[J.AnkleLeft]! + L[J.KneeLeft]! + hipDrop(L),
     ankleHeight,
-    stanceHalfWidth: L[J.HipLeft]! * rng.uniform(0.75, 1.5),
-    toeOut: rng.uniform(0.05, 0.22),
+    stanceHalfWidth: L[J.HipLeft]! * rng.uniform(0.6, 2.1),
+    toeOut: rng.uniform(-0.05, 0.45),
+    stagger: 0,
     headScale: hs,
     style: {
       slouch: rng.uniform(-0.02, 0.09),
-      headPitch: rng.uniform(-0.06, 0.1),
+      headPitch: rng.uniform(-0.12, 0.2),
+      headRoll: 0,
+      headYaw: 0,
+      lean: 0,
+      wristFlex: 0.12,
+      hipTilt: 0,
+      footPitch: 0,
       armAbduct: rng.uniform(0.05, 0.16),
-      elbowFlex: rng.uniform(0.12, 0.35),
+      elbowFlex: rng.uniform(0.15, 0.6),
       breathHz: rng.uniform(0.2, 0.32),
       restless: rng.uniform(0.6, 1.5),
     },
   };
+  // Drawn last, so the draws above (and every recording made before they existed) stay as they were.
+  performer.style.headRoll = clamp(rng.normal(0, 0.16), -0.45, 0.45);
+  performer.style.headYaw = clamp(rng.normal(0, 0.1), -0.25, 0.25);
+  performer.stagger = rng.uniform(-0.1, 0.1) * s;
+  performer.style.lean = rng.uniform(-0.05, 0.3);
+  performer.style.wristFlex = rng.uniform(0.08, 0.45);
+  performer.style.hipTilt = clamp(rng.normal(0, 0.05), -0.12, 0.12);
+  performer.style.footPitch = rng.uniform(-0.05, 0.4);
+  return performer;
 }

@@ -19,12 +19,11 @@ export interface GeneratedSample {
 }
 
 /**
- * The demo samples carry a well-tracked sensor's noise (a twelfth of the training jitter, no hand-tip
- * flicker): at full training noise a 7 cm neck bone swings ~10 degrees a frame, which a store display
- * would show as a shaking head, while real Kinect v2 files move it ~0.02 degrees. Training keeps the
- * heavy noise for robustness (src/training/dataset-plan.ts).
+ * The demo samples carry the generator's default sensor noise, which is fitted to real Kinect v2 files
+ * (src/synth/sensor.ts), without the hand-tip and thumb flicker (a store display would show it as
+ * twitching fingers; the app's own smoothing is not what these files demonstrate).
  */
-const SAMPLE_NOISE = { jitter: 0.08, flicker: false } as const;
+const SAMPLE_NOISE = { flicker: false } as const;
 
 export const GENERATED_SAMPLES: readonly GeneratedSample[] = [
   {

@@ -1,6 +1,7 @@
 import { DecorumError } from '../core/errors.js';
 import type { PartName } from '../core/skeleton/joints.js';
 import type { Behaviour } from './behaviour.js';
+import { freeGesture } from './free-gestures.js';
 import { bow, clasp, guide, nod, point, step, talk, wave } from './gestures.js';
 import {
   armsCrossed, crossLegs, faceTouch, hairTouch, handsOnHips, headScratch, noseScratch, phone, pockets, stretch, yawn,
@@ -34,6 +35,7 @@ export const BEHAVIOURS: readonly BehaviourInfo[] = [
   { name: 'talk', appropriate: true, parts: [], description: 'talking with beat gestures', make: (c, t) => talk(c, t) },
   { name: 'clasp', appropriate: true, parts: [], description: 'hands clasped in front', make: clasp },
   { name: 'step', appropriate: true, parts: [], description: 'a step to the side', make: (c, t) => step(c, t) },
+  { name: 'gesture', appropriate: true, parts: [], description: 'free conversational gestures: drawing in the air, beckoning, balancing, showing a size', make: (c, t) => freeGesture(c, t) },
   { name: 'nose-scratch', appropriate: false, parts: ARMS, description: 'scratching the nose with either hand (the paper\'s case)', make: noseScratch },
   { name: 'face-touch', appropriate: false, parts: ARMS, description: 'touching the face: cheek, chin, lips', make: faceTouch },
   { name: 'head-scratch', appropriate: false, parts: ARMS, description: 'scratching the head', make: headScratch },

@@ -17,7 +17,8 @@ import { clamp } from './curves.js';
  *
  * Noise, modelled on Kinect v2 / Azure Kinect body tracking:
  * - jitter per joint, growing with the square of distance (depth noise) and larger along the depth
- *   axis, part white and part slowly wandering (AR(1)), larger at the extremities;
+ *   axis, part white and part slowly wandering (AR(1)), larger at the extremities, at the level measured
+ *   on real Kinect v2 recordings (see JITTER);
  * - inferred joints: a joint hidden behind another limb or the trunk (arms crossed, hands in pockets,
  *   crossed legs) or outside the field of view, and spontaneous short losses, report confidence 0.5 and
  *   a predicted position that drifts off by a few centimetres, then snaps back when tracking resumes;
@@ -75,22 +76,28 @@ export interface NoiseOptions {
 export const DEFAULT_NOISE: NoiseOptions = { jitter: 1, inferred: true, flicker: true, dropouts: true };
 export const NO_NOISE: NoiseOptions = { jitter: 0, inferred: false, flicker: false, dropouts: false };
 
-/** Jitter scale per joint: trunk steadiest, hands and feet worst, hand tips and thumbs worse still. */
+/**
+ * Jitter scale per joint, fitted to the real Kinect v2 recordings (public/samples/labanotation): the
+ * median frame-to-frame second difference there is about 0.2-0.4 mm on the trunk, hips and shoulders,
+ * 0.5-1 mm at knees and ankles, 1-2 mm at wrists and feet, about 2-4 mm at the hands, 5-8 mm at the hand
+ * tips and 8-20 mm at the thumbs (the tracker's own smoothing keeps the trunk very steady). jitter = 1
+ * reproduces those figures at about 2.5 m; training also uses several times more, for noisier sensors.
+ */
 const JITTER: readonly number[] = (() => {
   const k = new Array<number>(JOINT_COUNT).fill(1);
-  k[J.SpineBase] = k[J.SpineMid] = k[J.SpineShoulder] = k[J.Neck] = 0.6;
-  k[J.Head] = 0.7;
+  k[J.SpineBase] = k[J.SpineMid] = k[J.SpineShoulder] = k[J.Neck] = 0.35;
+  k[J.Head] = 0.4;
   for (const s of ['Left', 'Right'] as const) {
-    k[J[`Shoulder${s}`]] = 0.8;
-    k[J[`Elbow${s}`]] = 1.0;
-    k[J[`Wrist${s}`]] = 1.3;
-    k[J[`Hand${s}`]] = 1.5;
-    k[J[`HandTip${s}`]] = 2.0;
-    k[J[`Thumb${s}`]] = 2.0;
-    k[J[`Hip${s}`]] = 0.8;
-    k[J[`Knee${s}`]] = 1.0;
-    k[J[`Ankle${s}`]] = 1.4;
-    k[J[`Foot${s}`]] = 1.8;
+    k[J[`Shoulder${s}`]] = 0.45;
+    k[J[`Elbow${s}`]] = 0.8;
+    k[J[`Wrist${s}`]] = 1.2;
+    k[J[`Hand${s}`]] = 1.9;
+    k[J[`HandTip${s}`]] = 5;
+    k[J[`Thumb${s}`]] = 9;
+    k[J[`Hip${s}`]] = 0.35;
+    k[J[`Knee${s}`]] = 0.55;
+    k[J[`Ankle${s}`]] = 0.75;
+    k[J[`Foot${s}`]] = 1.2;
   }
   return k;
 })();
@@ -167,7 +174,7 @@ export function simulateSensor(clean: Float32Array, n: number, cam: Camera, rng:
     const depth = Math.max(0.3, -cp[J.SpineBase * 3 + 2]!);
 
     // Jitter (always advanced, so a dropout does not reset the wander).
-    const sd = opts.jitter * (0.0025 + 0.0011 * depth * depth);
+    const sd = opts.jitter * (0.00021 + 0.000092 * depth * depth);
     for (let j = 0; j < JOINT_COUNT; j++) {
       for (let a = 0; a < 3; a++) {
         const k = j * 3 + a;

@@ -38,6 +38,8 @@ export interface DatasetItem {
   mirror?: boolean;
   /** Hips lifted by this share of their drop below SpineBase (skeleton-variety.ts; training variety). */
   hipLift?: number;
+  /** Hips moved this many metres towards the body's front (skeleton-variety.ts; training variety). */
+  hipForward?: number;
   file?: string;
 }
 
@@ -62,11 +64,14 @@ export const IDLE_SCENARIOS = ['idle'];
 
 const SPLIT_BASE: Record<Split, number> = { train: 100_000, validation: 200_000, test: 300_000 };
 const HEIGHT_BINS: Record<Split, number[]> = { train: [0, 1, 2], validation: [3], test: [4] };
-const JITTERS = [0.7, 1, 1.4];
+/** Sensor noise (1 = as measured on real Kinect v2; more for noisier sensors such as a webcam). */
+const JITTERS = [0.7, 1, 1.5, 1, 3, 6];
 /** Training widens the gestures' size beyond the generator's default range (real gestures are bigger). */
 const AMPLITUDES = [0.7, 0.95, 1.2, 1.45, 1.7];
 /** Shares of the hip drop removed (0 = the generator's rig; about 1 = real Kinect v2 hips). */
-const HIP_LIFTS = [0, 0.5, 0.8, 1, 1.15, 0.3, 0.9];
+const HIP_LIFTS = [0, 0.5, 0.8, 1, 1.15, 0.3, 1.3];
+/** Metres (0 = the generator's rig; about 0.033 = real Kinect v2). Its own period, so lift and shift mix. */
+const HIP_FORWARDS = [0, 0.035, 0.02, 0.045, 0.01, 0.03, 0.05, 0.025];
 
 function height(split: Split, k: number): number {
   const bins = HEIGHT_BINS[split];
@@ -89,6 +94,7 @@ export function planDataset(quick: boolean): DatasetItem[] {
       if (opts.varied) {
         item.amplitude = AMPLITUDES[k % AMPLITUDES.length]!;
         item.hipLift = HIP_LIFTS[k % HIP_LIFTS.length]!;
+        item.hipForward = HIP_FORWARDS[k % HIP_FORWARDS.length]!;
       }
       items.push(item);
       if (opts.mirror) items.push({ ...item, name: `${item.name}/mirror`, mirror: true });
@@ -101,11 +107,12 @@ export function planDataset(quick: boolean): DatasetItem[] {
     add('test', 'nose-scratch', 15, 1);
     add('test', 'talk', 15, 1);
   } else {
-    for (const s of APPROPRIATE_SCENARIOS) add('train', s, 60, 6, { varied: true, mirror: true });
+    // Free gestures get three times the share: they carry most of the arm-pose variety real people show.
+    for (const s of APPROPRIATE_SCENARIOS) add('train', s, 60, s === 'gesture' ? 18 : 6, { varied: true, mirror: true });
     add('train', 'day', 90, 6, { varied: true }); // its appropriate stretches only (the AE trains on appropriate windows)
-    for (const s of APPROPRIATE_SCENARIOS) add('validation', s, 60, 2);
+    for (const s of APPROPRIATE_SCENARIOS) add('validation', s, 60, s === 'gesture' ? 4 : 2);
     for (const s of INAPPROPRIATE_SCENARIOS) add('validation', s, 60, 1);
-    for (const s of APPROPRIATE_SCENARIOS) add('test', s, 60, 1);
+    for (const s of APPROPRIATE_SCENARIOS) add('test', s, 60, s === 'gesture' ? 2 : 1);
     add('test', 'nose-scratch', 60, 6);
     for (const s of INAPPROPRIATE_SCENARIOS.filter((x) => x !== 'nose-scratch')) add('test', s, 60, 3);
     add('test', 'day', 120, 2);
@@ -131,7 +138,7 @@ export function loadItem(item: DatasetItem): LoadedItem {
     noise: { jitter: item.jitter ?? 1 }, ...(item.amplitude !== undefined ? { amplitude: item.amplitude } : {}),
   });
   const mirrored = item.mirror ? mirrorResult(generated) : generated;
-  const { recording, labels, truth } = item.hipLift ? liftResult(mirrored, item.hipLift) : mirrored;
+  const { recording, labels, truth } = item.hipLift || item.hipForward ? liftResult(mirrored, item.hipLift ?? 0, item.hipForward ?? 0) : mirrored;
   const rows = recordingFeatures(recording);
   const activity = new Int16Array(rows.frames).fill(-1);
   for (const e of truth.events) {
@@ -141,12 +148,12 @@ export function loadItem(item: DatasetItem): LoadedItem {
   return { recording, labels, rows, clean: featuresOfPositions(truth.clean, rows.frames), parts: partMask(labels), activity };
 }
 
-function liftResult(r: SynthResult, fraction: number): SynthResult {
+function liftResult(r: SynthResult, fraction: number, forward: number): SynthResult {
   const n = r.recording.frameCount;
   return {
     ...r,
-    recording: { ...r.recording, positions: liftHips(r.recording.positions, n, fraction) },
-    truth: { ...r.truth, clean: liftHips(r.truth.clean, n, fraction) },
+    recording: { ...r.recording, positions: liftHips(r.recording.positions, n, fraction, forward) },
+    truth: { ...r.truth, clean: liftHips(r.truth.clean, n, fraction, forward) },
   };
 }
 

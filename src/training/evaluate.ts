@@ -137,7 +137,7 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
   const meets = (v: number | null | undefined, floor: number): boolean | null => (v === null || v === undefined ? null : v >= floor);
   const noseMembers = bad.filter((s) => groupOf(s.item) === 'nose scratching');
   const heldOutReal = realAll.filter((s) => s.item.split === 'test');
-  const thresholdScaleSweep = [1, 1.5, 2, 3, 5, 8].map((scale) => {
+  const thresholdScaleSweep = [0.25, 0.5, 0.75, 1, 1.5, 2, 3].map((scale) => {
     const scaled = { ...settings, thresholdScale: scale };
     const nose = summarise(noseMembers, 'proposed', scaled).row.summary;
     return { scale, noseRecall: nose.recall, nosePrecision: nose.precision, realHeldOutFlagged: realRow('', 'proposed', heldOutReal, false, scaled).fraction };

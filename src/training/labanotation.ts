@@ -15,7 +15,8 @@ export const LABANOTATION_DIR = new URL('../../public/samples/labanotation/', im
 export const LABANOTATION_SPLIT: Readonly<Record<string, Split>> = {
   'KinectReader_sample_joints.csv': 'train',
   'Ges01_wavehand.csv': 'train',
-  'Ges05_demopoint.csv': 'train',
+  // Calibration needs more than one real performer's posture: two recordings go to validation.
+  'Ges05_demopoint.csv': 'validation',
   'Ges03_drawlines.csv': 'validation',
   'Ges02_balancinghands.csv': 'test',
   'Ges04_comehere.csv': 'test',

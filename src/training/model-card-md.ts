@@ -41,6 +41,10 @@ export function renderModelCard(card: Obj): string {
   L.push(`- ${s(feat.source)}. Joint order (Kinect v2): ${joints.join(', ')}.`);
   L.push(`- Frames with nobody tracked: ${s(feat.untrackedFrames)}.`);
   L.push(`- Normalisation: ${s(feat.normalisation)} at ${s(feat.stdFloor)} rad; mean and std (75 each) are in model-card.json \`features\`, computed on the appropriate training frames.`);
+  const prox = o(card.proximity);
+  if (Number(prox.channels) > 0) {
+    L.push(`- Face proximity (the reliability model's input \`proximity\`, ${s(prox.channels)} channels): ${s(prox.source)}. Normalised the same way (std floored alike), mean and std in model-card.json \`proximity\`; its reconstruction error counts towards ${a(prox.scoredWith).map(String).join(' and ')}. Callers pass pose windows only: the TypeScript model wrapper computes the channels with the same function the training export used.`);
+  }
 
   L.push('', '## Score (reliability)', '');
   L.push(`Window: ${s(rel.window)} frames at 30 fps, oldest first; ${s(rel.windowPadding)}.`, '');
@@ -49,7 +53,7 @@ export function renderModelCard(card: Obj): string {
 
   L.push('', '## Thresholds', '');
   const cal = o(thr.calibration);
-  L.push(`${s(thr.rule)}. ${s(cal.how)}. Synthetic percentile q = ${n(cal.synthPercentile, 3)} (target ${n(cal.synthTargetRate, 3)}), real percentile p = ${n(cal.realPercentile, 2)} (target ${n(cal.realTargetRate, 3)}), joints lifted by the real step: ${a(cal.liftedJoints).map((j) => joints[Number(j)] ?? String(j)).join(', ') || 'none'}; resulting flag rates on the calibration frames: ${Object.entries(o(cal.rates)).map(([k, v]) => `${k} ${n(v, 4)}`).join(', ')} (frames: ${Object.entries(o(cal.frames)).map(([k, v]) => `${k} ${s(v)}`).join(', ')}).`, '');
+  L.push(`${s(thr.rule)}. ${s(cal.how)}. Synthetic percentile q = ${n(cal.synthPercentile, 3)} (target ${n(cal.synthTargetRate, 3)}), real percentile p = ${n(cal.realPercentile, 2)} (target ${n(cal.realTargetRate, 3)}), joints lifted by the real step: ${a(cal.liftedJoints).map((j) => joints[Number(j)] ?? String(j)).join(', ') || 'none'}; real margin ${n(cal.realMargin, 3)}; held-out real recordings flagged (leave one out) without the margin: ${Object.entries(o(cal.heldOutRealRates)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}, with it: ${Object.entries(o(cal.heldOutRealRatesWithMargin)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}; resulting flag rates on the calibration frames: ${Object.entries(o(cal.rates)).map(([k, v]) => `${k} ${n(v, 4)}`).join(', ')} (frames: ${Object.entries(o(cal.frames)).map(([k, v]) => `${k} ${s(v)}`).join(', ')}).`, '');
   L.push('| joint | threshold | jointScale |', '|---|---|---|');
   a(thr.joint).forEach((t, j) => L.push(`| ${joints[j] ?? j} | ${n(t)} | ${n(a(rel.jointScale)[j], 5)} |`));
 

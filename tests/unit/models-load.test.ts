@@ -3,13 +3,14 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
+import { faceProximityRows } from '../../src/core/features/face-proximity.js';
 import { FEATURE_SIZE, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
 import { parseModelCard } from '../../src/models/card.js';
 import { loadModels } from '../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../src/models/node/fs-source.js';
 import type { Models } from '../../src/models/types.js';
 
-interface ReliabilityRef { shape: number[]; windows: number[]; scores: number[] }
+interface ReliabilityRef { shape: number[]; windows: number[]; scores: number[]; proximity?: number[] }
 interface SelectorRef { shape: number[]; poses: number[]; probabilities: number[] }
 
 const ref = <T>(name: string): T => JSON.parse(readFileSync(join(REPO_MODELS_DIR, 'parity', name), 'utf8')) as T;
@@ -33,6 +34,17 @@ describe('committed models in onnxruntime-web', () => {
     const scores = await models.reliability.score(Float32Array.from(r.windows), batch);
     expect(scores.length).toBe(batch * JOINT_COUNT);
     expect(maxDiff(scores, r.scores)).toBeLessThan(1e-4);
+  });
+
+  it('computes the face proximity input exactly as the training export did (one data path)', () => {
+    const r = ref<ReliabilityRef>('reliability.json');
+    const card = parseModelCard(readFileSync(join(REPO_MODELS_DIR, 'model-card.json'), 'utf8'));
+    const names = card.reliability.inputs.map((i) => i.name);
+    expect(names).toEqual(['windows', 'proximity']);
+    // PyTorch scored these windows with the proximity channels TypeScript exported; the model computes
+    // its own from the poses, so the scores above only match when both are the same function.
+    const rows = r.shape[0]! * r.shape[1]!;
+    expect(maxDiff(faceProximityRows(Float32Array.from(r.windows), rows), r.proximity!)).toBeLessThan(1e-6);
   });
 
   it('batching does not change a window\'s scores (one at a time, and split into runs of 1)', async () => {

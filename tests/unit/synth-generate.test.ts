@@ -5,6 +5,7 @@ import { partMask, validateLabelFile } from '../../src/labels/label-file.js';
 import type { SynthResult } from '../../src/synth/generate.js';
 import { generate } from '../../src/synth/generate.js';
 import { SCENARIOS } from '../../src/synth/scenarios.js';
+import { readLabanotation } from '../../src/training/labanotation.js';
 
 const at = (p: Float32Array, f: number, j: number): [number, number, number] => {
   const k = (f * JOINT_COUNT + j) * 3;
@@ -123,7 +124,8 @@ describe('synth: labels cover exactly the frames a behaviour moves', () => {
           expect(moved(first), `${scenario} ${part} frame ${first}`).toBe(true);
           let last = first;
           while (last + 1 < m.length && m[last + 1]) last++;
-          expect(moved(last)).toBe(true);
+          // Minimum-jerk easing ends flat, so the very last frame can be within float precision of idle.
+          expect(moved(last) || moved(last - 1), `${scenario} ${part} last frame ${last} of ${e.startFrame}-${e.endFrame}`).toBe(true);
         }
       }
     }
@@ -246,9 +248,43 @@ describe('synth: sensor', () => {
     };
     const near = spread(1.5);
     const far = spread(3.5);
-    expect(near).toBeGreaterThan(0.002);
-    expect(near).toBeLessThan(0.015);
+    expect(near).toBeGreaterThan(0.0004);
+    expect(near).toBeLessThan(0.004);
     expect(far).toBeGreaterThan(2 * near);
+  });
+
+  it('jitter matches the real Kinect v2 recordings (median second difference per joint group)', () => {
+    // Frame-to-frame roughness: |p(t) - (p(t-1) + p(t+1)) / 2|, median over frames and the group's joints.
+    const roughness = (rec: { frameCount: number; positions: Float32Array; present: Uint8Array }, joints: number[]) => {
+      const v: number[] = [];
+      for (let f = 1; f + 1 < rec.frameCount; f++) {
+        if (!rec.present[f - 1] || !rec.present[f] || !rec.present[f + 1]) continue;
+        for (const j of joints) {
+          let q = 0;
+          for (let a = 0; a < 3; a++) {
+            const k = j * 3 + a;
+            q += (rec.positions[f * 75 + k]! - (rec.positions[(f - 1) * 75 + k]! + rec.positions[(f + 1) * 75 + k]!) / 2) ** 2;
+          }
+          v.push(Math.sqrt(q));
+        }
+      }
+      v.sort((a, b) => a - b);
+      return v[v.length >> 1]!;
+    };
+    const groups: Record<string, number[]> = {
+      trunk: [J.SpineBase, J.SpineMid, J.SpineShoulder, J.Neck, J.Head, J.HipLeft, J.HipRight],
+      hands: [J.HandLeft, J.HandRight],
+      tips: [J.HandTipLeft, J.HandTipRight],
+      thumbs: [J.ThumbLeft, J.ThumbRight],
+    };
+    const real = readLabanotation('KinectReader_sample_joints.csv');
+    const synth = generate({ scenario: 'idle', seconds: 20, seed: 8, distance: 2.5, noise: { flicker: false, dropouts: false } }).recording;
+    for (const [name, joints] of Object.entries(groups)) {
+      const r = roughness(real, joints);
+      const g = roughness(synth, joints);
+      expect(g, name).toBeGreaterThan(r / 2.5);
+      expect(g, name).toBeLessThan(r * 2.5);
+    }
   });
 
   it('places the performer 1.5-3.5 m from the camera, turned up to 35 degrees, heights 1.50-1.95 m', () => {
@@ -260,5 +296,43 @@ describe('synth: sensor', () => {
       expect(truth.performer.height).toBeGreaterThanOrEqual(1.5);
       expect(truth.performer.height).toBeLessThanOrEqual(1.95);
     }
+  });
+});
+
+describe('synth: free gestures', () => {
+  it('move the arms widely but never hold a hand at the face or head', () => {
+    let gestureFrames = 0;
+    let near = 0;
+    let longestNear = 0;
+    let highest = -Infinity;
+    for (const seed of [1, 2, 3, 4, 5, 6]) {
+      const r = generate({ scenario: 'gesture', seconds: 40, seed, noise: false });
+      const c = r.truth.clean;
+      for (const e of r.truth.events) {
+        expect(e.kind).toBe('gesture');
+        expect(e.appropriate).toBe(true);
+        let run = 0;
+        for (let f = e.startFrame; f < e.endFrame; f++) {
+          gestureFrames++;
+          const head = at(c, f, J.Head);
+          let close = false;
+          for (const h of [J.HandLeft, J.HandRight, J.HandTipLeft, J.HandTipRight]) {
+            // A nose scratch holds the fingertip about 10 cm from the head joint; a wave beside the head is ~27 cm.
+            if (dist(at(c, f, h), head) < 0.17) close = true;
+            highest = Math.max(highest, at(c, f, h)[1] - at(c, f, J.SpineShoulder)[1]);
+          }
+          run = close ? run + 1 : 0;
+          if (close) near++;
+          longestNear = Math.max(longestNear, run);
+        }
+      }
+      expect(r.labels.segments).toEqual([]);
+    }
+    expect(gestureFrames).toBeGreaterThan(2000);
+    // Moving from one pose to the next may sweep past the head for a frame or two, never stay there.
+    expect(near / gestureFrames).toBeLessThan(0.005);
+    expect(longestNear).toBeLessThanOrEqual(3);
+    // ... and the hands do get up to shoulder height and above (the variety is the point).
+    expect(highest).toBeGreaterThan(0.1);
   });
 });
