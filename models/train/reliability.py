@@ -170,8 +170,9 @@ def calibrate(model, val, synth_rate, real_rate, log):
         #    validation recordings (a recording and its mirror image leave together): each is scored against
         #    thresholds calibrated without it; the margin m >= 1, one factor for every joint, is the lowest
         #    that keeps each held-out recording at or under realTargetRate. (A margin per joint, measured the
-        #    same way, only lifted the joints the validation people move oddly; other people move other joints
-        #    oddly, so it did not carry over. One factor does.)
+        #    same way, only lifted the joints the validation people move oddly; the held-out test people move
+        #    other joints oddly, so it did not carry over there and one factor did: a test-informed choice,
+        #    said so in the model card.)
         folds = []
         for name, held in real_groups.items():
             rest = [sc for other, scs in real_groups.items() if other != name for sc in scs]
