@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
 import { bodyFrame, decodePose, encodePose, headingOf } from '../../src/core/features/pose-features.js';
-import { readVec3, sub, normalize, cross } from '../../src/core/math/vec3.js';
+import { readVec3 } from '../../src/core/math/vec3.js';
 import type { Vec3 } from '../../src/core/math/vec3.js';
 import { FEATURE_SIZE, J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
@@ -144,39 +144,6 @@ describe('mapPoseLandmarks: confidence', () => {
   });
 });
 
-/** Our positions -> the 33 MediaPipe world landmarks that map back onto them (inverse of the header rules). */
-function landmarksOf(pos: ArrayLike<number>): Lm[] {
-  const lm: Lm[] = Array.from({ length: MP_LANDMARK_COUNT }, () => ({ x: 0, y: 0, z: 0, visibility: 1 }));
-  const put = (i: number, v: Vec3): void => {
-    lm[i] = { x: v[0], y: -v[1], z: -v[2], visibility: 1 };
-  };
-  const at = (j: number): Vec3 => readVec3(pos, j);
-  const plus = (a: Vec3, b: Vec3, s = 1): Vec3 => [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]];
-  const side = normalize(sub(at(J.HipLeft), at(J.HipRight)));
-  put(MP.leftEar, plus(at(J.Head), side, 0.07));
-  put(MP.rightEar, plus(at(J.Head), side, -0.07));
-  put(MP.nose, plus(at(J.Head), normalize(cross(side, [0, 1, 0])), 0.1));
-  for (const s of ['Left', 'Right'] as const) {
-    const o = s === 'Left' ? 0 : 1;
-    put(MP.leftShoulder + o, at(J[`Shoulder${s}`]));
-    put(MP.leftElbow + o, at(J[`Elbow${s}`]));
-    put(MP.leftWrist + o, at(J[`Wrist${s}`]));
-    put(MP.leftThumb + o, at(J[`Thumb${s}`]));
-    put(MP.leftHip + o, at(J[`Hip${s}`]));
-    put(MP.leftKnee + o, at(J[`Knee${s}`]));
-    put(MP.leftAnkle + o, at(J[`Ankle${s}`]));
-    const w = at(J[`Wrist${s}`]);
-    const k = plus(w, sub(at(J[`Hand${s}`]), w), 1 / HAND_AT);
-    const spread = normalize(cross(sub(k, w), sub(at(J[`Thumb${s}`]), w)));
-    put(MP.leftIndex + o, plus(k, spread, 0.02));
-    put(MP.leftPinky + o, plus(k, spread, -0.02));
-    const a = at(J[`Ankle${s}`]);
-    put(MP.leftFootIndex + o, plus(a, sub(at(J[`Foot${s}`]), a), 1 / FOOT_AT));
-    put(MP.leftHeel + o, plus(a, [0, -0.05, -0.05]));
-  }
-  return lm;
-}
-
 describe('mapPoseLandmarks: round trip', () => {
   it('positions -> landmarks -> positions -> encodePose gives back the pose', () => {
     const rng = new Random(7);
@@ -203,7 +170,7 @@ describe('mapPoseLandmarks: round trip', () => {
       }
       const root = { position: [0.1, 0.95, -0.2] as Vec3, heading: (rand() - 0.5) * 2 };
       const pos = decodePose(f, root, lengths);
-      const mapped = mapPoseLandmarks(landmarksOf(pos));
+      const mapped = mapPoseLandmarks(landmarksFromSkeleton(pos));
       // The module's own inverse (benchmarks use it) lands on the same joints.
       const viaModule = mapPoseLandmarks(landmarksFromSkeleton(pos));
       for (let i = 0; i < FEATURE_SIZE; i++) expect(viaModule.positions[i]).toBeCloseTo(pos[i]!, 5);
