@@ -19,9 +19,16 @@ export class OnnxReliabilityModel implements ReliabilityModel {
     private readonly inputName = 'windows',
     private readonly outputName = 'scores',
     private readonly proximityName?: string,
-  ) {}
+  ) {
+    this.lastPoses = new Float32Array(window * FEATURE_SIZE);
+    this.lastProx = new Float32Array(window * FACE_PROXIMITY_CHANNELS);
+  }
 
   private readonly scratch = new Float64Array(FEATURE_SIZE);
+  /** The last window scored (its poses and proximity), for the next call's overlap. */
+  private readonly lastPoses: Float32Array;
+  private readonly lastProx: Float32Array;
+  private hasLast = false;
 
   async score(windows: Float32Array, batch: number): Promise<Float32Array> {
     const per = this.window * FEATURE_SIZE;
@@ -34,10 +41,7 @@ export class OnnxReliabilityModel implements ReliabilityModel {
       const poses = windows.subarray(b0 * per, (b0 + n) * per);
       const feeds: Record<string, ReturnType<typeof floatTensor>> = { [this.inputName]: floatTensor(poses, [n, this.window, FEATURE_SIZE]) };
       if (this.proximityName) {
-        const rows = n * this.window;
-        const prox = new Float32Array(rows * FACE_PROXIMITY_CHANNELS);
-        for (let r = 0; r < rows; r++) faceProximity(poses, r * FEATURE_SIZE, prox, r * FACE_PROXIMITY_CHANNELS, this.scratch);
-        feeds[this.proximityName] = floatTensor(prox, [n, this.window, FACE_PROXIMITY_CHANNELS]);
+        feeds[this.proximityName] = floatTensor(this.proximity(poses, n), [n, this.window, FACE_PROXIMITY_CHANNELS]);
       }
       const res = await this.session.run(feeds);
       const scores = res[this.outputName];
@@ -46,4 +50,34 @@ export class OnnxReliabilityModel implements ReliabilityModel {
     }
     return out;
   }
+
+  /**
+   * Face proximity of every window row. Windows of one recording overlap (row k of a window is row k + 1
+   * of the one before, also across calls: the live pipeline sends one window a frame) and start-of-tracking
+   * windows repeat their first pose, so a row equal to the one it would repeat takes that row's values
+   * instead of decoding the pose again.
+   */
+  private proximity(poses: Float32Array, n: number): Float32Array {
+    const W = this.window;
+    const C = FACE_PROXIMITY_CHANNELS;
+    const F = FEATURE_SIZE;
+    const prox = new Float32Array(n * W * C);
+    for (let r = 0; r < n * W; r++) {
+      const k = r % W;
+      if (k > 0 && sameRow(poses, r * F, poses, (r - 1) * F)) prox.copyWithin(r * C, (r - 1) * C, r * C);
+      else if (r >= W && k < W - 1 && sameRow(poses, r * F, poses, (r - W + 1) * F)) prox.copyWithin(r * C, (r - W + 1) * C, (r - W + 2) * C);
+      else if (r < W - 1 && this.hasLast && sameRow(poses, r * F, this.lastPoses, (r + 1) * F)) prox.set(this.lastProx.subarray((r + 1) * C, (r + 2) * C), r * C);
+      else faceProximity(poses, r * F, prox, r * C, this.scratch);
+    }
+    const from = (n - 1) * W;
+    this.lastPoses.set(poses.subarray(from * F, (from + W) * F));
+    this.lastProx.set(prox.subarray(from * C, (from + W) * C));
+    this.hasLast = true;
+    return prox;
+  }
+}
+
+function sameRow(a: Float32Array, oa: number, b: Float32Array, ob: number): boolean {
+  for (let c = 0; c < FEATURE_SIZE; c++) if (a[oa + c] !== b[ob + c]) return false;
+  return true;
 }

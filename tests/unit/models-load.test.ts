@@ -4,6 +4,8 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
 import { faceProximityRows } from '../../src/core/features/face-proximity.js';
+import { readLabanotation } from '../../src/training/labanotation.js';
+import { recordingFeatures } from '../../src/training/recording-features.js';
 import { FEATURE_SIZE, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
 import { parseModelCard } from '../../src/models/card.js';
 import { loadModels } from '../../src/models/load.js';
@@ -45,6 +47,36 @@ describe('committed models in onnxruntime-web', () => {
     // its own from the poses, so the scores above only match when both are the same function.
     const rows = r.shape[0]! * r.shape[1]!;
     expect(maxDiff(faceProximityRows(Float32Array.from(r.windows), rows), r.proximity!)).toBeLessThan(1e-6);
+  });
+
+  it('reusing the face proximity of overlapping windows gives the scores of computing it afresh', async () => {
+    const rec = readLabanotation('Ges03_drawlines.csv');
+    const rows = recordingFeatures(rec);
+    const W = models.reliability.window;
+    const per = W * FEATURE_SIZE;
+    const windowAt = (end: number): Float32Array => rows.features.slice((end - W + 1) * FEATURE_SIZE, (end + 1) * FEATURE_SIZE);
+    // five consecutive windows (each shares 29 rows with the one before), and the same five with an
+    // unrelated window between them, so nothing overlaps
+    const ends = [60, 61, 62, 63, 64];
+    const overlapping = new Float32Array(ends.length * per);
+    ends.forEach((e, b) => overlapping.set(windowAt(e), b * per));
+    const apart = new Float32Array(2 * ends.length * per);
+    ends.forEach((e, b) => {
+      apart.set(windowAt(e), 2 * b * per);
+      apart.set(windowAt(150 - 7 * b), (2 * b + 1) * per);
+    });
+    const fresh = await loadModels(fsModelSource(REPO_MODELS_DIR));
+    const a = await models.reliability.score(overlapping, ends.length);
+    const b = await fresh.reliability.score(apart, 2 * ends.length);
+    for (let k = 0; k < ends.length; k++) {
+      expect(maxDiff(a.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT), b.subarray(2 * k * JOINT_COUNT, (2 * k + 1) * JOINT_COUNT))).toBeLessThan(1e-5);
+    }
+    // one window per call, as the live pipeline sends them: the overlap with the previous call is reused
+    for (const e of [61, 62]) {
+      const one = await models.reliability.score(Float32Array.from([...windowAt(e), ...windowAt(e)]), 2);
+      const k = ends.indexOf(e);
+      expect(maxDiff(one.subarray(0, JOINT_COUNT), b.subarray(2 * k * JOINT_COUNT, (2 * k + 1) * JOINT_COUNT))).toBeLessThan(1e-5);
+    }
   });
 
   it('batching does not change a window\'s scores (one at a time, and split into runs of 1)', async () => {
