@@ -35,11 +35,6 @@ def train_autoencoder(train, val, mean, std, cfg, log):
     val_ends = val_ends[rng.permutation(len(val_ends))[:cfg['val_windows']]]
     xv = torch.from_numpy(gather_windows(val.ae_features, val_ends, cfg['window']))
     feats = torch.from_numpy(train.ae_features)
-    # Denoising variant: the sensor-noisy window in, the generator's noise-free one as the target (the real
-    # recordings are their own target), so the decoder learns the motion and not the sensor.
-    clean_target = cfg.get('clean_target', False)
-    clean = np.concatenate([train.clean, train.proximity], axis=1) if clean_target else None
-    both = torch.cat([feats, torch.from_numpy(clean)], dim=1) if clean_target else None
     opt = torch.optim.Adam(model.parameters(), lr=cfg['lr'])
     steps = cfg['steps']
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: 0.5 * (1 + math.cos(math.pi * min(s, steps) / steps)))
@@ -50,16 +45,12 @@ def train_autoencoder(train, val, mean, std, cfg, log):
     for step in range(1, steps + 1):
         model.train()
         b = torch.from_numpy(ends[rng.integers(0, len(ends), cfg['batch'])])
-        if clean_target:
-            xx = pad_like_runtime(both[b[:, None] + offs[None, :]], cfg['pad_prob'])
-            x, target = xx[..., :feats.shape[1]], xx[..., feats.shape[1]:]
-        else:
-            x = target = pad_like_runtime(feats[b[:, None] + offs[None, :]], cfg['pad_prob'])
+        x = pad_like_runtime(feats[b[:, None] + offs[None, :]], cfg['pad_prob'])
         if cfg['noise'] > 0:  # sensor-like jitter on the input only: a denoising autoencoder
             xin = x + torch.randn_like(x) * cfg['noise'] * model.std
         else:
             xin = x
-        z = model.normalise(target)
+        z = model.normalise(x)
         r = model.reconstruct(model.normalise(xin))
         loss = ((r - z) ** 2).mean()
         opt.zero_grad()

@@ -130,9 +130,6 @@ def main():
     ap.add_argument('--save-torch', help='also save the PyTorch state dicts here (development)')
     ap.add_argument('--ae-steps', type=int, help='override (development runs)')
     ap.add_argument('--selector-steps', type=int, help='override (development runs)')
-    ap.add_argument('--score-frames', type=int, help='override (development runs)')
-    ap.add_argument('--real-weight', type=int, help='override (development runs)')
-    ap.add_argument('--clean-target', action='store_true', help='denoising autoencoder (development runs)')
     ap.add_argument('--std-floor', type=float, help='override (development runs)')
     args = ap.parse_args()
     cfg = QUICK if args.quick else FULL
@@ -140,14 +137,8 @@ def main():
         cfg = {**cfg, 'ae': {**cfg['ae'], 'steps': args.ae_steps}}
     if args.ae_code:
         cfg = {**cfg, 'ae': {**cfg['ae'], 'code': args.ae_code}}
-    if args.score_frames:
-        cfg = {**cfg, 'ae': {**cfg['ae'], 'score_frames': args.score_frames}}
     if args.std_floor:
         cfg = {**cfg, 'std_floor': args.std_floor}
-    if args.clean_target:
-        cfg = {**cfg, 'ae': {**cfg['ae'], 'clean_target': True}}
-    if args.real_weight:
-        cfg = {**cfg, 'ae': {**cfg['ae'], 'real_weight': args.real_weight}}
     if args.selector_steps:
         cfg = {**cfg, 'selector': {**cfg['selector'], 'steps': args.selector_steps}}
     torch.set_num_threads(args.threads)

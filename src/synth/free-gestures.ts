@@ -77,7 +77,7 @@ function randomOscillation(rng: Random, amplitude: number): Oscillation | null {
 }
 
 /** Pushes a hand target out of the inappropriate zones (see the module comment). */
-export function keepPolite(rig: Rig, side: Side, p: Vec3, bodyScale: number): Vec3 {
+function keepPolite(rig: Rig, side: Side, p: Vec3): Vec3 {
   const m = sideSign(side);
   const H = rig.headingFrame();
   const toLocal = (v: Vec3): Vec3 => rotate(conjugate(H), v);
@@ -85,7 +85,7 @@ export function keepPolite(rig: Rig, side: Side, p: Vec3, bodyScale: number): Ve
   // Performer-frame offset from the chest, x towards the arm's own side.
   let o = toLocal(sub(p, chest));
   o = [o[0] * m, o[1], o[2]];
-  const s = bodyScale;
+  const s = rig.s;
   // Crossing the midline only far in front of the body (no hugging the chest, no hand on the other arm).
   const front = o[2];
   if (o[0] < 0.04 * s && front < 0.34 * s) o[0] = 0.04 * s;
@@ -127,7 +127,7 @@ function armTarget(side: Side, key: ArmKey, osc: Oscillation | null, t1: number,
       const w = Math.sin(2 * Math.PI * osc.hz * (t - t1)) * ramp(t, t1, t1 + 0.25) * (1 - ramp(t, t2 - 0.25, t2));
       p = add(p, rotate(H, scale(mir(osc.dir, m), osc.amp * rig.s * w)));
     }
-    p = keepPolite(rig, side, p, rig.s);
+    p = keepPolite(rig, side, p);
     // The fingertips reach past the hand joint: a bent wrist must not point them at the face.
     const head = rig.point(J.Head);
     const tipLength = L[slots[4]!]!;
