@@ -21,18 +21,22 @@ class ReliabilityAE(nn.Module):
         raw_j = mean over the joint's 3 channels c of d[c]^2   (squared mean residual, normalised units)
         score_j = raw_j / joint_scale_j                       joint_scale = mean raw_j on train windows
     With `extra` face proximity channels (inputs 75.., one per hand), the decoder reconstructs them too and
-    each hand tip's raw_j is the mean over its 3 rotation channels AND its hand's proximity channel.
-    Averaging the residual before squaring cancels zero-mean sensor jitter but keeps a pose the decoder
-    cannot reproduce. A joint is unsuitable when score_j >= threshold_j (calibrated on held-out data).
+    each hand tip's raw_j is its hand's proximity channel alone, d over the last `proximity_frames` frames:
+    the hand tip's own rotation is the noisiest channel a Kinect gives (its error set the thresholds the
+    proximity had to clear when the two were averaged), while the wrist and hand joints still carry the
+    hand's rotation. Averaging the residual before squaring cancels zero-mean sensor jitter but keeps a pose
+    the decoder cannot reproduce. A joint is unsuitable when score_j >= threshold_j (calibrated on held-out
+    data, after the peak hold of reliability.hold_scores).
     """
 
-    def __init__(self, mean, std, window=30, score_frames=10, hidden=(64, 32, 64), code='frame', extra=0):
+    def __init__(self, mean, std, window=30, score_frames=10, hidden=(64, 32, 64), code='frame', extra=0, proximity_frames=10):
         super().__init__()
         self.extra = extra
         size = FEATURES + extra
         self.code = code  # 'window': one 32-value code per window (repeated); 'frame': the 32-value state per frame
         self.window = window
         self.score_frames = score_frames
+        self.proximity_frames = proximity_frames
         self.register_buffer('mean', torch.as_tensor(mean, dtype=torch.float32).reshape(1, 1, size))
         self.register_buffer('std', torch.as_tensor(std, dtype=torch.float32).reshape(1, 1, size))
         self.register_buffer('joint_scale', torch.ones(1, JOINTS))
@@ -54,17 +58,15 @@ class ReliabilityAE(nn.Module):
         return self.out(d)
 
     def raw_joint_error(self, z, r):
-        d = (r - z)[:, -self.score_frames:, :].mean(dim=1)
-        sq = d * d
-        raw = sq[:, :FEATURES].reshape(d.shape[0], JOINTS, 3).sum(dim=2)
-        if self.extra:
-            add = torch.zeros_like(raw)
-            count = torch.full_like(raw, 3.0)
-            for c, j in enumerate(PROXIMITY_JOINT[:self.extra]):
-                add[:, j] = sq[:, FEATURES + c]
-                count[:, j] = 4.0
-            return (raw + add) / count
-        return raw / 3.0
+        res = r - z
+        d = res[:, -self.score_frames:, :FEATURES].mean(dim=1)
+        raw = (d * d).reshape(d.shape[0], JOINTS, 3).sum(dim=2) / 3.0
+        if not self.extra:
+            return raw
+        dp = res[:, -self.proximity_frames:, FEATURES:].mean(dim=1)
+        sqp = dp * dp
+        tip = {j: c for c, j in enumerate(PROXIMITY_JOINT[:self.extra])}
+        return torch.stack([sqp[:, tip[j]] if j in tip else raw[:, j] for j in range(JOINTS)], dim=1)
 
     def forward(self, windows):
         z = self.normalise(windows)

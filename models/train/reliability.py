@@ -6,7 +6,7 @@ import numpy as np
 import torch
 
 from data import gather_windows, padded_windows, window_ends
-from nets import ReliabilityAE
+from nets import PROXIMITY_JOINT, ReliabilityAE
 
 
 def feature_stats(split, std_floor):
@@ -29,7 +29,7 @@ def train_autoencoder(train, val, mean, std, cfg, log):
     torch.manual_seed(cfg['seed'])
     rng = np.random.default_rng(cfg['seed'])
     model = ReliabilityAE(mean, std, window=cfg['window'], score_frames=cfg['score_frames'], code=cfg.get('code', 'window'),
-                          extra=train.proximity.shape[1])
+                          extra=train.proximity.shape[1], proximity_frames=cfg['proximity_frames'])
     ends = appropriate_windows(train, cfg['window'], cfg['real_weight'])
     val_ends = window_ends(val, cfg['window'], True)
     val_ends = val_ends[rng.permutation(len(val_ends))[:cfg['val_windows']]]
@@ -103,10 +103,19 @@ def raw_scores(model, windows, chunk=4096):
     return np.concatenate(out) if out else np.zeros((0, 25), np.float32)
 
 
-def recording_scores(model, split, rec):
-    """Scores for every frame of one recording, windows padded at the start as at run time."""
+def hold_scores(scores, frames):
+    """Peak hold over the last `frames` frames, joint by joint (frames x 25, one recording, tracked
+    throughout): what src/pipeline/score-hold.ts does at run time."""
+    out = scores.copy()
+    for k in range(1, min(frames, len(scores))):
+        np.maximum(out[k:], scores[:-k], out=out[k:])
+    return out
+
+
+def recording_scores(model, split, rec, hold=1):
+    """Scores for every frame of one recording, windows padded at the start as at run time, then held."""
     w = padded_windows(split.ae_features, rec['start'], rec['start'] + rec['frames'], model.window)
-    return raw_scores(model, w)
+    return hold_scores(raw_scores(model, w), hold)
 
 
 def set_joint_scale(model, train, cfg, rng):
@@ -128,7 +137,7 @@ def _lowest_passing(lo, hi, passes, iters=30):
     return hi
 
 
-def calibrate(model, val, synth_rate, real_rate, log):
+def calibrate(model, val, synth_rate, real_rate, log, hold=1):
     """Per-joint thresholds from held-out appropriate data, in two steps:
     1. one common percentile q of every joint's scores on the synthetic appropriate validation recordings,
        q the lowest with at most `synth_rate` of those frames having any joint at or over its threshold;
@@ -138,7 +147,7 @@ def calibrate(model, val, synth_rate, real_rate, log):
     the code below) adds the cross-validated margin for real people step 2 has not seen."""
     synth, real, real_groups = [], [], {}
     for r, _ in val.recording_slices(appropriate=True):
-        sc = recording_scores(model, val, r)
+        sc = recording_scores(model, val, r, hold)
         (real if r['source'] == 'labanotation' else synth).append(sc)
         if r['source'] == 'labanotation':
             real_groups.setdefault(r['name'].removesuffix('/mirror'), []).append(sc)
@@ -169,18 +178,31 @@ def calibrate(model, val, synth_rate, real_rate, log):
             rest = [sc for other, scs in real_groups.items() if other != name for sc in scs]
             if rest:
                 folds.append((name, np.concatenate(held), real_step(thr, np.concatenate(rest))[1]))
-        margin = 1.0
+        # One factor per kind of evidence: the pose joints, and the hand tips, which the face proximity scores
+        # (nets.py); a real gesture's odd elbow says nothing about how close its hands come to the face.
+        groups = margin_groups(model)
+        margin = np.ones(25)
+        for cols in groups:
+            worst = lambda m: max(rate(h[:, cols], t[cols] * m) for _, h, t in folds)  # noqa: E731
+            if folds and worst(1.0) > real_rate:
+                margin[cols] = _lowest_passing(1.0, 100.0, lambda m: worst(m) <= real_rate)
         if folds:
-            worst = lambda m: max(rate(h, t * m) for _, h, t in folds)  # noqa: E731
-            margin = 1.0 if worst(1.0) <= real_rate else _lowest_passing(1.0, 100.0, lambda m: worst(m) <= real_rate)
             info['heldOutRealRates'] = {name: rate(h, t) for name, h, t in folds}
             info['heldOutRealRatesWithMargin'] = {name: rate(h, t * margin) for name, h, t in folds}
-        info['realMargin'] = margin
+        info['marginGroups'] = [[int(j) for j in cols] for cols in groups]
+        info['realMargins'] = [float(margin[cols[0]]) for cols in groups]
         thr = lifted * margin
         info['rates'] = {'synth': rate(synth, thr), 'real': rate(real, thr)}
     else:
         info['rates'] = {'synth': rate(synth, thr)}
     log(f'  thresholds: synthetic percentile {q:.3f}, real percentile {info.get("realPercentile", "-")}, '
-        f'margin {info.get("realMargin", 1.0):.3f} (held out at x1: {info.get("heldOutRealRates")}, '
+        f'margins {info.get("realMargins")} (held out at x1: {info.get("heldOutRealRates")}, '
         f'with the margin: {info.get("heldOutRealRatesWithMargin")}), rates {info["rates"]}')
     return thr.astype(np.float32), info
+
+
+def margin_groups(model):
+    """Joint columns that share one real margin: the pose joints, then the proximity-scored hand tips."""
+    tips = list(PROXIMITY_JOINT[:model.extra])
+    rest = [j for j in range(25) if j not in tips]
+    return [rest, tips] if tips else [rest]

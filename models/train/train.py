@@ -23,7 +23,7 @@ from selector import train_selector  # noqa: E402
 
 FULL = {
     'seed': 20240601, 'std_floor': 0.05,
-    'ae': {'window': 30, 'score_frames': 10, 'code': 'frame', 'batch': 256, 'lr': 2e-3, 'steps': 3000, 'eval_every': 500,
+    'ae': {'window': 30, 'score_frames': 10, 'proximity_frames': 5, 'score_hold': 15, 'code': 'frame', 'batch': 256, 'lr': 2e-3, 'steps': 3000, 'eval_every': 500,
            'real_weight': 10, 'noise': 0.0, 'pad_prob': 0.1, 'val_windows': 6000, 'scale_windows': 20000},
     'synth_rate': 0.01, 'real_rate': 0.02,
     'library': {'k': 27, 'min_len': 30, 'max_len': 90, 'smooth': 9, 'sigma': 1.0, 'per_kind': 4000},
@@ -74,6 +74,25 @@ DEVELOPMENT_NOTES = [
     'are other joints) while one common factor took them to 0%. That comparison was made on the TEST split, so the '
     'choice of one common factor is test-informed; the test split was also printed after each of about eight '
     'development runs of this round.',
+    # Third round (validation split only, now with three nose-scratch recordings; one trained autoencoder, the
+    # scoring and calibration varied on it; the test split was not evaluated until the choice was made):
+    'Where the detections were: on validation nose scratches the flag came on about 20 frames into the labelled '
+    'span (the hand within about 0.17 m of the head 5-6 frames before) and went off about 8 frames before its end; '
+    'the reach (0.75 s) and the way back (0.85 s) are 40-45% of every span. Recall 0.63, precision 1.00.',
+    'A peak hold of the scores (H frames): H=10 recall 0.72 (precision 1.00), H=20 0.76 (0.93), H=30 0.76 (0.82); '
+    'the way back is covered by about 10-15 frames, beyond that it only flags the idle after.',
+    'Hand tips scored by their face proximity channel alone instead of averaged with the hand tip\'s rotation (the '
+    'noisiest Kinect channel, whose error set the thresholds), each kind with its own real margin: at H=1 recall 0.72 '
+    '(from 0.63), face touch 0.75, yawn 0.70; with H=15 and the proximity residual over the last 5 frames (chosen): '
+    'nose 0.82 / precision 0.98 / accuracy 0.92 / AUC 0.91, face touch 0.84, head scratch 0.79, hair touch 0.73, '
+    'yawn 0.83, real validation frames flagged 0. Over the last 3 frames: 0.82 / 0.99 but more free-gesture frames '
+    'flagged (51 vs 33 of 7200); over 10: 0.81 / 0.94; H=12: 0.80 / 1.00; H=20: 0.83 / 0.93.',
+    'What stays out of reach of a causal detector: the first 10-14 frames of every reach, when the hand has only '
+    'begun to rise and looks like any polite arm raise (the hand is still 0.3-0.8 m from the head).',
+    'Calibrating on the training split\'s real recordings as well (four real people in the leave-one-out instead of '
+    'two; tried after the test run of this round): margins x86 (pose) and x4.5 (hand tips), nose recall 0.05. '
+    'Rejected: KinectReader_sample_joints, which training counts as appropriate, has the right hand 0.13 m from the '
+    'head for 20 frames (a real touch of the face), exactly what the detector should flag.',
 ]
 
 
@@ -95,11 +114,11 @@ def auc(scores, labels):
     return float((ranks[:len(pos)].sum() - len(pos) * (len(pos) + 1) / 2) / (len(pos) * len(neg)))
 
 
-def validation_report(model, val, thr, log):
+def validation_report(model, val, thr, log, hold=1):
     """Development check on the VALIDATION split (never the test split): per scenario, frame level."""
     out = {}
     for r, s in val.recording_slices():
-        sc = recording_scores(model, val, r) / thr
+        sc = recording_scores(model, val, r, hold) / thr
         frame = sc.max(1)
         bad = val.bad[s]
         row = out.setdefault(r['scenario'], {'score': [], 'bad': []})
@@ -158,8 +177,9 @@ def main():
     log('reliability autoencoder')
     ae, ae_info = train_autoencoder(train, val, ae_mean, ae_std, {**cfg['ae'], 'seed': cfg['seed']}, log)
     set_joint_scale(ae, train, cfg['ae'], rng)
-    thresholds, calib = calibrate(ae, val, cfg['synth_rate'], cfg['real_rate'], log)
-    val_report = validation_report(ae, val, thresholds, log)
+    hold = cfg['ae']['score_hold']
+    thresholds, calib = calibrate(ae, val, cfg['synth_rate'], cfg['real_rate'], log, hold)
+    val_report = validation_report(ae, val, thresholds, log, hold)
 
     log('segment library')
     segments = build_library(train, mean, std, manifest['behaviourKinds'], seed=cfg['seed'] % 100000, **cfg['library'])
@@ -216,11 +236,12 @@ def main():
             'code': ae.code,
             'window': ae.window,
             'scoreFrames': ae.score_frames,
+            'proximityFrames': ae.proximity_frames,
             'windowPadding': 'before a full window exists, the first frame is repeated in front',
             'score': ('x = the pose features and the proximity channels of the window; z=(x-mean)/std; d_c = mean over '
-                      'the last scoreFrames frames of (decoder(z)-z)_c; raw_j = mean over joint j\'s 3 channels of d_c^2, '
-                      'for a hand tip over its 3 channels and its hand\'s proximity channel; score_j = raw_j / jointScale_j '
-                      '(ONNX output "scores")'),
+                      'the last scoreFrames frames of (decoder(z)-z)_c; raw_j = mean over joint j\'s 3 channels of d_c^2; '
+                      'for a hand tip instead d_p^2 of its hand\'s proximity channel p, d_p the mean over the last '
+                      'proximityFrames frames; score_j = raw_j / jointScale_j (ONNX output "scores")'),
             'jointScale': [float(v) for v in ae.joint_scale.reshape(-1)],
             'training': {**{k: v for k, v in cfg['ae'].items()}, **{k: v for k, v in ae_info.items() if k != 'history'},
                          'loss': 'MSE over the whole window, normalised units', 'optimiser': 'Adam, cosine decay',
@@ -228,14 +249,20 @@ def main():
         },
         'thresholds': {
             'joint': [float(v) for v in thresholds],
-            'rule': 'joint j is unsuitable when score_j >= joint[j]',
+            'holdFrames': int(hold),
+            'hold': ('The thresholds apply to each joint\'s highest score over the last holdFrames frames (this one '
+                     'included; restarted after a gap in tracking): src/pipeline/score-hold.ts at run time, '
+                     'reliability.hold_scores in the calibration. The autoencoder\'s error fades a few frames after a '
+                     'hand leaves the face; the hold keeps the arm unsuitable on its way back'),
+            'rule': 'joint j is unsuitable when its held score_j >= joint[j]',
             'calibration': {**calib, 'how': ('1) one common percentile q of every joint\'s scores on the synthetic appropriate '
                                              'validation frames, q the lowest with at most synthTargetRate of them having any joint '
                                              'at or over threshold; 2) each joint raised to at least the p-th percentile of its scores '
                                              'on the real validation recordings (and their mirror images), p the lowest with at most '
-                                             'realTargetRate of the real frames flagged; 3) every threshold times realMargin (>= 1), the lowest '
-                                             'factor with which each real validation recording, scored against thresholds from steps 1-2 '
-                                             'calibrated without it (leave one recording out), stays at or under realTargetRate')},
+                                             'realTargetRate of the real frames flagged; 3) the thresholds of each margin group (the pose joints; the '
+                                             'proximity-scored hand tips) times that group\'s realMargins factor (>= 1), the lowest '
+                                             'with which each real validation recording, scored on the group\'s joints against thresholds from '
+                                             'steps 1-2 calibrated without it (leave one recording out), stays at or under realTargetRate')},
         },
         'library': {
             **lib,

@@ -32,7 +32,7 @@ export interface ModelCard {
   featureSize: number;
   reliability: OnnxFileInfo & { scoreFrames: number };
   selector: OnnxFileInfo;
-  thresholds: { joint: number[] };
+  thresholds: { joint: number[]; holdFrames: number };
   library: { file: string; sha256: string; dtype: 'float32'; frames: number; K: number; channelScale: number[]; segments: SegmentRow[] };
   /** Everything else in the file, untouched. */
   [key: string]: unknown;
@@ -88,7 +88,13 @@ export function parseModelCard(text: string, file = MODEL_CARD_FILE): ModelCard 
   };
   const reliability = { ...onnxInfo('reliability'), scoreFrames: num(obj(card.reliability, 'reliability').scoreFrames, 'reliability.scoreFrames') };
   const selector = onnxInfo('selector');
-  const thresholds = { joint: nums(obj(card.thresholds, 'thresholds').joint, JOINT_COUNT, 'thresholds.joint') };
+  const thr = obj(card.thresholds, 'thresholds');
+  // Cards from before the score hold have none: the score itself (1 frame).
+  const holdFrames = thr.holdFrames === undefined ? 1 : num(thr.holdFrames, 'thresholds.holdFrames');
+  if (!Number.isInteger(holdFrames) || holdFrames < 1 || holdFrames > 300) {
+    throw new DecorumError('expected a whole number of frames from 1 to 300', { file, field: 'thresholds.holdFrames' });
+  }
+  const thresholds = { joint: nums(thr.joint, JOINT_COUNT, 'thresholds.joint'), holdFrames };
   const lib = obj(card.library, 'library');
   const K = num(lib.K, 'library.K');
   if (!Array.isArray(lib.segments) || lib.segments.length !== K) throw new DecorumError(`expected ${K} segments`, { file, field: 'library.segments' });

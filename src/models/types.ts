@@ -41,6 +41,11 @@ export interface SegmentLibrary {
 export interface Thresholds {
   /** Per joint (25), on the ReliabilityModel score scale. */
   joint: Float32Array;
+  /**
+   * The thresholds apply to each joint's highest score over the last `holdFrames` frames (1 = the score
+   * itself; src/pipeline/score-hold.ts). Calibrated together with `joint`.
+   */
+  holdFrames?: number;
 }
 
 export interface Models {

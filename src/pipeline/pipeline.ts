@@ -11,6 +11,7 @@ import { Inertializer, RootBlender, composeEq1 } from './compose.js';
 import { inverseScale, tauConnect, tauSimilar } from './connection.js';
 import { FLAG_BASELINE, FLAG_PROPOSED, PartFlagger, methodsOf } from './flags.js';
 import { PoseHistory } from './history.js';
+import { ScoreHold } from './score-hold.js';
 import { allCandidates, idleCandidates, pickSegment } from './selection.js';
 import type { SelectReason } from './selection.js';
 import type { PipelineSettings } from './settings.js';
@@ -184,6 +185,7 @@ class PipelineCore {
   private readonly segSpeed = new Map<number, Float32Array>();
   private readonly baseline: BaselineScorer;
   private readonly flagger = new PartFlagger();
+  private readonly hold: ScoreHold;
   private readonly inert = new Inertializer();
   readonly rootBlend = new RootBlender();
   private readonly outputs: PoseHistory;
@@ -220,6 +222,7 @@ class PipelineCore {
   constructor(readonly models: Models, settings: PipelineSettings, fps: number) {
     this.dt = 1 / fps;
     this.baseline = new BaselineScorer(fps);
+    this.hold = new ScoreHold(models.thresholds.holdFrames ?? 1);
     const lib = models.library;
     const K = models.selector.segmentCount;
     this.segs = new Array<MotionSegment>(K);
@@ -261,6 +264,7 @@ class PipelineCore {
     this.wasPresent = false;
     this.baseline.reset();
     this.flagger.reset();
+    this.hold.reset();
     this.inert.reset();
     this.rootBlend.reset();
     this.outputs.clear();
@@ -283,7 +287,10 @@ class PipelineCore {
     };
     // 1-2. Reliability and flags.
     if (p) {
-      if (proposed) scores.set(proposed);
+      if (proposed) {
+        scores.set(proposed);
+        this.hold.apply(scores);
+      }
       this.baseline.score(p.positions, p.confidence, this.baseTmp);
       baselineScores.set(this.baseTmp);
       lap(2);
@@ -296,6 +303,7 @@ class PipelineCore {
     } else {
       this.baseline.resetMotion();
       this.flagger.reset();
+      this.hold.reset();
       this.inputSpeed.fill(0);
       this.jumped.fill(0);
       lap(2);

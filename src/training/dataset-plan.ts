@@ -112,6 +112,8 @@ export function planDataset(quick: boolean): DatasetItem[] {
     add('train', 'day', 90, 6, { varied: true }); // its appropriate stretches only (the AE trains on appropriate windows)
     for (const s of APPROPRIATE_SCENARIOS) add('validation', s, 60, s === 'gesture' ? 4 : 2);
     for (const s of INAPPROPRIATE_SCENARIOS) add('validation', s, 60, 1);
+    // two more of the paper's case, appended so no other seed moves: model choices rest on more than one scratch recording
+    add('validation', 'nose-scratch', 60, 2);
     for (const s of APPROPRIATE_SCENARIOS) add('test', s, 60, s === 'gesture' ? 2 : 1);
     add('test', 'nose-scratch', 60, 6);
     for (const s of INAPPROPRIATE_SCENARIOS.filter((x) => x !== 'nose-scratch')) add('test', s, 60, 3);

@@ -43,17 +43,18 @@ export function renderModelCard(card: Obj): string {
   L.push(`- Normalisation: ${s(feat.normalisation)} at ${s(feat.stdFloor)} rad; mean and std (75 each) are in model-card.json \`features\`, computed on the appropriate training frames.`);
   const prox = o(card.proximity);
   if (Number(prox.channels) > 0) {
-    L.push(`- Face proximity (the reliability model's input \`proximity\`, ${s(prox.channels)} channels): ${s(prox.source)}. Normalised the same way (std floored alike), mean and std in model-card.json \`proximity\`; its reconstruction error counts towards ${a(prox.scoredWith).map(String).join(' and ')}. Callers pass pose windows only: the TypeScript model wrapper computes the channels with the same function the training export used.`);
+    L.push(`- Face proximity (the reliability model's input \`proximity\`, ${s(prox.channels)} channels): ${s(prox.source)}. Normalised the same way (std floored alike), mean and std in model-card.json \`proximity\`; its reconstruction error alone is the score of ${a(prox.scoredWith).map(String).join(' and ')}. Callers pass pose windows only: the TypeScript model wrapper computes the channels with the same function the training export used.`);
   }
 
   L.push('', '## Score (reliability)', '');
   L.push(`Window: ${s(rel.window)} frames at 30 fps, oldest first; ${s(rel.windowPadding)}.`, '');
   L.push('```', s(rel.score), '```');
-  L.push(`scoreFrames = ${s(rel.scoreFrames)}; jointScale = the mean raw_j over appropriate training windows (so a typical appropriate joint scores about 1). The score is computed inside the ONNX graph, so every runtime gets the same formula.`);
+  L.push(`scoreFrames = ${s(rel.scoreFrames)}${rel.proximityFrames !== undefined ? `, proximityFrames = ${s(rel.proximityFrames)}` : ''}; jointScale = the mean raw_j over appropriate training windows (so a typical appropriate joint scores about 1). The score is computed inside the ONNX graph, so every runtime gets the same formula.`);
 
   L.push('', '## Thresholds', '');
   const cal = o(thr.calibration);
-  L.push(`${s(thr.rule)}. ${s(cal.how)}. Synthetic percentile q = ${n(cal.synthPercentile, 3)} (target ${n(cal.synthTargetRate, 3)}), real percentile p = ${n(cal.realPercentile, 2)} (target ${n(cal.realTargetRate, 3)}), joints lifted by the real step: ${a(cal.liftedJoints).map((j) => joints[Number(j)] ?? String(j)).join(', ') || 'none'}; real margin ${n(cal.realMargin, 3)}; held-out real recordings flagged (leave one out) without the margin: ${Object.entries(o(cal.heldOutRealRates)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}, with it: ${Object.entries(o(cal.heldOutRealRatesWithMargin)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}; resulting flag rates on the calibration frames: ${Object.entries(o(cal.rates)).map(([k, v]) => `${k} ${n(v, 4)}`).join(', ')} (frames: ${Object.entries(o(cal.frames)).map(([k, v]) => `${k} ${s(v)}`).join(', ')}).`, '');
+  if (thr.holdFrames !== undefined) L.push(`Score hold: ${s(thr.holdFrames)} frames. ${s(thr.hold)}.`, '');
+  L.push(`${s(thr.rule)}. ${s(cal.how)}. Synthetic percentile q = ${n(cal.synthPercentile, 3)} (target ${n(cal.synthTargetRate, 3)}), real percentile p = ${n(cal.realPercentile, 2)} (target ${n(cal.realTargetRate, 3)}), joints lifted by the real step: ${a(cal.liftedJoints).map((j) => joints[Number(j)] ?? String(j)).join(', ') || 'none'}; real margin ${cal.realMargins !== undefined ? a(cal.realMargins).map((m, g) => `${n(m, 3)} (${a(a(cal.marginGroups)[g]).length === 2 ? 'hand tips' : 'pose joints'})`).join(', ') : n(cal.realMargin, 3)}; held-out real recordings flagged (leave one out) without the margin: ${Object.entries(o(cal.heldOutRealRates)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}, with it: ${Object.entries(o(cal.heldOutRealRatesWithMargin)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}; resulting flag rates on the calibration frames: ${Object.entries(o(cal.rates)).map(([k, v]) => `${k} ${n(v, 4)}`).join(', ')} (frames: ${Object.entries(o(cal.frames)).map(([k, v]) => `${k} ${s(v)}`).join(', ')}).`, '');
   L.push('| joint | threshold | jointScale |', '|---|---|---|');
   a(thr.joint).forEach((t, j) => L.push(`| ${joints[j] ?? j} | ${n(t)} | ${n(a(rel.jointScale)[j], 5)} |`));
 
@@ -139,8 +140,15 @@ export function renderModelCard(card: Obj): string {
   L.push('- Reconstruction error flags anything unusual, not only impolite motion: unusual but harmless gestures are flagged too.');
   const heldOut = a(ev.real).map(o).find((r) => r.method === 'proposed' && !r.seenInTraining);
   if (heldOut) {
-    L.push(`- Measured: ${n(Number(heldOut.fraction) * 100, 1)}% of the held-out real gesture frames are flagged (the floor is 2%). Real conversational gestures outside the generator's repertoire (balancing hands, beckoning, "chicken wing") score higher than synthetic nose scratches, so no thresholdScale gives both (see the sweep). More real appropriate recordings, in training and in calibration, are what would fix this; the generator alone does not.`);
+    const frac = Number(heldOut.fraction);
+    const sweep = a(ev.thresholdScaleSweep).map(o);
+    const safe = sweep.find((r) => Number(r.realHeldOutFlagged) < 0.02);
+    L.push(`- Measured: ${n(frac * 100, 1)}% of the held-out real gesture frames are flagged (the floor is 2%)${frac < 0.02 ? '.' : safe
+      ? `; thresholdScale ${s(safe.scale)} keeps them at ${n(Number(safe.realHeldOutFlagged) * 100, 1)}% with nose-scratch recall ${n(safe.noseRecall)} (see the sweep).`
+      : '; no thresholdScale in the sweep keeps them under 2%.'} Real gestures the generator lacks are what the autoencoder rates worst, and there are only two real people to calibrate on: more real appropriate recordings, in training and in calibration, would help most.`);
   }
+  L.push('- The hand tips are scored by how near the hand comes to the head, so an appropriate gesture that passes within about 0.17 m of the face (beckoning close to the face can) is flagged, and stays flagged for the score hold.');
+  L.push('- The detector is causal: the first 10-14 frames of a reach towards the face look like any polite arm raise, and the labels count them, so recall on the face habits cannot reach 1 (about 0.85-0.89 on these labels even with a perfect detector from the moment the hand is 0.2 m from the head).');
 
   L.push('', '## Reproduce', '', '```', 'npm run train            # full run, writes models/', 'npm run train -- --quick # tiny model into a temp folder (CI)', '```', '');
   return L.join('\n');

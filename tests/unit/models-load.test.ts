@@ -156,6 +156,19 @@ describe('bad model files', () => {
     expect(() => parseModelCard('{nope')).toThrow(/not JSON/);
   });
 
+  it('reads the score hold with the thresholds: a whole number of frames, 1 when an older card has none', () => {
+    const card = JSON.parse(cardText) as { thresholds: { holdFrames?: unknown } };
+    expect(parseModelCard(cardText).thresholds.holdFrames).toBe(card.thresholds.holdFrames);
+    const old = structuredClone(card);
+    delete old.thresholds.holdFrames;
+    expect(parseModelCard(JSON.stringify(old)).thresholds.holdFrames).toBe(1);
+    for (const bad of [0, 2.5, -3, 'ten', 1000]) {
+      const c = structuredClone(card);
+      c.thresholds.holdFrames = bad;
+      expect(() => parseModelCard(JSON.stringify(c)), String(bad)).toThrow(/thresholds\.holdFrames/);
+    }
+  });
+
   it('a model file that does not match the card hash is refused', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'decorum-models-'));
     for (const f of ['model-card.json', 'reliability.onnx', 'selector.onnx', 'library.bin']) copyFileSync(join(REPO_MODELS_DIR, f), join(dir, f));

@@ -65,7 +65,7 @@ function bytesOf(frames: FrameOutput[]): Buffer {
 }
 
 describe.skipIf(!HAVE_MODELS)(`pipeline with the trained models (${DIR})`, () => {
-  it('flags the scratching arm within 0.5 s of the hand reaching the face and frees it within 0.5 s of it leaving', async () => {
+  it('flags the scratching arm within 0.5 s of the hand reaching the face and frees it within 0.5 s of the arm being back', async () => {
     const m = await models();
     const cases = [receptionist(1), receptionist(2), receptionist(3), generate({ scenario: 'nose-scratch', seconds: 30, seed: 1 })];
     let checked = 0;
@@ -79,9 +79,10 @@ describe.skipIf(!HAVE_MODELS)(`pipeline with the trained models (${DIR})`, () =>
         expect(Math.abs(first - face[0]), where).toBeLessThanOrEqual(HALF_SECOND);
         let end = first;
         while (end < frames.length && flagged[end]) end++;
-        // Replaced throughout, live again no later than half a second after the hand has left.
+        // Replaced throughout, on the way back too (the score hold), and live again no later than half a
+        // second after the arm is back at rest (the end of the labelled span).
         expect(end, where).toBeGreaterThanOrEqual(face[1]);
-        expect(end - face[1], where).toBeLessThanOrEqual(HALF_SECOND);
+        expect(end - event[1], where).toBeLessThanOrEqual(HALF_SECOND);
         checked++;
       }
     }

@@ -194,6 +194,23 @@ describe('pipeline on a nose scratch (test-double models)', () => {
     expect(a.summary.replacements).toBe(1);
   });
 
+  it('applies the thresholds to the scores held over the card\'s holdFrames, and holds the arm that long after', async () => {
+    const plain = (await scoreRecording(rec, models(), DEFAULT_SETTINGS)).frames;
+    const held = models();
+    held.thresholds.holdFrames = 15;
+    const frames = (await scoreRecording(rec, held, DEFAULT_SETTINGS)).frames;
+    for (let i = 0; i < frames.length; i++) {
+      for (let j = 0; j < JOINT_COUNT; j++) {
+        let want = 0;
+        for (let k = Math.max(0, i - 14); k <= i; k++) want = Math.max(want, plain[k]!.scores[j]!);
+        expect(frames[i]!.scores[j], `frame ${i} joint ${j}`).toBe(want);
+      }
+    }
+    const lastOf = (f: FrameOutput[]): number => f.map((x) => x.partFlags[RA] !== 0).lastIndexOf(true);
+    expect(lastOf(frames) - lastOf(plain)).toBeGreaterThanOrEqual(10);
+    expect(lastOf(frames) - lastOf(plain)).toBeLessThanOrEqual(15);
+  });
+
   it('streams frames to onFrame without keeping them', async () => {
     const seen: number[] = [];
     const r = await scoreRecording(rec, models(), DEFAULT_SETTINGS, (f) => void seen.push(f.i));
