@@ -79,6 +79,8 @@ export class AppStore {
   speed = 1;
   /** Names of the library's segments, by index (from the worker once the models load). */
   segmentNames: string[] = [];
+  /** Joints whose proposed score is a hand's face proximity (from the worker with the models). */
+  proximityJoints: number[] = [];
   readonly panels: PanelSpec[] = [];
   readonly timelineLayers: TimelineLayer[] = [];
   private readonly keyHandlers: KeyHandler[] = [];

@@ -47,6 +47,8 @@ export type ToLive =
 export interface LiveModelInfo {
   segmentNames: string[];
   thresholds: number[];
+  /** Joints scored by a hand's face proximity (proximityJointsOf). */
+  proximityJoints: number[];
 }
 
 export type FromLive =

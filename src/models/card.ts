@@ -131,3 +131,16 @@ export function parseModelCard(text: string, file = MODEL_CARD_FILE): ModelCard 
     },
   };
 }
+
+/**
+ * Joints (indices) whose proposed score is the face proximity of a hand (the card's proximity.scoredWith),
+ * for the explanation: a hand tip over its threshold means the hand came to the face. Unknown names are
+ * left out; a card without proximity has none.
+ */
+export function proximityJointsOf(card: Record<string, unknown>): number[] {
+  const prox = card.proximity;
+  if (typeof prox !== 'object' || prox === null) return [];
+  const names = (prox as { scoredWith?: unknown }).scoredWith;
+  if (!Array.isArray(names)) return [];
+  return names.map((n) => (JOINT_NAMES as readonly string[]).indexOf(String(n))).filter((j) => j >= 0);
+}

@@ -6,8 +6,8 @@ import { DecorumError } from '../../src/core/errors.js';
 import { faceProximityRows } from '../../src/core/features/face-proximity.js';
 import { readLabanotation } from '../../src/training/labanotation.js';
 import { recordingFeatures } from '../../src/training/recording-features.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
-import { parseModelCard } from '../../src/models/card.js';
+import { FEATURE_SIZE, J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
+import { parseModelCard, proximityJointsOf } from '../../src/models/card.js';
 import { loadModels } from '../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../src/models/node/fs-source.js';
 import type { Models } from '../../src/models/types.js';
@@ -154,6 +154,14 @@ describe('bad model files', () => {
     gap.library.segments[1]!.offset += 1;
     expect(() => parseModelCard(JSON.stringify(gap))).toThrow(DecorumError);
     expect(() => parseModelCard('{nope')).toThrow(/not JSON/);
+  });
+
+  it('names the joints the face proximity scores (the explanation\'s "hand at the face")', () => {
+    const card = JSON.parse(cardText) as Record<string, unknown>;
+    expect(proximityJointsOf(card)).toEqual([J.HandTipLeft, J.HandTipRight]);
+    expect(proximityJointsOf({})).toEqual([]);
+    expect(proximityJointsOf({ proximity: { scoredWith: ['HandTipRight', 'Nose', 7] } })).toEqual([J.HandTipRight]);
+    expect(proximityJointsOf({ proximity: { scoredWith: 'HandTipRight' } })).toEqual([]);
   });
 
   it('reads the score hold with the thresholds: a whole number of frames, 1 when an older card has none', () => {

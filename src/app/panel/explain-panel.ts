@@ -102,7 +102,12 @@ export class ExplainPanel {
             const r = joints[j]!;
             return h('li', { class: 'flag-joint', attrs: { 'data-joint': JOINT_NAMES[j]!, 'data-method': r.method } },
               h('span', { class: 'swatch', attrs: { style: `background:${ratioCss(r.ratio)}` } }),
-              h('span', { class: 'flag-joint-name', text: t(`joint.${JOINT_NAMES[j]!}`) }),
+              h('span', { class: 'flag-joint-name' },
+                h('span', { text: t(`joint.${JOINT_NAMES[j]!}`) }),
+                // A proximity-scored joint: say in words what its number means.
+                ...(r.method === 'proposed' && this.store.proximityJoints.includes(j)
+                  ? [h('span', { class: 'flag-joint-why', attrs: { 'data-testid': 'near-face' }, text: t('panel.flags.nearFace') })]
+                  : [])),
               h('span', { class: 'num', text: t('panel.flags.score', { score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) }) }),
             );
           }),

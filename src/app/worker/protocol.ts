@@ -26,6 +26,8 @@ export interface ModelInfo {
   segmentNames: string[];
   /** The model card's calibrated per-joint thresholds. */
   thresholds: number[];
+  /** Joints scored by a hand's face proximity (proximityJointsOf). */
+  proximityJoints: number[];
 }
 
 export type FromWorker =
