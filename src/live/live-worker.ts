@@ -6,7 +6,7 @@ import { DecorumError } from '../core/errors.js';
 import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
 import { mapPoseLandmarks } from '../io/mediapipe-landmarks.js';
 import type { MappedPose } from '../io/mediapipe-landmarks.js';
-import { proximityJointsOf } from '../models/card.js';
+import { modelInfo } from '../models/info.js';
 import { loadModels } from '../models/load.js';
 import { urlModelSource } from '../models/source.js';
 import type { Pipeline } from '../pipeline/pipeline.js';
@@ -79,9 +79,7 @@ async function createLandmarker(init: LiveInit): Promise<void> {
 
 async function init(msg: LiveInit): Promise<void> {
   const models = loadModels(urlModelSource(msg.modelsUrl)).then((m) => {
-    const names: string[] = [];
-    for (const s of m.library.segments) names[s.index] = s.name;
-    post({ type: 'models', info: { segmentNames: names, thresholds: Array.from(m.thresholds.joint), proximityJoints: proximityJointsOf(m.card) } });
+    post({ type: 'models', info: modelInfo(m) });
     // Webcam estimates jump now and then, and people step in and leave: timed blends (see LIVE_BLEND).
     pipeline = createPipeline(m, msg.settings, { fps: resampler.fps, liveBlend: LIVE_BLEND });
   }, (e: unknown) => post({ type: 'error', part: 'models', message: messageOf(e) }));

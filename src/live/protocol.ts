@@ -1,3 +1,4 @@
+import type { ModelInfo as LiveModelInfo } from '../models/info.js';
 import type { PipelineSettings } from '../pipeline/settings.js';
 import type { LiveChunk } from './live-chunk.js';
 
@@ -44,12 +45,7 @@ export type ToLive =
   /** Start over: a new camera session (the pipeline forgets the performer, the resampler its clock). */
   | { type: 'reset' };
 
-export interface LiveModelInfo {
-  segmentNames: string[];
-  thresholds: number[];
-  /** Joints scored by a hand's face proximity (proximityJointsOf). */
-  proximityJoints: number[];
-}
+export type { LiveModelInfo };
 
 export type FromLive =
   | { type: 'models'; info: LiveModelInfo }

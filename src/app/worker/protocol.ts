@@ -1,3 +1,4 @@
+import type { ModelInfo } from '../../models/info.js';
 import type { Recording } from '../../core/recording/recording.js';
 import type { Settings } from '../scoring/settings.js';
 import type { TrackChunk } from '../scoring/score-track.js';
@@ -22,13 +23,7 @@ export type ToWorker =
    */
   | { type: 'rescore'; settings: Settings; job: number; from: number };
 
-export interface ModelInfo {
-  segmentNames: string[];
-  /** The model card's calibrated per-joint thresholds. */
-  thresholds: number[];
-  /** Joints scored by a hand's face proximity (proximityJointsOf). */
-  proximityJoints: number[];
-}
+export type { ModelInfo };
 
 export type FromWorker =
   | { type: 'models'; info: ModelInfo }

@@ -3,7 +3,7 @@ import { DecorumError } from '../../core/errors.js';
 import type { Recording } from '../../core/recording/recording.js';
 import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
 import { readRecording } from '../../io/read-recording.js';
-import { proximityJointsOf } from '../../models/card.js';
+import { modelInfo } from '../../models/info.js';
 import { loadModels } from '../../models/load.js';
 import { urlModelSource } from '../../models/source.js';
 import type { Models } from '../../models/types.js';
@@ -85,9 +85,7 @@ function ensureModels(modelsUrl: string): Promise<Models> {
   if (!models) {
     models = loadModels(urlModelSource(modelsUrl)).then((m) => {
       cached = new CachedReliability(m.reliability);
-      const names: string[] = [];
-      for (const s of m.library.segments) names[s.index] = s.name;
-      post({ type: 'models', info: { segmentNames: names, thresholds: Array.from(m.thresholds.joint), proximityJoints: proximityJointsOf(m.card) } });
+      post({ type: 'models', info: modelInfo(m) });
       plainModels = m;
       return { ...m, reliability: cached };
     });

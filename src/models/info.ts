@@ -1,0 +1,18 @@
+import { proximityJointsOf } from './card.js';
+import type { Models } from './types.js';
+
+/** What a worker tells the page about the models it loaded (the scoring worker and the live worker alike). */
+export interface ModelInfo {
+  /** Names of the library's segments, by index. */
+  segmentNames: string[];
+  /** The model card's calibrated per-joint thresholds. */
+  thresholds: number[];
+  /** Joints scored by a hand's face proximity (proximityJointsOf). */
+  proximityJoints: number[];
+}
+
+export function modelInfo(m: Models): ModelInfo {
+  const segmentNames: string[] = [];
+  for (const s of m.library.segments) segmentNames[s.index] = s.name;
+  return { segmentNames, thresholds: Array.from(m.thresholds.joint), proximityJoints: proximityJointsOf(m.card) };
+}
