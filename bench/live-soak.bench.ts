@@ -16,6 +16,7 @@ import type { MappedPose } from '../src/io/mediapipe-landmarks.js';
 import { LiveChunkBuilder } from '../src/live/live-chunk.js';
 import { LiveWindow } from '../src/live/live-window.js';
 import { LiveResampler } from '../src/live/resampler.js';
+import { TickDelay } from '../src/live/tick-delay.js';
 import { TakeRecorder } from '../src/live/take.js';
 import type { Models } from '../src/models/types.js';
 import { createPipeline } from '../src/pipeline/pipeline.js';
@@ -45,6 +46,7 @@ console.log(`# live soak: ${minutes} min of live time, ${CAMERA_FPS} fps camera,
 const motion = generate({ scenario: 'day', seconds: 600, seed: 11 }).recording;
 const rng = new Random(5);
 const pipeline = createPipeline(models, validateSettings({}), { fps: 30 });
+const held = new TickDelay();
 const resampler = new LiveResampler();
 const win = new LiveWindow();
 const mapped: MappedPose = { positions: new Float32Array(FEATURE_SIZE), confidence: new Float32Array(25) };
@@ -83,7 +85,8 @@ for (let k = 0; k < total; k++) {
     const s0 = performance.now();
     const o = await pipeline.step({ positions: tick.positions, confidence: tick.confidence });
     if (ticks < stepMs.length) stepMs[ticks] = performance.now() - s0;
-    b.add(tick, o);
+    held.push(tick, true);
+    if (o) b.add(held.take().tick, o);
     ticks++;
   }
   const { chunk } = b.take();

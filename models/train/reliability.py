@@ -103,19 +103,23 @@ def raw_scores(model, windows, chunk=4096):
     return np.concatenate(out) if out else np.zeros((0, 25), np.float32)
 
 
-def hold_scores(scores, frames):
-    """Peak hold over the last `frames` frames, joint by joint (frames x 25, one recording, tracked
-    throughout): what src/pipeline/score-hold.ts does at run time."""
+def hold_scores(scores, frames, ahead=0):
+    """Peak hold over the last `frames` frames and the next `ahead`, joint by joint (frames x 25, one
+    recording, tracked throughout; the lookahead cut at its end): what src/pipeline/score-hold.ts does at
+    run time."""
     out = scores.copy()
     for k in range(1, min(frames, len(scores))):
         np.maximum(out[k:], scores[:-k], out=out[k:])
+    for k in range(1, min(ahead + 1, len(scores))):
+        np.maximum(out[:-k], scores[k:], out=out[:-k])
     return out
 
 
-def recording_scores(model, split, rec, hold=1):
-    """Scores for every frame of one recording, windows padded at the start as at run time, then held."""
+def recording_scores(model, split, rec, hold=(1, 0)):
+    """Scores for every frame of one recording, windows padded at the start as at run time, then held
+    (hold = frames back, frames ahead)."""
     w = padded_windows(split.ae_features, rec['start'], rec['start'] + rec['frames'], model.window)
-    return hold_scores(raw_scores(model, w), hold)
+    return hold_scores(raw_scores(model, w), *hold)
 
 
 def set_joint_scale(model, train, cfg, rng):
@@ -137,7 +141,7 @@ def _lowest_passing(lo, hi, passes, iters=30):
     return hi
 
 
-def calibrate(model, val, synth_rate, real_rate, log, hold=1):
+def calibrate(model, val, synth_rate, real_rate, log, hold=(1, 0)):
     """Per-joint thresholds from held-out appropriate data, in two steps:
     1. one common percentile q of every joint's scores on the synthetic appropriate validation recordings,
        q the lowest with at most `synth_rate` of those frames having any joint at or over its threshold;

@@ -23,7 +23,7 @@ from selector import train_selector  # noqa: E402
 
 FULL = {
     'seed': 20240601, 'std_floor': 0.05,
-    'ae': {'window': 30, 'score_frames': 10, 'proximity_frames': 5, 'score_hold': 15, 'code': 'frame', 'batch': 256, 'lr': 2e-3, 'steps': 3000, 'eval_every': 500,
+    'ae': {'window': 30, 'score_frames': 10, 'proximity_frames': 5, 'score_hold': 15, 'score_lookahead': 10, 'code': 'frame', 'batch': 256, 'lr': 2e-3, 'steps': 3000, 'eval_every': 500,
            'real_weight': 10, 'noise': 0.0, 'pad_prob': 0.1, 'val_windows': 6000, 'scale_windows': 20000},
     'synth_rate': 0.01, 'real_rate': 0.02,
     'library': {'k': 27, 'min_len': 30, 'max_len': 90, 'smooth': 9, 'sigma': 1.0, 'per_kind': 4000},
@@ -93,6 +93,18 @@ DEVELOPMENT_NOTES = [
     'two; tried after the test run of this round): margins x86 (pose) and x4.5 (hand tips), nose recall 0.05. '
     'Rejected: KinectReader_sample_joints, which training counts as appropriate, has the right hand 0.13 m from the '
     'head for 20 frames (a real touch of the face), exactly what the detector should flag.',
+    # Fourth round (validation split only; the third round's trained autoencoder, only the hold window varied;
+    # the test split was not evaluated until the choice was made):
+    'A lookahead of D frames (the hold window [t-14, t+D]; the pipeline shows each frame D frames late): D=6 nose '
+    'recall 0.886 / precision 0.985 / accuracy 0.945 / AUC 0.954; D=10 (chosen: a third of a second of display '
+    'delay) 0.928 / 0.985 / 0.963 / 0.979, face touch 0.93, head scratch 0.90, hair touch 0.86, yawn 0.94; D=15 '
+    '0.977 / 0.981 / 0.982 / 0.996, but half a second behind the operator. The causal 15-frame window moved 10 '
+    'frames ahead instead (back 4, ahead 10): 0.837 / 1.00 (it loses the way back). Real validation frames '
+    'flagged 0 in every variant; appropriate synthetic frames 33-39 of 47,620.',
+    'Persistence before the hold (a joint\'s score the lowest of its last k frames, so that a blip shorter than k '
+    'frames is not held): nose recall 0.917 (k=2), 0.908 (3), 0.887 (5), 0.856 (8) at the same precision, and no '
+    'fewer appropriate frames flagged: not used. Tried because the one real test event of the third round was a '
+    '2-3 frame blip that the hold stretched to 17 frames; validation gave no reason to keep it.',
 ]
 
 
@@ -114,7 +126,7 @@ def auc(scores, labels):
     return float((ranks[:len(pos)].sum() - len(pos) * (len(pos) + 1) / 2) / (len(pos) * len(neg)))
 
 
-def validation_report(model, val, thr, log, hold=1):
+def validation_report(model, val, thr, log, hold=(1, 0)):
     """Development check on the VALIDATION split (never the test split): per scenario, frame level."""
     out = {}
     for r, s in val.recording_slices():
@@ -177,7 +189,7 @@ def main():
     log('reliability autoencoder')
     ae, ae_info = train_autoencoder(train, val, ae_mean, ae_std, {**cfg['ae'], 'seed': cfg['seed']}, log)
     set_joint_scale(ae, train, cfg['ae'], rng)
-    hold = cfg['ae']['score_hold']
+    hold = (cfg['ae']['score_hold'], cfg['ae']['score_lookahead'])
     thresholds, calib = calibrate(ae, val, cfg['synth_rate'], cfg['real_rate'], log, hold)
     val_report = validation_report(ae, val, thresholds, log, hold)
 
@@ -249,11 +261,16 @@ def main():
         },
         'thresholds': {
             'joint': [float(v) for v in thresholds],
-            'holdFrames': int(hold),
+            'holdFrames': int(hold[0]),
+            'lookaheadFrames': int(hold[1]),
             'hold': ('The thresholds apply to each joint\'s highest score over the last holdFrames frames (this one '
-                     'included; restarted after a gap in tracking): src/pipeline/score-hold.ts at run time, '
-                     'reliability.hold_scores in the calibration. The autoencoder\'s error fades a few frames after a '
-                     'hand leaves the face; the hold keeps the arm unsuitable on its way back'),
+                     'included) and the next lookaheadFrames frames, within one stretch of tracking (a gap ends it): '
+                     'src/pipeline/score-hold.ts at run time, reliability.hold_scores in the calibration. The '
+                     'autoencoder\'s error fades a few frames after a hand leaves the face, and the hold keeps the arm '
+                     'unsuitable on its way back; the reach looks like any polite arm raise until the hand is near the '
+                     'face, and the lookahead catches it. The lookahead is a display delay: the pipeline shows frame t '
+                     f'once frame t + lookaheadFrames has come in ({hold[1] / 30:.2f} s at 30 fps); a smaller one (down '
+                     'to 0, a causal detector) may be chosen at run time and flags no more frames'),
             'rule': 'joint j is unsuitable when its held score_j >= joint[j]',
             'calibration': {**calib, 'how': ('1) one common percentile q of every joint\'s scores on the synthetic appropriate '
                                              'validation frames, q the lowest with at most synthTargetRate of them having any joint '

@@ -10,6 +10,17 @@ import { flagString, type ParsedArgs, UsageError } from './args.js';
  */
 
 /** `--method`, checked; undefined when not given. A bad value is a UsageError (exit 2). */
+/**
+ * --lookahead N: frames the scores look ahead (0 = the causal detector); absent = the model card's. More
+ * than the model's calibrated lookahead is refused by the pipeline, which names the limit.
+ */
+export function lookaheadFlag(args: ParsedArgs): number | undefined {
+  const v = flagString(args, 'lookahead');
+  if (v === undefined) return undefined;
+  if (!/^\d{1,3}$/.test(v)) throw new UsageError(`--lookahead must be a whole number of frames, got "${v}"`);
+  return Number(v);
+}
+
 export function methodFlag(args: ParsedArgs): Method | undefined {
   const method = flagString(args, 'method');
   if (method !== undefined && !METHODS.includes(method as Method)) {

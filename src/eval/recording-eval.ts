@@ -3,6 +3,7 @@ import { JOINT_COUNT, PART_COUNT } from '../core/skeleton/joints.js';
 import { frameMask, type LabelFile } from '../labels/label-file.js';
 import type { Models } from '../models/types.js';
 import { scoreRecording } from '../pipeline/pipeline.js';
+import type { ScoreOptions } from '../pipeline/pipeline.js';
 import type { PipelineSettings } from '../pipeline/settings.js';
 import { evaluateScores, type EvalSummary } from './evaluate.js';
 import { frameScores } from './frame-score.js';
@@ -31,6 +32,7 @@ export async function scoreForEvaluation(
   recording: Parameters<typeof scoreRecording>[0],
   models: Models,
   settings: PipelineSettings,
+  options: ScoreOptions = {},
 ): Promise<RecordingScores> {
   const n = recording.frameCount;
   const out: RecordingScores = {
@@ -47,7 +49,7 @@ export async function scoreForEvaluation(
     out.present[f.i] = 1;
     out.proposed.set(f.scores, f.i * JOINT_COUNT);
     out.baseline.set(f.baselineScores, f.i * JOINT_COUNT);
-  });
+  }, options);
   return out;
 }
 

@@ -21,6 +21,9 @@ import './live.css';
  *   ?stats=1         with kiosk: show the fps / latency chip anyway
  *   ?delegate=cpu    run pose estimation on the CPU (default: GPU, falling back to the CPU)
  *   ?camera=<text>   prefer the camera whose name contains <text> (or whose device id is <text>)
+ *   ?lookahead=<n>   frames the detector looks ahead, which is how far the avatar lags the camera: 0 = no
+ *                    added delay (the paper's causal detector, catches each reach later); at most, and by
+ *                    default, the model's calibrated lookahead (10 frames, 0.33 s)
  *   ?frames=copy     copy camera frames on the page instead of streaming them to the worker (the path
  *                    browsers without MediaStreamTrackProcessor take; for tests and diagnosis)
  * The root element carries the state for tests and monitoring: data-live (phase), data-live-person.
@@ -45,7 +48,12 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
   const prefs = loadPrefs();
   const d = params.get('delegate')?.toUpperCase();
   const delegate: Delegate = d === 'CPU' || d === 'GPU' ? d : prefs.delegate;
-  const live = new LiveMode(app, host, { delegate, deviceId: prefs.deviceId, frames: params.get('frames') === 'copy' ? 'copy' : 'auto' });
+  const la = params.get('lookahead');
+  // Anything but a small whole number is ignored: the display keeps the model's default.
+  const lookahead = la !== null && /^\d{1,3}$/.test(la) ? Number(la) : undefined;
+  const live = new LiveMode(app, host, {
+    delegate, deviceId: prefs.deviceId, frames: params.get('frames') === 'copy' ? 'copy' : 'auto', ...(lookahead !== undefined ? { lookahead } : {}),
+  });
 
   const overlay = new LiveOverlay(live, !kiosk || flag(params.get('stats')));
   host.append(overlay.element);

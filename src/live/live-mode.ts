@@ -50,6 +50,8 @@ export interface LiveOptions {
   capacity?: number;
   /** 'copy' always copies frames through a hidden video (the path of browsers without MediaStreamTrackProcessor). */
   frames?: 'auto' | 'copy';
+  /** Frames the pipeline's scores look ahead (its display delay); default the model's calibrated lookahead. */
+  lookahead?: number;
 }
 
 let streamCounter = 0;
@@ -97,7 +99,7 @@ export class LiveMode {
   private lastFlush = 0;
   private delayMs = 120;
   private readonly playout = new PlayoutFollower();
-  private readonly opts: Required<LiveOptions>;
+  private readonly opts: Required<Omit<LiveOptions, 'lookahead'>> & Pick<LiveOptions, 'lookahead'>;
 
   constructor(private readonly app: App, host: HTMLElement, opts: LiveOptions) {
     this.opts = { capacity: 60 * 30, frames: 'auto', ...opts };
@@ -228,6 +230,7 @@ export class LiveMode {
       poseModelUrl: new URL('vendor/mediapipe/pose_landmarker_full.task', base).href,
       delegate: this.opts.delegate,
       settings: this.app.store.settings,
+      ...(this.opts.lookahead !== undefined ? { lookahead: this.opts.lookahead } : {}),
       pageTimeOrigin: performance.timeOrigin,
     });
     this.post({ type: 'visible', visible: document.visibilityState === 'visible' });

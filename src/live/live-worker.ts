@@ -11,6 +11,7 @@ import { loadModels } from '../models/load.js';
 import { urlModelSource } from '../models/source.js';
 import type { Pipeline } from '../pipeline/pipeline.js';
 import { LIVE_BLEND, createPipeline } from '../pipeline/pipeline.js';
+import { TickDelay } from './tick-delay.js';
 import { LiveChunkBuilder } from './live-chunk.js';
 import type { Delegate, FromLive, LiveInit, ToLive } from './protocol.js';
 import { LiveResampler } from './resampler.js';
@@ -28,6 +29,8 @@ const messageOf = (e: unknown): string => (e instanceof Error ? e.message : Stri
 
 let landmarker: PoseLandmarker | null = null;
 let pipeline: Pipeline | null = null;
+/** The ticks the pipeline's lookahead holds back, to pair each output with its own. */
+const held = new TickDelay();
 const resampler = new LiveResampler();
 const mapped: MappedPose = { positions: new Float32Array(FEATURE_SIZE), confidence: new Float32Array(JOINT_COUNT) };
 let lastTimestamp = -1;
@@ -81,7 +84,10 @@ async function init(msg: LiveInit): Promise<void> {
   const models = loadModels(urlModelSource(msg.modelsUrl)).then((m) => {
     post({ type: 'models', info: modelInfo(m) });
     // Webcam estimates jump now and then, and people step in and leave: timed blends (see LIVE_BLEND).
-    pipeline = createPipeline(m, msg.settings, { fps: resampler.fps, liveBlend: LIVE_BLEND });
+    // The delay asked for, never beyond the model's calibrated lookahead (the kiosk must start regardless).
+    const lookahead = Math.min(msg.lookahead ?? Number.POSITIVE_INFINITY, m.thresholds.lookaheadFrames ?? 0);
+    pipeline = createPipeline(m, msg.settings, { fps: resampler.fps, liveBlend: LIVE_BLEND, lookahead });
+    held.clear();
   }, (e: unknown) => post({ type: 'error', part: 'models', message: messageOf(e) }));
   const pose = createLandmarker(msg).catch((e: unknown) => post({ type: 'error', part: 'pose', message: messageOf(e) }));
   await Promise.all([models, pose]);
@@ -104,7 +110,11 @@ async function run(time: number, pose: MappedPose | null, camera: boolean, detec
     for (const t of ticks) {
       try {
         const out = await pipeline.step({ positions: t.positions, confidence: t.confidence });
-        builder.add(t, out, camera);
+        held.push(t, camera);
+        if (out) {
+          const w = held.take();
+          builder.add(w.tick, out, w.camera);
+        }
       } catch (e) {
         // A malformed frame leaves the pipeline's state untouched (see createPipeline); report, go on.
         if (reportError()) post({ type: 'error', part: 'pipeline', message: messageOf(e) });
@@ -284,6 +294,7 @@ self.onmessage = (e: MessageEvent<ToLive>) => {
       void enqueue(async () => {
         resampler.reset();
         pipeline?.reset();
+        held.clear();
         lastTimestamp = -1;
       });
       break;

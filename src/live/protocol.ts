@@ -27,6 +27,8 @@ export interface LiveInit {
   poseModelUrl: string;
   delegate: Delegate;
   settings: PipelineSettings;
+  /** Frames the scores look ahead (the display delay), at most the model's; absent: the model's. */
+  lookahead?: number;
   /** The page's performance.timeOrigin: every time the worker posts is on the page's clock. */
   pageTimeOrigin: number;
 }

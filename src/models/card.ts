@@ -32,7 +32,7 @@ export interface ModelCard {
   featureSize: number;
   reliability: OnnxFileInfo & { scoreFrames: number };
   selector: OnnxFileInfo;
-  thresholds: { joint: number[]; holdFrames: number };
+  thresholds: { joint: number[]; holdFrames: number; lookaheadFrames: number };
   library: { file: string; sha256: string; dtype: 'float32'; frames: number; K: number; channelScale: number[]; segments: SegmentRow[] };
   /** Everything else in the file, untouched. */
   [key: string]: unknown;
@@ -94,7 +94,12 @@ export function parseModelCard(text: string, file = MODEL_CARD_FILE): ModelCard 
   if (!Number.isInteger(holdFrames) || holdFrames < 1 || holdFrames > 300) {
     throw new DecorumError('expected a whole number of frames from 1 to 300', { file, field: 'thresholds.holdFrames' });
   }
-  const thresholds = { joint: nums(thr.joint, JOINT_COUNT, 'thresholds.joint'), holdFrames };
+  // Cards from before the lookahead have none: a causal hold.
+  const lookaheadFrames = thr.lookaheadFrames === undefined ? 0 : num(thr.lookaheadFrames, 'thresholds.lookaheadFrames');
+  if (!Number.isInteger(lookaheadFrames) || lookaheadFrames < 0 || lookaheadFrames > 300) {
+    throw new DecorumError('expected a whole number of frames from 0 to 300', { file, field: 'thresholds.lookaheadFrames' });
+  }
+  const thresholds = { joint: nums(thr.joint, JOINT_COUNT, 'thresholds.joint'), holdFrames, lookaheadFrames };
   const lib = obj(card.library, 'library');
   const K = num(lib.K, 'library.K');
   if (!Array.isArray(lib.segments) || lib.segments.length !== K) throw new DecorumError(`expected ${K} segments`, { file, field: 'library.segments' });

@@ -43,7 +43,8 @@ export async function loadModels(source: ModelSource, opts: LoadOptions = {}): P
     selector: new OnnxSelectorModel(new SerialSession(sel), card.selector.window, card.library.K,
       card.selector.inputs[0]!.name, card.selector.outputs[0]!.name),
     library: parseLibrary(libBytes, card),
-    thresholds: { joint: Float32Array.from(card.thresholds.joint), holdFrames: card.thresholds.holdFrames },
+    thresholds: { joint: Float32Array.from(card.thresholds.joint), holdFrames: card.thresholds.holdFrames,
+      lookaheadFrames: card.thresholds.lookaheadFrames },
     card,
   };
 }

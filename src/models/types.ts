@@ -46,6 +46,11 @@ export interface Thresholds {
    * itself; src/pipeline/score-hold.ts). Calibrated together with `joint`.
    */
   holdFrames?: number;
+  /**
+   * ... and the `lookaheadFrames` frames after it (0 when absent): the pipeline shows a frame that many
+   * frames after it came in. Calibrated together with `joint`.
+   */
+  lookaheadFrames?: number;
 }
 
 export interface Models {

@@ -12,6 +12,7 @@ import { inverseScale, tauConnect, tauSimilar } from './connection.js';
 import { FLAG_BASELINE, FLAG_PROPOSED, PartFlagger, methodsOf } from './flags.js';
 import { PoseHistory } from './history.js';
 import { ScoreHold } from './score-hold.js';
+import type { HeldFrame } from './score-hold.js';
 import { allCandidates, idleCandidates, pickSegment } from './selection.js';
 import type { SelectReason } from './selection.js';
 import type { PipelineSettings } from './settings.js';
@@ -75,6 +76,12 @@ export interface PipelineOptions {
   initialRoot?: RootTransform;
   /** Blending for a live display (LIVE_BLEND); default off. See LiveBlend. */
   liveBlend?: LiveBlend;
+  /**
+   * Frames the scores look ahead, which is the display delay: 0 (a causal detector, no delay) up to the
+   * model card's thresholds.lookaheadFrames, which is the default. Fewer than calibrated catch each reach
+   * later and flag no more frames (the thresholds were set for the wider window).
+   */
+  lookahead?: number;
 }
 
 /**
@@ -95,7 +102,15 @@ export interface LiveBlend {
 }
 
 export interface Pipeline {
-  step(input: PipelineInput): Promise<FrameOutput>;
+  /**
+   * One frame in; out comes the frame `delay` frames before it (null while the first frames fill the
+   * lookahead), so output i is always input i.
+   */
+  step(input: PipelineInput): Promise<FrameOutput | null>;
+  /** The frames still held back by the lookahead (the end of a recording); then like reset's start. */
+  flush(): Promise<FrameOutput[]>;
+  /** Frames between a frame going in and coming out (the lookahead). */
+  readonly delay: number;
   /** With a clock: milliseconds each stage (STAGES order) took in the last step. */
   readonly stageMs: Float64Array | null;
   /** Back to frame 0, forgetting the performer. */
@@ -185,7 +200,6 @@ class PipelineCore {
   private readonly segSpeed = new Map<number, Float32Array>();
   private readonly baseline: BaselineScorer;
   private readonly flagger = new PartFlagger();
-  private readonly hold: ScoreHold;
   private readonly inert = new Inertializer();
   readonly rootBlend = new RootBlender();
   private readonly outputs: PoseHistory;
@@ -222,7 +236,6 @@ class PipelineCore {
   constructor(readonly models: Models, settings: PipelineSettings, fps: number) {
     this.dt = 1 / fps;
     this.baseline = new BaselineScorer(fps);
-    this.hold = new ScoreHold(models.thresholds.holdFrames ?? 1);
     const lib = models.library;
     const K = models.selector.segmentCount;
     this.segs = new Array<MotionSegment>(K);
@@ -264,12 +277,12 @@ class PipelineCore {
     this.wasPresent = false;
     this.baseline.reset();
     this.flagger.reset();
-    this.hold.reset();
     this.inert.reset();
     this.rootBlend.reset();
     this.outputs.clear();
   }
 
+  /** One frame, with its held autoencoder scores (ScoreHold), or nulls when nobody is tracked. */
   async step(p: Prepared | null, proposed: ArrayLike<number> | null): Promise<FrameOutput> {
     const s = this.settings;
     const i = this.frame++;
@@ -287,10 +300,7 @@ class PipelineCore {
     };
     // 1-2. Reliability and flags.
     if (p) {
-      if (proposed) {
-        scores.set(proposed);
-        this.hold.apply(scores);
-      }
+      if (proposed) scores.set(proposed);
       this.baseline.score(p.positions, p.confidence, this.baseTmp);
       baselineScores.set(this.baseTmp);
       lap(2);
@@ -303,7 +313,6 @@ class PipelineCore {
     } else {
       this.baseline.resetMotion();
       this.flagger.reset();
-      this.hold.reset();
       this.inputSpeed.fill(0);
       this.jumped.fill(0);
       lap(2);
@@ -497,8 +506,9 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   const W = models.reliability.window;
   const inputs = new PoseHistory(W);
   const window = new Float32Array(2 * W * FEATURE_SIZE);
+  const hold = scoreHoldFor(models, options.lookahead);
   let queue: Promise<unknown> = Promise.resolve();
-  const run = async (input: PipelineInput): Promise<FrameOutput> => {
+  const run = async (input: PipelineInput): Promise<FrameOutput | null> => {
     // A malformed frame throws here, before any state changes, so the pipeline carries on after it.
     const t0 = clock ? clock() : 0;
     const p = prepare(input, core.frame, core.settings);
@@ -509,24 +519,36 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
       inputs.window(W, window.subarray(0, W * FEATURE_SIZE));
       proposed = await scoreWindows(models, window, 1, core.frame);
     } else inputs.clear();
+    const ready = hold.push(p, proposed);
     if (clock) {
       const t2 = clock();
-      const out = await core.step(p, proposed);
+      const out = ready ? await core.step(ready.item, ready.scores) : null;
       core.stageMs[0] = t1 - t0;
       core.stageMs[1] = t2 - t1;
       return out;
     }
-    return core.step(p, proposed);
+    return ready ? core.step(ready.item, ready.scores) : null;
+  };
+  const flush = async (): Promise<FrameOutput[]> => {
+    const out: FrameOutput[] = [];
+    for (const f of hold.flush()) out.push(await core.step(f.item, f.scores));
+    inputs.clear();
+    hold.reset();
+    return out;
+  };
+  // Calls are chained so overlapping step() and flush() calls still see frames in order.
+  const chain = <R>(f: () => Promise<R>): Promise<R> => {
+    const r = queue.then(f);
+    queue = r.catch(() => undefined);
+    return r;
   };
   return {
-    // Calls are chained so overlapping step() calls still see frames in order.
-    step(input) {
-      const r = queue.then(() => run(input));
-      queue = r.catch(() => undefined);
-      return r;
-    },
+    step: (input) => chain(() => run(input)),
+    flush: () => chain(flush),
+    delay: hold.delay,
     reset() {
       inputs.clear();
+      hold.reset();
       core.reset();
     },
     setSettings(s) {
@@ -539,6 +561,16 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
       return clock ? core.stageMs : null;
     },
   };
+}
+
+/** The score hold of the model card, looking `lookahead` frames ahead (default: as calibrated). */
+function scoreHoldFor(models: Models, lookahead: number | undefined): ScoreHold<Prepared> {
+  const calibrated = models.thresholds.lookaheadFrames ?? 0;
+  const ahead = lookahead ?? calibrated;
+  if (!Number.isInteger(ahead) || ahead < 0 || ahead > calibrated) {
+    throw new DecorumError(`must be a whole number of frames from 0 to ${calibrated} (the model's calibrated lookahead)`, { field: 'lookahead' });
+  }
+  return new ScoreHold<Prepared>(models.thresholds.holdFrames ?? 1, ahead);
 }
 
 /**
@@ -587,6 +619,8 @@ export interface ScoreOptions {
   initialRoot?: RootTransform;
   /** As PipelineOptions.liveBlend (default off); the same value gives createPipeline's outputs. */
   liveBlend?: LiveBlend;
+  /** As PipelineOptions.lookahead (default: the model card's). */
+  lookahead?: number;
 }
 
 function checkLiveBlend(b: LiveBlend | undefined): LiveBlend | null {
@@ -598,8 +632,9 @@ function checkLiveBlend(b: LiveBlend | undefined): LiveBlend | null {
 
 /**
  * A whole recording through the pipeline. The autoencoder's windows are batched (they depend on the
- * input alone); everything else runs frame by frame exactly as createPipeline's step, so the outputs are
- * the same (bit for bit, given the same initialRoot: here the first tracked frame's by default). With onFrame the frames stream out and are not kept; without it they come back in `frames`.
+ * input alone); everything else runs frame by frame exactly as createPipeline's step and then its flush,
+ * so the outputs are the same (bit for bit, given the same initialRoot: here the first tracked frame's by
+ * default). With onFrame the frames stream out and are not kept; without it they come back in `frames`.
  */
 export async function scoreRecording(
   recording: { fps: number; frameCount: number; positions: Float32Array; confidence: Float32Array; present: Uint8Array },
@@ -615,10 +650,20 @@ export async function scoreRecording(
   const B = Math.max(1, Math.floor(options.batch ?? 256));
   const inputs = new PoseHistory(W);
   const windows = new Float32Array(Math.max(2, B) * W * FEATURE_SIZE);
+  const hold = scoreHoldFor(models, options.lookahead);
   const frames: FrameOutput[] = [];
   const summary = emptySummary(core.settings.method);
   const n = recording.frameCount;
   let live = true;
+  const emit = async (f: HeldFrame<Prepared>): Promise<void> => {
+    const out = await core.step(f.item, f.scores);
+    const any = out.flaggedParts.length > 0;
+    if (any && live) summary.replacements++;
+    live = !any;
+    addToSummary(summary, out);
+    if (onFrame) await onFrame(out);
+    else frames.push(out);
+  };
   for (let start = 0; start < n; start += B) {
     const end = Math.min(n, start + B);
     const prepared: (Prepared | null)[] = [];
@@ -640,15 +685,11 @@ export async function scoreRecording(
     const scores = count ? await scoreWindows(models, windows, count, start) : new Float32Array(0);
     let k = 0;
     for (const p of prepared) {
-      const out = await core.step(p, p ? scores.subarray(k * JOINT_COUNT, ++k * JOINT_COUNT) : null);
-      const any = out.flaggedParts.length > 0;
-      if (any && live) summary.replacements++;
-      live = !any;
-      addToSummary(summary, out);
-      if (onFrame) await onFrame(out);
-      else frames.push(out);
+      const ready = hold.push(p, p ? scores.subarray(k * JOINT_COUNT, ++k * JOINT_COUNT) : null);
+      if (ready) await emit(ready);
     }
   }
+  for (const f of hold.flush()) await emit(f);
   return { frames, summary };
 }
 

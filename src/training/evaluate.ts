@@ -73,6 +73,12 @@ export interface Evaluation {
    * pick the defaults (that would be tuning on the test set).
    */
   thresholdScaleSweep: { scale: number; noseRecall: number | null; nosePrecision: number | null; realHeldOutFlagged: number }[];
+  /**
+   * The trade-off of the lookahead (the display delay; the live view's ?lookahead=): raw nose-scratching
+   * figures and the held-out real frames flagged with the scores looking that many frames ahead, the
+   * calibrated thresholds unchanged. Reported, not used to pick the default.
+   */
+  lookaheadSweep: { lookahead: number; delaySeconds: number; nose: EvalSummary; realHeldOutFlagged: number }[];
 }
 
 interface Scored {
@@ -142,10 +148,30 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
     const nose = summarise(noseMembers, 'proposed', scaled).row.summary;
     return { scale, noseRecall: nose.recall, nosePrecision: nose.precision, realHeldOutFlagged: realRow('', 'proposed', heldOutReal, false, scaled).fraction };
   });
+  const calibrated = models.thresholds.lookaheadFrames ?? 0;
+  const lookaheadSweep: Evaluation['lookaheadSweep'] = [];
+  for (const lookahead of [...new Set([0, Math.round(calibrated / 2), calibrated])].filter((k) => k <= calibrated)) {
+    const rescore = async (members: Scored[]): Promise<Scored[]> => {
+      const out: Scored[] = [];
+      for (const m of members) {
+        const scores = lookahead === calibrated ? m.scores : await scoreForEvaluation(m.loaded.recording, models, { ...settings, method: 'proposed' }, { lookahead });
+        out.push({ ...m, scores });
+      }
+      return out;
+    };
+    lookaheadSweep.push({
+      lookahead,
+      delaySeconds: lookahead / 30,
+      nose: summarise(await rescore(noseMembers), 'proposed', settings).row.summary,
+      realHeldOutFlagged: realRow('', 'proposed', await rescore(heldOutReal), false, settings).fraction,
+    });
+    log(`  lookahead ${lookahead}: nose recall ${lookaheadSweep.at(-1)!.nose.recall}, real held out ${lookaheadSweep.at(-1)!.realHeldOutFlagged}`);
+  }
   return {
     split: 'test',
     flagging: FLAGGING,
     thresholdScaleSweep,
+    lookaheadSweep,
     settings,
     rows,
     real,

@@ -53,7 +53,10 @@ export function renderModelCard(card: Obj): string {
 
   L.push('', '## Thresholds', '');
   const cal = o(thr.calibration);
-  if (thr.holdFrames !== undefined) L.push(`Score hold: ${s(thr.holdFrames)} frames. ${s(thr.hold)}.`, '');
+  if (thr.holdFrames !== undefined) {
+    const ahead = thr.lookaheadFrames !== undefined ? `, lookahead ${s(thr.lookaheadFrames)} frames (the display delay)` : '';
+    L.push(`Score hold: ${s(thr.holdFrames)} frames${ahead}. ${s(thr.hold)}.`, '');
+  }
   L.push(`${s(thr.rule)}. ${s(cal.how)}. Synthetic percentile q = ${n(cal.synthPercentile, 3)} (target ${n(cal.synthTargetRate, 3)}), real percentile p = ${n(cal.realPercentile, 2)} (target ${n(cal.realTargetRate, 3)}), joints lifted by the real step: ${a(cal.liftedJoints).map((j) => joints[Number(j)] ?? String(j)).join(', ') || 'none'}; real margin ${cal.realMargins !== undefined ? a(cal.realMargins).map((m, g) => `${n(m, 3)} (${a(a(cal.marginGroups)[g]).every((j) => a(prox.scoredWith).includes(joints[Number(j)])) ? 'hand tips' : 'pose joints'})`).join(', ') : n(cal.realMargin, 3)}; held-out real recordings flagged (leave one out) without the margin: ${Object.entries(o(cal.heldOutRealRates)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}, with it: ${Object.entries(o(cal.heldOutRealRatesWithMargin)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}; resulting flag rates on the calibration frames: ${Object.entries(o(cal.rates)).map(([k, v]) => `${k} ${n(v, 4)}`).join(', ')} (frames: ${Object.entries(o(cal.frames)).map(([k, v]) => `${k} ${s(v)}`).join(', ')}).`, '');
   L.push('| joint | threshold | jointScale |', '|---|---|---|');
   a(thr.joint).forEach((t, j) => L.push(`| ${joints[j] ?? j} | ${n(t)} | ${n(a(rel.jointScale)[j], 5)} |`));
@@ -112,6 +115,14 @@ export function renderModelCard(card: Obj): string {
       L.push('| thresholdScale | nose recall | nose precision | held-out real frames flagged |', '|---|---|---|---|');
       for (const r of a(ev.thresholdScaleSweep).map(o)) L.push(`| ${s(r.scale)} | ${n(r.noseRecall)} | ${n(r.nosePrecision)} | ${n(r.realHeldOutFlagged, 4)} |`);
     }
+    if (a(ev.lookaheadSweep).length) {
+      L.push('', 'The lookahead\'s trade-off (the display delay, `?lookahead=` in the live view; the calibrated thresholds unchanged; reported only):', '');
+      L.push('| lookahead (frames) | delay (s) | nose recall | nose precision | nose accuracy | nose AUC | tp | fp | tn | fn | held-out real frames flagged |', '|---|---|---|---|---|---|---|---|---|---|---|');
+      for (const r of a(ev.lookaheadSweep).map(o)) {
+        const m = o(r.nose);
+        L.push(`| ${s(r.lookahead)} | ${n(r.delaySeconds, 2)} | ${n(m.recall)} | ${n(m.precision)} | ${n(m.accuracy)} | ${n(m.auc)} | ${s(m.tp)} | ${s(m.fp)} | ${s(m.tn)} | ${s(m.fn)} | ${n(r.realHeldOutFlagged, 4)} |`);
+      }
+    }
     for (const rc of a(ev.roc).map(o)) {
       L.push('', `ROC (fig. 3), ${s(rc.method)}, ${s(rc.group)}: AUC ${n(rc.auc)}. [fpr, tpr, frame-score threshold], thinned (all points in model-card.json):`, '');
       const pts = a(rc.points).map((p) => a(p));
@@ -148,7 +159,12 @@ export function renderModelCard(card: Obj): string {
       : '; no thresholdScale in the sweep keeps them under 2%.'} Real gestures the generator lacks are what the autoencoder rates worst, and there are only two real people to calibrate on: more real appropriate recordings, in training and in calibration, would help most.`);
   }
   L.push('- The hand tips are scored by how near the hand comes to the head, so an appropriate gesture that passes within about 0.17 m of the face (beckoning close to the face can) is flagged, and stays flagged for the score hold.');
-  L.push('- The detector is causal: the first 10-14 frames of a reach towards the face look like any polite arm raise, and the labels count them, so recall on the face habits cannot reach 1 (about 0.85-0.89 on these labels even with a perfect detector from the moment the hand is 0.2 m from the head).');
+  const ahead = Number(thr.lookaheadFrames ?? 0);
+  if (ahead > 0) {
+    L.push(`- The detector looks ${s(ahead)} frames ahead, so the avatar is shown ${n(ahead / 30, 2)} s after the operator moves (on top of the sensor's and the display's own latency). With the lookahead at 0 (the live view's \`?lookahead=0\`) there is no added delay, but the first 10-14 frames of a reach towards the face look like any polite arm raise and are caught late: recall falls to what the causal hold gives.`);
+  } else {
+    L.push('- The detector is causal: the first 10-14 frames of a reach towards the face look like any polite arm raise, and the labels count them, so recall on the face habits cannot reach 1 (about 0.85-0.89 on these labels even with a perfect detector from the moment the hand is 0.2 m from the head).');
+  }
 
   L.push('', '## Reproduce', '', '```', 'npm run train            # full run, writes models/', 'npm run train -- --quick # tiny model into a temp folder (CI)', '```', '');
   return L.join('\n');

@@ -40,6 +40,7 @@ describe('decorum eval: bad input', () => {
       [[SAMPLE, '--labels', labelsPath, '--method', 'both'], /--method must be one of proposed, baseline/],
       [[SAMPLE, '--labels', join(dir, 'missing.json')], /missing\.json: cannot read the labels \(ENOENT\)/],
       [[SAMPLE, '--labels', labelsPath, '--threshold', '-1'], /--threshold must be > 0/],
+      [[SAMPLE, '--labels', labelsPath, '--lookahead', 'ten'], /--lookahead must be a whole number of frames, got "ten"/],
     ];
     const bad = join(dir, 'bad.json');
     writeFileSync(bad, '{"version":1,"frameCount":156,"fps":30,"segments":[{"start":5,"end":2,"label":"inappropriate"}]}');
@@ -108,5 +109,26 @@ describe.skipIf(!hasModels)('decorum eval: against the committed models', () => 
     expect(outs[0].method).toBe('baseline');
     const kim = JSON.parse(cli('eval', SAMPLE, '--labels', labelsPath, '--annotator', 'kim').out);
     expect(kim.tp + kim.fn).toBe(50);
+  }, 180_000);
+
+  it('scores with less lookahead on request (never higher: a narrower window of the same scores), and refuses more than the model\'s', () => {
+    const card = JSON.parse(readFileSync(join(MODELS, 'model-card.json'), 'utf8')) as { thresholds: { lookaheadFrames?: number } };
+    const calibrated = card.thresholds.lookaheadFrames ?? 0;
+    type Out = { frames: { scores: number[] | null }[] };
+    const full = JSON.parse(cli('score', SAMPLE, '--no-pose').out) as Out;
+    const causal = JSON.parse(cli('score', SAMPLE, '--no-pose', '--lookahead', '0').out) as Out;
+    let lower = 0;
+    full.frames.forEach((f, i) => {
+      const c = causal.frames[i]!;
+      if (!f.scores) return expect(c.scores).toBeNull();
+      f.scores.forEach((v, j) => {
+        expect(c.scores![j]!, `frame ${i} joint ${j}`).toBeLessThanOrEqual(v);
+        if (c.scores![j]! < v) lower++;
+      });
+    });
+    if (calibrated > 0) expect(lower).toBeGreaterThan(0);
+    const r = cli('eval', SAMPLE, '--labels', labelsPath, '--lookahead', String(calibrated + 1));
+    expect(r.code).toBe(2);
+    expect(r.err).toMatch(new RegExp(`field "lookahead": must be a whole number of frames from 0 to ${calibrated}`));
   }, 180_000);
 });

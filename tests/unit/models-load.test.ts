@@ -177,6 +177,19 @@ describe('bad model files', () => {
     }
   });
 
+  it('reads the lookahead with the thresholds: a whole number of frames, 0 when an older card has none', () => {
+    const card = JSON.parse(cardText) as { thresholds: { lookaheadFrames?: unknown } };
+    expect(parseModelCard(cardText).thresholds.lookaheadFrames).toBe(card.thresholds.lookaheadFrames ?? 0);
+    const old = structuredClone(card);
+    delete old.thresholds.lookaheadFrames;
+    expect(parseModelCard(JSON.stringify(old)).thresholds.lookaheadFrames).toBe(0);
+    for (const bad of [-1, 2.5, 'ten', 1000, null]) {
+      const c = structuredClone(card);
+      c.thresholds.lookaheadFrames = bad;
+      expect(() => parseModelCard(JSON.stringify(c)), String(bad)).toThrow(/thresholds\.lookaheadFrames/);
+    }
+  });
+
   it('a model file that does not match the card hash is refused', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'decorum-models-'));
     for (const f of ['model-card.json', 'reliability.onnx', 'selector.onnx', 'library.bin']) copyFileSync(join(REPO_MODELS_DIR, f), join(dir, f));

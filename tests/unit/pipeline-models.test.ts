@@ -149,10 +149,16 @@ describe.skipIf(!HAVE_MODELS)(`pipeline with the trained models (${DIR})`, () =>
     const p = createPipeline(m, DEFAULT_SETTINGS, { initialRoot: firstTrackedRoot(rec) });
     const c: FrameOutput[] = [];
     for (let i = 0; i < rec.frameCount; i++) {
-      c.push(await p.step(rec.present[i] ? {
+      const o = await p.step(rec.present[i] ? {
         positions: rec.positions.subarray(i * 75, (i + 1) * 75), confidence: rec.confidence.subarray(i * 25, (i + 1) * 25),
-      } : {}));
+      } : {});
+      // The trained card looks ahead: frame i comes out delay steps later, the last ones at the flush.
+      expect(o === null, `step ${i}`).toBe(i < p.delay);
+      if (o) c.push(o);
     }
+    c.push(...(await p.flush()));
+    expect(p.delay).toBe(m.thresholds.lookaheadFrames);
+    expect(c.map((f) => f.i)).toEqual(Array.from({ length: rec.frameCount }, (_, i) => i));
     const ab = bytesOf(a.frames);
     expect(ab.equals(bytesOf(b.frames))).toBe(true);
     expect(ab.equals(bytesOf(c))).toBe(true);

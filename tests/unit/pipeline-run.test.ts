@@ -100,10 +100,10 @@ async function stepAll(rec: Recording, m: Models, settings = DEFAULT_SETTINGS): 
   const p = createPipeline(m, settings);
   const out: FrameOutput[] = [];
   for (let i = 0; i < rec.frameCount; i++) {
-    out.push(await p.step(rec.present[i] ? {
+    out.push((await p.step(rec.present[i] ? {
       positions: rec.positions.subarray(i * 75, (i + 1) * 75),
       confidence: rec.confidence.subarray(i * 25, (i + 1) * 25),
-    } : {}));
+    } : {}))!); // no lookahead in these models: every step gives its own frame
   }
   return out;
 }
@@ -211,6 +211,44 @@ describe('pipeline on a nose scratch (test-double models)', () => {
     expect(lastOf(frames) - lastOf(plain)).toBeLessThanOrEqual(15);
   });
 
+  it('looks the card\'s lookaheadFrames ahead: earlier flags, output delayed that many steps, the same bits step by step', async () => {
+    const plain = (await scoreRecording(rec, models(), DEFAULT_SETTINGS)).frames;
+    const ahead = models();
+    ahead.thresholds.holdFrames = 15;
+    ahead.thresholds.lookaheadFrames = 10;
+    const frames = (await scoreRecording(rec, ahead, DEFAULT_SETTINGS)).frames;
+    expect(frames.map((f) => f.i)).toEqual(plain.map((f) => f.i));
+    for (let i = 0; i < frames.length; i++) {
+      for (let j = 0; j < JOINT_COUNT; j++) {
+        let want = 0;
+        for (let k = Math.max(0, i - 14); k <= Math.min(frames.length - 1, i + 10); k++) want = Math.max(want, plain[k]!.scores[j]!);
+        expect(frames[i]!.scores[j], `frame ${i} joint ${j}`).toBe(want);
+      }
+    }
+    const firstOf = (f: FrameOutput[]): number => f.findIndex((x) => x.partFlags[RA] !== 0);
+    expect(firstOf(plain) - firstOf(frames)).toBe(10);
+    // Live: frame i comes out at step i + 10; the flush gives the last ten; bit for bit the recording run.
+    const p = createPipeline(ahead, DEFAULT_SETTINGS, { initialRoot: frames[0]!.root });
+    expect(p.delay).toBe(10);
+    const live: FrameOutput[] = [];
+    for (let i = 0; i < rec.frameCount; i++) {
+      const o = await p.step({ positions: rec.positions.subarray(i * 75, (i + 1) * 75), confidence: rec.confidence.subarray(i * 25, (i + 1) * 25) });
+      if (i < 10) expect(o).toBeNull();
+      else expect(o!.i).toBe(i - 10);
+      if (o) live.push(o);
+    }
+    const tail = await p.flush();
+    expect(tail.map((f) => f.i)).toEqual(Array.from({ length: 10 }, (_, k) => rec.frameCount - 10 + k));
+    expect(bytesOf([...live, ...tail]).equals(bytesOf(frames))).toBe(true);
+    // A lookahead of 0 is the causal hold; more than the card's is refused, naming the option.
+    const causal = (await scoreRecording(rec, ahead, DEFAULT_SETTINGS, undefined, { lookahead: 0 })).frames;
+    expect(firstOf(causal)).toBe(firstOf(plain));
+    expect(createPipeline(ahead, DEFAULT_SETTINGS, { lookahead: 4 }).delay).toBe(4);
+    for (const bad of [11, -1, 2.5]) {
+      expect(() => createPipeline(ahead, DEFAULT_SETTINGS, { lookahead: bad }), String(bad)).toThrow(/field "lookahead"/);
+    }
+  });
+
   it('streams frames to onFrame without keeping them', async () => {
     const seen: number[] = [];
     const r = await scoreRecording(rec, models(), DEFAULT_SETTINGS, (f) => void seen.push(f.i));
@@ -254,7 +292,7 @@ describe('pipeline methods', () => {
     let flagged = 0;
     for (let i = 0; i < scratch.frameCount; i++) {
       if (i === 50) p.setSettings(validateSettings({ thresholdScale: 10 }));
-      const f = await p.step({ positions: scratch.positions.subarray(i * 75, (i + 1) * 75) });
+      const f = (await p.step({ positions: scratch.positions.subarray(i * 75, (i + 1) * 75) }))!;
       if (f.flaggedParts.length) flagged++;
     }
     expect(p.settings.thresholdScale).toBe(10);
@@ -299,7 +337,7 @@ describe('pipeline idle fallback', () => {
 
   it('starts in idle motion when the first frames have no body', async () => {
     const p = createPipeline(models(), DEFAULT_SETTINGS);
-    const f = await p.step({});
+    const f = (await p.step({}))!;
     expect(f.idle).toBe(true);
     expect(f.segment).toEqual({ index: 0, name: 'idle-a', tau: 0 });
     expect(Array.from(f.features)).toEqual(Array.from(models().library.segments[0]!.frames.subarray(0, 75)));
@@ -308,7 +346,7 @@ describe('pipeline idle fallback', () => {
   it('treats a frame with lost tracking (mean confidence under the setting) as nobody', async () => {
     const p = createPipeline(models(), DEFAULT_SETTINGS);
     const pos = noseScratchRecording(1).rec.positions;
-    const f = await p.step({ positions: pos, confidence: new Float32Array(25).fill(0.1) });
+    const f = (await p.step({ positions: pos, confidence: new Float32Array(25).fill(0.1) }))!;
     expect(f.present).toBe(false);
     expect(f.idle).toBe(true);
   });
@@ -361,7 +399,7 @@ describe('pipeline live blending (liveBlend): input that jumps, people who come 
     const p = createPipeline(models(), DEFAULT_SETTINGS, { liveBlend: LIVE_BLEND });
     const live: FrameOutput[] = [];
     for (let i = 0; i < rec.frameCount; i++) {
-      live.push(await p.step(rec.present[i] ? { positions: rec.positions.subarray(i * 75, (i + 1) * 75), confidence: rec.confidence.subarray(i * 25, (i + 1) * 25) } : {}));
+      live.push((await p.step(rec.present[i] ? { positions: rec.positions.subarray(i * 75, (i + 1) * 75), confidence: rec.confidence.subarray(i * 25, (i + 1) * 25) } : {}))!);
     }
     const worst = largestStep(live);
     expect(worst.step, `frame ${worst.at}`).toBeLessThanOrEqual(LIVE_BLEND.inputJump + 1e-6);
@@ -401,7 +439,7 @@ describe('pipeline input checks', () => {
     await expect(p.step({ features: bad })).rejects.toThrow(DecorumError);
     await expect(p.step({ features: new Float32Array(12) })).rejects.toThrow(/frame 0, field "features"/);
     // The pipeline carries on after a bad frame.
-    const ok = await p.step({ features: Float32Array.from(standingFeatures(0)) });
+    const ok = (await p.step({ features: Float32Array.from(standingFeatures(0)) }))!;
     expect(ok.present).toBe(true);
     expect(ok.i).toBe(0);
   });

@@ -11,12 +11,13 @@ import { frameMask, type LabelFile } from '../../labels/label-file.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import { parseSettings, validateSettings, type PipelineSettings } from '../../pipeline/settings.js';
 import { loadCliModels } from './score.js';
+import { lookaheadFlag } from '../settings-flags.js';
 
 export const evalCommand: Command = {
   name: 'eval',
   summary: 'measure a method against human labels: confusion matrix, recall, precision, accuracy, AUC',
   help: `decorum eval <recording> --labels <labels.json> [--method proposed|baseline] [--roc roc.csv]
-               [--threshold k] [--settings s.json] [--annotator name] [--models dir]
+               [--threshold k] [--settings s.json] [--annotator name] [--models dir] [--lookahead n]
 
 Runs the pipeline over the recording and compares each frame with the labels (the label file format is
 in README.md, "Label files"; CSV and ELAN .eaf label files are read too). A frame is inappropriate when
@@ -34,9 +35,10 @@ pipeline actually replaced a part (after hysteresis and dwell) with this method.
   --settings    pipeline settings JSON, e.g. exported from the app's evaluation view
   --annotator   count only this annotator's segments (default: every segment in the file)
   --models      folder with model-card.json and the model files (default: the committed models/)
+  --lookahead   frames the scores look ahead (default: the model's calibrated lookahead; 0 = causal)
 Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage.`,
   async run(argv) {
-    const args = parseArgs(argv, { values: ['labels', 'method', 'roc', 'threshold', 'settings', 'annotator', 'models'] });
+    const args = parseArgs(argv, { values: ['labels', 'method', 'roc', 'threshold', 'settings', 'annotator', 'models', 'lookahead'] });
     if (args.positional.length !== 1) throw new UsageError('eval takes exactly one recording (see --help)');
     const labelsPath = flagString(args, 'labels');
     if (!labelsPath) throw new UsageError('--labels <labels.json> is required');
@@ -62,7 +64,8 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage
     }
 
     const models = await loadCliModels(flagString(args, 'models'));
-    const scores = await scoreForEvaluation(rec, models, settings);
+    const lookahead = lookaheadFlag(args);
+    const scores = await scoreForEvaluation(rec, models, settings, lookahead !== undefined ? { lookahead } : {});
     // An undefined threshold takes the settings' operating threshold.
     const r = evaluateMethod(scores, labels, method, settings, threshold, labelsPath);
     const m = metrics(confusion(replacedMask(scores), frameMask(labels), scores.present));

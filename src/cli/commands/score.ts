@@ -2,7 +2,7 @@ import { createWriteStream, existsSync, realpathSync } from 'node:fs';
 import { rename, rm } from 'node:fs/promises';
 import type { Writable } from 'node:stream';
 import { flagString, parseArgs, UsageError } from '../args.js';
-import { methodFlag, settingsFromFlags } from '../settings-flags.js';
+import { lookaheadFlag, methodFlag, settingsFromFlags } from '../settings-flags.js';
 import type { Command } from './command.js';
 import { DecorumError } from '../../core/errors.js';
 import { JOINT_NAMES } from '../../core/skeleton/joints.js';
@@ -19,7 +19,7 @@ export const score: Command = {
   name: 'score',
   summary: 'run the pipeline over a recording: per-frame scores, flags, segment and output pose as JSON',
   help: `decorum score <file|link> [--method proposed|baseline|both] [-o out.json] [--settings s.json]
-                [--models dir] [--no-pose] [--force]
+                [--models dir] [--lookahead n] [--no-pose] [--force]
 
 Runs the runtime pipeline (reliability -> part flags -> segment selection -> connection -> composition)
 over any recording \`decorum inspect\` reads and writes one JSON object, streamed frame by frame:
@@ -34,6 +34,8 @@ over any recording \`decorum inspect\` reads and writes one JSON object, streame
   --method      which reliability flags parts (default proposed; both = either flags)
   --settings    a JSON file of pipeline settings (any subset; --method overrides its method)
   --models      folder with model-card.json and the model files (default: the committed models/)
+  --lookahead   frames the scores look ahead (default: the model's calibrated lookahead; 0 = causal,
+                what a live display with no added delay shows)
   --no-pose     leave out "features" and "root" (a much smaller file)
   -o            write to this file instead of stdout (not replaced unless --force)
 In place of a file, a replay link ('#v=1&d=...' or a URL with it, from \`decorum link\` or the app) scores
@@ -41,7 +43,7 @@ exactly the clip its receiver sees, with the link's settings (--settings / --met
 Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad settings or bad usage.`,
   async run(argv) {
     const args = parseArgs(argv, {
-      values: ['method', 'output', 'settings', 'models'], booleans: ['no-pose', 'force'], aliases: { o: 'output' },
+      values: ['method', 'output', 'settings', 'models', 'lookahead'], booleans: ['no-pose', 'force'], aliases: { o: 'output' },
     });
     if (args.positional.length !== 1) throw new UsageError('score takes exactly one input file (see --help)');
     const input = args.positional[0]!;
@@ -58,6 +60,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
     const rec = linked ? linked.recording : await readRecordingFile(input);
     const models = await loadCliModels(flagString(args, 'models'));
     const withPose = !args.flags.has('no-pose');
+    const lookahead = lookaheadFlag(args);
 
     const sink = output ? await fileSink(output) : stdoutSink();
     try {
@@ -75,7 +78,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
         }
         await sink.write((first ? '' : ',\n') + JSON.stringify(o));
         first = false;
-      });
+      }, lookahead !== undefined ? { lookahead } : {});
       await sink.write(`\n],\n"summary":${JSON.stringify(summary)}}\n`);
       await sink.close();
     } catch (e) {
