@@ -5,9 +5,12 @@ from torch import nn
 
 JOINTS = 25
 FEATURES = 75
-# Joints whose score also covers a face proximity channel (channel 0: left hand, 1: right): HandTipLeft,
-# HandTipRight in the Kinect v2 order.
-PROXIMITY_JOINT = (21, 23)
+# The joint each contact channel scores (src/core/features/contact-channels.ts), Kinect v2 order: face
+# proximity -> HandTipLeft, HandTipRight; hand at the hip or arms crossed -> ThumbLeft, ThumbRight; legs
+# crossed -> FootLeft, FootRight. Models with 2 channels have the face ones only.
+PROXIMITY_JOINT = (21, 23, 22, 24, 15, 19)
+# Channels that share one real margin (one kind of evidence each).
+PROXIMITY_KINDS = ('face', 'face', 'rest', 'rest', 'legs', 'legs')
 
 
 class ReliabilityAE(nn.Module):
@@ -20,8 +23,10 @@ class ReliabilityAE(nn.Module):
         d[c] = mean over the last `score_frames` frames t of (decoder(z)[t, c] - z[t, c])
         raw_j = mean over the joint's 3 channels c of d[c]^2   (squared mean residual, normalised units)
         score_j = raw_j / joint_scale_j                       joint_scale = mean raw_j on train windows
-    With `extra` face proximity channels (inputs 75.., one per hand), the decoder reconstructs them too and
-    each hand tip's raw_j is its hand's proximity channel alone, d over the last `proximity_frames` frames:
+    With `extra` contact channels (inputs 75..: face proximity per hand, then hand at the hip or arms
+    crossed per hand, then legs crossed per foot), the decoder reconstructs them too and each channel's
+    joint (PROXIMITY_JOINT) has that channel's raw_j alone, d over the last `proximity_frames` frames; for
+    the hand tips:
     the hand tip's own rotation is the noisiest channel a Kinect gives (its error set the thresholds the
     proximity had to clear when the two were averaged), while the wrist and hand joints still carry the
     hand's rotation. Averaging the residual before squaring cancels zero-mean sensor jitter but keeps a pose

@@ -6,7 +6,7 @@ import numpy as np
 import torch
 
 from data import gather_windows, padded_windows, window_ends
-from nets import PROXIMITY_JOINT, ReliabilityAE
+from nets import PROXIMITY_JOINT, PROXIMITY_KINDS, ReliabilityAE
 
 
 def feature_stats(split, std_floor):
@@ -206,7 +206,13 @@ def calibrate(model, val, synth_rate, real_rate, log, hold=(1, 0)):
 
 
 def margin_groups(model):
-    """Joint columns that share one real margin: the pose joints, then the proximity-scored hand tips."""
-    tips = list(PROXIMITY_JOINT[:model.extra])
-    rest = [j for j in range(25) if j not in tips]
-    return [rest, tips] if tips else [rest]
+    """Joint columns that share one real margin: the pose joints, then the joints of each kind of contact
+    channel (the hand tips for the face, the thumbs for hands at rest, the feet for crossed legs)."""
+    scored = list(PROXIMITY_JOINT[:model.extra])
+    kinds = []
+    for c in range(model.extra):
+        if PROXIMITY_KINDS[c] not in kinds:
+            kinds.append(PROXIMITY_KINDS[c])
+    groups = [[PROXIMITY_JOINT[c] for c in range(model.extra) if PROXIMITY_KINDS[c] == k] for k in kinds]
+    rest = [j for j in range(25) if j not in scored]
+    return [rest] + groups

@@ -16,6 +16,7 @@ import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from data import Split, load_manifest, padded_windows  # noqa: E402
+from nets import PROXIMITY_KINDS  # noqa: E402
 from export import export_reliability, export_selector, write_library, write_parity  # noqa: E402
 from library import build_library  # noqa: E402
 from reliability import calibrate, feature_stats, recording_scores, set_joint_scale, train_autoencoder  # noqa: E402
@@ -105,6 +106,21 @@ DEVELOPMENT_NOTES = [
     'frames is not held): nose recall 0.917 (k=2), 0.908 (3), 0.887 (5), 0.856 (8) at the same precision, and no '
     'fewer appropriate frames flagged: not used. Tried because the one real test event of the third round was a '
     '2-3 frame blip that the hold stretched to 17 frames; validation gave no reason to keep it.',
+    # Fifth round (the same session): resting postures, which the rotation joints never caught (test recall 0 for
+    # crossed arms, crossed legs, hands on hips, pockets, phone). Channel constants read off the validation split's
+    # behaviours and the train and validation splits' real recordings; the test split not looked at until the choice.
+    'Contact channels for postures (chosen): on the canonical skeleton the left ankle is never to the right of the '
+    'right one in appropriate validation motion (at least 0.06 m apart in 99.9% of frames, real recordings 0.22 m and '
+    'more) and is in 80% of labelled cross-legs frames; both wrists past the chest midline: never in appropriate '
+    'motion (each wrist at least 0.077 m on its own side), 0.11 m past it with crossed arms; a hand within 0.10 m '
+    'of its hip: 70% of pockets frames, 0.2% of appropriate ones (but 1% of the training split\'s real frames). '
+    'Hands on hips were not separable this way: the hands sit as far from the hips as hanging hands (0.12-0.16 m); '
+    'their elbows stand out 0.13-0.16 m from the shoulder line, but the real validation people rest their elbows '
+    'that far out in 31% of frames (the generator in none). Phone and stretch got no channel.',
+    'With the channels (one trained autoencoder, validation): arms crossed recall 0.90 (was 0), crossed legs 0.92 '
+    '(0), hands on hips 0.36 (0), stretch 0.32 (0), pockets 0 (AUC 0.87), phone 0; nose scratch 0.93 / 0.99 / 0.96 '
+    '/ 0.98 as before; real validation frames flagged 0; the pose joints\' real margin came out x2.97 (x5.10 '
+    'before), the contact joints\' x1.',
 ]
 
 
@@ -232,17 +248,23 @@ def main():
             'mean': [float(v) for v in mean], 'std': [float(v) for v in std], 'stdFloor': cfg['std_floor'],
         },
         'proximity': {
-            'source': ('faceProximity (src/core/features/face-proximity.ts) of each window row: per hand '
-                       'exp(-(d / 0.15 m)^2), d the smallest Head to Hand / HandTip / Thumb distance of the pose decoded '
-                       'on the canonical skeleton; channel 0 left, 1 right; the reliability model\'s input "proximity"'),
+            'source': ('contactChannels (src/core/features/contact-channels.ts) of each window row, on the pose decoded '
+                       'on the canonical skeleton: 0, 1 face proximity per hand, exp(-(d / 0.15 m)^2), d the smallest Head '
+                       'to Hand / HandTip / Thumb distance; 2, 3 hand at rest where it should not be, per hand, the larger '
+                       'of sigmoid((0.10 m - d) / 0.01 m), d the nearer of Hand / Wrist to the same-side Hip (a hand in a '
+                       'pocket), and sigmoid(-c / 0.02 m), c the larger of how far each wrist is on its own side of the '
+                       'SpineShoulder midline (arms crossed); 4, 5 legs crossed, sigmoid((0.02 m - s) / 0.015 m), s how far '
+                       'the left ankle is to the left of the right one (the same value for both feet); channels left then '
+                       'right; the reliability model\'s input "proximity"'),
             'channels': int(ae.extra), 'scale': 0.15,
             'mean': [float(v) for v in ae_mean[75:]], 'std': [float(v) for v in ae_std[75:]],
-            'scoredWith': ['HandTipLeft', 'HandTipRight'][:int(ae.extra)],
+            'scoredWith': ['HandTipLeft', 'HandTipRight', 'ThumbLeft', 'ThumbRight', 'FootLeft', 'FootRight'][:int(ae.extra)],
+            'kinds': list(PROXIMITY_KINDS[:int(ae.extra)]),
         },
         'reliability': {
             **rel_io,
             'architecture': (f'LSTM({75 + ae.extra}->64) -> LSTM(64->32) -> LSTM(32->64) -> Linear(64->{75 + ae.extra}), per frame'
-                             + (f' (75 pose features + {ae.extra} face proximity channels)' if ae.extra else '')
+                             + (f' (75 pose features + {ae.extra} contact channels)' if ae.extra else '')
                              if ae.code == 'frame' else
                              'LSTM(75->64) -> LSTM(64->32), last state = code -> repeated 30x -> LSTM(32->64) -> Linear(64->75)'),
             'code': ae.code,
@@ -250,10 +272,10 @@ def main():
             'scoreFrames': ae.score_frames,
             'proximityFrames': ae.proximity_frames,
             'windowPadding': 'before a full window exists, the first frame is repeated in front',
-            'score': ('x = the pose features and the proximity channels of the window; z=(x-mean)/std; d_c = mean over '
+            'score': ('x = the pose features and the contact channels of the window; z=(x-mean)/std; d_c = mean over '
                       'the last scoreFrames frames of (decoder(z)-z)_c; raw_j = mean over joint j\'s 3 channels of d_c^2; '
-                      'for a hand tip instead d_p^2 of its hand\'s proximity channel p, d_p the mean over the last '
-                      'proximityFrames frames; score_j = raw_j / jointScale_j (ONNX output "scores")'),
+                      'for a joint in proximity.scoredWith instead d_p^2 of its contact channel p, d_p the mean over the '
+                      'last proximityFrames frames; score_j = raw_j / jointScale_j (ONNX output "scores")'),
             'jointScale': [float(v) for v in ae.joint_scale.reshape(-1)],
             'training': {**{k: v for k, v in cfg['ae'].items()}, **{k: v for k, v in ae_info.items() if k != 'history'},
                          'loss': 'MSE over the whole window, normalised units', 'optimiser': 'Adam, cosine decay',
@@ -277,7 +299,7 @@ def main():
                                              'at or over threshold; 2) each joint raised to at least the p-th percentile of its scores '
                                              'on the real validation recordings (and their mirror images), p the lowest with at most '
                                              'realTargetRate of the real frames flagged; 3) the thresholds of each margin group (the pose joints; the '
-                                             'proximity-scored hand tips) times that group\'s realMargins factor (>= 1), the lowest '
+                                             'joints of each kind of contact channel) times that group\'s realMargins factor (>= 1), the lowest '
                                              'with which each real validation recording, scored on the group\'s joints against thresholds from '
                                              'steps 1-2 calibrated without it (leave one recording out), stays at or under realTargetRate')},
         },

@@ -1,3 +1,4 @@
+import type { ContactKind } from '../core/features/contact-channels.js';
 import type { Recording } from '../core/recording/recording.js';
 import type { Locale } from './i18n/strings.js';
 import type { StringKey } from './i18n/strings.js';
@@ -79,8 +80,8 @@ export class AppStore {
   speed = 1;
   /** Names of the library's segments, by index (from the worker once the models load). */
   segmentNames: string[] = [];
-  /** Joints whose proposed score is a hand's face proximity (from the worker with the models). */
-  proximityJoints: number[] = [];
+  /** Per joint, what its proposed score says when a contact channel gives it (from the worker with the models). */
+  contactHints: (ContactKind | null)[] = [];
   readonly panels: PanelSpec[] = [];
   readonly timelineLayers: TimelineLayer[] = [];
   private readonly keyHandlers: KeyHandler[] = [];

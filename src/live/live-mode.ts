@@ -304,7 +304,7 @@ export class LiveMode {
       case 'models':
         this.modelInfo = m.info;
         if (!this.app.store.segmentNames.length) this.app.store.segmentNames = m.info.segmentNames;
-        if (!this.app.store.proximityJoints.length) this.app.store.proximityJoints = m.info.proximityJoints;
+        if (!this.app.store.contactHints.length) this.app.store.contactHints = m.info.contactHints;
         this.applyThresholds(this.app.store.settings);
         this.app.store.emit('scores', { start: 0, end: this.window?.capacity ?? 0 });
         this.setPhase(this.derivedPhase());

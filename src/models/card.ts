@@ -1,3 +1,4 @@
+import { CONTACT_KINDS, type ContactKind } from '../core/features/contact-channels.js';
 import { DecorumError } from '../core/errors.js';
 import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES } from '../core/skeleton/joints.js';
 
@@ -138,14 +139,22 @@ export function parseModelCard(text: string, file = MODEL_CARD_FILE): ModelCard 
 }
 
 /**
- * Joints (indices) whose proposed score is the face proximity of a hand (the card's proximity.scoredWith),
- * for the explanation: a hand tip over its threshold means the hand came to the face. Unknown names are
- * left out; a card without proximity has none.
+ * Per joint (25), what its proposed score means when it is a contact channel's (the card's
+ * proximity.scoredWith and proximity.kinds), for the explanation: a hand tip over its threshold means the
+ * hand came to the face ('face'), a thumb a hand in a pocket or the arms crossed ('rest'), a foot the legs
+ * crossed ('legs'); null for a joint scored by its rotation. Cards from before the kinds scored the face
+ * alone. Unknown names and kinds are left out: this is explanation text, not a scoring input.
  */
-export function proximityJointsOf(card: Record<string, unknown>): number[] {
+export function contactHintsOf(card: Record<string, unknown>): (ContactKind | null)[] {
+  const hints: (ContactKind | null)[] = new Array<ContactKind | null>(JOINT_COUNT).fill(null);
   const prox = card.proximity;
-  if (typeof prox !== 'object' || prox === null) return [];
-  const names = (prox as { scoredWith?: unknown }).scoredWith;
-  if (!Array.isArray(names)) return [];
-  return names.map((n) => (JOINT_NAMES as readonly string[]).indexOf(String(n))).filter((j) => j >= 0);
+  if (typeof prox !== 'object' || prox === null) return hints;
+  const { scoredWith: names, kinds } = prox as { scoredWith?: unknown; kinds?: unknown };
+  if (!Array.isArray(names)) return hints;
+  names.forEach((n, c) => {
+    const j = (JOINT_NAMES as readonly string[]).indexOf(String(n));
+    const kind = Array.isArray(kinds) ? kinds[c] : 'face';
+    if (j >= 0 && (CONTACT_KINDS as readonly unknown[]).includes(kind)) hints[j] = kind as ContactKind;
+  });
+  return hints;
 }

@@ -1,4 +1,5 @@
-import { proximityJointsOf } from './card.js';
+import type { ContactKind } from '../core/features/contact-channels.js';
+import { contactHintsOf } from './card.js';
 import type { Models } from './types.js';
 
 /** What a worker tells the page about the models it loaded (the scoring worker and the live worker alike). */
@@ -7,12 +8,12 @@ export interface ModelInfo {
   segmentNames: string[];
   /** The model card's calibrated per-joint thresholds. */
   thresholds: number[];
-  /** Joints scored by a hand's face proximity (proximityJointsOf). */
-  proximityJoints: number[];
+  /** Per joint, what its score says when a contact channel gives it (contactHintsOf); null: its rotation. */
+  contactHints: (ContactKind | null)[];
 }
 
 export function modelInfo(m: Models): ModelInfo {
   const segmentNames: string[] = [];
   for (const s of m.library.segments) segmentNames[s.index] = s.name;
-  return { segmentNames, thresholds: Array.from(m.thresholds.joint), proximityJoints: proximityJointsOf(m.card) };
+  return { segmentNames, thresholds: Array.from(m.thresholds.joint), contactHints: contactHintsOf(m.card) };
 }

@@ -1,5 +1,5 @@
 import { DecorumError } from '../core/errors.js';
-import { FACE_PROXIMITY_CHANNELS } from '../core/features/face-proximity.js';
+import { CONTACT_CHANNEL_COUNTS } from '../core/features/contact-channels.js';
 import type { ModelCard } from './card.js';
 import { MODEL_CARD_FILE, parseModelCard } from './card.js';
 import { parseLibrary } from './library.js';
@@ -37,9 +37,10 @@ export async function loadModels(source: ModelSource, opts: LoadOptions = {}): P
   };
   input(rel, card.reliability.inputs[0]!.name, card.reliability.file);
   input(sel, card.selector.inputs[0]!.name, card.selector.file);
+  const contact = proximityInput(card, rel.inputNames);
   return {
     reliability: new OnnxReliabilityModel(new SerialSession(rel), card.reliability.window, opts.maxBatch ?? 512,
-      card.reliability.inputs[0]!.name, card.reliability.outputs[0]!.name, proximityInput(card, rel.inputNames)),
+      card.reliability.inputs[0]!.name, card.reliability.outputs[0]!.name, contact?.name, contact?.channels),
     selector: new OnnxSelectorModel(new SerialSession(sel), card.selector.window, card.library.K,
       card.selector.inputs[0]!.name, card.selector.outputs[0]!.name),
     library: parseLibrary(libBytes, card),
@@ -49,16 +50,20 @@ export async function loadModels(source: ModelSource, opts: LoadOptions = {}): P
   };
 }
 
-/** The reliability model's face proximity input, when the card lists one (models trained before it have none). */
-function proximityInput(card: ModelCard, sessionInputs: readonly string[]): string | undefined {
+/**
+ * The reliability model's contact input and its channel count, when the card lists one (models trained
+ * before it have none; models before the posture channels take the 2 face channels).
+ */
+function proximityInput(card: ModelCard, sessionInputs: readonly string[]): { name: string; channels: number } | undefined {
   const spec = card.reliability.inputs[1];
   if (!spec) return undefined;
   const file = card.reliability.file;
-  if (spec.name !== 'proximity' || spec.shape[2] !== FACE_PROXIMITY_CHANNELS) {
-    throw new DecorumError(`second input must be "proximity" [batch, window, ${FACE_PROXIMITY_CHANNELS}]`, { file, field: 'reliability.inputs[1]' });
+  const channels = Number(spec.shape[2]);
+  if (spec.name !== 'proximity' || !CONTACT_CHANNEL_COUNTS.includes(channels)) {
+    throw new DecorumError(`second input must be "proximity" [batch, window, ${CONTACT_CHANNEL_COUNTS.join(' or ')}]`, { file, field: 'reliability.inputs[1]' });
   }
   if (!sessionInputs.includes(spec.name)) throw new DecorumError(`no input "${spec.name}" (has ${sessionInputs.join(', ')})`, { file });
-  return spec.name;
+  return { name: spec.name, channels };
 }
 
 async function checkHash(bytes: Uint8Array, expected: string, file: string): Promise<void> {

@@ -1,4 +1,4 @@
-import { FACE_PROXIMITY_CHANNELS, faceProximity } from '../core/features/face-proximity.js';
+import { contactChannels } from '../core/features/contact-channels.js';
 import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
 import type { ReliabilityModel } from './types.js';
 import type { SerialSession } from './ort.js';
@@ -8,7 +8,7 @@ import { floatTensor } from './ort.js';
  * The LSTM autoencoder behind the ReliabilityModel port. Normalisation and the per-joint score formula
  * (MODEL_CARD.md, "Score") are inside the ONNX graph, so this only batches windows: large batches are
  * cut into runs of at most `maxBatch` windows to bound wasm memory. When the model has a `proximity` input,
- * its channels come from the windows' poses here (src/core/features/face-proximity.ts, the same function
+ * its channels come from the windows' poses here (src/core/features/contact-channels.ts, the same function
  * the training export ran), so callers pass pose windows only.
  */
 export class OnnxReliabilityModel implements ReliabilityModel {
@@ -19,9 +19,11 @@ export class OnnxReliabilityModel implements ReliabilityModel {
     private readonly inputName = 'windows',
     private readonly outputName = 'scores',
     private readonly proximityName?: string,
+    /** Contact channels the `proximity` input takes (2: face only, 6: with the postures). */
+    private readonly channels = 2,
   ) {
     this.lastPoses = new Float32Array(window * FEATURE_SIZE);
-    this.lastProx = new Float32Array(window * FACE_PROXIMITY_CHANNELS);
+    this.lastProx = new Float32Array(window * channels);
   }
 
   private readonly scratch = new Float64Array(FEATURE_SIZE);
@@ -41,7 +43,7 @@ export class OnnxReliabilityModel implements ReliabilityModel {
       const poses = windows.subarray(b0 * per, (b0 + n) * per);
       const feeds: Record<string, ReturnType<typeof floatTensor>> = { [this.inputName]: floatTensor(poses, [n, this.window, FEATURE_SIZE]) };
       if (this.proximityName) {
-        feeds[this.proximityName] = floatTensor(this.proximity(poses, n), [n, this.window, FACE_PROXIMITY_CHANNELS]);
+        feeds[this.proximityName] = floatTensor(this.proximity(poses, n), [n, this.window, this.channels]);
       }
       const res = await this.session.run(feeds);
       const scores = res[this.outputName];
@@ -52,14 +54,14 @@ export class OnnxReliabilityModel implements ReliabilityModel {
   }
 
   /**
-   * Face proximity of every window row. Windows of one recording overlap (row k of a window is row k + 1
+   * Contact channels of every window row. Windows of one recording overlap (row k of a window is row k + 1
    * of the one before, also across calls: the live pipeline sends one window a frame) and start-of-tracking
    * windows repeat their first pose, so a row equal to the one it would repeat takes that row's values
    * instead of decoding the pose again.
    */
   private proximity(poses: Float32Array, n: number): Float32Array {
     const W = this.window;
-    const C = FACE_PROXIMITY_CHANNELS;
+    const C = this.channels;
     const F = FEATURE_SIZE;
     const prox = new Float32Array(n * W * C);
     for (let r = 0; r < n * W; r++) {
@@ -67,7 +69,7 @@ export class OnnxReliabilityModel implements ReliabilityModel {
       if (k > 0 && sameRow(poses, r * F, poses, (r - 1) * F)) prox.copyWithin(r * C, (r - 1) * C, r * C);
       else if (r >= W && k < W - 1 && sameRow(poses, r * F, poses, (r - W + 1) * F)) prox.copyWithin(r * C, (r - W + 1) * C, (r - W + 2) * C);
       else if (r < W - 1 && this.hasLast && sameRow(poses, r * F, this.lastPoses, (r + 1) * F)) prox.set(this.lastProx.subarray((r + 1) * C, (r + 2) * C), r * C);
-      else faceProximity(poses, r * F, prox, r * C, this.scratch);
+      else contactChannels(poses, r * F, prox, r * C, C, this.scratch);
     }
     const from = (n - 1) * W;
     this.lastPoses.set(poses.subarray(from * F, (from + W) * F));

@@ -9,7 +9,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { FACE_PROXIMITY_CHANNELS, faceProximityRows } from '../core/features/face-proximity.js';
+import { CONTACT_CHANNELS, contactChannelRows } from '../core/features/contact-channels.js';
 import { FEATURE_SIZE, JOINT_NAMES, PART_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
 import type { FlatFileEntry } from './flat-file.js';
 import { writeFlatFloat32 } from './flat-file.js';
@@ -97,7 +97,7 @@ export function exportDataset(outDir: string, opts: { quick: boolean; log?: (s: 
       parts: writeFlatFloat32(outDir, `${split}.parts.f32`, parts, [frames, PART_COUNT]),
       tracked: writeFlatFloat32(outDir, `${split}.tracked.f32`, tracked, [frames]),
       clean: writeFlatFloat32(outDir, `${split}.clean.f32`, clean, [frames, FEATURE_SIZE]),
-      proximity: writeFlatFloat32(outDir, `${split}.proximity.f32`, faceProximityRows(features, frames), [frames, FACE_PROXIMITY_CHANNELS]),
+      proximity: writeFlatFloat32(outDir, `${split}.proximity.f32`, contactChannelRows(features, frames), [frames, CONTACT_CHANNELS]),
       activity: writeFlatFloat32(outDir, `${split}.activity.f32`, activity, [frames]),
       recordings,
     };

@@ -45,7 +45,7 @@ describe('explanation panel on the nose scratch', () => {
     expect(await item.getAttribute('data-methods')).toContain('proposed');
     expect(await item.locator('.flag-joint').count()).toBeGreaterThan(0);
     // The hand tip is scored by its face proximity: the panel says so in words.
-    expect(await item.locator('[data-testid=near-face]').first().textContent()).toBe('hand at the face');
+    expect(await item.locator('[data-testid=contact-hint][data-kind=face]').first().textContent()).toBe('hand at the face');
     expect(await s.page.locator('[data-testid=segment]').getAttribute('data-segment')).toBeTruthy();
     expect(await s.page.locator(`.bm-part[data-part=${arm}]`).getAttribute('class')).toContain('flagged');
     expect(await s.page.locator('[data-testid=stage-status]').getAttribute('data-state')).toBe('flagged');

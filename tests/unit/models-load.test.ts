@@ -3,11 +3,11 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
-import { faceProximityRows } from '../../src/core/features/face-proximity.js';
+import { contactChannelRows } from '../../src/core/features/contact-channels.js';
 import { readLabanotation } from '../../src/training/labanotation.js';
 import { recordingFeatures } from '../../src/training/recording-features.js';
 import { FEATURE_SIZE, J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
-import { parseModelCard, proximityJointsOf } from '../../src/models/card.js';
+import { contactHintsOf, parseModelCard } from '../../src/models/card.js';
 import { loadModels } from '../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../src/models/node/fs-source.js';
 import type { Models } from '../../src/models/types.js';
@@ -38,7 +38,7 @@ describe('committed models in onnxruntime-web', () => {
     expect(maxDiff(scores, r.scores)).toBeLessThan(1e-4);
   });
 
-  it('computes the face proximity input exactly as the training export did (one data path)', () => {
+  it('computes the contact channel input exactly as the training export did (one data path)', () => {
     const r = ref<ReliabilityRef>('reliability.json');
     const card = parseModelCard(readFileSync(join(REPO_MODELS_DIR, 'model-card.json'), 'utf8'));
     const names = card.reliability.inputs.map((i) => i.name);
@@ -46,7 +46,9 @@ describe('committed models in onnxruntime-web', () => {
     // PyTorch scored these windows with the proximity channels TypeScript exported; the model computes
     // its own from the poses, so the scores above only match when both are the same function.
     const rows = r.shape[0]! * r.shape[1]!;
-    expect(maxDiff(faceProximityRows(Float32Array.from(r.windows), rows), r.proximity!)).toBeLessThan(1e-6);
+    const channels = Number(card.reliability.inputs[1]!.shape[2]);
+    expect(r.proximity!.length).toBe(rows * channels);
+    expect(maxDiff(contactChannelRows(Float32Array.from(r.windows), rows, channels), r.proximity!)).toBeLessThan(1e-6);
   });
 
   it('reusing the face proximity of overlapping windows gives the scores of computing it afresh', async () => {
@@ -156,12 +158,23 @@ describe('bad model files', () => {
     expect(() => parseModelCard('{nope')).toThrow(/not JSON/);
   });
 
-  it('names the joints the face proximity scores (the explanation\'s "hand at the face")', () => {
-    const card = JSON.parse(cardText) as Record<string, unknown>;
-    expect(proximityJointsOf(card)).toEqual([J.HandTipLeft, J.HandTipRight]);
-    expect(proximityJointsOf({})).toEqual([]);
-    expect(proximityJointsOf({ proximity: { scoredWith: ['HandTipRight', 'Nose', 7] } })).toEqual([J.HandTipRight]);
-    expect(proximityJointsOf({ proximity: { scoredWith: 'HandTipRight' } })).toEqual([]);
+  it('names what each contact-scored joint means (the explanation\'s "hand at the face", "legs crossed")', () => {
+    const card = JSON.parse(cardText) as { proximity: { scoredWith: string[]; kinds?: string[] } };
+    const hints = contactHintsOf(card as unknown as Record<string, unknown>);
+    expect(hints).toHaveLength(JOINT_COUNT);
+    expect(hints[J.HandTipLeft]).toBe('face');
+    expect(hints[J.HandTipRight]).toBe('face');
+    expect(hints.filter((k) => k !== null)).toHaveLength(card.proximity.scoredWith.length);
+    // A card from before the kinds: its channels were the face ones.
+    expect(contactHintsOf({ proximity: { scoredWith: ['HandTipLeft', 'HandTipRight'] } })[J.HandTipRight]).toBe('face');
+    const six = contactHintsOf({ proximity: { scoredWith: ['HandTipLeft', 'HandTipRight', 'ThumbLeft', 'ThumbRight', 'FootLeft', 'FootRight'], kinds: ['face', 'face', 'rest', 'rest', 'legs', 'legs'] } });
+    expect([six[J.ThumbLeft], six[J.FootRight], six[J.ElbowLeft]]).toEqual(['rest', 'legs', null]);
+    // Unknown names and kinds, or no list at all: no hint, no error.
+    const odd = contactHintsOf({ proximity: { scoredWith: ['HandTipRight', 'Nose', 7], kinds: ['face', 'face', 'face'] } });
+    expect(odd.filter((k) => k !== null)).toEqual(['face']);
+    expect(contactHintsOf({ proximity: { scoredWith: ['HandTipRight'], kinds: ['toes'] } }).every((k) => k === null)).toBe(true);
+    expect(contactHintsOf({}).every((k) => k === null)).toBe(true);
+    expect(contactHintsOf({ proximity: { scoredWith: 'HandTipRight' } }).every((k) => k === null)).toBe(true);
   });
 
   it('reads the score hold with the thresholds: a whole number of frames, 1 when an older card has none', () => {

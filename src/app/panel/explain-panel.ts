@@ -104,9 +104,9 @@ export class ExplainPanel {
               h('span', { class: 'swatch', attrs: { style: `background:${ratioCss(r.ratio)}` } }),
               h('span', { class: 'flag-joint-name' },
                 h('span', { text: t(`joint.${JOINT_NAMES[j]!}`) }),
-                // A proximity-scored joint: say in words what its number means.
-                ...(r.method === 'proposed' && this.store.proximityJoints.includes(j)
-                  ? [h('span', { class: 'flag-joint-why', attrs: { 'data-testid': 'near-face' }, text: t('panel.flags.nearFace') })]
+                // A joint scored by a contact channel: say in words what its number means.
+                ...(r.method === 'proposed' && this.store.contactHints[j]
+                  ? [h('span', { class: 'flag-joint-why', attrs: { 'data-testid': 'contact-hint', 'data-kind': this.store.contactHints[j]! }, text: t(`panel.flags.contact.${this.store.contactHints[j]!}`) })]
                   : [])),
               h('span', { class: 'num', text: t('panel.flags.score', { score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) }) }),
             );

@@ -106,7 +106,7 @@ export class ScoringClient {
         this.modelInfo = m.info;
         this.modelsReady = true;
         store.segmentNames = m.info.segmentNames;
-        store.proximityJoints = m.info.proximityJoints;
+        store.contactHints = m.info.contactHints;
         if (store.track) this.applyThresholds(store.track, store.settings);
         store.emit('scores', { start: 0, end: store.frameCount });
         break;

@@ -32,8 +32,17 @@ export function faceProximity(
   outOffset: number,
   scratch: Float64Array = new Float64Array(FEATURE_SIZE),
 ): void {
+  faceProximityOf(canonicalPose(features, offset, scratch), out, outOffset);
+}
+
+/** The pose at `offset` decoded on the canonical skeleton, heading removed (x: the performer's left). */
+export function canonicalPose(features: ArrayLike<number>, offset: number, scratch: Float64Array): Float64Array {
   const pose = offset === 0 && features.length === FEATURE_SIZE ? features : sliceOf(features, offset);
-  const p = decodePose(pose, ORIGIN, DEFAULT_BONE_LENGTH, scratch);
+  return decodePose(pose, ORIGIN, DEFAULT_BONE_LENGTH, scratch) as Float64Array;
+}
+
+/** faceProximity of a pose already decoded by canonicalPose. */
+export function faceProximityOf(p: ArrayLike<number>, out: { [i: number]: number }, outOffset: number): void {
   const hx = p[J.Head * 3]!, hy = p[J.Head * 3 + 1]!, hz = p[J.Head * 3 + 2]!;
   for (let side = 0; side < 2; side++) {
     let best = Infinity;

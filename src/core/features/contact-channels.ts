@@ -1,0 +1,68 @@
+import { FEATURE_SIZE, J } from '../skeleton/joints.js';
+import { FACE_PROXIMITY_CHANNELS, canonicalPose, faceProximityOf } from './face-proximity.js';
+
+/**
+ * Contact channels: the reliability model's second input (`proximity`), the face proximity of each hand
+ * and, for models trained with them, three resting postures a customer should not see. The autoencoder
+ * reconstructs these beside the 75 rotations; each channel scores one joint alone (the model card's
+ * proximity.scoredWith). Rotations spread a posture over many joints that polite motion also moves; a
+ * contact says it in one number that appropriate motion keeps near 0.
+ *
+ * All from the pose decoded on the canonical skeleton (every body the same size), heading removed, so
+ * x runs along the hips towards the performer's left:
+ *   0, 1  face: exp(-(d / 0.15 m)^2), d the nearest of Hand, HandTip, Thumb to the Head (face-proximity.ts).
+ *   2, 3  hand at rest where it should not be, left and right: the larger of
+ *         - hand at its hip: sigmoid((0.10 m - d) / 0.01 m), d the nearer of Hand, Wrist to the same-side Hip
+ *           (in a front pocket about 0.09 m, hanging at the side 0.12 m or more; hands on the hips sit about
+ *           as far as hanging hands, so this does not catch them: their elbows do, but real people rest
+ *           their elbows that far out too), and
+ *         - arms crossed: sigmoid(-c / 0.02 m), c the larger of how far each wrist is on its own side of
+ *           the chest's midline (SpineShoulder), so c < 0 only when both wrists have crossed it.
+ *   4, 5  legs crossed (the same value twice, one per foot): sigmoid((0.02 m - s) / 0.015 m), s the left
+ *         ankle's distance to the left of the right ankle (about 0.1-0.4 m standing; below 0 when crossed).
+ * The thresholds in these were read off the generator's behaviours and the real Kinect v2 recordings of
+ * the training and validation splits (MODEL_CARD.md, "Design choices").
+ */
+export const CONTACT_CHANNELS = 6;
+/** What each channel says, for the explanation panel: the card's proximity.kinds. */
+export const CONTACT_KINDS = ['face', 'face', 'rest', 'rest', 'legs', 'legs'] as const;
+export type ContactKind = (typeof CONTACT_KINDS)[number];
+/** Channel counts a model may take: the face channels alone (models before the postures), or all. */
+export const CONTACT_CHANNEL_COUNTS: readonly number[] = [FACE_PROXIMITY_CHANNELS, CONTACT_CHANNELS];
+
+const sigmoid = (u: number): number => 1 / (1 + Math.exp(-u));
+
+function dist(p: ArrayLike<number>, a: number, b: number): number {
+  return Math.hypot(p[a * 3]! - p[b * 3]!, p[a * 3 + 1]! - p[b * 3 + 1]!, p[a * 3 + 2]! - p[b * 3 + 2]!);
+}
+
+/** Writes the first `channels` (2 or 6) channels of the pose at features[offset..] to out[outOffset..]. */
+export function contactChannels(
+  features: ArrayLike<number>,
+  offset: number,
+  out: { [i: number]: number },
+  outOffset: number,
+  channels: number = CONTACT_CHANNELS,
+  scratch: Float64Array = new Float64Array(FEATURE_SIZE),
+): void {
+  const p = canonicalPose(features, offset, scratch);
+  faceProximityOf(p, out, outOffset);
+  if (channels <= FACE_PROXIMITY_CHANNELS) return;
+  const mid = p[J.SpineShoulder * 3]!;
+  const crossed = sigmoid(-Math.max(p[J.WristLeft * 3]! - mid, mid - p[J.WristRight * 3]!) / 0.02);
+  const hip = (hand: number, wrist: number, hipJoint: number): number =>
+    sigmoid((0.1 - Math.min(dist(p, hand, hipJoint), dist(p, wrist, hipJoint))) / 0.01);
+  out[outOffset + 2] = Math.max(hip(J.HandLeft, J.WristLeft, J.HipLeft), crossed);
+  out[outOffset + 3] = Math.max(hip(J.HandRight, J.WristRight, J.HipRight), crossed);
+  const legs = sigmoid((0.02 - (p[J.AnkleLeft * 3]! - p[J.AnkleRight * 3]!)) / 0.015);
+  out[outOffset + 4] = legs;
+  out[outOffset + 5] = legs;
+}
+
+/** The channels of every pose in `rows` (frames * 75) -> frames * channels. */
+export function contactChannelRows(rows: ArrayLike<number>, frames: number, channels: number = CONTACT_CHANNELS): Float32Array {
+  const out = new Float32Array(frames * channels);
+  const scratch = new Float64Array(FEATURE_SIZE);
+  for (let f = 0; f < frames; f++) contactChannels(rows, f * FEATURE_SIZE, out, f * channels, channels, scratch);
+  return out;
+}

@@ -1,0 +1,84 @@
+import { describe, expect, it } from 'vitest';
+import { CONTACT_CHANNELS, contactChannelRows, contactChannels } from '../../src/core/features/contact-channels.js';
+import { faceProximityRows } from '../../src/core/features/face-proximity.js';
+import { generate } from '../../src/synth/generate.js';
+import { mirrorRecording } from '../../src/training/dataset-plan.js';
+import { recordingFeatures } from '../../src/training/recording-features.js';
+
+const C = CONTACT_CHANNELS;
+
+/** Channel values of a generated recording, split into the middle of its labelled events and the rest. */
+function channelsOf(scenario: string, seed: number): { during: Float32Array[]; calm: Float32Array[] } {
+  const r = generate({ scenario, seconds: 30, seed, noise: false });
+  const rows = recordingFeatures(r.recording);
+  const ch = contactChannelRows(rows.features, rows.frames);
+  const state = new Uint8Array(rows.frames); // 1: near an event, 2: the middle half of one
+  for (const e of r.truth.events) {
+    state.fill(1, Math.max(0, e.startFrame - 30), Math.min(rows.frames, e.endFrame + 30));
+    const q = (e.endFrame - e.startFrame) / 4;
+    state.fill(2, Math.round(e.startFrame + q), Math.round(e.endFrame - q));
+  }
+  const during: Float32Array[] = [];
+  const calm: Float32Array[] = [];
+  for (let f = 0; f < rows.frames; f++) {
+    const v = ch.slice(f * C, (f + 1) * C);
+    if (state[f] === 2) during.push(v);
+    else if (state[f] === 0) calm.push(v);
+  }
+  return { during, calm };
+}
+
+describe('contact channels (the reliability model\'s second input)', () => {
+  it('rise for crossed arms (both hands), crossed legs (both feet) and hands in pockets, and stay low at rest', () => {
+    const cases: [string, (v: Float32Array) => number][] = [
+      ['arms-crossed', (v) => Math.min(v[2]!, v[3]!)],
+      ['cross-legs', (v) => Math.min(v[4]!, v[5]!)],
+      ['pockets', (v) => Math.max(v[2]!, v[3]!)],
+    ];
+    for (const [scenario, pick] of cases) {
+      const { during, calm } = channelsOf(scenario, 3);
+      expect(during.length, scenario).toBeGreaterThan(30);
+      const high = during.filter((v) => pick(v) > 0.5).length / during.length;
+      expect(high, scenario).toBeGreaterThan(0.8);
+      expect(calm.filter((v) => pick(v) > 0.5).length, scenario).toBe(0);
+    }
+  });
+
+  it('stay low through appropriate motion: bows, clasped hands, a step to the side, guiding', () => {
+    for (const scenario of ['bow-30', 'clasp', 'step', 'guide', 'idle']) {
+      const r = generate({ scenario, seconds: 20, seed: 5, noise: false });
+      const rows = recordingFeatures(r.recording);
+      const ch = contactChannelRows(rows.features, rows.frames);
+      let worst = 0;
+      for (let f = 0; f < rows.frames; f++) for (let c = 2; c < C; c++) worst = Math.max(worst, ch[f * C + c]!);
+      expect(worst, scenario).toBeLessThan(0.5);
+    }
+  });
+
+  it('begin with the face proximity, swap left and right for the mirror image, and read 2 channels for older models', () => {
+    const r = generate({ scenario: 'arms-crossed', seconds: 20, seed: 2, noise: false });
+    const a = recordingFeatures(r.recording);
+    const b = recordingFeatures(mirrorRecording(r.recording));
+    const pa = contactChannelRows(a.features, a.frames);
+    const pb = contactChannelRows(b.features, b.frames);
+    const face = faceProximityRows(a.features, a.frames);
+    let worst = 0;
+    let faceDiff = 0;
+    for (let f = 0; f < a.frames; f++) {
+      for (const [l, rr] of [[0, 1], [2, 3]] as const) {
+        worst = Math.max(worst, Math.abs(pa[f * C + l]! - pb[f * C + rr]!), Math.abs(pa[f * C + rr]! - pb[f * C + l]!));
+      }
+      // Crossed legs are one relation of both feet: the same value on both, and in the mirror image.
+      expect(pa[f * C + 4]).toBe(pa[f * C + 5]);
+      worst = Math.max(worst, Math.abs(pa[f * C + 4]! - pb[f * C + 4]!));
+      faceDiff = Math.max(faceDiff, Math.abs(pa[f * C]! - face[f * 2]!), Math.abs(pa[f * C + 1]! - face[f * 2 + 1]!));
+    }
+    expect(worst).toBeLessThan(1e-3);
+    expect(faceDiff).toBe(0);
+    const two = new Float64Array(3).fill(-1);
+    contactChannels(Array.from(a.features), 75 * 7, two, 0, 2);
+    expect(two[0]).toBeCloseTo(pa[7 * C]!, 6);
+    expect(two[1]).toBeCloseTo(pa[7 * C + 1]!, 6);
+    expect(two[2]).toBe(-1);
+  });
+});
