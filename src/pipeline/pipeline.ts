@@ -107,7 +107,10 @@ export interface Pipeline {
    * lookahead), so output i is always input i.
    */
   step(input: PipelineInput): Promise<FrameOutput | null>;
-  /** The frames still held back by the lookahead (the end of a recording); then like reset's start. */
+  /**
+   * The frames still held back by the lookahead (at the end of a recording). The stream may go on
+   * afterwards as after a gap in tracking; output i is still input i.
+   */
   flush(): Promise<FrameOutput[]>;
   /** Frames between a frame going in and coming out (the lookahead). */
   readonly delay: number;

@@ -49,6 +49,8 @@ describe.skipIf(!HAVE_MODELS)('decorum score and convert --motion composed (trai
     const rec = await readRecordingFile(SAMPLE);
     expect(doc.fps).toBe(30);
     expect(doc.method).toBe('both');
+    const card = JSON.parse(readFileSync(join(DIR, 'model-card.json'), 'utf8')) as { thresholds: { lookaheadFrames?: number } };
+    expect(doc.lookahead).toBe(card.thresholds.lookaheadFrames ?? 0);
     expect(doc.frames).toHaveLength(rec.frameCount);
     const f = doc.frames.find((x: { present: boolean }) => x.present);
     expect(Object.keys(f)).toEqual(['i', 'present', 'idle', 'scores', 'baselineScores', 'flaggedJoints', 'flaggedParts', 'flaggedBy', 'segment', 'root', 'features']);

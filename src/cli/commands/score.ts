@@ -23,7 +23,7 @@ export const score: Command = {
 
 Runs the runtime pipeline (reliability -> part flags -> segment selection -> connection -> composition)
 over any recording \`decorum inspect\` reads and writes one JSON object, streamed frame by frame:
-  {"fps":30,"file":...,"method":...,"settings":{...},"thresholds":{...},
+  {"fps":30,"file":...,"method":...,"settings":{...},"thresholds":{...},"lookahead":10,
    "frames":[{"i":0,"present":true,"idle":false,"scores":[25],"baselineScores":[25],
               "flaggedJoints":[names],"flaggedParts":[names],"flaggedBy":["proposed"|"baseline"|"both"],
               "segment":{"index":3,"name":"...","tau":12}|null,
@@ -31,6 +31,7 @@ over any recording \`decorum inspect\` reads and writes one JSON object, streame
    "summary":{frames, present, idle, flagged, parts, byMethod, replacements, segments, method}}
 "scores" are the autoencoder's (proposed), "baselineScores" the rules'; both are null without a body.
 "flaggedBy" says, per flagged part, which method holds it. "features" + "root" are the output pose.
+"lookahead" is how many frames the scores looked ahead (the model's calibrated lookahead, or --lookahead).
   --method      which reliability flags parts (default proposed; both = either flags)
   --settings    a JSON file of pipeline settings (any subset; --method overrides its method)
   --models      folder with model-card.json and the model files (default: the committed models/)
@@ -68,7 +69,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
       await sink.write(`{"fps":${rec.fps},"file":${JSON.stringify(input)},"method":${JSON.stringify(settings.method)},` +
         `"settings":${serializeSettings(settings)},"thresholds":{"proposed":${JSON.stringify(
           Object.fromEntries(JOINT_NAMES.map((n, j) => [n, thr[j]])),
-        )},"baseline":${settings.baselineThreshold}},\n"frames":[\n`);
+        )},"baseline":${settings.baselineThreshold}},"lookahead":${lookahead ?? models.thresholds.lookaheadFrames ?? 0},\n"frames":[\n`);
       let first = true;
       const { summary } = await scoreRecording(rec, models, settings, async (f) => {
         const o = frameToJson(f);

@@ -3,9 +3,9 @@ import { DEFAULT_BONE_LENGTH } from '../skeleton/rest.js';
 import { decodePose, type RootTransform } from './pose-features.js';
 
 /**
- * Face proximity: how close each hand is to the head, from the 75 pose features alone. It is the
- * reliability model's second input (MODEL_CARD.md, "Inputs"): the autoencoder also reconstructs these two
- * channels, and a hand at the face, which no appropriate behaviour brings there, is what it cannot
+ * Face proximity: how close each hand is to the head, from the 75 pose features alone. These are the
+ * first two contact channels, the reliability model's second input (contact-channels.ts; MODEL_CARD.md,
+ * "Inputs"): the autoencoder also reconstructs them, and a hand at the face, which no appropriate behaviour brings there, is what it cannot
  * reproduce. Rotation features spread a face touch over shoulder, elbow and wrist angles that polite
  * gestures use too; the distance says it in one number.
  *
