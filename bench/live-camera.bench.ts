@@ -9,6 +9,7 @@
  * The delegate that actually ran is printed: without a usable GPU in the worker (this build machine:
  * SwiftShader, --disable-gpu) a GPU request falls back to the CPU, and its numbers are CPU numbers.
  *   LIVE_BENCH_SECONDS   seconds measured per delegate (default 20)
+ *   LIVE_BENCH_LOOKAHEAD the live view's ?lookahead= (default: the model's; 0 shows what the delay costs)
  *   LIVE_BENCH_DELEGATES comma-separated, default "cpu,gpu"
  */
 import { openLiveApp, waitForPhase } from '../tests/fixtures/camera/chromium.js';
@@ -39,7 +40,8 @@ const server = await serveDist();
 try {
   for (const d of delegates) {
     // A small screen keeps the software renderer from starving pose estimation (as in the e2e tests).
-    const s = await openLiveApp(server.url, `?kiosk=1&stats=1&delegate=${d}`, { video: personVideo(), viewport: { width: 800, height: 500 } });
+    const la = process.env.LIVE_BENCH_LOOKAHEAD;
+    const s = await openLiveApp(server.url, `?kiosk=1&stats=1&delegate=${d}${la ? `&lookahead=${la}` : ''}`, { video: personVideo(), viewport: { width: 800, height: 500 } });
     try {
       await waitForPhase(s.page, 'running', 180_000);
       await s.page.waitForFunction('window.decorumLive.stats().poseFps > 0 && window.decorumLive.stats().latencyMs > 0', null, { timeout: 180_000, polling: 500 });
@@ -51,7 +53,7 @@ try {
       const col = (key: keyof Sample): number[] => samples.map((x) => x[key] as number);
       const last = samples[samples.length - 1]!;
       const first = samples[0]!;
-      console.log(`delegate ${d} (ran on ${last.delegate ?? '?'}), ${seconds} s:`);
+      console.log(`delegate ${d} (ran on ${last.delegate ?? '?'}), ${seconds} s${la ? `, lookahead ${la}` : ''}:`);
       console.log(`  camera ${f1(quantile(col('cameraFps'), 0.5))} fps, pose ${f1(quantile(col('poseFps'), 0.5))} fps (worst ${f1(quantile(col('poseFps'), 0))}), avatar frames ${((last.frames - first.frames) / Math.max(1, seconds - 1)).toFixed(1)}/s`);
       console.log(`  camera to avatar: median ${f1(quantile(col('latencyMs'), 0.5))} ms, worst ${f1(quantile(col('latencyMs'), 1))} ms`);
       console.log(`  pose estimation ${f1(quantile(col('detectMs'), 0.5))} ms a frame, pipeline ${quantile(col('stepMs'), 0.5).toFixed(2)} ms a 30 fps frame, ${last.dropped - first.dropped} camera frames dropped`);

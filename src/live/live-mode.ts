@@ -98,6 +98,8 @@ export class LiveMode {
   private dirty: [number, number] | null = null;
   private lastFlush = 0;
   private delayMs = 120;
+  /** The pipeline's lookahead, ms: every frame comes back that much later, by design (not jitter). */
+  private lookaheadMs = 0;
   private readonly playout = new PlayoutFollower();
   private readonly opts: Required<Omit<LiveOptions, 'lookahead'>> & Pick<LiveOptions, 'lookahead'>;
 
@@ -339,6 +341,7 @@ export class LiveMode {
           }
         }
         if (m.chunk.count) this.step.push(m.stepMs);
+        this.lookaheadMs = (m.delayFrames * 1000) / 30;
         this.stats.blockedRequests = m.blocked;
         this.onFrames(m.chunk);
         break;
@@ -378,9 +381,10 @@ export class LiveMode {
       // Playout: show the moment `delay` ago, interpolated; the delay covers the worst recent lateness.
       const late = this.staleness.quantile(0.95, now);
       const want = Number.isFinite(late) ? late + 12 : 120;
-      // Adapt down slowly, up at once (a starved playhead stutters; a long one only lags).
+      // Adapt down slowly, up at once (a starved playhead stutters; a long one only lags). The bounds are
+      // for jitter: the lookahead's fixed delay comes on top, or a 0.6 s cap would starve the playhead.
       this.delayMs = want > this.delayMs ? want : this.delayMs + (want - this.delayMs) * 0.02;
-      this.delayMs = Math.min(600, Math.max(35, this.delayMs));
+      this.delayMs = Math.min(600 + this.lookaheadMs, Math.max(35 + this.lookaheadMs, this.delayMs));
       // Towards that moment at a pace close to real time, so a late batch never makes the avatar leap.
       const f = win.frameAtTime(now - this.delayMs);
       if (f !== null) store.seek(this.playout.next(f, win.newest, now));

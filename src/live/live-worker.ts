@@ -123,7 +123,7 @@ async function run(time: number, pose: MappedPose | null, camera: boolean, detec
   }
   const stepMs = ticks.length ? (performance.now() - t0) / ticks.length : 0;
   const { chunk, transfer } = builder.take();
-  post({ type: 'frames', chunk, camera, detectMs, stepMs, person: pose !== null, ...counters, blocked: blocked.count }, transfer);
+  post({ type: 'frames', chunk, camera, detectMs, stepMs, person: pose !== null, delayFrames: pipeline?.delay ?? 0, ...counters, blocked: blocked.count }, transfer);
 }
 
 /** One camera image (ImageBitmap or VideoFrame) taken at page time `time`: pose, then the pipeline. */

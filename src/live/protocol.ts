@@ -57,10 +57,11 @@ export type FromLive =
   /**
    * The 30 fps frames one camera frame or idle tick released (maybe none). For a camera frame `camera`
    * is true, detectMs is how long pose estimation took and `person` whether it found one; stepMs is the
-   * pipeline's time per 30 fps frame in this batch. Counters
+   * pipeline's time per 30 fps frame in this batch; delayFrames is how many frames its lookahead holds
+   * each frame back (a fixed delay, not lateness). Counters
    * since the start: camera frames read and dropped by the worker, requests it refused (same-origin).
    */
   | {
-    type: 'frames'; chunk: LiveChunk; camera: boolean; detectMs: number; stepMs: number; person: boolean;
+    type: 'frames'; chunk: LiveChunk; camera: boolean; detectMs: number; stepMs: number; person: boolean; delayFrames: number;
     cameraFrames: number; droppedFrames: number; blocked: number;
   };
