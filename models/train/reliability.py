@@ -208,11 +208,7 @@ def calibrate(model, val, synth_rate, real_rate, log, hold=(1, 0)):
 def margin_groups(model):
     """Joint columns that share one real margin: the pose joints, then the joints of each kind of contact
     channel (the hand tips for the face, the thumbs for hands at rest, the feet for crossed legs)."""
-    scored = list(PROXIMITY_JOINT[:model.extra])
-    kinds = []
-    for c in range(model.extra):
-        if PROXIMITY_KINDS[c] not in kinds:
-            kinds.append(PROXIMITY_KINDS[c])
-    groups = [[PROXIMITY_JOINT[c] for c in range(model.extra) if PROXIMITY_KINDS[c] == k] for k in kinds]
-    rest = [j for j in range(25) if j not in scored]
-    return [rest] + groups
+    scored = PROXIMITY_JOINT[:model.extra]
+    kinds = PROXIMITY_KINDS[:model.extra]
+    groups = [[j for j, kind in zip(scored, kinds) if kind == k] for k in dict.fromkeys(kinds)]
+    return [[j for j in range(25) if j not in scored]] + groups

@@ -9,7 +9,6 @@ import { flagString, type ParsedArgs, UsageError } from './args.js';
  * `--settings s.json` (any subset of the settings, validated; --method overrides its method).
  */
 
-/** `--method`, checked; undefined when not given. A bad value is a UsageError (exit 2). */
 /**
  * --lookahead N: frames the scores look ahead (0 = the causal detector); absent = the model card's. More
  * than the model's calibrated lookahead is refused by the pipeline, which names the limit.
@@ -21,6 +20,7 @@ export function lookaheadFlag(args: ParsedArgs): number | undefined {
   return Number(v);
 }
 
+/** `--method`, checked; undefined when not given. A bad value is a UsageError (exit 2). */
 export function methodFlag(args: ParsedArgs): Method | undefined {
   const method = flagString(args, 'method');
   if (method !== undefined && !METHODS.includes(method as Method)) {

@@ -90,16 +90,17 @@ export function parseModelCard(text: string, file = MODEL_CARD_FILE): ModelCard 
   const reliability = { ...onnxInfo('reliability'), scoreFrames: num(obj(card.reliability, 'reliability').scoreFrames, 'reliability.scoreFrames') };
   const selector = onnxInfo('selector');
   const thr = obj(card.thresholds, 'thresholds');
-  // Cards from before the score hold have none: the score itself (1 frame).
-  const holdFrames = thr.holdFrames === undefined ? 1 : num(thr.holdFrames, 'thresholds.holdFrames');
-  if (!Number.isInteger(holdFrames) || holdFrames < 1 || holdFrames > 300) {
-    throw new DecorumError('expected a whole number of frames from 1 to 300', { file, field: 'thresholds.holdFrames' });
-  }
-  // Cards from before the lookahead have none: a causal hold.
-  const lookaheadFrames = thr.lookaheadFrames === undefined ? 0 : num(thr.lookaheadFrames, 'thresholds.lookaheadFrames');
-  if (!Number.isInteger(lookaheadFrames) || lookaheadFrames < 0 || lookaheadFrames > 300) {
-    throw new DecorumError('expected a whole number of frames from 0 to 300', { file, field: 'thresholds.lookaheadFrames' });
-  }
+  /** thr[key], a whole number of frames from min to 300; `min` when absent (a card from before it). */
+  const frameCount = (key: string, min: number): number => {
+    const v = thr[key] === undefined ? min : num(thr[key], `thresholds.${key}`);
+    if (!Number.isInteger(v) || v < min || v > 300) {
+      throw new DecorumError(`expected a whole number of frames from ${min} to 300`, { file, field: `thresholds.${key}` });
+    }
+    return v;
+  };
+  // Before the score hold: the score itself (1 frame); before the lookahead: a causal hold (0).
+  const holdFrames = frameCount('holdFrames', 1);
+  const lookaheadFrames = frameCount('lookaheadFrames', 0);
   const thresholds = { joint: nums(thr.joint, JOINT_COUNT, 'thresholds.joint'), holdFrames, lookaheadFrames };
   const lib = obj(card.library, 'library');
   const K = num(lib.K, 'library.K');

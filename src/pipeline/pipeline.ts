@@ -548,7 +548,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   return {
     step: (input) => chain(() => run(input)),
     flush: () => chain(flush),
-    delay: hold.delay,
+    delay: hold.ahead,
     reset() {
       inputs.clear();
       hold.reset();

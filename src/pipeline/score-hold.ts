@@ -28,6 +28,7 @@ export class ScoreHold<T> {
   private pushed = 0;
   private emitted = 0;
 
+  /** `ahead` is also how many frames a pushed frame waits before it comes out. */
   constructor(readonly frames: number, readonly ahead = 0) {
     if (!Number.isInteger(frames) || frames < 1) throw new RangeError(`score hold: ${frames} is not a positive whole number of frames`);
     if (!Number.isInteger(ahead) || ahead < 0) throw new RangeError(`score hold: a lookahead of ${ahead} is not a whole number of frames`);
@@ -35,11 +36,6 @@ export class ScoreHold<T> {
     this.ring = new Float32Array(this.cap * JOINT_COUNT);
     this.items = new Array<T | null>(this.cap).fill(null);
     this.tracked = new Uint8Array(this.cap);
-  }
-
-  /** Frames a pushed frame waits before it comes out. */
-  get delay(): number {
-    return this.ahead;
   }
 
   reset(): void {

@@ -150,7 +150,7 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
   });
   const calibrated = models.thresholds.lookaheadFrames ?? 0;
   const lookaheadSweep: Evaluation['lookaheadSweep'] = [];
-  for (const lookahead of [...new Set([0, Math.round(calibrated / 2), calibrated])].filter((k) => k <= calibrated)) {
+  for (const lookahead of new Set([0, Math.round(calibrated / 2), calibrated])) {
     const rescore = async (members: Scored[]): Promise<Scored[]> => {
       const out: Scored[] = [];
       for (const m of members) {

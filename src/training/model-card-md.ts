@@ -53,11 +53,16 @@ export function renderModelCard(card: Obj): string {
 
   L.push('', '## Thresholds', '');
   const cal = o(thr.calibration);
+  // A margin group of contact-scored joints is named by its joints; the rest are the pose joints.
+  const marginGroupName = (g: number): string => {
+    const names = a(a(cal.marginGroups)[g]).map((j) => joints[Number(j)]);
+    return names.every((name) => a(prox.scoredWith).includes(name)) ? names.join(' and ') : 'pose joints';
+  };
   if (thr.holdFrames !== undefined) {
     const ahead = thr.lookaheadFrames !== undefined ? `, lookahead ${s(thr.lookaheadFrames)} frames (the display delay)` : '';
     L.push(`Score hold: ${s(thr.holdFrames)} frames${ahead}. ${s(thr.hold)}.`, '');
   }
-  L.push(`${s(thr.rule)}. ${s(cal.how)}. Synthetic percentile q = ${n(cal.synthPercentile, 3)} (target ${n(cal.synthTargetRate, 3)}), real percentile p = ${n(cal.realPercentile, 2)} (target ${n(cal.realTargetRate, 3)}), joints lifted by the real step: ${a(cal.liftedJoints).map((j) => joints[Number(j)] ?? String(j)).join(', ') || 'none'}; real margin ${cal.realMargins !== undefined ? a(cal.realMargins).map((m, g) => `${n(m, 3)} (${a(a(cal.marginGroups)[g]).map((j) => joints[Number(j)]).every((name) => a(prox.scoredWith).includes(name)) ? a(a(cal.marginGroups)[g]).map((j) => joints[Number(j)]).join(' and ') : 'pose joints'})`).join(', ') : n(cal.realMargin, 3)}; held-out real recordings flagged (leave one out) without the margin: ${Object.entries(o(cal.heldOutRealRates)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}, with it: ${Object.entries(o(cal.heldOutRealRatesWithMargin)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}; resulting flag rates on the calibration frames: ${Object.entries(o(cal.rates)).map(([k, v]) => `${k} ${n(v, 4)}`).join(', ')} (frames: ${Object.entries(o(cal.frames)).map(([k, v]) => `${k} ${s(v)}`).join(', ')}).`, '');
+  L.push(`${s(thr.rule)}. ${s(cal.how)}. Synthetic percentile q = ${n(cal.synthPercentile, 3)} (target ${n(cal.synthTargetRate, 3)}), real percentile p = ${n(cal.realPercentile, 2)} (target ${n(cal.realTargetRate, 3)}), joints lifted by the real step: ${a(cal.liftedJoints).map((j) => joints[Number(j)] ?? String(j)).join(', ') || 'none'}; real margin ${cal.realMargins !== undefined ? a(cal.realMargins).map((m, g) => `${n(m, 3)} (${marginGroupName(g)})`).join(', ') : n(cal.realMargin, 3)}; held-out real recordings flagged (leave one out) without the margin: ${Object.entries(o(cal.heldOutRealRates)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}, with it: ${Object.entries(o(cal.heldOutRealRatesWithMargin)).map(([k, v]) => `${k.replace(/^.*\//, '')} ${n(v, 3)}`).join(', ') || 'n/a'}; resulting flag rates on the calibration frames: ${Object.entries(o(cal.rates)).map(([k, v]) => `${k} ${n(v, 4)}`).join(', ')} (frames: ${Object.entries(o(cal.frames)).map(([k, v]) => `${k} ${s(v)}`).join(', ')}).`, '');
   L.push('| joint | threshold | jointScale |', '|---|---|---|');
   a(thr.joint).forEach((t, j) => L.push(`| ${joints[j] ?? j} | ${n(t)} | ${n(a(rel.jointScale)[j], 5)} |`));
 

@@ -5,8 +5,8 @@ import { decodePose, type RootTransform } from './pose-features.js';
 /**
  * Face proximity: how close each hand is to the head, from the 75 pose features alone. These are the
  * first two contact channels, the reliability model's second input (contact-channels.ts; MODEL_CARD.md,
- * "Inputs"): the autoencoder also reconstructs them, and a hand at the face, which no appropriate behaviour brings there, is what it cannot
- * reproduce. Rotation features spread a face touch over shoulder, elbow and wrist angles that polite
+ * "Inputs"): the autoencoder also reconstructs them, and a hand at the face, which no appropriate
+ * behaviour brings there, is what it cannot reproduce. Rotation features spread a face touch over shoulder, elbow and wrist angles that polite
  * gestures use too; the distance says it in one number.
  *
  * For each hand: d = the smallest distance from the Head joint to the Hand, HandTip or Thumb joint of the
