@@ -22,6 +22,17 @@ def _read(data_dir, entry):
     return np.frombuffer(raw, dtype='<f4').reshape(entry['shape']).astype(np.float32)
 
 
+def contact_facts(manifest, channels):
+    """The manifest's contact facts, the scored joints as indices: {'scoredWith', 'kinds', 'description'}."""
+    c = manifest['contact']
+    names = manifest['jointNames']
+    if not (c['channels'] == channels == len(c['scoredWith']) == len(c['kinds'])):
+        raise ValueError(f'manifest contact: {c["channels"]} channels, {len(c["scoredWith"])} joints, '
+                         f'{len(c["kinds"])} kinds, {channels} columns in the proximity file')
+    return {'scoredWith': [names.index(j) for j in c['scoredWith']], 'kinds': list(c['kinds']),
+            'description': c['description']}
+
+
 class Split:
     """One split: features (N, 75), parts (N, 6) label mask, tracked (N,), recordings (manifest rows)."""
 
@@ -33,9 +44,10 @@ class Split:
         self.tracked = _read(data_dir, m['tracked'])
         self.clean = _read(data_dir, m['clean'])
         self.activity = _read(data_dir, m['activity'])
-        # The reliability model's input: the 75 pose features and the face proximity channels beside them
-        # (src/core/features/face-proximity.ts; absent in exports made before they existed).
-        self.proximity = _read(data_dir, m['proximity']) if 'proximity' in m else np.zeros((len(self.features), 0), np.float32)
+        # The reliability model's input: the 75 pose features and the contact channels beside them, with
+        # what each channel is (src/core/features/contact-channels.ts, through the manifest).
+        self.proximity = _read(data_dir, m['proximity'])
+        self.contact = contact_facts(manifest, self.proximity.shape[1])
         self.ae_features = np.ascontiguousarray(np.concatenate([self.features, self.proximity], axis=1))
         self.recordings = m['recordings']
         self.bad = self.parts.max(axis=1) > 0.5  # a frame is inappropriate when any part is

@@ -5,12 +5,6 @@ from torch import nn
 
 JOINTS = 25
 FEATURES = 75
-# The joint each contact channel scores (src/core/features/contact-channels.ts), Kinect v2 order: face
-# proximity -> HandTipLeft, HandTipRight; hand at the hip or arms crossed -> ThumbLeft, ThumbRight; legs
-# crossed -> FootLeft, FootRight. Models with 2 channels have the face ones only.
-PROXIMITY_JOINT = (21, 23, 22, 24, 15, 19)
-# Channels that share one real margin (one kind of evidence each).
-PROXIMITY_KINDS = ('face', 'face', 'rest', 'rest', 'legs', 'legs')
 
 
 class ReliabilityAE(nn.Module):
@@ -25,8 +19,10 @@ class ReliabilityAE(nn.Module):
         score_j = raw_j / joint_scale_j                       joint_scale = mean raw_j on train windows
     With `extra` contact channels (inputs 75..: face proximity per hand, then hand at the hip or arms
     crossed per hand, then legs crossed per foot), the decoder reconstructs them too and each channel's
-    joint (PROXIMITY_JOINT) has that channel's raw_j alone, d over the last `proximity_frames` frames; for
-    the hand tips:
+    joint (`scored_with`, the training manifest's contact.scoredWith: src/core/features/contact-channels.ts)
+    has that channel's error alone, one-sided: raw_j = max(0, -d_p)^2, d_p the channel's mean residual over
+    the last `proximity_frames` frames, so only a contact the input has and the decoder does not expect
+    counts. Why the channel alone, for the hand tips:
     the hand tip's own rotation is the noisiest channel a Kinect gives (its error set the thresholds the
     proximity had to clear when the two were averaged), while the wrist and hand joints still carry the
     hand's rotation. Averaging the residual before squaring cancels zero-mean sensor jitter but keeps a pose
@@ -34,9 +30,13 @@ class ReliabilityAE(nn.Module):
     data, after the peak hold of reliability.hold_scores).
     """
 
-    def __init__(self, mean, std, window=30, score_frames=10, hidden=(64, 32, 64), code='frame', extra=0, proximity_frames=10):
+    def __init__(self, mean, std, window=30, score_frames=10, hidden=(64, 32, 64), code='frame', extra=0, proximity_frames=10,
+                 scored_with=()):
         super().__init__()
+        if len(scored_with) != extra:
+            raise ValueError(f'{extra} contact channels but {len(scored_with)} joints scored with them')
         self.extra = extra
+        self.scored_with = tuple(int(j) for j in scored_with)
         size = FEATURES + extra
         self.code = code  # 'window': one 32-value code per window (repeated); 'frame': the 32-value state per frame
         self.window = window
@@ -68,9 +68,12 @@ class ReliabilityAE(nn.Module):
         raw = (d * d).reshape(d.shape[0], JOINTS, 3).sum(dim=2) / 3.0
         if not self.extra:
             return raw
-        dp = res[:, -self.proximity_frames:, FEATURES:].mean(dim=1)
+        # One-sided: only contact the input shows and the decoder does not expect counts. A contact the
+        # decoder predicts but the input lacks is no posture to hide (the arm's rotations still score any
+        # oddness), and in poses it has not seen it predicts contacts freely.
+        dp = torch.relu(-res[:, -self.proximity_frames:, FEATURES:].mean(dim=1))
         sqp = dp * dp
-        tip = {j: c for c, j in enumerate(PROXIMITY_JOINT[:self.extra])}
+        tip = {j: c for c, j in enumerate(self.scored_with)}
         return torch.stack([sqp[:, tip[j]] if j in tip else raw[:, j] for j in range(JOINTS)], dim=1)
 
     def forward(self, windows):

@@ -6,7 +6,7 @@ import numpy as np
 import torch
 
 from data import gather_windows, padded_windows, window_ends
-from nets import PROXIMITY_JOINT, PROXIMITY_KINDS, ReliabilityAE
+from nets import ReliabilityAE
 
 
 def feature_stats(split, std_floor):
@@ -29,7 +29,8 @@ def train_autoencoder(train, val, mean, std, cfg, log):
     torch.manual_seed(cfg['seed'])
     rng = np.random.default_rng(cfg['seed'])
     model = ReliabilityAE(mean, std, window=cfg['window'], score_frames=cfg['score_frames'], code=cfg.get('code', 'window'),
-                          extra=train.proximity.shape[1], proximity_frames=cfg['proximity_frames'])
+                          extra=train.proximity.shape[1], proximity_frames=cfg['proximity_frames'],
+                          scored_with=train.contact['scoredWith'])
     ends = appropriate_windows(train, cfg['window'], cfg['real_weight'])
     val_ends = window_ends(val, cfg['window'], True)
     val_ends = val_ends[rng.permutation(len(val_ends))[:cfg['val_windows']]]
@@ -184,7 +185,7 @@ def calibrate(model, val, synth_rate, real_rate, log, hold=(1, 0)):
                 folds.append((name, np.concatenate(held), real_step(thr, np.concatenate(rest))[1]))
         # One factor per kind of evidence: the pose joints, and the hand tips, which the face proximity scores
         # (nets.py); a real gesture's odd elbow says nothing about how close its hands come to the face.
-        groups = margin_groups(model)
+        groups = margin_groups(model.scored_with, val.contact['kinds'])
         margin = np.ones(25)
         for cols in groups:
             worst = lambda m: max(rate(h[:, cols], t[cols] * m) for _, h, t in folds)  # noqa: E731
@@ -205,10 +206,9 @@ def calibrate(model, val, synth_rate, real_rate, log, hold=(1, 0)):
     return thr.astype(np.float32), info
 
 
-def margin_groups(model):
+def margin_groups(scored, kinds):
     """Joint columns that share one real margin: the pose joints, then the joints of each kind of contact
-    channel (the hand tips for the face, the thumbs for hands at rest, the feet for crossed legs)."""
-    scored = PROXIMITY_JOINT[:model.extra]
-    kinds = PROXIMITY_KINDS[:model.extra]
+    channel (the hand tips for the face, the thumbs for hands at rest, the feet for crossed legs); scored and
+    kinds per channel, from the training manifest."""
     groups = [[j for j, kind in zip(scored, kinds) if kind == k] for k in dict.fromkeys(kinds)]
     return [[j for j in range(25) if j not in scored]] + groups

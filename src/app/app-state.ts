@@ -43,6 +43,8 @@ export interface AppEvents {
   error: ErrorNotice;
   /** A panel was added (the layout mounts it). */
   panel: PanelSpec;
+  /** The models are loaded: their calibrated per-joint thresholds. */
+  models: { thresholds: number[] };
 }
 
 type Listener<T> = (value: T) => void;

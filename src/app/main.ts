@@ -19,6 +19,7 @@ import { StageView } from './playback/stage-view.js';
 import { Transport } from './playback/transport.js';
 import { createPlaceWriter, readPlace } from './playback/url-state.js';
 import { OpenFailed, ScoringClient } from './scoring/scoring-client.js';
+import { installOperatorProfile } from './scoring/operator-profile.js';
 import { defaultSettings } from './scoring/settings.js';
 import { StripKey } from './panel/strip-key.js';
 import { installLabelMode } from './label/install.js';
@@ -47,6 +48,7 @@ export function startApp(root: HTMLElement): App {
   setLocale(initial);
 
   const store = new AppStore(defaultSettings());
+  installOperatorProfile(store, looksLikeLink(location.href));
   const layout = createLayout(root, store);
   const base = document.baseURI;
   const scoring = new ScoringClient(store, new URL('models/', base).href);

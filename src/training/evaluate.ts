@@ -10,7 +10,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { FEATURE_SIZE, PART_COUNT } from '../core/skeleton/joints.js';
+import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, PART_COUNT } from '../core/skeleton/joints.js';
 import { confusion, metrics, type Confusion } from '../eval/confusion.js';
 import { evaluateScores, type EvalSummary } from '../eval/evaluate.js';
 import { frameScores, partScores } from '../eval/frame-score.js';
@@ -20,6 +20,7 @@ import type { Roc } from '../eval/roc.js';
 import { frameMask } from '../labels/label-file.js';
 import { loadModels } from '../models/load.js';
 import { fsModelSource } from '../models/node/fs-source.js';
+import { calibrateThresholds } from '../pipeline/operator-calibration.js';
 import { DEFAULT_SETTINGS, validateSettings, type PipelineSettings } from '../pipeline/settings.js';
 import type { DatasetItem, LoadedItem } from './dataset-plan.js';
 import { loadItem, planDataset } from './dataset-plan.js';
@@ -79,6 +80,18 @@ export interface Evaluation {
    * calibrated thresholds unchanged. Reported, not used to pick the default.
    */
   lookaheadSweep: { lookahead: number; delaySeconds: number; nose: EvalSummary; realHeldOutFlagged: number }[];
+  /**
+   * Calibration to one operator (decorum calibrate, the eval view's Calibrate) on each real recording
+   * (every split: the mechanism, not a held-out figure): the thresholds lifted on its first half, its
+   * second half's frames flagged before and after,
+   * and nose-scratching recall on the synthetic test split with that person's thresholds (what the lift
+   * costs in detection). The halves are 2.5-3 s, under the CLI's 5 s minimum, which is waived here.
+   */
+  operatorCalibration: {
+    recording: string; split: string; calibrationFrames: number; raised: string[];
+    secondHalf: { frames: number; flaggedBefore: number; flaggedAfter: number };
+    noseRecall: number | null; nosePrecision: number | null;
+  }[];
 }
 
 interface Scored {
@@ -167,11 +180,41 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
     });
     log(`  lookahead ${lookahead}: nose recall ${lookaheadSweep.at(-1)!.nose.recall}, real held out ${lookaheadSweep.at(-1)!.realHeldOutFlagged}`);
   }
+  const operatorCalibration: Evaluation['operatorCalibration'] = realAll.map((m) => {
+    const rs = m.scores;
+    const half = Math.floor(rs.frameCount / 2);
+    const rows: Float32Array[] = [];
+    for (let f = 0; f < half; f++) if (rs.present[f]) rows.push(rs.proposed.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT));
+    const base = Float64Array.from(rs.modelThresholds, (v) => v * settings.thresholdScale);
+    const cal = calibrateThresholds(rows, base, { minFrames: 1 });
+    const own = { ...settings, thresholds: cal.thresholds.map((v) => v / settings.thresholdScale) };
+    const share = (s: PipelineSettings): { frames: number; flagged: number } => {
+      const fs = frameScores(rs.proposed, baseThresholds('proposed', s, rs.modelThresholds));
+      let frames = 0;
+      let flagged = 0;
+      for (let f = half; f < rs.frameCount; f++) {
+        if (Number.isNaN(fs[f]!)) continue;
+        frames++;
+        if (fs[f]! >= operatingThreshold('proposed', s)) flagged++;
+      }
+      return { frames, flagged };
+    };
+    const before = share(settings);
+    const after = share(own);
+    const nose = summarise(noseMembers, 'proposed', own).row.summary;
+    log(`  operator calibration on ${m.item.name}: second half ${before.flagged} -> ${after.flagged} of ${before.frames} flagged, nose recall ${nose.recall}`);
+    return {
+      recording: m.item.name, split: m.item.split, calibrationFrames: cal.frames, raised: cal.raised.map((j) => JOINT_NAMES[j]!),
+      secondHalf: { frames: before.frames, flaggedBefore: before.flagged, flaggedAfter: after.flagged },
+      noseRecall: nose.recall, nosePrecision: nose.precision,
+    };
+  });
   return {
     split: 'test',
     flagging: FLAGGING,
     thresholdScaleSweep,
     lookaheadSweep,
+    operatorCalibration,
     settings,
     rows,
     real,
@@ -320,6 +363,9 @@ if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.ur
     const s = r.summary;
     console.log(`${r.method.padEnd(8)} ${r.group.padEnd(28)} tp ${s.tp} fp ${s.fp} tn ${s.tn} fn ${s.fn} recall ${fmt(s.recall)} ` +
       `precision ${fmt(s.precision)} accuracy ${fmt(s.accuracy)} auc ${fmt(s.auc)} | replaced recall ${fmt(r.replaced?.recall ?? null)} precision ${fmt(r.replaced?.precision ?? null)}`);
+  }
+  for (const r of ev.operatorCalibration) {
+    console.log(`operator calibration, ${r.recording}: second half ${r.secondHalf.flaggedBefore} -> ${r.secondHalf.flaggedAfter} of ${r.secondHalf.frames} frames flagged, nose recall ${fmt(r.noseRecall)}`);
   }
   for (const r of ev.thresholdScaleSweep) console.log(`thresholdScale ${r.scale}: nose recall ${fmt(r.noseRecall)} precision ${fmt(r.nosePrecision)}, held-out real flagged ${fmt(r.realHeldOutFlagged)}`);
   for (const r of ev.real) console.log(`real ${r.method.padEnd(8)} ${r.group}: ${r.flagged}/${r.frames} flagged (${fmt(r.fraction)}), replaced ${fmt(r.replacedFraction)}`);

@@ -9,7 +9,13 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { CONTACT_CHANNELS, contactChannelRows } from '../core/features/contact-channels.js';
+import {
+  CONTACT_CHANNELS,
+  CONTACT_CHANNELS_DESCRIPTION,
+  CONTACT_KINDS,
+  CONTACT_SCORED_WITH,
+  contactChannelRows,
+} from '../core/features/contact-channels.js';
 import { FEATURE_SIZE, JOINT_NAMES, PART_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
 import type { FlatFileEntry } from './flat-file.js';
 import { writeFlatFloat32 } from './flat-file.js';
@@ -36,8 +42,8 @@ export interface SplitManifest {
   tracked: FlatFileEntry;
   /** frames x 75: the same motion without sensor noise (synthetic; real recordings: as tracked). */
   clean: FlatFileEntry;
-  /** frames x 2: face proximity of each hand (src/core/features/face-proximity.ts) of the `features` rows,
-   * the reliability model's second input, computed by the same function the runtime uses. */
+  /** frames x contact.channels: the contact channels (src/core/features/contact-channels.ts) of the
+   * `features` rows, the reliability model's second input, computed by the same function the runtime uses. */
   proximity: FlatFileEntry;
   /** frames: index into behaviourKinds of the behaviour moving the body, -1 where only idle motion runs. */
   activity: FlatFileEntry;
@@ -54,6 +60,9 @@ export interface DatasetManifest {
   generator: string;
   behaviourKinds: readonly string[];
   idleScenarios: readonly string[];
+  /** What the `proximity` channels are, so that Python builds the graph's scoring and the card from
+   * TypeScript's facts rather than its own copy: per channel, the joint it scores and its kind. */
+  contact: { channels: number; scoredWith: readonly string[]; kinds: readonly string[]; description: string };
   splits: Record<Split, SplitManifest>;
 }
 
@@ -113,6 +122,12 @@ export function exportDataset(outDir: string, opts: { quick: boolean; log?: (s: 
     generator: 'src/synth/generate.ts',
     behaviourKinds: BEHAVIOUR_KINDS,
     idleScenarios: IDLE_SCENARIOS,
+    contact: {
+      channels: CONTACT_CHANNELS,
+      scoredWith: CONTACT_SCORED_WITH.map((j) => JOINT_NAMES[j]!),
+      kinds: CONTACT_KINDS,
+      description: CONTACT_CHANNELS_DESCRIPTION,
+    },
     splits,
   };
   writeFileSync(join(outDir, 'manifest.json'), JSON.stringify(manifest, null, 1) + '\n');

@@ -14,8 +14,9 @@ export const LABANOTATION_DIR = new URL('../../public/samples/labanotation/', im
 
 export const LABANOTATION_SPLIT: Readonly<Record<string, Split>> = {
   'KinectReader_sample_joints.csv': 'train',
-  'Ges01_wavehand.csv': 'train',
-  // Calibration needs more than one real performer's posture: two recordings go to validation.
+  // The calibration's margin for people it has not seen is measured by leaving one real recording out at
+  // a time, so each one here is a fold: with two, one odd gesture set it (MODEL_CARD.md, "Design choices").
+  'Ges01_wavehand.csv': 'validation',
   'Ges05_demopoint.csv': 'validation',
   'Ges03_drawlines.csv': 'validation',
   'Ges02_balancinghands.csv': 'test',

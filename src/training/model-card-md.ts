@@ -128,6 +128,14 @@ export function renderModelCard(card: Obj): string {
         L.push(`| ${s(r.lookahead)} | ${n(r.delaySeconds, 2)} | ${n(m.recall)} | ${n(m.precision)} | ${n(m.accuracy)} | ${n(m.auc)} | ${s(m.tp)} | ${s(m.fp)} | ${s(m.tn)} | ${s(m.fn)} | ${n(r.realHeldOutFlagged, 4)} |`);
       }
     }
+    if (a(ev.operatorCalibration).length) {
+      L.push('', 'Calibration to one operator (`decorum calibrate`, the evaluation view\'s Calibrate; src/pipeline/operator-calibration.ts): on each real recording (every split: this shows the mechanism, the held-out figure is the table above) the thresholds are lifted on its first half (at most 2% of those frames flagged, thresholds only raised) and measured on its second half; the nose-scratching recall is the synthetic test split\'s with that person\'s thresholds, what the lift costs in detection for them. Halves of these recordings are 2.5-3 s, under the 5 s the tools ask for; reported only:', '');
+      L.push('| recording | split | calibration frames | joints raised | second half: frames | flagged, model\'s thresholds | flagged, calibrated | nose recall | nose precision |', '|---|---|---|---|---|---|---|---|---|');
+      for (const r of a(ev.operatorCalibration).map(o)) {
+        const h2 = o(r.secondHalf);
+        L.push(`| ${s(r.recording)} | ${s(r.split)} | ${s(r.calibrationFrames)} | ${a(r.raised).map(s).join(', ') || 'none'} | ${s(h2.frames)} | ${s(h2.flaggedBefore)} | ${s(h2.flaggedAfter)} | ${n(r.noseRecall)} | ${n(r.nosePrecision)} |`);
+      }
+    }
     for (const rc of a(ev.roc).map(o)) {
       L.push('', `ROC (fig. 3), ${s(rc.method)}, ${s(rc.group)}: AUC ${n(rc.auc)}. [fpr, tpr, frame-score threshold], thinned (all points in model-card.json):`, '');
       const pts = a(rc.points).map((p) => a(p));
@@ -159,14 +167,14 @@ export function renderModelCard(card: Obj): string {
     const frac = Number(heldOut.fraction);
     const sweep = a(ev.thresholdScaleSweep).map(o);
     const safe = sweep.find((r) => Number(r.realHeldOutFlagged) < 0.02);
+    const people = Object.keys(o(o(card.thresholds).calibration).heldOutRealRates ?? {}).length;
     L.push(`- Measured: ${n(frac * 100, 1)}% of the held-out real gesture frames are flagged (the floor is 2%)${frac < 0.02 ? '.' : safe
       ? `; thresholdScale ${s(safe.scale)} keeps them at ${n(Number(safe.realHeldOutFlagged) * 100, 1)}% with nose-scratch recall ${n(safe.noseRecall)} (see the sweep).`
-      : '; no thresholdScale in the sweep keeps them under 2%.'} Real gestures the generator lacks are what the autoencoder rates worst, and there are only two real people to calibrate on: more real appropriate recordings, in training and in calibration, would help most.`);
+      : '; no thresholdScale in the sweep keeps them under 2%.'} Real gestures the generator lacks are what the autoencoder rates worst, and there are only ${people} real recordings to calibrate on: more real appropriate recordings, in training and in calibration, would help most.`);
   }
   const missed = a(ev.rows).map(o).filter((r) => r.method === 'proposed' && !['nose scratching', 'all inappropriate behaviours', 'appropriate scenarios only', 'day'].includes(String(r.group)))
     .map((r) => ({ group: String(r.group), recall: Number(o(r.summary).recall) })).filter((r) => r.recall < 0.5);
-  if (missed.length) L.push(`- Still mostly missed on the test split: ${missed.map((r) => `${r.group} (recall ${n(r.recall)})`).join(', ')}. Resting postures the contact channels do not describe look to the rotation joints like any calm pose.`);
-  if (a(prox.kinds).some((k) => k !== 'face')) L.push('- A contact-scored joint takes its channel\'s reconstruction error either way: a pose the autoencoder has not seen can make it predict a contact that is not there, and that flags the joint as well (a one-sided score, counting only contact in the input the reconstruction lacks, would not; not built).');
+  if (missed.length) L.push(`- Still mostly missed on the test split: ${missed.map((r) => `${r.group} (recall ${n(r.recall)})`).join(', ')}. A hand in a pocket is about 0.09 m from its hip, not far from a hanging hand's 0.12 m, so the hand-at-rest channel leaves most pockets frames under its threshold; the others have no contact channel and are left to the rotation joints, whose margin for new people is set so that real gestures pass, and to them these postures look like many a real gesture.`);
   L.push('- The hand tips are scored by how near the hand comes to the head, so an appropriate gesture that passes within about 0.17 m of the face (beckoning close to the face can) is flagged, and stays flagged for the score hold.');
   const ahead = Number(thr.lookaheadFrames ?? 0);
   if (ahead > 0) {

@@ -130,4 +130,38 @@ describe('evaluation view', () => {
     expect(pick(cli('eval', FILE, '--labels', labelsPath, '--settings', settingsPath))).toEqual(pick(view.proposed!));
     await page.screenshot({ path: '/tmp/decorum-e2e-evaluation-picked.png' });
   });
+
+  it('calibrates the thresholds to the operator of a take, and says when the take is too short', async (ctx) => {
+    if (!hasModels) return ctx.skip();
+    const page = s.page;
+    const dialog = page.locator('[data-testid=eval-dialog]');
+    const out = dialog.locator('[data-testid=eval-calibrated]');
+    // This take is 156 frames and two ranges are labelled: too little appropriate motion is left.
+    await dialog.locator('[data-testid=eval-calibrate]').click();
+    await expect.poll(() => out.textContent()).toMatch(/^Only [\d.]+ s of tracked frames not labelled inappropriate; calibration needs at least 5 s\.$/);
+    await dialog.locator('[data-testid=eval-close]').click();
+
+    // A longer take with no labels, under the low threshold picked above: the operator's own motion is flagged.
+    await page.locator('[data-testid=file-input]').setInputFiles(`${root}public/samples/labanotation/KinectReader_sample_joints.csv`);
+    await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.recording?.startsWith('file:KinectReader_sample_joints.csv') === true, null, { timeout: 60_000 });
+    await scored(page);
+    await page.locator('[data-testid=eval-open]').click();
+    await dialog.locator('[data-testid=eval-calibrate]').click();
+    await expect.poll(() => out.textContent()).toMatch(/^Calibrated on \d+ frames: [\d.]+% were flagged, [\d.]+% now\. Raised: [A-Za-z]+ ×[\d.]+/);
+    const [, after] = /, ([\d.]+)% now/.exec((await out.textContent())!)!;
+    expect(Number(after)).toBeLessThanOrEqual(2);
+    await page.screenshot({ path: '/tmp/decorum-e2e-evaluation-calibrated.png' });
+    const settingsPath = await download(page, '[data-testid=eval-dialog] button:has-text("Export settings")', 'calibrated.json');
+    const settings = parseSettings(readFileSync(settingsPath, 'utf8'));
+    expect(settings.thresholds).toHaveLength(25);
+    await dialog.locator('[data-testid=eval-close]').click();
+    const own = page.locator('[data-testid=own-thresholds]');
+    await expect.poll(() => own.isVisible()).toBe(true);
+    // The browser keeps them: a kiosk that reloads still runs with this operator's thresholds.
+    await page.reload();
+    await expect.poll(() => own.isVisible(), { timeout: 90_000 }).toBe(true);
+    await own.locator('[data-testid=use-model-thresholds]').click();
+    await expect.poll(() => own.isVisible()).toBe(false);
+    expect(await page.evaluate(() => localStorage.getItem('decorum.operator'))).toBeNull();
+  });
 });

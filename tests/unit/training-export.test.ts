@@ -49,6 +49,11 @@ describe('exportDataset', () => {
     }
     const manifest = JSON.parse(readFileSync(join(dir, 'manifest.json'), 'utf8')) as typeof m;
     expect(manifest.splits.test.features.sha256).toBe(m.splits.test.features.sha256);
+    // Python builds the contact scoring and the card from these, not from a copy of its own.
+    expect(manifest.contact.channels).toBe(m.splits.test.proximity.shape[1]);
+    expect(manifest.contact.scoredWith).toEqual(['HandTipLeft', 'HandTipRight', 'ThumbLeft', 'ThumbRight', 'FootLeft', 'FootRight']);
+    expect(manifest.contact.kinds).toEqual(['face', 'face', 'rest', 'rest', 'legs', 'legs']);
+    expect(manifest.contact.description).toContain('contact-channels.ts');
   });
 
   it('keeps every seed and every real recording in one split only', () => {

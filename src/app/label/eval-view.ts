@@ -1,5 +1,5 @@
 import { Chart, Legend, LineElement, LinearScale, PointElement, ScatterController, Tooltip, type ChartDataset } from 'chart.js';
-import { JOINT_COUNT, PART_NAMES, type PartName } from '../../core/skeleton/joints.js';
+import { JOINT_COUNT, JOINT_NAMES, PART_NAMES, type PartName } from '../../core/skeleton/joints.js';
 import { cohensKappa, disagreements, partKappas, type Kappa } from '../../eval/agreement.js';
 import type { EvalSummary } from '../../eval/evaluate.js';
 import { EVAL_METHODS, operatingThreshold, withOperatingThreshold, type EvalMethod } from '../../eval/operating-point.js';
@@ -7,11 +7,13 @@ import { evaluateMethod, type MethodEvaluation, type RecordingScores } from '../
 import { pickThreshold, type RocPoint } from '../../eval/roc.js';
 import { frameMask, partMask, type LabelFile } from '../../labels/label-file.js';
 import { MODEL_CARD_FILE, parseModelCard } from '../../models/card.js';
-import { serializeSettings } from '../../pipeline/settings.js';
+import { calibrateThresholds, MIN_CALIBRATION_FRAMES } from '../../pipeline/operator-calibration.js';
+import { effectiveThresholds, serializeSettings } from '../../pipeline/settings.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmt, fmtTime, onLocale, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
+import { writeOperatorProfile } from '../scoring/operator-profile.js';
 import { downloadText } from './download.js';
 import type { LabelMode } from './label-mode.js';
 
@@ -21,8 +23,9 @@ Chart.register(ScatterController, LineElement, PointElement, LinearScale, Toolti
  * The evaluation view: the current annotator's labels against both methods' frame scores, as `eval`
  * computes them (src/eval/recording-eval.ts, the same code): confusion matrices, recall, precision,
  * accuracy, ROC curves with AUC side by side; an operating threshold picked on the curve or by a target,
- * which becomes the pipeline's setting; and agreement with another annotator (Cohen's kappa, where they
- * disagree).
+ * which becomes the pipeline's setting; calibration of the thresholds to the operator of this take
+ * (src/pipeline/operator-calibration.ts, the same code as `decorum calibrate`); and agreement with
+ * another annotator (Cohen's kappa, where they disagree).
  */
 type PickMode = 'recall' | 'precision' | 'youden';
 const MAX_CHART_POINTS = 600;
@@ -39,6 +42,8 @@ export class EvalView {
   private readonly applyButton: HTMLButtonElement;
   private readonly compareSelect: HTMLSelectElement;
   private readonly agreeOut: HTMLElement;
+  private readonly calibrateOut: HTMLElement;
+  private readonly calibrateButton: HTMLButtonElement;
   readonly element: HTMLDialogElement;
   private chart: Chart<'scatter'> | null = null;
   private chartPoints: RocPoint[][] = [];
@@ -72,6 +77,10 @@ export class EvalView {
       downloadText('decorum-settings.json', serializeSettings(this.store.settings) + '\n', 'application/json'));
     this.pickResult = h('span', { class: 'eval-pick-result' });
 
+    this.calibrateButton = smallButton('eval.calibrate', () => this.calibrate());
+    this.calibrateButton.dataset.testid = 'eval-calibrate';
+    this.calibrateOut = h('p', { class: 'eval-note', attrs: { role: 'status', 'data-testid': 'eval-calibrated' } });
+
     this.compareSelect = h('select', { class: 'select', aria: 'eval.compareWith' });
     this.compareSelect.addEventListener('change', () => void this.setCompare(this.compareSelect.value));
     this.agreeOut = h('div', { class: 'eval-agree-out' });
@@ -85,6 +94,10 @@ export class EvalView {
         h('span', { i18n: 'eval.pickTitle' }), this.pickMethod, this.pickMode, this.pickValue, pickButton,
         this.pickResult, this.applyButton, exportButton),
       h('p', { class: 'eval-note', i18n: 'eval.definition' }),
+      h('section', { class: 'eval-calibrate' },
+        h('h3', { i18n: 'eval.calibrateTitle' }),
+        h('p', { class: 'eval-note', i18n: 'eval.calibrateHint' }),
+        this.calibrateButton, this.calibrateOut),
       h('section', { class: 'eval-agree' },
         h('h3', { i18n: 'eval.agreement' }),
         h('label', { class: 'label-field' }, h('span', { i18n: 'eval.compareWith' }), this.compareSelect),
@@ -349,6 +362,41 @@ export class EvalView {
     } catch (e) {
       this.pickResult.textContent = (e as Error).message;
     }
+  }
+
+  // ---- calibration to this operator ----
+
+  /** Lifts the thresholds so this take's appropriate frames (everything not labelled) pass; as `calibrate`. */
+  private calibrate(): void {
+    const track = this.store.track;
+    const labels = this.labels.labels();
+    if (!track || !this.scoringDone || !this.modelThresholds) {
+      this.calibrateOut.textContent = t('eval.calibrateWait');
+      return;
+    }
+    const excluded = labels ? frameMask(labels) : new Uint8Array(track.frameCount);
+    const rows: Float32Array[] = [];
+    for (let f = 0; f < track.frameCount; f++) {
+      if (track.present[f] && !excluded[f]) rows.push(track.scores.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT));
+    }
+    if (rows.length < MIN_CALIBRATION_FRAMES) {
+      this.calibrateOut.textContent = t('eval.calibrateShort', { seconds: fmt(rows.length / 30, 1), min: fmt(MIN_CALIBRATION_FRAMES / 30, 0) });
+      return;
+    }
+    const s = this.store.settings;
+    const base = effectiveThresholds(s, this.modelThresholds);
+    const r = calibrateThresholds(rows, base);
+    const raised = r.raised.map((j) => `${JOINT_NAMES[j]} ×${fmt(r.thresholds[j]! / base[j]!, 2)}`).join(', ');
+    const pct = (v: number): string => `${fmt(v * 100, 1)}%`;
+    this.calibrateOut.textContent = r.raised.length
+      ? t('eval.calibrated', { frames: String(r.frames), before: pct(r.before), after: pct(r.after), joints: raised })
+      : t('eval.calibratedNone', { frames: String(r.frames), before: pct(r.before) });
+    // The settings keep their thresholdScale on top, so the thresholds in effect are the lifted ones.
+    if (!r.raised.length) return;
+    const thresholds = r.thresholds.map((v) => v / s.thresholdScale);
+    this.store.setSettings({ ...s, thresholds });
+    // Kept in the browser, so a kiosk that reloads keeps this operator's thresholds.
+    writeOperatorProfile({ thresholds, model: Array.from(this.modelThresholds) });
   }
 
   // ---- two annotators ----

@@ -3,6 +3,7 @@ import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmt, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
+import { writeOperatorProfile } from '../scoring/operator-profile.js';
 import { changeSettings, type Settings } from '../scoring/settings.js';
 
 /**
@@ -34,6 +35,8 @@ export class SettingsPanel {
   private readonly sliders = new Map<SliderSpec['key'], { input: HTMLInputElement; out: HTMLOutputElement; spec: SliderSpec }>();
   private pending: ReturnType<typeof setTimeout> | null = null;
   private readonly methodNote: HTMLElement;
+  /** Shown while per-joint thresholds (an operator calibration) replace the model's. */
+  private readonly ownThresholds: HTMLElement;
 
   constructor(private readonly store: AppStore) {
     this.methodNote = h('p', { class: 'method-note' });
@@ -49,14 +52,24 @@ export class SettingsPanel {
     );
     const methods = h('fieldset', { class: 'method-group' }, h('legend', { i18n: 'settings.method' }), options, this.methodNote);
     const main = MAIN.map((s) => this.slider(s));
+    const useModel = h('button', { class: 'btn btn-quiet btn-small', i18n: 'settings.useModelThresholds', attrs: { type: 'button', 'data-testid': 'use-model-thresholds' } });
+    useModel.addEventListener('click', () => {
+      writeOperatorProfile(null);
+      this.apply({ thresholds: null });
+    });
+    this.ownThresholds = h('p', { class: 'method-note', attrs: { 'data-testid': 'own-thresholds', hidden: '' } },
+      h('span', { i18n: 'settings.ownThresholds' }), ' ', useModel);
     const adv = h('details', { class: 'advanced' },
       h('summary', { i18n: 'settings.advanced' }),
       ...ADVANCED.map((s) => this.slider(s)));
     const reset = h('button', { class: 'btn btn-quiet', i18n: 'settings.reset', aria: 'settings.resetLabel', attrs: { type: 'button' } });
-    reset.addEventListener('click', () => this.store.setSettings(this.store.defaults));
+    reset.addEventListener('click', () => {
+      writeOperatorProfile(null);
+      this.store.setSettings(this.store.defaults);
+    });
     this.element = h('section', { class: 'card card-settings', attrs: { 'aria-labelledby': 'st-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'st-h', i18n: 'settings.label' }), reset),
-      methods, ...main, adv);
+      methods, ...main, this.ownThresholds, adv);
     store.on('settings', (s) => this.show(s));
     store.on('locale', () => this.show(store.settings));
     this.show(store.settings);
@@ -106,6 +119,7 @@ export class SettingsPanel {
       if (document.activeElement !== input) input.value = String(v);
       out.textContent = spec.format(v);
     }
+    this.ownThresholds.hidden = s.thresholds === null;
     const thr = this.sliders.get('thresholdScale');
     if (thr) thr.input.disabled = s.method === 'baseline';
   }

@@ -1,4 +1,5 @@
 import type { Command } from './command.js';
+import { calibrate } from './calibrate.js';
 import { convert } from './convert.js';
 import { evalCommand } from './eval.js';
 import { inspect } from './inspect.js';
@@ -16,5 +17,6 @@ export const COMMANDS: Record<string, Command> = {
   score,
   link,
   eval: evalCommand,
+  calibrate,
   synth,
 };

@@ -24,9 +24,30 @@ import { FACE_PROXIMITY_CHANNELS, canonicalPose, faceProximityOf } from './face-
  * the training and validation splits (MODEL_CARD.md, "Design choices").
  */
 export const CONTACT_CHANNELS = 6;
-/** What each channel says, for the explanation panel: the card's proximity.kinds. */
+/** What each channel says (the card's proximity.kinds, read by the explanation panel); the channels of
+ * one kind also share one real calibration margin. */
 export const CONTACT_KINDS = ['face', 'face', 'rest', 'rest', 'legs', 'legs'] as const;
 export type ContactKind = (typeof CONTACT_KINDS)[number];
+/** The joint each channel scores (the card's proximity.scoredWith). The training export hands these and
+ * the kinds to Python in its manifest, so the graph and the card are built from this one list. */
+export const CONTACT_SCORED_WITH: readonly number[] = [
+  J.HandTipLeft,
+  J.HandTipRight,
+  J.ThumbLeft,
+  J.ThumbRight,
+  J.FootLeft,
+  J.FootRight,
+];
+/** The channels in one paragraph, for the model card (written there through the training manifest). */
+export const CONTACT_CHANNELS_DESCRIPTION =
+  'contactChannels (src/core/features/contact-channels.ts) of each window row, on the pose decoded ' +
+  'on the canonical skeleton: 0, 1 face proximity per hand, exp(-(d / 0.15 m)^2), d the smallest Head ' +
+  'to Hand / HandTip / Thumb distance; 2, 3 hand at rest where it should not be, per hand, the larger ' +
+  'of sigmoid((0.10 m - d) / 0.01 m), d the nearer of Hand / Wrist to the same-side Hip (a hand in a ' +
+  'pocket), and sigmoid(-c / 0.02 m), c the larger of how far each wrist is on its own side of the ' +
+  'SpineShoulder midline (arms crossed); 4, 5 legs crossed, sigmoid((0.02 m - s) / 0.015 m), s how far ' +
+  'the left ankle is to the left of the right one (the same value for both feet); channels left then ' +
+  `right; the reliability model's input "proximity"`;
 /** Channel counts a model may take: the face channels alone (models before the postures), or all. */
 export const CONTACT_CHANNEL_COUNTS: readonly number[] = [FACE_PROXIMITY_CHANNELS, CONTACT_CHANNELS];
 
