@@ -1,6 +1,7 @@
 import type { App } from '../app/main.js';
 import type { OpenedRecording } from '../app/app-state.js';
 import { effectiveThresholds } from '../pipeline/settings.js';
+import { calibrateOperator } from '../app/scoring/calibrate-operator.js';
 import type { Settings } from '../app/scoring/settings.js';
 import { Camera } from './camera.js';
 import type { CameraState } from './camera.js';
@@ -432,6 +433,17 @@ export class LiveMode {
       this.cameraRate.push(now, this.processed + this.workerDropped);
       this.stats.dropped = this.workerDropped;
     }
+  }
+
+  /**
+   * Calibrates the thresholds to the person in view on what the live window holds (up to its last
+   * minute): src/app/scoring/calibrate-operator.ts, as the evaluation view does for a take. Returns the
+   * sentence to show.
+   */
+  calibrate(): string {
+    const win = this.window;
+    if (!win || !this.modelInfo) return lt('live.calibrateWait');
+    return calibrateOperator(this.app.store, win.track, this.modelInfo.thresholds, { from: 0, to: win.length }).text;
   }
 
   private applyThresholds(s: Settings): void {

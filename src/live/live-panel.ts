@@ -9,7 +9,7 @@ import type { Delegate } from './protocol.js';
 /**
  * The live view's settings and actions, in the explanation column while the camera is on: which camera,
  * which pose model (only "full" ships, and the panel says so), GPU or CPU, recording a take of the
- * skeleton, and stopping. Choices are remembered in localStorage.
+ * skeleton, calibrating the thresholds to the operator, and stopping. Choices are remembered in localStorage.
  */
 export interface LivePanelActions {
   stop(): void;
@@ -51,6 +51,8 @@ export class LivePanel {
   private readonly recordStatus: HTMLElement;
   private readonly openTakeBtn: HTMLButtonElement;
   private readonly stopBtn: HTMLButtonElement;
+  private readonly calibrateBtn: HTMLButtonElement;
+  private readonly calibrateStatus: HTMLElement;
   private readonly labels: { el: HTMLElement; key: LiveStringKey }[] = [];
   private lastDevices = '';
   savedText = '';
@@ -91,6 +93,11 @@ export class LivePanel {
     this.recordStatus = h('p', { class: 'live-record-status num', attrs: { 'aria-live': 'polite', 'data-testid': 'live-record-status' } });
     this.openTakeBtn = h('button', { class: 'btn', attrs: { type: 'button', hidden: true, 'data-testid': 'live-open-take' } });
     this.openTakeBtn.addEventListener('click', () => actions.openTake());
+    this.calibrateBtn = h('button', { class: 'btn', attrs: { type: 'button', 'data-testid': 'live-calibrate' } });
+    this.calibrateStatus = h('p', { class: 'live-record-status', attrs: { 'aria-live': 'polite', 'data-testid': 'live-calibrated' } });
+    this.calibrateBtn.addEventListener('click', () => {
+      this.calibrateStatus.textContent = live.calibrate();
+    });
     this.stopBtn = h('button', { class: 'btn btn-quiet', attrs: { type: 'button', 'data-testid': 'live-stop' } });
     this.stopBtn.addEventListener('click', () => actions.stop());
 
@@ -107,6 +114,9 @@ export class LivePanel {
       row('live.delegate', 'live-delegate', this.delegateSelect),
       h('div', { class: 'live-actions' }, this.recordBtn, this.openTakeBtn, this.stopBtn),
       this.recordStatus,
+      h('div', { class: 'live-actions' }, this.calibrateBtn),
+      label('live.calibrateNote', 'p', 'live-note'),
+      this.calibrateStatus,
       label('live.privacy', 'p', 'live-note'));
     this.translate();
   }
@@ -116,6 +126,7 @@ export class LivePanel {
     for (const o of Array.from(this.delegateSelect.options)) o.textContent = lt(`live.delegate.${o.value as Delegate}`);
     for (const o of Array.from(this.modelSelect.options)) o.textContent = lt('live.model.full');
     this.stopBtn.textContent = lt('live.stop');
+    this.calibrateBtn.textContent = lt('live.calibrate');
     this.lastDevices = '';
     void this.refreshDevices();
     this.render();
@@ -129,6 +140,7 @@ export class LivePanel {
     this.recordBtn.textContent = live.take ? lt('live.recordStop') : lt('live.record');
     this.recordBtn.classList.toggle('recording', live.take !== null);
     this.recordBtn.disabled = !live.active;
+    this.calibrateBtn.disabled = !live.active;
     if (live.take) this.recordStatus.textContent = lt('live.recording', { time: fmtTime(live.take.frames / 30) });
     else this.recordStatus.textContent = this.savedText;
     this.openTakeBtn.textContent = lt('live.openTake');

@@ -77,7 +77,13 @@ export function calibrateThresholds(
     const hi = Math.min(n - 1, lo + 1);
     return col[lo]! + (col[hi]! - col[lo]!) * (x - lo);
   };
-  const lifted = (p: number): number[] => Array.from({ length: JOINT_COUNT }, (_, j) => Math.max(base[j]!, percentile(j, p)));
+  // A joint whose percentile reaches its threshold goes just above it (0.1%): "at or over" flags, so a
+  // take whose scores sit exactly at a threshold can still pass.
+  const lifted = (p: number): number[] =>
+    Array.from({ length: JOINT_COUNT }, (_, j) => {
+      const v = percentile(j, p);
+      return v >= base[j]! ? v * ABOVE : base[j]!;
+    });
   const rate = (thr: ArrayLike<number>): number => {
     let flagged = 0;
     for (let f = 0; f < n; f++) {

@@ -138,7 +138,7 @@ describe('evaluation view', () => {
     const out = dialog.locator('[data-testid=eval-calibrated]');
     // This take is 156 frames and two ranges are labelled: too little appropriate motion is left.
     await dialog.locator('[data-testid=eval-calibrate]').click();
-    await expect.poll(() => out.textContent()).toMatch(/^Only [\d.]+ s of tracked frames not labelled inappropriate; calibration needs at least 5 s\.$/);
+    await expect.poll(() => out.textContent()).toMatch(/^Only [\d.]+ s of tracked motion \(frames labelled inappropriate left out\); calibration needs at least 5 s\.$/);
     await dialog.locator('[data-testid=eval-close]').click();
 
     // A longer take with no labels, under the low threshold picked above: the operator's own motion is flagged.

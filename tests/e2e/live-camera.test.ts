@@ -114,6 +114,27 @@ describe('live camera', () => {
     await expect.poll(() => page.locator('[data-testid=live-record-status]').textContent(), { timeout: 10_000 }).toMatch(/Saved decorum-live-.*frames/);
   });
 
+  it('calibrates the thresholds to the person in view from the last minute of live frames', async () => {
+    const page = s.page;
+    const out = page.locator('[data-testid=live-calibrated]');
+    // Each press calibrates on what the window holds by then; it needs 5 s of tracked motion.
+    await expect.poll(async () => {
+      await page.locator('[data-testid=live-calibrate]').click();
+      return out.textContent();
+    }, { timeout: 90_000, interval: 2000 }).toMatch(/^Calibrated on \d+ frames: [\d.]+% (were )?flagged/);
+    const text = (await out.textContent())!;
+    await page.screenshot({ path: '/tmp/decorum-e2e-live-calibrated.png' });
+    const stored = await page.evaluate(() => localStorage.getItem('decorum.operator'));
+    // A lift becomes the settings and the browser's profile; nothing to lift leaves both alone.
+    if (/Raised:/.test(text)) {
+      expect(JSON.parse(stored!).thresholds).toHaveLength(25);
+      await expect.poll(() => page.locator('[data-testid=own-thresholds]').isVisible()).toBe(true);
+      await page.locator('[data-testid=use-model-thresholds]').click();
+    } else {
+      expect(stored).toBeNull();
+    }
+  });
+
   it('says the camera is gone when it is unplugged, and picks it up again by itself', async () => {
     const page = s.page;
     expect(await page.evaluate(() => window.decorumLive!.simulateUnplug())).toBe(true);

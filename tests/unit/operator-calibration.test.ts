@@ -41,6 +41,14 @@ describe('calibrateThresholds', () => {
     for (let j = 0; j < JOINT_COUNT; j++) if (j !== 6) expect(r.thresholds[j]).toBe(1);
   });
 
+  it('lets a take whose scores sit exactly at the thresholds pass', () => {
+    const r = calibrateThresholds(take(200, 1), base);
+    expect(r.before).toBe(1);
+    expect(r.after).toBe(0);
+    expect(r.raised).toHaveLength(JOINT_COUNT);
+    for (const v of r.thresholds) expect(v).toBeLessThan(1.01);
+  });
+
   it('never lowers a threshold below the one in use', () => {
     const scores = take(200, 0.1, 3, (f) => (f % 2 ? 5 : 0));
     const high = base.map((v, j) => (j === 3 ? 10 : v));

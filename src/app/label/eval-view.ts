@@ -1,5 +1,5 @@
 import { Chart, Legend, LineElement, LinearScale, PointElement, ScatterController, Tooltip, type ChartDataset } from 'chart.js';
-import { JOINT_COUNT, JOINT_NAMES, PART_NAMES, type PartName } from '../../core/skeleton/joints.js';
+import { JOINT_COUNT, PART_NAMES, type PartName } from '../../core/skeleton/joints.js';
 import { cohensKappa, disagreements, partKappas, type Kappa } from '../../eval/agreement.js';
 import type { EvalSummary } from '../../eval/evaluate.js';
 import { EVAL_METHODS, operatingThreshold, withOperatingThreshold, type EvalMethod } from '../../eval/operating-point.js';
@@ -7,13 +7,12 @@ import { evaluateMethod, type MethodEvaluation, type RecordingScores } from '../
 import { pickThreshold, type RocPoint } from '../../eval/roc.js';
 import { frameMask, partMask, type LabelFile } from '../../labels/label-file.js';
 import { MODEL_CARD_FILE, parseModelCard } from '../../models/card.js';
-import { calibrateThresholds, MIN_CALIBRATION_FRAMES } from '../../pipeline/operator-calibration.js';
-import { effectiveThresholds, serializeSettings } from '../../pipeline/settings.js';
+import { serializeSettings } from '../../pipeline/settings.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmt, fmtTime, onLocale, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
-import { writeOperatorProfile } from '../scoring/operator-profile.js';
+import { calibrateOperator } from '../scoring/calibrate-operator.js';
 import { downloadText } from './download.js';
 import type { LabelMode } from './label-mode.js';
 
@@ -374,29 +373,8 @@ export class EvalView {
       this.calibrateOut.textContent = t('eval.calibrateWait');
       return;
     }
-    const excluded = labels ? frameMask(labels) : new Uint8Array(track.frameCount);
-    const rows: Float32Array[] = [];
-    for (let f = 0; f < track.frameCount; f++) {
-      if (track.present[f] && !excluded[f]) rows.push(track.scores.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT));
-    }
-    if (rows.length < MIN_CALIBRATION_FRAMES) {
-      this.calibrateOut.textContent = t('eval.calibrateShort', { seconds: fmt(rows.length / 30, 1), min: fmt(MIN_CALIBRATION_FRAMES / 30, 0) });
-      return;
-    }
-    const s = this.store.settings;
-    const base = effectiveThresholds(s, this.modelThresholds);
-    const r = calibrateThresholds(rows, base);
-    const raised = r.raised.map((j) => `${JOINT_NAMES[j]} ×${fmt(r.thresholds[j]! / base[j]!, 2)}`).join(', ');
-    const pct = (v: number): string => `${fmt(v * 100, 1)}%`;
-    this.calibrateOut.textContent = r.raised.length
-      ? t('eval.calibrated', { frames: String(r.frames), before: pct(r.before), after: pct(r.after), joints: raised })
-      : t('eval.calibratedNone', { frames: String(r.frames), before: pct(r.before) });
-    // The settings keep their thresholdScale on top, so the thresholds in effect are the lifted ones.
-    if (!r.raised.length) return;
-    const thresholds = r.thresholds.map((v) => v / s.thresholdScale);
-    this.store.setSettings({ ...s, thresholds });
-    // Kept in the browser, so a kiosk that reloads keeps this operator's thresholds.
-    writeOperatorProfile({ thresholds, model: Array.from(this.modelThresholds) });
+    const excluded = labels ? frameMask(labels) : null;
+    this.calibrateOut.textContent = calibrateOperator(this.store, track, this.modelThresholds, { from: 0, to: track.frameCount }, excluded).text;
   }
 
   // ---- two annotators ----
