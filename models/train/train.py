@@ -136,6 +136,13 @@ DEVELOPMENT_NOTES = [
     'Validation: nose scratch 0.926 / 0.986 / 0.962 / 0.986 (unchanged), face touch 0.93, head scratch 0.90, hair '
     'touch 0.86, yawn 0.94, arms crossed 0.89, crossed legs 0.91; hands on hips 0.36 -> 0 and stretch 0.32 -> 0 '
     '(both were caught by the pose joints\' lower margin); appropriate synthetic frames flagged 65 of 46,800.',
+    'Channels for hands on hips and stretching, looked at and not built (validation behaviours and the train and '
+    'validation real recordings only): a hand within 0.17 m of its hip with the elbow bent past 70 degrees and '
+    '0.10 m out from the shoulder rises to 0.54 in the median hands-on-hips frame and stays under 0.18 in every '
+    'appropriate synthetic one, but it is 0.52 in the median frame of the real drawing-lines recording (p95 0.79) '
+    'and reaches 0.70 in KinectReader_sample_joints: real people rest a hand on the hip while they gesture with '
+    'the other. A wrist 0.12 m above the head on a straight arm is 0.98 at the top of a stretch and 0 in '
+    'appropriate synthetic motion, but 0.86-0.89 (p95) in the real wave and pointing recordings.',
 ]
 
 
