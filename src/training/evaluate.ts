@@ -235,7 +235,7 @@ const FLAGGING =
   'Raw figures: frame score = max_j score_j / threshold_j (src/eval/frame-score.ts), flagged when >= the operating ' +
   'threshold (1 = as calibrated); AUC over that score. "Replaced": the frames in which the pipeline actually replaced a ' +
   'part after hysteresis and minimum dwell, with the default method (proposed); the pipeline runs once per ' +
-  'recording, so the baseline row has raw figures only. Frames with nobody tracked are left out.';
+  'recording, so the baseline row has raw figures only. Frames with nobody tracked are left out';
 
 function summarise(members: Scored[], method: EvalMethod, settings: PipelineSettings): { row: Omit<EvalRow, 'method' | 'group' | 'scenarios' | 'recordings'>; roc: Roc } {
   const scores: number[] = [];
