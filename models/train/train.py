@@ -143,6 +143,21 @@ DEVELOPMENT_NOTES = [
     'and reaches 0.70 in KinectReader_sample_joints: real people rest a hand on the hip while they gesture with '
     'the other. A wrist 0.12 m above the head on a straight arm is 0.98 at the top of a stretch and 0 in '
     'appropriate synthetic motion, but 0.86-0.89 (p95) in the real wave and pointing recordings.',
+    'A phone channel, looked at and not built (validation only; the test split was never scored with it): how far '
+    'the head bows on the trunk (the Neck->Head bone against SpineMid->SpineShoulder) times a hand held in front '
+    'of the belly, three more contact channels scoring HandLeft, HandRight and Head. Over 0.5 in 75-82% of phone '
+    'frames and at most 0.05 in the train and validation real recordings (real heads bow at most 0.31 rad); '
+    'validation phone recall 0.91-0.93 (precision 1.00) and hands on hips up to 0.34 in four trainings. But the '
+    'generator\'s polite performers bow the head as far as a phone reader (talking up to 0.45 rad, free gestures '
+    'in training 0.67): with the bow gated by a sigmoid at 0.42 rad, appropriate synthetic frames flagged rose to '
+    '0.39% (a head-bowed talker); at 0.45 rad, nose-scratch precision fell to 0.960 (79 false frames in one '
+    'nose-scratch recording\'s head-bowed performer, the channel at 0.1-0.3 being large after the 0.05 std floor); '
+    'with a ramp that is 0 below 0.45 rad, nose-scratch AUC fell to 0.970 (0.986) and the real validation people '
+    'needed a x3.8 margin on the phone joints. Not adopted, under rules written before the runs (nose-scratch '
+    'figures within 0.01 of these, appropriate synthetic frames flagged at most 0.3%). Seen on the way: a joint '
+    'scored one-sided is exactly 0 in most frames, so where the common percentile of step 1 falls on 0 that joint '
+    'would flag every frame, and the search goes to q = 100; a floor on thresholds would be needed before such '
+    'channels.',
 ]
 
 
