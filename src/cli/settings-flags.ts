@@ -1,11 +1,10 @@
-import { readFile } from 'node:fs/promises';
-import { DecorumError } from '../core/errors.js';
 import type { Method, PipelineSettings } from '../pipeline/settings.js';
 import { METHODS, parseSettings, validateSettings } from '../pipeline/settings.js';
 import { flagString, type ParsedArgs, UsageError } from './args.js';
+import { readTextFile } from './text-file.js';
 
 /**
- * The pipeline-settings flags that `score` and `link` share: `--method` (checked against METHODS) and
+ * The pipeline-settings flags the commands share: `--method` (checked against METHODS) and
  * `--settings s.json` (any subset of the settings, validated; --method overrides its method).
  */
 
@@ -33,14 +32,6 @@ export function methodFlag(args: ParsedArgs): Method | undefined {
 export async function settingsFromFlags(args: ParsedArgs, method: Method | undefined): Promise<PipelineSettings> {
   const file = flagString(args, 'settings');
   let s: PipelineSettings = validateSettings({});
-  if (file) {
-    let text: string;
-    try {
-      text = await readFile(file, 'utf8');
-    } catch (e) {
-      throw new DecorumError(`cannot read the settings (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file });
-    }
-    s = parseSettings(text, file);
-  }
+  if (file) s = parseSettings(await readTextFile(file, 'settings'), file);
   return method ? { ...s, method } : s;
 }

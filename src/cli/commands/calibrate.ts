@@ -1,7 +1,7 @@
 import { existsSync } from 'node:fs';
-import { readFile, writeFile } from 'node:fs/promises';
 import { flagNumber, flagString, parseArgs, UsageError } from '../args.js';
 import { lookaheadFlag, settingsFromFlags } from '../settings-flags.js';
+import { readTextFile, writeTextFile } from '../text-file.js';
 import type { Command } from './command.js';
 import { loadCliModels } from './score.js';
 import { DecorumError } from '../../core/errors.js';
@@ -48,13 +48,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, a take unde
     const labelsPath = flagString(args, 'labels');
     let excluded: Uint8Array | null = null;
     if (labelsPath) {
-      let text: string;
-      try {
-        text = await readFile(labelsPath, 'utf8');
-      } catch (e) {
-        throw new DecorumError(`cannot read the labels (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file: labelsPath });
-      }
-      excluded = frameMask(readLabels(text, labelsPath, rec).labels);
+      excluded = frameMask(readLabels(await readTextFile(labelsPath, 'labels'), labelsPath, rec).labels);
     }
     const models = await loadCliModels(flagString(args, 'models'));
     const lookahead = lookaheadFlag(args);
@@ -72,15 +66,8 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, a take unde
     // The settings keep their thresholdScale on top, so the thresholds in effect are the lifted ones.
     const thresholds = result.thresholds.map((t) => t / settings.thresholdScale);
     const text = serializeSettings({ ...settings, thresholds }) + '\n';
-    if (output) {
-      try {
-        await writeFile(output, text);
-      } catch (e) {
-        throw new DecorumError(`cannot write the settings (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file: output });
-      }
-    } else {
-      process.stdout.write(text);
-    }
+    if (output) await writeTextFile(output, text, 'settings');
+    else process.stdout.write(text);
     const pct = (v: number): string => `${(v * 100).toFixed(1)}%`;
     const raised = result.raised.map((j) => `${JOINT_NAMES[j]} x${(result.thresholds[j]! / base[j]!).toFixed(2)}`);
     process.stderr.write(

@@ -1,4 +1,3 @@
-import { readFile, writeFile } from 'node:fs/promises';
 import { flagNumber, flagString, parseArgs, UsageError } from '../args.js';
 import type { Command } from './command.js';
 import { DecorumError } from '../../core/errors.js';
@@ -9,9 +8,10 @@ import { rocToCsv } from '../../eval/roc.js';
 import { readLabels } from '../../labels/formats.js';
 import { frameMask, type LabelFile } from '../../labels/label-file.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
-import { parseSettings, validateSettings, type PipelineSettings } from '../../pipeline/settings.js';
+import type { PipelineSettings } from '../../pipeline/settings.js';
 import { loadCliModels } from './score.js';
-import { lookaheadFlag } from '../settings-flags.js';
+import { lookaheadFlag, settingsFromFlags } from '../settings-flags.js';
+import { readTextFile, writeTextFile } from '../text-file.js';
 
 export const evalCommand: Command = {
   name: 'eval',
@@ -47,13 +47,12 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage
     const threshold = flagNumber(args, 'threshold');
     if (threshold !== undefined && !(threshold > 0)) throw new UsageError('--threshold must be > 0');
 
-    const settingsPath = flagString(args, 'settings');
-    const base = settingsPath ? parseSettings(await readText(settingsPath, 'settings'), settingsPath) : validateSettings({});
+    const base = await settingsFromFlags(args, undefined);
     // The method flags the parts for "replaced"; the scores of both methods do not depend on it.
     const settings: PipelineSettings = { ...base, method };
     const recPath = args.positional[0]!;
     const rec = await readRecordingFile(recPath);
-    let labels: LabelFile = readLabels(await readText(labelsPath, 'labels'), labelsPath, rec).labels;
+    let labels: LabelFile = readLabels(await readTextFile(labelsPath, 'labels'), labelsPath, rec).labels;
     const annotator = flagString(args, 'annotator');
     if (annotator !== undefined) {
       const segments = labels.segments.filter((s) => (s.annotator ?? '') === annotator);
@@ -72,21 +71,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage
     const replaced = { tp: m.tp, fp: m.fp, tn: m.tn, fn: m.fn, recall: m.recall, precision: m.precision, accuracy: m.accuracy };
 
     const rocPath = flagString(args, 'roc');
-    if (rocPath) {
-      try {
-        await writeFile(rocPath, rocToCsv(r.roc));
-      } catch (e) {
-        throw new DecorumError(`cannot write the ROC (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file: rocPath });
-      }
-    }
+    if (rocPath) await writeTextFile(rocPath, rocToCsv(r.roc), 'ROC');
     process.stdout.write(JSON.stringify({ ...r.summary, method, replaced }) + '\n');
   },
 };
-
-async function readText(path: string, what: string): Promise<string> {
-  try {
-    return await readFile(path, 'utf8');
-  } catch (e) {
-    throw new DecorumError(`cannot read the ${what} (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file: path });
-  }
-}

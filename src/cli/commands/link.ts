@@ -1,6 +1,6 @@
-import { readFile } from 'node:fs/promises';
 import { flagNumber, flagString, parseArgs, UsageError } from '../args.js';
 import { methodFlag, settingsFromFlags } from '../settings-flags.js';
+import { readTextFile } from '../text-file.js';
 import type { Command } from './command.js';
 import { DecorumError } from '../../core/errors.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
@@ -47,13 +47,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, range or us
     const labelsFile = flagString(args, 'labels');
     let labels = null;
     if (labelsFile) {
-      let text: string;
-      try {
-        text = await readFile(labelsFile, 'utf8');
-      } catch (e) {
-        throw new DecorumError(`cannot read the labels (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file: labelsFile });
-      }
-      labels = readLabels(text, labelsFile, rec).labels;
+      labels = readLabels(await readTextFile(labelsFile, 'labels'), labelsFile, rec).labels;
     }
     const name = file.split(/[\\/]/).pop() ?? null;
     const src = flagString(args, 'src');

@@ -3,6 +3,7 @@ import { rename, rm } from 'node:fs/promises';
 import type { Writable } from 'node:stream';
 import { flagString, parseArgs, UsageError } from '../args.js';
 import { lookaheadFlag, methodFlag, settingsFromFlags } from '../settings-flags.js';
+import { ioReason } from '../text-file.js';
 import type { Command } from './command.js';
 import { DecorumError } from '../../core/errors.js';
 import { JOINT_NAMES } from '../../core/skeleton/joints.js';
@@ -153,7 +154,7 @@ async function fileSink(path: string): Promise<Sink> {
   const tmp = `${path}.${process.pid}.tmp`;
   const stream = createWriteStream(tmp);
   const fail = (e: unknown): never => {
-    throw new DecorumError(`cannot write the file (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file: path });
+    throw new DecorumError(`cannot write the file (${ioReason(e)})`, { file: path });
   };
   const b = buffered(stream, fail);
   return {
