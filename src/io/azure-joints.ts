@@ -32,8 +32,12 @@ export const AZURE_PARENT: readonly number[] = [
  *   Hip/Knee/Ankle/Foot (L, R) <- HIP/KNEE/ANKLE/FOOT (L, R)
  *
  * Dropped: CLAVICLE_LEFT/RIGHT (Kinect v2 hangs the shoulders off SpineShoulder directly) and the face
- * points NOSE, EYE_*, EAR_* (Kinect v2 has one Head point). SPINE_CHEST sits a little lower than Kinect
- * v2's SpineShoulder; the bone lengths absorb that, no point is moved.
+ * points NOSE, EYE_*, EAR_* (Kinect v2 has one Head point). SPINE_CHEST sits at mid chest, well below
+ * Kinect v2's SpineShoulder (the base of the neck), and SPINE_NAVEL and NECK follow the thoracic and
+ * cervical curve: read as they are, a polite upright person's trunk bends at every joint. So these three
+ * are only read for their confidence; buildRecording places SpineShoulder, SpineMid and Neck from the
+ * pelvis and shoulders by the one joint definition (src/core/skeleton/joint-definition.ts), where
+ * Kinect v2 puts them.
  */
 export const AZURE_FOR_JOINT: readonly number[] = (() => {
   const m = new Array<number>(JOINT_COUNT);

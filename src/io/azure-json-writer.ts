@@ -32,58 +32,102 @@ export interface AzureWriteOptions {
  * - Frames without a body have num_bodies 0 and an empty bodies array, as the tool writes them.
  */
 export function* writeAzureJson(rec: Recording, options: AzureWriteOptions = {}): Generator<string> {
+  const withConfidence = rec.confidence.some((c) => c < 1);
+  const features = new Float64Array(FEATURE_SIZE);
+  const F: BoneFrames = new Array<Quat>(JOINT_COUNT);
+  yield* writeAzureJsonFrames({
+    frameCount: rec.frameCount,
+    timestamps: rec.timestamps,
+    bodyId: /^\d{1,9}$/.test(rec.info.bodyChosen ?? '') ? Number(rec.info.bodyChosen) : 1,
+    sdkVersion: `none (written by Decorum from ${rec.info.format})`,
+    source: rec.info.source ?? '',
+    body(i) {
+      if (rec.present[i] !== 1) return null;
+      const pos = rec.positions.subarray(i * JOINT_COUNT * 3, (i + 1) * JOINT_COUNT * 3);
+      encodePose(pos, features, F);
+      const { positions, orientations } = azureJoints(pos, F);
+      let levels: number[] | null = null;
+      if (withConfidence) {
+        levels = new Array<number>(AZURE_JOINT_COUNT).fill(confidenceLevel(1));
+        for (let j = 0; j < JOINT_COUNT; j++) levels[AZURE_FOR_JOINT[j]!] = confidenceLevel(rec.confidence[i * JOINT_COUNT + j]!);
+      }
+      return { positions, orientations, levels };
+    },
+  }, options);
+}
+
+/** One body in one frame, for writeAzureJsonFrames: the 32 Azure joints in world metres and world rotations. */
+export interface AzureBody {
+  positions: readonly Vec3[];
+  orientations: readonly Quat[];
+  /** confidence_level (0..3) per joint, or null to write none (as the official tool). */
+  levels: readonly number[] | null;
+}
+
+/** What writeAzureJsonFrames writes: any source of 32-joint bodies, one body (or none) per frame. */
+export interface AzureFrames {
+  frameCount: number;
+  /** Seconds, per frame. */
+  timestamps: ArrayLike<number>;
+  bodyId: number;
+  /** Written as k4abt_sdk_version. */
+  sdkVersion: string;
+  /** Written as source_file. */
+  source: string;
+  /** Frame i's body, or null for num_bodies 0. Called once per frame, in order. */
+  body(i: number): AzureBody | null;
+}
+
+/**
+ * The offline_processor document for bodies given joint by joint (writeAzureJson's shape and number
+ * formatting, without its placement of the 7 joints Kinect v2 lacks): for a source whose own 32 points
+ * are known, e.g. src/io/source-views/azure.ts.
+ */
+export function* writeAzureJsonFrames(input: AzureFrames, options: AzureWriteOptions = {}): Generator<string> {
   const pretty = options.pretty ?? true;
   const num = options.fullPrecision ? (v: number) => Math.fround(v) : (v: number) => Math.round(v * 1e3) / 1e3;
   const unit = options.fullPrecision ? (v: number) => Math.fround(v) : (v: number) => Math.round(v * 1e6) / 1e6;
-  const withConfidence = rec.confidence.some((c) => c < 1);
-  const bodyId = /^\d{1,9}$/.test(rec.info.bodyChosen ?? '') ? Number(rec.info.bodyChosen) : 1;
 
   const top = {
     bone_list: AZURE_PARENT.flatMap((p, c) => (p >= 0 ? [[AZURE_JOINT_NAMES[p], AZURE_JOINT_NAMES[c]]] : [])),
     frames: 0,
     joint_names: AZURE_JOINT_NAMES,
-    k4abt_sdk_version: `none (written by Decorum from ${rec.info.format})`,
-    source_file: rec.info.source ?? '',
+    k4abt_sdk_version: input.sdkVersion,
+    source_file: input.source,
   };
   // Everything but the frames comes from JSON.stringify; the frames array is spliced in at its key.
   const marker = pretty ? '"frames": 0' : '"frames":0';
   const [head, tail] = (pretty ? JSON.stringify(top, null, 4) : JSON.stringify(top)).split(marker);
   yield head + marker.replace('0', '[');
 
-  const features = new Float64Array(FEATURE_SIZE);
-  const F: BoneFrames = new Array<Quat>(JOINT_COUNT);
-  for (let i = 0; i < rec.frameCount; i++) {
-    const present = rec.present[i] === 1;
+  for (let i = 0; i < input.frameCount; i++) {
+    const b = input.body(i);
     const frame: Record<string, unknown> = {
       bodies: [] as unknown[],
       frame_id: i,
-      num_bodies: present ? 1 : 0,
-      timestamp_usec: Math.round(rec.timestamps[i]! * 1e6),
+      num_bodies: b ? 1 : 0,
+      timestamp_usec: Math.round(input.timestamps[i]! * 1e6),
     };
-    if (present) {
-      const pos = rec.positions.subarray(i * JOINT_COUNT * 3, (i + 1) * JOINT_COUNT * 3);
-      encodePose(pos, features, F);
-      const { positions, orientations } = azureJoints(pos, F);
-      const body: Record<string, unknown> = { body_id: bodyId };
-      if (withConfidence) {
-        const levels = new Array<number>(AZURE_JOINT_COUNT).fill(confidenceLevel(1));
-        for (let j = 0; j < JOINT_COUNT; j++) levels[AZURE_FOR_JOINT[j]!] = confidenceLevel(rec.confidence[i * JOINT_COUNT + j]!);
-        body.confidence_level = levels;
-      }
+    if (b) {
+      const body: Record<string, unknown> = { body_id: input.bodyId };
+      if (b.levels) body.confidence_level = [...b.levels];
       // Camera space is a half turn about X from world: (x, y, z) -> (x, -y, -z), and a rotation q
       // becomes (qx, -qy, -qz, qw) there.
-      body.joint_orientations = orientations.map((q) => [unit(q[3]), unit(q[0]), unit(-q[1]), unit(-q[2])].map(noNegZero));
-      body.joint_positions = positions.map((p) => [num(p[0] * MM), num(-p[1] * MM), num(-p[2] * MM)].map(noNegZero));
+      body.joint_orientations = b.orientations.map((q) => [unit(q[3]), unit(q[0]), unit(-q[1]), unit(-q[2])].map(noNegZero));
+      body.joint_positions = b.positions.map((p) => [num(p[0] * MM), num(-p[1] * MM), num(-p[2] * MM)].map(noNegZero));
       (frame.bodies as unknown[]).push(body);
     }
     const text = pretty ? JSON.stringify(frame, null, 4).replace(/\n/g, '\n        ') : JSON.stringify(frame);
     yield (i > 0 ? ',' : '') + (pretty ? '\n        ' : '') + text;
   }
-  yield (rec.frameCount > 0 && pretty ? '\n    ]' : ']') + tail;
+  yield (input.frameCount > 0 && pretty ? '\n    ]' : ']') + tail;
 }
 
-/** The 32 Azure joints of one pose (world metres) and their world orientations. */
-function azureJoints(pos: ArrayLike<number>, F: BoneFrames): { positions: Vec3[]; orientations: Quat[] } {
+/**
+ * The 32 Azure joints of one pose (world metres) and their world orientations, as writeAzureJson places
+ * them (F: the pose's bone frames from encodePose).
+ */
+export function azureJoints(pos: ArrayLike<number>, F: BoneFrames): { positions: Vec3[]; orientations: Quat[] } {
   const at = (j: number): Vec3 => [pos[j * 3]!, pos[j * 3 + 1]!, pos[j * 3 + 2]!];
   const positions = new Array<Vec3>(AZURE_JOINT_COUNT);
   const orientations = new Array<Quat>(AZURE_JOINT_COUNT);

@@ -1,3 +1,4 @@
+import { applyJointDefinitionToFrames } from '../core/skeleton/joint-definition.js';
 import { JOINT_COUNT } from '../core/skeleton/joints.js';
 import type { Recording, RecordingInfo } from '../core/recording/recording.js';
 import { CANONICAL_FPS, emptyRecording } from '../core/recording/recording.js';
@@ -27,9 +28,22 @@ export const MAX_INTERPOLATION_GAP_S = 0.25;
  *   recording is then marked resampled; longer gaps stay "no body".
  * - Anything else (15 fps, even on the grid, or 60 fps, Kinect v2's 33/34 ms jitter, irregular clocks) is resampled to 30 fps
  *   by linear interpolation of positions and confidence; gaps longer than 0.25 s are not bridged.
+ * - SpineShoulder, SpineMid and Neck are then placed by the one joint definition (joint-definition.ts),
+ *   so every reader's output follows it.
  * Throws the "no body in any frame" error when nothing is usable.
  */
 export function buildRecording(
+  src: SourceFrames,
+  meta: Pick<RecordingInfo, 'format' | 'bodiesSeen' | 'bodyChosen'>,
+  log: WarningLog,
+): Recording {
+  const rec = buildTimeline(src, meta, log);
+  applyJointDefinitionToFrames(rec.positions, rec.confidence, rec.present, rec.frameCount);
+  return rec;
+}
+
+/** buildRecording's timeline alone (the grid, drops and resampling), positions as the source gave them. */
+export function buildTimeline(
   src: SourceFrames,
   meta: Pick<RecordingInfo, 'format' | 'bodiesSeen' | 'bodyChosen'>,
   log: WarningLog,

@@ -50,6 +50,11 @@ interface BvhJoint {
   end: Vec3 | null;
 }
 
+/** End Sites shorter than this (metres) say nothing about where the bone points. */
+const MIN_END_SITE_M = 0.01;
+/** Length given to a leaf that has none: skull base to crown (the Head rule takes half of it, mid-head). */
+const FALLBACK_END_M = 0.2;
+
 const CHANNEL_KINDS = ['xposition', 'yposition', 'zposition', 'xrotation', 'yrotation', 'zrotation'];
 const AXES: readonly Axis[] = ['X', 'Y', 'Z'];
 
@@ -74,6 +79,8 @@ export class BvhReader implements TextSink<Recording> {
   private names: ({ bvhIndex: number; along: number } | null)[] = [];
   private readonly missing = new Set<number>();
   private scale = 1;
+  /** Per BVH joint: the End Site to use in place of a missing or zero-length one (source units), or null. */
+  private fallbackEnd: (Vec3 | null)[] = [];
   private readonly times = new GrowableFloat64();
   private readonly present: number[] = [];
   /** 75 values (world metres) per motion frame. */
@@ -294,8 +301,10 @@ export class BvhReader implements TextSink<Recording> {
       if (j.children.length) {
         const c = j.children[0]!;
         q = [out[c * 6]!, out[c * 6 + 1]!, out[c * 6 + 2]!];
-      } else if (j.end) {
-        const d = rotate(W[i]!, j.end);
+      } else if (j.end || this.fallbackEnd[i]) {
+        // A leaf without a usable End Site (zero length) gets one along its own rest direction, turned by
+        // its own rotation: a head then keeps its tilt instead of collapsing onto the skull base.
+        const d = rotate(W[i]!, this.fallbackEnd[i] ?? j.end!);
         q = [out[i * 6]! + d[0], out[i * 6 + 1]! + d[1], out[i * 6 + 2]! + d[2]];
       } else q = [out[i * 6]!, out[i * 6 + 1]!, out[i * 6 + 2]!];
       out[i * 6 + 3] = q[0];
@@ -354,6 +363,15 @@ export class BvhReader implements TextSink<Recording> {
     if (profile !== 'kinect') this.log.note(`BVH joint names read with the "${profile}" name table`);
     this.names = names;
     this.scale = this.options.unitScale ?? this.detectUnits();
+    this.fallbackEnd = this.joints.map((j, i) => {
+      const used = names.some((r) => r && r.bvhIndex === i && r.along > 0);
+      const endLength = j.end ? Math.hypot(j.end[0], j.end[1], j.end[2]) * this.scale : 0;
+      if (!used || j.children.length || endLength >= MIN_END_SITE_M) return null;
+      const n = Math.hypot(j.offset[0], j.offset[1], j.offset[2]);
+      const dir: Vec3 = n > 0 ? [j.offset[0] / n, j.offset[1] / n, j.offset[2] / n] : [0, 1, 0];
+      this.log.note(`${j.name} has no usable End Site: its end placed ${FALLBACK_END_M} m along its own rest direction, turned with it`);
+      return [dir[0] * (FALLBACK_END_M / this.scale), dir[1] * (FALLBACK_END_M / this.scale), dir[2] * (FALLBACK_END_M / this.scale)] as Vec3;
+    });
     this.world = new Float64Array(this.joints.length * 6);
   }
 

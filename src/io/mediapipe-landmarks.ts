@@ -1,6 +1,7 @@
 import { DecorumError } from '../core/errors.js';
 import { FEATURE_SIZE, J, JOINT_COUNT } from '../core/skeleton/joints.js';
-import { DEFAULT_BONE_LENGTH, REST_DIRECTION } from '../core/skeleton/rest.js';
+import { applyJointDefinition } from '../core/skeleton/joint-definition.js';
+import { REST_DIRECTION } from '../core/skeleton/rest.js';
 
 /**
  * MediaPipe Pose Landmarker (BlazePose, 33 landmarks) -> our 25 Kinect v2 joints. Pure: the live
@@ -17,12 +18,12 @@ import { DEFAULT_BONE_LENGTH, REST_DIRECTION } from '../core/skeleton/rest.js';
  * - SpineBase     = midpoint of the hips (23, 24), BlazePose's world origin, raised along the spine by
  *                   0.6 x half the hip width: our rest skeleton hangs the hip joints below SpineBase at
  *                   that slope (rest direction (1, -0.6, 0)), so a neutral stance encodes as rest.
- * - SpineShoulder = midpoint of the shoulders (11, 12), raised the same way by 0.15 x half the shoulder
- *                   width (rest direction (1, -0.15, 0)): Kinect's point at the base of the neck.
- *   "Along the spine" is the hips-to-shoulders direction made perpendicular to the hip (or shoulder) line.
+ *   "Along the spine" is the hips-to-shoulders direction made perpendicular to the hip line.
  * - Head          = midpoint of the ears (7, 8): the centre of the skull, where Kinect puts Head.
- * - SpineMid      = on SpineBase -> SpineShoulder at 0.30 / 0.52 of the way (our rest bone lengths).
- * - Neck          = on SpineShoulder -> Head at 0.07 / 0.21 of the way (rest lengths again).
+ * - SpineShoulder, SpineMid, Neck: placed by the one joint definition every source gets
+ *                   (src/core/skeleton/joint-definition.ts): SpineShoulder above the shoulders' midpoint,
+ *                   SpineMid on the trunk line, Neck on the trunk line above SpineShoulder, so a head tilt
+ *                   is a Head rotation here as on Kinect v2 (never a Neck one, as the ear line would make it).
  * - Hand          = wrist + 0.75 * (K - wrist), K = midpoint of index (19/20) and pinky (17/18): those
  *                   two sit at the knuckles, Kinect's Hand is mid-palm.
  * - HandTip       = wrist + 1.6 * (K - wrist): past the knuckles by Kinect's hand-to-tip proportion
@@ -59,16 +60,12 @@ export const MP = {
   leftHeel: 29, rightHeel: 30, leftFootIndex: 31, rightFootIndex: 32,
 } as const;
 
-const L = DEFAULT_BONE_LENGTH;
 /** Fractions along the derived segments (see the header). */
-export const SPINE_MID_AT = L[J.SpineMid]! / (L[J.SpineMid]! + L[J.SpineShoulder]!);
-export const NECK_AT = L[J.Neck]! / (L[J.Neck]! + L[J.Head]!);
 export const HAND_AT = 0.75;
 export const HAND_TIP_AT = 1.6;
 export const FOOT_AT = 0.65;
-/** Rise of SpineBase over the hip line and of SpineShoulder over the shoulder line, per half width. */
+/** Rise of SpineBase over the hip line, per half hip width (the rest hip bones). */
 export const HIP_DROP = -REST_DIRECTION[J.HipLeft]![1] / REST_DIRECTION[J.HipLeft]![0];
-export const SHOULDER_DROP = -REST_DIRECTION[J.ShoulderLeft]![1] / REST_DIRECTION[J.ShoulderLeft]![0];
 
 export interface MappedPose {
   /** 75 values, world metres. */
@@ -129,11 +126,6 @@ export function mapPoseLandmarks(world: ArrayLike<LandmarkLike>, options: MapOpt
     }
     conf[j] = Math.min(wc[a[0]]!, wc[a[1]]!, wc[b[0]]!, wc[b[1]]!);
   };
-  /** Joint j from two joints already written: a + t * (b - a). */
-  const between = (j: number, a: number, b: number, t: number, c: number): void => {
-    for (let k = 0; k < 3; k++) pos[j * 3 + k] = pos[a * 3 + k]! + t * (pos[b * 3 + k]! - pos[a * 3 + k]!);
-    conf[j] = c;
-  };
 
   /** Moves joint j by drop x half the width of landmarks a-b, along `spine` made perpendicular to a-b. */
   const raise = (j: number, a: number, b: number, spine: number[], drop: number): void => {
@@ -149,17 +141,13 @@ export function mapPoseLandmarks(world: ArrayLike<LandmarkLike>, options: MapOpt
   };
 
   const hips = [MP.leftHip, MP.rightHip] as const;
-  const shoulders = [MP.leftShoulder, MP.rightShoulder] as const;
+  const w3 = (k: number): Float64Array => (k === 0 ? wx : k === 1 ? wy : wz);
   const ears = [MP.leftEar, MP.rightEar] as const;
   along(J.SpineBase, hips, hips, 0);
-  along(J.SpineShoulder, shoulders, shoulders, 0);
-  // Raise both above their joint lines (see the header); the spine direction uses the unraised midpoints.
-  const spine = [0, 1, 2].map((k) => pos[J.SpineShoulder * 3 + k]! - pos[J.SpineBase * 3 + k]!);
+  // Raise SpineBase above the hip line (see the header); the spine direction uses the unraised midpoints.
+  const spine = [0, 1, 2].map((k) => 0.5 * (w3(k)[MP.leftShoulder]! + w3(k)[MP.rightShoulder]!) - pos[J.SpineBase * 3 + k]!);
   raise(J.SpineBase, MP.leftHip, MP.rightHip, spine, HIP_DROP);
-  raise(J.SpineShoulder, MP.leftShoulder, MP.rightShoulder, spine, SHOULDER_DROP);
   along(J.Head, ears, ears, 0);
-  between(J.SpineMid, J.SpineBase, J.SpineShoulder, SPINE_MID_AT, Math.min(conf[J.SpineBase]!, conf[J.SpineShoulder]!));
-  between(J.Neck, J.SpineShoulder, J.Head, NECK_AT, Math.min(conf[J.SpineShoulder]!, conf[J.Head]!));
 
   for (const side of ['Left', 'Right'] as const) {
     const s = side === 'Left' ? 0 : 1;
@@ -179,6 +167,8 @@ export function mapPoseLandmarks(world: ArrayLike<LandmarkLike>, options: MapOpt
     const toe = [m(MP.leftFootIndex), m(MP.leftFootIndex)] as const;
     along(J[`Foot${side}`], ankle, toe, FOOT_AT);
   }
+
+  applyJointDefinition(pos, conf);
 
   const image = options.image;
   if (image) {

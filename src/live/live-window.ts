@@ -75,6 +75,7 @@ export class LiveWindow {
     t.baselineScores.set(c.baselineScores.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT), f * JOINT_COUNT);
     t.jointFlags.set(c.jointFlags.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT), f * JOINT_COUNT);
     t.partFlags.set(c.partFlags.subarray(k * PART_COUNT, (k + 1) * PART_COUNT), f * PART_COUNT);
+    t.untracked.set(c.untracked.subarray(k * PART_COUNT, (k + 1) * PART_COUNT), f * PART_COUNT);
     t.present[f] = c.present[k]!;
     t.idle[f] = c.idle[k]!;
     t.segment[f] = c.segment[k]!;
@@ -124,6 +125,7 @@ export class LiveWindow {
     move(t.baselineScores, JOINT_COUNT);
     move(t.jointFlags, JOINT_COUNT);
     move(t.partFlags, PART_COUNT);
+    move(t.untracked, PART_COUNT);
     move(t.present, 1);
     move(t.idle, 1);
     move(t.segment, 1, -1);

@@ -1,4 +1,4 @@
-import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../core/skeleton/joints.js';
+import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
 import type { FrameOutput } from './pipeline.js';
 
 /**
@@ -20,6 +20,8 @@ export interface FrameChunk {
   jointFlags: Uint8Array;
   /** count * 6. */
   partFlags: Uint8Array;
+  /** count * 6, 1 where the part was untracked (only inferred or placed joints; FrameOutput.untrackedParts). */
+  untracked: Uint8Array;
   /** count, segment index or -1 for none. */
   segment: Int16Array;
   /** count. */
@@ -37,7 +39,7 @@ export interface FrameChunk {
 /** The buffers of a chunk's arrays, for postMessage's transfer list. */
 export function chunkBuffers(c: FrameChunk): ArrayBuffer[] {
   return [
-    c.scores, c.baselineScores, c.present, c.jointFlags, c.partFlags, c.segment, c.tau, c.idle, c.features, c.rootPos, c.heading,
+    c.scores, c.baselineScores, c.present, c.jointFlags, c.partFlags, c.untracked, c.segment, c.tau, c.idle, c.features, c.rootPos, c.heading,
   ].map((a) => a.buffer as ArrayBuffer);
 }
 
@@ -46,6 +48,7 @@ function allocChunk(n: number): FrameChunk {
     start: 0, count: 0,
     scores: new Float32Array(n * JOINT_COUNT), baselineScores: new Float32Array(n * JOINT_COUNT),
     present: new Uint8Array(n), jointFlags: new Uint8Array(n * JOINT_COUNT), partFlags: new Uint8Array(n * PART_COUNT),
+    untracked: new Uint8Array(n * PART_COUNT),
     segment: new Int16Array(n).fill(-1), tau: new Int32Array(n), idle: new Uint8Array(n),
     features: new Float32Array(n * FEATURE_SIZE), rootPos: new Float32Array(n * 3), heading: new Float32Array(n),
   };
@@ -79,6 +82,8 @@ export class FrameChunkBuilder {
     c.baselineScores.set(o.baselineScores, k * JOINT_COUNT);
     c.jointFlags.set(o.jointFlags, k * JOINT_COUNT);
     c.partFlags.set(o.partFlags, k * PART_COUNT);
+    c.untracked.fill(0, k * PART_COUNT, (k + 1) * PART_COUNT);
+    for (const part of o.untrackedParts) c.untracked[k * PART_COUNT + PART_NAMES.indexOf(part)] = 1;
     c.present[k] = o.present ? 1 : 0;
     c.idle[k] = o.idle ? 1 : 0;
     c.segment[k] = o.segment ? o.segment.index : -1;
@@ -98,7 +103,7 @@ export class FrameChunkBuilder {
       start: n ? c.start : 0, count: n,
       scores: c.scores.slice(0, n * JOINT_COUNT), baselineScores: c.baselineScores.slice(0, n * JOINT_COUNT),
       present: c.present.slice(0, n), jointFlags: c.jointFlags.slice(0, n * JOINT_COUNT),
-      partFlags: c.partFlags.slice(0, n * PART_COUNT), segment: c.segment.slice(0, n), tau: c.tau.slice(0, n),
+      partFlags: c.partFlags.slice(0, n * PART_COUNT), untracked: c.untracked.slice(0, n * PART_COUNT), segment: c.segment.slice(0, n), tau: c.tau.slice(0, n),
       idle: c.idle.slice(0, n), features: c.features.slice(0, n * FEATURE_SIZE), rootPos: c.rootPos.slice(0, n * 3),
       heading: c.heading.slice(0, n),
     };

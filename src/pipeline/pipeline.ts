@@ -5,12 +5,14 @@ import { bodyFrame, decodePose, encodePose, headingOf } from '../core/features/p
 import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, JOINT_PART, PART_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
 import type { PartName } from '../core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../core/skeleton/rest.js';
+import { contactHintsOf } from '../models/card.js';
 import type { Models, MotionSegment } from '../models/types.js';
 import { BaselineScorer } from './baseline.js';
 import { Inertializer, RootBlender, composeEq1 } from './compose.js';
 import { inverseScale, tauConnect, tauSimilar } from './connection.js';
 import { FLAG_BASELINE, FLAG_PROPOSED, PartFlagger, methodsOf } from './flags.js';
 import { PoseHistory } from './history.js';
+import { MeasuredEvidence } from './measured-evidence.js';
 import { ScoreHold } from './score-hold.js';
 import type { HeldFrame } from './score-hold.js';
 import { allCandidates, idleCandidates, pickSegment } from './selection.js';
@@ -53,6 +55,11 @@ export interface FrameOutput {
   partFlags: Uint8Array;
   flaggedJoints: number[];
   flaggedParts: PartName[];
+  /**
+   * Parts none of whose scores rest on measured joints (measured-evidence.ts): only inferred or placed,
+   * so they are reported as untracked and never flagged by the autoencoder; empty without a body.
+   */
+  untrackedParts: PartName[];
   segment: SegmentRef | null;
   /** The output pose: 75 features and the root, ready for the avatar. */
   features: Float32Array;
@@ -129,6 +136,8 @@ interface Prepared {
   root: RootTransform;
   positions: ArrayLike<number>;
   confidence: ArrayLike<number> | null;
+  /** Per part, 1 when untracked (MeasuredEvidence); set once the frame's scores are masked. */
+  untracked?: Uint8Array;
 }
 
 /** Frames of motion each side of a switch whose peak speed bounds the blend. */
@@ -418,6 +427,8 @@ class PipelineCore {
     for (let j = 0; j < JOINT_COUNT; j++) if (jointFlags[j]) flaggedJoints.push(j);
     const flaggedParts: PartName[] = [];
     for (let q = 0; q < PART_COUNT; q++) if (partFlags[q]) flaggedParts.push(PART_NAMES[q]!);
+    const untrackedParts: PartName[] = [];
+    if (p?.untracked) for (let q = 0; q < PART_COUNT; q++) if (p.untracked[q]) untrackedParts.push(PART_NAMES[q]!);
     return {
       i,
       present,
@@ -428,6 +439,7 @@ class PipelineCore {
       partFlags,
       flaggedJoints,
       flaggedParts,
+      untrackedParts,
       segment: seg ? { index: seg.index, name: seg.name, tau: this.tau } : null,
       features: Float32Array.from(this.out),
       root,
@@ -510,6 +522,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   const inputs = new PoseHistory(W);
   const window = new Float32Array(2 * W * FEATURE_SIZE);
   const hold = scoreHoldFor(models, options.lookahead);
+  const evidence = evidenceFor(models);
   let queue: Promise<unknown> = Promise.resolve();
   const run = async (input: PipelineInput): Promise<FrameOutput | null> => {
     // A malformed frame throws here, before any state changes, so the pipeline carries on after it.
@@ -521,7 +534,11 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
       inputs.push(p.features);
       inputs.window(W, window.subarray(0, W * FEATURE_SIZE));
       proposed = await scoreWindows(models, window, 1, core.frame);
-    } else inputs.clear();
+      useMeasured(evidence, p, proposed);
+    } else {
+      inputs.clear();
+      evidence.reset();
+    }
     const ready = hold.push(p, proposed);
     if (clock) {
       const t2 = clock();
@@ -537,6 +554,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     for (const f of hold.flush()) out.push(await core.step(f.item, f.scores));
     inputs.clear();
     hold.reset();
+    evidence.reset();
     return out;
   };
   // Calls are chained so overlapping step() and flush() calls still see frames in order.
@@ -552,6 +570,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     reset() {
       inputs.clear();
       hold.reset();
+      evidence.reset();
       core.reset();
     },
     setSettings(s) {
@@ -564,6 +583,22 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
       return clock ? core.stageMs : null;
     },
   };
+}
+
+/** The measured-evidence mask of the model card (its contact channels and score windows). */
+function evidenceFor(models: Models): MeasuredEvidence {
+  const rel = (models.card.reliability ?? {}) as { scoreFrames?: unknown; proximityFrames?: unknown };
+  const frames = (v: unknown, d: number): number => (typeof v === 'number' && Number.isInteger(v) && v >= 1 ? v : d);
+  const e = new MeasuredEvidence(contactHintsOf(models.card), frames(rel.scoreFrames, 10), frames(rel.proximityFrames, 5));
+  e.reset();
+  return e;
+}
+
+/** Masks a tracked frame's raw scores (in place) to what measured joints support, and marks its parts. */
+function useMeasured(evidence: MeasuredEvidence, p: Prepared, scores: Float32Array): void {
+  evidence.push(p.confidence);
+  evidence.mask(scores);
+  p.untracked = evidence.untracked.slice();
 }
 
 /** The score hold of the model card, looking `lookahead` frames ahead (default: as calibrated). */
@@ -654,6 +689,7 @@ export async function scoreRecording(
   const inputs = new PoseHistory(W);
   const windows = new Float32Array(Math.max(2, B) * W * FEATURE_SIZE);
   const hold = scoreHoldFor(models, options.lookahead);
+  const evidence = evidenceFor(models);
   const frames: FrameOutput[] = [];
   const summary = emptySummary(core.settings.method);
   const n = recording.frameCount;
@@ -688,7 +724,11 @@ export async function scoreRecording(
     const scores = count ? await scoreWindows(models, windows, count, start) : new Float32Array(0);
     let k = 0;
     for (const p of prepared) {
-      const ready = hold.push(p, p ? scores.subarray(k * JOINT_COUNT, ++k * JOINT_COUNT) : null);
+      // In frame order, as the live path does: the evidence runs over consecutive tracked frames.
+      const own = p ? scores.subarray(k * JOINT_COUNT, ++k * JOINT_COUNT) : null;
+      if (p) useMeasured(evidence, p, own!);
+      else evidence.reset();
+      const ready = hold.push(p, own);
       if (ready) await emit(ready);
     }
   }

@@ -7,7 +7,8 @@ function chunk(start: number, count: number, fill: (c: TrackChunk, k: number) =>
     start, count,
     scores: new Float32Array(count * JOINT_COUNT), baselineScores: new Float32Array(count * JOINT_COUNT),
     present: new Uint8Array(count).fill(1), jointFlags: new Uint8Array(count * JOINT_COUNT),
-    partFlags: new Uint8Array(count * PART_COUNT), segment: new Int16Array(count).fill(-1), tau: new Int32Array(count),
+    partFlags: new Uint8Array(count * PART_COUNT), untracked: new Uint8Array(count * PART_COUNT),
+    segment: new Int16Array(count).fill(-1), tau: new Int32Array(count),
     idle: new Uint8Array(count), features: new Float32Array(count * FEATURE_SIZE), rootPos: new Float32Array(count * 3),
     heading: new Float32Array(count),
   };

@@ -1,6 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { CONTACT_CHANNELS, contactChannelRows, contactChannels } from '../../src/core/features/contact-channels.js';
 import { faceProximityRows } from '../../src/core/features/face-proximity.js';
+import { decodePose, encodePose } from '../../src/core/features/pose-features.js';
+import { FEATURE_SIZE, J } from '../../src/core/skeleton/joints.js';
+import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
 import { generate } from '../../src/synth/generate.js';
 import { mirrorRecording } from '../../src/training/dataset-plan.js';
 import { recordingFeatures } from '../../src/training/recording-features.js';
@@ -80,5 +83,45 @@ describe('contact channels (the reliability model\'s second input)', () => {
     expect(two[0]).toBeCloseTo(pa[7 * C]!, 6);
     expect(two[1]).toBeCloseTo(pa[7 * C + 1]!, 6);
     expect(two[2]).toBe(-1);
+  });
+});
+
+describe('legs crossed: the shins cross, not feet that are merely close', () => {
+  /** A neutral standing pose with the ankles (and feet) moved to the given sideways and forward offsets. */
+  function legsChannel(left: { x: number; z: number }, right: { x: number; z: number }): number {
+    const pos = decodePose(new Float64Array(FEATURE_SIZE), { position: [0, 0.95, 0], heading: 0 }, DEFAULT_BONE_LENGTH);
+    const put = (ankle: number, foot: number, hip: number, at: { x: number; z: number }): void => {
+      const dx = pos[hip * 3]! + at.x - pos[ankle * 3]!;
+      for (const j of [ankle, foot]) {
+        pos[j * 3] = pos[j * 3]! + dx;
+        pos[j * 3 + 2] = pos[j * 3 + 2]! + at.z;
+      }
+    };
+    // Offsets are from each ankle's own hip, sideways towards the performer's left (+x), and forward.
+    put(J.AnkleLeft, J.FootLeft, J.HipLeft, left);
+    put(J.AnkleRight, J.FootRight, J.HipRight, right);
+    const f = new Float64Array(FEATURE_SIZE);
+    encodePose(pos, f);
+    const out = new Float64Array(C);
+    contactChannels(f, 0, out, 0);
+    expect(out[4]).toBe(out[5]);
+    return out[4]!;
+  }
+  const hip = 2 * DEFAULT_BONE_LENGTH[J.HipLeft]! / Math.hypot(1, 0.6); // rest hip width, 0.154 m
+
+  it('stays near 0 standing apart, feet together, one foot ahead or toes on a line', () => {
+    expect(legsChannel({ x: 0, z: 0 }, { x: 0, z: 0 })).toBeLessThan(0.01);
+    // Feet together: ankles 6 cm apart.
+    expect(legsChannel({ x: -(hip - 0.06) / 2, z: 0 }, { x: (hip - 0.06) / 2, z: 0 })).toBeLessThan(0.01);
+    // Feet touching (2 cm between ankle centres), the old fixed-margin rule's false alarm.
+    expect(legsChannel({ x: -(hip - 0.02) / 2, z: 0 }, { x: (hip - 0.02) / 2, z: 0 })).toBeLessThan(0.05);
+    // One foot 20 cm ahead of the other, heel to toe on one line.
+    expect(legsChannel({ x: -hip / 2, z: 0.2 }, { x: hip / 2, z: 0 })).toBeLessThan(0.15);
+  });
+
+  it('is near 1 when one shin crosses over the other', () => {
+    // The left ankle 6 cm to the right of the right ankle (about 0.4 hip widths past it), either in front.
+    expect(legsChannel({ x: -hip / 2 - 0.03, z: 0.05 }, { x: hip / 2 + 0.03, z: 0 })).toBeGreaterThan(0.9);
+    expect(legsChannel({ x: -hip / 2 - 0.03, z: -0.05 }, { x: hip / 2 + 0.03, z: 0 })).toBeGreaterThan(0.9);
   });
 });

@@ -1,4 +1,5 @@
 import { readFileSync } from 'node:fs';
+import { DEFINED_JOINTS } from '../../src/core/skeleton/joint-definition.js';
 import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
 import { J, JOINT_COUNT, JOINT_NAMES } from '../../src/core/skeleton/joints.js';
@@ -45,6 +46,8 @@ describe('Azure Kinect JSON reader', () => {
     for (let f = 0; f < 4; f++) {
       const body = d.frames[f]!.bodies.find((b) => b.body_id === 7)!;
       JOINT_NAMES.forEach((name, j) => {
+        // The trunk points follow the one joint definition instead (joint-definition.test.ts).
+        if (DEFINED_JOINTS.includes(j)) return;
         const [x, y, z] = body.joint_positions[d.joint_names.indexOf(AZURE_NAME[name]!)] as number[];
         const got = pos(rec, f, j);
         expect(got[0]).toBeCloseTo(x! / 1000, 6);
@@ -195,7 +198,8 @@ describe('Azure Kinect JSON writer', () => {
     expect(pelvis[0]).toBeCloseTo(1, 5);
     // Mapped joints come back in camera millimetres.
     const src = doc().frames[0]!.bodies[1]!;
-    for (const name of Object.values(AZURE_NAME)) {
+    for (const [ours, name] of Object.entries(AZURE_NAME)) {
+      if (DEFINED_JOINTS.includes(JOINT_NAMES.indexOf(ours as (typeof JOINT_NAMES)[number]))) continue; // placed by the definition
       const i = out.joint_names.indexOf(name);
       (body.joint_positions[i] as number[]).forEach((v, k) => expect(v).toBeCloseTo(src.joint_positions[i]![k] as number, 2));
     }

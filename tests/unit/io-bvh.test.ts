@@ -1,4 +1,5 @@
 import { readFileSync } from 'node:fs';
+import { applyJointDefinition, NECK_PER_TRUNK, SHOULDER_DROP, SPINE_MID_AT } from '../../src/core/skeleton/joint-definition.js';
 import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
 import { decodePose, encodePose } from '../../src/core/features/pose-features.js';
@@ -48,6 +49,21 @@ function withLeftArm(channels: string, angles: [number, number, number]): string
 }
 
 describe('BVH reader', () => {
+  it('places Head from the head\'s own rotation when its End Site has no length', () => {
+    // The Mixamo fixture with a zero-length head End Site and, in frame 1, the head pitched 30 degrees.
+    const lines = MIXAMO.replace(/(JOINT mixamorig:Head[\s\S]*?End Site\s*\{\s*OFFSET )[^\n]*/, '$10.000000 0.000000 0.000000').split('\n');
+    const motion = lines.indexOf('MOTION');
+    const v = lines[motion + 4]!.split(' ');
+    v.splice(19, 1, '30'); // Head: channels 18..20 (Z, X, Y rotation); its X rotation
+    lines[motion + 4] = v.join(' ');
+    const rec = readBvhText(lines.join('\n'), 'no-head-end.bvh');
+    expect(rec.info.warnings.join()).toMatch(/mixamorig:Head has no usable End Site/);
+    // The skull base (the Head joint) is at 1.57 m; Head, the middle of the head, 0.1 m above it ...
+    expectAt(rec, 0, J.Head, [0, 1.67, 0]);
+    // ... and turned with the head (frame 1's root moved by (0.1, 0, 0.05)): X rotation +30 tips +Y to +Z.
+    expectAt(rec, 1, J.Head, [0.1, 1.57 + 0.1 * Math.cos(Math.PI / 6), 0.05 + 0.1 * Math.sin(Math.PI / 6)]);
+  });
+
   it('reads a Mixamo-named rig in centimetres, joints at the start of their bones', () => {
     const rec = readBvhText(MIXAMO, 'mixamo.bvh');
     expect(rec.frameCount).toBe(3);
@@ -55,9 +71,12 @@ describe('BVH reader', () => {
     expect(rec.info.warnings.join()).toMatch(/units taken as cm/);
     // Frame 0, rest pose: offsets add up (cm -> m).
     expectAt(rec, 0, J.SpineBase, [0, 1, 0]);
-    expectAt(rec, 0, J.SpineMid, [0, 1.2, 0]); // Spine1
-    expectAt(rec, 0, J.SpineShoulder, [0, 1.47, 0]); // base of Neck
-    expectAt(rec, 0, J.Neck, [0, 1.52, 0]); // halfway up the neck
+    // The trunk points follow the joint definition, not the rig's Spine1 / Neck: SpineShoulder above the
+    // shoulders' midpoint by 0.15 x half their width, SpineMid and Neck on the trunk line.
+    const ss = 1.42 + SHOULDER_DROP * 0.17;
+    expectAt(rec, 0, J.SpineShoulder, [0, ss, 0]);
+    expectAt(rec, 0, J.SpineMid, [0, 1 + SPINE_MID_AT * (ss - 1), 0]);
+    expectAt(rec, 0, J.Neck, [0, ss + NECK_PER_TRUNK * (ss - 1), 0]);
     expectAt(rec, 0, J.Head, [0, 1.66, 0]); // halfway from Head to its End Site
     expectAt(rec, 0, J.ShoulderLeft, [0.17, 1.42, 0]); // LeftArm, not the clavicle
     expectAt(rec, 0, J.WristLeft, [0.69, 1.42, 0]); // LeftHand sits at the wrist
@@ -180,6 +199,7 @@ function fkRecording(frames: number): { rec: Recording } {
     rec.positions.set(decodePose(feat, { position: [0.3 * Math.sin(f / 9), 1, 0.1 * f / frames], heading: f / 20 }, DEFAULT_BONE_LENGTH) as Float64Array, f * 75);
     rec.present[f] = 1;
     rec.confidence.fill(1, f * 25, f * 25 + 25);
+    applyJointDefinition(rec.positions, rec.confidence, f); // as every reader leaves a recording
   }
   return { rec };
 }

@@ -1,4 +1,5 @@
 import { readdirSync, readFileSync } from 'node:fs';
+import { DEFINED_JOINTS } from '../../src/core/skeleton/joint-definition.js';
 import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
 import { J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
@@ -43,6 +44,7 @@ describe('KinectReader CSV reader on the real Labanotation recordings', () => {
     const rec = readKinectReaderCsvText(text);
     const first = text.split('\n')[0]!.split(',').map(Number);
     for (let j = 0; j < JOINT_COUNT; j++) {
+      if (DEFINED_JOINTS.includes(j)) continue; // the trunk points follow the joint definition (joint-definition.test.ts)
       expect(rec.positions[j * 3]).toBeCloseTo(-first[1 + j * 4]!, 6);
       expect(rec.positions[j * 3 + 1]).toBeCloseTo(first[2 + j * 4]!, 6);
       expect(rec.positions[j * 3 + 2]).toBeCloseTo(-first[3 + j * 4]!, 6);
@@ -92,6 +94,7 @@ describe('KinectReader CSV writer', () => {
     expect(back.frameCount).toBe(rec.frameCount);
     for (let i = 0; i < rec.positions.length; i++) expect(Math.abs(back.positions[i]! - rec.positions[i]!)).toBeLessThan(1e-5);
     for (let i = 0; i < rec.confidence.length; i++) {
+      if (DEFINED_JOINTS.includes(i % JOINT_COUNT)) continue; // recomputed from the shoulders on reading
       const c = rec.confidence[i]!;
       expect(back.confidence[i]).toBe(c >= 0.75 ? 1 : c >= 0.25 ? 0.5 : 0);
     }

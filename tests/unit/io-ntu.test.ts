@@ -1,4 +1,5 @@
 import { readFileSync } from 'node:fs';
+import { DEFINED_JOINTS } from '../../src/core/skeleton/joint-definition.js';
 import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
 import { J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
@@ -34,6 +35,8 @@ describe('NTU RGB+D .skeleton reader', () => {
       expect(Array.from(rec.present)).toEqual([1, 0, 1, 1, 1]);
       expect(rec.info).toMatchObject({ format: 'ntu-skeleton', bodiesSeen: [MAIN, NOISE], bodyChosen: MAIN, resampled: false, sourceFps: 30 });
       for (let j = 0; j < JOINT_COUNT; j++) {
+        // The trunk points follow the one joint definition instead (joint-definition.test.ts).
+        if (DEFINED_JOINTS.includes(j)) continue;
         const [x, y, z] = lines[4 + j]!.split(' ').map(Number);
         expect(rec.positions[j * 3]).toBeCloseTo(-x!, 6);
         expect(rec.positions[j * 3 + 1]).toBeCloseTo(y!, 6);

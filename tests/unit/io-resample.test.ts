@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { JOINT_COUNT } from '../../src/core/skeleton/joints.js';
 import { Random } from '../../src/core/random.js';
 import type { SourceFrames } from '../../src/io/build-recording.js';
-import { buildRecording, sourceFrames } from '../../src/io/build-recording.js';
+import { buildTimeline, sourceFrames } from '../../src/io/build-recording.js';
 import { WarningLog } from '../../src/io/warnings.js';
 
 const META = { format: 'test', bodiesSeen: ['0'], bodyChosen: '0' };
@@ -20,7 +20,8 @@ function linear(times: number[], present?: number[]): SourceFrames {
   return s;
 }
 const value = (rec: { positions: Float32Array }, f: number, i = 0): number => rec.positions[f * P + i]!;
-const build = (s: SourceFrames) => buildRecording(s, META, new WarningLog('t'));
+// The timeline alone: these positions are not skeletons, so the joint definition would move them.
+const build = (s: SourceFrames) => buildTimeline(s, META, new WarningLog('t'));
 
 describe('30 fps timeline', () => {
   it('keeps frames on the 30 fps grid as they are (jitter under 2 ms), from any clock origin', () => {
@@ -93,7 +94,7 @@ describe('30 fps timeline', () => {
     s.times[1] = NaN;
     s.times[4] = 2 / 30;
     const log = new WarningLog('t');
-    const rec = buildRecording(s, META, log);
+    const rec = buildTimeline(s, META, log);
     expect(rec.frameCount).toBe(6);
     expect(Array.from(rec.present)).toEqual([1, 0, 1, 1, 1, 1]);
     expect(rec.info.warnings).toContain('1 frame without a usable timestamp placed in time between their neighbours');
@@ -103,7 +104,7 @@ describe('30 fps timeline', () => {
   it('fails when no frame has a body', () => {
     const log = new WarningLog('none.json');
     log.badFrame({ frame: 0, field: 'bodies', message: 'bodies must be an array' });
-    expect(() => buildRecording(linear([0, 1 / 30], [0, 0]), META, log)).toThrow(
+    expect(() => buildTimeline(linear([0, 1 / 30], [0, 0]), META, log)).toThrow(
       'none.json, frame 0, field "bodies": no body in any frame (first problem: bodies must be an array)',
     );
   });

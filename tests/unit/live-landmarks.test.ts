@@ -10,8 +10,9 @@ import { readVec3 } from '../../src/core/math/vec3.js';
 import type { Vec3 } from '../../src/core/math/vec3.js';
 import { FEATURE_SIZE, J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
+import { NECK_PER_TRUNK, SHOULDER_DROP, SPINE_MID_AT } from '../../src/core/skeleton/joint-definition.js';
 import {
-  FOOT_AT, HAND_AT, HIP_DROP, SHOULDER_DROP, HAND_TIP_AT, MP, MP_LANDMARK_COUNT, NECK_AT, SPINE_MID_AT, landmarkConfidence, landmarksFromSkeleton, mapPoseLandmarks,
+  FOOT_AT, HAND_AT, HIP_DROP, HAND_TIP_AT, MP, MP_LANDMARK_COUNT, landmarkConfidence, landmarksFromSkeleton, mapPoseLandmarks,
 } from '../../src/io/mediapipe-landmarks.js';
 import type { LandmarkLike } from '../../src/io/mediapipe-landmarks.js';
 import { Random } from '../../src/core/random.js';
@@ -113,7 +114,8 @@ describe('mapPoseLandmarks: axes', () => {
     close(joint(p, J.SpineShoulder), sh);
     close(joint(p, J.Head), head);
     close(joint(p, J.SpineMid), lerp(hips, sh, SPINE_MID_AT));
-    close(joint(p, J.Neck), lerp(sh, head, NECK_AT));
+    // Neck on the trunk line above SpineShoulder (the one joint definition), not towards the head.
+    close(joint(p, J.Neck), lerp(hips, sh, 1 + NECK_PER_TRUNK));
     const w = mpToWorld(MP.leftWrist);
     const k = mid(mpToWorld(MP.leftIndex), mpToWorld(MP.leftPinky));
     close(joint(p, J.HandLeft), lerp(w, k, HAND_AT));
@@ -137,7 +139,8 @@ describe('mapPoseLandmarks: confidence', () => {
     expect(confidence[J.HandTipLeft]).toBeCloseTo(0.2, 6);
     expect(confidence[J.WristLeft]).toBeCloseTo(0.99, 6);
     expect(confidence[J.Head]).toBeCloseTo(0.09, 6);
-    expect(confidence[J.Neck]).toBeCloseTo(0.09, 6);
+    // Neck is placed from the trunk (the joint definition), so a faint ear does not make it uncertain.
+    expect(confidence[J.Neck]).toBeCloseTo(0.99, 6);
     expect(confidence[J.ShoulderRight]).toBeCloseTo(0.99, 6);
     expect(landmarkConfidence({ x: 0, y: 0, z: 0 })).toBe(1);
     expect(landmarkConfidence({ x: 0, y: 0, z: 0, visibility: 1.4, presence: -2 })).toBe(0);
@@ -149,14 +152,14 @@ describe('mapPoseLandmarks: round trip', () => {
     const rng = new Random(7);
     const rand = (): number => rng.next();
     // The rules put HandTip on the wrist-hand line at HAND_TIP_AT / HAND_AT of the hand's length, and
-    // Neck and SpineMid on straight lines: poses with those bones straight map back exactly.
+    // SpineMid and Neck on the trunk line (the joint definition): poses with those bones straight map back exactly.
     const lengths = DEFAULT_BONE_LENGTH.slice();
     lengths[J.HandTipLeft] = lengths[J.HandTipRight] = lengths[J.HandLeft]! * (HAND_TIP_AT / HAND_AT - 1);
     lengths[J.SpineMid] = 0.3;
     lengths[J.SpineShoulder] = 0.3 * (1 / SPINE_MID_AT - 1);
-    lengths[J.Head] = lengths[J.Neck]! * (1 / NECK_AT - 1);
+    lengths[J.Neck] = NECK_PER_TRUNK * (lengths[J.SpineMid]! + lengths[J.SpineShoulder]!);
     // The hips and shoulders hang at their rest slopes (the raise of SpineBase and SpineShoulder assumes it).
-    const straight = new Set([J.SpineShoulder, J.Head, J.HandTipLeft, J.HandTipRight, J.HipLeft, J.HipRight, J.ShoulderLeft, J.ShoulderRight]);
+    const straight = new Set([J.SpineShoulder, J.Neck, J.HandTipLeft, J.HandTipRight, J.HipLeft, J.HipRight, J.ShoulderLeft, J.ShoulderRight]);
     for (let trial = 0; trial < 20; trial++) {
       const f = new Float64Array(FEATURE_SIZE);
       for (let j = 0; j < JOINT_COUNT; j++) {

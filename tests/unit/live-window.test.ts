@@ -23,7 +23,7 @@ function output(i: number, present: boolean): FrameOutput {
   return {
     i, present, idle: !present,
     scores: new Float32Array(JOINT_COUNT).fill(i), baselineScores: new Float32Array(JOINT_COUNT).fill(i / 2),
-    jointFlags: new Uint8Array(JOINT_COUNT), partFlags, flaggedJoints: [], flaggedParts: [],
+    jointFlags: new Uint8Array(JOINT_COUNT), partFlags, flaggedJoints: [], flaggedParts: [], untrackedParts: [],
     segment: i % 2 ? { index: i % 7, name: 'x', tau: i } : null,
     features: new Float32Array(FEATURE_SIZE).fill(i / 1000), root: { position: [i, 1, 2], heading: i / 100 },
     blending: false, offsets: new Float32Array(JOINT_COUNT),

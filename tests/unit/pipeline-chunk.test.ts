@@ -15,7 +15,7 @@ function output(i: number): FrameOutput {
   return {
     i, present: i % 4 !== 0, idle: i % 4 === 0,
     scores: Float32Array.from({ length: JOINT_COUNT }, (_, j) => i + j / 100), baselineScores: new Float32Array(JOINT_COUNT).fill(i / 2),
-    jointFlags, partFlags, flaggedJoints: [], flaggedParts: [],
+    jointFlags, partFlags, flaggedJoints: [], flaggedParts: [], untrackedParts: [],
     segment: i % 2 ? { index: i % 7, name: 'x', tau: 3 * i } : null,
     features: Float32Array.from({ length: FEATURE_SIZE }, (_, c) => i + c / 1000), root: { position: [i, 1, -i], heading: i / 100 },
     blending: false, offsets: new Float32Array(JOINT_COUNT),
@@ -53,7 +53,7 @@ describe('FrameChunkBuilder', () => {
     // Trimmed to its frames, and every array has its own buffer, all in the transfer list.
     expect(second.chunk.features.length).toBe(2 * FEATURE_SIZE);
     expect(second.chunk.features.buffer.byteLength).toBe(2 * FEATURE_SIZE * 4);
-    expect(new Set(second.transfer).size).toBe(11);
+    expect(new Set(second.transfer).size).toBe(12);
     expect(second.transfer).toEqual(chunkBuffers(second.chunk));
     // Transferring works (no buffer listed twice) and the receiver gets the same frames.
     const received = structuredClone(first.chunk, { transfer: first.transfer });
@@ -83,7 +83,7 @@ describe('FrameChunkBuilder', () => {
     expect(Array.from(chunk.inputConfidence.subarray(JOINT_COUNT, 2 * JOINT_COUNT))).toEqual(new Array(JOINT_COUNT).fill(0));
     expect(chunk.sourceTime[0]).toBeCloseTo((6 / 30) * 1000, 9);
     expect(chunk.sourceTime[2]).toBeNaN();
-    expect(new Set(transfer).size).toBe(16);
+    expect(new Set(transfer).size).toBe(17);
     structuredClone(chunk, { transfer });
     expect(chunk.tickTime.byteLength).toBe(0);
   });

@@ -149,9 +149,11 @@ describe('replay link round trip', () => {
     expect(fit.chars).toBeLessThanOrEqual(4000);
     expect(fit.start).toBeLessThanOrEqual(200);
     expect(fit.end).toBeGreaterThan(200);
-    const longer = encodeClipLink({ ...input, start: fit.start, end: Math.min(r.frameCount, fit.end + 1) });
-    const longerLeft = encodeClipLink({ ...input, start: Math.max(0, fit.start - 1), end: fit.end });
-    expect(Math.min(longer.length, longerLeft.length)).toBeGreaterThan(4000);
+    // Longest: the window one frame longer, centred the same way, does not fit. (Deflated sizes are not
+    // monotone in length, so one frame more on one side alone may happen to fit.)
+    const len = fit.end - fit.start + 1;
+    const start = Math.min(Math.max(0, 200 - Math.floor(len / 2)), r.frameCount - len);
+    expect(encodeClipLink({ ...input, start, end: start + len }).length).toBeGreaterThan(4000);
     expect(fitClip(input, 200, 50)).toBeNull();
   });
 });

@@ -121,7 +121,9 @@ describe('synth: labels cover exactly the frames a behaviour moves', () => {
           const joints = part.endsWith('arm') ? [part.startsWith('left') ? J.HandLeft : J.HandRight]
             : part.endsWith('leg') ? [J.AnkleLeft, J.AnkleRight] : [J.Head];
           const moved = (f: number) => joints.some((j) => dist(at(r.recording.positions, f, j), at(idle.recording.positions, f, j)) > 1e-6);
-          expect(moved(first), `${scenario} ${part} frame ${first}`).toBe(true);
+          // Minimum-jerk easing starts flat: a behaviour that begins a hair before a frame moves it by less than
+          // float precision there (the same allowance as for the last frame below).
+          expect(moved(first) || moved(first + 1), `${scenario} ${part} frame ${first}`).toBe(true);
           let last = first;
           while (last + 1 < m.length && m[last + 1]) last++;
           // Minimum-jerk easing ends flat, so the very last frame can be within float precision of idle.

@@ -20,6 +20,8 @@ export class ScoreTrack {
   readonly present: Uint8Array;
   readonly jointFlags: Uint8Array;
   readonly partFlags: Uint8Array;
+  /** frames * 6: 1 where the part was untracked (only inferred or placed joints). */
+  readonly untracked: Uint8Array;
   readonly segment: Int16Array;
   readonly tau: Int32Array;
   readonly idle: Uint8Array;
@@ -41,6 +43,7 @@ export class ScoreTrack {
     this.present = new Uint8Array(frameCount);
     this.jointFlags = new Uint8Array(frameCount * JOINT_COUNT);
     this.partFlags = new Uint8Array(frameCount * PART_COUNT);
+    this.untracked = new Uint8Array(frameCount * PART_COUNT);
     this.segment = new Int16Array(frameCount).fill(-1);
     this.tau = new Int32Array(frameCount);
     this.idle = new Uint8Array(frameCount);
@@ -60,6 +63,7 @@ export class ScoreTrack {
     this.present.set(c.present, s);
     this.jointFlags.set(c.jointFlags, s * JOINT_COUNT);
     this.partFlags.set(c.partFlags, s * PART_COUNT);
+    this.untracked.set(c.untracked, s * PART_COUNT);
     this.segment.set(c.segment, s);
     this.tau.set(c.tau, s);
     this.idle.set(c.idle, s);
@@ -123,6 +127,11 @@ export class ScoreTrack {
 
   partFlagsAt(frame: number): Uint8Array {
     return this.partFlags.subarray(frame * PART_COUNT, (frame + 1) * PART_COUNT);
+  }
+
+  /** Per part, 1 where it was untracked at this frame. */
+  untrackedAt(frame: number): Uint8Array {
+    return this.untracked.subarray(frame * PART_COUNT, (frame + 1) * PART_COUNT);
   }
 
   featuresAt(frame: number): Float32Array {

@@ -1,0 +1,85 @@
+import type { ContactKind } from '../core/features/contact-channels.js';
+import { isMeasured } from '../core/skeleton/joint-definition.js';
+import { J, JOINT_COUNT, PARENT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../core/skeleton/joints.js';
+
+/**
+ * Which autoencoder scores rest on measured joints. A joint the sensor only inferred (Kinect's Inferred,
+ * Azure's LOW: a guess that can jump 20 cm) or that a reader placed from its neighbours (a BVH rig with
+ * no hands) is not evidence of anything; a score read from one is not used, and a part none of whose
+ * scores is usable is untracked, not inappropriate.
+ *
+ * What each score is read from:
+ * - a joint scored by its rotation: its bone, the joint and its parent (the root: SpineBase and the hips);
+ * - a hand tip scored by face proximity ('face'): that side's wrist. A hand at the face is a wrist at the
+ *   face; the hand, tip and thumb only extend it by a hand's length, and the hand covering the face is
+ *   exactly when Kinect infers the Head, so the head is not required;
+ * - a thumb scored for a hand at rest where it should not be ('rest'): that side's hand and wrist (a hand
+ *   placed along the forearm of a rig without hands hangs by the hip like a hand in a pocket);
+ * - a foot scored for crossed legs ('legs'): both knees and both ankles.
+ * A score counts when these were measured in each of the frames it averages (the model card's
+ * scoreFrames for rotations, proximityFrames for contacts), so a jump while inferred cannot leak in
+ * from the window either; the first frame after a gap counts for the whole window, which the
+ * autoencoder fills by repeating it. Nothing here changes the model's inputs: the mask applies to its scores.
+ */
+export class MeasuredEvidence {
+  /** Per joint: 1 when its score may be used for the frame last pushed. */
+  readonly usable = new Uint8Array(JOINT_COUNT);
+  /** Per part: 1 when none of its joints' scores may be used for the frame last pushed. */
+  readonly untracked = new Uint8Array(PART_COUNT);
+  private readonly sources: readonly (readonly number[])[];
+  private readonly frames: Int32Array;
+  /** Per joint: frames in a row its sources have been measured. */
+  private readonly run = new Int32Array(JOINT_COUNT);
+  /** No frame since the reset: the first one fills the window (the autoencoder repeats it in front). */
+  private fresh = true;
+
+  /**
+   * contactKinds: per joint, the contact channel that scores it (null: its rotation), from the card.
+   * scoreFrames / proximityFrames: frames the model's score averages for the two kinds of joint.
+   */
+  constructor(contactKinds: readonly (ContactKind | null)[], scoreFrames: number, proximityFrames: number) {
+    this.sources = contactKinds.map((kind, j) => evidenceOf(j, kind));
+    this.frames = Int32Array.from(contactKinds, (kind) => Math.max(1, kind ? proximityFrames : scoreFrames));
+  }
+
+  /** Nobody tracked: the evidence starts again, as the autoencoder's window does. */
+  reset(): void {
+    this.run.fill(0);
+    this.usable.fill(0);
+    this.untracked.fill(1);
+    this.fresh = true;
+  }
+
+  /** The next tracked frame's confidence (25; null = every joint measured). */
+  push(confidence: ArrayLike<number> | null): void {
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      let ok = true;
+      if (confidence) for (const s of this.sources[j]!) if (!isMeasured(confidence[s]!)) ok = false;
+      this.run[j] = !ok ? 0 : this.fresh ? this.frames[j]! : this.run[j]! + 1;
+      this.usable[j] = this.run[j]! >= this.frames[j]! ? 1 : 0;
+    }
+    this.fresh = false;
+    for (let q = 0; q < PART_COUNT; q++) {
+      this.untracked[q] = PART_JOINTS[PART_NAMES[q]!].every((j) => !this.usable[j]) ? 1 : 0;
+    }
+  }
+
+  /** Zeroes the scores (25, in place) that may not be used. */
+  mask(scores: Float32Array): Float32Array {
+    for (let j = 0; j < JOINT_COUNT; j++) if (!this.usable[j]) scores[j] = 0;
+    return scores;
+  }
+}
+
+/** The joints a score of joint j is read from (see the class comment). */
+export function evidenceOf(j: number, kind: ContactKind | null): number[] {
+  const side = (left: number, right: number): number => (isLeft(j) ? left : right);
+  if (kind === 'face') return [side(J.WristLeft, J.WristRight)];
+  if (kind === 'rest') return [side(J.WristLeft, J.WristRight), side(J.HandLeft, J.HandRight)];
+  if (kind === 'legs') return [J.KneeLeft, J.KneeRight, J.AnkleLeft, J.AnkleRight];
+  const p = PARENT[j]!;
+  return p < 0 ? [j, J.HipLeft, J.HipRight] : [j, p];
+}
+
+const LEFT = new Set<number>([J.ShoulderLeft, J.ElbowLeft, J.WristLeft, J.HandLeft, J.HandTipLeft, J.ThumbLeft, J.HipLeft, J.KneeLeft, J.AnkleLeft, J.FootLeft]);
+const isLeft = (j: number): boolean => LEFT.has(j);
