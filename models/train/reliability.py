@@ -155,7 +155,8 @@ def calibrate(model, val, synth_rate, real_rate, log, hold=(1, 0)):
         sc = recording_scores(model, val, r, hold)
         (real if r['source'] == 'labanotation' else synth).append(sc)
         if r['source'] == 'labanotation':
-            real_groups.setdefault(r['name'].removesuffix('/mirror'), []).append(sc)
+            # a recording leaves its fold together with its mirror image and its other sources' views
+            real_groups.setdefault(f"labanotation/{r['file']}" if 'file' in r else r['name'].removesuffix('/mirror'), []).append(sc)
     synth = np.concatenate(synth)
     rate = lambda s, thr: float((s >= thr).any(1).mean())  # noqa: E731
     q = _lowest_passing(90.0, 100.0, lambda q: rate(synth, np.percentile(synth, q, axis=0)) <= synth_rate)

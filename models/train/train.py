@@ -363,7 +363,7 @@ def main():
             'splits': {name: {
                 'frames': m['frames'],
                 'sha256': {k: m[k]['sha256'] for k in ('features', 'parts', 'tracked', 'clean', 'activity')},
-                'recordings': [{k: r[k] for k in ('name', 'source', 'scenario', 'seed', 'seconds', 'height', 'view', 'jitter',
+                'recordings': [{k: r[k] for k in ('name', 'source', 'scenario', 'seed', 'seconds', 'height', 'view', 'jitter', 'as',
                                                   'frames', 'inappropriateFrames') if k in r} for r in m['recordings']],
             } for name, m in manifest['splits'].items()},
         },

@@ -1,4 +1,5 @@
-import { applyJointDefinitionToFrames } from '../core/skeleton/joint-definition.js';
+import { applyJointDefinitionToFrames, PLACED_CONFIDENCE } from '../core/skeleton/joint-definition.js';
+import { placeCollapsedJoints } from './place-missing-joints.js';
 import { JOINT_COUNT } from '../core/skeleton/joints.js';
 import type { Recording, RecordingInfo } from '../core/recording/recording.js';
 import { CANONICAL_FPS, emptyRecording } from '../core/recording/recording.js';
@@ -29,7 +30,8 @@ export const MAX_INTERPOLATION_GAP_S = 0.25;
  * - Anything else (15 fps, even on the grid, or 60 fps, Kinect v2's 33/34 ms jitter, irregular clocks) is resampled to 30 fps
  *   by linear interpolation of positions and confidence; gaps longer than 0.25 s are not bridged.
  * - SpineShoulder, SpineMid and Neck are then placed by the one joint definition (joint-definition.ts),
- *   so every reader's output follows it.
+ *   so every reader's output follows it, and hand, tip, thumb and foot points collapsed onto their
+ *   parent are placed from the limb and marked placed (place-missing-joints.ts).
  * Throws the "no body in any frame" error when nothing is usable.
  */
 export function buildRecording(
@@ -39,6 +41,11 @@ export function buildRecording(
 ): Recording {
   const rec = buildTimeline(src, meta, log);
   applyJointDefinitionToFrames(rec.positions, rec.confidence, rec.present, rec.frameCount);
+  const collapsed = placeCollapsedJoints(rec.positions, rec.confidence, rec.present, rec.frameCount, PLACED_CONFIDENCE);
+  if (collapsed) {
+    log.note(`${plural(collapsed, 'hand, tip, thumb or foot point')} on top of its parent joint placed from the limb (confidence ${PLACED_CONFIDENCE})`);
+    rec.info.warnings = log.list();
+  }
   return rec;
 }
 

@@ -3,7 +3,7 @@ import { rotate } from '../core/math/quat.js';
 import type { Vec3 } from '../core/math/vec3.js';
 import { add, distance, normalize, readVec3, scale, sub, writeVec3 } from '../core/math/vec3.js';
 import type { JointName } from '../core/skeleton/joints.js';
-import { J } from '../core/skeleton/joints.js';
+import { J, JOINT_COUNT, PARENT } from '../core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../core/skeleton/rest.js';
 
 /**
@@ -49,4 +49,52 @@ export function placeMissingJoints(pos: Float64Array | Float32Array, missing: Re
       set(J[`Foot${s}`], add(ankle, scale(normalize(add(forward, [0, -0.3, 0])), L[J[`Foot${s}`]]! * shin)));
     }
   }
+}
+
+/** Hand, tip, thumb and foot points a source may collapse onto their parent joint. */
+const COLLAPSIBLE: readonly number[] = [
+  J.HandLeft, J.HandRight, J.HandTipLeft, J.HandTipRight, J.ThumbLeft, J.ThumbRight, J.FootLeft, J.FootRight,
+];
+/** A bone this short says nothing about where its end is. */
+const COLLAPSED_M = 0.005;
+
+/**
+ * Re-places, in every present frame, the extremities that sit on their parent joint: a converter that
+ * fills joints its source lacks by copying a neighbour (Kinect v1 data as Azure JSON: hand tip = hand),
+ * a sensor whose hand tip collapses onto the hand. Left there, a zero-length bone encodes as a rotation
+ * nobody makes; placed like a rig's missing joints and marked placed (confidence `placed`), it is
+ * neither a strange pose nor evidence. Returns how many joints were re-placed.
+ */
+export function placeCollapsedJoints(
+  positions: Float32Array, confidence: Float32Array, present: ArrayLike<number>, frames: number, placed: number,
+): number {
+  const pose = new Float64Array(JOINT_COUNT * 3);
+  const missing = new Set<number>();
+  let count = 0;
+  for (let f = 0; f < frames; f++) {
+    if (!present[f]) continue;
+    const o = f * JOINT_COUNT * 3;
+    missing.clear();
+    for (const j of COLLAPSIBLE) {
+      const p = PARENT[j]!;
+      const d = Math.hypot(positions[o + j * 3]! - positions[o + p * 3]!, positions[o + j * 3 + 1]! - positions[o + p * 3 + 1]!, positions[o + j * 3 + 2]! - positions[o + p * 3 + 2]!);
+      if (d < COLLAPSED_M) missing.add(j);
+    }
+    if (!missing.size) continue;
+    // A collapsed hand takes its tip and thumb with it: they are placed from the placed hand.
+    for (const s of ['Left', 'Right'] as const) {
+      if (missing.has(J[`Hand${s}`])) {
+        missing.add(J[`HandTip${s}`]);
+        missing.add(J[`Thumb${s}`]);
+      }
+    }
+    for (let i = 0; i < pose.length; i++) pose[i] = positions[o + i]!;
+    placeMissingJoints(pose, missing);
+    for (const j of missing) {
+      for (let k = 0; k < 3; k++) positions[o + j * 3 + k] = pose[j * 3 + k]!;
+      confidence[f * JOINT_COUNT + j] = Math.min(confidence[f * JOINT_COUNT + j]!, placed);
+      count++;
+    }
+  }
+  return count;
 }

@@ -8,6 +8,8 @@ import type { FeatureRows } from './recording-features.js';
 import { featuresOfPositions, recordingFeatures } from './recording-features.js';
 import { liftHips } from './skeleton-variety.js';
 import type { Split } from './labanotation.js';
+import type { SourceView } from '../io/source-views/index.js';
+import { asSource } from '../io/source-views/index.js';
 import { LABANOTATION_SPLIT, readLabanotation } from './labanotation.js';
 
 /**
@@ -40,6 +42,11 @@ export interface DatasetItem {
   hipLift?: number;
   /** Hips moved this many metres towards the body's front (skeleton-variety.ts; training variety). */
   hipForward?: number;
+  /**
+   * Re-expressed as this source would have produced it (src/io/source-views: its joint definition, its
+   * placed joints, the webcam's landmark depth noise), so training and calibration see every source we read.
+   */
+  as?: SourceView;
   file?: string;
 }
 
@@ -72,6 +79,12 @@ const AMPLITUDES = [0.7, 0.95, 1.2, 1.45, 1.7];
 const HIP_LIFTS = [0, 0.5, 0.8, 1, 1.15, 0.3, 1.3];
 /** Metres (0 = the generator's rig; about 0.033 = real Kinect v2). Its own period, so lift and shift mix. */
 const HIP_FORWARDS = [0, 0.035, 0.02, 0.045, 0.01, 0.03, 0.05, 0.025];
+/** Sources a training recording is re-expressed as (null: as generated, a Kinect-like sensor). Its own
+ * period (7), so it mixes with the noise, amplitude and hip varieties. Azure and Kinect v2 are left out:
+ * after the joint definition they read back as the input. */
+const TRAIN_VIEWS: readonly (SourceView | null)[] = [null, 'webcam', null, 'bvh', null, 'kinect1', 'webcam'];
+/** Every real training and validation recording is also used as these sources would have seen it. */
+export const REAL_VIEWS: readonly SourceView[] = ['webcam', 'bvh', 'kinect1'];
 
 function height(split: Split, k: number): number {
   const bins = HEIGHT_BINS[split];
@@ -95,6 +108,11 @@ export function planDataset(quick: boolean): DatasetItem[] {
         item.amplitude = AMPLITUDES[k % AMPLITUDES.length]!;
         item.hipLift = HIP_LIFTS[k % HIP_LIFTS.length]!;
         item.hipForward = HIP_FORWARDS[k % HIP_FORWARDS.length]!;
+        const as = TRAIN_VIEWS[k % TRAIN_VIEWS.length];
+        if (as) {
+          item.as = as;
+          item.name += `/as-${as}`;
+        }
       }
       items.push(item);
       if (opts.mirror) items.push({ ...item, name: `${item.name}/mirror`, mirror: true });
@@ -124,14 +142,17 @@ export function planDataset(quick: boolean): DatasetItem[] {
     items.push(item);
     // mirror images double the real gestures for training and calibration (both arms); the test keeps the originals only
     if (split !== 'test') items.push({ ...item, name: `${item.name}/mirror`, mirror: true });
+    // ... and so do the other sources' views of them (the test's views are measured in the card instead)
+    if (split !== 'test' && !quick) for (const as of REAL_VIEWS) items.push({ ...item, name: `${item.name}/as-${as}`, as });
   }
   return items;
 }
 
-export function loadItem(item: DatasetItem): LoadedItem {
+export async function loadItem(item: DatasetItem): Promise<LoadedItem> {
   if (item.source === 'labanotation') {
     const read = readLabanotation(item.file!);
-    const recording = item.mirror ? mirrorRecording(read) : read;
+    const mirrored = item.mirror ? mirrorRecording(read) : read;
+    const recording = item.as ? await asSource(mirrored, item.as, SOURCE_VIEW_OPTIONS) : mirrored;
     const rows = recordingFeatures(recording);
     return { recording, labels: emptyLabelFile(rows.frames), rows, clean: rows.features, parts: new Uint8Array(rows.frames * 6), activity: new Int16Array(rows.frames).fill(-1) };
   }
@@ -140,7 +161,9 @@ export function loadItem(item: DatasetItem): LoadedItem {
     noise: { jitter: item.jitter ?? 1 }, ...(item.amplitude !== undefined ? { amplitude: item.amplitude } : {}),
   });
   const mirrored = item.mirror ? mirrorResult(generated) : generated;
-  const { recording, labels, truth } = item.hipLift || item.hipForward ? liftResult(mirrored, item.hipLift ?? 0, item.hipForward ?? 0) : mirrored;
+  const lifted = item.hipLift || item.hipForward ? liftResult(mirrored, item.hipLift ?? 0, item.hipForward ?? 0) : mirrored;
+  const { labels, truth } = lifted;
+  const recording = item.as ? await asSource(lifted.recording, item.as, { ...SOURCE_VIEW_OPTIONS, seed: item.seed }) : lifted.recording;
   const rows = recordingFeatures(recording);
   const activity = new Int16Array(rows.frames).fill(-1);
   for (const e of truth.events) {
@@ -149,6 +172,9 @@ export function loadItem(item: DatasetItem): LoadedItem {
   }
   return { recording, labels, rows, clean: featuresOfPositions(truth.clean, rows.frames), parts: partMask(labels), activity };
 }
+
+/** The webcam view with its landmark depth noise on: a webcam's depth is its weakest axis. */
+const SOURCE_VIEW_OPTIONS = { depthNoise: true } as const;
 
 function liftResult(r: SynthResult, fraction: number, forward: number): SynthResult {
   const n = r.recording.frameCount;

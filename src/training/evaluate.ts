@@ -24,6 +24,8 @@ import { calibrateThresholds } from '../pipeline/operator-calibration.js';
 import { DEFAULT_SETTINGS, validateSettings, type PipelineSettings } from '../pipeline/settings.js';
 import type { DatasetItem, LoadedItem } from './dataset-plan.js';
 import { loadItem, planDataset } from './dataset-plan.js';
+import { flaggedShare } from '../eval/flagged-share.js';
+import { asSource, SOURCE_VIEWS } from '../io/source-views/index.js';
 import type { DatasetManifest } from './export-dataset.js';
 import { float32LE, sha256 } from './flat-file.js';
 import { renderModelCard } from './model-card-md.js';
@@ -87,6 +89,16 @@ export interface Evaluation {
    * and nose-scratching recall on the synthetic test split with that person's thresholds (what the lift
    * costs in detection). The halves are 2.5-3 s, under the CLI's 5 s minimum, which is waived here.
    */
+  /**
+   * Every real recording as each source we read would have produced it (src/io/source-views), the
+   * pipeline's replaced share (every frame is polite, so every replaced frame is a false alarm) and
+   * the joints behind it; the recordings of the training and validation splits (and their views) were
+   * used in training or calibration, the test split's were not.
+   */
+  realViews: {
+    recording: string; split: string; view: string; frames: number; present: number; flagged: number;
+    share: number | null; topJoints: { joint: string; frames: number }[];
+  }[];
   operatorCalibration: {
     recording: string; split: string; calibrationFrames: number; raised: string[];
     secondHalf: { frames: number; flaggedBefore: number; flaggedAfter: number };
@@ -117,7 +129,7 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
   const scoreItems = async (items: DatasetItem[]): Promise<Scored[]> => {
     const out: Scored[] = [];
     for (const item of items) {
-      const loaded = loadItem(item);
+      const loaded = await loadItem(item);
       const scores = await scoreForEvaluation(loaded.recording, models, { ...settings, method: 'proposed' });
       out.push({ item, loaded, scores });
       log(`  scored ${item.name} (${loaded.rows.frames} frames)`);
@@ -209,9 +221,22 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
       noseRecall: nose.recall, nosePrecision: nose.precision,
     };
   });
+  const realViews: Evaluation['realViews'] = [];
+  for (const m of realAll) {
+    for (const view of ['as recorded', ...SOURCE_VIEWS] as const) {
+      const rec = view === 'as recorded' ? m.loaded.recording : await asSource(m.loaded.recording, view, { depthNoise: true, seed: 1 });
+      const r = await flaggedShare(rec, models, settings);
+      realViews.push({
+        recording: m.item.name, split: m.item.split, view, frames: r.frames, present: r.present, flagged: r.flagged,
+        share: r.share, topJoints: r.joints.slice(0, 3),
+      });
+    }
+    log(`  real views of ${m.item.name}: ${realViews.slice(-1 - SOURCE_VIEWS.length).map((v) => `${v.view} ${v.flagged}/${v.present}`).join(', ')}`);
+  }
   return {
     split: 'test',
     flagging: FLAGGING,
+    realViews,
     thresholdScaleSweep,
     lookaheadSweep,
     operatorCalibration,

@@ -66,13 +66,14 @@ export interface DatasetManifest {
   splits: Record<Split, SplitManifest>;
 }
 
-export function exportDataset(outDir: string, opts: { quick: boolean; log?: (s: string) => void }): DatasetManifest {
+export async function exportDataset(outDir: string, opts: { quick: boolean; log?: (s: string) => void }): Promise<DatasetManifest> {
   mkdirSync(outDir, { recursive: true });
   const plan = planDataset(opts.quick);
   const splits = {} as Record<Split, SplitManifest>;
   for (const split of SPLITS) {
     const items = plan.filter((i) => i.split === split);
-    const loaded: LoadedItem[] = items.map((item) => loadItem(item));
+    const loaded: LoadedItem[] = [];
+    for (const item of items) loaded.push(await loadItem(item));
     const frames = loaded.reduce((a, l) => a + l.rows.frames, 0);
     const features = new Float32Array(frames * FEATURE_SIZE);
     const parts = new Float32Array(frames * PART_COUNT);
@@ -142,5 +143,5 @@ if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.ur
     console.error('usage: tsx src/training/export-dataset.ts --out <dir> [--quick]');
     process.exit(2);
   }
-  exportDataset(out, { quick: args.includes('--quick'), log: (s) => console.log(s) });
+  await exportDataset(out, { quick: args.includes('--quick'), log: (s) => console.log(s) });
 }

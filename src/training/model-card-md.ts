@@ -111,6 +111,28 @@ export function renderModelCard(card: Obj): string {
     L.push('Real appropriate gestures (Labanotation, Kinect v2), every frame appropriate, so every flag is a false positive:', '');
     L.push('| method | recordings | frames | flagged (raw) | fraction | replaced fraction | seen in training |', '|---|---|---|---|---|---|---|');
     for (const r of a(ev.real).map(o)) L.push(`| ${s(r.method)} | ${s(r.group)} | ${s(r.frames)} | ${s(r.flagged)} | ${n(r.fraction, 4)} | ${n(r.replacedFraction, 4)} | ${r.seenInTraining ? 'some' : 'no'} |`);
+    const views = a(ev.realViews).map(o);
+    if (views.length) {
+      const names = [...new Set(views.map((v) => s(v.view)))];
+      const pct = (v: Record<string, unknown> | undefined): string => (v && typeof v.share === 'number' ? `${(100 * v.share).toFixed(1)}%` : 'n/a');
+      L.push('', "The real recordings as every source we read would have produced them (src/io/source-views; `decorum convert --as`, `decorum eval <folder> --as all`): share of frames the pipeline replaced (all are polite gestures: every one is a false alarm), and the joints most often over threshold. The test split's recordings and their views were never trained or calibrated on; the other splits' were (their views too):", '');
+      L.push(`| recording | split | ${names.join(' | ')} | joints most over threshold |`, `|---|---|${names.map(() => '---|').join('')}---|`);
+      for (const rec of [...new Set(views.map((v) => s(v.recording)))]) {
+        const mine = views.filter((v) => s(v.recording) === rec);
+        const joints = new Map<string, number>();
+        for (const v of mine) for (const j of a(v.topJoints).map(o)) joints.set(s(j.joint), (joints.get(s(j.joint)) ?? 0) + Number(j.frames));
+        const top = [...joints].sort((x, y) => y[1] - x[1]).slice(0, 3).map(([j, c]) => `${j} (${c})`).join(', ') || 'none';
+        L.push(`| ${rec} | ${s(mine[0]!.split)} | ${names.map((nm) => pct(mine.find((v) => s(v.view) === nm))).join(' | ')} | ${top} |`);
+      }
+      for (const split of ['test', 'all']) {
+        const sel = views.filter((v) => split === 'all' || v.split === split);
+        const mean = (nm: string): string => {
+          const xs = sel.filter((v) => s(v.view) === nm && typeof v.share === 'number').map((v) => Number(v.share));
+          return xs.length ? `${((100 * xs.reduce((p, q) => p + q, 0)) / xs.length).toFixed(1)}%` : 'n/a';
+        };
+        L.push(`| **mean, ${split === 'test' ? 'held-out (test split)' : 'all'}** | | ${names.map(mean).join(' | ')} | |`);
+      }
+    }
     const floor = o(ev.floor);
     const meets = o(ev.meetsFloor);
     L.push('', `Against the paper's row (nose scratching, proposed, raw: recall >= ${s(floor.recall)}, precision >= ${s(floor.precision)}, accuracy >= ${s(floor.accuracy)}, AUC >= ${s(floor.auc)}; held-out real frames flagged < ${s(floor.realFlaggedBelow)}):`, '');

@@ -34,6 +34,24 @@ describe('ScoreTrack', () => {
     expect(t.scoredCount()).toBe(5);
   });
 
+  it('gives back the untracked parts a chunk put in, frame by frame', () => {
+    const t = new ScoreTrack(8);
+    t.currentJob = 1;
+    t.write(1, chunk(2, 4, (c, k) => {
+      if (k === 1) c.untracked[k * PART_COUNT + 4] = 1; // frame 3: left leg
+      if (k === 3) c.untracked.fill(1, k * PART_COUNT + 2, k * PART_COUNT + 4); // frame 5: both arms
+    }));
+    expect(Array.from(t.untrackedAt(3))).toEqual([0, 0, 0, 0, 1, 0]);
+    expect(Array.from(t.untrackedAt(5))).toEqual([0, 0, 1, 1, 0, 0]);
+    expect(Array.from(t.untrackedAt(2))).toEqual([0, 0, 0, 0, 0, 0]);
+    expect(Array.from(t.untrackedAt(4))).toEqual([0, 0, 0, 0, 0, 0]);
+    expect(t.untrackedAt(7).length).toBe(PART_COUNT);
+    // A newer job's chunk replaces them.
+    t.currentJob = 2;
+    t.write(2, chunk(3, 1, () => {}));
+    expect(Array.from(t.untrackedAt(3))).toEqual([0, 0, 0, 0, 0, 0]);
+  });
+
   it('finds flagged runs with the methods that held them, and segment changes', () => {
     const t = new ScoreTrack(12);
     t.currentJob = 1;

@@ -7,9 +7,10 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { encodePose } from '../../src/core/features/pose-features.js';
 import {
-  applyJointDefinition, DEFINED_JOINTS, isMeasured, measuredSlots, NECK_PER_TRUNK, SPINE_MID_AT,
+  applyJointDefinition, DEFINED_JOINTS, isMeasured, measuredSlots, NECK_PER_TRUNK, PLACED_CONFIDENCE, SPINE_MID_AT,
 } from '../../src/core/skeleton/joint-definition.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, PART_NAMES } from '../../src/core/skeleton/joints.js';
+import { placeCollapsedJoints } from '../../src/io/place-missing-joints.js';
 import { readRecording } from '../../src/io/read-recording.js';
 import { MeasuredEvidence, evidenceOf } from '../../src/pipeline/measured-evidence.js';
 import type { ContactKind } from '../../src/core/features/contact-channels.js';
@@ -133,5 +134,30 @@ describe('measured evidence', () => {
     for (const j of [J.HipLeft, J.KneeLeft, J.AnkleLeft, J.FootLeft]) c[j] = 0.5;
     e.push(c);
     expect(PART_NAMES.filter((_, q) => e.untracked[q])).toEqual(['left_leg']);
+  });
+});
+
+describe('collapsed extremities', () => {
+  it('places a hand tip copied onto its hand (a converter filling a joint it lacks) and marks it placed', async () => {
+    const rec = await readRecording({ name: 'Ges01_wavehand.csv', data: GES01 });
+    const f = 40;
+    const pos = rec.positions;
+    const conf = rec.confidence;
+    const at = (j: number): number[] => v(pos.subarray(f * FEATURE_SIZE), j);
+    pos.set(at(J.HandLeft), (f * JOINT_COUNT + J.HandTipLeft) * 3);
+    const before = at(J.HandRight);
+    expect(placeCollapsedJoints(pos, conf, rec.present, rec.frameCount, PLACED_CONFIDENCE)).toBe(1);
+    // The tip continues the wrist -> hand line by a hand tip's length, and is not measured any more.
+    const hand = at(J.HandLeft);
+    const wrist = at(J.WristLeft);
+    const tip = at(J.HandTipLeft);
+    const dir = hand.map((h, k) => h - wrist[k]!);
+    const ext = tip.map((t, k) => t - hand[k]!);
+    const cos = dir.reduce((s, d, k) => s + d * ext[k]!, 0) / (Math.hypot(...dir) * Math.hypot(...ext));
+    expect(cos).toBeGreaterThan(0.999);
+    expect(Math.hypot(...ext)).toBeGreaterThan(0.03);
+    expect(conf[f * JOINT_COUNT + J.HandTipLeft]).toBe(PLACED_CONFIDENCE);
+    expect(isMeasured(conf[f * JOINT_COUNT + J.HandTipLeft]!)).toBe(false);
+    expect(at(J.HandRight)).toEqual(before); // nothing else moves
   });
 });

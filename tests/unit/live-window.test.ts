@@ -4,7 +4,7 @@
  * and the app's own reader.
  */
 import { describe, expect, it } from 'vitest';
-import { FEATURE_SIZE, J, JOINT_COUNT, PART_COUNT } from '../../src/core/skeleton/joints.js';
+import { FEATURE_SIZE, J, JOINT_COUNT, PART_COUNT, PART_NAMES, type PartName } from '../../src/core/skeleton/joints.js';
 import { decodePose } from '../../src/core/features/pose-features.js';
 import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
 import { readRecording } from '../../src/io/read-recording.js';
@@ -23,12 +23,23 @@ function output(i: number, present: boolean): FrameOutput {
   return {
     i, present, idle: !present,
     scores: new Float32Array(JOINT_COUNT).fill(i), baselineScores: new Float32Array(JOINT_COUNT).fill(i / 2),
-    jointFlags: new Uint8Array(JOINT_COUNT), partFlags, flaggedJoints: [], flaggedParts: [], untrackedParts: [],
+    jointFlags: new Uint8Array(JOINT_COUNT), partFlags, flaggedJoints: [], flaggedParts: [], untrackedParts: present ? untrackedOf(i) : [],
     segment: i % 2 ? { index: i % 7, name: 'x', tau: i } : null,
     features: new Float32Array(FEATURE_SIZE).fill(i / 1000), root: { position: [i, 1, 2], heading: i / 100 },
     blending: false, offsets: new Float32Array(JOINT_COUNT),
   };
 }
+
+/** Frame i's untracked parts: part i % 6 on every fifth frame, and both legs on frames 7 mod 10. */
+function untrackedOf(i: number): PartName[] {
+  const out = new Set<PartName>();
+  if (i % 5 === 0) out.add(PART_NAMES[i % PART_COUNT]!);
+  if (i % 10 === 7) out.add('left_leg').add('right_leg');
+  return PART_NAMES.filter((p) => out.has(p));
+}
+
+/** What the track should say for frame i of the stream: 6 bits. */
+const untrackedBits = (i: number): number[] => PART_NAMES.map((p) => (untrackedOf(i).includes(p) ? 1 : 0));
 
 function tick(i: number, positions: Float32Array | null): LiveTick {
   return { index: i, time: 1 + i / 30, positions, confidence: positions ? new Float32Array(JOINT_COUNT).fill(0.9) : null, sourceTime: 1 + (i + 0.5) / 30 };
@@ -73,6 +84,15 @@ describe('LiveWindow', () => {
     expect(w.recording.info.bodyChosen).toBe('1');
   });
 
+  it('carries each frame\'s untracked parts from the live chunk to the track the panel reads', () => {
+    const w = new LiveWindow(100, 20);
+    for (const c of chunks(0, 12, 5, (i) => (i === 4 ? null : marked(i)))) w.append(c);
+    for (let i = 0; i < 12; i++) expect(Array.from(w.track.untrackedAt(i)), `frame ${i}`).toEqual(i === 4 ? [0, 0, 0, 0, 0, 0] : untrackedBits(i));
+    expect(Array.from(w.track.untrackedAt(7))).toEqual([0, 0, 0, 0, 1, 1]);
+    expect(Array.from(w.track.untrackedAt(5))).toEqual([0, 0, 0, 0, 0, 1]);
+    expect(w.track.untrackedAt(6).some(Boolean)).toBe(false);
+  });
+
   it('drops its oldest frames in steps when full, keeping order and a flat size', () => {
     const w = new LiveWindow(110, 20, 10);
     let shifted = 0;
@@ -94,11 +114,14 @@ describe('LiveWindow', () => {
       expect(w.track.tau[k]).toBe(i % 2 ? i : 0);
       expect(w.tickTime[k]).toBeCloseTo(1000 + (i * 1000) / 30, 6);
     }
+    // Untracked parts move with their frames too.
+    for (let k = 0; k < w.length; k++) expect(Array.from(w.track.untrackedAt(k)), `frame ${w.dropped + k}`).toEqual(untrackedBits(w.dropped + k));
     // The freed tail is empty again: no stale frame can be played.
     expect(w.length).toBeLessThan(100);
     for (let k = w.length; k < 110; k++) {
       expect(w.track.has(k)).toBe(false);
       expect(w.track.segment[k]).toBe(-1);
+      expect(w.track.untrackedAt(k).some(Boolean)).toBe(false);
       expect(w.recording.present[k]).toBe(0);
       expect(Number.isNaN(w.sourceTime[k]!)).toBe(true);
     }

@@ -20,7 +20,8 @@ function withAnkleJump(rec: Recording, confidence: number, from: number, to: num
   const conf = rec.confidence.slice();
   for (let f = from; f < to; f++) {
     for (const j of [J.KneeLeft, J.AnkleLeft, J.FootLeft]) {
-      positions[(f * JOINT_COUNT + j) * 3] -= 0.25; // 25 cm towards the performer's right, then back
+      const i = (f * JOINT_COUNT + j) * 3;
+      positions[i] = positions[i]! - 0.25; // 25 cm towards the performer's right, then back
       conf[f * JOINT_COUNT + j] = confidence;
     }
   }

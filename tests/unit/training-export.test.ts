@@ -31,9 +31,9 @@ describe('recordingFeatures', () => {
 });
 
 describe('exportDataset', () => {
-  it('writes float32 files whose shapes and sha256 match the manifest, recordings back to back', () => {
+  it('writes float32 files whose shapes and sha256 match the manifest, recordings back to back', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'decorum-export-'));
-    const m = exportDataset(dir, { quick: true });
+    const m = await exportDataset(dir, { quick: true });
     for (const split of Object.values(m.splits)) {
       for (const entry of [split.features, split.parts, split.tracked, split.clean, split.activity]) {
         const bytes = readFileSync(join(dir, entry.file));
@@ -94,10 +94,10 @@ describe('training variety', () => {
     for (const j of [J.SpineBase, J.KneeLeft, J.HandRight]) expect(y(lifted, j)).toBe(y(rec.positions, j));
   });
 
-  it('every planned item loads deterministically (same seed, same features)', () => {
+  it('every planned item loads deterministically (same seed, same features)', async () => {
     const item = planDataset(true).find((i) => i.mirror && i.source === 'synth')!;
-    const a = loadItem(item);
-    const b = loadItem(item);
+    const a = await loadItem(item);
+    const b = await loadItem(item);
     expect(Array.from(a.rows.features.subarray(0, 750))).toEqual(Array.from(b.rows.features.subarray(0, 750)));
     expect(a.parts.length).toBe(a.rows.frames * 6);
   });

@@ -1,12 +1,14 @@
-import { J, JOINT_COUNT, JOINT_NAMES, PARENT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/skeleton/joints.js';
+import { J, JOINT_COUNT, JOINT_NAMES, JOINT_PART, PARENT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/skeleton/joints.js';
 import { svg } from '../dom.js';
 import { t } from '../i18n/i18n.js';
 import { ratioCss } from './colour.js';
 
 /**
  * The body map: a front-view figure (the performer faces you, so their left is on your right) drawn as
- * soft limbs, with a dot per joint coloured by score against threshold. Replaced parts glow. A diagram,
- * not the pose: it stays still so a glance finds the same joint in the same place.
+ * soft limbs, with a dot per joint coloured by score against threshold. Replaced parts glow. The joints
+ * of an untracked part (the sensor only inferred them) are hollow grey dashed dots on a faded limb: no
+ * colour, since their scores are not evidence. A diagram, not the pose: it stays still so a glance finds
+ * the same joint in the same place.
  */
 const P: [number, number][] = new Array(JOINT_COUNT).fill(null).map(() => [100, 100] as [number, number]);
 const put = (j: number, x: number, y: number): void => {
@@ -49,6 +51,8 @@ export interface BodyMapState {
   jointFlags: ArrayLike<number> | null;
   /** 6 flags (0 = live). */
   partFlags: ArrayLike<number> | null;
+  /** 6 bits, 1 where the part is untracked (ScoreTrack.untrackedAt); null or absent: all tracked. */
+  untracked?: ArrayLike<number> | null;
 }
 
 export class BodyMap {
@@ -129,6 +133,7 @@ export class BodyMap {
       const f = s.partFlags?.[p] ?? 0;
       const g = this.partGroups[p]!;
       g.classList.toggle('flagged', f !== 0);
+      g.classList.toggle('untracked', s.joints !== null && (s.untracked?.[p] ?? 0) !== 0);
     }
     for (let j = 0; j < JOINT_COUNT; j++) {
       const dot = this.dots[j]!;
@@ -136,18 +141,23 @@ export class BodyMap {
       if (!s.joints) {
         dot.style.fill = '';
         dot.classList.add('unscored');
+        dot.classList.remove('untracked');
         this.rings[j]!.classList.remove('on');
         this.dotTitles[j]!.textContent = name;
         continue;
       }
       dot.classList.remove('unscored');
       const { score, threshold: thr, ratio } = s.joints[j]!;
-      // Dots never fade into the figure: the low end of the scale starts at a visible green.
-      dot.style.fill = ratioCss(Math.max(0.5, ratio));
+      const untracked = (s.untracked?.[JOINT_PART[j]!] ?? 0) !== 0;
+      dot.classList.toggle('untracked', untracked);
+      // Dots never fade into the figure: the low end of the scale starts at a visible green. An untracked
+      // joint's score is no evidence: no colour (the stylesheet draws it hollow).
+      dot.style.fill = untracked ? '' : ratioCss(Math.max(0.5, ratio));
       const flagged = (s.jointFlags?.[j] ?? 0) !== 0;
       this.rings[j]!.classList.toggle('on', flagged);
       dot.classList.toggle('flagged', flagged);
-      this.dotTitles[j]!.textContent = `${name}: ${t('panel.flags.score', { score: score.toFixed(2), threshold: thr.toFixed(2) })}`;
+      const reading = t('panel.flags.score', { score: score.toFixed(2), threshold: thr.toFixed(2) });
+      this.dotTitles[j]!.textContent = untracked ? `${name}: ${t('panel.untracked.joint')}` : `${name}: ${reading}`;
     }
   }
 }

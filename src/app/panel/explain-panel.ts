@@ -7,10 +7,12 @@ import { FLAG_BASELINE, FLAG_PROPOSED } from '../scoring/score-track.js';
 import { BodyMap } from './body-map.js';
 import { ratioCss } from './colour.js';
 import { segmentColour } from './timeline-strip.js';
+import { untrackedLine, untrackedParts } from './untracked-line.js';
 
 /**
  * The explanation for the frame under the playhead: the body map, what is replaced (part, which method
- * flagged it, the joints with score and threshold) and the replacement segment (name, index, tau).
+ * flagged it, the joints with score and threshold), the parts that are not tracked (only inferred joints:
+ * never flagged by the autoencoder, and never called replaced for it) and the replacement segment.
  */
 export function methodKeys(flags: number): StringKey[] {
   const out: StringKey[] = [];
@@ -26,6 +28,10 @@ export class ExplainPanel {
   private readonly map = new BodyMap();
   private readonly summary: HTMLElement;
   private readonly list: HTMLElement;
+  /** "Not tracked (…): left leg" for the frame, hidden when every part is tracked. */
+  private readonly untrackedNote: HTMLElement;
+  private readonly untrackedText: HTMLElement;
+  private lastUntracked = '\u0000';
   private readonly segBody: HTMLElement;
   private readonly frameLabel: HTMLElement;
   private lastSummary = '';
@@ -33,7 +39,8 @@ export class ExplainPanel {
   constructor(private readonly store: AppStore) {
     this.frameLabel = h('span', { class: 'card-meta' });
     const legend = h('ul', { class: 'legend', attrs: { 'aria-hidden': 'true' } },
-      legendItem(0.5, 'panel.legend.low'), legendItem(0.97, 'panel.legend.near'), legendItem(1.4, 'panel.legend.over'));
+      legendItem(0.5, 'panel.legend.low'), legendItem(0.97, 'panel.legend.near'), legendItem(1.4, 'panel.legend.over'),
+      h('li', { attrs: { 'data-legend': 'untracked' } }, h('span', { class: 'swatch swatch-untracked' }), h('span', { i18n: 'panel.legend.untracked' })));
     this.bodyMapSection = h('section', { class: 'card card-bodymap', attrs: { 'aria-labelledby': 'bm-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'bm-h', i18n: 'panel.bodyMap' }), this.frameLabel),
       h('div', { class: 'body-map-wrap' }, this.map.element),
@@ -41,10 +48,13 @@ export class ExplainPanel {
     );
     this.summary = h('p', { class: 'flags-summary', attrs: { 'aria-live': 'polite', 'data-testid': 'flags-summary' } });
     this.list = h('ul', { class: 'flag-list', attrs: { 'data-testid': 'flag-list' } });
+    this.untrackedText = h('span');
+    this.untrackedNote = h('p', { class: 'untracked-note', attrs: { 'data-testid': 'untracked', hidden: true } },
+      h('span', { class: 'swatch swatch-untracked', attrs: { 'aria-hidden': 'true' } }), this.untrackedText);
     this.segBody = h('div', { class: 'segment-body', attrs: { 'data-testid': 'segment', 'aria-live': 'polite' } });
     this.flagsSection = h('section', { class: 'card card-flags', attrs: { 'aria-labelledby': 'fl-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'fl-h', i18n: 'panel.flags' })),
-      this.summary, this.list,
+      this.summary, this.list, this.untrackedNote,
       h('div', { class: 'segment-block', attrs: { role: 'group', 'aria-labelledby': 'sg-h' } },
         h('h3', { id: 'sg-h', class: 'sub-head', i18n: 'panel.segment' }), this.segBody));
 
@@ -57,6 +67,7 @@ export class ExplainPanel {
     store.on('locale', () => {
       this.map.translate();
       this.lastSummary = '';
+      this.lastUntracked = '\u0000';
       this.render();
     });
     this.render();
@@ -67,16 +78,20 @@ export class ExplainPanel {
     const f = this.store.frame;
     this.frameLabel.textContent = this.store.frameCount ? t('panel.frameInfo', { frame: f }) : '';
     if (!track || !track.has(f)) {
-      this.map.update({ joints: null, jointFlags: null, partFlags: null });
+      this.map.update({ joints: null, jointFlags: null, partFlags: null, untracked: null });
       this.setSummary(t('panel.notScored'), 'pending');
       this.list.replaceChildren();
+      this.setUntracked(null);
       this.segBody.replaceChildren(h('p', { class: 'muted', text: t('panel.notScored') }));
       return;
     }
     const joints = JOINT_NAMES.map((_, j) => track.explain(f, j));
     const jf = track.jointFlagsAt(f);
     const pf = track.partFlagsAt(f);
-    this.map.update({ joints, jointFlags: jf, partFlags: pf });
+    // Untracked parts: only with a body (without one nothing is tracked, and the summary says idle).
+    const ut = track.present[f] ? track.untrackedAt(f) : null;
+    this.map.update({ joints, jointFlags: jf, partFlags: pf, untracked: ut });
+    this.setUntracked(ut);
 
     const flaggedParts: number[] = [];
     for (let p = 0; p < PART_COUNT; p++) if (pf[p]) flaggedParts.push(p);
@@ -133,6 +148,15 @@ export class ExplainPanel {
         ),
       );
     }
+  }
+
+  private setUntracked(bits: ArrayLike<number> | null): void {
+    const text = untrackedLine(bits);
+    if (text === this.lastUntracked) return;
+    this.lastUntracked = text;
+    this.untrackedText.textContent = text;
+    this.untrackedNote.hidden = !text;
+    this.untrackedNote.dataset.parts = untrackedParts(bits).map((p) => PART_NAMES[p]!).join(' ');
   }
 
   private setSummary(text: string, state: string): void {
