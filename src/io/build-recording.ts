@@ -40,13 +40,22 @@ export function buildRecording(
   log: WarningLog,
 ): Recording {
   const rec = buildTimeline(src, meta, log);
-  applyJointDefinitionToFrames(rec.positions, rec.confidence, rec.present, rec.frameCount);
-  const collapsed = placeCollapsedJoints(rec.positions, rec.confidence, rec.present, rec.frameCount, PLACED_CONFIDENCE);
+  const collapsed = applyReaderDefinition(rec);
   if (collapsed) {
     log.note(`${plural(collapsed, 'hand, tip, thumb or foot point')} on top of its parent joint placed from the limb (confidence ${PLACED_CONFIDENCE})`);
     rec.info.warnings = log.list();
   }
   return rec;
+}
+
+/**
+ * What every reader does to its frames, in place: the joint definition, then collapsed extremities
+ * placed. The generator's sensor view applies it too, so generated recordings are what a reader would
+ * make of them. Returns how many collapsed points were placed.
+ */
+export function applyReaderDefinition(rec: Pick<Recording, 'positions' | 'confidence' | 'present' | 'frameCount'>): number {
+  applyJointDefinitionToFrames(rec.positions, rec.confidence, rec.present, rec.frameCount);
+  return placeCollapsedJoints(rec.positions, rec.confidence, rec.present, rec.frameCount, PLACED_CONFIDENCE);
 }
 
 /** buildRecording's timeline alone (the grid, drops and resampling), positions as the source gave them. */

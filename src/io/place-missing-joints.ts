@@ -59,8 +59,9 @@ const COLLAPSIBLE: readonly number[] = [
 const COLLAPSED_M = 0.005;
 
 /**
- * Re-places, in every present frame, the extremities that sit on their parent joint: a converter that
- * fills joints its source lacks by copying a neighbour (Kinect v1 data as Azure JSON: hand tip = hand),
+ * Re-places, in every present frame, the extremities that sit on their parent joint (or a thumb on its
+ * hand): a converter that fills joints its source lacks by copying a neighbour (Kinect v1 data as Azure
+ * JSON: hand tip = thumb = hand),
  * a sensor whose hand tip collapses onto the hand. Left there, a zero-length bone encodes as a rotation
  * nobody makes; placed like a rig's missing joints and marked placed (confidence `placed`), it is
  * neither a strange pose nor evidence. Returns how many joints were re-placed.
@@ -75,11 +76,12 @@ export function placeCollapsedJoints(
     if (!present[f]) continue;
     const o = f * JOINT_COUNT * 3;
     missing.clear();
-    for (const j of COLLAPSIBLE) {
-      const p = PARENT[j]!;
-      const d = Math.hypot(positions[o + j * 3]! - positions[o + p * 3]!, positions[o + j * 3 + 1]! - positions[o + p * 3 + 1]!, positions[o + j * 3 + 2]! - positions[o + p * 3 + 2]!);
-      if (d < COLLAPSED_M) missing.add(j);
-    }
+    const apart = (a: number, b: number): number =>
+      Math.hypot(positions[o + a * 3]! - positions[o + b * 3]!, positions[o + a * 3 + 1]! - positions[o + b * 3 + 1]!, positions[o + a * 3 + 2]! - positions[o + b * 3 + 2]!);
+    for (const j of COLLAPSIBLE) if (apart(j, PARENT[j]!) < COLLAPSED_M) missing.add(j);
+    // A thumb hangs off the wrist, but a converter copies the hand into it.
+    if (apart(J.ThumbLeft, J.HandLeft) < COLLAPSED_M) missing.add(J.ThumbLeft);
+    if (apart(J.ThumbRight, J.HandRight) < COLLAPSED_M) missing.add(J.ThumbRight);
     if (!missing.size) continue;
     // A collapsed hand takes its tip and thumb with it: they are placed from the placed hand.
     for (const s of ['Left', 'Right'] as const) {

@@ -108,6 +108,7 @@ async function run(time: number, pose: MappedPose | null, camera: boolean, detec
   const t0 = performance.now();
   if (pipeline) {
     for (const t of ticks) {
+      const taken = pipeline.taken;
       try {
         const out = await pipeline.step({ positions: t.positions, confidence: t.confidence });
         held.push(t, camera);
@@ -116,7 +117,13 @@ async function run(time: number, pose: MappedPose | null, camera: boolean, detec
           builder.add(w.tick, out, w.camera);
         }
       } catch (e) {
-        // A malformed frame leaves the pipeline's state untouched (see createPipeline); report, go on.
+        // A refused frame (malformed, or scores that are not finite numbers) leaves the pipeline's state
+        // untouched (see Pipeline.step): report, go on. One it took whose output was lost (the selector
+        // failed) still holds its tick, and the lost output's tick goes, so each output keeps its own.
+        if (pipeline.taken > taken) {
+          held.push(t, camera);
+          held.take();
+        }
         if (reportError()) post({ type: 'error', part: 'pipeline', message: messageOf(e) });
       }
     }

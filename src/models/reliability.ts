@@ -1,5 +1,6 @@
 import { contactChannels } from '../core/features/contact-channels.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
+import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES } from '../core/skeleton/joints.js';
+import { checkModelOutput } from './output-check.js';
 import type { ReliabilityModel } from './types.js';
 import type { SerialSession } from './ort.js';
 import { floatTensor } from './ort.js';
@@ -10,6 +11,10 @@ import { floatTensor } from './ort.js';
  * cut into runs of at most `maxBatch` windows to bound wasm memory. When the model has a `proximity` input,
  * its channels come from the windows' poses here (src/core/features/contact-channels.ts, the same function
  * the training export ran), so callers pass pose windows only.
+ *
+ * Every output value is checked: a NaN or infinite score, or a run giving the wrong number of scores, throws
+ * ModelOutputError (src/models/output-check.ts) naming the output, the window of the batch and the joint;
+ * it is never passed on as a score (a NaN under every threshold would read as "appropriate").
  */
 export class OnnxReliabilityModel implements ReliabilityModel {
   constructor(
@@ -48,7 +53,9 @@ export class OnnxReliabilityModel implements ReliabilityModel {
       const res = await this.session.run(feeds);
       const scores = res[this.outputName];
       if (!scores) throw new Error(`reliability: the model gave no "${this.outputName}" output`);
-      out.set(scores.data as Float32Array, b0 * JOINT_COUNT);
+      const data = scores.data as Float32Array;
+      checkModelOutput(data, n, JOINT_COUNT, 'reliability', this.outputName, b0, (j) => `joint ${JOINT_NAMES[j]}`);
+      out.set(data, b0 * JOINT_COUNT);
     }
     return out;
   }

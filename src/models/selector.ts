@@ -1,9 +1,13 @@
 import { FEATURE_SIZE } from '../core/skeleton/joints.js';
+import { checkModelOutput } from './output-check.js';
 import type { SelectorModel } from './types.js';
 import type { SerialSession } from './ort.js';
 import { floatTensor } from './ort.js';
 
-/** The LSTM segment selector behind the SelectorModel port (softmax inside the graph). */
+/**
+ * The LSTM segment selector behind the SelectorModel port (softmax inside the graph). A NaN or infinite
+ * probability, or other than one per segment, throws ModelOutputError naming the output and the segment.
+ */
 export class OnnxSelectorModel implements SelectorModel {
   constructor(
     private readonly session: SerialSession,
@@ -20,6 +24,8 @@ export class OnnxSelectorModel implements SelectorModel {
     const res = await this.session.run({ [this.inputName]: floatTensor(poses, [1, this.window, FEATURE_SIZE]) });
     const p = res[this.outputName];
     if (!p) throw new Error(`selector: the model gave no "${this.outputName}" output`);
-    return Float32Array.from(p.data as Float32Array);
+    const data = p.data as Float32Array;
+    checkModelOutput(data, 1, this.segmentCount, 'selector', this.outputName, 0, (k) => `segment ${k}`);
+    return Float32Array.from(data);
   }
 }

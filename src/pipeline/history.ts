@@ -48,4 +48,18 @@ export class PoseHistory {
     }
     return out;
   }
+
+  /**
+   * window(frames, out) as it would be after push(pose), without pushing: the caller pushes once the
+   * window has been used (the live pipeline, so a frame it refuses leaves the history as it was).
+   */
+  windowWith(frames: number, pose: ArrayLike<number>, out: Float32Array): Float32Array {
+    const count = Math.min(this.capacity, this.count + 1);
+    for (let k = 0; k < frames; k++) {
+      const age = Math.min(count - 1, frames - 1 - k);
+      if (age === 0) for (let c = 0; c < FEATURE_SIZE; c++) out[k * FEATURE_SIZE + c] = pose[c]!;
+      else out.set(this.get(age - 1), k * FEATURE_SIZE);
+    }
+    return out;
+  }
 }

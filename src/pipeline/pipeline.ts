@@ -6,6 +6,7 @@ import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, JOINT_PART, PART_COUNT, PART_NA
 import type { PartName } from '../core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../core/skeleton/rest.js';
 import { contactHintsOf } from '../models/card.js';
+import { ModelOutputError, checkModelOutput } from '../models/output-check.js';
 import type { Models, MotionSegment } from '../models/types.js';
 import { BaselineScorer } from './baseline.js';
 import { Inertializer, RootBlender, composeEq1 } from './compose.js';
@@ -112,8 +113,17 @@ export interface Pipeline {
   /**
    * One frame in; out comes the frame `delay` frames before it (null while the first frames fill the
    * lookahead), so output i is always input i.
+   *
+   * Throws DecorumError naming the frame for a frame it refuses: malformed input, or a reliability score
+   * that is not a finite number (a NaN would pass every threshold as "appropriate"). A refused frame is
+   * not taken: nothing changes, and the next frame gets its index and is scored as if it had not come.
+   * A selector that gives no finite probabilities throws too, for the frame being composed (the one
+   * `delay` frames back); the frame stepped in was taken (`taken` counts it), that one output is lost,
+   * and the next step composes as usual.
    */
   step(input: PipelineInput): Promise<FrameOutput | null>;
+  /** Frames taken in since the last reset (refused ones not counted): the index the next one gets. */
+  readonly taken: number;
   /**
    * The frames still held back by the lookahead (at the end of a recording). The stream may go on
    * afterwards as after a gap in tracking; output i is still input i.
@@ -345,7 +355,7 @@ class PipelineCore {
       else if (!idle && this.flagger.entered.some((e) => e !== 0)) reason = 'flagged';
       else if (this.tau + 1 >= this.segs[this.seg]!.length) reason = 'ended';
       if (reason) {
-        const k = await this.select(idle ? this.idleCands : this.allCands, p);
+        const k = await this.select(idle ? this.idleCands : this.allCands, p, i);
         if (k === this.seg && this.tau + 1 < this.segs[k]!.length) {
           this.tau++;
         } else {
@@ -448,8 +458,11 @@ class PipelineCore {
     };
   }
 
-  /** Asks the selector with the recent output poses (or, before any output, the input pose). */
-  private async select(candidates: readonly number[], p: Prepared | null): Promise<number> {
+  /**
+   * Asks the selector with the recent output poses (or, before any output, the input pose). Probabilities
+   * that are not finite numbers throw DecorumError naming frame i: no segment is picked from them.
+   */
+  private async select(candidates: readonly number[], p: Prepared | null, i: number): Promise<number> {
     if (this.outputs.length === 0 && !p) return candidates[0]!;
     let win: Float32Array;
     if (this.outputs.length) win = this.outputs.window(this.models.selector.window, this.selWindow);
@@ -457,9 +470,14 @@ class PipelineCore {
       win = this.selWindow;
       for (let k = 0; k < this.models.selector.window; k++) win.set(p!.features, k * FEATURE_SIZE);
     }
-    const probs = await this.models.selector.probabilities(win);
-    if (probs.length !== this.models.selector.segmentCount) {
-      throw new DecorumError(`selector gave ${probs.length} probabilities for ${this.models.selector.segmentCount} segments`, { field: 'selector' });
+    const K = this.models.selector.segmentCount;
+    let probs: Float32Array;
+    try {
+      probs = await this.models.selector.probabilities(win);
+      checkModelOutput(probs, 1, K, 'selector', 'probabilities', 0, (k) => `segment ${k}`);
+    } catch (e) {
+      if (e instanceof ModelOutputError) throw new DecorumError(`${e.detail}, so no segment can be picked`, { frame: i, field: e.output });
+      throw e;
     }
     return pickSegment(probs, candidates, this.seg, this.settings.reselectMargin);
   }
@@ -524,21 +542,27 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   const hold = scoreHoldFor(models, options.lookahead);
   const evidence = evidenceFor(models);
   let queue: Promise<unknown> = Promise.resolve();
+  /** Frames taken in since the reset: this frame's index (core.frame lags it by the lookahead). */
+  let taken = 0;
   const run = async (input: PipelineInput): Promise<FrameOutput | null> => {
-    // A malformed frame throws here, before any state changes, so the pipeline carries on after it.
+    // A malformed frame, or one whose scores are not finite numbers, throws here, before any state
+    // changes (the window is scored before the frame joins the history), so the pipeline carries on
+    // after it as if it had not come.
+    const frame = taken;
     const t0 = clock ? clock() : 0;
-    const p = prepare(input, core.frame, core.settings);
+    const p = prepare(input, frame, core.settings);
     const t1 = clock ? clock() : 0;
     let proposed: Float32Array | null = null;
     if (p) {
+      inputs.windowWith(W, p.features, window.subarray(0, W * FEATURE_SIZE));
+      proposed = await scoreWindows(models, window, 1, () => frame);
       inputs.push(p.features);
-      inputs.window(W, window.subarray(0, W * FEATURE_SIZE));
-      proposed = await scoreWindows(models, window, 1, core.frame);
       useMeasured(evidence, p, proposed);
     } else {
       inputs.clear();
       evidence.reset();
     }
+    taken++;
     const ready = hold.push(p, proposed);
     if (clock) {
       const t2 = clock();
@@ -567,7 +591,11 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     step: (input) => chain(() => run(input)),
     flush: () => chain(flush),
     delay: hold.ahead,
+    get taken() {
+      return taken;
+    },
     reset() {
+      taken = 0;
       inputs.clear();
       hold.reset();
       evidence.reset();
@@ -616,20 +644,28 @@ function scoreHoldFor(models: Models, lookahead: number | undefined): ScoreHold<
  * of one window differently (by an ulp, now and then) from a batch of two or more, which agree with each
  * other exactly; so a lone window runs as a pair with itself, and live frames, recordings and every batch
  * size give the same bits. buf must have room for two windows.
+ *
+ * Every score must be a finite number, whatever model gave it: a NaN or infinite score (or the wrong
+ * number of them) throws DecorumError naming the frame of its window (`frameOf(window)`), never a score.
  */
-async function scoreWindows(models: Models, buf: Float32Array, count: number, frame: number): Promise<Float32Array> {
+async function scoreWindows(models: Models, buf: Float32Array, count: number, frameOf: (window: number) => number): Promise<Float32Array> {
   const per = models.reliability.window * FEATURE_SIZE;
-  let scores: Float32Array;
-  if (count === 1) {
-    buf.copyWithin(per, 0, per);
-    scores = (await models.reliability.score(buf.subarray(0, 2 * per), 2)).subarray(0, JOINT_COUNT);
-  } else {
-    scores = await models.reliability.score(buf.subarray(0, count * per), count);
+  try {
+    let scores: Float32Array;
+    if (count === 1) {
+      buf.copyWithin(per, 0, per);
+      const pair = await models.reliability.score(buf.subarray(0, 2 * per), 2);
+      checkModelOutput(pair, 2, JOINT_COUNT, 'reliability', 'scores', 0, (j) => `joint ${JOINT_NAMES[j]}`);
+      scores = pair.subarray(0, JOINT_COUNT);
+    } else {
+      scores = await models.reliability.score(buf.subarray(0, count * per), count);
+      checkModelOutput(scores, count, JOINT_COUNT, 'reliability', 'scores', 0, (j) => `joint ${JOINT_NAMES[j]}`);
+    }
+    return scores;
+  } catch (e) {
+    if (!(e instanceof ModelOutputError)) throw e;
+    throw new DecorumError(`${e.detail}, so the frame cannot be scored`, { frame: frameOf(Math.min(e.window, count - 1)), field: e.output });
   }
-  if (scores.length !== count * JOINT_COUNT) {
-    throw new DecorumError(`reliability model gave ${scores.length} scores for ${count} windows`, { frame, field: 'scores' });
-  }
-  return scores;
 }
 
 export interface ScoreSummary {
@@ -703,6 +739,12 @@ export async function scoreRecording(
     if (onFrame) await onFrame(out);
     else frames.push(out);
   };
+  // A frame whose scores are not finite numbers fails the whole recording (DecorumError naming the frame),
+  // as a malformed frame does: a recording is scored for its summary, its flags and its output motion,
+  // and none has a per-frame recovery that would not hide it (left out, the frames after it would shift
+  // and their windows would join motion across it; scored 0 or untracked, it would count as appropriate
+  // or as nobody there). The live pipeline (createPipeline) refuses the frame and goes on instead.
+  const windowFrames = new Int32Array(B);
   for (let start = 0; start < n; start += B) {
     const end = Math.min(n, start + B);
     const prepared: (Prepared | null)[] = [];
@@ -718,10 +760,10 @@ export async function scoreRecording(
       if (p) {
         inputs.push(p.features);
         inputs.window(W, windows.subarray(count * W * FEATURE_SIZE, (count + 1) * W * FEATURE_SIZE));
-        count++;
+        windowFrames[count++] = f;
       } else inputs.clear();
     }
-    const scores = count ? await scoreWindows(models, windows, count, start) : new Float32Array(0);
+    const scores = count ? await scoreWindows(models, windows, count, (k) => windowFrames[k]!) : new Float32Array(0);
     let k = 0;
     for (const p of prepared) {
       // In frame order, as the live path does: the evidence runs over consecutive tracked frames.

@@ -3,6 +3,7 @@ import { smoother } from './curves.js';
 import type { BodyState, Landmark, Reach, Rig, Side } from './rig.js';
 import { blendArm } from './rig.js';
 import type { Quat } from '../core/math/quat.js';
+import type { StanceHold } from './idle.js';
 import { slerp } from '../core/math/quat.js';
 
 const quatAngle = (q: Quat): number => 2 * Math.acos(Math.min(1, Math.abs(q[3])));
@@ -46,6 +47,8 @@ export interface Behaviour {
   readonly persistent?: boolean;
   /** How much to calm the idle layer's head turns, in [0,1]. */
   quietHead?(t: number): number;
+  /** Behaviours that move the feet themselves hold the idle layer's stance (see StanceHold). */
+  stance?(t: number): StanceHold | null;
   /** Trunk, head, root and feet (before the trunk is solved). */
   body?(t: number, st: BodyState): void;
   /** Arms (after the trunk is solved, so face and hip anchors are known). */
@@ -187,6 +190,8 @@ export interface TrackSpec {
   persistent?: boolean;
   /** Overrides the span when extraBody moves outside the tracks. */
   span?: [number, number];
+  /** Holds the idle stance (the behaviour moves the feet itself). */
+  stance?: (t: number) => StanceHold | null;
 }
 
 /** A behaviour made of keyframed tracks. */
@@ -209,6 +214,9 @@ export class TrackBehaviour implements Behaviour {
     this.inappropriate = spec.inappropriate ?? [];
     if (spec.contact) this.contact = spec.contact;
     this.persistent = spec.persistent ?? false;
+  }
+  stance(t: number): StanceHold | null {
+    return this.spec.stance?.(t) ?? null;
   }
   quietHead(t: number): number {
     const q = this.spec.quiet;

@@ -81,9 +81,13 @@ export class Glide {
       v = value;
     }
   }
+  /** Last segment looked up: frames ask for times in order, so the search starts there. */
+  private cursor = 0;
   at(t: number): number {
-    let k = this.times.length - 1;
+    let k = this.cursor;
+    while (k + 1 < this.times.length && this.times[k + 1]! <= t) k++;
     while (k > 0 && this.times[k]! > t) k--;
+    this.cursor = k;
     const v = this.values[k]!;
     if (k === 0 || this.moves[k]! <= 0) return v;
     const u = (t - this.times[k]!) / this.moves[k]!;

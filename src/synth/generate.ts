@@ -1,4 +1,6 @@
 import { DecorumError } from '../core/errors.js';
+import { applyJointDefinitionToFrames } from '../core/skeleton/joint-definition.js';
+import { applyReaderDefinition } from '../io/build-recording.js';
 import { rotate, rotationY } from '../core/math/quat.js';
 import type { Vec3 } from '../core/math/vec3.js';
 import { Random } from '../core/random.js';
@@ -9,6 +11,7 @@ import { JOINT_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
 import type { LabelFile, LabelSegment } from '../labels/label-file.js';
 import type { Behaviour, Contact } from './behaviour.js';
 import { clamp } from './curves.js';
+import type { StanceHold } from './idle.js';
 import { IdleLayer } from './idle.js';
 import type { Performer, PerformerOptions } from './performer.js';
 import { makePerformer } from './performer.js';
@@ -161,7 +164,12 @@ export function generate(options: GenerateOptions): SynthResult {
     const t = f / CANONICAL_FPS;
     const active = behaviours.filter((b) => t > b.start && (t < b.end || b.persistent));
     const quiet = active.reduce((q, b) => Math.max(q, b.quietHead?.(t) ?? 0), 0);
-    const st = idle.body(t, quiet);
+    let hold: StanceHold | null = null;
+    for (const b of active) {
+      const h = b.stance?.(t);
+      if (h && (!hold || h.hold + h.level > hold.hold + hold.level)) hold = h;
+    }
+    const st = idle.body(t, quiet, hold);
     for (const b of active) b.body?.(t, st);
     st.root[1] -= rig.reachDrop(st);
     rig.torso(st);
@@ -188,7 +196,7 @@ export function generate(options: GenerateOptions): SynthResult {
   const sensed = simulateSensor(roomClean, n, camera, new Random(streamSeed(options.seed, STREAM.noise)), noise);
   const recording = emptyRecording(n, {
     format: 'synth',
-    source: `synth:${scenario.name}:seed=${options.seed}`,
+    source: `synth:${scenario.name}:seed=${options.seed}:style=${performer.movement}`,
     bodiesSeen: ['1'],
     bodyChosen: '1',
     sourceFps: CANONICAL_FPS,
@@ -209,6 +217,11 @@ export function generate(options: GenerateOptions): SynthResult {
       recording.positions[k + 2] = clean[k + 2]! + d[2];
     }
   }
+
+  // The one joint definition every reader applies (src/core/skeleton/joint-definition.ts), to the
+  // recording and to the exact motion beside it, so generated data means what a real file does.
+  applyReaderDefinition(recording);
+  applyJointDefinitionToFrames(clean, null, null, n);
 
   const events: SynthEvent[] = behaviours.map((b) => {
     const [startFrame, endFrame] = framesInside(b.start, b.end, n);

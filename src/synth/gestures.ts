@@ -33,7 +33,9 @@ function claspTarget(side: Side, top: Side, height: number, depth: number): ArmT
 
 export function bow(ctx: PlanCtx, t0: number, degrees: number, timing: Timing = {}): Behaviour | null {
   const { rng } = ctx;
-  const A = (degrees + rng.uniform(-3, 3)) * DEG;
+  const manner = ctx.performer.manner;
+  // A tired or elderly performer bows less deeply, an energetic one a little more.
+  const A = (degrees + rng.uniform(-3, 3)) * DEG * manner.bowDepth;
   const ph = phases(ctx, { reach: 0.45 + 0.6 * A, hold: [0.25, 0.9], back: 0.65 + 0.6 * A, minHold: 0.15 }, timing);
   if (!ph) return null;
   const t1 = t0 + ph.reach;
@@ -45,10 +47,10 @@ export function bow(ctx: PlanCtx, t0: number, degrees: number, timing: Timing = 
     rootZ: -0.2 * Math.sin(A) * s, rootY: -0.012 * A * s,
   };
   const arms: ArmTrack[] = [];
-  if (rng.chance(0.45)) {
+  if (rng.chance(manner.claspBow)) {
     // Hands come together in front for the bow (common for receptionists), then go back down.
     const top: Side = rng.chance(0.7) ? 1 : 0;
-    const hi = rng.uniform(0.02, 0.08);
+    const hi = rng.uniform(0.02, 0.08) + manner.handHeight;
     const dp = rng.uniform(0.14, 0.19);
     for (const side of both) {
       const c = claspTarget(side, top, hi, dp);
@@ -77,7 +79,9 @@ export function wave(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour |
   const t2 = t1 + ph.hold;
   const t3 = t2 + ph.back;
   const amp = ctx.performer.amplitude;
-  const base: Vec3 = [m * rng.uniform(0.27, 0.38), rng.uniform(0.08, 0.32), rng.uniform(0.08, 0.2)];
+  const spread = ctx.performer.manner.spread;
+  // Bigger movers hold the hand higher and further out.
+  const base: Vec3 = [m * rng.uniform(0.27, 0.38) * Math.sqrt(spread), rng.uniform(0.08, 0.32) + 0.2 * (amp - 1), rng.uniform(0.08, 0.2)];
   const swingAngle = rng.uniform(0.25, 0.45) * amp;
   const target: ArmTarget = (t, rig) => {
     const w = Math.sin(2 * Math.PI * hz * (t - t1)) * ramp(t, t1 - 0.15, t1 + 0.1) * (1 - ramp(t, t2 - 0.1, t2 + 0.2));
@@ -110,9 +114,10 @@ export function guide(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
   const t1 = t0 + ph.reach;
   const t2 = t1 + ph.hold;
   const t3 = t2 + ph.back;
-  const p: Vec3 = [m * rng.uniform(0.36, 0.5), rng.uniform(0.12, 0.35), rng.uniform(0.22, 0.4)];
+  const { amplitude: amp, manner } = ctx.performer;
+  const p: Vec3 = [m * rng.uniform(0.36, 0.5) * Math.sqrt(manner.spread), rng.uniform(0.12, 0.35) + 0.1 * (amp - 1), rng.uniform(0.22, 0.4) * Math.sqrt(amp)];
   const dirOut = rng.uniform(0.45, 0.8);
-  const sweep = rng.uniform(0, 0.06);
+  const sweep = rng.uniform(0, 0.06) * amp;
   const target: ArmTarget = (t, rig) => ({
     point: rig.at(J.SpineBase, [p[0] + m * sweep * smoother((t - t1) / (t2 - t1)), p[1], p[2]]),
     effector: 'hand',
@@ -146,11 +151,12 @@ export function point(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
   const t1 = t0 + ph.reach;
   const t2 = t1 + ph.hold;
   const t3 = t2 + ph.back;
-  const az = rng.uniform(0.25, 1.15);
-  const el = rng.uniform(-0.3, 0.25);
+  const amp = ctx.performer.amplitude;
+  const az = rng.uniform(0.25, 1.15) * Math.sqrt(ctx.performer.manner.spread);
+  const el = rng.uniform(-0.3, 0.25) + 0.15 * (amp - 1);
   const aim: Vec3 = [m * Math.sin(az) * Math.cos(el), Math.sin(el), Math.cos(az) * Math.cos(el)];
   const [jS] = ARM_SLOTS[side]!;
-  const reach = rng.uniform(0.95, 1.0);
+  const reach = Math.min(1, rng.uniform(0.95, 1.0) * (0.92 + 0.08 * amp));
   const target: ArmTarget = (_t, rig) => {
     const L = rig.L;
     const len = (L[ARM_SLOTS[side]![1]!]! + L[ARM_SLOTS[side]![2]!]! + L[ARM_SLOTS[side]![3]!]! + L[ARM_SLOTS[side]![4]!]!) * reach;
@@ -221,12 +227,15 @@ export function talk(ctx: PlanCtx, t0: number): Behaviour | null {
   const beat = (t: number) => beats.reduce((acc, b) => acc + b.a * bump(t, b.t, b.t + 0.28), 0);
   const spread = new Wobble(rng, rng.uniform(0.2, 0.45));
   const depthWob = new Wobble(rng, rng.uniform(0.15, 0.35));
-  const high = rng.uniform(-0.36, -0.22);
+  const { amplitude: amp, manner } = ctx.performer;
+  const high = rng.uniform(-0.36, -0.22) + manner.handHeight;
+  const out = Math.sqrt(manner.spread);
+  const depth = 0.25 * Math.sqrt(amp);
   const arms = hands.map((side) => {
     const m = sideSign(side);
     const lagged = side === 1 ? 0 : 0.04;
     const target: ArmTarget = (t, rig) => ({
-      point: rig.at(J.SpineShoulder, [m * (0.15 + 0.05 * spread.at(t)), high - beat(t - lagged), 0.25 + 0.04 * depthWob.at(t)]),
+      point: rig.at(J.SpineShoulder, [m * (0.15 + 0.05 * spread.at(t)) * out, high - beat(t - lagged), depth + 0.04 * amp * depthWob.at(t)]),
       effector: 'hand',
       hand: rig.dir(J.SpineShoulder, mir([-0.3, 0.2, 1], m)),
       palm: rig.dir(J.SpineShoulder, mir([-0.7, 0.6, 0], m)),
@@ -254,7 +263,8 @@ export function clasp(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
   const ph = phases(ctx, { reach: 0.8, hold: [2.5, 8], back: 0.8, minHold: 1 }, timing);
   if (!ph) return null;
   const top: Side = rng.chance(0.75) ? 1 : 0;
-  const hi = rng.uniform(0.0, 0.1);
+  // Feminine styles clasp at the waist, masculine ones lower (the "fig leaf").
+  const hi = rng.uniform(0.0, 0.1) + ctx.performer.manner.handHeight;
   const dp = rng.uniform(0.14, 0.2);
   const t1 = t0 + ph.reach;
   const t2 = t1 + ph.hold;
@@ -274,7 +284,7 @@ export function step(ctx: PlanCtx, t0: number): Behaviour | null {
   const s = p.height / 1.78;
   let dir = rng.pick([-1, 1]);
   if (Math.abs(ctx.stanceX) > 0.22) dir = -Math.sign(ctx.stanceX);
-  const dx = dir * rng.uniform(0.18, 0.38) * s;
+  const dx = dir * rng.uniform(0.18, 0.38) * s * Math.sqrt(p.amplitude);
   ctx.stanceX += dx;
   const lead: Side = dx > 0 ? 0 : 1;
   const lift = rng.uniform(0.04, 0.08) * s;
@@ -287,6 +297,8 @@ export function step(ctx: PlanCtx, t0: number): Behaviour | null {
     appropriate: true,
     persistent: true,
     span: [t0, t3],
+    // The idle layer's own stance changes wait while this step moves the feet.
+    stance: (t: number) => (t < t3 + 0.5 ? { ref: t0, hold: ramp(t, t0, t0 + 0.15) * (1 - ramp(t, t3, t3 + 0.5)), level: 0 } : null),
     extraBody: (t: number, st: BodyState) => {
       if (t <= t0) return;
       const fLead = phase(t, 0, 0.55);

@@ -433,17 +433,22 @@ export function crossLegs(ctx: PlanCtx, t0: number, timing: Timing = {}): Behavi
   const ahead = rng.uniform(0.07, 0.13) * s;
   const toe = rng.uniform(0.35, 0.7);
   const lift = rng.uniform(0.04, 0.07) * s;
-  const rootX = mo * p.stanceHalfWidth * rng.uniform(0.55, 0.9);
+  const over = rng.uniform(0.55, 0.9);
   const footLen = p.boneLength[LEG_SLOTS[cross]![3]!]!;
+  const envelope = (t: number) => Math.min(ramp(t, tw, t0 + 0.3 * ph.reach), 1 - ramp(t, t3 - 0.3 * ph.back, t3 + shift));
   return new TrackBehaviour({
     kind: 'cross-legs',
     note: `legs crossed (${SIDE_NAME[cross]} over)`,
     appropriate: false,
     span: [tw, t3 + shift],
+    // The feet stay where they stood when the weight went over (no idle stance change under a crossed
+    // leg), and the idle stance's own weight on one leg gives way to this one.
+    stance: (t: number) => ({ ref: tw, hold: ramp(t, tw, tw + 0.2) * (1 - ramp(t, t3, t3 + shift)), level: envelope(t) }),
     extraBody: (t: number, st: BodyState) => {
-      const w = Math.min(ramp(t, tw, t0 + 0.3 * ph.reach), 1 - ramp(t, t3 - 0.3 * ph.back, t3 + shift));
+      const w = envelope(t);
       if (w <= 0) return;
-      st.root[0] += rootX * w;
+      const half = Math.abs(st.feet[stand].pos[0] - st.feet[cross].pos[0]) / 2;
+      st.root[0] += mo * half * over * w;
       st.pelvis.roll += mo * 0.04 * w;
       st.spineLow.roll -= mo * 0.03 * w;
       // The crossing foot: lift, forward, then across, set down on its toes beyond the standing foot

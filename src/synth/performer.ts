@@ -4,6 +4,45 @@ import { DEFAULT_BONE_LENGTH, REST_DIRECTION } from '../core/skeleton/rest.js';
 import { clamp } from './curves.js';
 
 /**
+ * Named movement styles, one per performer: how big, fast and upright they move and where they hold
+ * their hands and feet. Every behaviour (polite or not) reads the performer's style through `speed`,
+ * `amplitude`, `style` and `manner`, so a tired performer bows, waves and idles tiredly.
+ */
+export const MOVEMENT_STYLES = ['neutral', 'energetic', 'tired', 'feminine', 'masculine', 'elderly'] as const;
+export type MovementStyle = (typeof MOVEMENT_STYLES)[number];
+
+/** How wide the feet stand: together (ankles ~6-10 cm apart), about hip width, or wide. */
+export type StanceWidth = 'together' | 'hip' | 'wide';
+
+/** What the style does to behaviours and to the idle layer (beyond speed and amplitude). */
+export interface Manner {
+  /** Multiplies bow depths. */
+  bowDepth: number;
+  /** Multiplies how far gesturing hands go out to the side (talking, waving, guiding). */
+  spread: number;
+  /** Raises (+) or lowers hands held in front of the body (clasped, talking), metres for a 1.78 m body. */
+  handHeight: number;
+  /** Chance of clasping the hands for a bow. */
+  claspBow: number;
+  /** Multiplies the hip drop and sideways shift of weight shifts. */
+  hipSway: number;
+  /** Multiplies the changing head tilts (listening). */
+  headTilt: number;
+  /** Share of a head tilt seen at the Neck joint (the rest at the Head), as real sensors place it. */
+  neckShare: number;
+  /** Mean seconds between stance changes (steps and shifts of the feet). */
+  stanceChange: number;
+  /** Relative chances of each stance width. */
+  stanceWidth: Record<StanceWidth, number>;
+  /** Chance that a stance has one foot ahead of the other. */
+  staggerChance: number;
+  /** Chance that a stance rests on one leg (hip dropped on the other side, that knee bent). */
+  oneLegChance: number;
+  /** Extra bend of both knees, metres the hips sink (elderly, tired). */
+  kneeBend: number;
+}
+
+/**
  * A synthetic performer: body size and proportions, handedness and movement style. Everything a real
  * sensor would see differ between two people is drawn here, once per recording.
  *
@@ -24,19 +63,31 @@ export interface Performer {
   amplitude: number;
   standHeight: number;
   ankleHeight: number;
-  /** Half the distance between the ankles at rest. */
+  /** Half the distance between the ankles in the home stance (the idle layer changes stance now and then). */
   stanceHalfWidth: number;
-  /** Toe-out of each foot, radians. */
+  /** Toe-out of each foot in the home stance, radians. */
   toeOut: number;
-  /** One foot ahead of the other at rest (+: the left), metres. */
+  /** One foot ahead of the other in the home stance (+: the left), metres. */
   stagger: number;
   /** Head size relative to an average adult (face landmarks scale with it). */
   headScale: number;
+  /** The named movement style, drawn per performer. */
+  movement: MovementStyle;
+  manner: Manner;
   style: {
-    /** Upper-back rounding, radians (forward). */
+    /** Upper-back rounding, radians (forward; -0.05 to 0.25 across styles). The head is lifted back
+     * towards level for most of it (forward head posture). */
     slouch: number;
     /** Habitual head pitch, radians (forward positive). */
     headPitch: number;
+    /** Habitual forward pitch of the neck (head carried forward), radians. */
+    neckPitch: number;
+    /** Forward inclination of the whole trunk at the hips (stooping), radians; the eyes stay about level. */
+    stoop: number;
+    /** Habitual sideways lean of the trunk over the pelvis, radians (+: towards the performer's right). */
+    trunkRoll: number;
+    /** Habitual twist of the upper trunk, radians. */
+    trunkYaw: number;
     /** Habitual sideways head tilt and turn, radians (real people rarely hold the head square). */
     headRoll: number;
     headYaw: number;
@@ -62,6 +113,8 @@ export interface Performer {
 
 export interface PerformerOptions {
   height?: number;
+  /** Movement style (default: drawn). */
+  movement?: MovementStyle;
   handedness?: 'left' | 'right';
   speed?: number;
   amplitude?: number;
@@ -85,6 +138,98 @@ export function standingHeight(L: ArrayLike<number>, headScale: number, ankleHei
     ankleHeight + L[J.AnkleLeft]! + L[J.KneeLeft]! + hipDrop(L) +
     L[J.SpineMid]! + L[J.SpineShoulder]! + L[J.Neck]! + L[J.Head]! + HEAD_TOP * headScale
   );
+}
+
+interface StyleDraw {
+  speed: number;
+  amplitude: number;
+  slouch: number;
+  headPitch: number;
+  neckPitch: number;
+  stoop: number;
+  lean: number;
+  armAbduct: [number, number];
+  elbowFlex: [number, number];
+  restless: number;
+  stanceHalf: [number, number];
+  toeOut: [number, number];
+  manner: Manner;
+}
+
+/** Relative chances of the styles. */
+const STYLE_WEIGHT: Record<MovementStyle, number> = { neutral: 0.26, energetic: 0.15, tired: 0.15, feminine: 0.16, masculine: 0.16, elderly: 0.12 };
+
+/** The style's parameters, drawn from rng (ranges per style). */
+function drawStyle(rng: Random, name: MovementStyle): StyleDraw {
+  const u = (lo: number, hi: number) => rng.uniform(lo, hi);
+  const manner = (o: Partial<Manner>): Manner => ({
+    bowDepth: u(0.9, 1.1),
+    spread: u(0.9, 1.1),
+    handHeight: u(-0.02, 0.02),
+    claspBow: 0.45,
+    hipSway: u(0.8, 1.3),
+    headTilt: u(0.7, 1.2),
+    neckShare: u(0.25, 0.6),
+    stanceChange: u(10, 30),
+    stanceWidth: { together: 0.2, hip: 0.55, wide: 0.25 },
+    staggerChance: 0.3,
+    oneLegChance: 0.35,
+    kneeBend: u(0, 0.004),
+    ...o,
+  });
+  switch (name) {
+    case 'energetic':
+      return {
+        speed: u(1.15, 1.35), amplitude: u(1.15, 1.35), slouch: u(-0.05, 0.05), headPitch: u(-0.12, 0.08), neckPitch: u(-0.04, 0.04), stoop: u(-0.02, 0.02),
+        lean: u(-0.05, 0.15), armAbduct: [0.06, 0.16], elbowFlex: [0.15, 0.5], restless: u(1.1, 1.6), stanceHalf: [0.8, 2.4], toeOut: [0, 0.4],
+        manner: manner({ bowDepth: u(1.0, 1.15), spread: u(1.1, 1.3), stanceChange: u(7, 18), oneLegChance: 0.25, stanceWidth: { together: 0.15, hip: 0.5, wide: 0.35 } }),
+      };
+    case 'tired':
+      return {
+        speed: u(0.7, 0.85), amplitude: u(0.7, 0.85), slouch: u(0.1, 0.22), headPitch: u(0.02, 0.2), neckPitch: u(0.02, 0.12), stoop: u(0, 0.07),
+        lean: u(0, 0.25), armAbduct: [0.03, 0.1], elbowFlex: [0.1, 0.4], restless: u(0.6, 1.2), stanceHalf: [0.7, 2.2], toeOut: [0, 0.45],
+        manner: manner({ bowDepth: u(0.8, 0.95), spread: u(0.8, 0.95), handHeight: u(-0.04, 0), claspBow: 0.35, kneeBend: u(0.002, 0.007), oneLegChance: 0.6, stanceChange: u(8, 22), stanceWidth: { together: 0.15, hip: 0.5, wide: 0.35 } }),
+      };
+    case 'feminine':
+      return {
+        speed: u(0.95, 1.12), amplitude: u(0.85, 1.02), slouch: u(-0.04, 0.08), headPitch: u(-0.1, 0.15), neckPitch: u(-0.03, 0.06), stoop: u(-0.02, 0.03),
+        lean: u(-0.05, 0.2), armAbduct: [0.03, 0.09], elbowFlex: [0.25, 0.7], restless: u(0.7, 1.4), stanceHalf: [0.45, 1.3], toeOut: [0.05, 0.5],
+        manner: manner({
+          spread: u(0.75, 0.92), handHeight: u(0.02, 0.06), claspBow: 0.7, hipSway: u(1.5, 2.3), headTilt: u(1.1, 1.6),
+          staggerChance: 0.5, oneLegChance: 0.45, stanceWidth: { together: 0.55, hip: 0.4, wide: 0.05 },
+        }),
+      };
+    case 'masculine':
+      return {
+        speed: u(0.88, 1.08), amplitude: u(1.0, 1.2), slouch: u(-0.03, 0.1), headPitch: u(-0.12, 0.15), neckPitch: u(-0.03, 0.06), stoop: u(-0.02, 0.04),
+        lean: u(-0.05, 0.25), armAbduct: [0.1, 0.22], elbowFlex: [0.15, 0.5], restless: u(0.6, 1.3), stanceHalf: [1.1, 2.6], toeOut: [0.1, 0.55],
+        manner: manner({
+          spread: u(1.1, 1.35), handHeight: u(-0.06, -0.01), claspBow: 0.3, hipSway: u(0.5, 0.85), headTilt: u(0.5, 0.9),
+          staggerChance: 0.25, oneLegChance: 0.25, stanceWidth: { together: 0.05, hip: 0.45, wide: 0.5 },
+        }),
+      };
+    case 'elderly':
+      return {
+        speed: u(0.6, 0.78), amplitude: u(0.7, 0.85), slouch: u(0.15, 0.25), headPitch: u(0, 0.15), neckPitch: u(0.08, 0.18), stoop: u(0.06, 0.16),
+        lean: u(-0.05, 0.2), armAbduct: [0.06, 0.16], elbowFlex: [0.25, 0.6], restless: u(0.5, 1.0), stanceHalf: [0.9, 2.3], toeOut: [0.1, 0.5],
+        manner: manner({ bowDepth: u(0.65, 0.85), spread: u(0.85, 1.0), kneeBend: u(0.003, 0.01), stanceChange: u(15, 40), oneLegChance: 0.2, stanceWidth: { together: 0.1, hip: 0.5, wide: 0.4 } }),
+      };
+    default:
+      return {
+        speed: 1, amplitude: 1, slouch: u(-0.02, 0.12), headPitch: u(-0.12, 0.2), neckPitch: u(-0.03, 0.08), stoop: u(-0.02, 0.04),
+        lean: u(-0.05, 0.3), armAbduct: [0.05, 0.16], elbowFlex: [0.15, 0.6], restless: u(0.6, 1.5), stanceHalf: [0.6, 2.1], toeOut: [-0.02, 0.45],
+        manner: manner({}),
+      };
+  }
+}
+
+function pickStyle(rng: Random): MovementStyle {
+  let x = rng.next() * MOVEMENT_STYLES.reduce((a, k) => a + STYLE_WEIGHT[k], 0);
+  for (const k of MOVEMENT_STYLES) {
+    x -= STYLE_WEIGHT[k];
+    if (x < 0) return k;
+  }
+  return 'neutral';
 }
 
 export function makePerformer(rng: Random, opts: PerformerOptions = {}): Performer {
@@ -127,40 +272,45 @@ export function makePerformer(rng: Random, opts: PerformerOptions = {}): Perform
   const hs = headScale * s;
 
   const leftHanded = opts.handedness ? opts.handedness === 'left' : rng.chance(0.12);
+  const movement = opts.movement ?? pickStyle(rng);
+  const d = drawStyle(rng, movement);
   const performer: Performer = {
     height,
     boneLength: L,
     handedness: leftHanded ? 'left' : 'right',
-    speed: clamp(opts.speed ?? rng.uniform(0.78, 1.3), 0.3, 3),
-    amplitude: clamp(opts.amplitude ?? rng.uniform(0.75, 1.2), 0.2, 2),
+    speed: clamp(opts.speed ?? rng.uniform(0.82, 1.25) * d.speed, 0.3, 3),
+    amplitude: clamp(opts.amplitude ?? rng.uniform(0.8, 1.15) * d.amplitude, 0.2, 2),
     standHeight: ankleHeight + L[J.AnkleLeft]! + L[J.KneeLeft]! + hipDrop(L),
     ankleHeight,
-    stanceHalfWidth: L[J.HipLeft]! * rng.uniform(0.6, 2.1),
-    toeOut: rng.uniform(-0.05, 0.45),
+    stanceHalfWidth: L[J.HipLeft]! * rng.uniform(d.stanceHalf[0], d.stanceHalf[1]),
+    toeOut: rng.uniform(d.toeOut[0], d.toeOut[1]),
     stagger: 0,
     headScale: hs,
+    movement,
+    manner: d.manner,
     style: {
-      slouch: rng.uniform(-0.02, 0.09),
-      headPitch: rng.uniform(-0.12, 0.2),
-      headRoll: 0,
-      headYaw: 0,
-      lean: 0,
-      wristFlex: 0.12,
-      hipTilt: 0,
-      footPitch: 0,
-      armAbduct: rng.uniform(0.05, 0.16),
-      elbowFlex: rng.uniform(0.15, 0.6),
+      slouch: d.slouch,
+      headPitch: d.headPitch,
+      neckPitch: d.neckPitch,
+      stoop: d.stoop,
+      headRoll: clamp(rng.normal(0, 0.06), -0.12, 0.12),
+      headYaw: clamp(rng.normal(0, 0.1), -0.25, 0.25),
+      trunkRoll: clamp(rng.normal(0, 0.03), -0.07, 0.07),
+      trunkYaw: clamp(rng.normal(0, 0.04), -0.1, 0.1),
+      lean: d.lean,
+      wristFlex: rng.uniform(0.08, 0.45),
+      hipTilt: clamp(rng.normal(0, 0.05), -0.12, 0.12),
+      footPitch: rng.uniform(-0.05, 0.4),
+      armAbduct: rng.uniform(d.armAbduct[0], d.armAbduct[1]),
+      elbowFlex: rng.uniform(d.elbowFlex[0], d.elbowFlex[1]),
       breathHz: rng.uniform(0.2, 0.32),
-      restless: rng.uniform(0.6, 1.5),
+      restless: d.restless,
     },
   };
-  // Drawn last, so the draws above (and every recording made before they existed) stay as they were.
-  performer.style.headRoll = clamp(rng.normal(0, 0.16), -0.45, 0.45);
-  performer.style.headYaw = clamp(rng.normal(0, 0.1), -0.25, 0.25);
-  performer.stagger = rng.uniform(-0.1, 0.1) * s;
-  performer.style.lean = rng.uniform(-0.05, 0.3);
-  performer.style.wristFlex = rng.uniform(0.08, 0.45);
-  performer.style.hipTilt = clamp(rng.normal(0, 0.05), -0.12, 0.12);
-  performer.style.footPitch = rng.uniform(-0.05, 0.4);
+  // Home stance: feet together sometimes, one foot ahead sometimes (never crossed: see MIN_ANKLE_GAP).
+  const w = performer.manner.stanceWidth;
+  const together = rng.chance(w.together / (w.together + w.hip + w.wide));
+  if (together) performer.stanceHalfWidth = rng.uniform(0.03, 0.05) * s;
+  performer.stagger = (rng.chance(performer.manner.staggerChance) ? rng.pick([-1, 1]) * rng.uniform(0.1, 0.25) : rng.uniform(-0.04, 0.04)) * s;
   return performer;
 }

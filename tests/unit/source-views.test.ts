@@ -267,15 +267,18 @@ describe('asWebcam', () => {
 });
 
 describe('asKinect1', () => {
-  it('converts the way a v1 -> Azure converter does: filled joints copy a neighbour at LOW confidence', async () => {
+  it('converts the way a v1 -> Azure converter does (filled joints copy a neighbour at LOW), and the reader re-places them', async () => {
     const out = await asKinect1(rec);
     expect(out.info.format).toBe('azure-json');
+    expect(out.info.warnings.join()).toMatch(/on top of its parent joint placed from the limb/);
     for (const j of [...LIMBS, ...HANDS, J.Head, J.SpineBase]) expect(gap(rec, out, j).max, JOINT_NAMES[j]).toBeLessThan(1e-5);
     for (let f = 0; f < rec.frameCount; f++) {
+      if (!out.present[f]) continue;
       for (const s of ['Left', 'Right'] as const) {
-        // No hand tips or thumbs in Kinect v1: both are the hand, written LOW (-> 0.5).
-        expect(distance(at(out, f, J[`HandTip${s}`]), at(out, f, J[`Hand${s}`]))).toBeLessThan(1e-5);
-        expect(distance(at(out, f, J[`Thumb${s}`]), at(out, f, J[`Hand${s}`]))).toBeLessThan(1e-5);
+        // No hand tips or thumbs in Kinect v1: the converter writes the hand's point, LOW (-> 0.5); the
+        // reader sees a zero-length bone and places them from the forearm instead, still not measured.
+        expect(distance(at(out, f, J[`HandTip${s}`]), at(out, f, J[`Hand${s}`]))).toBeGreaterThan(0.03);
+        expect(distance(at(out, f, J[`Thumb${s}`]), at(out, f, J[`Wrist${s}`]))).toBeGreaterThan(0.02);
         expect(out.confidence[f * JOINT_COUNT + J[`HandTip${s}`]]).toBe(0.5);
         expect(out.confidence[f * JOINT_COUNT + J[`Thumb${s}`]]).toBe(0.5);
       }

@@ -1,6 +1,7 @@
+import { DEFINED_JOINTS } from '../../src/core/skeleton/joint-definition.js';
 import { describe, expect, it } from 'vitest';
 import { boneLengthsOf } from '../../src/core/features/bone-lengths.js';
-import { J, JOINT_COUNT, PART_NAMES } from '../../src/core/skeleton/joints.js';
+import { J, JOINT_COUNT, PARENT, PART_NAMES } from '../../src/core/skeleton/joints.js';
 import { partMask, validateLabelFile } from '../../src/labels/label-file.js';
 import type { SynthResult } from '../../src/synth/generate.js';
 import { generate } from '../../src/synth/generate.js';
@@ -59,7 +60,12 @@ describe('synth: every scenario gives plausible skeletons', () => {
         const pos = rec.positions.subarray(f * 75, (f + 1) * 75);
         for (const v of pos) if (!Number.isFinite(v)) nonFinite++;
         const L = boneLengthsOf(pos);
-        for (let j = 1; j < JOINT_COUNT; j++) maxBoneError = Math.max(maxBoneError, Math.abs(L[j]! - L0[j]!));
+        for (let j = 1; j < JOINT_COUNT; j++) {
+          // The trunk points follow the joint definition (placed from the pelvis and shoulders), so the
+          // bones between them and those hanging off them are not the rig's; every limb bone is.
+          if (DEFINED_JOINTS.includes(j) || DEFINED_JOINTS.includes(PARENT[j]!)) continue;
+          maxBoneError = Math.max(maxBoneError, Math.abs(L[j]! - L0[j]!));
+        }
         for (let j = 0; j < JOINT_COUNT; j++) lowestJoint = Math.min(lowestJoint, pos[j * 3 + 1]!);
         highestStandingFoot = Math.max(highestStandingFoot, Math.min(pos[J.FootLeft * 3 + 1]!, pos[J.FootRight * 3 + 1]!));
         lowestHead = Math.min(lowestHead, pos[J.Head * 3 + 1]!);

@@ -44,7 +44,7 @@ const SEEDS = Array.from({ length: 36 }, (_, i) => 100 + i);
 const idle = SEEDS.map((seed) => generate({ scenario: 'idle', seconds: 40, seed, noise: false }));
 
 describe('synth variety: head', () => {
-  it('tilts the head sideways, held for seconds and changing, part at the Neck joint and part at the Head', () => {
+  it('tilts the head sideways, held for seconds and changing (in the Head slot, by the joint definition)', () => {
     const withinHead: number[] = [];
     const withinNeck: number[] = [];
     let worst = 0;
@@ -61,9 +61,11 @@ describe('synth variety: head', () => {
       withinHead.push(sd(head));
       withinNeck.push(sd(neck));
     }
-    // Within one recording the tilt changes (the old generator held one tilt: ~1.4 degrees sd).
+    // Within one recording the tilt changes (the old generator held one tilt: ~1.4 degrees sd). The rig
+    // splits it between its Neck and Head joints, as real sensors show it; the joint definition then
+    // puts Neck on the trunk line (src/core/skeleton/joint-definition.ts), so all of it is the Head's.
     expect(quantile(withinHead, 0.5)).toBeGreaterThan(3.5 * DEG);
-    expect(quantile(withinNeck, 0.5)).toBeGreaterThan(1.2 * DEG);
+    expect(Math.max(...withinNeck)).toBeLessThan(0.01 * DEG);
     // ... and stays human.
     expect(worst).toBeLessThan(32 * DEG);
   });
@@ -80,21 +82,25 @@ describe('synth variety: head', () => {
 
 describe('synth variety: trunk', () => {
   it('slouches some performers (> 0.15 rad), keeps others upright, and leans some sideways', () => {
-    const bend = idle.map((r) => {
+    // The joint definition keeps the trunk points on one line, so a slouch shows as where the base of
+    // the neck sits over the pelvis: the trunk line's forward lean, which differs from person to person.
+    const lean = idle.map((r) => {
       const P = performerFrame(r);
       const b: number[] = [];
-      for (let f = 0; f < r.recording.frameCount; f += 15) b.push(angle(sub(P(f, J.SpineMid), P(f, J.SpineBase)), sub(P(f, J.SpineShoulder), P(f, J.SpineMid))));
+      for (let f = 0; f < r.recording.frameCount; f += 15) b.push(sagittal(P(f, J.SpineBase), P(f, J.SpineShoulder)));
       return b.reduce((x, y) => x + y, 0) / b.length;
     });
     const slouch = idle.map((r) => r.truth.performer.style.slouch);
     expect(slouch.filter((s) => s > 0.15).length).toBeGreaterThanOrEqual(3);
     expect(Math.max(...slouch)).toBeLessThanOrEqual(0.25);
     expect(slouch.filter((s) => s < 0.03).length).toBeGreaterThanOrEqual(5);
-    // Seen in the joints: the upper spine bends forward over the lower by ~0.8 of the slouch.
-    expect(Math.max(...bend)).toBeGreaterThan(0.14);
-    expect(Math.min(...bend)).toBeLessThan(0.04);
-    const lean = idle.map((r) => Math.abs(r.truth.performer.style.trunkRoll));
-    expect(lean.filter((l) => l > 0.025).length).toBeGreaterThanOrEqual(5);
+    expect(sd(lean)).toBeGreaterThan(0.04);
+    expect(Math.max(...lean) - Math.min(...lean)).toBeGreaterThan(0.15);
+    // The trunk stays straight between its placed points (no second bend for the autoencoder to learn).
+    const P = performerFrame(idle[0]!);
+    expect(angle(sub(P(0, J.SpineMid), P(0, J.SpineBase)), sub(P(0, J.SpineShoulder), P(0, J.SpineMid)))).toBeLessThan(1e-4);
+    const roll = idle.map((r) => Math.abs(r.truth.performer.style.trunkRoll));
+    expect(roll.filter((l) => l > 0.025).length).toBeGreaterThanOrEqual(5);
   });
 });
 
