@@ -6,5 +6,7 @@ export default defineConfig({
     environment: 'node',
     testTimeout: 60_000,
     pool: 'forks',
+    // No retries: a flaky test is a defect to fix, not one to hide.
+    retry: 0,
   },
 });

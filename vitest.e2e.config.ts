@@ -12,8 +12,8 @@ export default defineConfig({
     pool: 'forks',
     fileParallelism: false,
     maxWorkers: 1,
-    // A loaded CI machine can lose a keypress or a frame of timing; one retry there, none locally, so a
-    // real regression still fails twice and is reported.
-    retry: process.env.CI ? 1 : 0,
+    // No retries, in CI or locally: a test that passes on a second try is a flaky test, a defect to fix
+    // (its cause in the commit message), not one to hide.
+    retry: 0,
   },
 });

@@ -1,7 +1,9 @@
 #!/usr/bin/env node
 // `npm test`: every test Decorum has, on a fresh machine. Installs what it can (Chromium and ffmpeg from
 // apt when run as root, the Python training venv from PyPI) and says clearly what is missing otherwise.
-// Ends with one line "Decorum: N passed, N failed".
+// Ends with one line "Decorum: N passed, N failed, N skipped, N todo". Nothing skips in silence: each run
+// prints its skipped and todo counts and names those tests, and with CI=true any skipped or todo test
+// fails the run (the committed models are always there; a missing model or tool is a failure, not a skip).
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
@@ -50,28 +52,44 @@ function ensurePython() {
 ensureSystemPackages();
 ensurePython();
 
+const CI = Boolean(process.env.CI) && process.env.CI !== 'false' && process.env.CI !== '0';
 let passed = 0;
 let failed = 0;
-const count = (file) => {
+let skipped = 0;
+let todo = 0;
+/** Adds a vitest JSON report to the totals; prints its counts and the tests it skipped or left todo. */
+const count = (name, file) => {
   if (!existsSync(file)) return false;
   const r = JSON.parse(readFileSync(file, 'utf8'));
+  const f = r.numFailedTests + (r.numTotalTestSuites && !r.success && r.numFailedTests === 0 ? 1 : 0);
   passed += r.numPassedTests;
-  failed += r.numFailedTests + (r.numTotalTestSuites && !r.success && r.numFailedTests === 0 ? 1 : 0);
+  failed += f;
+  skipped += r.numPendingTests ?? 0;
+  todo += r.numTodoTests ?? 0;
+  console.log(`\n${name}: ${r.numPassedTests} passed, ${f} failed, ${r.numPendingTests ?? 0} skipped, ${r.numTodoTests ?? 0} todo`);
+  for (const t of r.testResults ?? []) {
+    for (const a of t.assertionResults ?? []) {
+      if (a.status === 'passed' || a.status === 'failed') continue;
+      console.log(`  ${a.status === 'todo' ? 'todo   ' : 'skipped'} ${t.name.replace(root, '')}: ${a.fullName}`);
+    }
+  }
   return true;
 };
 
 const steps = [];
 steps.push(['typecheck', run('npx', ['tsc', '--noEmit', '-p', '.'])]);
 steps.push(['unit', run('npx', ['vitest', 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${outDir}/unit.json`])]);
-if (!count(`${outDir}/unit.json`)) failed++;
+if (!count('unit', `${outDir}/unit.json`)) failed++;
 steps.push(['build', run('npx', ['vite', 'build', '--logLevel', 'warn'])]);
 if (existsSync(join(root, 'vitest.e2e.config.ts'))) {
   steps.push(['browser', run('npx', ['vitest', 'run', '--config', 'vitest.e2e.config.ts', '--reporter=default', '--reporter=json', `--outputFile.json=${outDir}/e2e.json`])]);
-  if (!count(`${outDir}/e2e.json`)) failed++;
+  if (!count('browser', `${outDir}/e2e.json`)) failed++;
 }
 for (const [name, rc] of steps) {
   console.log(`${rc === 0 ? 'ok  ' : 'FAIL'} ${name}`);
   if (rc !== 0 && (name === 'typecheck' || name === 'build')) failed++;
 }
-console.log(`\nDecorum: ${passed} passed, ${failed} failed`);
-process.exit(steps.every(([, rc]) => rc === 0) && failed === 0 ? 0 : 1);
+const silent = CI && skipped + todo > 0;
+if (silent) console.log(`FAIL skips: ${skipped} skipped and ${todo} todo with CI=true (listed above); CI runs every test`);
+console.log(`\nDecorum: ${passed} passed, ${failed} failed, ${skipped} skipped, ${todo} todo`);
+process.exit(steps.every(([, rc]) => rc === 0) && failed === 0 && !silent ? 0 : 1);

@@ -95,7 +95,7 @@ function height(split: Split, k: number): number {
 export function planDataset(quick: boolean): DatasetItem[] {
   const items: DatasetItem[] = [];
   const counters: Record<Split, number> = { train: 0, validation: 0, test: 0 };
-  const add = (split: Split, scenario: string, seconds: number, copies: number, opts: { varied?: boolean; mirror?: boolean } = {}): void => {
+  const add = (split: Split, scenario: string, seconds: number, copies: number, opts: { varied?: boolean; mirror?: boolean; as?: SourceView } = {}): void => {
     const appropriate = SCENARIOS.find((s) => s.name === scenario)!.appropriate;
     for (let c = 0; c < copies; c++) {
       const k = counters[split]++;
@@ -104,6 +104,10 @@ export function planDataset(quick: boolean): DatasetItem[] {
       const view = opts.varied && k % 3 === 2 ? 'room' : 'sensor';
       const jitter = opts.varied ? JITTERS[k % JITTERS.length]! : 1;
       const item: DatasetItem = { name: `synth/${split}/${scenario}/${seed}`, split, source: 'synth', scenario, appropriate, seed, seconds, height: height(split, k), view, jitter };
+      if (opts.as) {
+        item.as = opts.as;
+        item.name += `/as-${opts.as}`;
+      }
       if (opts.varied) {
         item.amplitude = AMPLITUDES[k % AMPLITUDES.length]!;
         item.hipLift = HIP_LIFTS[k % HIP_LIFTS.length]!;
@@ -132,6 +136,9 @@ export function planDataset(quick: boolean): DatasetItem[] {
     for (const s of INAPPROPRIATE_SCENARIOS) add('validation', s, 60, 1);
     // two more of the paper's case, appended so no other seed moves: model choices rest on more than one scratch recording
     add('validation', 'nose-scratch', 60, 2);
+    // polite motion as a webcam sees it (landmark depth noise), appended likewise: the calibration's
+    // synthetic step then holds its rate on the live camera's input too
+    for (const s of APPROPRIATE_SCENARIOS) add('validation', s, 60, 1, { as: 'webcam' });
     for (const s of APPROPRIATE_SCENARIOS) add('test', s, 60, s === 'gesture' ? 2 : 1);
     add('test', 'nose-scratch', 60, 6);
     for (const s of INAPPROPRIATE_SCENARIOS.filter((x) => x !== 'nose-scratch')) add('test', s, 60, 3);

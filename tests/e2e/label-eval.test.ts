@@ -11,8 +11,8 @@ import { currentFrame, openApp, type AppSession } from './helpers/app.js';
 /**
  * The evaluation view against the CLI: labels painted while playing, exported, and `decorum eval` on the
  * export gives the numbers the view shows; a threshold picked in the view becomes the pipeline setting,
- * and the exported settings give the CLI the same operating point. Needs the trained models: without
- * models in the built app the cases report themselves skipped.
+ * and the exported settings give the CLI the same operating point. Needs the trained models, which are
+ * committed: a built app without them fails here, it never skips.
  */
 const root = new URL('../..', import.meta.url).pathname;
 const FILE = `${root}public/samples/labanotation/Ges01_wavehand.csv`;
@@ -20,7 +20,6 @@ const KEY = 'file:Ges01_wavehand.csv:156';
 const FIELDS = ['tp', 'fp', 'tn', 'fn', 'recall', 'precision', 'accuracy', 'auc', 'threshold', 'frames', 'skipped'] as const;
 const dir = mkdtempSync(join(tmpdir(), 'decorum-label-eval-'));
 let s: AppSession;
-let hasModels = false;
 
 function cli(...args: string[]): Record<string, unknown> {
   const r = spawnSync('npx', ['tsx', 'src/cli/main.ts', ...args], { cwd: root, encoding: 'utf8' });
@@ -50,11 +49,7 @@ beforeAll(async () => {
   s = await openApp();
   s.page.setDefaultTimeout(90_000);
   const res = await s.page.request.get(`${s.url}models/model-card.json`);
-  hasModels = res.ok();
-  if (!hasModels) {
-    console.warn('label-eval: SKIPPED, the built app has no models (npm run train, then rebuild)');
-    return;
-  }
+  expect(res.ok(), `the built app serves no models/model-card.json (HTTP ${res.status()}): rebuild with the committed models`).toBe(true);
   await s.page.locator('[data-testid=file-input]').setInputFiles(FILE);
   await s.page.waitForFunction((k) => document.querySelector<HTMLElement>('#app')?.dataset.recording === k, KEY, { timeout: 60_000 });
   await scored(s.page);
@@ -66,8 +61,7 @@ afterAll(async () => {
 });
 
 describe('evaluation view', () => {
-  it('paints a range while playing with L held', async (ctx) => {
-    if (!hasModels) return ctx.skip();
+  it('paints a range while playing with L held', async () => {
     const page = s.page;
     await page.locator('body').click({ position: { x: 3, y: 3 } });
     if ((await page.locator('#app').getAttribute('data-playing')) === 'true') await page.keyboard.press('Space');
@@ -96,8 +90,7 @@ describe('evaluation view', () => {
     expect(await page.locator('.label-list li').count()).toBe(2);
   });
 
-  it('shows the numbers `decorum eval` prints for the exported labels, for both methods', async (ctx) => {
-    if (!hasModels) return ctx.skip();
+  it('shows the numbers `decorum eval` prints for the exported labels, for both methods', async () => {
     const page = s.page;
     const labelsPath = await download(page, '[data-export=json]', 'labels.json');
     expect(parseLabelFile(readFileSync(labelsPath, 'utf8')).segments).toHaveLength(2);
@@ -109,8 +102,7 @@ describe('evaluation view', () => {
     expect(view.proposed!.auc).not.toBeNull();
   });
 
-  it('makes a picked threshold the pipeline setting, exported for the CLI', async (ctx) => {
-    if (!hasModels) return ctx.skip();
+  it('makes a picked threshold the pipeline setting, exported for the CLI', async () => {
     const page = s.page;
     const dialog = page.locator('[data-testid=eval-dialog]');
     await dialog.locator('select[aria-label="Pick by"]').selectOption('recall');
@@ -131,8 +123,7 @@ describe('evaluation view', () => {
     await page.screenshot({ path: '/tmp/decorum-e2e-evaluation-picked.png' });
   });
 
-  it('calibrates the thresholds to the operator of a take, and says when the take is too short', async (ctx) => {
-    if (!hasModels) return ctx.skip();
+  it('calibrates the thresholds to the operator of a take, and says when the take is too short', async () => {
     const page = s.page;
     const dialog = page.locator('[data-testid=eval-dialog]');
     const out = dialog.locator('[data-testid=eval-calibrated]');

@@ -120,8 +120,10 @@ describe('legs crossed: the shins cross, not feet that are merely close', () => 
   });
 
   it('is near 1 when one shin crosses over the other', () => {
-    // The left ankle 6 cm to the right of the right ankle (about 0.4 hip widths past it), either in front.
-    expect(legsChannel({ x: -hip / 2 - 0.03, z: 0.05 }, { x: hip / 2 + 0.03, z: 0 })).toBeGreaterThan(0.9);
-    expect(legsChannel({ x: -hip / 2 - 0.03, z: -0.05 }, { x: hip / 2 + 0.03, z: 0 })).toBeGreaterThan(0.9);
+    // The left ankle 10 cm to the right of the right ankle (about 0.65 hip widths past it), either in front.
+    expect(legsChannel({ x: -hip / 2 - 0.05, z: 0.05 }, { x: hip / 2 + 0.05, z: 0 })).toBeGreaterThan(0.9);
+    expect(legsChannel({ x: -hip / 2 - 0.05, z: -0.05 }, { x: hip / 2 + 0.05, z: 0 })).toBeGreaterThan(0.9);
+    // Barely past each other (1.5 cm, 0.1 hip widths): not yet crossed, as webcam depth noise can do that.
+    expect(legsChannel({ x: -hip / 2 - 0.0075, z: 0 }, { x: hip / 2 + 0.0075, z: 0 })).toBeLessThan(0.05);
   });
 });

@@ -1,5 +1,5 @@
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -12,8 +12,6 @@ import { serializeLabelFile, type LabelFile } from '../../src/labels/label-file.
 const root = new URL('../..', import.meta.url).pathname;
 const SAMPLE = 'public/samples/labanotation/Ges01_wavehand.csv';
 const MODELS = join(root, 'models');
-const hasModels = existsSync(join(MODELS, 'model-card.json'));
-if (!hasModels) console.warn('eval-cli: the end-to-end cases are SKIPPED until trained models are in models/ (npm run train)');
 
 function cli(...args: string[]): { code: number; out: string; err: string } {
   const r = spawnSync('npx', ['tsx', 'src/cli/main.ts', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 64 * 1024 * 1024 });
@@ -58,7 +56,8 @@ describe('decorum eval: bad input', () => {
   }, 120_000);
 });
 
-describe.skipIf(!hasModels)('decorum eval: against the committed models', () => {
+// The committed models are always there: missing ones fail, never skip.
+describe('decorum eval: against the committed models', () => {
   it('counts exactly what the per-frame scores of `decorum score` give, and writes the ROC', () => {
     const rocPath = join(dir, 'roc.csv');
     const r = cli('eval', SAMPLE, '--labels', labelsPath, '--roc', rocPath);

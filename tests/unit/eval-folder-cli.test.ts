@@ -16,8 +16,7 @@ import { DEFAULT_SETTINGS } from '../../src/pipeline/settings.js';
 const ROOT = new URL('../../', import.meta.url).pathname;
 const SAMPLES = join(ROOT, 'public/samples/labanotation');
 const WAVE = join(SAMPLES, 'Ges01_wavehand.csv');
-const hasModels = existsSync(join(REPO_MODELS_DIR, 'model-card.json'));
-if (!hasModels) console.warn('eval-folder-cli: the scoring cases are SKIPPED until trained models are in models/ (npm run train)');
+// The committed models are always there: missing ones fail, never skip.
 
 const dir = mkdtempSync(join(tmpdir(), 'decorum-eval-folder-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
@@ -108,7 +107,7 @@ describe('decorum eval <folder>: usage', () => {
   });
 });
 
-describe.skipIf(!hasModels)('decorum eval <folder>: against the committed models', () => {
+describe('decorum eval <folder>: against the committed models', () => {
   let models: Models;
   const folder = join(dir, 'takes');
   beforeAll(async () => {
@@ -164,7 +163,7 @@ describe.skipIf(!hasModels)('decorum eval <folder>: against the committed models
   });
 });
 
-describe.skipIf(!hasModels)('flaggedShare', () => {
+describe('flaggedShare', () => {
   it('counts replaced frames, parts and joints frame by frame', async () => {
     const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
     const rec = await readRecordingFile(join(SAMPLES, 'Ges04_comehere.csv'));
@@ -184,7 +183,7 @@ describe.skipIf(!hasModels)('flaggedShare', () => {
 });
 
 describe('decorum eval <folder> (the real CLI process)', () => {
-  it.skipIf(!hasModels)('runs from npx tsx as users do', () => {
+  it('runs from npx tsx as users do', () => {
     const folder = mkdtempSync(join(dir, 'proc-'));
     copyFileSync(WAVE, join(folder, 'wave.csv'));
     writeFileSync(join(folder, 'half.bvh'), 'HIERARCHY\nROOT Hips\n{\n');

@@ -20,10 +20,22 @@ describe('calibrateThresholds', () => {
 
   it('leaves the thresholds alone when the take already passes', () => {
     const r = calibrateThresholds(take(300, 0.5), base);
-    expect(r.thresholds).toEqual(base);
-    expect(r.raised).toEqual([]);
-    expect(r.before).toBe(0);
-    expect(r.after).toBe(0);
+    expect(r).toEqual({ thresholds: base, before: 0, after: 0, raised: [], frames: 300, percentile: 0 });
+  });
+
+  it('leaves them alone too when some frames are flagged but no more than the target rate', () => {
+    // Joint 6 over its threshold (at 2.5) in 4 of 400 frames: 1%, under the 2% target.
+    const scores = take(400, 0.3, 6, (f) => (f % 100 === 7 ? 2.5 : 0.3));
+    const high = base.map((v, j) => (j === 6 ? 2 : v));
+    const r = calibrateThresholds(scores, high, { targetRate: 0.02 });
+    expect(r).toEqual({ thresholds: high, before: 0.01, after: 0.01, raised: [], frames: 400, percentile: 0 });
+    // One more frame over it and the same take is lifted.
+    scores[123]![6] = 2.5;
+    scores[124]![6] = 2.5;
+    scores[125]![6] = 2.5;
+    scores[126]![6] = 2.5;
+    scores[127]![6] = 2.5;
+    expect(calibrateThresholds(scores, high, { targetRate: 0.02 }).raised).toEqual([6]);
   });
 
   it('raises only the joint this operator moves oddly, just enough for the target rate', () => {
@@ -32,7 +44,17 @@ describe('calibrateThresholds', () => {
     const r = calibrateThresholds(scores, base, { targetRate: 0.02 });
     expect(r.before).toBeCloseTo(0.4, 5);
     expect(r.raised).toEqual([6]);
-    expect(r.after).toBeLessThanOrEqual(0.02);
+    // Its scores over 1 are 1 + k/25 for k in {0, 1, 5, 6, ..., 45, 46}, 10 frames each: 2% of 500 frames
+    // is the 10 at the peak (2.84), so the lift lands just above the next value, 2.8 (0.1% above it,
+    // as calibrateThresholds puts a raised joint), leaving exactly those 10 flagged.
+    const next = Math.fround(1 + 45 / 25);
+    expect(r.thresholds[6]).toBeCloseTo(next * 1.001, 5);
+    expect(r.after).toBe(0.02);
+    expect(r.frames).toBe(500);
+    // The percentile that lift is: 2.8 / 1.001 interpolated between the sorted values 2.64 (k = 41, index
+    // 479) and 2.8 (index 480) of the 500.
+    const prev = Math.fround(1 + 41 / 25);
+    expect(r.percentile).toBeCloseTo((100 * (479 + (next / 1.001 - prev) / (next - prev))) / 499, 4);
     expect(flaggedShare(scores, r.thresholds)).toBe(r.after);
     // No higher than needed: a little lower and more than 2% are flagged again.
     const lower = r.thresholds.slice();

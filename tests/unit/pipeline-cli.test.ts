@@ -1,13 +1,18 @@
-import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it, vi } from 'vitest';
 import { runCli } from '../../src/cli/run.js';
 import { readRecordingFile } from '../../src/io/node/read-recording-file.js';
-import { REPO_MODELS_DIR } from '../../src/models/node/fs-source.js';
+import { FEATURE_SIZE, J, PART_JOINTS, PART_NAMES } from '../../src/core/skeleton/joints.js';
+import { loadModels } from '../../src/models/load.js';
+import { REPO_MODELS_DIR, fsModelSource } from '../../src/models/node/fs-source.js';
+import type { FrameOutput } from '../../src/pipeline/pipeline.js';
+import { scoreRecording } from '../../src/pipeline/pipeline.js';
+import { validateSettings } from '../../src/pipeline/settings.js';
+import { featuresOf, jointStep } from './pipeline-fixtures.js';
 
 const DIR = process.env.DECORUM_MODELS ?? REPO_MODELS_DIR;
-const HAVE_MODELS = existsSync(`${DIR.replace(/\/?$/, '/')}model-card.json`);
 const SAMPLE = new URL('../../public/samples/generated/nose-scratch-left.json', import.meta.url).pathname;
 const tmp = mkdtempSync(join(tmpdir(), 'decorum-score-'));
 afterAll(() => rmSync(tmp, { recursive: true, force: true }));
@@ -41,7 +46,8 @@ describe('decorum score: usage', () => {
   });
 });
 
-describe.skipIf(!HAVE_MODELS)('decorum score and convert --motion composed (trained models)', () => {
+// The committed models are always there: missing ones fail, never skip.
+describe('decorum score and convert --motion composed (trained models)', () => {
   it('writes the per-frame JSON of the issue, streamed, with a summary', async () => {
     const out = join(tmp, 'scores.json');
     expect((await cli(['score', SAMPLE, '--models', DIR, '--method', 'both', '-o', out])).code).toBe(0);
@@ -74,5 +80,39 @@ describe.skipIf(!HAVE_MODELS)('decorum score and convert --motion composed (trai
     expect(back.frameCount).toBe(rec.frameCount);
     // Idle motion fills the frames without a body: the corrected motion has a body in every frame.
     expect(Array.from(back.present).every((p) => p === 1)).toBe(true);
+
+    // Where the scratching left arm is flagged, its rotations in the file are the library segment's (the
+    // frame the pipeline showed), not the input's; elsewhere every arm is the input's. The same run in
+    // process gives the flags and segment frames; the joints compared have settled (no blend offset).
+    const m = await loadModels(fsModelSource(DIR));
+    const { frames } = await scoreRecording(rec, m, validateSettings({ method: 'proposed' }));
+    const input = featuresOf(rec);
+    const file = featuresOf(back);
+    const LEFT = PART_NAMES.indexOf('left_arm');
+    const upper = [J.ElbowLeft, J.WristLeft]; // the upper arm and forearm bones
+    const settled = (f: FrameOutput, js: readonly number[]): boolean => js.every((j) => f.offsets[j]! < 0.01);
+    const toSegment: number[] = [];
+    const toInput: number[] = [];
+    const live: number[] = [];
+    for (const f of frames) {
+      const o = f.i * FEATURE_SIZE;
+      if (f.present && f.partFlags[LEFT] && settled(f, upper)) {
+        const seg = m.library.segments[f.segment!.index]!;
+        for (const j of upper) {
+          toSegment.push(jointStep(file, seg.frames, j, o, f.segment!.tau * FEATURE_SIZE));
+          toInput.push(jointStep(file, input, j, o, o));
+        }
+      } else if (f.present && !f.idle && f.flaggedParts.length === 0 && settled(f, PART_JOINTS.left_arm.concat(PART_JOINTS.right_arm))) {
+        for (const j of [...PART_JOINTS.left_arm, ...PART_JOINTS.right_arm]) live.push(jointStep(file, input, j, o, o));
+      }
+    }
+    // Both scratches (frames 70-206 and 489-570) are flagged for most of their length.
+    expect(toSegment.length / upper.length).toBeGreaterThan(120);
+    expect(live.length).toBeGreaterThan(200);
+    const median = (xs: number[]): number => [...xs].sort((a, b) => a - b)[xs.length >> 1]!;
+    // The BVH round trip (FK, Euler angles, the reader's joint definition) keeps a rotation within ~0.03 rad.
+    expect(Math.max(...toSegment)).toBeLessThan(0.05);
+    expect(median(toInput)).toBeGreaterThan(0.5);
+    expect(Math.max(...live)).toBeLessThan(0.05);
   });
 });

@@ -2,7 +2,6 @@
  * The pipeline with the trained models (models/, or the folder in DECORUM_MODELS) in onnxruntime-web, on
  * generated recordings of the paper's case: the receptionist scratching their nose.
  */
-import { existsSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { J, PART_JOINTS, PART_NAMES } from '../../src/core/skeleton/joints.js';
 import { loadModels } from '../../src/models/load.js';
@@ -16,7 +15,6 @@ import type { SynthResult } from '../../src/synth/generate.js';
 import { featuresOf, jointStep, popCheck } from './pipeline-fixtures.js';
 
 const DIR = process.env.DECORUM_MODELS ?? REPO_MODELS_DIR;
-const HAVE_MODELS = existsSync(`${DIR.replace(/\/?$/, '/')}model-card.json`);
 const HALF_SECOND = 15;
 
 let cached: Promise<Models> | null = null;
@@ -64,7 +62,8 @@ function bytesOf(frames: FrameOutput[]): Buffer {
   ])));
 }
 
-describe.skipIf(!HAVE_MODELS)(`pipeline with the trained models (${DIR})`, () => {
+// The committed models are always there: missing ones fail here (loadModels names the file), never skip.
+describe(`pipeline with the trained models (${DIR})`, () => {
   it('flags the scratching arm within 0.5 s of the hand reaching the face and frees it within 0.5 s of the arm being back', async () => {
     const m = await models();
     const cases = [receptionist(1), receptionist(2), receptionist(3), generate({ scenario: 'nose-scratch', seconds: 30, seed: 1 })];

@@ -1,5 +1,4 @@
 import { spawnSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { readRecordingFile } from '../../src/io/node/read-recording-file.js';
 import { DEFAULT_SETTINGS } from '../../src/pipeline/settings.js';
@@ -64,7 +63,7 @@ describe('decorum score with a link', () => {
     expect(r.err).toMatch(/^decorum score: .*link is damaged/);
   });
 
-  it.skipIf(!existsSync(new URL('models/model-card.json', `file://${root}`)))('scores the clip the link carries, with its settings', () => {
+  it('scores the clip the link carries, with its settings (the committed models)', () => {
     const fragment = cli('link', SAMPLE, '--start', '1', '--end', '3', '--method', 'baseline').out.trim();
     const r = cli('score', 'http://127.0.0.1:5173/' + fragment, '--no-pose');
     expect(r.code).toBe(0);

@@ -19,11 +19,14 @@ import { FACE_PROXIMITY_CHANNELS, canonicalPose, faceProximityOf } from './face-
  *         - arms crossed: sigmoid(-c / 0.02 m), c the larger of how far each wrist is on its own side of
  *           the chest's midline (SpineShoulder), so c < 0 only when both wrists have crossed it.
  *   4, 5  legs crossed (the same value twice, one per foot): the shins cross, seen from the front.
- *         sigmoid((c - 0.15) / 0.05), c how far the ankles have passed each other sideways, in hip widths
+ *         sigmoid((c - 0.25) / 0.04), c how far the ankles have passed each other sideways, in hip widths
  *         (-(left ankle x - right ankle x) / (left hip x - right hip x)): standing apart c is about -0.5
  *         to -2.5, feet together (5-10 cm) -0.3 to -0.6, one foot ahead of the other on a line about 0,
- *         crossed 0.3-1. So feet that are merely close or staggered stay near 0; a shin over the other
- *         is near 1. Hip widths, not metres: the same for every body (the decoded pose is canonical).
+ *         crossed 0.3-0.7 (the generator's crossed legs, middle of the span: medians 0.18-0.59 over
+ *         eight seeds). So feet that are merely close or staggered stay near 0; a shin over the other is
+ *         near 1. Not lower than 0.25 because a webcam's landmark depth noise scatters c around a
+ *         feet-together stance (validation, webcam view: 90th percentile -0.01, 99th 0.34). Hip widths,
+ *         not metres: the same for every body (the decoded pose is canonical).
  * The thresholds in these were read off the generator's behaviours and the real Kinect v2 recordings of
  * the training and validation splits (MODEL_CARD.md, "Design choices").
  */
@@ -49,7 +52,7 @@ export const CONTACT_CHANNELS_DESCRIPTION =
   'to Hand / HandTip / Thumb distance; 2, 3 hand at rest where it should not be, per hand, the larger ' +
   'of sigmoid((0.10 m - d) / 0.01 m), d the nearer of Hand / Wrist to the same-side Hip (a hand in a ' +
   'pocket), and sigmoid(-c / 0.02 m), c the larger of how far each wrist is on its own side of the ' +
-  'SpineShoulder midline (arms crossed); 4, 5 legs crossed (the shins cross), sigmoid((c - 0.15) / 0.05), ' +
+  'SpineShoulder midline (arms crossed); 4, 5 legs crossed (the shins cross), sigmoid((c - 0.25) / 0.04), ' +
   'c how far the ankles have passed each other sideways in hip widths (the same value for both feet); ' +
   'channels left then ' +
   `right; the reliability model's input "proximity"`;
@@ -58,8 +61,8 @@ export const CONTACT_CHANNEL_COUNTS: readonly number[] = [FACE_PROXIMITY_CHANNEL
 
 const sigmoid = (u: number): number => 1 / (1 + Math.exp(-u));
 /** Legs channel: how far past each other (hip widths) the ankles are at 0.5, and the sigmoid's width. */
-export const LEGS_CROSSED_AT = 0.15;
-export const LEGS_CROSSED_WIDTH = 0.05;
+export const LEGS_CROSSED_AT = 0.25;
+export const LEGS_CROSSED_WIDTH = 0.04;
 
 function dist(p: ArrayLike<number>, a: number, b: number): number {
   return Math.hypot(p[a * 3]! - p[b * 3]!, p[a * 3 + 1]! - p[b * 3 + 1]!, p[a * 3 + 2]! - p[b * 3 + 2]!);

@@ -9,14 +9,15 @@ import { FOOT_AT, HAND_AT, HAND_TIP_AT, mapPoseLandmarks, MP, MP_LANDMARK_COUNT 
 import { Pose } from './common.js';
 
 export interface WebcamViewOptions {
-  /** Gaussian landmark noise, metres sd along the camera's depth axis (true: DEFAULT_DEPTH_NOISE_M);
+  /** Gaussian landmark noise (correlated over frames), metres sd along the camera's depth axis (true: DEFAULT_DEPTH_NOISE_M);
    * off by default. Across the image the sd is WEBCAM.lateralNoise of it. */
   depthNoise?: number | boolean;
   /** Seed of the noise (src/core/random.ts); default 1. */
   seed?: number;
 }
 
-/** The depth noise `depthNoise: true` gives: 3 cm sd, about what BlazePose's world z scatters by. */
+/** The depth noise `depthNoise: true` gives: 3 cm sd, about what BlazePose's world z scatters by; it
+ * wanders from frame to frame (WEBCAM.noiseCorrelation) as the landmarker's smoothed output does. */
 export const DEFAULT_DEPTH_NOISE_M = 0.03;
 
 /**
@@ -49,6 +50,9 @@ export const WEBCAM = {
   heelDown: 0.05,
   /** Across-the-image noise sd as a fraction of the depth sd (BlazePose sees x, y much better than z). */
   lateralNoise: 0.2,
+  /** Frame-to-frame correlation of each landmark's noise: the Pose Landmarker smooths landmarks over
+   * time in video mode, so its error wanders (about 0.3 s to forget at 30 fps) instead of jumping. */
+  noiseCorrelation: 0.9,
 } as const;
 
 /**
@@ -150,17 +154,26 @@ export function asWebcam(rec: Recording, options: WebcamViewOptions = {}): Recor
   const world: LandmarkLike[] = Array.from({ length: MP_LANDMARK_COUNT }, () => ({ x: 0, y: 0, z: 0, visibility: 1 }));
   const image: LandmarkLike[] = Array.from({ length: MP_LANDMARK_COUNT }, () => ({ x: 0, y: 0, z: 0, visibility: 1 }));
   const mapped: MappedPose = { positions: new Float32Array(FEATURE_SIZE), confidence: new Float32Array(JOINT_COUNT) };
+  const noise = new Float64Array(MP_LANDMARK_COUNT * 3);
+  let started = false;
   for (let f = 0; f < rec.frameCount; f++) {
     if (!rec.present[f]) continue;
     const pos = rec.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE);
     const lm = landmarksOf(pos);
     const cam = landmarksOf(pos, camera);
     if (sd > 0) {
-      for (const p of lm) {
-        p[0] += rng.normal(0, sd * W.lateralNoise);
-        p[1] += rng.normal(0, sd * W.lateralNoise);
-        p[2] += rng.normal(0, sd);
-      }
+      // AR(1) per landmark and axis, stationary sd as stated (sd * lateralNoise across, sd along depth).
+      const rho = W.noiseCorrelation;
+      const fresh = Math.sqrt(1 - rho * rho);
+      lm.forEach((p, i) => {
+        for (let k = 0; k < 3; k++) {
+          const s = k === 2 ? sd : sd * W.lateralNoise;
+          const e = noise[i * 3 + k]!;
+          noise[i * 3 + k] = started ? rho * e + fresh * rng.normal(0, s) : rng.normal(0, s);
+          p[k] = p[k]! + noise[i * 3 + k]!;
+        }
+      });
+      started = true;
       // BlazePose's world origin is always the hips' midpoint.
       const c = scale(add(lm[MP.leftHip]!, lm[MP.rightHip]!), 0.5);
       for (const p of lm) {
