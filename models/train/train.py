@@ -158,6 +158,32 @@ DEVELOPMENT_NOTES = [
     'scored one-sided is exactly 0 in most frames, so where the common percentile of step 1 falls on 0 that joint '
     'would flag every frame, and the search goes to q = 100; a floor on thresholds would be needed before such '
     'channels.',
+    # Fifth round (issue 15, real people on every sensor). Two trainings; between them only training and
+    # validation figures were looked at, and the test split was evaluated once, after the second.
+    'One joint definition for every source (docs/architecture.md): SpineShoulder placed above the shoulders, '
+    'SpineMid and Neck on the trunk line, in every reader and the webcam mapping, and on generated data. Read off '
+    'the real Kinect v2 files before choosing it: SpineMid sits 0.575 of the way up the trunk, 0.4-0.5 cm off the '
+    'line; Neck 3.4-4.2 degrees off it; the shoulders\' rule puts SpineShoulder within 2-5 cm of Kinect\'s own. '
+    'That reading took all seven real files, the three test ones included; nothing was fitted from it (the rule '
+    'uses the rest skeleton\'s proportions).',
+    'Scores read only from measured joints (src/pipeline/measured-evidence.ts) apply at run time; the calibration '
+    'here scores every joint as before, so the thresholds are what they would be without the mask and the run-time '
+    'rate of flags can only be lower.',
+    'Training sees every source: a share of the varied training recordings and every real training and validation '
+    'recording re-expressed as the webcam (landmark depth noise), a BVH mocap rig and Kinect v1 (src/io/source-views; '
+    'Azure and Kinect v2 read back as the input after the joint definition). Generator variety: movement styles, '
+    'head tilts, slouch, stances (src/synth).',
+    'First training of this round, validation only: nose-scratch recall 0.82, precision 0.99, AUC 0.959; the real '
+    'validation recordings flagged 0 frames as recorded and as every other source; but the polite synthetic '
+    'validation recordings as a webcam sees them had 4.4% of their frames replaced (49.6% in one), on the feet: '
+    'landmark depth noise scatters how far the ankles have passed each other around a feet-together stance '
+    '(90th percentile -0.01, 99th 0.34 hip widths). Hence, for the second training: the legs channel centred at '
+    '0.25 hip widths instead of 0.15 (the generator\'s crossings sit at 0.18-0.59), the webcam view\'s noise '
+    'correlated over frames (the landmarker smooths), and the webcam views of the polite validation scenarios in '
+    'the calibration\'s synthetic step.',
+    'A per-performer neutral pose (a constant offset of a person or a sensor removed after the first seconds) was '
+    'considered and not built this round: it was not measured, and it would hide a posture held from the start '
+    '(arms crossed on arrival).',
 ]
 
 

@@ -25,6 +25,22 @@ export interface ErrorNotice {
   title: StringKey;
   /** What and where, e.g. DecorumError's message "walk.json, frame 12, field "bodies": ...". */
   message: string;
+  /** A line the app adds after the message (translation key), e.g. "Your labels are unchanged." */
+  note?: StringKey;
+}
+
+/**
+ * Where the current recording comes from, for words that must be true of it: a built-in sample, a file
+ * the user opened, a replay link, or the live camera (src/live opens it with key "live:…" and format
+ * "live"; it is scored as it arrives, so nothing is ever "ahead" of it).
+ */
+export type RecordingSource = 'sample' | 'file' | 'link' | 'live';
+
+export function recordingSource(o: OpenedRecording): RecordingSource {
+  if (o.recording.info.format === 'live' || o.key.startsWith('live:')) return 'live';
+  if (o.sampleId) return 'sample';
+  if (o.key.startsWith('link:')) return 'link';
+  return 'file';
 }
 
 export interface AppEvents {
@@ -146,6 +162,24 @@ export class AppStore {
   step(frames: number): void {
     this.pause();
     this.seek(Math.round(this.frame + frames));
+  }
+
+  /**
+   * One render-loop step: moves the playhead by wall-clock seconds, but never into frames the worker has
+   * not scored yet. Returns true while playback waits for the scoring worker ("Scoring ahead…"). A live
+   * view is scored as the camera delivers it (src/live moves its playhead while the camera runs): its
+   * newest frame is never waiting on the worker, so it never says so.
+   */
+  tick(seconds: number): boolean {
+    const track = this.track;
+    if (!this.playing || !track || !this.recording) return false;
+    const next = Math.floor(this.playhead + seconds * this.fps * this.speed) + 1;
+    const need = next >= this.frameCount ? 0 : next;
+    if (track.has(need) || (track.has(this.frameCount - 1) && next >= this.frameCount)) {
+      this.advance(seconds);
+      return false;
+    }
+    return recordingSource(this.recording) !== 'live';
   }
 
   /** Advances the playhead by wall-clock seconds; called by the render loop. */

@@ -55,7 +55,8 @@ export function startApp(root: HTMLElement): App {
 
   // Top bar.
   const opener = new Opener(store, {
-    openSample: (s) => void openSample(s, { autoplay: true }),
+    // Another sample keeps the play state: paused stays paused (the user was looking at something).
+    openSample: (s) => void openSample(s, { autoplay: store.playing || !store.recording }),
     openFile: (f) => void openFile(f),
     openVrm: (f) => void openVrm(f),
   });
@@ -151,15 +152,7 @@ export function startApp(root: HTMLElement): App {
     const gap = Math.max(0, (now - last) / 1000);
     const dt = gap > 1 ? 0 : gap;
     last = now;
-    const track = store.track;
-    let buffering = false;
-    if (store.playing && track) {
-      const next = Math.floor(store.playhead + dt * store.fps * store.speed) + 1;
-      const need = next >= store.frameCount ? 0 : next;
-      if (track.has(need) || track.has(store.frameCount - 1) && next >= store.frameCount) store.advance(dt);
-      else buffering = true;
-    }
-    transport.setBuffering(buffering);
+    transport.setBuffering(store.tick(dt));
     stage.render(now);
     strip.draw();
     root.dataset.stageFrameMs = stage.drawGapMs.toFixed(0);

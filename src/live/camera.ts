@@ -7,6 +7,10 @@
  *   no-camera  none plugged in: retries on devicechange and every few seconds
  *   busy       another program holds it: retries every few seconds
  *   lost       unplugged (the track ended) or frozen (no frame for a while): retries as for no-camera
+ * The frozen check (the stall watchdog) runs only once frames are coming back: from the first
+ * frameSeen() after the track opened or after awaitFrames(). Before that the pose model may still be
+ * loading (seconds; tens of seconds on a busy machine) and nothing comes back although the camera is
+ * fine; an unplug is still seen then (the track's 'ended' event).
  *   hidden     the page is hidden: the camera is released and reopened when it is visible again
  * Frames are only ever read in memory (by the live worker, or a video element nobody sees); nothing is
  * stored.
@@ -22,7 +26,7 @@ export interface CameraOptions {
   retryMs?: number;
   /** Retry period while permission is denied, ms. */
   deniedRetryMs?: number;
-  /** A running camera with no new frame for this long counts as lost, ms. */
+  /** A running camera with no new frame for this long (once frames came back) counts as lost, ms. */
   stallMs?: number;
 }
 
@@ -41,6 +45,8 @@ export class Camera {
   private retryTimer: ReturnType<typeof setTimeout> | null = null;
   private watchdog: ReturnType<typeof setInterval> | null = null;
   private lastFrameAt = 0;
+  /** The stall watchdog counts: a frame was seen since the track opened (or since awaitFrames()). */
+  private armed = false;
   private session = 0;
   private readonly cleanups: (() => void)[] = [];
 
@@ -131,9 +137,23 @@ export class Camera {
     return true;
   }
 
-  /** A frame of the current track was read: the camera is alive. */
+  /** A frame of the current track was read: the camera is alive (and the stall watchdog counts). */
   frameSeen(): void {
     this.lastFrameAt = performance.now();
+    this.armed = true;
+  }
+
+  /**
+   * Frames stop coming back for a while on purpose (the reader restarts and loads its model again): the
+   * stall watchdog waits for the next frameSeen() before it counts again.
+   */
+  awaitFrames(): void {
+    this.armed = false;
+  }
+
+  /** Whether the stall watchdog is counting (for tests). */
+  get watching(): boolean {
+    return this.armed && this.watchdog !== null;
   }
 
   dispose(): void {
@@ -196,11 +216,12 @@ export class Camera {
       this.fail('lost', this.opts.retryMs);
     }, { once: true });
     this.lastFrameAt = performance.now();
+    this.armed = false;
     this.detail = track?.label ?? '';
     this.set('running');
     if (track) this.onTrack(track);
     this.watchdog = setInterval(() => {
-      if (this.stream === stream && performance.now() - this.lastFrameAt > this.opts.stallMs && document.visibilityState === 'visible') {
+      if (this.stream === stream && this.armed && performance.now() - this.lastFrameAt > this.opts.stallMs && document.visibilityState === 'visible') {
         // Frozen: treat as unplugged and reopen.
         this.release();
         this.fail('lost', this.opts.retryMs);

@@ -1,4 +1,5 @@
 import type { App } from '../app/main.js';
+import type { PartName } from '../core/skeleton/joints.js';
 import { h } from '../app/dom.js';
 import { onLocale } from '../app/i18n/i18n.js';
 import { enterKiosk } from './kiosk.js';
@@ -17,7 +18,8 @@ import './live.css';
  * Plugs the live camera into the app. Call right after startApp (before the default sample loads, so
  * the live view wins in kiosk mode). URL switches:
  *   ?live=1          start the camera at once (the app around it stays)
- *   ?kiosk=1         the store display: full screen, no controls, camera on by itself, ghost off
+ *   ?kiosk=1         the store display: full screen, no controls, camera on by itself, ghost off, no
+ *                    outline or tint on replaced parts (those are for staff)
  *   ?stats=1         with kiosk: show the fps / latency chip anyway
  *   ?delegate=cpu    run pose estimation on the CPU (default: GPU, falling back to the CPU)
  *   ?camera=<text>   prefer the camera whose name contains <text> (or whose device id is <text>)
@@ -27,7 +29,8 @@ import './live.css';
  *   ?frames=copy     copy camera frames on the page instead of streaming them to the worker (the path
  *                    browsers without MediaStreamTrackProcessor take; for tests and diagnosis)
  * The root element carries the state for tests and monitoring: data-live (phase), data-live-person.
- * window.decorumLive exposes the mode (stats, stage inspection, simulateUnplug) for tests.
+ * window.decorumLive exposes the mode (stats, stage inspection, highlighting parts as replaced,
+ * simulateUnplug) for tests.
  */
 declare global {
   interface Window {
@@ -35,6 +38,8 @@ declare global {
       live: LiveMode;
       stats(): LiveStats & { phase: string };
       inspect(): unknown;
+      /** Marks parts as replaced on the stage now (what the stage draws of it follows the outline setting). */
+      highlight(parts: PartName[]): void;
       simulateUnplug(): boolean;
     };
   }
@@ -116,12 +121,15 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
     live,
     stats: () => ({ ...live.stats, phase: live.phase }),
     inspect: () => app.stage.stage?.inspect() ?? null,
+    highlight: (parts) => app.stage.stage?.highlightParts(parts),
     simulateUnplug: () => live.camera.simulateUnplug(),
   };
 
   if (kiosk) {
     enterKiosk(root);
     app.stage.setGhostMode('off');
+    // The customer must not see the seam: the outline and tint of replaced parts are for staff only.
+    app.stage.lockOutlines();
   }
   if (kiosk || flag(params.get('live'))) live.start();
   render();

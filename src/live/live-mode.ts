@@ -225,6 +225,8 @@ export class LiveMode {
     };
     this.worker = w;
     this.poseReady = false;
+    // A new worker loads its models before any frame comes back: not a stall (see Camera).
+    this.camera.awaitFrames();
     if (this.phase === 'pose-error' || this.phase === 'models-error') this.phase = 'loading';
     this.post({
       type: 'init',
@@ -329,7 +331,9 @@ export class LiveMode {
       case 'frames':
         if (m.camera) {
           this.pump.done();
-          this.camera.frameSeen();
+          // A pose estimate came back: from the first, the camera's stall watchdog counts (before it the
+          // pose model is loading and frames come back without one; that is no stall).
+          if (this.poseReady) this.camera.frameSeen();
           const now = performance.now();
           // Camera fps: frames the worker read plus those it (or the pump) dropped.
           this.processed = m.cameraFrames;

@@ -14,7 +14,9 @@ import { LIVE_BLEND, createPipeline } from '../pipeline/pipeline.js';
 import { TickDelay } from './tick-delay.js';
 import { LiveChunkBuilder } from './live-chunk.js';
 import type { Delegate, FromLive, LiveInit, ToLive } from './protocol.js';
-import { LiveResampler } from './resampler.js';
+import { LiveFeed } from './live-feed.js';
+import { libraryLog } from './library-log.js';
+import type { LiveTick } from './resampler.js';
 
 /**
  * The live worker: camera frame -> MediaPipe Pose Landmarker (VIDEO mode) -> our 25 joints -> 30 fps
@@ -31,7 +33,8 @@ let landmarker: PoseLandmarker | null = null;
 let pipeline: Pipeline | null = null;
 /** The ticks the pipeline's lookahead holds back, to pair each output with its own. */
 const held = new TickDelay();
-const resampler = new LiveResampler();
+/** Resampler behind the presence rule: missed and slow estimates of a person in view are not "nobody". */
+const feed = new LiveFeed();
 const mapped: MappedPose = { positions: new Float32Array(FEATURE_SIZE), confidence: new Float32Array(JOINT_COUNT) };
 let lastTimestamp = -1;
 let frameErrors = 0;
@@ -55,8 +58,12 @@ function softwareWebGl(): boolean {
 
 async function createLandmarker(init: LiveInit): Promise<void> {
   const fileset = await FilesetResolver.forVisionTasks(init.wasmUrl.replace(/\/$/, ''), true);
-  const make = (delegate: Delegate): Promise<PoseLandmarker> =>
-    PoseLandmarker.createFromOptions(fileset, {
+  const make = (delegate: Delegate): Promise<PoseLandmarker> => {
+    // MediaPipe's WASM prints its own log (TensorFlow Lite's "INFO: Created TensorFlow Lite XNNPACK
+    // delegate for CPU.", glog lines) with console.error unless it is given a print and a printErr: its
+    // loader passes self.Module to the Emscripten module and clears it after. See library-log.ts.
+    (self as unknown as { Module?: object }).Module = libraryLog();
+    return PoseLandmarker.createFromOptions(fileset, {
       baseOptions: { modelAssetPath: init.poseModelUrl, delegate },
       runningMode: 'VIDEO',
       numPoses: 1,
@@ -66,6 +73,7 @@ async function createLandmarker(init: LiveInit): Promise<void> {
       outputSegmentationMasks: false,
       ...(delegate === 'GPU' && typeof OffscreenCanvas !== 'undefined' ? { canvas: new OffscreenCanvas(1, 1) } : {}),
     });
+  };
   // WebGL on a software rasterizer (no GPU, or a blocked one) runs the GPU delegate 20x slower than the
   // CPU delegate (bench/live-camera.bench.ts: ~1 s against ~50 ms a frame): use the CPU there.
   let delegate = init.delegate === 'GPU' && softwareWebGl() ? 'CPU' : init.delegate;
@@ -86,24 +94,25 @@ async function init(msg: LiveInit): Promise<void> {
     // Webcam estimates jump now and then, and people step in and leave: timed blends (see LIVE_BLEND).
     // The delay asked for, never beyond the model's calibrated lookahead (the kiosk must start regardless).
     const lookahead = Math.min(msg.lookahead ?? Number.POSITIVE_INFINITY, m.thresholds.lookaheadFrames ?? 0);
-    pipeline = createPipeline(m, msg.settings, { fps: resampler.fps, liveBlend: LIVE_BLEND, lookahead });
+    pipeline = createPipeline(m, msg.settings, { fps: feed.fps, liveBlend: LIVE_BLEND, lookahead });
     held.clear();
   }, (e: unknown) => post({ type: 'error', part: 'models', message: messageOf(e) }));
-  const pose = createLandmarker(msg).catch((e: unknown) => post({ type: 'error', part: 'pose', message: messageOf(e) }));
-  await Promise.all([models, pose]);
+  // The models first (small, and all the idle motion needs: the avatar plays it while nobody is tracked),
+  // then pose estimation (30 MB of WASM and model to compile), so the two do not share the CPU at the
+  // start and the idle motion comes first.
+  await models;
+  await createLandmarker(msg).catch((e: unknown) => post({ type: 'error', part: 'pose', message: messageOf(e) }));
 }
 
 /** The page's clock: every time this worker posts or receives is on it. */
 let originDelta = 0;
 const pageNow = (): number => performance.now() + originDelta;
-/** Page time of the last camera frame processed, and whether the page is visible (idle ticks). */
-let lastCameraAt = Number.NEGATIVE_INFINITY;
+/** Whether the page is visible (idle ticks). */
 let visible = true;
 const counters = { cameraFrames: 0, droppedFrames: 0 };
 
-/** Pipeline steps for the ticks a sample released; posts them. */
-async function run(time: number, pose: MappedPose | null, camera: boolean, detectMs: number): Promise<void> {
-  const ticks = resampler.push(time / 1000, pose?.positions ?? null, pose?.confidence ?? null);
+/** Pipeline steps for the ticks an estimate or idle tick released; posts them. */
+async function run(ticks: LiveTick[], camera: boolean, detectMs: number): Promise<void> {
   const builder = new LiveChunkBuilder(Math.max(1, ticks.length));
   const t0 = performance.now();
   if (pipeline) {
@@ -130,7 +139,7 @@ async function run(time: number, pose: MappedPose | null, camera: boolean, detec
   }
   const stepMs = ticks.length ? (performance.now() - t0) / ticks.length : 0;
   const { chunk, transfer } = builder.take();
-  post({ type: 'frames', chunk, camera, detectMs, stepMs, person: pose !== null, delayFrames: pipeline?.delay ?? 0, ...counters, blocked: blocked.count }, transfer);
+  post({ type: 'frames', chunk, camera, detectMs, stepMs, person: feed.person, delayFrames: pipeline?.delay ?? 0, ...counters, blocked: blocked.count }, transfer);
 }
 
 /** One camera image (ImageBitmap or VideoFrame) taken at page time `time`: pose, then the pipeline. */
@@ -138,7 +147,7 @@ async function onFrame(image: ImageBitmap | ImageData, time: number): Promise<vo
   let pose: MappedPose | null = null;
   let detectMs = 0;
   counters.cameraFrames++;
-  lastCameraAt = pageNow();
+  feed.cameraFrame(pageNow());
   try {
     if (landmarker) {
       // VIDEO mode needs strictly increasing timestamps (ms).
@@ -158,7 +167,8 @@ async function onFrame(image: ImageBitmap | ImageData, time: number): Promise<vo
   } finally {
     if ('close' in image) image.close();
   }
-  await run(time, pose, true, detectMs);
+  // The estimate's end counts as camera activity too: a slow estimate is never a pause in the camera.
+  await run(feed.estimate(time, pose, pageNow()), true, detectMs);
 }
 
 /**
@@ -255,14 +265,13 @@ function enqueue(job: () => Promise<void>): Promise<void> {
 
 // Nobody in view when no camera frame comes (no camera, camera lost, pose still loading): keep the
 // pipeline ticking so the avatar plays its idle motion. Only after a clear pause in camera frames (an
-// idle tick between two camera frames would make the resampler drop the later one), and never while
-// a job runs (no pile-up).
-const IDLE_AFTER_MS = 1500;
+// idle tick between two camera frames would make the resampler drop the later one; see LiveFeed.idle:
+// a slow estimate is no pause), once a person seen has left (the presence rule), and never while a job
+// runs (no pile-up).
 setInterval(() => {
   if (!visible || pending > 0 || !pipeline) return;
-  const now = pageNow();
-  if (now - lastCameraAt < IDLE_AFTER_MS) return;
-  void enqueue(() => run(now, null, false, 0));
+  const ticks = feed.idle(pageNow());
+  if (ticks) void enqueue(() => run(ticks, false, 0));
 }, 100);
 
 self.onmessage = (e: MessageEvent<ToLive>) => {
@@ -277,7 +286,7 @@ self.onmessage = (e: MessageEvent<ToLive>) => {
       void enqueue(async () => {
         if (!landmarker) {
           msg.image.close();
-          await run(msg.time, null, true, 0);
+          await run(feed.estimate(msg.time, null, pageNow()), true, 0);
         } else await onFrame(msg.image, msg.time);
       });
       break;
@@ -299,7 +308,7 @@ self.onmessage = (e: MessageEvent<ToLive>) => {
       break;
     case 'reset':
       void enqueue(async () => {
-        resampler.reset();
+        feed.reset();
         pipeline?.reset();
         held.clear();
         lastTimestamp = -1;

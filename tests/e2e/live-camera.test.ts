@@ -5,7 +5,7 @@
  * latency; a take is recorded as Azure Kinect JSON that the readers open; unplugging the camera shows
  * a clear state and it recovers by itself; nothing leaves the app's origin.
  */
-import { existsSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
@@ -13,10 +13,6 @@ import { readRecording } from '../../src/io/read-recording.js';
 import { openLiveApp, waitForPhase, type LiveSession } from '../fixtures/camera/chromium.js';
 import { personVideo } from '../fixtures/camera/person-video.js';
 
-const ROOT = new URL('../..', import.meta.url).pathname;
-// DECORUM_MODELS: the tests run against a server (DECORUM_E2E_URL) whose app has models from elsewhere.
-const HAVE_MODELS = existsSync(`${ROOT}models/model-card.json`) || process.env.DECORUM_MODELS !== undefined;
-if (!HAVE_MODELS) console.warn('live-camera: models/ has no trained models; the pipeline checks are skipped');
 
 let s: LiveSession;
 
@@ -63,7 +59,8 @@ describe('live camera', () => {
     }
   });
 
-  it.skipIf(!HAVE_MODELS)('runs the pipeline on every 30 fps frame and moves the avatar', async () => {
+  // The committed models are always there: without them this fails (the pipeline never runs), never skips.
+  it('runs the pipeline on every 30 fps frame and moves the avatar', async () => {
     // The drawn avatar moves: some joint of the stage's avatar goes more than 5 mm from where it was.
     type Joints = { joints: Record<string, [number, number, number]> };
     const a = await s.page.evaluate(() => window.decorumLive!.inspect() as Joints);

@@ -5,7 +5,6 @@
  * so, and it comes back; a refused camera permission shows a clear state and the camera starts, with no
  * reload, once it is granted.
  */
-import { existsSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { encodePose } from '../../src/core/features/pose-features.js';
@@ -16,9 +15,6 @@ import { openLiveApp, waitForPhase, type LiveSession } from '../fixtures/camera/
 import { personVideo } from '../fixtures/camera/person-video.js';
 import { decodePng, pixelStats } from './helpers/png.js';
 
-const ROOT = new URL('../..', import.meta.url).pathname;
-// DECORUM_MODELS: the tests run against a server (DECORUM_E2E_URL) whose app has models from elsewhere.
-const HAVE_MODELS = existsSync(`${ROOT}models/model-card.json`) || process.env.DECORUM_MODELS !== undefined;
 
 /** The 25 joint rotations of frame k of a features array. */
 function fromRotations(f: ArrayLike<number>, k: number): Quat[] {

@@ -3,6 +3,7 @@ import { h } from '../dom.js';
 import { t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { icon } from '../playback/icons.js';
+import { describeError } from './describe.js';
 
 /**
  * One clear message for a problem (a broken file, a failed sample, the worker stopping): what and where,
@@ -15,6 +16,8 @@ export class ErrorNotice {
   private readonly message: HTMLElement;
   private readonly kept: HTMLElement;
   private titleKey: StringKey = 'error.title';
+  private raw = '';
+  private noteKey: StringKey | null = null;
 
   constructor(store: AppStore) {
     this.title = h('strong', { class: 'notice-title' });
@@ -26,22 +29,35 @@ export class ErrorNotice {
       h('span', { class: 'notice-icon' }, icon('alert', 22)),
       h('div', { class: 'notice-body' }, this.title, this.message, this.kept),
       close);
-    store.on('error', (n) => this.show(n.title, n.message, store.recording !== null));
+    store.on('error', (n) => this.show(n.title, n.message, store.recording !== null, n.note));
     store.on('recording', () => this.hide());
-    store.on('locale', () => {
-      this.title.textContent = t(this.titleKey);
-    });
+    store.on('locale', () => this.render());
     this.element.addEventListener('keydown', (e) => {
       if (e.key === 'Escape') this.hide();
     });
   }
 
-  show(title: StringKey, message: string, kept: boolean): void {
+  show(title: StringKey, message: string, kept: boolean, note?: StringKey): void {
     this.titleKey = title;
-    this.title.textContent = t(title);
-    this.message.textContent = message;
+    this.raw = message;
+    this.noteKey = note ?? null;
+    this.render();
     this.kept.hidden = !kept;
     this.element.hidden = false;
+  }
+
+  /** In the current language: the headline, where it happened and the app's own words (see describe.ts). */
+  private render(): void {
+    this.title.textContent = t(this.titleKey);
+    const d = describeError(this.raw);
+    const detail = h('span', { class: 'notice-detail', text: d.detail });
+    if (d.untranslatedLabel) detail.lang = 'en';
+    // Outside English, a detail left as written goes on its own line, labelled, after the translated where.
+    const what = h('span', { class: d.untranslatedLabel ? 'notice-what notice-what-untranslated' : 'notice-what' },
+      ...(d.untranslatedLabel ? [h('span', { class: 'notice-untranslated', text: `${d.untranslatedLabel} ` })] : []),
+      detail,
+      ...(this.noteKey ? [h('span', { class: 'notice-note', text: ` — ${t(this.noteKey)}` })] : []));
+    this.message.replaceChildren(...(d.where ? [h('span', { class: 'notice-where', text: d.where + d.sep })] : []), what);
   }
 
   hide(): void {

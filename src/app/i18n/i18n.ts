@@ -59,10 +59,30 @@ export function fmt(n: number, digits = 2): string {
   return n.toLocaleString(current === 'ja' ? 'ja-JP' : 'en-US', { minimumFractionDigits: digits, maximumFractionDigits: digits });
 }
 
-/** m:ss.s */
+/** m:ss.s, rounded to the tenth first (59.96 s is 1:00.0, never 0:60.0; 9.96 s is 0:10.0, never 0:010.0). */
 export function fmtTime(seconds: number): string {
-  const s = Math.max(0, seconds);
-  const m = Math.floor(s / 60);
-  const rest = s - m * 60;
-  return `${m}:${rest < 10 ? '0' : ''}${rest.toFixed(1)}`;
+  const tenths = Number.isFinite(seconds) ? Math.round(Math.max(0, seconds) * 10) : 0;
+  const m = Math.floor(tenths / 600);
+  const rest = tenths - m * 600;
+  const sec = Math.floor(rest / 10);
+  return `${m}:${sec < 10 ? '0' : ''}${sec}.${rest % 10}`;
+}
+
+/**
+ * A half-open range of frames [start, end) as times, "0:12.0–0:13.5". A range too short to show two
+ * different times (a single frame is 1/30 s) says its start and how many frames: "0:12.0 (1 frame)".
+ */
+export function fmtRange(start: number, end: number, fps: number): string {
+  const a = fmtTime(start / fps);
+  const b = fmtTime(end / fps);
+  if (a !== b) return `${a}–${b}`;
+  const count = Math.max(1, Math.round(end - start));
+  return t(count === 1 ? 'time.oneFrame' : 'time.frames', { time: a, count });
+}
+
+/** How many times its threshold a score is, for people: "12.2", "0.8", "120" (no decimals from 100). */
+export function fmtRatio(ratio: number): string {
+  if (!Number.isFinite(ratio)) return ratio > 0 ? '∞' : '—';
+  const r = Math.max(0, ratio);
+  return fmt(r, r >= 99.95 ? 0 : 1);
 }

@@ -10,7 +10,7 @@ import { MODEL_CARD_FILE, parseModelCard } from '../../models/card.js';
 import { serializeSettings } from '../../pipeline/settings.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
-import { fmt, fmtTime, onLocale, t } from '../i18n/i18n.js';
+import { fmt, fmtRange, onLocale, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { calibrateOperator } from '../scoring/calibrate-operator.js';
 import { downloadText } from './download.js';
@@ -27,6 +27,11 @@ Chart.register(ScatterController, LineElement, PointElement, LinearScale, Toolti
  * another annotator (Cohen's kappa, where they disagree).
  */
 type PickMode = 'recall' | 'precision' | 'youden';
+/**
+ * The chart draws in the app's own type (Inter and Noto Sans JP, served by the app; app.css --font), never
+ * Chart.js's default Helvetica/Arial: where no Japanese system font exists those draw Japanese as boxes.
+ */
+const APP_FONT = '"Inter Variable", "Noto Sans JP Variable", system-ui, sans-serif';
 const MAX_CHART_POINTS = 600;
 
 export class EvalView {
@@ -54,6 +59,8 @@ export class EvalView {
   private compareName = '';
   private compareLabels: LabelFile | null = null;
   private pending = 0;
+  /** The chart's text whose glyphs were asked for (see loadChartGlyphs). */
+  private glyphsAsked = '';
 
   constructor(private readonly store: AppStore, private readonly labels: LabelMode, private readonly modelsUrl: string) {
     this.status = h('p', { class: 'eval-note eval-status', attrs: { role: 'status' } });
@@ -255,6 +262,8 @@ export class EvalView {
 
   private renderChart(): void {
     const cs = getComputedStyle(document.documentElement);
+    const family = cs.getPropertyValue('--font').trim() || APP_FONT;
+    Chart.defaults.font.family = family;
     const colour = (m: EvalMethod) => cs.getPropertyValue(m === 'proposed' ? '--proposed' : '--baseline').trim() || (m === 'proposed' ? '#6a4fb3' : '#2b7bb9');
     this.chartPoints = [];
     const datasets: ChartDataset<'scatter'>[] = [];
@@ -309,6 +318,27 @@ export class EvalView {
       sc.y.title.text = t('eval.tpr');
       this.chart.update('none');
     }
+    this.loadChartGlyphs(family, [t('eval.fpr'), t('eval.tpr'), ...datasets.map((d) => String(d.label ?? ''))].join(''));
+  }
+
+  /**
+   * Web fonts load by unicode range when the page first uses a glyph; canvas text does not trigger that, so
+   * ask for the chart's glyphs and redraw once they are there (else Japanese titles stay boxes until
+   * something else on the page happens to use the same characters).
+   */
+  private loadChartGlyphs(family: string, text: string): void {
+    const canvas = this.chartBox.querySelector('canvas')!;
+    canvas.dataset.font = family;
+    if (text === this.glyphsAsked || typeof document.fonts?.load !== 'function') return;
+    this.glyphsAsked = text;
+    canvas.dataset.glyphs = 'loading';
+    document.fonts.load(`12px ${family}`, text).then(() => {
+      if (text !== this.glyphsAsked) return;
+      this.chart?.update('none');
+      canvas.dataset.glyphs = 'loaded';
+    }, () => {
+      canvas.dataset.glyphs = 'failed';
+    });
   }
 
   private pickOnChart(e: MouseEvent): void {
@@ -430,7 +460,7 @@ export class EvalView {
     const fps = mine.fps;
     const list = h('ul', { class: 'eval-disagree' }, ...ranges.slice(0, 300).map((r) => {
       const b2 = h('button', {
-        text: `${fmtTime(r.start / fps)}–${fmtTime(r.end / fps)} · ${t('eval.onlyBy', { name: r.marked === 'a' ? me : them })}`,
+        text: `${fmtRange(r.start, r.end, fps)} · ${t('eval.onlyBy', { name: r.marked === 'a' ? me : them })}`,
         attrs: { type: 'button', 'data-marked': r.marked, 'data-start': r.start, 'data-end': r.end },
       });
       b2.addEventListener('click', () => {

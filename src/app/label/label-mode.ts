@@ -3,7 +3,7 @@ import { LABEL_MIME, readLabels, writeLabels, type LabelFormat } from '../../lab
 import { annotators as annotatorsOf, frameMask, type LabelFile, type LabelSegment } from '../../labels/label-file.js';
 import type { AppStore, OpenedRecording } from '../app-state.js';
 import { h } from '../dom.js';
-import { fmtTime, onLocale, t } from '../i18n/i18n.js';
+import { fmtRange, fmtTime, onLocale, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { downloadText, fileStem } from './download.js';
 import { LabelEditor, type Brush } from './label-editor.js';
@@ -401,7 +401,7 @@ export class LabelMode {
       ({ labels, warnings } = readLabels(await file.text(), file.name, { frameCount: r.recording.frameCount, fps: r.recording.fps }));
     } catch (e) {
       // Nothing has been touched yet: the labels being edited stay exactly as they were.
-      this.store.showError({ title: 'label.importError', message: `${(e as Error).message} — ${t('label.unchanged')}` });
+      this.store.showError({ title: 'label.importError', message: (e as Error).message, note: 'label.unchanged' });
       return;
     }
     if (editor !== this.editor) return;
@@ -497,14 +497,14 @@ export class LabelMode {
   private row(s: Readonly<LabelSegment>, i: number, fps: number): HTMLElement {
     const seek = h('button', {
       class: 'label-range',
-      text: `${fmtTime(s.start / fps)} – ${fmtTime(s.end / fps)}`,
+      text: fmtRange(s.start, s.end, fps),
       attrs: { type: 'button', title: t('label.frames', { start: s.start, end: s.end - 1 }) },
     });
     seek.addEventListener('click', () => {
       this.store.pause();
       this.store.seek(s.start);
     });
-    const parts = s.parts?.length ? s.parts.map((p) => t(`part.${p}` as StringKey)).join(', ') : t('label.wholeBody');
+    const parts = s.parts?.length ? s.parts.map((p) => t(`part.${p}` as StringKey)).join(t('list.sep')) : t('label.wholeBody');
     return h('li', { attrs: { 'data-index': i, 'data-start': s.start, 'data-end': s.end } },
       seek, h('span', { class: 'label-row-parts', text: parts }), h('span', { class: 'label-row-note', text: s.note ?? '' }));
   }
@@ -521,7 +521,7 @@ export class LabelMode {
       });
       this.hereText.dataset.state = this.paint.erase ? 'erasing' : 'painting';
     } else if (seg) {
-      this.hereText.textContent = t('label.here', { start: fmtTime(seg.start / fps), end: fmtTime(seg.end / fps) });
+      this.hereText.textContent = t('label.here', { range: fmtRange(seg.start, seg.end, fps) });
       this.hereText.dataset.state = 'inappropriate';
     } else {
       this.hereText.textContent = t('label.hereNone');

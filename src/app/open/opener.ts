@@ -1,4 +1,4 @@
-import type { AppStore } from '../app-state.js';
+import { recordingSource, type AppStore, type OpenedRecording } from '../app-state.js';
 import { h } from '../dom.js';
 import { locale, t } from '../i18n/i18n.js';
 import { icon } from '../playback/icons.js';
@@ -74,11 +74,13 @@ export class Opener {
     this.fillSamples();
   }
 
-  /** A file's or shared clip's name (a sample shows in the picker instead); truncated by CSS, whole in the title. */
+  /** What is open, when the sample picker does not say it; truncated by CSS, whole in the title. */
   private showName(): void {
     const o = this.store.recording;
-    this.fileName.textContent = o && !o.sampleId ? t('open.custom', { name: o.name }) : '';
-    this.fileName.title = o?.name ?? '';
+    const text = o ? recordingLabel(o) : '';
+    this.fileName.textContent = text;
+    this.fileName.title = text;
+    this.fileName.dataset.source = o ? recordingSource(o) : '';
   }
 
   private showNotes(): void {
@@ -141,6 +143,20 @@ export class Opener {
       const f = e.dataTransfer?.files[0];
       if (f) this.route(f);
     });
+  }
+}
+
+/**
+ * The top bar's words for what is open, true of each source: a file, or a replay link's clip of one, says
+ * "File: walk.json" ("File: walk, 1.0–5.0 s (shared)"); the live camera is no file: "Live camera"; a
+ * sample is named by the picker.
+ */
+export function recordingLabel(o: OpenedRecording): string {
+  switch (recordingSource(o)) {
+    case 'sample': return '';
+    case 'live': return t('open.live');
+    case 'link':
+    case 'file': return t('open.custom', { name: o.name });
   }
 }
 

@@ -47,3 +47,21 @@ export function ratioCss(ratio: number): string {
 export function ratioLut(): Uint8Array {
   return LUT;
 }
+
+/**
+ * What the method colours are (the flag lanes, badges and the strip key: app.css --proposed, --baseline,
+ * --both; a test keeps the two in step). Nothing else on the timeline may look like them.
+ */
+export const METHOD_COLOURS = { proposed: '#6a4fb3', baseline: '#2b7bb9', both: '#3b2a66' } as const;
+
+/**
+ * The replacement segments' own colours: earthy, muted tones (ochre, slate, plum, moss, mauve, brown), far
+ * from the method colours (purple, blue) and from the score scale's greens, amber and reds, dark enough for
+ * white names, and ordered so neighbouring indices differ most.
+ */
+export const SEGMENT_PALETTE: readonly string[] = ['#8a6a1f', '#5c6770', '#9a4868', '#4d6b3c', '#7a5f6e', '#7b5836'];
+
+export function segmentColour(index: number): string {
+  const n = SEGMENT_PALETTE.length;
+  return SEGMENT_PALETTE[((index % n) + n) % n]!;
+}

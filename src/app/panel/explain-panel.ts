@@ -1,18 +1,20 @@
 import { JOINT_NAMES, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/skeleton/joints.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
-import { t } from '../i18n/i18n.js';
+import { fmtRatio, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { FLAG_BASELINE, FLAG_PROPOSED } from '../scoring/score-track.js';
 import { BodyMap } from './body-map.js';
 import { ratioCss } from './colour.js';
-import { segmentColour } from './timeline-strip.js';
+import { segmentColour } from './colour.js';
 import { untrackedLine, untrackedParts } from './untracked-line.js';
 
 /**
  * The explanation for the frame under the playhead: the body map, what is replaced (part, which method
- * flagged it, the joints with score and threshold), the parts that are not tracked (only inferred joints:
- * never flagged by the autoencoder, and never called replaced for it) and the replacement segment.
+ * flagged it, the joints with how many times their threshold they score: "12.2× threshold"; the raw
+ * scores and thresholds in each number's tooltip and under "Scores and thresholds"), the parts that are
+ * not tracked (only inferred joints: never flagged by the autoencoder, and never called replaced for it)
+ * and the replacement segment.
  */
 export function methodKeys(flags: number): StringKey[] {
   const out: StringKey[] = [];
@@ -28,6 +30,9 @@ export class ExplainPanel {
   private readonly map = new BodyMap();
   private readonly summary: HTMLElement;
   private readonly list: HTMLElement;
+  /** The raw numbers for experts: closed by default, and it stays as the user left it while playing. */
+  private readonly raw: HTMLDetailsElement;
+  private readonly rawBody: HTMLElement;
   /** "Not tracked (…): left leg" for the frame, hidden when every part is tracked. */
   private readonly untrackedNote: HTMLElement;
   private readonly untrackedText: HTMLElement;
@@ -51,10 +56,21 @@ export class ExplainPanel {
     this.untrackedText = h('span');
     this.untrackedNote = h('p', { class: 'untracked-note', attrs: { 'data-testid': 'untracked', hidden: true } },
       h('span', { class: 'swatch swatch-untracked', attrs: { 'aria-hidden': 'true' } }), this.untrackedText);
+    this.rawBody = h('tbody');
+    this.raw = h('details', { class: 'flag-raw', attrs: { 'data-testid': 'flag-raw', hidden: true } },
+      h('summary', { i18n: 'panel.flags.raw' }),
+      h('table', { class: 'flag-raw-table num' },
+        h('thead', {}, h('tr', {},
+          h('th', { i18n: 'panel.flags.raw.joint', attrs: { scope: 'col' } }),
+          h('th', { i18n: 'panel.flags.raw.method', attrs: { scope: 'col' } }),
+          h('th', { i18n: 'panel.flags.raw.score', attrs: { scope: 'col' } }),
+          h('th', { i18n: 'panel.flags.raw.threshold', attrs: { scope: 'col' } }),
+          h('th', { i18n: 'panel.flags.raw.ratio', attrs: { scope: 'col' } }))),
+        this.rawBody));
     this.segBody = h('div', { class: 'segment-body', attrs: { 'data-testid': 'segment', 'aria-live': 'polite' } });
     this.flagsSection = h('section', { class: 'card card-flags', attrs: { 'aria-labelledby': 'fl-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'fl-h', i18n: 'panel.flags' })),
-      this.summary, this.list, this.untrackedNote,
+      this.summary, this.list, this.raw, this.untrackedNote,
       h('div', { class: 'segment-block', attrs: { role: 'group', 'aria-labelledby': 'sg-h' } },
         h('h3', { id: 'sg-h', class: 'sub-head', i18n: 'panel.segment' }), this.segBody));
 
@@ -81,6 +97,7 @@ export class ExplainPanel {
       this.map.update({ joints: null, jointFlags: null, partFlags: null, untracked: null });
       this.setSummary(t('panel.notScored'), 'pending');
       this.list.replaceChildren();
+      this.setRaw([]);
       this.setUntracked(null);
       this.segBody.replaceChildren(h('p', { class: 'muted', text: t('panel.notScored') }));
       return;
@@ -98,8 +115,9 @@ export class ExplainPanel {
     const idle = track.idle[f] === 1;
     if (idle) this.setSummary(t(track.present[f] ? 'stage.status.allFlagged' : 'stage.status.idle'), 'idle');
     else if (!flaggedParts.length) this.setSummary(t('panel.flags.none'), 'live');
-    else this.setSummary(t('stage.status.replacing', { parts: flaggedParts.map((p) => t(`part.${PART_NAMES[p]!}`)).join(', ') }), 'flagged');
+    else this.setSummary(t('stage.status.replacing', { parts: flaggedParts.map((p) => t(`part.${PART_NAMES[p]!}`)).join(t('list.sep')) }), 'flagged');
 
+    const rawRows: HTMLElement[] = [];
     const items = flaggedParts.map((p) => {
       const part = PART_NAMES[p]!;
       const partJoints = PART_JOINTS[part];
@@ -115,6 +133,12 @@ export class ExplainPanel {
         h('ul', { class: 'flag-joints' },
           ...shown.map((j) => {
             const r = joints[j]!;
+            rawRows.push(h('tr', { attrs: { 'data-joint': JOINT_NAMES[j]! } },
+              h('th', { attrs: { scope: 'row' }, text: t(`joint.${JOINT_NAMES[j]!}`) }),
+              h('td', { text: t(`method.${r.method}`) }),
+              h('td', { text: r.score.toFixed(2) }),
+              h('td', { text: r.threshold.toFixed(2) }),
+              h('td', { text: fmtRatio(r.ratio) })));
             return h('li', { class: 'flag-joint', attrs: { 'data-joint': JOINT_NAMES[j]!, 'data-method': r.method } },
               h('span', { class: 'swatch', attrs: { style: `background:${ratioCss(r.ratio)}` } }),
               h('span', { class: 'flag-joint-name' },
@@ -123,13 +147,14 @@ export class ExplainPanel {
                 ...(r.method === 'proposed' && this.store.contactHints[j]
                   ? [h('span', { class: 'flag-joint-why', attrs: { 'data-testid': 'contact-hint', 'data-kind': this.store.contactHints[j]! }, text: t(`panel.flags.contact.${this.store.contactHints[j]!}`) })]
                   : [])),
-              h('span', { class: 'num', text: t('panel.flags.score', { score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) }) }),
+              ratioChip(r),
             );
           }),
         ),
       );
     });
     this.list.replaceChildren(...items);
+    this.setRaw(rawRows);
 
     const seg = track.segment[f]!;
     if (seg < 0) {
@@ -150,6 +175,11 @@ export class ExplainPanel {
     }
   }
 
+  private setRaw(rows: HTMLElement[]): void {
+    this.rawBody.replaceChildren(...rows);
+    this.raw.hidden = rows.length === 0;
+  }
+
   private setUntracked(bits: ArrayLike<number> | null): void {
     const text = untrackedLine(bits);
     if (text === this.lastUntracked) return;
@@ -166,6 +196,16 @@ export class ExplainPanel {
     this.summary.textContent = text;
     this.summary.dataset.state = state;
   }
+}
+
+/** "12.2× threshold", with the raw numbers in its tooltip. */
+export function ratioChip(r: { score: number; threshold: number; ratio: number }): HTMLElement {
+  const long = t('panel.flags.ratioLong', { ratio: fmtRatio(r.ratio), score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) });
+  return h('span', {
+    class: `num flag-ratio${r.ratio >= 1 ? ' flag-ratio-over' : ''}`,
+    attrs: { title: long, 'data-testid': 'flag-ratio', 'data-score': r.score, 'data-threshold': r.threshold },
+    text: t('panel.flags.ratio', { ratio: fmtRatio(r.ratio) }),
+  });
 }
 
 function legendItem(ratio: number, key: StringKey): HTMLElement {

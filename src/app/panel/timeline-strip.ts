@@ -1,9 +1,11 @@
 import { JOINT_COUNT, JOINT_NAMES, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/skeleton/joints.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
-import { fmtTime, t } from '../i18n/i18n.js';
+import { fmtRatio, fmtTime, t } from '../i18n/i18n.js';
 import { FLAG_BASELINE, FLAG_PROPOSED } from '../scoring/score-track.js';
-import { ratioIndex, ratioLut } from './colour.js';
+import { METHOD_COLOURS, ratioIndex, ratioLut, segmentColour } from './colour.js';
+
+export { segmentColour };
 
 /**
  * The timeline: a time ruler with the playhead, a lane of replacement segments, a lane per body part
@@ -16,14 +18,21 @@ const GUTTER = 92;
 const PAD_R = 10;
 const RULER = 18;
 const SEG_LANE = 15;
-const FLAG_LANE = 10;
+/**
+ * A part's lane: its name in the gutter is drawn in LANE_FONT_PX type, and lanes are far enough apart that
+ * names in Japanese (full-height glyphs) keep a visible gap between them.
+ */
+export const FLAG_LANE = 13;
+export const LANE_FONT_PX = 10;
 const GAP = 6;
 const HEAT_ROW = 4;
 
 const Y_SEG = RULER + 2;
 const Y_FLAGS = Y_SEG + SEG_LANE + GAP;
 const Y_HEAT = Y_FLAGS + PART_COUNT * FLAG_LANE + GAP;
-const FONT = '10.5px "Inter Variable", "Noto Sans JP Variable", system-ui, sans-serif';
+const FAMILY = '"Inter Variable", "Noto Sans JP Variable", system-ui, sans-serif';
+const FONT = `10.5px ${FAMILY}`;
+export const LANE_FONT = `${LANE_FONT_PX}px ${FAMILY}`;
 export const STRIP_HEIGHT = Y_HEAT + JOINT_COUNT * HEAT_ROW + 4;
 
 export class TimelineStrip {
@@ -36,7 +45,7 @@ export class TimelineStrip {
   private dpr = 1;
   private dragging = false;
   private glyphsAsked = '';
-  private colours = { ink: '#1d2327', ink2: '#5b6670', line: '#e3e0da', accent: '#1f6f78', proposed: '#6a4fb3', baseline: '#2b7bb9', both: '#3b2a66', surface: '#fff', unscored: '#efede8' };
+  private colours = { ink: '#1d2327', ink2: '#5b6670', line: '#e3e0da', accent: '#1f6f78', proposed: METHOD_COLOURS.proposed as string, baseline: METHOD_COLOURS.baseline as string, both: METHOD_COLOURS.both as string, surface: '#fff', unscored: '#efede8' };
 
   constructor(private readonly store: AppStore) {
     this.canvas = h('canvas', {
@@ -48,6 +57,8 @@ export class TimelineStrip {
     const desc = h('p', { id: 'strip-desc', class: 'visually-hidden', i18n: 'strip.desc' });
     this.element = h('div', { class: 'strip' }, this.canvas, this.readout, desc);
     this.canvas.style.height = `${STRIP_HEIGHT}px`;
+    this.canvas.dataset.laneFont = LANE_FONT;
+    this.canvas.dataset.lanePitch = String(FLAG_LANE);
 
     this.canvas.addEventListener('pointerdown', (e) => {
       if (e.button !== 0) return;
@@ -75,13 +86,16 @@ export class TimelineStrip {
     store.on('scores', () => {
       this.dirty = true;
     });
+    // The hover readout describes the recording and language it was made for: a new one clears it.
     store.on('recording', () => {
       this.dirty = true;
+      this.readout.textContent = '';
       this.updateAria();
     });
     store.on('frame', () => this.updateAria());
     store.on('locale', () => {
       this.dirty = true;
+      this.readout.textContent = '';
       this.updateAria();
     });
   }
@@ -191,13 +205,13 @@ export class TimelineStrip {
     if (row >= 0 && row < JOINT_COUNT && track.has(f)) {
       const j = ROW_ORDER[row]!;
       const r = track.explain(f, j);
-      text += ` · ${t(`joint.${JOINT_NAMES[j]!}`)} ${t('panel.flags.score', { score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) })}`;
+      text += ` · ${t(`joint.${JOINT_NAMES[j]!}`)} ${t('panel.flags.ratio', { ratio: fmtRatio(r.ratio) })} (${t('panel.flags.score', { score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) })})`;
     } else if (y >= Y_SEG && y < Y_SEG + SEG_LANE && track.has(f)) {
       const seg = track.segment[f]!;
       if (seg >= 0) text += ` · ${this.store.segmentNames[seg] ?? `#${seg}`} (τ ${track.tau[f]})`;
     }
     this.readout.textContent = text;
-    this.readout.style.left = `${Math.min(Math.max(GUTTER, x), this.width - 260)}px`;
+    this.readout.style.left = `${Math.max(0, Math.min(Math.max(GUTTER, x), this.width - 340))}px`;
   }
 
   private drawBase(): void {
@@ -215,9 +229,11 @@ export class TimelineStrip {
     ctx.fillStyle = c.ink2;
     ctx.textAlign = 'right';
     ctx.fillText(t('strip.segments'), GUTTER - 8, Y_SEG + SEG_LANE / 2);
+    ctx.font = LANE_FONT;
     PART_NAMES.forEach((p, i) => {
       ctx.fillText(t(`part.${p}`), GUTTER - 8, Y_FLAGS + i * FLAG_LANE + FLAG_LANE / 2);
     });
+    ctx.font = FONT;
     ctx.fillStyle = c.ink2;
     ctx.fillText(t('strip.joints'), GUTTER - 8, Y_HEAT + (JOINT_COUNT * HEAT_ROW) / 2);
 
@@ -379,11 +395,6 @@ export class TimelineStrip {
     ctx.closePath();
     ctx.fill();
   }
-}
-
-const SEGMENT_PALETTE = ['#5b7fa6', '#8a6fb0', '#4f9a8a', '#b07a4f', '#a65b7f', '#6f8f4f', '#4f6fa6', '#9a8a4f'];
-export function segmentColour(index: number): string {
-  return SEGMENT_PALETTE[index % SEGMENT_PALETTE.length]!;
 }
 
 function hexRgb(hex: string): [number, number, number] {

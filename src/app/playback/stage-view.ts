@@ -8,15 +8,31 @@ import { t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import type { AvatarPose, GhostMode, Stage } from '../stage/stage.js';
 import { createStage, interpolatePose } from '../stage/stage.js';
+import { idlePose } from '../stage/poses.js';
 
 /**
  * The avatar on the stage, driven at the display's rate: the pipeline's output pose interpolated between
  * the two 30 fps frames around the playhead, the raw input as a ghost, the replaced parts highlighted.
- * Above it, a status chip (live / replacing ... / idle) and the ghost and avatar controls.
+ * Above it, a status chip (live / replacing ... / idle) and the ghost, outline and avatar controls.
+ *
+ * The outline and tint of the replaced parts are for staff: a setting here, on by default and remembered
+ * in localStorage; a store's screen (kiosk mode) turns them off for good with lockOutlines(), since the
+ * customer must never see where the avatar was patched.
  */
+const OUTLINE_KEY = 'decorum.stage.outlines';
 const GHOST_MODES: GhostMode[] = ['off', 'overlay', 'side'];
 /** A frame after drawing the stage this slow (under 12 fps) means the renderer is the bottleneck. */
 const SLOW_FRAME_MS = 80;
+/**
+ * The first draws compile the shaders (seconds on a software renderer, longer while the workers load
+ * their WASM beside it): they say nothing about the renderer's pace and are not counted, nor is any
+ * one interval beyond MAX_GAP_SAMPLE_MS (a compile for a new material, a page coming back). Counted,
+ * such a draw held the stage still for twice its length: a frozen first start.
+ */
+const WARM_DRAWS = 2;
+const MAX_GAP_SAMPLE_MS = 2000;
+/** From the stand-in idle motion to the first scored pose, s. */
+const HANDOVER_S = 0.5;
 
 export class StageView {
   readonly canvas: HTMLCanvasElement;
@@ -31,7 +47,15 @@ export class StageView {
   private readonly gb: AvatarPose = blankPose();
   private readonly gout: AvatarPose = blankPose();
   private readonly scratch = new Float64Array(FEATURE_SIZE);
+  private readonly standIn: AvatarPose = blankPose();
+  private readonly handover: AvatarPose = blankPose();
+  /** Key of the recording a scored pose was last drawn for; until then the stand-in idle plays. */
+  private scoredKey: string | null = null;
+  /** When the first scored pose of this recording was drawn (performance.now), for the handover. */
+  private handoverFrom = Number.NEGATIVE_INFINITY;
   private lastHighlight = '';
+  private outlineInput: HTMLInputElement | null = null;
+  private outlinesLocked = false;
   private statusKey = '';
 
   constructor(private readonly store: AppStore, host: HTMLElement, onVrmFile: (f: File) => void) {
@@ -76,8 +100,14 @@ export class StageView {
     this.onAvatarChanged = () => {
       defaultBtn.hidden = stage.inspect().avatar.kind === 'default';
     };
-    host.append(h('div', { class: 'stage-tools' }, ghostLabel, ghost, h('span', { class: 'tools-sep' }), vrmBtn, defaultBtn, vrmInput));
+    const outlineInput = h('input', { attrs: { type: 'checkbox', id: 'outline-toggle', 'data-testid': 'outline-toggle' } });
+    outlineInput.checked = readOutlines();
+    outlineInput.addEventListener('change', () => this.setOutlines(outlineInput.checked));
+    this.outlineInput = outlineInput;
+    const outline = h('label', { class: 'tools-check', title: 'stage.outlineLabel', attrs: { for: 'outline-toggle' } }, outlineInput, h('span', { i18n: 'stage.outline' }));
+    host.append(h('div', { class: 'stage-tools' }, ghostLabel, ghost, h('span', { class: 'tools-sep' }), outline, h('span', { class: 'tools-sep' }), vrmBtn, defaultBtn, vrmInput));
     this.setGhostMode('overlay');
+    stage.setOutlines(outlineInput.checked);
 
     new ResizeObserver(() => {
       const r = host.getBoundingClientRect();
@@ -96,6 +126,24 @@ export class StageView {
 
   onAvatarChanged: () => void = () => {};
 
+  /** Outline and tint the replaced parts (the staff's setting; remembered). Ignored once locked. */
+  setOutlines(on: boolean): void {
+    if (this.outlinesLocked) on = false;
+    else writeOutlines(on);
+    if (this.outlineInput) this.outlineInput.checked = on;
+    this.stage?.setOutlines(on);
+  }
+
+  /** Never outline or tint on this page (kiosk mode); the staff's remembered setting is left alone. */
+  lockOutlines(): void {
+    this.outlinesLocked = true;
+    if (this.outlineInput) {
+      this.outlineInput.checked = false;
+      this.outlineInput.disabled = true;
+    }
+    this.stage?.setOutlines(false);
+  }
+
   private ghostMode: GhostMode = 'overlay';
 
   setGhostMode(m: GhostMode): void {
@@ -112,7 +160,9 @@ export class StageView {
    */
   render(now = performance.now()): void {
     if (this.gapPending) {
-      this.drawGapMs = this.drawGapMs ? this.drawGapMs * 0.7 + (now - this.lastDrawAt) * 0.3 : now - this.lastDrawAt;
+      const sample = Math.min(MAX_GAP_SAMPLE_MS, now - this.lastDrawAt);
+      if (this.warmDraws > 0) this.warmDraws--;
+      else this.drawGapMs = this.drawGapMs ? this.drawGapMs * 0.7 + sample * 0.3 : sample;
       this.gapPending = false;
     }
     const track = this.store.track;
@@ -136,13 +186,23 @@ export class StageView {
       this.drawnScored = scored;
     }
     const stage = draw ? this.stage : null;
+    const recKey = this.store.recording?.key ?? null;
     if (track && rec && scored) {
       if (stage) {
         this.outputPose(f0, this.a);
+        let shownPose = this.a;
         if (track.has(f1)) {
           this.outputPose(f1, this.b);
-          stage.setPose(interpolatePose(this.a, this.b, u, this.out));
-        } else stage.setPose(this.a);
+          shownPose = interpolatePose(this.a, this.b, u, this.out);
+        }
+        if (this.scoredKey !== recKey) {
+          // The first scored pose: ease over from the stand-in idle motion rather than jump.
+          this.scoredKey = recKey;
+          this.handoverFrom = now;
+        }
+        const k = (now - this.handoverFrom) / 1000 / HANDOVER_S;
+        if (k < 1) shownPose = interpolatePose(this.standIn, shownPose, k * k * (3 - 2 * k), this.handover);
+        stage.setPose(shownPose);
         if (this.ghostMode === 'off') stage.setGhost(null);
         else if (rec.present[f0]) {
           this.inputPose(f0, this.ga);
@@ -168,6 +228,9 @@ export class StageView {
       else this.setStatus('live', t('stage.status.live'));
     } else {
       this.setStatus('pending', rec ? t('stage.status.scoring') : t('app.loading'));
+      // Nothing of this recording scored yet (models, pose estimation or scores still loading): the
+      // avatar plays a stand-in idle motion from the first frame instead of standing frozen.
+      if (stage && this.scoredKey !== recKey) stage.setPose(idlePose(now / 1000, this.standIn));
     }
     if (stage) {
       stage.render();
@@ -183,6 +246,7 @@ export class StageView {
   draws = 0;
   private lastDrawAt = 0;
   private gapPending = false;
+  private warmDraws = WARM_DRAWS;
   private forceDraw = true;
   private drawnState = '';
   private drawnScored = false;
@@ -211,6 +275,22 @@ export class StageView {
     into.features.set(this.scratch);
     into.root = root;
     if (this.boneLengths) into.boneLengths = this.boneLengths;
+  }
+}
+
+function readOutlines(): boolean {
+  try {
+    return globalThis.localStorage?.getItem(OUTLINE_KEY) !== 'off';
+  } catch {
+    return true;
+  }
+}
+
+function writeOutlines(on: boolean): void {
+  try {
+    globalThis.localStorage?.setItem(OUTLINE_KEY, on ? 'on' : 'off');
+  } catch {
+    // Private mode: the choice lasts for this page only.
   }
 }
 

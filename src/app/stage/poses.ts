@@ -59,3 +59,29 @@ export const kneeUpPose = (): AvatarPose => pose((f) => {
   put(f, J.KneeRight, -1.2, 0, 0);
   put(f, J.AnkleRight, 1.1, 0, 0);
 });
+
+/**
+ * A stand-in idle motion, written out rather than taken from the library: the stage plays it from the
+ * first frame, while the models, the pose estimator or a recording's scores are still loading, so the
+ * avatar is never a frozen figure on an empty stage (the library's idle motion takes over with the first
+ * scored frame). Relaxed standing with slow breathing, a small weight shift and the head looking about;
+ * `t` in seconds. Writes into `into` when given.
+ */
+export function idlePose(t: number, into: AvatarPose = armsDownPose()): AvatarPose {
+  const f = into.features;
+  f.fill(0);
+  const w = (period: number, phase = 0): number => Math.sin((2 * Math.PI * t) / period + phase);
+  const breath = w(4.2);
+  put(f, J.SpineBase, 0, 0, 0.012 * w(7.3));
+  put(f, J.SpineMid, 0.02 + 0.012 * breath, 0, -0.01 * w(7.3));
+  put(f, J.SpineShoulder, 0.01 * w(4.2, 0.6), 0, 0);
+  put(f, J.Head, 0.03 * w(6.5, 1), 0.09 * w(9.1), 0.015 * w(11));
+  put(f, J.ElbowLeft, 0.06 + 0.02 * w(5.3), 0, -1.32 + 0.025 * breath);
+  put(f, J.ElbowRight, 0.06 + 0.02 * w(5.9, 2), 0, 1.32 - 0.025 * breath);
+  put(f, J.WristLeft, 0.04 * w(5.3, 0.4), -0.22, 0);
+  put(f, J.WristRight, 0.04 * w(5.9, 2.4), 0.22, 0);
+  put(f, J.HandLeft, 0, -0.1, -0.1);
+  put(f, J.HandRight, 0, 0.1, 0.1);
+  into.root = { position: [0.015 * w(7.3), 0.95, 0], heading: 0.05 * w(13) };
+  return into;
+}

@@ -10,6 +10,8 @@
  *                                                               // the previous avatar stays
  *     useDefaultAvatar(): void;
  *     highlightParts(flagged: PartName[]): void;    // outline + tint of the replaced parts ([] clears)
+ *     setOutlines(on: boolean): void;               // whether that outline + tint is drawn at all (staff
+ *                                                   // see it; a store's customers never: kiosk mode)
  *     resize(w: number, h: number): void;           // CSS pixels; the stage applies devicePixelRatio
  *     render(): void;                               // call from requestAnimationFrame
  *     dispose(): void;
@@ -62,6 +64,10 @@ export interface StageInspection {
   ghostVisible: boolean;
   ghostMode: GhostMode;
   highlighted: PartName[];
+  /** Whether replaced parts are outlined and tinted (setOutlines). */
+  outlines: boolean;
+  /** The parts the avatar draws outlined and tinted now: `highlighted`, or none with outlines off. */
+  outlined: PartName[];
 }
 
 export interface Stage {
@@ -71,6 +77,7 @@ export interface Stage {
   loadVrm(data: ArrayBuffer, name?: string): Promise<void>;
   useDefaultAvatar(): void;
   highlightParts(flagged: readonly PartName[]): void;
+  setOutlines(on: boolean): void;
   resize(w: number, h: number): void;
   render(): void;
   dispose(): void;
@@ -98,6 +105,8 @@ export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}):
   let pose: AvatarPose = armsDownPose();
   let ghostPose: AvatarPose | null = null;
   let highlighted: PartName[] = [];
+  let outlines = true;
+  const outlined = (): PartName[] => (outlines ? highlighted : []);
   let loadSeq = 0;
   let disposed = false;
 
@@ -175,7 +184,7 @@ export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}):
     floor.reset();
     placeAvatar(1 / 30);
     placeGhost(1 / 30);
-    avatar.highlight(highlighted);
+    avatar.highlight(outlined());
     frame();
   }
 
@@ -227,7 +236,11 @@ export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}):
     },
     highlightParts(flagged) {
       highlighted = [...flagged];
-      avatar.highlight(highlighted);
+      avatar.highlight(outlined());
+    },
+    setOutlines(on) {
+      outlines = on;
+      avatar.highlight(outlined());
     },
     resize(w, h) {
       renderer.setSize(Math.max(1, w), Math.max(1, h), false);
@@ -275,6 +288,8 @@ export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}):
         ghostVisible: ghost.object.visible,
         ghostMode,
         highlighted: [...highlighted],
+        outlines,
+        outlined: [...outlined()],
       };
     },
   };
