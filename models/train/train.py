@@ -158,8 +158,8 @@ DEVELOPMENT_NOTES = [
     'scored one-sided is exactly 0 in most frames, so where the common percentile of step 1 falls on 0 that joint '
     'would flag every frame, and the search goes to q = 100; a floor on thresholds would be needed before such '
     'channels.',
-    # Fifth round (issue 15, real people on every sensor). Two trainings; between them only training and
-    # validation figures were looked at, and the test split was evaluated once, after the second.
+    # Fifth round (issue 15, real people on every sensor). Four trainings; between them only training and
+    # validation figures were looked at, and the test split was evaluated once, after the fourth.
     'One joint definition for every source (docs/architecture.md): SpineShoulder placed above the shoulders, '
     'SpineMid and Neck on the trunk line, in every reader and the webcam mapping, and on generated data. Read off '
     'the real Kinect v2 files before choosing it: SpineMid sits 0.575 of the way up the trunk, 0.4-0.5 cm off the '
@@ -181,6 +181,19 @@ DEVELOPMENT_NOTES = [
     '0.25 hip widths instead of 0.15 (the generator\'s crossings sit at 0.18-0.59), the webcam view\'s noise '
     'correlated over frames (the landmarker smooths), and the webcam views of the polite validation scenarios in '
     'the calibration\'s synthetic step.',
+    'Second training, validation only: the webcam views in the synthetic calibration lifted every threshold '
+    '(one common percentile): nose-scratch recall 0.82 -> 0.51, crossed legs 0.94 -> 0.50, face touch 0.69 -> '
+    '0.83. Not kept: the third training calibrates on the synthetic validation recordings as generated, as '
+    'before, keeping the legs channel at 0.25 and the correlated webcam noise; the webcam\'s false alarms are '
+    'measured in the card instead (thresholds per source would be the next step).',
+    'Third training, validation only (the runtime pipeline, lookahead included): nose-scratch recall 0.68, '
+    'precision 1.00 (the first training: 0.82 in the Python figures); the real views lifted the cross-validated '
+    'margin from 3.9 to 4.6. The mask of unmeasured joints costs nothing on nose scratches (0.68 with or without) '
+    'but takes crossed legs from 0.83 to 0.00: the generator, like Kinect, infers a knee or an ankle during most '
+    'crossings, and the legs contact is read from both knees and both ankles (0.20 with the knees alone). Kept '
+    'as the issue asks (an inferred joint is not evidence); crossed legs are then caught only where the sensor '
+    'measures them. The fourth training (released) goes back to independent webcam noise (the first training\'s) '
+    'and keeps everything else; the test split was scored once, after it.',
     'A per-performer neutral pose (a constant offset of a person or a sensor removed after the first seconds) was '
     'considered and not built this round: it was not measured, and it would hide a posture held from the start '
     '(arms crossed on arrival).',

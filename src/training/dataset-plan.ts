@@ -136,9 +136,6 @@ export function planDataset(quick: boolean): DatasetItem[] {
     for (const s of INAPPROPRIATE_SCENARIOS) add('validation', s, 60, 1);
     // two more of the paper's case, appended so no other seed moves: model choices rest on more than one scratch recording
     add('validation', 'nose-scratch', 60, 2);
-    // polite motion as a webcam sees it (landmark depth noise), appended likewise: the calibration's
-    // synthetic step then holds its rate on the live camera's input too
-    for (const s of APPROPRIATE_SCENARIOS) add('validation', s, 60, 1, { as: 'webcam' });
     for (const s of APPROPRIATE_SCENARIOS) add('test', s, 60, s === 'gesture' ? 2 : 1);
     add('test', 'nose-scratch', 60, 6);
     for (const s of INAPPROPRIATE_SCENARIOS.filter((x) => x !== 'nose-scratch')) add('test', s, 60, 3);

@@ -137,7 +137,7 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
     return out;
   };
   const test = await scoreItems(plan.filter((i) => i.split === 'test' && i.source === 'synth'));
-  const realAll = await scoreItems(plan.filter((i) => i.source === 'labanotation' && !i.mirror));
+  const realAll = await scoreItems(plan.filter((i) => i.source === 'labanotation' && !i.mirror && !i.as));
   checkAgainstManifest([...test, ...realAll.filter((s) => s.item.split === 'test')], plan, manifest);
 
   const rows: EvalRow[] = [];

@@ -224,7 +224,7 @@ export class StageView {
       const names: string[] = [];
       for (let p = 0; p < PART_COUNT; p++) if (pf[p]) names.push(t(`part.${PART_NAMES[p]!}`));
       if (track.idle[f0]) this.setStatus('idle', t(track.present[f0] ? 'stage.status.allFlagged' : 'stage.status.idle'));
-      else if (names.length) this.setStatus('flagged', t('stage.status.replacing', { parts: names.join(', ') }));
+      else if (names.length) this.setStatus('flagged', t('stage.status.replacing', { parts: names.join(t('list.sep')) }));
       else this.setStatus('live', t('stage.status.live'));
     } else {
       this.setStatus('pending', rec ? t('stage.status.scoring') : t('app.loading'));

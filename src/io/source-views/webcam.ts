@@ -16,8 +16,8 @@ export interface WebcamViewOptions {
   seed?: number;
 }
 
-/** The depth noise `depthNoise: true` gives: 3 cm sd, about what BlazePose's world z scatters by; it
- * wanders from frame to frame (WEBCAM.noiseCorrelation) as the landmarker's smoothed output does. */
+/** The depth noise `depthNoise: true` gives: 3 cm sd, about what BlazePose's world z scatters by (its
+ * frame-to-frame correlation: WEBCAM.noiseCorrelation). */
 export const DEFAULT_DEPTH_NOISE_M = 0.03;
 
 /**
@@ -50,9 +50,11 @@ export const WEBCAM = {
   heelDown: 0.05,
   /** Across-the-image noise sd as a fraction of the depth sd (BlazePose sees x, y much better than z). */
   lateralNoise: 0.2,
-  /** Frame-to-frame correlation of each landmark's noise: the Pose Landmarker smooths landmarks over
-   * time in video mode, so its error wanders (about 0.3 s to forget at 30 fps) instead of jumping. */
-  noiseCorrelation: 0.9,
+  /** Frame-to-frame correlation of each landmark's noise (0: independent frames). The Pose Landmarker
+   * smooths landmarks in video mode, so its error wanders; trained with 0.9 (about 0.3 s to forget),
+   * validation nose-scratch recall fell from 0.82 to 0.68 (MODEL_CARD.md, design choices), so the
+   * released models train and are measured with independent noise. */
+  noiseCorrelation: 0,
 } as const;
 
 /**
