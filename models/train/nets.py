@@ -21,8 +21,8 @@ class ReliabilityAE(nn.Module):
     crossed per hand, then legs crossed per foot), the decoder reconstructs them too and each channel's
     joint (`scored_with`, the training manifest's contact.scoredWith: src/core/features/contact-channels.ts)
     has that channel's error alone, one-sided: raw_j = max(0, -d_p)^2, d_p the channel's mean residual over
-    the last `proximity_frames` frames, so only a contact the input has and the decoder does not expect
-    counts. Why the channel alone, for the hand tips:
+    the last `proximity_frames` frames with the reconstruction clamped at the channel's floor (0, no
+    contact), so only a contact the input has and the decoder does not expect counts. Why the channel alone, for the hand tips:
     the hand tip's own rotation is the noisiest channel a Kinect gives (its error set the thresholds the
     proximity had to clear when the two were averaged), while the wrist and hand joints still carry the
     hand's rotation. Averaging the residual before squaring cancels zero-mean sensor jitter but keeps a pose
@@ -71,7 +71,14 @@ class ReliabilityAE(nn.Module):
         # One-sided: only contact the input shows and the decoder does not expect counts. A contact the
         # decoder predicts but the input lacks is no posture to hide (the arm's rotations still score any
         # oddness), and in poses it has not seen it predicts contacts freely.
-        dp = torch.relu(-res[:, -self.proximity_frames:, FEATURES:].mean(dim=1))
+        # A contact channel is never below 0 (no contact), so a reconstruction under that floor is no
+        # contact either: clamped there, an input at 0 can never score, however far the decoder undershoots
+        # (which it does in poses it has not seen, and jointScale is tiny for channels that are 0 in most
+        # frames: an undershoot on the feet flagged the legs during a nose scratch).
+        pf = self.proximity_frames
+        floor = -self.mean[:, :, FEATURES:] / self.std[:, :, FEATURES:]
+        rc = torch.maximum(r[:, -pf:, FEATURES:], floor)
+        dp = torch.relu(-(rc - z[:, -pf:, FEATURES:]).mean(dim=1))
         sqp = dp * dp
         tip = {j: c for c, j in enumerate(self.scored_with)}
         return torch.stack([sqp[:, tip[j]] if j in tip else raw[:, j] for j in range(JOINTS)], dim=1)

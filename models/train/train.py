@@ -158,8 +158,9 @@ DEVELOPMENT_NOTES = [
     'scored one-sided is exactly 0 in most frames, so where the common percentile of step 1 falls on 0 that joint '
     'would flag every frame, and the search goes to q = 100; a floor on thresholds would be needed before such '
     'channels.',
-    # Fifth round (issue 15, real people on every sensor). Four trainings; between them only training and
-    # validation figures were looked at, and the test split was evaluated once, after the fourth.
+    # Fifth round (issue 15, real people on every sensor). Six trainings; between them only training and
+    # validation figures were looked at; the test split was evaluated after the fourth and, after a bug fix
+    # in the score and SpineBase placed by the definition, after the sixth.
     'One joint definition for every source (docs/architecture.md): SpineShoulder placed above the shoulders, '
     'SpineMid and Neck on the trunk line, in every reader and the webcam mapping, and on generated data. Read off '
     'the real Kinect v2 files before choosing it: SpineMid sits 0.575 of the way up the trunk, 0.4-0.5 cm off the '
@@ -194,6 +195,16 @@ DEVELOPMENT_NOTES = [
     'as the issue asks (an inferred joint is not evidence); crossed legs are then caught only where the sensor '
     'measures them. The fourth training (released) goes back to independent webcam noise (the first training\'s) '
     'and keeps everything else; the test split was scored once, after it.',
+    'After that test scoring, a unit test on a generated receptionist (not a test recording) showed both legs '
+    'replaced during a nose scratch with the legs channel at 0: the decoder undershot below "no contact" and the '
+    'one-sided residual counted it (jointScale is tiny for a channel that is 0 in most frames). A bug in the '
+    'score, not a choice: the reconstruction is now clamped at each contact channel\'s floor. At the same time a '
+    'new unit test (one real validation recording as every source, standing still) showed the webcam view\'s hip '
+    'and knee slots 0.7 rad from Kinect\'s: Kinect puts SpineBase a few cm in front of the hips, the webcam '
+    'mapping on the rest slope above them. So SpineBase is now placed from the hips too, for every source. The '
+    'fifth training was stopped for it; the sixth (released) has both changes, and its test figures are the '
+    'second look at this round\'s test split (the first, of the fourth training: nose recall 0.778, precision '
+    '0.993, held-out real frames flagged 5.2%).',
     'A per-performer neutral pose (a constant offset of a person or a sensor removed after the first seconds) was '
     'considered and not built this round: it was not measured, and it would hide a posture held from the start '
     '(arms crossed on arrival).',
@@ -344,8 +355,9 @@ def main():
             'score': ('x = the pose features and the contact channels of the window; z=(x-mean)/std; d_c = mean over '
                       'the last scoreFrames frames of (decoder(z)-z)_c; raw_j = mean over joint j\'s 3 channels of d_c^2; '
                       'for a joint in proximity.scoredWith instead max(0, -d_p)^2 of its contact channel p, d_p the mean over '
-                      'the last proximityFrames frames (one-sided: only a contact the input has and the decoder does not '
-                      'expect counts); score_j = raw_j / jointScale_j (ONNX output "scores")'),
+                      'the last proximityFrames frames of (max(decoder(z), floor_p) - z)_p, floor_p = the channel\'s 0 '
+                      'normalised (one-sided: only a contact the input has and the decoder does not expect counts; a '
+                      'reconstruction below no contact is no contact); score_j = raw_j / jointScale_j (ONNX output "scores")'),
             'jointScale': [float(v) for v in ae.joint_scale.reshape(-1)],
             'training': {**{k: v for k, v in cfg['ae'].items()}, **{k: v for k, v in ae_info.items() if k != 'history'},
                          'loss': 'MSE over the whole window, normalised units', 'optimiser': 'Adam, cosine decay',

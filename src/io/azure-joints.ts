@@ -35,7 +35,7 @@ export const AZURE_PARENT: readonly number[] = [
  * points NOSE, EYE_*, EAR_* (Kinect v2 has one Head point). SPINE_CHEST sits at mid chest, well below
  * Kinect v2's SpineShoulder (the base of the neck), and SPINE_NAVEL and NECK follow the thoracic and
  * cervical curve: read as they are, a polite upright person's trunk bends at every joint. So these three
- * are only read for their confidence; buildRecording places SpineShoulder, SpineMid and Neck from the
+ * are only read for their confidence; buildRecording places SpineBase, SpineShoulder, SpineMid and Neck from the
  * pelvis and shoulders by the one joint definition (src/core/skeleton/joint-definition.ts), where
  * Kinect v2 puts them.
  */

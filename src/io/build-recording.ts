@@ -29,7 +29,7 @@ export const MAX_INTERPOLATION_GAP_S = 0.25;
  *   recording is then marked resampled; longer gaps stay "no body".
  * - Anything else (15 fps, even on the grid, or 60 fps, Kinect v2's 33/34 ms jitter, irregular clocks) is resampled to 30 fps
  *   by linear interpolation of positions and confidence; gaps longer than 0.25 s are not bridged.
- * - SpineShoulder, SpineMid and Neck are then placed by the one joint definition (joint-definition.ts),
+ * - SpineBase, SpineShoulder, SpineMid and Neck are then placed by the one joint definition (joint-definition.ts),
  *   so every reader's output follows it, and hand, tip, thumb and foot points collapsed onto their
  *   parent are placed from the limb and marked placed (place-missing-joints.ts).
  * Throws the "no body in any frame" error when nothing is usable.

@@ -26,6 +26,15 @@ function expectAt(rec: Recording, f: number, joint: number, want: number[]): voi
   at(rec, f, joint).forEach((v, k) => expect(v, `${JOINT_NAMES[joint]} frame ${f}`).toBeCloseTo(want[k]!, 5));
 }
 
+/**
+ * SpineBase is placed from the hips by the joint definition (above their midpoint by the rest hip slope),
+ * so it sits within about a centimetre of the rig's Hips joint, not on it.
+ */
+function expectBaseAt(rec: Recording, f: number, want: number[]): void {
+  const got = at(rec, f, J.SpineBase);
+  expect(Math.hypot(got[0]! - want[0]!, got[1]! - want[1]!, got[2]! - want[2]!), `SpineBase frame ${f}`).toBeLessThan(0.012);
+}
+
 function error(fn: () => unknown): DecorumError {
   try {
     fn();
@@ -70,13 +79,14 @@ describe('BVH reader', () => {
     expect(rec.info).toMatchObject({ format: 'bvh', resampled: false, sourceFps: 30 });
     expect(rec.info.warnings.join()).toMatch(/units taken as cm/);
     // Frame 0, rest pose: offsets add up (cm -> m).
-    expectAt(rec, 0, J.SpineBase, [0, 1, 0]);
+    expectBaseAt(rec, 0, [0, 1, 0]);
     // The trunk points follow the joint definition, not the rig's Spine1 / Neck: SpineShoulder above the
     // shoulders' midpoint by 0.15 x half their width, SpineMid and Neck on the trunk line.
     const ss = 1.42 + SHOULDER_DROP * 0.17;
+    const base = at(rec, 0, J.SpineBase)[1]!;
     expectAt(rec, 0, J.SpineShoulder, [0, ss, 0]);
-    expectAt(rec, 0, J.SpineMid, [0, 1 + SPINE_MID_AT * (ss - 1), 0]);
-    expectAt(rec, 0, J.Neck, [0, ss + NECK_PER_TRUNK * (ss - 1), 0]);
+    expectAt(rec, 0, J.SpineMid, [0, base + SPINE_MID_AT * (ss - base), 0]);
+    expectAt(rec, 0, J.Neck, [0, ss + NECK_PER_TRUNK * (ss - base), 0]);
     expectAt(rec, 0, J.Head, [0, 1.66, 0]); // halfway from Head to its End Site
     expectAt(rec, 0, J.ShoulderLeft, [0.17, 1.42, 0]); // LeftArm, not the clavicle
     expectAt(rec, 0, J.WristLeft, [0.69, 1.42, 0]); // LeftHand sits at the wrist
@@ -84,7 +94,7 @@ describe('BVH reader', () => {
     expectAt(rec, 0, J.HandTipLeft, [0.86, 1.42, 0]);
     expectAt(rec, 0, J.FootRight, [-0.09, 0.07, 0.12]);
     // Frame 1: root moved, LeftArm Zrotation -90 points the arm down.
-    expectAt(rec, 1, J.SpineBase, [0.1, 1, 0.05]);
+    expectBaseAt(rec, 1, [0.1, 1, 0.05]);
     expectAt(rec, 1, J.ElbowLeft, [0.27, 1.15, 0.05]);
     expectAt(rec, 1, J.WristLeft, [0.27, 0.9, 0.05]);
     // Frame 2: Hips Yrotation 90 turns the body to face +X.
@@ -109,10 +119,10 @@ describe('BVH reader', () => {
   it('reads 6-channel joints in metres: position channels replace the OFFSET', () => {
     const rec = readBvhText(BLENDER, 'blender.bvh');
     expect(rec.info.warnings.join()).toMatch(/units taken as m /);
-    expectAt(rec, 0, J.SpineBase, [0, 0.95, 0]);
+    expectBaseAt(rec, 0, [0, 0.95, 0]);
     expectAt(rec, 0, J.ElbowLeft, [0.45, 1.45, 0]);
     expectAt(rec, 0, J.KneeRight, [-0.1, 0.48, 0]);
-    expectAt(rec, 1, J.SpineBase, [0.5, 0.95, -0.2]);
+    expectBaseAt(rec, 1, [0.5, 0.95, -0.2]);
     expectAt(rec, 1, J.ElbowLeft, [0.5 + 0.17 + 0.3, 1.45, -0.2]); // upper arm stretched to 0.30
     expect(rec.info.warnings.join()).toMatch(/no BVH joint for HandLeft, HandRight, HandTipLeft, ThumbLeft, HandTipRight, ThumbRight/);
     // Placed hands continue the forearm.
@@ -123,7 +133,7 @@ describe('BVH reader', () => {
 
   it('takes units from the option when given', () => {
     const rec = readBvhText(MIXAMO, 'x.bvh', { unitScale: 0.001 });
-    expectAt(rec, 0, J.SpineBase, [0, 0.1, 0]);
+    expectBaseAt(rec, 0, [0, 0.1, 0]);
   });
 
   it('resamples a 60 fps BVH to 30 fps', () => {
@@ -142,7 +152,7 @@ describe('BVH reader', () => {
     expect(e.message).toMatch(/^de\.bvh, field "SpineBase": no BVH joint for SpineBase \(joints: Becken, mixamorig:Spine/);
     const studio = extendBvhNames('studio', [{ joint: 'SpineBase', name: 'Becken' }]);
     const rec = readBvhText(german, 'de.bvh', { profiles: [studio, ...BVH_NAME_PROFILES] });
-    expectAt(rec, 1, J.SpineBase, [0.1, 1, 0.05]);
+    expectBaseAt(rec, 1, [0.1, 1, 0.05]);
     expect(rec.info.warnings.join()).toMatch(/"studio" name table/);
   });
 

@@ -58,7 +58,7 @@ describe('joint definition', () => {
     put(J.SpineShoulder, 0, 1.40, 0.02); // Azure's SPINE_CHEST, below the base of the neck
     const conf = new Float64Array(JOINT_COUNT).fill(1);
     conf[J.ShoulderRight] = 0.5;
-    conf[J.SpineBase] = 0.6;
+    conf[J.HipLeft] = 0.2; // with the right hip at 1: SpineBase 0.6
     applyJointDefinition(pos, conf);
     const f = new Float64Array(FEATURE_SIZE);
     encodePose(pos, f);
@@ -66,12 +66,13 @@ describe('joint definition', () => {
     expect(angle(J.Neck)).toBeLessThan(1e-6);
     expect(angle(J.SpineShoulder)).toBeLessThan(1e-6);
     expect(angle(J.Head)).toBeGreaterThan(tilt * 0.8);
-    // The placed points are as certain as SpineBase and the shoulders' mean: min(0.6, 0.75).
-    for (const j of DEFINED_JOINTS) expect(conf[j]).toBeCloseTo(0.6, 12);
+    // The placed points are as certain as the hips' mean (SpineBase) and the shoulders' mean: min(0.6, 0.75).
+    for (const j of DEFINED_JOINTS) expect(conf[j]).toBeCloseTo(0.6, 6);
     const c2 = new Float64Array(JOINT_COUNT).fill(1);
     c2[J.ShoulderLeft] = 0.5;
     applyJointDefinition(pos, c2);
-    for (const j of DEFINED_JOINTS) expect(c2[j]).toBe(0.75);
+    expect(c2[J.SpineBase]).toBe(1);
+    for (const j of [J.SpineShoulder, J.SpineMid, J.Neck]) expect(c2[j]).toBe(0.75);
   });
 
   it('counts a bone as measured only when both its joints are', () => {

@@ -16,10 +16,14 @@ interface ReliabilityRef { shape: number[]; windows: number[]; scores: number[];
 interface SelectorRef { shape: number[]; poses: number[]; probabilities: number[] }
 
 const ref = <T>(name: string): T => JSON.parse(readFileSync(join(REPO_MODELS_DIR, 'parity', name), 'utf8')) as T;
+/**
+ * Largest difference, relative to the reference where it is over 1: scores are float32 and reach the
+ * thousands (a joint far over its threshold), where one ulp is already 1.2e-4.
+ */
 const maxDiff = (a: ArrayLike<number>, b: ArrayLike<number>): number => {
   expect(a.length).toBe(b.length);
   let m = 0;
-  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i]! - b[i]!));
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i]! - b[i]!) / Math.max(1, Math.abs(b[i]!)));
   return m;
 };
 

@@ -285,3 +285,34 @@ describe('asKinect1', () => {
     }
   });
 });
+
+describe('the same pose, whichever source saw it', () => {
+  it('gives the same features from every source for a standing frame (within a stated tolerance per joint)', async () => {
+    // Frame 0 of the real recording: the performer stands, arms down, before the wave.
+    const f = 0;
+    const angleOf = (a: Float64Array, b: Float64Array, j: number): number => {
+      // Angle between two rotation vectors' rotations, radians (small-angle: the vector difference).
+      return Math.hypot(a[j * 3]! - b[j * 3]!, a[j * 3 + 1]! - b[j * 3 + 1]!, a[j * 3 + 2]! - b[j * 3 + 2]!);
+    };
+    const features = (r: Recording): Float64Array => {
+      const out = new Float64Array(FEATURE_SIZE);
+      encodePose(r.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE), out);
+      return out;
+    };
+    const want = features(rec);
+    // Tolerances, radians: the trunk and head follow one definition (SpineBase, SpineMid, SpineShoulder,
+    // Neck placed by the same rule from the same hips and shoulders): within 0.02 (the mocap rig's rigid
+    // head bone: 0.012). Arms and legs through each source's own points: within 0.03 (the rig: 0.02).
+    // Hands, tips and thumbs are left out: the webcam builds them from knuckle landmarks, the rig and
+    // Kinect v1 have none (placed, and not scored: src/pipeline/measured-evidence.ts).
+    // Before SpineBase was placed by the rule, the webcam's hip and knee slots were 0.7 rad off here.
+    const TRUNK = [J.SpineBase, J.SpineMid, J.SpineShoulder, J.Neck, J.Head];
+    const ARMS_LEGS = [J.ShoulderLeft, J.ShoulderRight, J.ElbowLeft, J.ElbowRight, J.WristLeft, J.WristRight,
+      J.HipLeft, J.HipRight, J.KneeLeft, J.KneeRight, J.AnkleLeft, J.AnkleRight, J.FootLeft, J.FootRight];
+    for (const view of SOURCE_VIEWS) {
+      const got = features(await asSource(rec, view));
+      for (const j of TRUNK) expect(angleOf(got, want, j), `${view} ${JOINT_NAMES[j]}`).toBeLessThan(0.02);
+      for (const j of ARMS_LEGS) expect(angleOf(got, want, j), `${view} ${JOINT_NAMES[j]}`).toBeLessThan(0.03);
+    }
+  });
+});

@@ -8,10 +8,13 @@ import { J, JOINT_COUNT, PARENT } from './joints.js';
  * centre, a mocap spine chain curves, Azure Kinect's SPINE_CHEST sits below Kinect v2's SpineShoulder, a
  * mocap or webcam neck point sits half way up the neck so head tilt lands in the Neck slot. Passed
  * through, each of those is a constant rotation the autoencoder never saw, and the trunk and head of a
- * polite person get replaced. So the three trunk points are not taken from any source; they are placed
- * by one rule from the points every source does measure (SpineBase, the shoulders), the way real Kinect
- * v2 keeps them:
+ * polite person get replaced. So the four trunk points are not taken from any source; they are placed
+ * by one rule from the points every source does measure (the hips and the shoulders):
  *
+ * - SpineBase: the hips' midpoint, raised along the trunk by HIP_DROP x half the hip width, where the rest
+ *   skeleton hangs the hips below it. Kinect v2 measures its own a few centimetres in front of the hips
+ *   and a webcam has none: taken as measured, the hip and knee slots of the same standing pose differed
+ *   by 0.7 rad between a Kinect recording and its webcam view.
  * - SpineShoulder: the shoulders' midpoint, raised along the trunk by SHOULDER_DROP x half the shoulder
  *   width ("along the trunk" = SpineBase -> shoulders' midpoint made perpendicular to the shoulder line),
  *   which is where the rest skeleton hangs the shoulders below it: the base of the neck.
@@ -22,7 +25,7 @@ import { J, JOINT_COUNT, PARENT } from './joints.js';
  *   head tilt shows in the Head slot (Neck -> Head), whichever source saw it.
  * Head keeps the source's centre of the head (the readers make sure it is one, see bvh.ts).
  *
- * Each placed point is as certain as SpineBase and the shoulders' mean confidence (below), so it is
+ * Each placed point is as certain as the hips' and the shoulders' mean confidences (below), so it is
  * measured when the trunk is. The rule is idempotent: applying it twice changes nothing.
  */
 const L = DEFAULT_BONE_LENGTH;
@@ -31,9 +34,11 @@ export const SPINE_MID_AT = L[J.SpineMid]! / (L[J.SpineMid]! + L[J.SpineShoulder
 export const NECK_PER_TRUNK = L[J.Neck]! / (L[J.SpineMid]! + L[J.SpineShoulder]!);
 /** Rise of SpineShoulder over the shoulder line, per half shoulder width (the rest shoulder bones). */
 export const SHOULDER_DROP = -REST_DIRECTION[J.ShoulderLeft]![1] / REST_DIRECTION[J.ShoulderLeft]![0];
+/** Rise of SpineBase over the hip line, per half hip width (the rest hip bones). */
+export const HIP_DROP = -REST_DIRECTION[J.HipLeft]![1] / REST_DIRECTION[J.HipLeft]![0];
 
 /** The joints the definition places on every source. */
-export const DEFINED_JOINTS: readonly number[] = [J.SpineShoulder, J.SpineMid, J.Neck];
+export const DEFINED_JOINTS: readonly number[] = [J.SpineBase, J.SpineShoulder, J.SpineMid, J.Neck];
 
 /**
  * Confidence at or above which a joint counts as measured. Readers give 1 for a tracked joint, 0.5 for
@@ -54,10 +59,26 @@ export function applyJointDefinition(
 ): void {
   const o = frame * JOINT_COUNT * 3;
   const at = (j: number, k: number): number => positions[o + j * 3 + k]!;
-  const base = [at(J.SpineBase, 0), at(J.SpineBase, 1), at(J.SpineBase, 2)];
   const sl = [at(J.ShoulderLeft, 0), at(J.ShoulderLeft, 1), at(J.ShoulderLeft, 2)];
   const sr = [at(J.ShoulderRight, 0), at(J.ShoulderRight, 1), at(J.ShoulderRight, 2)];
   const mid = [0.5 * (sl[0]! + sr[0]!), 0.5 * (sl[1]! + sr[1]!), 0.5 * (sl[2]! + sr[2]!)];
+  const hl = [at(J.HipLeft, 0), at(J.HipLeft, 1), at(J.HipLeft, 2)];
+  const hr = [at(J.HipRight, 0), at(J.HipRight, 1), at(J.HipRight, 2)];
+  const hips = [0.5 * (hl[0]! + hr[0]!), 0.5 * (hl[1]! + hr[1]!), 0.5 * (hl[2]! + hr[2]!)];
+  // SpineBase: the hips' midpoint raised, like the shoulders', along the trunk made perpendicular to the
+  // hip line (Kinect v2 puts its own a few cm in front of the hips, a webcam has none).
+  const hipAcross = [hl[0]! - hr[0]!, hl[1]! - hr[1]!, hl[2]! - hr[2]!];
+  const hipWidth = Math.hypot(hipAcross[0]!, hipAcross[1]!, hipAcross[2]!);
+  const rise0 = [mid[0]! - hips[0]!, mid[1]! - hips[1]!, mid[2]! - hips[2]!];
+  let hipUp = rise0;
+  if (hipWidth > 1e-9) {
+    const d = (rise0[0]! * hipAcross[0]! + rise0[1]! * hipAcross[1]! + rise0[2]! * hipAcross[2]!) / (hipWidth * hipWidth);
+    hipUp = [rise0[0]! - d * hipAcross[0]!, rise0[1]! - d * hipAcross[1]!, rise0[2]! - d * hipAcross[2]!];
+  }
+  const hn = Math.hypot(hipUp[0]!, hipUp[1]!, hipUp[2]!);
+  if (!(hn > 1e-9) || !Number.isFinite(hn)) return; // a degenerate pose keeps what the source gave
+  const hipRise = (HIP_DROP * hipWidth) / 2 / hn;
+  const base = [hips[0]! + hipRise * hipUp[0]!, hips[1]! + hipRise * hipUp[1]!, hips[2]! + hipRise * hipUp[2]!];
   const across = [sl[0]! - sr[0]!, sl[1]! - sr[1]!, sl[2]! - sr[2]!];
   const width = Math.hypot(across[0]!, across[1]!, across[2]!);
   const spine = [mid[0]! - base[0]!, mid[1]! - base[1]!, mid[2]! - base[2]!];
@@ -74,6 +95,7 @@ export function applyJointDefinition(
   const trunk = [ss[0]! - base[0]!, ss[1]! - base[1]!, ss[2]! - base[2]!];
   const trunkLength = Math.hypot(trunk[0]!, trunk[1]!, trunk[2]!);
   for (let k = 0; k < 3; k++) {
+    positions[o + J.SpineBase * 3 + k] = base[k]!;
     positions[o + J.SpineShoulder * 3 + k] = ss[k]!;
     positions[o + J.SpineMid * 3 + k] = base[k]! + SPINE_MID_AT * trunk[k]!;
     positions[o + J.Neck * 3 + k] = ss[k]! + (trunkLength > 1e-9 ? NECK_PER_TRUNK * trunk[k]! : 0);
@@ -83,7 +105,9 @@ export function applyJointDefinition(
     // A midpoint is as certain as its two ends on average: one shoulder the sensor inferred while it
     // tracks the other leaves the base of the neck measured (Kinect v2 itself tracks it then).
     const shoulders = 0.5 * (confidence[c + J.ShoulderLeft]! + confidence[c + J.ShoulderRight]!);
-    const ssC = Math.min(shoulders, confidence[c + J.SpineBase]!);
+    const baseC = 0.5 * (confidence[c + J.HipLeft]! + confidence[c + J.HipRight]!);
+    const ssC = Math.min(shoulders, baseC);
+    confidence[c + J.SpineBase] = baseC;
     confidence[c + J.SpineShoulder] = ssC;
     confidence[c + J.SpineMid] = ssC;
     confidence[c + J.Neck] = ssC;
