@@ -142,6 +142,10 @@ def _lowest_passing(lo, hi, passes, iters=30):
     return hi
 
 
+# Thresholds are never below this (scores are in units of a typical appropriate joint's, about 1).
+SCORE_FLOOR = 1e-3
+
+
 def calibrate(model, val, synth_rate, real_rate, log, hold=(1, 0)):
     """Per-joint thresholds from held-out appropriate data, in two steps:
     1. one common percentile q of every joint's scores on the synthetic appropriate validation recordings,
@@ -159,13 +163,17 @@ def calibrate(model, val, synth_rate, real_rate, log, hold=(1, 0)):
             real_groups.setdefault(f"labanotation/{r['file']}" if 'file' in r else r['name'].removesuffix('/mirror'), []).append(sc)
     synth = np.concatenate(synth)
     rate = lambda s, thr: float((s >= thr).any(1).mean())  # noqa: E731
-    q = _lowest_passing(90.0, 100.0, lambda q: rate(synth, np.percentile(synth, q, axis=0)) <= synth_rate)
-    thr = np.percentile(synth, q, axis=0)
+    # A joint scored one-sided by a contact channel is exactly 0 in most frames (no contact, or a
+    # reconstruction clamped at no contact); a percentile that falls on 0 would flag every such frame and
+    # push the common percentile to 100. So no threshold is below SCORE_FLOOR: a score of exactly 0 never flags.
+    pct = lambda s, q: np.maximum(np.percentile(s, q, axis=0), SCORE_FLOOR)  # noqa: E731
+    q = _lowest_passing(90.0, 100.0, lambda q: rate(synth, pct(synth, q)) <= synth_rate)
+    thr = pct(synth, q)
     info = {'synthPercentile': q, 'synthTargetRate': synth_rate, 'realTargetRate': real_rate,
             'frames': {'synth': int(len(synth))}}
     def real_step(base, scores):
-        p = _lowest_passing(50.0, 100.0, lambda p: rate(scores, np.maximum(base, np.percentile(scores, p, axis=0))) <= real_rate)
-        return p, np.maximum(base, np.percentile(scores, p, axis=0))
+        p = _lowest_passing(50.0, 100.0, lambda p: rate(scores, np.maximum(base, pct(scores, p))) <= real_rate)
+        return p, np.maximum(base, pct(scores, p))
 
     if real:
         real = np.concatenate(real)

@@ -158,9 +158,9 @@ DEVELOPMENT_NOTES = [
     'scored one-sided is exactly 0 in most frames, so where the common percentile of step 1 falls on 0 that joint '
     'would flag every frame, and the search goes to q = 100; a floor on thresholds would be needed before such '
     'channels.',
-    # Fifth round (issue 15, real people on every sensor). Six trainings; between them only training and
+    # Fifth round (issue 15, real people on every sensor). Seven trainings; between them only training and
     # validation figures were looked at; the test split was evaluated after the fourth and, after a bug fix
-    # in the score and SpineBase placed by the definition, after the sixth.
+    # in the score, SpineBase placed by the definition and a floor on thresholds, after the seventh.
     'One joint definition for every source (docs/architecture.md): SpineShoulder placed above the shoulders, '
     'SpineMid and Neck on the trunk line, in every reader and the webcam mapping, and on generated data. Read off '
     'the real Kinect v2 files before choosing it: SpineMid sits 0.575 of the way up the trunk, 0.4-0.5 cm off the '
@@ -202,9 +202,12 @@ DEVELOPMENT_NOTES = [
     'new unit test (one real validation recording as every source, standing still) showed the webcam view\'s hip '
     'and knee slots 0.7 rad from Kinect\'s: Kinect puts SpineBase a few cm in front of the hips, the webcam '
     'mapping on the rest slope above them. So SpineBase is now placed from the hips too, for every source. The '
-    'fifth training was stopped for it; the sixth (released) has both changes, and its test figures are the '
-    'second look at this round\'s test split (the first, of the fourth training: nose recall 0.778, precision '
-    '0.993, held-out real frames flagged 5.2%).',
+    'fifth training was stopped for it. The sixth had both changes; validation only: the common percentile of '
+    'the calibration went to 100 (the clamped contact scores are exactly 0 in most frames, a percentile on 0 '
+    'flags every frame) and nose-scratch recall fell to 0.64 (arms crossed 0.15). So thresholds now have a floor '
+    '(1e-3, reliability.SCORE_FLOOR: a score of exactly 0 never flags), and the seventh training (released) has '
+    'that too. Its test figures are the second look at this round\'s test split (the first, of the fourth '
+    'training: nose recall 0.778, precision 0.993, held-out real frames flagged 5.2%).',
     'A per-performer neutral pose (a constant offset of a person or a sensor removed after the first seconds) was '
     'considered and not built this round: it was not measured, and it would hide a posture held from the start '
     '(arms crossed on arrival).',
