@@ -144,7 +144,7 @@ describe('in Japanese', () => {
     // The scratching arm (and whatever else is flagged then), listed with 、 and no space before を.
     const summary = (await page.locator('[data-testid=flags-summary]').textContent())!;
     expect(summary).toMatch(/^[^ ,]*右腕[^ ,]*を置き換え中$/);
-    await expect.poll(() => page.locator('[data-testid=stage-status]').textContent()).toMatch(/右腕.*\Sを置き換え中$/);
+    await expect.poll(() => page.locator('[data-testid=stage-status]').textContent()).toMatch(/^\S*右腕\S*を置き換え中$/);
     expect(await page.locator('[data-testid=flag-ratio]').first().textContent()).toMatch(/^しきい値の[\d.,]+倍$/);
     await page.locator('[data-testid=flag-raw] summary').click();
     await page.locator('.side').screenshot({ path: '/tmp/decorum-e2e-words-panel-ja.png' });

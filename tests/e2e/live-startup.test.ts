@@ -128,7 +128,11 @@ describe('kiosk start-up (models and pose model held back)', () => {
     console.log(`MediaPipe lines:\n  ${library.join('\n  ')}`);
     expect(library.some((l) => /^info: \[MediaPipe\] INFO: Created TensorFlow Lite XNNPACK delegate/.test(l))).toBe(true);
     expect(library.filter((l) => l.startsWith('error'))).toEqual([]);
-    expect(s.errors).toEqual([]);
+    // The one line the app does not cause, matched exactly (as in live-camera.test.ts, which explains
+    // it): Chromium's own warning that a VideoFrame inside its fake-camera transfer was collected
+    // unclosed; nothing on the page makes or reads a VideoFrame. Issue 17 keeps finding its holder open.
+    const CHROMIUM_VIDEOFRAME = 'console: A VideoFrame was garbage collected without being closed. Applications should call close() on frames when done with them to prevent stalls.';
+    expect(s.errors.filter((e) => e !== CHROMIUM_VIDEOFRAME)).toEqual([]);
     expect(s.offOrigin).toEqual([]);
   });
 });
