@@ -1,7 +1,6 @@
 import { DecorumError } from '../core/errors.js';
 import { FEATURE_SIZE, J, JOINT_COUNT } from '../core/skeleton/joints.js';
 import { applyJointDefinition } from '../core/skeleton/joint-definition.js';
-import { REST_DIRECTION } from '../core/skeleton/rest.js';
 
 /**
  * MediaPipe Pose Landmarker (BlazePose, 33 landmarks) -> our 25 Kinect v2 joints. Pure: the live
@@ -16,9 +15,8 @@ import { REST_DIRECTION } from '../core/skeleton/rest.js';
  * Joints. Straight copies: Shoulder 11/12, Elbow 13/14, Wrist 15/16, Thumb 21/22, Hip 23/24, Knee 25/26,
  * Ankle 27/28. Derived (MediaPipe has no such point):
  * - SpineBase     = midpoint of the hips (23, 24), BlazePose's world origin, raised along the spine by
- *                   0.6 x half the hip width: our rest skeleton hangs the hip joints below SpineBase at
- *                   that slope (rest direction (1, -0.6, 0)), so a neutral stance encodes as rest.
- *   "Along the spine" is the hips-to-shoulders direction made perpendicular to the hip line.
+ *                   0.6 x half the hip width by the joint definition (below), as for every source: our
+ *                   rest skeleton hangs the hip joints below SpineBase at that slope.
  * - Head          = midpoint of the ears (7, 8): the centre of the skull, where Kinect puts Head.
  * - SpineShoulder, SpineMid, Neck: placed by the one joint definition every source gets
  *                   (src/core/skeleton/joint-definition.ts): SpineShoulder above the shoulders' midpoint,
@@ -64,8 +62,6 @@ export const MP = {
 export const HAND_AT = 0.75;
 export const HAND_TIP_AT = 1.6;
 export const FOOT_AT = 0.65;
-/** Rise of SpineBase over the hip line, per half hip width (the rest hip bones). */
-export const HIP_DROP = -REST_DIRECTION[J.HipLeft]![1] / REST_DIRECTION[J.HipLeft]![0];
 
 export interface MappedPose {
   /** 75 values, world metres. */
@@ -127,26 +123,11 @@ export function mapPoseLandmarks(world: ArrayLike<LandmarkLike>, options: MapOpt
     conf[j] = Math.min(wc[a[0]]!, wc[a[1]]!, wc[b[0]]!, wc[b[1]]!);
   };
 
-  /** Moves joint j by drop x half the width of landmarks a-b, along `spine` made perpendicular to a-b. */
-  const raise = (j: number, a: number, b: number, spine: number[], drop: number): void => {
-    const ax = [wx[a]! - wx[b]!, wy[a]! - wy[b]!, wz[a]! - wz[b]!];
-    const width = Math.hypot(ax[0]!, ax[1]!, ax[2]!);
-    if (!(width > 1e-9)) return;
-    const d = (spine[0]! * ax[0]! + spine[1]! * ax[1]! + spine[2]! * ax[2]!) / (width * width);
-    const u = [spine[0]! - d * ax[0]!, spine[1]! - d * ax[1]!, spine[2]! - d * ax[2]!];
-    const n = Math.hypot(u[0]!, u[1]!, u[2]!);
-    if (!(n > 1e-9)) return;
-    const s = (drop * width) / 2 / n;
-    for (let k = 0; k < 3; k++) pos[j * 3 + k] = pos[j * 3 + k]! + s * u[k]!;
-  };
 
   const hips = [MP.leftHip, MP.rightHip] as const;
-  const w3 = (k: number): Float64Array => (k === 0 ? wx : k === 1 ? wy : wz);
   const ears = [MP.leftEar, MP.rightEar] as const;
+  // The hips' midpoint for now: the joint definition below raises it above the hip line.
   along(J.SpineBase, hips, hips, 0);
-  // Raise SpineBase above the hip line (see the header); the spine direction uses the unraised midpoints.
-  const spine = [0, 1, 2].map((k) => 0.5 * (w3(k)[MP.leftShoulder]! + w3(k)[MP.rightShoulder]!) - pos[J.SpineBase * 3 + k]!);
-  raise(J.SpineBase, MP.leftHip, MP.rightHip, spine, HIP_DROP);
   along(J.Head, ears, ears, 0);
 
   for (const side of ['Left', 'Right'] as const) {

@@ -2,8 +2,8 @@ import { spawnSync } from 'node:child_process';
 import { copyFileSync, existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
-import { runCli } from '../../src/cli/run.js';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { inProcess } from './cli-in-process.js';
 import { flaggedShare, summarizeFlaggedShares } from '../../src/eval/flagged-share.js';
 import { readRecordingFile } from '../../src/io/node/read-recording-file.js';
 import { asWebcam } from '../../src/io/source-views/index.js';
@@ -21,19 +21,6 @@ const WAVE = join(SAMPLES, 'Ges01_wavehand.csv');
 const dir = mkdtempSync(join(tmpdir(), 'decorum-eval-folder-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
-/** The CLI in this process (no tsx start-up). */
-async function inProcess(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '';
-  let stderr = '';
-  const out = vi.spyOn(process.stdout, 'write').mockImplementation((c: string | Uint8Array) => ((stdout += String(c)), true));
-  const err = vi.spyOn(process.stderr, 'write').mockImplementation((c: string | Uint8Array) => ((stderr += String(c)), true));
-  try {
-    return { code: await runCli(args), stdout, stderr };
-  } finally {
-    out.mockRestore();
-    err.mockRestore();
-  }
-}
 
 describe('decorum convert --as', () => {
   it('writes the webcam view as Azure JSON that inspect reads, the same motion as asWebcam', async () => {

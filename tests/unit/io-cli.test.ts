@@ -2,8 +2,8 @@ import { spawn } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { afterAll, describe, expect, it, vi } from 'vitest';
-import { runCli } from '../../src/cli/run.js';
+import { afterAll, describe, expect, it } from 'vitest';
+import { inProcess } from './cli-in-process.js';
 import type { Recording } from '../../src/core/recording/recording.js';
 import { collectText, writeAzureJson } from '../../src/io/azure-json-writer.js';
 import { readRecordingFile } from '../../src/io/node/read-recording-file.js';
@@ -27,19 +27,6 @@ function cli(...args: string[]): Promise<{ code: number; stdout: string; stderr:
   });
 }
 
-/** The same CLI in this process (no tsx start-up): for the cases that need no separate process. */
-async function inProcess(...args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '';
-  let stderr = '';
-  const out = vi.spyOn(process.stdout, 'write').mockImplementation((c: string | Uint8Array) => ((stdout += String(c)), true));
-  const err = vi.spyOn(process.stderr, 'write').mockImplementation((c: string | Uint8Array) => ((stderr += String(c)), true));
-  try {
-    return { code: await runCli(args), stdout, stderr };
-  } finally {
-    out.mockRestore();
-    err.mockRestore();
-  }
-}
 
 /** Spawning tsx takes seconds on a loaded machine. */
 const SLOW = { timeout: 180_000 };

@@ -10,9 +10,9 @@ import { readVec3 } from '../../src/core/math/vec3.js';
 import type { Vec3 } from '../../src/core/math/vec3.js';
 import { FEATURE_SIZE, J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
-import { NECK_PER_TRUNK, SHOULDER_DROP, SPINE_MID_AT } from '../../src/core/skeleton/joint-definition.js';
+import { HIP_DROP, NECK_PER_TRUNK, SHOULDER_DROP, SPINE_MID_AT } from '../../src/core/skeleton/joint-definition.js';
 import {
-  FOOT_AT, HAND_AT, HIP_DROP, HAND_TIP_AT, MP, MP_LANDMARK_COUNT, landmarkConfidence, landmarksFromSkeleton, mapPoseLandmarks,
+  FOOT_AT, HAND_AT, HAND_TIP_AT, MP, MP_LANDMARK_COUNT, landmarkConfidence, landmarksFromSkeleton, mapPoseLandmarks,
 } from '../../src/io/mediapipe-landmarks.js';
 import type { LandmarkLike } from '../../src/io/mediapipe-landmarks.js';
 import { Random } from '../../src/core/random.js';

@@ -59,39 +59,15 @@ export function applyJointDefinition(
 ): void {
   const o = frame * JOINT_COUNT * 3;
   const at = (j: number, k: number): number => positions[o + j * 3 + k]!;
-  const sl = [at(J.ShoulderLeft, 0), at(J.ShoulderLeft, 1), at(J.ShoulderLeft, 2)];
-  const sr = [at(J.ShoulderRight, 0), at(J.ShoulderRight, 1), at(J.ShoulderRight, 2)];
-  const mid = [0.5 * (sl[0]! + sr[0]!), 0.5 * (sl[1]! + sr[1]!), 0.5 * (sl[2]! + sr[2]!)];
-  const hl = [at(J.HipLeft, 0), at(J.HipLeft, 1), at(J.HipLeft, 2)];
-  const hr = [at(J.HipRight, 0), at(J.HipRight, 1), at(J.HipRight, 2)];
-  const hips = [0.5 * (hl[0]! + hr[0]!), 0.5 * (hl[1]! + hr[1]!), 0.5 * (hl[2]! + hr[2]!)];
-  // SpineBase: the hips' midpoint raised, like the shoulders', along the trunk made perpendicular to the
-  // hip line (Kinect v2 puts its own a few cm in front of the hips, a webcam has none).
-  const hipAcross = [hl[0]! - hr[0]!, hl[1]! - hr[1]!, hl[2]! - hr[2]!];
-  const hipWidth = Math.hypot(hipAcross[0]!, hipAcross[1]!, hipAcross[2]!);
-  const rise0 = [mid[0]! - hips[0]!, mid[1]! - hips[1]!, mid[2]! - hips[2]!];
-  let hipUp = rise0;
-  if (hipWidth > 1e-9) {
-    const d = (rise0[0]! * hipAcross[0]! + rise0[1]! * hipAcross[1]! + rise0[2]! * hipAcross[2]!) / (hipWidth * hipWidth);
-    hipUp = [rise0[0]! - d * hipAcross[0]!, rise0[1]! - d * hipAcross[1]!, rise0[2]! - d * hipAcross[2]!];
-  }
-  const hn = Math.hypot(hipUp[0]!, hipUp[1]!, hipUp[2]!);
-  if (!(hn > 1e-9) || !Number.isFinite(hn)) return; // a degenerate pose keeps what the source gave
-  const hipRise = (HIP_DROP * hipWidth) / 2 / hn;
-  const base = [hips[0]! + hipRise * hipUp[0]!, hips[1]! + hipRise * hipUp[1]!, hips[2]! + hipRise * hipUp[2]!];
-  const across = [sl[0]! - sr[0]!, sl[1]! - sr[1]!, sl[2]! - sr[2]!];
-  const width = Math.hypot(across[0]!, across[1]!, across[2]!);
-  const spine = [mid[0]! - base[0]!, mid[1]! - base[1]!, mid[2]! - base[2]!];
-  // Up the trunk, perpendicular to the shoulder line.
-  let up = spine;
-  if (width > 1e-9) {
-    const d = (spine[0]! * across[0]! + spine[1]! * across[1]! + spine[2]! * across[2]!) / (width * width);
-    up = [spine[0]! - d * across[0]!, spine[1]! - d * across[1]!, spine[2]! - d * across[2]!];
-  }
-  const n = Math.hypot(up[0]!, up[1]!, up[2]!);
-  if (!(n > 1e-9) || !Number.isFinite(n)) return; // a degenerate pose keeps what the source gave
-  const rise = (SHOULDER_DROP * width) / 2 / n;
-  const ss = [mid[0]! + rise * up[0]!, mid[1]! + rise * up[1]!, mid[2]! + rise * up[2]!];
+  const p = (j: number): number[] => [at(j, 0), at(j, 1), at(j, 2)];
+  const hips = [p(J.HipLeft), p(J.HipRight)] as const;
+  const shoulders = [p(J.ShoulderLeft), p(J.ShoulderRight)] as const;
+  // SpineBase: the hips' midpoint raised towards the shoulders (Kinect v2 puts its own a few cm in front
+  // of the hips, a webcam has none); SpineShoulder: the shoulders' midpoint raised away from SpineBase.
+  const base = raisedMidpoint(hips[0], hips[1], midpoint(shoulders[0], shoulders[1]), HIP_DROP);
+  if (!base) return; // a degenerate pose keeps what the source gave
+  const ss = raisedMidpoint(shoulders[0], shoulders[1], base, -SHOULDER_DROP);
+  if (!ss) return;
   const trunk = [ss[0]! - base[0]!, ss[1]! - base[1]!, ss[2]! - base[2]!];
   const trunkLength = Math.hypot(trunk[0]!, trunk[1]!, trunk[2]!);
   for (let k = 0; k < 3; k++) {
@@ -112,6 +88,28 @@ export function applyJointDefinition(
     confidence[c + J.SpineMid] = ssC;
     confidence[c + J.Neck] = ssC;
   }
+}
+
+const midpoint = (a: readonly number[], b: readonly number[]): number[] => [0.5 * (a[0]! + b[0]!), 0.5 * (a[1]! + b[1]!), 0.5 * (a[2]! + b[2]!)];
+
+/**
+ * The midpoint of a and b moved by `drop` x half their distance along the line from the midpoint to
+ * `towards`, made perpendicular to a-b (a negative drop moves away from `towards`): where the rest skeleton
+ * hangs a pair of joints below (or above) the point between them. null for a degenerate pose.
+ */
+function raisedMidpoint(a: readonly number[], b: readonly number[], towards: readonly number[], drop: number): number[] | null {
+  const mid = midpoint(a, b);
+  const across = [a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!];
+  const width = Math.hypot(across[0]!, across[1]!, across[2]!);
+  let up = [towards[0]! - mid[0]!, towards[1]! - mid[1]!, towards[2]! - mid[2]!];
+  if (width > 1e-9) {
+    const d = (up[0]! * across[0]! + up[1]! * across[1]! + up[2]! * across[2]!) / (width * width);
+    up = [up[0]! - d * across[0]!, up[1]! - d * across[1]!, up[2]! - d * across[2]!];
+  }
+  const n = Math.hypot(up[0]!, up[1]!, up[2]!);
+  if (!(n > 1e-9) || !Number.isFinite(n)) return null;
+  const rise = (drop * width) / 2 / n;
+  return [mid[0]! + rise * up[0]!, mid[1]! + rise * up[1]!, mid[2]! + rise * up[2]!];
 }
 
 /** The definition applied to every present frame of a recording's arrays. */

@@ -99,8 +99,8 @@ export function azureLevels(conf: ArrayLike<number>, sources: readonly (readonly
 
 /**
  * The recording as Azure Kinect Body Tracking gives it: its own 32 points (azurePoints) written as the
- * offline_processor JSON (writeAzureJsonFrames) and read back through readRecording, whose mapping
- * (azure-joints.ts) takes SPINE_NAVEL, SPINE_CHEST and NECK for SpineMid, SpineShoulder and Neck.
+ * offline_processor JSON (writeAzureJsonFrames) and read back through readRecording, which places the
+ * trunk points by the joint definition (SPINE_NAVEL, SPINE_CHEST and NECK give only their confidence).
  */
 export function asAzure(rec: Recording): Promise<Recording> {
   const withConfidence = rec.confidence.some((c) => c < 1);
