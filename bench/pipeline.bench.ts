@@ -5,6 +5,9 @@
  *   2. score throughput on a 10-minute generated recording (batched autoencoder); goal >= 3,000 frames/s
  *   3. heap at the start and end of a simulated hour of live frames (PIPELINE_BENCH_LIVE_FRAMES to change)
  *   4. eq. 2 with and without the velocity term: how far apart the joined poses are and how long blends run
+ *      (the largest step of a blending joint beyond its source's own was 1.05-1.54 rad: a real jump, the
+ *      blend's speed limit borrowing a sensor hand tip's one-frame flip; glitches no longer set it)
+ *   5. the corrected motion judged (src/eval/output-quality): decorum score's summary.output per recording
  * The Chromium numbers come from the app's browser bench, which calls the same src/pipeline/bench.ts.
  */
 import { encodePose } from '../src/core/features/pose-features.js';
@@ -17,6 +20,7 @@ import type { LatencyStats } from '../src/pipeline/bench.js';
 import { measureLatency, measureThroughput, simulateLive } from '../src/pipeline/bench.js';
 import type { FrameOutput } from '../src/pipeline/pipeline.js';
 import { scoreRecording } from '../src/pipeline/pipeline.js';
+import { OutputRecorder, inputTrack, judgeOutput } from '../src/eval/output-quality/index.js';
 import { validateSettings } from '../src/pipeline/settings.js';
 import { generate } from '../src/synth/generate.js';
 
@@ -94,6 +98,17 @@ async function run(models: Models): Promise<void> {
     }
     console.log(`  w=${w}: ${edges} connections, mean joined-pose gap ${(offset / Math.max(1, edges)).toFixed(3)} rad/joint,` +
       ` mean blend ${(blend / Math.max(1, edges)).toFixed(1)} frames, largest step of a blending joint beyond its source's own ${worst.toFixed(3)} rad`);
+  }
+
+  // 5. The output judged, default settings.
+  console.log('corrected motion judged (summary.output; seam ratio = largest seam step / that joint\'s own input p99):');
+  const names = [1, 2, 3].flatMap((seed) => [`nose-scratch ${seed}`, `receptionist ${seed}`]);
+  for (const [k, rec] of recs.entries()) {
+    const shown = new OutputRecorder(rec);
+    await scoreRecording(rec, models, settings, (f) => shown.add(f));
+    const r = await judgeOutput(inputTrack(rec), shown.finish(), models, settings);
+    const w = r.worstSeam;
+    console.log(`  ${names[k]!.padEnd(15)} ${JSON.stringify(r.summary)}${w ? ` worst seam ${w.joint} at ${(w.frame / 30).toFixed(1)} s, ${w.step.toFixed(3)} rad vs p99 ${w.inputP99.toFixed(3)}` : ''}`);
   }
 }
 

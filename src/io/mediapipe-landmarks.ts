@@ -1,6 +1,6 @@
 import { DecorumError } from '../core/errors.js';
 import { FEATURE_SIZE, J, JOINT_COUNT } from '../core/skeleton/joints.js';
-import { applyJointDefinition } from '../core/skeleton/joint-definition.js';
+import { PLACED_CONFIDENCE, applyJointDefinition } from '../core/skeleton/joint-definition.js';
 
 /**
  * MediaPipe Pose Landmarker (BlazePose, 33 landmarks) -> our 25 Kinect v2 joints. Pure: the live
@@ -25,7 +25,8 @@ import { applyJointDefinition } from '../core/skeleton/joint-definition.js';
  * - Hand          = wrist + 0.75 * (K - wrist), K = midpoint of index (19/20) and pinky (17/18): those
  *                   two sit at the knuckles, Kinect's Hand is mid-palm.
  * - HandTip       = wrist + 1.6 * (K - wrist): past the knuckles by Kinect's hand-to-tip proportion
- *                   (MediaPipe Pose has no fingertips, so finger curl is not seen).
+ *                   (MediaPipe Pose has no fingertips, so finger curl is not seen): a placed joint, its
+ *                   confidence at most PLACED_CONFIDENCE, so no contact is read from it.
  * - Foot          = ankle + 0.65 * (foot index 31/32 - ankle): the ball of the foot, not the toe tip.
  * Face points (nose, eyes, mouth) and the heels are read only for confidence where noted below.
  *
@@ -144,6 +145,8 @@ export function mapPoseLandmarks(world: ArrayLike<LandmarkLike>, options: MapOpt
     const knuckles = [m(MP.leftIndex), m(MP.leftPinky)] as const;
     along(J[`Hand${side}`], wrist, knuckles, HAND_AT);
     along(J[`HandTip${side}`], wrist, knuckles, HAND_TIP_AT);
+    // Extrapolated past the knuckles, the tip is placed, not seen: the contact channels leave it out.
+    conf[J[`HandTip${side}`]] = Math.min(conf[J[`HandTip${side}`]]!, PLACED_CONFIDENCE);
     const ankle = [m(MP.leftAnkle), m(MP.leftAnkle)] as const;
     const toe = [m(MP.leftFootIndex), m(MP.leftFootIndex)] as const;
     along(J[`Foot${side}`], ankle, toe, FOOT_AT);

@@ -8,9 +8,10 @@ export interface ReliabilityModel {
   readonly window: number;
   /**
    * windows: batch * window * 75 raw features, oldest frame first. Returns batch * 25 per-joint scores,
-   * higher = less suitable, on the same scale as the calibrated thresholds.
+   * higher = less suitable, on the same scale as the calibrated thresholds. measured: batch * window * 25,
+   * 1 where the row's joint was measured (the contact channels leave the others out); absent: all measured.
    */
-  score(windows: Float32Array, batch: number): Promise<Float32Array>;
+  score(windows: Float32Array, batch: number, measured?: Uint8Array): Promise<Float32Array>;
 }
 
 export interface SelectorModel {

@@ -1,16 +1,16 @@
 import { FEATURE_SIZE } from '../core/skeleton/joints.js';
 
 /**
- * The last few poses (75 features each) in a fixed ring, so an hour of live frames allocates nothing.
- * Index 0 is the newest.
+ * The last few poses (75 features each, or `width` values a frame: the 25 measured flags beside them) in
+ * a fixed ring, so an hour of live frames allocates nothing. Index 0 is the newest.
  */
 export class PoseHistory {
   private readonly buf: Float64Array;
   private head = 0;
   private count = 0;
 
-  constructor(readonly capacity: number) {
-    this.buf = new Float64Array(Math.max(1, capacity) * FEATURE_SIZE);
+  constructor(readonly capacity: number, readonly width: number = FEATURE_SIZE) {
+    this.buf = new Float64Array(Math.max(1, capacity) * width);
   }
 
   get length(): number {
@@ -24,8 +24,9 @@ export class PoseHistory {
 
   push(pose: ArrayLike<number>): void {
     this.head = (this.head + 1) % this.capacity;
-    const o = this.head * FEATURE_SIZE;
-    for (let c = 0; c < FEATURE_SIZE; c++) this.buf[o + c] = pose[c]!;
+    const W = this.width;
+    const o = this.head * W;
+    for (let c = 0; c < W; c++) this.buf[o + c] = pose[c]!;
     this.count = Math.min(this.capacity, this.count + 1);
   }
 
@@ -33,18 +34,18 @@ export class PoseHistory {
   get(age: number): Float64Array {
     if (age < 0 || age >= this.count) throw new RangeError(`no pose ${age} frames back (have ${this.count})`);
     const slot = (this.head - age + this.capacity * 2) % this.capacity;
-    return this.buf.subarray(slot * FEATURE_SIZE, (slot + 1) * FEATURE_SIZE);
+    return this.buf.subarray(slot * this.width, (slot + 1) * this.width);
   }
 
   /**
    * The newest `frames` poses, oldest first, into out (frames * 75); when fewer are held, the oldest
    * held pose repeats at the start (edge padding).
    */
-  window(frames: number, out: Float32Array): Float32Array {
+  window<T extends Float32Array | Uint8Array>(frames: number, out: T): T {
     if (this.count === 0) throw new RangeError('empty history');
     for (let k = 0; k < frames; k++) {
       const age = Math.min(this.count - 1, frames - 1 - k);
-      out.set(this.get(age), k * FEATURE_SIZE);
+      out.set(this.get(age), k * this.width);
     }
     return out;
   }
@@ -53,12 +54,13 @@ export class PoseHistory {
    * window(frames, out) as it would be after push(pose), without pushing: the caller pushes once the
    * window has been used (the live pipeline, so a frame it refuses leaves the history as it was).
    */
-  windowWith(frames: number, pose: ArrayLike<number>, out: Float32Array): Float32Array {
+  windowWith<T extends Float32Array | Uint8Array>(frames: number, pose: ArrayLike<number>, out: T): T {
     const count = Math.min(this.capacity, this.count + 1);
+    const W = this.width;
     for (let k = 0; k < frames; k++) {
       const age = Math.min(count - 1, frames - 1 - k);
-      if (age === 0) for (let c = 0; c < FEATURE_SIZE; c++) out[k * FEATURE_SIZE + c] = pose[c]!;
-      else out.set(this.get(age - 1), k * FEATURE_SIZE);
+      if (age === 0) for (let c = 0; c < W; c++) out[k * W + c] = pose[c]!;
+      else out.set(this.get(age - 1), k * W);
     }
     return out;
   }

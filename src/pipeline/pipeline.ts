@@ -4,9 +4,11 @@ import type { RootTransform } from '../core/features/pose-features.js';
 import { bodyFrame, decodePose, encodePose, headingOf } from '../core/features/pose-features.js';
 import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, JOINT_PART, PART_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
 import type { PartName } from '../core/skeleton/joints.js';
+import { isMeasured } from '../core/skeleton/joint-definition.js';
 import { DEFAULT_BONE_LENGTH } from '../core/skeleton/rest.js';
 import { contactHintsOf } from '../models/card.js';
 import { ModelOutputError, checkModelOutput } from '../models/output-check.js';
+import type { OutputSummary } from '../eval/output-quality/judge.js';
 import type { Models, MotionSegment } from '../models/types.js';
 import { BaselineScorer } from './baseline.js';
 import { Inertializer, RootBlender, composeEq1 } from './compose.js';
@@ -160,6 +162,11 @@ const ENVELOPE_FRAMES = 15;
  * 0.21 rad a frame, under inputJump.
  */
 export const LIVE_BLEND: Readonly<LiveBlend> = Object.freeze({ inputJump: 0.35, frames: 15 });
+/**
+ * The fastest motion (rad per frame) a blend's speed limit is taken from: a faster step of the joined
+ * motions is a tracking glitch (the live view's inputJump, for the same reason), not a speed to copy.
+ */
+const ENVELOPE_MAX_STEP = LIVE_BLEND.inputJump;
 const SEG = 1;
 const INPUT = 2;
 
@@ -488,10 +495,12 @@ class PipelineCore {
     const prev = this.prevInput;
     for (let j = 0; j < JOINT_COUNT; j++) {
       const step = prev ? rotationStep(prev, f, j * 3, j * 3) : 0;
-      // A jump is a glitch, not motion: it never widens the speed a later blend may take.
+      // A jump is a glitch, not motion: it never widens the speed a later blend may take. Recordings
+      // too: a sensor's hand tip that flips and flips back (2.4 rad twice) let a blend into the library
+      // turn the tip 1.5 rad in one frame (bench/pipeline.bench.ts).
       const jump = this.liveBlend !== null && step > this.liveBlend.inputJump;
       this.jumped[j] = jump ? 1 : 0;
-      this.inputSpeed[o + j] = jump ? 0 : step;
+      this.inputSpeed[o + j] = jump || step > ENVELOPE_MAX_STEP ? 0 : step;
     }
   }
 
@@ -513,7 +522,11 @@ class PipelineCore {
       this.segSpeed.set(k, sp);
     }
     let m = 0;
-    for (let t = Math.max(1, from); t <= Math.min(seg.length - 1, to); t++) m = Math.max(m, sp[t * JOINT_COUNT + j]!);
+    for (let t = Math.max(1, from); t <= Math.min(seg.length - 1, to); t++) {
+      const v = sp[t * JOINT_COUNT + j]!;
+      // A segment's own discontinuity (a flipped tip in its source) is no speed for a blend either.
+      if (v <= ENVELOPE_MAX_STEP) m = Math.max(m, v);
+    }
     return m;
   }
 }
@@ -538,7 +551,10 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   core.liveBlend = checkLiveBlend(options.liveBlend);
   const W = models.reliability.window;
   const inputs = new PoseHistory(W);
+  const masks = new PoseHistory(W, JOINT_COUNT);
   const window = new Float32Array(2 * W * FEATURE_SIZE);
+  const windowMask = new Uint8Array(2 * W * JOINT_COUNT);
+  const flags = new Uint8Array(JOINT_COUNT);
   const hold = scoreHoldFor(models, options.lookahead);
   const evidence = evidenceFor(models);
   let queue: Promise<unknown> = Promise.resolve();
@@ -555,11 +571,14 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     let proposed: Float32Array | null = null;
     if (p) {
       inputs.windowWith(W, p.features, window.subarray(0, W * FEATURE_SIZE));
-      proposed = await scoreWindows(models, window, 1, () => frame);
+      masks.windowWith(W, measuredFlags(p, flags), windowMask.subarray(0, W * JOINT_COUNT));
+      proposed = await scoreWindows(models, window, windowMask, 1, () => frame);
       inputs.push(p.features);
+      masks.push(flags);
       useMeasured(evidence, p, proposed);
     } else {
       inputs.clear();
+      masks.clear();
       evidence.reset();
     }
     taken++;
@@ -577,6 +596,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     const out: FrameOutput[] = [];
     for (const f of hold.flush()) out.push(await core.step(f.item, f.scores));
     inputs.clear();
+    masks.clear();
     hold.reset();
     evidence.reset();
     return out;
@@ -597,6 +617,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     reset() {
       taken = 0;
       inputs.clear();
+      masks.clear();
       hold.reset();
       evidence.reset();
       core.reset();
@@ -620,6 +641,12 @@ function evidenceFor(models: Models): MeasuredEvidence {
   const e = new MeasuredEvidence(contactHintsOf(models.card), frames(rel.scoreFrames, 10), frames(rel.proximityFrames, 5));
   e.reset();
   return e;
+}
+
+/** The frame's measured flags (1: measured; all 1 without confidences) into out (25). */
+function measuredFlags(p: Prepared, out: Uint8Array): Uint8Array {
+  for (let j = 0; j < JOINT_COUNT; j++) out[j] = !p.confidence || isMeasured(p.confidence[j]!) ? 1 : 0;
+  return out;
 }
 
 /** Masks a tracked frame's raw scores (in place) to what measured joints support, and marks its parts. */
@@ -648,17 +675,25 @@ function scoreHoldFor(models: Models, lookahead: number | undefined): ScoreHold<
  * Every score must be a finite number, whatever model gave it: a NaN or infinite score (or the wrong
  * number of them) throws DecorumError naming the frame of its window (`frameOf(window)`), never a score.
  */
-async function scoreWindows(models: Models, buf: Float32Array, count: number, frameOf: (window: number) => number): Promise<Float32Array> {
+async function scoreWindows(
+  models: Models,
+  buf: Float32Array,
+  mask: Uint8Array,
+  count: number,
+  frameOf: (window: number) => number,
+): Promise<Float32Array> {
   const per = models.reliability.window * FEATURE_SIZE;
+  const perMask = models.reliability.window * JOINT_COUNT;
   try {
     let scores: Float32Array;
     if (count === 1) {
       buf.copyWithin(per, 0, per);
-      const pair = await models.reliability.score(buf.subarray(0, 2 * per), 2);
+      mask.copyWithin(perMask, 0, perMask);
+      const pair = await models.reliability.score(buf.subarray(0, 2 * per), 2, mask.subarray(0, 2 * perMask));
       checkModelOutput(pair, 2, JOINT_COUNT, 'reliability', 'scores', 0, (j) => `joint ${JOINT_NAMES[j]}`);
       scores = pair.subarray(0, JOINT_COUNT);
     } else {
-      scores = await models.reliability.score(buf.subarray(0, count * per), count);
+      scores = await models.reliability.score(buf.subarray(0, count * per), count, mask.subarray(0, count * perMask));
       checkModelOutput(scores, count, JOINT_COUNT, 'reliability', 'scores', 0, (j) => `joint ${JOINT_NAMES[j]}`);
     }
     return scores;
@@ -684,6 +719,8 @@ export interface ScoreSummary {
   /** Frames each segment was shown, by name. */
   segments: Record<string, number>;
   method: PipelineSettings['method'];
+  /** The corrected motion judged (src/eval/output-quality); `decorum score` adds it, scoreRecording does not. */
+  output?: OutputSummary;
 }
 
 export interface ScoreOptions {
@@ -723,7 +760,10 @@ export async function scoreRecording(
   const W = models.reliability.window;
   const B = Math.max(1, Math.floor(options.batch ?? 256));
   const inputs = new PoseHistory(W);
+  const masks = new PoseHistory(W, JOINT_COUNT);
   const windows = new Float32Array(Math.max(2, B) * W * FEATURE_SIZE);
+  const windowMasks = new Uint8Array(Math.max(2, B) * W * JOINT_COUNT);
+  const flags = new Uint8Array(JOINT_COUNT);
   const hold = scoreHoldFor(models, options.lookahead);
   const evidence = evidenceFor(models);
   const frames: FrameOutput[] = [];
@@ -760,10 +800,15 @@ export async function scoreRecording(
       if (p) {
         inputs.push(p.features);
         inputs.window(W, windows.subarray(count * W * FEATURE_SIZE, (count + 1) * W * FEATURE_SIZE));
+        masks.push(measuredFlags(p, flags));
+        masks.window(W, windowMasks.subarray(count * W * JOINT_COUNT, (count + 1) * W * JOINT_COUNT));
         windowFrames[count++] = f;
-      } else inputs.clear();
+      } else {
+        inputs.clear();
+        masks.clear();
+      }
     }
-    const scores = count ? await scoreWindows(models, windows, count, (k) => windowFrames[k]!) : new Float32Array(0);
+    const scores = count ? await scoreWindows(models, windows, windowMasks, count, (k) => windowFrames[k]!) : new Float32Array(0);
     let k = 0;
     for (const p of prepared) {
       // In frame order, as the live path does: the evidence runs over consecutive tracked frames.

@@ -25,6 +25,10 @@ import { DEFAULT_SETTINGS, validateSettings, type PipelineSettings } from '../pi
 import type { DatasetItem, LoadedItem } from './dataset-plan.js';
 import { loadItem, planDataset } from './dataset-plan.js';
 import { flaggedShare } from '../eval/flagged-share.js';
+import { OutputRecorder, inputTrack, judgeOutput, outputQualityRow } from '../eval/output-quality/index.js';
+import type { JudgedRecording, OutputQualityRow } from '../eval/output-quality/index.js';
+import type { Models } from '../models/types.js';
+import { scoreRecording } from '../pipeline/pipeline.js';
 import { asSource, SOURCE_VIEWS } from '../io/source-views/index.js';
 import type { DatasetManifest } from './export-dataset.js';
 import { float32LE, sha256 } from './flat-file.js';
@@ -99,6 +103,11 @@ export interface Evaluation {
     recording: string; split: string; view: string; frames: number; present: number; flagged: number;
     share: number | null; topJoints: { joint: string; frames: number }[];
   }[];
+  /**
+   * The corrected motion judged (src/eval/output-quality): per scenario of the test split and per real
+   * recording (every split), the output measures of `decorum score`'s summary.output, worst case named.
+   */
+  outputQuality?: { scenarios: OutputQualityRow[]; real: OutputQualityRow[] };
   operatorCalibration: {
     recording: string; split: string; calibrationFrames: number; raised: string[];
     secondHalf: { frames: number; flaggedBefore: number; flaggedAfter: number };
@@ -233,9 +242,27 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
     }
     log(`  real views of ${m.item.name}: ${realViews.slice(-1 - SOURCE_VIEWS.length).map((v) => `${v.view} ${v.flagged}/${v.present}`).join(', ')}`);
   }
+  log('  judging the corrected motion');
+  const judged = async (members: Scored[]): Promise<JudgedRecording[]> => {
+    const out: JudgedRecording[] = [];
+    for (const m of members) out.push({ name: m.item.name, fps: m.loaded.recording.fps, report: await judgeRecording(m.loaded.recording, models, settings) });
+    return out;
+  };
+  const testJudged = await judged(test);
+  const realJudged = await judged(realAll);
+  const byName = (names: Scored[]): JudgedRecording[] => testJudged.filter((j) => names.some((m) => m.item.name === j.name));
+  const outputQuality: Evaluation['outputQuality'] = {
+    scenarios: [
+      ...[...groups, ...new Set(good.map((m) => groupOf(m.item)))].map((g) => outputQualityRow(g, byName(test.filter((m) => groupOf(m.item) === g)))),
+      outputQualityRow('all test recordings', testJudged),
+    ],
+    real: [...realJudged.map((j) => outputQualityRow(j.name, [j])), outputQualityRow('all real recordings', realJudged)],
+  };
+
   return {
     split: 'test',
     flagging: FLAGGING,
+    outputQuality,
     realViews,
     thresholdScaleSweep,
     lookaheadSweep,
@@ -345,6 +372,14 @@ function thinRoc(roc: Roc): [number, number, number][] {
 }
 
 const round = (v: number): number => Math.round(v * 1e5) / 1e5;
+
+/** One recording through the pipeline (proposed, default settings) with its output judged. */
+async function judgeRecording(rec: LoadedItem['recording'], models: Models, settings: PipelineSettings) {
+  const s = { ...settings, method: 'proposed' as const };
+  const shown = new OutputRecorder(rec);
+  await scoreRecording(rec, models, s, (f) => shown.add(f));
+  return judgeOutput(inputTrack(rec), shown.finish(), models, s);
+}
 
 /** The regenerated test data must be the data the manifest describes (same code, same seeds). */
 function checkAgainstManifest(test: Scored[], plan: DatasetItem[], manifest: DatasetManifest): void {

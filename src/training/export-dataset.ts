@@ -16,7 +16,7 @@ import {
   CONTACT_SCORED_WITH,
   contactChannelRows,
 } from '../core/features/contact-channels.js';
-import { FEATURE_SIZE, JOINT_NAMES, PART_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
+import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, PART_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
 import type { FlatFileEntry } from './flat-file.js';
 import { writeFlatFloat32 } from './flat-file.js';
 import type { DatasetItem, LoadedItem } from './dataset-plan.js';
@@ -78,6 +78,7 @@ export async function exportDataset(outDir: string, opts: { quick: boolean; log?
     const features = new Float32Array(frames * FEATURE_SIZE);
     const parts = new Float32Array(frames * PART_COUNT);
     const tracked = new Float32Array(frames);
+    const measured = new Uint8Array(frames * JOINT_COUNT);
     const clean = new Float32Array(frames * FEATURE_SIZE);
     const activity = new Float32Array(frames);
     const recordings: ManifestRecording[] = [];
@@ -86,6 +87,7 @@ export async function exportDataset(outDir: string, opts: { quick: boolean; log?
       const { split: _s, ...item } = items[k]!;
       const n = l.rows.frames;
       features.set(l.rows.features, at * FEATURE_SIZE);
+      measured.set(l.rows.measured, at * JOINT_COUNT);
       parts.set(l.parts, at * PART_COUNT);
       clean.set(l.clean, at * FEATURE_SIZE);
       activity.set(l.activity, at);
@@ -107,7 +109,7 @@ export async function exportDataset(outDir: string, opts: { quick: boolean; log?
       parts: writeFlatFloat32(outDir, `${split}.parts.f32`, parts, [frames, PART_COUNT]),
       tracked: writeFlatFloat32(outDir, `${split}.tracked.f32`, tracked, [frames]),
       clean: writeFlatFloat32(outDir, `${split}.clean.f32`, clean, [frames, FEATURE_SIZE]),
-      proximity: writeFlatFloat32(outDir, `${split}.proximity.f32`, contactChannelRows(features, frames), [frames, CONTACT_CHANNELS]),
+      proximity: writeFlatFloat32(outDir, `${split}.proximity.f32`, contactChannelRows(features, frames, CONTACT_CHANNELS, measured), [frames, CONTACT_CHANNELS]),
       activity: writeFlatFloat32(outDir, `${split}.activity.f32`, activity, [frames]),
       recordings,
     };

@@ -2,6 +2,8 @@
  * models/MODEL_CARD.md, rendered from model-card.json so the people's version never disagrees with the
  * machine's. Everything here is read from the card; nothing is typed in by hand but the explanations.
  */
+import { outputQualityMarkdown } from '../eval/output-quality/card-rows.js';
+
 type Obj = Record<string, unknown>;
 
 const o = (v: unknown): Obj => (typeof v === 'object' && v !== null ? (v as Obj) : {});
@@ -165,6 +167,12 @@ export function renderModelCard(card: Obj): string {
       L.push('| fpr | tpr | threshold |', '|---|---|---|');
       for (const p of pick) L.push(`| ${n(p[0])} | ${n(p[1])} | ${Number(p[2]) >= 1e9 ? 'inf' : n(p[2])} |`);
     }
+  }
+
+  const oq = o(ev.outputQuality);
+  if (Array.isArray(oq.scenarios) && Array.isArray(oq.real)) {
+    L.push('', '## The corrected motion (output quality)', '');
+    L.push(...outputQualityMarkdown(oq as unknown as Parameters<typeof outputQualityMarkdown>[0]));
   }
 
   L.push('', '## Validation (development only)', '');

@@ -127,3 +127,86 @@ describe('legs crossed: the shins cross, not feet that are merely close', () => 
     expect(legsChannel({ x: -hip / 2 - 0.0075, z: 0 }, { x: hip / 2 + 0.0075, z: 0 })).toBeLessThan(0.05);
   });
 });
+
+describe('contacts come from measured hand points only', () => {
+  /** The canonical pose of a generated nose scratch at the frame where the left tip is nearest the head. */
+  function scratchFrame(): { f: Float64Array; p: ArrayLike<number> } {
+    const r = generate({ scenario: 'nose-scratch', seconds: 20, seed: 5, noise: false });
+    const rows = recordingFeatures(r.recording);
+    const ch = contactChannelRows(rows.features, rows.frames);
+    let best = 0;
+    for (let f = 0; f < rows.frames; f++) if (Math.max(ch[f * C]!, ch[f * C + 1]!) > Math.max(ch[best * C]!, ch[best * C + 1]!)) best = f;
+    const f = Float64Array.from(rows.features.subarray(best * FEATURE_SIZE, (best + 1) * FEATURE_SIZE));
+    return { f, p: decodePose(f, { position: [0, 0, 0], heading: 0 }, DEFAULT_BONE_LENGTH) };
+  }
+  const dist = (p: ArrayLike<number>, a: number, b: number): number =>
+    Math.hypot(p[a * 3]! - p[b * 3]!, p[a * 3 + 1]! - p[b * 3 + 1]!, p[a * 3 + 2]! - p[b * 3 + 2]!);
+  const near = (p: ArrayLike<number>, joints: number[]): number =>
+    Math.exp(-((Math.min(...joints.map((j) => dist(p, j, J.Head))) / 0.15) ** 2));
+
+  it('leaves a placed tip and thumb out of the face channel, never the Hand', () => {
+    const { f, p } = scratchFrame();
+    const flags = new Uint8Array(25).fill(1);
+    const all = new Float64Array(C);
+    contactChannels(f, 0, all, 0, C, undefined, { flags, offset: 0 });
+    const side = all[0]! > all[1]! ? 'Left' : 'Right';
+    const ch = side === 'Left' ? 0 : 1;
+    const [hand, tip, thumb] = [J[`Hand${side}`], J[`HandTip${side}`], J[`Thumb${side}`]];
+    expect(all[ch]).toBeCloseTo(near(p, [hand, tip, thumb]), 6);
+    // The scratching finger is nearer the face than the palm: guessing it changes the channel.
+    expect(near(p, [hand, tip, thumb])).toBeGreaterThan(near(p, [hand]) + 0.05);
+    flags[tip] = 0;
+    flags[thumb] = 0;
+    const guessed = new Float64Array(C);
+    contactChannels(f, 0, guessed, 0, C, undefined, { flags, offset: 0 });
+    expect(guessed[ch]).toBeCloseTo(near(p, [hand]), 6);
+    // A Hand the sensor did not measure still counts: the face channel always has a point to read.
+    flags[hand] = 0;
+    const noHand = new Float64Array(C);
+    contactChannels(f, 0, noHand, 0, C, undefined, { flags, offset: 0 });
+    expect(noHand[ch]).toBe(guessed[ch]);
+    // Without a mask every point counts (models and callers that have none).
+    const plain = new Float64Array(C);
+    contactChannels(f, 0, plain, 0);
+    expect(plain[ch]).toBe(all[ch]);
+  });
+
+  it('reads a hand at the hip from the Wrist when the Hand was placed', () => {
+    // A generated hand in a pocket, at the frame where the left channel is highest.
+    const r = generate({ scenario: 'pockets', seconds: 20, seed: 3, noise: false });
+    const rows = recordingFeatures(r.recording);
+    const ch = contactChannelRows(rows.features, rows.frames);
+    let best = 0;
+    for (let f = 0; f < rows.frames; f++) if (ch[f * C + 2]! > ch[best * C + 2]!) best = f;
+    const f = Float64Array.from(rows.features.subarray(best * FEATURE_SIZE, (best + 1) * FEATURE_SIZE));
+    const p = decodePose(f, { position: [0, 0, 0], heading: 0 }, DEFAULT_BONE_LENGTH);
+    const flags = new Uint8Array(25).fill(1);
+    const measured = new Float64Array(C);
+    contactChannels(f, 0, measured, 0, C, undefined, { flags, offset: 0 });
+    expect(measured[2]).toBeGreaterThan(0.5);
+    flags[J.HandLeft] = 0;
+    const placed = new Float64Array(C);
+    contactChannels(f, 0, placed, 0, C, undefined, { flags, offset: 0 });
+    // Only the wrist's distance to the hip is left (the arms are not crossed in a pocket).
+    const wrist = 1 / (1 + Math.exp(-(0.1 - dist(p, J.WristLeft, J.HipLeft)) / 0.01));
+    expect(placed[2]).toBeCloseTo(Math.max(wrist, 1 / (1 + Math.exp(-(-Math.max(p[J.WristLeft * 3]! - p[J.SpineShoulder * 3]!, p[J.SpineShoulder * 3]! - p[J.WristRight * 3]!)) / 0.02))), 6);
+    expect(placed[2]).toBeLessThan(measured[2]!);
+    // The other hand and the other channels do not depend on the left Hand's flag.
+    for (const c of [0, 1, 3, 4, 5]) expect(placed[c]).toBe(measured[c]);
+  });
+
+  it('takes the mask row by row over a recording', () => {
+    const r = generate({ scenario: 'nose-scratch', seconds: 10, seed: 5, noise: false });
+    const rows = recordingFeatures(r.recording);
+    const flags = new Uint8Array(rows.frames * 25).fill(1);
+    expect(contactChannelRows(rows.features, rows.frames, C, flags)).toEqual(contactChannelRows(rows.features, rows.frames));
+    for (let f = 0; f < rows.frames; f++) for (const j of [J.HandTipLeft, J.HandTipRight, J.ThumbLeft, J.ThumbRight]) flags[f * 25 + j] = 0;
+    const masked = contactChannelRows(rows.features, rows.frames, C, flags);
+    const scratch = new Float64Array(FEATURE_SIZE);
+    for (const f of [0, Math.floor(rows.frames / 2), rows.frames - 1]) {
+      const one = new Float64Array(C);
+      contactChannels(rows.features, f * FEATURE_SIZE, one, 0, C, scratch, { flags, offset: f * 25 });
+      for (let c = 0; c < C; c++) expect(masked[f * C + c]).toBeCloseTo(one[c]!, 6);
+    }
+  });
+});

@@ -10,7 +10,7 @@ import { readVec3 } from '../../src/core/math/vec3.js';
 import type { Vec3 } from '../../src/core/math/vec3.js';
 import { FEATURE_SIZE, J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
-import { HIP_DROP, NECK_PER_TRUNK, SHOULDER_DROP, SPINE_MID_AT } from '../../src/core/skeleton/joint-definition.js';
+import { HIP_DROP, NECK_PER_TRUNK, PLACED_CONFIDENCE, SHOULDER_DROP, SPINE_MID_AT } from '../../src/core/skeleton/joint-definition.js';
 import {
   FOOT_AT, HAND_AT, HAND_TIP_AT, MP, MP_LANDMARK_COUNT, landmarkConfidence, landmarksFromSkeleton, mapPoseLandmarks,
 } from '../../src/io/mediapipe-landmarks.js';
@@ -186,7 +186,9 @@ describe('mapPoseLandmarks: round trip', () => {
       expect(r.heading).toBeCloseTo(wantRoot.heading, 4);
       for (let k = 0; k < 3; k++) expect(r.position[k]).toBeCloseTo(root.position[k]!, 5);
       for (let i = 0; i < FEATURE_SIZE; i++) expect(back[i], `feature ${i}`).toBeCloseTo(want[i]!, 3);
-      expect(Array.from(mapped.confidence)).toEqual(new Array(JOINT_COUNT).fill(1));
+      // Every landmark seen; the hand tips, placed past the knuckles, are never more than placed.
+      const placed = (j: number): boolean => j === J.HandTipLeft || j === J.HandTipRight;
+      expect(Array.from(mapped.confidence)).toEqual(Array.from({ length: JOINT_COUNT }, (_, j) => (placed(j) ? PLACED_CONFIDENCE : 1)));
     }
   });
 

@@ -56,8 +56,8 @@ function poisoned(inner: ReliabilityModel, bad: number, value: number, joint: nu
   return {
     window: inner.window,
     hits: 0,
-    async score(windows: Float32Array, batch: number): Promise<Float32Array> {
-      const out = await inner.score(windows, batch);
+    async score(windows: Float32Array, batch: number, measured?: Uint8Array): Promise<Float32Array> {
+      const out = await inner.score(windows, batch, measured);
       for (let b = 0; b < batch; b++) {
         if (!endsWith(windows, inner.window, b, last)) continue;
         out[b * JOINT_COUNT + joint] = value;

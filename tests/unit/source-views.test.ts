@@ -5,6 +5,7 @@ import type { Vec3 } from '../../src/core/math/vec3.js';
 import { cross, distance, dot, normalize, readVec3, sub } from '../../src/core/math/vec3.js';
 import type { Recording } from '../../src/core/recording/recording.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_NAMES } from '../../src/core/skeleton/joints.js';
+import { PLACED_CONFIDENCE } from '../../src/core/skeleton/joint-definition.js';
 import { AZURE_JOINT_NAMES } from '../../src/io/azure-joints.js';
 import { collectText } from '../../src/io/azure-json-writer.js';
 import { readRecordingFile } from '../../src/io/node/read-recording-file.js';
@@ -225,8 +226,12 @@ describe('asWebcam', () => {
     // Hand and HandTip through the knuckles (least squares for both), the foot through the foot index.
     for (const j of [J.HandLeft, J.HandRight, J.HandTipLeft, J.HandTipRight]) expect(gap(rec, out, j, true).max, JOINT_NAMES[j]).toBeLessThan(0.02);
     for (const j of [J.FootLeft, J.FootRight]) expect(gap(rec, out, j, true).max, JOINT_NAMES[j]).toBeLessThan(1e-5);
-    // Visibility 1 everywhere; Y and Z at the hips' midpoint, as the live view has them.
-    expect(out.confidence.every((c) => c === 1)).toBe(true);
+    // Visibility 1 everywhere, so every joint measured but the hand tips, which the mapping places past
+    // the knuckles (MediaPipe Pose sees no finger tips); Y and Z at the hips' midpoint, as the live view.
+    const tips: number[] = [J.HandTipLeft, J.HandTipRight];
+    for (let i = 0; i < out.confidence.length; i++) {
+      expect(out.confidence[i], JOINT_NAMES[i % 25]).toBe(tips.includes(i % 25) ? PLACED_CONFIDENCE : 1);
+    }
     for (let f = 0; f < out.frameCount; f++) {
       const m = hipsMid(out, f);
       expect(Math.abs(m[1]) + Math.abs(m[2])).toBeLessThan(1e-6);

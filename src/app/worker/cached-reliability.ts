@@ -22,15 +22,16 @@ export class CachedReliability implements ReliabilityModel {
     return this.inner.window;
   }
 
-  async score(windows: Float32Array, batch: number): Promise<Float32Array> {
-    const key = `${batch}:${hashFloats(windows)}`;
+  async score(windows: Float32Array, batch: number, measured?: Uint8Array): Promise<Float32Array> {
+    // The measured flags change the contact channels, so they are part of the key.
+    const key = `${batch}:${hashFloats(windows)}:${measured ? hashBytes(measured) : 'all'}`;
     const hit = this.cache.get(key);
     if (hit) {
       this.hits++;
       return hit.slice();
     }
     this.misses++;
-    const out = await this.inner.score(windows, batch);
+    const out = await this.inner.score(windows, batch, measured);
     if (this.cache.size >= this.maxEntries) this.cache.clear();
     this.cache.set(key, out.slice());
     return out;
@@ -50,6 +51,18 @@ export function hashFloats(a: Float32Array): string {
     const v = u[i]!;
     h1 = Math.imul(h1 ^ v, 0x01000193);
     h2 = Math.imul(h2 ^ ((v >>> 16) | (v << 16)), 0x5bd1e995) + i;
+  }
+  return (h1 >>> 0).toString(16).padStart(8, '0') + (h2 >>> 0).toString(16).padStart(8, '0');
+}
+
+/** The same two hashes over bytes (the measured flags), as 16 hex digits. */
+export function hashBytes(a: Uint8Array): string {
+  let h1 = 0x811c9dc5;
+  let h2 = 0x01000193 ^ a.length;
+  for (let i = 0; i < a.length; i++) {
+    const v = a[i]!;
+    h1 = Math.imul(h1 ^ v, 0x01000193);
+    h2 = Math.imul(h2 ^ (v << 8), 0x5bd1e995) + i;
   }
   return (h1 >>> 0).toString(16).padStart(8, '0') + (h2 >>> 0).toString(16).padStart(8, '0');
 }

@@ -11,6 +11,7 @@ import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import { loadModels } from '../../models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../models/node/fs-source.js';
 import type { Models } from '../../models/types.js';
+import { OutputRecorder, inputTrack, judgeOutput } from '../../eval/output-quality/index.js';
 import { frameToJson, scoreRecording } from '../../pipeline/pipeline.js';
 import { effectiveThresholds, serializeSettings } from '../../pipeline/settings.js';
 import { looksLikeLink } from '../../share/link.js';
@@ -29,9 +30,14 @@ over any recording \`decorum inspect\` reads and writes one JSON object, streame
               "flaggedJoints":[names],"flaggedParts":[names],"flaggedBy":["proposed"|"baseline"|"both"],
               "segment":{"index":3,"name":"...","tau":12}|null,
               "root":{"position":[x,y,z],"heading":h},"features":[75]}, ...],
-   "summary":{frames, present, idle, flagged, parts, byMethod, replacements, segments, method}}
+   "summary":{frames, present, idle, flagged, parts, byMethod, replacements, segments, method,
+              "output":{flaggedFrames, worstSeamStepRatio, addedGestures, interpenetrationFrames, footSlideMm}}}
 "scores" are the autoencoder's (proposed), "baselineScores" the rules'; both are null without a body.
 "flaggedBy" says, per flagged part, which method holds it. "features" + "root" are the output pose.
+"output" judges the corrected motion (src/eval/output-quality): frames our own detector flags in it, the
+largest joint step at a seam over that joint's own 99th-percentile input step, replaced frames playing a
+wave/point/bow/guide the operator is not making, frames where a replaced arm goes into the torso or head,
+and the largest slide (mm) of a replaced leg's ankle while the operator's foot was planted.
 "lookahead" is how many frames the scores looked ahead (the model's calibrated lookahead, or --lookahead).
   --method      which reliability flags parts (default proposed; both = either flags)
   --settings    a JSON file of pipeline settings (any subset; --method overrides its method)
@@ -72,7 +78,9 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
           Object.fromEntries(JOINT_NAMES.map((n, j) => [n, thr[j]])),
         )},"baseline":${settings.baselineThreshold}},"lookahead":${lookahead ?? models.thresholds.lookaheadFrames ?? 0},\n"frames":[\n`);
       let first = true;
+      const shown = new OutputRecorder(rec);
       const { summary } = await scoreRecording(rec, models, settings, async (f) => {
+        shown.add(f);
         const o = frameToJson(f);
         if (!withPose) {
           delete o.features;
@@ -81,6 +89,8 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
         await sink.write((first ? '' : ',\n') + JSON.stringify(o));
         first = false;
       }, lookahead !== undefined ? { lookahead } : {});
+      const judged = await judgeOutput(inputTrack(rec), shown.finish(), models, settings, lookahead !== undefined ? { lookahead } : {});
+      summary.output = judged.summary;
       await sink.write(`\n],\n"summary":${JSON.stringify(summary)}}\n`);
       await sink.close();
     } catch (e) {

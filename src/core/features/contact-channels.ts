@@ -1,5 +1,6 @@
-import { FEATURE_SIZE, J } from '../skeleton/joints.js';
-import { FACE_PROXIMITY_CHANNELS, canonicalPose, faceProximityOf } from './face-proximity.js';
+import { FEATURE_SIZE, J, JOINT_COUNT } from '../skeleton/joints.js';
+import type { MeasuredJoints } from './face-proximity.js';
+import { FACE_PROXIMITY_CHANNELS, canonicalPose, counts, faceProximityOf } from './face-proximity.js';
 
 /**
  * Contact channels: the reliability model's second input (`proximity`), the face proximity of each hand
@@ -27,6 +28,11 @@ import { FACE_PROXIMITY_CHANNELS, canonicalPose, faceProximityOf } from './face-
  *         near 1. Not lower than 0.25 because a webcam's landmark depth noise scatters c around a
  *         feet-together stance (validation, webcam view: 90th percentile -0.01, 99th 0.34). Hip widths,
  *         not metres: the same for every body (the decoded pose is canonical).
+ * Only measured joints place a contact (when the caller gives the frame's mask, MeasuredJoints): a Hand,
+ * HandTip or Thumb that the sensor only inferred or a reader placed along the limb (a BVH rig without
+ * hands, Kinect v1 without tips, the webcam's extrapolated finger tip) is left out and the Wrist stands
+ * in, so a guessed hand near the hip is no pocket and a guessed straight finger is no touch. The training
+ * export and the runtime pass the same mask (src/training/recording-features.ts, src/pipeline).
  * The thresholds in these were read off the generator's behaviours and the real Kinect v2 recordings of
  * the training and validation splits (MODEL_CARD.md, "Design choices").
  */
@@ -54,6 +60,8 @@ export const CONTACT_CHANNELS_DESCRIPTION =
   'pocket), and sigmoid(-c / 0.02 m), c the larger of how far each wrist is on its own side of the ' +
   'SpineShoulder midline (arms crossed); 4, 5 legs crossed (the shins cross), sigmoid((c - 0.25) / 0.04), ' +
   'c how far the ankles have passed each other sideways in hip widths (the same value for both feet); ' +
+  'only measured hand points count (a Hand, HandTip or Thumb the sensor inferred or a reader placed is ' +
+  'left out, the Wrist standing in; the face keeps the Hand); ' +
   'channels left then ' +
   `right; the reliability model's input "proximity"`;
 /** Channel counts a model may take: the face channels alone (models before the postures), or all. */
@@ -76,14 +84,15 @@ export function contactChannels(
   outOffset: number,
   channels: number = CONTACT_CHANNELS,
   scratch: Float64Array = new Float64Array(FEATURE_SIZE),
+  measured?: MeasuredJoints,
 ): void {
   const p = canonicalPose(features, offset, scratch);
-  faceProximityOf(p, out, outOffset);
+  faceProximityOf(p, out, outOffset, measured);
   if (channels <= FACE_PROXIMITY_CHANNELS) return;
   const mid = p[J.SpineShoulder * 3]!;
   const crossed = sigmoid(-Math.max(p[J.WristLeft * 3]! - mid, mid - p[J.WristRight * 3]!) / 0.02);
   const hip = (hand: number, wrist: number, hipJoint: number): number =>
-    sigmoid((0.1 - Math.min(dist(p, hand, hipJoint), dist(p, wrist, hipJoint))) / 0.01);
+    sigmoid((0.1 - Math.min(counts(measured, hand) ? dist(p, hand, hipJoint) : Infinity, dist(p, wrist, hipJoint))) / 0.01);
   out[outOffset + 2] = Math.max(hip(J.HandLeft, J.WristLeft, J.HipLeft), crossed);
   out[outOffset + 3] = Math.max(hip(J.HandRight, J.WristRight, J.HipRight), crossed);
   const hipWidth = p[J.HipLeft * 3]! - p[J.HipRight * 3]!;
@@ -93,10 +102,22 @@ export function contactChannels(
   out[outOffset + 5] = legs;
 }
 
-/** The channels of every pose in `rows` (frames * 75) -> frames * channels. */
-export function contactChannelRows(rows: ArrayLike<number>, frames: number, channels: number = CONTACT_CHANNELS): Float32Array {
+/**
+ * The channels of every pose in `rows` (frames * 75) -> frames * channels; `measured` (frames * 25, 1 for a
+ * measured joint) leaves out the hand points that were not measured, as contactChannels says.
+ */
+export function contactChannelRows(
+  rows: ArrayLike<number>,
+  frames: number,
+  channels: number = CONTACT_CHANNELS,
+  measured?: ArrayLike<number>,
+): Float32Array {
   const out = new Float32Array(frames * channels);
   const scratch = new Float64Array(FEATURE_SIZE);
-  for (let f = 0; f < frames; f++) contactChannels(rows, f * FEATURE_SIZE, out, f * channels, channels, scratch);
+  const m: MeasuredJoints | undefined = measured ? { flags: measured, offset: 0 } : undefined;
+  for (let f = 0; f < frames; f++) {
+    if (m) m.offset = f * JOINT_COUNT;
+    contactChannels(rows, f * FEATURE_SIZE, out, f * channels, channels, scratch, m);
+  }
   return out;
 }

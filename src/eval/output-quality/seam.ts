@@ -1,0 +1,102 @@
+import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
+import { accelerationAt, jointRotation, jointSteps, percentile } from './steps.js';
+import { angleBetween } from '../../core/math/quat.js';
+import { BLEND_MIN_SPEED } from '../../pipeline/compose.js';
+import type { InputTrack, OutputTrack } from './tracks.js';
+import { FROM_SEGMENT } from './tracks.js';
+
+/**
+ * "No seam": at every replacement edge and inside every blend, how fast the shown joints turn, against
+ * the operator's own motion. A joint is at a seam in frame t when its source changed at t (input <->
+ * segment, or a new connection into the library) or it is still blending towards its source.
+ */
+
+/** Joint j of output frame t is at a seam. */
+export function atSeam(out: OutputTrack, t: number, j: number): boolean {
+  const k = t * JOINT_COUNT + j;
+  if (out.blending[k]) return true;
+  if (t === 0) return false;
+  const src = out.source[k]!;
+  if (src !== out.source[k - JOINT_COUNT]) return true;
+  return src === FROM_SEGMENT && out.connected[t] === 1;
+}
+
+/**
+ * The operator's own motion, per joint: the p-quantile (default the 99th percentile) of its per-frame
+ * geodesic step and acceleration over the tracked input; `pooled` over every joint. A joint the operator
+ * never moved still may move at the pipeline's slowest blend (BLEND_MIN_SPEED), so no quantile is below it.
+ */
+export function inputMotionQuantiles(input: InputTrack, p = 0.99): { step: Float64Array; accel: Float64Array; pooled: { step: number; accel: number } } {
+  const n = input.frames;
+  const steps = jointSteps(input.features, n, input.present);
+  const acc = new Float32Array(n * JOINT_COUNT).fill(NaN);
+  for (let t = 2; t < n; t++) {
+    if (!input.present[t] || !input.present[t - 1] || !input.present[t - 2]) continue;
+    for (let j = 0; j < JOINT_COUNT; j++) acc[t * JOINT_COUNT + j] = accelerationAt(input.features, t, j);
+  }
+  const step = new Float64Array(JOINT_COUNT);
+  const accel = new Float64Array(JOINT_COUNT);
+  const col = new Float32Array(n);
+  for (let j = 0; j < JOINT_COUNT; j++) {
+    for (let t = 0; t < n; t++) col[t] = steps[t * JOINT_COUNT + j]!;
+    step[j] = Math.max(BLEND_MIN_SPEED, percentile(col, p) || 0);
+    for (let t = 0; t < n; t++) col[t] = acc[t * JOINT_COUNT + j]!;
+    accel[j] = Math.max(BLEND_MIN_SPEED, percentile(col, p) || 0);
+  }
+  return { step, accel, pooled: { step: percentile(steps, p), accel: percentile(acc, p) } };
+}
+
+export interface SeamMeasure {
+  /** Per frame, the largest step of a joint at a seam over that joint's own quantile (0: no seam). */
+  ratio: Float32Array;
+  /** Per frame, that joint's step (rad). */
+  step: Float32Array;
+  /** Per frame, the joint of that step (-1: none). */
+  joint: Int8Array;
+  /** Per frame, the largest geodesic acceleration of a joint at a seam over that joint's own quantile. */
+  accelRatio: Float32Array;
+  /** The largest seam step ratio over the recording, where, which joint, its step (rad) (frame -1: no seam). */
+  worst: { frame: number; joint: number; step: number; ratio: number };
+  /** The largest seam acceleration ratio over the recording and its frame. */
+  worstAccel: { frame: number; joint: number; accel: number; ratio: number };
+  /** Frames with a joint at a seam. */
+  seamFrames: number;
+}
+
+/**
+ * Every seam of the output against the operator's own motion (`own`: per joint quantiles, as
+ * inputMotionQuantiles gives): per frame the worst joint's step ratio and acceleration ratio.
+ */
+export function seamMeasure(out: OutputTrack, own: { step: ArrayLike<number>; accel: ArrayLike<number> }): SeamMeasure {
+  const n = out.frames;
+  const ratio = new Float32Array(n);
+  const step = new Float32Array(n);
+  const accelRatio = new Float32Array(n);
+  const joint = new Int8Array(n).fill(-1);
+  const worst = { frame: -1, joint: -1, step: 0, ratio: 0 };
+  const worstAccel = { frame: -1, joint: -1, accel: 0, ratio: 0 };
+  let seamFrames = 0;
+  for (let t = 1; t < n; t++) {
+    let any = false;
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      if (!atSeam(out, t, j)) continue;
+      any = true;
+      const s = angleBetween(jointRotation(out.features, t * FEATURE_SIZE, j), jointRotation(out.features, (t - 1) * FEATURE_SIZE, j));
+      const r = s / own.step[j]!;
+      if (r > ratio[t]!) {
+        ratio[t] = r;
+        step[t] = s;
+        joint[t] = j;
+      }
+      if (r > worst.ratio) Object.assign(worst, { frame: t, joint: j, step: s, ratio: r });
+      if (t >= 2) {
+        const a = accelerationAt(out.features, t, j);
+        const ra = a / own.accel[j]!;
+        if (ra > accelRatio[t]!) accelRatio[t] = ra;
+        if (ra > worstAccel.ratio) Object.assign(worstAccel, { frame: t, joint: j, accel: a, ratio: ra });
+      }
+    }
+    if (any) seamFrames++;
+  }
+  return { ratio, step, joint, accelRatio, worst, worstAccel, seamFrames };
+}
