@@ -208,9 +208,33 @@ DEVELOPMENT_NOTES = [
     '(1e-3, reliability.SCORE_FLOOR: a score of exactly 0 never flags), and the seventh training (released) has '
     'that too. Its test figures are the second look at this round\'s test split (the first, of the fourth '
     'training: nose recall 0.778, precision 0.993, held-out real frames flagged 5.2%).',
-    'A per-performer neutral pose (a constant offset of a person or a sensor removed after the first seconds) was '
-    'considered and not built this round: it was not measured, and it would hide a posture held from the start '
-    '(arms crossed on arrival).',
+    'A per-performer neutral pose (a constant offset of a person or a sensor removed after its first seconds) was '
+    'measured and not built. On the training statistics, the first 2 s of the real training and validation '
+    'recordings differ from each recording\'s own median pose by 0.9-2.7 std on their worst joint (Ges01 '
+    'begins mid-wave at the elbow; the KinectReader sample walks in, 14.6 std at an ankle), while their median '
+    'pose sits 2.0-4.8 std from the training mean on the worst joint and 0.6-0.8 std on the median joint (the '
+    'generated validation people: 0.8-6.3 and 0.4-0.7). So the first seconds are no neutral pose: removing them '
+    'would shift a whole recording by a gesture, and a posture held from the start (arms crossed on arrival) '
+    'would be taken as neutral. Not adopted; operator calibration (thresholds raised, never lowered) is what a '
+    'store uses for a person the models have not seen.',
+    # Sixth round (contacts from measured hand points). One training; before it, the rule for keeping it was
+    # written down (below); only training and validation figures were looked at before the test split was
+    # scored once.
+    'Contacts read from measured hand points only (src/core/features/contact-channels.ts): the real '
+    'recordings as every source showed one test recording, Ges04 (beckoning close to the face), with 45% of its '
+    'frames replaced as Kinect v1 and as the webcam sees it, 0% as recorded: a tip that a reader places straight '
+    'along the hand came 0.14 m from the head where Kinect v2\'s own curled tip stayed at 0.18 m (face channel '
+    '0.44 against 0.29). Now a Hand, HandTip or Thumb that was not measured is left out of the contacts (the '
+    'face keeps the Hand, the wrist stands in for a placed hand at the hip), the webcam\'s tip, extrapolated '
+    'past the knuckles, is placed, and the export computes the channels with the same flags as the runtime. '
+    'Rule written before the training: keep it if on validation nose-scratch recall is within 0.03 of the '
+    'released model\'s (0.649) or better with precision at least 0.99, the polite synthetic scenarios\' '
+    'accuracy stays at least 0.989, and the real validation recordings stay at 0 frames replaced as recorded, as '
+    'the webcam and as Kinect v1. Validation: nose-scratch recall 0.85, precision 0.99, face touch 0.84/0.96, '
+    'head scratch 0.81/1.00, hair touch 0.94/0.92, yawn 0.77/1.00, crossed legs 0.95/0.96, polite accuracy '
+    '0.99-1.00; the cost: arms crossed 0.17 -> 0.00. The common percentile of the calibration came down from '
+    '100 to 99.95 (the synthetic step could meet its 1% target this time); which part of the recall gained '
+    'comes from that and which from the channels was not separated.',
 ]
 
 
