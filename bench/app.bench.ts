@@ -7,6 +7,7 @@
  */
 import { buildIfStale, serveDist } from '../tests/e2e/helpers/serve.js';
 import { openAppAt } from '../tests/e2e/helpers/app.js';
+import { recordResult, type Json } from './result.js';
 
 // In-page code is passed as text: tsx would otherwise wrap named functions in helpers the page lacks.
 // Installed before the page's scripts: notes when the first frame is scored and when the sample is done.
@@ -58,19 +59,26 @@ if (!given) buildIfStale();
 const server = given ? { url: given, close: async () => {} } : await serveDist();
 const s = await openAppAt(server.url, '', { viewport: { width: 1440, height: 900 }, init: INIT });
 const page = s.page;
+const figures: { [k: string]: Json } = {};
 try {
   const t = (await page.evaluate(WAIT_SCORED)) as { first: number; done: number; frames: number };
   const rec = await page.locator('#app').getAttribute('data-recording');
   console.log(`default sample ${rec}: ${t.frames} frames`);
   console.log(`  first scored frame ${(t.first / 1000).toFixed(2)} s after navigation (page, worker, models, file)`);
   console.log(`  whole sample scored ${(t.done / 1000).toFixed(2)} s after navigation: ${(t.frames / Math.max(1e-3, (t.done - t.first) / 1000)).toFixed(0)} frames/s`);
+  Object.assign(figures, { sample: rec, frames: t.frames, firstScoredS: t.first / 1000, wholeSampleScoredS: t.done / 1000, scoringFramesPerS: t.frames / Math.max(1e-3, (t.done - t.first) / 1000) });
   const fr = (await page.evaluate(FRAME_RATE)) as { fps: number; p50: number; p95: number; max: number };
   console.log(`render loop while playing: ${fr.fps.toFixed(1)} frames/s; frame interval p50 ${fr.p50.toFixed(1)} ms, p95 ${fr.p95.toFixed(1)} ms, max ${fr.max.toFixed(1)} ms`);
   for (const method of ['baseline', 'both', 'proposed']) {
     const r = (await page.evaluate(RESCORE(method))) as { follow: number; done: number };
+    figures[`rescore_${method}`] = { playheadMs: r.follow, wholeSampleMs: r.done };
     console.log(`method -> ${method}: playhead frame re-scored after ${r.follow.toFixed(0)} ms, whole sample after ${r.done.toFixed(0)} ms (autoencoder scores cached)`);
   }
+  figures.renderLoop = { fps: fr.fps, intervalMsP50: fr.p50, intervalMsP95: fr.p95, intervalMsMax: fr.max };
+  figures.requests = s.requests.length;
+  figures.offOrigin = s.offOrigin.length;
   console.log(`requests: ${s.requests.length}, outside the origin: ${s.offOrigin.length}`);
+  recordResult('app', figures, { viewport: '1440x900', url: given ?? 'built dist/' });
 } finally {
   await s.close();
   await server.close();

@@ -18,6 +18,7 @@ import { DEFAULT_BONE_LENGTH } from '../src/core/skeleton/rest.js';
 import { writeAzureJson } from '../src/io/azure-json-writer.js';
 import { readRecordingFile } from '../src/io/node/read-recording-file.js';
 import { writeTextFile } from '../src/io/node/write-text-file.js';
+import { recordResult } from './result.js';
 
 const FRAMES = 18_000;
 const DIR = '/tmp/decorum-bench';
@@ -51,6 +52,11 @@ async function main(): Promise<void> {
   console.log(`  peak RSS ${mb(r.maxRss)} (baseline ${mb(r.baseRss)}, so +${mb(r.maxRss - r.baseRss)}) for a ${mb(size)} file`);
   console.log(`  sampled peaks above baseline: heap +${mb(r.peakHeap)}, array buffers +${mb(r.peakBuffers)}`);
   console.log(`  kept after GC: +${mb(r.keptHeap + r.keptBuffers)} (the Recording's typed arrays are ${mb(r.recordingBytes)})`);
+  recordResult('io-azure', {
+    fileMb: size / MB, frames: r.frames, framesWithBody: r.present, wallS: wall, cpuS: cpu, mbPerS: size / MB / wall, framesPerS: r.frames / wall,
+    peakRssMb: r.maxRss / MB, baselineRssMb: r.baseRss / MB, peakHeapAboveMb: r.peakHeap / MB, peakBuffersAboveMb: r.peakBuffers / MB,
+    keptAfterGcMb: (r.keptHeap + r.keptBuffers) / MB, recordingMb: r.recordingBytes / MB,
+  }, { frames: FRAMES });
 }
 
 interface Measured {

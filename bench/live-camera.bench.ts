@@ -15,6 +15,7 @@
 import { openLiveApp, waitForPhase } from '../tests/fixtures/camera/chromium.js';
 import { personVideo } from '../tests/fixtures/camera/person-video.js';
 import { buildIfStale, serveDist } from '../tests/e2e/helpers/serve.js';
+import { recordResult, type Json } from './result.js';
 
 interface Sample {
   cameraFps: number;
@@ -35,6 +36,7 @@ const quantile = (xs: number[], p: number): number => {
 };
 const f1 = (x: number): string => (Number.isFinite(x) ? x.toFixed(1) : '-');
 
+const figures: { [delegate: string]: Json } = {};
 buildIfStale();
 const server = await serveDist();
 try {
@@ -57,6 +59,13 @@ try {
       console.log(`  camera ${f1(quantile(col('cameraFps'), 0.5))} fps, pose ${f1(quantile(col('poseFps'), 0.5))} fps (worst ${f1(quantile(col('poseFps'), 0))}), avatar frames ${((last.frames - first.frames) / Math.max(1, seconds - 1)).toFixed(1)}/s`);
       console.log(`  camera to avatar: median ${f1(quantile(col('latencyMs'), 0.5))} ms, worst ${f1(quantile(col('latencyMs'), 1))} ms`);
       console.log(`  pose estimation ${f1(quantile(col('detectMs'), 0.5))} ms a frame, pipeline ${quantile(col('stepMs'), 0.5).toFixed(2)} ms a 30 fps frame, ${last.dropped - first.dropped} camera frames dropped`);
+      figures[d] = {
+        ranOn: last.delegate ?? null,
+        cameraFps: quantile(col('cameraFps'), 0.5), poseFps: quantile(col('poseFps'), 0.5), poseFpsWorst: quantile(col('poseFps'), 0),
+        avatarFramesPerS: (last.frames - first.frames) / Math.max(1, seconds - 1),
+        latencyMsMedian: quantile(col('latencyMs'), 0.5), latencyMsWorst: quantile(col('latencyMs'), 1),
+        detectMs: quantile(col('detectMs'), 0.5), stepMs: quantile(col('stepMs'), 0.5), droppedFrames: last.dropped - first.dropped,
+      };
     } finally {
       await s.close();
     }
@@ -64,3 +73,4 @@ try {
 } finally {
   await server.close();
 }
+recordResult('live-camera', figures, { seconds, delegates: delegates.join(','), lookahead: process.env.LIVE_BENCH_LOOKAHEAD ?? null, viewport: '800x500', clip: 'personVideo 480x360 15 fps' });

@@ -11,6 +11,7 @@ import type { LatencyStats } from '../src/pipeline/bench.js';
 import { openAppAt } from '../tests/e2e/helpers/app.js';
 import { ROOT, freePort } from '../tests/e2e/helpers/serve.js';
 import type { BrowserPipelineResult } from './browser/pipeline.js';
+import { recordResult, type Json } from './result.js';
 
 const fmt = (s: LatencyStats): string =>
   `median ${s.median.toFixed(3)}  p95 ${s.p95.toFixed(3)}  p99 ${s.p99.toFixed(3)}  max ${s.max.toFixed(2)} ms`;
@@ -39,6 +40,7 @@ try {
     for (const [stage, st] of Object.entries(run.stages)) console.log(`  ${stage.padEnd(12)} ${fmt(st)}`);
   }
   if (s.offOrigin.length) console.log(`requests outside the origin (aborted): ${s.offOrigin.join(', ')}`);
+  recordResult('pipeline-browser', { userAgent: r.userAgent, crossOriginIsolated: r.crossOriginIsolated, loadMs: r.loadMs, runs: r.runs as unknown as Json }, { frames });
 } catch (e) {
   console.log(`pipeline browser bench failed: ${(e as Error).message}`);
   if (s.errors.length) console.log(s.errors.join('\n'));

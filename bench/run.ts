@@ -1,12 +1,14 @@
 /**
  * `npm run bench [-- <name>...]`: imports every bench/*.bench.ts (or those whose file name contains one
- * of the given names), one after another; each prints its own numbers when imported. Add a benchmark by
- * adding a file; nothing to register. For heap numbers run `npx tsx --expose-gc bench/run.ts`.
+ * of the given names), one after another; each prints its own numbers when imported and writes them to
+ * bench/results/<name>.json through bench/result.ts. Add a benchmark by adding a file; nothing to
+ * register. For heap numbers run `npx tsx --expose-gc bench/run.ts`. Arguments that start with `-`
+ * are the benches' own (e.g. `npm run bench -- kiosk-soak --minutes=2`), not names.
  */
 import { readdirSync } from 'node:fs';
 
 const dir = new URL('./', import.meta.url);
-const wanted = process.argv.slice(2);
+const wanted = process.argv.slice(2).filter((a) => !a.startsWith('-'));
 const files = readdirSync(dir)
   .filter((f) => f.endsWith('.bench.ts') && (!wanted.length || wanted.some((w) => f.includes(w))))
   .sort();

@@ -13,6 +13,9 @@ import { decodeBase64url, encodeBase64url } from '../src/share/base64url.js';
 import { inflateBounded } from '../src/share/bounded-inflate.js';
 import { crc32 } from '../src/share/crc32.js';
 import { decodeLink, encodeClipLink, MAX_INFLATED_BYTES } from '../src/share/link.js';
+import { recordResult, type Json } from './result.js';
+
+const figures: { [k: string]: Json } = {};
 
 const csv = new URL('../public/samples/labanotation/KinectReader_sample_joints.csv', import.meta.url);
 const rec = readKinectReaderCsvText(readFileSync(csv, 'utf8'), 'KinectReader_sample_joints.csv');
@@ -21,7 +24,7 @@ const raw = inflateBounded(decodeBase64url(link.slice(7)), MAX_INFLATED_BYTES);
 const body = raw.subarray(0, raw.length - 4);
 const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
 
-function run(label: string, make: (r: Random) => string, n: number): void {
+function run(key: string, label: string, make: (r: Random) => string, n: number): void {
   const r = new Random(99);
   const times: number[] = [];
   let opened = 0;
@@ -38,20 +41,22 @@ function run(label: string, make: (r: Random) => string, n: number): void {
   }
   times.sort((a, b) => a - b);
   const q = (p: number): string => times[Math.min(times.length - 1, Math.floor(p * times.length))]!.toFixed(2);
+  figures[key] = { label, n, opened, medianMs: Number(q(0.5)), p99Ms: Number(q(0.99)), maxMs: Number(q(1)) };
   console.log(`${label.padEnd(34)} n=${n}  opened=${opened}  median ${q(0.5)} ms  p99 ${q(0.99)} ms  max ${q(1)} ms`);
 }
 
 const t0 = performance.now();
 decodeLink(link);
+figures.firstDecodeMs = performance.now() - t0;
 console.log(`valid 10 s link (${link.length} chars): first decode ${(performance.now() - t0).toFixed(1)} ms`);
-run('text mutations (flip/cut/insert)', (r) => {
+run('textMutations', 'text mutations (flip/cut/insert)', (r) => {
   const at = r.int(7, link.length);
   const k = r.int(0, 3);
   if (k === 0) return link.slice(0, at) + r.pick([...ALPHABET]) + link.slice(at + 1);
   if (k === 1) return link.slice(0, at);
   return link.slice(0, at) + r.pick([...ALPHABET]) + link.slice(at);
 }, 2000);
-run('payload tampering, valid checksum', (r) => {
+run('payloadTampering', 'payload tampering, valid checksum', (r) => {
   const b = Uint8Array.from(body);
   for (let k = r.int(1, 4); k > 0; k--) {
     const p = r.int(0, b.length);
@@ -63,4 +68,5 @@ run('payload tampering, valid checksum', (r) => {
   return '#v=1&d=' + encodeBase64url(deflateSync(full));
 }, 2000);
 const bomb = '#v=1&d=' + encodeBase64url(deflateSync(new Uint8Array(64 * 1024 * 1024), { level: 9 }));
-run(`zip bomb (64 MiB of zeros, ${bomb.length} chars)`, () => bomb, 20);
+run('zipBomb', `zip bomb (64 MiB of zeros, ${bomb.length} chars)`, () => bomb, 20);
+recordResult('share-fuzz', figures, { linkChars: link.length });

@@ -19,6 +19,9 @@ import { decodeLink, DEFAULT_LINK_CHARS, encodeClipLink } from '../src/share/lin
 import { encodeMotionV1 } from '../src/share/motion-v1.js';
 import { generate } from '../src/synth/generate.js';
 import type { LabelFile } from '../src/labels/label-file.js';
+import { recordResult, type Json } from './result.js';
+
+const figures: { [k: string]: Json } = {};
 
 const dir = new URL('../public/samples/labanotation/', import.meta.url);
 const clips = readdirSync(dir).filter((f) => f.endsWith('.csv')).sort()
@@ -69,7 +72,9 @@ function time(fn: () => void, reps: number): number {
   return median(t);
 }
 
-function table(title: string, make: (seconds: number) => { rec: Recording; labels: LabelFile | null }): void {
+function table(key: string, title: string, make: (seconds: number) => { rec: Recording; labels: LabelFile | null }): void {
+  const rows: Json[] = [];
+  figures[key] = rows;
   console.log(`\n${title}`);
   console.log('seconds  frames  raw-bytes  deflated  link-chars  chars/s  fits-16k  encode-ms  decode-ms  max-rot-err-deg');
   for (const seconds of [10, 30, 60]) {
@@ -83,6 +88,7 @@ function table(title: string, make: (seconds: number) => { rec: Recording; label
     const enc = time(() => (link = encodeClipLink(input)), 5);
     const dec = time(() => decodeLink(link), 5);
     const err = maxRotationError(rec, clipForSharing(rec, 0, rec.frameCount));
+    rows.push({ seconds, frames: rec.frameCount, rawBytes: raw.length, deflatedBytes: deflated, linkChars: link.length, encodeMs: enc, decodeMs: dec, maxRotationErrorDeg: err });
     console.log(
       [seconds, rec.frameCount, raw.length, deflated, link.length, Math.round(link.length / seconds), link.length <= 16_000 ? 'yes' : 'no', enc.toFixed(1), dec.toFixed(1), err.toFixed(3)]
         .map((v) => String(v).padStart(7)).join('  '),
@@ -90,8 +96,8 @@ function table(title: string, make: (seconds: number) => { rec: Recording; label
   }
 }
 
-table('Replay link size: real Kinect v2 motion, default settings, no labels', (seconds) => ({ rec: realMotion(seconds * 30), labels: null }));
-table('Replay link size: generated "day" scenario with sensor noise and its labels', (seconds) => {
+table('realKinect', 'Replay link size: real Kinect v2 motion, default settings, no labels', (seconds) => ({ rec: realMotion(seconds * 30), labels: null }));
+table('generatedDay', 'Replay link size: generated "day" scenario with sensor noise and its labels', (seconds) => {
   const g = generate({ scenario: 'day', seconds, seed: 7 });
   return { rec: g.recording, labels: g.labels };
 });
@@ -100,3 +106,5 @@ const t0 = performance.now();
 const fit = fitClip({ recording: long, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name: 'bench' }, 1800)!;
 console.log(`\nfitClip: longest clip within the default ${DEFAULT_LINK_CHARS} characters: ${((fit.end - fit.start) / 30).toFixed(1)} s ` +
   `(${fit.chars} chars), found in ${(performance.now() - t0).toFixed(0)} ms`);
+figures.fitClip = { seconds: (fit.end - fit.start) / 30, chars: fit.chars, maxChars: DEFAULT_LINK_CHARS };
+recordResult('share', figures);

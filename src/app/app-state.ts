@@ -4,6 +4,7 @@ import type { Locale } from './i18n/strings.js';
 import type { StringKey } from './i18n/strings.js';
 import type { ScoreTrack } from './scoring/score-track.js';
 import type { Settings } from './scoring/settings.js';
+import type { OutputView } from './worker/judge-output.js';
 
 /**
  * The app's shared state and its events: the one place feature modules (playback, panel, label mode,
@@ -27,6 +28,11 @@ export interface ErrorNotice {
   message: string;
   /** A line the app adds after the message (translation key), e.g. "Your labels are unchanged." */
   note?: StringKey;
+  /**
+   * Stays when another recording opens (until dismissed): a message about why the page shows something
+   * else than asked for (a broken link, a sample that does not exist) must outlast the fallback opening.
+   */
+  sticky?: boolean;
 }
 
 /**
@@ -61,6 +67,8 @@ export interface AppEvents {
   panel: PanelSpec;
   /** The models are loaded: their calibrated per-joint thresholds. */
   models: { thresholds: number[] };
+  /** The current track's output was judged (null: cleared, a new job is running). */
+  output: OutputView | null;
 }
 
 type Listener<T> = (value: T) => void;

@@ -1,5 +1,6 @@
 import type { App } from '../app/main.js';
 import type { PartName } from '../core/skeleton/joints.js';
+import type { StageRenderInfo } from '../app/stage/stage.js';
 import { h } from '../app/dom.js';
 import { onLocale } from '../app/i18n/i18n.js';
 import { enterKiosk } from './kiosk.js';
@@ -28,6 +29,8 @@ import './live.css';
  *                    default, the model's calibrated lookahead (10 frames, 0.33 s)
  *   ?frames=copy     copy camera frames on the page instead of streaming them to the worker (the path
  *                    browsers without MediaStreamTrackProcessor take; for tests and diagnosis)
+ *   ?debug=1         adds window.decorumLive.debug: read-only figures for soak runs (what three's renderer
+ *                    holds on the GPU); without it there is no such hook
  * The root element carries the state for tests and monitoring: data-live (phase), data-live-person.
  * window.decorumLive exposes the mode (stats, stage inspection, highlighting parts as replaced,
  * simulateUnplug) for tests.
@@ -41,6 +44,8 @@ declare global {
       /** Marks parts as replaced on the stage now (what the stage draws of it follows the outline setting). */
       highlight(parts: PartName[]): void;
       simulateUnplug(): boolean;
+      /** Only with ?debug=1 (bench/kiosk-soak.bench.ts): read-only figures, no control. */
+      debug?: { renderInfo(): StageRenderInfo | null };
     };
   }
 }
@@ -63,10 +68,13 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
   const overlay = new LiveOverlay(live, !kiosk || flag(params.get('stats')));
   host.append(overlay.element);
   let lastTake: TakeRecorder | null = null;
+  // The name it was saved under: *Open the take* opens it under the same name (not a new timestamp).
+  let lastFile = '';
   const save = (take: TakeRecorder): void => {
     const file = takeFileName(new Date());
     downloadBlob(file, takeBlob(take, file));
     lastTake = take;
+    lastFile = file;
     panel.showSaved(lt('live.saved', { file, frames: take.frames }), true);
   };
   const panel = new LivePanel(live, prefs, {
@@ -79,7 +87,7 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
       if (!lastTake) return;
       const rec = lastTake.recording(lt('live.name'));
       // Opening it replaces the live view (the camera stops) with the take, scored like any file.
-      app.scoring.openRecording({ recording: rec, name: takeFileName(new Date()), sampleId: null, key: `file:live-take:${rec.frameCount}` }, { autoplay: true });
+      app.scoring.openRecording({ recording: rec, name: lastFile || takeFileName(new Date()), sampleId: null, key: `file:live-take:${rec.frameCount}` }, { autoplay: true });
     },
   });
   live.onTakeFull = (take) => {
@@ -123,6 +131,7 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
     inspect: () => app.stage.stage?.inspect() ?? null,
     highlight: (parts) => app.stage.stage?.highlightParts(parts),
     simulateUnplug: () => live.camera.simulateUnplug(),
+    ...(flag(params.get('debug')) ? { debug: { renderInfo: () => app.stage.stage?.renderInfo() ?? null } } : {}),
   };
 
   if (kiosk) {

@@ -18,6 +18,7 @@ import { PoseHistory } from './history.js';
 import { MeasuredEvidence } from './measured-evidence.js';
 import { ScoreHold } from './score-hold.js';
 import type { HeldFrame } from './score-hold.js';
+import { AddressingGate } from './addressing.js';
 import { allCandidates, idleCandidates, pickSegment } from './selection.js';
 import type { SelectReason } from './selection.js';
 import type { PipelineSettings } from './settings.js';
@@ -226,6 +227,7 @@ class PipelineCore {
   private readonly invScale: Float64Array;
   private readonly idleCands: number[];
   private readonly allCands: number[];
+  private readonly gate: AddressingGate;
   private readonly segSpeed = new Map<number, Float32Array>();
   private readonly baseline: BaselineScorer;
   private readonly flagger = new PartFlagger();
@@ -282,6 +284,7 @@ class PipelineCore {
     this.invScale = inverseScale(lib.channelScale);
     this.idleCands = idleCandidates(present).sort((a, b) => a - b);
     this.allCands = allCandidates(present).sort((a, b) => a - b);
+    this.gate = new AddressingGate(present);
     this.outputs = new PoseHistory(Math.max(2, models.selector.window));
     this.selWindow = new Float32Array(models.selector.window * FEATURE_SIZE);
     this.setSettings(settings);
@@ -362,7 +365,8 @@ class PipelineCore {
       else if (!idle && this.flagger.entered.some((e) => e !== 0)) reason = 'flagged';
       else if (this.tau + 1 >= this.segs[this.seg]!.length) reason = 'ended';
       if (reason) {
-        const k = await this.select(idle ? this.idleCands : this.allCands, p, i);
+        // A part replaced on its own never plays a wave, point, bow or guide the operator is not making.
+        const k = await this.select(idle ? this.idleCands : this.gate.allowed(this.allCands, this.flagger.state, p!.features), p, i);
         if (k === this.seg && this.tau + 1 < this.segs[k]!.length) {
           this.tau++;
         } else {

@@ -61,6 +61,8 @@ export interface ClipLinkInput {
   labels: ShareView['labels'];
   playhead: number;
   name: string | null;
+  /** The raw-input view the receiver starts with (omitted: the receiver's own). */
+  ghost?: ShareView['ghost'];
 }
 
 export function encodeClipLink(input: ClipLinkInput): string {
@@ -192,7 +194,7 @@ function viewFor(input: Omit<ClipLinkInput, 'recording'>, frameCount: number): {
   const playhead = Math.min(end - start - 1, Math.max(0, Math.floor(input.playhead) - start));
   const labels = input.labels ? labelsForClip(input.labels, start, end) : null;
   return {
-    view: { settings: input.settings, labels, playhead },
+    view: { settings: input.settings, labels, playhead, ...(input.ghost !== undefined ? { ghost: input.ghost } : {}) },
     origin: { name: input.name, start, end, frameCount },
   };
 }

@@ -11,7 +11,15 @@ export interface ShareView {
   labels: LabelFile | null;
   /** Frame under the playhead, within the clip. */
   playhead: number;
+  /**
+   * How the raw input is shown beside the avatar. Optional: links made before it existed have none, and a
+   * view without one serializes exactly as they did (so those links keep decoding to equal view state).
+   */
+  ghost?: GhostView;
 }
+
+export const GHOST_VIEWS = ['off', 'overlay', 'side'] as const;
+export type GhostView = (typeof GHOST_VIEWS)[number];
 
 /** Where the shared frames came from in the sender's recording (shown to the receiver, never trusted as HTML). */
 export interface ClipOrigin {
@@ -26,7 +34,7 @@ export interface ClipOrigin {
 
 export const MAX_NAME = 200;
 const MAX_SOURCE_FRAMES = 12_000_000;
-const META_KEYS = new Set(['settings', 'labels', 'playhead', 'origin']);
+const META_KEYS = new Set(['settings', 'labels', 'playhead', 'ghost', 'origin']);
 const ORIGIN_KEYS = new Set(['name', 'start', 'end', 'frameCount']);
 
 /** The labels of frames [start, end) of a recording, renumbered so the clip starts at frame 0. */
@@ -46,6 +54,7 @@ export function serializeView(view: ShareView, origin: ClipOrigin): string {
     settings: JSON.parse(serializeSettings(view.settings)) as unknown,
     labels: view.labels,
     playhead: view.playhead,
+    ...(view.ghost !== undefined ? { ghost: view.ghost } : {}),
     origin: { name, start: origin.start, end: origin.end, frameCount: origin.frameCount },
   });
 }
@@ -81,7 +90,14 @@ export function parseView(text: string, clipFrames: number | null): { view: Shar
   if (!isInt(playhead) || playhead < 0 || playhead >= frames) {
     throw new DecorumError(`playhead must be a frame in [0, ${frames})`, { field: 'playhead' });
   }
-  return { view: { settings, labels, playhead }, origin };
+  const view: ShareView = { settings, labels, playhead };
+  if (raw.ghost !== undefined) {
+    if (typeof raw.ghost !== 'string' || !(GHOST_VIEWS as readonly string[]).includes(raw.ghost)) {
+      throw new DecorumError(`must be one of ${GHOST_VIEWS.join(', ')}`, { field: 'ghost' });
+    }
+    view.ghost = raw.ghost as GhostView;
+  }
+  return { view, origin };
 }
 
 function parseOrigin(o: unknown): ClipOrigin {

@@ -10,7 +10,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
 import { readRecording } from '../../src/io/read-recording.js';
-import { openLiveApp, waitForPhase, type LiveSession } from '../fixtures/camera/chromium.js';
+import { CHROMIUM_VIDEOFRAME, openLiveApp, waitForPhase, type LiveSession } from '../fixtures/camera/chromium.js';
 import { personVideo } from '../fixtures/camera/person-video.js';
 
 
@@ -180,14 +180,12 @@ describe('live camera', () => {
     const refused = await s.page.evaluate(() => window.decorumLive!.stats().blockedRequests);
     console.log(`live worker refused ${refused} off-origin request(s); the network saw ${s.offOrigin.length}`);
     expect(s.offOrigin).toEqual([]);
-    // Chromium now and then warns that a VideoFrame was garbage-collected unclosed: seen once on a clean
-    // CI clone, and once in five 60 s kiosk runs on one core after the worker's close() paths were made
-    // total (drain, skip, close on every path). Never in 57 camera teardowns (hide, unplug, worker
-    // restart, stop/start) on two cores. Playwright only shows the page's warnings, not the worker's,
-    // and nothing on the page makes or reads a VideoFrame: the frame is inside Chromium's transfer of
-    // the MediaStreamTrackProcessor stream to the worker (a MediaStreamTrack cannot be transferred in
-    // Chromium 156, so the processor cannot live in the worker). Noted on issue 6; tolerated here. Any
-    // other console error still fails.
-    expect(s.errors.filter((e) => !/GL Driver|WebGL|VideoFrame was garbage collected without being closed/.test(e))).toEqual([]);
+    // One exact line apart, Chromium's own (CHROMIUM_VIDEOFRAME in tests/fixtures/camera/chromium.ts):
+    // its MediaStreamTrackProcessor leaves a frame of its own unclosed now and then when the processor's
+    // track ends, as this file's unplug does. The page it is logged on never holds a VideoFrame, and
+    // the worker closes every frame it reads; tests/fixtures/camera/videoframe-leak/ shows the line with
+    // none of our code (a page that reads and closes every frame, then stops the track). Any other
+    // console error still fails.
+    expect(s.errors.filter((e) => e !== CHROMIUM_VIDEOFRAME && !/GL Driver|WebGL/.test(e))).toEqual([]);
   });
 });

@@ -12,7 +12,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import type { BrowserContext, ConsoleMessage, Page } from 'playwright-core';
-import { openLiveApp, waitForPhase, type LiveSession } from '../fixtures/camera/chromium.js';
+import { CHROMIUM_VIDEOFRAME, openLiveApp, waitForPhase, type LiveSession } from '../fixtures/camera/chromium.js';
 import { decodePng } from './helpers/png.js';
 
 const VIEWPORT = { width: 800, height: 500 };
@@ -128,10 +128,9 @@ describe('kiosk start-up (models and pose model held back)', () => {
     console.log(`MediaPipe lines:\n  ${library.join('\n  ')}`);
     expect(library.some((l) => /^info: \[MediaPipe\] INFO: Created TensorFlow Lite XNNPACK delegate/.test(l))).toBe(true);
     expect(library.filter((l) => l.startsWith('error'))).toEqual([]);
-    // The one line the app does not cause, matched exactly (as in live-camera.test.ts, which explains
-    // it): Chromium's own warning that a VideoFrame inside its fake-camera transfer was collected
-    // unclosed; nothing on the page makes or reads a VideoFrame. Issue 17 keeps finding its holder open.
-    const CHROMIUM_VIDEOFRAME = 'console: A VideoFrame was garbage collected without being closed. Applications should call close() on frames when done with them to prevent stalls.';
+    // The one line the app does not cause, matched exactly: Chromium's MediaStreamTrackProcessor
+    // leaves a frame of its own unclosed when a processor's track ends (CHROMIUM_VIDEOFRAME in
+    // tests/fixtures/camera/chromium.ts; shown with none of our code by tests/fixtures/camera/videoframe-leak/).
     expect(s.errors.filter((e) => e !== CHROMIUM_VIDEOFRAME)).toEqual([]);
     expect(s.offOrigin).toEqual([]);
   });

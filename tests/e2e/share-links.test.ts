@@ -33,8 +33,9 @@ async function sharedTrack(s: AppSession): Promise<string> {
   return (await s.page.locator('[data-panel=share]').getAttribute('data-track'))!;
 }
 
+// Your own ranges only: the list of other annotators' and the sample's lanes is not what a link carries.
 const labelRows = (s: AppSession): Promise<string[]> =>
-  s.page.locator('[data-panel=labels] li').evaluateAll((els) => els.map((e) => `${e.getAttribute('data-start')}-${e.getAttribute('data-end')}`));
+  s.page.locator('[data-panel=labels] .label-list:not(.label-others) li').evaluateAll((els) => els.map((e) => `${e.getAttribute('data-start')}-${e.getAttribute('data-end')}`));
 
 describe('replay links', () => {
   it('copy a link in one browser, open it in another: same clip, flags and segments on every frame', async () => {
@@ -253,3 +254,131 @@ async function hold(s: AppSession, pattern: string): Promise<{ seen: Promise<voi
   }, { times: 1 });
   return { seen: seenP, release };
 }
+
+/** Boxes of the elements matching each selector, [left, right, top, bottom] (null when hidden). */
+function boxesOf(s: AppSession, selectors: string[]): Promise<Record<string, number[] | null>> {
+  return s.page.evaluate((sels) => {
+    const out: Record<string, number[] | null> = {};
+    for (const sel of sels) {
+      const el = document.querySelector<HTMLElement>(sel);
+      const b = el?.getBoundingClientRect();
+      out[sel] = el && b && b.width > 0 && b.height > 0 ? [b.left, b.right, b.top, b.bottom] : null;
+    }
+    return out;
+  }, selectors);
+}
+
+const overlap = (a: number[], b: number[]): boolean => a[0]! < b[1]! && b[0]! < a[1]! && a[2]! < b[3]! && b[2]! < a[3]!;
+
+describe('a link opened on a phone (390x844)', () => {
+  for (const locale of ['en-US', 'ja-JP']) {
+    it(`fits the avatar, the timeline and what is replaced; the rest is reachable (${locale})`, async () => {
+      const s = await openApp(FIXTURE, { viewport: { width: 390, height: 844 }, locale });
+      sessions.push(s);
+      await sharedTrack(s);
+      const page = s.page;
+      const top = ['.brand', '[data-testid=sample-select]', '[data-testid=open-file]', '[data-testid=live-toggle]', '[data-testid=lang-select]'];
+      const first = ['[data-testid=stage-status]', '[data-testid=stage-tools-toggle]', '.strip-canvas', '[data-action=play]', '#speed', '.keys-help > summary'];
+      const b = await boxesOf(s, [...top, ...first, '[data-testid=recording-name]']);
+      // The header's controls side by side or in rows, none on top of another, all on screen.
+      for (const [i, a] of top.entries()) {
+        expect(b[a], a).not.toBeNull();
+        expect(b[a]![0], a).toBeGreaterThanOrEqual(0);
+        expect(b[a]![1], a).toBeLessThanOrEqual(390);
+        for (const c of top.slice(i + 1)) expect(overlap(b[a]!, b[c]!), `${a} on ${c}`).toBe(false);
+      }
+      // The avatar's status (what is replaced), the timeline, play, speed and help on the first screen.
+      for (const a of first) {
+        expect(b[a], a).not.toBeNull();
+        expect(b[a]![0], a).toBeGreaterThanOrEqual(0);
+        expect(b[a]![1], a).toBeLessThanOrEqual(390);
+        expect(b[a]![3], a).toBeLessThanOrEqual(844);
+      }
+      expect(await page.locator('[data-testid=stage-status]').textContent()).not.toBe('');
+      expect(overlap(b['[data-testid=stage-status]']!, b['[data-testid=stage-tools-toggle]']!)).toBe(false);
+      expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(390);
+      await page.screenshot({ path: `/tmp/decorum-e2e-phone-${locale}.png` });
+      // The stage tools are behind the menu button, and on screen once it is pressed.
+      await page.locator('[data-testid=stage-tools-toggle]').click();
+      const tools = (await boxesOf(s, ['.stage-tools', '#ghost-side + span']));
+      expect(tools['.stage-tools']![0]).toBeGreaterThanOrEqual(0);
+      expect(tools['.stage-tools']![1]).toBeLessThanOrEqual(390);
+      expect(tools['#ghost-side + span']).not.toBeNull();
+      await page.screenshot({ path: `/tmp/decorum-e2e-phone-menu-${locale}.png` });
+      await page.locator('[data-testid=stage-tools-toggle]').click();
+      // "What is replaced" comes right after the timeline.
+      const order = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.side > [data-panel]')]
+        .filter((e) => e.getBoundingClientRect().height > 0)
+        .sort((x, y) => x.getBoundingClientRect().top - y.getBoundingClientRect().top).map((e) => e.dataset.panel));
+      expect(order[0]).toBe('flags');
+      // The evaluation dialog fits the screen.
+      await page.locator('.label-toggle').click();
+      await page.locator('[data-testid=eval-open]').click();
+      const d = (await boxesOf(s, ['[data-testid=eval-dialog]', '[data-testid=eval-close]', '.eval-methods']));
+      for (const k of Object.keys(d)) {
+        expect(d[k], k).not.toBeNull();
+        expect(d[k]![0], k).toBeGreaterThanOrEqual(0);
+        expect(d[k]![1], k).toBeLessThanOrEqual(390);
+      }
+      expect(await page.locator('[data-testid=eval-dialog]').evaluate((e) => e.scrollWidth <= e.clientWidth)).toBe(true);
+      await page.screenshot({ path: `/tmp/decorum-e2e-phone-eval-${locale}.png` });
+      expect(s.errors).toEqual([]);
+    });
+  }
+});
+
+describe('messages about what was asked for', () => {
+  it('keeps a damaged link\'s message after the fallback sample opens, until dismissed', async () => {
+    const at = Math.floor(FIXTURE.length / 2);
+    const tampered = FIXTURE.slice(0, at) + (FIXTURE[at] === 'A' ? 'B' : 'A') + FIXTURE.slice(at + 1);
+    const s = await session(tampered);
+    await waitForReady(s.page, 30);
+    expect(await s.page.locator('#app').getAttribute('data-recording')).toMatch(/^sample:/);
+    await s.page.waitForTimeout(1000);
+    const notice = s.page.locator('[data-testid=error]');
+    expect(await notice.isVisible()).toBe(true);
+    expect(await s.page.locator('[data-testid=error-message]').textContent()).toMatch(/link is damaged/);
+    await notice.locator('button').click();
+    expect(await notice.isVisible()).toBe(false);
+    expect(s.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
+  });
+
+  it('says that ?sample=nope does not exist, and opens the default sample', async () => {
+    const s = await session('?sample=no<b>pe');
+    await waitForReady(s.page, 30);
+    expect(await s.page.locator('#app').getAttribute('data-recording')).toMatch(/^sample:/);
+    await s.page.waitForTimeout(500);
+    expect(await s.page.locator('[data-testid=error]').isVisible()).toBe(true);
+    expect(await s.page.locator('[data-testid=error-message]').textContent()).toBe('There is no built-in sample called “no<b>pe”; the default sample opened instead.');
+    expect(await s.page.locator('[data-testid=error] b').count()).toBe(0);
+    expect(s.errors).toEqual([]);
+  });
+
+  it('carries the raw-input view in the link; an old link leaves it as it was', async () => {
+    const a = await session('?sample=labanotation-ges01-wavehand');
+    await waitForReady(a.page, 30);
+    await a.page.locator('label[for=ghost-side]').click();
+    await a.page.locator('#share-from').fill('0');
+    await a.page.locator('#share-to').fill('2');
+    await a.page.locator('[data-testid=share-copy]').click();
+    await sharedTrack(a);
+    // The sender's view is the clip decoded from the link itself: it says side by side.
+    expect(await a.page.locator('#app').getAttribute('data-link-ghost')).toBe('side');
+    // Opened in another browser, the link shows the raw input side by side too.
+    const fragment = (await a.page.locator('[data-panel=share]').getAttribute('data-link'))!;
+    const b2 = await session(fragment);
+    await sharedTrack(b2);
+    expect(await b2.page.locator('#app').getAttribute('data-link-ghost')).toBe('side');
+    expect(await b2.page.locator('#ghost-side').isChecked()).toBe(true);
+    expect(b2.errors).toEqual([]);
+    // A v1 link made before the view travelled leaves the receiver's choice alone.
+    await a.page.locator('label[for=ghost-off]').click();
+    await a.page.evaluate((f) => {
+      location.hash = f;
+    }, FIXTURE);
+    await sharedTrack(a);
+    expect(await a.page.locator('#app').getAttribute('data-link-ghost')).toBe('');
+    expect(await a.page.locator('#ghost-off').isChecked()).toBe(true);
+    expect(a.errors).toEqual([]);
+  });
+});

@@ -18,6 +18,7 @@ export class ErrorNotice {
   private titleKey: StringKey = 'error.title';
   private raw = '';
   private noteKey: StringKey | null = null;
+  private sticky = false;
 
   constructor(store: AppStore) {
     this.title = h('strong', { class: 'notice-title' });
@@ -29,8 +30,14 @@ export class ErrorNotice {
       h('span', { class: 'notice-icon' }, icon('alert', 22)),
       h('div', { class: 'notice-body' }, this.title, this.message, this.kept),
       close);
-    store.on('error', (n) => this.show(n.title, n.message, store.recording !== null, n.note));
-    store.on('recording', () => this.hide());
+    store.on('error', (n) => {
+      this.show(n.title, n.message, store.recording !== null, n.note);
+      this.sticky = n.sticky === true;
+    });
+    store.on('recording', () => {
+      if (this.sticky) this.kept.hidden = true;
+      else this.hide();
+    });
     store.on('locale', () => this.render());
     this.element.addEventListener('keydown', (e) => {
       if (e.key === 'Escape') this.hide();
@@ -61,6 +68,7 @@ export class ErrorNotice {
   }
 
   hide(): void {
+    this.sticky = false;
     this.element.hidden = true;
   }
 }

@@ -12,6 +12,7 @@ import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmt, fmtRange, onLocale, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
+import { outputTable, worstMomentText } from '../panel/output-measures.js';
 import { calibrateOperator } from '../scoring/calibrate-operator.js';
 import { downloadText } from './download.js';
 import type { LabelMode } from './label-mode.js';
@@ -48,6 +49,8 @@ export class EvalView {
   private readonly agreeOut: HTMLElement;
   private readonly calibrateOut: HTMLElement;
   private readonly calibrateButton: HTMLButtonElement;
+  /** The output measures of the labelled recording, beside the detector's confusion matrices. */
+  private readonly outputBox: HTMLElement;
   readonly element: HTMLDialogElement;
   private chart: Chart<'scatter'> | null = null;
   private chartPoints: RocPoint[][] = [];
@@ -68,6 +71,7 @@ export class EvalView {
     const canvas = h('canvas', { attrs: { role: 'img' }, aria: 'eval.rocLabel' });
     this.chartBox.append(canvas);
     for (const m of EVAL_METHODS) this.blocks.set(m, h('section', { class: 'eval-method', attrs: { 'data-method': m } }));
+    this.outputBox = h('section', { class: 'eval-method eval-output', attrs: { 'data-testid': 'eval-output' } });
 
     this.pickMethod = h('select', { class: 'select', aria: 'eval.pickMethod' },
       ...EVAL_METHODS.map((m) => h('option', { attrs: { value: m }, i18n: `eval.${m}` as StringKey })));
@@ -95,7 +99,7 @@ export class EvalView {
       this.status,
       h('div', { class: 'eval-grid' },
         h('div', {}, this.chartBox, h('p', { class: 'eval-note', i18n: 'eval.rocHint' })),
-        h('div', { class: 'eval-methods' }, ...this.blocks.values())),
+        h('div', { class: 'eval-methods' }, ...this.blocks.values(), this.outputBox)),
       h('div', { class: 'eval-pick' },
         h('span', { i18n: 'eval.pickTitle' }), this.pickMethod, this.pickMode, this.pickValue, pickButton,
         this.pickResult, this.applyButton, exportButton),
@@ -134,6 +138,7 @@ export class EvalView {
       this.schedule();
     });
     store.on('settings', () => this.schedule());
+    store.on('output', () => this.renderOutput());
     onLocale(() => this.render());
     this.render();
   }
@@ -178,7 +183,7 @@ export class EvalView {
 
   private async compute(): Promise<void> {
     this.results = {};
-    const labels = this.labels.labels();
+    const labels = this.labels.evalLabels()?.labels ?? null;
     const track = this.store.track;
     if (!labels || !track || !this.scoringDone || !this.isOpen) {
       this.render();
@@ -212,14 +217,16 @@ export class EvalView {
   }
 
   private render(): void {
-    const labels = this.labels.labels();
+    const against = this.labels.evalLabels();
+    const labels = against?.labels ?? null;
     const positives = labels ? frameMask(labels).reduce((a, b) => a + b, 0) : 0;
-    const name = this.labels.annotator || t('label.unnamed');
+    const name = (against ? against.name : this.labels.annotator) || t('label.unnamed');
     if (this.modelError) this.status.textContent = t('eval.noModels', { message: this.modelError });
     else if (!this.store.track || !labels) this.status.textContent = t('eval.noRecording');
     else if (!this.scoringDone) this.status.textContent = t('eval.waiting');
     else if (!positives) this.status.textContent = t('eval.needLabels', { name });
-    else this.status.textContent = t('eval.against', { name, count: positives, total: labels.frameCount });
+    else this.status.textContent = t(against?.shipped ? 'eval.againstShipped' : 'eval.against', { name, count: positives, total: labels.frameCount });
+    this.element.dataset.against = against?.shipped ? 'sample' : 'mine';
     const data: Record<string, EvalSummary> = {};
     for (const m of EVAL_METHODS) {
       const r = this.results[m];
@@ -230,6 +237,16 @@ export class EvalView {
     this.element.dataset.ready = String(Object.keys(data).length === EVAL_METHODS.length);
     this.applyButton.disabled = this.picked[this.pickMethod.value as EvalMethod] === null;
     this.renderChart();
+    this.renderOutput();
+  }
+
+  private renderOutput(): void {
+    const v = this.store.track?.output ?? null;
+    this.outputBox.dataset.ready = String(v !== null);
+    const worst = v ? worstMomentText(v, this.store.fps) : null;
+    this.outputBox.replaceChildren(h('h3', { i18n: 'eval.output' }), h('p', { class: 'eval-note', i18n: 'eval.outputNote' }),
+      ...(v ? [outputTable(v), h('p', { class: 'eval-note', text: worst ?? t('panel.output.clean') })]
+        : [h('p', { class: 'eval-note', text: this.store.track ? t('panel.output.pending') : '—' })]));
   }
 
   private renderBlock(m: EvalMethod, r: MethodEvaluation | null): void {
@@ -398,7 +415,7 @@ export class EvalView {
   /** Lifts the thresholds so this take's appropriate frames (everything not labelled) pass; as `calibrate`. */
   private calibrate(): void {
     const track = this.store.track;
-    const labels = this.labels.labels();
+    const labels = this.labels.evalLabels()?.labels ?? null;
     if (!track || !this.scoringDone || !this.modelThresholds) {
       this.calibrateOut.textContent = t('eval.calibrateWait');
       return;

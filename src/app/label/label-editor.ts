@@ -74,6 +74,20 @@ export class LabelEditor {
     return this.replace(i, { ...s, parts });
   }
 
+  /**
+   * Moves range i's edges to [start, end) (dragged on the timeline), one undoable step. An edge stops at
+   * the neighbouring range and the range keeps at least one frame (src/app/label/range-drag.ts).
+   */
+  resize(i: number, start: number, end: number): boolean {
+    const s = this.segs[i];
+    if (!s || !Number.isFinite(start) || !Number.isFinite(end)) return false;
+    const floor = i > 0 ? this.segs[i - 1]!.end : 0;
+    const ceil = i + 1 < this.segs.length ? this.segs[i + 1]!.start : this.frameCount;
+    const a = Math.min(ceil - 1, Math.max(floor, Math.round(start)));
+    const b = Math.min(ceil, Math.max(a + 1, Math.round(end)));
+    return this.replace(i, { ...s, start: a, end: b });
+  }
+
   setNote(i: number, note: string): boolean {
     const s = this.segs[i];
     if (!s) return false;

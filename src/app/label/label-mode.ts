@@ -8,6 +8,10 @@ import type { StringKey } from '../i18n/strings.js';
 import { downloadText, fileStem } from './download.js';
 import { LabelEditor, type Brush } from './label-editor.js';
 import { LabelStore } from './label-store.js';
+import { LabelLanes, type Lane } from './label-lanes.js';
+import { loadSampleIndex, loadSampleLabels } from '../open/samples.js';
+import { timelineView } from '../playback/timeline-zoom.js';
+import { eafNotes } from './eaf-notes.js';
 import './label.css';
 
 /**
@@ -62,8 +66,14 @@ export class LabelMode {
   private readonly list: HTMLElement;
   private readonly message: HTMLElement;
   private readonly fileInput: HTMLInputElement;
-  private flagColour = '#d44a35';
-  private inkColour = '#56626b';
+  /** Other annotators' saved labels of this recording, shown as lanes (read-only). */
+  private others: { name: string; labels: LabelFile }[] = [];
+  /** The labels a built-in sample ships with (the generator's truth), shown as a lane and evaluated when yours are empty. */
+  private sampleLabels: { name: string; labels: LabelFile } | null = null;
+  private readonly lanes: LabelLanes;
+  private readonly othersList: HTMLElement;
+  private readonly othersHead: HTMLElement;
+  private readonly panel: { id: string; title: StringKey; element: HTMLElement; area: 'side'; order: number };
 
   constructor(private readonly store: AppStore, readonly labelStore: LabelStore) {
     this.annotatorName = readLocal(ANNOTATOR_KEY) ?? '';
@@ -126,6 +136,8 @@ export class LabelMode {
     this.summary = h('p', { class: 'label-summary' });
     this.message = h('p', { class: 'label-message', attrs: { role: 'status', 'aria-live': 'polite' } });
     this.list = h('ol', { class: 'label-list', attrs: { 'aria-label': t('label.list') } });
+    this.othersHead = h('h3', { class: 'sub-head label-others-head', i18n: 'lane.others' });
+    this.othersList = h('ul', { class: 'label-list label-others', attrs: { 'data-testid': 'label-others' } });
 
     this.body = h('div', { id: 'label-body', class: 'label-body' },
       h('div', { class: 'label-row' },
@@ -137,13 +149,18 @@ export class LabelMode {
         h('label', { class: 'label-field label-note', attrs: { for: 'label-note' } }, h('span', { i18n: 'label.note' }), this.noteInput),
         this.deleteButton),
       h('p', { class: 'label-keys muted', i18n: 'label.keys' }),
-      this.summary, this.message, this.list);
+      this.summary, this.message, this.list, this.othersHead, this.othersList);
 
     this.element = h('section', { class: 'card card-labels', attrs: { 'aria-labelledby': 'lb-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'lb-h', i18n: 'label.title' }), this.status, this.toggle),
       this.body);
 
-    store.addPanel({ id: 'labels', title: 'label.title', element: this.element, area: 'bottom', order: 110 });
+    // In the side column, so the stage keeps its height while labelling: first there in label mode, after
+    // what is replaced otherwise. The ranges themselves are lanes under the timeline.
+    this.panel = { id: 'labels', title: 'label.title', element: this.element, area: 'side', order: this.enabled ? 5 : 30 };
+    store.addPanel(this.panel);
+    this.lanes = new LabelLanes(store, timelineView(store), (i, start, end) => this.editor?.resize(i, start, end));
+    timelineView(store).addLane(this.lanes.element);
     store.addKeyHandler((e) => this.onKey(e));
     window.addEventListener('keyup', (e) => {
       if (this.paint && (e.code === 'KeyL' || e.code === 'KeyE')) this.endPaint();
@@ -155,12 +172,10 @@ export class LabelMode {
       this.endPaint();
       if (this.pendingSaves > 0) e.preventDefault();
     });
-    store.addTimelineLayer({ id: 'labels', draw: (ctx, view) => this.drawLayer(ctx, view) });
     store.on('recording', (r) => void this.openRecording(r));
     store.on('frame', (f) => this.onFrame(f));
     onLocale(() => this.renderAll());
     if (store.recording) void this.openRecording(store.recording);
-    this.readColours();
     this.renderAll();
   }
 
@@ -191,6 +206,7 @@ export class LabelMode {
     if (!on) this.endPaint();
     this.enabled = on;
     writeLocal(MODE_KEY, on ? '1' : '0');
+    this.placePanel();
     this.renderAll();
     this.emit();
   }
@@ -203,6 +219,31 @@ export class LabelMode {
 
   setCompare(labels: LabelFile | null): void {
     this.compare = labels;
+  }
+
+  /**
+   * The labels to evaluate against: yours once you have marked a range, else the labels the sample
+   * ships with (so a built-in sample can be evaluated at once); null before a recording is open.
+   */
+  evalLabels(): { labels: LabelFile; name: string; shipped: boolean } | null {
+    const mine = this.labels();
+    if (!mine) return null;
+    if (mine.segments.length || !this.sampleLabels) return { labels: mine, name: this.annotatorName, shipped: false };
+    return { labels: this.sampleLabels.labels, name: this.sampleLabels.name, shipped: true };
+  }
+
+  /** The shipped labels of the current sample, when it has any. */
+  get shipped(): { name: string; labels: LabelFile } | null {
+    return this.sampleLabels;
+  }
+
+  /** Label mode on: the card goes first in the side column (the panel order), off: after the explanation. */
+  private placePanel(): void {
+    const order = this.enabled ? 5 : 30;
+    if (this.panel.order === order) return;
+    this.panel.order = order;
+    this.store.panels.sort((a, b) => (a.order ?? 50) - (b.order ?? 50));
+    this.store.emit('panel', this.panel);
   }
 
   async setAnnotator(name: string): Promise<void> {
@@ -225,7 +266,10 @@ export class LabelMode {
     this.editor = null;
     this.recordingKey = r.key;
     this.message.textContent = '';
+    this.others = [];
+    this.sampleLabels = null;
     this.renderAll();
+    void this.loadSampleLabels(r, token);
     let saved: LabelFile | null = null;
     let damaged = false;
     try {
@@ -241,6 +285,44 @@ export class LabelMode {
     this.editor = editor;
     this.unsubscribe = editor.onChange(() => this.changed(r.key, name, editor));
     if (damaged) this.message.textContent = t('label.damaged');
+    await this.loadOthers(r.key, name, token);
+    this.renderAll();
+    this.emit();
+  }
+
+  /** Everyone else's saved labels of this recording, for their lanes (a damaged record is left out). */
+  private async loadOthers(key: string, me: string, token: number): Promise<void> {
+    const out: { name: string; labels: LabelFile }[] = [];
+    try {
+      for (const name of await this.labelStore.annotators(key)) {
+        if (name === me) continue;
+        try {
+          const labels = await this.labelStore.load(key, name);
+          if (labels && this.store.recording?.key === key && labels.frameCount === this.store.frameCount) out.push({ name, labels });
+        } catch {
+          // Reported when that annotator's labels are opened; a lane is not worth a second message.
+        }
+      }
+    } catch {
+      return;
+    }
+    if (token === this.loadToken) this.others = out;
+  }
+
+  /** A built-in sample's own labels (samples/index.json "labels"), fetched from this app's origin. */
+  private async loadSampleLabels(r: OpenedRecording, token: number): Promise<void> {
+    if (!r.sampleId) return;
+    try {
+      const base = document.baseURI;
+      const entry = (await loadSampleIndex(base)).find((s) => s.id === r.sampleId);
+      const labels = entry ? await loadSampleLabels(base, entry, r.recording.frameCount) : null;
+      if (!labels || token !== this.loadToken) return;
+      const names = annotatorsOf(labels);
+      this.sampleLabels = { name: names.length === 1 ? names[0]! : '', labels };
+    } catch (e) {
+      if (token === this.loadToken) this.store.showError({ title: 'lane.sampleError', message: (e as Error).message });
+      return;
+    }
     this.renderAll();
     this.emit();
   }
@@ -295,6 +377,7 @@ export class LabelMode {
       p.last = f;
     }
     this.renderHere();
+    if (p) this.renderLanes();
   }
 
   private endPaint(): void {
@@ -307,6 +390,7 @@ export class LabelMode {
     if (p.erase) this.editor.erase(p.lo, p.hi + 1);
     else this.editor.mark(p.lo, p.hi + 1, this.brush);
     this.renderHere();
+    this.renderLanes();
   }
 
   private togglePart(part: PartName): void {
@@ -428,6 +512,10 @@ export class LabelMode {
       await this.labelStore.save(r.key, name, { ...labels, segments: labels.segments.filter((s) => (s.annotator ?? '') === g).map((s) => ({ ...s, annotator: name })) });
       stored.push(name);
     }
+    if (stored.length) {
+      await this.loadOthers(r.key, this.annotatorName, this.loadToken);
+      this.renderLanes();
+    }
     if (stored.length) lines.push(t(mine === null ? 'label.importedNone' : 'label.importedOthers', { names: stored.join(', '), name: file.name }));
     if (warnings.length) lines.push(t('label.skipped', { count: warnings.length, list: warnings.slice(0, 3).join('; ') }));
     this.message.textContent = lines.join(' ');
@@ -449,7 +537,10 @@ export class LabelMode {
     const labels = this.labels();
     if (!r || !labels) return;
     this.endPaint();
-    const text = writeLabels(labels, format, { date: new Date().toISOString(), author: this.annotatorName, mediaUrl: r.name });
+    // No media descriptor: a recording is a skeleton file (.json, .csv, ...), never a video ELAN could play.
+    // The .eaf says so in a comment and opens in ELAN without media (README, "Label files").
+    let text = writeLabels(labels, format, { date: new Date().toISOString(), author: this.annotatorName });
+    if (format === 'eaf') text = eafNotes(text, r.name);
     const ext = format === 'json' ? 'labels.json' : format === 'csv' ? 'labels.csv' : 'eaf';
     downloadText(`${fileStem(r.name, this.annotatorName)}.${ext}`, text, LABEL_MIME[format]);
   }
@@ -482,6 +573,8 @@ export class LabelMode {
       this.list.replaceChildren();
       this.element.dataset.segments = '0';
       this.renderHere();
+      this.renderOthers();
+      this.renderLanes();
       return;
     }
     const frames = frameMask(e.toLabelFile()).reduce((a, b) => a + b, 0);
@@ -492,6 +585,44 @@ export class LabelMode {
       : t('label.none');
     this.list.replaceChildren(...e.segments.map((s, i) => this.row(s, i, e.fps)));
     this.renderHere();
+    this.renderOthers();
+    this.renderLanes();
+  }
+
+  /** Every lane: yours, the other annotators', the sample's own. */
+  private laneList(): Lane[] {
+    const e = this.editor;
+    if (!e) return [];
+    return [
+      { kind: 'mine', name: this.annotatorName, segments: e.segments },
+      ...this.others.map((o): Lane => ({ kind: 'other', name: o.name, segments: o.labels.segments })),
+      ...(this.sampleLabels ? [{ kind: 'sample', name: this.sampleLabels.name, segments: this.sampleLabels.labels.segments } as Lane] : []),
+    ];
+  }
+
+  private renderLanes(): void {
+    const p = this.paint;
+    this.lanes.set(this.laneList(), p ? { lo: p.lo, hi: p.hi, erase: p.erase } : null, this.enabled && !!this.editor);
+  }
+
+  /** The other lanes' ranges in the panel too: whose, when, which parts, the note. */
+  private renderOthers(): void {
+    const lanes = this.laneList().filter((l) => l.kind !== 'mine');
+    const rows = lanes.flatMap((l) => l.segments.map((s) => {
+      const seek = h('button', { class: 'label-range', text: fmtRange(s.start, s.end, this.store.fps), attrs: { type: 'button', title: this.lanes.rangeText(l, s) } });
+      seek.addEventListener('click', () => {
+        this.store.pause();
+        this.store.seek(s.start);
+      });
+      const who = l.name || t('label.unnamed');
+      const parts = s.parts?.length ? s.parts.map((p) => t(`part.${p}` as StringKey)).join(t('list.sep')) : t('label.wholeBody');
+      return h('li', { attrs: { 'data-start': s.start, 'data-end': s.end, 'data-annotator': l.name, 'data-kind': l.kind } },
+        seek, h('span', { class: 'label-row-who', text: l.kind === 'sample' ? t('lane.sample', { name: who }) : who }),
+        h('span', { class: 'label-row-parts', text: parts }), h('span', { class: 'label-row-note', text: s.note ?? '', attrs: { title: s.note ?? '' } }));
+    }));
+    this.othersList.replaceChildren(...rows);
+    this.othersHead.hidden = rows.length === 0;
+    this.othersList.hidden = rows.length === 0;
   }
 
   private row(s: Readonly<LabelSegment>, i: number, fps: number): HTMLElement {
@@ -506,7 +637,7 @@ export class LabelMode {
     });
     const parts = s.parts?.length ? s.parts.map((p) => t(`part.${p}` as StringKey)).join(t('list.sep')) : t('label.wholeBody');
     return h('li', { attrs: { 'data-index': i, 'data-start': s.start, 'data-end': s.end } },
-      seek, h('span', { class: 'label-row-parts', text: parts }), h('span', { class: 'label-row-note', text: s.note ?? '' }));
+      seek, h('span', { class: 'label-row-parts', text: parts }), h('span', { class: 'label-row-note', text: s.note ?? '', attrs: { title: s.note ?? '' } }));
   }
 
   /** The "at the playhead" row: which range, its parts and note (or the brush's when there is none). */
@@ -537,39 +668,6 @@ export class LabelMode {
     for (const li of this.list.children) li.classList.toggle('is-here', Number((li as HTMLElement).dataset.index) === i);
   }
 
-  private readColours(): void {
-    const cs = getComputedStyle(document.documentElement);
-    this.flagColour = cs.getPropertyValue('--flag').trim() || this.flagColour;
-    this.inkColour = cs.getPropertyValue('--ink-2').trim() || this.inkColour;
-  }
-
-  /** Labels in the timeline's ruler: this annotator's ranges at the bottom, the compared ones above. */
-  private drawLayer(ctx: CanvasRenderingContext2D, view: { x(frame: number): number; width: number; height: number }): void {
-    const e = this.editor;
-    if (!e || !this.enabled) return;
-    const span = (start: number, end: number, y: number, hgt: number) => {
-      const x0 = view.x(start);
-      const x1 = Math.max(x0 + 1.5, view.x(end));
-      ctx.fillRect(x0, y, x1 - x0, hgt);
-    };
-    ctx.fillStyle = this.flagColour;
-    for (const s of e.segments) span(s.start, s.end, 14, 5);
-    if (this.compare) {
-      ctx.globalAlpha = 0.75;
-      ctx.fillStyle = this.inkColour;
-      for (const s of this.compare.segments) span(s.start, s.end, 8, 4);
-      ctx.globalAlpha = 1;
-    }
-    const p = this.paint;
-    if (p) {
-      ctx.fillStyle = p.erase ? '#ffffff' : this.flagColour;
-      ctx.globalAlpha = p.erase ? 0.9 : 0.55;
-      span(p.lo, p.hi + 1, 12, 9);
-      ctx.globalAlpha = 1;
-      ctx.strokeStyle = this.flagColour;
-      ctx.strokeRect(view.x(p.lo), 12, Math.max(1.5, view.x(p.hi + 1) - view.x(p.lo)), 9);
-    }
-  }
 }
 
 function isTextEntry(target: EventTarget | null): boolean {

@@ -1,4 +1,5 @@
 import { DecorumError } from '../../core/errors.js';
+import { parseLabelFile, type LabelFile } from '../../labels/label-file.js';
 
 /**
  * The built-in samples, listed in public/samples/index.json (written by the generator, see src/synth).
@@ -14,7 +15,12 @@ export interface SampleEntry {
   /** Localised titles, e.g. { ja: "..." }. */
   titles?: Record<string, string>;
   group?: string;
+  /** The labels the sample ships with (a label file under samples/, e.g. the generator's truth). */
+  labels?: string;
 }
+
+/** Largest shipped label file read (they are a few hundred bytes). */
+const MAX_LABEL_BYTES = 4 * 1024 * 1024;
 
 export function parseSampleIndex(text: string, file = 'samples/index.json'): SampleEntry[] {
   let raw: unknown;
@@ -32,11 +38,15 @@ export function parseSampleIndex(text: string, file = 'samples/index.json'): Sam
       if (typeof v !== 'string' || !v) throw new DecorumError('expected a non-empty string', { file, field: `samples[${i}].${k}` });
       return v;
     };
-    const file_ = field('file');
-    if (file_.includes('..') || /^[a-z]+:/i.test(file_) || file_.startsWith('/')) {
-      throw new DecorumError('must be a path inside samples/', { file, field: `samples[${i}].file` });
-    }
-    const entry: SampleEntry = { id: field('id'), title: field('title'), file: file_ };
+    const inside = (k: string): string => {
+      const v = field(k);
+      if (v.includes('..') || /^[a-z]+:/i.test(v) || v.startsWith('/') || v.includes('\\')) {
+        throw new DecorumError('must be a path inside samples/', { file, field: `samples[${i}].${k}` });
+      }
+      return v;
+    };
+    const entry: SampleEntry = { id: field('id'), title: field('title'), file: inside('file') };
+    if (o.labels !== undefined) entry.labels = inside('labels');
     if (typeof o.description === 'string') entry.description = o.description;
     if (o.default === true) entry.default = true;
     if (typeof o.group === 'string') entry.group = o.group;
@@ -50,6 +60,24 @@ export async function loadSampleIndex(baseUrl: string): Promise<SampleEntry[]> {
   const res = await fetch(url);
   if (!res.ok) throw new DecorumError(`HTTP ${res.status}`, { file: 'samples/index.json' });
   return parseSampleIndex(await res.text());
+}
+
+/**
+ * The labels a sample ships with, checked against the recording they label; null when it ships none.
+ * Throws DecorumError when the file is missing, damaged or made for another length.
+ */
+export async function loadSampleLabels(baseUrl: string, s: SampleEntry, frameCount: number): Promise<LabelFile | null> {
+  if (!s.labels) return null;
+  const name = `samples/${s.labels}`;
+  const res = await fetch(new URL(name, baseUrl).href);
+  if (!res.ok) throw new DecorumError(`HTTP ${res.status}`, { file: name });
+  const text = await res.text();
+  if (text.length > MAX_LABEL_BYTES) throw new DecorumError('too large for a label file', { file: name });
+  const labels = parseLabelFile(text, name);
+  if (labels.frameCount !== frameCount) {
+    throw new DecorumError(`labels ${labels.frameCount} frames, the sample has ${frameCount}`, { file: name, field: 'frameCount' });
+  }
+  return labels;
 }
 
 export function sampleUrl(baseUrl: string, s: SampleEntry): string {

@@ -4,6 +4,8 @@ import { h } from '../dom.js';
 import { fmtRatio, fmtTime, t } from '../i18n/i18n.js';
 import { FLAG_BASELINE, FLAG_PROPOSED } from '../scoring/score-track.js';
 import { METHOD_COLOURS, ratioIndex, ratioLut, segmentColour } from './colour.js';
+import { installTimelineZoom } from '../playback/timeline-input.js';
+import { tickStepFrames, timelineView, visibleFrames, type TimelineView } from '../playback/timeline-zoom.js';
 
 export { segmentColour };
 
@@ -45,6 +47,8 @@ export class TimelineStrip {
   private dpr = 1;
   private dragging = false;
   private glyphsAsked = '';
+  /** Which frames are in view (zoom, src/app/playback/timeline-zoom.ts); shared with the lanes under the strip. */
+  readonly view: TimelineView;
   private colours = { ink: '#1d2327', ink2: '#5b6670', line: '#e3e0da', accent: '#1f6f78', proposed: METHOD_COLOURS.proposed as string, baseline: METHOD_COLOURS.baseline as string, both: METHOD_COLOURS.both as string, surface: '#fff', unscored: '#efede8' };
 
   constructor(private readonly store: AppStore) {
@@ -81,6 +85,14 @@ export class TimelineStrip {
       this.readout.textContent = '';
     });
     this.canvas.addEventListener('keydown', (e) => this.onKey(e));
+    this.view = timelineView(store);
+    this.view.onChange(() => {
+      this.dirty = true;
+      const w = this.view.window;
+      this.canvas.dataset.window = `${+w.start.toFixed(2)}:${+w.span.toFixed(2)}`;
+    });
+    installTimelineZoom(store, this.canvas, this.view);
+    this.view.attachLanes(this.element);
 
     new ResizeObserver(() => this.resize()).observe(this.element);
     store.on('scores', () => {
@@ -88,11 +100,16 @@ export class TimelineStrip {
     });
     // The hover readout describes the recording and language it was made for: a new one clears it.
     store.on('recording', () => {
+      this.view.setFrameCount(this.frameCount);
       this.dirty = true;
       this.readout.textContent = '';
       this.updateAria();
     });
-    store.on('frame', () => this.updateAria());
+    store.on('frame', (f) => {
+      // Zoomed in, the playhead never leaves the view (playing turns the page, a seek goes to it).
+      if (this.view.zoomed) this.view.follow(f);
+      this.updateAria();
+    });
     store.on('locale', () => {
       this.dirty = true;
       this.readout.textContent = '';
@@ -117,6 +134,7 @@ export class TimelineStrip {
     const view = { x: (f: number) => this.x(f), width: this.width, height: STRIP_HEIGHT, track: this.store.track };
     for (const layer of this.store.timelineLayers) {
       ctx.save();
+      this.clipToFrames(ctx);
       layer.draw(ctx, view);
       ctx.restore();
     }
@@ -131,6 +149,7 @@ export class TimelineStrip {
     this.canvas.style.width = `${this.width}px`;
     this.base.width = this.canvas.width;
     this.base.height = this.canvas.height;
+    this.view.setGeometry(GUTTER, this.width - PAD_R);
     this.dirty = true;
   }
 
@@ -150,14 +169,18 @@ export class TimelineStrip {
   }
 
   private x(frame: number): number {
-    const n = Math.max(1, this.frameCount - 1);
-    return GUTTER + (frame / n) * (this.width - GUTTER - PAD_R);
+    return this.view.x(frame);
   }
 
   private frameAtX(x: number): number {
-    const n = Math.max(1, this.frameCount - 1);
-    const u = (x - GUTTER) / Math.max(1, this.width - GUTTER - PAD_R);
-    return Math.round(Math.min(1, Math.max(0, u)) * n);
+    return this.view.frameAt(x);
+  }
+
+  /** Zoomed in, what lies outside the frames' area (under the gutter's names) is not drawn. */
+  private clipToFrames(ctx: CanvasRenderingContext2D): void {
+    ctx.beginPath();
+    ctx.rect(GUTTER, 0, this.width - GUTTER - PAD_R, STRIP_HEIGHT);
+    ctx.clip();
   }
 
   private seekToX(x: number): void {
@@ -245,6 +268,15 @@ export class TimelineStrip {
     ctx.fillRect(x0, Y_SEG, x1 - x0, SEG_LANE);
     for (let p = 0; p < PART_COUNT; p++) ctx.fillRect(x0, Y_FLAGS + p * FLAG_LANE + 1.5, x1 - x0, FLAG_LANE - 3);
     if (!n) return;
+    ctx.save();
+    this.clipToFrames(ctx);
+    this.drawBaseFrames(ctx, x0, x1);
+    ctx.restore();
+  }
+
+  private drawBaseFrames(ctx: CanvasRenderingContext2D, x0: number, x1: number): void {
+    const c = this.colours;
+    const n = this.frameCount;
     this.drawRuler(ctx, x0, x1);
     const track = this.store.track;
     if (!track) return;
@@ -318,19 +350,19 @@ export class TimelineStrip {
   private drawRuler(ctx: CanvasRenderingContext2D, x0: number, x1: number): void {
     const c = this.colours;
     const fps = this.store.fps;
-    const total = (this.frameCount - 1) / fps;
-    const pxPerSec = (x1 - x0) / Math.max(1e-6, total);
-    const step = [1, 2, 5, 10, 15, 30, 60, 120, 300, 600].find((s) => s * pxPerSec >= 70) ?? 600;
+    // Seconds when the ticks are a second or more apart; zoomed in further, tenths, then frame numbers.
+    const step = tickStepFrames(this.view.pxPerFrame, fps);
+    const { first, last } = visibleFrames(this.view.window, this.frameCount);
     ctx.fillStyle = c.ink2;
     ctx.strokeStyle = c.line;
     ctx.textAlign = 'left';
-    for (let s = 0; s <= total + 1e-6; s += step) {
-      const x = Math.round(this.x(s * fps)) + 0.5;
+    for (let f = Math.floor(first / step) * step; f <= last; f += step) {
+      const x = Math.round(this.x(f)) + 0.5;
       ctx.beginPath();
       ctx.moveTo(x, RULER - 6);
       ctx.lineTo(x, RULER);
       ctx.stroke();
-      const label = fmtTime(s).replace(/\.0$/, '');
+      const label = step < 3 ? `#${f}` : fmtTime(f / fps).replace(/\.0$/, step % fps === 0 ? '' : '.0');
       if (x + ctx.measureText(label).width < x1 + PAD_R) ctx.fillText(label, x + 3, RULER / 2 - 1);
     }
   }
@@ -343,9 +375,12 @@ export class TimelineStrip {
     const img = new ImageData(cols, rows);
     const lut = ratioLut();
     const un = hexRgb(this.colours.unscored);
+    // Each column takes the frames under it (zoomed in, one frame spans many columns).
+    const w = this.view.window;
+    const at = (u: number): number => Math.min(n, Math.max(0, Math.floor(w.start + u * w.span + 0.5)));
     for (let col = 0; col < cols; col++) {
-      const f0 = Math.floor((col / cols) * n);
-      const f1 = Math.max(f0 + 1, Math.floor(((col + 1) / cols) * n));
+      const f0 = Math.min(n - 1, at(col / cols));
+      const f1 = Math.max(f0 + 1, at((col + 1) / cols));
       for (let r = 0; r < rows; r++) {
         const j = ROW_ORDER[r]!;
         let best = -1;
@@ -380,6 +415,7 @@ export class TimelineStrip {
   private drawPlayhead(ctx: CanvasRenderingContext2D): void {
     if (!this.frameCount) return;
     const x = Math.round(this.x(Math.min(this.store.playhead, this.frameCount - 1))) + 0.5;
+    if (x < GUTTER - 1 || x > this.width - PAD_R + 1) return;
     const focused = document.activeElement === this.canvas;
     ctx.strokeStyle = this.colours.ink;
     ctx.lineWidth = focused ? 2 : 1.5;

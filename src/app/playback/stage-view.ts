@@ -105,7 +105,19 @@ export class StageView {
     outlineInput.addEventListener('change', () => this.setOutlines(outlineInput.checked));
     this.outlineInput = outlineInput;
     const outline = h('label', { class: 'tools-check', title: 'stage.outlineLabel', attrs: { for: 'outline-toggle' } }, outlineInput, h('span', { i18n: 'stage.outline' }));
-    host.append(h('div', { class: 'stage-tools' }, ghostLabel, ghost, h('span', { class: 'tools-sep' }), outline, h('span', { class: 'tools-sep' }), vrmBtn, defaultBtn, vrmInput));
+    const tools = h('div', { class: 'stage-tools', attrs: { id: 'stage-tools' } }, ghostLabel, ghost, h('span', { class: 'tools-sep' }), outline, h('span', { class: 'tools-sep' }), vrmBtn, defaultBtn, vrmInput);
+    // On a phone the tools would cover the stage and its status: a menu button shows them (CSS hides the
+    // button wherever the tools fit).
+    const more = h('button', {
+      class: 'btn btn-small stage-tools-toggle', i18n: 'menu.open', aria: 'menu.label',
+      attrs: { type: 'button', 'aria-expanded': 'false', 'aria-controls': 'stage-tools', 'data-testid': 'stage-tools-toggle' },
+    });
+    more.addEventListener('click', () => {
+      const open = !tools.classList.contains('is-open');
+      tools.classList.toggle('is-open', open);
+      more.setAttribute('aria-expanded', String(open));
+    });
+    host.append(more, tools);
     this.setGhostMode('overlay');
     stage.setOutlines(outlineInput.checked);
 
@@ -146,8 +158,19 @@ export class StageView {
 
   private ghostMode: GhostMode = 'overlay';
 
+  /** The raw-input view (off / overlay / side by side); a replay link carries it. */
+  get ghost(): GhostMode {
+    return this.ghostMode;
+  }
+
+  /** Called when the user picks another raw-input view. */
+  onGhostChange: (m: GhostMode) => void = () => {};
+
   setGhostMode(m: GhostMode): void {
+    if (!GHOST_MODES.includes(m)) return;
+    const changed = m !== this.ghostMode;
     this.ghostMode = m;
+    if (changed) this.onGhostChange(m);
     this.stage?.setGhostMode(m);
     const input = this.ghostInputs.get(m);
     if (input) input.checked = true;

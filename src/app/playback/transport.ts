@@ -91,7 +91,7 @@ export class Transport {
 
 /** A small disclosure listing the playback keys (native <details>: keyboard and screen reader friendly). */
 function keysHelp(): HTMLElement {
-  const row = (keys: string[], what: 'keys.play' | 'keys.step' | 'keys.step10' | 'keys.ends' | 'keys.second'): HTMLElement =>
+  const row = (keys: string[], what: 'keys.play' | 'keys.step' | 'keys.step10' | 'keys.ends' | 'keys.second' | 'keys.zoom' | 'keys.zoomReset'): HTMLElement =>
     h('div', { class: 'keys-row' }, h('dt', {}, ...keys.map((k) => h('kbd', { text: k }))), h('dd', { i18n: what }));
   return h('details', { class: 'keys-help' },
     h('summary', { class: 'btn btn-icon btn-quiet', aria: 'keys.title', title: 'keys.title', text: '⌨' }),
@@ -102,5 +102,7 @@ function keysHelp(): HTMLElement {
         row(['←', '→'], 'keys.step'),
         row(['Shift', '←', '→'], 'keys.step10'),
         row(['Home', 'End'], 'keys.ends'),
-        row(['PgUp', 'PgDn'], 'keys.second'))));
+        row(['PgUp', 'PgDn'], 'keys.second'),
+        row(['+', '−'], 'keys.zoom'),
+        row(['0'], 'keys.zoomReset'))));
 }

@@ -10,6 +10,7 @@ import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../../core/skeleton/joint
 export { FLAG_BASELINE, FLAG_PROPOSED } from '../../pipeline/flags.js';
 import type { FrameChunk } from '../../pipeline/chunk.js';
 import type { Method } from '../../pipeline/settings.js';
+import type { OutputView } from '../worker/judge-output.js';
 
 /** A worker's chunk of frames: the pure core's FrameChunk (src/pipeline/chunk.ts). */
 export type TrackChunk = FrameChunk;
@@ -36,6 +37,8 @@ export class ScoreTrack {
   method: Method = 'proposed';
   thresholds = new Float32Array(JOINT_COUNT).fill(1);
   baselineThreshold = 1;
+  /** The current job's output, judged (null until the worker has judged it; a new job clears it). */
+  output: OutputView | null = null;
 
   constructor(readonly frameCount: number) {
     this.scores = new Float32Array(frameCount * JOINT_COUNT);

@@ -74,10 +74,12 @@ export class ScoringClient {
     if (!track || this.store.recording?.recording.info.format === 'live') return;
     const job = this.nextJob++;
     track.currentJob = job;
+    track.output = null;
     this.applyThresholds(track, s);
     this.fresh = 0;
     this.store.emit('scores', { start: 0, end: track.frameCount });
     this.store.emit('progress', { fresh: 0, total: track.frameCount, done: false });
+    this.store.emit('output', null);
     this.send({ type: 'rescore', settings: s, job, from: this.store.frame });
   }
 
@@ -151,6 +153,11 @@ export class ScoringClient {
       }
       case 'done':
         if (store.track?.currentJob === m.job) store.emit('progress', { fresh: store.track.frameCount, total: store.track.frameCount, done: true });
+        break;
+      case 'output':
+        if (store.track?.currentJob !== m.job) break;
+        store.track.output = m.view;
+        store.emit('output', m.view);
         break;
       case 'error':
         if (store.track?.currentJob === m.job) store.showError({ title: 'error.scoringTitle', message: m.message });

@@ -2,6 +2,7 @@ import type { App } from '../main.js';
 import { LabelBridgeSlot, type LabelBridge } from './label-bridge.js';
 import { LinkOpener } from './link-opener.js';
 import { SharePanel } from './share-panel.js';
+import type { GhostView } from '../../share/view-state.js';
 import './share.css';
 
 /**
@@ -15,8 +16,10 @@ export function installShare(
   labels: LabelBridge | null | Promise<LabelBridge | null> = null,
 ): { panel: SharePanel; opener: LinkOpener } {
   const slot = new LabelBridgeSlot(labels);
-  const opener = new LinkOpener(app.store, app.scoring, slot, root);
-  const panel = new SharePanel(app.store, app.scoring, opener, slot);
+  // The raw-input view travels in the link: the sender's goes in, the receiver's stage takes it.
+  const ghost = { get: () => app.stage.ghost, set: (m: GhostView) => app.stage.setGhostMode(m) };
+  const opener = new LinkOpener(app.store, app.scoring, slot, root, ghost);
+  const panel = new SharePanel(app.store, app.scoring, opener, slot, ghost);
   app.store.addPanel({ id: 'share', title: 'share.title', element: panel.element, area: 'side', order: 50 });
   void opener.openHash(location.hash);
   return { panel, opener };

@@ -4,7 +4,7 @@ import { sliceRecording } from '../../share/clip.js';
 import { crc32 } from '../../share/crc32.js';
 import type { SharedLink } from '../../share/link.js';
 import { decodeLink, looksLikeLink, resolveSource } from '../../share/link.js';
-import type { ClipOrigin, ShareView } from '../../share/view-state.js';
+import type { ClipOrigin, GhostView, ShareView } from '../../share/view-state.js';
 import type { AppStore, OpenedRecording } from '../app-state.js';
 import { h } from '../dom.js';
 import { t } from '../i18n/i18n.js';
@@ -34,6 +34,7 @@ export class LinkOpener {
     private readonly scoring: Pick<ScoringClient, 'open' | 'openRecording'>,
     private readonly labels: LabelBridgeSlot,
     private readonly root: HTMLElement,
+    private readonly ghost: { set(m: GhostView): void } | null = null,
   ) {
     window.addEventListener('hashchange', () => void this.openHash(location.hash));
     store.on('recording', (r) => {
@@ -68,7 +69,8 @@ export class LinkOpener {
       if (token !== this.token) return;
       this.root.dataset.linkState = 'error';
       const message = e instanceof DecorumError || e instanceof Error ? e.message : String(e);
-      this.store.showError({ title: 'share.openError', message });
+      // It stays until dismissed: the default sample opening next must not take the reason away.
+      this.store.showError({ title: 'share.openError', message, sticky: true });
       // A page opened with a broken link still gets something to play (the shell waits for the link).
       if (!this.store.recording) await this.openDefaultSample(token);
     }
@@ -99,6 +101,9 @@ export class LinkOpener {
     const open = (): void => {
       // Settings first, so the clip is scored once with them.
       this.store.setSettings(view.settings);
+      // A link made before the raw-input view travelled has none: the receiver's stays as it is.
+      if (view.ghost) this.ghost?.set(view.ghost);
+      this.root.dataset.linkGhost = view.ghost ?? '';
       this.current = { key, link };
       this.root.dataset.sharedClip = key;
       this.root.dataset.sharedRange = `${origin.start}-${origin.end}`;

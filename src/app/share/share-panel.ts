@@ -9,6 +9,7 @@ import { loadSampleIndex } from '../open/samples.js';
 import type { ScoringClient } from '../scoring/scoring-client.js';
 import type { LabelBridgeSlot } from './label-bridge.js';
 import type { LinkOpener } from './link-opener.js';
+import type { GhostView } from '../../share/view-state.js';
 
 /**
  * "Copy link": shares frames [from, to) of the current recording with the settings, labels and
@@ -34,6 +35,7 @@ export class SharePanel {
     private readonly scoring: Pick<ScoringClient, 'openRecording'>,
     private readonly opener: LinkOpener,
     private readonly labels: LabelBridgeSlot,
+    private readonly ghost: { get(): GhostView } | null = null,
   ) {
     const num = (id: string): HTMLInputElement =>
       h('input', {
@@ -146,6 +148,7 @@ export class SharePanel {
       labels: this.labels.now?.current() ?? null,
       playhead: this.store.frame,
       name: opened.name.slice(0, 200),
+      ...(this.ghost ? { ghost: this.ghost.get() } : {}),
     };
   }
 

@@ -82,6 +82,18 @@ export interface Stage {
   render(): void;
   dispose(): void;
   inspect(): StageInspection;
+  /** What three's renderer holds on the GPU now (a copy of renderer.info; read-only, for soak checks). */
+  renderInfo(): StageRenderInfo;
+}
+
+/** three's renderer.info: GPU objects in use (geometries own the vertex and index buffers). */
+export interface StageRenderInfo {
+  textures: number;
+  geometries: number;
+  programs: number;
+  /** Draw calls and triangles of the last frame drawn. */
+  calls: number;
+  triangles: number;
 }
 
 const FOV = 26;
@@ -275,6 +287,10 @@ export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}):
       ghost.dispose();
       env.dispose();
       renderer.dispose();
+    },
+    renderInfo() {
+      const i = renderer.info;
+      return { textures: i.memory.textures, geometries: i.memory.geometries, programs: i.programs?.length ?? 0, calls: i.render.calls, triangles: i.render.triangles };
     },
     inspect() {
       const p = avatar.object.position;

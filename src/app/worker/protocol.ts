@@ -2,6 +2,7 @@ import type { ModelInfo } from '../../models/info.js';
 import type { Recording } from '../../core/recording/recording.js';
 import type { Settings } from '../scoring/settings.js';
 import type { TrackChunk } from '../scoring/score-track.js';
+import type { OutputView } from './judge-output.js';
 
 /**
  * Messages between the page and the scoring worker. The worker owns the models and the pipeline; the
@@ -35,4 +36,6 @@ export type FromWorker =
   /** provisional: from the preview around the playhead; the job's full pass overwrites it. */
   | { type: 'chunk'; job: number; chunk: TrackChunk; provisional: boolean }
   | { type: 'done'; job: number }
+  /** The job's output, judged (src/eval/output-quality); comes after 'done', or never if a newer job came. */
+  | { type: 'output'; job: number; view: OutputView }
   | { type: 'error'; job: number; message: string };

@@ -10,7 +10,9 @@ import type { Models } from '../../models/types.js';
 import { FrameChunkBuilder } from '../../pipeline/chunk.js';
 import { scoreRecording } from '../../pipeline/pipeline.js';
 import type { Settings } from '../scoring/settings.js';
+import { OutputRecorder } from '../../eval/output-quality/index.js';
 import { CachedReliability } from './cached-reliability.js';
+import { judgeForPage } from './judge-output.js';
 import type { FromWorker, ToWorker } from './protocol.js';
 
 /**
@@ -137,7 +139,9 @@ async function run(job: number, settings: Settings, from: number): Promise<void>
   try {
     const warm = (cached?.size ?? 0) > 0;
     if (plainModels && from >= (warm ? PREVIEW_WARM : PREVIEW_COLD)) await preview(job, rec, plainModels, settings, from);
+    const shown = new OutputRecorder(rec);
     await scoreRecording(rec, m, settings, async (out) => {
+      shown.add(out);
       chunk.add(out, out.i);
       if (chunk.full) {
         send(job, chunk, false);
@@ -147,6 +151,12 @@ async function run(job: number, settings: Settings, from: number): Promise<void>
     }, { batch: BATCH });
     if (chunk.count) send(job, chunk, false);
     post({ type: 'done', job });
+    // Then the output, judged (after 'done': the scores never wait for it).
+    const view = await judgeForPage(rec, shown, m, settings, async () => {
+      await yieldNow();
+      if (job !== activeJob) throw new Cancelled();
+    });
+    post({ type: 'output', job, view }, [view.frameScore.buffer, view.frameMeasure.buffer]);
   } catch (e) {
     if (e instanceof Cancelled) return;
     if (chunk.count) send(job, chunk, false);
