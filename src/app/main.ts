@@ -12,6 +12,7 @@ import { createLayout } from './layout.js';
 import { Opener } from './open/opener.js';
 import { loadSampleIndex, sampleUrl, type SampleEntry } from './open/samples.js';
 import { ExplainPanel } from './panel/explain-panel.js';
+import { OutputPanel } from './panel/output-panel.js';
 import { SettingsPanel } from './panel/settings-panel.js';
 import { TimelineStrip } from './panel/timeline-strip.js';
 import { installKeys } from './playback/keys.js';
@@ -27,6 +28,7 @@ import { labelModeBridge } from './share/label-bridge.js';
 import { installShare } from './share/install.js';
 import { looksLikeLink } from '../share/link.js';
 import { installLive } from '../live/install.js';
+import { registerOffline } from './offline/register.js';
 
 /**
  * Start-up: language, layout, the scoring worker, the built-in samples, then the render loop. Feature
@@ -78,6 +80,7 @@ export function startApp(root: HTMLElement): App {
   const explain = new ExplainPanel(store);
   store.addPanel({ id: 'body-map', title: 'panel.bodyMap', element: explain.bodyMapSection, area: 'side', order: 10 });
   store.addPanel({ id: 'flags', title: 'panel.flags', element: explain.flagsSection, area: 'side', order: 20 });
+  store.addPanel({ id: 'output', title: 'panel.output', element: new OutputPanel(store).element, area: 'side', order: 30 });
   store.addPanel({ id: 'settings', title: 'settings.label', element: new SettingsPanel(store).element, area: 'side', order: 40 });
   const transport = new Transport(store);
   const strip = new TimelineStrip(store);
@@ -117,6 +120,11 @@ export function startApp(root: HTMLElement): App {
     if (store.recording || linkInUrl) return;
     const fromUrl = place.sample ? samples.find((s) => s.id === place.sample) : undefined;
     const s = fromUrl ?? samples.find((x) => x.default) ?? samples[0];
+    if (place.sample && !fromUrl) {
+      // Never shown as markup, and cut short: the address is anyone's text.
+      const id = place.sample.replace(/[\u0000-\u001f\u007f]/g, ' ').replace(/: /g, ' ').slice(0, 80);
+      store.showError({ title: 'error.noSampleTitle', message: t('error.noSample', { id }), sticky: true });
+    }
     if (!s) return;
     if (fromUrl && place.time !== null) void openSample(s, { at: Math.round(place.time * CANONICAL_FPS), autoplay: false });
     else void openSample(s, { autoplay: true });
@@ -196,3 +204,5 @@ function boot(root: HTMLElement): void {
 
 const rootEl = document.getElementById('app');
 if (rootEl) boot(rootEl);
+// Production builds: the second start comes from the browser's cache, with or without the network.
+registerOffline();

@@ -34,7 +34,8 @@ async function labelMode(page: Page): Promise<void> {
 }
 
 async function ranges(page: Page): Promise<[number, number, string][]> {
-  return page.locator('.label-list li').evaluateAll((lis) =>
+  // Your own ranges: the list of other annotators' lanes below them is read-only and not these.
+  return page.locator('.label-list:not(.label-others) li').evaluateAll((lis) =>
     lis.map((li) => [Number(li.getAttribute('data-start')), Number(li.getAttribute('data-end')), li.querySelector('.label-row-parts')?.textContent ?? ''] as [number, number, string]));
 }
 
