@@ -20,6 +20,7 @@ import { inject } from 'vitest';
 import { workerName } from './helpers/counters.js';
 import { CHROMIUM_VIDEOFRAME, openKioskSoak, type KioskSoak, type SoakSample } from './helpers/kiosk-soak.js';
 import { LIBRARY_PREFIX } from '../../src/live/library-log.js';
+import { SWIFTSHADER_READPIXELS, withoutRunParts } from './helpers/chromium-lines.js';
 
 /**
  * Warnings the app does not cause, each exact (after withoutRunParts), named and explained:
@@ -31,19 +32,12 @@ import { LIBRARY_PREFIX } from '../../src/live/library-log.js';
  *   graph, and the landmark projection's note on a square region of interest.
  */
 const ALLOWED_WARNINGS = [
-  'page: [.WebGL-<context>]GL Driver Message (OpenGL, Performance, GL_CLOSE_PATH_NV, High): GPU stall due to ReadPixels',
-  'page: [.WebGL-<context>]GL Driver Message (OpenGL, Performance, GL_CLOSE_PATH_NV, High): GPU stall due to ReadPixels (this message will no longer repeat)',
+  ...SWIFTSHADER_READPIXELS.map((l) => `page: ${l}`),
   'live-worker: W <glog> gl_context.cc:1136] OpenGL error checking is disabled',
   'live-worker: W <glog> inference_feedback_manager.cc:121] Feedback manager requires a model with a single signature inference. Disabling support for feedback tensors.',
   'live-worker: W <glog> landmark_projection_calculator.cc:81] Using NORM_RECT without IMAGE_DIMENSIONS is only supported for the square ROI. Provide IMAGE_DIMENSIONS or use PROJECTION_MATRIX.',
 ];
 
-/** A console line without what changes from run to run: a WebGL context's address, glog's header. */
-function withoutRunParts(text: string): string {
-  return text
-    .replace(/^\[\.WebGL-0x[0-9a-f]+\]/, '[.WebGL-<context>]')
-    .replace(/^([IWEF])\d{4} \d\d:\d\d:\d\d\.\d+ +\d+ /, '$1 <glog> ');
-}
 
 const READINGS = 4;
 const EVERY_MS = 30_000;

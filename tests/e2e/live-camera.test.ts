@@ -10,6 +10,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { J, JOINT_COUNT } from '../../src/core/skeleton/joints.js';
 import { readRecording } from '../../src/io/read-recording.js';
+import { isSwiftShaderNote } from './helpers/chromium-lines.js';
 import { CHROMIUM_VIDEOFRAME, openLiveApp, waitForPhase, type LiveSession } from '../fixtures/camera/chromium.js';
 import { personVideo } from '../fixtures/camera/person-video.js';
 
@@ -186,6 +187,7 @@ describe('live camera', () => {
     // the worker closes every frame it reads; tests/fixtures/camera/videoframe-leak/ shows the line with
     // none of our code (a page that reads and closes every frame, then stops the track). Any other
     // console error still fails.
-    expect(s.errors.filter((e) => e !== CHROMIUM_VIDEOFRAME && !/GL Driver|WebGL/.test(e))).toEqual([]);
+    // And SwiftShader's exact ReadPixels note (helpers/chromium-lines.ts), printed by the browser's GL.
+    expect(s.errors.filter((e) => e !== CHROMIUM_VIDEOFRAME && !isSwiftShaderNote(e))).toEqual([]);
   });
 });

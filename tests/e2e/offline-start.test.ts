@@ -7,6 +7,7 @@ import type { ConsoleMessage, Request, Response } from 'playwright-core';
 import { openApp, openAppAt, waitForReady, type AppSession } from './helpers/app.js';
 import { decodePng, pixelStats } from './helpers/png.js';
 import { freePort, ROOT } from './helpers/serve.js';
+import { isSwiftShaderNote } from './helpers/chromium-lines.js';
 
 /**
  * The store display starts offline from the browser's cache: the first start registers the service
@@ -22,8 +23,8 @@ const problems: string[] = [];
 beforeAll(async () => {
   s = await openApp();
   s.page.on('console', (m: ConsoleMessage) => {
-    // Chromium's software GL says a screenshot's ReadPixels stalls it: the browser's line, not the app's.
-    if (m.type() === 'warning' && !m.text().includes('GL Driver Message')) problems.push(`console warning: ${m.text()}`);
+    // Chromium's software GL says a screenshot's ReadPixels stalls it: the browser's exact line, not the app's.
+    if (m.type() === 'warning' && !isSwiftShaderNote(m.text())) problems.push(`console warning: ${m.text()}`);
   });
   const failed = (r: Request): void => {
     problems.push(`failed request: ${r.url()} (${r.failure()?.errorText ?? '?'})`);
