@@ -17,6 +17,7 @@ import { JOINT_COUNT, JOINT_PART } from '../src/core/skeleton/joints.js';
 import { loadCliModels } from '../src/cli/commands/score.js';
 import type { Models } from '../src/models/types.js';
 import type { LatencyStats } from '../src/pipeline/bench.js';
+import { recordResult, type Json } from './result.js';
 import { measureLatency, measureThroughput, simulateLive } from '../src/pipeline/bench.js';
 import type { FrameOutput } from '../src/pipeline/pipeline.js';
 import { scoreRecording } from '../src/pipeline/pipeline.js';
@@ -47,6 +48,9 @@ async function run(models: Models): Promise<void> {
   const settings = validateSettings({});
 
   console.log('# pipeline (Node, onnxruntime-web wasm, 1 thread)');
+  // What bench/results/pipeline.json keeps (the README quotes it).
+  const figures: { [k: string]: Json } = {};
+  const stats = (x: LatencyStats): Json => ({ medianMs: x.median, p95Ms: x.p95, p99Ms: x.p99, maxMs: x.max });
   // A minute of the scripted receptionist demo (bow, wave, nose scratch, face touch) with sensor noise.
   const demo = generate({ scenario: 'receptionist', seconds: 60, seed: 7 }).recording;
 
@@ -56,6 +60,10 @@ async function run(models: Models): Promise<void> {
   for (const [stage, s] of Object.entries(lat.stages)) console.log(`  ${stage.padEnd(12)} ${fmt(s)}`);
   const both = await measureLatency(models, validateSettings({ method: 'both' }), demo, clock, 1500, 150);
   console.log(`live step, method both:  ${fmt(both.total)}`);
+  figures.liveStep = stats(lat.total);
+  figures.liveStepStages = Object.fromEntries(Object.entries(lat.stages).map(([k, v]) => [k, stats(v)]));
+  figures.liveStepBoth = stats(both.total);
+  figures.scoreFramesPerSecond = {};
 
   // 2. Throughput on 10 minutes.
   const t0 = clock();
@@ -64,6 +72,7 @@ async function run(models: Models): Promise<void> {
   for (const batch of [64, 256, 512]) {
     const tp = await measureThroughput(models, settings, day, clock, batch);
     console.log(`score, batch ${String(batch).padStart(3)}: ${tp.fps.toFixed(0)} frames/s (${(tp.ms / 1000).toFixed(2)} s, ${(tp.fps / 30).toFixed(0)}x real time)`);
+    (figures.scoreFramesPerSecond as { [k: string]: Json })[`batch${batch}`] = Math.round(tp.fps);
   }
 
   // 3. Memory over a simulated hour of live frames.
@@ -75,6 +84,7 @@ async function run(models: Models): Promise<void> {
   console.log(`live, ${liveFrames} frames (${(liveFrames / 108_000).toFixed(2)} h) in ${((clock() - l0) / 1000).toFixed(0)} s:` +
     ` heap ${mb(h0)} at the start, ${mb(heap())} at the end${gc ? '' : ' (run with --expose-gc for exact numbers)'}`);
   console.log(`  on the way: ${samples.join(', ')}`);
+  figures.liveHour = { frames: liveFrames, heapStartMB: +(h0 / 2 ** 20).toFixed(1), heapEndMB: +(heap() / 2 ** 20).toFixed(1), exactHeap: !!gc };
 
   // 4. Eq. 2's velocity term.
   console.log('eq. 2 velocity weight (nose scratches, 6 recordings; per replacement edge into the library):');
@@ -98,6 +108,7 @@ async function run(models: Models): Promise<void> {
     }
     console.log(`  w=${w}: ${edges} connections, mean joined-pose gap ${(offset / Math.max(1, edges)).toFixed(3)} rad/joint,` +
       ` mean blend ${(blend / Math.max(1, edges)).toFixed(1)} frames, largest step of a blending joint beyond its source's own ${worst.toFixed(3)} rad`);
+    if (w === 0) figures.blendStepBeyondSourceRad = +worst.toFixed(3);
   }
 
   // 5. The output judged, default settings.
@@ -109,7 +120,10 @@ async function run(models: Models): Promise<void> {
     const r = await judgeOutput(inputTrack(rec), shown.finish(), models, settings);
     const w = r.worstSeam;
     console.log(`  ${names[k]!.padEnd(15)} ${JSON.stringify(r.summary)}${w ? ` worst seam ${w.joint} at ${(w.frame / 30).toFixed(1)} s, ${w.step.toFixed(3)} rad vs p99 ${w.inputP99.toFixed(3)}` : ''}`);
+    (figures.output ??= {} as { [k: string]: Json });
+    (figures.output as { [k: string]: Json })[names[k]!] = r.summary as unknown as Json;
   }
+  recordResult('pipeline', figures, { demo: 'receptionist 60 s seed 7', day: 'day 600 s seed 11', liveFrames });
 }
 
 function inputFeatures(rec: Recording): Float32Array {

@@ -48,3 +48,26 @@ export function libraryLog(sink: LogSink = console): { print: (text: string) => 
   };
   return { print: (text) => route(text, 'info'), printErr: (text) => route(text, 'warn') };
 }
+
+/** glog's header: severity letter, date, time, thread ("W0000 00:00:1734512345.678901    1234 "). */
+const GLOG_HEADER = /^[IWEF]\d{4} \d\d:\d\d:[\d.]+ +\d+ /;
+
+/**
+ * MediaPipe's JavaScript also hands a few glog lines to console.warn itself, past the print / printErr
+ * hooks (its GL context note, the pose graph's feedback-tensor note, the ROI projection note at
+ * start-up). In the live worker, which runs MediaPipe alone, a one-string console.warn with glog's header
+ * is therefore the library's: it is routed through libraryLog, marked and at the level it states. Every
+ * other call goes to console.warn unchanged. Returns a function that puts console.warn back.
+ */
+export function markLibraryWarnings(target: { warn: (...args: unknown[]) => void; info: (...args: unknown[]) => void } = console): () => void {
+  const warn = target.warn;
+  const log = libraryLog({ info: (m) => target.info(m), warn: (m) => warn.call(target, m) });
+  target.warn = (...args: unknown[]): void => {
+    const [first] = args;
+    if (args.length === 1 && typeof first === 'string' && GLOG_HEADER.test(first)) log.printErr(first);
+    else warn.apply(target, args);
+  };
+  return () => {
+    target.warn = warn;
+  };
+}

@@ -15,7 +15,7 @@ import { TickDelay } from './tick-delay.js';
 import { LiveChunkBuilder } from './live-chunk.js';
 import type { Delegate, FromLive, LiveInit, ToLive } from './protocol.js';
 import { LiveFeed } from './live-feed.js';
-import { libraryLog } from './library-log.js';
+import { libraryLog, markLibraryWarnings } from './library-log.js';
 import type { LiveTick } from './resampler.js';
 
 /**
@@ -55,6 +55,9 @@ function softwareWebGl(): boolean {
     return false;
   }
 }
+
+// This worker runs MediaPipe alone: its own console.warn glog lines are marked as the library's too.
+markLibraryWarnings();
 
 async function createLandmarker(init: LiveInit): Promise<void> {
   const fileset = await FilesetResolver.forVisionTasks(init.wasmUrl.replace(/\/$/, ''), true);

@@ -26,18 +26,12 @@ import { SWIFTSHADER_READPIXELS, withoutRunParts } from './helpers/chromium-line
  * Warnings the app does not cause, each exact (after withoutRunParts), named and explained:
  * - SwiftShader's performance note: headless Chromium composites the page's WebGL canvas by reading it
  *   back on its software GL; the app never calls readPixels (no preserveDrawingBuffer, no screenshot).
- * - MediaPipe's glog warnings from its WASM at start-up, printed with console.warn by the library
- *   itself rather than through the print / printErr hooks library-log.ts gives it, so unmarked: its GL
- *   context (made for image conversion even with the CPU delegate), the pose model's one-signature
- *   graph, and the landmark projection's note on a square region of interest.
+ * MediaPipe's own glog warnings at start-up, which the library hands console.warn itself, are marked as
+ * the library's in the live worker (markLibraryWarnings in src/live/library-log.ts), so none is listed.
  */
 const ALLOWED_WARNINGS = [
   ...SWIFTSHADER_READPIXELS.map((l) => `page: ${l}`),
-  'live-worker: W <glog> gl_context.cc:1136] OpenGL error checking is disabled',
-  'live-worker: W <glog> inference_feedback_manager.cc:121] Feedback manager requires a model with a single signature inference. Disabling support for feedback tensors.',
-  'live-worker: W <glog> landmark_projection_calculator.cc:81] Using NORM_RECT without IMAGE_DIMENSIONS is only supported for the square ROI. Provide IMAGE_DIMENSIONS or use PROJECTION_MATRIX.',
 ];
-
 
 const READINGS = 4;
 const EVERY_MS = 30_000;

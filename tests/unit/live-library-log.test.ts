@@ -1,6 +1,6 @@
 /** MediaPipe's own log lines: marked as the library's, at their own level, never on console.error. */
 import { describe, expect, it } from 'vitest';
-import { LIBRARY_PREFIX, libraryLevel, libraryLog } from '../../src/live/library-log.js';
+import { LIBRARY_PREFIX, libraryLevel, libraryLog, markLibraryWarnings } from '../../src/live/library-log.js';
 
 // Lines MediaPipe 1.2.3's WASM prints on stderr (Chromium, CPU delegate), and glog's other severities.
 const XNNPACK = 'INFO: Created TensorFlow Lite XNNPACK delegate for CPU.';
@@ -49,5 +49,24 @@ describe('libraryLog', () => {
     expect(k.warn[1]).toContain(LIBRARY_PREFIX);
     expect(k.warn[1]).toContain(GLOG_E);
     expect(k.error).toEqual([]);
+  });
+});
+
+describe('markLibraryWarnings', () => {
+  it('marks the glog lines MediaPipe hands console.warn itself, and leaves every other call alone', () => {
+    const warn: unknown[][] = [];
+    const info: unknown[][] = [];
+    const target = { warn: (...a: unknown[]) => void warn.push(a), info: (...a: unknown[]) => void info.push(a) };
+    const restore = markLibraryWarnings(target);
+    target.warn(GLOG_W);
+    target.warn(GLOG_I);
+    target.warn('the app\'s own warning');
+    target.warn(GLOG_W, 'and a second argument');
+    expect(warn).toEqual([[`${LIBRARY_PREFIX} ${GLOG_W}`], ['the app\'s own warning'], [GLOG_W, 'and a second argument']]);
+    // A line that states it is information goes to info, marked.
+    expect(info).toEqual([[`${LIBRARY_PREFIX} ${GLOG_I}`]]);
+    restore();
+    target.warn(GLOG_W);
+    expect(warn.at(-1)).toEqual([GLOG_W]);
   });
 });
