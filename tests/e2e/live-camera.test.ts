@@ -158,6 +158,26 @@ describe('live camera', () => {
     }
   });
 
+  it('opens a saved take under the name it was saved as', async () => {
+    const c = await openLiveApp(inject('appUrl'), '?live=1&delegate=cpu', { video: personVideo() });
+    try {
+      await waitForPhase(c.page, 'running');
+      await c.page.locator('[data-testid=live-record]').click();
+      await expect.poll(() => c.page.locator('[data-testid=live-record-status]').textContent(), { timeout: 60_000 }).toMatch(/Recording 0:0[1-9]/);
+      const download = c.page.waitForEvent('download');
+      await c.page.locator('[data-testid=live-record]').click();
+      const saved = (await download).suggestedFilename();
+      // Names carry the time to the second: open it in a later second, so a name made at opening differs.
+      await c.page.waitForTimeout(1100);
+      await c.page.locator('[data-testid=live-open-take]').click();
+      // The take opens like any file, named as the file on disk (not a second, later time stamp).
+      await expect.poll(() => c.page.locator('[data-testid=recording-name]').textContent(), { timeout: 60_000 }).toContain(saved);
+      expect(c.errors.filter((e) => e !== CHROMIUM_VIDEOFRAME)).toEqual([]);
+    } finally {
+      await c.close();
+    }
+  });
+
   it('runs pose estimation on the CPU where WebGL is a software renderer, even when the GPU is asked for', async () => {
     // The GPU delegate on SwiftShader took ~1 s a frame against ~50 ms on the CPU (bench/live-camera.bench.ts).
     const g = await openLiveApp(inject('appUrl'), '?live=1&delegate=gpu', { video: personVideo() });
