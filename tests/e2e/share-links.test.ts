@@ -200,6 +200,10 @@ describe('the top bar with a long shared clip name', () => {
           const b = document.querySelector(`[data-testid=${id}]`)!.getBoundingClientRect();
           boxes[id] = [b.left, b.right, b.top, b.bottom];
         }
+        for (const [id, sel] of [['stage-status', '[data-testid=stage-status]'], ['stage-tools', '.stage-tools']] as const) {
+          const b = document.querySelector(sel)!.getBoundingClientRect();
+          boxes[id] = [b.left, b.right, b.top, b.bottom];
+        }
         return {
           bar: [bar.scrollWidth, bar.clientWidth],
           page: [document.documentElement.scrollWidth, window.innerWidth],
@@ -223,6 +227,8 @@ describe('the top bar with a long shared clip name', () => {
         expect(m.name[1], where).toBeGreaterThan(60);
         expect(m.text.startsWith(lang === 'ja' ? 'ファイル' : 'File'), where).toBe(true);
         expect(m.title, where).toContain(name);
+        // The stage's status chip is never under its tools (at 1024 px they covered "Replacing Right arm").
+        expect(overlap(m.boxes['stage-status']!, m.boxes['stage-tools']!), `stage status under its tools at ${where}`).toBe(false);
         // Every control lies inside the viewport, left to right, none on top of another.
         const order = ['sample-select', 'open-file', 'recording-name', 'live-toggle', 'lang-select'];
         for (const [i, id] of order.entries()) {
