@@ -62,3 +62,12 @@ export function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<
 export function replaceChildren(el: Element, ...children: (Node | string)[]): void {
   el.replaceChildren(...children);
 }
+
+/** Whether a key event's target takes typed text (so shortcut keys leave it alone). */
+export function isTextEntry(target: EventTarget | null): boolean {
+  const el = target as HTMLElement | null;
+  const tag = el?.tagName;
+  const type = (el as HTMLInputElement | null)?.type;
+  return tag === 'TEXTAREA' || tag === 'SELECT' || !!el?.isContentEditable ||
+    (tag === 'INPUT' && type !== 'checkbox' && type !== 'button' && type !== 'radio' && type !== 'range');
+}

@@ -1,29 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { FEATURE_SIZE, J, JOINT_COUNT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../src/core/skeleton/joints.js';
-import type { Models, MotionSegment, ReliabilityModel, SelectorModel } from '../../src/models/types.js';
+import { FEATURE_SIZE, J, JOINT_COUNT, PART_COUNT, PART_NAMES } from '../../src/core/skeleton/joints.js';
+import type { Models, MotionSegment, SelectorModel } from '../../src/models/types.js';
 import { OutputRecorder, addedGestureFrames, inputTrack, restPose } from '../../src/eval/output-quality/index.js';
 import { AddressingGate } from '../../src/pipeline/addressing.js';
 import type { FrameOutput } from '../../src/pipeline/pipeline.js';
 import { scoreRecording } from '../../src/pipeline/pipeline.js';
 import { DEFAULT_SETTINGS } from '../../src/pipeline/settings.js';
-import { FPS, noseScratchRecording, standingFeatures } from './pipeline-fixtures.js';
-
-/** A right forearm bent more than 1.9 rad (window's last 5 frames) flags the right arm alone. */
-class BentArmReliability implements ReliabilityModel {
-  readonly window = 30;
-  async score(windows: Float32Array, batch: number): Promise<Float32Array> {
-    const out = new Float32Array(batch * JOINT_COUNT).fill(0.1);
-    for (let b = 0; b < batch; b++) {
-      let bend = 0;
-      for (let k = this.window - 5; k < this.window; k++) {
-        const o = (b * this.window + k) * FEATURE_SIZE + J.WristRight * 3;
-        bend += Math.hypot(windows[o]!, windows[o + 1]!, windows[o + 2]!) / 5;
-      }
-      for (const j of PART_JOINTS.right_arm) out[b * JOINT_COUNT + j] = bend / 1.9;
-    }
-    return out;
-  }
-}
+import { FPS, noseScratchRecording, standingFeatures, BentArmReliability } from './pipeline-fixtures.js';
 
 /** A selector that always likes the segments in `order` best, in that order. */
 class FixedSelector implements SelectorModel {

@@ -9,9 +9,9 @@ import type { Vec3 } from '../../src/core/math/vec3.js';
 import { add, cross, dot, length, normalize, readVec3, scale, sub, writeVec3 } from '../../src/core/math/vec3.js';
 import type { Recording } from '../../src/core/recording/recording.js';
 import { emptyRecording } from '../../src/core/recording/recording.js';
-import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART } from '../../src/core/skeleton/joints.js';
+import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_JOINTS } from '../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
-import type { MotionSegment } from '../../src/models/types.js';
+import type { MotionSegment, ReliabilityModel } from '../../src/models/types.js';
 import { BLEND_MIN_SPEED } from '../../src/pipeline/compose.js';
 import type { FrameOutput } from '../../src/pipeline/pipeline.js';
 
@@ -215,4 +215,27 @@ export function popCheck(frames: FrameOutput[], input: Float32Array, segments: r
     if (worst > bound) violations.push(`joint ${j} at frame ${t}: ${worst.toFixed(4)} rad/frame > ${bound.toFixed(4)}`);
   }
   return { transitions: switches.length, violations };
+}
+
+/**
+ * A reliability double: a right forearm bent more than 1.9 rad (mean over the window's last 5 frames)
+ * flags the right arm alone; every other joint scores 0.1. The window lag stands in for the LSTM's.
+ * Counts its calls.
+ */
+export class BentArmReliability implements ReliabilityModel {
+  readonly window = 30;
+  calls = 0;
+  async score(windows: Float32Array, batch: number): Promise<Float32Array> {
+    this.calls++;
+    const out = new Float32Array(batch * JOINT_COUNT).fill(0.1);
+    for (let b = 0; b < batch; b++) {
+      let bend = 0;
+      for (let k = this.window - 5; k < this.window; k++) {
+        const o = (b * this.window + k) * FEATURE_SIZE + J.WristRight * 3;
+        bend += Math.hypot(windows[o]!, windows[o + 1]!, windows[o + 2]!) / 5;
+      }
+      for (const j of PART_JOINTS.right_arm) out[b * JOINT_COUNT + j] = bend / 1.9;
+    }
+    return out;
+  }
 }

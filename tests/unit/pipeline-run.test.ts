@@ -2,36 +2,14 @@ import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../src/core/errors.js';
 import type { Recording } from '../../src/core/recording/recording.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_JOINTS, PART_NAMES } from '../../src/core/skeleton/joints.js';
-import type { Models, MotionSegment, ReliabilityModel, SelectorModel } from '../../src/models/types.js';
+import type { Models, MotionSegment, SelectorModel } from '../../src/models/types.js';
 import type { FrameOutput } from '../../src/pipeline/pipeline.js';
 import { FLAG_BASELINE, FLAG_PROPOSED, LIVE_BLEND, createPipeline, scoreRecording } from '../../src/pipeline/pipeline.js';
 import { DEFAULT_SETTINGS, validateSettings } from '../../src/pipeline/settings.js';
-import { FPS, featuresOf, guidingRecording, injectElbowFlip, noseScratchRecording, jointStep, popCheck, positionsOf, standingFeatures } from './pipeline-fixtures.js';
+import { FPS, featuresOf, guidingRecording, injectElbowFlip, noseScratchRecording, jointStep, popCheck, positionsOf, standingFeatures, BentArmReliability } from './pipeline-fixtures.js';
 import { emptyRecording } from '../../src/core/recording/recording.js';
 
 // ---- Test doubles of the model ports -------------------------------------------------------------------
-
-/**
- * Reliability double: a right forearm bent more than 1.9 rad (mean over the window's last 5 frames) is
- * "unsuitable"; every other joint scores 0.1. The window lag stands in for the LSTM's.
- */
-class BentArmReliability implements ReliabilityModel {
-  readonly window = 30;
-  calls = 0;
-  async score(windows: Float32Array, batch: number): Promise<Float32Array> {
-    this.calls++;
-    const out = new Float32Array(batch * JOINT_COUNT).fill(0.1);
-    for (let b = 0; b < batch; b++) {
-      let bend = 0;
-      for (let k = this.window - 5; k < this.window; k++) {
-        const o = (b * this.window + k) * FEATURE_SIZE + J.WristRight * 3;
-        bend += Math.hypot(windows[o]!, windows[o + 1]!, windows[o + 2]!) / 5;
-      }
-      for (const j of PART_JOINTS.right_arm) out[b * JOINT_COUNT + j] = bend / 1.9;
-    }
-    return out;
-  }
-}
 
 /** Selector double: softmax of minus the L1 distance from the last output pose to each segment's middle. */
 class NearestSelector implements SelectorModel {

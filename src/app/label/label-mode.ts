@@ -2,7 +2,7 @@ import { PART_NAMES, type PartName } from '../../core/skeleton/joints.js';
 import { LABEL_MIME, readLabels, writeLabels, type LabelFormat } from '../../labels/formats.js';
 import { annotators as annotatorsOf, frameMask, type LabelFile, type LabelSegment } from '../../labels/label-file.js';
 import type { AppStore, OpenedRecording } from '../app-state.js';
-import { h } from '../dom.js';
+import { h, isTextEntry } from '../dom.js';
 import { fmtRange, fmtTime, onLocale, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { downloadText, fileStem } from './download.js';
@@ -668,14 +668,6 @@ export class LabelMode {
     for (const li of this.list.children) li.classList.toggle('is-here', Number((li as HTMLElement).dataset.index) === i);
   }
 
-}
-
-function isTextEntry(target: EventTarget | null): boolean {
-  const el = target as HTMLElement | null;
-  const tag = el?.tagName;
-  const type = (el as HTMLInputElement | null)?.type;
-  return tag === 'TEXTAREA' || tag === 'SELECT' || !!el?.isContentEditable ||
-    (tag === 'INPUT' && type !== 'checkbox' && type !== 'button' && type !== 'radio' && type !== 'range');
 }
 
 function readLocal(key: string): string | null {

@@ -1,5 +1,6 @@
 import type { AppStore } from '../app-state.js';
 import { ZOOM_STEP, type TimelineView } from './timeline-zoom.js';
+import { isTextEntry } from '../dom.js';
 
 /**
  * Zooming and panning the timeline: the wheel over it zooms around the frame under the pointer (Shift +
@@ -43,12 +44,4 @@ export function installTimelineZoom(store: AppStore, el: HTMLElement, view: Time
     }
     return false;
   });
-}
-
-function isTextEntry(target: EventTarget | null): boolean {
-  const el = target as HTMLElement | null;
-  const tag = el?.tagName;
-  const type = (el as HTMLInputElement | null)?.type;
-  return tag === 'TEXTAREA' || tag === 'SELECT' || !!el?.isContentEditable ||
-    (tag === 'INPUT' && type !== 'checkbox' && type !== 'button' && type !== 'radio' && type !== 'range');
 }
