@@ -10,7 +10,7 @@
  */
 import { FEATURE_SIZE } from '../src/core/skeleton/joints.js';
 import { Random } from '../src/core/random.js';
-import { loadCliModels } from '../src/cli/commands/score.js';
+import { loadCliModels } from '../src/cli/commands/score-command.js';
 import { landmarksFromSkeleton, mapPoseLandmarks } from '../src/io/mediapipe-landmarks.js';
 import type { MappedPose } from '../src/io/mediapipe-landmarks.js';
 import { LiveChunkBuilder } from '../src/live/live-chunk.js';
@@ -18,7 +18,7 @@ import { LiveWindow } from '../src/live/live-window.js';
 import { LiveResampler } from '../src/live/resampler.js';
 import { TickDelay } from '../src/live/tick-delay.js';
 import { TakeRecorder } from '../src/live/take.js';
-import type { Models } from '../src/models/types.js';
+import type { Models } from '../src/models/model-types.js';
 import { createPipeline } from '../src/pipeline/pipeline.js';
 import { validateSettings } from '../src/pipeline/settings.js';
 import { generate } from '../src/synth/generate.js';

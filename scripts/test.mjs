@@ -78,6 +78,8 @@ const count = (name, file) => {
 
 const steps = [];
 steps.push(['typecheck', run('npx', ['tsc', '--noEmit', '-p', '.'])]);
+// The pure core on its own: no DOM and no Node types (tsconfig.core.json, src/core/web-platform.d.ts).
+steps.push(['typecheck core', run('npx', ['tsc', '--noEmit', '-p', 'tsconfig.core.json'])]);
 steps.push(['unit', run('npx', ['vitest', 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${outDir}/unit.json`])]);
 if (!count('unit', `${outDir}/unit.json`)) failed++;
 steps.push(['build', run('npx', ['vite', 'build', '--logLevel', 'warn'])]);
@@ -87,7 +89,7 @@ if (existsSync(join(root, 'vitest.e2e.config.ts'))) {
 }
 for (const [name, rc] of steps) {
   console.log(`${rc === 0 ? 'ok  ' : 'FAIL'} ${name}`);
-  if (rc !== 0 && (name === 'typecheck' || name === 'build')) failed++;
+  if (rc !== 0 && (name.startsWith('typecheck') || name === 'build')) failed++;
 }
 const silent = CI && skipped + todo > 0;
 if (silent) console.log(`FAIL skips: ${skipped} skipped and ${todo} todo with CI=true (listed above); CI runs every test`);

@@ -41,7 +41,7 @@ function step(name, cmd, argv) {
   console.log(`== ${name} done in ${s.toFixed(1)} s`);
 }
 
-step('export data', tsx, ['src/training/export-dataset.ts', '--out', data, ...flag]);
+step('export data', tsx, ['src/training/node/export-dataset.ts', '--out', data, ...flag]);
 step('train', python, ['models/train/train.py', '--data', data, '--out', out, ...flag]);
-step('evaluate', tsx, ['src/training/evaluate.ts', '--models', out, '--data', data, ...flag]);
+step('evaluate', tsx, ['src/training/node/evaluate-models.ts', '--models', out, '--data', data, ...flag]);
 console.log(`\ntrain: models in ${out}`);

@@ -1,4 +1,4 @@
-"""Reads the training data written by src/training/export-dataset.ts (flat little-endian float32 files and
+"""Reads the training data written by src/training/node/export-dataset.ts (flat little-endian float32 files and
 manifest.json). No skeleton maths here: the 75 pose features come ready from TypeScript."""
 import hashlib
 import json

@@ -1,5 +1,5 @@
 """Trains both models from the exported data and writes the ONNX files, the segment library, the parity
-references and the training half of model-card.json (src/training/evaluate.ts adds the evaluation).
+references and the training half of model-card.json (src/training/node/evaluate-models.ts adds the evaluation).
 
     python models/train/train.py --data models/build/data --out models [--quick]
 """

@@ -2,9 +2,9 @@ import type { ContactKind } from '../core/features/contact-channels.js';
 import type { Recording } from '../core/recording/recording.js';
 import type { Locale } from './i18n/strings.js';
 import type { StringKey } from './i18n/strings.js';
-import type { ScoreTrack } from './scoring/score-track.js';
-import type { Settings } from './scoring/settings.js';
-import type { OutputView } from './worker/judge-output.js';
+import type { ScoreTrack } from '../scoring/score-track.js';
+import type { Settings } from './scoring/app-settings.js';
+import type { OutputView } from '../scoring/judge-output.js';
 
 /**
  * The app's shared state and its events: the one place feature modules (playback, panel, label mode,

@@ -7,7 +7,7 @@ import { flaggedShare, summarizeFlaggedShares } from '../eval/flagged-share.js';
 import { readRecordingFile } from '../io/node/read-recording-file.js';
 import type { SourceView, SourceViewOptions } from '../io/source-views/index.js';
 import { asSource } from '../io/source-views/index.js';
-import type { Models } from '../models/types.js';
+import type { Models } from '../models/model-types.js';
 import type { ScoreOptions } from '../pipeline/pipeline.js';
 import type { PipelineSettings } from '../pipeline/settings.js';
 

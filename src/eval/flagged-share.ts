@@ -1,7 +1,7 @@
 import type { Recording } from '../core/recording/recording.js';
 import type { JointName, PartName } from '../core/skeleton/joints.js';
 import { JOINT_COUNT, JOINT_NAMES, PART_NAMES } from '../core/skeleton/joints.js';
-import type { Models } from '../models/types.js';
+import type { Models } from '../models/model-types.js';
 import type { ScoreOptions } from '../pipeline/pipeline.js';
 import { scoreRecording } from '../pipeline/pipeline.js';
 import type { PipelineSettings } from '../pipeline/settings.js';

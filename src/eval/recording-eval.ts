@@ -1,7 +1,7 @@
 import { DecorumError } from '../core/errors.js';
 import { JOINT_COUNT, PART_COUNT } from '../core/skeleton/joints.js';
 import { frameMask, type LabelFile } from '../labels/label-file.js';
-import type { Models } from '../models/types.js';
+import type { Models } from '../models/model-types.js';
 import { scoreRecording } from '../pipeline/pipeline.js';
 import type { ScoreOptions } from '../pipeline/pipeline.js';
 import type { PipelineSettings } from '../pipeline/settings.js';

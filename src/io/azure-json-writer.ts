@@ -81,7 +81,7 @@ export interface AzureFrames {
 /**
  * The offline_processor document for bodies given joint by joint (writeAzureJson's shape and number
  * formatting, without its placement of the 7 joints Kinect v2 lacks): for a source whose own 32 points
- * are known, e.g. src/io/source-views/azure.ts.
+ * are known, e.g. src/io/source-views/azure-view.ts.
  */
 export function* writeAzureJsonFrames(input: AzureFrames, options: AzureWriteOptions = {}): Generator<string> {
   const pretty = options.pretty ?? true;

@@ -6,7 +6,7 @@ import type { PresenceRule } from './presence.js';
 /**
  * What the live worker hands the pipeline, from pose estimates and idle ticks: the resampler (camera
  * rate -> 30 fps) behind the presence rule (presence.ts). Pure and deterministic (times from the caller,
- * ms on the page clock), so the worker's timing is tested in Node (tests/unit/live-feed.test.ts).
+ * ms on the page clock), so the worker's timing is tested in Node (tests/unit/live/live-feed.test.ts).
  *
  * - An estimate that finds a body goes to the resampler.
  * - One that finds nobody while the person still counts as present is held: nothing goes to the

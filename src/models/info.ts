@@ -1,6 +1,6 @@
 import type { ContactKind } from '../core/features/contact-channels.js';
 import { contactHintsOf } from './card.js';
-import type { Models } from './types.js';
+import type { Models } from './model-types.js';
 
 /** What a worker tells the page about the models it loaded (the scoring worker and the live worker alike). */
 export interface ModelInfo {

@@ -1,7 +1,7 @@
 import { DecorumError } from '../core/errors.js';
 import { FEATURE_SIZE } from '../core/skeleton/joints.js';
 import type { ModelCard } from './card.js';
-import type { SegmentLibrary } from './types.js';
+import type { SegmentLibrary } from './model-types.js';
 
 /** models/library.bin (little-endian float32, frames x 75, segments back to back as the card lists them). */
 export function parseLibrary(bytes: Uint8Array, card: ModelCard): SegmentLibrary {

@@ -8,7 +8,7 @@ import { SerialSession, createSession } from './ort.js';
 import { OnnxReliabilityModel } from './reliability.js';
 import { OnnxSelectorModel } from './selector.js';
 import type { ModelSource } from './source.js';
-import type { Models } from './types.js';
+import type { Models } from './model-types.js';
 
 export interface LoadOptions extends OrtOptions {
   /** Largest batch per reliability run (default 512). */

@@ -2,7 +2,7 @@ import { contactChannels } from '../core/features/contact-channels.js';
 import type { MeasuredJoints } from '../core/features/face-proximity.js';
 import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES } from '../core/skeleton/joints.js';
 import { checkModelOutput } from './output-check.js';
-import type { ReliabilityModel } from './types.js';
+import type { ReliabilityModel } from './model-types.js';
 import type { SerialSession } from './ort.js';
 import { floatTensor } from './ort.js';
 

@@ -1,6 +1,6 @@
 import { FEATURE_SIZE } from '../core/skeleton/joints.js';
 import { checkModelOutput } from './output-check.js';
-import type { SelectorModel } from './types.js';
+import type { SelectorModel } from './model-types.js';
 import type { SerialSession } from './ort.js';
 import { floatTensor } from './ort.js';
 

@@ -1,7 +1,7 @@
 import type { Recording } from '../core/recording/recording.js';
 import { emptyRecording } from '../core/recording/recording.js';
 import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
-import type { Models } from '../models/types.js';
+import type { Models } from '../models/model-types.js';
 import type { PipelineInput, Stage } from './pipeline.js';
 import { STAGES, createPipeline, scoreRecording } from './pipeline.js';
 import type { PipelineSettings } from './settings.js';

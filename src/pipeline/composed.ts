@@ -3,7 +3,7 @@ import { medianBoneLengths } from '../core/features/bone-lengths.js';
 import type { Recording } from '../core/recording/recording.js';
 import { emptyRecording } from '../core/recording/recording.js';
 import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
-import type { Models } from '../models/types.js';
+import type { Models } from '../models/model-types.js';
 import type { ScoreSummary } from './pipeline.js';
 import { scoreRecording } from './pipeline.js';
 import type { PipelineSettings } from './settings.js';

@@ -9,7 +9,7 @@ import { DEFAULT_BONE_LENGTH } from '../core/skeleton/rest.js';
 import { contactHintsOf } from '../models/card.js';
 import { ModelOutputError, checkModelOutput } from '../models/output-check.js';
 import type { OutputSummary } from '../eval/output-quality/judge.js';
-import type { Models, MotionSegment } from '../models/types.js';
+import type { Models, MotionSegment } from '../models/model-types.js';
 import { BaselineScorer } from './baseline.js';
 import { Inertializer, RootBlender, composeEq1 } from './compose.js';
 import { inverseScale, tauConnect, tauSimilar } from './connection.js';

@@ -6,7 +6,7 @@ import { generate } from './generate.js';
 /**
  * The app's built-in samples: generated recordings (compact Azure Kinect JSON in camera space, with
  * their label files) and the real Kinect v2 gestures of the Labanotation Suite (MIT), listed in
- * public/samples/index.json in the shape src/app/open/samples.ts reads. `sampleFiles()` is pure (tests
+ * public/samples/index.json in the shape src/app/open/sample-index.ts reads. `sampleFiles()` is pure (tests
  * compare it with the committed files); `writeSamples()` writes them (CLI: `decorum synth --samples`).
  */
 export interface GeneratedSample {
@@ -113,18 +113,4 @@ export function sampleFiles(): SampleFile[] {
   }
   files.push({ path: 'index.json', text: JSON.stringify({ version: 1, samples: entries }, null, 2) + '\n' });
   return files;
-}
-
-/** Writes the samples under `root` (default public/samples); returns the paths written. Node only. */
-export async function writeSamples(root = 'public/samples'): Promise<string[]> {
-  const { mkdir, writeFile } = await import('node:fs/promises');
-  const { dirname, join } = await import('node:path');
-  const out: string[] = [];
-  for (const f of sampleFiles()) {
-    const p = join(root, f.path);
-    await mkdir(dirname(p), { recursive: true });
-    await writeFile(p, f.text);
-    out.push(p);
-  }
-  return out;
 }

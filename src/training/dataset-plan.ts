@@ -10,7 +10,7 @@ import { liftHips } from './skeleton-variety.js';
 import type { Split } from './labanotation.js';
 import type { SourceView } from '../io/source-views/index.js';
 import { asSource } from '../io/source-views/index.js';
-import { LABANOTATION_SPLIT, readLabanotation } from './labanotation.js';
+import { LABANOTATION_SPLIT, type ReadRealRecording } from './labanotation.js';
 
 /**
  * What the models learn from, with fixed seeds. Splits never share a generator seed, a body height band
@@ -152,9 +152,10 @@ export function planDataset(quick: boolean): DatasetItem[] {
   return items;
 }
 
-export async function loadItem(item: DatasetItem): Promise<LoadedItem> {
+/** One planned recording, generated or (real ones) read with `readReal` (node/labanotation-files.ts). */
+export async function loadItem(item: DatasetItem, readReal: ReadRealRecording): Promise<LoadedItem> {
   if (item.source === 'labanotation') {
-    const read = readLabanotation(item.file!);
+    const read = readReal(item.file!);
     const mirrored = item.mirror ? mirrorRecording(read) : read;
     const recording = item.as ? await asSource(mirrored, item.as, SOURCE_VIEW_OPTIONS) : mirrored;
     const rows = recordingFeatures(recording);

@@ -1,7 +1,4 @@
-import { readFileSync } from 'node:fs';
-import { join } from 'node:path';
 import type { Recording } from '../core/recording/recording.js';
-import { readKinectReaderCsvText } from '../io/kinectreader-csv.js';
 
 /**
  * The real Kinect v2 recordings (public/samples/labanotation, MIT), all appropriate conversational
@@ -9,8 +6,6 @@ import { readKinectReaderCsvText } from '../io/kinectreader-csv.js';
  * models never saw: train and calibration each get their own, the rest is the real test set.
  */
 export type Split = 'train' | 'validation' | 'test';
-
-export const LABANOTATION_DIR = new URL('../../public/samples/labanotation/', import.meta.url).pathname;
 
 export const LABANOTATION_SPLIT: Readonly<Record<string, Split>> = {
   'KinectReader_sample_joints.csv': 'train',
@@ -24,6 +19,5 @@ export const LABANOTATION_SPLIT: Readonly<Record<string, Split>> = {
   'Ges06_chickenwing.csv': 'test',
 };
 
-export function readLabanotation(file: string, dir = LABANOTATION_DIR): Recording {
-  return readKinectReaderCsvText(readFileSync(join(dir, file), 'utf8'), file);
-}
+/** Reads one of them by file name (src/training/node/labanotation-files.ts reads them from disk). */
+export type ReadRealRecording = (file: string) => Recording;

@@ -11,7 +11,7 @@ import type { Quat } from '../../src/core/math/quat.js';
 import { angleBetween, fromRotationVector } from '../../src/core/math/quat.js';
 import { FEATURE_SIZE, J } from '../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../src/core/skeleton/rest.js';
-import type { AvatarPose } from '../../src/app/avatar/types.js';
+import type { AvatarPose } from '../../src/app/avatar/avatar-types.js';
 import { interpolatePose } from '../../src/app/stage/interpolate.js';
 import { armsDownPose, bowPose, kneeUpPose, tPose, wavePose } from '../../src/app/stage/poses.js';
 import type { StageInspection } from '../../src/app/stage/stage.js';

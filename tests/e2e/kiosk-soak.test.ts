@@ -19,7 +19,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';
 import { workerName } from './helpers/counters.js';
 import { CHROMIUM_VIDEOFRAME, openKioskSoak, type KioskSoak, type SoakSample } from './helpers/kiosk-soak.js';
-import { LIBRARY_PREFIX } from '../../src/live/library-log.js';
+import { LIBRARY_PREFIX } from '../../src/app/live/library-log.js';
 import { SWIFTSHADER_READPIXELS, withoutRunParts } from './helpers/chromium-lines.js';
 
 /**
@@ -27,7 +27,7 @@ import { SWIFTSHADER_READPIXELS, withoutRunParts } from './helpers/chromium-line
  * - SwiftShader's performance note: headless Chromium composites the page's WebGL canvas by reading it
  *   back on its software GL; the app never calls readPixels (no preserveDrawingBuffer, no screenshot).
  * MediaPipe's own glog warnings at start-up, which the library hands console.warn itself, are marked as
- * the library's in the live worker (markLibraryWarnings in src/live/library-log.ts), so none is listed.
+ * the library's in the live worker (markLibraryWarnings in src/app/live/library-log.ts), so none is listed.
  */
 const ALLOWED_WARNINGS = [
   ...SWIFTSHADER_READPIXELS.map((l) => `page: ${l}`),
@@ -98,7 +98,7 @@ describe('kiosk soak, 2 minutes of a person coming and going', () => {
     // its own unclosed when its track ends (tests/fixtures/camera/videoframe-leak/ shows it with none
     // of our code). Every other error fails.
     expect(s.errors.filter((e) => e !== CHROMIUM_VIDEOFRAME)).toEqual([]);
-    // Warnings: MediaPipe's own log lines are marked as the library's (src/live/library-log.ts) and go
+    // Warnings: MediaPipe's own log lines are marked as the library's (src/app/live/library-log.ts) and go
     // to info / warn by the level they state; the others must be on ALLOWED_WARNINGS, matched exactly
     // once the per-run parts (a WebGL context's address, glog's date, time and thread) are taken out.
     const unexpected = s.console

@@ -22,7 +22,7 @@ const dir = mkdtempSync(join(tmpdir(), 'decorum-label-eval-'));
 let s: AppSession;
 
 function cli(...args: string[]): Record<string, unknown> {
-  const r = spawnSync('npx', ['tsx', 'src/cli/main.ts', ...args], { cwd: root, encoding: 'utf8' });
+  const r = spawnSync('npx', ['tsx', 'src/cli/decorum.ts', ...args], { cwd: root, encoding: 'utf8' });
   if (r.status !== 0) throw new Error(`decorum ${args.join(' ')}: exit ${r.status}: ${r.stderr}`);
   return JSON.parse(r.stdout) as Record<string, unknown>;
 }

@@ -50,7 +50,7 @@ describe('kiosk', () => {
 
   // The pops this once measured (1.1-1.6 rad a frame) were webcam estimates jumping while he was in
   // view (a held estimate catching up after a stall, a flipped wrist); the live pipeline's LIVE_BLEND
-  // now blends over them, and times the step-in blend (tests/unit/pipeline-run.test.ts).
+  // now blends over them, and times the step-in blend (tests/unit/pipeline/run.test.ts).
   it('plays idle motion while nobody is in view and blends to the person who steps in', async () => {
     // Wait for a step-in: a run of frames without anyone, then frames with him.
     const found = await s.page.waitForFunction(() => {

@@ -6,7 +6,7 @@ import { Random } from '../../core/random.js';
 import { buildBody, HEAD_CENTER, HEAD_RADII, PALETTE, REST_POSITION, soleContacts } from './default-body.js';
 import { HIGHLIGHT_COLOR, PartOutline } from './part-outline.js';
 import type { V3 } from './skin-builder.js';
-import type { Avatar } from './types.js';
+import type { Avatar } from './avatar-types.js';
 
 /**
  * The built-in avatar. Its skeleton is our own (bone j = segment PARENT[j] -> j), so our bone frames drive

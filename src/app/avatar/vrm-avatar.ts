@@ -7,7 +7,7 @@ import { DecorumError } from '../../core/errors.js';
 import { PART_NAMES } from '../../core/skeleton/joints.js';
 import type { PartName } from '../../core/skeleton/joints.js';
 import { PartOutline } from './part-outline.js';
-import type { Avatar, BoneInspection } from './types.js';
+import type { Avatar, BoneInspection } from './avatar-types.js';
 import type { RigBone } from './vrm-retarget.js';
 import { BONE_MAP, FINGER_CURL, partOfBone, REQUIRED_BONES, retarget } from './vrm-retarget.js';
 import { Random } from '../../core/random.js';

@@ -5,7 +5,7 @@ import { fmtRange, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import type { TimelineView } from '../playback/timeline-zoom.js';
 import { layoutLane } from './lane-layout.js';
-import { dragEdge, type Edge } from './range-drag.js';
+import { dragEdge, type Edge } from '../../labels/range-drag.js';
 
 /**
  * The label lanes under the timeline (label mode): one lane per annotator, named in the gutter, each

@@ -6,12 +6,12 @@ import { h, isTextEntry } from '../dom.js';
 import { fmtRange, fmtTime, onLocale, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { downloadText, fileStem } from './download.js';
-import { LabelEditor, type Brush } from './label-editor.js';
+import { LabelEditor, type Brush } from '../../labels/label-editor.js';
 import { LabelStore } from './label-store.js';
 import { LabelLanes, type Lane } from './label-lanes.js';
-import { loadSampleIndex, loadSampleLabels } from '../open/samples.js';
+import { loadSampleIndex, loadSampleLabels } from '../open/sample-index.js';
 import { timelineView } from '../playback/timeline-zoom.js';
-import { eafNotes } from './eaf-notes.js';
+import { eafNotes } from '../../labels/eaf-notes.js';
 import './label.css';
 
 /**

@@ -3,7 +3,7 @@ import { frameToX } from '../playback/timeline-zoom.js';
 
 /**
  * Where each annotator's label ranges go in the lanes under the timeline: pure geometry
- * (tests/unit/app-label-lanes.test.ts). A lane is one annotator; ranges of one lane that overlap (an
+ * (tests/unit/app/label/label-lanes.test.ts). A lane is one annotator; ranges of one lane that overlap (an
  * imported file may have them) are stacked in rows so none hides another.
  */
 export interface LaneSpan {

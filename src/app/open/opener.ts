@@ -2,7 +2,7 @@ import { recordingSource, type AppStore, type OpenedRecording } from '../app-sta
 import { h } from '../dom.js';
 import { locale, t } from '../i18n/i18n.js';
 import { icon } from '../playback/icons.js';
-import type { SampleEntry } from './samples.js';
+import type { SampleEntry } from './sample-index.js';
 
 /**
  * Ways to open a recording: the sample picker, the file button (a real <input type=file> behind it) and

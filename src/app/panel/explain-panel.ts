@@ -3,7 +3,7 @@ import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmtRatio, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
-import { FLAG_BASELINE, FLAG_PROPOSED } from '../scoring/score-track.js';
+import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/score-track.js';
 import { BodyMap } from './body-map.js';
 import { ratioCss } from './colour.js';
 import { segmentColour } from './colour.js';

@@ -4,7 +4,7 @@ import { h } from '../dom.js';
 import { fmt, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { writeOperatorProfile } from '../scoring/operator-profile.js';
-import { changeSettings, type Settings } from '../scoring/settings.js';
+import { changeSettings, type Settings } from '../scoring/app-settings.js';
 
 /**
  * Method and threshold controls. A change goes to the store at once (sliders after a short pause while

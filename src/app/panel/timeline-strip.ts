@@ -2,7 +2,7 @@ import { JOINT_COUNT, JOINT_NAMES, PART_COUNT, PART_JOINTS, PART_NAMES } from '.
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmtRatio, fmtTime, t } from '../i18n/i18n.js';
-import { FLAG_BASELINE, FLAG_PROPOSED } from '../scoring/score-track.js';
+import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/score-track.js';
 import { METHOD_COLOURS, ratioIndex, ratioLut, segmentColour } from './colour.js';
 import { installTimelineZoom } from '../playback/timeline-input.js';
 import { tickStepFrames, timelineView, visibleFrames, type TimelineView } from '../playback/timeline-zoom.js';

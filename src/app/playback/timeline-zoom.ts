@@ -1,7 +1,7 @@
 /**
  * The timeline's zoom: which frames the strip (and the label lanes under it) show, and how a frame maps
  * to an x. Pure maths and a small state holder, no DOM, so the rules are unit-tested in Node
- * (tests/unit/app-timeline-zoom.test.ts).
+ * (tests/unit/app/playback/timeline-zoom.test.ts).
  *
  * A window is `start` (the frame at the left edge, may be fractional) and `span` (frames from the left
  * edge to the right edge). Unzoomed it is {0, frameCount - 1}: frame 0 at the left edge and the last

@@ -4,7 +4,7 @@ import { effectiveThresholds } from '../../pipeline/settings.js';
 import type { AppStore } from '../app-state.js';
 import { fmt, t } from '../i18n/i18n.js';
 import { writeOperatorProfile } from './operator-profile.js';
-import type { ScoreTrack } from './score-track.js';
+import type { ScoreTrack } from '../../scoring/score-track.js';
 
 /**
  * Calibration to an operator from a track the app already has (a scored take in the evaluation view, the

@@ -2,9 +2,9 @@ import type { Recording } from '../../core/recording/recording.js';
 import { JOINT_COUNT } from '../../core/skeleton/joints.js';
 import { effectiveThresholds } from '../../pipeline/settings.js';
 import type { AppStore, OpenedRecording } from '../app-state.js';
-import type { FromWorker, ModelInfo, ToWorker } from '../worker/protocol.js';
-import { ScoreTrack } from './score-track.js';
-import type { Settings } from './settings.js';
+import type { FromWorker, ModelInfo, ToWorker } from '../worker/scoring-protocol.js';
+import { ScoreTrack } from '../../scoring/score-track.js';
+import type { Settings } from './app-settings.js';
 
 /**
  * The page's side of the scoring worker. It turns worker messages into store state: an opened

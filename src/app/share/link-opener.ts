@@ -8,7 +8,7 @@ import type { ClipOrigin, GhostView, ShareView } from '../../share/view-state.js
 import type { AppStore, OpenedRecording } from '../app-state.js';
 import { h } from '../dom.js';
 import { t } from '../i18n/i18n.js';
-import { loadSampleIndex, sampleUrl } from '../open/samples.js';
+import { loadSampleIndex, sampleUrl } from '../open/sample-index.js';
 import type { ScoringClient } from '../scoring/scoring-client.js';
 import type { LabelBridgeSlot } from './label-bridge.js';
 

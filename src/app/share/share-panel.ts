@@ -5,7 +5,7 @@ import { DEFAULT_LINK_CHARS, encodeClipLink, encodeSourceLink } from '../../shar
 import type { AppStore, OpenedRecording } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmt, t } from '../i18n/i18n.js';
-import { loadSampleIndex } from '../open/samples.js';
+import { loadSampleIndex } from '../open/sample-index.js';
 import type { ScoringClient } from '../scoring/scoring-client.js';
 import type { LabelBridgeSlot } from './label-bridge.js';
 import type { LinkOpener } from './link-opener.js';

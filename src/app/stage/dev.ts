@@ -10,7 +10,7 @@ import { FEATURE_SIZE, JOINT_COUNT, PART_NAMES } from '../../core/skeleton/joint
 import type { PartName } from '../../core/skeleton/joints.js';
 import type { Recording } from '../../core/recording/recording.js';
 import { readKinectReaderCsvText } from '../../io/kinectreader-csv.js';
-import type { AvatarPose } from '../avatar/types.js';
+import type { AvatarPose } from '../avatar/avatar-types.js';
 import { interpolatePose } from './interpolate.js';
 import { armsDownPose, bowPose, kneeUpPose, tPose, wavePose } from './poses.js';
 import type { GhostMode } from './stage.js';

@@ -1,7 +1,7 @@
 import type { Quat } from '../../core/math/quat.js';
 import { fromRotationVector, slerp, toRotationVector } from '../../core/math/quat.js';
 import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
-import type { AvatarPose } from '../avatar/types.js';
+import type { AvatarPose } from '../avatar/avatar-types.js';
 
 /**
  * The pose between two 30 fps frames at t in [0, 1], for rendering at the display's rate. Each joint's

@@ -1,5 +1,5 @@
 import { FEATURE_SIZE, J } from '../../core/skeleton/joints.js';
-import type { AvatarPose } from '../avatar/types.js';
+import type { AvatarPose } from '../avatar/avatar-types.js';
 
 /**
  * A few poses written directly as features (local rotation vectors relative to the T-pose), for the

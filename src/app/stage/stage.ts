@@ -29,14 +29,14 @@ import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
 import type { PartName } from '../../core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../core/skeleton/rest.js';
 import { createDefaultAvatar } from '../avatar/default-avatar.js';
-import type { Avatar, AvatarPose } from '../avatar/types.js';
+import type { Avatar, AvatarPose } from '../avatar/avatar-types.js';
 import { loadVrmAvatar } from '../avatar/vrm-avatar.js';
 import { buildEnvironment } from './environment.js';
 import { Ghost } from './ghost.js';
 import { Anchor, FloorTracker, flattenPlantedFeet, lowestFootJoint, performerLegLength } from './placement.js';
 import { armsDownPose } from './poses.js';
 
-export type { AvatarPose } from '../avatar/types.js';
+export type { AvatarPose } from '../avatar/avatar-types.js';
 export { interpolatePose } from './interpolate.js';
 
 export type GhostMode = 'overlay' | 'side' | 'off';

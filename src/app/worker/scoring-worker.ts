@@ -6,14 +6,14 @@ import { readRecording } from '../../io/read-recording.js';
 import { modelInfo } from '../../models/info.js';
 import { loadModels } from '../../models/load.js';
 import { urlModelSource } from '../../models/source.js';
-import type { Models } from '../../models/types.js';
+import type { Models } from '../../models/model-types.js';
 import { FrameChunkBuilder } from '../../pipeline/chunk.js';
 import { scoreRecording } from '../../pipeline/pipeline.js';
-import type { Settings } from '../scoring/settings.js';
+import type { Settings } from '../scoring/app-settings.js';
 import { OutputRecorder } from '../../eval/output-quality/index.js';
-import { CachedReliability } from './cached-reliability.js';
-import { judgeForPage } from './judge-output.js';
-import type { FromWorker, ToWorker } from './protocol.js';
+import { CachedReliability } from '../../models/cached-reliability.js';
+import { judgeForPage } from '../../scoring/judge-output.js';
+import type { FromWorker, ToWorker } from './scoring-protocol.js';
 
 /**
  * The scoring worker: reads recordings (so a 200 MB file never blocks the page), loads the models once,

@@ -1,5 +1,5 @@
 import { JOINT_NAMES, PART_COUNT } from '../../core/skeleton/joints.js';
-import type { Models, MotionSegment } from '../../models/types.js';
+import type { Models, MotionSegment } from '../../models/model-types.js';
 import type { ScoreOptions } from '../../pipeline/pipeline.js';
 import type { PipelineSettings } from '../../pipeline/settings.js';
 import { footSlide, interpenetration, jointLimitFrames } from './body.js';

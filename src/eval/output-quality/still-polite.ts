@@ -1,5 +1,5 @@
 import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
-import type { Models } from '../../models/types.js';
+import type { Models } from '../../models/model-types.js';
 import { scoreRecording } from '../../pipeline/pipeline.js';
 import type { ScoreOptions } from '../../pipeline/pipeline.js';
 import type { PipelineSettings } from '../../pipeline/settings.js';

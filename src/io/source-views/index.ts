@@ -1,24 +1,24 @@
 import type { Recording } from '../../core/recording/recording.js';
-import { asAzure } from './azure.js';
-import type { BvhViewOptions } from './bvh.js';
-import { asBvh } from './bvh.js';
-import { asKinect1 } from './kinect1.js';
-import { asKinect2 } from './kinect2.js';
-import type { WebcamViewOptions } from './webcam.js';
-import { asWebcam } from './webcam.js';
+import { asAzure } from './azure-view.js';
+import type { BvhViewOptions } from './bvh-view.js';
+import { asBvh } from './bvh-view.js';
+import { asKinect1 } from './kinect1-view.js';
+import { asKinect2 } from './kinect2-view.js';
+import type { WebcamViewOptions } from './webcam-view.js';
+import { asWebcam } from './webcam-view.js';
 
 /**
  * Source views: a recording re-expressed "as another source would have produced it", each through that
  * source's own joint definition and the real reader path (issue #15, "How it is measured"). Pure: no
  * DOM, no Node APIs; deterministic. Each keeps the input's frame count and fps.
  */
-export { asAzure, azurePoints, AZURE_PLACEMENT } from './azure.js';
-export { asBvh, BVH_PLACEMENT, BVH_RIG, writeRigBvh } from './bvh.js';
-export type { BvhViewOptions } from './bvh.js';
-export { asKinect1, kinect1Points, KINECT1_JOINT_NAMES, KINECT1_PLACEMENT } from './kinect1.js';
-export { asKinect2 } from './kinect2.js';
-export { asWebcam, DEFAULT_DEPTH_NOISE_M, landmarksOf, WEBCAM } from './webcam.js';
-export type { WebcamViewOptions } from './webcam.js';
+export { asAzure, azurePoints, AZURE_PLACEMENT } from './azure-view.js';
+export { asBvh, BVH_PLACEMENT, BVH_RIG, writeRigBvh } from './bvh-view.js';
+export type { BvhViewOptions } from './bvh-view.js';
+export { asKinect1, kinect1Points, KINECT1_JOINT_NAMES, KINECT1_PLACEMENT } from './kinect1-view.js';
+export { asKinect2 } from './kinect2-view.js';
+export { asWebcam, DEFAULT_DEPTH_NOISE_M, landmarksOf, WEBCAM } from './webcam-view.js';
+export type { WebcamViewOptions } from './webcam-view.js';
 
 export const SOURCE_VIEWS = ['webcam', 'azure', 'kinect2', 'bvh', 'kinect1'] as const;
 export type SourceView = (typeof SOURCE_VIEWS)[number];

@@ -1,0 +1,133 @@
+import { describe, expect, it } from 'vitest';
+import { angleBetween, fromRotationVector } from '../../../src/core/math/quat.js';
+import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_NAMES } from '../../../src/core/skeleton/joints.js';
+import { BLEND_MIN_SPEED, Inertializer, RootBlender, composeEq1, decaySpring } from '../../../src/pipeline/compose.js';
+
+const DT = 1 / 30;
+const HL = 0.1;
+const Y = (2 * Math.LN2) / HL;
+const q = (f: ArrayLike<number>, j: number) => fromRotationVector([f[j * 3]!, f[j * 3 + 1]!, f[j * 3 + 2]!]);
+const filled = (v: number) => new Float64Array(FEATURE_SIZE).fill(v);
+
+describe('eq. 1: composition per part', () => {
+  it('live parts follow the input, flagged parts follow the segment', () => {
+    const input = filled(1);
+    const seg = filled(2);
+    const mask = new Uint8Array(6);
+    mask[PART_NAMES.indexOf('right_arm')] = 1;
+    mask[PART_NAMES.indexOf('torso')] = 1;
+    const out = composeEq1(input, seg, mask, new Float64Array(FEATURE_SIZE));
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const want = ['right_arm', 'torso'].includes(PART_NAMES[JOINT_PART[j]!]!) ? 2 : 1;
+      expect([out[j * 3], out[j * 3 + 1], out[j * 3 + 2]]).toEqual([want, want, want]);
+    }
+    // The root tilt (slot SpineBase) is the torso's; without a segment everything is live.
+    expect(out[J.SpineBase * 3]).toBe(2);
+    expect(Array.from(composeEq1(input, null, mask, new Float64Array(FEATURE_SIZE)))).toEqual(Array.from(input));
+  });
+});
+
+describe('inertialization', () => {
+  it('decays a critically damped offset as the closed form says', () => {
+    let x = 1;
+    let v = 0.5;
+    for (let k = 1; k <= 10; k++) {
+      [x, v] = decaySpring(x, v, HL, DT);
+      const t = k * DT;
+      expect(x).toBeCloseTo((1 + (0.5 + Y) * t) * Math.exp(-Y * t), 12);
+    }
+  });
+
+  /** Runs a switch of every joint from pose A to pose B at frame `at`; returns each frame's output. */
+  function run(a: (t: number) => Float64Array, b: (t: number) => Float64Array, at: number, frames: number, envelope: number) {
+    const inert = new Inertializer();
+    const outs: Float64Array[] = [];
+    const none = new Uint8Array(JOINT_COUNT);
+    const all = new Uint8Array(JOINT_COUNT).fill(1);
+    const env = new Float64Array(JOINT_COUNT).fill(envelope);
+    for (let t = 0; t < frames; t++) {
+      const target = t < at ? a(t) : b(t);
+      const out = new Float64Array(FEATURE_SIZE);
+      inert.step(target, t === at ? all : none, b(t - 1), env, DT, HL, out);
+      outs.push(out);
+    }
+    return { outs, inert };
+  }
+
+  it('continues from the shown pose and fades the offset into the new source', () => {
+    const A = () => filled(0.2);
+    const B = () => filled(-0.3);
+    const { outs, inert } = run(A, B, 10, 80, 10);
+    const x0 = angleBetween(q(A(), J.ElbowLeft), q(B(), J.ElbowLeft));
+    for (let t = 10; t < 40; t++) {
+      // Both sources still: the offset is the closed-form decay of the starting offset, no jump.
+      const off = angleBetween(q(outs[t]!, J.ElbowLeft), q(B(), J.ElbowLeft));
+      const k = t - 9;
+      expect(off).toBeCloseTo(x0 * (1 + Y * k * DT) * Math.exp(-Y * k * DT), 6);
+    }
+    expect(angleBetween(q(outs[9]!, 5), q(A(), 5))).toBe(0);
+    expect(angleBetween(q(outs[79]!, 5), q(B(), 5))).toBeLessThan(1e-5);
+    expect(inert.blending()).toBe(false);
+  });
+
+  it('keeps the velocity it had when the switch came (no kink)', () => {
+    // A turns joint 5 about x at 0.05 rad/frame; B stands still where A was at the switch.
+    const A = (t: number) => {
+      const f = filled(0);
+      f[15] = 0.05 * t;
+      return f;
+    };
+    const B = () => {
+      const f = filled(0);
+      f[15] = 0.05 * 9;
+      return f;
+    };
+    const { outs } = run(A, B, 10, 40, 10);
+    const step = (t: number) => outs[t]![15]! - outs[t - 1]![15]!;
+    expect(step(9)).toBeCloseTo(0.05, 9);
+    // The first blended frame carries on in A's direction (critically damped: e^(-y dt) = 63% of its
+    // speed), then the offset settles back onto B; no later step is larger.
+    expect(step(10)).toBeCloseTo(0.05 * Math.exp(-Y * DT), 9);
+    for (let t = 11; t < 40; t++) expect(Math.abs(step(t))).toBeLessThan(step(10));
+    expect(Math.abs(outs[39]![15]! - 0.45)).toBeLessThan(1e-4);
+  });
+
+  it('never moves a joint faster than the joined motions allow', () => {
+    const A = () => filled(0.6);
+    const B = () => filled(-0.6);
+    const cap = 0.02;
+    const { outs } = run(A, B, 5, 200, cap);
+    let reached = -1;
+    for (let t = 1; t < 200; t++) {
+      for (let j = 0; j < JOINT_COUNT; j++) expect(angleBetween(q(outs[t]!, j), q(outs[t - 1]!, j))).toBeLessThanOrEqual(cap + 1e-9);
+      if (reached < 0 && angleBetween(q(outs[t]!, 5), q(B(), 5)) < 1e-5) reached = t;
+    }
+    expect(reached).toBeGreaterThan(0);
+    expect(BLEND_MIN_SPEED).toBeLessThan(cap);
+  });
+
+  it('lets joints that did not switch pass through untouched', () => {
+    const inert = new Inertializer();
+    const target = Float64Array.from({ length: FEATURE_SIZE }, (_, c) => Math.sin(c) * 0.7);
+    const out = new Float64Array(FEATURE_SIZE);
+    inert.step(target, new Uint8Array(JOINT_COUNT), target, new Float64Array(JOINT_COUNT), DT, HL, out);
+    expect(Array.from(out)).toEqual(Array.from(target));
+  });
+});
+
+describe('root blending', () => {
+  it('follows the input, holds without a body, and walks back rather than jumping', () => {
+    const r = new RootBlender();
+    const a = r.step({ position: [0, 1, 2], heading: 0.1 }, DT, HL);
+    expect(a.position).toEqual([0, 1, 2]);
+    expect(r.step(null, DT, HL).position).toEqual([0, 1, 2]);
+    let prev = r.step({ position: [1, 1, 2], heading: 0.1 }, DT, HL);
+    expect(prev.position[0]).toBeLessThan(0.05);
+    for (let k = 0; k < 120; k++) {
+      const next = r.step({ position: [1, 1, 2], heading: 0.1 }, DT, HL);
+      expect(next.position[0] - prev.position[0]).toBeLessThanOrEqual(1.2 * DT + 1e-12);
+      prev = next;
+    }
+    expect(prev.position[0]).toBeCloseTo(1, 5);
+  });
+});

@@ -1,0 +1,59 @@
+import { describe, expect, it } from 'vitest';
+import { J, JOINT_COUNT, PART_NAMES } from '../../../src/core/skeleton/joints.js';
+import { FLAG_BASELINE, FLAG_PROPOSED, PartFlagger, methodsOf } from '../../../src/pipeline/flags.js';
+
+const S = { hysteresisEnter: 1, hysteresisExit: 0.8, minDwellFrames: 4 };
+const RA = PART_NAMES.indexOf('right_arm');
+const ratios = (j: number, v: number): Float64Array => {
+  const r = new Float64Array(JOINT_COUNT);
+  r[j] = v;
+  return r;
+};
+
+/** Feeds a sequence of one joint's ratios; returns the right arm's state per frame. */
+function feed(values: number[], settings = S): number[] {
+  const f = new PartFlagger();
+  return values.map((v) => {
+    f.update(ratios(J.WristRight, v), null, settings);
+    return f.state[RA]!;
+  });
+}
+
+describe('flags: joints -> parts with hysteresis and dwell', () => {
+  it('flags a part as soon as one of its joints reaches the threshold, and only that part', () => {
+    const f = new PartFlagger();
+    f.update(ratios(J.HandRight, 1), null, S);
+    expect(Array.from(f.state)).toEqual(PART_NAMES.map((p) => (p === 'right_arm' ? FLAG_PROPOSED : 0)));
+    expect(f.jointFlags[J.HandRight]).toBe(FLAG_PROPOSED);
+    expect(f.entered[RA]).toBe(1);
+    const g = new PartFlagger();
+    g.update(ratios(J.HandRight, 0.999), null, S);
+    expect(g.anyFlagged()).toBe(false);
+  });
+
+  it('stays flagged above the exit ratio and leaves below it', () => {
+    const st = feed([1.2, 0.9, 0.9, 0.85, 0.81, 0.9, 0.79, 0.5]);
+    expect(st.map((b) => (b ? 1 : 0))).toEqual([1, 1, 1, 1, 1, 1, 0, 0]);
+  });
+
+  it('holds each state for the minimum dwell, so a one-frame spike is one dwell long', () => {
+    expect(feed([2, 0, 0, 0, 0, 0, 0]).map((b) => (b ? 1 : 0))).toEqual([1, 1, 1, 1, 0, 0, 0]);
+    // Released at frame 4, a new spike at frame 5 waits until the part has been live for 4 frames.
+    expect(feed([2, 0, 0, 0, 0, 2, 2, 2, 2, 2]).map((b) => (b ? 1 : 0))).toEqual([1, 1, 1, 1, 0, 0, 0, 0, 1, 1]);
+    // Dwell 0: follows the hysteresis alone.
+    expect(feed([2, 0, 2, 0], { ...S, minDwellFrames: 0 }).map((b) => (b ? 1 : 0))).toEqual([1, 0, 1, 0]);
+  });
+
+  it('records which method holds each part', () => {
+    const f = new PartFlagger();
+    f.update(ratios(J.KneeLeft, 0.5), ratios(J.KneeLeft, 1.5), S);
+    expect(f.state[PART_NAMES.indexOf('left_leg')]).toBe(FLAG_BASELINE);
+    f.update(ratios(J.KneeLeft, 1.5), ratios(J.KneeLeft, 1.5), S);
+    expect(f.state[PART_NAMES.indexOf('left_leg')]).toBe(FLAG_PROPOSED | FLAG_BASELINE);
+    expect(methodsOf(FLAG_PROPOSED | FLAG_BASELINE)).toBe('both');
+    // A method not in use (null) flags nothing.
+    const g = new PartFlagger();
+    g.update(null, ratios(J.Head, 0.2), S);
+    expect(g.anyFlagged()).toBe(false);
+  });
+});
