@@ -19,7 +19,7 @@ import { LiveResampler } from '../src/live/resampler.js';
 import { TickDelay } from '../src/live/tick-delay.js';
 import { TakeRecorder } from '../src/live/take.js';
 import type { Models } from '../src/models/model-types.js';
-import { createPipeline } from '../src/pipeline/pipeline.js';
+import { createPipeline } from '../src/pipeline/index.js';
 import { validateSettings } from '../src/pipeline/settings.js';
 import { generate } from '../src/synth/generate.js';
 import { recordResult } from './result.js';

@@ -13,7 +13,7 @@ let failed = false;
 for (const sample of index.samples) {
   for (const method of ['proposed', 'baseline', 'both']) {
     const file = join(root, 'public/samples', sample.file);
-    const r = spawnSync(tsx, [join(root, 'src/cli/main.ts'), 'score', file, '--method', method], {
+    const r = spawnSync(tsx, [join(root, 'src/cli/decorum.ts'), 'score', file, '--method', method], {
       cwd: root,
       maxBuffer: 1 << 30,
     });

@@ -1,7 +1,6 @@
 // The page's shell: language, layout, the scoring worker, the built-in samples and the render loop. The
 // feature modules plug into the App it returns (src/app/main.ts boots both).
-import { DecorumError } from '../core/errors.js';
-import { CANONICAL_FPS } from '../core/recording/recording.js';
+import { CANONICAL_FPS, DecorumError } from '../core/index.js';
 import { AppStore } from './app-state.js';
 import { h } from './dom.js';
 import { ErrorNotice } from './errors/notice.js';
@@ -22,7 +21,7 @@ import { OpenFailed, ScoringClient } from './scoring/scoring-client.js';
 import { installOperatorProfile } from './scoring/operator-profile.js';
 import { defaultSettings } from './scoring/app-settings.js';
 import { StripKey } from './panel/strip-key.js';
-import { looksLikeLink } from '../share/link.js';
+import { looksLikeLink } from '../share/index.js';
 
 /**
  * Start-up: language, layout, the scoring worker, the built-in samples, then the render loop. Feature

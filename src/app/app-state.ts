@@ -1,10 +1,8 @@
-import type { ContactKind } from '../core/features/contact-channels.js';
-import type { Recording } from '../core/recording/recording.js';
+import type { ContactKind, Recording } from '../core/index.js';
 import type { Locale } from './i18n/strings.js';
 import type { StringKey } from './i18n/strings.js';
-import type { ScoreTrack } from '../scoring/score-track.js';
+import type { OutputView, ScoreTrack } from '../scoring/index.js';
 import type { Settings } from './scoring/app-settings.js';
-import type { OutputView } from '../scoring/judge-output.js';
 
 /**
  * The app's shared state and its events: the one place feature modules (playback, panel, label mode,

@@ -1,15 +1,11 @@
 import { open, readdir } from 'node:fs/promises';
 import { join, relative } from 'node:path';
-import { DecorumError } from '../core/errors.js';
-import type { Recording } from '../core/recording/recording.js';
-import type { FlaggedShare, FlaggedShareSummary } from '../eval/flagged-share.js';
-import { flaggedShare, summarizeFlaggedShares } from '../eval/flagged-share.js';
+import { DecorumError, type Recording } from '../core/index.js';
+import { flaggedShare, type FlaggedShare, type FlaggedShareSummary, summarizeFlaggedShares } from '../eval/index.js';
 import { readRecordingFile } from '../io/node/read-recording-file.js';
-import type { SourceView, SourceViewOptions } from '../io/source-views/index.js';
-import { asSource } from '../io/source-views/index.js';
-import type { Models } from '../models/model-types.js';
-import type { ScoreOptions } from '../pipeline/pipeline.js';
-import type { PipelineSettings } from '../pipeline/settings.js';
+import { asSource, type SourceView, type SourceViewOptions } from '../io/index.js';
+import type { Models } from '../models/index.js';
+import type { PipelineSettings, ScoreOptions } from '../pipeline/index.js';
 
 /** The recording as read (no re-expression). */
 export const AS_IS = 'as-is';

@@ -1,6 +1,6 @@
 import { COMMANDS } from './commands/index.js';
 import { UsageError } from './args.js';
-import { DecorumError } from '../core/errors.js';
+import { DecorumError } from '../core/index.js';
 
 const HELP = `decorum <command> [options]
 

@@ -1,5 +1,4 @@
-import type { Method, PipelineSettings } from '../pipeline/settings.js';
-import { METHODS, parseSettings, validateSettings } from '../pipeline/settings.js';
+import { type Method, METHODS, parseSettings, type PipelineSettings, validateSettings } from '../pipeline/index.js';
 import { flagString, type ParsedArgs, UsageError } from './args.js';
 import { readTextFile } from './text-file.js';
 

@@ -1,5 +1,5 @@
 import { readFile, writeFile } from 'node:fs/promises';
-import { DecorumError } from '../core/errors.js';
+import { DecorumError } from '../core/index.js';
 
 /** Why a file operation failed, short: the error code (ENOENT, EACCES...) or the message. */
 export function ioReason(e: unknown): string {

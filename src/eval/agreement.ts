@@ -1,4 +1,4 @@
-import { PART_COUNT, PART_NAMES, type PartName } from '../core/skeleton/joints.js';
+import { PART_COUNT, PART_NAMES, type PartName } from '../core/index.js';
 
 /** Agreement between two annotators' binary frame masks (1 = inappropriate). */
 export interface Kappa {

@@ -1,11 +1,6 @@
-import type { Recording } from '../core/recording/recording.js';
-import type { JointName, PartName } from '../core/skeleton/joints.js';
-import { JOINT_COUNT, JOINT_NAMES, PART_NAMES } from '../core/skeleton/joints.js';
-import type { Models } from '../models/model-types.js';
-import type { ScoreOptions } from '../pipeline/pipeline.js';
-import { scoreRecording } from '../pipeline/pipeline.js';
-import type { PipelineSettings } from '../pipeline/settings.js';
-import { DEFAULT_SETTINGS } from '../pipeline/settings.js';
+import { JOINT_COUNT, JOINT_NAMES, type JointName, PART_NAMES, type PartName, type Recording } from '../core/index.js';
+import type { Models } from '../models/index.js';
+import { DEFAULT_SETTINGS, type PipelineSettings, type ScoreOptions, scoreRecording } from '../pipeline/index.js';
 
 /**
  * How much of a recording the pipeline replaces: on recordings of ordinary polite motion every

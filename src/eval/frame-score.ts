@@ -1,4 +1,4 @@
-import { JOINT_COUNT, JOINT_PART, PART_COUNT } from '../core/skeleton/joints.js';
+import { JOINT_COUNT, JOINT_PART, PART_COUNT } from '../core/index.js';
 
 /**
  * THE frame score of every evaluation (CLI `eval`, the app's evaluation view, the model card): the

@@ -1,6 +1,5 @@
-import { JOINT_COUNT } from '../core/skeleton/joints.js';
-import type { PipelineSettings } from '../pipeline/settings.js';
-import { validateSettings } from '../pipeline/settings.js';
+import { JOINT_COUNT } from '../core/index.js';
+import { type PipelineSettings, validateSettings } from '../pipeline/index.js';
 
 /**
  * How the evaluation's frame-score threshold maps onto the pipeline's settings, in one place.

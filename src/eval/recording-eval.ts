@@ -1,10 +1,7 @@
-import { DecorumError } from '../core/errors.js';
-import { JOINT_COUNT, PART_COUNT } from '../core/skeleton/joints.js';
-import { frameMask, type LabelFile } from '../labels/label-file.js';
-import type { Models } from '../models/model-types.js';
-import { scoreRecording } from '../pipeline/pipeline.js';
-import type { ScoreOptions } from '../pipeline/pipeline.js';
-import type { PipelineSettings } from '../pipeline/settings.js';
+import { DecorumError, JOINT_COUNT, PART_COUNT } from '../core/index.js';
+import { frameMask, type LabelFile } from '../labels/index.js';
+import type { Models } from '../models/index.js';
+import { type PipelineSettings, type ScoreOptions, scoreRecording } from '../pipeline/index.js';
 import { evaluateScores, type EvalSummary } from './evaluate.js';
 import { frameScores } from './frame-score.js';
 import { baseThresholds, operatingThreshold, type EvalMethod } from './operating-point.js';

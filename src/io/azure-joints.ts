@@ -1,4 +1,4 @@
-import { J, JOINT_COUNT } from '../core/skeleton/joints.js';
+import { J, JOINT_COUNT } from '../core/index.js';
 
 /** Azure Kinect Body Tracking joints, in k4abt_joint_id_t order, as offline_processor spells them. */
 export const AZURE_JOINT_NAMES = [

@@ -1,10 +1,4 @@
-import type { BoneFrames } from '../core/features/pose-features.js';
-import { encodePose } from '../core/features/pose-features.js';
-import type { Quat } from '../core/math/quat.js';
-import { rotate } from '../core/math/quat.js';
-import type { Vec3 } from '../core/math/vec3.js';
-import type { Recording } from '../core/recording/recording.js';
-import { FEATURE_SIZE, J, JOINT_COUNT } from '../core/skeleton/joints.js';
+import { type BoneFrames, encodePose, FEATURE_SIZE, J, JOINT_COUNT, type Quat, type Recording, rotate, type Vec3 } from '../core/index.js';
 import { AZURE_FOR_JOINT, AZURE_JOINT_COUNT, AZURE_JOINT_NAMES, AZURE_PARENT, confidenceLevel, MM } from './azure-joints.js';
 import { PRIMARY_CHILD } from './skeleton-chains.js';
 

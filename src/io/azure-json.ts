@@ -1,6 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import type { Recording } from '../core/recording/recording.js';
-import { JOINT_COUNT } from '../core/skeleton/joints.js';
+import { DecorumError, JOINT_COUNT, type Recording } from '../core/index.js';
 import { AZURE_CONFIDENCE, AZURE_FOR_JOINT, AZURE_JOINT_COUNT, AZURE_JOINT_NAMES, MM } from './azure-joints.js';
 import { BodyTracks, chooseMainBody } from './body-tracks.js';
 import { buildRecording, sourceFrames } from './build-recording.js';

@@ -1,8 +1,5 @@
-import { applyJointDefinitionToFrames, PLACED_CONFIDENCE } from '../core/skeleton/joint-definition.js';
+import { applyJointDefinitionToFrames, CANONICAL_FPS, emptyRecording, JOINT_COUNT, PLACED_CONFIDENCE, type Recording, type RecordingInfo } from '../core/index.js';
 import { placeCollapsedJoints } from './place-missing-joints.js';
-import { JOINT_COUNT } from '../core/skeleton/joints.js';
-import type { Recording, RecordingInfo } from '../core/recording/recording.js';
-import { CANONICAL_FPS, emptyRecording } from '../core/recording/recording.js';
 import type { WarningLog } from './warnings.js';
 import { plural } from './warnings.js';
 

@@ -1,5 +1,4 @@
-import type { JointName } from '../core/skeleton/joints.js';
-import { JOINT_NAMES } from '../core/skeleton/joints.js';
+import { JOINT_NAMES, type JointName } from '../core/index.js';
 
 /**
  * Which BVH joint stands for each of our 25 joints. Studios name joints differently (Hips/Spine/Chest,

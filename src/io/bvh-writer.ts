@@ -1,12 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import { boneLengthsOf, medianBoneLengths } from '../core/features/bone-lengths.js';
-import type { BoneFrames } from '../core/features/pose-features.js';
-import { encodePose } from '../core/features/pose-features.js';
-import type { Quat } from '../core/math/quat.js';
-import { conjugate, multiply, rotate } from '../core/math/quat.js';
-import type { Recording } from '../core/recording/recording.js';
-import { CHILDREN, FEATURE_SIZE, J, JOINT_COUNT, JOINT_NAMES, PARENT } from '../core/skeleton/joints.js';
-import { REST_DIRECTION } from '../core/skeleton/rest.js';
+import { type BoneFrames, boneLengthsOf, CHILDREN, conjugate, DecorumError, encodePose, FEATURE_SIZE, J, JOINT_COUNT, JOINT_NAMES, medianBoneLengths, multiply, PARENT, type Quat, type Recording, REST_DIRECTION, rotate } from '../core/index.js';
 import { quatToEulerZXY, unwrapDegrees } from './euler.js';
 import { PRIMARY_CHILD } from './skeleton-chains.js';
 

@@ -1,9 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import type { Quat } from '../core/math/quat.js';
-import { multiply, rotate } from '../core/math/quat.js';
-import type { Vec3 } from '../core/math/vec3.js';
-import type { Recording } from '../core/recording/recording.js';
-import { JOINT_COUNT, JOINT_NAMES } from '../core/skeleton/joints.js';
+import { DecorumError, JOINT_COUNT, JOINT_NAMES, multiply, type Quat, type Recording, rotate, type Vec3 } from '../core/index.js';
 import { buildRecording, sourceFrames } from './build-recording.js';
 import type { BvhNameProfile } from './bvh-names.js';
 import { BVH_NAME_PROFILES, resolveBvhNames } from './bvh-names.js';

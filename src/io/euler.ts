@@ -1,5 +1,4 @@
-import type { Quat } from '../core/math/quat.js';
-import { multiply, normalizeQuat } from '../core/math/quat.js';
+import { multiply, normalizeQuat, type Quat } from '../core/index.js';
 
 export type Axis = 'X' | 'Y' | 'Z';
 

@@ -1,4 +1,4 @@
-import { DecorumError } from '../core/errors.js';
+import { DecorumError } from '../core/index.js';
 
 /**
  * Incremental JSON parser for documents shaped like `{ ..., "<key>": [item, item, ...], ... }` where the

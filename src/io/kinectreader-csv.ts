@@ -1,5 +1,4 @@
-import type { Recording } from '../core/recording/recording.js';
-import { JOINT_COUNT, JOINT_NAMES } from '../core/skeleton/joints.js';
+import { JOINT_COUNT, JOINT_NAMES, type Recording } from '../core/index.js';
 import { BodyTracks } from './body-tracks.js';
 import { buildRecording, sourceFrames } from './build-recording.js';
 import type { TextSink } from './text-input.js';

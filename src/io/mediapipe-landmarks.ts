@@ -1,6 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import { FEATURE_SIZE, J, JOINT_COUNT } from '../core/skeleton/joints.js';
-import { PLACED_CONFIDENCE, applyJointDefinition } from '../core/skeleton/joint-definition.js';
+import { applyJointDefinition, DecorumError, FEATURE_SIZE, J, JOINT_COUNT, PLACED_CONFIDENCE } from '../core/index.js';
 
 /**
  * MediaPipe Pose Landmarker (BlazePose, 33 landmarks) -> our 25 Kinect v2 joints. Pure: the live

@@ -1,7 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import type { Recording } from '../core/recording/recording.js';
-import { CANONICAL_FPS } from '../core/recording/recording.js';
-import { JOINT_COUNT, JOINT_NAMES } from '../core/skeleton/joints.js';
+import { CANONICAL_FPS, DecorumError, JOINT_COUNT, JOINT_NAMES, type Recording } from '../core/index.js';
 import { BodyTracks, chooseMainBody } from './body-tracks.js';
 import { buildRecording, sourceFrames } from './build-recording.js';
 import type { TextSink } from './text-input.js';

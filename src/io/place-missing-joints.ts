@@ -1,10 +1,4 @@
-import { bodyFrame } from '../core/features/pose-features.js';
-import { rotate } from '../core/math/quat.js';
-import type { Vec3 } from '../core/math/vec3.js';
-import { add, distance, normalize, readVec3, scale, sub, writeVec3 } from '../core/math/vec3.js';
-import type { JointName } from '../core/skeleton/joints.js';
-import { J, JOINT_COUNT, PARENT } from '../core/skeleton/joints.js';
-import { DEFAULT_BONE_LENGTH } from '../core/skeleton/rest.js';
+import { add, bodyFrame, DEFAULT_BONE_LENGTH, distance, J, JOINT_COUNT, type JointName, normalize, PARENT, readVec3, rotate, scale, sub, type Vec3, writeVec3 } from '../core/index.js';
 
 /**
  * Joints a source without them (most BVH rigs have no hand tip or thumb point, some no mid spine) can

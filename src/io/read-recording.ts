@@ -1,5 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import type { Recording } from '../core/recording/recording.js';
+import { DecorumError, type Recording } from '../core/index.js';
 import { AzureJsonReader } from './azure-json.js';
 import type { BvhReadOptions } from './bvh.js';
 import { BvhReader } from './bvh.js';

@@ -1,4 +1,4 @@
-import { J, JOINT_COUNT } from '../core/skeleton/joints.js';
+import { J, JOINT_COUNT } from '../core/index.js';
 
 /**
  * The child that continues each joint's chain (SpineBase -> SpineMid, Wrist -> Hand, ...), -1 for the

@@ -1,4 +1,4 @@
-import type { Recording } from '../core/recording/recording.js';
+import type { Recording } from '../core/index.js';
 
 /** What `decorum inspect` prints and the app can show: a recording's facts as plain JSON. */
 export interface RecordingSummary {

@@ -1,4 +1,4 @@
-import { DecorumError } from '../core/errors.js';
+import { DecorumError } from '../core/index.js';
 
 export interface Problem {
   message: string;

@@ -1,4 +1,4 @@
-import type { Recording } from '../core/recording/recording.js';
+import type { Recording } from '../core/index.js';
 import { writeAzureJson } from './azure-json-writer.js';
 import { writeBvh } from './bvh-writer.js';
 import { writeKinectReaderCsv } from './kinectreader-csv.js';

@@ -1,5 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import { PART_NAMES, type PartName } from '../core/skeleton/joints.js';
+import { DecorumError, PART_NAMES, type PartName } from '../core/index.js';
 import {
   MAX_LABEL_FRAMES,
   annotators,

@@ -1,4 +1,4 @@
-import { DecorumError } from '../core/errors.js';
+import { DecorumError } from '../core/index.js';
 import { csvToLabels, labelsToCsv } from './csv.js';
 import { eafToLabels, labelsToEaf, type EafExportOptions } from './eaf.js';
 import { parseLabelFile, serializeLabelFile, type LabelFile } from './label-file.js';

@@ -1,4 +1,4 @@
-import { PART_NAMES, type PartName } from '../core/skeleton/joints.js';
+import { PART_NAMES, type PartName } from '../core/index.js';
 import { sortParts, type LabelFile, type LabelSegment } from './label-file.js';
 
 /**

@@ -1,5 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import { PART_COUNT, PART_NAMES, type PartName } from '../core/skeleton/joints.js';
+import { DecorumError, PART_COUNT, PART_NAMES, type PartName } from '../core/index.js';
 
 /**
  * The label file the CLI's `eval` reads and the app's label mode writes (documented in README.md,

@@ -1,4 +1,4 @@
-import { DecorumError } from '../core/errors.js';
+import { DecorumError } from '../core/index.js';
 
 /**
  * A small XML reader and writer for ELAN files, the same in Node and the browser (no DOMParser).

@@ -1,7 +1,5 @@
-import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
-import type { FrameChunk } from '../pipeline/chunk.js';
-import { FrameChunkBuilder } from '../pipeline/chunk.js';
-import type { FrameOutput } from '../pipeline/pipeline.js';
+import { FEATURE_SIZE, JOINT_COUNT } from '../core/index.js';
+import { type FrameChunk, FrameChunkBuilder, type FrameOutput } from '../pipeline/index.js';
 import type { LiveTick } from './resampler.js';
 
 /**

@@ -1,7 +1,5 @@
-import type { Recording } from '../core/recording/recording.js';
-import { CANONICAL_FPS, emptyRecording } from '../core/recording/recording.js';
-import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../core/skeleton/joints.js';
-import { ScoreTrack } from '../scoring/score-track.js';
+import { CANONICAL_FPS, emptyRecording, FEATURE_SIZE, JOINT_COUNT, PART_COUNT, type Recording } from '../core/index.js';
+import { ScoreTrack } from '../scoring/index.js';
 import type { LiveChunk } from './live-chunk.js';
 
 /**

@@ -1,6 +1,6 @@
 /**
  * Where the live playhead goes each display frame. The live view shows the moment `delay` ago (see
- * LiveMode); that target jumps when a late batch of frames arrives (it was held at the newest frame,
+ * playout-delay.ts and src/app/live/live-display.ts); that target jumps when a late batch of frames arrives (it was held at the newest frame,
  * then leaps to catch up) or when the delay grows at once (it leaps back), and the stage would show a
  * leap of the avatar: seconds of motion in one display frame. The follower moves the playhead towards
  * the target at between `minRate` and `maxRate` times real time, never backwards and never past the

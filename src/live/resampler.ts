@@ -1,4 +1,4 @@
-import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
+import { FEATURE_SIZE, JOINT_COUNT } from '../core/index.js';
 
 /**
  * Camera rate -> the pipeline's 30 fps. Cameras run at 15, 24, 30 or 60 fps and pose estimation drops

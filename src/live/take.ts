@@ -1,9 +1,5 @@
-import type { Recording } from '../core/recording/recording.js';
-import { CANONICAL_FPS } from '../core/recording/recording.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
-import { GrowableFloat32 } from '../io/growable.js';
-import { writeAzureJson } from '../io/azure-json-writer.js';
-import type { AzureWriteOptions } from '../io/azure-json-writer.js';
+import { CANONICAL_FPS, FEATURE_SIZE, JOINT_COUNT, type Recording } from '../core/index.js';
+import { type AzureWriteOptions, GrowableFloat32, writeAzureJson } from '../io/index.js';
 import type { LiveChunk } from './live-chunk.js';
 
 /**

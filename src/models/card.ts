@@ -1,6 +1,4 @@
-import { CONTACT_KINDS, type ContactKind } from '../core/features/contact-channels.js';
-import { DecorumError } from '../core/errors.js';
-import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES } from '../core/skeleton/joints.js';
+import { CONTACT_KINDS, type ContactKind, DecorumError, FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES } from '../core/index.js';
 
 /**
  * The parts of models/model-card.json the run time depends on, checked when the models load so a

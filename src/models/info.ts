@@ -1,4 +1,4 @@
-import type { ContactKind } from '../core/features/contact-channels.js';
+import type { ContactKind } from '../core/index.js';
 import { contactHintsOf } from './card.js';
 import type { Models } from './model-types.js';
 

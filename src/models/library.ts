@@ -1,5 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import { FEATURE_SIZE } from '../core/skeleton/joints.js';
+import { DecorumError, FEATURE_SIZE } from '../core/index.js';
 import type { ModelCard } from './card.js';
 import type { SegmentLibrary } from './model-types.js';
 

@@ -1,5 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import { CONTACT_CHANNEL_COUNTS } from '../core/features/contact-channels.js';
+import { CONTACT_CHANNEL_COUNTS, DecorumError } from '../core/index.js';
 import type { ModelCard } from './card.js';
 import { MODEL_CARD_FILE, parseModelCard } from './card.js';
 import { parseLibrary } from './library.js';

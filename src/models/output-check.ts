@@ -1,4 +1,4 @@
-import { DecorumError } from '../core/errors.js';
+import { DecorumError } from '../core/index.js';
 
 /**
  * A model gave a value that is not a finite number (NaN, +-Infinity) or the wrong number of values.

@@ -1,6 +1,4 @@
-import { contactChannels } from '../core/features/contact-channels.js';
-import type { MeasuredJoints } from '../core/features/face-proximity.js';
-import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES } from '../core/skeleton/joints.js';
+import { contactChannels, FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, type MeasuredJoints } from '../core/index.js';
 import { checkModelOutput } from './output-check.js';
 import type { ReliabilityModel } from './model-types.js';
 import type { SerialSession } from './ort.js';

@@ -1,4 +1,4 @@
-import { FEATURE_SIZE } from '../core/skeleton/joints.js';
+import { FEATURE_SIZE } from '../core/index.js';
 import { checkModelOutput } from './output-check.js';
 import type { SelectorModel } from './model-types.js';
 import type { SerialSession } from './ort.js';

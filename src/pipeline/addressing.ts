@@ -1,6 +1,4 @@
-import { FEATURE_SIZE, J, PART_COUNT, PART_JOINTS, PART_NAMES } from '../core/skeleton/joints.js';
-import { angleBetween } from '../core/math/quat.js';
-import { jointRotation } from '../eval/output-quality/steps.js';
+import { angleBetween, FEATURE_SIZE, J, jointRotation, PART_COUNT, PART_JOINTS, PART_NAMES } from '../core/index.js';
 
 /**
  * Segments that address someone (a wave, a point, a bow, a guiding arm): the one definition the selector

@@ -1,4 +1,4 @@
-import { J, JOINT_COUNT, PARENT } from '../core/skeleton/joints.js';
+import { J, JOINT_COUNT, PARENT } from '../core/index.js';
 
 /**
  * The earlier method [1] (Mori et al. 2017), rebuilt from its description: a joint is unreliable when

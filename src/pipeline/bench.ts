@@ -1,9 +1,9 @@
-import type { Recording } from '../core/recording/recording.js';
-import { emptyRecording } from '../core/recording/recording.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
-import type { Models } from '../models/model-types.js';
-import type { PipelineInput, Stage } from './pipeline.js';
-import { STAGES, createPipeline, scoreRecording } from './pipeline.js';
+import { emptyRecording, FEATURE_SIZE, JOINT_COUNT, type Recording } from '../core/index.js';
+import type { Models } from '../models/index.js';
+import type { PipelineInput, Stage } from './pipeline-types.js';
+import { createPipeline } from './live-pipeline.js';
+import { STAGES } from './pipeline-types.js';
+import { scoreRecording } from './batch-scoring.js';
 import type { PipelineSettings } from './settings.js';
 
 /**

@@ -1,5 +1,5 @@
-import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
-import type { FrameOutput } from './pipeline.js';
+import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT, PART_NAMES } from '../core/index.js';
+import type { FrameOutput } from './pipeline-types.js';
 
 /**
  * Consecutive pipeline outputs as flat typed arrays: what a worker posts to the page, and what the

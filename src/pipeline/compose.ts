@@ -1,7 +1,4 @@
-import type { Quat } from '../core/math/quat.js';
-import { angleBetween, conjugate, fromRotationVector, multiply, toRotationVector } from '../core/math/quat.js';
-import type { RootTransform } from '../core/features/pose-features.js';
-import { FEATURE_SIZE, JOINT_COUNT, JOINT_PART } from '../core/skeleton/joints.js';
+import { angleBetween, conjugate, FEATURE_SIZE, fromRotationVector, JOINT_COUNT, JOINT_PART, multiply, type Quat, type RootTransform, toRotationVector } from '../core/index.js';
 
 /**
  * Eq. 1, per part: r^j(t) = p^j(t) for joints of live parts, s^j(tau) for joints of flagged parts.

@@ -1,11 +1,7 @@
-import { decodePose } from '../core/features/pose-features.js';
-import { medianBoneLengths } from '../core/features/bone-lengths.js';
-import type { Recording } from '../core/recording/recording.js';
-import { emptyRecording } from '../core/recording/recording.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
-import type { Models } from '../models/model-types.js';
-import type { ScoreSummary } from './pipeline.js';
-import { scoreRecording } from './pipeline.js';
+import { decodePose, emptyRecording, FEATURE_SIZE, JOINT_COUNT, medianBoneLengths, type Recording } from '../core/index.js';
+import type { Models } from '../models/index.js';
+import type { ScoreSummary } from './score-summary.js';
+import { scoreRecording } from './batch-scoring.js';
 import type { PipelineSettings } from './settings.js';
 
 /**

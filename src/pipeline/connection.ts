@@ -1,5 +1,5 @@
-import { FEATURE_SIZE } from '../core/skeleton/joints.js';
-import type { MotionSegment } from '../models/model-types.js';
+import { FEATURE_SIZE } from '../core/index.js';
+import type { MotionSegment } from '../models/index.js';
 
 /**
  * Eq. 2, the connection: tau_similar = argmin over the segment's frames tau of

@@ -1,4 +1,4 @@
-import { JOINT_COUNT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../core/skeleton/joints.js';
+import { JOINT_COUNT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../core/index.js';
 
 /** Which method raised a flag (bits; the app's score track uses the same values). */
 export const FLAG_PROPOSED = 1;

@@ -1,4 +1,4 @@
-import { FEATURE_SIZE } from '../core/skeleton/joints.js';
+import { FEATURE_SIZE } from '../core/index.js';
 
 /**
  * The last few poses (75 features each, or `width` values a frame: the 25 measured flags beside them) in

@@ -1,6 +1,4 @@
-import type { ContactKind } from '../core/features/contact-channels.js';
-import { isMeasured } from '../core/skeleton/joint-definition.js';
-import { J, JOINT_COUNT, PARENT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../core/skeleton/joints.js';
+import { type ContactKind, isMeasured, J, JOINT_COUNT, PARENT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../core/index.js';
 
 /**
  * Which autoencoder scores rest on measured joints. A joint the sensor only inferred (Kinect's Inferred,

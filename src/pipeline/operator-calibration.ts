@@ -1,5 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import { JOINT_COUNT } from '../core/skeleton/joints.js';
+import { DecorumError, JOINT_COUNT } from '../core/index.js';
 
 /**
  * Calibration to one operator: per-joint thresholds lifted so that a short take of this person's own

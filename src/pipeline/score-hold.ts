@@ -1,4 +1,4 @@
-import { JOINT_COUNT } from '../core/skeleton/joints.js';
+import { JOINT_COUNT } from '../core/index.js';
 
 /** A frame leaving the hold: what was pushed with it, and its held scores (null: nobody tracked). */
 export interface HeldFrame<T> {

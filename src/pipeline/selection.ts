@@ -1,4 +1,4 @@
-import type { MotionSegment } from '../models/model-types.js';
+import type { MotionSegment } from '../models/index.js';
 
 /**
  * Segment selection. The selector (an LSTM over the recent OUTPUT poses) is asked only when something

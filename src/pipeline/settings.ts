@@ -1,5 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import { JOINT_COUNT } from '../core/skeleton/joints.js';
+import { DecorumError, JOINT_COUNT } from '../core/index.js';
 
 /**
  * Everything that tunes the runtime pipeline, as one plain object: the app's panel edits it, replay

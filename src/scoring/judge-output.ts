@@ -1,8 +1,7 @@
-import type { Recording } from '../core/recording/recording.js';
-import { inputTrack, judgeOutput } from '../eval/output-quality/index.js';
-import type { OutputRecorder, OutputReport } from '../eval/output-quality/index.js';
-import type { Models } from '../models/model-types.js';
-import type { PipelineSettings } from '../pipeline/settings.js';
+import type { Recording } from '../core/index.js';
+import { inputTrack, judgeOutput, type OutputRecorder, type OutputReport } from '../eval/index.js';
+import type { Models } from '../models/index.js';
+import type { PipelineSettings } from '../pipeline/index.js';
 
 /** What the page shows of the judged output: the summary, the per-frame score and the worst moment. */
 export type OutputView = Pick<OutputReport, 'summary' | 'frameScore' | 'frameMeasure' | 'worst' | 'worstSeam'>;

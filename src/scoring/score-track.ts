@@ -1,4 +1,4 @@
-import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../core/skeleton/joints.js';
+import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../core/index.js';
 
 /**
  * The pipeline's per-frame outputs for a whole recording, on the main thread, as flat typed arrays (a
@@ -7,9 +7,8 @@ import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../core/skeleton/joints.j
  *
  * Flags carry which method raised them: bit 1 = proposed (autoencoder), bit 2 = baseline (rules).
  */
-export { FLAG_BASELINE, FLAG_PROPOSED } from '../pipeline/flags.js';
-import type { FrameChunk } from '../pipeline/chunk.js';
-import type { Method } from '../pipeline/settings.js';
+export { FLAG_BASELINE, FLAG_PROPOSED } from '../pipeline/index.js';
+import type { FrameChunk, Method } from '../pipeline/index.js';
 import type { OutputView } from './judge-output.js';
 
 /** A worker's chunk of frames: the pure core's FrameChunk (src/pipeline/chunk.ts). */

@@ -1,4 +1,4 @@
-import { DecorumError } from '../core/errors.js';
+import { DecorumError } from '../core/index.js';
 
 /**
  * base64url without padding (RFC 4648 section 5), strict both ways: a link is untrusted text, so any

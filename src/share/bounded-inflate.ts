@@ -1,5 +1,5 @@
 import { Inflate } from 'fflate';
-import { DecorumError } from '../core/errors.js';
+import { DecorumError } from '../core/index.js';
 
 /**
  * Raw-deflate decompression that stops as soon as the output passes `maxBytes`. A link can carry a zip

@@ -1,4 +1,4 @@
-import { DecorumError } from '../core/errors.js';
+import { DecorumError } from '../core/index.js';
 
 /**
  * Growable byte buffer with LEB128 varints and zig-zag signed varints: small deltas take one byte,

@@ -1,7 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import type { Recording } from '../core/recording/recording.js';
-import { emptyRecording } from '../core/recording/recording.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
+import { DecorumError, emptyRecording, FEATURE_SIZE, JOINT_COUNT, type Recording } from '../core/index.js';
 import { ByteReader, ByteWriter } from './bytes.js';
 import type { ClipLinkInput } from './link.js';
 import { DEFAULT_LINK_CHARS, encodeClipLink } from './link.js';

@@ -1,6 +1,5 @@
 import { deflateSync } from 'fflate';
-import { DecorumError } from '../core/errors.js';
-import type { Recording } from '../core/recording/recording.js';
+import { DecorumError, type Recording } from '../core/index.js';
 import { decodeBase64url, encodeBase64url } from './base64url.js';
 import { inflateBounded } from './bounded-inflate.js';
 import { decodePayloadV1, encodePayloadV1, KIND_CLIP } from './payload-v1.js';

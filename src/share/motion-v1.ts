@@ -1,14 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import { decodePose, encodePose } from '../core/features/pose-features.js';
-import { medianBoneLengths } from '../core/features/bone-lengths.js';
-import type { Recording } from '../core/recording/recording.js';
-import { emptyRecording } from '../core/recording/recording.js';
-import type { Quat } from '../core/math/quat.js';
-import { conjugate, fromUnitVectors, rotate, toRotationVector } from '../core/math/quat.js';
-import type { Vec3 } from '../core/math/vec3.js';
-import { normalize, readVec3, sub } from '../core/math/vec3.js';
-import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_NAMES } from '../core/skeleton/joints.js';
-import { REST_DIRECTION } from '../core/skeleton/rest.js';
+import { conjugate, decodePose, DecorumError, emptyRecording, encodePose, FEATURE_SIZE, fromUnitVectors, J, JOINT_COUNT, JOINT_NAMES, medianBoneLengths, normalize, type Quat, readVec3, type Recording, REST_DIRECTION, rotate, sub, toRotationVector, type Vec3 } from '../core/index.js';
 import type { ByteReader, ByteWriter } from './bytes.js';
 import {
   BONE_STEP, CHANNELS, CONFIDENCE_STEPS, FIXED_LENGTH_BONES, HEADING_STEP, HIP_STEP, POSITION_STEP, ROTATION_STEP,

@@ -1,5 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import type { Recording } from '../core/recording/recording.js';
+import { DecorumError, type Recording } from '../core/index.js';
 import { ByteReader, ByteWriter } from './bytes.js';
 import { crc32 } from './crc32.js';
 import { decodeMotionV1, encodeMotionV1 } from './motion-v1.js';

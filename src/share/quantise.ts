@@ -1,9 +1,4 @@
-import type { Quat } from '../core/math/quat.js';
-import { fromRotationVector, multiply, rotate, toRotationVector } from '../core/math/quat.js';
-import type { Vec3 } from '../core/math/vec3.js';
-import { cross, dot, normalize } from '../core/math/vec3.js';
-import { J, JOINT_COUNT, PARENT } from '../core/skeleton/joints.js';
-import { REST_DIRECTION } from '../core/skeleton/rest.js';
+import { cross, dot, fromRotationVector, J, JOINT_COUNT, multiply, normalize, PARENT, type Quat, REST_DIRECTION, rotate, toRotationVector, type Vec3 } from '../core/index.js';
 
 /**
  * How link format v1 turns pose features into small integers, and back. Never change these numbers: old

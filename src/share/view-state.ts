@@ -1,8 +1,6 @@
-import { DecorumError } from '../core/errors.js';
-import type { LabelFile } from '../labels/label-file.js';
-import { validateLabelFile } from '../labels/label-file.js';
-import type { PipelineSettings } from '../pipeline/settings.js';
-import { serializeSettings, validateSettings } from '../pipeline/settings.js';
+import { DecorumError } from '../core/index.js';
+import { type LabelFile, validateLabelFile } from '../labels/index.js';
+import { type PipelineSettings, serializeSettings, validateSettings } from '../pipeline/index.js';
 
 /** What the receiver should see besides the motion: the same settings, labels and playhead. */
 export interface ShareView {

@@ -1,10 +1,8 @@
-import type { PartName } from '../core/skeleton/joints.js';
+import { type PartName, type Quat, slerp } from '../core/index.js';
 import { smoother } from './curves.js';
 import type { BodyState, Landmark, Reach, Rig, Side } from './rig.js';
 import { blendArm } from './rig.js';
-import type { Quat } from '../core/math/quat.js';
 import type { StanceHold } from './idle.js';
-import { slerp } from '../core/math/quat.js';
 
 const quatAngle = (q: Quat): number => 2 * Math.acos(Math.min(1, Math.abs(q[3])));
 

@@ -1,4 +1,4 @@
-import type { Random } from '../core/random.js';
+import type { Random } from '../core/index.js';
 
 /**
  * Time curves for the generator. Every transition uses minimum-jerk easing (zero velocity and

@@ -1,8 +1,4 @@
-import { conjugate, rotate } from '../core/math/quat.js';
-import type { Vec3 } from '../core/math/vec3.js';
-import { add, normalize, scale, sub } from '../core/math/vec3.js';
-import type { Random } from '../core/random.js';
-import { J } from '../core/skeleton/joints.js';
+import { add, conjugate, J, normalize, type Random, rotate, scale, sub, type Vec3 } from '../core/index.js';
 import type { ArmTarget, Behaviour } from './behaviour.js';
 import { ArmTrack, BodyTrack, TrackBehaviour } from './behaviour.js';
 import { bump, ramp } from './curves.js';

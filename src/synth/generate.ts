@@ -1,14 +1,6 @@
-import { DecorumError } from '../core/errors.js';
-import { applyJointDefinitionToFrames } from '../core/skeleton/joint-definition.js';
-import { applyReaderDefinition } from '../io/build-recording.js';
-import { rotate, rotationY } from '../core/math/quat.js';
-import type { Vec3 } from '../core/math/vec3.js';
-import { Random } from '../core/random.js';
-import type { Recording } from '../core/recording/recording.js';
-import { CANONICAL_FPS, emptyRecording } from '../core/recording/recording.js';
-import type { PartName } from '../core/skeleton/joints.js';
-import { JOINT_COUNT, PART_NAMES } from '../core/skeleton/joints.js';
-import type { LabelFile, LabelSegment } from '../labels/label-file.js';
+import { applyJointDefinitionToFrames, CANONICAL_FPS, DecorumError, emptyRecording, JOINT_COUNT, PART_NAMES, type PartName, Random, type Recording, rotate, rotationY, type Vec3 } from '../core/index.js';
+import { applyReaderDefinition } from '../io/index.js';
+import type { LabelFile, LabelSegment } from '../labels/index.js';
 import type { Behaviour, Contact } from './behaviour.js';
 import { clamp } from './curves.js';
 import type { StanceHold } from './idle.js';

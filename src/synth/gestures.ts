@@ -1,7 +1,4 @@
-import { rotate } from '../core/math/quat.js';
-import type { Vec3 } from '../core/math/vec3.js';
-import { add, normalize, scale } from '../core/math/vec3.js';
-import { J } from '../core/skeleton/joints.js';
+import { add, J, normalize, rotate, scale, type Vec3 } from '../core/index.js';
 import type { ArmTarget, Behaviour } from './behaviour.js';
 import { ArmTrack, BodyTrack, TrackBehaviour } from './behaviour.js';
 import { bump, ramp, smoother, Wobble } from './curves.js';

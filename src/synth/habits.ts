@@ -1,8 +1,4 @@
-import type { Vec3 } from '../core/math/vec3.js';
-import { add, normalize, scale } from '../core/math/vec3.js';
-import type { PartName } from '../core/skeleton/joints.js';
-import { J } from '../core/skeleton/joints.js';
-import { REST_DIRECTION } from '../core/skeleton/rest.js';
+import { add, J, normalize, type PartName, REST_DIRECTION, scale, type Vec3 } from '../core/index.js';
 import type { ArmTarget, Behaviour, Contact } from './behaviour.js';
 import { ArmTrack, BodyTrack, TrackBehaviour } from './behaviour.js';
 import { bump, ramp } from './curves.js';

@@ -1,6 +1,4 @@
-import type { Random } from '../core/random.js';
-import { J } from '../core/skeleton/joints.js';
-import { REST_DIRECTION } from '../core/skeleton/rest.js';
+import { J, type Random, REST_DIRECTION } from '../core/index.js';
 import { bump, clamp, Glide, smoother, Wobble } from './curves.js';
 import type { Performer, StanceWidth } from './performer.js';
 import type { BodyState, Rig, Side } from './rig.js';

@@ -1,6 +1,4 @@
-import type { Random } from '../core/random.js';
-import { J, JOINT_COUNT } from '../core/skeleton/joints.js';
-import { DEFAULT_BONE_LENGTH, REST_DIRECTION } from '../core/skeleton/rest.js';
+import { DEFAULT_BONE_LENGTH, J, JOINT_COUNT, type Random, REST_DIRECTION } from '../core/index.js';
 import { clamp } from './curves.js';
 
 /**

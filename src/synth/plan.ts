@@ -1,5 +1,4 @@
-import type { Random } from '../core/random.js';
-import type { Vec3 } from '../core/math/vec3.js';
+import type { Random, Vec3 } from '../core/index.js';
 import { clamp } from './curves.js';
 import type { Performer } from './performer.js';
 import type { Side } from './rig.js';

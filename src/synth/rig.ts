@@ -1,10 +1,4 @@
-import { decodePose } from '../core/features/pose-features.js';
-import type { Quat } from '../core/math/quat.js';
-import { conjugate, fromUnitVectors, identity, multiply, rotate, rotationY, slerp, toRotationVector } from '../core/math/quat.js';
-import type { Vec3 } from '../core/math/vec3.js';
-import { add, cross, dot, length, normalize, readVec3, scale, sub } from '../core/math/vec3.js';
-import { FEATURE_SIZE, J, JOINT_COUNT } from '../core/skeleton/joints.js';
-import { REST_DIRECTION } from '../core/skeleton/rest.js';
+import { add, conjugate, cross, decodePose, dot, FEATURE_SIZE, fromUnitVectors, identity, J, JOINT_COUNT, length, multiply, normalize, type Quat, readVec3, REST_DIRECTION, rotate, rotationY, scale, slerp, sub, toRotationVector, type Vec3 } from '../core/index.js';
 import { clamp } from './curves.js';
 import type { Performer } from './performer.js';
 

@@ -1,5 +1,5 @@
-import { writeAzureJson } from '../io/azure-json-writer.js';
-import { serializeLabelFile } from '../labels/label-file.js';
+import { writeAzureJson } from '../io/index.js';
+import { serializeLabelFile } from '../labels/index.js';
 import type { GenerateOptions } from './generate.js';
 import { generate } from './generate.js';
 

@@ -1,5 +1,4 @@
-import { DecorumError } from '../core/errors.js';
-import type { PartName } from '../core/skeleton/joints.js';
+import { DecorumError, type PartName } from '../core/index.js';
 import type { Behaviour } from './behaviour.js';
 import { freeGesture } from './free-gestures.js';
 import { bow, clasp, guide, nod, point, step, talk, wave } from './gestures.js';

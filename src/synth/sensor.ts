@@ -1,9 +1,4 @@
-import type { Quat } from '../core/math/quat.js';
-import { conjugate, multiply, rotate, rotationY } from '../core/math/quat.js';
-import type { Vec3 } from '../core/math/vec3.js';
-import { normalize } from '../core/math/vec3.js';
-import type { Random } from '../core/random.js';
-import { J, JOINT_COUNT } from '../core/skeleton/joints.js';
+import { conjugate, J, JOINT_COUNT, multiply, normalize, type Quat, type Random, rotate, rotationY, type Vec3 } from '../core/index.js';
 import { clamp } from './curves.js';
 
 /**

@@ -1,15 +1,11 @@
-import type { Recording } from '../core/recording/recording.js';
-import { JOINT_COUNT, MIRROR, type PartName } from '../core/skeleton/joints.js';
-import type { LabelFile } from '../labels/label-file.js';
-import { emptyLabelFile, partMask } from '../labels/label-file.js';
-import { generate, type SynthResult } from '../synth/generate.js';
-import { BEHAVIOURS, SCENARIOS } from '../synth/scenarios.js';
+import { JOINT_COUNT, MIRROR, type PartName, type Recording } from '../core/index.js';
+import { emptyLabelFile, type LabelFile, partMask } from '../labels/index.js';
+import { BEHAVIOURS, generate, SCENARIOS, type SynthResult } from '../synth/index.js';
 import type { FeatureRows } from './recording-features.js';
 import { featuresOfPositions, recordingFeatures } from './recording-features.js';
 import { liftHips } from './skeleton-variety.js';
 import type { Split } from './labanotation.js';
-import type { SourceView } from '../io/source-views/index.js';
-import { asSource } from '../io/source-views/index.js';
+import { asSource, type SourceView } from '../io/index.js';
 import { LABANOTATION_SPLIT, type ReadRealRecording } from './labanotation.js';
 
 /**

@@ -1,4 +1,4 @@
-import type { Recording } from '../core/recording/recording.js';
+import type { Recording } from '../core/index.js';
 
 /**
  * The real Kinect v2 recordings (public/samples/labanotation, MIT), all appropriate conversational

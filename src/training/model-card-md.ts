@@ -2,7 +2,7 @@
  * models/MODEL_CARD.md, rendered from model-card.json so the people's version never disagrees with the
  * machine's. Everything here is read from the card; nothing is typed in by hand but the explanations.
  */
-import { outputQualityMarkdown } from '../eval/output-quality/card-rows.js';
+import { outputQualityMarkdown } from '../eval/index.js';
 
 type Obj = Record<string, unknown>;
 

@@ -1,7 +1,4 @@
-import { encodePose } from '../core/features/pose-features.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
-import type { Recording } from '../core/recording/recording.js';
-import { isMeasured } from '../core/skeleton/joint-definition.js';
+import { encodePose, FEATURE_SIZE, isMeasured, JOINT_COUNT, type Recording } from '../core/index.js';
 
 /**
  * A recording as the models see it: one 75-value pose feature row per frame (encodePose).

@@ -1,5 +1,5 @@
-import { FEATURE_SIZE, JOINT_COUNT } from '../core/skeleton/joints.js';
-import type { ReliabilityModel } from '../models/model-types.js';
+import { FEATURE_SIZE, JOINT_COUNT } from '../core/index.js';
+import type { ReliabilityModel } from '../models/index.js';
 import type { FeatureRows } from './recording-features.js';
 
 /**

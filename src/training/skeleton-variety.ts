@@ -1,4 +1,4 @@
-import { J, JOINT_COUNT } from '../core/skeleton/joints.js';
+import { J, JOINT_COUNT } from '../core/index.js';
 
 /**
  * Skeleton-structure variety for training. Real Kinect v2 skeletons put the hip joints about level with

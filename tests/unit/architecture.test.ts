@@ -138,7 +138,22 @@ describe('the pure core', () => {
   }, 60_000);
 });
 
+/** The pure folder a file is in (src/<folder>/...), or null for the app and the CLI. */
+const coreFolder = (f: string): string | null => (isCore(f) ? relative(SRC, f).split('/')[0]! : null);
+
 describe('imports', () => {
+  it("go through a pure folder's index.ts from outside it (files inside a folder import each other directly)", () => {
+    const bad: string[] = [];
+    for (const [f, targets] of importGraph(SOURCES)) {
+      for (const t of targets) {
+        const folder = coreFolder(t);
+        if (!folder || folder === coreFolder(f) || relative(SRC, f).startsWith(`${folder}/`)) continue;
+        if (t !== join(SRC, folder, 'index.ts')) bad.push(`${relative(SRC, f)} -> ${relative(SRC, t)}`);
+      }
+    }
+    expect(bad).toEqual([]);
+  });
+
   it('have no cycle anywhere in src/ (type-only imports included)', () => {
     const cycles = cyclesOf(importGraph(SOURCES)).map((c) => c.map((f) => relative(SRC, f)).sort().join(' <-> '));
     expect(cycles).toEqual([]);

@@ -1,6 +1,5 @@
 import type * as THREE from 'three';
-import type { BoneFrames, RootTransform } from '../../core/features/pose-features.js';
-import type { PartName } from '../../core/skeleton/joints.js';
+import type { BoneFrames, PartName, RootTransform } from '../../core/index.js';
 
 /** One frame for the stage: the 75 pose features, the root, and optionally the performer's bone lengths. */
 export interface AvatarPose {

@@ -1,8 +1,5 @@
 import * as THREE from 'three';
-import type { BoneFrames } from '../../core/features/pose-features.js';
-import { J, JOINT_COUNT, JOINT_NAMES, PARENT, PART_NAMES } from '../../core/skeleton/joints.js';
-import type { PartName } from '../../core/skeleton/joints.js';
-import { Random } from '../../core/random.js';
+import { type BoneFrames, J, JOINT_COUNT, JOINT_NAMES, PARENT, PART_NAMES, type PartName, Random } from '../../core/index.js';
 import { buildBody, HEAD_CENTER, HEAD_RADII, PALETTE, REST_POSITION, soleContacts } from './default-body.js';
 import { HIGHLIGHT_COLOR, PartOutline } from './part-outline.js';
 import type { V3 } from './skin-builder.js';

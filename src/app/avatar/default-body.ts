@@ -1,7 +1,5 @@
 import * as THREE from 'three';
-import { J, JOINT_COUNT, PARENT } from '../../core/skeleton/joints.js';
-import type { PartName } from '../../core/skeleton/joints.js';
-import { DEFAULT_BONE_LENGTH, REST_DIRECTION } from '../../core/skeleton/rest.js';
+import { DEFAULT_BONE_LENGTH, J, JOINT_COUNT, PARENT, type PartName, REST_DIRECTION } from '../../core/index.js';
 import type { Influences, RGB, Station, SurfaceStyle, V3 } from './skin-builder.js';
 import { add3, dot3, len3, scale3, SkinBuilder, smooth, stationAt, sub3 } from './skin-builder.js';
 

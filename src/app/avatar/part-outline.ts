@@ -1,6 +1,5 @@
 import * as THREE from 'three';
-import { PART_NAMES } from '../../core/skeleton/joints.js';
-import type { PartName } from '../../core/skeleton/joints.js';
+import { PART_NAMES, type PartName } from '../../core/index.js';
 
 /**
  * A soft glowing outline around the body parts that are currently replaced: an inverted hull (the mesh's

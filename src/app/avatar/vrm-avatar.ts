@@ -2,15 +2,11 @@ import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import type { VRM, VRMHumanBoneName } from '@pixiv/three-vrm';
 import { VRMLoaderPlugin, VRMUtils } from '@pixiv/three-vrm';
-import type { BoneFrames } from '../../core/features/pose-features.js';
-import { DecorumError } from '../../core/errors.js';
-import { PART_NAMES } from '../../core/skeleton/joints.js';
-import type { PartName } from '../../core/skeleton/joints.js';
+import { type BoneFrames, DecorumError, PART_NAMES, type PartName, Random } from '../../core/index.js';
 import { PartOutline } from './part-outline.js';
 import type { Avatar, BoneInspection } from './avatar-types.js';
 import type { RigBone } from './vrm-retarget.js';
 import { BONE_MAP, FINGER_CURL, partOfBone, REQUIRED_BONES, retarget } from './vrm-retarget.js';
-import { Random } from '../../core/random.js';
 
 /**
  * A VRM avatar (0.x or 1.0) loaded with @pixiv/three-vrm and driven through its normalized humanoid bones.

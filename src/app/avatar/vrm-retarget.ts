@@ -1,9 +1,6 @@
 import * as THREE from 'three';
 import type { VRMHumanBoneName } from '@pixiv/three-vrm';
-import type { BoneFrames } from '../../core/features/pose-features.js';
-import { J } from '../../core/skeleton/joints.js';
-import type { PartName } from '../../core/skeleton/joints.js';
-import { REST_DIRECTION } from '../../core/skeleton/rest.js';
+import { type BoneFrames, J, type PartName, REST_DIRECTION } from '../../core/index.js';
 
 /**
  * Retargeting our 25-joint bone frames to a VRM's normalized humanoid bones.

@@ -1,21 +1,19 @@
 import { Chart, Legend, LineElement, LinearScale, PointElement, ScatterController, Tooltip, type ChartDataset } from 'chart.js';
-import { JOINT_COUNT, PART_NAMES, type PartName } from '../../core/skeleton/joints.js';
-import { cohensKappa, disagreements, partKappas, type Kappa } from '../../eval/agreement.js';
-import type { EvalSummary } from '../../eval/evaluate.js';
-import { EVAL_METHODS, operatingThreshold, withOperatingThreshold, type EvalMethod } from '../../eval/operating-point.js';
-import { evaluateMethod, type MethodEvaluation, type RecordingScores } from '../../eval/recording-eval.js';
-import { pickThreshold, type RocPoint } from '../../eval/roc.js';
-import { frameMask, partMask, type LabelFile } from '../../labels/label-file.js';
-import { MODEL_CARD_FILE, parseModelCard } from '../../models/card.js';
-import { serializeSettings } from '../../pipeline/settings.js';
+import { EVAL_METHODS, type EvalMethod, type EvalSummary, type MethodEvaluation, type RocPoint, withOperatingThreshold } from '../../eval/index.js';
+import { frameMask, type LabelFile } from '../../labels/index.js';
+import { MODEL_CARD_FILE, parseModelCard } from '../../models/index.js';
+import { serializeSettings } from '../../pipeline/index.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
-import { fmt, fmtRange, onLocale, t } from '../i18n/i18n.js';
+import { fmt, onLocale, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { outputTable, worstMomentText } from '../panel/output-measures.js';
 import { calibrateOperator } from '../scoring/calibrate-operator.js';
 import { downloadText } from './download.js';
+import { agreementOf, evaluateBoth, thresholdFor, trackScores, type EvalResults, type PickMode, type PickedThresholds } from './eval-measures.js';
+import { agreementLine, confusionRows, disagreementText, kappaRows, metricRows, statusLine } from './eval-text.js';
 import type { LabelMode } from './label-mode.js';
+import { rocSeries } from './roc-series.js';
 
 Chart.register(ScatterController, LineElement, PointElement, LinearScale, Tooltip, Legend);
 
@@ -25,15 +23,14 @@ Chart.register(ScatterController, LineElement, PointElement, LinearScale, Toolti
  * accuracy, ROC curves with AUC side by side; an operating threshold picked on the curve or by a target,
  * which becomes the pipeline's setting; calibration of the thresholds to the operator of this take
  * (src/pipeline/operator-calibration.ts, the same code as `decorum calibrate`); and agreement with
- * another annotator (Cohen's kappa, where they disagree).
+ * another annotator (Cohen's kappa, where they disagree). This is its DOM and chart; what it measures is
+ * eval-measures.ts, what it says eval-text.ts, the chart's series roc-series.ts.
  */
-type PickMode = 'recall' | 'precision' | 'youden';
 /**
  * The chart draws in the app's own type (Inter and Noto Sans JP, served by the app; app.css --font), never
  * Chart.js's default Helvetica/Arial: where no Japanese system font exists those draw Japanese as boxes.
  */
 const APP_FONT = '"Inter Variable", "Noto Sans JP Variable", system-ui, sans-serif';
-const MAX_CHART_POINTS = 600;
 
 export class EvalView {
   private readonly body: HTMLElement;
@@ -56,8 +53,8 @@ export class EvalView {
   private chartPoints: RocPoint[][] = [];
   private modelThresholds: Float32Array | null = null;
   private modelError: string | null = null;
-  private results: Partial<Record<EvalMethod, MethodEvaluation>> = {};
-  private picked: Record<EvalMethod, number | null> = { proposed: null, baseline: null };
+  private results: EvalResults = {};
+  private picked: PickedThresholds = { proposed: null, baseline: null };
   private scoringDone = false;
   private compareName = '';
   private compareLabels: LabelFile | null = null;
@@ -194,38 +191,15 @@ export class EvalView {
       this.render();
       return;
     }
-    // The track holds exactly the pipeline's outputs (scoreRecording); unscored frames are NaN, as in `eval`.
-    const n = track.frameCount;
-    const scores: RecordingScores = {
-      frameCount: n,
-      present: track.present.slice(),
-      proposed: track.scores.slice(),
-      baseline: track.baselineScores.slice(),
-      partFlags: track.partFlags.slice(),
-      modelThresholds: thresholds,
-    };
-    for (let f = 0; f < n; f++) {
-      if (scores.present[f]) continue;
-      scores.proposed.fill(NaN, f * JOINT_COUNT, (f + 1) * JOINT_COUNT);
-      scores.baseline.fill(NaN, f * JOINT_COUNT, (f + 1) * JOINT_COUNT);
-    }
-    for (const m of EVAL_METHODS) {
-      const at = this.picked[m] ?? operatingThreshold(m, this.store.settings);
-      this.results[m] = evaluateMethod(scores, labels, m, this.store.settings, at);
-    }
+    this.results = evaluateBoth(trackScores(track, thresholds), labels, this.store.settings, this.picked);
     this.render();
   }
 
   private render(): void {
     const against = this.labels.evalLabels();
-    const labels = against?.labels ?? null;
-    const positives = labels ? frameMask(labels).reduce((a, b) => a + b, 0) : 0;
-    const name = (against ? against.name : this.labels.annotator) || t('label.unnamed');
-    if (this.modelError) this.status.textContent = t('eval.noModels', { message: this.modelError });
-    else if (!this.store.track || !labels) this.status.textContent = t('eval.noRecording');
-    else if (!this.scoringDone) this.status.textContent = t('eval.waiting');
-    else if (!positives) this.status.textContent = t('eval.needLabels', { name });
-    else this.status.textContent = t(against?.shipped ? 'eval.againstShipped' : 'eval.against', { name, count: positives, total: labels.frameCount });
+    this.status.textContent = statusLine({
+      modelError: this.modelError, hasTrack: !!this.store.track, against, annotator: this.labels.annotator, scoringDone: this.scoringDone,
+    });
     this.element.dataset.against = against?.shipped ? 'sample' : 'mine';
     const data: Record<string, EvalSummary> = {};
     for (const m of EVAL_METHODS) {
@@ -258,21 +232,12 @@ export class EvalView {
     }
     const s = r.summary;
     const picked = this.picked[m] !== null;
-    const row = (key: StringKey, v: string) => h('tr', {}, h('td', { i18n: key }), h('td', { text: v }));
     const metrics = h('table', { class: 'eval-table' },
-      h('tbody', {},
-        row('eval.recall', num(s.recall)),
-        row('eval.precision', num(s.precision)),
-        row('eval.accuracy', num(s.accuracy)),
-        row('eval.auc', num(s.auc)),
-        row(picked ? 'eval.thresholdPicked' : 'eval.threshold', fmt(s.threshold, 3)),
-        row('eval.frames', String(s.frames))));
-    const cell = (cls: string, v: number) => h('td', { class: cls, text: String(v) });
+      h('tbody', {}, ...metricRows(s, picked).map(([key, v]) => h('tr', {}, h('td', { i18n: key }), h('td', { text: v })))));
     const confusion = h('table', { class: 'eval-table confusion', attrs: { 'aria-label': t('eval.confusion') } },
       h('thead', {}, h('tr', {}, h('th', { i18n: 'eval.labelled' }), h('th', { i18n: 'eval.flagged' }), h('th', { i18n: 'eval.notFlagged' }))),
-      h('tbody', {},
-        h('tr', {}, h('td', { i18n: 'eval.inappropriate' }), cell('tp', s.tp), cell('fn', s.fn)),
-        h('tr', {}, h('td', { i18n: 'eval.appropriate' }), cell('fp', s.fp), cell('tn', s.tn))));
+      h('tbody', {}, ...confusionRows(s).map((r) =>
+        h('tr', {}, h('td', { i18n: r.label }), ...r.cells.map(([cls, v]) => h('td', { class: cls, text: String(v) }))))));
     block.replaceChildren(title, metrics, h('p', { class: 'eval-note', i18n: 'eval.confusion' }), confusion,
       ...(s.skipped ? [h('p', { class: 'eval-note', text: t('eval.skipped', { count: s.skipped }) })] : []));
   }
@@ -282,26 +247,19 @@ export class EvalView {
     const family = cs.getPropertyValue('--font').trim() || APP_FONT;
     Chart.defaults.font.family = family;
     const colour = (m: EvalMethod) => cs.getPropertyValue(m === 'proposed' ? '--proposed' : '--baseline').trim() || (m === 'proposed' ? '#6a4fb3' : '#2b7bb9');
-    this.chartPoints = [];
-    const datasets: ChartDataset<'scatter'>[] = [];
-    for (const m of EVAL_METHODS) {
-      const r = this.results[m];
-      const pts = r ? thin(r.roc.points) : [];
-      this.chartPoints.push(pts);
+    const series = rocSeries(this.results);
+    // The curves first, in EVAL_METHODS order (a hit's dataset index is its method), then the operating points.
+    this.chartPoints = series.map((r) => r.curve);
+    const datasets: ChartDataset<'scatter'>[] = series.map((r) => ({
+      label: r.label,
+      data: r.curve.map((p) => ({ x: p.fpr, y: p.tpr })),
+      showLine: true, borderColor: colour(r.method), backgroundColor: colour(r.method), borderWidth: 2, pointRadius: 0, pointHitRadius: 6,
+    }));
+    for (const r of series) {
       datasets.push({
-        label: `${t(`eval.${m}` as StringKey)} (AUC ${num(r?.summary.auc ?? null)})`,
-        data: pts.map((p) => ({ x: p.fpr, y: p.tpr })),
-        showLine: true, borderColor: colour(m), backgroundColor: colour(m), borderWidth: 2, pointRadius: 0, pointHitRadius: 6,
-      });
-    }
-    for (const m of EVAL_METHODS) {
-      const r = this.results[m];
-      const s = r?.summary;
-      const n = s ? { x: ratio(s.fp, s.fp + s.tn), y: ratio(s.tp, s.tp + s.fn) } : null;
-      datasets.push({
-        label: t('eval.operating', { method: t(`eval.${m}` as StringKey) }),
-        data: n ? [n] : [],
-        borderColor: colour(m), backgroundColor: '#ffffff', borderWidth: 2.5, pointRadius: 6, pointHoverRadius: 7,
+        label: r.operatingLabel,
+        data: r.operating ? [r.operating] : [],
+        borderColor: colour(r.method), backgroundColor: '#ffffff', borderWidth: 2.5, pointRadius: 6, pointHoverRadius: 7,
       });
     }
     datasets.push({ label: t('eval.chance'), data: [{ x: 0, y: 0 }, { x: 1, y: 1 }], showLine: true, borderColor: '#b9b3a8', borderDash: [4, 4], borderWidth: 1, pointRadius: 0 });
@@ -375,15 +333,9 @@ export class EvalView {
     const m = this.pickMethod.value as EvalMethod;
     const r = this.results[m];
     if (!r) return;
-    const mode = this.pickMode.value as PickMode;
-    const v = Number(this.pickValue.value);
-    if (mode !== 'youden' && !(v >= 0 && v <= 1)) {
-      this.pickResult.textContent = t('eval.targetRange');
-      return;
-    }
-    const p = pickThreshold(r.roc, mode === 'recall' ? { recall: v } : mode === 'precision' ? { precision: v } : { youden: true });
-    if (!p) {
-      this.pickResult.textContent = t('eval.noPoint');
+    const p = thresholdFor(r.roc, this.pickMode.value as PickMode, Number(this.pickValue.value));
+    if ('error' in p) {
+      this.pickResult.textContent = t(p.error === 'range' ? 'eval.targetRange' : 'eval.noPoint');
       return;
     }
     this.setPick(m, p.threshold);
@@ -456,28 +408,23 @@ export class EvalView {
 
   private renderAgreement(): void {
     const mine = this.labels.labels();
-    const other = this.compareLabels;
-    if (!mine || !other || other.frameCount !== mine.frameCount) {
+    const agreement = agreementOf(mine, this.compareLabels);
+    if (!mine || !agreement) {
       this.agreeOut.replaceChildren();
       delete this.element.dataset.kappa;
       return;
     }
-    const a = frameMask(mine);
-    const b = frameMask(other);
-    const k = cohensKappa(a, b);
-    const parts = partKappas(partMask(mine), partMask(other));
-    const ranges = disagreements(a, b);
+    const k = agreement.all;
     this.element.dataset.kappa = k.kappa === null ? 'null' : String(k.kappa);
     const me = this.labels.annotator || t('label.unnamed');
     const them = this.compareName || t('label.unnamed');
-    const kRow = (label: string, x: Kappa) => h('tr', {}, h('td', { text: label }), h('td', { text: num(x.kappa) }), h('td', { text: num(x.po) }));
     const table = h('table', { class: 'eval-table' },
       h('thead', {}, h('tr', {}, h('th', {}), h('th', { i18n: 'eval.kappa' }), h('th', { i18n: 'eval.observed' }))),
-      h('tbody', {}, kRow(t('eval.allFrames'), k), ...PART_NAMES.map((p: PartName) => kRow(t(`part.${p}` as StringKey), parts[p]))));
+      h('tbody', {}, ...kappaRows(agreement).map((cells) => h('tr', {}, ...cells.map((text) => h('td', { text }))))));
     const fps = mine.fps;
-    const list = h('ul', { class: 'eval-disagree' }, ...ranges.slice(0, 300).map((r) => {
+    const list = h('ul', { class: 'eval-disagree' }, ...agreement.ranges.slice(0, 300).map((r) => {
       const b2 = h('button', {
-        text: `${fmtRange(r.start, r.end, fps)} · ${t('eval.onlyBy', { name: r.marked === 'a' ? me : them })}`,
+        text: disagreementText(r, fps, me, them),
         attrs: { type: 'button', 'data-marked': r.marked, 'data-start': r.start, 'data-end': r.end },
       });
       b2.addEventListener('click', () => {
@@ -486,9 +433,7 @@ export class EvalView {
       });
       return h('li', {}, b2);
     }));
-    this.agreeOut.replaceChildren(table,
-      h('p', { class: 'eval-note', text: ranges.length ? t('eval.disagreeCount', { count: ranges.length, frames: ranges.reduce((s, r) => s + r.end - r.start, 0) }) : t('eval.agreeAll') }),
-      list);
+    this.agreeOut.replaceChildren(table, h('p', { class: 'eval-note', text: agreementLine(agreement) }), list);
   }
 }
 
@@ -496,26 +441,4 @@ function smallButton(key: StringKey, onClick: () => void): HTMLButtonElement {
   const b = h('button', { class: 'btn btn-small', i18n: key, attrs: { type: 'button' } });
   b.addEventListener('click', onClick);
   return b;
-}
-
-function num(v: number | null): string {
-  return v === null ? t('eval.na') : fmt(v, 3);
-}
-
-function ratio(a: number, b: number): number {
-  return b > 0 ? a / b : 0;
-}
-
-/** At most MAX_CHART_POINTS points for drawing; the picked thresholds still come from real points. */
-function thin(points: RocPoint[]): RocPoint[] {
-  if (points.length <= MAX_CHART_POINTS) return points;
-  const out: RocPoint[] = [points[0]!];
-  const step = 1 / MAX_CHART_POINTS;
-  for (let i = 1; i < points.length - 1; i++) {
-    const last = out[out.length - 1]!;
-    const p = points[i]!;
-    if (Math.abs(p.fpr - last.fpr) + Math.abs(p.tpr - last.tpr) >= step) out.push(p);
-  }
-  out.push(points[points.length - 1]!);
-  return out;
 }

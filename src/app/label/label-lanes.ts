@@ -1,11 +1,12 @@
-import type { LabelSegment } from '../../labels/label-file.js';
+import { dragEdge, type Edge, type LabelSegment } from '../../labels/index.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmtRange, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import type { TimelineView } from '../playback/timeline-zoom.js';
-import { layoutLane } from './lane-layout.js';
-import { dragEdge, type Edge } from '../../labels/range-drag.js';
+import { layoutLane, type Lane, type LanePaint } from './lane-layout.js';
+
+const ROW_PX = 18;
 
 /**
  * The label lanes under the timeline (label mode): one lane per annotator, named in the gutter, each
@@ -13,23 +14,6 @@ import { dragEdge, type Edge } from '../../labels/range-drag.js';
  * note. The current annotator's lane is editable: drag a box's edge to move it (one undo step per drag),
  * click a box to go to that frame. The lanes follow the timeline's zoom (TimelineView).
  */
-export type LaneKind = 'mine' | 'other' | 'sample';
-
-export interface Lane {
-  kind: LaneKind;
-  /** The annotator's name as stored ('' = unnamed). */
-  name: string;
-  segments: readonly Readonly<LabelSegment>[];
-}
-
-export interface LanePaint {
-  lo: number;
-  hi: number;
-  erase: boolean;
-}
-
-const ROW_PX = 18;
-
 export class LabelLanes {
   readonly element: HTMLElement;
   private lanes: Lane[] = [];

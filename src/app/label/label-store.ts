@@ -1,5 +1,5 @@
 import { openDB, type DBSchema, type IDBPDatabase } from 'idb';
-import { validateLabelFile, type LabelFile } from '../../labels/label-file.js';
+import { type LabelFile, validateLabelFile } from '../../labels/index.js';
 
 /**
  * Autosave of labels in IndexedDB, one record per recording (OpenedRecording.key) and annotator, written

@@ -1,3 +1,4 @@
+import type { LabelSegment, NamedLabels } from '../../labels/index.js';
 import type { ZoomWindow } from '../playback/timeline-zoom.js';
 import { frameToX } from '../playback/timeline-zoom.js';
 
@@ -6,6 +7,32 @@ import { frameToX } from '../playback/timeline-zoom.js';
  * (tests/unit/app/label/label-lanes.test.ts). A lane is one annotator; ranges of one lane that overlap (an
  * imported file may have them) are stacked in rows so none hides another.
  */
+export type LaneKind = 'mine' | 'other' | 'sample';
+
+export interface Lane {
+  kind: LaneKind;
+  /** The annotator's name as stored ('' = unnamed). */
+  name: string;
+  segments: readonly Readonly<LabelSegment>[];
+}
+
+/** A stroke being painted over your lane (src/app/label/paint-stroke.ts), frames lo..hi inclusive. */
+export interface LanePaint {
+  lo: number;
+  hi: number;
+  erase: boolean;
+}
+
+/** Every lane, in order: yours, the other annotators', the sample's own; none before your labels are open. */
+export function laneList(mine: { name: string; segments: readonly Readonly<LabelSegment>[] } | null, others: readonly NamedLabels[], sample: NamedLabels | null): Lane[] {
+  if (!mine) return [];
+  return [
+    { kind: 'mine', name: mine.name, segments: mine.segments },
+    ...others.map((o): Lane => ({ kind: 'other', name: o.name, segments: o.labels.segments })),
+    ...(sample ? [{ kind: 'sample', name: sample.name, segments: sample.labels.segments } as Lane] : []),
+  ];
+}
+
 export interface LaneSpan {
   start: number;
   end: number;

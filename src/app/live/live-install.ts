@@ -1,18 +1,17 @@
 import type { App } from '../app-shell.js';
-import type { PartName } from '../../core/skeleton/joints.js';
+import type { PartName } from '../../core/index.js';
 import type { StageRenderInfo } from '../stage/stage.js';
 import { h } from '../dom.js';
-import { onLocale } from '../i18n/i18n.js';
+import { onLocale, t } from '../i18n/i18n.js';
 import { enterKiosk } from './kiosk.js';
 import { LiveMode } from './live-mode.js';
 import type { LiveStats } from './live-mode.js';
 import { LiveOverlay } from './live-overlay.js';
 import { LivePanel, loadPrefs } from './live-panel.js';
-import { lt } from './live-strings.js';
 import type { Delegate } from './live-protocol.js';
 import { downloadBlob } from '../label/download.js';
 import { takeBlob, takeFileName } from './save-take.js';
-import type { TakeRecorder } from '../../live/take.js';
+import type { TakeRecorder } from '../../live/index.js';
 import './live.css';
 
 /**
@@ -75,7 +74,7 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
     downloadBlob(file, takeBlob(take, file));
     lastTake = take;
     lastFile = file;
-    panel.showSaved(lt('live.saved', { file, frames: take.frames }), true);
+    panel.showSaved(t('live.saved', { file, frames: take.frames }), true);
   };
   const panel = new LivePanel(live, prefs, {
     stop: () => live.stop(),
@@ -85,14 +84,14 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
     },
     openTake: () => {
       if (!lastTake) return;
-      const rec = lastTake.recording(lt('live.name'));
+      const rec = lastTake.recording(t('live.name'));
       // Opening it replaces the live view (the camera stops) with the take, scored like any file.
       app.scoring.openRecording({ recording: rec, name: lastFile || takeFileName(new Date()), sampleId: null, key: `file:live-take:${rec.frameCount}` }, { autoplay: true });
     },
   });
   live.onTakeFull = (take) => {
     save(take);
-    panel.showSaved(lt('live.recordFull', { minutes: Math.round(take.maxFrames / 1800) }), true);
+    panel.showSaved(t('live.recordFull', { minutes: Math.round(take.maxFrames / 1800) }), true);
   };
   app.store.addPanel({ id: 'live', title: 'live.title', element: panel.element, area: 'side', order: 5 });
 
@@ -101,8 +100,8 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
   root.querySelector('.topbar-end')?.prepend(button);
 
   const render = (): void => {
-    button.textContent = live.active ? lt('live.stop') : lt('live.start');
-    button.title = lt('live.startLabel');
+    button.textContent = live.active ? t('live.stop') : t('live.start');
+    button.title = t('live.startLabel');
     button.setAttribute('aria-pressed', String(live.active));
     root.dataset.live = live.phase;
     root.dataset.livePerson = String(live.stats.person);

@@ -1,17 +1,15 @@
 import type { App } from '../app-shell.js';
 import type { OpenedRecording } from '../app-state.js';
-import { effectiveThresholds } from '../../pipeline/settings.js';
+import { effectiveThresholds } from '../../pipeline/index.js';
 import { calibrateOperator } from '../scoring/calibrate-operator.js';
 import type { Settings } from '../scoring/app-settings.js';
+import { t } from '../i18n/i18n.js';
 import { Camera } from './camera.js';
-import type { CameraState } from './camera.js';
-import type { LiveChunk } from '../../live/live-chunk.js';
-import { LiveWindow } from '../../live/live-window.js';
+import { CameraFrameCount, type LiveChunk, LiveWindow, RateMeter, RecentSamples, TakeRecorder } from '../../live/index.js';
+import { LiveDisplay } from './live-display.js';
+import { isWorkerFailure, livePhase } from './live-phase.js';
+import type { LivePhase } from './live-phase.js';
 import type { Delegate, FromLive, LiveModelInfo, ToLive } from './live-protocol.js';
-import { CounterRate, RateMeter, RecentSamples } from '../../live/stats.js';
-import { TakeRecorder } from '../../live/take.js';
-import { lt } from './live-strings.js';
-import { PlayoutFollower } from '../../live/playout.js';
 import { VideoPump } from './video-pump.js';
 
 type Processor = { readable: ReadableStream<VideoFrame> };
@@ -19,14 +17,14 @@ type ProcessorCtor = new (init: { track: MediaStreamTrack; maxBufferSize?: numbe
 
 /**
  * The live mode of the app: webcam -> live worker (pose, 30 fps, pipeline) -> a LiveWindow that the
- * shell shows like any recording (avatar, ghost, body map, flags, timeline). The page's side of it:
- * the camera and its recovery, handing the camera's frames to the worker (as a stream the worker reads
- * itself where the browser can, else one copied frame in flight; see protocol.ts), a playout delay
- * that adapts to how late frames come back (so the avatar moves smoothly with the least delay), the
- * stats, and recording takes.
+ * shell shows like any recording (avatar, ghost, body map, flags, timeline). This is its controller,
+ * the page's side: the camera and its recovery, the worker and its messages, handing the camera's
+ * frames to the worker (as a stream the worker reads itself where the browser can, else one copied
+ * frame in flight; see live-protocol.ts), the phase (live-phase.ts), the stats, and recording takes.
+ * What the screen shows of the window each display frame, with a playout delay that adapts to how late
+ * frames come back, is live-display.ts; the overlay and the panel (live-overlay.ts, live-panel.ts)
+ * render the phase and the stats.
  */
-export type LivePhase = 'off' | 'loading' | CameraState | 'pose-error' | 'models-error';
-
 export interface LiveStats {
   cameraFps: number;
   poseFps: number;
@@ -81,27 +79,11 @@ export class LiveMode {
   private readonly pump: VideoPump;
   private streamTrack: MediaStreamTrack | null = null;
   private restartTimer: ReturnType<typeof setTimeout> | null = null;
-  private readonly staleness = new RecentSamples(90, 3000);
-  private readonly latency = new RecentSamples(60, 2000);
   private readonly detect = new RecentSamples(30);
   private readonly step = new RecentSamples(30);
-  private readonly cameraRate = new CounterRate();
-  /** Camera frames the worker estimated poses on (all tracks), and the split at the current track. */
-  private processed = 0;
-  private processedAtTrack = 0;
-  private droppedBefore = 0;
-  private framesBefore = 0;
-  private lastTotal = 0;
-  private workerDropped = 0;
+  private readonly cameraFrames = new CameraFrameCount();
   private readonly poseRate = new RateMeter();
-  private newestTick = Number.NaN;
-  private lastMeasured = -1;
-  private dirty: [number, number] | null = null;
-  private lastFlush = 0;
-  private delayMs = 120;
-  /** The pipeline's lookahead, ms: every frame comes back that much later, by design (not jitter). */
-  private lookaheadMs = 0;
-  private readonly playout = new PlayoutFollower();
+  private readonly display: LiveDisplay;
   private readonly opts: Required<Omit<LiveOptions, 'lookahead'>> & Pick<LiveOptions, 'lookahead'>;
 
   constructor(private readonly app: App, host: HTMLElement, opts: LiveOptions) {
@@ -111,10 +93,7 @@ export class LiveMode {
       if (this.active) this.setPhase(this.derivedPhase());
     };
     this.camera.onTrack = (track) => {
-      this.droppedBefore = this.stats.dropped;
-      this.processedAtTrack = this.processed;
-      this.framesBefore += this.lastTotal;
-      this.lastTotal = 0;
+      this.cameraFrames.newTrack();
       this.track = track;
       this.sendTrack();
     };
@@ -137,11 +116,8 @@ export class LiveMode {
       this.applyThresholds(s);
       this.post({ type: 'settings', settings: s });
     });
-    const frame = (now: number): void => {
-      this.onAnimationFrame(now);
-      requestAnimationFrame(frame);
-    };
-    requestAnimationFrame(frame);
+    this.display = new LiveDisplay(store, this);
+    this.display.onFlush = (now) => this.refreshStats(now);
   }
 
   get delegate(): Delegate {
@@ -154,15 +130,12 @@ export class LiveMode {
     this.active = true;
     const win = new LiveWindow(this.opts.capacity);
     this.window = win;
-    this.newestTick = Number.NaN;
-    this.lastMeasured = -1;
-    this.playout.reset();
-    this.staleness.clear();
-    this.latency.clear();
+    this.display.reset();
     this.stats.frames = 0;
-    this.stats.dropped = 0;
+    this.cameraFrames.restart();
+    this.stats.dropped = this.cameraFrames.dropped;
     const store = this.app.store;
-    store.open({ recording: win.recording, name: lt('live.name'), sampleId: null, key: 'live:camera' }, win.track, 0);
+    store.open({ recording: win.recording, name: t('live.name'), sampleId: null, key: 'live:camera' }, win.track, 0);
     this.applyThresholds(store.settings);
     store.emit('progress', { fresh: 0, total: win.capacity, done: true });
     store.play();
@@ -206,10 +179,10 @@ export class LiveMode {
 
   /** Ends the take and hands it back (null when none was running). */
   stopTake(): TakeRecorder | null {
-    const t = this.take;
+    const take = this.take;
     this.take = null;
     this.onChange();
-    return t;
+    return take;
   }
 
   private ensureWorker(): void {
@@ -227,7 +200,7 @@ export class LiveMode {
     this.poseReady = false;
     // A new worker loads its models before any frame comes back: not a stall (see Camera).
     this.camera.awaitFrames();
-    if (this.phase === 'pose-error' || this.phase === 'models-error') this.phase = 'loading';
+    if (isWorkerFailure(this.phase)) this.phase = 'loading';
     this.post({
       type: 'init',
       modelsUrl: new URL('models/', base).href,
@@ -334,11 +307,10 @@ export class LiveMode {
           // A pose estimate came back: from the first, the camera's stall watchdog counts (before it the
           // pose model is loading and frames come back without one; that is no stall).
           if (this.poseReady) this.camera.frameSeen();
-          const now = performance.now();
-          // Camera fps: frames the worker read plus those it (or the pump) dropped.
-          this.processed = m.cameraFrames;
-          this.workerDropped = m.droppedFrames + this.pump.dropped;
-          this.poseRate.tick(now);
+          // Camera fps where the browser does not count the camera's frames: those the worker read plus
+          // those it (or the pump) dropped.
+          this.cameraFrames.fromWorker(m.cameraFrames, m.droppedFrames + this.pump.dropped);
+          this.poseRate.tick(performance.now());
           if (m.detectMs > 0) this.detect.push(m.detectMs);
           if (m.person !== this.stats.person) {
             this.stats.person = m.person;
@@ -346,7 +318,7 @@ export class LiveMode {
           }
         }
         if (m.chunk.count) this.step.push(m.stepMs);
-        this.lookaheadMs = (m.delayFrames * 1000) / 30;
+        this.display.setLookahead(m.delayFrames);
         this.stats.blockedRequests = m.blocked;
         this.onFrames(m.chunk);
         break;
@@ -356,87 +328,30 @@ export class LiveMode {
   private onFrames(c: LiveChunk): void {
     const win = this.window;
     if (!win || !this.active || !c.count) return;
-    const now = performance.now();
-    // How stale the newest frame was just before this arrival: the playout delay must cover it.
-    if (Number.isFinite(this.newestTick)) this.staleness.push(now - this.newestTick, now);
-    this.newestTick = c.tickTime[c.count - 1]!;
-    const start = win.length;
-    const shifted = win.append(c);
-    const store = this.app.store;
-    if (shifted) {
-      this.lastMeasured = Math.max(-1, this.lastMeasured - shifted);
-      this.playout.shift(shifted);
-      if (store.recording?.recording === win.recording) store.seek(Math.max(0, store.playhead - shifted));
-      this.dirty = [0, win.capacity];
-    } else this.dirty = this.dirty ? [Math.min(this.dirty[0], start), win.length] : [start, win.length];
+    this.display.append(win, c);
     this.stats.frames += c.count;
     if (this.take && !this.take.add(c)) {
-      const t = this.take;
+      const take = this.take;
       this.take = null;
-      this.onTakeFull(t);
+      this.onTakeFull(take);
       this.onChange();
     }
   }
 
-  private onAnimationFrame(now: number): void {
-    const win = this.window;
-    const store = this.app.store;
-    if (!win || store.recording?.recording !== win.recording) return;
-    if (this.active && store.playing && win.length) {
-      // Playout: show the moment `delay` ago, interpolated; the delay covers the worst recent lateness.
-      const late = this.staleness.quantile(0.95, now);
-      const want = Number.isFinite(late) ? late + 12 : 120;
-      // Adapt down slowly, up at once (a starved playhead stutters; a long one only lags). The bounds are
-      // for jitter: the lookahead's fixed delay comes on top, or a 0.6 s cap would starve the playhead.
-      this.delayMs = want > this.delayMs ? want : this.delayMs + (want - this.delayMs) * 0.02;
-      this.delayMs = Math.min(600 + this.lookaheadMs, Math.max(35 + this.lookaheadMs, this.delayMs));
-      // Towards that moment at a pace close to real time, so a late batch never makes the avatar leap.
-      const f = win.frameAtTime(now - this.delayMs);
-      if (f !== null) store.seek(this.playout.next(f, win.newest, now));
-    }
-    // Latency of what is on screen now: from its camera capture to this frame.
-    const shown = Math.floor(store.playhead);
-    if (shown > this.lastMeasured && shown < win.length) {
-      this.lastMeasured = shown;
-      if (Number.isFinite(win.sourceTime[shown]!)) {
-        const frac = store.playhead - shown;
-        this.latency.push(now - (win.tickTime[shown]! + (frac * 1000) / 30), now);
-      }
-    }
-    if (now - this.lastFlush > 250) {
-      this.lastFlush = now;
-      if (this.dirty) {
-        store.emit('scores', { start: this.dirty[0], end: this.dirty[1] });
-        this.dirty = null;
-      }
-      if (this.active) store.emit('progress', { fresh: win.length, total: win.capacity, done: true });
-      const s = this.stats;
-      this.countCameraFrames(now);
-      s.cameraFps = this.camera.state === 'running' ? this.cameraRate.rate(now) : 0;
-      s.poseFps = this.camera.state === 'running' ? this.poseRate.rate(now) : 0;
-      s.latencyMs = this.latency.quantile(0.5, now);
-      s.detectMs = this.detect.quantile(0.5);
-      s.stepMs = this.step.quantile(0.5);
-      s.bufferMs = this.delayMs;
-      this.onChange();
-    }
-  }
-
-  /**
-   * The camera's own frame count where the browser reports it (MediaStreamTrack.stats: every frame the
-   * camera produced), so fps and drops are exact; else the worker's estimate from timestamp gaps.
-   */
-  private countCameraFrames(now: number): void {
-    const stats = (this.track as (MediaStreamTrack & { stats?: { totalFrames?: number } }) | null)?.stats;
-    const total = stats?.totalFrames;
-    if (typeof total === 'number' && Number.isFinite(total)) {
-      this.lastTotal = total;
-      this.cameraRate.push(now, this.framesBefore + total);
-      this.stats.dropped = this.droppedBefore + Math.max(0, total - (this.processed - this.processedAtTrack));
-    } else {
-      this.cameraRate.push(now, this.processed + this.workerDropped);
-      this.stats.dropped = this.workerDropped;
-    }
+  /** The stats the overlay shows, a few times a second (the display's flush). */
+  private refreshStats(now: number): void {
+    const s = this.stats;
+    // The camera's own frame count where the browser reports it (MediaStreamTrack.stats): exact fps and drops.
+    const total = (this.track as (MediaStreamTrack & { stats?: { totalFrames?: number } }) | null)?.stats?.totalFrames;
+    this.cameraFrames.sample(now, total);
+    s.dropped = this.cameraFrames.dropped;
+    s.cameraFps = this.camera.state === 'running' ? this.cameraFrames.fps(now) : 0;
+    s.poseFps = this.camera.state === 'running' ? this.poseRate.rate(now) : 0;
+    s.latencyMs = this.display.latencyMs(now);
+    s.detectMs = this.detect.quantile(0.5);
+    s.stepMs = this.step.quantile(0.5);
+    s.bufferMs = this.display.bufferMs;
+    this.onChange();
   }
 
   /**
@@ -446,7 +361,7 @@ export class LiveMode {
    */
   calibrate(): string {
     const win = this.window;
-    if (!win || !this.modelInfo) return lt('live.calibrateWait');
+    if (!win || !this.modelInfo) return t('live.calibrateWait');
     return calibrateOperator(this.app.store, win.track, this.modelInfo.thresholds, { from: 0, to: win.length }).text;
   }
 
@@ -459,12 +374,7 @@ export class LiveMode {
   }
 
   private derivedPhase(): LivePhase {
-    if (!this.active) return 'off';
-    if (this.phase === 'pose-error' || this.phase === 'models-error') return this.phase;
-    const cam = this.camera.state;
-    if (cam === 'running' && (!this.poseReady || !this.modelInfo)) return 'loading';
-    if (cam === 'off') return 'starting';
-    return cam;
+    return livePhase({ active: this.active, phase: this.phase, camera: this.camera.state, poseReady: this.poseReady, modelsReady: this.modelInfo !== null });
   }
 
   private setPhase(p: LivePhase): void {

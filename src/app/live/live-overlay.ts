@@ -1,6 +1,7 @@
 import { h } from '../dom.js';
-import type { LiveMode, LivePhase } from './live-mode.js';
-import { lt } from './live-strings.js';
+import { t } from '../i18n/i18n.js';
+import type { LiveMode } from './live-mode.js';
+import type { LivePhase } from './live-phase.js';
 import type { LiveStringKey } from './live-strings.js';
 
 /**
@@ -49,10 +50,10 @@ export class LiveOverlay {
     if (!live.active) return;
     const s = live.stats;
     const ms = (v: number): string => (Number.isFinite(v) ? String(Math.round(v)) : '–');
-    const main = lt('live.stats', { camera: s.cameraFps.toFixed(0), pose: s.poseFps.toFixed(0), latency: ms(s.latencyMs) });
-    const detail = lt('live.statsDetail', { detect: ms(s.detectMs), step: Number.isFinite(s.stepMs) ? s.stepMs.toFixed(1) : '–', buffer: ms(s.bufferMs), dropped: s.dropped });
+    const main = t('live.stats', { camera: s.cameraFps.toFixed(0), pose: s.poseFps.toFixed(0), latency: ms(s.latencyMs) });
+    const detail = t('live.statsDetail', { detect: ms(s.detectMs), step: Number.isFinite(s.stepMs) ? s.stepMs.toFixed(1) : '–', buffer: ms(s.bufferMs), dropped: s.dropped });
     const key = PROBLEM[live.phase];
-    const text = key ? lt(key, { message: live.phaseDetail }) : '';
+    const text = key ? t(key, { message: live.phaseDetail }) : '';
     const sig = `${main}|${detail}|${text}|${live.phase}`;
     if (sig === this.last) return;
     this.last = sig;
@@ -61,7 +62,7 @@ export class LiveOverlay {
     this.banner.hidden = !key;
     this.banner.dataset.phase = live.phase;
     this.bannerText.textContent = text;
-    this.retry.textContent = lt('live.retry');
+    this.retry.textContent = t('live.retry');
     this.retry.hidden = live.phase !== 'denied' && live.phase !== 'no-camera' && live.phase !== 'busy';
   }
 

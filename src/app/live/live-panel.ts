@@ -1,7 +1,6 @@
 import { h } from '../dom.js';
-import { fmtTime } from '../i18n/i18n.js';
+import { fmtTime, t } from '../i18n/i18n.js';
 import type { LiveMode } from './live-mode.js';
-import { lt } from './live-strings.js';
 import type { LiveStringKey } from './live-strings.js';
 import { POSE_VARIANTS } from './live-protocol.js';
 import type { Delegate } from './live-protocol.js';
@@ -59,7 +58,7 @@ export class LivePanel {
 
   constructor(private readonly live: LiveMode, private readonly prefs: LivePrefs, actions: LivePanelActions) {
     const label = (key: LiveStringKey, tag: 'span' | 'p' | 'h2' | 'label' = 'span', cls = ''): HTMLElement => {
-      const el = h(tag, { class: cls, text: lt(key) });
+      const el = h(tag, { class: cls, text: t(key) });
       this.labels.push({ el, key });
       return el;
     };
@@ -72,7 +71,7 @@ export class LivePanel {
       live.setDevice(id);
     });
     this.modelSelect = h('select', { class: 'select', attrs: { id: 'live-model', 'data-testid': 'live-model' } },
-      ...POSE_VARIANTS.map((v) => h('option', { attrs: { value: v }, text: lt('live.model.full') })));
+      ...POSE_VARIANTS.map((v) => h('option', { attrs: { value: v }, text: t('live.model.full') })));
     this.delegateSelect = h('select', { class: 'select', attrs: { id: 'live-delegate', 'data-testid': 'live-delegate' } },
       ...(['GPU', 'CPU'] as const).map((d) => h('option', { attrs: { value: d } })));
     this.delegateSelect.value = prefs.delegate;
@@ -122,11 +121,11 @@ export class LivePanel {
   }
 
   translate(): void {
-    for (const { el, key } of this.labels) el.textContent = lt(key);
-    for (const o of Array.from(this.delegateSelect.options)) o.textContent = lt(`live.delegate.${o.value as Delegate}`);
-    for (const o of Array.from(this.modelSelect.options)) o.textContent = lt('live.model.full');
-    this.stopBtn.textContent = lt('live.stop');
-    this.calibrateBtn.textContent = lt('live.calibrate');
+    for (const { el, key } of this.labels) el.textContent = t(key);
+    for (const o of Array.from(this.delegateSelect.options)) o.textContent = t(`live.delegate.${o.value as Delegate}`);
+    for (const o of Array.from(this.modelSelect.options)) o.textContent = t('live.model.full');
+    this.stopBtn.textContent = t('live.stop');
+    this.calibrateBtn.textContent = t('live.calibrate');
     this.lastDevices = '';
     void this.refreshDevices();
     this.render();
@@ -135,15 +134,15 @@ export class LivePanel {
   render(): void {
     const live = this.live;
     this.element.hidden = !live.active;
-    this.phase.textContent = live.phase === 'running' ? lt('live.state.running') : live.phase === 'off' ? lt('live.state.off') : '';
+    this.phase.textContent = live.phase === 'running' ? t('live.state.running') : live.phase === 'off' ? t('live.state.off') : '';
     this.phase.dataset.phase = live.phase;
-    this.recordBtn.textContent = live.take ? lt('live.recordStop') : lt('live.record');
+    this.recordBtn.textContent = live.take ? t('live.recordStop') : t('live.record');
     this.recordBtn.classList.toggle('recording', live.take !== null);
     this.recordBtn.disabled = !live.active;
     this.calibrateBtn.disabled = !live.active;
-    if (live.take) this.recordStatus.textContent = lt('live.recording', { time: fmtTime(live.take.frames / 30) });
+    if (live.take) this.recordStatus.textContent = t('live.recording', { time: fmtTime(live.take.frames / 30) });
     else this.recordStatus.textContent = this.savedText;
-    this.openTakeBtn.textContent = lt('live.openTake');
+    this.openTakeBtn.textContent = t('live.openTake');
   }
 
   showSaved(text: string, canOpen: boolean): void {
@@ -160,8 +159,8 @@ export class LivePanel {
     this.lastDevices = sig;
     const current = this.prefs.deviceId ?? '';
     this.cameraSelect.replaceChildren(
-      h('option', { attrs: { value: '' }, text: lt('live.cameraDefault') }),
-      ...devices.filter((d) => d.deviceId).map((d, i) => h('option', { attrs: { value: d.deviceId }, text: d.label || lt('live.cameraUnnamed', { n: i + 1 }) })));
+      h('option', { attrs: { value: '' }, text: t('live.cameraDefault') }),
+      ...devices.filter((d) => d.deviceId).map((d, i) => h('option', { attrs: { value: d.deviceId }, text: d.label || t('live.cameraUnnamed', { n: i + 1 }) })));
     this.cameraSelect.value = devices.some((d) => d.deviceId === current) ? current : '';
   }
 }

@@ -1,6 +1,6 @@
-import type { ModelInfo as LiveModelInfo } from '../../models/info.js';
-import type { PipelineSettings } from '../../pipeline/settings.js';
-import type { LiveChunk } from '../../live/live-chunk.js';
+import type { ModelInfo as LiveModelInfo } from '../../models/index.js';
+import type { PipelineSettings } from '../../pipeline/index.js';
+import type { LiveChunk } from '../../live/index.js';
 
 /**
  * Messages between the page and the live worker. The worker owns pose estimation (MediaPipe), the

@@ -1,10 +1,8 @@
-import { locale } from '../i18n/i18n.js';
-
 /**
- * The live view's text, English and Japanese, following the app's language (src/app/i18n). Kept
- * beside the live modules so the live view can change without touching the app's dictionary.
+ * The live view's words: the camera, the pose model, takes, calibrating, and the state sentence over
+ * the stage. English and Japanese; src/app/i18n/strings.ts merges them into the app's one dictionary.
  */
-const en = {
+export const liveEn = {
   'live.title': 'Live camera',
   'live.start': 'Live camera',
   'live.startLabel': 'Drive the avatar from a webcam',
@@ -48,9 +46,10 @@ const en = {
   'live.person.seen': 'Following the person in view.',
 } as const;
 
-export type LiveStringKey = keyof typeof en;
+export type LiveStringKey = keyof typeof liveEn;
 
-const ja: { readonly [K in LiveStringKey]: string } = {
+/** Exactly the English keys: a missing or extra one does not compile. */
+export const liveJa: { readonly [K in LiveStringKey]: string } = {
   'live.title': 'ライブカメラ',
   'live.start': 'ライブカメラ',
   'live.startLabel': 'Web カメラでアバターを動かす',
@@ -93,9 +92,3 @@ const ja: { readonly [K in LiveStringKey]: string } = {
   'live.person.none': '誰も映っていません: アバターは待機の動きをしています。',
   'live.person.seen': '映っている人の動きに追従しています。',
 };
-
-export function lt(key: LiveStringKey, params?: Record<string, string | number>): string {
-  let s: string = (locale() === 'ja' ? ja : en)[key];
-  if (params) for (const [k, v] of Object.entries(params)) s = s.split(`{${k}}`).join(String(v));
-  return s;
-}

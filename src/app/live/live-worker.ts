@@ -2,21 +2,13 @@
 // First: no request may leave the app's origin from this worker (see the module).
 import { blocked } from './same-origin-fetch.js';
 import { FilesetResolver, PoseLandmarker } from '@mediapipe/tasks-vision';
-import { DecorumError } from '../../core/errors.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
-import { mapPoseLandmarks } from '../../io/mediapipe-landmarks.js';
-import type { MappedPose } from '../../io/mediapipe-landmarks.js';
-import { modelInfo } from '../../models/info.js';
-import { loadModels } from '../../models/load.js';
-import { urlModelSource } from '../../models/source.js';
-import type { Pipeline } from '../../pipeline/pipeline.js';
-import { LIVE_BLEND, createPipeline } from '../../pipeline/pipeline.js';
-import { TickDelay } from '../../live/tick-delay.js';
-import { LiveChunkBuilder } from '../../live/live-chunk.js';
+import { DecorumError, FEATURE_SIZE, JOINT_COUNT } from '../../core/index.js';
+import { type MappedPose, mapPoseLandmarks } from '../../io/index.js';
+import { loadModels, modelInfo, urlModelSource } from '../../models/index.js';
+import { createPipeline, LIVE_BLEND, type Pipeline } from '../../pipeline/index.js';
+import { LiveChunkBuilder, LiveFeed, type LiveTick, TickDelay } from '../../live/index.js';
 import type { Delegate, FromLive, LiveInit, ToLive } from './live-protocol.js';
-import { LiveFeed } from '../../live/live-feed.js';
 import { libraryLog, markLibraryWarnings } from './library-log.js';
-import type { LiveTick } from '../../live/resampler.js';
 
 /**
  * The live worker: camera frame -> MediaPipe Pose Landmarker (VIDEO mode) -> our 25 joints -> 30 fps

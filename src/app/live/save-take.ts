@@ -1,4 +1,4 @@
-import type { TakeRecorder } from '../../live/take.js';
+import type { TakeRecorder } from '../../live/index.js';
 
 /**
  * Saves a take through the browser's download (the file never leaves the machine), as compact Azure

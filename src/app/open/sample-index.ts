@@ -1,5 +1,5 @@
-import { DecorumError } from '../../core/errors.js';
-import { parseLabelFile, type LabelFile } from '../../labels/label-file.js';
+import { DecorumError } from '../../core/index.js';
+import { type LabelFile, parseLabelFile } from '../../labels/index.js';
 
 /**
  * The built-in samples, listed in public/samples/index.json (written by the generator, see src/synth).

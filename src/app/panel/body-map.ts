@@ -1,4 +1,4 @@
-import { J, JOINT_COUNT, JOINT_NAMES, JOINT_PART, PARENT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/skeleton/joints.js';
+import { J, JOINT_COUNT, JOINT_NAMES, JOINT_PART, PARENT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/index.js';
 import { svg } from '../dom.js';
 import { t } from '../i18n/i18n.js';
 import { ratioCss } from './colour.js';

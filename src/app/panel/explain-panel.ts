@@ -1,9 +1,9 @@
-import { JOINT_NAMES, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/skeleton/joints.js';
+import { JOINT_NAMES, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/index.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmtRatio, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
-import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/score-track.js';
+import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/index.js';
 import { BodyMap } from './body-map.js';
 import { ratioCss } from './colour.js';
 import { segmentColour } from './colour.js';

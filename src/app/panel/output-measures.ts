@@ -1,7 +1,7 @@
 import { fmt, fmtRatio, fmtTime, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { h } from '../dom.js';
-import type { OutputView } from '../../scoring/judge-output.js';
+import type { OutputView } from '../../scoring/index.js';
 
 /**
  * The judged output in words, for the panel and the evaluation view: one table of the measures that

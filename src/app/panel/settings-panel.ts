@@ -1,4 +1,4 @@
-import { METHODS, type Method } from '../../pipeline/settings.js';
+import { type Method, METHODS } from '../../pipeline/index.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmt, t } from '../i18n/i18n.js';

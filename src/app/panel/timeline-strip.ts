@@ -1,8 +1,8 @@
-import { JOINT_COUNT, JOINT_NAMES, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/skeleton/joints.js';
+import { JOINT_COUNT, JOINT_NAMES, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/index.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmtRatio, fmtTime, t } from '../i18n/i18n.js';
-import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/score-track.js';
+import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/index.js';
 import { METHOD_COLOURS, ratioIndex, ratioLut, segmentColour } from './colour.js';
 import { installTimelineZoom } from '../playback/timeline-input.js';
 import { tickStepFrames, timelineView, visibleFrames, type TimelineView } from '../playback/timeline-zoom.js';

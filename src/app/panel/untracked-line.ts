@@ -1,4 +1,4 @@
-import { PART_COUNT, PART_NAMES } from '../../core/skeleton/joints.js';
+import { PART_COUNT, PART_NAMES } from '../../core/index.js';
 import { t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 

@@ -1,7 +1,4 @@
-import { encodePose } from '../../core/features/pose-features.js';
-import { medianBoneLengths } from '../../core/features/bone-lengths.js';
-import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT, PART_NAMES } from '../../core/skeleton/joints.js';
-import type { PartName } from '../../core/skeleton/joints.js';
+import { encodePose, FEATURE_SIZE, JOINT_COUNT, medianBoneLengths, PART_COUNT, PART_NAMES, type PartName } from '../../core/index.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { t } from '../i18n/i18n.js';

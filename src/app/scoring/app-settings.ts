@@ -1,5 +1,4 @@
-import type { PipelineSettings } from '../../pipeline/settings.js';
-import { DEFAULT_SETTINGS, validateSettings } from '../../pipeline/settings.js';
+import { DEFAULT_SETTINGS, type PipelineSettings, validateSettings } from '../../pipeline/index.js';
 
 /** The app edits the pipeline's own settings object; nothing app-specific is mixed in. */
 export type Settings = PipelineSettings;

@@ -1,10 +1,9 @@
-import { JOINT_COUNT, JOINT_NAMES } from '../../core/skeleton/joints.js';
-import { calibrateThresholds, MIN_CALIBRATION_FRAMES, type CalibrationResult } from '../../pipeline/operator-calibration.js';
-import { effectiveThresholds } from '../../pipeline/settings.js';
+import { JOINT_COUNT, JOINT_NAMES } from '../../core/index.js';
+import { calibrateThresholds, type CalibrationResult, effectiveThresholds, MIN_CALIBRATION_FRAMES } from '../../pipeline/index.js';
 import type { AppStore } from '../app-state.js';
 import { fmt, t } from '../i18n/i18n.js';
 import { writeOperatorProfile } from './operator-profile.js';
-import type { ScoreTrack } from '../../scoring/score-track.js';
+import type { ScoreTrack } from '../../scoring/index.js';
 
 /**
  * Calibration to an operator from a track the app already has (a scored take in the evaluation view, the

@@ -1,4 +1,4 @@
-import { JOINT_COUNT } from '../../core/skeleton/joints.js';
+import { JOINT_COUNT } from '../../core/index.js';
 import type { AppStore } from '../app-state.js';
 
 /**

@@ -1,9 +1,8 @@
-import type { Recording } from '../../core/recording/recording.js';
-import { JOINT_COUNT } from '../../core/skeleton/joints.js';
-import { effectiveThresholds } from '../../pipeline/settings.js';
+import { JOINT_COUNT, type Recording } from '../../core/index.js';
+import { effectiveThresholds } from '../../pipeline/index.js';
 import type { AppStore, OpenedRecording } from '../app-state.js';
 import type { FromWorker, ModelInfo, ToWorker } from '../worker/scoring-protocol.js';
-import { ScoreTrack } from '../../scoring/score-track.js';
+import { ScoreTrack } from '../../scoring/index.js';
 import type { Settings } from './app-settings.js';
 
 /**

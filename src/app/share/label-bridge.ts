@@ -1,4 +1,4 @@
-import type { LabelFile } from '../../labels/label-file.js';
+import type { LabelFile } from '../../labels/index.js';
 import type { LabelMode } from '../label/label-mode.js';
 
 /**

@@ -1,10 +1,5 @@
-import { DecorumError } from '../../core/errors.js';
-import type { Recording } from '../../core/recording/recording.js';
-import { sliceRecording } from '../../share/clip.js';
-import { crc32 } from '../../share/crc32.js';
-import type { SharedLink } from '../../share/link.js';
-import { decodeLink, looksLikeLink, resolveSource } from '../../share/link.js';
-import type { ClipOrigin, GhostView, ShareView } from '../../share/view-state.js';
+import { DecorumError, type Recording } from '../../core/index.js';
+import { type ClipOrigin, crc32, decodeLink, type GhostView, looksLikeLink, resolveSource, type SharedLink, type ShareView, sliceRecording } from '../../share/index.js';
 import type { AppStore, OpenedRecording } from '../app-state.js';
 import { h } from '../dom.js';
 import { t } from '../i18n/i18n.js';

@@ -2,7 +2,7 @@ import type { App } from '../app-shell.js';
 import { LabelBridgeSlot, type LabelBridge } from './label-bridge.js';
 import { LinkOpener } from './link-opener.js';
 import { SharePanel } from './share-panel.js';
-import type { GhostView } from '../../share/view-state.js';
+import type { GhostView } from '../../share/index.js';
 import './share.css';
 
 /**

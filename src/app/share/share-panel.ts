@@ -1,7 +1,5 @@
-import { DecorumError } from '../../core/errors.js';
-import { PART_COUNT } from '../../core/skeleton/joints.js';
-import { fitClip } from '../../share/clip.js';
-import { DEFAULT_LINK_CHARS, encodeClipLink, encodeSourceLink } from '../../share/link.js';
+import { DecorumError, PART_COUNT } from '../../core/index.js';
+import { DEFAULT_LINK_CHARS, encodeClipLink, encodeSourceLink, fitClip, type GhostView } from '../../share/index.js';
 import type { AppStore, OpenedRecording } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmt, t } from '../i18n/i18n.js';
@@ -9,7 +7,6 @@ import { loadSampleIndex } from '../open/sample-index.js';
 import type { ScoringClient } from '../scoring/scoring-client.js';
 import type { LabelBridgeSlot } from './label-bridge.js';
 import type { LinkOpener } from './link-opener.js';
-import type { GhostView } from '../../share/view-state.js';
 
 /**
  * "Copy link": shares frames [from, to) of the current recording with the settings, labels and

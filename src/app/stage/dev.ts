@@ -4,12 +4,8 @@
  * real Labanotation recording, &frame=N), play (loops the recording). Exposes window.decorumDev for
  * the browser tests.
  */
-import { encodePose } from '../../core/features/pose-features.js';
-import { medianBoneLengths } from '../../core/features/bone-lengths.js';
-import { FEATURE_SIZE, JOINT_COUNT, PART_NAMES } from '../../core/skeleton/joints.js';
-import type { PartName } from '../../core/skeleton/joints.js';
-import type { Recording } from '../../core/recording/recording.js';
-import { readKinectReaderCsvText } from '../../io/kinectreader-csv.js';
+import { encodePose, FEATURE_SIZE, JOINT_COUNT, medianBoneLengths, PART_NAMES, type PartName, type Recording } from '../../core/index.js';
+import { readKinectReaderCsvText } from '../../io/index.js';
 import type { AvatarPose } from '../avatar/avatar-types.js';
 import { interpolatePose } from './interpolate.js';
 import { armsDownPose, bowPose, kneeUpPose, tPose, wavePose } from './poses.js';

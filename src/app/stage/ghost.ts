@@ -1,6 +1,5 @@
 import * as THREE from 'three';
-import { J, JOINT_COUNT } from '../../core/skeleton/joints.js';
-import { BONES } from '../../core/skeleton/rest.js';
+import { BONES, J, JOINT_COUNT } from '../../core/index.js';
 
 /**
  * The raw input as a translucent mannequin: a sphere per joint and a tapered rod per bone, drawn from

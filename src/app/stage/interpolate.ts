@@ -1,6 +1,4 @@
-import type { Quat } from '../../core/math/quat.js';
-import { fromRotationVector, slerp, toRotationVector } from '../../core/math/quat.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
+import { FEATURE_SIZE, fromRotationVector, JOINT_COUNT, type Quat, slerp, toRotationVector } from '../../core/index.js';
 import type { AvatarPose } from '../avatar/avatar-types.js';
 
 /**

@@ -1,8 +1,4 @@
-import type { BoneFrames } from '../../core/features/pose-features.js';
-import type { Quat } from '../../core/math/quat.js';
-import { rotate, rotationY, slerp } from '../../core/math/quat.js';
-import { J } from '../../core/skeleton/joints.js';
-import { REST_DIRECTION } from '../../core/skeleton/rest.js';
+import { type BoneFrames, J, type Quat, REST_DIRECTION, rotate, rotationY, slerp } from '../../core/index.js';
 
 /**
  * Where a figure stands. Recordings put the floor anywhere (Kinect: camera height below the sensor,

@@ -1,4 +1,4 @@
-import { FEATURE_SIZE, J } from '../../core/skeleton/joints.js';
+import { FEATURE_SIZE, J } from '../../core/index.js';
 import type { AvatarPose } from '../avatar/avatar-types.js';
 
 /**

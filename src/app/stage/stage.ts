@@ -23,11 +23,7 @@
  * setPose every display frame. Before the first pose the avatar stands relaxed.
  */
 import * as THREE from 'three';
-import type { BoneFrames } from '../../core/features/pose-features.js';
-import { decodePose } from '../../core/features/pose-features.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
-import type { PartName } from '../../core/skeleton/joints.js';
-import { DEFAULT_BONE_LENGTH } from '../../core/skeleton/rest.js';
+import { type BoneFrames, decodePose, DEFAULT_BONE_LENGTH, FEATURE_SIZE, JOINT_COUNT, type PartName } from '../../core/index.js';
 import { createDefaultAvatar } from '../avatar/default-avatar.js';
 import type { Avatar, AvatarPose } from '../avatar/avatar-types.js';
 import { loadVrmAvatar } from '../avatar/vrm-avatar.js';

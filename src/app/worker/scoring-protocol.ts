@@ -1,8 +1,7 @@
-import type { ModelInfo } from '../../models/info.js';
-import type { Recording } from '../../core/recording/recording.js';
+import type { ModelInfo } from '../../models/index.js';
+import type { Recording } from '../../core/index.js';
 import type { Settings } from '../scoring/app-settings.js';
-import type { TrackChunk } from '../../scoring/score-track.js';
-import type { OutputView } from '../../scoring/judge-output.js';
+import type { OutputView, TrackChunk } from '../../scoring/index.js';
 
 /**
  * Messages between the page and the scoring worker. The worker owns the models and the pipeline; the

@@ -1,18 +1,12 @@
 /// <reference lib="webworker" />
-import { DecorumError } from '../../core/errors.js';
-import type { Recording } from '../../core/recording/recording.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
-import { readRecording } from '../../io/read-recording.js';
-import { modelInfo } from '../../models/info.js';
-import { loadModels } from '../../models/load.js';
-import { urlModelSource } from '../../models/source.js';
-import type { Models } from '../../models/model-types.js';
-import { FrameChunkBuilder } from '../../pipeline/chunk.js';
-import { scoreRecording } from '../../pipeline/pipeline.js';
+import { DecorumError, FEATURE_SIZE, JOINT_COUNT, type Recording } from '../../core/index.js';
+import { readRecording } from '../../io/index.js';
+import { CachedReliability, loadModels, modelInfo, type Models, urlModelSource } from '../../models/index.js';
+import { FrameChunkBuilder } from '../../pipeline/index.js';
+import { scoreRecording } from '../../pipeline/index.js';
 import type { Settings } from '../scoring/app-settings.js';
-import { OutputRecorder } from '../../eval/output-quality/index.js';
-import { CachedReliability } from '../../models/cached-reliability.js';
-import { judgeForPage } from '../../scoring/judge-output.js';
+import { OutputRecorder } from '../../eval/index.js';
+import { judgeForPage } from '../../scoring/index.js';
 import type { FromWorker, ToWorker } from './scoring-protocol.js';
 
 /**

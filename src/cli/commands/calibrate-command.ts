@@ -4,14 +4,10 @@ import { lookaheadFlag, settingsFromFlags } from '../settings-flags.js';
 import { readTextFile, writeTextFile } from '../text-file.js';
 import type { Command } from './command.js';
 import { loadCliModels } from './score-command.js';
-import { DecorumError } from '../../core/errors.js';
-import { JOINT_NAMES } from '../../core/skeleton/joints.js';
+import { DecorumError, JOINT_NAMES } from '../../core/index.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
-import { readLabels } from '../../labels/formats.js';
-import { frameMask } from '../../labels/label-file.js';
-import { calibrateThresholds, DEFAULT_CALIBRATION_RATE, MIN_CALIBRATION_FRAMES } from '../../pipeline/operator-calibration.js';
-import { scoreRecording } from '../../pipeline/pipeline.js';
-import { effectiveThresholds, serializeSettings } from '../../pipeline/settings.js';
+import { frameMask, readLabels } from '../../labels/index.js';
+import { calibrateThresholds, DEFAULT_CALIBRATION_RATE, effectiveThresholds, MIN_CALIBRATION_FRAMES, scoreRecording, serializeSettings } from '../../pipeline/index.js';
 
 export const calibrate: Command = {
   name: 'calibrate',

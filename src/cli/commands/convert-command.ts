@@ -3,15 +3,11 @@ import { resolve } from 'node:path';
 import type { ParsedArgs } from '../args.js';
 import { flagString, parseArgs, UsageError } from '../args.js';
 import type { Command } from './command.js';
-import type { Recording } from '../../core/recording/recording.js';
+import type { Recording } from '../../core/index.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import { writeTextFile } from '../../io/node/write-text-file.js';
-import { WRITERS, writerFor } from '../../io/write-recording.js';
-import type { SourceView } from '../../io/source-views/index.js';
-import { asSource, isSourceView, SOURCE_VIEWS } from '../../io/source-views/index.js';
-import { composeRecording } from '../../pipeline/composed.js';
-import type { Method } from '../../pipeline/settings.js';
-import { METHODS, validateSettings } from '../../pipeline/settings.js';
+import { asSource, isSourceView, SOURCE_VIEWS, type SourceView, writerFor, WRITERS } from '../../io/index.js';
+import { composeRecording, type Method, METHODS, validateSettings } from '../../pipeline/index.js';
 import { loadCliModels } from './score-command.js';
 
 export const convert: Command = {

@@ -1,7 +1,7 @@
 import { parseArgs, UsageError } from '../args.js';
 import type { Command } from './command.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
-import { summarizeRecording } from '../../io/summary.js';
+import { summarizeRecording } from '../../io/index.js';
 
 export const inspect: Command = {
   name: 'inspect',

@@ -2,10 +2,10 @@ import { flagNumber, flagString, parseArgs, UsageError } from '../args.js';
 import { methodFlag, settingsFromFlags } from '../settings-flags.js';
 import { readTextFile } from '../text-file.js';
 import type { Command } from './command.js';
-import { DecorumError } from '../../core/errors.js';
+import { DecorumError } from '../../core/index.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
-import { readLabels } from '../../labels/formats.js';
-import { DEFAULT_LINK_CHARS, encodeClipLink, encodeSourceLink } from '../../share/link.js';
+import { readLabels } from '../../labels/index.js';
+import { DEFAULT_LINK_CHARS, encodeClipLink, encodeSourceLink } from '../../share/index.js';
 
 export const link: Command = {
   name: 'link',

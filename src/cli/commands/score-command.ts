@@ -5,16 +5,14 @@ import { flagString, parseArgs, UsageError } from '../args.js';
 import { lookaheadFlag, methodFlag, settingsFromFlags } from '../settings-flags.js';
 import { ioReason } from '../text-file.js';
 import type { Command } from './command.js';
-import { DecorumError } from '../../core/errors.js';
-import { JOINT_NAMES } from '../../core/skeleton/joints.js';
+import { DecorumError, JOINT_NAMES } from '../../core/index.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
-import { loadModels } from '../../models/load.js';
+import { loadModels, type Models } from '../../models/index.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../models/node/fs-source.js';
-import type { Models } from '../../models/model-types.js';
-import { OutputRecorder, inputTrack, judgeOutput } from '../../eval/output-quality/index.js';
-import { frameToJson, scoreRecording } from '../../pipeline/pipeline.js';
-import { effectiveThresholds, serializeSettings } from '../../pipeline/settings.js';
-import { looksLikeLink } from '../../share/link.js';
+import { inputTrack, judgeOutput, OutputRecorder } from '../../eval/index.js';
+import { effectiveThresholds, scoreRecording, serializeSettings } from '../../pipeline/index.js';
+import { frameToJson } from '../frame-json.js';
+import { looksLikeLink } from '../../share/index.js';
 import { recordingFromLink } from '../../share/node/open-link.js';
 
 export const score: Command = {
@@ -90,8 +88,9 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
         first = false;
       }, lookahead !== undefined ? { lookahead } : {});
       const judged = await judgeOutput(inputTrack(rec), shown.finish(), models, settings, lookahead !== undefined ? { lookahead } : {});
-      summary.output = judged.summary;
-      await sink.write(`\n],\n"summary":${JSON.stringify(summary)}}\n`);
+      // The pipeline's summary, then the corrected motion judged (src/eval/output-quality) as "output".
+      const withOutput = { ...summary, output: judged.summary };
+      await sink.write(`\n],\n"summary":${JSON.stringify(withOutput)}}\n`);
       await sink.close();
     } catch (e) {
       await sink.abort();

@@ -3,12 +3,9 @@ import { resolve } from 'node:path';
 import { flagNumber, flagString, parseArgs, UsageError } from '../args.js';
 import type { Command } from './command.js';
 import { writeTextFile } from '../../io/node/write-text-file.js';
-import { writeAzureJson } from '../../io/azure-json-writer.js';
-import { WRITERS, writerFor } from '../../io/write-recording.js';
-import { serializeLabelFile } from '../../labels/label-file.js';
-import type { GenerateOptions } from '../../synth/generate.js';
-import { generate } from '../../synth/generate.js';
-import { SCENARIOS } from '../../synth/scenarios.js';
+import { writeAzureJson, writerFor, WRITERS } from '../../io/index.js';
+import { serializeLabelFile } from '../../labels/index.js';
+import { generate, type GenerateOptions, SCENARIOS } from '../../synth/index.js';
 import { writeSamples } from '../../synth/node/write-samples.js';
 
 export const synth: Command = {

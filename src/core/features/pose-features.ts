@@ -112,3 +112,9 @@ function writeRotation(out: { [i: number]: number }, j: number, v: Vec3): void {
   out[j * 3 + 1] = v[1];
   out[j * 3 + 2] = v[2];
 }
+
+/** Local rotation of joint j in the feature row starting at `offset` (75 values per row). */
+export function jointRotation(features: ArrayLike<number>, offset: number, j: number): Quat {
+  const o = offset + j * 3;
+  return fromRotationVector([features[o]!, features[o + 1]!, features[o + 2]!]);
+}

@@ -1,7 +1,5 @@
-import type { Vec3 } from '../../core/math/vec3.js';
-import { add, dot, readVec3, scale, sub } from '../../core/math/vec3.js';
-import { FEATURE_SIZE, J, JOINT_COUNT, PART_JOINTS, PART_NAMES } from '../../core/skeleton/joints.js';
-import { BaselineScorer, BASELINE_RULES } from '../../pipeline/baseline.js';
+import { add, dot, FEATURE_SIZE, J, JOINT_COUNT, PART_JOINTS, PART_NAMES, readVec3, scale, sub, type Vec3 } from '../../core/index.js';
+import { BASELINE_RULES, BaselineScorer } from '../../pipeline/index.js';
 import type { InputTrack, OutputTrack } from './tracks.js';
 import { FROM_SEGMENT } from './tracks.js';
 

@@ -1,4 +1,4 @@
-import { FEATURE_SIZE, J, PART_COUNT, PART_NAMES } from '../../core/skeleton/joints.js';
+import { FEATURE_SIZE, J, PART_COUNT, PART_NAMES } from '../../core/index.js';
 import type { InputTrack, OutputTrack } from './tracks.js';
 
 /**

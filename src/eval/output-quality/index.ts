@@ -6,7 +6,7 @@
  */
 export { inputTrack, OutputRecorder, FROM_INPUT, FROM_SEGMENT } from './tracks.js';
 export type { InputTrack, OutputTrack, JudgedFrame } from './tracks.js';
-export { jointSteps, jointAccelerations, accelerationAt, jointRotation, percentile } from './steps.js';
+export { jointSteps, jointAccelerations, accelerationAt, percentile } from './steps.js';
 export { atSeam, inputMotionQuantiles, seamMeasure } from './seam.js';
 export type { SeamMeasure } from './seam.js';
 export {

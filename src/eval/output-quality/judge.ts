@@ -1,7 +1,6 @@
-import { JOINT_NAMES, PART_COUNT } from '../../core/skeleton/joints.js';
-import type { Models, MotionSegment } from '../../models/model-types.js';
-import type { ScoreOptions } from '../../pipeline/pipeline.js';
-import type { PipelineSettings } from '../../pipeline/settings.js';
+import { JOINT_NAMES, PART_COUNT } from '../../core/index.js';
+import type { Models, MotionSegment } from '../../models/index.js';
+import type { PipelineSettings, ScoreOptions } from '../../pipeline/index.js';
 import { footSlide, interpenetration, jointLimitFrames } from './body.js';
 import { calmEpisodes } from './calm.js';
 import type { CalmEpisode } from './calm.js';

@@ -1,7 +1,6 @@
-import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
-import { accelerationAt, jointRotation, jointSteps, percentile } from './steps.js';
-import { angleBetween } from '../../core/math/quat.js';
-import { BLEND_MIN_SPEED } from '../../pipeline/compose.js';
+import { angleBetween, FEATURE_SIZE, JOINT_COUNT, jointRotation } from '../../core/index.js';
+import { accelerationAt, jointSteps, percentile } from './steps.js';
+import { BLEND_MIN_SPEED } from '../../pipeline/index.js';
 import type { InputTrack, OutputTrack } from './tracks.js';
 import { FROM_SEGMENT } from './tracks.js';
 

@@ -1,18 +1,10 @@
-import type { Quat } from '../../core/math/quat.js';
-import { angleBetween, conjugate, fromRotationVector, multiply } from '../../core/math/quat.js';
-import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
+import { angleBetween, conjugate, FEATURE_SIZE, fromRotationVector, JOINT_COUNT, jointRotation, multiply, type Quat } from '../../core/index.js';
 
 /**
  * Per-frame joint motion as geodesic angles between consecutive local rotations. A difference of
  * rotation vectors is not an angle: near pi the same rotation has two vectors 2 pi apart, and a turn of
  * the axis reads as motion; the angle between the two rotations is the turn the avatar shows.
  */
-
-/** Local rotation of joint j in the feature row starting at `offset` (75 values per row). */
-export function jointRotation(features: ArrayLike<number>, offset: number, j: number): Quat {
-  const o = offset + j * 3;
-  return fromRotationVector([features[o]!, features[o + 1]!, features[o + 2]!]);
-}
 
 /**
  * Per frame and joint (frames * 25), the angle (rad) joint j turned from frame t - 1 to t; NaN at frame 0

@@ -1,9 +1,6 @@
-import { FEATURE_SIZE, JOINT_COUNT } from '../../core/skeleton/joints.js';
-import type { Models } from '../../models/model-types.js';
-import { scoreRecording } from '../../pipeline/pipeline.js';
-import type { ScoreOptions } from '../../pipeline/pipeline.js';
-import type { PipelineSettings } from '../../pipeline/settings.js';
-import { effectiveThresholds } from '../../pipeline/settings.js';
+import { FEATURE_SIZE, JOINT_COUNT } from '../../core/index.js';
+import type { Models } from '../../models/index.js';
+import { effectiveThresholds, type PipelineSettings, type ScoreOptions, scoreRecording } from '../../pipeline/index.js';
 import type { OutputTrack } from './tracks.js';
 
 /**

@@ -1,8 +1,4 @@
-import { DecorumError } from '../../core/errors.js';
-import { medianBoneLengths } from '../../core/features/bone-lengths.js';
-import type { RootTransform } from '../../core/features/pose-features.js';
-import { decodePose, encodePose } from '../../core/features/pose-features.js';
-import { FEATURE_SIZE, JOINT_COUNT, JOINT_PART, PART_COUNT } from '../../core/skeleton/joints.js';
+import { decodePose, DecorumError, encodePose, FEATURE_SIZE, JOINT_COUNT, JOINT_PART, medianBoneLengths, PART_COUNT, type RootTransform } from '../../core/index.js';
 
 /** What the judge needs of each pipeline output frame (a FrameOutput has all of it). */
 export interface JudgedFrame {

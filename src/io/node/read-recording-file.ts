@@ -1,7 +1,6 @@
 import { createReadStream } from 'node:fs';
 import { stat } from 'node:fs/promises';
-import { DecorumError } from '../../core/errors.js';
-import type { Recording } from '../../core/recording/recording.js';
+import { DecorumError, type Recording } from '../../core/index.js';
 import type { ReadOptions } from '../read-recording.js';
 import { readRecording } from '../read-recording.js';
 

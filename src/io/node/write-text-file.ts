@@ -2,7 +2,7 @@ import { createWriteStream } from 'node:fs';
 import { rename, rm } from 'node:fs/promises';
 import { Readable } from 'node:stream';
 import { pipeline } from 'node:stream/promises';
-import { DecorumError } from '../../core/errors.js';
+import { DecorumError } from '../../core/index.js';
 
 /**
  * Writes text chunks to `path` through a temporary file renamed at the end, so a failure half-way never

@@ -1,10 +1,4 @@
-import type { Quat } from '../../core/math/quat.js';
-import { conjugate, fromBasis, fromUnitVectors, multiply, rotate } from '../../core/math/quat.js';
-import type { Vec3 } from '../../core/math/vec3.js';
-import { add, cross, dot, length, normalize, scale, sub } from '../../core/math/vec3.js';
-import { DecorumError } from '../../core/errors.js';
-import type { Recording } from '../../core/recording/recording.js';
-import { FEATURE_SIZE, J } from '../../core/skeleton/joints.js';
+import { add, conjugate, cross, DecorumError, dot, FEATURE_SIZE, fromBasis, fromUnitVectors, J, length, multiply, normalize, type Quat, type Recording, rotate, scale, sub, type Vec3 } from '../../core/index.js';
 import { quatToEulerZXY, unwrapDegrees } from '../euler.js';
 import { lerp, nearestTracked, Pose, readBack, restoreAbsence, spineMidAt } from './common.js';
 

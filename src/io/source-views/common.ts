@@ -1,11 +1,4 @@
-import type { Quat } from '../../core/math/quat.js';
-import { rotate } from '../../core/math/quat.js';
-import type { Vec3 } from '../../core/math/vec3.js';
-import { add, cross, dot, normalize, readVec3, scale, sub } from '../../core/math/vec3.js';
-import { bodyFrame } from '../../core/features/pose-features.js';
-import type { Recording } from '../../core/recording/recording.js';
-import { emptyRecording } from '../../core/recording/recording.js';
-import { J, JOINT_COUNT } from '../../core/skeleton/joints.js';
+import { add, bodyFrame, cross, dot, emptyRecording, J, JOINT_COUNT, normalize, type Quat, readVec3, type Recording, rotate, scale, sub, type Vec3 } from '../../core/index.js';
 import { readRecording } from '../read-recording.js';
 
 /** What every view shares: reading a written text back, frame alignment, a few pose helpers. */

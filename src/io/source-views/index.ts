@@ -1,4 +1,4 @@
-import type { Recording } from '../../core/recording/recording.js';
+import type { Recording } from '../../core/index.js';
 import { asAzure } from './azure-view.js';
 import type { BvhViewOptions } from './bvh-view.js';
 import { asBvh } from './bvh-view.js';

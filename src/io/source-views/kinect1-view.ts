@@ -1,10 +1,4 @@
-import type { BoneFrames } from '../../core/features/pose-features.js';
-import { encodePose } from '../../core/features/pose-features.js';
-import type { Quat } from '../../core/math/quat.js';
-import type { Vec3 } from '../../core/math/vec3.js';
-import { add, normalize, scale, sub } from '../../core/math/vec3.js';
-import type { Recording } from '../../core/recording/recording.js';
-import { FEATURE_SIZE, J, JOINT_COUNT } from '../../core/skeleton/joints.js';
+import { add, type BoneFrames, encodePose, FEATURE_SIZE, J, JOINT_COUNT, normalize, type Quat, type Recording, scale, sub, type Vec3 } from '../../core/index.js';
 import { AZURE_JOINT_NAMES, confidenceLevel } from '../azure-joints.js';
 import type { AzureBody } from '../azure-json-writer.js';
 import { azureJoints, writeAzureJsonFrames } from '../azure-json-writer.js';

@@ -1,4 +1,4 @@
-import type { Recording } from '../../core/recording/recording.js';
+import type { Recording } from '../../core/index.js';
 import { writeKinectReaderCsv } from '../kinectreader-csv.js';
 import { readBack } from './common.js';
 

@@ -1,9 +1,4 @@
-import type { Vec3 } from '../../core/math/vec3.js';
-import { add, cross, dot, normalize, scale, sub } from '../../core/math/vec3.js';
-import { Random } from '../../core/random.js';
-import type { Recording } from '../../core/recording/recording.js';
-import { emptyRecording } from '../../core/recording/recording.js';
-import { FEATURE_SIZE, J, JOINT_COUNT } from '../../core/skeleton/joints.js';
+import { add, cross, dot, emptyRecording, FEATURE_SIZE, J, JOINT_COUNT, normalize, Random, type Recording, scale, sub, type Vec3 } from '../../core/index.js';
 import type { LandmarkLike, MappedPose } from '../mediapipe-landmarks.js';
 import { FOOT_AT, HAND_AT, HAND_TIP_AT, mapPoseLandmarks, MP, MP_LANDMARK_COUNT } from '../mediapipe-landmarks.js';
 import { Pose } from './common.js';

@@ -1,6 +1,5 @@
 import { isAbsolute, join } from 'node:path';
-import { DecorumError } from '../../core/errors.js';
-import type { Recording } from '../../core/recording/recording.js';
+import { DecorumError, type Recording } from '../../core/index.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import { sliceRecording } from '../clip.js';
 import type { SharedLink } from '../link.js';

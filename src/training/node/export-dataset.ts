@@ -9,14 +9,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import {
-  CONTACT_CHANNELS,
-  CONTACT_CHANNELS_DESCRIPTION,
-  CONTACT_KINDS,
-  CONTACT_SCORED_WITH,
-  contactChannelRows,
-} from '../../core/features/contact-channels.js';
-import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, PART_COUNT, PART_NAMES } from '../../core/skeleton/joints.js';
+import { CONTACT_CHANNELS, CONTACT_CHANNELS_DESCRIPTION, CONTACT_KINDS, CONTACT_SCORED_WITH, contactChannelRows, FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, PART_COUNT, PART_NAMES } from '../../core/index.js';
 import type { FlatFileEntry } from './flat-file.js';
 import { writeFlatFloat32 } from './flat-file.js';
 import type { DatasetItem, LoadedItem } from '../dataset-plan.js';

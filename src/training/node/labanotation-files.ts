@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import type { Recording } from '../../core/recording/recording.js';
-import { readKinectReaderCsvText } from '../../io/kinectreader-csv.js';
+import type { Recording } from '../../core/index.js';
+import { readKinectReaderCsvText } from '../../io/index.js';
 
 /** The real Kinect v2 recordings on disk (public/samples/labanotation, MIT; split in ../labanotation.ts). */
 export const LABANOTATION_DIR = new URL('../../../public/samples/labanotation/', import.meta.url).pathname;

@@ -10,7 +10,7 @@ import { asWebcam } from '../../../src/io/source-views/index.js';
 import { loadModels } from '../../../src/models/load.js';
 import { fsModelSource, REPO_MODELS_DIR } from '../../../src/models/node/fs-source.js';
 import type { Models } from '../../../src/models/model-types.js';
-import { scoreRecording } from '../../../src/pipeline/pipeline.js';
+import { scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 
 const ROOT = new URL('../../../', import.meta.url).pathname;

@@ -13,7 +13,7 @@ import type { LiveChunk } from '../../../src/live/live-chunk.js';
 import { LIVE_JOB, LiveWindow } from '../../../src/live/live-window.js';
 import { TakeRecorder } from '../../../src/live/take.js';
 import type { LiveTick } from '../../../src/live/resampler.js';
-import type { FrameOutput } from '../../../src/pipeline/pipeline.js';
+import type { FrameOutput } from '../../../src/pipeline/index.js';
 import { generate } from '../../../src/synth/generate.js';
 
 /** A pipeline output whose every field encodes the frame number i (so moved frames can be traced). */

@@ -5,7 +5,7 @@ import { readRecording } from '../../../src/io/read-recording.js';
 import { loadModels } from '../../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
 import type { Models } from '../../../src/models/model-types.js';
-import { scoreRecording } from '../../../src/pipeline/pipeline.js';
+import { scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 
 /**

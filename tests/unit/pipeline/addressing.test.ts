@@ -3,8 +3,7 @@ import { FEATURE_SIZE, J, JOINT_COUNT, PART_COUNT, PART_NAMES } from '../../../s
 import type { Models, MotionSegment, SelectorModel } from '../../../src/models/model-types.js';
 import { OutputRecorder, addedGestureFrames, inputTrack, restPose } from '../../../src/eval/output-quality/index.js';
 import { AddressingGate } from '../../../src/pipeline/addressing.js';
-import type { FrameOutput } from '../../../src/pipeline/pipeline.js';
-import { scoreRecording } from '../../../src/pipeline/pipeline.js';
+import { type FrameOutput, scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 import { FPS, noseScratchRecording, standingFeatures, BentArmReliability } from './pipeline-fixtures.js';
 

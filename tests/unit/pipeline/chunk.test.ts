@@ -4,7 +4,7 @@ import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../../../src/core/skeleto
 import { ScoreTrack } from '../../../src/scoring/score-track.js';
 import { LiveChunkBuilder } from '../../../src/live/live-chunk.js';
 import { FrameChunkBuilder, chunkBuffers } from '../../../src/pipeline/chunk.js';
-import type { FrameOutput } from '../../../src/pipeline/pipeline.js';
+import type { FrameOutput } from '../../../src/pipeline/index.js';
 
 /** An output whose every field encodes i. */
 function output(i: number): FrameOutput {

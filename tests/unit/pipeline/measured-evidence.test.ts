@@ -10,7 +10,7 @@ import { J, JOINT_COUNT } from '../../../src/core/skeleton/joints.js';
 import { readRecording } from '../../../src/io/read-recording.js';
 import { loadModels } from '../../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
-import { createPipeline, firstTrackedRoot, scoreRecording } from '../../../src/pipeline/pipeline.js';
+import { createPipeline, firstTrackedRoot, scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 
 const TEXT = readFileSync(new URL('../../../public/samples/labanotation/Ges01_wavehand.csv', import.meta.url), 'utf8');

@@ -7,8 +7,7 @@ import { J, PART_JOINTS, PART_NAMES } from '../../../src/core/skeleton/joints.js
 import { loadModels } from '../../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
 import type { Models } from '../../../src/models/model-types.js';
-import type { FrameOutput } from '../../../src/pipeline/pipeline.js';
-import { createPipeline, firstTrackedRoot, scoreRecording } from '../../../src/pipeline/pipeline.js';
+import { createPipeline, firstTrackedRoot, type FrameOutput, scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS, validateSettings } from '../../../src/pipeline/settings.js';
 import { generate } from '../../../src/synth/generate.js';
 import type { SynthResult } from '../../../src/synth/generate.js';

@@ -16,8 +16,7 @@ import { ModelOutputError } from '../../../src/models/output-check.js';
 import { OnnxReliabilityModel } from '../../../src/models/reliability.js';
 import { OnnxSelectorModel } from '../../../src/models/selector.js';
 import type { Models, ReliabilityModel, SelectorModel } from '../../../src/models/model-types.js';
-import type { FrameOutput, PipelineInput } from '../../../src/pipeline/pipeline.js';
-import { createPipeline, scoreRecording } from '../../../src/pipeline/pipeline.js';
+import { createPipeline, type FrameOutput, type PipelineInput, scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 import { generate } from '../../../src/synth/generate.js';
 

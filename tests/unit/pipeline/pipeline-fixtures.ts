@@ -13,7 +13,7 @@ import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_JOINTS } from '../../../
 import { DEFAULT_BONE_LENGTH } from '../../../src/core/skeleton/rest.js';
 import type { MotionSegment, ReliabilityModel } from '../../../src/models/model-types.js';
 import { BLEND_MIN_SPEED } from '../../../src/pipeline/compose.js';
-import type { FrameOutput } from '../../../src/pipeline/pipeline.js';
+import type { FrameOutput } from '../../../src/pipeline/index.js';
 
 export const FPS = 30;
 export const ROOT = { position: [0, 1, 2] as Vec3, heading: 0 };

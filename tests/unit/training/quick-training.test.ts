@@ -10,7 +10,7 @@ import { parseLabelFile } from '../../../src/labels/label-file.js';
 import { loadModels } from '../../../src/models/load.js';
 import { fsModelSource } from '../../../src/models/node/fs-source.js';
 import type { Models } from '../../../src/models/model-types.js';
-import { scoreRecording } from '../../../src/pipeline/pipeline.js';
+import { scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 
 const root = new URL('../../../', import.meta.url).pathname;

@@ -7,8 +7,7 @@ import { readRecordingFile } from '../../../../src/io/node/read-recording-file.j
 import { FEATURE_SIZE, J, PART_JOINTS, PART_NAMES } from '../../../../src/core/skeleton/joints.js';
 import { loadModels } from '../../../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../../../src/models/node/fs-source.js';
-import type { FrameOutput } from '../../../../src/pipeline/pipeline.js';
-import { scoreRecording } from '../../../../src/pipeline/pipeline.js';
+import { type FrameOutput, scoreRecording } from '../../../../src/pipeline/index.js';
 import { validateSettings } from '../../../../src/pipeline/settings.js';
 import { featuresOf, jointStep } from '../../pipeline/pipeline-fixtures.js';
 

@@ -9,7 +9,7 @@ import { afterAll, describe, expect, it, vi } from 'vitest';
 import { readVec3, writeVec3 } from '../../../../src/core/math/vec3.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, PART_JOINTS } from '../../../../src/core/skeleton/joints.js';
 import type { Models, MotionSegment, ReliabilityModel, SelectorModel } from '../../../../src/models/model-types.js';
-import { scoreRecording } from '../../../../src/pipeline/pipeline.js';
+import { scoreRecording } from '../../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../../src/pipeline/settings.js';
 import { runCli } from '../../../../src/cli/run.js';
 import { REPO_MODELS_DIR } from '../../../../src/models/node/fs-source.js';

@@ -1,0 +1,91 @@
+import type { AppStore } from '../app-state.js';
+import { DirtyRange, LatencyMeter, type LiveChunk, type LiveWindow, PlayoutDelay, PlayoutFollower } from '../../live/index.js';
+
+/** The shell hears of new scores, and the stats refresh, this often (ms): a few times a second is enough to read. */
+const FLUSH_MS = 250;
+
+/** What the display reads of the live mode. */
+export interface LiveSource {
+  readonly window: LiveWindow | null;
+  readonly active: boolean;
+}
+
+/**
+ * The live window on the shell's screen, each display frame: while the camera runs the playhead shows
+ * the moment the playout delay ago (src/live/playout-delay.ts), moving like motion towards it
+ * (src/live/playout.ts); the latency of what is shown is measured; and a few times a second the shell
+ * hears which frames' scores changed (timeline, body map) and `onFlush` refreshes the stats. Nothing
+ * happens while the shell shows another recording. LiveMode (live-mode.ts) feeds it the frames.
+ */
+export class LiveDisplay {
+  /** Called at each flush with the display time (ms). */
+  onFlush: (now: number) => void = () => {};
+  private readonly delay = new PlayoutDelay();
+  private readonly playout = new PlayoutFollower();
+  private readonly latency = new LatencyMeter();
+  private readonly dirty = new DirtyRange();
+  private lastFlush = 0;
+
+  constructor(private readonly store: AppStore, private readonly live: LiveSource) {
+    const frame = (now: number): void => {
+      this.onAnimationFrame(now);
+      requestAnimationFrame(frame);
+    };
+    requestAnimationFrame(frame);
+  }
+
+  /** The playout delay now (the stats' buffer), ms. */
+  get bufferMs(): number {
+    return this.delay.ms;
+  }
+
+  /** Camera-to-avatar latency of what was shown (median of the last two seconds), ms. */
+  latencyMs(now: number): number {
+    return this.latency.median(now);
+  }
+
+  /** The pipeline's lookahead, frames: a fixed delay on top of the jitter buffer. */
+  setLookahead(frames: number): void {
+    this.delay.setLookahead(frames);
+  }
+
+  /** A new live session. */
+  reset(): void {
+    this.delay.reset();
+    this.playout.reset();
+    this.latency.reset();
+  }
+
+  /** Writes a chunk into the window; when that drops its oldest frames, what is shown moves with them. */
+  append(win: LiveWindow, c: LiveChunk): void {
+    this.delay.arrived(performance.now(), c.tickTime[c.count - 1]!);
+    const start = win.length;
+    const shifted = win.append(c);
+    const store = this.store;
+    if (shifted) {
+      this.latency.shift(shifted);
+      this.playout.shift(shifted);
+      if (store.recording?.recording === win.recording) store.seek(Math.max(0, store.playhead - shifted));
+      this.dirty.all(win.capacity);
+    } else this.dirty.written(start, win.length);
+  }
+
+  private onAnimationFrame(now: number): void {
+    const win = this.live.window;
+    const store = this.store;
+    if (!win || store.recording?.recording !== win.recording) return;
+    if (this.live.active && store.playing && win.length) {
+      // Towards the moment `delay` ago at a pace close to real time, so a late batch never makes the avatar leap.
+      const f = win.frameAtTime(now - this.delay.update(now));
+      if (f !== null) store.seek(this.playout.next(f, win.newest, now));
+    }
+    this.latency.shown(win, store.playhead, now);
+    if (now - this.lastFlush > FLUSH_MS) {
+      this.lastFlush = now;
+      const dirty = this.dirty.take();
+      if (dirty) store.emit('scores', dirty);
+      if (this.live.active) store.emit('progress', { fresh: win.length, total: win.capacity, done: true });
+      this.onFlush(now);
+    }
+  }
+}

@@ -1,0 +1,21 @@
+// The public surface of src/eval: what the rest of the tree imports from it.
+export { cohensKappa, disagreements, partKappas } from './agreement.js';
+export type { Disagreement, Kappa } from './agreement.js';
+export { confusion, metrics } from './confusion.js';
+export type { Confusion } from './confusion.js';
+export { evaluateScores } from './evaluate.js';
+export type { EvalSummary } from './evaluate.js';
+export { flaggedShare, summarizeFlaggedShares } from './flagged-share.js';
+export type { FlaggedShare, FlaggedShareSummary } from './flagged-share.js';
+export { frameScores, partScores } from './frame-score.js';
+export { baseThresholds, EVAL_METHODS, operatingThreshold, withOperatingThreshold } from './operating-point.js';
+export type { EvalMethod } from './operating-point.js';
+export { outputQualityMarkdown, outputQualityRow } from './output-quality/card-rows.js';
+export type { JudgedRecording, OutputQualityRow } from './output-quality/card-rows.js';
+export { judgeOutput } from './output-quality/judge.js';
+export type { OutputReport } from './output-quality/judge.js';
+export { inputTrack, OutputRecorder } from './output-quality/tracks.js';
+export { evaluateMethod, replacedMask, scoreForEvaluation } from './recording-eval.js';
+export type { MethodEvaluation, RecordingScores } from './recording-eval.js';
+export { pickThreshold, rocToCsv } from './roc.js';
+export type { Roc, RocPoint } from './roc.js';

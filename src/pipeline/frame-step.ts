@@ -1,0 +1,302 @@
+import { DecorumError, FEATURE_SIZE, JOINT_COUNT, PART_COUNT, PART_NAMES, type PartName, type RootTransform } from '../core/index.js';
+import { checkModelOutput, ModelOutputError, type Models, type MotionSegment } from '../models/index.js';
+import { AddressingGate } from './addressing.js';
+import { BaselineScorer } from './baseline.js';
+import { Inertializer, RootBlender, composeEq1 } from './compose.js';
+import { inverseScale, tauConnect, tauSimilar } from './connection.js';
+import { PartFlagger } from './flags.js';
+import { PoseHistory } from './history.js';
+import type { PreparedFrame } from './input-check.js';
+import { JointSources } from './joint-sources.js';
+import type { LiveBlend } from './live-blend.js';
+import type { FrameOutput, Stage } from './pipeline-types.js';
+import { STAGES } from './pipeline-types.js';
+import { allCandidates, idleCandidates, pickSegment } from './selection.js';
+import type { SelectReason } from './selection.js';
+import type { PipelineSettings } from './settings.js';
+import { effectiveThresholds, validateSettings } from './settings.js';
+
+/** Milliseconds per stage (STAGES order) of the last step, when a clock is given (benchmarks). */
+export class StageTimer {
+  readonly ms = new Float64Array(STAGES.length);
+  private last = 0;
+
+  constructor(private readonly clock: () => number) {}
+
+  start(): void {
+    this.last = this.clock();
+  }
+
+  /** A stage timed elsewhere (the live step times its input checking and scoring itself). */
+  record(stage: Stage, ms: number): void {
+    this.ms[STAGES.indexOf(stage)] = ms;
+  }
+
+  /** The time since the last lap (or start) goes to `stage`. */
+  lap(stage: Stage): void {
+    const t = this.clock();
+    this.record(stage, t - this.last);
+    this.last = t;
+  }
+}
+
+/**
+ * Everything after the autoencoder, frame by frame: baseline scores, flags, selection, connection,
+ * composition. The autoencoder's scores come in from outside, so a whole recording can batch them
+ * (score-recording.ts) and a live display can score each frame as it comes (live-pipeline.ts).
+ */
+export class FrameStep {
+  settings!: PipelineSettings;
+  private proposedThresholds!: Float64Array;
+  private usesProposed = true;
+  private usesBaseline = false;
+  private readonly dt: number;
+  /** The library by selector index. */
+  private readonly segments: MotionSegment[];
+  private readonly inverseChannelScale: Float64Array;
+  private readonly idleSegments: number[];
+  private readonly allSegments: number[];
+  private readonly addressing: AddressingGate;
+  private readonly baseline: BaselineScorer;
+  private readonly flagger = new PartFlagger();
+  private readonly sources: JointSources;
+  private readonly inertializer = new Inertializer();
+  readonly rootBlend = new RootBlender();
+  /** The recent output poses: what the selector and each new connection start from. */
+  private readonly outputs: PoseHistory;
+  private readonly selectorWindow: Float32Array;
+  /** Live blending (null: off). */
+  liveBlend: LiveBlend | null = null;
+  /** Stage timing (benchmarks only). */
+  timer: StageTimer | null = null;
+  // Per-frame state.
+  /** Index of the next frame to step. */
+  frame = 0;
+  /** The segment shown (selector index; null: none) and its frame. */
+  private segment: number | null = null;
+  private tau = 0;
+  /** The segment shown is the idle motion (nobody tracked or every part replaced). */
+  private segmentIsIdle = false;
+  private wasPresent = false;
+  // Scratch.
+  private readonly target = new Float64Array(FEATURE_SIZE);
+  private readonly out = new Float64Array(FEATURE_SIZE);
+  private readonly partMask = new Uint8Array(PART_COUNT);
+  private readonly baselineScratch = new Float64Array(JOINT_COUNT);
+  private readonly proposedRatio = new Float64Array(JOINT_COUNT);
+  private readonly baselineRatio = new Float64Array(JOINT_COUNT);
+
+  constructor(readonly models: Models, settings: PipelineSettings, fps: number) {
+    this.dt = 1 / fps;
+    this.baseline = new BaselineScorer(fps);
+    const lib = models.library;
+    const K = models.selector.segmentCount;
+    this.segments = new Array<MotionSegment>(K);
+    for (const s of lib.segments) {
+      if (!Number.isInteger(s.index) || s.index < 0 || s.index >= K || this.segments[s.index]) {
+        throw new DecorumError(`segment index ${s.index} is not unique in [0, ${K})`, { field: `library.segments[${s.name}]` });
+      }
+      if (s.frames.length !== s.length * FEATURE_SIZE) {
+        throw new DecorumError(`has ${s.frames.length} values for ${s.length} frames`, { field: `library.segments[${s.name}].frames` });
+      }
+      this.segments[s.index] = s;
+    }
+    const present = lib.segments.filter((s) => s.length > 0);
+    if (!present.length) throw new DecorumError('the segment library is empty', { field: 'library.segments' });
+    this.inverseChannelScale = inverseScale(lib.channelScale);
+    this.idleSegments = idleCandidates(present).sort((a, b) => a - b);
+    this.allSegments = allCandidates(present).sort((a, b) => a - b);
+    this.addressing = new AddressingGate(present);
+    this.sources = new JointSources(this.segments);
+    this.outputs = new PoseHistory(Math.max(2, models.selector.window));
+    this.selectorWindow = new Float32Array(models.selector.window * FEATURE_SIZE);
+    this.setSettings(settings);
+  }
+
+  setSettings(s: PipelineSettings): void {
+    this.settings = validateSettings(s);
+    this.proposedThresholds = effectiveThresholds(this.settings, this.models.thresholds.joint);
+    this.usesProposed = this.settings.method !== 'baseline';
+    this.usesBaseline = this.settings.method !== 'proposed';
+  }
+
+  reset(): void {
+    this.frame = 0;
+    this.segment = null;
+    this.segmentIsIdle = false;
+    this.tau = 0;
+    this.sources.reset();
+    this.wasPresent = false;
+    this.baseline.reset();
+    this.flagger.reset();
+    this.inertializer.reset();
+    this.rootBlend.reset();
+    this.outputs.clear();
+  }
+
+  /** One frame, with its held autoencoder scores (ScoreHold), or nulls when nobody is tracked. */
+  async step(p: PreparedFrame | null, proposed: ArrayLike<number> | null): Promise<FrameOutput> {
+    const i = this.frame++;
+    this.timer?.start();
+    const { scores, baselineScores } = this.reliability(p, proposed);
+    this.timer?.lap('baseline');
+    this.updateFlags(p, scores, baselineScores);
+    this.timer?.lap('flags');
+    const idle = p === null || this.flagger.allFlagged();
+    const was = { segment: this.segment, tau: this.tau };
+    const connectedAt = await this.selectAndConnect(p, i, idle);
+    this.timer?.lap('selection');
+    const root = this.compose(p, i, idle, connectedAt, was);
+    this.timer?.lap('compose');
+    return this.output(i, p, idle, scores, baselineScores, root);
+  }
+
+  /** 1. The proposed scores as given, and the baseline's rules on the frame; zeros without a body. */
+  private reliability(p: PreparedFrame | null, proposed: ArrayLike<number> | null): { scores: Float32Array; baselineScores: Float32Array } {
+    const scores = new Float32Array(JOINT_COUNT);
+    const baselineScores = new Float32Array(JOINT_COUNT);
+    if (p) {
+      if (proposed) scores.set(proposed);
+      this.baseline.score(p.positions, p.confidence, this.baselineScratch);
+      baselineScores.set(this.baselineScratch);
+    } else {
+      this.baseline.resetMotion();
+    }
+    return { scores, baselineScores };
+  }
+
+  /** 2. Part flags from each method's score over its threshold (hysteresis and dwell in PartFlagger). */
+  private updateFlags(p: PreparedFrame | null, scores: Float32Array, baselineScores: Float32Array): void {
+    if (!p) {
+      this.flagger.reset();
+      this.sources.forgetInput();
+      return;
+    }
+    const s = this.settings;
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      this.proposedRatio[j] = scores[j]! / this.proposedThresholds[j]!;
+      this.baselineRatio[j] = baselineScores[j]! / s.baselineThreshold;
+    }
+    this.flagger.update(this.usesProposed ? this.proposedRatio : null, this.usesBaseline ? this.baselineRatio : null, s);
+    this.sources.trackInput(p.features, this.liveBlend);
+  }
+
+  /**
+   * 3. Selection and 4. connection (eq. 2): keeps playing the segment, or picks one and connects at its
+   * most similar frame. Returns that frame (tau_similar) when a new connection was made, else -1.
+   */
+  private async selectAndConnect(p: PreparedFrame | null, i: number, idle: boolean): Promise<number> {
+    if (!idle && !this.flagger.anyFlagged()) {
+      this.segment = null;
+      return -1;
+    }
+    const s = this.settings;
+    let connectedAt = -1;
+    let reason: SelectReason | null = null;
+    if (this.segment === null || idle !== this.segmentIsIdle) reason = idle ? 'idle' : 'flagged';
+    else if (!idle && this.flagger.entered.some((e) => e !== 0)) reason = 'flagged';
+    else if (this.tau + 1 >= this.segments[this.segment]!.length) reason = 'ended';
+    if (reason) {
+      // A part replaced on its own never plays a wave, point, bow or guide the operator is not making.
+      const candidates = idle ? this.idleSegments : this.addressing.allowed(this.allSegments, this.flagger.state, p!.features);
+      const k = await this.select(candidates, p, i);
+      if (k === this.segment && this.tau + 1 < this.segments[k]!.length) {
+        this.tau++;
+      } else {
+        const seg = this.segments[k]!;
+        const prev = this.outputs.length ? this.outputs.get(0) : p ? p.features : seg.frames.subarray(0, FEATURE_SIZE);
+        const vel = this.outputs.length >= 2 ? velocity(this.outputs.get(0), this.outputs.get(1)) : null;
+        connectedAt = this.outputs.length || p ? tauSimilar(seg, prev, vel, this.inverseChannelScale, s.velocityWeight, s.segmentTailFrames) : 0;
+        this.segment = k;
+        this.tau = this.outputs.length || p ? tauConnect(seg, connectedAt) : 0;
+      }
+    } else {
+      this.tau++;
+    }
+    this.segmentIsIdle = idle;
+    return connectedAt;
+  }
+
+  /**
+   * Asks the selector with the recent output poses (or, before any output, the input pose). Probabilities
+   * that are not finite numbers throw DecorumError naming frame i: no segment is picked from them.
+   */
+  private async select(candidates: readonly number[], p: PreparedFrame | null, i: number): Promise<number> {
+    if (this.outputs.length === 0 && !p) return candidates[0]!;
+    let win: Float32Array;
+    if (this.outputs.length) win = this.outputs.window(this.models.selector.window, this.selectorWindow);
+    else {
+      win = this.selectorWindow;
+      for (let k = 0; k < this.models.selector.window; k++) win.set(p!.features, k * FEATURE_SIZE);
+    }
+    const K = this.models.selector.segmentCount;
+    let probs: Float32Array;
+    try {
+      probs = await this.models.selector.probabilities(win);
+      checkModelOutput(probs, 1, K, 'selector', 'probabilities', 0, (k) => `segment ${k}`);
+    } catch (e) {
+      if (e instanceof ModelOutputError) throw new DecorumError(`${e.detail}, so no segment can be picked`, { frame: i, field: e.output });
+      throw e;
+    }
+    return pickSegment(probs, candidates, this.segment, this.settings.reselectMargin);
+  }
+
+  /** 5. Composition (eq. 1) and inertialization at every switch of a joint's source; returns the root. */
+  private compose(p: PreparedFrame | null, i: number, idle: boolean, connectedAt: number, was: { segment: number | null; tau: number }): RootTransform {
+    const present = p !== null;
+    const seg = this.segment === null ? null : this.segments[this.segment]!;
+    const segFrame = seg ? seg.frames.subarray(this.tau * FEATURE_SIZE, (this.tau + 1) * FEATURE_SIZE) : null;
+    for (let q = 0; q < PART_COUNT; q++) this.partMask[q] = seg && (idle || this.flagger.state[q]) ? 1 : 0;
+    composeEq1(p ? p.features : segFrame!, segFrame, this.partMask, this.target);
+    const live = this.liveBlend;
+    const edge = live !== null && i > 0 && present !== this.wasPresent;
+    this.wasPresent = present;
+    const src = this.sources;
+    src.switchSources(this.partMask, this.segment, this.tau, connectedAt, was, p ? p.features : null, live, edge);
+    this.inertializer.step(this.target, src.switched, src.sourcePrevious, src.envelope, this.dt, this.settings.blendHalfLife, this.out, live ? src.timed : null);
+    this.outputs.push(this.out);
+    const root = this.rootBlend.step(p ? p.root : null, this.dt, this.settings.blendHalfLife);
+    src.endFrame(p ? p.features : null);
+    return root;
+  }
+
+  /** 6. The frame's outputs. */
+  private output(i: number, p: PreparedFrame | null, idle: boolean, scores: Float32Array, baselineScores: Float32Array, root: RootTransform): FrameOutput {
+    const jointFlags = new Uint8Array(JOINT_COUNT);
+    const partFlags = new Uint8Array(PART_COUNT);
+    if (p) {
+      jointFlags.set(this.flagger.jointFlags);
+      partFlags.set(this.flagger.state);
+    }
+    const flaggedJoints: number[] = [];
+    for (let j = 0; j < JOINT_COUNT; j++) if (jointFlags[j]) flaggedJoints.push(j);
+    const flaggedParts: PartName[] = [];
+    for (let q = 0; q < PART_COUNT; q++) if (partFlags[q]) flaggedParts.push(PART_NAMES[q]!);
+    const untrackedParts: PartName[] = [];
+    if (p?.untracked) for (let q = 0; q < PART_COUNT; q++) if (p.untracked[q]) untrackedParts.push(PART_NAMES[q]!);
+    const seg = this.segment === null ? null : this.segments[this.segment]!;
+    return {
+      i,
+      present: p !== null,
+      idle,
+      scores,
+      baselineScores,
+      jointFlags,
+      partFlags,
+      flaggedJoints,
+      flaggedParts,
+      untrackedParts,
+      segment: seg ? { index: seg.index, name: seg.name, tau: this.tau } : null,
+      features: Float32Array.from(this.out),
+      root,
+      blending: this.inertializer.blending(),
+      offsets: this.inertializer.offsets(new Float32Array(JOINT_COUNT)),
+    };
+  }
+}
+
+function velocity(now: ArrayLike<number>, before: ArrayLike<number>): Float64Array {
+  const v = new Float64Array(FEATURE_SIZE);
+  for (let c = 0; c < FEATURE_SIZE; c++) v[c] = now[c]! - before[c]!;
+  return v;
+}

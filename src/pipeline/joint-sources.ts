@@ -1,0 +1,163 @@
+import { angleBetween, FEATURE_SIZE, fromRotationVector, JOINT_COUNT, JOINT_PART } from '../core/index.js';
+import type { MotionSegment } from '../models/index.js';
+import { LIVE_BLEND, type LiveBlend } from './live-blend.js';
+
+/** Frames of motion each side of a switch whose peak speed bounds the blend. */
+const ENVELOPE_FRAMES = 15;
+/**
+ * The fastest motion (rad per frame) a blend's speed limit is taken from: a faster step of the joined
+ * motions is a tracking glitch (the live view's inputJump, for the same reason), not a speed to copy.
+ */
+const ENVELOPE_MAX_STEP = LIVE_BLEND.inputJump;
+/** Where a joint's shown rotation comes from (0: nothing shown yet). */
+const FROM_SEGMENT = 1;
+const FROM_INPUT = 2;
+
+/**
+ * Which source each joint follows, frame to frame, and what the inertializer (compose.ts) needs at a
+ * switch: the source's previous frame (so the offset is what was shown minus where the new source was),
+ * and the blend's speed limit, the peak speed of the motions it joins. A live joint whose input jumps
+ * (live blending only) is handled like a switch, from the input's own previous frame.
+ */
+export class JointSources {
+  private readonly source = new Uint8Array(JOINT_COUNT);
+  private previousInput: Float32Array | null = null;
+  /** Ring of the input's per-joint step (rad) over the last ENVELOPE_FRAMES frames. */
+  private readonly inputSpeed = new Float64Array(ENVELOPE_FRAMES * JOINT_COUNT);
+  private inputSpeedHead = 0;
+  private readonly jumped = new Uint8Array(JOINT_COUNT);
+  private readonly segmentSpeed = new Map<number, Float32Array>();
+  // What this frame's switches hand the inertializer.
+  /** 1 where the joint switched source (or jumped) this frame. */
+  readonly switched = new Uint8Array(JOINT_COUNT);
+  /** The switching joints' source, one frame before (75). */
+  readonly sourcePrevious = new Float64Array(FEATURE_SIZE);
+  /** The switching joints' blend speed limit (rad per frame). */
+  readonly envelope = new Float64Array(JOINT_COUNT);
+  /** Live blending: frames a switching joint's blend is timed to (0: untimed). */
+  readonly timed = new Float64Array(JOINT_COUNT);
+
+  constructor(private readonly segments: readonly MotionSegment[]) {}
+
+  reset(): void {
+    this.source.fill(0);
+    this.previousInput = null;
+    this.inputSpeed.fill(0);
+    this.jumped.fill(0);
+  }
+
+  /** A tracked frame's input: its per-joint speed, and (live) which joints jumped. */
+  trackInput(f: Float32Array, live: LiveBlend | null): void {
+    this.inputSpeedHead = (this.inputSpeedHead + 1) % ENVELOPE_FRAMES;
+    const o = this.inputSpeedHead * JOINT_COUNT;
+    const prev = this.previousInput;
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const step = prev ? rotationStep(prev, f, j * 3, j * 3) : 0;
+      // A jump is a glitch, not motion: it never widens the speed a later blend may take. Recordings
+      // too: a sensor's hand tip that flips and flips back (2.4 rad twice) let a blend into the library
+      // turn the tip 1.5 rad in one frame (bench/pipeline.bench.ts).
+      const jump = live !== null && step > live.inputJump;
+      this.jumped[j] = jump ? 1 : 0;
+      this.inputSpeed[o + j] = jump || step > ENVELOPE_MAX_STEP ? 0 : step;
+    }
+  }
+
+  /** Nobody tracked this frame: no input speed to keep. */
+  forgetInput(): void {
+    this.inputSpeed.fill(0);
+    this.jumped.fill(0);
+  }
+
+  /**
+   * Sets every joint's source for this frame (segment where its part is masked, else the input) and
+   * fills switched, sourcePrevious, envelope and timed for the joints that switch. `connectedAt` is the
+   * segment frame a new connection was made at this frame (-1: none); `was` the segment and frame shown
+   * the frame before.
+   */
+  switchSources(
+    partMask: Uint8Array,
+    segment: number | null,
+    tau: number,
+    connectedAt: number,
+    was: { segment: number | null; tau: number },
+    input: Float32Array | null,
+    live: LiveBlend | null,
+    presenceEdge: boolean,
+  ): void {
+    this.switched.fill(0);
+    this.timed.fill(0);
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const source = partMask[JOINT_PART[j]!] ? FROM_SEGMENT : FROM_INPUT;
+      const before = this.source[j]!;
+      const switches = before !== 0 && (before !== source || (source === FROM_SEGMENT && connectedAt >= 0));
+      // A live joint whose input jumped: blend from what was shown to the input's new place.
+      const jump = !switches && before === FROM_INPUT && source === FROM_INPUT && this.jumped[j] !== 0;
+      this.source[j] = source;
+      if (!switches && !jump) continue;
+      this.switched[j] = 1;
+      if (live && (presenceEdge || jump)) this.timed[j] = live.frames;
+      const o = j * 3;
+      if (jump) {
+        // The input as its own previous frame: the offset is the whole jump, and the shown joint keeps
+        // its own velocity into the blend; its pace is the input's speed before the jump (or timed).
+        this.sourcePrevious[o] = input![o]!;
+        this.sourcePrevious[o + 1] = input![o + 1]!;
+        this.sourcePrevious[o + 2] = input![o + 2]!;
+        this.envelope[j] = this.inputPeak(j);
+        continue;
+      }
+      let src: ArrayLike<number>;
+      let srcOff: number;
+      if (source === FROM_SEGMENT) {
+        const prevTau = connectedAt >= 0 ? Math.min(connectedAt, tau) : Math.max(0, tau - 1);
+        src = this.segments[segment!]!.frames;
+        srcOff = prevTau * FEATURE_SIZE + o;
+      } else {
+        src = this.previousInput ?? input!;
+        srcOff = o;
+      }
+      this.sourcePrevious[o] = src[srcOff]!;
+      this.sourcePrevious[o + 1] = src[srcOff + 1]!;
+      this.sourcePrevious[o + 2] = src[srcOff + 2]!;
+      const oldPeak = before === FROM_SEGMENT && was.segment !== null ? this.segmentPeak(was.segment, j, was.tau - ENVELOPE_FRAMES, was.tau) : this.inputPeak(j);
+      const newPeak = source === FROM_SEGMENT ? this.segmentPeak(segment!, j, tau - 1, tau + ENVELOPE_FRAMES) : this.inputPeak(j);
+      this.envelope[j] = Math.max(oldPeak, newPeak);
+    }
+  }
+
+  /** The frame is done: its input (null: nobody tracked) is the next frame's previous input. */
+  endFrame(input: Float32Array | null): void {
+    this.previousInput = input;
+  }
+
+  private inputPeak(j: number): number {
+    let m = 0;
+    for (let k = 0; k < ENVELOPE_FRAMES; k++) m = Math.max(m, this.inputSpeed[k * JOINT_COUNT + j]!);
+    return m;
+  }
+
+  /** Peak per-frame rotation of joint j over segment frames [from, to]. */
+  private segmentPeak(k: number, j: number, from: number, to: number): number {
+    const seg = this.segments[k]!;
+    let sp = this.segmentSpeed.get(k);
+    if (!sp) {
+      sp = new Float32Array(seg.length * JOINT_COUNT);
+      for (let t = 1; t < seg.length; t++) {
+        for (let q = 0; q < JOINT_COUNT; q++) sp[t * JOINT_COUNT + q] = rotationStep(seg.frames, seg.frames, (t - 1) * FEATURE_SIZE + q * 3, t * FEATURE_SIZE + q * 3);
+      }
+      this.segmentSpeed.set(k, sp);
+    }
+    let m = 0;
+    for (let t = Math.max(1, from); t <= Math.min(seg.length - 1, to); t++) {
+      const v = sp[t * JOINT_COUNT + j]!;
+      // A segment's own discontinuity (a flipped tip in its source) is no speed for a blend either.
+      if (v <= ENVELOPE_MAX_STEP) m = Math.max(m, v);
+    }
+    return m;
+  }
+}
+
+/** Angle (rad) between two rotation vectors stored at a[oa..] and b[ob..]. */
+function rotationStep(a: ArrayLike<number>, b: ArrayLike<number>, oa: number, ob: number): number {
+  return angleBetween(fromRotationVector([a[oa]!, a[oa + 1]!, a[oa + 2]!]), fromRotationVector([b[ob]!, b[ob + 1]!, b[ob + 2]!]));
+}
