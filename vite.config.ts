@@ -29,7 +29,9 @@ function serveModels(): Plugin {
     const cardPath = join(dir, 'model-card.json');
     if (!existsSync(cardPath)) return [];
     const card = JSON.parse(readFileSync(cardPath, 'utf8')) as Record<string, { file?: unknown }>;
-    const named = ['reliability', 'selector', 'library'].map((k) => card[k]?.file).filter((f): f is string => typeof f === 'string');
+    const named = ['reliability', 'selector', 'library']
+      .map((k) => card[k]?.file)
+      .filter((f): f is string => typeof f === 'string');
     return ['model-card.json', ...named.filter((f) => /^[\w.-]+$/.test(f))];
   };
   return {
@@ -45,7 +47,8 @@ function serveModels(): Plugin {
     generateBundle() {
       const list = files();
       if (!list.length) this.warn('models/model-card.json is missing: the app will have no models');
-      for (const f of list) this.emitFile({ type: 'asset', fileName: `models/${f}`, source: readFileSync(join(dir, f)) });
+      for (const f of list)
+        this.emitFile({ type: 'asset', fileName: `models/${f}`, source: readFileSync(join(dir, f)) });
     },
   };
 }
@@ -78,7 +81,16 @@ function offlineServiceWorker(): Plugin {
         .filter((f) => f !== SW)
         .sort();
       const hash = createHash('sha256');
-      for (const f of files) hash.update(f).update('\0').update(createHash('sha256').update(readFileSync(join(outDir, f))).digest()).update('\0');
+      for (const f of files)
+        hash
+          .update(f)
+          .update('\0')
+          .update(
+            createHash('sha256')
+              .update(readFileSync(join(outDir, f)))
+              .digest(),
+          )
+          .update('\0');
       const manifest = { version: hash.digest('hex').slice(0, 16), files };
       const srcPath = join(import.meta.dirname, 'src/app/offline/sw.ts');
       const { code } = await transformWithOxc(readFileSync(srcPath, 'utf8'), srcPath, { lang: 'ts', target: 'es2022' });

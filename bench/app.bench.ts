@@ -65,14 +65,26 @@ try {
   const rec = await page.locator('#app').getAttribute('data-recording');
   console.log(`default sample ${rec}: ${t.frames} frames`);
   console.log(`  first scored frame ${(t.first / 1000).toFixed(2)} s after navigation (page, worker, models, file)`);
-  console.log(`  whole sample scored ${(t.done / 1000).toFixed(2)} s after navigation: ${(t.frames / Math.max(1e-3, (t.done - t.first) / 1000)).toFixed(0)} frames/s`);
-  Object.assign(figures, { sample: rec, frames: t.frames, firstScoredS: t.first / 1000, wholeSampleScoredS: t.done / 1000, scoringFramesPerS: t.frames / Math.max(1e-3, (t.done - t.first) / 1000) });
+  console.log(
+    `  whole sample scored ${(t.done / 1000).toFixed(2)} s after navigation: ${(t.frames / Math.max(1e-3, (t.done - t.first) / 1000)).toFixed(0)} frames/s`,
+  );
+  Object.assign(figures, {
+    sample: rec,
+    frames: t.frames,
+    firstScoredS: t.first / 1000,
+    wholeSampleScoredS: t.done / 1000,
+    scoringFramesPerS: t.frames / Math.max(1e-3, (t.done - t.first) / 1000),
+  });
   const fr = (await page.evaluate(FRAME_RATE)) as { fps: number; p50: number; p95: number; max: number };
-  console.log(`render loop while playing: ${fr.fps.toFixed(1)} frames/s; frame interval p50 ${fr.p50.toFixed(1)} ms, p95 ${fr.p95.toFixed(1)} ms, max ${fr.max.toFixed(1)} ms`);
+  console.log(
+    `render loop while playing: ${fr.fps.toFixed(1)} frames/s; frame interval p50 ${fr.p50.toFixed(1)} ms, p95 ${fr.p95.toFixed(1)} ms, max ${fr.max.toFixed(1)} ms`,
+  );
   for (const method of ['baseline', 'both', 'proposed']) {
     const r = (await page.evaluate(RESCORE(method))) as { follow: number; done: number };
     figures[`rescore_${method}`] = { playheadMs: r.follow, wholeSampleMs: r.done };
-    console.log(`method -> ${method}: playhead frame re-scored after ${r.follow.toFixed(0)} ms, whole sample after ${r.done.toFixed(0)} ms (autoencoder scores cached)`);
+    console.log(
+      `method -> ${method}: playhead frame re-scored after ${r.follow.toFixed(0)} ms, whole sample after ${r.done.toFixed(0)} ms (autoencoder scores cached)`,
+    );
   }
   figures.renderLoop = { fps: fr.fps, intervalMsP50: fr.p50, intervalMsP95: fr.p95, intervalMsMax: fr.max };
   figures.requests = s.requests.length;

@@ -35,7 +35,9 @@ async function main(): Promise<void> {
   await writeTextFile(FILE, writeAzureJson(motion(FRAMES), { fullPrecision: true }));
   const size = statSync(FILE).size;
   const perFrame = `${(size / FRAMES / 1024).toFixed(1)} KB a frame`;
-  console.log(`generated ${FILE}: ${FRAMES} frames, ${mb(size)} (${perFrame}) in ${((performance.now() - t0) / 1000).toFixed(1)} s`);
+  console.log(
+    `generated ${FILE}: ${FRAMES} frames, ${mb(size)} (${perFrame}) in ${((performance.now() - t0) / 1000).toFixed(1)} s`,
+  );
 
   // A fresh process so the numbers are the reader's alone (not this process's generation buffers).
   const args = ['--expose-gc', '--import', 'tsx', new URL(import.meta.url).pathname, '--measure', FILE];
@@ -44,19 +46,39 @@ async function main(): Promise<void> {
   const r = JSON.parse(child.stdout.trim().split('\n').pop()!) as Measured;
   const wall = r.ms / 1000;
   const cpu = r.cpuMs / 1000;
-  console.log(`readRecordingFile: ${r.frames} frames (${r.present} with a body) in ${wall.toFixed(2)} s wall, ${cpu.toFixed(2)} s CPU`);
+  console.log(
+    `readRecordingFile: ${r.frames} frames (${r.present} with a body) in ${wall.toFixed(2)} s wall, ${cpu.toFixed(2)} s CPU`,
+  );
   console.log(
     `  ${(size / MB / wall).toFixed(0)} MB/s, ${(r.frames / wall).toFixed(0)} frames/s wall; ` +
       `${(size / MB / cpu).toFixed(0)} MB/s per CPU second`,
   );
-  console.log(`  peak RSS ${mb(r.maxRss)} (baseline ${mb(r.baseRss)}, so +${mb(r.maxRss - r.baseRss)}) for a ${mb(size)} file`);
+  console.log(
+    `  peak RSS ${mb(r.maxRss)} (baseline ${mb(r.baseRss)}, so +${mb(r.maxRss - r.baseRss)}) for a ${mb(size)} file`,
+  );
   console.log(`  sampled peaks above baseline: heap +${mb(r.peakHeap)}, array buffers +${mb(r.peakBuffers)}`);
-  console.log(`  kept after GC: +${mb(r.keptHeap + r.keptBuffers)} (the Recording's typed arrays are ${mb(r.recordingBytes)})`);
-  recordResult('io-azure', {
-    fileMb: size / MB, frames: r.frames, framesWithBody: r.present, wallS: wall, cpuS: cpu, mbPerS: size / MB / wall, framesPerS: r.frames / wall,
-    peakRssMb: r.maxRss / MB, baselineRssMb: r.baseRss / MB, peakHeapAboveMb: r.peakHeap / MB, peakBuffersAboveMb: r.peakBuffers / MB,
-    keptAfterGcMb: (r.keptHeap + r.keptBuffers) / MB, recordingMb: r.recordingBytes / MB,
-  }, { frames: FRAMES });
+  console.log(
+    `  kept after GC: +${mb(r.keptHeap + r.keptBuffers)} (the Recording's typed arrays are ${mb(r.recordingBytes)})`,
+  );
+  recordResult(
+    'io-azure',
+    {
+      fileMb: size / MB,
+      frames: r.frames,
+      framesWithBody: r.present,
+      wallS: wall,
+      cpuS: cpu,
+      mbPerS: size / MB / wall,
+      framesPerS: r.frames / wall,
+      peakRssMb: r.maxRss / MB,
+      baselineRssMb: r.baseRss / MB,
+      peakHeapAboveMb: r.peakHeap / MB,
+      peakBuffersAboveMb: r.peakBuffers / MB,
+      keptAfterGcMb: (r.keptHeap + r.keptBuffers) / MB,
+      recordingMb: r.recordingBytes / MB,
+    },
+    { frames: FRAMES },
+  );
 }
 
 interface Measured {
@@ -78,7 +100,15 @@ function motion(frames: number) {
   const rnd = new Random(7);
   const phase = Float64Array.from({ length: FEATURE_SIZE }, () => rnd.uniform(0, 2 * Math.PI));
   const amp = Float64Array.from({ length: FEATURE_SIZE }, () => rnd.uniform(0.05, 0.4));
-  const info = { format: 'bench', source: 'bench.mkv', bodiesSeen: ['1'], bodyChosen: '1', sourceFps: 30, resampled: false, warnings: [] };
+  const info = {
+    format: 'bench',
+    source: 'bench.mkv',
+    bodiesSeen: ['1'],
+    bodyChosen: '1',
+    sourceFps: 30,
+    resampled: false,
+    warnings: [],
+  };
   const rec = emptyRecording(frames, info);
   const f = new Float64Array(FEATURE_SIZE);
   for (let i = 0; i < frames; i++) {
@@ -116,7 +146,10 @@ async function measure(file: string): Promise<void> {
   gc();
   const after = process.memoryUsage();
   const present = rec.present.reduce((a, b) => a + b, 0);
-  const recordingBytes = [rec.positions, rec.confidence, rec.present, rec.timestamps].reduce((n, a) => n + a.byteLength, 0);
+  const recordingBytes = [rec.positions, rec.confidence, rec.present, rec.timestamps].reduce(
+    (n, a) => n + a.byteLength,
+    0,
+  );
   const out: Measured = {
     frames: rec.frameCount,
     present,

@@ -18,13 +18,16 @@ import { recordResult, type Json } from './result.js';
 const arg = (name: string): string | undefined => process.argv.find((a) => a.startsWith(`--${name}=`))?.split('=')[1];
 const minutes = Number(arg('minutes') ?? process.env.KIOSK_SOAK_MINUTES ?? 30);
 const interval = Number(arg('interval') ?? process.env.KIOSK_SOAK_INTERVAL ?? Math.min(5, minutes / 4));
-if (!(minutes > 0) || !(interval > 0) || interval > minutes) throw new Error(`kiosk soak: --minutes=${minutes} --interval=${interval} make no sense`);
+if (!(minutes > 0) || !(interval > 0) || interval > minutes)
+  throw new Error(`kiosk soak: --minutes=${minutes} --interval=${interval} make no sense`);
 // The verdict's window: the last 10 minutes of 30; of a short run, its last two intervals.
 const windowMinutes = Math.min(10, 2 * interval, minutes - interval);
 
 buildIfStale();
 const server = await serveDist();
-console.log(`# kiosk soak: ${minutes} min, a reading every ${interval} min, flat = the last ${windowMinutes} min grow < 2% of the ${interval}-min figures`);
+console.log(
+  `# kiosk soak: ${minutes} min, a reading every ${interval} min, flat = the last ${windowMinutes} min grow < 2% of the ${interval}-min figures`,
+);
 const soak = await openKioskSoak(server.url);
 const samples: SoakSample[] = [];
 try {
@@ -46,15 +49,35 @@ try {
 
 const checks = flatness(samples, interval, windowMinutes);
 for (const c of checks) {
-  console.log(`  ${c.figure.padEnd(22)} ${c.base.toFixed(2).padStart(9)} at ${interval} min, ${c.growth >= 0 ? '+' : ''}${c.growth.toFixed(2)} over the last ${windowMinutes} min (${(100 * c.share).toFixed(2)}%) ${c.flat ? 'flat' : 'GROWS'}`);
+  console.log(
+    `  ${c.figure.padEnd(22)} ${c.base.toFixed(2).padStart(9)} at ${interval} min, ${c.growth >= 0 ? '+' : ''}${c.growth.toFixed(2)} over the last ${windowMinutes} min (${(100 * c.share).toFixed(2)}%) ${c.flat ? 'flat' : 'GROWS'}`,
+  );
 }
 const flat = checks.every((c) => c.flat);
 const end = samples[samples.length - 1]!;
 const first = samples[0]!;
-console.log(`verdict: ${flat ? 'FLAT' : 'NOT FLAT'} (${checks.filter((c) => !c.flat).map((c) => c.figure).join(', ') || 'every figure under 2%'}); ` +
-  `${end.framesShown - first.framesShown} frames shown, person in ${end.personIn} / out ${end.personOut} times, errors ${end.errors}`);
-recordResult('kiosk-soak', {
-  flat,
-  checks: checks as unknown as Json,
-  samples: samples as unknown as Json,
-}, { minutes, intervalMinutes: interval, windowMinutes, viewport: '800x500', delegate: 'cpu', clip: 'personInOutVideo 480x360 15 fps 16 s' });
+console.log(
+  `verdict: ${flat ? 'FLAT' : 'NOT FLAT'} (${
+    checks
+      .filter((c) => !c.flat)
+      .map((c) => c.figure)
+      .join(', ') || 'every figure under 2%'
+  }); ` +
+    `${end.framesShown - first.framesShown} frames shown, person in ${end.personIn} / out ${end.personOut} times, errors ${end.errors}`,
+);
+recordResult(
+  'kiosk-soak',
+  {
+    flat,
+    checks: checks as unknown as Json,
+    samples: samples as unknown as Json,
+  },
+  {
+    minutes,
+    intervalMinutes: interval,
+    windowMinutes,
+    viewport: '800x500',
+    delegate: 'cpu',
+    clip: 'personInOutVideo 480x360 15 fps 16 s',
+  },
+);

@@ -29,7 +29,10 @@ interface Sample {
 }
 
 const seconds = Number(process.env.LIVE_BENCH_SECONDS ?? 20);
-const delegates = (process.env.LIVE_BENCH_DELEGATES ?? 'cpu,gpu').split(',').map((d) => d.trim()).filter(Boolean);
+const delegates = (process.env.LIVE_BENCH_DELEGATES ?? 'cpu,gpu')
+  .split(',')
+  .map((d) => d.trim())
+  .filter(Boolean);
 const quantile = (xs: number[], p: number): number => {
   const v = xs.filter(Number.isFinite).sort((a, b) => a - b);
   return v.length ? v[Math.min(v.length - 1, Math.floor(p * v.length))]! : Number.NaN;
@@ -43,28 +46,46 @@ try {
   for (const d of delegates) {
     // A small screen keeps the software renderer from starving pose estimation (as in the e2e tests).
     const la = process.env.LIVE_BENCH_LOOKAHEAD;
-    const s = await openLiveApp(server.url, `?kiosk=1&stats=1&delegate=${d}${la ? `&lookahead=${la}` : ''}`, { video: personVideo(), viewport: { width: 800, height: 500 } });
+    const s = await openLiveApp(server.url, `?kiosk=1&stats=1&delegate=${d}${la ? `&lookahead=${la}` : ''}`, {
+      video: personVideo(),
+      viewport: { width: 800, height: 500 },
+    });
     try {
       await waitForPhase(s.page, 'running', 180_000);
-      await s.page.waitForFunction('window.decorumLive.stats().poseFps > 0 && window.decorumLive.stats().latencyMs > 0', null, { timeout: 180_000, polling: 500 });
+      await s.page.waitForFunction(
+        'window.decorumLive.stats().poseFps > 0 && window.decorumLive.stats().latencyMs > 0',
+        null,
+        { timeout: 180_000, polling: 500 },
+      );
       const samples: Sample[] = [];
       for (let k = 0; k < seconds; k++) {
         await s.page.waitForTimeout(1000);
-        samples.push(await s.page.evaluate('window.decorumLive.stats()') as Sample);
+        samples.push((await s.page.evaluate('window.decorumLive.stats()')) as Sample);
       }
       const col = (key: keyof Sample): number[] => samples.map((x) => x[key] as number);
       const last = samples[samples.length - 1]!;
       const first = samples[0]!;
       console.log(`delegate ${d} (ran on ${last.delegate ?? '?'}), ${seconds} s${la ? `, lookahead ${la}` : ''}:`);
-      console.log(`  camera ${f1(quantile(col('cameraFps'), 0.5))} fps, pose ${f1(quantile(col('poseFps'), 0.5))} fps (worst ${f1(quantile(col('poseFps'), 0))}), avatar frames ${((last.frames - first.frames) / Math.max(1, seconds - 1)).toFixed(1)}/s`);
-      console.log(`  camera to avatar: median ${f1(quantile(col('latencyMs'), 0.5))} ms, worst ${f1(quantile(col('latencyMs'), 1))} ms`);
-      console.log(`  pose estimation ${f1(quantile(col('detectMs'), 0.5))} ms a frame, pipeline ${quantile(col('stepMs'), 0.5).toFixed(2)} ms a 30 fps frame, ${last.dropped - first.dropped} camera frames dropped`);
+      console.log(
+        `  camera ${f1(quantile(col('cameraFps'), 0.5))} fps, pose ${f1(quantile(col('poseFps'), 0.5))} fps (worst ${f1(quantile(col('poseFps'), 0))}), avatar frames ${((last.frames - first.frames) / Math.max(1, seconds - 1)).toFixed(1)}/s`,
+      );
+      console.log(
+        `  camera to avatar: median ${f1(quantile(col('latencyMs'), 0.5))} ms, worst ${f1(quantile(col('latencyMs'), 1))} ms`,
+      );
+      console.log(
+        `  pose estimation ${f1(quantile(col('detectMs'), 0.5))} ms a frame, pipeline ${quantile(col('stepMs'), 0.5).toFixed(2)} ms a 30 fps frame, ${last.dropped - first.dropped} camera frames dropped`,
+      );
       figures[d] = {
         ranOn: last.delegate ?? null,
-        cameraFps: quantile(col('cameraFps'), 0.5), poseFps: quantile(col('poseFps'), 0.5), poseFpsWorst: quantile(col('poseFps'), 0),
+        cameraFps: quantile(col('cameraFps'), 0.5),
+        poseFps: quantile(col('poseFps'), 0.5),
+        poseFpsWorst: quantile(col('poseFps'), 0),
         avatarFramesPerS: (last.frames - first.frames) / Math.max(1, seconds - 1),
-        latencyMsMedian: quantile(col('latencyMs'), 0.5), latencyMsWorst: quantile(col('latencyMs'), 1),
-        detectMs: quantile(col('detectMs'), 0.5), stepMs: quantile(col('stepMs'), 0.5), droppedFrames: last.dropped - first.dropped,
+        latencyMsMedian: quantile(col('latencyMs'), 0.5),
+        latencyMsWorst: quantile(col('latencyMs'), 1),
+        detectMs: quantile(col('detectMs'), 0.5),
+        stepMs: quantile(col('stepMs'), 0.5),
+        droppedFrames: last.dropped - first.dropped,
       };
     } finally {
       await s.close();
@@ -73,4 +94,10 @@ try {
 } finally {
   await server.close();
 }
-recordResult('live-camera', figures, { seconds, delegates: delegates.join(','), lookahead: process.env.LIVE_BENCH_LOOKAHEAD ?? null, viewport: '800x500', clip: 'personVideo 480x360 15 fps' });
+recordResult('live-camera', figures, {
+  seconds,
+  delegates: delegates.join(','),
+  lookahead: process.env.LIVE_BENCH_LOOKAHEAD ?? null,
+  viewport: '800x500',
+  clip: 'personVideo 480x360 15 fps',
+});

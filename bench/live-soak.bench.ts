@@ -101,7 +101,9 @@ for (let k = 0; k < total; k++) {
   if (k >= nextReport) {
     const hb = heap();
     heapAt.push({ minute: t / 60, heapMb: hb / 2 ** 20, windowFrames: win.length });
-    console.log(`  ${(t / 60).toFixed(0).padStart(3)} min: heap ${mb(hb)}, window ${win.length} frames (${win.dropped} dropped so far)`);
+    console.log(
+      `  ${(t / 60).toFixed(0).padStart(3)} min: heap ${mb(hb)}, window ${win.length} frames (${win.dropped} dropped so far)`,
+    );
     nextReport += 5 * 60 * CAMERA_FPS;
   }
 }
@@ -110,11 +112,28 @@ take = null;
 const h1 = heap();
 const sorted = stepMs.subarray(0, Math.min(ticks, stepMs.length)).sort();
 const q = (p: number): string => sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))]!.toFixed(3);
-console.log(`camera frames in ${framesIn}, 30 fps frames through the pipeline ${ticks} in ${wall.toFixed(1)} s (${(ticks / wall).toFixed(0)} frames/s, ${(ticks / wall / 30).toFixed(1)}x real time)`);
+console.log(
+  `camera frames in ${framesIn}, 30 fps frames through the pipeline ${ticks} in ${wall.toFixed(1)} s (${(ticks / wall).toFixed(0)} frames/s, ${(ticks / wall / 30).toFixed(1)}x real time)`,
+);
 console.log(`pipeline.step: median ${q(0.5)}  p99 ${q(0.99)}  max ${sorted[sorted.length - 1]!.toFixed(2)} ms`);
-recordResult('live-soak', {
-  cameraFramesIn: framesIn, pipelineFrames: ticks, wallS: wall, framesPerS: ticks / wall, realTimeFactor: ticks / wall / 30,
-  stepMsMedian: Number(q(0.5)), stepMsP99: Number(q(0.99)), stepMsMax: sorted[sorted.length - 1]!,
-  heapMbStart: h0 / 2 ** 20, heapMbEnd: h1 / 2 ** 20, heapExact: !!gc, heapAt,
-}, { liveMinutes: minutes, cameraFps: CAMERA_FPS, droppedShare: 0.1 });
-console.log(`heap: ${mb(h0)} at the start, ${mb(h1)} at the end (${h1 >= h0 ? '+' : ''}${mb(h1 - h0)})${gc ? '' : ' (run with --expose-gc for exact numbers)'}`);
+recordResult(
+  'live-soak',
+  {
+    cameraFramesIn: framesIn,
+    pipelineFrames: ticks,
+    wallS: wall,
+    framesPerS: ticks / wall,
+    realTimeFactor: ticks / wall / 30,
+    stepMsMedian: Number(q(0.5)),
+    stepMsP99: Number(q(0.99)),
+    stepMsMax: sorted[sorted.length - 1]!,
+    heapMbStart: h0 / 2 ** 20,
+    heapMbEnd: h1 / 2 ** 20,
+    heapExact: !!gc,
+    heapAt,
+  },
+  { liveMinutes: minutes, cameraFps: CAMERA_FPS, droppedShare: 0.1 },
+);
+console.log(
+  `heap: ${mb(h0)} at the start, ${mb(h1)} at the end (${h1 >= h0 ? '+' : ''}${mb(h1 - h0)})${gc ? '' : ' (run with --expose-gc for exact numbers)'}`,
+);

@@ -23,9 +23,19 @@ const INIT = `(() => {
   }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-stage-draws', 'data-live'] });
 })()`;
 
-interface Marks { firstFrame: number; running: number }
+interface Marks {
+  firstFrame: number;
+  running: number;
+}
 /** startMs / endMs: wall clock (ms since 1970) until measure() makes them relative to the navigation. */
-interface Req { url: string; startMs: number; endMs: number; bytes: number; fromServiceWorker: boolean; precache: boolean }
+interface Req {
+  url: string;
+  startMs: number;
+  endMs: number;
+  bytes: number;
+  fromServiceWorker: boolean;
+  precache: boolean;
+}
 
 const given = process.env.DECORUM_BENCH_URL;
 if (!given) buildIfStale();
@@ -36,14 +46,24 @@ const onDone = (r: Request): void => {
   void (async () => {
     const t = r.timing();
     const size = await r.sizes().catch(() => null);
-    reqs.push({ url: r.url().replace(server.url, ''), startMs: t.startTime, endMs: t.startTime + Math.max(0, t.responseEnd), bytes: size?.responseBodySize ?? 0, fromServiceWorker: !!(await r.response())?.fromServiceWorker(), precache: !!r.serviceWorker() });
+    reqs.push({
+      url: r.url().replace(server.url, ''),
+      startMs: t.startTime,
+      endMs: t.startTime + Math.max(0, t.responseEnd),
+      bytes: size?.responseBodySize ?? 0,
+      fromServiceWorker: !!(await r.response())?.fromServiceWorker(),
+      precache: !!r.serviceWorker(),
+    });
   })();
 };
 
-const s = await openLiveApp(server.url, QUERY, { viewport: { width: 800, height: 500 }, beforeOpen: async (c) => {
-  await c.addInitScript(INIT);
-  c.on('requestfinished', onDone);
-} });
+const s = await openLiveApp(server.url, QUERY, {
+  viewport: { width: 800, height: 500 },
+  beforeOpen: async (c) => {
+    await c.addInitScript(INIT);
+    c.on('requestfinished', onDone);
+  },
+});
 const figures: { [k: string]: Json } = {};
 
 async function measure(label: string, open?: () => Promise<unknown>): Promise<void> {
@@ -51,23 +71,49 @@ async function measure(label: string, open?: () => Promise<unknown>): Promise<vo
     reqs = [];
     await open();
   }
-  await s.page.waitForFunction(() => (window as unknown as { __start: Marks }).__start.firstFrame > 0, null, { timeout: 180_000, polling: 50 });
-  await s.page.waitForFunction(() => (window as unknown as { __start: Marks }).__start.running > 0, null, { timeout: 180_000, polling: 100 }).catch(() => undefined);
+  await s.page.waitForFunction(() => (window as unknown as { __start: Marks }).__start.firstFrame > 0, null, {
+    timeout: 180_000,
+    polling: 50,
+  });
+  await s.page
+    .waitForFunction(() => (window as unknown as { __start: Marks }).__start.running > 0, null, {
+      timeout: 180_000,
+      polling: 100,
+    })
+    .catch(() => undefined);
   const m = (await s.page.evaluate(() => (window as unknown as { __start: Marks }).__start)) as Marks;
   const navAt = await s.page.evaluate(() => performance.timeOrigin);
   await new Promise((r) => setTimeout(r, 200)); // the last requestfinished handlers
-  reqs = reqs.map((r) => ({ ...r, startMs: r.startMs - navAt, endMs: r.endMs - navAt })).filter((r) => r.startMs >= -50);
+  reqs = reqs
+    .map((r) => ({ ...r, startMs: r.startMs - navAt, endMs: r.endMs - navAt }))
+    .filter((r) => r.startMs >= -50);
   // The service worker's own requests (precaching, a navigation's network try) are not the page's.
   reqs = reqs.filter((r) => !r.precache);
   const network = reqs.filter((r) => !r.fromServiceWorker);
   const mb = network.reduce((a, r) => a + r.bytes, 0) / 1e6;
-  console.log(`${label}: first avatar frame ${(m.firstFrame / 1000).toFixed(2)} s after navigation; live view running ${m.running ? (m.running / 1000).toFixed(2) + ' s' : 'n/a'}; ` +
-    `${reqs.length} requests, ${reqs.length - network.length} answered by the service worker, ${mb.toFixed(1)} MB from the server`);
-  const before = reqs.filter((r) => r.endMs <= m.firstFrame).sort((a, b) => b.endMs - a.endMs).slice(0, 6);
-  console.log(`  finished before the first frame (latest first): ${before.map((r) => `${short(r.url)} ${(r.endMs / 1000).toFixed(2)} s`).join(', ') || 'none'}`);
+  console.log(
+    `${label}: first avatar frame ${(m.firstFrame / 1000).toFixed(2)} s after navigation; live view running ${m.running ? (m.running / 1000).toFixed(2) + ' s' : 'n/a'}; ` +
+      `${reqs.length} requests, ${reqs.length - network.length} answered by the service worker, ${mb.toFixed(1)} MB from the server`,
+  );
+  const before = reqs
+    .filter((r) => r.endMs <= m.firstFrame)
+    .sort((a, b) => b.endMs - a.endMs)
+    .slice(0, 6);
+  console.log(
+    `  finished before the first frame (latest first): ${before.map((r) => `${short(r.url)} ${(r.endMs / 1000).toFixed(2)} s`).join(', ') || 'none'}`,
+  );
   const big = reqs.filter((r) => r.bytes > 1e6).sort((a, b) => a.startMs - b.startMs);
-  if (big.length) console.log(`  big files: ${big.map((r) => `${short(r.url)} ${(r.bytes / 1e6).toFixed(1)} MB ${(r.startMs / 1000).toFixed(2)}-${(r.endMs / 1000).toFixed(2)} s${r.fromServiceWorker ? ' (cache)' : ''}`).join(', ')}`);
-  figures[label] = { firstFrameS: m.firstFrame / 1000, liveRunningS: m.running ? m.running / 1000 : null, requests: reqs.length, fromServiceWorker: reqs.length - network.length, serverMb: mb };
+  if (big.length)
+    console.log(
+      `  big files: ${big.map((r) => `${short(r.url)} ${(r.bytes / 1e6).toFixed(1)} MB ${(r.startMs / 1000).toFixed(2)}-${(r.endMs / 1000).toFixed(2)} s${r.fromServiceWorker ? ' (cache)' : ''}`).join(', ')}`,
+    );
+  figures[label] = {
+    firstFrameS: m.firstFrame / 1000,
+    liveRunningS: m.running ? m.running / 1000 : null,
+    requests: reqs.length,
+    fromServiceWorker: reqs.length - network.length,
+    serverMb: mb,
+  };
 }
 
 const short = (u: string): string => u.split('?')[0]!.replace(/^.*\//, '');
@@ -75,9 +121,13 @@ const short = (u: string): string => u.split('?')[0]!.replace(/^.*\//, '');
 try {
   // openLiveApp navigated already: the requests since are the first start's.
   await measure('first start');
-  const info = await s.page.evaluate(() => (window as unknown as { decorumOffline?: { ready: Promise<unknown> } }).decorumOffline?.ready ?? null);
+  const info = await s.page.evaluate(
+    () => (window as unknown as { decorumOffline?: { ready: Promise<unknown> } }).decorumOffline?.ready ?? null,
+  );
   const readyS = (await s.page.evaluate(() => performance.now())) / 1000;
-  console.log(`precache complete ${readyS.toFixed(1)} s after navigation (it starts once the live view runs): ${JSON.stringify(info)}`);
+  console.log(
+    `precache complete ${readyS.toFixed(1)} s after navigation (it starts once the live view runs): ${JSON.stringify(info)}`,
+  );
   figures.precacheReadyS = readyS;
   await measure('second start', () => s.page.reload({ waitUntil: 'domcontentloaded' }));
   await s.context.setOffline(true);

@@ -24,7 +24,10 @@ const server = await createServer({
   logLevel: 'warn',
   // Cross-origin isolation gives performance.now() 5 us steps instead of 100 us; some stages take less.
   server: {
-    host: '127.0.0.1', port, strictPort: true, open: false,
+    host: '127.0.0.1',
+    port,
+    strictPort: true,
+    open: false,
     headers: { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' },
   },
 });
@@ -34,13 +37,24 @@ const s = await openAppAt(url, `bench/browser/pipeline.html?frames=${frames}`);
 try {
   const r = (await s.page.evaluate('window.__pipelineBench')) as BrowserPipelineResult;
   console.log(`# pipeline (headless Chromium, main thread, onnxruntime-web wasm, 1 thread)`);
-  console.log(`${r.userAgent}; cross-origin isolated: ${r.crossOriginIsolated}; models loaded in ${r.loadMs.toFixed(0)} ms`);
+  console.log(
+    `${r.userAgent}; cross-origin isolated: ${r.crossOriginIsolated}; models loaded in ${r.loadMs.toFixed(0)} ms`,
+  );
   for (const run of r.runs) {
     console.log(`live step, ${run.label}, ${run.frames} frames:  ${fmt(run.total)}`);
     for (const [stage, st] of Object.entries(run.stages)) console.log(`  ${stage.padEnd(12)} ${fmt(st)}`);
   }
   if (s.offOrigin.length) console.log(`requests outside the origin (aborted): ${s.offOrigin.join(', ')}`);
-  recordResult('pipeline-browser', { userAgent: r.userAgent, crossOriginIsolated: r.crossOriginIsolated, loadMs: r.loadMs, runs: r.runs as unknown as Json }, { frames });
+  recordResult(
+    'pipeline-browser',
+    {
+      userAgent: r.userAgent,
+      crossOriginIsolated: r.crossOriginIsolated,
+      loadMs: r.loadMs,
+      runs: r.runs as unknown as Json,
+    },
+    { frames },
+  );
 } catch (e) {
   console.log(`pipeline browser bench failed: ${(e as Error).message}`);
   if (s.errors.length) console.log(s.errors.join('\n'));

@@ -70,7 +70,9 @@ async function run(models: Models): Promise<void> {
   console.log(`generated a 10-minute day (${day.frameCount} frames) in ${((clock() - t0) / 1000).toFixed(1)} s`);
   for (const batch of [64, 256, 512]) {
     const tp = await measureThroughput(models, settings, day, clock, batch);
-    console.log(`score, batch ${String(batch).padStart(3)}: ${tp.fps.toFixed(0)} frames/s (${(tp.ms / 1000).toFixed(2)} s, ${(tp.fps / 30).toFixed(0)}x real time)`);
+    console.log(
+      `score, batch ${String(batch).padStart(3)}: ${tp.fps.toFixed(0)} frames/s (${(tp.ms / 1000).toFixed(2)} s, ${(tp.fps / 30).toFixed(0)}x real time)`,
+    );
     (figures.scoreFramesPerSecond as { [k: string]: Json })[`batch${batch}`] = Math.round(tp.fps);
   }
 
@@ -79,11 +81,20 @@ async function run(models: Models): Promise<void> {
   const h0 = heap();
   const l0 = clock();
   const samples: string[] = [];
-  await simulateLive(models, settings, day, liveFrames, (f) => samples.push(`${(f / 1800).toFixed(0)} min ${mb(heap())}`));
-  console.log(`live, ${liveFrames} frames (${(liveFrames / 108_000).toFixed(2)} h) in ${((clock() - l0) / 1000).toFixed(0)} s:` +
-    ` heap ${mb(h0)} at the start, ${mb(heap())} at the end${gc ? '' : ' (run with --expose-gc for exact numbers)'}`);
+  await simulateLive(models, settings, day, liveFrames, (f) =>
+    samples.push(`${(f / 1800).toFixed(0)} min ${mb(heap())}`),
+  );
+  console.log(
+    `live, ${liveFrames} frames (${(liveFrames / 108_000).toFixed(2)} h) in ${((clock() - l0) / 1000).toFixed(0)} s:` +
+      ` heap ${mb(h0)} at the start, ${mb(heap())} at the end${gc ? '' : ' (run with --expose-gc for exact numbers)'}`,
+  );
   console.log(`  on the way: ${samples.join(', ')}`);
-  figures.liveHour = { frames: liveFrames, heapStartMB: +(h0 / 2 ** 20).toFixed(1), heapEndMB: +(heap() / 2 ** 20).toFixed(1), exactHeap: !!gc };
+  figures.liveHour = {
+    frames: liveFrames,
+    heapStartMB: +(h0 / 2 ** 20).toFixed(1),
+    heapEndMB: +(heap() / 2 ** 20).toFixed(1),
+    exactHeap: !!gc,
+  };
 
   // 4. Eq. 2's velocity term.
   console.log('eq. 2 velocity weight (nose scratches, 6 recordings; per replacement edge into the library):');
@@ -105,21 +116,25 @@ async function run(models: Models): Promise<void> {
       blend += e.blendFrames;
       worst = Math.max(worst, e.worstStep);
     }
-    console.log(`  w=${w}: ${edges} connections, mean joined-pose gap ${(offset / Math.max(1, edges)).toFixed(3)} rad/joint,` +
-      ` mean blend ${(blend / Math.max(1, edges)).toFixed(1)} frames, largest step of a blending joint beyond its source's own ${worst.toFixed(3)} rad`);
+    console.log(
+      `  w=${w}: ${edges} connections, mean joined-pose gap ${(offset / Math.max(1, edges)).toFixed(3)} rad/joint,` +
+        ` mean blend ${(blend / Math.max(1, edges)).toFixed(1)} frames, largest step of a blending joint beyond its source's own ${worst.toFixed(3)} rad`,
+    );
     if (w === 0) figures.blendStepBeyondSourceRad = +worst.toFixed(3);
   }
 
   // 5. The output judged, default settings.
-  console.log('corrected motion judged (summary.output; seam ratio = largest seam step / that joint\'s own input p99):');
+  console.log("corrected motion judged (summary.output; seam ratio = largest seam step / that joint's own input p99):");
   const names = [1, 2, 3].flatMap((seed) => [`nose-scratch ${seed}`, `receptionist ${seed}`]);
   for (const [k, rec] of recs.entries()) {
     const shown = new OutputRecorder(rec);
     await scoreRecording(rec, models, settings, (f) => shown.add(f));
     const r = await judgeOutput(inputTrack(rec), shown.finish(), models, settings);
     const w = r.worstSeam;
-    console.log(`  ${names[k]!.padEnd(15)} ${JSON.stringify(r.summary)}${w ? ` worst seam ${w.joint} at ${(w.frame / 30).toFixed(1)} s, ${w.step.toFixed(3)} rad vs p99 ${w.inputP99.toFixed(3)}` : ''}`);
-    (figures.output ??= {} as { [k: string]: Json });
+    console.log(
+      `  ${names[k]!.padEnd(15)} ${JSON.stringify(r.summary)}${w ? ` worst seam ${w.joint} at ${(w.frame / 30).toFixed(1)} s, ${w.step.toFixed(3)} rad vs p99 ${w.inputP99.toFixed(3)}` : ''}`,
+    );
+    figures.output ??= {} as { [k: string]: Json };
     (figures.output as { [k: string]: Json })[names[k]!] = r.summary as unknown as Json;
   }
   recordResult('pipeline', figures, { demo: 'receptionist 60 s seed 7', day: 'day 600 s seed 11', liveFrames });
@@ -140,13 +155,18 @@ function inputFeatures(rec: Recording): Float32Array {
  * how much faster a blending joint turned than its source did that frame (the source's own motion, e.g.
  * a flicking thumb, is not the blend's doing).
  */
-function connections(models: Models, frames: FrameOutput[], input: Float32Array): { count: number; offset: number; blendFrames: number; worstStep: number } {
+function connections(
+  models: Models,
+  frames: FrameOutput[],
+  input: Float32Array,
+): { count: number; offset: number; blendFrames: number; worstStep: number } {
   let count = 0;
   let offset = 0;
   let blendFrames = 0;
   let worstStep = 0;
   const q = (f: Float32Array, j: number) => fromRotationVector([f[j * 3]!, f[j * 3 + 1]!, f[j * 3 + 2]!]);
-  const qAt = (f: Float32Array, o: number, j: number) => fromRotationVector([f[o + j * 3]!, f[o + j * 3 + 1]!, f[o + j * 3 + 2]!]);
+  const qAt = (f: Float32Array, o: number, j: number) =>
+    fromRotationVector([f[o + j * 3]!, f[o + j * 3 + 1]!, f[o + j * 3 + 2]!]);
   for (let t = 1; t < frames.length; t++) {
     const a = frames[t - 1]!;
     const b = frames[t]!;
@@ -155,12 +175,15 @@ function connections(models: Models, frames: FrameOutput[], input: Float32Array)
     if (!fresh) continue;
     count++;
     const seg = models.library.segments[b.segment.index]!;
-    const o = (b.segment.tau - 1 < 0 ? 0 : b.segment.tau - 1) * 75;
+    const o = Math.max(b.segment.tau - 1, 0) * 75;
     let gap = 0;
     let n = 0;
     for (let j = 0; j < JOINT_COUNT; j++) {
       if (!b.idle && !b.partFlags[JOINT_PART[j]!]) continue;
-      gap += angleBetween(q(a.features, j), fromRotationVector([seg.frames[o + j * 3]!, seg.frames[o + j * 3 + 1]!, seg.frames[o + j * 3 + 2]!]));
+      gap += angleBetween(
+        q(a.features, j),
+        fromRotationVector([seg.frames[o + j * 3]!, seg.frames[o + j * 3 + 1]!, seg.frames[o + j * 3 + 2]!]),
+      );
       n++;
     }
     offset += n ? gap / n : 0;
@@ -175,7 +198,8 @@ function connections(models: Models, frames: FrameOutput[], input: Float32Array)
         if (onSeg && f.segment!.tau > 0) {
           const sf = models.library.segments[f.segment!.index]!.frames;
           src = angleBetween(qAt(sf, f.segment!.tau * 75, j), qAt(sf, (f.segment!.tau - 1) * 75, j));
-        } else if (!onSeg && f.present && g.present) src = angleBetween(qAt(input, k * 75, j), qAt(input, (k - 1) * 75, j));
+        } else if (!onSeg && f.present && g.present)
+          src = angleBetween(qAt(input, k * 75, j), qAt(input, (k - 1) * 75, j));
         worstStep = Math.max(worstStep, angleBetween(q(f.features, j), q(g.features, j)) - src);
       }
       k++;

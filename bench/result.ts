@@ -43,7 +43,12 @@ export const RESULTS_DIR = new URL('./results/', import.meta.url).pathname;
 
 function run(cmd: string, args: string[]): string | null {
   try {
-    return execFileSync(cmd, args, { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'], timeout: 20_000 }).trim();
+    return execFileSync(cmd, args, {
+      cwd: ROOT,
+      encoding: 'utf8',
+      stdio: ['ignore', 'pipe', 'ignore'],
+      timeout: 20_000,
+    }).trim();
   } catch {
     return null;
   }
@@ -63,14 +68,19 @@ export function machine(): BenchMachine {
 
 /** Rounds every fraction to `digits` significant digits (bench noise is far above that); integers stay. */
 function tidy(v: Json, digits = 4): Json {
-  if (typeof v === 'number') return !Number.isFinite(v) ? null : Number.isInteger(v) ? v : Number(v.toPrecision(digits));
+  if (typeof v === 'number')
+    return !Number.isFinite(v) ? null : Number.isInteger(v) ? v : Number(v.toPrecision(digits));
   if (Array.isArray(v)) return v.map((x) => tidy(x, digits));
   if (v && typeof v === 'object') return Object.fromEntries(Object.entries(v).map(([k, x]) => [k, tidy(x, digits)]));
   return v;
 }
 
 /** The result object, without writing it (tests, and benches that print it). */
-export function benchResult(bench: string, figures: { [k: string]: Json }, settings: { [k: string]: Json } = {}): BenchResult {
+export function benchResult(
+  bench: string,
+  figures: { [k: string]: Json },
+  settings: { [k: string]: Json } = {},
+): BenchResult {
   const status = run('git', ['status', '--porcelain', '--untracked-files=no']);
   return {
     bench,
@@ -84,7 +94,11 @@ export function benchResult(bench: string, figures: { [k: string]: Json }, setti
 }
 
 /** Writes bench/results/<bench>.json (replacing the last run's) and says where. */
-export function recordResult(bench: string, figures: { [k: string]: Json }, settings: { [k: string]: Json } = {}): BenchResult {
+export function recordResult(
+  bench: string,
+  figures: { [k: string]: Json },
+  settings: { [k: string]: Json } = {},
+): BenchResult {
   const r = benchResult(bench, figures, settings);
   const dir = process.env.DECORUM_BENCH_RESULTS ?? RESULTS_DIR;
   if (dir === 'off') return r;

@@ -19,7 +19,15 @@ const figures: { [k: string]: Json } = {};
 
 const csv = new URL('../public/samples/labanotation/KinectReader_sample_joints.csv', import.meta.url);
 const rec = readKinectReaderCsvText(readFileSync(csv, 'utf8'), 'KinectReader_sample_joints.csv');
-const link = encodeClipLink({ recording: rec, start: 0, end: 300, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name: 'bench' });
+const link = encodeClipLink({
+  recording: rec,
+  start: 0,
+  end: 300,
+  settings: DEFAULT_SETTINGS,
+  labels: null,
+  playhead: 0,
+  name: 'bench',
+});
 const raw = inflateBounded(decodeBase64url(link.slice(7)), MAX_INFLATED_BYTES);
 const body = raw.subarray(0, raw.length - 4);
 const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
@@ -49,24 +57,34 @@ const t0 = performance.now();
 decodeLink(link);
 figures.firstDecodeMs = performance.now() - t0;
 console.log(`valid 10 s link (${link.length} chars): first decode ${(performance.now() - t0).toFixed(1)} ms`);
-run('textMutations', 'text mutations (flip/cut/insert)', (r) => {
-  const at = r.int(7, link.length);
-  const k = r.int(0, 3);
-  if (k === 0) return link.slice(0, at) + r.pick([...ALPHABET]) + link.slice(at + 1);
-  if (k === 1) return link.slice(0, at);
-  return link.slice(0, at) + r.pick([...ALPHABET]) + link.slice(at);
-}, 2000);
-run('payloadTampering', 'payload tampering, valid checksum', (r) => {
-  const b = Uint8Array.from(body);
-  for (let k = r.int(1, 4); k > 0; k--) {
-    const p = r.int(0, b.length);
-    b[p] = b[p]! ^ (1 << r.int(0, 8));
-  }
-  const full = new Uint8Array(b.length + 4);
-  full.set(b);
-  new DataView(full.buffer).setUint32(b.length, crc32(b));
-  return '#v=1&d=' + encodeBase64url(deflateSync(full));
-}, 2000);
+run(
+  'textMutations',
+  'text mutations (flip/cut/insert)',
+  (r) => {
+    const at = r.int(7, link.length);
+    const k = r.int(0, 3);
+    if (k === 0) return link.slice(0, at) + r.pick([...ALPHABET]) + link.slice(at + 1);
+    if (k === 1) return link.slice(0, at);
+    return link.slice(0, at) + r.pick([...ALPHABET]) + link.slice(at);
+  },
+  2000,
+);
+run(
+  'payloadTampering',
+  'payload tampering, valid checksum',
+  (r) => {
+    const b = Uint8Array.from(body);
+    for (let k = r.int(1, 4); k > 0; k--) {
+      const p = r.int(0, b.length);
+      b[p] = b[p]! ^ (1 << r.int(0, 8));
+    }
+    const full = new Uint8Array(b.length + 4);
+    full.set(b);
+    new DataView(full.buffer).setUint32(b.length, crc32(b));
+    return '#v=1&d=' + encodeBase64url(deflateSync(full));
+  },
+  2000,
+);
 const bomb = '#v=1&d=' + encodeBase64url(deflateSync(new Uint8Array(64 * 1024 * 1024), { level: 9 }));
 run('zipBomb', `zip bomb (64 MiB of zeros, ${bomb.length} chars)`, () => bomb, 20);
 recordResult('share-fuzz', figures, { linkChars: link.length });

@@ -24,11 +24,20 @@ import { recordResult, type Json } from './result.js';
 const figures: { [k: string]: Json } = {};
 
 const dir = new URL('../public/samples/labanotation/', import.meta.url);
-const clips = readdirSync(dir).filter((f) => f.endsWith('.csv')).sort()
+const clips = readdirSync(dir)
+  .filter((f) => f.endsWith('.csv'))
+  .sort()
   .map((f) => readKinectReaderCsvText(readFileSync(new URL(f, dir), 'utf8'), f));
 
 function realMotion(frames: number): Recording {
-  const out = emptyRecording(frames, { format: 'bench', bodiesSeen: ['0'], bodyChosen: '0', sourceFps: 30, resampled: false, warnings: [] });
+  const out = emptyRecording(frames, {
+    format: 'bench',
+    bodiesSeen: ['0'],
+    bodyChosen: '0',
+    sourceFps: 30,
+    resampled: false,
+    warnings: [],
+  });
   let f = 0;
   for (let pass = 0; f < frames; pass++) {
     const c = clips[pass % clips.length]!;
@@ -53,7 +62,10 @@ function maxRotationError(a: Recording, b: Recording): number {
     encodePose(a.positions.subarray(i * FEATURE_SIZE, (i + 1) * FEATURE_SIZE), fa);
     encodePose(b.positions.subarray(i * FEATURE_SIZE, (i + 1) * FEATURE_SIZE), fb);
     for (let j = 0; j < JOINT_COUNT; j++) {
-      const e = angleBetween(fromRotationVector([fa[j * 3]!, fa[j * 3 + 1]!, fa[j * 3 + 2]!]), fromRotationVector([fb[j * 3]!, fb[j * 3 + 1]!, fb[j * 3 + 2]!]));
+      const e = angleBetween(
+        fromRotationVector([fa[j * 3]!, fa[j * 3 + 1]!, fa[j * 3 + 2]!]),
+        fromRotationVector([fb[j * 3]!, fb[j * 3 + 1]!, fb[j * 3 + 2]!]),
+      );
       worst = Math.max(worst, e);
     }
   }
@@ -72,14 +84,28 @@ function time(fn: () => void, reps: number): number {
   return median(t);
 }
 
-function table(key: string, title: string, make: (seconds: number) => { rec: Recording; labels: LabelFile | null }): void {
+function table(
+  key: string,
+  title: string,
+  make: (seconds: number) => { rec: Recording; labels: LabelFile | null },
+): void {
   const rows: Json[] = [];
   figures[key] = rows;
   console.log(`\n${title}`);
-  console.log('seconds  frames  raw-bytes  deflated  link-chars  chars/s  fits-16k  encode-ms  decode-ms  max-rot-err-deg');
+  console.log(
+    'seconds  frames  raw-bytes  deflated  link-chars  chars/s  fits-16k  encode-ms  decode-ms  max-rot-err-deg',
+  );
   for (const seconds of [10, 30, 60]) {
     const { rec, labels } = make(seconds);
-    const input = { recording: rec, start: 0, end: rec.frameCount, settings: DEFAULT_SETTINGS, labels, playhead: 0, name: 'bench' };
+    const input = {
+      recording: rec,
+      start: 0,
+      end: rec.frameCount,
+      settings: DEFAULT_SETTINGS,
+      labels,
+      playhead: 0,
+      name: 'bench',
+    };
     const w = new ByteWriter();
     encodeMotionV1(w, rec, 0, rec.frameCount);
     const raw = w.finish();
@@ -88,15 +114,39 @@ function table(key: string, title: string, make: (seconds: number) => { rec: Rec
     const enc = time(() => (link = encodeClipLink(input)), 5);
     const dec = time(() => decodeLink(link), 5);
     const err = maxRotationError(rec, clipForSharing(rec, 0, rec.frameCount));
-    rows.push({ seconds, frames: rec.frameCount, rawBytes: raw.length, deflatedBytes: deflated, linkChars: link.length, encodeMs: enc, decodeMs: dec, maxRotationErrorDeg: err });
+    rows.push({
+      seconds,
+      frames: rec.frameCount,
+      rawBytes: raw.length,
+      deflatedBytes: deflated,
+      linkChars: link.length,
+      encodeMs: enc,
+      decodeMs: dec,
+      maxRotationErrorDeg: err,
+    });
     console.log(
-      [seconds, rec.frameCount, raw.length, deflated, link.length, Math.round(link.length / seconds), link.length <= 16_000 ? 'yes' : 'no', enc.toFixed(1), dec.toFixed(1), err.toFixed(3)]
-        .map((v) => String(v).padStart(7)).join('  '),
+      [
+        seconds,
+        rec.frameCount,
+        raw.length,
+        deflated,
+        link.length,
+        Math.round(link.length / seconds),
+        link.length <= 16_000 ? 'yes' : 'no',
+        enc.toFixed(1),
+        dec.toFixed(1),
+        err.toFixed(3),
+      ]
+        .map((v) => String(v).padStart(7))
+        .join('  '),
     );
   }
 }
 
-table('realKinect', 'Replay link size: real Kinect v2 motion, default settings, no labels', (seconds) => ({ rec: realMotion(seconds * 30), labels: null }));
+table('realKinect', 'Replay link size: real Kinect v2 motion, default settings, no labels', (seconds) => ({
+  rec: realMotion(seconds * 30),
+  labels: null,
+}));
 table('generatedDay', 'Replay link size: generated "day" scenario with sensor noise and its labels', (seconds) => {
   const g = generate({ scenario: 'day', seconds, seed: 7 });
   return { rec: g.recording, labels: g.labels };
@@ -104,7 +154,9 @@ table('generatedDay', 'Replay link size: generated "day" scenario with sensor no
 const long = realMotion(120 * 30);
 const t0 = performance.now();
 const fit = fitClip({ recording: long, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name: 'bench' }, 1800)!;
-console.log(`\nfitClip: longest clip within the default ${DEFAULT_LINK_CHARS} characters: ${((fit.end - fit.start) / 30).toFixed(1)} s ` +
-  `(${fit.chars} chars), found in ${(performance.now() - t0).toFixed(0)} ms`);
+console.log(
+  `\nfitClip: longest clip within the default ${DEFAULT_LINK_CHARS} characters: ${((fit.end - fit.start) / 30).toFixed(1)} s ` +
+    `(${fit.chars} chars), found in ${(performance.now() - t0).toFixed(0)} ms`,
+);
 figures.fitClip = { seconds: (fit.end - fit.start) / 30, chars: fit.chars, maxChars: DEFAULT_LINK_CHARS };
 recordResult('share', figures);

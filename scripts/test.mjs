@@ -42,8 +42,10 @@ function ensurePython() {
   const ok = existsSync(py) && spawnSync(py, ['-c', 'import torch, onnx, numpy'], { stdio: 'ignore' }).status === 0;
   if (ok) return;
   console.log('Creating the Python training environment in .venv (models/requirements.txt) ...');
-  if (run('python3', ['-m', 'venv', join(root, '.venv')]) !== 0 ||
-      run(py, ['-m', 'pip', 'install', '-q', '-r', join(root, 'models/requirements.txt')]) !== 0) {
+  if (
+    run('python3', ['-m', 'venv', join(root, '.venv')]) !== 0 ||
+    run(py, ['-m', 'pip', 'install', '-q', '-r', join(root, 'models/requirements.txt')]) !== 0
+  ) {
     console.error('\nCould not install the Python training requirements (python3 with venv and pip are needed).');
     process.exit(1);
   }
@@ -66,7 +68,9 @@ const count = (name, file) => {
   failed += f;
   skipped += r.numPendingTests ?? 0;
   todo += r.numTodoTests ?? 0;
-  console.log(`\n${name}: ${r.numPassedTests} passed, ${f} failed, ${r.numPendingTests ?? 0} skipped, ${r.numTodoTests ?? 0} todo`);
+  console.log(
+    `\n${name}: ${r.numPassedTests} passed, ${f} failed, ${r.numPendingTests ?? 0} skipped, ${r.numTodoTests ?? 0} todo`,
+  );
   for (const t of r.testResults ?? []) {
     for (const a of t.assertionResults ?? []) {
       if (a.status === 'passed' || a.status === 'failed') continue;
@@ -80,18 +84,35 @@ const steps = [];
 steps.push(['typecheck', run('npx', ['tsc', '--noEmit', '-p', '.'])]);
 // The pure core on its own: no DOM and no Node types (tsconfig.core.json, src/core/web-platform.d.ts).
 steps.push(['typecheck core', run('npx', ['tsc', '--noEmit', '-p', 'tsconfig.core.json'])]);
-steps.push(['unit', run('npx', ['vitest', 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${outDir}/unit.json`])]);
+// Format and lint (biome.jsonc): `npm run format` fixes what it can.
+steps.push(['lint', run('npx', ['biome', 'ci', '--error-on-warnings', '.'])]);
+steps.push([
+  'unit',
+  run('npx', ['vitest', 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${outDir}/unit.json`]),
+]);
 if (!count('unit', `${outDir}/unit.json`)) failed++;
 steps.push(['build', run('npx', ['vite', 'build', '--logLevel', 'warn'])]);
 if (existsSync(join(root, 'vitest.e2e.config.ts'))) {
-  steps.push(['browser', run('npx', ['vitest', 'run', '--config', 'vitest.e2e.config.ts', '--reporter=default', '--reporter=json', `--outputFile.json=${outDir}/e2e.json`])]);
+  steps.push([
+    'browser',
+    run('npx', [
+      'vitest',
+      'run',
+      '--config',
+      'vitest.e2e.config.ts',
+      '--reporter=default',
+      '--reporter=json',
+      `--outputFile.json=${outDir}/e2e.json`,
+    ]),
+  ]);
   if (!count('browser', `${outDir}/e2e.json`)) failed++;
 }
 for (const [name, rc] of steps) {
   console.log(`${rc === 0 ? 'ok  ' : 'FAIL'} ${name}`);
-  if (rc !== 0 && (name.startsWith('typecheck') || name === 'build')) failed++;
+  if (rc !== 0 && (name.startsWith('typecheck') || name === 'lint' || name === 'build')) failed++;
 }
 const silent = CI && skipped + todo > 0;
-if (silent) console.log(`FAIL skips: ${skipped} skipped and ${todo} todo with CI=true (listed above); CI runs every test`);
+if (silent)
+  console.log(`FAIL skips: ${skipped} skipped and ${todo} todo with CI=true (listed above); CI runs every test`);
 console.log(`\nDecorum: ${passed} passed, ${failed} failed, ${skipped} skipped, ${todo} todo`);
 process.exit(steps.every(([, rc]) => rc === 0) && failed === 0 && !silent ? 0 : 1);

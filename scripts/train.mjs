@@ -23,7 +23,9 @@ const out = resolve(opt('--out') ?? (quick ? join(work, 'models') : join(root, '
 const data = resolve(opt('--data') ?? (quick ? join(work, 'data') : join(root, 'models/build/data')));
 const python = join(root, '.venv/bin/python');
 if (!existsSync(python)) {
-  console.error('No Python training environment: create it with\n  python3 -m venv .venv && .venv/bin/pip install -r models/requirements.txt');
+  console.error(
+    'No Python training environment: create it with\n  python3 -m venv .venv && .venv/bin/pip install -r models/requirements.txt',
+  );
   process.exit(1);
 }
 const tsx = join(root, 'node_modules/.bin/tsx');

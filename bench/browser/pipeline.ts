@@ -29,7 +29,14 @@ async function run(): Promise<BrowserPipelineResult> {
   const runs: BrowserPipelineResult['runs'] = [];
   const proposed = await measureLatency(models, validateSettings({}), demo, clock, frames, Math.round(frames / 10));
   runs.push({ label: 'default (proposed)', ...proposed });
-  const both = await measureLatency(models, validateSettings({ method: 'both' }), demo, clock, Math.round(frames / 2), Math.round(frames / 20));
+  const both = await measureLatency(
+    models,
+    validateSettings({ method: 'both' }),
+    demo,
+    clock,
+    Math.round(frames / 2),
+    Math.round(frames / 20),
+  );
   runs.push({ label: 'method both', ...both });
   return { userAgent: navigator.userAgent, crossOriginIsolated, loadMs, runs };
 }

@@ -39,7 +39,12 @@ const LANG_KEY = 'decorum.lang';
 export function startApp(root: HTMLElement): App {
   const place = readPlace(location.href);
   const stored = safeStorageGet(LANG_KEY);
-  const initial: Locale = place.lang === 'ja' || place.lang === 'en' ? place.lang : stored === 'ja' || stored === 'en' ? stored : detectLocale(navigator.languages ?? [navigator.language]);
+  const initial: Locale =
+    place.lang === 'ja' || place.lang === 'en'
+      ? place.lang
+      : stored === 'ja' || stored === 'en'
+        ? stored
+        : detectLocale(navigator.languages ?? [navigator.language]);
   setLocale(initial);
 
   const store = new AppStore(defaultSettings());
@@ -56,9 +61,12 @@ export function startApp(root: HTMLElement): App {
     openVrm: (f) => void openVrm(f),
   });
   layout.topbarStart.append(opener.element);
-  const lang = h('select', { class: 'select lang-select', aria: 'lang.label', attrs: { 'data-testid': 'lang-select' } },
+  const lang = h(
+    'select',
+    { class: 'select lang-select', aria: 'lang.label', attrs: { 'data-testid': 'lang-select' } },
     h('option', { attrs: { value: 'en', lang: 'en' }, text: 'English' }),
-    h('option', { attrs: { value: 'ja', lang: 'ja' }, text: '日本語' }));
+    h('option', { attrs: { value: 'ja', lang: 'ja' }, text: '日本語' }),
+  );
   lang.value = initial;
   lang.addEventListener('change', () => {
     const l = lang.value as Locale;
@@ -73,8 +81,20 @@ export function startApp(root: HTMLElement): App {
   const explain = new ExplainPanel(store);
   store.addPanel({ id: 'body-map', title: 'panel.bodyMap', element: explain.bodyMapSection, area: 'side', order: 10 });
   store.addPanel({ id: 'flags', title: 'panel.flags', element: explain.flagsSection, area: 'side', order: 20 });
-  store.addPanel({ id: 'output', title: 'panel.output', element: new OutputPanel(store).element, area: 'side', order: 30 });
-  store.addPanel({ id: 'settings', title: 'settings.label', element: new SettingsPanel(store).element, area: 'side', order: 40 });
+  store.addPanel({
+    id: 'output',
+    title: 'panel.output',
+    element: new OutputPanel(store).element,
+    area: 'side',
+    order: 30,
+  });
+  store.addPanel({
+    id: 'settings',
+    title: 'settings.label',
+    element: new SettingsPanel(store).element,
+    area: 'side',
+    order: 40,
+  });
   const transport = new Transport(store);
   const strip = new TimelineStrip(store);
   layout.transport.append(transport.element, strip.element, new StripKey().element);
@@ -108,20 +128,27 @@ export function startApp(root: HTMLElement): App {
   // Samples: the one in the URL (at its time, paused), else the default, playing. A replay link in the
   // fragment wins: sharing opens it (and falls back to the default sample itself if it is broken).
   const linkInUrl = looksLikeLink(location.hash);
-  loadSampleIndex(base).then((samples) => {
-    opener.setSamples(samples);
-    if (store.recording || linkInUrl) return;
-    const fromUrl = place.sample ? samples.find((s) => s.id === place.sample) : undefined;
-    const s = fromUrl ?? samples.find((x) => x.default) ?? samples[0];
-    if (place.sample && !fromUrl) {
-      // Never shown as markup, and cut short: the address is anyone's text.
-      const id = place.sample.replace(/[\u0000-\u001f\u007f]/g, ' ').replace(/: /g, ' ').slice(0, 80);
-      store.showError({ title: 'error.noSampleTitle', message: t('error.noSample', { id }), sticky: true });
-    }
-    if (!s) return;
-    if (fromUrl && place.time !== null) void openSample(s, { at: Math.round(place.time * CANONICAL_FPS), autoplay: false });
-    else void openSample(s, { autoplay: true });
-  }, (e: unknown) => store.showError({ title: 'error.sampleTitle', message: messageOf(e) }));
+  loadSampleIndex(base).then(
+    (samples) => {
+      opener.setSamples(samples);
+      if (store.recording || linkInUrl) return;
+      const fromUrl = place.sample ? samples.find((s) => s.id === place.sample) : undefined;
+      const s = fromUrl ?? samples.find((x) => x.default) ?? samples[0];
+      if (place.sample && !fromUrl) {
+        // Never shown as markup, and cut short: the address is anyone's text.
+        const id = place.sample
+          .replace(/[\u0000-\u001f\u007f]/g, ' ')
+          .replace(/: /g, ' ')
+          .slice(0, 80);
+        store.showError({ title: 'error.noSampleTitle', message: t('error.noSample', { id }), sticky: true });
+      }
+      if (!s) return;
+      if (fromUrl && place.time !== null)
+        void openSample(s, { at: Math.round(place.time * CANONICAL_FPS), autoplay: false });
+      else void openSample(s, { autoplay: true });
+    },
+    (e: unknown) => store.showError({ title: 'error.sampleTitle', message: messageOf(e) }),
+  );
 
   // State for tests and for anyone inspecting the page: on the root element, as data attributes.
   store.on('recording', (o) => {

@@ -89,7 +89,10 @@ export type KeyHandler = (e: KeyboardEvent) => boolean;
 /** Draws over the timeline strip (e.g. label ranges). x(frame) maps a frame to a canvas x. */
 export interface TimelineLayer {
   id: string;
-  draw(ctx: CanvasRenderingContext2D, view: { x(frame: number): number; width: number; height: number; track: ScoreTrack | null }): void;
+  draw(
+    ctx: CanvasRenderingContext2D,
+    view: { x(frame: number): number; width: number; height: number; track: ScoreTrack | null },
+  ): void;
 }
 
 export class AppStore {

@@ -52,7 +52,10 @@ export function h<K extends keyof HTMLElementTagNameMap>(
 
 export const SVG_NS = 'http://www.w3.org/2000/svg';
 
-export function svg<K extends keyof SVGElementTagNameMap>(tag: K, attrs: Record<string, string | number> = {}): SVGElementTagNameMap[K] {
+export function svg<K extends keyof SVGElementTagNameMap>(
+  tag: K,
+  attrs: Record<string, string | number> = {},
+): SVGElementTagNameMap[K] {
   const el = document.createElementNS(SVG_NS, tag);
   for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, String(v));
   return el;
@@ -68,6 +71,10 @@ export function isTextEntry(target: EventTarget | null): boolean {
   const el = target as HTMLElement | null;
   const tag = el?.tagName;
   const type = (el as HTMLInputElement | null)?.type;
-  return tag === 'TEXTAREA' || tag === 'SELECT' || !!el?.isContentEditable ||
-    (tag === 'INPUT' && type !== 'checkbox' && type !== 'button' && type !== 'radio' && type !== 'range');
+  return (
+    tag === 'TEXTAREA' ||
+    tag === 'SELECT' ||
+    !!el?.isContentEditable ||
+    (tag === 'INPUT' && type !== 'checkbox' && type !== 'button' && type !== 'radio' && type !== 'range')
+  );
 }

@@ -20,16 +20,24 @@ export interface Layout {
 export function createLayout(root: HTMLElement, store: AppStore): Layout {
   const topbarStart = h('div', { class: 'topbar-start' });
   const topbarEnd = h('div', { class: 'topbar-end' });
-  const brand = h('div', { class: 'brand' },
+  const brand = h(
+    'div',
+    { class: 'brand' },
     h('span', { class: 'brand-mark', attrs: { 'aria-hidden': 'true' } }),
     h('span', { class: 'brand-name', i18n: 'app.title' }),
-    h('span', { class: 'brand-tagline', i18n: 'app.tagline' }));
+    h('span', { class: 'brand-tagline', i18n: 'app.tagline' }),
+  );
   const skip = h('a', { class: 'skip-link', i18n: 'app.skip', attrs: { href: '#transport' } });
   const topbar = h('header', { class: 'topbar' }, brand, topbarStart, topbarEnd);
   const notices = h('div', { class: 'notices' });
   const stage = h('section', { class: 'stage-area', aria: 'stage.label', attrs: { role: 'region' } });
   const side = h('aside', { class: 'side', aria: 'panel.label' });
-  const transport = h('section', { class: 'transport-area', id: 'transport', aria: 'transport.label', attrs: { role: 'region', tabindex: -1 } });
+  const transport = h('section', {
+    class: 'transport-area',
+    id: 'transport',
+    aria: 'transport.label',
+    attrs: { role: 'region', tabindex: -1 },
+  });
   const bottom = h('div', { class: 'bottom-panels' });
   // The explanation column runs the full height beside the stage and the dock.
   // Messages sit above the stage in the flow, so they cover nothing while they are shown.

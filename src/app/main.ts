@@ -14,7 +14,14 @@ function boot(root: HTMLElement): void {
   const app = startApp(root);
   const labels = installLabelMode(app.store, new URL('models/', document.baseURI).href);
   labels.catch((e: unknown) => app.store.showError({ title: 'error.labelsTitle', message: messageOf(e) }));
-  installShare(app, root, labels.then((m) => labelModeBridge(m.labels), () => null));
+  installShare(
+    app,
+    root,
+    labels.then(
+      (m) => labelModeBridge(m.labels),
+      () => null,
+    ),
+  );
   installLive(app, root);
 }
 

@@ -12,7 +12,10 @@ export interface ParsedArgs {
  * Minimal, strict flag parser: `--name value`, `--name=value`, `-o value`, and boolean flags named in
  * `booleans`. Unknown flags are a usage error, so typos never pass silently.
  */
-export function parseArgs(argv: string[], known: { values: string[]; booleans?: string[]; aliases?: Record<string, string> }): ParsedArgs {
+export function parseArgs(
+  argv: string[],
+  known: { values: string[]; booleans?: string[]; aliases?: Record<string, string> },
+): ParsedArgs {
   const positional: string[] = [];
   const flags = new Map<string, string | true>();
   const booleans = new Set(known.booleans ?? []);

@@ -54,7 +54,10 @@ export async function isLabelFile(path: string): Promise<boolean> {
     try {
       const buf = Buffer.alloc(4096);
       const { bytesRead } = await fh.read(buf, 0, buf.length, 0);
-      head = buf.subarray(0, bytesRead).toString('utf8').replace(/^\uFEFF/, '');
+      head = buf
+        .subarray(0, bytesRead)
+        .toString('utf8')
+        .replace(/^\uFEFF/, '');
     } finally {
       await fh.close();
     }
@@ -62,7 +65,10 @@ export async function isLabelFile(path: string): Promise<boolean> {
     return false; // readRecording names the problem
   }
   if (/\.csv$/i.test(path)) {
-    const cells = head.split(/\r?\n/, 1)[0]!.split(',').map((c) => c.trim().toLowerCase());
+    const cells = head
+      .split(/\r?\n/, 1)[0]!
+      .split(',')
+      .map((c) => c.trim().toLowerCase());
     return cells.includes('frame') && cells.includes('label');
   }
   return /^\s*\{\s*"version"\s*:/.test(head) && /"segments"\s*:/.test(head) && !/"frames"\s*:/.test(head);
@@ -84,7 +90,15 @@ export async function evaluateFolder(
 ): Promise<FolderEval> {
   const files = await listFiles(folder);
   const names = [AS_IS, ...views];
-  const result: FolderEval = { folder, method: settings.method, views: names, recordings: [], errors: [], skipped: [], summary: {} };
+  const result: FolderEval = {
+    folder,
+    method: settings.method,
+    views: names,
+    recordings: [],
+    errors: [],
+    skipped: [],
+    summary: {},
+  };
   const shares = new Map<string, FlaggedShare[]>(names.map((n) => [n, []]));
   for (const path of files) {
     const file = relative(folder, path);

@@ -59,7 +59,9 @@ interface Response {
   text(): Promise<string>;
 }
 declare function fetch(input: string): Promise<Response>;
-declare var crypto: { readonly subtle?: { digest(algorithm: string, data: ArrayBuffer): Promise<ArrayBuffer> } } | undefined;
+declare var crypto:
+  | { readonly subtle?: { digest(algorithm: string, data: ArrayBuffer): Promise<ArrayBuffer> } }
+  | undefined;
 declare var performance: { now(): number };
 declare function setTimeout(handler: () => void, timeout?: number): unknown;
 declare function clearTimeout(id: unknown): void;

@@ -34,7 +34,8 @@ export function cohensKappa(a: ArrayLike<number>, b: ArrayLike<number>): Kappa {
 
 /** Kappa for each body part, from two frameCount * 6 part masks (PART_NAMES order). */
 export function partKappas(a: Uint8Array, b: Uint8Array): Record<PartName, Kappa> {
-  if (a.length !== b.length || a.length % PART_COUNT) throw new Error(`partKappas: part masks of ${a.length} and ${b.length} values`);
+  if (a.length !== b.length || a.length % PART_COUNT)
+    throw new Error(`partKappas: part masks of ${a.length} and ${b.length} values`);
   const n = a.length / PART_COUNT;
   const out = {} as Record<PartName, Kappa>;
   PART_NAMES.forEach((name, p) => {

@@ -22,9 +22,15 @@ export interface Metrics extends Confusion {
 }
 
 /** Counts predicted vs labelled frames; `include` (1 = counted) leaves out frames with no score. */
-export function confusion(predicted: ArrayLike<number>, truth: ArrayLike<number>, include?: ArrayLike<number>): Confusion {
+export function confusion(
+  predicted: ArrayLike<number>,
+  truth: ArrayLike<number>,
+  include?: ArrayLike<number>,
+): Confusion {
   if (predicted.length !== truth.length || (include && include.length !== truth.length)) {
-    throw new Error(`confusion: ${predicted.length} predictions, ${truth.length} labels${include ? `, ${include.length} include flags` : ''}`);
+    throw new Error(
+      `confusion: ${predicted.length} predictions, ${truth.length} labels${include ? `, ${include.length} include flags` : ''}`,
+    );
   }
   const c = { tp: 0, fp: 0, tn: 0, fn: 0 };
   for (let i = 0; i < truth.length; i++) {

@@ -18,8 +18,13 @@ export interface EvalSummary extends Confusion {
   skipped: number;
 }
 
-export function evaluateScores(scores: ArrayLike<number>, truth: ArrayLike<number>, threshold: number): { summary: EvalSummary; roc: Roc } {
-  if (scores.length !== truth.length) throw new Error(`evaluateScores: ${scores.length} scores but ${truth.length} labels`);
+export function evaluateScores(
+  scores: ArrayLike<number>,
+  truth: ArrayLike<number>,
+  threshold: number,
+): { summary: EvalSummary; roc: Roc } {
+  if (scores.length !== truth.length)
+    throw new Error(`evaluateScores: ${scores.length} scores but ${truth.length} labels`);
   const predicted = new Uint8Array(scores.length);
   const scored = new Uint8Array(scores.length);
   for (let i = 0; i < scores.length; i++) {

@@ -33,12 +33,18 @@ export async function flaggedShare(
   const parts = Object.fromEntries(PART_NAMES.map((p) => [p, 0])) as Record<PartName, number>;
   let present = 0;
   let flagged = 0;
-  await scoreRecording(rec, models, settings, (f) => {
-    if (f.present) present++;
-    if (f.flaggedParts.length) flagged++;
-    for (const p of f.flaggedParts) parts[p]++;
-    for (const j of f.flaggedJoints) joints[j]!++;
-  }, options);
+  await scoreRecording(
+    rec,
+    models,
+    settings,
+    (f) => {
+      if (f.present) present++;
+      if (f.flaggedParts.length) flagged++;
+      for (const p of f.flaggedParts) parts[p]++;
+      for (const j of f.flaggedJoints) joints[j]!++;
+    },
+    options,
+  );
   return {
     frames: rec.frameCount,
     present,

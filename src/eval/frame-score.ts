@@ -46,9 +46,12 @@ export function partScores(jointScores: ArrayLike<number>, thresholds: ArrayLike
 }
 
 function checkShapes(jointScores: ArrayLike<number>, thresholds: ArrayLike<number>): void {
-  if (jointScores.length % JOINT_COUNT) throw new Error(`frame scores: ${jointScores.length} joint scores is not a multiple of ${JOINT_COUNT}`);
-  if (thresholds.length !== JOINT_COUNT) throw new Error(`frame scores: ${thresholds.length} thresholds, expected ${JOINT_COUNT}`);
+  if (jointScores.length % JOINT_COUNT)
+    throw new Error(`frame scores: ${jointScores.length} joint scores is not a multiple of ${JOINT_COUNT}`);
+  if (thresholds.length !== JOINT_COUNT)
+    throw new Error(`frame scores: ${thresholds.length} thresholds, expected ${JOINT_COUNT}`);
   for (let j = 0; j < JOINT_COUNT; j++) {
-    if (!(thresholds[j]! > 0)) throw new Error(`frame scores: threshold of joint ${j} is ${thresholds[j]}, must be > 0`);
+    if (!(thresholds[j]! > 0))
+      throw new Error(`frame scores: threshold of joint ${j} is ${thresholds[j]}, must be > 0`);
   }
 }

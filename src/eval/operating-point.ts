@@ -13,7 +13,11 @@ import { type PipelineSettings, validateSettings } from '../pipeline/index.js';
 export type EvalMethod = 'proposed' | 'baseline';
 export const EVAL_METHODS: readonly EvalMethod[] = ['proposed', 'baseline'];
 
-export function baseThresholds(method: EvalMethod, settings: PipelineSettings, modelThresholds: ArrayLike<number>): Float32Array {
+export function baseThresholds(
+  method: EvalMethod,
+  settings: PipelineSettings,
+  modelThresholds: ArrayLike<number>,
+): Float32Array {
   if (method === 'baseline') return new Float32Array(JOINT_COUNT).fill(1);
   return Float32Array.from(settings.thresholds ?? Array.from(modelThresholds));
 }
@@ -26,7 +30,14 @@ export function operatingThreshold(method: EvalMethod, settings: PipelineSetting
  * The settings that make `threshold` the method's operating threshold (the ROC pick becoming the
  * pipeline setting). Throws DecorumError when it falls outside the setting's allowed range.
  */
-export function withOperatingThreshold(method: EvalMethod, settings: PipelineSettings, threshold: number): PipelineSettings {
+export function withOperatingThreshold(
+  method: EvalMethod,
+  settings: PipelineSettings,
+  threshold: number,
+): PipelineSettings {
   const value = threshold / settings.hysteresisEnter;
-  return validateSettings({ ...settings, [method === 'proposed' ? 'thresholdScale' : 'baselineThreshold']: value }, 'operating threshold');
+  return validateSettings(
+    { ...settings, [method === 'proposed' ? 'thresholdScale' : 'baselineThreshold']: value },
+    'operating threshold',
+  );
 }

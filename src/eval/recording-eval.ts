@@ -40,13 +40,19 @@ export async function scoreForEvaluation(
     partFlags: new Uint8Array(n * PART_COUNT),
     modelThresholds: Float32Array.from(models.thresholds.joint),
   };
-  await scoreRecording(recording, models, settings, (f) => {
-    out.partFlags.set(f.partFlags, f.i * PART_COUNT);
-    if (!f.present) return;
-    out.present[f.i] = 1;
-    out.proposed.set(f.scores, f.i * JOINT_COUNT);
-    out.baseline.set(f.baselineScores, f.i * JOINT_COUNT);
-  }, options);
+  await scoreRecording(
+    recording,
+    models,
+    settings,
+    (f) => {
+      out.partFlags.set(f.partFlags, f.i * PART_COUNT);
+      if (!f.present) return;
+      out.present[f.i] = 1;
+      out.proposed.set(f.scores, f.i * JOINT_COUNT);
+      out.baseline.set(f.baselineScores, f.i * JOINT_COUNT);
+    },
+    options,
+  );
   return out;
 }
 
@@ -71,7 +77,10 @@ export function evaluateMethod(
   labelsName = 'labels',
 ): MethodEvaluation {
   if (labels.frameCount !== scores.frameCount) {
-    throw new DecorumError(`the labels are for ${labels.frameCount} frames but the recording has ${scores.frameCount}`, { file: labelsName, field: 'frameCount' });
+    throw new DecorumError(
+      `the labels are for ${labels.frameCount} frames but the recording has ${scores.frameCount}`,
+      { file: labelsName, field: 'frameCount' },
+    );
   }
   const joint = method === 'proposed' ? scores.proposed : scores.baseline;
   const fs = frameScores(joint, baseThresholds(method, settings, scores.modelThresholds));

@@ -107,7 +107,8 @@ export function pickThreshold(roc: Roc, target: ThresholdTarget): RocPoint | nul
   if ('recall' in target) return pts.find((p) => p.tp > 0 && p.tpr >= target.recall) ?? null;
   if ('precision' in target) {
     let best: RocPoint | null = null;
-    for (const p of pts) if (p.precision !== null && p.precision >= target.precision && (!best || p.tpr > best.tpr)) best = p;
+    for (const p of pts)
+      if (p.precision !== null && p.precision >= target.precision && (!best || p.tpr > best.tpr)) best = p;
     return best;
   }
   let best: RocPoint | null = null;
@@ -118,7 +119,16 @@ export function pickThreshold(roc: Roc, target: ThresholdTarget): RocPoint | nul
 /** The curve as CSV (threshold,fpr,tpr,precision,tp,fp,tn,fn), for `eval --roc`. */
 export function rocToCsv(roc: Roc): string {
   const rows = roc.points.map((p) =>
-    [p.threshold === Infinity ? 'inf' : String(p.threshold), p.fpr, p.tpr, p.precision ?? '', p.tp, p.fp, p.tn, p.fn].join(','),
+    [
+      p.threshold === Infinity ? 'inf' : String(p.threshold),
+      p.fpr,
+      p.tpr,
+      p.precision ?? '',
+      p.tp,
+      p.fp,
+      p.tn,
+      p.fn,
+    ].join(','),
   );
   return ['threshold,fpr,tpr,precision,tp,fp,tn,fn', ...rows].join('\n') + '\n';
 }

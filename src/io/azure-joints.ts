@@ -2,25 +2,80 @@ import { J, JOINT_COUNT } from '../core/index.js';
 
 /** Azure Kinect Body Tracking joints, in k4abt_joint_id_t order, as offline_processor spells them. */
 export const AZURE_JOINT_NAMES = [
-  'PELVIS', 'SPINE_NAVEL', 'SPINE_CHEST', 'NECK',
-  'CLAVICLE_LEFT', 'SHOULDER_LEFT', 'ELBOW_LEFT', 'WRIST_LEFT', 'HAND_LEFT', 'HANDTIP_LEFT', 'THUMB_LEFT',
-  'CLAVICLE_RIGHT', 'SHOULDER_RIGHT', 'ELBOW_RIGHT', 'WRIST_RIGHT', 'HAND_RIGHT', 'HANDTIP_RIGHT', 'THUMB_RIGHT',
-  'HIP_LEFT', 'KNEE_LEFT', 'ANKLE_LEFT', 'FOOT_LEFT',
-  'HIP_RIGHT', 'KNEE_RIGHT', 'ANKLE_RIGHT', 'FOOT_RIGHT',
-  'HEAD', 'NOSE', 'EYE_LEFT', 'EAR_LEFT', 'EYE_RIGHT', 'EAR_RIGHT',
+  'PELVIS',
+  'SPINE_NAVEL',
+  'SPINE_CHEST',
+  'NECK',
+  'CLAVICLE_LEFT',
+  'SHOULDER_LEFT',
+  'ELBOW_LEFT',
+  'WRIST_LEFT',
+  'HAND_LEFT',
+  'HANDTIP_LEFT',
+  'THUMB_LEFT',
+  'CLAVICLE_RIGHT',
+  'SHOULDER_RIGHT',
+  'ELBOW_RIGHT',
+  'WRIST_RIGHT',
+  'HAND_RIGHT',
+  'HANDTIP_RIGHT',
+  'THUMB_RIGHT',
+  'HIP_LEFT',
+  'KNEE_LEFT',
+  'ANKLE_LEFT',
+  'FOOT_LEFT',
+  'HIP_RIGHT',
+  'KNEE_RIGHT',
+  'ANKLE_RIGHT',
+  'FOOT_RIGHT',
+  'HEAD',
+  'NOSE',
+  'EYE_LEFT',
+  'EAR_LEFT',
+  'EYE_RIGHT',
+  'EAR_RIGHT',
 ] as const;
 export const AZURE_JOINT_COUNT = 32;
 
-const A = Object.fromEntries(AZURE_JOINT_NAMES.map((n, i) => [n, i])) as Record<(typeof AZURE_JOINT_NAMES)[number], number>;
+const A = Object.fromEntries(AZURE_JOINT_NAMES.map((n, i) => [n, i])) as Record<
+  (typeof AZURE_JOINT_NAMES)[number],
+  number
+>;
 
 /** Parent of each Azure joint (the SDK's hierarchy), for bone_list. */
 export const AZURE_PARENT: readonly number[] = [
-  -1, A.PELVIS, A.SPINE_NAVEL, A.SPINE_CHEST,
-  A.SPINE_CHEST, A.CLAVICLE_LEFT, A.SHOULDER_LEFT, A.ELBOW_LEFT, A.WRIST_LEFT, A.HAND_LEFT, A.WRIST_LEFT,
-  A.SPINE_CHEST, A.CLAVICLE_RIGHT, A.SHOULDER_RIGHT, A.ELBOW_RIGHT, A.WRIST_RIGHT, A.HAND_RIGHT, A.WRIST_RIGHT,
-  A.PELVIS, A.HIP_LEFT, A.KNEE_LEFT, A.ANKLE_LEFT,
-  A.PELVIS, A.HIP_RIGHT, A.KNEE_RIGHT, A.ANKLE_RIGHT,
-  A.NECK, A.HEAD, A.HEAD, A.HEAD, A.HEAD, A.HEAD,
+  -1,
+  A.PELVIS,
+  A.SPINE_NAVEL,
+  A.SPINE_CHEST,
+  A.SPINE_CHEST,
+  A.CLAVICLE_LEFT,
+  A.SHOULDER_LEFT,
+  A.ELBOW_LEFT,
+  A.WRIST_LEFT,
+  A.HAND_LEFT,
+  A.WRIST_LEFT,
+  A.SPINE_CHEST,
+  A.CLAVICLE_RIGHT,
+  A.SHOULDER_RIGHT,
+  A.ELBOW_RIGHT,
+  A.WRIST_RIGHT,
+  A.HAND_RIGHT,
+  A.WRIST_RIGHT,
+  A.PELVIS,
+  A.HIP_LEFT,
+  A.KNEE_LEFT,
+  A.ANKLE_LEFT,
+  A.PELVIS,
+  A.HIP_RIGHT,
+  A.KNEE_RIGHT,
+  A.ANKLE_RIGHT,
+  A.NECK,
+  A.HEAD,
+  A.HEAD,
+  A.HEAD,
+  A.HEAD,
+  A.HEAD,
 ];
 
 /**
@@ -46,7 +101,10 @@ export const AZURE_FOR_JOINT: readonly number[] = (() => {
   m[J.SpineShoulder] = A.SPINE_CHEST;
   m[J.Neck] = A.NECK;
   m[J.Head] = A.HEAD;
-  for (const [side, S] of [['Left', 'LEFT'], ['Right', 'RIGHT']] as const) {
+  for (const [side, S] of [
+    ['Left', 'LEFT'],
+    ['Right', 'RIGHT'],
+  ] as const) {
     m[J[`Shoulder${side}`]] = A[`SHOULDER_${S}`];
     m[J[`Elbow${side}`]] = A[`ELBOW_${S}`];
     m[J[`Wrist${side}`]] = A[`WRIST_${S}`];

@@ -1,5 +1,22 @@
-import { type BoneFrames, encodePose, FEATURE_SIZE, J, JOINT_COUNT, type Quat, type Recording, rotate, type Vec3 } from '../core/index.js';
-import { AZURE_FOR_JOINT, AZURE_JOINT_COUNT, AZURE_JOINT_NAMES, AZURE_PARENT, confidenceLevel, MM } from './azure-joints.js';
+import {
+  type BoneFrames,
+  encodePose,
+  FEATURE_SIZE,
+  J,
+  JOINT_COUNT,
+  type Quat,
+  type Recording,
+  rotate,
+  type Vec3,
+} from '../core/index.js';
+import {
+  AZURE_FOR_JOINT,
+  AZURE_JOINT_COUNT,
+  AZURE_JOINT_NAMES,
+  AZURE_PARENT,
+  confidenceLevel,
+  MM,
+} from './azure-joints.js';
 import { PRIMARY_CHILD } from './skeleton-chains.js';
 
 export interface AzureWriteOptions {
@@ -29,25 +46,29 @@ export function* writeAzureJson(rec: Recording, options: AzureWriteOptions = {})
   const withConfidence = rec.confidence.some((c) => c < 1);
   const features = new Float64Array(FEATURE_SIZE);
   const F: BoneFrames = new Array<Quat>(JOINT_COUNT);
-  yield* writeAzureJsonFrames({
-    frameCount: rec.frameCount,
-    timestamps: rec.timestamps,
-    bodyId: /^\d{1,9}$/.test(rec.info.bodyChosen ?? '') ? Number(rec.info.bodyChosen) : 1,
-    sdkVersion: `none (written by Decorum from ${rec.info.format})`,
-    source: rec.info.source ?? '',
-    body(i) {
-      if (rec.present[i] !== 1) return null;
-      const pos = rec.positions.subarray(i * JOINT_COUNT * 3, (i + 1) * JOINT_COUNT * 3);
-      encodePose(pos, features, F);
-      const { positions, orientations } = azureJoints(pos, F);
-      let levels: number[] | null = null;
-      if (withConfidence) {
-        levels = new Array<number>(AZURE_JOINT_COUNT).fill(confidenceLevel(1));
-        for (let j = 0; j < JOINT_COUNT; j++) levels[AZURE_FOR_JOINT[j]!] = confidenceLevel(rec.confidence[i * JOINT_COUNT + j]!);
-      }
-      return { positions, orientations, levels };
+  yield* writeAzureJsonFrames(
+    {
+      frameCount: rec.frameCount,
+      timestamps: rec.timestamps,
+      bodyId: /^\d{1,9}$/.test(rec.info.bodyChosen ?? '') ? Number(rec.info.bodyChosen) : 1,
+      sdkVersion: `none (written by Decorum from ${rec.info.format})`,
+      source: rec.info.source ?? '',
+      body(i) {
+        if (rec.present[i] !== 1) return null;
+        const pos = rec.positions.subarray(i * JOINT_COUNT * 3, (i + 1) * JOINT_COUNT * 3);
+        encodePose(pos, features, F);
+        const { positions, orientations } = azureJoints(pos, F);
+        let levels: number[] | null = null;
+        if (withConfidence) {
+          levels = new Array<number>(AZURE_JOINT_COUNT).fill(confidenceLevel(1));
+          for (let j = 0; j < JOINT_COUNT; j++)
+            levels[AZURE_FOR_JOINT[j]!] = confidenceLevel(rec.confidence[i * JOINT_COUNT + j]!);
+        }
+        return { positions, orientations, levels };
+      },
     },
-  }, options);
+    options,
+  );
 }
 
 /** One body in one frame, for writeAzureJsonFrames: the 32 Azure joints in world metres and world rotations. */
@@ -107,7 +128,9 @@ export function* writeAzureJsonFrames(input: AzureFrames, options: AzureWriteOpt
       if (b.levels) body.confidence_level = [...b.levels];
       // Camera space is a half turn about X from world: (x, y, z) -> (x, -y, -z), and a rotation q
       // becomes (qx, -qy, -qz, qw) there.
-      body.joint_orientations = b.orientations.map((q) => [unit(q[3]), unit(q[0]), unit(-q[1]), unit(-q[2])].map(noNegZero));
+      body.joint_orientations = b.orientations.map((q) =>
+        [unit(q[3]), unit(q[0]), unit(-q[1]), unit(-q[2])].map(noNegZero),
+      );
       body.joint_positions = b.positions.map((p) => [num(p[0] * MM), num(-p[1] * MM), num(-p[2] * MM)].map(noNegZero));
       (frame.bodies as unknown[]).push(body);
     }

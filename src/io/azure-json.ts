@@ -27,13 +27,17 @@ export class AzureJsonReader implements TextSink<Recording> {
 
   constructor(private readonly file: string) {
     this.log = new WarningLog(file);
-    this.parser = new JsonItemStream('frames', {
-      onItem: (v, i) => this.frame(v, i),
-      onTopKey: (k, v) => {
-        if (k === 'frames') throw new DecorumError('"frames" must be an array', { file, field: 'frames' });
-        if (k === 'joint_names') this.jointNames = v;
+    this.parser = new JsonItemStream(
+      'frames',
+      {
+        onItem: (v, i) => this.frame(v, i),
+        onTopKey: (k, v) => {
+          if (k === 'frames') throw new DecorumError('"frames" must be an array', { file, field: 'frames' });
+          if (k === 'joint_names') this.jointNames = v;
+        },
       },
-    }, file);
+      file,
+    );
   }
 
   write(text: string): void {
@@ -46,7 +50,8 @@ export class AzureJsonReader implements TextSink<Recording> {
       const message = 'not an Azure Kinect offline_processor JSON: no "frames" array';
       throw new DecorumError(message, { file: this.file, field: 'frames' });
     }
-    if (this.tracks.frameCount === 0) throw new DecorumError('the "frames" array is empty', { file: this.file, field: 'frames' });
+    if (this.tracks.frameCount === 0)
+      throw new DecorumError('the "frames" array is empty', { file: this.file, field: 'frames' });
     const index = this.sourceIndex();
     const choice = chooseMainBody(this.tracks);
     if (!choice) throw this.log.noBodyError();
@@ -73,7 +78,11 @@ export class AzureJsonReader implements TextSink<Recording> {
         src.confidence[f * JOINT_COUNT + j] = t.confidence.data[k * AZURE_JOINT_COUNT + a]!;
       }
     }
-    return buildRecording(src, { format: 'azure-json', bodiesSeen: [...this.tracks.bodies.keys()], bodyChosen: t.id }, this.log);
+    return buildRecording(
+      src,
+      { format: 'azure-json', bodiesSeen: [...this.tracks.bodies.keys()], bodyChosen: t.id },
+      this.log,
+    );
   }
 
   /** Position in the file's joint list of the Azure joint behind each of our 25 (joint_names wins). */
@@ -102,7 +111,11 @@ export class AzureJsonReader implements TextSink<Recording> {
     const ok = typeof ts === 'number' && Number.isFinite(ts);
     this.tracks.addFrame(ok ? ts / 1e6 : NaN);
     if (!ok) {
-      this.log.badFrame({ frame: index, field: 'timestamp_usec', message: `timestamp_usec must be a number, got ${kind(ts)}` });
+      this.log.badFrame({
+        frame: index,
+        field: 'timestamp_usec',
+        message: `timestamp_usec must be a number, got ${kind(ts)}`,
+      });
       return;
     }
     const bodies = v.bodies;
@@ -130,12 +143,16 @@ export class AzureJsonReader implements TextSink<Recording> {
     const at = `bodies[${i}]`;
     if (!isRecord(b)) return { field: at, message: `a body must be an object, got ${kind(b)}` };
     const id = bodyId(b.body_id);
-    if (id === null) return { field: `${at}.body_id`, message: `body_id must be a number or string, got ${kind(b.body_id)}` };
+    if (id === null)
+      return { field: `${at}.body_id`, message: `body_id must be a number or string, got ${kind(b.body_id)}` };
     const jp = b.joint_positions;
     const field = `${at}.joint_positions`;
     if (!Array.isArray(jp)) return { field, message: `body ${id}: joint_positions must be an array, got ${kind(jp)}` };
     if (jp.length !== AZURE_JOINT_COUNT) {
-      return { field, message: `body ${id}: wrong joint count: ${jp.length} joint positions, expected ${AZURE_JOINT_COUNT}` };
+      return {
+        field,
+        message: `body ${id}: wrong joint count: ${jp.length} joint positions, expected ${AZURE_JOINT_COUNT}`,
+      };
     }
     for (let j = 0; j < AZURE_JOINT_COUNT; j++) {
       const p = jp[j];

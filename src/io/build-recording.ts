@@ -1,4 +1,12 @@
-import { applyJointDefinitionToFrames, CANONICAL_FPS, emptyRecording, JOINT_COUNT, PLACED_CONFIDENCE, type Recording, type RecordingInfo } from '../core/index.js';
+import {
+  applyJointDefinitionToFrames,
+  CANONICAL_FPS,
+  emptyRecording,
+  JOINT_COUNT,
+  PLACED_CONFIDENCE,
+  type Recording,
+  type RecordingInfo,
+} from '../core/index.js';
 import { placeCollapsedJoints } from './place-missing-joints.js';
 import type { WarningLog } from './warnings.js';
 import { plural } from './warnings.js';
@@ -39,7 +47,9 @@ export function buildRecording(
   const rec = buildTimeline(src, meta, log);
   const collapsed = applyReaderDefinition(rec);
   if (collapsed) {
-    log.note(`${plural(collapsed, 'hand, tip, thumb or foot point')} on top of its parent joint placed from the limb (confidence ${PLACED_CONFIDENCE})`);
+    log.note(
+      `${plural(collapsed, 'hand, tip, thumb or foot point')} on top of its parent joint placed from the limb (confidence ${PLACED_CONFIDENCE})`,
+    );
     rec.info.warnings = log.list();
   }
   return rec;
@@ -50,7 +60,9 @@ export function buildRecording(
  * placed. The generator's sensor view applies it too, so generated recordings are what a reader would
  * make of them. Returns how many collapsed points were placed.
  */
-export function applyReaderDefinition(rec: Pick<Recording, 'positions' | 'confidence' | 'present' | 'frameCount'>): number {
+export function applyReaderDefinition(
+  rec: Pick<Recording, 'positions' | 'confidence' | 'present' | 'frameCount'>,
+): number {
   applyJointDefinitionToFrames(rec.positions, rec.confidence, rec.present, rec.frameCount);
   return placeCollapsedJoints(rec.positions, rec.confidence, rec.present, rec.frameCount, PLACED_CONFIDENCE);
 }
@@ -94,7 +106,12 @@ export function buildTimeline(
 }
 
 /** Fills grid slots the source skipped, between two tracked frames at most 0.25 s apart. */
-function bridgeDrops(src: SourceFrames, keep: number[], slots: Int32Array, rec: Recording): { bridged: number; left: number } {
+function bridgeDrops(
+  src: SourceFrames,
+  keep: number[],
+  slots: Int32Array,
+  rec: Recording,
+): { bridged: number; left: number } {
   let bridged = 0;
   let left = 0;
   const P = JOINT_COUNT * 3;
@@ -110,7 +127,8 @@ function bridgeDrops(src: SourceFrames, keep: number[], slots: Int32Array, rec: 
     }
     for (let s = s0 + 1; s < s1; s++) {
       const w = (s - s0) / (s1 - s0);
-      for (let i = 0; i < P; i++) rec.positions[s * P + i] = src.positions[a * P + i]! * (1 - w) + src.positions[b * P + i]! * w;
+      for (let i = 0; i < P; i++)
+        rec.positions[s * P + i] = src.positions[a * P + i]! * (1 - w) + src.positions[b * P + i]! * w;
       for (let j = 0; j < JOINT_COUNT; j++) {
         const ca = src.confidence[a * JOINT_COUNT + j]!;
         rec.confidence[s * JOINT_COUNT + j] = ca + (src.confidence[b * JOINT_COUNT + j]! - ca) * w;
@@ -131,7 +149,8 @@ function fillMissingTimes(times: Float64Array, log: WarningLog): Float64Array {
   });
   if (known.length === out.length) return out;
   const steps: number[] = [];
-  for (let k = 1; k < known.length; k++) steps.push((out[known[k]!]! - out[known[k - 1]!]!) / (known[k]! - known[k - 1]!));
+  for (let k = 1; k < known.length; k++)
+    steps.push((out[known[k]!]! - out[known[k - 1]!]!) / (known[k]! - known[k - 1]!));
   steps.sort((a, b) => a - b);
   const step = steps.length ? steps[steps.length >> 1]! : 1 / CANONICAL_FPS;
   if (!known.length) {
@@ -206,7 +225,13 @@ function estimateFps(rel: Float64Array): number {
   return regular.length / regular.reduce((a, b) => a + b, 0);
 }
 
-function resample(src: SourceFrames, keep: number[], rel: Float64Array, info: RecordingInfo, log: WarningLog): Recording {
+function resample(
+  src: SourceFrames,
+  keep: number[],
+  rel: Float64Array,
+  info: RecordingInfo,
+  log: WarningLog,
+): Recording {
   const last = rel[rel.length - 1]!;
   const count = Math.floor(last * CANONICAL_FPS + 1e-6) + 1;
   const rec = emptyRecording(count, info);
@@ -244,7 +269,8 @@ function resample(src: SourceFrames, keep: number[], rel: Float64Array, info: Re
     `resampled from ${round2(info.sourceFps)} fps${irregular(rel) ? ' (irregular timestamps)' : ''} ` +
       'to 30 fps by linear interpolation of positions',
   );
-  if (longGaps) log.note(`${plural(longGaps, 'frame')} in gaps longer than ${MAX_INTERPOLATION_GAP_S} s left as no body`);
+  if (longGaps)
+    log.note(`${plural(longGaps, 'frame')} in gaps longer than ${MAX_INTERPOLATION_GAP_S} s left as no body`);
   return rec;
 }
 

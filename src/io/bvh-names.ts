@@ -29,7 +29,11 @@ export interface BvhNameProfile {
 
 export function normalizeBvhName(name: string): string {
   // "mixamorig:LeftArm" -> "leftarm", "Bip01 L UpperArm" (3ds Max Biped) -> "lupperarm".
-  return name.slice(name.lastIndexOf(':') + 1).toLowerCase().replace(/[^a-z0-9]/g, '').replace(/^bip0*1(?=[a-z])/, '');
+  return name
+    .slice(name.lastIndexOf(':') + 1)
+    .toLowerCase()
+    .replace(/[^a-z0-9]/g, '')
+    .replace(/^bip0*1(?=[a-z])/, '');
 }
 
 /** Our own names, as the BVH writer writes them. */
@@ -52,8 +56,25 @@ const COMMON_CENTRE: [JointName, (string | [string, number])[]][] = [
   ['SpineBase', ['hips', 'pelvis', 'hip', 'root']],
   ['SpineMid', ['spine1', 'spine02', 'spine', 'spine01', 'lowerback', 'abdomen', 'torso']],
   // The base of the neck is where Kinect v2 puts SpineShoulder; Neck is halfway up the neck bone.
-  ['SpineShoulder', [['neck', 0], ['neck01', 0], ['upperchest', 1], ['chest', 1], ['spine03', 1], ['spine2', 1]]],
-  ['Neck', [['neck', 0.5], ['neck01', 0.5], ['neck1', 0]]],
+  [
+    'SpineShoulder',
+    [
+      ['neck', 0],
+      ['neck01', 0],
+      ['upperchest', 1],
+      ['chest', 1],
+      ['spine03', 1],
+      ['spine2', 1],
+    ],
+  ],
+  [
+    'Neck',
+    [
+      ['neck', 0.5],
+      ['neck01', 0.5],
+      ['neck1', 0],
+    ],
+  ],
   ['Head', [['head', 0.5]]],
 ];
 
@@ -63,9 +84,18 @@ const COMMON_SIDE: [string, (string | [string, number])[]][] = [
   ['Elbow', ['forearm', 'lowerarm', 'loarm', 'elbow', 'radius']],
   ['Wrist', ['hand', 'wrist']],
   ['Hand', ['handmiddle1', 'middle1', 'middle01', 'fingerbase', 'handindex1']],
-  ['HandTip', [
-    'handmiddle4', ['handmiddle3', 1], ['middle3', 1], ['middle03', 1], ['handmiddle1', 1], ['handindex1', 1], ['fingers', 1],
-  ]],
+  [
+    'HandTip',
+    [
+      'handmiddle4',
+      ['handmiddle3', 1],
+      ['middle3', 1],
+      ['middle03', 1],
+      ['handmiddle1', 1],
+      ['handindex1', 1],
+      ['fingers', 1],
+    ],
+  ],
   ['Thumb', ['handthumb4', ['handthumb3', 1], ['thumb3', 1], ['thumb03', 1], ['thumb', 1]]],
   ['Hip', ['upleg', 'thigh', 'upperleg', 'femur', 'hip']],
   ['Knee', ['leg', 'shin', 'calf', 'lowerleg', 'tibia', 'knee']],

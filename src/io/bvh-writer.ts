@@ -1,4 +1,22 @@
-import { type BoneFrames, boneLengthsOf, CHILDREN, conjugate, DecorumError, encodePose, FEATURE_SIZE, J, JOINT_COUNT, JOINT_NAMES, medianBoneLengths, multiply, PARENT, type Quat, type Recording, REST_DIRECTION, rotate } from '../core/index.js';
+import {
+  type BoneFrames,
+  boneLengthsOf,
+  CHILDREN,
+  conjugate,
+  DecorumError,
+  encodePose,
+  FEATURE_SIZE,
+  J,
+  JOINT_COUNT,
+  JOINT_NAMES,
+  medianBoneLengths,
+  multiply,
+  PARENT,
+  type Quat,
+  type Recording,
+  REST_DIRECTION,
+  rotate,
+} from '../core/index.js';
 import { quatToEulerZXY, unwrapDegrees } from './euler.js';
 import { PRIMARY_CHILD } from './skeleton-chains.js';
 
@@ -78,7 +96,11 @@ export function* writeBvh(rec: Recording, options: BvhWriteOptions = {}): Genera
       }
       const inv = conjugate(W[p]!);
       if (!rigid[j]) {
-        const t = rotate(inv, [pos[j * 3]! - pos[p * 3]!, pos[j * 3 + 1]! - pos[p * 3 + 1]!, pos[j * 3 + 2]! - pos[p * 3 + 2]!]);
+        const t = rotate(inv, [
+          pos[j * 3]! - pos[p * 3]!,
+          pos[j * 3 + 1]! - pos[p * 3 + 1]!,
+          pos[j * 3 + 2]! - pos[p * 3 + 2]!,
+        ]);
         values.push(t[0] / unit, t[1] / unit, t[2] / unit);
       }
       values.push(...quatToEulerZXY(multiply(inv, W[j]!)));

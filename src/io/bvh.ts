@@ -1,4 +1,13 @@
-import { DecorumError, JOINT_COUNT, JOINT_NAMES, multiply, type Quat, type Recording, rotate, type Vec3 } from '../core/index.js';
+import {
+  DecorumError,
+  JOINT_COUNT,
+  JOINT_NAMES,
+  multiply,
+  type Quat,
+  type Recording,
+  rotate,
+  type Vec3,
+} from '../core/index.js';
 import { buildRecording, sourceFrames } from './build-recording.js';
 import type { BvhNameProfile } from './bvh-names.js';
 import { BVH_NAME_PROFILES, resolveBvhNames } from './bvh-names.js';
@@ -53,7 +62,7 @@ const FALLBACK_END_M = 0.2;
 const CHANNEL_KINDS = ['xposition', 'yposition', 'zposition', 'xrotation', 'yrotation', 'zrotation'];
 const AXES: readonly Axis[] = ['X', 'Y', 'Z'];
 
-const enum S {
+enum S {
   Hierarchy,
   Frames,
   FrameTime,
@@ -85,7 +94,10 @@ export class BvhReader implements TextSink<Recording> {
   private world = new Float64Array(0);
   private readonly pose = new Float64Array(JOINT_COUNT * 3);
 
-  constructor(private readonly file: string, private readonly options: BvhReadOptions = {}) {
+  constructor(
+    private readonly file: string,
+    private readonly options: BvhReadOptions = {},
+  ) {
     this.log = new WarningLog(file);
   }
 
@@ -163,12 +175,14 @@ export class BvhReader implements TextSink<Recording> {
     };
     const expect = (word: string): void => {
       const t = next(`"${word}"`);
-      if (t.toUpperCase() !== word) throw this.fail(`expected "${word}", got ${JSON.stringify(t)}`, tokens[k - 1]!.line);
+      if (t.toUpperCase() !== word)
+        throw this.fail(`expected "${word}", got ${JSON.stringify(t)}`, tokens[k - 1]!.line);
     };
     const num = (field: string): number => {
       const t = next(`a number (${field})`);
       const v = Number(t);
-      if (!Number.isFinite(v)) throw this.fail(`${field} must be a number, got ${JSON.stringify(t)}`, tokens[k - 1]!.line, field);
+      if (!Number.isFinite(v))
+        throw this.fail(`${field} must be a number, got ${JSON.stringify(t)}`, tokens[k - 1]!.line, field);
       return v;
     };
     const vec = (field: string): Vec3 => [num(field), num(field), num(field)];
@@ -192,7 +206,8 @@ export class BvhReader implements TextSink<Recording> {
           for (let c = 0; c < n; c++) {
             const ch = next('a channel name');
             const kind = CHANNEL_KINDS.indexOf(ch.toLowerCase());
-            if (kind < 0) throw this.fail(`${name}: unknown channel ${JSON.stringify(ch)}`, tokens[k - 1]!.line, 'CHANNELS');
+            if (kind < 0)
+              throw this.fail(`${name}: unknown channel ${JSON.stringify(ch)}`, tokens[k - 1]!.line, 'CHANNELS');
             j.channels.push(kind);
           }
           this.channelCount += n;
@@ -208,7 +223,8 @@ export class BvhReader implements TextSink<Recording> {
       }
     };
 
-    if (tokens[0]?.t.toUpperCase() !== 'HIERARCHY') throw this.fail('not a BVH file: no HIERARCHY', tokens[0]?.line ?? 1);
+    if (tokens[0]?.t.toUpperCase() !== 'HIERARCHY')
+      throw this.fail('not a BVH file: no HIERARCHY', tokens[0]?.line ?? 1);
     k = 1;
     while (k < tokens.length) {
       expect('ROOT');
@@ -228,7 +244,8 @@ export class BvhReader implements TextSink<Recording> {
       this.present.push(0);
       this.poses.reserve(JOINT_COUNT * 3);
     };
-    if (v.length !== this.channelCount) return bad('', `${v.length} values, expected ${this.channelCount} (one per channel)`);
+    if (v.length !== this.channelCount)
+      return bad('', `${v.length} values, expected ${this.channelCount} (one per channel)`);
     this.values.length = 0;
     for (let i = 0; i < v.length; i++) {
       const x = Number(v[i]);
@@ -247,7 +264,8 @@ export class BvhReader implements TextSink<Recording> {
       const r = this.names[j];
       if (!r) continue;
       const b = r.bvhIndex * 6;
-      for (let k = 0; k < 3; k++) pose[j * 3 + k] = (out[b + k]! + (out[b + 3 + k]! - out[b + k]!) * r.along) * this.scale;
+      for (let k = 0; k < 3; k++)
+        pose[j * 3 + k] = (out[b + k]! + (out[b + 3 + k]! - out[b + k]!) * r.along) * this.scale;
     }
     if (this.missing.size) placeMissingJoints(pose, this.missing);
     const at = this.poses.reserve(JOINT_COUNT * 3);
@@ -311,10 +329,12 @@ export class BvhReader implements TextSink<Recording> {
   end(): Recording {
     this.lines.end();
     if (this.state === S.Hierarchy) {
-      if (this.joints.length || this.hierarchy.length) throw this.fail('truncated: the file ends before MOTION', this.lastLine);
+      if (this.joints.length || this.hierarchy.length)
+        throw this.fail('truncated: the file ends before MOTION', this.lastLine);
       throw this.fail('empty BVH file');
     }
-    if (this.state !== S.Motion) throw this.fail('truncated: the file ends before "Frames:" and "Frame Time:"', this.lastLine);
+    if (this.state !== S.Motion)
+      throw this.fail('truncated: the file ends before "Frames:" and "Frame Time:"', this.lastLine);
     if (this.frames < this.declaredFrames) {
       const message = `truncated: "Frames: ${this.declaredFrames}" but the file ends after ${this.frames} frames`;
       throw this.fail(message, this.lastLine, undefined, this.frames);
@@ -346,7 +366,8 @@ export class BvhReader implements TextSink<Recording> {
       if (!PLACEABLE.includes(JOINT_NAMES[j]!)) {
         throw this.fail(
           `no BVH joint for ${JOINT_NAMES[j]} (joints: ${bvhNames.join(', ')}); add its name to the BVH name table`,
-          undefined, JOINT_NAMES[j],
+          undefined,
+          JOINT_NAMES[j],
         );
       }
       this.missing.add(j);
@@ -364,8 +385,14 @@ export class BvhReader implements TextSink<Recording> {
       if (!used || j.children.length || endLength >= MIN_END_SITE_M) return null;
       const n = Math.hypot(j.offset[0], j.offset[1], j.offset[2]);
       const dir: Vec3 = n > 0 ? [j.offset[0] / n, j.offset[1] / n, j.offset[2] / n] : [0, 1, 0];
-      this.log.note(`${j.name} has no usable End Site: its end placed ${FALLBACK_END_M} m along its own rest direction, turned with it`);
-      return [dir[0] * (FALLBACK_END_M / this.scale), dir[1] * (FALLBACK_END_M / this.scale), dir[2] * (FALLBACK_END_M / this.scale)] as Vec3;
+      this.log.note(
+        `${j.name} has no usable End Site: its end placed ${FALLBACK_END_M} m along its own rest direction, turned with it`,
+      );
+      return [
+        dir[0] * (FALLBACK_END_M / this.scale),
+        dir[1] * (FALLBACK_END_M / this.scale),
+        dir[2] * (FALLBACK_END_M / this.scale),
+      ] as Vec3;
     });
     this.world = new Float64Array(this.joints.length * 6);
   }
@@ -389,7 +416,11 @@ export class BvhReader implements TextSink<Recording> {
     });
     const extent = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     if (!(extent > 0)) return 1;
-    const units: [string, number][] = [['m', 1], ['cm', 0.01], ['mm', 0.001]];
+    const units: [string, number][] = [
+      ['m', 1],
+      ['cm', 0.01],
+      ['mm', 0.001],
+    ];
     const misfit = (u: [string, number]): number => Math.abs(Math.log((extent * u[1]) / 1.7));
     const [name, s] = units.reduce((best, u) => (misfit(u) < misfit(best) ? u : best));
     this.log.note(`BVH units taken as ${name} (rest skeleton ${Math.round(extent * s * 100) / 100} m across)`);

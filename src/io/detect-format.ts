@@ -23,7 +23,10 @@ export function detectFormat(head: string): FormatId | null {
   const text = head.replace(/^\uFEFF/, '').trimStart();
   if (text.startsWith('{')) return /"(bone_list|frames|joint_names|body_id)"\s*:/.test(text) ? 'azure-json' : null;
   if (/^HIERARCHY\b/i.test(text)) return 'bvh';
-  const lines = text.split(/\r?\n/).map((l) => l.trim()).filter((l) => l.length > 0);
+  const lines = text
+    .split(/\r?\n/)
+    .map((l) => l.trim())
+    .filter((l) => l.length > 0);
   const first = lines[0] ?? '';
   if (/^-?\d+\s*,/.test(first) && first.split(',').length >= 5) return 'kinectreader-csv';
   if (/^\d+$/.test(first) && (lines.length === 1 ? first === '0' : /^\d+$/.test(lines[1]!))) return 'ntu-skeleton';

@@ -4,7 +4,10 @@ type TypedCtor<A> = { new (n: number): A };
 class Growable<A extends Float32Array | Float64Array | Int32Array> {
   data: A;
   length = 0;
-  constructor(private readonly ctor: TypedCtor<A>, capacity = 1024) {
+  constructor(
+    private readonly ctor: TypedCtor<A>,
+    capacity = 1024,
+  ) {
     this.data = new ctor(capacity);
   }
   /** Makes room for n more values and returns the offset to write them at. */

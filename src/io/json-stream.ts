@@ -21,7 +21,7 @@ export interface JsonStreamHandlers {
   onTopKey?(key: string, value: unknown): void;
 }
 
-const enum S {
+enum S {
   Value,
   ArrayValueOrEnd,
   KeyOrEnd,
@@ -94,7 +94,11 @@ export class JsonItemStream {
   }
 
   private error(message: string): DecorumError {
-    return new DecorumError(message, { file: this.file, line: this.line, frame: this.inStream ? this.items : undefined });
+    return new DecorumError(message, {
+      file: this.file,
+      line: this.line,
+      frame: this.inStream ? this.items : undefined,
+    });
   }
 
   private run(final: boolean): void {

@@ -48,11 +48,18 @@ export class KinectReaderCsvReader implements TextSink<Recording> {
       for (let k = 0; k < t.frames.length; k++) {
         const f = t.frames.data[k]!;
         src.present[f] = 1;
-        src.positions.set(t.positions.data.subarray(k * JOINT_COUNT * 3, (k + 1) * JOINT_COUNT * 3), f * JOINT_COUNT * 3);
+        src.positions.set(
+          t.positions.data.subarray(k * JOINT_COUNT * 3, (k + 1) * JOINT_COUNT * 3),
+          f * JOINT_COUNT * 3,
+        );
         src.confidence.set(t.confidence.data.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT), f * JOINT_COUNT);
       }
     }
-    return buildRecording(src, { format: 'kinectreader-csv', bodiesSeen: t ? ['0'] : [], bodyChosen: t ? '0' : null }, this.log);
+    return buildRecording(
+      src,
+      { format: 'kinectreader-csv', bodiesSeen: t ? ['0'] : [], bodyChosen: t ? '0' : null },
+      this.log,
+    );
   }
 
   private line(raw: string, lineNo: number): void {
@@ -64,7 +71,8 @@ export class KinectReaderCsvReader implements TextSink<Recording> {
     const timeOk = /^-?\d+$/.test(ts);
     this.tracks.addFrame(timeOk ? Number(ts) / 1e7 : NaN);
     const bad = (field: string, message: string): void => this.log.badFrame({ line: lineNo, frame, field, message });
-    if (!timeOk) return bad('Timestamp', `timestamp must be an integer (100 ns ticks), got ${JSON.stringify(ts.slice(0, 20))}`);
+    if (!timeOk)
+      return bad('Timestamp', `timestamp must be an integer (100 ns ticks), got ${JSON.stringify(ts.slice(0, 20))}`);
     if (f.length !== CSV_FIELDS) {
       const expected = `${CSV_FIELDS} (timestamp + 25 joints x X,Y,Z,TrackingState)`;
       return bad('', `wrong joint count: ${f.length} fields, expected ${expected}`);

@@ -49,12 +49,39 @@ export const MP_LANDMARK_COUNT = 33;
 
 /** BlazePose landmark indices. */
 export const MP = {
-  nose: 0, leftEyeInner: 1, leftEye: 2, leftEyeOuter: 3, rightEyeInner: 4, rightEye: 5, rightEyeOuter: 6,
-  leftEar: 7, rightEar: 8, mouthLeft: 9, mouthRight: 10,
-  leftShoulder: 11, rightShoulder: 12, leftElbow: 13, rightElbow: 14, leftWrist: 15, rightWrist: 16,
-  leftPinky: 17, rightPinky: 18, leftIndex: 19, rightIndex: 20, leftThumb: 21, rightThumb: 22,
-  leftHip: 23, rightHip: 24, leftKnee: 25, rightKnee: 26, leftAnkle: 27, rightAnkle: 28,
-  leftHeel: 29, rightHeel: 30, leftFootIndex: 31, rightFootIndex: 32,
+  nose: 0,
+  leftEyeInner: 1,
+  leftEye: 2,
+  leftEyeOuter: 3,
+  rightEyeInner: 4,
+  rightEye: 5,
+  rightEyeOuter: 6,
+  leftEar: 7,
+  rightEar: 8,
+  mouthLeft: 9,
+  mouthRight: 10,
+  leftShoulder: 11,
+  rightShoulder: 12,
+  leftElbow: 13,
+  rightElbow: 14,
+  leftWrist: 15,
+  rightWrist: 16,
+  leftPinky: 17,
+  rightPinky: 18,
+  leftIndex: 19,
+  rightIndex: 20,
+  leftThumb: 21,
+  rightThumb: 22,
+  leftHip: 23,
+  rightHip: 24,
+  leftKnee: 25,
+  rightKnee: 26,
+  leftAnkle: 27,
+  rightAnkle: 28,
+  leftHeel: 29,
+  rightHeel: 30,
+  leftFootIndex: 31,
+  rightFootIndex: 32,
 } as const;
 
 /** Fractions along the derived segments (see the header). */
@@ -84,7 +111,10 @@ export interface MapOptions {
 export function mapPoseLandmarks(world: ArrayLike<LandmarkLike>, options: MapOptions = {}): MappedPose {
   const frame = options.frame;
   if (world.length !== MP_LANDMARK_COUNT) {
-    throw new DecorumError(`needs ${MP_LANDMARK_COUNT} landmarks, got ${world.length}`, { frame, field: 'worldLandmarks' });
+    throw new DecorumError(`needs ${MP_LANDMARK_COUNT} landmarks, got ${world.length}`, {
+      frame,
+      field: 'worldLandmarks',
+    });
   }
   const out = options.out ?? { positions: new Float32Array(FEATURE_SIZE), confidence: new Float32Array(JOINT_COUNT) };
   const pos = out.positions;
@@ -121,7 +151,6 @@ export function mapPoseLandmarks(world: ArrayLike<LandmarkLike>, options: MapOpt
     }
     conf[j] = Math.min(wc[a[0]]!, wc[a[1]]!, wc[b[0]]!, wc[b[1]]!);
   };
-
 
   const hips = [MP.leftHip, MP.rightHip] as const;
   const ears = [MP.leftEar, MP.rightEar] as const;
@@ -164,7 +193,8 @@ export function mapPoseLandmarks(world: ArrayLike<LandmarkLike>, options: MapOpt
 export function landmarkConfidence(l: LandmarkLike): number {
   const v = l.visibility;
   const p = l.presence;
-  const c01 = (x: number | undefined): number => (x === undefined || !Number.isFinite(x) ? 1 : Math.min(1, Math.max(0, x)));
+  const c01 = (x: number | undefined): number =>
+    x === undefined || !Number.isFinite(x) ? 1 : Math.min(1, Math.max(0, x));
   return c01(v) * c01(p);
 }
 
@@ -173,12 +203,19 @@ export function landmarkConfidence(l: LandmarkLike): number {
  * performer's left). Scale: hips-to-shoulders length in world metres over its length in image widths,
  * both between the same landmark midpoints.
  */
-export function sidewaysOffset(image: ArrayLike<LandmarkLike>, aspect: number, world: ArrayLike<LandmarkLike>, frame?: number): number {
+export function sidewaysOffset(
+  image: ArrayLike<LandmarkLike>,
+  aspect: number,
+  world: ArrayLike<LandmarkLike>,
+  frame?: number,
+): number {
   if (image.length !== MP_LANDMARK_COUNT) {
     throw new DecorumError(`needs ${MP_LANDMARK_COUNT} landmarks, got ${image.length}`, { frame, field: 'landmarks' });
   }
-  if (!(aspect > 0) || !Number.isFinite(aspect)) throw new DecorumError('needs a positive aspect ratio', { frame, field: 'aspect' });
-  const mid = (set: ArrayLike<LandmarkLike>, a: number, b: number, k: 'x' | 'y' | 'z'): number => 0.5 * (set[a]![k] + set[b]![k]);
+  if (!(aspect > 0) || !Number.isFinite(aspect))
+    throw new DecorumError('needs a positive aspect ratio', { frame, field: 'aspect' });
+  const mid = (set: ArrayLike<LandmarkLike>, a: number, b: number, k: 'x' | 'y' | 'z'): number =>
+    0.5 * (set[a]![k] + set[b]![k]);
   const hx = mid(image, MP.leftHip, MP.rightHip, 'x');
   const hy = mid(image, MP.leftHip, MP.rightHip, 'y');
   const sx = mid(image, MP.leftShoulder, MP.rightShoulder, 'x');
@@ -186,7 +223,8 @@ export function sidewaysOffset(image: ArrayLike<LandmarkLike>, aspect: number, w
   if (![hx, hy, sx, sy].every(Number.isFinite)) return 0;
   // Image y is in image heights; one height is 1 / aspect widths.
   const torsoImage = Math.hypot(sx - hx, (sy - hy) / aspect);
-  const d = (k: 'x' | 'y' | 'z'): number => mid(world, MP.leftShoulder, MP.rightShoulder, k) - mid(world, MP.leftHip, MP.rightHip, k);
+  const d = (k: 'x' | 'y' | 'z'): number =>
+    mid(world, MP.leftShoulder, MP.rightShoulder, k) - mid(world, MP.leftHip, MP.rightHip, k);
   const torsoWorld = Math.hypot(d('x'), d('y'), d('z'));
   // A torso seen end-on (leaning at the camera) or a degenerate detection says nothing about scale.
   if (torsoImage < 0.02 || !(torsoWorld > 0)) return 0;
@@ -205,21 +243,37 @@ export function landmarksFromSkeleton(positions: ArrayLike<number>, visibility =
   const put = (i: number, v: readonly number[]): void => {
     lm[i] = { x: v[0]!, y: -v[1]!, z: -v[2]!, visibility };
   };
-  const plus = (a: readonly number[], b: readonly number[], s = 1): number[] => [a[0]! + s * b[0]!, a[1]! + s * b[1]!, a[2]! + s * b[2]!];
+  const plus = (a: readonly number[], b: readonly number[], s = 1): number[] => [
+    a[0]! + s * b[0]!,
+    a[1]! + s * b[1]!,
+    a[2]! + s * b[2]!,
+  ];
   const minus = (a: readonly number[], b: readonly number[]): number[] => plus(a, b, -1);
   const unit = (a: readonly number[]): number[] => {
     const n = Math.hypot(a[0]!, a[1]!, a[2]!) || 1;
     return [a[0]! / n, a[1]! / n, a[2]! / n];
   };
-  const cross = (a: readonly number[], b: readonly number[]): number[] => [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
+  const cross = (a: readonly number[], b: readonly number[]): number[] => [
+    a[1]! * b[2]! - a[2]! * b[1]!,
+    a[2]! * b[0]! - a[0]! * b[2]!,
+    a[0]! * b[1]! - a[1]! * b[0]!,
+  ];
   const side = unit(minus(at(J.HipLeft), at(J.HipRight)));
   const up = unit(minus(at(J.Head), at(J.Neck)));
   const forward = unit(cross(side, up));
   put(MP.leftEar, plus(at(J.Head), side, 0.07));
   put(MP.rightEar, plus(at(J.Head), side, -0.07));
   put(MP.nose, plus(at(J.Head), forward, 0.1));
-  for (const [i, dx, dy] of [[MP.leftEyeInner, 0.015, 0.03], [MP.leftEye, 0.03, 0.03], [MP.leftEyeOuter, 0.045, 0.03], [MP.rightEyeInner, -0.015, 0.03],
-    [MP.rightEye, -0.03, 0.03], [MP.rightEyeOuter, -0.045, 0.03], [MP.mouthLeft, 0.025, -0.04], [MP.mouthRight, -0.025, -0.04]] as const) {
+  for (const [i, dx, dy] of [
+    [MP.leftEyeInner, 0.015, 0.03],
+    [MP.leftEye, 0.03, 0.03],
+    [MP.leftEyeOuter, 0.045, 0.03],
+    [MP.rightEyeInner, -0.015, 0.03],
+    [MP.rightEye, -0.03, 0.03],
+    [MP.rightEyeOuter, -0.045, 0.03],
+    [MP.mouthLeft, 0.025, -0.04],
+    [MP.mouthRight, -0.025, -0.04],
+  ] as const) {
     put(i, plus(plus(plus(at(J.Head), forward, 0.08), side, dx), up, dy));
   }
   for (const s of ['Left', 'Right'] as const) {

@@ -22,7 +22,7 @@ import { plural, WarningLog } from './warnings.js';
  * A malformed joint or body line drops that body from its frame (warning); a count line that is not a
  * count, or a file that ends early, is an error.
  */
-const enum S {
+enum S {
   FrameCount,
   BodyCount,
   BodyHeader,
@@ -66,7 +66,8 @@ export class NtuSkeletonReader implements TextSink<Recording> {
       );
     }
     if (this.extraLines) this.log.note(`${plural(this.extraLines, 'line')} after the last frame ignored`);
-    if (this.frameCount === 0) throw new DecorumError('the file holds 0 frames', { file: this.file, field: 'frameCount' });
+    if (this.frameCount === 0)
+      throw new DecorumError('the file holds 0 frames', { file: this.file, field: 'frameCount' });
     const choice = chooseMainBody(this.tracks);
     if (!choice) throw this.log.noBodyError();
     if (choice.note) this.log.note(choice.note);
@@ -93,7 +94,10 @@ export class NtuSkeletonReader implements TextSink<Recording> {
     const s = line.trim();
     if (!/^\d+$/.test(s)) {
       throw new DecorumError(`${field} must be a whole number, got ${JSON.stringify(s.slice(0, 30))}`, {
-        file: this.file, line: lineNo, frame: this.currentFrame(), field,
+        file: this.file,
+        line: lineNo,
+        frame: this.currentFrame(),
+        field,
       });
     }
     return Number(s);

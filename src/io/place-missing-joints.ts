@@ -1,12 +1,37 @@
-import { add, bodyFrame, DEFAULT_BONE_LENGTH, distance, J, JOINT_COUNT, type JointName, normalize, PARENT, readVec3, rotate, scale, sub, type Vec3, writeVec3 } from '../core/index.js';
+import {
+  add,
+  bodyFrame,
+  DEFAULT_BONE_LENGTH,
+  distance,
+  J,
+  JOINT_COUNT,
+  type JointName,
+  normalize,
+  PARENT,
+  readVec3,
+  rotate,
+  scale,
+  sub,
+  type Vec3,
+  writeVec3,
+} from '../core/index.js';
 
 /**
  * Joints a source without them (most BVH rigs have no hand tip or thumb point, some no mid spine) can
  * have placed from their neighbours. Everything else must come from the source.
  */
 export const PLACEABLE: readonly JointName[] = [
-  'SpineShoulder', 'SpineMid', 'Neck',
-  'HandLeft', 'HandRight', 'HandTipLeft', 'HandTipRight', 'ThumbLeft', 'ThumbRight', 'FootLeft', 'FootRight',
+  'SpineShoulder',
+  'SpineMid',
+  'Neck',
+  'HandLeft',
+  'HandRight',
+  'HandTipLeft',
+  'HandTipRight',
+  'ThumbLeft',
+  'ThumbRight',
+  'FootLeft',
+  'FootRight',
 ];
 
 /**
@@ -36,7 +61,8 @@ export function placeMissingJoints(pos: Float64Array | Float32Array, missing: Re
       const d = normalize(sub(hand, wrist));
       set(J[`HandTip${s}`], add(hand, scale(d[0] || d[1] || d[2] ? d : dir, L[J[`HandTip${s}`]]! * k)));
     }
-    if (missing.has(J[`Thumb${s}`])) set(J[`Thumb${s}`], add(wrist, scale(normalize(add(dir, forward)), L[J[`Thumb${s}`]]! * k)));
+    if (missing.has(J[`Thumb${s}`]))
+      set(J[`Thumb${s}`], add(wrist, scale(normalize(add(dir, forward)), L[J[`Thumb${s}`]]! * k)));
     if (missing.has(J[`Foot${s}`])) {
       const ankle = at(J[`Ankle${s}`]);
       const shin = distance(at(J[`Knee${s}`]), ankle) / L[J[`Ankle${s}`]]!;
@@ -47,7 +73,14 @@ export function placeMissingJoints(pos: Float64Array | Float32Array, missing: Re
 
 /** Hand, tip, thumb and foot points a source may collapse onto their parent joint. */
 const COLLAPSIBLE: readonly number[] = [
-  J.HandLeft, J.HandRight, J.HandTipLeft, J.HandTipRight, J.ThumbLeft, J.ThumbRight, J.FootLeft, J.FootRight,
+  J.HandLeft,
+  J.HandRight,
+  J.HandTipLeft,
+  J.HandTipRight,
+  J.ThumbLeft,
+  J.ThumbRight,
+  J.FootLeft,
+  J.FootRight,
 ];
 /** A bone this short says nothing about where its end is. */
 const COLLAPSED_M = 0.005;
@@ -61,7 +94,11 @@ const COLLAPSED_M = 0.005;
  * neither a strange pose nor evidence. Returns how many joints were re-placed.
  */
 export function placeCollapsedJoints(
-  positions: Float32Array, confidence: Float32Array, present: ArrayLike<number>, frames: number, placed: number,
+  positions: Float32Array,
+  confidence: Float32Array,
+  present: ArrayLike<number>,
+  frames: number,
+  placed: number,
 ): number {
   const pose = new Float64Array(JOINT_COUNT * 3);
   const missing = new Set<number>();
@@ -71,7 +108,11 @@ export function placeCollapsedJoints(
     const o = f * JOINT_COUNT * 3;
     missing.clear();
     const apart = (a: number, b: number): number =>
-      Math.hypot(positions[o + a * 3]! - positions[o + b * 3]!, positions[o + a * 3 + 1]! - positions[o + b * 3 + 1]!, positions[o + a * 3 + 2]! - positions[o + b * 3 + 2]!);
+      Math.hypot(
+        positions[o + a * 3]! - positions[o + b * 3]!,
+        positions[o + a * 3 + 1]! - positions[o + b * 3 + 1]!,
+        positions[o + a * 3 + 2]! - positions[o + b * 3 + 2]!,
+      );
     for (const j of COLLAPSIBLE) if (apart(j, PARENT[j]!) < COLLAPSED_M) missing.add(j);
     // A thumb hangs off the wrist, but a converter copies the hand into it.
     if (apart(J.ThumbLeft, J.HandLeft) < COLLAPSED_M) missing.add(J.ThumbLeft);

@@ -18,7 +18,10 @@ export class WarningLog {
   badFrames = 0;
   first: Problem | null = null;
 
-  constructor(readonly file: string, private readonly maxBadShown = 10) {}
+  constructor(
+    readonly file: string,
+    private readonly maxBadShown = 10,
+  ) {}
 
   note(message: string): void {
     if (!this.notes.includes(message)) this.notes.push(message);
@@ -43,7 +46,10 @@ export class WarningLog {
     const p = this.first;
     if (!p) return new DecorumError('no body in any frame', { file: this.file });
     return new DecorumError(`no body in any frame (first problem: ${p.message})`, {
-      file: this.file, frame: p.frame, field: p.field, line: p.line,
+      file: this.file,
+      frame: p.frame,
+      field: p.field,
+      line: p.line,
     });
   }
 }

@@ -30,7 +30,14 @@ export function labelsToCsv(file: LabelFile): string {
       const s = states[f];
       const parts = !s ? '' : s.parts === 'all' ? '' : sortParts([...s.parts]).join(';');
       lines.push(
-        [String(f), formatTime(f / file.fps), s ? 'inappropriate' : 'appropriate', parts, name, s ? s.notes.join('; ') : '']
+        [
+          String(f),
+          formatTime(f / file.fps),
+          s ? 'inappropriate' : 'appropriate',
+          parts,
+          name,
+          s ? s.notes.join('; ') : '',
+        ]
           .map(csvField)
           .join(','),
       );
@@ -73,10 +80,15 @@ export interface CsvImportOptions {
 export function csvToLabels(text: string, fileName = 'labels.csv', opts: CsvImportOptions = {}): LabelFile {
   const rows = parseCsv(text, fileName);
   const header = rows.shift();
-  if (!header) throw new DecorumError('empty file (expected a header row frame,time,label,parts,annotator)', { file: fileName });
+  if (!header)
+    throw new DecorumError('empty file (expected a header row frame,time,label,parts,annotator)', { file: fileName });
   const col = new Map(header.cells.map((h, i) => [h.trim().toLowerCase(), i]));
   for (const need of ['frame', 'label']) {
-    if (!col.has(need)) throw new DecorumError(`the header has no "${need}" column (found: ${header.cells.join(', ')})`, { file: fileName, line: header.line });
+    if (!col.has(need))
+      throw new DecorumError(`the header has no "${need}" column (found: ${header.cells.join(', ')})`, {
+        file: fileName,
+        line: header.line,
+      });
   }
   const get = (r: string[], name: string): string => {
     const i = col.get(name);
@@ -93,19 +105,24 @@ export function csvToLabels(text: string, fileName = 'labels.csv', opts: CsvImpo
     const frameText = get(cells, 'frame');
     const frame = Number(frameText);
     if (!/^\d+$/.test(frameText) || frame >= MAX_LABEL_FRAMES) {
-      throw new DecorumError(`must be a whole frame number >= 0 (below ${MAX_LABEL_FRAMES}), got "${frameText}"`, where('frame'));
+      throw new DecorumError(
+        `must be a whole frame number >= 0 (below ${MAX_LABEL_FRAMES}), got "${frameText}"`,
+        where('frame'),
+      );
     }
     const timeText = get(cells, 'time');
     if (timeText) {
       const time = Number(timeText);
-      if (!Number.isFinite(time) || time < 0) throw new DecorumError(`must be seconds >= 0, got "${timeText}"`, where('time'));
+      if (!Number.isFinite(time) || time < 0)
+        throw new DecorumError(`must be seconds >= 0, got "${timeText}"`, where('time'));
       if (frame > 0 && time > 0 && (!fpsFrom || frame > fpsFrom.frame)) fpsFrom = { frame, time };
     }
     const label = get(cells, 'label').toLowerCase();
     let on: boolean;
     if (label === 'inappropriate' || label === '1') on = true;
     else if (label === 'appropriate' || label === '0' || label === '') on = false;
-    else throw new DecorumError(`must be "appropriate" or "inappropriate", got "${get(cells, 'label')}"`, where('label'));
+    else
+      throw new DecorumError(`must be "appropriate" or "inappropriate", got "${get(cells, 'label')}"`, where('label'));
     const parts = parseParts(get(cells, 'parts'), where('parts'));
     lastFrame = Math.max(lastFrame, frame);
     const name = get(cells, 'annotator');
@@ -122,7 +139,10 @@ export function csvToLabels(text: string, fileName = 'labels.csv', opts: CsvImpo
 
   const frameCount = opts.frameCount ?? lastFrame + 1;
   if (lastFrame >= frameCount) {
-    throw new DecorumError(`frame ${lastFrame} is past the recording's ${frameCount} frames`, { file: fileName, field: 'frame' });
+    throw new DecorumError(`frame ${lastFrame} is past the recording's ${frameCount} frames`, {
+      file: fileName,
+      field: 'frame',
+    });
   }
   const fps = opts.fps ?? (fpsFrom ? Math.round((fpsFrom.frame / fpsFrom.time) * 1000) / 1000 : 30);
   const segments: LabelSegment[] = [];
@@ -134,7 +154,8 @@ export function csvToLabels(text: string, fileName = 'labels.csv', opts: CsvImpo
 
 /** Consecutive frames with the same parts and note become one segment. */
 function runsToSegments(frames: Map<number, FrameState>, annotator: string): LabelSegment[] {
-  const keyOf = (s: FrameState) => (s.parts === 'all' ? '*' : sortParts([...s.parts]).join(';')) + '\u0000' + s.notes.join('; ');
+  const keyOf = (s: FrameState) =>
+    (s.parts === 'all' ? '*' : sortParts([...s.parts]).join(';')) + '\u0000' + s.notes.join('; ');
   const out: LabelSegment[] = [];
   let cur: { seg: LabelSegment; key: string } | undefined;
   for (const f of [...frames.keys()].sort((a, b) => a - b)) {
@@ -158,7 +179,8 @@ function parseParts(text: string, where: { file: string; line: number; field: st
   if (!text || text === '*' || text.toLowerCase() === 'all') return [];
   const parts = text.split(/[;|,\s]+/).filter(Boolean);
   for (const p of parts) {
-    if (!PART_NAMES.includes(p as PartName)) throw new DecorumError(`"${p}" is not a body part (${PART_NAMES.join(', ')})`, where);
+    if (!PART_NAMES.includes(p as PartName))
+      throw new DecorumError(`"${p}" is not a body part (${PART_NAMES.join(', ')})`, where);
   }
   return parts as PartName[];
 }

@@ -7,7 +7,10 @@
  */
 export function eafNotes(eaf: string, recordingName: string): string {
   // "--" may not appear inside an XML comment.
-  const name = recordingName.replace(/[\u0000-\u001f\u007f]/g, ' ').replace(/-{2,}/g, '-').slice(0, 200);
+  const name = recordingName
+    .replace(/[\u0000-\u001f\u007f]/g, ' ')
+    .replace(/-{2,}/g, '-')
+    .slice(0, 200);
   const comment =
     `<!--\n` +
     `  Decorum labels of "${name}" (a skeleton recording, not a video: ELAN cannot play it).\n` +

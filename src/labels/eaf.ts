@@ -1,5 +1,13 @@
 import { DecorumError, PART_NAMES, type PartName } from '../core/index.js';
-import { MAX_LABEL_FRAMES, annotators, sortParts, sortSegments, validateLabelFile, type LabelFile, type LabelSegment } from './label-file.js';
+import {
+  MAX_LABEL_FRAMES,
+  annotators,
+  sortParts,
+  sortSegments,
+  validateLabelFile,
+  type LabelFile,
+  type LabelSegment,
+} from './label-file.js';
 import { childrenNamed, escapeXml, parseXml, type XmlElement } from './xml.js';
 
 /**
@@ -107,7 +115,8 @@ export function eafToLabels(text: string, fileName = 'labels.eaf', opts: EafImpo
   const fail = (msg: string, el?: XmlElement, field?: string): never => {
     throw new DecorumError(msg, { file: fileName, ...(el ? { line: el.line } : {}), ...(field ? { field } : {}) });
   };
-  if (doc.name !== 'ANNOTATION_DOCUMENT') fail(`not an ELAN file: the root element is <${doc.name}>, not <ANNOTATION_DOCUMENT>`, doc);
+  if (doc.name !== 'ANNOTATION_DOCUMENT')
+    fail(`not an ELAN file: the root element is <${doc.name}>, not <ANNOTATION_DOCUMENT>`, doc);
   const warnings: string[] = [];
   const header = childrenNamed(doc, 'HEADER')[0];
   const units = header?.attrs.TIME_UNITS ?? 'milliseconds';
@@ -117,7 +126,8 @@ export function eafToLabels(text: string, fileName = 'labels.eaf', opts: EafImpo
     const p = props.get(name);
     if (!p) return undefined;
     const v = Number(p.text.trim());
-    if (!p.text.trim() || !Number.isFinite(v)) fail(`PROPERTY ${name} must be a number, got "${p.text.trim()}"`, p, name);
+    if (!p.text.trim() || !Number.isFinite(v))
+      fail(`PROPERTY ${name} must be a number, got "${p.text.trim()}"`, p, name);
     return v;
   };
   const fps = opts.fps ?? numProp(PROP_FPS) ?? 30;
@@ -131,7 +141,8 @@ export function eafToLabels(text: string, fileName = 'labels.eaf', opts: EafImpo
     if (!id) fail('a TIME_SLOT without TIME_SLOT_ID', ts, 'TIME_SLOT_ID');
     if (slots.has(id!)) fail(`TIME_SLOT_ID "${id}" is used twice`, ts, 'TIME_SLOT_ID');
     const v = ts.attrs.TIME_VALUE;
-    if (v !== undefined && !/^\d+$/.test(v.trim())) fail(`TIME_VALUE must be whole milliseconds >= 0, got "${v}"`, ts, 'TIME_VALUE');
+    if (v !== undefined && !/^\d+$/.test(v.trim()))
+      fail(`TIME_VALUE must be whole milliseconds >= 0, got "${v}"`, ts, 'TIME_VALUE');
     slots.set(id!, v === undefined ? undefined : Number(v));
   }
 
@@ -144,10 +155,17 @@ export function eafToLabels(text: string, fileName = 'labels.eaf', opts: EafImpo
     if (tierIds.has(id!)) fail(`TIER_ID "${id}" is used twice`, tier, 'TIER_ID');
     tierIds.add(id!);
     if (tier.attrs.PARENT_REF !== undefined) {
-      warnings.push(`tier "${id}" depends on "${tier.attrs.PARENT_REF}" and was skipped (only top-level tiers are labels)`);
+      warnings.push(
+        `tier "${id}" depends on "${tier.attrs.PARENT_REF}" and was skipped (only top-level tiers are labels)`,
+      );
       continue;
     }
-    const annotator = tier.attrs.ANNOTATOR !== undefined ? tier.attrs.ANNOTATOR.trim() : id === UNNAMED_TIER || id === `${UNNAMED_TIER}-unnamed` ? '' : id!;
+    const annotator =
+      tier.attrs.ANNOTATOR !== undefined
+        ? tier.attrs.ANNOTATOR.trim()
+        : id === UNNAMED_TIER || id === `${UNNAMED_TIER}-unnamed`
+          ? ''
+          : id!;
     for (const ann of childrenNamed(tier, 'ANNOTATION')) {
       for (const a of ann.children) {
         if (a.name !== 'ALIGNABLE_ANNOTATION') {
@@ -161,16 +179,21 @@ export function eafToLabels(text: string, fileName = 'labels.eaf', opts: EafImpo
         const t1 = slots.get(ref1!);
         const t2 = slots.get(ref2!);
         if (t1 === undefined || t2 === undefined) {
-          warnings.push(`tier "${id}", line ${a.line}: annotation ${a.attrs.ANNOTATION_ID ?? ''} has an unaligned time slot, skipped`);
+          warnings.push(
+            `tier "${id}", line ${a.line}: annotation ${a.attrs.ANNOTATION_ID ?? ''} has an unaligned time slot, skipped`,
+          );
           continue;
         }
         const start = frameOf(t1);
         const end = frameOf(t2);
         if (end <= start) {
-          warnings.push(`tier "${id}", line ${a.line}: annotation ${a.attrs.ANNOTATION_ID ?? ''} is shorter than a frame (${t1}-${t2} ms), skipped`);
+          warnings.push(
+            `tier "${id}", line ${a.line}: annotation ${a.attrs.ANNOTATION_ID ?? ''} is shorter than a frame (${t1}-${t2} ms), skipped`,
+          );
           continue;
         }
-        if (end > MAX_LABEL_FRAMES) fail(`annotation ends at ${t2} ms, past the longest recording read`, a, 'TIME_SLOT_REF2');
+        if (end > MAX_LABEL_FRAMES)
+          fail(`annotation ends at ${t2} ms, past the longest recording read`, a, 'TIME_SLOT_REF2');
         const value = childrenNamed(a, 'ANNOTATION_VALUE')[0]?.text ?? '';
         const { parts, note } = readValue(value);
         const seg: LabelSegment = { start, end, label: 'inappropriate' };
@@ -186,5 +209,8 @@ export function eafToLabels(text: string, fileName = 'labels.eaf', opts: EafImpo
   if (lastEnd > frameCount) {
     fail(`annotations reach frame ${lastEnd} but the recording has ${frameCount} frames`, undefined, 'frameCount');
   }
-  return { labels: validateLabelFile({ version: 1, frameCount, fps, segments: sortSegments(segments) }, fileName), warnings };
+  return {
+    labels: validateLabelFile({ version: 1, frameCount, fps, segments: sortSegments(segments) }, fileName),
+    warnings,
+  };
 }

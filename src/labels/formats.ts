@@ -31,12 +31,19 @@ export function readLabels(text: string, fileName: string, recording: { frameCou
   if (format === 'json') {
     const labels = parseLabelFile(text, fileName);
     if (labels.frameCount !== recording.frameCount) {
-      throw new DecorumError(`the labels are for ${labels.frameCount} frames but the recording has ${recording.frameCount}`, { file: fileName, field: 'frameCount' });
+      throw new DecorumError(
+        `the labels are for ${labels.frameCount} frames but the recording has ${recording.frameCount}`,
+        { file: fileName, field: 'frameCount' },
+      );
     }
     return { labels, format, warnings: [] };
   }
   if (format === 'csv') {
-    return { labels: csvToLabels(text, fileName, { frameCount: recording.frameCount, fps: recording.fps }), format, warnings: [] };
+    return {
+      labels: csvToLabels(text, fileName, { frameCount: recording.frameCount, fps: recording.fps }),
+      format,
+      warnings: [],
+    };
   }
   // ELAN times are milliseconds: the recording's own fps turns them into its frames.
   const r = eafToLabels(text, fileName, { frameCount: recording.frameCount, fps: recording.fps });
@@ -44,7 +51,11 @@ export function readLabels(text: string, fileName: string, recording: { frameCou
 }
 
 export function writeLabels(labels: LabelFile, format: LabelFormat, eaf: EafExportOptions = {}): string {
-  return format === 'json' ? serializeLabelFile(labels) : format === 'csv' ? labelsToCsv(labels) : labelsToEaf(labels, eaf);
+  return format === 'json'
+    ? serializeLabelFile(labels)
+    : format === 'csv'
+      ? labelsToCsv(labels)
+      : labelsToEaf(labels, eaf);
 }
 
 export const LABEL_MIME: Record<LabelFormat, string> = {

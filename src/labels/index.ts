@@ -5,7 +5,14 @@ export type { LabelFormat } from './formats.js';
 export { freeName, keptFile, planImport } from './import-merge.js';
 export { LabelEditor } from './label-editor.js';
 export type { Brush } from './label-editor.js';
-export { emptyLabelFile, frameMask, parseLabelFile, partMask, serializeLabelFile, validateLabelFile } from './label-file.js';
+export {
+  emptyLabelFile,
+  frameMask,
+  parseLabelFile,
+  partMask,
+  serializeLabelFile,
+  validateLabelFile,
+} from './label-file.js';
 export type { LabelFile, LabelSegment } from './label-file.js';
 export { evalTarget, othersOf, shippedName } from './label-sources.js';
 export type { NamedLabels } from './label-sources.js';

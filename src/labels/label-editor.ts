@@ -26,7 +26,10 @@ export class LabelEditor {
     readonly annotator: string,
     initial: readonly LabelSegment[] = [],
   ) {
-    this.segs = normalise(initial.map((s) => this.own(s)), frameCount);
+    this.segs = normalise(
+      initial.map((s) => this.own(s)),
+      frameCount,
+    );
   }
 
   get segments(): Segs {
@@ -35,7 +38,12 @@ export class LabelEditor {
 
   /** The labels as a label file (every segment carries this annotator's name, when there is one). */
   toLabelFile(): LabelFile {
-    return { version: 1, frameCount: this.frameCount, fps: this.fps, segments: this.segs.map((s) => ({ ...s, ...(s.parts ? { parts: [...s.parts] } : {}) })) };
+    return {
+      version: 1,
+      frameCount: this.frameCount,
+      fps: this.fps,
+      segments: this.segs.map((s) => ({ ...s, ...(s.parts ? { parts: [...s.parts] } : {}) })),
+    };
   }
 
   onChange(fn: () => void): () => void {
@@ -207,9 +215,15 @@ function normalise(segs: readonly LabelSegment[], frameCount: number): Segs {
 }
 
 function sameContent(a: Readonly<LabelSegment>, b: Readonly<LabelSegment>): boolean {
-  return (a.parts ?? []).join() === (b.parts ?? []).join() && (a.note ?? '') === (b.note ?? '') && a.annotator === b.annotator;
+  return (
+    (a.parts ?? []).join() === (b.parts ?? []).join() &&
+    (a.note ?? '') === (b.note ?? '') &&
+    a.annotator === b.annotator
+  );
 }
 
 function sameSegments(a: Segs, b: Segs): boolean {
-  return a.length === b.length && a.every((s, i) => s.start === b[i]!.start && s.end === b[i]!.end && sameContent(s, b[i]!));
+  return (
+    a.length === b.length && a.every((s, i) => s.start === b[i]!.start && s.end === b[i]!.end && sameContent(s, b[i]!))
+  );
 }

@@ -63,7 +63,9 @@ export function validateLabelFile(raw: unknown, fileName = 'labels.json'): Label
     fail(`must be a number in (0, 1000], got ${show(fps)}`, 'fps');
   }
   if (!Array.isArray(o.segments)) fail(`must be an array, got ${show(o.segments)}`, 'segments');
-  const segments = (o.segments as unknown[]).map((s, i) => validateSegment(s, `segments[${i}]`, frameCount as number, fail));
+  const segments = (o.segments as unknown[]).map((s, i) =>
+    validateSegment(s, `segments[${i}]`, frameCount as number, fail),
+  );
   return { version: 1, frameCount: frameCount as number, fps: fps as number, segments };
 }
 
@@ -75,19 +77,25 @@ function validateSegment(
 ): LabelSegment {
   if (!isObject(s)) return fail(`must be an object {"start","end","label",...}, got ${show(s)}`, at);
   const o = s as Record<string, unknown>;
-  for (const k of Object.keys(o)) if (!SEGMENT_KEYS.has(k)) fail(`unknown field (expected ${[...SEGMENT_KEYS].join(', ')})`, `${at}.${k}`);
+  for (const k of Object.keys(o))
+    if (!SEGMENT_KEYS.has(k)) fail(`unknown field (expected ${[...SEGMENT_KEYS].join(', ')})`, `${at}.${k}`);
   const { start, end } = o;
   if (!isInt(start) || start < 0) fail(`must be a whole frame number >= 0, got ${show(start)}`, `${at}.start`);
   if (!isInt(end) || end <= (start as number) || end > frameCount) {
-    fail(`must be a whole frame number in (start, frameCount] = (${start as number}, ${frameCount}], got ${show(end)}`, `${at}.end`);
+    fail(
+      `must be a whole frame number in (start, frameCount] = (${start as number}, ${frameCount}], got ${show(end)}`,
+      `${at}.end`,
+    );
   }
-  if (!LABEL_VALUES.includes(o.label as LabelValue)) fail(`must be one of ${LABEL_VALUES.join(', ')}, got ${show(o.label)}`, `${at}.label`);
+  if (!LABEL_VALUES.includes(o.label as LabelValue))
+    fail(`must be one of ${LABEL_VALUES.join(', ')}, got ${show(o.label)}`, `${at}.label`);
   const seg: LabelSegment = { start: start as number, end: end as number, label: o.label as LabelValue };
   if (o.parts !== undefined) {
     if (!Array.isArray(o.parts)) fail(`must be an array of ${PART_NAMES.join(', ')}`, `${at}.parts`);
     const parts = o.parts as unknown[];
     parts.forEach((p, k) => {
-      if (!PART_NAMES.includes(p as PartName)) fail(`must be one of ${PART_NAMES.join(', ')}, got ${show(p)}`, `${at}.parts[${k}]`);
+      if (!PART_NAMES.includes(p as PartName))
+        fail(`must be one of ${PART_NAMES.join(', ')}, got ${show(p)}`, `${at}.parts[${k}]`);
       if (parts.indexOf(p) !== k) fail(`"${p as string}" is listed twice`, `${at}.parts[${k}]`);
     });
     if (parts.length) seg.parts = sortParts(parts as PartName[]);
@@ -95,7 +103,8 @@ function validateSegment(
   for (const key of ['annotator', 'note'] as const) {
     const v = o[key];
     if (v === undefined) continue;
-    if (typeof v !== 'string' || v.length > MAX_TEXT) fail(`must be a string of at most ${MAX_TEXT} characters`, `${at}.${key}`);
+    if (typeof v !== 'string' || v.length > MAX_TEXT)
+      fail(`must be a string of at most ${MAX_TEXT} characters`, `${at}.${key}`);
     if (v) seg[key] = v;
   }
   return seg;
@@ -121,8 +130,12 @@ function cleanSegment(s: LabelSegment): LabelSegment {
 
 export function sortSegments(segments: readonly LabelSegment[]): LabelSegment[] {
   return [...segments].sort(
-    (a, b) => a.start - b.start || a.end - b.end || cmp(a.annotator ?? '', b.annotator ?? '') ||
-      cmp((a.parts ?? []).join(), (b.parts ?? []).join()) || cmp(a.note ?? '', b.note ?? ''),
+    (a, b) =>
+      a.start - b.start ||
+      a.end - b.end ||
+      cmp(a.annotator ?? '', b.annotator ?? '') ||
+      cmp((a.parts ?? []).join(), (b.parts ?? []).join()) ||
+      cmp(a.note ?? '', b.note ?? ''),
   );
 }
 

@@ -21,7 +21,12 @@ export interface LabelReader {
  * may have changed meanwhile). A damaged record is left out: it is reported when that annotator's labels
  * are opened, and a lane is not worth a second message. Null when the store cannot list them.
  */
-export async function othersOf(store: LabelReader, recording: string, me: string, fits: (labels: LabelFile) => boolean): Promise<NamedLabels[] | null> {
+export async function othersOf(
+  store: LabelReader,
+  recording: string,
+  me: string,
+  fits: (labels: LabelFile) => boolean,
+): Promise<NamedLabels[] | null> {
   const out: NamedLabels[] = [];
   try {
     for (const name of await store.annotators(recording)) {
@@ -49,7 +54,11 @@ export function shippedName(labels: LabelFile): string {
  * The labels to evaluate against: yours once you have marked a range, else the labels the sample ships
  * with (so a built-in sample can be evaluated at once); null before a recording is open.
  */
-export function evalTarget(mine: LabelFile | null, me: string, shipped: NamedLabels | null): { labels: LabelFile; name: string; shipped: boolean } | null {
+export function evalTarget(
+  mine: LabelFile | null,
+  me: string,
+  shipped: NamedLabels | null,
+): { labels: LabelFile; name: string; shipped: boolean } | null {
   if (!mine) return null;
   if (mine.segments.length || !shipped) return { labels: mine, name: me, shipped: false };
   return { labels: shipped.labels, name: shipped.name, shipped: true };

@@ -15,7 +15,13 @@ export function editTarget(editor: LabelEditor | null, frame: number, painting: 
 }
 
 /** Toggles `part` on the range at the playhead (through the editor, undoable); else returns the brush with it toggled. */
-export function togglePartAt(editor: LabelEditor | null, brush: Brush, frame: number, painting: boolean, part: PartName): Brush {
+export function togglePartAt(
+  editor: LabelEditor | null,
+  brush: Brush,
+  frame: number,
+  painting: boolean,
+  part: PartName,
+): Brush {
   const i = editTarget(editor, frame, painting);
   if (editor && i >= 0) {
     editor.togglePart(i, part);
@@ -26,7 +32,13 @@ export function togglePartAt(editor: LabelEditor | null, brush: Brush, frame: nu
 }
 
 /** Sets the note of the range at the playhead; else returns the brush with that note. */
-export function setNoteAt(editor: LabelEditor | null, brush: Brush, frame: number, painting: boolean, note: string): Brush {
+export function setNoteAt(
+  editor: LabelEditor | null,
+  brush: Brush,
+  frame: number,
+  painting: boolean,
+  note: string,
+): Brush {
   const i = editTarget(editor, frame, painting);
   if (editor && i >= 0) {
     editor.setNote(i, note);

@@ -15,7 +15,10 @@ export class SaveQueue {
   private chain: Promise<void> = Promise.resolve();
   private count = 0;
 
-  constructor(private readonly sink: LabelSink, private readonly onState: (state: SaveState, error?: unknown) => void) {}
+  constructor(
+    private readonly sink: LabelSink,
+    private readonly onState: (state: SaveState, error?: unknown) => void,
+  ) {}
 
   /** Writes asked for and not yet settled (leaving the page now would lose them). */
   get pending(): number {

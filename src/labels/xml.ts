@@ -154,7 +154,8 @@ function decodeEntities(s: string, fail: (msg: string) => never): string {
     const m = /^#(x[0-9a-fA-F]+|[0-9]+)$/.exec(ent);
     if (!m) return fail(`unknown entity &${ent}; (only &lt; &gt; &amp; &quot; &apos; and &#...; are read)`);
     const code = m[1]!.startsWith('x') ? parseInt(m[1]!.slice(1), 16) : parseInt(m[1]!, 10);
-    if (!(code > 0 && code <= 0x10ffff) || (code >= 0xd800 && code <= 0xdfff)) return fail(`&${ent}; is not a character`);
+    if (!(code > 0 && code <= 0x10ffff) || (code >= 0xd800 && code <= 0xdfff))
+      return fail(`&${ent}; is not a character`);
     return String.fromCodePoint(code);
   });
 }
@@ -167,7 +168,9 @@ export function childrenNamed(el: XmlElement, name: string): XmlElement[] {
 export function escapeXml(s: string): string {
   // Control characters XML 1.0 cannot hold are dropped rather than written into an unreadable file.
   // eslint-disable-next-line no-control-regex
-  return s.replace(/[\u0000-\u0008\u000b\u000c\u000e-\u001f\ufffe\uffff]/g, '').replace(/[<>&"'\n\r\t]/g, (c) => XML_ESCAPES[c]!);
+  return s
+    .replace(/[\u0000-\u0008\u000b\u000c\u000e-\u001f\ufffe\uffff]/g, '')
+    .replace(/[<>&"'\n\r\t]/g, (c) => XML_ESCAPES[c]!);
 }
 
 const XML_ESCAPES: Record<string, string> = {

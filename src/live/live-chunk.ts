@@ -79,7 +79,8 @@ export class LiveChunkBuilder {
       sourceTime: this.sourceTime.slice(0, n),
       tickTime: this.tickTime.slice(0, n),
     };
-    for (const a of [chunk.inputPositions, chunk.inputConfidence, chunk.inputPresent, chunk.sourceTime, chunk.tickTime]) transfer.push(a.buffer as ArrayBuffer);
+    for (const a of [chunk.inputPositions, chunk.inputConfidence, chunk.inputPresent, chunk.sourceTime, chunk.tickTime])
+      transfer.push(a.buffer as ArrayBuffer);
     return { chunk, transfer };
   }
 }

@@ -28,12 +28,22 @@ export class LiveWindow {
   /** Frames dropped from the front since the start. */
   dropped = 0;
 
-  constructor(readonly capacity = 60 * CANONICAL_FPS, readonly shift = 10 * CANONICAL_FPS, readonly headroom = CANONICAL_FPS) {
+  constructor(
+    readonly capacity = 60 * CANONICAL_FPS,
+    readonly shift = 10 * CANONICAL_FPS,
+    readonly headroom = CANONICAL_FPS,
+  ) {
     this.usable = capacity - headroom;
     if (!(headroom >= 2 && this.usable >= 1)) throw new RangeError('headroom must be in [2, capacity)');
     if (!(shift > 0 && shift <= this.usable)) throw new RangeError('shift must be in (0, capacity - headroom]');
     this.recording = emptyRecording(capacity, {
-      format: LIVE_FORMAT, source: 'camera', bodiesSeen: [], bodyChosen: null, sourceFps: CANONICAL_FPS, resampled: true, warnings: [],
+      format: LIVE_FORMAT,
+      source: 'camera',
+      bodiesSeen: [],
+      bodyChosen: null,
+      sourceFps: CANONICAL_FPS,
+      resampled: true,
+      warnings: [],
     });
     this.track = new ScoreTrack(capacity);
     this.track.currentJob = LIVE_JOB;
@@ -112,7 +122,14 @@ export class LiveWindow {
     const r = this.recording;
     const t = this.track;
     const len = this.length;
-    const move = (a: { copyWithin(target: number, start: number, end: number): unknown; fill(v: number, s: number, e: number): unknown }, per: number, empty = 0): void => {
+    const move = (
+      a: {
+        copyWithin(target: number, start: number, end: number): unknown;
+        fill(v: number, s: number, e: number): unknown;
+      },
+      per: number,
+      empty = 0,
+    ): void => {
       a.copyWithin(0, n * per, len * per);
       a.fill(empty, (len - n) * per, len * per);
     };

@@ -75,9 +75,14 @@ export class LiveResampler {
     const cur: Sample = {
       time,
       positions: positions ? Float32Array.from(positions as ArrayLike<number>) : null,
-      confidence: positions ? (confidence ? Float32Array.from(confidence as ArrayLike<number>) : new Float32Array(JOINT_COUNT).fill(1)) : null,
+      confidence: positions
+        ? confidence
+          ? Float32Array.from(confidence as ArrayLike<number>)
+          : new Float32Array(JOINT_COUNT).fill(1)
+        : null,
     };
-    if (cur.positions && cur.positions.length !== FEATURE_SIZE) throw new RangeError(`positions need ${FEATURE_SIZE} values`);
+    if (cur.positions && cur.positions.length !== FEATURE_SIZE)
+      throw new RangeError(`positions need ${FEATURE_SIZE} values`);
     const prev = this.prev;
     if (!prev) {
       this.prev = cur;
@@ -116,7 +121,9 @@ export class LiveResampler {
     if (!blend) {
       const s = u < 0.5 ? a : b;
       return {
-        index, time, sourceTime,
+        index,
+        time,
+        sourceTime,
         positions: s.positions ? s.positions.slice() : null,
         confidence: s.confidence ? s.confidence.slice() : null,
       };

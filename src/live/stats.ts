@@ -8,7 +8,10 @@ export class RecentSamples {
   private head = 0;
   count = 0;
 
-  constructor(readonly capacity: number, private readonly maxAgeMs = Number.POSITIVE_INFINITY) {
+  constructor(
+    readonly capacity: number,
+    private readonly maxAgeMs = Number.POSITIVE_INFINITY,
+  ) {
     this.values = new Float64Array(capacity);
     this.times = new Float64Array(capacity);
   }
@@ -48,7 +51,10 @@ export class RateMeter {
   private head = 0;
   private count = 0;
 
-  constructor(private readonly windowMs = 2000, capacity = 512) {
+  constructor(
+    private readonly windowMs = 2000,
+    capacity = 512,
+  ) {
     this.stamps = new Float64Array(capacity);
   }
 
@@ -79,7 +85,10 @@ export class CounterRate {
   private head = 0;
   private count = 0;
 
-  constructor(private readonly windowMs = 2000, capacity = 256) {
+  constructor(
+    private readonly windowMs = 2000,
+    capacity = 256,
+  ) {
     this.t = new Float64Array(capacity);
     this.v = new Float64Array(capacity);
   }

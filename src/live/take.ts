@@ -19,7 +19,10 @@ export class TakeRecorder {
   /** True once the take hit maxFrames and stopped taking frames. */
   full = false;
 
-  constructor(readonly maxFrames = TAKE_MAX_FRAMES, readonly sourceFps = CANONICAL_FPS) {}
+  constructor(
+    readonly maxFrames = TAKE_MAX_FRAMES,
+    readonly sourceFps = CANONICAL_FPS,
+  ) {}
 
   /** Appends a chunk's input frames; returns false once the take is full. */
   add(c: LiveChunk): boolean {
@@ -54,8 +57,13 @@ export class TakeRecorder {
       present,
       timestamps,
       info: {
-        format: 'live-take', source: name, bodiesSeen: any ? ['1'] : [], bodyChosen: any ? '1' : null,
-        sourceFps: this.sourceFps, resampled: this.sourceFps !== CANONICAL_FPS, warnings: [],
+        format: 'live-take',
+        source: name,
+        bodiesSeen: any ? ['1'] : [],
+        bodyChosen: any ? '1' : null,
+        sourceFps: this.sourceFps,
+        resampled: this.sourceFps !== CANONICAL_FPS,
+        warnings: [],
       },
     };
   }

@@ -11,7 +11,10 @@ export class CachedReliability implements ReliabilityModel {
   hits = 0;
   misses = 0;
 
-  constructor(private readonly inner: ReliabilityModel, private readonly maxEntries = 4096) {}
+  constructor(
+    private readonly inner: ReliabilityModel,
+    private readonly maxEntries = 4096,
+  ) {}
 
   /** Batches remembered (0 right after a new recording). */
   get size(): number {

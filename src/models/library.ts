@@ -12,7 +12,8 @@ export function parseLibrary(bytes: Uint8Array, card: ModelCard): SegmentLibrary
   const all = new Float32Array(frames * FEATURE_SIZE);
   for (let i = 0; i < all.length; i++) all[i] = view.getFloat32(i * 4, true);
   for (let i = 0; i < all.length; i++) {
-    if (!Number.isFinite(all[i]!)) throw new DecorumError('non-finite value', { file, frame: Math.floor(i / FEATURE_SIZE) });
+    if (!Number.isFinite(all[i]!))
+      throw new DecorumError('non-finite value', { file, frame: Math.floor(i / FEATURE_SIZE) });
   }
   return {
     segments: segments.map((s, index) => ({

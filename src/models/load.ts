@@ -21,9 +21,14 @@ export interface LoadOptions extends OrtOptions {
  */
 export async function loadModels(source: ModelSource, opts: LoadOptions = {}): Promise<Models> {
   const cardBytes = await source.bytes(MODEL_CARD_FILE);
-  const card: ModelCard = parseModelCard(new TextDecoder().decode(cardBytes), `${source.name.replace(/\/?$/, "/")}${MODEL_CARD_FILE}`);
+  const card: ModelCard = parseModelCard(
+    new TextDecoder().decode(cardBytes),
+    `${source.name.replace(/\/?$/, '/')}${MODEL_CARD_FILE}`,
+  );
   const [relBytes, selBytes, libBytes] = await Promise.all([
-    source.bytes(card.reliability.file), source.bytes(card.selector.file), source.bytes(card.library.file),
+    source.bytes(card.reliability.file),
+    source.bytes(card.selector.file),
+    source.bytes(card.library.file),
   ]);
   await Promise.all([
     checkHash(relBytes, card.reliability.sha256, card.reliability.file),
@@ -32,19 +37,35 @@ export async function loadModels(source: ModelSource, opts: LoadOptions = {}): P
   ]);
   const [rel, sel] = await Promise.all([createSession(relBytes, opts), createSession(selBytes, opts)]);
   const input = (s: typeof rel, name: string, file: string): void => {
-    if (!s.inputNames.includes(name)) throw new DecorumError(`no input "${name}" (has ${s.inputNames.join(', ')})`, { file });
+    if (!s.inputNames.includes(name))
+      throw new DecorumError(`no input "${name}" (has ${s.inputNames.join(', ')})`, { file });
   };
   input(rel, card.reliability.inputs[0]!.name, card.reliability.file);
   input(sel, card.selector.inputs[0]!.name, card.selector.file);
   const contact = proximityInput(card, rel.inputNames);
   return {
-    reliability: new OnnxReliabilityModel(new SerialSession(rel), card.reliability.window, opts.maxBatch ?? 512,
-      card.reliability.inputs[0]!.name, card.reliability.outputs[0]!.name, contact?.name, contact?.channels),
-    selector: new OnnxSelectorModel(new SerialSession(sel), card.selector.window, card.library.K,
-      card.selector.inputs[0]!.name, card.selector.outputs[0]!.name),
+    reliability: new OnnxReliabilityModel(
+      new SerialSession(rel),
+      card.reliability.window,
+      opts.maxBatch ?? 512,
+      card.reliability.inputs[0]!.name,
+      card.reliability.outputs[0]!.name,
+      contact?.name,
+      contact?.channels,
+    ),
+    selector: new OnnxSelectorModel(
+      new SerialSession(sel),
+      card.selector.window,
+      card.library.K,
+      card.selector.inputs[0]!.name,
+      card.selector.outputs[0]!.name,
+    ),
     library: parseLibrary(libBytes, card),
-    thresholds: { joint: Float32Array.from(card.thresholds.joint), holdFrames: card.thresholds.holdFrames,
-      lookaheadFrames: card.thresholds.lookaheadFrames },
+    thresholds: {
+      joint: Float32Array.from(card.thresholds.joint),
+      holdFrames: card.thresholds.holdFrames,
+      lookaheadFrames: card.thresholds.lookaheadFrames,
+    },
     card,
   };
 }
@@ -53,15 +74,22 @@ export async function loadModels(source: ModelSource, opts: LoadOptions = {}): P
  * The reliability model's contact input and its channel count, when the card lists one (models trained
  * before it have none; models before the posture channels take the 2 face channels).
  */
-function proximityInput(card: ModelCard, sessionInputs: readonly string[]): { name: string; channels: number } | undefined {
+function proximityInput(
+  card: ModelCard,
+  sessionInputs: readonly string[],
+): { name: string; channels: number } | undefined {
   const spec = card.reliability.inputs[1];
   if (!spec) return undefined;
   const file = card.reliability.file;
   const channels = Number(spec.shape[2]);
   if (spec.name !== 'proximity' || !CONTACT_CHANNEL_COUNTS.includes(channels)) {
-    throw new DecorumError(`second input must be "proximity" [batch, window, ${CONTACT_CHANNEL_COUNTS.join(' or ')}]`, { file, field: 'reliability.inputs[1]' });
+    throw new DecorumError(`second input must be "proximity" [batch, window, ${CONTACT_CHANNEL_COUNTS.join(' or ')}]`, {
+      file,
+      field: 'reliability.inputs[1]',
+    });
   }
-  if (!sessionInputs.includes(spec.name)) throw new DecorumError(`no input "${spec.name}" (has ${sessionInputs.join(', ')})`, { file });
+  if (!sessionInputs.includes(spec.name))
+    throw new DecorumError(`no input "${spec.name}" (has ${sessionInputs.join(', ')})`, { file });
   return { name: spec.name, channels };
 }
 

@@ -22,11 +22,20 @@ export class ModelOutputError extends DecorumError {
  * value i of a window (a joint, a segment).
  */
 export function checkModelOutput(
-  data: ArrayLike<number>, windows: number, per: number,
-  model: string, output: string, first: number, what: (i: number) => string,
+  data: ArrayLike<number>,
+  windows: number,
+  per: number,
+  model: string,
+  output: string,
+  first: number,
+  what: (i: number) => string,
 ): void {
   if (data.length !== windows * per) {
-    throw new ModelOutputError(`${model} model output "${output}" has ${data.length} values for ${windows} x ${per}`, output, first);
+    throw new ModelOutputError(
+      `${model} model output "${output}" has ${data.length} values for ${windows} x ${per}`,
+      output,
+      first,
+    );
   }
   for (let k = 0; k < data.length; k++) {
     const v = data[k]!;

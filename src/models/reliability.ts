@@ -42,17 +42,23 @@ export class OnnxReliabilityModel implements ReliabilityModel {
   async score(windows: Float32Array, batch: number, measured?: Uint8Array): Promise<Float32Array> {
     const per = this.window * FEATURE_SIZE;
     if (!Number.isInteger(batch) || batch < 0 || windows.length !== batch * per) {
-      throw new RangeError(`reliability: ${windows.length} values are not ${batch} windows of ${this.window} x ${FEATURE_SIZE}`);
+      throw new RangeError(
+        `reliability: ${windows.length} values are not ${batch} windows of ${this.window} x ${FEATURE_SIZE}`,
+      );
     }
     const perMask = this.window * JOINT_COUNT;
     if (measured && measured.length !== batch * perMask) {
-      throw new RangeError(`reliability: ${measured.length} measured flags are not ${batch} windows of ${this.window} x ${JOINT_COUNT}`);
+      throw new RangeError(
+        `reliability: ${measured.length} measured flags are not ${batch} windows of ${this.window} x ${JOINT_COUNT}`,
+      );
     }
     const out = new Float32Array(batch * JOINT_COUNT);
     for (let b0 = 0; b0 < batch; b0 += this.maxBatch) {
       const n = Math.min(this.maxBatch, batch - b0);
       const poses = windows.subarray(b0 * per, (b0 + n) * per);
-      const feeds: Record<string, ReturnType<typeof floatTensor>> = { [this.inputName]: floatTensor(poses, [n, this.window, FEATURE_SIZE]) };
+      const feeds: Record<string, ReturnType<typeof floatTensor>> = {
+        [this.inputName]: floatTensor(poses, [n, this.window, FEATURE_SIZE]),
+      };
       if (this.proximityName) {
         const mask = measured?.subarray(b0 * perMask, (b0 + n) * perMask) ?? null;
         feeds[this.proximityName] = floatTensor(this.proximity(poses, mask, n), [n, this.window, this.channels]);
@@ -89,8 +95,10 @@ export class OnnxReliabilityModel implements ReliabilityModel {
     for (let r = 0; r < n * W; r++) {
       const k = r % W;
       if (k > 0 && same(r, poses, flags, r - 1)) prox.copyWithin(r * C, (r - 1) * C, r * C);
-      else if (r >= W && k < W - 1 && same(r, poses, flags, r - W + 1)) prox.copyWithin(r * C, (r - W + 1) * C, (r - W + 2) * C);
-      else if (r < W - 1 && this.hasLast && same(r, this.lastPoses, this.lastMeasured, r + 1)) prox.set(this.lastProx.subarray((r + 1) * C, (r + 2) * C), r * C);
+      else if (r >= W && k < W - 1 && same(r, poses, flags, r - W + 1))
+        prox.copyWithin(r * C, (r - W + 1) * C, (r - W + 2) * C);
+      else if (r < W - 1 && this.hasLast && same(r, this.lastPoses, this.lastMeasured, r + 1))
+        prox.set(this.lastProx.subarray((r + 1) * C, (r + 2) * C), r * C);
       else {
         mask.offset = r * M;
         contactChannels(poses, r * F, prox, r * C, C, this.scratch, mask);

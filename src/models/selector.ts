@@ -19,7 +19,9 @@ export class OnnxSelectorModel implements SelectorModel {
 
   async probabilities(poses: Float32Array): Promise<Float32Array> {
     if (poses.length !== this.window * FEATURE_SIZE) {
-      throw new RangeError(`selector: expected ${this.window} poses of ${FEATURE_SIZE} values, got ${poses.length} values`);
+      throw new RangeError(
+        `selector: expected ${this.window} poses of ${FEATURE_SIZE} values, got ${poses.length} values`,
+      );
     }
     const res = await this.session.run({ [this.inputName]: floatTensor(poses, [1, this.window, FEATURE_SIZE]) });
     const p = res[this.outputName];

@@ -22,7 +22,19 @@ export function addressingGesture(name: string): string | null {
 
 /** Joints a part's pose is compared on: the sensor's hands, tips, thumbs and feet wander, so not those. */
 const POSE_JOINTS: readonly (readonly number[])[] = PART_NAMES.map((p) =>
-  PART_JOINTS[p].filter((j) => ![J.HandLeft, J.HandRight, J.HandTipLeft, J.HandTipRight, J.ThumbLeft, J.ThumbRight, J.FootLeft, J.FootRight].includes(j)),
+  PART_JOINTS[p].filter(
+    (j) =>
+      ![
+        J.HandLeft,
+        J.HandRight,
+        J.HandTipLeft,
+        J.HandTipRight,
+        J.ThumbLeft,
+        J.ThumbRight,
+        J.FootLeft,
+        J.FootRight,
+      ].includes(j),
+  ),
 );
 
 /** Mean geodesic angle (rad) between part q's joints in two feature rows. */
@@ -39,7 +51,13 @@ export function carriesGesture(seg: ArrayLike<number>, so: number, rest: ArrayLi
 }
 
 /** Whether the operator's part q (input row at `io`) makes the segment's gesture (row at `so`). */
-export function makesGesture(input: ArrayLike<number>, io: number, seg: ArrayLike<number>, so: number, q: number): boolean {
+export function makesGesture(
+  input: ArrayLike<number>,
+  io: number,
+  seg: ArrayLike<number>,
+  so: number,
+  q: number,
+): boolean {
   return partDistance(input, io, seg, so, q) < SAME_GESTURE;
 }
 
@@ -47,7 +65,9 @@ export function makesGesture(input: ArrayLike<number>, io: number, seg: ArrayLik
  * The rest pose: the mean over every frame of the library's idle segments (near one pose, so averaging
  * rotation vectors is close enough). Null when the library has none.
  */
-export function restPose(segments: readonly { idle: boolean; length: number; frames: Float32Array }[]): Float32Array | null {
+export function restPose(
+  segments: readonly { idle: boolean; length: number; frames: Float32Array }[],
+): Float32Array | null {
   const sum = new Float64Array(FEATURE_SIZE);
   let n = 0;
   for (const s of segments) {
@@ -68,9 +88,14 @@ export function restPose(segments: readonly { idle: boolean; length: number; fra
  */
 export class AddressingGate {
   /** Per segment index: per frame and part, 1 where the part carries the gesture (null: not addressing). */
-  private readonly carries = new Map<number, { frames: Float32Array; length: number; at: Uint8Array; any: Uint8Array }>();
+  private readonly carries = new Map<
+    number,
+    { frames: Float32Array; length: number; at: Uint8Array; any: Uint8Array }
+  >();
 
-  constructor(segments: readonly { index: number; name: string; idle: boolean; length: number; frames: Float32Array }[]) {
+  constructor(
+    segments: readonly { index: number; name: string; idle: boolean; length: number; frames: Float32Array }[],
+  ) {
     const rest = restPose(segments);
     if (!rest) return; // no rest pose to tell a gesture from: nothing is held back
     for (const s of segments) {
@@ -108,7 +133,12 @@ export class AddressingGate {
   }
 
   /** The candidates (ascending) that add no gesture on the replaced parts; all of them if none would. */
-  allowed(candidates: readonly number[], replaced: ArrayLike<number>, input: ArrayLike<number>, io = 0): readonly number[] {
+  allowed(
+    candidates: readonly number[],
+    replaced: ArrayLike<number>,
+    input: ArrayLike<number>,
+    io = 0,
+  ): readonly number[] {
     const ok = candidates.filter((k) => !this.adds(k, replaced, input, io));
     return ok.length ? ok : candidates;
   }

@@ -48,7 +48,10 @@ const ACCEL_MAX: Record<Group, number> = { core: 80, limb: 160, extremity: 220, 
  * (5-8 cm) vary by 4-7 cm at the 99th percentile on the Labanotation recordings, so they get the most.
  */
 const BONE_TOL: Record<Group, [number, number]> = {
-  core: [0.2, 0.03], limb: [0.25, 0.03], extremity: [0.5, 0.05], finger: [0.8, 0.06],
+  core: [0.2, 0.03],
+  limb: [0.25, 0.03],
+  extremity: [0.5, 0.05],
+  finger: [0.8, 0.06],
 };
 /**
  * Bones shorter than this are rated by how far their tip moves rather than by how far they turn: the
@@ -94,8 +97,10 @@ const HINGE_SMOOTHING = 0.4;
 
 /** Hinge chains [root, hinge, end]: arms (0, 1) and legs (2, 3). */
 const CHAINS = [
-  [J.ShoulderLeft, J.ElbowLeft, J.WristLeft], [J.ShoulderRight, J.ElbowRight, J.WristRight],
-  [J.HipLeft, J.KneeLeft, J.AnkleLeft], [J.HipRight, J.KneeRight, J.AnkleRight],
+  [J.ShoulderLeft, J.ElbowLeft, J.WristLeft],
+  [J.ShoulderRight, J.ElbowRight, J.WristRight],
+  [J.HipLeft, J.KneeLeft, J.AnkleLeft],
+  [J.HipRight, J.KneeRight, J.AnkleRight],
 ] as const;
 /** A crossing counts when the hinge is this far (metres) off the line on both frames (~17 degrees bent). */
 const FLIP_MIN_OFFSET = 0.04;
@@ -172,7 +177,7 @@ export class BaselineScorer {
       if (PARENT[j]! < 0) continue;
       const m = this.medianBoneLength(j);
       const [rel, abs] = BONE_TOL[GROUP[j]!];
-      if (m === m) R[1 * N + j] = Math.abs(len[j]! - m) / (rel * m + abs);
+      if (!Number.isNaN(m)) R[1 * N + j] = Math.abs(len[j]! - m) / (rel * m + abs);
       this.addLength(j, len[j]!);
     }
 
@@ -199,9 +204,14 @@ export class BaselineScorer {
       for (let j = 0; j < N; j++) {
         const p = PARENT[j]!;
         if (p < 0) continue;
-        const dx = P[j * 3]! - P[p * 3]!, dy = P[j * 3 + 1]! - P[p * 3 + 1]!, dz = P[j * 3 + 2]! - P[p * 3 + 2]!;
-        const ex = a1[j * 3]! - a1[p * 3]!, ey = a1[j * 3 + 1]! - a1[p * 3 + 1]!, ez = a1[j * 3 + 2]! - a1[p * 3 + 2]!;
-        const l0 = Math.hypot(dx, dy, dz), l1 = Math.hypot(ex, ey, ez);
+        const dx = P[j * 3]! - P[p * 3]!,
+          dy = P[j * 3 + 1]! - P[p * 3 + 1]!,
+          dz = P[j * 3 + 2]! - P[p * 3 + 2]!;
+        const ex = a1[j * 3]! - a1[p * 3]!,
+          ey = a1[j * 3 + 1]! - a1[p * 3 + 1]!,
+          ez = a1[j * 3 + 2]! - a1[p * 3 + 2]!;
+        const l0 = Math.hypot(dx, dy, dz),
+          l1 = Math.hypot(ex, ey, ez);
         if (l0 > 1e-6 && l1 > 1e-6) {
           const cos = Math.min(1, Math.max(-1, (dx * ex + dy * ey + dz * ez) / (l0 * l1)));
           const lever = Math.min(1, Math.min(l0, l1) / OMEGA_LEVER);
@@ -209,16 +219,23 @@ export class BaselineScorer {
         }
         if (this.history >= 2) {
           const a2 = this.prev2;
-          const fx = a2[j * 3]! - a2[p * 3]!, fy = a2[j * 3 + 1]! - a2[p * 3 + 1]!, fz = a2[j * 3 + 2]! - a2[p * 3 + 2]!;
+          const fx = a2[j * 3]! - a2[p * 3]!,
+            fy = a2[j * 3 + 1]! - a2[p * 3 + 1]!,
+            fz = a2[j * 3 + 2]! - a2[p * 3 + 2]!;
           const acc = Math.hypot(dx - 2 * ex + fx, dy - 2 * ey + fy, dz - 2 * ez + fz) * this.fps * this.fps;
           R[5 * N + j] = acc / ACCEL_MAX[GROUP[j]!];
         }
       }
       if (this.history >= 2) {
         const r = J.SpineBase * 3;
-        const acc = Math.hypot(
-          P[r]! - 2 * a1[r]! + this.prev2[r]!, P[r + 1]! - 2 * a1[r + 1]! + this.prev2[r + 1]!, P[r + 2]! - 2 * a1[r + 2]! + this.prev2[r + 2]!,
-        ) * this.fps * this.fps;
+        const acc =
+          Math.hypot(
+            P[r]! - 2 * a1[r]! + this.prev2[r]!,
+            P[r + 1]! - 2 * a1[r + 1]! + this.prev2[r + 1]!,
+            P[r + 2]! - 2 * a1[r + 2]! + this.prev2[r + 2]!,
+          ) *
+          this.fps *
+          this.fps;
         R[5 * N + J.SpineBase] = acc / ROOT_ACCEL_MAX;
       }
     }
@@ -236,7 +253,8 @@ export class BaselineScorer {
   /** The rule that decided joint j's last score. */
   ruleOf(j: number): BaselineRule {
     let best = 0;
-    for (let r = 1; r < BASELINE_RULES.length; r++) if (this.detail.rule[r * JOINT_COUNT + j]! > this.detail.rule[best * JOINT_COUNT + j]!) best = r;
+    for (let r = 1; r < BASELINE_RULES.length; r++)
+      if (this.detail.rule[r * JOINT_COUNT + j]! > this.detail.rule[best * JOINT_COUNT + j]!) best = r;
     return BASELINE_RULES[best]!;
   }
 
@@ -260,7 +278,9 @@ export class BaselineScorer {
     const frame: Frame = { x: cx, y: cross(cz, cx), z: cz, hips: unit(diff(P, J.HipLeft, J.HipRight)) };
     const ok = !isZero(cx) && !isZero(cz) && !isZero(frame.hips);
     CHAINS.forEach(([a, m, e], c) => {
-      const A = at(P, a), M = at(P, m), E = at(P, e);
+      const A = at(P, a),
+        M = at(P, m),
+        E = at(P, e);
       const score = ok ? hingeScore(c, A, M, E, frame) : 0;
       // Offset of the middle joint from the line between its neighbours.
       const w = unit(sub3(E, A));
@@ -281,7 +301,8 @@ export class BaselineScorer {
       this.chainOffset[k + 1] = o[1];
       this.chainOffset[k + 2] = o[2];
       // Static part smoothed; the flip latch on top.
-      const h = (this.hinge[c] = this.history === 0 ? score : HINGE_SMOOTHING * score + (1 - HINGE_SMOOTHING) * this.hinge[c]!);
+      const h = (this.hinge[c] =
+        this.history === 0 ? score : HINGE_SMOOTHING * score + (1 - HINGE_SMOOTHING) * this.hinge[c]!);
       const v = Math.max(h, this.flipped[c] ? FLIP_SCORE : 0);
       R[3 * N + m] = Math.max(R[3 * N + m]!, v);
       R[3 * N + e] = Math.max(R[3 * N + e]!, v);
@@ -373,7 +394,11 @@ const at = (P: ArrayLike<number>, j: number): V => [P[j * 3]!, P[j * 3 + 1]!, P[
 const sub3 = (a: V, b: V): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const add3 = (a: V, b: V): V => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const scale3 = (a: V, k: number): V => [a[0] * k, a[1] * k, a[2] * k];
-const diff = (P: ArrayLike<number>, a: number, b: number): V => [P[a * 3]! - P[b * 3]!, P[a * 3 + 1]! - P[b * 3 + 1]!, P[a * 3 + 2]! - P[b * 3 + 2]!];
+const diff = (P: ArrayLike<number>, a: number, b: number): V => [
+  P[a * 3]! - P[b * 3]!,
+  P[a * 3 + 1]! - P[b * 3 + 1]!,
+  P[a * 3 + 2]! - P[b * 3 + 2]!,
+];
 const dot = (a: V, b: V): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const cross = (a: V, b: V): V => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 const isZero = (a: V): boolean => a[0] === 0 && a[1] === 0 && a[2] === 0;

@@ -30,7 +30,13 @@ export interface ScoreOptions {
  * default). With onFrame the frames stream out and are not kept; without it they come back in `frames`.
  */
 export async function scoreRecording(
-  recording: { fps: number; frameCount: number; positions: Float32Array; confidence: Float32Array; present: Uint8Array },
+  recording: {
+    fps: number;
+    frameCount: number;
+    positions: Float32Array;
+    confidence: Float32Array;
+    present: Uint8Array;
+  },
   models: Models,
   settings: PipelineSettings,
   onFrame?: (f: FrameOutput) => void | Promise<void>,
@@ -69,10 +75,14 @@ export async function scoreRecording(
     let count = 0;
     for (let f = start; f < end; f++) {
       const p = recording.present[f]
-        ? prepareInput({
-          positions: recording.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE),
-          confidence: recording.confidence.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT),
-        }, f, step.settings)
+        ? prepareInput(
+            {
+              positions: recording.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE),
+              confidence: recording.confidence.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT),
+            },
+            f,
+            step.settings,
+          )
         : null;
       prepared.push(p);
       if (p) {
@@ -86,7 +96,9 @@ export async function scoreRecording(
         masks.clear();
       }
     }
-    const scores = count ? await scoreWindows(models, windows, windowMasks, count, (k) => windowFrames[k]!) : new Float32Array(0);
+    const scores = count
+      ? await scoreWindows(models, windows, windowMasks, count, (k) => windowFrames[k]!)
+      : new Float32Array(0);
     let k = 0;
     for (const p of prepared) {
       // In frame order, as the live path does: the evidence runs over consecutive tracked frames.
@@ -102,7 +114,11 @@ export async function scoreRecording(
 }
 
 /** Root of the first frame with a body (the origin when there is none). */
-export function firstTrackedRoot(rec: { frameCount: number; positions: Float32Array; present: Uint8Array }): RootTransform {
+export function firstTrackedRoot(rec: {
+  frameCount: number;
+  positions: Float32Array;
+  present: Uint8Array;
+}): RootTransform {
   for (let f = 0; f < rec.frameCount; f++) {
     if (!rec.present[f]) continue;
     const p = rec.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE);

@@ -105,7 +105,12 @@ export async function simulateLive(
  */
 export function tileRecordings(parts: readonly Recording[], frames: number, gap = 30): Recording {
   const rec = emptyRecording(frames, {
-    format: 'bench', bodiesSeen: ['tiled'], bodyChosen: 'tiled', sourceFps: 30, resampled: false, warnings: [],
+    format: 'bench',
+    bodiesSeen: ['tiled'],
+    bodyChosen: 'tiled',
+    sourceFps: 30,
+    resampled: false,
+    warnings: [],
   });
   let f = 0;
   outer: for (;;) {

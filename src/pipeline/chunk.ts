@@ -39,18 +39,37 @@ export interface FrameChunk {
 /** The buffers of a chunk's arrays, for postMessage's transfer list. */
 export function chunkBuffers(c: FrameChunk): ArrayBuffer[] {
   return [
-    c.scores, c.baselineScores, c.present, c.jointFlags, c.partFlags, c.untracked, c.segment, c.tau, c.idle, c.features, c.rootPos, c.heading,
+    c.scores,
+    c.baselineScores,
+    c.present,
+    c.jointFlags,
+    c.partFlags,
+    c.untracked,
+    c.segment,
+    c.tau,
+    c.idle,
+    c.features,
+    c.rootPos,
+    c.heading,
   ].map((a) => a.buffer as ArrayBuffer);
 }
 
 function allocChunk(n: number): FrameChunk {
   return {
-    start: 0, count: 0,
-    scores: new Float32Array(n * JOINT_COUNT), baselineScores: new Float32Array(n * JOINT_COUNT),
-    present: new Uint8Array(n), jointFlags: new Uint8Array(n * JOINT_COUNT), partFlags: new Uint8Array(n * PART_COUNT),
+    start: 0,
+    count: 0,
+    scores: new Float32Array(n * JOINT_COUNT),
+    baselineScores: new Float32Array(n * JOINT_COUNT),
+    present: new Uint8Array(n),
+    jointFlags: new Uint8Array(n * JOINT_COUNT),
+    partFlags: new Uint8Array(n * PART_COUNT),
     untracked: new Uint8Array(n * PART_COUNT),
-    segment: new Int16Array(n).fill(-1), tau: new Int32Array(n), idle: new Uint8Array(n),
-    features: new Float32Array(n * FEATURE_SIZE), rootPos: new Float32Array(n * 3), heading: new Float32Array(n),
+    segment: new Int16Array(n).fill(-1),
+    tau: new Int32Array(n),
+    idle: new Uint8Array(n),
+    features: new Float32Array(n * FEATURE_SIZE),
+    rootPos: new Float32Array(n * 3),
+    heading: new Float32Array(n),
   };
 }
 
@@ -100,11 +119,19 @@ export class FrameChunkBuilder {
     const n = this.count;
     const c = this.c;
     const chunk: FrameChunk = {
-      start: n ? c.start : 0, count: n,
-      scores: c.scores.slice(0, n * JOINT_COUNT), baselineScores: c.baselineScores.slice(0, n * JOINT_COUNT),
-      present: c.present.slice(0, n), jointFlags: c.jointFlags.slice(0, n * JOINT_COUNT),
-      partFlags: c.partFlags.slice(0, n * PART_COUNT), untracked: c.untracked.slice(0, n * PART_COUNT), segment: c.segment.slice(0, n), tau: c.tau.slice(0, n),
-      idle: c.idle.slice(0, n), features: c.features.slice(0, n * FEATURE_SIZE), rootPos: c.rootPos.slice(0, n * 3),
+      start: n ? c.start : 0,
+      count: n,
+      scores: c.scores.slice(0, n * JOINT_COUNT),
+      baselineScores: c.baselineScores.slice(0, n * JOINT_COUNT),
+      present: c.present.slice(0, n),
+      jointFlags: c.jointFlags.slice(0, n * JOINT_COUNT),
+      partFlags: c.partFlags.slice(0, n * PART_COUNT),
+      untracked: c.untracked.slice(0, n * PART_COUNT),
+      segment: c.segment.slice(0, n),
+      tau: c.tau.slice(0, n),
+      idle: c.idle.slice(0, n),
+      features: c.features.slice(0, n * FEATURE_SIZE),
+      rootPos: c.rootPos.slice(0, n * 3),
       heading: c.heading.slice(0, n),
     };
     this.count = 0;

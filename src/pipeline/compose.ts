@@ -1,4 +1,15 @@
-import { angleBetween, conjugate, FEATURE_SIZE, fromRotationVector, JOINT_COUNT, JOINT_PART, multiply, type Quat, type RootTransform, toRotationVector } from '../core/index.js';
+import {
+  angleBetween,
+  conjugate,
+  FEATURE_SIZE,
+  fromRotationVector,
+  JOINT_COUNT,
+  JOINT_PART,
+  multiply,
+  type Quat,
+  type RootTransform,
+  toRotationVector,
+} from '../core/index.js';
 
 /**
  * Eq. 1, per part: r^j(t) = p^j(t) for joints of live parts, s^j(tau) for joints of flagged parts.
@@ -197,7 +208,12 @@ export class RootBlender {
     }
     if (this.last && this.wasHolding) {
       const l = this.last;
-      this.ox = [l.position[0] - target.position[0], l.position[1] - target.position[1], l.position[2] - target.position[2], wrapAngle(l.heading - target.heading)];
+      this.ox = [
+        l.position[0] - target.position[0],
+        l.position[1] - target.position[1],
+        l.position[2] - target.position[2],
+        wrapAngle(l.heading - target.heading),
+      ];
       this.ov = [0, 0, 0, 0];
     }
     this.wasHolding = false;
@@ -229,10 +245,12 @@ export class RootBlender {
     this.last = cloneRoot(r);
     return r;
   }
-
 }
 
-const cloneRoot = (r: RootTransform): RootTransform => ({ position: [r.position[0], r.position[1], r.position[2]], heading: r.heading });
+const cloneRoot = (r: RootTransform): RootTransform => ({
+  position: [r.position[0], r.position[1], r.position[2]],
+  heading: r.heading,
+});
 
 export function wrapAngle(a: number): number {
   let x = a % (2 * Math.PI);

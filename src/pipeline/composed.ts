@@ -1,4 +1,11 @@
-import { decodePose, emptyRecording, FEATURE_SIZE, JOINT_COUNT, medianBoneLengths, type Recording } from '../core/index.js';
+import {
+  decodePose,
+  emptyRecording,
+  FEATURE_SIZE,
+  JOINT_COUNT,
+  medianBoneLengths,
+  type Recording,
+} from '../core/index.js';
 import type { Models } from '../models/index.js';
 import type { ScoreSummary } from './score-summary.js';
 import { scoreRecording } from './batch-scoring.js';
@@ -15,11 +22,15 @@ export async function composeRecording(
   settings: PipelineSettings,
 ): Promise<{ recording: Recording; summary: ScoreSummary }> {
   const bones = medianBoneLengths(rec.positions, rec.present, rec.frameCount);
-  const out = emptyRecording(rec.frameCount, {
-    ...rec.info,
-    format: 'composed',
-    warnings: [...rec.info.warnings, `composed by the pipeline (method ${settings.method})`],
-  }, rec.fps);
+  const out = emptyRecording(
+    rec.frameCount,
+    {
+      ...rec.info,
+      format: 'composed',
+      warnings: [...rec.info.warnings, `composed by the pipeline (method ${settings.method})`],
+    },
+    rec.fps,
+  );
   out.timestamps.set(rec.timestamps);
   out.confidence.fill(1);
   out.present.fill(1);

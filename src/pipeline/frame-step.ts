@@ -1,4 +1,12 @@
-import { DecorumError, FEATURE_SIZE, JOINT_COUNT, PART_COUNT, PART_NAMES, type PartName, type RootTransform } from '../core/index.js';
+import {
+  DecorumError,
+  FEATURE_SIZE,
+  JOINT_COUNT,
+  PART_COUNT,
+  PART_NAMES,
+  type PartName,
+  type RootTransform,
+} from '../core/index.js';
 import { checkModelOutput, ModelOutputError, type Models, type MotionSegment } from '../models/index.js';
 import { AddressingGate } from './addressing.js';
 import { BaselineScorer } from './baseline.js';
@@ -86,7 +94,11 @@ export class FrameStep {
   private readonly proposedRatio = new Float64Array(JOINT_COUNT);
   private readonly baselineRatio = new Float64Array(JOINT_COUNT);
 
-  constructor(readonly models: Models, settings: PipelineSettings, fps: number) {
+  constructor(
+    readonly models: Models,
+    settings: PipelineSettings,
+    fps: number,
+  ) {
     this.dt = 1 / fps;
     this.baseline = new BaselineScorer(fps);
     const lib = models.library;
@@ -94,10 +106,14 @@ export class FrameStep {
     this.segments = new Array<MotionSegment>(K);
     for (const s of lib.segments) {
       if (!Number.isInteger(s.index) || s.index < 0 || s.index >= K || this.segments[s.index]) {
-        throw new DecorumError(`segment index ${s.index} is not unique in [0, ${K})`, { field: `library.segments[${s.name}]` });
+        throw new DecorumError(`segment index ${s.index} is not unique in [0, ${K})`, {
+          field: `library.segments[${s.name}]`,
+        });
       }
       if (s.frames.length !== s.length * FEATURE_SIZE) {
-        throw new DecorumError(`has ${s.frames.length} values for ${s.length} frames`, { field: `library.segments[${s.name}].frames` });
+        throw new DecorumError(`has ${s.frames.length} values for ${s.length} frames`, {
+          field: `library.segments[${s.name}].frames`,
+        });
       }
       this.segments[s.index] = s;
     }
@@ -152,7 +168,10 @@ export class FrameStep {
   }
 
   /** 1. The proposed scores as given, and the baseline's rules on the frame; zeros without a body. */
-  private reliability(p: PreparedFrame | null, proposed: ArrayLike<number> | null): { scores: Float32Array; baselineScores: Float32Array } {
+  private reliability(
+    p: PreparedFrame | null,
+    proposed: ArrayLike<number> | null,
+  ): { scores: Float32Array; baselineScores: Float32Array } {
     const scores = new Float32Array(JOINT_COUNT);
     const baselineScores = new Float32Array(JOINT_COUNT);
     if (p) {
@@ -177,7 +196,11 @@ export class FrameStep {
       this.proposedRatio[j] = scores[j]! / this.proposedThresholds[j]!;
       this.baselineRatio[j] = baselineScores[j]! / s.baselineThreshold;
     }
-    this.flagger.update(this.usesProposed ? this.proposedRatio : null, this.usesBaseline ? this.baselineRatio : null, s);
+    this.flagger.update(
+      this.usesProposed ? this.proposedRatio : null,
+      this.usesBaseline ? this.baselineRatio : null,
+      s,
+    );
     this.sources.trackInput(p.features, this.liveBlend);
   }
 
@@ -198,7 +221,9 @@ export class FrameStep {
     else if (this.tau + 1 >= this.segments[this.segment]!.length) reason = 'ended';
     if (reason) {
       // A part replaced on its own never plays a wave, point, bow or guide the operator is not making.
-      const candidates = idle ? this.idleSegments : this.addressing.allowed(this.allSegments, this.flagger.state, p!.features);
+      const candidates = idle
+        ? this.idleSegments
+        : this.addressing.allowed(this.allSegments, this.flagger.state, p!.features);
       const k = await this.select(candidates, p, i);
       if (k === this.segment && this.tau + 1 < this.segments[k]!.length) {
         this.tau++;
@@ -206,7 +231,10 @@ export class FrameStep {
         const seg = this.segments[k]!;
         const prev = this.outputs.length ? this.outputs.get(0) : p ? p.features : seg.frames.subarray(0, FEATURE_SIZE);
         const vel = this.outputs.length >= 2 ? velocity(this.outputs.get(0), this.outputs.get(1)) : null;
-        connectedAt = this.outputs.length || p ? tauSimilar(seg, prev, vel, this.inverseChannelScale, s.velocityWeight, s.segmentTailFrames) : 0;
+        connectedAt =
+          this.outputs.length || p
+            ? tauSimilar(seg, prev, vel, this.inverseChannelScale, s.velocityWeight, s.segmentTailFrames)
+            : 0;
         this.segment = k;
         this.tau = this.outputs.length || p ? tauConnect(seg, connectedAt) : 0;
       }
@@ -235,14 +263,21 @@ export class FrameStep {
       probs = await this.models.selector.probabilities(win);
       checkModelOutput(probs, 1, K, 'selector', 'probabilities', 0, (k) => `segment ${k}`);
     } catch (e) {
-      if (e instanceof ModelOutputError) throw new DecorumError(`${e.detail}, so no segment can be picked`, { frame: i, field: e.output });
+      if (e instanceof ModelOutputError)
+        throw new DecorumError(`${e.detail}, so no segment can be picked`, { frame: i, field: e.output });
       throw e;
     }
     return pickSegment(probs, candidates, this.segment, this.settings.reselectMargin);
   }
 
   /** 5. Composition (eq. 1) and inertialization at every switch of a joint's source; returns the root. */
-  private compose(p: PreparedFrame | null, i: number, idle: boolean, connectedAt: number, was: { segment: number | null; tau: number }): RootTransform {
+  private compose(
+    p: PreparedFrame | null,
+    i: number,
+    idle: boolean,
+    connectedAt: number,
+    was: { segment: number | null; tau: number },
+  ): RootTransform {
     const present = p !== null;
     const seg = this.segment === null ? null : this.segments[this.segment]!;
     const segFrame = seg ? seg.frames.subarray(this.tau * FEATURE_SIZE, (this.tau + 1) * FEATURE_SIZE) : null;
@@ -253,7 +288,16 @@ export class FrameStep {
     this.wasPresent = present;
     const src = this.sources;
     src.switchSources(this.partMask, this.segment, this.tau, connectedAt, was, p ? p.features : null, live, edge);
-    this.inertializer.step(this.target, src.switched, src.sourcePrevious, src.envelope, this.dt, this.settings.blendHalfLife, this.out, live ? src.timed : null);
+    this.inertializer.step(
+      this.target,
+      src.switched,
+      src.sourcePrevious,
+      src.envelope,
+      this.dt,
+      this.settings.blendHalfLife,
+      this.out,
+      live ? src.timed : null,
+    );
     this.outputs.push(this.out);
     const root = this.rootBlend.step(p ? p.root : null, this.dt, this.settings.blendHalfLife);
     src.endFrame(p ? p.features : null);
@@ -261,7 +305,14 @@ export class FrameStep {
   }
 
   /** 6. The frame's outputs. */
-  private output(i: number, p: PreparedFrame | null, idle: boolean, scores: Float32Array, baselineScores: Float32Array, root: RootTransform): FrameOutput {
+  private output(
+    i: number,
+    p: PreparedFrame | null,
+    idle: boolean,
+    scores: Float32Array,
+    baselineScores: Float32Array,
+    root: RootTransform,
+  ): FrameOutput {
     const jointFlags = new Uint8Array(JOINT_COUNT);
     const partFlags = new Uint8Array(PART_COUNT);
     if (p) {

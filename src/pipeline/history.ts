@@ -9,7 +9,10 @@ export class PoseHistory {
   private head = 0;
   private count = 0;
 
-  constructor(readonly capacity: number, readonly width: number = FEATURE_SIZE) {
+  constructor(
+    readonly capacity: number,
+    readonly width: number = FEATURE_SIZE,
+  ) {
     this.buf = new Float64Array(Math.max(1, capacity) * width);
   }
 

@@ -1,5 +1,14 @@
 // The public surface of src/pipeline: what the rest of the tree imports from it.
-export { ADDRESSING_GESTURES, addressingGesture, carriesGesture, GESTURE_FROM_REST, makesGesture, partDistance, restPose, SAME_GESTURE } from './addressing.js';
+export {
+  ADDRESSING_GESTURES,
+  addressingGesture,
+  carriesGesture,
+  GESTURE_FROM_REST,
+  makesGesture,
+  partDistance,
+  restPose,
+  SAME_GESTURE,
+} from './addressing.js';
 export { BASELINE_RULES, BaselineScorer } from './baseline.js';
 export { firstTrackedRoot, scoreRecording } from './batch-scoring.js';
 export type { ScoreOptions } from './batch-scoring.js';
@@ -13,5 +22,12 @@ export { createPipeline } from './live-pipeline.js';
 export { calibrateThresholds, DEFAULT_CALIBRATION_RATE, MIN_CALIBRATION_FRAMES } from './operator-calibration.js';
 export type { CalibrationResult } from './operator-calibration.js';
 export type { FrameOutput, Pipeline, PipelineInput } from './pipeline-types.js';
-export { DEFAULT_SETTINGS, effectiveThresholds, METHODS, parseSettings, serializeSettings, validateSettings } from './settings.js';
+export {
+  DEFAULT_SETTINGS,
+  effectiveThresholds,
+  METHODS,
+  parseSettings,
+  serializeSettings,
+  validateSettings,
+} from './settings.js';
 export type { Method, PipelineSettings } from './settings.js';

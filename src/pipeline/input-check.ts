@@ -1,4 +1,15 @@
-import { bodyFrame, decodePose, DecorumError, DEFAULT_BONE_LENGTH, encodePose, FEATURE_SIZE, headingOf, isMeasured, JOINT_COUNT, type RootTransform } from '../core/index.js';
+import {
+  bodyFrame,
+  decodePose,
+  DecorumError,
+  DEFAULT_BONE_LENGTH,
+  encodePose,
+  FEATURE_SIZE,
+  headingOf,
+  isMeasured,
+  JOINT_COUNT,
+  type RootTransform,
+} from '../core/index.js';
 import type { PipelineInput } from './pipeline-types.js';
 import type { PipelineSettings } from './settings.js';
 
@@ -20,7 +31,8 @@ export function prepareInput(input: PipelineInput, frame: number, s: PipelineSet
   const { features, positions, confidence } = input;
   if (!features && !positions) return null;
   if (confidence) {
-    if (confidence.length !== JOINT_COUNT) throw new DecorumError(`needs ${JOINT_COUNT} values`, { frame, field: 'confidence' });
+    if (confidence.length !== JOINT_COUNT)
+      throw new DecorumError(`needs ${JOINT_COUNT} values`, { frame, field: 'confidence' });
     let sum = 0;
     for (let j = 0; j < JOINT_COUNT; j++) {
       const c = confidence[j]!;
@@ -51,7 +63,8 @@ export function prepareInput(input: PipelineInput, frame: number, s: PipelineSet
 
 function checkFinite(a: ArrayLike<number>, n: number, frame: number, field: string): void {
   if (a.length !== n) throw new DecorumError(`needs ${n} values, got ${a.length}`, { frame, field });
-  for (let i = 0; i < n; i++) if (!Number.isFinite(a[i]!)) throw new DecorumError('not a finite number', { frame, field: `${field}[${i}]` });
+  for (let i = 0; i < n; i++)
+    if (!Number.isFinite(a[i]!)) throw new DecorumError('not a finite number', { frame, field: `${field}[${i}]` });
 }
 
 /** The frame's measured flags (1: measured; all 1 without confidences) into out (25). */

@@ -119,8 +119,12 @@ export class JointSources {
       this.sourcePrevious[o] = src[srcOff]!;
       this.sourcePrevious[o + 1] = src[srcOff + 1]!;
       this.sourcePrevious[o + 2] = src[srcOff + 2]!;
-      const oldPeak = before === FROM_SEGMENT && was.segment !== null ? this.segmentPeak(was.segment, j, was.tau - ENVELOPE_FRAMES, was.tau) : this.inputPeak(j);
-      const newPeak = source === FROM_SEGMENT ? this.segmentPeak(segment!, j, tau - 1, tau + ENVELOPE_FRAMES) : this.inputPeak(j);
+      const oldPeak =
+        before === FROM_SEGMENT && was.segment !== null
+          ? this.segmentPeak(was.segment, j, was.tau - ENVELOPE_FRAMES, was.tau)
+          : this.inputPeak(j);
+      const newPeak =
+        source === FROM_SEGMENT ? this.segmentPeak(segment!, j, tau - 1, tau + ENVELOPE_FRAMES) : this.inputPeak(j);
       this.envelope[j] = Math.max(oldPeak, newPeak);
     }
   }
@@ -143,7 +147,13 @@ export class JointSources {
     if (!sp) {
       sp = new Float32Array(seg.length * JOINT_COUNT);
       for (let t = 1; t < seg.length; t++) {
-        for (let q = 0; q < JOINT_COUNT; q++) sp[t * JOINT_COUNT + q] = rotationStep(seg.frames, seg.frames, (t - 1) * FEATURE_SIZE + q * 3, t * FEATURE_SIZE + q * 3);
+        for (let q = 0; q < JOINT_COUNT; q++)
+          sp[t * JOINT_COUNT + q] = rotationStep(
+            seg.frames,
+            seg.frames,
+            (t - 1) * FEATURE_SIZE + q * 3,
+            t * FEATURE_SIZE + q * 3,
+          );
       }
       this.segmentSpeed.set(k, sp);
     }
@@ -159,5 +169,8 @@ export class JointSources {
 
 /** Angle (rad) between two rotation vectors stored at a[oa..] and b[ob..]. */
 function rotationStep(a: ArrayLike<number>, b: ArrayLike<number>, oa: number, ob: number): number {
-  return angleBetween(fromRotationVector([a[oa]!, a[oa + 1]!, a[oa + 2]!]), fromRotationVector([b[ob]!, b[ob + 1]!, b[ob + 2]!]));
+  return angleBetween(
+    fromRotationVector([a[oa]!, a[oa + 1]!, a[oa + 2]!]),
+    fromRotationVector([b[ob]!, b[ob + 1]!, b[ob + 2]!]),
+  );
 }

@@ -29,7 +29,8 @@ export const LIVE_BLEND: Readonly<LiveBlend> = Object.freeze({ inputJump: 0.35, 
 /** A copy of the option, checked (null: off). */
 export function checkLiveBlend(b: LiveBlend | undefined): LiveBlend | null {
   if (b === undefined) return null;
-  if (!(b.inputJump > 0)) throw new DecorumError('must be a positive number of radians per frame', { field: 'liveBlend.inputJump' });
+  if (!(b.inputJump > 0))
+    throw new DecorumError('must be a positive number of radians per frame', { field: 'liveBlend.inputJump' });
   if (!(b.frames >= 1)) throw new DecorumError('must be at least 1', { field: 'liveBlend.frames' });
   return { inputJump: b.inputJump, frames: b.frames };
 }

@@ -1,4 +1,13 @@
-import { type ContactKind, isMeasured, J, JOINT_COUNT, PARENT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../core/index.js';
+import {
+  type ContactKind,
+  isMeasured,
+  J,
+  JOINT_COUNT,
+  PARENT,
+  PART_COUNT,
+  PART_JOINTS,
+  PART_NAMES,
+} from '../core/index.js';
 
 /**
  * Which autoencoder scores rest on measured joints. A joint the sensor only inferred (Kinect's Inferred,
@@ -79,5 +88,16 @@ export function evidenceOf(j: number, kind: ContactKind | null): number[] {
   return p < 0 ? [j, J.HipLeft, J.HipRight] : [j, p];
 }
 
-const LEFT = new Set<number>([J.ShoulderLeft, J.ElbowLeft, J.WristLeft, J.HandLeft, J.HandTipLeft, J.ThumbLeft, J.HipLeft, J.KneeLeft, J.AnkleLeft, J.FootLeft]);
+const LEFT = new Set<number>([
+  J.ShoulderLeft,
+  J.ElbowLeft,
+  J.WristLeft,
+  J.HandLeft,
+  J.HandTipLeft,
+  J.ThumbLeft,
+  J.HipLeft,
+  J.KneeLeft,
+  J.AnkleLeft,
+  J.FootLeft,
+]);
 const isLeft = (j: number): boolean => LEFT.has(j);

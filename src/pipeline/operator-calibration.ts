@@ -50,13 +50,18 @@ export function calibrateThresholds(
 ): CalibrationResult {
   const target = options.targetRate ?? DEFAULT_CALIBRATION_RATE;
   const minFrames = options.minFrames ?? MIN_CALIBRATION_FRAMES;
-  if (!(target >= 0 && target < 1)) throw new DecorumError(`the target rate must be in [0, 1), got ${target}`, { field: 'targetRate' });
-  if (base.length !== JOINT_COUNT) throw new DecorumError(`thresholds must have ${JOINT_COUNT} values`, { field: 'thresholds' });
+  if (!(target >= 0 && target < 1))
+    throw new DecorumError(`the target rate must be in [0, 1), got ${target}`, { field: 'targetRate' });
+  if (base.length !== JOINT_COUNT)
+    throw new DecorumError(`thresholds must have ${JOINT_COUNT} values`, { field: 'thresholds' });
   const n = scores.length;
   if (n < minFrames) {
-    throw new DecorumError(`calibration needs at least ${minFrames} tracked appropriate frames (${(minFrames / 30).toFixed(0)} s), got ${n}`, {
-      field: 'frames',
-    });
+    throw new DecorumError(
+      `calibration needs at least ${minFrames} tracked appropriate frames (${(minFrames / 30).toFixed(0)} s), got ${n}`,
+      {
+        field: 'frames',
+      },
+    );
   }
   // Sorted per joint once; a percentile is then a lookup (linear interpolation, as numpy's default).
   const sorted: Float64Array[] = [];
@@ -64,7 +69,8 @@ export function calibrateThresholds(
     const col = new Float64Array(n);
     for (let f = 0; f < n; f++) {
       const v = scores[f]![j]!;
-      if (!Number.isFinite(v)) throw new DecorumError(`score of joint ${j} is not a number`, { frame: f, field: 'scores' });
+      if (!Number.isFinite(v))
+        throw new DecorumError(`score of joint ${j} is not a number`, { frame: f, field: 'scores' });
       col[f] = v;
     }
     sorted.push(col.sort());

@@ -42,7 +42,10 @@ export async function scoreWindows(
     return scores;
   } catch (e) {
     if (!(e instanceof ModelOutputError)) throw e;
-    throw new DecorumError(`${e.detail}, so the frame cannot be scored`, { frame: frameOf(Math.min(e.window, count - 1)), field: e.output });
+    throw new DecorumError(`${e.detail}, so the frame cannot be scored`, {
+      frame: frameOf(Math.min(e.window, count - 1)),
+      field: e.output,
+    });
   }
 }
 
@@ -50,7 +53,11 @@ export async function scoreWindows(
 export function evidenceFor(models: Models): MeasuredEvidence {
   const rel = (models.card.reliability ?? {}) as { scoreFrames?: unknown; proximityFrames?: unknown };
   const frames = (v: unknown, d: number): number => (typeof v === 'number' && Number.isInteger(v) && v >= 1 ? v : d);
-  const e = new MeasuredEvidence(contactHintsOf(models.card), frames(rel.scoreFrames, 10), frames(rel.proximityFrames, 5));
+  const e = new MeasuredEvidence(
+    contactHintsOf(models.card),
+    frames(rel.scoreFrames, 10),
+    frames(rel.proximityFrames, 5),
+  );
   e.reset();
   return e;
 }
@@ -67,7 +74,10 @@ export function scoreHoldFor(models: Models, lookahead: number | undefined): Sco
   const calibrated = models.thresholds.lookaheadFrames ?? 0;
   const ahead = lookahead ?? calibrated;
   if (!Number.isInteger(ahead) || ahead < 0 || ahead > calibrated) {
-    throw new DecorumError(`must be a whole number of frames from 0 to ${calibrated} (the model's calibrated lookahead)`, { field: 'lookahead' });
+    throw new DecorumError(
+      `must be a whole number of frames from 0 to ${calibrated} (the model's calibrated lookahead)`,
+      { field: 'lookahead' },
+    );
   }
   return new ScoreHold<PreparedFrame>(models.thresholds.holdFrames ?? 1, ahead);
 }

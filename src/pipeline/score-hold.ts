@@ -29,9 +29,14 @@ export class ScoreHold<T> {
   private emitted = 0;
 
   /** `ahead` is also how many frames a pushed frame waits before it comes out. */
-  constructor(readonly frames: number, readonly ahead = 0) {
-    if (!Number.isInteger(frames) || frames < 1) throw new RangeError(`score hold: ${frames} is not a positive whole number of frames`);
-    if (!Number.isInteger(ahead) || ahead < 0) throw new RangeError(`score hold: a lookahead of ${ahead} is not a whole number of frames`);
+  constructor(
+    readonly frames: number,
+    readonly ahead = 0,
+  ) {
+    if (!Number.isInteger(frames) || frames < 1)
+      throw new RangeError(`score hold: ${frames} is not a positive whole number of frames`);
+    if (!Number.isInteger(ahead) || ahead < 0)
+      throw new RangeError(`score hold: a lookahead of ${ahead} is not a whole number of frames`);
     this.cap = frames + ahead;
     this.ring = new Float32Array(this.cap * JOINT_COUNT);
     this.items = new Array<T | null>(this.cap).fill(null);

@@ -29,9 +29,15 @@ export class SummaryCounter {
 
   constructor(method: PipelineSettings['method']) {
     this.summary = {
-      frames: 0, present: 0, idle: 0, flagged: 0,
+      frames: 0,
+      present: 0,
+      idle: 0,
+      flagged: 0,
       parts: Object.fromEntries(PART_NAMES.map((p) => [p, 0])) as Record<PartName, number>,
-      byMethod: { proposed: 0, baseline: 0 }, replacements: 0, segments: {}, method,
+      byMethod: { proposed: 0, baseline: 0 },
+      replacements: 0,
+      segments: {},
+      method,
     };
   }
 

@@ -12,20 +12,25 @@ export type SelectReason = 'flagged' | 'ended' | 'idle';
  * probs: K selector probabilities; candidates: allowed segment indices (ascending); current: the playing
  * segment or null. Ties go to the lowest index; NaN never wins.
  */
-export function pickSegment(probs: ArrayLike<number>, candidates: readonly number[], current: number | null, margin: number): number {
+export function pickSegment(
+  probs: ArrayLike<number>,
+  candidates: readonly number[],
+  current: number | null,
+  margin: number,
+): number {
   if (candidates.length === 0) throw new RangeError('no segment to pick from');
   let best = candidates[0]!;
   let bestP = -Infinity;
   for (const k of candidates) {
     const p = probs[k]!;
-    if (p === p && p > bestP) {
+    if (!Number.isNaN(p) && p > bestP) {
       best = k;
       bestP = p;
     }
   }
   if (current !== null && best !== current && candidates.includes(current)) {
     const pc = probs[current]!;
-    if (pc === pc && pc >= bestP - margin) return current;
+    if (!Number.isNaN(pc) && pc >= bestP - margin) return current;
   }
   return best;
 }

@@ -52,8 +52,17 @@ export const DEFAULT_SETTINGS: Readonly<PipelineSettings> = Object.freeze({
 
 /** Field order of the serialised form; never reorder (replay links depend on it). */
 const KEYS = [
-  'method', 'thresholds', 'thresholdScale', 'baselineThreshold', 'hysteresisEnter', 'hysteresisExit',
-  'minDwellFrames', 'blendHalfLife', 'reselectMargin', 'velocityWeight', 'segmentTailFrames',
+  'method',
+  'thresholds',
+  'thresholdScale',
+  'baselineThreshold',
+  'hysteresisEnter',
+  'hysteresisExit',
+  'minDwellFrames',
+  'blendHalfLife',
+  'reselectMargin',
+  'velocityWeight',
+  'segmentTailFrames',
   'minTrackingConfidence',
 ] as const satisfies readonly (keyof PipelineSettings)[];
 
@@ -109,7 +118,10 @@ export function validateSettings(input: unknown, source = 'settings'): PipelineS
     if (v === undefined) continue;
     const [lo, hi, int] = RANGES[k];
     if (typeof v !== 'number' || !Number.isFinite(v) || v < lo || v > hi || (int && !Number.isInteger(v))) {
-      throw new DecorumError(`must be ${int ? 'an integer' : 'a number'} in [${lo}, ${hi}]`, { file: source, field: k });
+      throw new DecorumError(`must be ${int ? 'an integer' : 'a number'} in [${lo}, ${hi}]`, {
+        file: source,
+        field: k,
+      });
     }
     s[k] = v;
   }
@@ -140,7 +152,8 @@ export function parseSettings(text: string, source = 'settings'): PipelineSettin
 /** The proposed method's effective per-joint thresholds: settings' or the model's, times the scale. */
 export function effectiveThresholds(s: PipelineSettings, modelThresholds: ArrayLike<number>): Float64Array {
   const base = s.thresholds ?? Array.from(modelThresholds);
-  if (base.length !== JOINT_COUNT) throw new DecorumError(`model thresholds must have ${JOINT_COUNT} values`, { field: 'thresholds' });
+  if (base.length !== JOINT_COUNT)
+    throw new DecorumError(`model thresholds must have ${JOINT_COUNT} values`, { field: 'thresholds' });
   const out = new Float64Array(JOINT_COUNT);
   for (let j = 0; j < JOINT_COUNT; j++) out[j] = base[j]! * s.thresholdScale;
   return out;

@@ -31,5 +31,11 @@ export async function judgeForPage(
     },
   };
   const r = await judgeOutput(inputTrack(rec), shown.finish(), checked, settings);
-  return { summary: r.summary, frameScore: r.frameScore, frameMeasure: r.frameMeasure, worst: r.worst, worstSeam: r.worstSeam };
+  return {
+    summary: r.summary,
+    frameScore: r.frameScore,
+    frameMeasure: r.frameMeasure,
+    worst: r.worst,
+    worstSeam: r.worstSeam,
+  };
 }

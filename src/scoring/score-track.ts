@@ -102,7 +102,10 @@ export class ScoreTrack {
    * The score that matters for joint j at a frame, against its threshold: the method in use, or under
    * 'both' whichever of the two is further towards its threshold.
    */
-  explain(frame: number, j: number): { method: 'proposed' | 'baseline'; score: number; threshold: number; ratio: number } {
+  explain(
+    frame: number,
+    j: number,
+  ): { method: 'proposed' | 'baseline'; score: number; threshold: number; ratio: number } {
     const o = frame * JOINT_COUNT + j;
     const p = this.scores[o]!;
     const b = this.baselineScores[o]!;

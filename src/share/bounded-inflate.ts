@@ -28,9 +28,14 @@ export function inflateBounded(data: Uint8Array, maxBytes: number, field = 'd'):
     if (data.length === 0) inflater.push(new Uint8Array(0), true);
   } catch (e) {
     if (e instanceof DecorumError) throw e;
-    throw new DecorumError(`the link is damaged (its compressed data does not unpack: ${(e as Error).message})`, { field });
+    throw new DecorumError(`the link is damaged (its compressed data does not unpack: ${(e as Error).message})`, {
+      field,
+    });
   }
-  if (over) throw new DecorumError(`the link unpacks to more than ${maxBytes} bytes, more than any replay link holds`, { field });
+  if (over)
+    throw new DecorumError(`the link unpacks to more than ${maxBytes} bytes, more than any replay link holds`, {
+      field,
+    });
   const out = new Uint8Array(total);
   let o = 0;
   for (const p of parts) {

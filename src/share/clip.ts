@@ -11,7 +11,10 @@ import { decodeMotionV1, encodeMotionV1 } from './motion-v1.js';
  */
 export function clipForSharing(recording: Recording, start: number, end: number): Recording {
   if (!Number.isInteger(start) || !Number.isInteger(end) || start < 0 || end > recording.frameCount || end <= start) {
-    throw new DecorumError(`clip [${start}, ${end}) is not a non-empty range of the recording's ${recording.frameCount} frames`, { field: 'clip' });
+    throw new DecorumError(
+      `clip [${start}, ${end}) is not a non-empty range of the recording's ${recording.frameCount} frames`,
+      { field: 'clip' },
+    );
   }
   const w = new ByteWriter();
   encodeMotionV1(w, recording, start, end);

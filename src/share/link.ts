@@ -100,13 +100,16 @@ export function looksLikeLink(text: string): boolean {
 export function decodeLink(text: string, opts: { maxFrames?: number } = {}): SharedLink {
   if (typeof text !== 'string') throw new DecorumError('a link must be text', { field: 'link' });
   if (text.length > MAX_LINK_CHARS) {
-    throw new DecorumError(`the link is ${text.length} characters long; replay links are at most ${MAX_LINK_CHARS}`, { field: 'link' });
+    throw new DecorumError(`the link is ${text.length} characters long; replay links are at most ${MAX_LINK_CHARS}`, {
+      field: 'link',
+    });
   }
   const hash = text.indexOf('#');
   const params = parseFragment(hash >= 0 ? text.slice(hash + 1) : text);
   const vText = params.get('v');
   if (vText === undefined) throw new DecorumError('this is not a replay link (no "v=" in it)', { field: 'v' });
-  if (!/^[0-9]{1,4}$/.test(vText)) throw new DecorumError(`the link's format "${vText.slice(0, 20)}" is not a number`, { field: 'v' });
+  if (!/^[0-9]{1,4}$/.test(vText))
+    throw new DecorumError(`the link's format "${vText.slice(0, 20)}" is not a number`, { field: 'v' });
   const version = Number(vText);
   if (!SUPPORTED_VERSIONS.includes(version)) {
     throw new DecorumError(
@@ -117,9 +120,11 @@ export function decodeLink(text: string, opts: { maxFrames?: number } = {}): Sha
     );
   }
   const d = params.get('d');
-  if (d === undefined || d.length === 0) throw new DecorumError('the link has no data (its "d=" part is missing or cut off)', { field: 'd' });
+  if (d === undefined || d.length === 0)
+    throw new DecorumError('the link has no data (its "d=" part is missing or cut off)', { field: 'd' });
   const src = params.get('src');
-  for (const k of params.keys()) if (k !== 'v' && k !== 'd' && k !== 'src') throw new DecorumError('the link has an unknown part', { field: k });
+  for (const k of params.keys())
+    if (k !== 'v' && k !== 'd' && k !== 'src') throw new DecorumError('the link has an unknown part', { field: k });
   return decodeV1(d, src, opts);
 }
 
@@ -130,7 +135,8 @@ function decodeV1(d: string, src: string | undefined, opts: { maxFrames?: number
     if (src !== undefined) throw new DecorumError('the link holds a clip and also names a file', { field: 'src' });
     return { kind: 'clip', version: 1, recording: p.recording!, view: p.view, origin: p.origin };
   }
-  if (src === undefined) throw new DecorumError('the link names no recording (its "src=" part is missing)', { field: 'src' });
+  if (src === undefined)
+    throw new DecorumError('the link names no recording (its "src=" part is missing)', { field: 'src' });
   checkSrc(src);
   return { kind: 'source', version: 1, src, view: p.view, origin: p.origin };
 }
@@ -153,7 +159,8 @@ function parseFragment(frag: string): Map<string, string> {
     if (part === '') continue;
     const eq = part.indexOf('=');
     const key = eq < 0 ? part : part.slice(0, eq);
-    if (!/^[a-z]{1,8}$/.test(key)) throw new DecorumError('this is not a replay link (unexpected text in it)', { field: 'link' });
+    if (!/^[a-z]{1,8}$/.test(key))
+      throw new DecorumError('this is not a replay link (unexpected text in it)', { field: 'link' });
     if (params.has(key)) throw new DecorumError('the link is damaged (a part appears twice)', { field: key });
     let value = eq < 0 ? '' : part.slice(eq + 1);
     if (key === 'src') {
@@ -169,8 +176,10 @@ function parseFragment(frag: string): Map<string, string> {
 }
 
 function checkSrc(src: string): void {
-  if (src.length === 0 || src.length > MAX_SRC_CHARS) throw new DecorumError(`a file address must be 1 to ${MAX_SRC_CHARS} characters`, { field: 'src' });
-  if (/[\u0000-\u001f\u007f\s\\]/.test(src)) throw new DecorumError('the file address contains spaces or control characters', { field: 'src' });
+  if (src.length === 0 || src.length > MAX_SRC_CHARS)
+    throw new DecorumError(`a file address must be 1 to ${MAX_SRC_CHARS} characters`, { field: 'src' });
+  if (/[\u0000-\u001f\u007f\s\\]/.test(src))
+    throw new DecorumError('the file address contains spaces or control characters', { field: 'src' });
   let url: URL;
   try {
     url = new URL(src, 'https://relative.invalid/');
@@ -184,7 +193,9 @@ function checkSrc(src: string): void {
 
 function checkRange(start: number, end: number, frameCount: number): void {
   if (!Number.isInteger(start) || !Number.isInteger(end) || start < 0 || end > frameCount || end <= start) {
-    throw new DecorumError(`clip [${start}, ${end}) is not a non-empty range of the recording's ${frameCount} frames`, { field: 'clip' });
+    throw new DecorumError(`clip [${start}, ${end}) is not a non-empty range of the recording's ${frameCount} frames`, {
+      field: 'clip',
+    });
   }
 }
 

@@ -1,8 +1,42 @@
-import { conjugate, decodePose, DecorumError, emptyRecording, encodePose, FEATURE_SIZE, fromUnitVectors, J, JOINT_COUNT, JOINT_NAMES, medianBoneLengths, normalize, type Quat, readVec3, type Recording, REST_DIRECTION, rotate, sub, toRotationVector, type Vec3 } from '../core/index.js';
+import {
+  conjugate,
+  decodePose,
+  DecorumError,
+  emptyRecording,
+  encodePose,
+  FEATURE_SIZE,
+  fromUnitVectors,
+  J,
+  JOINT_COUNT,
+  JOINT_NAMES,
+  medianBoneLengths,
+  normalize,
+  type Quat,
+  readVec3,
+  type Recording,
+  REST_DIRECTION,
+  rotate,
+  sub,
+  toRotationVector,
+  type Vec3,
+} from '../core/index.js';
 import type { ByteReader, ByteWriter } from './bytes.js';
 import {
-  BONE_STEP, CHANNELS, CONFIDENCE_STEPS, FIXED_LENGTH_BONES, HEADING_STEP, HIP_STEP, POSITION_STEP, ROTATION_STEP,
-  snapPosition, SWING_BONES, swingCoords, swingVector, tiltAngles, tiltVector, unwrapHeading,
+  BONE_STEP,
+  CHANNELS,
+  CONFIDENCE_STEPS,
+  FIXED_LENGTH_BONES,
+  HEADING_STEP,
+  HIP_STEP,
+  POSITION_STEP,
+  ROTATION_STEP,
+  snapPosition,
+  SWING_BONES,
+  swingCoords,
+  swingVector,
+  tiltAngles,
+  tiltVector,
+  unwrapHeading,
 } from './quantise.js';
 
 /**
@@ -27,12 +61,29 @@ const MAX_HIP_STEPS = 10_000; // 2 m
 
 /** Value limit per channel, for the decoder's checks. */
 const CHANNEL_LIMIT: readonly number[] = [
-  MAX_ROOT_MM, MAX_ROOT_MM, MAX_ROOT_MM, MAX_HEADING_STEPS, MAX_ROTATION_STEPS, MAX_ROTATION_STEPS,
-  MAX_HIP_STEPS, MAX_HIP_STEPS, MAX_HIP_STEPS, MAX_HIP_STEPS,
+  MAX_ROOT_MM,
+  MAX_ROOT_MM,
+  MAX_ROOT_MM,
+  MAX_HEADING_STEPS,
+  MAX_ROTATION_STEPS,
+  MAX_ROTATION_STEPS,
+  MAX_HIP_STEPS,
+  MAX_HIP_STEPS,
+  MAX_HIP_STEPS,
+  MAX_HIP_STEPS,
   ...SWING_BONES.flatMap(() => [MAX_ROTATION_STEPS, MAX_ROTATION_STEPS]),
 ];
 const CHANNEL_NAME: readonly string[] = [
-  'root.x', 'root.y', 'root.z', 'heading', 'tilt.alpha', 'tilt.beta', 'hipLeft.x', 'hipLeft.y', 'hipLeft.z', 'hipWidth',
+  'root.x',
+  'root.y',
+  'root.z',
+  'heading',
+  'tilt.alpha',
+  'tilt.beta',
+  'hipLeft.x',
+  'hipLeft.y',
+  'hipLeft.z',
+  'hipWidth',
   ...SWING_BONES.flatMap((j) => [`${JOINT_NAMES[j]!}.a`, `${JOINT_NAMES[j]!}.b`]),
 ];
 
@@ -57,11 +108,13 @@ export function encodeMotionV1(w: ByteWriter, rec: Recording, start: number, end
   present.forEach((f, i) => {
     const pos = rec.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE);
     for (let k = 0; k < FEATURE_SIZE; k++) {
-      if (!Number.isFinite(pos[k]!)) throw new DecorumError('position is not a number; cannot share it', { frame: f, field: 'positions' });
+      if (!Number.isFinite(pos[k]!))
+        throw new DecorumError('position is not a number; cannot share it', { frame: f, field: 'positions' });
     }
     const root = encodePose(pos, feat, frames);
     const put = (c: number, v: number, what: string): void => {
-      if (Math.abs(v) > CHANNEL_LIMIT[c]!) throw new DecorumError(`${what} is out of the range a link can carry`, { frame: f, field: CHANNEL_NAME[c]! });
+      if (Math.abs(v) > CHANNEL_LIMIT[c]!)
+        throw new DecorumError(`${what} is out of the range a link can carry`, { frame: f, field: CHANNEL_NAME[c]! });
       ch[c * m + i] = v;
     };
     for (let a = 0; a < 3; a++) put(a, Math.round(root.position[a]! / POSITION_STEP), 'root position');
@@ -90,7 +143,8 @@ export function encodeMotionV1(w: ByteWriter, rec: Recording, start: number, end
   for (let j = 0; j < JOINT_COUNT; j++) {
     present.forEach((f, i) => {
       const c = rec.confidence[f * JOINT_COUNT + j]!;
-      if (!Number.isFinite(c)) throw new DecorumError('confidence is not a number; cannot share it', { frame: f, field: 'confidence' });
+      if (!Number.isFinite(c))
+        throw new DecorumError('confidence is not a number; cannot share it', { frame: f, field: 'confidence' });
       conf[i] = Math.min(CONFIDENCE_STEPS, Math.max(0, Math.round(c * CONFIDENCE_STEPS)));
     });
     writeChannel(w, conf);
@@ -110,15 +164,19 @@ export function decodeMotionV1(r: ByteReader, opts: DecodeMotionOptions = {}): R
   const idx: number[] = [];
   for (let f = 0; f < n; f++) if (present[f]) idx.push(f);
   const m = idx.length;
-  const rec = emptyRecording(n, {
-    format: 'share-link',
-    ...(opts.source ? { source: opts.source } : {}),
-    bodiesSeen: m ? ['shared'] : [],
-    bodyChosen: m ? 'shared' : null,
-    sourceFps: fps,
-    resampled: false,
-    warnings: [],
-  }, fps);
+  const rec = emptyRecording(
+    n,
+    {
+      format: 'share-link',
+      ...(opts.source ? { source: opts.source } : {}),
+      bodiesSeen: m ? ['shared'] : [],
+      bodyChosen: m ? 'shared' : null,
+      sourceFps: fps,
+      resampled: false,
+      warnings: [],
+    },
+    fps,
+  );
   rec.present.set(present);
   if (m === 0) return rec;
 
@@ -126,9 +184,11 @@ export function decodeMotionV1(r: ByteReader, opts: DecodeMotionOptions = {}): R
   for (const j of FIXED_LENGTH_BONES) L[j] = r.uvarIn(`${JOINT_NAMES[j]!}.length`, 0, MAX_BONE) * BONE_STEP;
   // Read every channel before allocating per-frame work, so a short (truncated) link fails fast.
   const ch = new Int32Array(CHANNELS * m);
-  for (let c = 0; c < CHANNELS; c++) readChannel(r, ch.subarray(c * m, (c + 1) * m), CHANNEL_LIMIT[c]!, CHANNEL_NAME[c]!);
+  for (let c = 0; c < CHANNELS; c++)
+    readChannel(r, ch.subarray(c * m, (c + 1) * m), CHANNEL_LIMIT[c]!, CHANNEL_NAME[c]!);
   const conf = new Int32Array(JOINT_COUNT * m);
-  for (let j = 0; j < JOINT_COUNT; j++) readChannel(r, conf.subarray(j * m, (j + 1) * m), CONFIDENCE_STEPS, `confidence${j}`, 0);
+  for (let j = 0; j < JOINT_COUNT; j++)
+    readChannel(r, conf.subarray(j * m, (j + 1) * m), CONFIDENCE_STEPS, `confidence${j}`, 0);
 
   const feat = new Float64Array(FEATURE_SIZE);
   const out = new Float64Array(FEATURE_SIZE);
@@ -149,10 +209,19 @@ export function decodeMotionV1(r: ByteReader, opts: DecodeMotionOptions = {}): R
       feat[j * 3 + 1] = v[1];
       feat[j * 3 + 2] = v[2];
     });
-    decodePose(feat, { position: [at(0) * POSITION_STEP, at(1) * POSITION_STEP, at(2) * POSITION_STEP], heading: at(3) * HEADING_STEP }, L, out);
+    decodePose(
+      feat,
+      {
+        position: [at(0) * POSITION_STEP, at(1) * POSITION_STEP, at(2) * POSITION_STEP],
+        heading: at(3) * HEADING_STEP,
+      },
+      L,
+      out,
+    );
     for (let k = 0; k < FEATURE_SIZE; k++) {
       const v = snapPosition(out[k]!);
-      if (!Number.isFinite(v)) throw new DecorumError('decoded position is not a number', { frame: f, field: 'positions' });
+      if (!Number.isFinite(v))
+        throw new DecorumError('decoded position is not a number', { frame: f, field: 'positions' });
       rec.positions[f * FEATURE_SIZE + k] = v;
     }
     for (let j = 0; j < JOINT_COUNT; j++) rec.confidence[f * JOINT_COUNT + j] = conf[j * m + i]! / CONFIDENCE_STEPS;
@@ -197,7 +266,8 @@ function readRuns(r: ByteReader, n: number): Uint8Array {
     if (i % 2 === 0) present.fill(1, f, f + len);
     f += len;
   }
-  if (f !== n) throw new DecorumError(`the link is damaged (present runs cover ${f} of ${n} frames)`, { field: 'presentRuns' });
+  if (f !== n)
+    throw new DecorumError(`the link is damaged (present runs cover ${f} of ${n} frames)`, { field: 'presentRuns' });
   return present;
 }
 

@@ -53,12 +53,15 @@ export function decodePayloadV1(bytes: Uint8Array, opts: { maxFrames?: number } 
   const body = bytes.subarray(0, bytes.length - 4);
   const t = bytes.subarray(bytes.length - 4);
   const stored = ((t[0]! << 24) | (t[1]! << 16) | (t[2]! << 8) | t[3]!) >>> 0;
-  if (crc32(body) !== stored) throw new DecorumError('the link is damaged (checksum mismatch: it was cut off or altered)', { field: 'd' });
+  if (crc32(body) !== stored)
+    throw new DecorumError('the link is damaged (checksum mismatch: it was cut off or altered)', { field: 'd' });
   const r = new ByteReader(body);
   const version = r.byte('version');
-  if (version !== 1) throw new DecorumError(`the link's data says format ${version}, its address says 1`, { field: 'version' });
+  if (version !== 1)
+    throw new DecorumError(`the link's data says format ${version}, its address says 1`, { field: 'version' });
   const kind = r.byte('kind');
-  if (kind !== KIND_CLIP && kind !== KIND_SOURCE) throw new DecorumError(`the link is damaged (unknown kind ${kind})`, { field: 'kind' });
+  if (kind !== KIND_CLIP && kind !== KIND_SOURCE)
+    throw new DecorumError(`the link is damaged (unknown kind ${kind})`, { field: 'kind' });
   const viewLength = r.uvarIn('view', 2, Math.min(MAX_VIEW_BYTES, r.remaining));
   let text: string;
   try {
@@ -73,9 +76,13 @@ export function decodePayloadV1(bytes: Uint8Array, opts: { maxFrames?: number } 
   if (kind === KIND_CLIP) {
     recording = decodeMotionV1(r, { ...opts, ...(origin.name ? { source: origin.name } : {}) });
     if (recording.frameCount !== origin.end - origin.start) {
-      throw new DecorumError(`the link is damaged (it holds ${recording.frameCount} frames, its range says ${origin.end - origin.start})`, { field: 'frameCount' });
+      throw new DecorumError(
+        `the link is damaged (it holds ${recording.frameCount} frames, its range says ${origin.end - origin.start})`,
+        { field: 'frameCount' },
+      );
     }
   }
-  if (r.remaining !== 0) throw new DecorumError(`the link is damaged (${r.remaining} unexpected bytes at the end)`, { field: 'd' });
+  if (r.remaining !== 0)
+    throw new DecorumError(`the link is damaged (${r.remaining} unexpected bytes at the end)`, { field: 'd' });
   return { kind, view, origin, recording };
 }

@@ -1,4 +1,18 @@
-import { cross, dot, fromRotationVector, J, JOINT_COUNT, multiply, normalize, PARENT, type Quat, REST_DIRECTION, rotate, toRotationVector, type Vec3 } from '../core/index.js';
+import {
+  cross,
+  dot,
+  fromRotationVector,
+  J,
+  JOINT_COUNT,
+  multiply,
+  normalize,
+  PARENT,
+  type Quat,
+  REST_DIRECTION,
+  rotate,
+  toRotationVector,
+  type Vec3,
+} from '../core/index.js';
 
 /**
  * How link format v1 turns pose features into small integers, and back. Never change these numbers: old

@@ -70,18 +70,23 @@ export function parseView(text: string, clipFrames: number | null): { view: Shar
     throw new DecorumError('the link is damaged (its view state is not valid JSON)', { field });
   }
   if (!isObject(raw)) throw new DecorumError('the link is damaged (view state is not an object)', { field });
-  for (const k of Object.keys(raw)) if (!META_KEYS.has(k)) throw new DecorumError('the link has an unknown field', { field: k });
+  for (const k of Object.keys(raw))
+    if (!META_KEYS.has(k)) throw new DecorumError('the link has an unknown field', { field: k });
   const origin = parseOrigin(raw.origin);
   const frames = clipFrames ?? origin.end - origin.start;
   if (origin.end - origin.start !== frames) {
-    throw new DecorumError(`the clip range holds ${origin.end - origin.start} frames but the link shows ${frames}`, { field: 'origin.end' });
+    throw new DecorumError(`the clip range holds ${origin.end - origin.start} frames but the link shows ${frames}`, {
+      field: 'origin.end',
+    });
   }
   const settings = validateSettings(raw.settings, 'link');
   let labels: LabelFile | null = null;
   if (raw.labels !== null) {
     labels = validateLabelFile(raw.labels, 'link labels');
     if (labels.frameCount !== frames) {
-      throw new DecorumError(`labels cover ${labels.frameCount} frames but the link shows ${frames}`, { field: 'labels.frameCount' });
+      throw new DecorumError(`labels cover ${labels.frameCount} frames but the link shows ${frames}`, {
+        field: 'labels.frameCount',
+      });
     }
   }
   const playhead = raw.playhead;
@@ -100,7 +105,8 @@ export function parseView(text: string, clipFrames: number | null): { view: Shar
 
 function parseOrigin(o: unknown): ClipOrigin {
   if (!isObject(o)) throw new DecorumError('the link is damaged (origin is not an object)', { field: 'origin' });
-  for (const k of Object.keys(o)) if (!ORIGIN_KEYS.has(k)) throw new DecorumError('the link has an unknown field', { field: `origin.${k}` });
+  for (const k of Object.keys(o))
+    if (!ORIGIN_KEYS.has(k)) throw new DecorumError('the link has an unknown field', { field: `origin.${k}` });
   const { name, start, end, frameCount } = o;
   if (name !== null && (typeof name !== 'string' || name.length > MAX_NAME)) {
     throw new DecorumError(`must be null or a string of at most ${MAX_NAME} characters`, { field: 'origin.name' });
@@ -109,7 +115,9 @@ function parseOrigin(o: unknown): ClipOrigin {
     throw new DecorumError(`must be a frame count in [1, ${MAX_SOURCE_FRAMES}]`, { field: 'origin.frameCount' });
   }
   if (!isInt(start) || !isInt(end) || start < 0 || end <= start || end > frameCount) {
-    throw new DecorumError(`must be a non-empty range inside the recording's ${frameCount} frames`, { field: 'origin.start' });
+    throw new DecorumError(`must be a non-empty range inside the recording's ${frameCount} frames`, {
+      field: 'origin.start',
+    });
   }
   return { name: name as string | null, start, end, frameCount };
 }

@@ -55,19 +55,49 @@ export interface Behaviour {
 
 /** Additive channels a behaviour can move, radians or metres (performer frame). */
 export interface Channels {
-  pelvisPitch?: number; pelvisYaw?: number; pelvisRoll?: number;
-  spineLowPitch?: number; spineLowYaw?: number; spineLowRoll?: number;
-  spineHighPitch?: number; spineHighYaw?: number; spineHighRoll?: number;
-  neckPitch?: number; neckYaw?: number; neckRoll?: number;
-  headPitch?: number; headYaw?: number; headRoll?: number;
-  rootX?: number; rootY?: number; rootZ?: number;
-  shrugL?: number; shrugR?: number;
+  pelvisPitch?: number;
+  pelvisYaw?: number;
+  pelvisRoll?: number;
+  spineLowPitch?: number;
+  spineLowYaw?: number;
+  spineLowRoll?: number;
+  spineHighPitch?: number;
+  spineHighYaw?: number;
+  spineHighRoll?: number;
+  neckPitch?: number;
+  neckYaw?: number;
+  neckRoll?: number;
+  headPitch?: number;
+  headYaw?: number;
+  headRoll?: number;
+  rootX?: number;
+  rootY?: number;
+  rootZ?: number;
+  shrugL?: number;
+  shrugR?: number;
 }
 type ChannelName = keyof Channels;
 const CHANNELS: ChannelName[] = [
-  'pelvisPitch', 'pelvisYaw', 'pelvisRoll', 'spineLowPitch', 'spineLowYaw', 'spineLowRoll',
-  'spineHighPitch', 'spineHighYaw', 'spineHighRoll', 'neckPitch', 'neckYaw', 'neckRoll',
-  'headPitch', 'headYaw', 'headRoll', 'rootX', 'rootY', 'rootZ', 'shrugL', 'shrugR',
+  'pelvisPitch',
+  'pelvisYaw',
+  'pelvisRoll',
+  'spineLowPitch',
+  'spineLowYaw',
+  'spineLowRoll',
+  'spineHighPitch',
+  'spineHighYaw',
+  'spineHighRoll',
+  'neckPitch',
+  'neckYaw',
+  'neckRoll',
+  'headPitch',
+  'headYaw',
+  'headRoll',
+  'rootX',
+  'rootY',
+  'rootZ',
+  'shrugL',
+  'shrugR',
 ];
 
 export function addChannels(st: BodyState, c: Channels, w = 1): void {
@@ -103,7 +133,10 @@ function segmentOf(keys: readonly { t: number }[], t: number): number {
 
 /** Keyframed body channels, minimum-jerk between keys; zero before the first key and after the last. */
 export class BodyTrack {
-  constructor(readonly keys: readonly { t: number; v: Channels }[], readonly holdLast = false) {}
+  constructor(
+    readonly keys: readonly { t: number; v: Channels }[],
+    readonly holdLast = false,
+  ) {}
   get start(): number {
     return this.keys[0]!.t;
   }
@@ -139,8 +172,12 @@ export type ArmTarget = ((t: number, rig: Rig, st: BodyState) => Reach) | null;
  * stays on it while the head and body keep moving. First and last keys are the idle arm.
  */
 export class ArmTrack {
-  constructor(readonly side: Side, readonly keys: readonly { t: number; target: ArmTarget }[]) {
-    if (keys[0]?.target !== null || keys[keys.length - 1]?.target !== null) throw new Error('ArmTrack must start and end at the idle arm');
+  constructor(
+    readonly side: Side,
+    readonly keys: readonly { t: number; target: ArmTarget }[],
+  ) {
+    if (keys[0]?.target !== null || keys[keys.length - 1]?.target !== null)
+      throw new Error('ArmTrack must start and end at the idle arm');
   }
   get start(): number {
     return this.keys[0]!.t;
@@ -154,7 +191,8 @@ export class ArmTrack {
     const a = this.keys[k]!;
     const b = this.keys[k + 1]!;
     const idle = st.arms[this.side];
-    const solve = (target: ArmTarget) => (target ? rig.solveArm(this.side, target(t, rig, st), st.shrug[this.side]) : idle);
+    const solve = (target: ArmTarget) =>
+      target ? rig.solveArm(this.side, target(t, rig, st), st.shrug[this.side]) : idle;
     const pa = solve(a.target);
     const pb = b.target === a.target ? pa : solve(b.target);
     const u = smoother((t - a.t) / (b.t - a.t));

@@ -4,7 +4,7 @@ import type { Random } from '../core/index.js';
  * Time curves for the generator. Every transition uses minimum-jerk easing (zero velocity and
  * acceleration at both ends), which is how people move between poses and keeps every scenario C2.
  */
-export const clamp = (x: number, lo: number, hi: number): number => (x < lo ? lo : x > hi ? hi : x);
+export const clamp = (x: number, lo: number, hi: number): number => (x < lo ? lo : Math.min(x, hi));
 
 /** Minimum-jerk easing of x in [0,1]: 10x^3 - 15x^4 + 6x^5. */
 export function smoother(x: number): number {

@@ -52,7 +52,14 @@ interface Oscillation {
   dir: Vec3;
 }
 
-const PALMS: readonly Vec3[] = [[0, 1, 0], [0, -1, 0], [-1, 0, 0], [0, 0, 1], [-0.6, 0.6, 0.3], [1, 0, 0.2]];
+const PALMS: readonly Vec3[] = [
+  [0, 1, 0],
+  [0, -1, 0],
+  [-1, 0, 0],
+  [0, 0, 1],
+  [-0.6, 0.6, 0.3],
+  [1, 0, 0.2],
+];
 
 function randomKey(rng: Random): ArmKey {
   return {
@@ -103,7 +110,8 @@ function keepPolite(rig: Rig, side: Side, p: Vec3): Vec3 {
     const c = rig.point(hip);
     const d = sub(w, c);
     const r = Math.hypot(d[0], d[1], d[2]);
-    if (r < HIP_CLEARANCE * s) w = add(c, scale(r > 1e-6 ? d : rotate(H, [0, 0, 1]), (HIP_CLEARANCE * s) / Math.max(r, 1e-6)));
+    if (r < HIP_CLEARANCE * s)
+      w = add(c, scale(r > 1e-6 ? d : rotate(H, [0, 0, 1]), (HIP_CLEARANCE * s) / Math.max(r, 1e-6)));
   }
   return w;
 }
@@ -152,7 +160,8 @@ export function freeGesture(ctx: PlanCtx, t0: number): Behaviour | null {
   const dominant: Side = performer.handedness === 'left' ? 0 : 1;
   const mode = rng.next();
   // Both arms mirrored (balancing, showing a size), both independent, or one arm.
-  const sides: Side[] = mode < 0.3 ? [0, 1] : mode < 0.45 ? [0, 1] : [ctx.hand ?? (rng.chance(0.7) ? dominant : ((1 - dominant) as Side))];
+  const sides: Side[] =
+    mode < 0.3 ? [0, 1] : mode < 0.45 ? [0, 1] : [ctx.hand ?? (rng.chance(0.7) ? dominant : ((1 - dominant) as Side))];
   const mirrored = mode < 0.3;
   const poses = rng.int(1, 5);
   const times: number[] = [t0];
@@ -167,7 +176,10 @@ export function freeGesture(ctx: PlanCtx, t0: number): Behaviour | null {
   times.push(t);
   if (t - t0 > ctx.budget) return null;
 
-  const shared = Array.from({ length: poses }, () => ({ key: randomKey(rng), osc: randomOscillation(rng, performer.amplitude) }));
+  const shared = Array.from({ length: poses }, () => ({
+    key: randomKey(rng),
+    osc: randomOscillation(rng, performer.amplitude),
+  }));
   const arms = sides.map((side) => {
     const keys: { t: number; target: ArmTarget }[] = [{ t: t0, target: null }];
     for (let k = 0; k < poses; k++) {
@@ -187,7 +199,10 @@ export function freeGesture(ctx: PlanCtx, t0: number): Behaviour | null {
   const pitch = rng.uniform(-0.08, 0.12);
   const body = new BodyTrack([
     { t: t0, v: {} },
-    { t: times[1]!, v: { headYaw: 0.6 * look, neckYaw: 0.2 * look, headRoll: tilt, headPitch: pitch, spineHighYaw: 0.15 * look } },
+    {
+      t: times[1]!,
+      v: { headYaw: 0.6 * look, neckYaw: 0.2 * look, headRoll: tilt, headPitch: pitch, spineHighYaw: 0.15 * look },
+    },
     { t: times[times.length - 2]!, v: { headYaw: 0.5 * look, neckYaw: 0.15 * look, headRoll: tilt, headPitch: pitch } },
     { t, v: {} },
   ]);

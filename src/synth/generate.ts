@@ -1,4 +1,17 @@
-import { applyJointDefinitionToFrames, CANONICAL_FPS, DecorumError, emptyRecording, JOINT_COUNT, PART_NAMES, type PartName, Random, type Recording, rotate, rotationY, type Vec3 } from '../core/index.js';
+import {
+  applyJointDefinitionToFrames,
+  CANONICAL_FPS,
+  DecorumError,
+  emptyRecording,
+  JOINT_COUNT,
+  PART_NAMES,
+  type PartName,
+  Random,
+  type Recording,
+  rotate,
+  rotationY,
+  type Vec3,
+} from '../core/index.js';
 import { applyReaderDefinition } from '../io/index.js';
 import type { LabelFile, LabelSegment } from '../labels/index.js';
 import type { Behaviour, Contact } from './behaviour.js';
@@ -78,7 +91,11 @@ const STREAM = { performer: 1, camera: 2, plan: 3, idle: 4, noise: 5 } as const;
 function streamSeed(seed: number, stream: number): number {
   const lo = seed >>> 0;
   const hi = Math.floor(seed / 4294967296) >>> 0;
-  let h = (Math.imul(lo ^ 0x9e3779b9, 0x85ebca6b) ^ Math.imul(hi + 0x632be5ab, 0x27d4eb2f) ^ Math.imul(stream, 0xc2b2ae35)) >>> 0;
+  let h =
+    (Math.imul(lo ^ 0x9e3779b9, 0x85ebca6b) ^
+      Math.imul(hi + 0x632be5ab, 0x27d4eb2f) ^
+      Math.imul(stream, 0xc2b2ae35)) >>>
+    0;
   h ^= h >>> 16;
   h = Math.imul(h, 0x7feb352d);
   h ^= h >>> 15;
@@ -98,12 +115,16 @@ export function framesInside(start: number, end: number, frameCount: number): [n
 
 function check(o: GenerateOptions): void {
   const bad = (field: string, msg: string) => new DecorumError(msg, { field });
-  if (!Number.isFinite(o.seconds) || o.seconds <= 0 || o.seconds > MAX_SECONDS) throw bad('seconds', `must be a number of seconds in (0, ${MAX_SECONDS}], got ${o.seconds}`);
+  if (!Number.isFinite(o.seconds) || o.seconds <= 0 || o.seconds > MAX_SECONDS)
+    throw bad('seconds', `must be a number of seconds in (0, ${MAX_SECONDS}], got ${o.seconds}`);
   if (!Number.isSafeInteger(o.seed) || o.seed < 0) throw bad('seed', `must be a whole number >= 0, got ${o.seed}`);
-  if (o.distance !== undefined && !(o.distance >= 0.5 && o.distance <= 6)) throw bad('distance', `must be 0.5-6 m, got ${o.distance}`);
+  if (o.distance !== undefined && !(o.distance >= 0.5 && o.distance <= 6))
+    throw bad('distance', `must be 0.5-6 m, got ${o.distance}`);
   if (o.yaw !== undefined && !(Math.abs(o.yaw) <= 90)) throw bad('yaw', `must be within +-90 degrees, got ${o.yaw}`);
-  if (o.height !== undefined && !(o.height >= 1.2 && o.height <= 2.2)) throw bad('height', `must be 1.2-2.2 m, got ${o.height}`);
-  if (o.hand !== undefined && o.hand !== 'left' && o.hand !== 'right') throw bad('hand', `must be "left" or "right", got ${String(o.hand)}`);
+  if (o.height !== undefined && !(o.height >= 1.2 && o.height <= 2.2))
+    throw bad('height', `must be 1.2-2.2 m, got ${o.height}`);
+  if (o.hand !== undefined && o.hand !== 'left' && o.hand !== 'right')
+    throw bad('hand', `must be "left" or "right", got ${String(o.hand)}`);
 }
 
 /**
@@ -124,7 +145,10 @@ export function generate(options: GenerateOptions): SynthResult {
   const camHeight = options.cameraHeight ?? camRng.uniform(0.9, 1.6);
   // Aimed at about the chest, give or take a few degrees, as people set a sensor up.
   const aim = Math.atan2(camHeight - 0.62 * performer.height, distance);
-  const tilt = options.cameraTilt !== undefined ? (options.cameraTilt * Math.PI) / 180 : clamp(aim + camRng.normal(0, 0.05), -0.17, 0.42);
+  const tilt =
+    options.cameraTilt !== undefined
+      ? (options.cameraTilt * Math.PI) / 180
+      : clamp(aim + camRng.normal(0, 0.05), -0.17, 0.42);
   const camera = makeCamera(camHeight, tilt, camRng.normal(0, 0.025));
 
   const ctx: PlanCtx = {
@@ -180,7 +204,8 @@ export function generate(options: GenerateOptions): SynthResult {
     nose.set(toView(rig.landmark('nose')), f * 3);
     for (const b of active) {
       const c = b.contact;
-      if (c && t >= c.start && t <= c.end) touch.set(toView(rig.landmark(c.landmark, c.side === 'left' ? 0 : 1, c.offset)), f * 3);
+      if (c && t >= c.start && t <= c.end)
+        touch.set(toView(rig.landmark(c.landmark, c.side === 'left' ? 0 : 1, c.offset)), f * 3);
     }
   }
 
@@ -218,7 +243,13 @@ export function generate(options: GenerateOptions): SynthResult {
   const events: SynthEvent[] = behaviours.map((b) => {
     const [startFrame, endFrame] = framesInside(b.start, b.end, n);
     const e: SynthEvent = {
-      kind: b.kind, note: b.note, appropriate: b.appropriate, start: b.start, end: b.end, startFrame, endFrame,
+      kind: b.kind,
+      note: b.note,
+      appropriate: b.appropriate,
+      start: b.start,
+      end: b.end,
+      startFrame,
+      endFrame,
       parts: [...new Set(b.inappropriate.flatMap((s) => s.parts))],
     };
     if (b.contact) e.contact = b.contact;

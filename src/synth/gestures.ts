@@ -4,7 +4,7 @@ import { ArmTrack, BodyTrack, TrackBehaviour } from './behaviour.js';
 import { bump, ramp, smoother, Wobble } from './curves.js';
 import type { PlanCtx, Timing } from './plan.js';
 import { DEG, dur, mir, phases, pickHand } from './plan.js';
-import type { BodyState, Rig, Side } from './rig.js';
+import type { BodyState, Side } from './rig.js';
 import { ARM_SLOTS, SIDE_NAME, sideSign } from './rig.js';
 
 /**
@@ -40,8 +40,12 @@ export function bow(ctx: PlanCtx, t0: number, degrees: number, timing: Timing = 
   const t3 = t2 + ph.back;
   const s = ctx.performer.height / 1.78;
   const down = {
-    pelvisPitch: 0.55 * A, spineLowPitch: 0.25 * A, spineHighPitch: 0.15 * A, neckPitch: 0.05 * A,
-    rootZ: -0.2 * Math.sin(A) * s, rootY: -0.012 * A * s,
+    pelvisPitch: 0.55 * A,
+    spineLowPitch: 0.25 * A,
+    spineHighPitch: 0.15 * A,
+    neckPitch: 0.05 * A,
+    rootZ: -0.2 * Math.sin(A) * s,
+    rootY: -0.012 * A * s,
   };
   const arms: ArmTrack[] = [];
   if (rng.chance(manner.claspBow)) {
@@ -51,14 +55,28 @@ export function bow(ctx: PlanCtx, t0: number, degrees: number, timing: Timing = 
     const dp = rng.uniform(0.14, 0.19);
     for (const side of both) {
       const c = claspTarget(side, top, hi, dp);
-      arms.push(new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target: c }, { t: t2 + 0.3 * ph.back, target: c }, { t: t3 + 0.35, target: null }]));
+      arms.push(
+        new ArmTrack(side, [
+          { t: t0, target: null },
+          { t: t1, target: c },
+          { t: t2 + 0.3 * ph.back, target: c },
+          { t: t3 + 0.35, target: null },
+        ]),
+      );
     }
   }
   return new TrackBehaviour({
     kind: `bow-${degrees}`,
     note: `bow, about ${degrees} degrees`,
     appropriate: true,
-    body: [new BodyTrack([{ t: t0, v: {} }, { t: t1, v: down }, { t: t2, v: { ...down, pelvisPitch: down.pelvisPitch * 1.02 } }, { t: t3, v: {} }])],
+    body: [
+      new BodyTrack([
+        { t: t0, v: {} },
+        { t: t1, v: down },
+        { t: t2, v: { ...down, pelvisPitch: down.pelvisPitch * 1.02 } },
+        { t: t3, v: {} },
+      ]),
+    ],
     arms,
     quiet: [t0, t1, t2, t3],
   });
@@ -78,7 +96,11 @@ export function wave(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour |
   const amp = ctx.performer.amplitude;
   const spread = ctx.performer.manner.spread;
   // Bigger movers hold the hand higher and further out.
-  const base: Vec3 = [m * rng.uniform(0.27, 0.38) * Math.sqrt(spread), rng.uniform(0.08, 0.32) + 0.2 * (amp - 1), rng.uniform(0.08, 0.2)];
+  const base: Vec3 = [
+    m * rng.uniform(0.27, 0.38) * Math.sqrt(spread),
+    rng.uniform(0.08, 0.32) + 0.2 * (amp - 1),
+    rng.uniform(0.08, 0.2),
+  ];
   const swingAngle = rng.uniform(0.25, 0.45) * amp;
   const target: ArmTarget = (t, rig) => {
     const w = Math.sin(2 * Math.PI * hz * (t - t1)) * ramp(t, t1 - 0.15, t1 + 0.1) * (1 - ramp(t, t2 - 0.1, t2 + 0.2));
@@ -96,8 +118,22 @@ export function wave(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour |
     kind: 'wave',
     note: `greeting wave, ${SIDE_NAME[side]} hand`,
     appropriate: true,
-    arms: [new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }])],
-    body: [new BodyTrack([{ t: t0, v: {} }, { t: t1, v: { headRoll: -m * 0.04, headPitch: -0.03, spineHighRoll: -m * 0.02 } }, { t: t2, v: { headRoll: -m * 0.04 } }, { t: t3, v: {} }])],
+    arms: [
+      new ArmTrack(side, [
+        { t: t0, target: null },
+        { t: t1, target },
+        { t: t2, target },
+        { t: t3, target: null },
+      ]),
+    ],
+    body: [
+      new BodyTrack([
+        { t: t0, v: {} },
+        { t: t1, v: { headRoll: -m * 0.04, headPitch: -0.03, spineHighRoll: -m * 0.02 } },
+        { t: t2, v: { headRoll: -m * 0.04 } },
+        { t: t3, v: {} },
+      ]),
+    ],
     quiet: [t0, t1, t2, t3],
   });
 }
@@ -112,7 +148,11 @@ export function guide(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
   const t2 = t1 + ph.hold;
   const t3 = t2 + ph.back;
   const { amplitude: amp, manner } = ctx.performer;
-  const p: Vec3 = [m * rng.uniform(0.36, 0.5) * Math.sqrt(manner.spread), rng.uniform(0.12, 0.35) + 0.1 * (amp - 1), rng.uniform(0.22, 0.4) * Math.sqrt(amp)];
+  const p: Vec3 = [
+    m * rng.uniform(0.36, 0.5) * Math.sqrt(manner.spread),
+    rng.uniform(0.12, 0.35) + 0.1 * (amp - 1),
+    rng.uniform(0.22, 0.4) * Math.sqrt(amp),
+  ];
   const dirOut = rng.uniform(0.45, 0.8);
   const sweep = rng.uniform(0, 0.06) * amp;
   const target: ArmTarget = (t, rig) => ({
@@ -128,13 +168,22 @@ export function guide(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
     kind: 'guide',
     note: `palm-up guiding, ${SIDE_NAME[side]} hand`,
     appropriate: true,
-    arms: [new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }])],
-    body: [new BodyTrack([
-      { t: t0, v: {} },
-      { t: t1, v: { spineHighYaw: 0.3 * look, headYaw: 0.7 * look, neckYaw: 0.2 * look } },
-      { t: t2, v: { spineHighYaw: 0.3 * look, headYaw: 0.5 * look, headPitch: 0.06, neckYaw: 0.15 * look } },
-      { t: t3, v: {} },
-    ])],
+    arms: [
+      new ArmTrack(side, [
+        { t: t0, target: null },
+        { t: t1, target },
+        { t: t2, target },
+        { t: t3, target: null },
+      ]),
+    ],
+    body: [
+      new BodyTrack([
+        { t: t0, v: {} },
+        { t: t1, v: { spineHighYaw: 0.3 * look, headYaw: 0.7 * look, neckYaw: 0.2 * look } },
+        { t: t2, v: { spineHighYaw: 0.3 * look, headYaw: 0.5 * look, headPitch: 0.06, neckYaw: 0.15 * look } },
+        { t: t3, v: {} },
+      ]),
+    ],
     quiet: [t0, t1, t2, t3],
   });
 }
@@ -156,7 +205,9 @@ export function point(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
   const reach = Math.min(1, rng.uniform(0.95, 1.0) * (0.92 + 0.08 * amp));
   const target: ArmTarget = (_t, rig) => {
     const L = rig.L;
-    const len = (L[ARM_SLOTS[side]![1]!]! + L[ARM_SLOTS[side]![2]!]! + L[ARM_SLOTS[side]![3]!]! + L[ARM_SLOTS[side]![4]!]!) * reach;
+    const len =
+      (L[ARM_SLOTS[side]![1]!]! + L[ARM_SLOTS[side]![2]!]! + L[ARM_SLOTS[side]![3]!]! + L[ARM_SLOTS[side]![4]!]!) *
+      reach;
     const d = rotate(rig.headingFrame(), aim);
     return {
       point: add(rig.point(jS!), scale(d, len)),
@@ -172,13 +223,22 @@ export function point(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
     kind: 'point',
     note: `pointing, ${SIDE_NAME[side]} hand`,
     appropriate: true,
-    arms: [new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }])],
-    body: [new BodyTrack([
-      { t: t0, v: {} },
-      { t: t1, v: { spineHighYaw: 0.15 * look, headYaw: 0.7 * look, headPitch: -0.5 * el } },
-      { t: t2, v: { spineHighYaw: 0.15 * look, headYaw: 0.6 * look, headPitch: -0.4 * el } },
-      { t: t3, v: {} },
-    ])],
+    arms: [
+      new ArmTrack(side, [
+        { t: t0, target: null },
+        { t: t1, target },
+        { t: t2, target },
+        { t: t3, target: null },
+      ]),
+    ],
+    body: [
+      new BodyTrack([
+        { t: t0, v: {} },
+        { t: t1, v: { spineHighYaw: 0.15 * look, headYaw: 0.7 * look, headPitch: -0.5 * el } },
+        { t: t2, v: { spineHighYaw: 0.15 * look, headYaw: 0.6 * look, headPitch: -0.4 * el } },
+        { t: t3, v: {} },
+      ]),
+    ],
     quiet: [t0, t1, t2, t3],
   });
 }
@@ -232,14 +292,23 @@ export function talk(ctx: PlanCtx, t0: number): Behaviour | null {
     const m = sideSign(side);
     const lagged = side === 1 ? 0 : 0.04;
     const target: ArmTarget = (t, rig) => ({
-      point: rig.at(J.SpineShoulder, [m * (0.15 + 0.05 * spread.at(t)) * out, high - beat(t - lagged), depth + 0.04 * amp * depthWob.at(t)]),
+      point: rig.at(J.SpineShoulder, [
+        m * (0.15 + 0.05 * spread.at(t)) * out,
+        high - beat(t - lagged),
+        depth + 0.04 * amp * depthWob.at(t),
+      ]),
       effector: 'hand',
       hand: rig.dir(J.SpineShoulder, mir([-0.3, 0.2, 1], m)),
       palm: rig.dir(J.SpineShoulder, mir([-0.7, 0.6, 0], m)),
       pole: rig.dir(J.SpineShoulder, mir([0.3, -1, -0.25], m)),
       curl: 0.3,
     });
-    return new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }]);
+    return new ArmTrack(side, [
+      { t: t0, target: null },
+      { t: t1, target },
+      { t: t2, target },
+      { t: t3, target: null },
+    ]);
   });
   const yawWob = new Wobble(rng, 0.3);
   return new TrackBehaviour({
@@ -269,7 +338,12 @@ export function clasp(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
   const arms = both.map((side) => {
     const c = claspTarget(side, top, hi, dp);
     const lag = side === top ? 0.08 : 0;
-    return new ArmTrack(side, [{ t: t0, target: null }, { t: t1 + lag, target: c }, { t: t2 - lag, target: c }, { t: t3, target: null }]);
+    return new ArmTrack(side, [
+      { t: t0, target: null },
+      { t: t1 + lag, target: c },
+      { t: t2 - lag, target: c },
+      { t: t3, target: null },
+    ]);
   });
   return new TrackBehaviour({ kind: 'clasp', note: 'hands clasped in front', appropriate: true, arms });
 }
@@ -295,7 +369,8 @@ export function step(ctx: PlanCtx, t0: number): Behaviour | null {
     persistent: true,
     span: [t0, t3],
     // The idle layer's own stance changes wait while this step moves the feet.
-    stance: (t: number) => (t < t3 + 0.5 ? { ref: t0, hold: ramp(t, t0, t0 + 0.15) * (1 - ramp(t, t3, t3 + 0.5)), level: 0 } : null),
+    stance: (t: number) =>
+      t < t3 + 0.5 ? { ref: t0, hold: ramp(t, t0, t0 + 0.15) * (1 - ramp(t, t3, t3 + 0.5)), level: 0 } : null,
     extraBody: (t: number, st: BodyState) => {
       if (t <= t0) return;
       const fLead = phase(t, 0, 0.55);
@@ -311,7 +386,8 @@ export function step(ctx: PlanCtx, t0: number): Behaviour | null {
       st.feet[trail].pos[1] += lifted(t, 0.42, 1);
       st.feet[trail].pitch += 0.25 * bump(t, t0 + 0.42 * D, t3);
       // Weight on the standing foot lifts that side of the pelvis a little.
-      st.pelvis.roll += 0.035 * (sideSign(trail) * bump(t, t0, t0 + 0.55 * D) + sideSign(lead) * bump(t, t0 + 0.42 * D, t3));
+      st.pelvis.roll +=
+        0.035 * (sideSign(trail) * bump(t, t0, t0 + 0.55 * D) + sideSign(lead) * bump(t, t0 + 0.42 * D, t3));
     },
   });
 }

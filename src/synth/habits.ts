@@ -4,7 +4,7 @@ import { ArmTrack, BodyTrack, TrackBehaviour } from './behaviour.js';
 import { bump, ramp } from './curves.js';
 import type { PlanCtx, Timing } from './plan.js';
 import { phases, pickHand, mir } from './plan.js';
-import type { BodyState, Landmark, Rig, Side } from './rig.js';
+import type { BodyState, Landmark, Side } from './rig.js';
 import { LEG_SLOTS, SIDE_NAME, sideSign } from './rig.js';
 
 /**
@@ -42,7 +42,11 @@ function faceTarget(side: Side, spec: FaceTouchSpec, from: number, to: number): 
   const off = mir(spec.offset, m);
   const axis = normalize(mir(spec.axis, m));
   return (t, rig) => {
-    const wob = spec.amp * Math.sin(2 * Math.PI * spec.hz * (t - from)) * ramp(t, from, from + 0.25) * (1 - ramp(t, to - 0.25, to));
+    const wob =
+      spec.amp *
+      Math.sin(2 * Math.PI * spec.hz * (t - from)) *
+      ramp(t, from, from + 0.25) *
+      (1 - ramp(t, to - 0.25, to));
     return {
       point: rig.landmark(spec.landmark, side, add(off, scale(axis, wob))),
       effector: spec.effector,
@@ -72,20 +76,36 @@ function faceHabit(
   const t2 = t1 + ph.hold;
   const t3 = t2 + ph.back;
   const target = faceTarget(side, spec, t1, t2);
-  const contact: Contact = { side: SIDE_NAME[side], landmark: spec.landmark, effector: spec.effector, offset: mir(spec.offset, sideSign(side)), start: t1, end: t2 };
+  const contact: Contact = {
+    side: SIDE_NAME[side],
+    landmark: spec.landmark,
+    effector: spec.effector,
+    offset: mir(spec.offset, sideSign(side)),
+    start: t1,
+    end: t2,
+  };
   const h = head ?? { pitch: 0, roll: 0, yaw: 0 };
   return new TrackBehaviour({
     kind,
     note: `${label}, ${SIDE_NAME[side]} hand`,
     appropriate: false,
-    arms: [new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }])],
+    arms: [
+      new ArmTrack(side, [
+        { t: t0, target: null },
+        { t: t1, target },
+        { t: t2, target },
+        { t: t3, target: null },
+      ]),
+    ],
     // The head leans a little into the hand (a few degrees; the arm carries the behaviour).
-    body: [new BodyTrack([
-      { t: t0, v: {} },
-      { t: t1, v: { headPitch: h.pitch, headRoll: h.roll, headYaw: h.yaw } },
-      { t: t2, v: { headPitch: h.pitch, headRoll: h.roll, headYaw: h.yaw } },
-      { t: t3, v: {} },
-    ])],
+    body: [
+      new BodyTrack([
+        { t: t0, v: {} },
+        { t: t1, v: { headPitch: h.pitch, headRoll: h.roll, headYaw: h.yaw } },
+        { t: t2, v: { headPitch: h.pitch, headRoll: h.roll, headYaw: h.yaw } },
+        { t: t3, v: {} },
+      ]),
+    ],
     inappropriate: [{ parts: [ARM_PART[side]!], start: t0, end: t3 }],
     contact,
     quiet: [t0, t1, t2, t3],
@@ -100,19 +120,28 @@ export function noseScratch(ctx: PlanCtx, t0: number, timing: Timing = {}): Beha
   // 0: fingertip from below (hand pointing up), 1: index finger from the side (hand across the face).
   const v = rng.next();
   const hand = normalize(add(scale([-0.3, 0.88, -0.3], 1 - v), scale([-0.85, 0.35, -0.35], v)));
-  return faceHabit(ctx, t0, 'nose-scratch', 'nose scratching', {
-    landmark: 'nose',
-    effector: 'tip',
-    offset: [0.011, -0.01, 0.008],
-    hand,
-    palm: [0.15, -0.35, -0.9],
-    pole: [0.3, -1, rng.uniform(-0.1, 0.15)],
-    curl: 0.15,
-    hz: rng.uniform(2.8, 5.5),
-    amp: rng.uniform(0.004, 0.011) * ctx.performer.amplitude,
-    axis: [rng.uniform(-0.3, 0.5), 1, 0.2],
-  }, { reach: 0.75, hold: [0.9, 2.8], back: 0.85, minHold: 0.6 }, timing, side,
-  { pitch: rng.uniform(0, 0.06), roll: -m * rng.uniform(0, 0.05), yaw: m * rng.uniform(0, 0.06) });
+  return faceHabit(
+    ctx,
+    t0,
+    'nose-scratch',
+    'nose scratching',
+    {
+      landmark: 'nose',
+      effector: 'tip',
+      offset: [0.011, -0.01, 0.008],
+      hand,
+      palm: [0.15, -0.35, -0.9],
+      pole: [0.3, -1, rng.uniform(-0.1, 0.15)],
+      curl: 0.15,
+      hz: rng.uniform(2.8, 5.5),
+      amp: rng.uniform(0.004, 0.011) * ctx.performer.amplitude,
+      axis: [rng.uniform(-0.3, 0.5), 1, 0.2],
+    },
+    { reach: 0.75, hold: [0.9, 2.8], back: 0.85, minHold: 0.6 },
+    timing,
+    side,
+    { pitch: rng.uniform(0, 0.06), roll: -m * rng.uniform(0, 0.05), yaw: m * rng.uniform(0, 0.06) },
+  );
 }
 
 /** Touching the face: palm on the cheek, fingers on the chin or lips, stroking the chin. */
@@ -123,15 +152,85 @@ export function faceTouch(ctx: PlanCtx, t0: number, timing: Timing = {}): Behavi
   const variant = rng.pick(['cheek-palm', 'cheek-fingers', 'chin', 'chin-stroke', 'mouth'] as const);
   const pole: Vec3 = [0.3, -1, 0.1];
   const specs: Record<typeof variant, FaceTouchSpec> = {
-    'cheek-palm': { landmark: 'cheek', effector: 'hand', offset: [0.03, -0.01, 0], hand: [-0.15, 1, -0.05], palm: [-1, 0, 0.1], pole, curl: 0.3, hz: 0.8, amp: 0.006, axis: [0, 1, 0] },
-    'cheek-fingers': { landmark: 'cheek', effector: 'tip', offset: [0.012, 0, 0.004], hand: [-0.2, 1, 0.1], palm: [-1, 0, 0.2], pole, curl: 0.2, hz: 1.5, amp: 0.008, axis: [0, 1, 0.2] },
-    chin: { landmark: 'chin', effector: 'tip', offset: [0.012, -0.012, 0.012], hand: [-0.25, 0.7, -0.5], palm: [0, 0.3, -1], pole, curl: 0.35, hz: 0.6, amp: 0.004, axis: [0, 1, 0] },
-    'chin-stroke': { landmark: 'chin', effector: 'tip', offset: [0.01, -0.015, 0.01], hand: [-0.25, 0.75, -0.45], palm: [0, 0.3, -1], pole, curl: 0.35, hz: 1.4, amp: 0.014, axis: [0, 1, 0.3] },
-    mouth: { landmark: 'mouth', effector: 'tip', offset: [0.01, -0.004, 0.012], hand: [-0.35, 0.8, -0.35], palm: [0.1, -0.2, -1], pole, curl: 0.2, hz: 1.0, amp: 0.004, axis: [1, 0, 0] },
+    'cheek-palm': {
+      landmark: 'cheek',
+      effector: 'hand',
+      offset: [0.03, -0.01, 0],
+      hand: [-0.15, 1, -0.05],
+      palm: [-1, 0, 0.1],
+      pole,
+      curl: 0.3,
+      hz: 0.8,
+      amp: 0.006,
+      axis: [0, 1, 0],
+    },
+    'cheek-fingers': {
+      landmark: 'cheek',
+      effector: 'tip',
+      offset: [0.012, 0, 0.004],
+      hand: [-0.2, 1, 0.1],
+      palm: [-1, 0, 0.2],
+      pole,
+      curl: 0.2,
+      hz: 1.5,
+      amp: 0.008,
+      axis: [0, 1, 0.2],
+    },
+    chin: {
+      landmark: 'chin',
+      effector: 'tip',
+      offset: [0.012, -0.012, 0.012],
+      hand: [-0.25, 0.7, -0.5],
+      palm: [0, 0.3, -1],
+      pole,
+      curl: 0.35,
+      hz: 0.6,
+      amp: 0.004,
+      axis: [0, 1, 0],
+    },
+    'chin-stroke': {
+      landmark: 'chin',
+      effector: 'tip',
+      offset: [0.01, -0.015, 0.01],
+      hand: [-0.25, 0.75, -0.45],
+      palm: [0, 0.3, -1],
+      pole,
+      curl: 0.35,
+      hz: 1.4,
+      amp: 0.014,
+      axis: [0, 1, 0.3],
+    },
+    mouth: {
+      landmark: 'mouth',
+      effector: 'tip',
+      offset: [0.01, -0.004, 0.012],
+      hand: [-0.35, 0.8, -0.35],
+      palm: [0.1, -0.2, -1],
+      pole,
+      curl: 0.2,
+      hz: 1.0,
+      amp: 0.004,
+      axis: [1, 0, 0],
+    },
   };
-  const label = { 'cheek-palm': 'hand on the cheek', 'cheek-fingers': 'touching the cheek', chin: 'hand on the chin', 'chin-stroke': 'stroking the chin', mouth: 'touching the lips' }[variant];
-  return faceHabit(ctx, t0, 'face-touch', label, specs[variant], { reach: 0.7, hold: [1.0, 3.5], back: 0.8, minHold: 0.6 }, timing, side,
-    { pitch: rng.uniform(0, 0.08), roll: -m * rng.uniform(0, 0.08), yaw: 0 });
+  const label = {
+    'cheek-palm': 'hand on the cheek',
+    'cheek-fingers': 'touching the cheek',
+    chin: 'hand on the chin',
+    'chin-stroke': 'stroking the chin',
+    mouth: 'touching the lips',
+  }[variant];
+  return faceHabit(
+    ctx,
+    t0,
+    'face-touch',
+    label,
+    specs[variant],
+    { reach: 0.7, hold: [1.0, 3.5], back: 0.8, minHold: 0.6 },
+    timing,
+    side,
+    { pitch: rng.uniform(0, 0.08), roll: -m * rng.uniform(0, 0.08), yaw: 0 },
+  );
 }
 
 /** Scratching the top or side of the head. */
@@ -141,11 +240,41 @@ export function headScratch(ctx: PlanCtx, t0: number, timing: Timing = {}): Beha
   const m = sideSign(side);
   const top = rng.chance(0.5);
   const spec: FaceTouchSpec = top
-    ? { landmark: 'crown', effector: 'tip', offset: [0.03, 0.012, rng.uniform(-0.03, 0.03)], hand: [-0.75, 0.45, -0.1], palm: [-0.3, -1, 0], pole: [1, 0.25, 0.25], curl: 0.5, hz: rng.uniform(3.5, 6), amp: rng.uniform(0.01, 0.02), axis: [0, 0.2, 1] }
-    : { landmark: 'temple', effector: 'tip', offset: [0.014, 0.045, -0.035], hand: [-0.45, 0.85, -0.15], palm: [-1, 0.15, 0], pole: [1, -0.1, 0.3], curl: 0.5, hz: rng.uniform(3.5, 6), amp: rng.uniform(0.01, 0.018), axis: [0, 1, 0.4] };
-  return faceHabit(ctx, t0, 'head-scratch', top ? 'scratching the top of the head' : 'scratching the side of the head', spec,
-    { reach: 0.8, hold: [1.0, 3.0], back: 0.85, minHold: 0.6 }, timing, side,
-    { pitch: rng.uniform(0.02, 0.1), roll: -m * rng.uniform(0, 0.06), yaw: 0 });
+    ? {
+        landmark: 'crown',
+        effector: 'tip',
+        offset: [0.03, 0.012, rng.uniform(-0.03, 0.03)],
+        hand: [-0.75, 0.45, -0.1],
+        palm: [-0.3, -1, 0],
+        pole: [1, 0.25, 0.25],
+        curl: 0.5,
+        hz: rng.uniform(3.5, 6),
+        amp: rng.uniform(0.01, 0.02),
+        axis: [0, 0.2, 1],
+      }
+    : {
+        landmark: 'temple',
+        effector: 'tip',
+        offset: [0.014, 0.045, -0.035],
+        hand: [-0.45, 0.85, -0.15],
+        palm: [-1, 0.15, 0],
+        pole: [1, -0.1, 0.3],
+        curl: 0.5,
+        hz: rng.uniform(3.5, 6),
+        amp: rng.uniform(0.01, 0.018),
+        axis: [0, 1, 0.4],
+      };
+  return faceHabit(
+    ctx,
+    t0,
+    'head-scratch',
+    top ? 'scratching the top of the head' : 'scratching the side of the head',
+    spec,
+    { reach: 0.8, hold: [1.0, 3.0], back: 0.85, minHold: 0.6 },
+    timing,
+    side,
+    { pitch: rng.uniform(0.02, 0.1), roll: -m * rng.uniform(0, 0.06), yaw: 0 },
+  );
 }
 
 /** Touching the hair: tucking it behind the ear, or running the hand back through it. */
@@ -161,8 +290,30 @@ export function hairTouch(ctx: PlanCtx, t0: number, timing: Timing = {}): Behavi
   const total = reach + back + pass * (2 * reps - 1);
   if (total > ctx.budget) return null;
   const a: FaceTouchSpec = tuck
-    ? { landmark: 'temple', effector: 'tip', offset: [0.015, 0.0, 0.03], hand: [-0.35, 0.45, -0.8], palm: [-1, 0, 0], pole: [1, -0.4, 0.35], curl: 0.3, hz: 0, amp: 0, axis: [0, 1, 0] }
-    : { landmark: 'forehead', effector: 'tip', offset: [0.03, 0.04, 0.0], hand: [-0.1, 0.35, -1], palm: [0, -1, 0], pole: [1, 0.1, 0.3], curl: 0.4, hz: 0, amp: 0, axis: [0, 1, 0] };
+    ? {
+        landmark: 'temple',
+        effector: 'tip',
+        offset: [0.015, 0.0, 0.03],
+        hand: [-0.35, 0.45, -0.8],
+        palm: [-1, 0, 0],
+        pole: [1, -0.4, 0.35],
+        curl: 0.3,
+        hz: 0,
+        amp: 0,
+        axis: [0, 1, 0],
+      }
+    : {
+        landmark: 'forehead',
+        effector: 'tip',
+        offset: [0.03, 0.04, 0.0],
+        hand: [-0.1, 0.35, -1],
+        palm: [0, -1, 0],
+        pole: [1, 0.1, 0.3],
+        curl: 0.4,
+        hz: 0,
+        amp: 0,
+        axis: [0, 1, 0],
+      };
   const b: FaceTouchSpec = tuck
     ? { ...a, landmark: 'ear', offset: [0.018, 0.03, -0.05], hand: [-0.3, 0.2, -1] }
     : { ...a, landmark: 'back', offset: [0.0, 0.03, -0.012], hand: [-0.1, -0.4, -1] };
@@ -186,7 +337,14 @@ export function hairTouch(ctx: PlanCtx, t0: number, timing: Timing = {}): Behavi
     note: `${tuck ? 'tucking hair behind the ear' : 'running a hand through the hair'}, ${SIDE_NAME[side]} hand`,
     appropriate: false,
     arms: [new ArmTrack(side, keys)],
-    body: [new BodyTrack([{ t: t0, v: {} }, { t: t0 + reach, v: { headRoll: m * 0.05, headPitch: tuck ? 0 : -0.05 } }, { t: tEnd - back, v: { headRoll: m * 0.03 } }, { t: tEnd, v: {} }])],
+    body: [
+      new BodyTrack([
+        { t: t0, v: {} },
+        { t: t0 + reach, v: { headRoll: m * 0.05, headPitch: tuck ? 0 : -0.05 } },
+        { t: tEnd - back, v: { headRoll: m * 0.03 } },
+        { t: tEnd, v: {} },
+      ]),
+    ],
     inappropriate: [{ parts: [ARM_PART[side]!], start: t0, end: tEnd }],
     quiet: [t0, t0 + reach, tEnd - back, tEnd],
   });
@@ -205,8 +363,16 @@ export function yawn(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour |
   const t3 = t2 + ph.back;
   const hEnd = t3 - rng.uniform(0.1, 0.3);
   const cover: FaceTouchSpec = {
-    landmark: 'mouth', effector: 'hand', offset: [0.012, -0.005, 0.045], hand: [-0.85, 0.45, 0.1], palm: [0, 0, -1],
-    pole: [0.3, -1, 0.05], curl: 0.25, hz: 0, amp: 0, axis: [1, 0, 0],
+    landmark: 'mouth',
+    effector: 'hand',
+    offset: [0.012, -0.005, 0.045],
+    hand: [-0.85, 0.45, 0.1],
+    palm: [0, 0, -1],
+    pole: [0.3, -1, 0.05],
+    curl: 0.25,
+    hz: 0,
+    amp: 0,
+    axis: [1, 0, 0],
   };
   const target = faceTarget(side, cover, t1, t2);
   const back = rng.uniform(0.16, 0.32) * ctx.performer.amplitude;
@@ -215,13 +381,34 @@ export function yawn(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour |
     kind: 'yawn',
     note: `yawning behind the ${SIDE_NAME[side]} hand`,
     appropriate: false,
-    arms: [new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }])],
-    body: [new BodyTrack([{ t: h0, v: {} }, { t: t1 + 0.3, v: up }, { t: t2 - 0.2, v: { ...up, headPitch: up.headPitch * 0.8 } }, { t: hEnd, v: {} }])],
+    arms: [
+      new ArmTrack(side, [
+        { t: t0, target: null },
+        { t: t1, target },
+        { t: t2, target },
+        { t: t3, target: null },
+      ]),
+    ],
+    body: [
+      new BodyTrack([
+        { t: h0, v: {} },
+        { t: t1 + 0.3, v: up },
+        { t: t2 - 0.2, v: { ...up, headPitch: up.headPitch * 0.8 } },
+        { t: hEnd, v: {} },
+      ]),
+    ],
     inappropriate: [
       { parts: [ARM_PART[side]!], start: t0, end: t3 },
       { parts: ['head'], start: h0, end: hEnd },
     ],
-    contact: { side: SIDE_NAME[side], landmark: 'mouth', effector: 'hand', offset: mir(cover.offset, sideSign(side)), start: t1, end: t2 },
+    contact: {
+      side: SIDE_NAME[side],
+      landmark: 'mouth',
+      effector: 'hand',
+      offset: mir(cover.offset, sideSign(side)),
+      start: t1,
+      end: t2,
+    },
     quiet: [t0, t1, t2, t3],
   });
 }
@@ -250,14 +437,26 @@ export function armsCrossed(ctx: PlanCtx, t0: number, timing: Timing = {}): Beha
       shrug: 0.03,
     });
     const l = top ? lag : 0;
-    return new ArmTrack(side, [{ t: t0 + l, target: null }, { t: t1 + l, target }, { t: t2 - l, target }, { t: t3 - l, target: null }]);
+    return new ArmTrack(side, [
+      { t: t0 + l, target: null },
+      { t: t1 + l, target },
+      { t: t2 - l, target },
+      { t: t3 - l, target: null },
+    ]);
   });
   return new TrackBehaviour({
     kind: 'arms-crossed',
     note: `arms crossed (${SIDE_NAME[topSide]} forearm on top)`,
     appropriate: false,
     arms,
-    body: [new BodyTrack([{ t: t0, v: {} }, { t: t1, v: { spineHighPitch: 0.02, headPitch: -0.02 } }, { t: t2, v: { spineHighPitch: 0.02 } }, { t: t3, v: {} }])],
+    body: [
+      new BodyTrack([
+        { t: t0, v: {} },
+        { t: t1, v: { spineHighPitch: 0.02, headPitch: -0.02 } },
+        { t: t2, v: { spineHighPitch: 0.02 } },
+        { t: t3, v: {} },
+      ]),
+    ],
     inappropriate: arms.map((a) => ({ parts: [ARM_PART[a.side]!], start: a.start, end: a.end })),
   });
 }
@@ -284,7 +483,12 @@ export function pockets(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviou
       curl: 0.15,
     });
     const l = i * rng.uniform(0, 0.2);
-    return new ArmTrack(side, [{ t: t0 + l, target: null }, { t: t1 + l, target }, { t: t2, target }, { t: t3, target: null }]);
+    return new ArmTrack(side, [
+      { t: t0 + l, target: null },
+      { t: t1 + l, target },
+      { t: t2, target },
+      { t: t3, target: null },
+    ]);
   });
   return new TrackBehaviour({
     kind: 'pockets',
@@ -317,7 +521,12 @@ export function handsOnHips(ctx: PlanCtx, t0: number, timing: Timing = {}): Beha
       curl: 0.2,
     });
     const l = i * rng.uniform(0, 0.2);
-    return new ArmTrack(side, [{ t: t0 + l, target: null }, { t: t1 + l, target }, { t: t2, target }, { t: t3, target: null }]);
+    return new ArmTrack(side, [
+      { t: t0 + l, target: null },
+      { t: t1 + l, target },
+      { t: t2, target },
+      { t: t3, target: null },
+    ]);
   });
   return new TrackBehaviour({
     kind: 'hands-on-hips',
@@ -354,16 +563,34 @@ export function stretch(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviou
       curl: 0.1,
       shrug: 0.05,
     });
-    return new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }]);
+    return new ArmTrack(side, [
+      { t: t0, target: null },
+      { t: t1, target },
+      { t: t2, target },
+      { t: t3, target: null },
+    ]);
   });
   const ext = rng.uniform(0.6, 1.2) * ctx.performer.amplitude;
-  const pose = { spineHighPitch: -0.09 * ext, spineLowPitch: -0.05 * ext, headPitch: -0.12 * ext, neckPitch: -0.05 * ext, pelvisPitch: -0.02 * ext };
+  const pose = {
+    spineHighPitch: -0.09 * ext,
+    spineLowPitch: -0.05 * ext,
+    headPitch: -0.12 * ext,
+    neckPitch: -0.05 * ext,
+    pelvisPitch: -0.02 * ext,
+  };
   return new TrackBehaviour({
     kind: 'stretch',
     note: `stretching (${variant})`,
     appropriate: false,
     arms,
-    body: [new BodyTrack([{ t: t0, v: {} }, { t: t1, v: pose }, { t: t2, v: pose }, { t: t3, v: {} }])],
+    body: [
+      new BodyTrack([
+        { t: t0, v: {} },
+        { t: t1, v: pose },
+        { t: t2, v: pose },
+        { t: t3, v: {} },
+      ]),
+    ],
     inappropriate: [{ parts: ['head', 'torso', 'left_arm', 'right_arm'], start: t0, end: t3 }],
     quiet: [t0, t1, t2, t3],
   });
@@ -384,14 +611,23 @@ export function phone(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
     const m = sideSign(side);
     const two = hands.length === 2;
     const target: ArmTarget = (t, rig) => ({
-      point: rig.at(J.SpineShoulder, [at[0] + (two ? m * 0.045 : m * 0.01), at[1] + 0.004 * Math.sin(2 * Math.PI * tapHz * t) * (side === 1 ? 1 : 0), at[2]]),
+      point: rig.at(J.SpineShoulder, [
+        at[0] + (two ? m * 0.045 : m * 0.01),
+        at[1] + 0.004 * Math.sin(2 * Math.PI * tapHz * t) * (side === 1 ? 1 : 0),
+        at[2],
+      ]),
       effector: 'hand',
       hand: rig.dir(J.SpineShoulder, two ? [-m * 0.45, 0.5, 0.75] : [-m * 0.2, 0.6, 0.78]),
       palm: rig.dir(J.SpineShoulder, two ? [-m * 0.6, 0.75, 0] : [0, 1, -0.3]),
       pole: rig.dir(J.SpineShoulder, mir([0.2, -1, -0.25], m)),
       curl: 0.45,
     });
-    return new ArmTrack(side, [{ t: t0, target: null }, { t: t1, target }, { t: t2, target }, { t: t3, target: null }]);
+    return new ArmTrack(side, [
+      { t: t0, target: null },
+      { t: t1, target },
+      { t: t2, target },
+      { t: t3, target: null },
+    ]);
   });
   const look = rng.uniform(0.35, 0.6);
   const hLead = 0.2;
@@ -401,7 +637,14 @@ export function phone(ctx: PlanCtx, t0: number, timing: Timing = {}): Behaviour 
     note: `looking down at a phone (${hands.length === 2 ? 'both hands' : SIDE_NAME[hands[0]!] + ' hand'})`,
     appropriate: false,
     arms,
-    body: [new BodyTrack([{ t: t0 + hLead, v: {} }, { t: t1 + hLead, v: down }, { t: t2, v: down }, { t: t3 - 0.1, v: {} }])],
+    body: [
+      new BodyTrack([
+        { t: t0 + hLead, v: {} },
+        { t: t1 + hLead, v: down },
+        { t: t2, v: down },
+        { t: t3 - 0.1, v: {} },
+      ]),
+    ],
     inappropriate: [
       ...arms.map((a) => ({ parts: [ARM_PART[a.side]!], start: a.start, end: a.end })),
       { parts: ['head'] as PartName[], start: t0 + hLead, end: t3 - 0.1 },
@@ -431,7 +674,8 @@ export function crossLegs(ctx: PlanCtx, t0: number, timing: Timing = {}): Behavi
   const lift = rng.uniform(0.04, 0.07) * s;
   const over = rng.uniform(0.55, 0.9);
   const footLen = p.boneLength[LEG_SLOTS[cross]![3]!]!;
-  const envelope = (t: number) => Math.min(ramp(t, tw, t0 + 0.3 * ph.reach), 1 - ramp(t, t3 - 0.3 * ph.back, t3 + shift));
+  const envelope = (t: number) =>
+    Math.min(ramp(t, tw, t0 + 0.3 * ph.reach), 1 - ramp(t, t3 - 0.3 * ph.back, t3 + shift));
   return new TrackBehaviour({
     kind: 'cross-legs',
     note: `legs crossed (${SIDE_NAME[cross]} over)`,
@@ -439,7 +683,11 @@ export function crossLegs(ctx: PlanCtx, t0: number, timing: Timing = {}): Behavi
     span: [tw, t3 + shift],
     // The feet stay where they stood when the weight went over (no idle stance change under a crossed
     // leg), and the idle stance's own weight on one leg gives way to this one.
-    stance: (t: number) => ({ ref: tw, hold: ramp(t, tw, tw + 0.2) * (1 - ramp(t, t3, t3 + shift)), level: envelope(t) }),
+    stance: (t: number) => ({
+      ref: tw,
+      hold: ramp(t, tw, tw + 0.2) * (1 - ramp(t, t3, t3 + shift)),
+      level: envelope(t),
+    }),
     extraBody: (t: number, st: BodyState) => {
       const w = envelope(t);
       if (w <= 0) return;

@@ -49,7 +49,10 @@ export interface StanceNow {
   weight: number;
 }
 const newStanceNow = (): StanceNow => ({
-  feet: [{ x: 0, z: 0, yaw: 0, raise: 0, lift: 0 }, { x: 0, z: 0, yaw: 0, raise: 0, lift: 0 }],
+  feet: [
+    { x: 0, z: 0, yaw: 0, raise: 0, lift: 0 },
+    { x: 0, z: 0, yaw: 0, raise: 0, lift: 0 },
+  ],
   weight: 0,
 });
 
@@ -92,7 +95,11 @@ export class IdleLayer {
   private readonly footPhi: number;
   private readonly footLength: [number, number];
 
-  constructor(rng: Random, private readonly p: Performer, seconds: number) {
+  constructor(
+    rng: Random,
+    private readonly p: Performer,
+    seconds: number,
+  ) {
     const r = p.style.restless;
     const m = p.manner;
     this.s = p.height / 1.78;
@@ -108,10 +115,19 @@ export class IdleLayer {
       return [rng.uniform(1.2, 5.5) / r, rng.uniform(0.35, 0.8) / p.speed, clamp(v, -0.5, 0.5)];
     });
     // Head tilts held for seconds (listening, thinking), now one side, now the other, now square.
-    const tiltValue = () => (rng.chance(0.35) ? rng.normal(0, 0.03) : rng.pick([-1, 1]) * Math.min(0.26, rng.uniform(0.05, 0.24) * m.headTilt));
-    this.tilt = new Glide(seconds, tiltValue(), () => [rng.uniform(1.5, 7) / Math.sqrt(r), rng.uniform(0.4, 1.1) / p.speed, tiltValue()]);
+    const tiltValue = () =>
+      rng.chance(0.35) ? rng.normal(0, 0.03) : rng.pick([-1, 1]) * Math.min(0.26, rng.uniform(0.05, 0.24) * m.headTilt);
+    this.tilt = new Glide(seconds, tiltValue(), () => [
+      rng.uniform(1.5, 7) / Math.sqrt(r),
+      rng.uniform(0.4, 1.1) / p.speed,
+      tiltValue(),
+    ]);
     // Where the eyes go: the counter, the customer, a little up.
-    this.gaze = new Glide(seconds, rng.normal(0, 0.04), () => [rng.uniform(2, 8) / r, rng.uniform(0.4, 0.9) / p.speed, clamp(rng.normal(0.01, 0.05), -0.1, 0.13)]);
+    this.gaze = new Glide(seconds, rng.normal(0, 0.04), () => [
+      rng.uniform(2, 8) / r,
+      rng.uniform(0.4, 0.9) / p.speed,
+      clamp(rng.normal(0.01, 0.05), -0.1, 0.13),
+    ]);
     this.nodWobble = new Wobble(rng, rng.uniform(0.15, 0.3));
     this.tiltWobble = new Wobble(rng, rng.uniform(0.1, 0.25));
     this.trunkSway = new Wobble(rng, rng.uniform(0.04, 0.09));
@@ -131,7 +147,7 @@ export class IdleLayer {
       const first: Side = prev.weight > 0.3 ? 1 : prev.weight < -0.3 ? 0 : rng.chance(0.5) ? 0 : 1;
       this.changes.push({ t, d, first, to });
       prev = to;
-      t += d + rng.uniform(0.4, 1.6) * m.stanceChange / Math.sqrt(r);
+      t += d + (rng.uniform(0.4, 1.6) * m.stanceChange) / Math.sqrt(r);
     }
   }
 
@@ -174,10 +190,16 @@ export class IdleLayer {
     const x = rng.next() * (w.together + w.hip + w.wide);
     const width: StanceWidth = x < w.together ? 'together' : x < w.together + w.hip ? 'hip' : 'wide';
     const hipX = p.boneLength[J.HipLeft]! * 0.857;
-    let half = width === 'together' ? rng.uniform(0.03, 0.05) * s : width === 'hip' ? hipX * rng.uniform(0.85, 1.35) : hipX * rng.uniform(1.6, 2.8);
+    let half =
+      width === 'together'
+        ? rng.uniform(0.03, 0.05) * s
+        : width === 'hip'
+          ? hipX * rng.uniform(0.85, 1.35)
+          : hipX * rng.uniform(1.6, 2.8);
     half = Math.max(half, MIN_ANKLE_GAP / 2 + 0.003);
     const centre = rng.uniform(-0.012, 0.012) * s;
-    const stagger = (rng.chance(p.manner.staggerChance) ? rng.pick([-1, 1]) * rng.uniform(0.1, 0.25) : rng.uniform(-0.03, 0.03)) * s;
+    const stagger =
+      (rng.chance(p.manner.staggerChance) ? rng.pick([-1, 1]) * rng.uniform(0.1, 0.25) : rng.uniform(-0.03, 0.03)) * s;
     const minToe = width === 'together' ? 0.05 : -0.05;
     const toe = () => clamp(p.toeOut + rng.normal(0, 0.08), minToe, 0.7);
     const st: Stance = {
@@ -191,7 +213,14 @@ export class IdleLayer {
 
   /** The same feet with the weight moved (no step). */
   private reweigh(rng: Random, prev: Stance): Stance {
-    const st: Stance = { width: prev.width, feet: [{ ...prev.feet[0], raise: 0 }, { ...prev.feet[1], raise: 0 }], weight: 0 };
+    const st: Stance = {
+      width: prev.width,
+      feet: [
+        { ...prev.feet[0], raise: 0 },
+        { ...prev.feet[1], raise: 0 },
+      ],
+      weight: 0,
+    };
     this.loadLeg(rng, st, this.drawWeight(rng), false);
     return st;
   }
@@ -288,7 +317,11 @@ export class IdleLayer {
     const hip = clamp(m.hipSway, 0.4, 2.5);
     const shift = W * Math.min(0.03 * s + 0.5 * half, 0.065 * s) * Math.sqrt(hip);
     const centre = (stance.feet[0].x + stance.feet[1].x) / 2;
-    const tilt = this.tilt.at(t) * (1 - 0.5 * quietHead) + p.style.headRoll + 0.02 * this.tiltWobble.at(t) * (1 - 0.7 * quietHead) + ws * 0.015;
+    const tilt =
+      this.tilt.at(t) * (1 - 0.5 * quietHead) +
+      p.style.headRoll +
+      0.02 * this.tiltWobble.at(t) * (1 - 0.7 * quietHead) +
+      ws * 0.015;
     const roll = clamp(tilt - 0.5 * p.style.trunkRoll, -0.3, 0.3);
     const gaze = this.gaze.at(t) * (1 - 0.6 * quietHead);
     const slouch = p.style.slouch;
@@ -302,13 +335,21 @@ export class IdleLayer {
       heading: 0.025 * r * w4,
       // A positive pelvis pitch tips the trunk forward (as in a bow). `lean` enters negatively and is given
       // back at neck and head; a stoop tips the trunk forward at the hips, the eyes kept about level.
-      pelvis: euler(-p.style.lean + p.style.stoop + 0.01 * r * w2, ws * 0.03 + W * 0.03, (ws * 0.045 + W * 0.055) * hip + 0.006 * r * w3 + p.style.hipTilt),
+      pelvis: euler(
+        -p.style.lean + p.style.stoop + 0.01 * r * w2,
+        ws * 0.03 + W * 0.03,
+        (ws * 0.045 + W * 0.055) * hip + 0.006 * r * w3 + p.style.hipTilt,
+      ),
       spineLow: euler(
         0.2 * slouch - 0.006 * r * w2 - 0.004 * breath + 0.008 * r * sway,
         0,
         (-ws * 0.032 - W * 0.045) * hip - 0.004 * r * w3 - p.style.hipTilt + 0.6 * p.style.trunkRoll + 0.012 * r * sway,
       ),
-      spineHigh: euler(0.8 * slouch - 0.009 * breath, -ws * 0.01 + p.style.trunkYaw, -ws * 0.012 - W * 0.01 + 0.4 * p.style.trunkRoll),
+      spineHigh: euler(
+        0.8 * slouch - 0.009 * breath,
+        -ws * 0.01 + p.style.trunkYaw,
+        -ws * 0.012 - W * 0.01 + 0.4 * p.style.trunkRoll,
+      ),
       // The head is carried forward and lifted back towards level over a rounded back.
       neck: euler(
         0.6 * p.style.lean - 0.3 * p.style.stoop + p.style.neckPitch + 0.15 * slouch + 0.3 * gaze + 0.004 * breath,
@@ -316,8 +357,14 @@ export class IdleLayer {
         m.neckShare * roll,
       ),
       head: euler(
-        p.style.headPitch + 0.4 * p.style.lean - 0.55 * p.style.stoop - 0.75 * slouch - 0.5 * p.style.neckPitch + 0.7 * gaze +
-          0.028 * this.nodWobble.at(t) * (1 - 0.7 * quietHead) + 0.006 * breath,
+        p.style.headPitch +
+          0.4 * p.style.lean -
+          0.55 * p.style.stoop -
+          0.75 * slouch -
+          0.5 * p.style.neckPitch +
+          0.7 * gaze +
+          0.028 * this.nodWobble.at(t) * (1 - 0.7 * quietHead) +
+          0.006 * breath,
         0.65 * look + p.style.headYaw,
         (1 - m.neckShare) * roll,
       ),
@@ -334,7 +381,11 @@ export class IdleLayer {
     const f = stance.feet[side];
     const phi = Math.min(this.footPhi + f.raise, 1.3);
     const up = this.footLength[side] * (Math.sin(phi) - Math.sin(this.footPhi));
-    return { pos: [f.x, p.ankleHeight + up + f.lift, f.z], yaw: f.yaw, pitch: p.style.footPitch + (phi - this.footPhi) + 0.15 * (f.lift / (0.035 * this.s)) };
+    return {
+      pos: [f.x, p.ankleHeight + up + f.lift, f.z],
+      yaw: f.yaw,
+      pitch: p.style.footPitch + (phi - this.footPhi) + 0.15 * (f.lift / (0.035 * this.s)),
+    };
   }
 
   /** Relaxed hanging arms (needs the trunk already solved into the rig). */

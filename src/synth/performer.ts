@@ -133,8 +133,15 @@ function hipDrop(L: ArrayLike<number>): number {
 /** Height of the crown above the floor for a straight standing body with these bone lengths. */
 export function standingHeight(L: ArrayLike<number>, headScale: number, ankleHeight: number): number {
   return (
-    ankleHeight + L[J.AnkleLeft]! + L[J.KneeLeft]! + hipDrop(L) +
-    L[J.SpineMid]! + L[J.SpineShoulder]! + L[J.Neck]! + L[J.Head]! + HEAD_TOP * headScale
+    ankleHeight +
+    L[J.AnkleLeft]! +
+    L[J.KneeLeft]! +
+    hipDrop(L) +
+    L[J.SpineMid]! +
+    L[J.SpineShoulder]! +
+    L[J.Neck]! +
+    L[J.Head]! +
+    HEAD_TOP * headScale
   );
 }
 
@@ -155,7 +162,14 @@ interface StyleDraw {
 }
 
 /** Relative chances of the styles. */
-const STYLE_WEIGHT: Record<MovementStyle, number> = { neutral: 0.26, energetic: 0.15, tired: 0.15, feminine: 0.16, masculine: 0.16, elderly: 0.12 };
+const STYLE_WEIGHT: Record<MovementStyle, number> = {
+  neutral: 0.26,
+  energetic: 0.15,
+  tired: 0.15,
+  feminine: 0.16,
+  masculine: 0.16,
+  elderly: 0.12,
+};
 
 /** The style's parameters, drawn from rng (ranges per style). */
 function drawStyle(rng: Random, name: MovementStyle): StyleDraw {
@@ -178,44 +192,138 @@ function drawStyle(rng: Random, name: MovementStyle): StyleDraw {
   switch (name) {
     case 'energetic':
       return {
-        speed: u(1.15, 1.35), amplitude: u(1.15, 1.35), slouch: u(-0.05, 0.05), headPitch: u(-0.12, 0.08), neckPitch: u(-0.04, 0.04), stoop: u(-0.02, 0.02),
-        lean: u(-0.05, 0.15), armAbduct: [0.06, 0.16], elbowFlex: [0.15, 0.5], restless: u(1.1, 1.6), stanceHalf: [0.8, 2.4], toeOut: [0, 0.4],
-        manner: manner({ bowDepth: u(1.0, 1.15), spread: u(1.1, 1.3), stanceChange: u(7, 18), oneLegChance: 0.25, stanceWidth: { together: 0.15, hip: 0.5, wide: 0.35 } }),
+        speed: u(1.15, 1.35),
+        amplitude: u(1.15, 1.35),
+        slouch: u(-0.05, 0.05),
+        headPitch: u(-0.12, 0.08),
+        neckPitch: u(-0.04, 0.04),
+        stoop: u(-0.02, 0.02),
+        lean: u(-0.05, 0.15),
+        armAbduct: [0.06, 0.16],
+        elbowFlex: [0.15, 0.5],
+        restless: u(1.1, 1.6),
+        stanceHalf: [0.8, 2.4],
+        toeOut: [0, 0.4],
+        manner: manner({
+          bowDepth: u(1.0, 1.15),
+          spread: u(1.1, 1.3),
+          stanceChange: u(7, 18),
+          oneLegChance: 0.25,
+          stanceWidth: { together: 0.15, hip: 0.5, wide: 0.35 },
+        }),
       };
     case 'tired':
       return {
-        speed: u(0.7, 0.85), amplitude: u(0.7, 0.85), slouch: u(0.1, 0.22), headPitch: u(0.02, 0.2), neckPitch: u(0.02, 0.12), stoop: u(0, 0.07),
-        lean: u(0, 0.25), armAbduct: [0.03, 0.1], elbowFlex: [0.1, 0.4], restless: u(0.6, 1.2), stanceHalf: [0.7, 2.2], toeOut: [0, 0.45],
-        manner: manner({ bowDepth: u(0.8, 0.95), spread: u(0.8, 0.95), handHeight: u(-0.04, 0), claspBow: 0.35, kneeBend: u(0.002, 0.007), oneLegChance: 0.6, stanceChange: u(8, 22), stanceWidth: { together: 0.15, hip: 0.5, wide: 0.35 } }),
+        speed: u(0.7, 0.85),
+        amplitude: u(0.7, 0.85),
+        slouch: u(0.1, 0.22),
+        headPitch: u(0.02, 0.2),
+        neckPitch: u(0.02, 0.12),
+        stoop: u(0, 0.07),
+        lean: u(0, 0.25),
+        armAbduct: [0.03, 0.1],
+        elbowFlex: [0.1, 0.4],
+        restless: u(0.6, 1.2),
+        stanceHalf: [0.7, 2.2],
+        toeOut: [0, 0.45],
+        manner: manner({
+          bowDepth: u(0.8, 0.95),
+          spread: u(0.8, 0.95),
+          handHeight: u(-0.04, 0),
+          claspBow: 0.35,
+          kneeBend: u(0.002, 0.007),
+          oneLegChance: 0.6,
+          stanceChange: u(8, 22),
+          stanceWidth: { together: 0.15, hip: 0.5, wide: 0.35 },
+        }),
       };
     case 'feminine':
       return {
-        speed: u(0.95, 1.12), amplitude: u(0.85, 1.02), slouch: u(-0.04, 0.08), headPitch: u(-0.1, 0.15), neckPitch: u(-0.03, 0.06), stoop: u(-0.02, 0.03),
-        lean: u(-0.05, 0.2), armAbduct: [0.03, 0.09], elbowFlex: [0.25, 0.7], restless: u(0.7, 1.4), stanceHalf: [0.45, 1.3], toeOut: [0.05, 0.5],
+        speed: u(0.95, 1.12),
+        amplitude: u(0.85, 1.02),
+        slouch: u(-0.04, 0.08),
+        headPitch: u(-0.1, 0.15),
+        neckPitch: u(-0.03, 0.06),
+        stoop: u(-0.02, 0.03),
+        lean: u(-0.05, 0.2),
+        armAbduct: [0.03, 0.09],
+        elbowFlex: [0.25, 0.7],
+        restless: u(0.7, 1.4),
+        stanceHalf: [0.45, 1.3],
+        toeOut: [0.05, 0.5],
         manner: manner({
-          spread: u(0.75, 0.92), handHeight: u(0.02, 0.06), claspBow: 0.7, hipSway: u(1.5, 2.3), headTilt: u(1.1, 1.6),
-          staggerChance: 0.5, oneLegChance: 0.45, stanceWidth: { together: 0.55, hip: 0.4, wide: 0.05 },
+          spread: u(0.75, 0.92),
+          handHeight: u(0.02, 0.06),
+          claspBow: 0.7,
+          hipSway: u(1.5, 2.3),
+          headTilt: u(1.1, 1.6),
+          staggerChance: 0.5,
+          oneLegChance: 0.45,
+          stanceWidth: { together: 0.55, hip: 0.4, wide: 0.05 },
         }),
       };
     case 'masculine':
       return {
-        speed: u(0.88, 1.08), amplitude: u(1.0, 1.2), slouch: u(-0.03, 0.1), headPitch: u(-0.12, 0.15), neckPitch: u(-0.03, 0.06), stoop: u(-0.02, 0.04),
-        lean: u(-0.05, 0.25), armAbduct: [0.1, 0.22], elbowFlex: [0.15, 0.5], restless: u(0.6, 1.3), stanceHalf: [1.1, 2.6], toeOut: [0.1, 0.55],
+        speed: u(0.88, 1.08),
+        amplitude: u(1.0, 1.2),
+        slouch: u(-0.03, 0.1),
+        headPitch: u(-0.12, 0.15),
+        neckPitch: u(-0.03, 0.06),
+        stoop: u(-0.02, 0.04),
+        lean: u(-0.05, 0.25),
+        armAbduct: [0.1, 0.22],
+        elbowFlex: [0.15, 0.5],
+        restless: u(0.6, 1.3),
+        stanceHalf: [1.1, 2.6],
+        toeOut: [0.1, 0.55],
         manner: manner({
-          spread: u(1.1, 1.35), handHeight: u(-0.06, -0.01), claspBow: 0.3, hipSway: u(0.5, 0.85), headTilt: u(0.5, 0.9),
-          staggerChance: 0.25, oneLegChance: 0.25, stanceWidth: { together: 0.05, hip: 0.45, wide: 0.5 },
+          spread: u(1.1, 1.35),
+          handHeight: u(-0.06, -0.01),
+          claspBow: 0.3,
+          hipSway: u(0.5, 0.85),
+          headTilt: u(0.5, 0.9),
+          staggerChance: 0.25,
+          oneLegChance: 0.25,
+          stanceWidth: { together: 0.05, hip: 0.45, wide: 0.5 },
         }),
       };
     case 'elderly':
       return {
-        speed: u(0.6, 0.78), amplitude: u(0.7, 0.85), slouch: u(0.15, 0.25), headPitch: u(0, 0.15), neckPitch: u(0.08, 0.18), stoop: u(0.06, 0.16),
-        lean: u(-0.05, 0.2), armAbduct: [0.06, 0.16], elbowFlex: [0.25, 0.6], restless: u(0.5, 1.0), stanceHalf: [0.9, 2.3], toeOut: [0.1, 0.5],
-        manner: manner({ bowDepth: u(0.65, 0.85), spread: u(0.85, 1.0), kneeBend: u(0.003, 0.01), stanceChange: u(15, 40), oneLegChance: 0.2, stanceWidth: { together: 0.1, hip: 0.5, wide: 0.4 } }),
+        speed: u(0.6, 0.78),
+        amplitude: u(0.7, 0.85),
+        slouch: u(0.15, 0.25),
+        headPitch: u(0, 0.15),
+        neckPitch: u(0.08, 0.18),
+        stoop: u(0.06, 0.16),
+        lean: u(-0.05, 0.2),
+        armAbduct: [0.06, 0.16],
+        elbowFlex: [0.25, 0.6],
+        restless: u(0.5, 1.0),
+        stanceHalf: [0.9, 2.3],
+        toeOut: [0.1, 0.5],
+        manner: manner({
+          bowDepth: u(0.65, 0.85),
+          spread: u(0.85, 1.0),
+          kneeBend: u(0.003, 0.01),
+          stanceChange: u(15, 40),
+          oneLegChance: 0.2,
+          stanceWidth: { together: 0.1, hip: 0.5, wide: 0.4 },
+        }),
       };
     default:
       return {
-        speed: 1, amplitude: 1, slouch: u(-0.02, 0.12), headPitch: u(-0.12, 0.2), neckPitch: u(-0.03, 0.08), stoop: u(-0.02, 0.04),
-        lean: u(-0.05, 0.3), armAbduct: [0.05, 0.16], elbowFlex: [0.15, 0.6], restless: u(0.6, 1.5), stanceHalf: [0.6, 2.1], toeOut: [-0.02, 0.45],
+        speed: 1,
+        amplitude: 1,
+        slouch: u(-0.02, 0.12),
+        headPitch: u(-0.12, 0.2),
+        neckPitch: u(-0.03, 0.08),
+        stoop: u(-0.02, 0.04),
+        lean: u(-0.05, 0.3),
+        armAbduct: [0.05, 0.16],
+        elbowFlex: [0.15, 0.6],
+        restless: u(0.6, 1.5),
+        stanceHalf: [0.6, 2.1],
+        toeOut: [-0.02, 0.45],
         manner: manner({}),
       };
   }
@@ -309,6 +417,9 @@ export function makePerformer(rng: Random, opts: PerformerOptions = {}): Perform
   const w = performer.manner.stanceWidth;
   const together = rng.chance(w.together / (w.together + w.hip + w.wide));
   if (together) performer.stanceHalfWidth = rng.uniform(0.03, 0.05) * s;
-  performer.stagger = (rng.chance(performer.manner.staggerChance) ? rng.pick([-1, 1]) * rng.uniform(0.1, 0.25) : rng.uniform(-0.04, 0.04)) * s;
+  performer.stagger =
+    (rng.chance(performer.manner.staggerChance)
+      ? rng.pick([-1, 1]) * rng.uniform(0.1, 0.25)
+      : rng.uniform(-0.04, 0.04)) * s;
   return performer;
 }

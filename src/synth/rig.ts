@@ -1,4 +1,28 @@
-import { add, conjugate, cross, decodePose, dot, FEATURE_SIZE, fromUnitVectors, identity, J, JOINT_COUNT, length, multiply, normalize, type Quat, readVec3, REST_DIRECTION, rotate, rotationY, scale, slerp, sub, toRotationVector, type Vec3 } from '../core/index.js';
+import {
+  add,
+  conjugate,
+  cross,
+  decodePose,
+  dot,
+  FEATURE_SIZE,
+  fromUnitVectors,
+  identity,
+  J,
+  JOINT_COUNT,
+  length,
+  multiply,
+  normalize,
+  type Quat,
+  readVec3,
+  REST_DIRECTION,
+  rotate,
+  rotationY,
+  scale,
+  slerp,
+  sub,
+  toRotationVector,
+  type Vec3,
+} from '../core/index.js';
 import { clamp } from './curves.js';
 import type { Performer } from './performer.js';
 
@@ -211,7 +235,10 @@ export class Rig {
    * shifts and bows would otherwise pull a straight leg off the floor). Returns the drop in metres.
    */
   reachDrop(st: BodyState): number {
-    const F = multiply(rotationY(st.heading + st.pelvis.yaw), eulerQuat({ pitch: st.pelvis.pitch, yaw: 0, roll: st.pelvis.roll }));
+    const F = multiply(
+      rotationY(st.heading + st.pelvis.yaw),
+      eulerQuat({ pitch: st.pelvis.pitch, yaw: 0, roll: st.pelvis.roll }),
+    );
     let drop = 0;
     for (const side of [0, 1] as const) {
       const [jH, jK, jA] = LEG_SLOTS[side]!;
@@ -236,7 +263,13 @@ export class Rig {
     this.setSlot(J.Head, eulerQuat(st.head));
     this.rootPos = st.root;
     this.rootHeading = st.heading + st.pelvis.yaw;
-    decodePose(this.features, { position: this.rootPos, heading: this.rootHeading }, this.L, this.positions, this.frames);
+    decodePose(
+      this.features,
+      { position: this.rootPos, heading: this.rootHeading },
+      this.L,
+      this.positions,
+      this.frames,
+    );
   }
 
   /** Clavicle direction for an upper arm direction (scapula rhythm: it rises and comes forward with the arm). */
@@ -248,7 +281,7 @@ export class Rig {
     let prot = 0;
     if (upper) {
       const u = rotate(conjugate(chest), upper);
-      elev += 0.32 * Math.pow(clamp((u[1] + 0.25) / 1.25, 0, 1), 1.6);
+      elev += 0.32 * clamp((u[1] + 0.25) / 1.25, 0, 1) ** 1.6;
       prot = 0.2 * clamp(u[2], 0, 1) + 0.12 * clamp(-m * u[0], 0, 1);
     }
     const rest = REST_DIRECTION[jS]!;
@@ -333,7 +366,12 @@ export class Rig {
     const palm = rotate(B, [-m, 0, 0.15]);
     const hand = towards(fore, rotate(B, [-m * 0.5, 0, 1]), wristFlex);
     const clav = this.clavicle(side, upper, shrug);
-    return this.armFromDirections(side, { clavicle: clav, upper, fore, ...this.handDirections(side, fore, hand, palm, 0.35) });
+    return this.armFromDirections(side, {
+      clavicle: clav,
+      upper,
+      fore,
+      ...this.handDirections(side, fore, hand, palm, 0.35),
+    });
   }
 
   /** Sets the leg rotations so the ankles stand where the state says, knees bending towards the toes. */
@@ -367,7 +405,13 @@ export class Rig {
     for (const side of [0, 1] as const) {
       ARM_SLOTS[side]!.forEach((j, i) => this.setSlot(j, st.arms[side][i]!));
     }
-    decodePose(this.features, { position: this.rootPos, heading: this.rootHeading }, this.L, this.positions, this.frames);
+    decodePose(
+      this.features,
+      { position: this.rootPos, heading: this.rootHeading },
+      this.L,
+      this.positions,
+      this.frames,
+    );
     return this.positions;
   }
 }

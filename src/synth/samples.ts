@@ -32,22 +32,49 @@ export const GENERATED_SAMPLES: readonly GeneratedSample[] = [
     titles: { ja: '受付: お辞儀・挨拶・鼻をかく・顔に触れる' },
     description:
       'Generated, 40 s: idle, a 30-degree bow, a greeting wave, a right-hand nose scratch (about 12-16 s), idle, a face touch, idle. Light Kinect-like noise. Labels mark the inappropriate spans.',
-    options: { scenario: 'receptionist', seconds: 40, seed: 1, noise: SAMPLE_NOISE, distance: 2.2, yaw: 12, height: 1.68, cameraHeight: 1.2 },
+    options: {
+      scenario: 'receptionist',
+      seconds: 40,
+      seed: 1,
+      noise: SAMPLE_NOISE,
+      distance: 2.2,
+      yaw: 12,
+      height: 1.68,
+      cameraHeight: 1.2,
+    },
     default: true,
   },
   {
     id: 'nose-scratch-left',
     title: "Nose scratching with the left hand (the paper's case)",
     titles: { ja: '左手で鼻をかく（論文の例）' },
-    description: 'Generated, 20 s: left-hand nose scratches between idle and polite gestures, as in the paper\'s test input.',
-    options: { scenario: 'nose-scratch', seconds: 20, seed: 7, noise: SAMPLE_NOISE, hand: 'left', distance: 2.6, yaw: -8, cameraHeight: 1.3 },
+    description:
+      "Generated, 20 s: left-hand nose scratches between idle and polite gestures, as in the paper's test input.",
+    options: {
+      scenario: 'nose-scratch',
+      seconds: 20,
+      seed: 7,
+      noise: SAMPLE_NOISE,
+      hand: 'left',
+      distance: 2.6,
+      yaw: -8,
+      cameraHeight: 1.3,
+    },
   },
   {
     id: 'cross-legs',
     title: 'Crossing the legs while standing',
     titles: { ja: '立ったまま足を組む' },
     description: 'Generated, 20 s: standing with the legs crossed, between idle periods and polite gestures.',
-    options: { scenario: 'cross-legs', seconds: 20, seed: 11, noise: SAMPLE_NOISE, distance: 2.8, yaw: 20, cameraHeight: 1.0 },
+    options: {
+      scenario: 'cross-legs',
+      seconds: 20,
+      seed: 11,
+      noise: SAMPLE_NOISE,
+      distance: 2.8,
+      yaw: 20,
+      cameraHeight: 1.0,
+    },
   },
 ];
 
@@ -55,11 +82,19 @@ export const GENERATED_SAMPLES: readonly GeneratedSample[] = [
 export const LABANOTATION_SAMPLES: readonly { file: string; title: string; titleJa: string }[] = [
   { file: 'Ges01_wavehand.csv', title: 'Real Kinect v2: greeting hand wave', titleJa: '実データ: 手を振る' },
   { file: 'Ges02_balancinghands.csv', title: 'Real Kinect v2: balancing hands', titleJa: '実データ: 両手でバランス' },
-  { file: 'Ges03_drawlines.csv', title: 'Real Kinect v2: drawing lines in the air', titleJa: '実データ: 空中に線を描く' },
+  {
+    file: 'Ges03_drawlines.csv',
+    title: 'Real Kinect v2: drawing lines in the air',
+    titleJa: '実データ: 空中に線を描く',
+  },
   { file: 'Ges04_comehere.csv', title: 'Real Kinect v2: beckoning "come here"', titleJa: '実データ: 手招き' },
   { file: 'Ges05_demopoint.csv', title: 'Real Kinect v2: pointing / presenting', titleJa: '実データ: 指し示す' },
   { file: 'Ges06_chickenwing.csv', title: 'Real Kinect v2: "chicken wing" arm gesture', titleJa: '実データ: 腕の動き' },
-  { file: 'KinectReader_sample_joints.csv', title: 'Real Kinect v2: KinectReader sample capture', titleJa: '実データ: KinectReader サンプル' },
+  {
+    file: 'KinectReader_sample_joints.csv',
+    title: 'Real Kinect v2: KinectReader sample capture',
+    titleJa: '実データ: KinectReader サンプル',
+  },
 ];
 
 const LICENCE = {
@@ -102,11 +137,17 @@ export function sampleFiles(): SampleFile[] {
   }
   for (const r of LABANOTATION_SAMPLES) {
     entries.push({
-      id: 'labanotation-' + r.file.replace(/\.csv$/, '').toLowerCase().replace(/[^a-z0-9]+/g, '-'),
+      id:
+        'labanotation-' +
+        r.file
+          .replace(/\.csv$/, '')
+          .toLowerCase()
+          .replace(/[^a-z0-9]+/g, '-'),
       title: r.title,
       titles: { ja: r.titleJa },
       file: `labanotation/${r.file}`,
-      description: 'A real Kinect v2 recording of an appropriate gesture (KinectReader CSV), from the Labanotation Suite.',
+      description:
+        'A real Kinect v2 recording of an appropriate gesture (KinectReader CSV), from the Labanotation Suite.',
       group: 'real',
       ...LICENCE,
     });

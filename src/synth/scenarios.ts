@@ -3,7 +3,17 @@ import type { Behaviour } from './behaviour.js';
 import { freeGesture } from './free-gestures.js';
 import { bow, clasp, guide, nod, point, step, talk, wave } from './gestures.js';
 import {
-  armsCrossed, crossLegs, faceTouch, hairTouch, handsOnHips, headScratch, noseScratch, phone, pockets, stretch, yawn,
+  armsCrossed,
+  crossLegs,
+  faceTouch,
+  hairTouch,
+  handsOnHips,
+  headScratch,
+  noseScratch,
+  phone,
+  pockets,
+  stretch,
+  yawn,
 } from './habits.js';
 import type { PlanCtx, Timing } from './plan.js';
 
@@ -24,9 +34,27 @@ export interface BehaviourInfo {
 const ARMS: PartName[] = ['left_arm', 'right_arm'];
 
 export const BEHAVIOURS: readonly BehaviourInfo[] = [
-  { name: 'bow-15', appropriate: true, parts: [], description: 'a light bow of about 15 degrees', make: (c, t, k) => bow(c, t, 15, k) },
-  { name: 'bow-30', appropriate: true, parts: [], description: 'a bow of about 30 degrees (greeting)', make: (c, t, k) => bow(c, t, 30, k) },
-  { name: 'bow-45', appropriate: true, parts: [], description: 'a deep bow of about 45 degrees (thanks, apology)', make: (c, t, k) => bow(c, t, 45, k) },
+  {
+    name: 'bow-15',
+    appropriate: true,
+    parts: [],
+    description: 'a light bow of about 15 degrees',
+    make: (c, t, k) => bow(c, t, 15, k),
+  },
+  {
+    name: 'bow-30',
+    appropriate: true,
+    parts: [],
+    description: 'a bow of about 30 degrees (greeting)',
+    make: (c, t, k) => bow(c, t, 30, k),
+  },
+  {
+    name: 'bow-45',
+    appropriate: true,
+    parts: [],
+    description: 'a deep bow of about 45 degrees (thanks, apology)',
+    make: (c, t, k) => bow(c, t, 45, k),
+  },
   { name: 'wave', appropriate: true, parts: [], description: 'a greeting wave', make: wave },
   { name: 'guide', appropriate: true, parts: [], description: 'palm-up guiding ("this way, please")', make: guide },
   { name: 'point', appropriate: true, parts: [], description: 'pointing at something', make: point },
@@ -34,16 +62,40 @@ export const BEHAVIOURS: readonly BehaviourInfo[] = [
   { name: 'talk', appropriate: true, parts: [], description: 'talking with beat gestures', make: (c, t) => talk(c, t) },
   { name: 'clasp', appropriate: true, parts: [], description: 'hands clasped in front', make: clasp },
   { name: 'step', appropriate: true, parts: [], description: 'a step to the side', make: (c, t) => step(c, t) },
-  { name: 'gesture', appropriate: true, parts: [], description: 'free conversational gestures: drawing in the air, beckoning, balancing, showing a size', make: (c, t) => freeGesture(c, t) },
-  { name: 'nose-scratch', appropriate: false, parts: ARMS, description: 'scratching the nose with either hand (the paper\'s case)', make: noseScratch },
-  { name: 'face-touch', appropriate: false, parts: ARMS, description: 'touching the face: cheek, chin, lips', make: faceTouch },
+  {
+    name: 'gesture',
+    appropriate: true,
+    parts: [],
+    description: 'free conversational gestures: drawing in the air, beckoning, balancing, showing a size',
+    make: (c, t) => freeGesture(c, t),
+  },
+  {
+    name: 'nose-scratch',
+    appropriate: false,
+    parts: ARMS,
+    description: "scratching the nose with either hand (the paper's case)",
+    make: noseScratch,
+  },
+  {
+    name: 'face-touch',
+    appropriate: false,
+    parts: ARMS,
+    description: 'touching the face: cheek, chin, lips',
+    make: faceTouch,
+  },
   { name: 'head-scratch', appropriate: false, parts: ARMS, description: 'scratching the head', make: headScratch },
   { name: 'hair-touch', appropriate: false, parts: ARMS, description: 'touching the hair', make: hairTouch },
   { name: 'yawn', appropriate: false, parts: [...ARMS, 'head'], description: 'yawning behind a hand', make: yawn },
   { name: 'arms-crossed', appropriate: false, parts: ARMS, description: 'arms crossed', make: armsCrossed },
   { name: 'pockets', appropriate: false, parts: ARMS, description: 'hands in the pockets', make: pockets },
   { name: 'hands-on-hips', appropriate: false, parts: ARMS, description: 'hands on the hips', make: handsOnHips },
-  { name: 'cross-legs', appropriate: false, parts: ['left_leg', 'right_leg'], description: 'crossing the legs while standing', make: crossLegs },
+  {
+    name: 'cross-legs',
+    appropriate: false,
+    parts: ['left_leg', 'right_leg'],
+    description: 'crossing the legs while standing',
+    make: crossLegs,
+  },
   { name: 'stretch', appropriate: false, parts: ['head', 'torso', ...ARMS], description: 'stretching', make: stretch },
   { name: 'phone', appropriate: false, parts: ['head', ...ARMS], description: 'looking down at a phone', make: phone },
 ];
@@ -92,7 +144,9 @@ function repeated(info: BehaviourInfo): Scenario {
         if (!info.appropriate && rng.chance(0.35)) place(rng.pick(FILLERS));
       }
       if (!out.some((b) => b.kind === info.name)) {
-        throw new DecorumError(`is too short for scenario "${info.name}" (needs about ${this.minSeconds} s or more)`, { field: 'seconds' });
+        throw new DecorumError(`is too short for scenario "${info.name}" (needs about ${this.minSeconds} s or more)`, {
+          field: 'seconds',
+        });
       }
       return out;
     },
@@ -136,13 +190,16 @@ export const SCENARIOS: readonly Scenario[] = [
   },
   {
     name: 'receptionist',
-    description: 'the demo: idle, a bow, a greeting wave, a right-hand nose scratch (about 12-16 s), idle, a face touch, idle',
+    description:
+      'the demo: idle, a bow, a greeting wave, a right-hand nose scratch (about 12-16 s), idle, a face touch, idle',
     appropriate: false,
     parts: ['left_arm', 'right_arm'],
     minSeconds: 30,
     plan(ctx, seconds) {
       if (seconds < this.minSeconds) {
-        throw new DecorumError(`is too short for scenario "receptionist" (needs ${this.minSeconds} s or more)`, { field: 'seconds' });
+        throw new DecorumError(`is too short for scenario "receptionist" (needs ${this.minSeconds} s or more)`, {
+          field: 'seconds',
+        });
       }
       const forced = ctx.hand;
       const made = (b: Behaviour | null): Behaviour => {
@@ -163,6 +220,9 @@ export const SCENARIOS: readonly Scenario[] = [
 
 export function scenarioByName(name: string): Scenario {
   const s = SCENARIOS.find((x) => x.name === name);
-  if (!s) throw new DecorumError(`unknown scenario "${name}" (one of: ${SCENARIOS.map((x) => x.name).join(', ')})`, { field: 'scenario' });
+  if (!s)
+    throw new DecorumError(`unknown scenario "${name}" (one of: ${SCENARIOS.map((x) => x.name).join(', ')})`, {
+      field: 'scenario',
+    });
   return s;
 }

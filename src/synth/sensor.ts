@@ -1,4 +1,15 @@
-import { conjugate, J, JOINT_COUNT, multiply, normalize, type Quat, type Random, rotate, rotationY, type Vec3 } from '../core/index.js';
+import {
+  conjugate,
+  J,
+  JOINT_COUNT,
+  multiply,
+  normalize,
+  type Quat,
+  type Random,
+  rotate,
+  rotationY,
+  type Vec3,
+} from '../core/index.js';
 import { clamp } from './curves.js';
 
 /**
@@ -113,10 +124,16 @@ const LIMB_OF: readonly number[] = (() => {
 /** Occluders: [from, to, radius (m), limb or -1 for the trunk]. */
 const CAPSULES: readonly (readonly [number, number, number, number])[] = [
   [J.SpineBase, J.SpineShoulder, 0.13, -1],
-  [J.ShoulderLeft, J.ElbowLeft, 0.05, 0], [J.ElbowLeft, J.WristLeft, 0.04, 0], [J.WristLeft, J.HandTipLeft, 0.045, 0],
-  [J.ShoulderRight, J.ElbowRight, 0.05, 1], [J.ElbowRight, J.WristRight, 0.04, 1], [J.WristRight, J.HandTipRight, 0.045, 1],
-  [J.HipLeft, J.KneeLeft, 0.07, 2], [J.KneeLeft, J.AnkleLeft, 0.055, 2],
-  [J.HipRight, J.KneeRight, 0.07, 3], [J.KneeRight, J.AnkleRight, 0.055, 3],
+  [J.ShoulderLeft, J.ElbowLeft, 0.05, 0],
+  [J.ElbowLeft, J.WristLeft, 0.04, 0],
+  [J.WristLeft, J.HandTipLeft, 0.045, 0],
+  [J.ShoulderRight, J.ElbowRight, 0.05, 1],
+  [J.ElbowRight, J.WristRight, 0.04, 1],
+  [J.WristRight, J.HandTipRight, 0.045, 1],
+  [J.HipLeft, J.KneeLeft, 0.07, 2],
+  [J.KneeLeft, J.AnkleLeft, 0.055, 2],
+  [J.HipRight, J.KneeRight, 0.07, 3],
+  [J.KneeRight, J.AnkleRight, 0.055, 3],
 ];
 
 export interface SensorOutput {
@@ -130,7 +147,13 @@ export interface SensorOutput {
  * Runs the sensor model over clean room positions (n*75). Everything random comes from `rng`, so the
  * motion (drawn from other streams) stays the same when only the noise options change.
  */
-export function simulateSensor(clean: Float32Array, n: number, cam: Camera, rng: Random, opts: NoiseOptions): SensorOutput {
+export function simulateSensor(
+  clean: Float32Array,
+  n: number,
+  cam: Camera,
+  rng: Random,
+  opts: NoiseOptions,
+): SensorOutput {
   const out = new Float32Array(n * JOINT_COUNT * 3);
   const truth = new Float64Array(JOINT_COUNT * 3);
   const confidence = new Float32Array(n * JOINT_COUNT).fill(1);
@@ -270,7 +293,8 @@ function randomUnit(rng: Random): [number, number, number] {
 /** Within 12 cm of the head or the other hand, where the tracker confuses the hand's ends. */
 function nearFaceOrHand(cp: Float64Array, hand: number): boolean {
   const other = hand === J.HandLeft ? J.HandRight : J.HandLeft;
-  const d = (a: number, b: number) => Math.hypot(cp[a * 3]! - cp[b * 3]!, cp[a * 3 + 1]! - cp[b * 3 + 1]!, cp[a * 3 + 2]! - cp[b * 3 + 2]!);
+  const d = (a: number, b: number) =>
+    Math.hypot(cp[a * 3]! - cp[b * 3]!, cp[a * 3 + 1]! - cp[b * 3 + 1]!, cp[a * 3 + 2]! - cp[b * 3 + 2]!);
   return d(hand, J.Head) < 0.16 || d(hand, other) < 0.12;
 }
 
@@ -295,11 +319,19 @@ function hiddenJoints(cp: Float64Array, cam: Camera): Uint8Array {
     for (const [a, b, r, owner] of CAPSULES) {
       if (owner === limb) continue;
       if (j === J.Head && owner === -1) continue;
-      const ax = cp[a * 3]!, ay = cp[a * 3 + 1]!, az = -cp[a * 3 + 2]!;
-      const bx = cp[b * 3]!, by = cp[b * 3 + 1]!, bz = -cp[b * 3 + 2]!;
+      const ax = cp[a * 3]!,
+        ay = cp[a * 3 + 1]!,
+        az = -cp[a * 3 + 2]!;
+      const bx = cp[b * 3]!,
+        by = cp[b * 3 + 1]!,
+        bz = -cp[b * 3 + 2]!;
       // Closest point of the projected segment to the projected joint.
-      const pax = ax / az, pay = ay / az, pbx = bx / bz, pby = by / bz;
-      const dx = pbx - pax, dy = pby - pay;
+      const pax = ax / az,
+        pay = ay / az,
+        pbx = bx / bz,
+        pby = by / bz;
+      const dx = pbx - pax,
+        dy = pby - pay;
       const len2 = dx * dx + dy * dy;
       const u = len2 > 1e-12 ? clamp(((px - pax) * dx + (py - pay) * dy) / len2, 0, 1) : 0;
       const qx = pax + u * dx - px;

@@ -91,7 +91,13 @@ function height(split: Split, k: number): number {
 export function planDataset(quick: boolean): DatasetItem[] {
   const items: DatasetItem[] = [];
   const counters: Record<Split, number> = { train: 0, validation: 0, test: 0 };
-  const add = (split: Split, scenario: string, seconds: number, copies: number, opts: { varied?: boolean; mirror?: boolean; as?: SourceView } = {}): void => {
+  const add = (
+    split: Split,
+    scenario: string,
+    seconds: number,
+    copies: number,
+    opts: { varied?: boolean; mirror?: boolean; as?: SourceView } = {},
+  ): void => {
     const appropriate = SCENARIOS.find((s) => s.name === scenario)!.appropriate;
     for (let c = 0; c < copies; c++) {
       const k = counters[split]++;
@@ -99,7 +105,18 @@ export function planDataset(quick: boolean): DatasetItem[] {
       // training varies the view and the noise; validation and test use what the readers deliver
       const view = opts.varied && k % 3 === 2 ? 'room' : 'sensor';
       const jitter = opts.varied ? JITTERS[k % JITTERS.length]! : 1;
-      const item: DatasetItem = { name: `synth/${split}/${scenario}/${seed}`, split, source: 'synth', scenario, appropriate, seed, seconds, height: height(split, k), view, jitter };
+      const item: DatasetItem = {
+        name: `synth/${split}/${scenario}/${seed}`,
+        split,
+        source: 'synth',
+        scenario,
+        appropriate,
+        seed,
+        seconds,
+        height: height(split, k),
+        view,
+        jitter,
+      };
       if (opts.as) {
         item.as = opts.as;
         item.name += `/as-${opts.as}`;
@@ -126,7 +143,8 @@ export function planDataset(quick: boolean): DatasetItem[] {
     add('test', 'talk', 15, 1);
   } else {
     // Free gestures get three times the share: they carry most of the arm-pose variety real people show.
-    for (const s of APPROPRIATE_SCENARIOS) add('train', s, 60, s === 'gesture' ? 18 : 6, { varied: true, mirror: true });
+    for (const s of APPROPRIATE_SCENARIOS)
+      add('train', s, 60, s === 'gesture' ? 18 : 6, { varied: true, mirror: true });
     add('train', 'day', 90, 6, { varied: true }); // its appropriate stretches only (the AE trains on appropriate windows)
     for (const s of APPROPRIATE_SCENARIOS) add('validation', s, 60, s === 'gesture' ? 4 : 2);
     for (const s of INAPPROPRIATE_SCENARIOS) add('validation', s, 60, 1);
@@ -138,12 +156,20 @@ export function planDataset(quick: boolean): DatasetItem[] {
     add('test', 'day', 120, 2);
   }
   for (const [file, split] of Object.entries(LABANOTATION_SPLIT)) {
-    const item: DatasetItem = { name: `labanotation/${file}`, split, source: 'labanotation', scenario: 'labanotation', appropriate: true, file };
+    const item: DatasetItem = {
+      name: `labanotation/${file}`,
+      split,
+      source: 'labanotation',
+      scenario: 'labanotation',
+      appropriate: true,
+      file,
+    };
     items.push(item);
     // mirror images double the real gestures for training and calibration (both arms); the test keeps the originals only
     if (split !== 'test') items.push({ ...item, name: `${item.name}/mirror`, mirror: true });
     // ... and so do the other sources' views of them (the test's views are measured in the card instead)
-    if (split !== 'test' && !quick) for (const as of REAL_VIEWS) items.push({ ...item, name: `${item.name}/as-${as}`, as });
+    if (split !== 'test' && !quick)
+      for (const as of REAL_VIEWS) items.push({ ...item, name: `${item.name}/as-${as}`, as });
   }
   return items;
 }
@@ -155,23 +181,45 @@ export async function loadItem(item: DatasetItem, readReal: ReadRealRecording): 
     const mirrored = item.mirror ? mirrorRecording(read) : read;
     const recording = item.as ? await asSource(mirrored, item.as, SOURCE_VIEW_OPTIONS) : mirrored;
     const rows = recordingFeatures(recording);
-    return { recording, labels: emptyLabelFile(rows.frames), rows, clean: rows.features, parts: new Uint8Array(rows.frames * 6), activity: new Int16Array(rows.frames).fill(-1) };
+    return {
+      recording,
+      labels: emptyLabelFile(rows.frames),
+      rows,
+      clean: rows.features,
+      parts: new Uint8Array(rows.frames * 6),
+      activity: new Int16Array(rows.frames).fill(-1),
+    };
   }
   const generated = generate({
-    scenario: item.scenario, seconds: item.seconds!, seed: item.seed!, height: item.height!, view: item.view!,
-    noise: { jitter: item.jitter ?? 1 }, ...(item.amplitude !== undefined ? { amplitude: item.amplitude } : {}),
+    scenario: item.scenario,
+    seconds: item.seconds!,
+    seed: item.seed!,
+    height: item.height!,
+    view: item.view!,
+    noise: { jitter: item.jitter ?? 1 },
+    ...(item.amplitude !== undefined ? { amplitude: item.amplitude } : {}),
   });
   const mirrored = item.mirror ? mirrorResult(generated) : generated;
-  const lifted = item.hipLift || item.hipForward ? liftResult(mirrored, item.hipLift ?? 0, item.hipForward ?? 0) : mirrored;
+  const lifted =
+    item.hipLift || item.hipForward ? liftResult(mirrored, item.hipLift ?? 0, item.hipForward ?? 0) : mirrored;
   const { labels, truth } = lifted;
-  const recording = item.as ? await asSource(lifted.recording, item.as, { ...SOURCE_VIEW_OPTIONS, seed: item.seed }) : lifted.recording;
+  const recording = item.as
+    ? await asSource(lifted.recording, item.as, { ...SOURCE_VIEW_OPTIONS, seed: item.seed })
+    : lifted.recording;
   const rows = recordingFeatures(recording);
   const activity = new Int16Array(rows.frames).fill(-1);
   for (const e of truth.events) {
     const kind = BEHAVIOUR_KINDS.indexOf(e.kind);
     for (let f = e.startFrame; f < e.endFrame; f++) activity[f] = kind;
   }
-  return { recording, labels, rows, clean: featuresOfPositions(truth.clean, rows.frames), parts: partMask(labels), activity };
+  return {
+    recording,
+    labels,
+    rows,
+    clean: featuresOfPositions(truth.clean, rows.frames),
+    parts: partMask(labels),
+    activity,
+  };
 }
 
 /** The webcam view with its landmark depth noise on: a webcam's depth is its weakest axis. */
@@ -186,7 +234,12 @@ function liftResult(r: SynthResult, fraction: number, forward: number): SynthRes
   };
 }
 
-const MIRROR_PART: Record<string, PartName> = { left_arm: 'right_arm', right_arm: 'left_arm', left_leg: 'right_leg', right_leg: 'left_leg' };
+const MIRROR_PART: Record<string, PartName> = {
+  left_arm: 'right_arm',
+  right_arm: 'left_arm',
+  left_leg: 'right_leg',
+  right_leg: 'left_leg',
+};
 
 function mirrorPositions(p: Float32Array, frames: number): Float32Array {
   const out = new Float32Array(p.length);
@@ -206,8 +259,15 @@ function mirrorPositions(p: Float32Array, frames: number): Float32Array {
 export function mirrorRecording(rec: Recording): Recording {
   const n = rec.frameCount;
   const confidence = new Float32Array(rec.confidence.length);
-  for (let f = 0; f < n; f++) for (let j = 0; j < JOINT_COUNT; j++) confidence[f * JOINT_COUNT + j] = rec.confidence[f * JOINT_COUNT + MIRROR[j]!]!;
-  return { ...rec, positions: mirrorPositions(rec.positions, n), confidence, info: { ...rec.info, source: `${rec.info.source ?? ''}:mirror` } };
+  for (let f = 0; f < n; f++)
+    for (let j = 0; j < JOINT_COUNT; j++)
+      confidence[f * JOINT_COUNT + j] = rec.confidence[f * JOINT_COUNT + MIRROR[j]!]!;
+  return {
+    ...rec,
+    positions: mirrorPositions(rec.positions, n),
+    confidence,
+    info: { ...rec.info, source: `${rec.info.source ?? ''}:mirror` },
+  };
 }
 
 /** Left-right mirror image of a generated recording and its labels (parts swapped too). */
@@ -215,7 +275,13 @@ export function mirrorResult(r: SynthResult): SynthResult {
   const n = r.recording.frameCount;
   return {
     recording: mirrorRecording(r.recording),
-    labels: { ...r.labels, segments: r.labels.segments.map((s) => ({ ...s, ...(s.parts ? { parts: s.parts.map((p) => MIRROR_PART[p] ?? p) } : {}) })) },
+    labels: {
+      ...r.labels,
+      segments: r.labels.segments.map((s) => ({
+        ...s,
+        ...(s.parts ? { parts: s.parts.map((p) => MIRROR_PART[p] ?? p) } : {}),
+      })),
+    },
     truth: { ...r.truth, clean: mirrorPositions(r.truth.clean, n) },
   };
 }

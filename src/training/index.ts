@@ -1,6 +1,17 @@
 // The public surface of src/training: the dataset plan and the features the Python side trains on. Its
 // entry points are the Node scripts in node/ (export-dataset.ts, evaluate-models.ts).
-export { APPROPRIATE_SCENARIOS, BEHAVIOUR_KINDS, IDLE_SCENARIOS, INAPPROPRIATE_SCENARIOS, loadItem, mirrorRecording, mirrorResult, planDataset, REAL_VIEWS, SPLITS } from './dataset-plan.js';
+export {
+  APPROPRIATE_SCENARIOS,
+  BEHAVIOUR_KINDS,
+  IDLE_SCENARIOS,
+  INAPPROPRIATE_SCENARIOS,
+  loadItem,
+  mirrorRecording,
+  mirrorResult,
+  planDataset,
+  REAL_VIEWS,
+  SPLITS,
+} from './dataset-plan.js';
 export type { DatasetItem, LoadedItem } from './dataset-plan.js';
 export { LABANOTATION_SPLIT } from './labanotation.js';
 export type { ReadRealRecording, Split } from './labanotation.js';

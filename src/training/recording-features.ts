@@ -32,7 +32,8 @@ export function recordingFeatures(rec: Recording): FeatureRows {
     if (rec.present[f] !== 1) continue;
     encodePose(rec.positions.subarray(f * JOINT_COUNT * 3, (f + 1) * JOINT_COUNT * 3), row);
     features.set(row, f * FEATURE_SIZE);
-    for (let j = 0; j < JOINT_COUNT; j++) measured[f * JOINT_COUNT + j] = isMeasured(rec.confidence[f * JOINT_COUNT + j]!) ? 1 : 0;
+    for (let j = 0; j < JOINT_COUNT; j++)
+      measured[f * JOINT_COUNT + j] = isMeasured(rec.confidence[f * JOINT_COUNT + j]!) ? 1 : 0;
     tracked[f] = 1;
     if (firstTracked < 0) firstTracked = f;
     // fill the untracked gap behind this frame with the previous tracked pose

@@ -28,7 +28,9 @@ export function liftHips(positions: Float32Array, frames: number, fraction: numb
     // Body front: (left hip - right hip) x up, the lateral axis taken perpendicular to the spine.
     const L = o + J.HipLeft * 3;
     const R = o + J.HipRight * 3;
-    let lx = out[L]! - out[R]!, ly = out[L + 1]! - out[R + 1]!, lz = out[L + 2]! - out[R + 2]!;
+    let lx = out[L]! - out[R]!,
+      ly = out[L + 1]! - out[R + 1]!,
+      lz = out[L + 2]! - out[R + 2]!;
     const along = lx * ux + ly * uy + lz * uz;
     lx -= along * ux;
     ly -= along * uy;

@@ -26,7 +26,9 @@ describe('opening files', () => {
   it('plays a file loaded through the input', async () => {
     await s.page.locator('[data-testid=file-input]').setInputFiles(CSV);
     await expect.poll(recordingKey, { timeout: 30_000 }).toMatch(/^file:Ges04_comehere\.csv:/);
-    await expect.poll(() => s.page.locator('[data-testid=recording-name]').textContent()).toContain('Ges04_comehere.csv');
+    await expect
+      .poll(() => s.page.locator('[data-testid=recording-name]').textContent())
+      .toContain('Ges04_comehere.csv');
     await waitForReady(s.page, 30);
     await expect.poll(() => s.page.locator('#app').getAttribute('data-playing')).toBe('true');
     const a = await currentFrame(s.page);
@@ -44,7 +46,9 @@ describe('opening files', () => {
     const frame = (i: number): string =>
       `{"bodies":[{"body_id":1,"joint_orientations":[],"joint_positions":[${joints}]}],"frame_id":${i},"num_bodies":1,"timestamp_usec":${i * 33333}}`;
     const broken = `{"bone_list":[],"frames":[${[0, 1, 2].map(frame).join(',')},{"bodies":[{"body_id":1,"joint_positions":[[1,2`;
-    await s.page.locator('[data-testid=file-input]').setInputFiles({ name: 'broken-take.json', mimeType: 'application/json', buffer: Buffer.from(broken) });
+    await s.page
+      .locator('[data-testid=file-input]')
+      .setInputFiles({ name: 'broken-take.json', mimeType: 'application/json', buffer: Buffer.from(broken) });
     const notice = s.page.locator('[data-testid=error]');
     await notice.waitFor({ state: 'visible', timeout: 20_000 });
     const msg = (await s.page.locator('[data-testid=error-message]').textContent()) ?? '';
@@ -59,7 +63,11 @@ describe('opening files', () => {
     await s.page.screenshot({ path: '/tmp/decorum-e2e-error.png' });
 
     // Not a recording at all: still one message, still playing.
-    await s.page.locator('[data-testid=file-input]').setInputFiles({ name: 'holiday.png', mimeType: 'image/png', buffer: Buffer.from([0x89, 0x50, 0x4e, 0x47, 0, 1, 2, 3]) });
+    await s.page.locator('[data-testid=file-input]').setInputFiles({
+      name: 'holiday.png',
+      mimeType: 'image/png',
+      buffer: Buffer.from([0x89, 0x50, 0x4e, 0x47, 0, 1, 2, 3]),
+    });
     await expect.poll(() => s.page.locator('[data-testid=error-message]').textContent()).toContain('holiday.png');
     expect(await s.page.locator('[role=alert]:visible').count()).toBe(1);
     expect(await recordingKey()).toBe(before);
@@ -84,7 +92,8 @@ describe('opening files', () => {
     const page = s.page;
     await page.locator('[data-testid=vrm-input]').setInputFiles(`${ROOT}tests/fixtures/vrm/test-avatar-1.0.vrm`);
     await page.getByRole('button', { name: 'Default avatar' }).waitFor({ state: 'visible', timeout: 30_000 });
-    if ((await page.locator('#app').getAttribute('data-playing')) !== 'true') await page.locator('[data-action=play]').click();
+    if ((await page.locator('#app').getAttribute('data-playing')) !== 'true')
+      await page.locator('[data-action=play]').click();
     const canvas = page.locator('[data-testid=stage-canvas]');
     // Two moments a second or more apart, with the stage drawn in between (a software renderer draws it
     // only every few seconds: see StageView.render).
@@ -96,13 +105,23 @@ describe('opening files', () => {
     const b = decodePng(await canvas.screenshot());
     let changed = 0;
     for (let i = 0; i < a.data.length; i += 4) {
-      if (Math.abs(a.data[i]! - b.data[i]!) + Math.abs(a.data[i + 1]! - b.data[i + 1]!) + Math.abs(a.data[i + 2]! - b.data[i + 2]!) > 30) changed++;
+      if (
+        Math.abs(a.data[i]! - b.data[i]!) +
+          Math.abs(a.data[i + 1]! - b.data[i + 1]!) +
+          Math.abs(a.data[i + 2]! - b.data[i + 2]!) >
+        30
+      )
+        changed++;
     }
     // The avatar moves with the recording: a visible share of the stage changes between two moments.
     expect(changed / (a.width * a.height)).toBeGreaterThan(0.002);
     await page.screenshot({ path: '/tmp/decorum-e2e-vrm.png' });
     // A file that is not an avatar: one message, and the VRM stays.
-    await page.locator('[data-testid=vrm-input]').setInputFiles({ name: 'notes.vrm', mimeType: 'application/octet-stream', buffer: Buffer.from('hello, not a model') });
+    await page.locator('[data-testid=vrm-input]').setInputFiles({
+      name: 'notes.vrm',
+      mimeType: 'application/octet-stream',
+      buffer: Buffer.from('hello, not a model'),
+    });
     await expect.poll(() => page.locator('[data-testid=error-message]').textContent()).toContain('notes.vrm');
     expect(await page.getByRole('button', { name: 'Default avatar' }).isVisible()).toBe(true);
     await page.getByRole('button', { name: 'Default avatar' }).click();

@@ -9,12 +9,25 @@ import { currentFrame, openApp, type AppSession } from './helpers/app.js';
  * live again; a settings change re-scores and the panel follows.
  */
 const ROOT = new URL('../../', import.meta.url).pathname;
-interface Entry { id: string; file: string; labels?: string; default?: boolean }
-interface Seg { start: number; end: number; parts?: string[]; note?: string }
+interface Entry {
+  id: string;
+  file: string;
+  labels?: string;
+  default?: boolean;
+}
+interface Seg {
+  start: number;
+  end: number;
+  parts?: string[];
+  note?: string;
+}
 
 const index = JSON.parse(readFileSync(`${ROOT}public/samples/index.json`, 'utf8')) as { samples: Entry[] };
 const sample = index.samples.find((s) => s.default) ?? index.samples[0]!;
-const labels = JSON.parse(readFileSync(`${ROOT}public/samples/${sample.labels}`, 'utf8')) as { fps: number; segments: Seg[] };
+const labels = JSON.parse(readFileSync(`${ROOT}public/samples/${sample.labels}`, 'utf8')) as {
+  fps: number;
+  segments: Seg[];
+};
 const segs = [...labels.segments].sort((a, b) => a.start - b.start);
 const scratch = segs.find((s) => /nose/i.test(s.note ?? ''))!;
 const arm = scratch.parts?.[0] ?? 'right_arm';
@@ -26,8 +39,14 @@ const after = Math.min(scratch.end + 45, next ? Math.round((scratch.end + next.s
 let s: AppSession;
 
 beforeAll(async () => {
-  s = await openApp(`?sample=${sample.id}&t=${(during / labels.fps).toFixed(2)}`, { viewport: { width: 1440, height: 900 } });
-  await s.page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true', null, { timeout: 180_000 });
+  s = await openApp(`?sample=${sample.id}&t=${(during / labels.fps).toFixed(2)}`, {
+    viewport: { width: 1440, height: 900 },
+  });
+  await s.page.waitForFunction(
+    () => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true',
+    null,
+    { timeout: 180_000 },
+  );
 });
 
 afterAll(async () => {
@@ -35,7 +54,9 @@ afterAll(async () => {
 });
 
 const flaggedParts = (): Promise<string[]> =>
-  s.page.locator('[data-testid=flag-list] > li').evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.part ?? ''));
+  s.page
+    .locator('[data-testid=flag-list] > li')
+    .evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.part ?? ''));
 
 describe('explanation panel on the nose scratch', () => {
   it(`shows the scratching arm flagged and a segment selected during the scratch (frame ${during})`, async () => {
@@ -45,7 +66,9 @@ describe('explanation panel on the nose scratch', () => {
     expect(await item.getAttribute('data-methods')).toContain('proposed');
     expect(await item.locator('.flag-joint').count()).toBeGreaterThan(0);
     // The hand tip is scored by its face proximity: the panel says so in words.
-    expect(await item.locator('[data-testid=contact-hint][data-kind=face]').first().textContent()).toBe('hand at the face');
+    expect(await item.locator('[data-testid=contact-hint][data-kind=face]').first().textContent()).toBe(
+      'hand at the face',
+    );
     expect(await s.page.locator('[data-testid=segment]').getAttribute('data-segment')).toBeTruthy();
     expect(await s.page.locator(`.bm-part[data-part=${arm}]`).getAttribute('class')).toContain('flagged');
     expect(await s.page.locator('[data-testid=stage-status]').getAttribute('data-state')).toBe('flagged');
@@ -72,7 +95,11 @@ describe('explanation panel on the nose scratch', () => {
     // The baseline judges tracking, not manners: a well-tracked nose scratch is not its to flag.
     await expect.poll(async () => (await flaggedParts()).includes(arm), { timeout: 60_000, interval: 100 }).toBe(false);
     const followed = Date.now() - t0;
-    await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true', null, { timeout: 120_000 });
+    await page.waitForFunction(
+      () => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true',
+      null,
+      { timeout: 120_000 },
+    );
     const whole = Date.now() - t0;
     console.log(`re-score after a method change: panel followed in ${followed} ms, whole recording in ${whole} ms`);
     await page.locator('label[for=method-proposed]').click();

@@ -27,11 +27,15 @@ describe('app playback', () => {
     const b = await currentFrame(s.page);
     expect(b).not.toBe(a);
     // The panel explains the current frame once it is scored.
-    await expect.poll(() => s.page.locator('[data-testid=flags-summary]').getAttribute('data-state')).toMatch(/live|flagged|idle/);
+    await expect
+      .poll(() => s.page.locator('[data-testid=flags-summary]').getAttribute('data-state'))
+      .toMatch(/live|flagged|idle/);
   });
 
   it('draws the avatar: the canvas is not blank', async () => {
-    await s.page.waitForFunction(() => Number(document.querySelector<HTMLElement>('#app')?.dataset.stageDraws ?? 0) > 1);
+    await s.page.waitForFunction(
+      () => Number(document.querySelector<HTMLElement>('#app')?.dataset.stageDraws ?? 0) > 1,
+    );
     const shot = await s.page.locator('[data-testid=stage-canvas]').screenshot();
     const stats = pixelStats(decodePng(shot));
     // A blank or single-colour canvas has a handful of colours and no contrast; the lit avatar, floor and
@@ -84,7 +88,8 @@ describe('app playback', () => {
   it('keeps the sample and time in the URL, and a reload comes back there', async () => {
     const page = s.page;
     await page.keyboard.press('Escape');
-    if ((await page.locator('#app').getAttribute('data-playing')) === 'true') await page.locator('[data-action=play]').click();
+    if ((await page.locator('#app').getAttribute('data-playing')) === 'true')
+      await page.locator('[data-action=play]').click();
     await expect.poll(() => page.locator('#app').getAttribute('data-playing')).toBe('false');
     await page.locator('.strip-canvas').focus();
     await page.keyboard.press('Home');

@@ -13,12 +13,25 @@ import { currentFrame, openApp, type AppSession } from './helpers/app.js';
  * space in "右腕を置き換え中" and the timeline's part names apart. Any page or console error fails it.
  */
 const ROOT = new URL('../../', import.meta.url).pathname;
-interface Entry { id: string; file: string; labels?: string; default?: boolean }
-interface Seg { start: number; end: number; parts?: string[]; note?: string }
+interface Entry {
+  id: string;
+  file: string;
+  labels?: string;
+  default?: boolean;
+}
+interface Seg {
+  start: number;
+  end: number;
+  parts?: string[];
+  note?: string;
+}
 const index = JSON.parse(readFileSync(`${ROOT}public/samples/index.json`, 'utf8')) as { samples: Entry[] };
 const sample = index.samples.find((x) => x.default) ?? index.samples[0]!;
 const other = index.samples.find((x) => x.id !== sample.id && x.file.endsWith('.csv'))!;
-const labels = JSON.parse(readFileSync(`${ROOT}public/samples/${sample.labels}`, 'utf8')) as { fps: number; segments: Seg[] };
+const labels = JSON.parse(readFileSync(`${ROOT}public/samples/${sample.labels}`, 'utf8')) as {
+  fps: number;
+  segments: Seg[];
+};
 const segs = [...labels.segments].sort((a, b) => a.start - b.start);
 const scratch = segs.find((x) => /nose/i.test(x.note ?? ''))!;
 const during = Math.round((scratch.start + scratch.end) / 2);
@@ -28,7 +41,9 @@ const at = `?sample=${sample.id}&t=${(during / labels.fps).toFixed(2)}`;
 
 const attr = (page: Page, name: string): Promise<string | null> => page.locator('#app').getAttribute(name);
 async function scored(page: Page): Promise<void> {
-  await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true', null, { timeout: 180_000 });
+  await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true', null, {
+    timeout: 180_000,
+  });
 }
 async function seekTo(page: Page, frame: number): Promise<void> {
   await page.locator('.strip-canvas').focus();
@@ -62,7 +77,9 @@ describe('in English', () => {
       const want = score / threshold;
       expect(Number(ratio!.replace(/,/g, ''))).toBeCloseTo(want, want >= 99.95 ? -0.3 : 1);
       // The tooltip has the raw numbers, as they were shown before.
-      expect(await chip.getAttribute('title')).toContain(`score ${score.toFixed(2)}, threshold ${threshold.toFixed(2)}`);
+      expect(await chip.getAttribute('title')).toContain(
+        `score ${score.toFixed(2)}, threshold ${threshold.toFixed(2)}`,
+      );
     }
     const raw = page.locator('[data-testid=flag-raw]');
     expect(await raw.isVisible()).toBe(true);
@@ -81,8 +98,15 @@ describe('in English', () => {
 
   it('gives the segment a colour of its own, none of the method colours', async () => {
     await seekTo(s.page, during);
-    const bg = await s.page.locator('[data-testid=segment] .segment-name .swatch').evaluate((el) => getComputedStyle(el).backgroundColor);
-    const hex = (c: string): string => `#${c.match(/\d+/g)!.slice(0, 3).map((v) => Number(v).toString(16).padStart(2, '0')).join('')}`;
+    const bg = await s.page
+      .locator('[data-testid=segment] .segment-name .swatch')
+      .evaluate((el) => getComputedStyle(el).backgroundColor);
+    const hex = (c: string): string =>
+      `#${c
+        .match(/\d+/g)!
+        .slice(0, 3)
+        .map((v) => Number(v).toString(16).padStart(2, '0'))
+        .join('')}`;
     expect(SEGMENT_PALETTE).toContain(hex(bg));
   });
 
@@ -106,7 +130,9 @@ describe('in English', () => {
     const readout = page.locator('.strip-readout');
     // Over the heat map: time, joint, how far over its threshold.
     await page.mouse.move(box.x + box.width / 2, box.y + box.height - 20);
-    await expect.poll(() => readout.textContent()).toMatch(/^\d:\d\d\.\d · .+ [\d.,]+× threshold \(score [\d.]+ \/ threshold [\d.]+\)$/);
+    await expect
+      .poll(() => readout.textContent())
+      .toMatch(/^\d:\d\d\.\d · .+ [\d.,]+× threshold \(score [\d.]+ \/ threshold [\d.]+\)$/);
     expect(await attr(page, 'data-playing')).toBe('false');
     await page.locator('[data-testid=sample-select]').selectOption(other.id);
     await expect.poll(() => attr(page, 'data-recording'), { timeout: 60_000 }).toBe(`sample:${other.id}`);
@@ -144,13 +170,15 @@ describe('in Japanese', () => {
     // The scratching arm (and whatever else is flagged then), listed with 、 and no space before を.
     const summary = (await page.locator('[data-testid=flags-summary]').textContent())!;
     expect(summary).toMatch(/^[^ ,]*右腕[^ ,]*を置き換え中$/);
-    await expect.poll(() => page.locator('[data-testid=stage-status]').textContent()).toMatch(/^\S*右腕\S*を置き換え中$/);
+    await expect
+      .poll(() => page.locator('[data-testid=stage-status]').textContent())
+      .toMatch(/^\S*右腕\S*を置き換え中$/);
     expect(await page.locator('[data-testid=flag-ratio]').first().textContent()).toMatch(/^しきい値の[\d.,]+倍$/);
     await page.locator('[data-testid=flag-raw] summary').click();
     await page.locator('.side').screenshot({ path: '/tmp/decorum-e2e-words-panel-ja.png' });
   });
 
-  it('keeps the timeline\'s part names apart', async () => {
+  it("keeps the timeline's part names apart", async () => {
     const gaps = await s.page.evaluate(async () => {
       const strip = document.querySelector<HTMLCanvasElement>('.strip-canvas')!;
       const font = strip.dataset.laneFont;
@@ -173,17 +201,21 @@ describe('in Japanese', () => {
     await s.page.locator('.strip').screenshot({ path: '/tmp/decorum-e2e-words-strip-ja.png' });
   });
 
-  it('shows a broken file\'s location in Japanese and labels the reader\'s English', async () => {
+  it("shows a broken file's location in Japanese and labels the reader's English", async () => {
     const page = s.page;
     const joints = Array.from({ length: 32 }, (_, j) => `[${j * 10},${-800 + j},2400]`).join(',');
     const frame = (i: number): string =>
       `{"bodies":[{"body_id":1,"joint_orientations":[],"joint_positions":[${joints}]}],"frame_id":${i},"num_bodies":1,"timestamp_usec":${i * 33333}}`;
     const broken = `{"bone_list":[],"frames":[${[0, 1, 2].map(frame).join(',')},{"bodies":[{"body_id":1,"joint_positions":[[1,2`;
-    await page.locator('[data-testid=file-input]').setInputFiles({ name: 'broken-take.json', mimeType: 'application/json', buffer: Buffer.from(broken) });
+    await page
+      .locator('[data-testid=file-input]')
+      .setInputFiles({ name: 'broken-take.json', mimeType: 'application/json', buffer: Buffer.from(broken) });
     const notice = page.locator('[data-testid=error]');
     await notice.waitFor({ state: 'visible', timeout: 20_000 });
     expect(await notice.locator('.notice-title').textContent()).toBe('ファイルを開けませんでした');
-    expect(await notice.locator('.notice-where').textContent()).toMatch(/^broken-take\.json、(\d+ 行目、)?フレーム 3: $/);
+    expect(await notice.locator('.notice-where').textContent()).toMatch(
+      /^broken-take\.json、(\d+ 行目、)?フレーム 3: $/,
+    );
     expect(await notice.locator('.notice-untranslated').textContent()).toBe('詳細（英語のまま）: ');
     expect(await notice.locator('.notice-detail').getAttribute('lang')).toBe('en');
     expect(await notice.locator('.notice-detail').textContent()).toMatch(/truncated/);
@@ -191,20 +223,27 @@ describe('in Japanese', () => {
     await page.screenshot({ path: '/tmp/decorum-e2e-words-error-ja.png' });
     // Switching language re-says it: the English where comes back.
     await page.locator('[data-testid=lang-select]').selectOption('en');
-    expect(await notice.locator('[data-testid=error-message]').textContent()).toMatch(/^broken-take\.json, (line \d+, )?frame 3: .*truncated/);
+    expect(await notice.locator('[data-testid=error-message]').textContent()).toMatch(
+      /^broken-take\.json, (line \d+, )?frame 3: .*truncated/,
+    );
     await page.locator('[data-testid=lang-select]').selectOption('ja');
     await notice.locator('button').click();
   });
 
-  it('draws the ROC chart\'s titles and legend in the app\'s own Japanese font', async () => {
+  it("draws the ROC chart's titles and legend in the app's own Japanese font", async () => {
     const page = s.page;
-    if ((await page.locator('.card-labels').getAttribute('data-enabled')) !== 'true') await page.locator('.label-toggle').click();
+    if ((await page.locator('.card-labels').getAttribute('data-enabled')) !== 'true')
+      await page.locator('.label-toggle').click();
     await page.locator('[data-testid=eval-open]').click();
     const canvas = page.locator('[data-testid=eval-dialog] canvas');
     await expect.poll(() => canvas.getAttribute('data-glyphs'), { timeout: 30_000 }).toBe('loaded');
     expect(await canvas.getAttribute('data-font')).toContain('Noto Sans JP Variable');
     // The glyphs the chart draws are loaded from the app's font (a canvas does not ask for them itself).
-    expect(await page.evaluate(() => document.fonts.check('12px "Noto Sans JP Variable"', '偽陽性率真陽性率 (再現率)提案手法ベースライン'))).toBe(true);
+    expect(
+      await page.evaluate(() =>
+        document.fonts.check('12px "Noto Sans JP Variable"', '偽陽性率真陽性率 (再現率)提案手法ベースライン'),
+      ),
+    ).toBe(true);
     await page.locator('[data-testid=eval-dialog]').screenshot({ path: '/tmp/decorum-e2e-words-roc-ja.png' });
     await page.locator('[data-testid=eval-close]').click();
   });

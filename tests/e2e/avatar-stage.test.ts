@@ -51,14 +51,19 @@ beforeAll(async () => {
   // Its own dependency cache, so another dev server on this tree cannot re-optimise under our feet; no
   // HMR, so edits elsewhere in the tree do not reload the page mid-test.
   server = await createServer({
-    root, logLevel: 'warn', cacheDir: join(root, 'node_modules/.vite-avatar-e2e'),
+    root,
+    logLevel: 'warn',
+    cacheDir: join(root, 'node_modules/.vite-avatar-e2e'),
     server: { host: '127.0.0.1', port, strictPort: true, hmr: false, watch: null },
   });
   await server.listen();
   origin = `http://127.0.0.1:${port}`;
   userDir = mkdtempSync(join(tmpdir(), 'decorum-stage-'));
   context = await chromium.launchPersistentContext(userDir, {
-    executablePath: '/usr/bin/chromium', headless: true, args: CHROMIUM_FLAGS, viewport: { width: 480, height: 540 },
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    args: CHROMIUM_FLAGS,
+    viewport: { width: 480, height: 540 },
   });
   await context.route('**/*', async (route) => {
     const u = route.request().url();
@@ -90,16 +95,22 @@ async function frames(n: number): Promise<void> {
 }
 
 async function show(pose: AvatarPose): Promise<StageInspection> {
-  await page.evaluate(([features, position, heading]) => {
-    window.decorumDev.stage.setPose({ features: new Float32Array(features), root: { position, heading } });
-  }, [Array.from(pose.features), pose.root.position, pose.root.heading] as const);
+  await page.evaluate(
+    ([features, position, heading]) => {
+      window.decorumDev.stage.setPose({ features: new Float32Array(features), root: { position, heading } });
+    },
+    [Array.from(pose.features), pose.root.position, pose.root.heading] as const,
+  );
   await frames(2);
   return page.evaluate(() => window.decorumDev.stage.inspect());
 }
 
 async function loadVrm(name: string): Promise<void> {
   const bytes = [...fixture(name)];
-  await page.evaluate(async ([b, n]) => window.decorumDev.stage.loadVrm(new Uint8Array(b).buffer, n), [bytes, name] as const);
+  await page.evaluate(async ([b, n]) => window.decorumDev.stage.loadVrm(new Uint8Array(b).buffer, n), [
+    bytes,
+    name,
+  ] as const);
   await frames(2);
 }
 
@@ -154,7 +165,7 @@ describe('the stage in Chromium', () => {
     const differs = share(img, (r, g, b) => Math.abs(r - bg[0]!) + Math.abs(g - bg[1]!) + Math.abs(b - bg[2]!) > 60);
     expect(differs).toBeGreaterThan(0.04);
     // The navy uniform jacket is there.
-    expect(share(img, (r, g, b) => b > r + 40 && b > 70 && r < 90)).toBeGreaterThan(0.01);
+    expect(share(img, (r, _g, b) => b > r + 40 && b > 70 && r < 90)).toBeGreaterThan(0.01);
     // The floor carries a shadow: the lower part of the frame has pixels darker than the background.
     const lower = decodeRows(img, Math.floor(img.height * 0.85), img.height);
     expect(share(lower, (r, g, b) => r + g + b < bg[0]! + bg[1]! + bg[2]! - 90)).toBeGreaterThan(0.005);
@@ -170,7 +181,9 @@ describe('the stage in Chromium', () => {
     // The built-in skeleton is ours, so its bone directions are exactly the pose's.
     const wave = wavePose();
     const w = await show(wave);
-    expect(degreesBetween(direction(w.joints, 'ElbowRight', 'WristRight'), ourDirection(wave, J.ElbowRight, J.WristRight))).toBeLessThan(0.5);
+    expect(
+      degreesBetween(direction(w.joints, 'ElbowRight', 'WristRight'), ourDirection(wave, J.ElbowRight, J.WristRight)),
+    ).toBeLessThan(0.5);
   });
 
   it('sets a foot that stands on the floor flat, and leaves a raised foot as tracked', async () => {
@@ -196,15 +209,31 @@ describe('the stage in Chromium', () => {
     const b = await show(wave);
     expect(rotationChange(a, b, 'rightUpperArm')).toBeGreaterThan(0.5);
     expect(rotationChange(a, b, 'rightLowerArm')).toBeGreaterThan(1.0);
-    expect(degreesBetween(direction(b.joints, 'rightLowerArm', 'rightHand'), ourDirection(wave, J.ElbowRight, J.WristRight))).toBeLessThan(2);
-    expect(degreesBetween(direction(b.joints, 'rightUpperArm', 'rightLowerArm'), ourDirection(wave, J.ShoulderRight, J.ElbowRight))).toBeLessThan(2);
+    expect(
+      degreesBetween(direction(b.joints, 'rightLowerArm', 'rightHand'), ourDirection(wave, J.ElbowRight, J.WristRight)),
+    ).toBeLessThan(2);
+    expect(
+      degreesBetween(
+        direction(b.joints, 'rightUpperArm', 'rightLowerArm'),
+        ourDirection(wave, J.ShoulderRight, J.ElbowRight),
+      ),
+    ).toBeLessThan(2);
     const knee = kneeUpPose();
     const k = await show(knee);
-    expect(degreesBetween(direction(k.joints, 'rightUpperLeg', 'rightLowerLeg'), ourDirection(knee, J.HipRight, J.KneeRight))).toBeLessThan(2);
-    expect(degreesBetween(direction(k.joints, 'rightLowerLeg', 'rightFoot'), ourDirection(knee, J.KneeRight, J.AnkleRight))).toBeLessThan(2);
+    expect(
+      degreesBetween(
+        direction(k.joints, 'rightUpperLeg', 'rightLowerLeg'),
+        ourDirection(knee, J.HipRight, J.KneeRight),
+      ),
+    ).toBeLessThan(2);
+    expect(
+      degreesBetween(direction(k.joints, 'rightLowerLeg', 'rightFoot'), ourDirection(knee, J.KneeRight, J.AnkleRight)),
+    ).toBeLessThan(2);
     for (const s of [a, b, k]) expect(Math.abs(s.soleY)).toBeLessThan(1e-3);
     const img = await canvasImage();
-    expect(share(img, (r, g, bb) => r > 190 && g > 190 && bb > 190 && Math.abs(r - bb) < 25 && r < 250)).toBeGreaterThan(0.01);
+    expect(
+      share(img, (r, g, bb) => r > 190 && g > 190 && bb > 190 && Math.abs(r - bb) < 25 && r < 250),
+    ).toBeGreaterThan(0.01);
   });
 
   it('faces VRM 0.x avatars the right way (rotateVRM0) and retargets them the same', async () => {
@@ -216,7 +245,9 @@ describe('the stage in Chromium', () => {
     const t = await show(tPose());
     expect(t.joints.leftHand![0]).toBeGreaterThan(0.4);
     const w = await show(wave);
-    expect(degreesBetween(direction(w.joints, 'rightLowerArm', 'rightHand'), ourDirection(wave, J.ElbowRight, J.WristRight))).toBeLessThan(2);
+    expect(
+      degreesBetween(direction(w.joints, 'rightLowerArm', 'rightHand'), ourDirection(wave, J.ElbowRight, J.WristRight)),
+    ).toBeLessThan(2);
     expect(Math.abs(w.soleY)).toBeLessThan(1e-3);
   });
 
@@ -224,9 +255,17 @@ describe('the stage in Chromium', () => {
     const p = armsDownPose();
     for (let i = 0; i < 5; i++) await show(p);
     const base = await show(p);
-    const up: AvatarPose = { ...p, root: { position: [p.root.position[0], p.root.position[1] + 0.3, p.root.position[2]], heading: 0 } };
+    const up: AvatarPose = {
+      ...p,
+      root: { position: [p.root.position[0], p.root.position[1] + 0.3, p.root.position[2]], heading: 0 },
+    };
     const jump = await show(up);
-    const scale = jump.avatar.legLength / (0.5 * DEFAULT_BONE_LENGTH[J.HipLeft]! + DEFAULT_BONE_LENGTH[J.KneeLeft]! + DEFAULT_BONE_LENGTH[J.AnkleLeft]! + 0.08);
+    const scale =
+      jump.avatar.legLength /
+      (0.5 * DEFAULT_BONE_LENGTH[J.HipLeft]! +
+        DEFAULT_BONE_LENGTH[J.KneeLeft]! +
+        DEFAULT_BONE_LENGTH[J.AnkleLeft]! +
+        0.08);
     expect(jump.avatarPosition[1] - base.avatarPosition[1]).toBeCloseTo((0.3 - 0.02) * scale, 2);
     const back = await show(p);
     expect(Math.abs(back.soleY)).toBeLessThan(1e-3);
@@ -271,11 +310,14 @@ describe('the stage in Chromium', () => {
     await page.evaluate(() => window.decorumDev.stage.useDefaultAvatar());
     await show(armsDownPose());
     const raw = wavePose();
-    await page.evaluate(([f, position]) => {
-      const s = window.decorumDev.stage;
-      s.setGhost({ features: new Float32Array(f), root: { position, heading: 0 } });
-      s.setGhostMode('side');
-    }, [Array.from(raw.features), raw.root.position] as const);
+    await page.evaluate(
+      ([f, position]) => {
+        const s = window.decorumDev.stage;
+        s.setGhost({ features: new Float32Array(f), root: { position, heading: 0 } });
+        s.setGhostMode('side');
+      },
+      [Array.from(raw.features), raw.root.position] as const,
+    );
     await frames(2);
     const img = await canvasImage();
     const ghostBlue = (r: number, g: number, b: number): boolean => b > r + 45 && b > 170 && g > r + 10;
@@ -311,8 +353,16 @@ describe('interpolatePose', () => {
     a.root.heading = Math.PI - 0.1;
     b.root.heading = -Math.PI + 0.1;
     const m = interpolatePose(a, b, 0.5);
-    const qa = fromRotationVector([a.features[J.ElbowLeft * 3]!, a.features[J.ElbowLeft * 3 + 1]!, a.features[J.ElbowLeft * 3 + 2]!]);
-    const qm = fromRotationVector([m.features[J.ElbowLeft * 3]!, m.features[J.ElbowLeft * 3 + 1]!, m.features[J.ElbowLeft * 3 + 2]!]);
+    const qa = fromRotationVector([
+      a.features[J.ElbowLeft * 3]!,
+      a.features[J.ElbowLeft * 3 + 1]!,
+      a.features[J.ElbowLeft * 3 + 2]!,
+    ]);
+    const qm = fromRotationVector([
+      m.features[J.ElbowLeft * 3]!,
+      m.features[J.ElbowLeft * 3 + 1]!,
+      m.features[J.ElbowLeft * 3 + 2]!,
+    ]);
     expect(angleBetween(qa, qm)).toBeCloseTo(angleBetween(qa, [0, 0, 0, 1]) / 2, 6);
     expect(Math.abs(Math.abs(m.root.heading) - Math.PI)).toBeLessThan(1e-9);
     expect(m.features.length).toBe(FEATURE_SIZE);

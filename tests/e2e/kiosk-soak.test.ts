@@ -29,9 +29,7 @@ import { SWIFTSHADER_READPIXELS, withoutRunParts } from './helpers/chromium-line
  * MediaPipe's own glog warnings at start-up, which the library hands console.warn itself, are marked as
  * the library's in the live worker (markLibraryWarnings in src/app/live/library-log.ts), so none is listed.
  */
-const ALLOWED_WARNINGS = [
-  ...SWIFTSHADER_READPIXELS.map((l) => `page: ${l}`),
-];
+const ALLOWED_WARNINGS = [...SWIFTSHADER_READPIXELS.map((l) => `page: ${l}`)];
 
 const READINGS = 4;
 const EVERY_MS = 30_000;
@@ -54,8 +52,10 @@ describe('kiosk soak, 2 minutes of a person coming and going', () => {
     for (let k = 1; k <= READINGS; k++) {
       await soak.session.page.waitForTimeout(EVERY_MS);
       const s = await soak.sample((k * EVERY_MS) / 60_000);
-      console.log(`kiosk soak ${s.minute.toFixed(1)} min: heap ${s.heapMb.toFixed(1)} MB, ${s.nodes} nodes, ${s.elements} elements, ${s.listeners} listeners, ` +
-        `GL ${s.textures}/${s.geometries}/${s.programs}, workers ${JSON.stringify(s.workersMb)}, shown ${s.framesShown}, live ${s.liveFrames}, in ${s.personIn} out ${s.personOut}`);
+      console.log(
+        `kiosk soak ${s.minute.toFixed(1)} min: heap ${s.heapMb.toFixed(1)} MB, ${s.nodes} nodes, ${s.elements} elements, ${s.listeners} listeners, ` +
+          `GL ${s.textures}/${s.geometries}/${s.programs}, workers ${JSON.stringify(s.workersMb)}, shown ${s.framesShown}, live ${s.liveFrames}, in ${s.personIn} out ${s.personOut}`,
+      );
       const prev = samples[samples.length - 1]!;
       expect(s.phase).toBe('running');
       expect(s.liveFrames).toBeGreaterThan(prev.liveFrames);
@@ -88,7 +88,8 @@ describe('kiosk soak, 2 minutes of a person coming and going', () => {
       }
       expect(s.heapMb).toBeLessThanOrEqual(most((x) => x.heapMb) * 1.5);
       expect(Object.keys(s.workersMb)).toContain('live-worker');
-      for (const [w, mb] of Object.entries(s.workersMb)) expect(mb).toBeLessThanOrEqual(most((x) => x.workersMb[w] ?? 0) * 1.5);
+      for (const [w, mb] of Object.entries(s.workersMb))
+        expect(mb).toBeLessThanOrEqual(most((x) => x.workersMb[w] ?? 0) * 1.5);
     }
   });
 

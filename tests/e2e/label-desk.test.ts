@@ -22,12 +22,18 @@ async function labelMode(page: Page): Promise<void> {
 }
 
 const ownRanges = (page: Page): Promise<string[]> =>
-  page.locator('.lane[data-kind=mine] .lane-range').evaluateAll((els) => els.map((e) => `${e.getAttribute('data-start')}-${e.getAttribute('data-end')}`));
+  page
+    .locator('.lane[data-kind=mine] .lane-range')
+    .evaluateAll((els) => els.map((e) => `${e.getAttribute('data-start')}-${e.getAttribute('data-end')}`));
 
 beforeAll(async () => {
   s = await openApp('?sample=receptionist&t=1', { viewport: { width: 1440, height: 900 } });
   s.page.setDefaultTimeout(90_000);
-  await s.page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true', undefined, { timeout: 180_000 });
+  await s.page.waitForFunction(
+    () => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true',
+    undefined,
+    { timeout: 180_000 },
+  );
   await labelMode(s.page);
 });
 
@@ -35,7 +41,7 @@ afterAll(async () => {
   await s?.close();
 });
 
-describe('the annotator\'s desk', () => {
+describe("the annotator's desk", () => {
   it('keeps the stage large in label mode', async () => {
     const stage = (await s.page.locator('.stage-area').boundingBox())!;
     expect(stage.height).toBeGreaterThan(380);
@@ -59,7 +65,9 @@ describe('the annotator\'s desk', () => {
     const dialog = page.locator('[data-testid=eval-dialog]');
     await expect.poll(() => dialog.getAttribute('data-ready'), POLL).toBe('true');
     expect(await dialog.getAttribute('data-against')).toBe('sample');
-    expect(await dialog.locator('.eval-status').textContent()).toMatch(/^Against the labels the sample ships with \(synth\): 241 of 1200 frames/);
+    expect(await dialog.locator('.eval-status').textContent()).toMatch(
+      /^Against the labels the sample ships with \(synth\): 241 of 1200 frames/,
+    );
     const data = JSON.parse((await dialog.getAttribute('data-eval'))!) as Record<string, { recall: number | null }>;
     expect(data.proposed!.recall).toBeGreaterThan(0.5);
     await page.locator('[data-testid=eval-close]').click();
@@ -80,7 +88,9 @@ describe('the annotator\'s desk', () => {
     await page.keyboard.press('Enter');
     const mine = page.locator('.lane[data-kind=mine]');
     expect(await mine.locator('.lane-name').textContent()).toBe('You');
-    await expect.poll(() => mine.locator('.lane-range').getAttribute('title')).toBe('You · 0:01.0–0:02.0 · Right arm · touches hair');
+    await expect
+      .poll(() => mine.locator('.lane-range').getAttribute('title'))
+      .toBe('You · 0:01.0–0:02.0 · Right arm · touches hair');
     expect(await page.locator('.label-list li .label-row-note').first().textContent()).toBe('touches hair');
     // Your own labels are now the ones evaluated.
     await page.locator('[data-testid=eval-open]').click();
@@ -88,7 +98,7 @@ describe('the annotator\'s desk', () => {
     await page.locator('[data-testid=eval-close]').click();
   });
 
-  it('drags a range\'s edge on the timeline, one undo step', async () => {
+  it("drags a range's edge on the timeline, one undo step", async () => {
     const page = s.page;
     const box = page.locator('.lane[data-kind=mine] .lane-range').first();
     const end = (await box.locator('.lane-edge[data-edge=end]').boundingBox())!;

@@ -17,7 +17,19 @@ import { currentFrame, openApp, type AppSession } from './helpers/app.js';
 const root = new URL('../..', import.meta.url).pathname;
 const FILE = `${root}public/samples/labanotation/Ges01_wavehand.csv`;
 const KEY = 'file:Ges01_wavehand.csv:156';
-const FIELDS = ['tp', 'fp', 'tn', 'fn', 'recall', 'precision', 'accuracy', 'auc', 'threshold', 'frames', 'skipped'] as const;
+const FIELDS = [
+  'tp',
+  'fp',
+  'tn',
+  'fn',
+  'recall',
+  'precision',
+  'accuracy',
+  'auc',
+  'threshold',
+  'frames',
+  'skipped',
+] as const;
 const dir = mkdtempSync(join(tmpdir(), 'decorum-label-eval-'));
 let s: AppSession;
 
@@ -30,12 +42,21 @@ function cli(...args: string[]): Record<string, unknown> {
 const pick = (o: Record<string, unknown>) => Object.fromEntries(FIELDS.map((k) => [k, o[k]]));
 
 async function scored(page: Page): Promise<void> {
-  await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true', null, { timeout: 180_000 });
+  await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true', null, {
+    timeout: 180_000,
+  });
 }
 
 async function viewNumbers(page: Page): Promise<Record<string, Record<string, unknown>>> {
-  await page.waitForFunction(() => document.querySelector<HTMLElement>('[data-testid=eval-dialog]')?.dataset.ready === 'true', null, { timeout: 120_000 });
-  return JSON.parse((await page.locator('[data-testid=eval-dialog]').getAttribute('data-eval'))!) as Record<string, Record<string, unknown>>;
+  await page.waitForFunction(
+    () => document.querySelector<HTMLElement>('[data-testid=eval-dialog]')?.dataset.ready === 'true',
+    null,
+    { timeout: 120_000 },
+  );
+  return JSON.parse((await page.locator('[data-testid=eval-dialog]').getAttribute('data-eval'))!) as Record<
+    string,
+    Record<string, unknown>
+  >;
 }
 
 async function download(page: Page, selector: string, name: string): Promise<string> {
@@ -49,11 +70,17 @@ beforeAll(async () => {
   s = await openApp();
   s.page.setDefaultTimeout(90_000);
   const res = await s.page.request.get(`${s.url}models/model-card.json`);
-  expect(res.ok(), `the built app serves no models/model-card.json (HTTP ${res.status()}): rebuild with the committed models`).toBe(true);
+  expect(
+    res.ok(),
+    `the built app serves no models/model-card.json (HTTP ${res.status()}): rebuild with the committed models`,
+  ).toBe(true);
   await s.page.locator('[data-testid=file-input]').setInputFiles(FILE);
-  await s.page.waitForFunction((k) => document.querySelector<HTMLElement>('#app')?.dataset.recording === k, KEY, { timeout: 60_000 });
+  await s.page.waitForFunction((k) => document.querySelector<HTMLElement>('#app')?.dataset.recording === k, KEY, {
+    timeout: 60_000,
+  });
   await scored(s.page);
-  if ((await s.page.locator('.card-labels').getAttribute('data-enabled')) !== 'true') await s.page.locator('.label-toggle').click();
+  if ((await s.page.locator('.card-labels').getAttribute('data-enabled')) !== 'true')
+    await s.page.locator('.label-toggle').click();
 });
 
 afterAll(async () => {
@@ -70,11 +97,18 @@ describe('evaluation view', () => {
     await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.playing === 'true');
     const down = await currentFrame(page);
     await page.keyboard.down('l');
-    await page.waitForFunction((f) => Number(document.querySelector<HTMLElement>('#app')?.dataset.frame) >= f + 30, down, { timeout: 60_000 });
+    await page.waitForFunction(
+      (f) => Number(document.querySelector<HTMLElement>('#app')?.dataset.frame) >= f + 30,
+      down,
+      { timeout: 60_000 },
+    );
     const up = await currentFrame(page);
     await page.keyboard.up('l');
     await page.keyboard.press('Space');
-    const [start, end] = await page.locator('.label-list li').first().evaluate((li) => [Number(li.getAttribute('data-start')), Number(li.getAttribute('data-end'))]);
+    const [start, end] = await page
+      .locator('.label-list li')
+      .first()
+      .evaluate((li) => [Number(li.getAttribute('data-start')), Number(li.getAttribute('data-end'))]);
     // The range covers what played while L was held (playback may move on a little between reads).
     expect(start).toBeGreaterThanOrEqual(down);
     expect(start).toBeLessThan(down + 10);
@@ -115,7 +149,11 @@ describe('evaluation view', () => {
     const view = await viewNumbers(page);
     expect(view.proposed!.threshold).toBeCloseTo(picked, 9);
     expect(view.proposed!.recall as number).toBeGreaterThanOrEqual(0.5);
-    const settingsPath = await download(page, '[data-testid=eval-dialog] button:has-text("Export settings")', 'settings.json');
+    const settingsPath = await download(
+      page,
+      '[data-testid=eval-dialog] button:has-text("Export settings")',
+      'settings.json',
+    );
     const settings = parseSettings(readFileSync(settingsPath, 'utf8'));
     expect(settings.thresholdScale * settings.hysteresisEnter).toBeCloseTo(picked, 9);
     const labelsPath = join(dir, 'labels.json');
@@ -129,20 +167,39 @@ describe('evaluation view', () => {
     const out = dialog.locator('[data-testid=eval-calibrated]');
     // This take is 156 frames and two ranges are labelled: too little appropriate motion is left.
     await dialog.locator('[data-testid=eval-calibrate]').click();
-    await expect.poll(() => out.textContent()).toMatch(/^Only [\d.]+ s of tracked motion \(frames labelled inappropriate left out\); calibration needs at least 5 s\.$/);
+    await expect
+      .poll(() => out.textContent())
+      .toMatch(
+        /^Only [\d.]+ s of tracked motion \(frames labelled inappropriate left out\); calibration needs at least 5 s\.$/,
+      );
     await dialog.locator('[data-testid=eval-close]').click();
 
     // A longer take with no labels, under the low threshold picked above: the operator's own motion is flagged.
-    await page.locator('[data-testid=file-input]').setInputFiles(`${root}public/samples/labanotation/KinectReader_sample_joints.csv`);
-    await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.recording?.startsWith('file:KinectReader_sample_joints.csv') === true, null, { timeout: 60_000 });
+    await page
+      .locator('[data-testid=file-input]')
+      .setInputFiles(`${root}public/samples/labanotation/KinectReader_sample_joints.csv`);
+    await page.waitForFunction(
+      () =>
+        document
+          .querySelector<HTMLElement>('#app')
+          ?.dataset.recording?.startsWith('file:KinectReader_sample_joints.csv') === true,
+      null,
+      { timeout: 60_000 },
+    );
     await scored(page);
     await page.locator('[data-testid=eval-open]').click();
     await dialog.locator('[data-testid=eval-calibrate]').click();
-    await expect.poll(() => out.textContent()).toMatch(/^Calibrated on \d+ frames: [\d.]+% were flagged, [\d.]+% now\. Raised: [A-Za-z]+ ×[\d.]+/);
+    await expect
+      .poll(() => out.textContent())
+      .toMatch(/^Calibrated on \d+ frames: [\d.]+% were flagged, [\d.]+% now\. Raised: [A-Za-z]+ ×[\d.]+/);
     const [, after] = /, ([\d.]+)% now/.exec((await out.textContent())!)!;
     expect(Number(after)).toBeLessThanOrEqual(2);
     await page.screenshot({ path: '/tmp/decorum-e2e-evaluation-calibrated.png' });
-    const settingsPath = await download(page, '[data-testid=eval-dialog] button:has-text("Export settings")', 'calibrated.json');
+    const settingsPath = await download(
+      page,
+      '[data-testid=eval-dialog] button:has-text("Export settings")',
+      'calibrated.json',
+    );
     const settings = parseSettings(readFileSync(settingsPath, 'utf8'));
     expect(settings.thresholds).toHaveLength(25);
     await dialog.locator('[data-testid=eval-close]').click();

@@ -4,7 +4,13 @@ import type { Page } from 'playwright-core';
 import { cohensKappa } from '../../src/eval/agreement.js';
 import { csvToLabels } from '../../src/labels/csv.js';
 import { eafToLabels } from '../../src/labels/eaf.js';
-import { frameMask, parseLabelFile, partMask, serializeLabelFile, type LabelFile } from '../../src/labels/label-file.js';
+import {
+  frameMask,
+  parseLabelFile,
+  partMask,
+  serializeLabelFile,
+  type LabelFile,
+} from '../../src/labels/label-file.js';
 import { currentFrame, openApp, type AppSession } from './helpers/app.js';
 
 /**
@@ -21,7 +27,9 @@ const POLL = { timeout: 30_000 };
 
 async function openRecording(page: Page): Promise<void> {
   await page.locator('[data-testid=file-input]').setInputFiles(FILE);
-  await page.waitForFunction((k) => document.querySelector<HTMLElement>('#app')?.dataset.recording === k, KEY, { timeout: 60_000 });
+  await page.waitForFunction((k) => document.querySelector<HTMLElement>('#app')?.dataset.recording === k, KEY, {
+    timeout: 60_000,
+  });
   await page.waitForFunction(() => document.querySelector<HTMLElement>('.card-labels')?.dataset.segments !== undefined);
 }
 
@@ -35,8 +43,18 @@ async function labelMode(page: Page): Promise<void> {
 
 async function ranges(page: Page): Promise<[number, number, string][]> {
   // Your own ranges: the list of other annotators' lanes below them is read-only and not these.
-  return page.locator('.label-list:not(.label-others) li').evaluateAll((lis) =>
-    lis.map((li) => [Number(li.getAttribute('data-start')), Number(li.getAttribute('data-end')), li.querySelector('.label-row-parts')?.textContent ?? ''] as [number, number, string]));
+  return page
+    .locator('.label-list:not(.label-others) li')
+    .evaluateAll((lis) =>
+      lis.map(
+        (li) =>
+          [
+            Number(li.getAttribute('data-start')),
+            Number(li.getAttribute('data-end')),
+            li.querySelector('.label-row-parts')?.textContent ?? '',
+          ] as [number, number, string],
+      ),
+    );
 }
 
 /** Waits until every change so far is in IndexedDB. */
@@ -81,7 +99,10 @@ describe('label mode', () => {
     await page.keyboard.press('d');
     await page.keyboard.press('d'); // 26
     await page.keyboard.up('e');
-    expect(await ranges(page)).toEqual([[10, 26, 'Right arm'], [29, 31, 'Right arm']]);
+    expect(await ranges(page)).toEqual([
+      [10, 26, 'Right arm'],
+      [29, 31, 'Right arm'],
+    ]);
     await page.keyboard.press('Control+z');
     expect(await ranges(page)).toEqual([[10, 31, 'Right arm']]);
     await page.keyboard.press('Control+z');
@@ -92,7 +113,10 @@ describe('label mode', () => {
     await page.keyboard.press('Control+Shift+z');
     await page.keyboard.press('Control+Shift+z');
     await page.keyboard.press('Control+Shift+z');
-    expect(await ranges(page)).toEqual([[10, 26, 'Right arm'], [29, 31, 'Right arm']]);
+    expect(await ranges(page)).toEqual([
+      [10, 26, 'Right arm'],
+      [29, 31, 'Right arm'],
+    ]);
     // A second range with a note, typed after N.
     await page.keyboard.press('End');
     await page.keyboard.press('Shift+d'); // 145
@@ -102,8 +126,14 @@ describe('label mode', () => {
     await page.keyboard.press('n');
     await page.keyboard.type('scratches, "nose"');
     await page.keyboard.press('Enter');
-    expect(await ranges(page)).toEqual([[10, 26, 'Right arm'], [29, 31, 'Right arm'], [145, 147, 'Whole body']]);
-    expect(await page.locator('.label-list li').last().locator('.label-row-note').textContent()).toBe('scratches, "nose"');
+    expect(await ranges(page)).toEqual([
+      [10, 26, 'Right arm'],
+      [29, 31, 'Right arm'],
+      [145, 147, 'Whole body'],
+    ]);
+    expect(await page.locator('.label-list li').last().locator('.label-row-note').textContent()).toBe(
+      'scratches, "nose"',
+    );
     await saved(page);
   });
 
@@ -125,7 +155,9 @@ describe('label mode', () => {
     const labels = parseLabelFile(json.text, json.name);
     expect(labels.frameCount).toBe(156);
     expect(labels.segments.map((x) => [x.start, x.end, x.parts ?? null, x.note ?? null])).toEqual([
-      [10, 26, ['right_arm'], null], [29, 31, ['right_arm'], null], [145, 147, null, 'scratches, "nose"'],
+      [10, 26, ['right_arm'], null],
+      [29, 31, ['right_arm'], null],
+      [145, 147, null, 'scratches, "nose"'],
     ]);
     const csv = await download(page, 'csv');
     const eaf = await download(page, 'eaf');
@@ -142,8 +174,16 @@ describe('label mode', () => {
     const before = await ranges(page);
     const input = page.locator('.card-labels input[type=file]');
     const bad: [string, string, RegExp][] = [
-      ['broken.json', '{"version":1,"frameCount":156,"fps":30,"segments":[{"start":50,"end":20,"label":"inappropriate"}]}', /broken\.json, field "segments\[0\]\.end"/],
-      ['other.json', serializeLabelFile({ version: 1, frameCount: 99, fps: 30, segments: [] }), /other\.json, field "frameCount": the labels are for 99 frames but the recording has 156/],
+      [
+        'broken.json',
+        '{"version":1,"frameCount":156,"fps":30,"segments":[{"start":50,"end":20,"label":"inappropriate"}]}',
+        /broken\.json, field "segments\[0\]\.end"/,
+      ],
+      [
+        'other.json',
+        serializeLabelFile({ version: 1, frameCount: 99, fps: 30, segments: [] }),
+        /other\.json, field "frameCount": the labels are for 99 frames but the recording has 156/,
+      ],
       ['cut.eaf', '<ANNOTATION_DOCUMENT><HEADER>\n<TIME_ORDER>', /cut\.eaf, line 2: not well-formed XML/],
       ['rows.csv', 'frame,label\n0,appropriate\n1,maybe\n', /rows\.csv, line 3, field "label"/],
     ];
@@ -180,20 +220,42 @@ describe('label mode', () => {
     for (let k = 0; k < 9; k++) await page.keyboard.press('f'); // 59
     await page.keyboard.up('l');
     expect(await ranges(page)).toEqual([[20, 60, 'Whole body']]);
-    const bo: LabelFile = { version: 1, frameCount: 156, fps: 30, segments: [{ start: 40, end: 80, label: 'inappropriate', annotator: 'bo' }] };
-    await page.locator('.card-labels input[type=file]').setInputFiles({ name: 'bo.json', mimeType: 'application/json', buffer: Buffer.from(serializeLabelFile(bo)) });
-    await expect.poll(() => page.locator('.label-message').textContent(), POLL).toMatch(/Labels of bo are stored for comparison|holds labels by bo/);
+    const bo: LabelFile = {
+      version: 1,
+      frameCount: 156,
+      fps: 30,
+      segments: [{ start: 40, end: 80, label: 'inappropriate', annotator: 'bo' }],
+    };
+    await page
+      .locator('.card-labels input[type=file]')
+      .setInputFiles({ name: 'bo.json', mimeType: 'application/json', buffer: Buffer.from(serializeLabelFile(bo)) });
+    await expect
+      .poll(() => page.locator('.label-message').textContent(), POLL)
+      .toMatch(/Labels of bo are stored for comparison|holds labels by bo/);
     expect(await ranges(page)).toEqual([[20, 60, 'Whole body']]); // ann's labels stay
     await page.locator('[data-testid=eval-open]').click();
     const dialog = page.locator('[data-testid=eval-dialog]');
-    await expect.poll(() => dialog.locator('select[aria-label="Compare with"] option').allTextContents(), POLL).toContain('bo');
+    await expect
+      .poll(() => dialog.locator('select[aria-label="Compare with"] option').allTextContents(), POLL)
+      .toContain('bo');
     await dialog.locator('select[aria-label="Compare with"]').selectOption('bo');
     const a = new Uint8Array(156).fill(1, 20, 60);
     const b = new Uint8Array(156).fill(1, 40, 80);
     const expected = cohensKappa(a, b).kappa!;
     await expect.poll(async () => Number(await dialog.getAttribute('data-kappa')), POLL).toBeCloseTo(expected, 9);
-    const spans = await dialog.locator('.eval-disagree button').evaluateAll((bs) => bs.map((x) => [Number(x.getAttribute('data-start')), Number(x.getAttribute('data-end')), x.getAttribute('data-marked')]));
-    expect(spans).toEqual([[20, 40, 'a'], [60, 80, 'b']]);
+    const spans = await dialog
+      .locator('.eval-disagree button')
+      .evaluateAll((bs) =>
+        bs.map((x) => [
+          Number(x.getAttribute('data-start')),
+          Number(x.getAttribute('data-end')),
+          x.getAttribute('data-marked'),
+        ]),
+      );
+    expect(spans).toEqual([
+      [20, 40, 'a'],
+      [60, 80, 'b'],
+    ]);
     await page.screenshot({ path: '/tmp/decorum-e2e-label-kappa.png' });
     await dialog.locator('[data-testid=eval-close]').click();
   });

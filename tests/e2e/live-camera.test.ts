@@ -14,7 +14,6 @@ import { isSwiftShaderNote } from './helpers/chromium-lines.js';
 import { CHROMIUM_VIDEOFRAME, openLiveApp, waitForPhase, type LiveSession } from '../fixtures/camera/chromium.js';
 import { personVideo } from '../fixtures/camera/person-video.js';
 
-
 let s: LiveSession;
 
 beforeAll(async () => {
@@ -28,7 +27,14 @@ afterAll(async () => {
 });
 
 /** What the live window holds now (copied out of the page). */
-async function windowState(): Promise<{ length: number; present: number[]; idle: number[]; trackPresent: number[]; scores: number[]; positions: number[] }> {
+async function windowState(): Promise<{
+  length: number;
+  present: number[];
+  idle: number[];
+  trackPresent: number[];
+  scores: number[];
+  positions: number[];
+}> {
   return s.page.evaluate(() => {
     const w = window.decorumLive!.live.window!;
     const n = w.length;
@@ -45,8 +51,14 @@ async function windowState(): Promise<{ length: number; present: number[]; idle:
 
 describe('live camera', () => {
   it('finds the person in the camera and brings his skeleton in upright, facing the camera', async () => {
-    await s.page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.livePerson === 'true', null, { timeout: 180_000, polling: 250 });
-    await expect.poll(async () => (await windowState()).present.filter((p) => p === 1).length, { timeout: 60_000 }).toBeGreaterThan(10);
+    await s.page.waitForFunction(
+      () => document.querySelector<HTMLElement>('#app')?.dataset.livePerson === 'true',
+      null,
+      { timeout: 180_000, polling: 250 },
+    );
+    await expect
+      .poll(async () => (await windowState()).present.filter((p) => p === 1).length, { timeout: 60_000 })
+      .toBeGreaterThan(10);
     const w = await windowState();
     const frames = w.present.flatMap((p, i) => (p ? [i] : []));
     for (const f of frames.slice(-10)) {
@@ -65,10 +77,18 @@ describe('live camera', () => {
     // The drawn avatar moves: some joint of the stage's avatar goes more than 5 mm from where it was.
     type Joints = { joints: Record<string, [number, number, number]> };
     const a = await s.page.evaluate(() => window.decorumLive!.inspect() as Joints);
-    await expect.poll(async () => {
-      const b = await s.page.evaluate(() => window.decorumLive!.inspect() as Joints);
-      return Object.keys(a.joints).reduce((m, k) => Math.max(m, Math.hypot(...a.joints[k]!.map((v, i) => v - b.joints[k]![i]!))), 0);
-    }, { timeout: 60_000, interval: 500 }).toBeGreaterThan(0.005);
+    await expect
+      .poll(
+        async () => {
+          const b = await s.page.evaluate(() => window.decorumLive!.inspect() as Joints);
+          return Object.keys(a.joints).reduce(
+            (m, k) => Math.max(m, Math.hypot(...a.joints[k]!.map((v, i) => v - b.joints[k]![i]!))),
+            0,
+          );
+        },
+        { timeout: 60_000, interval: 500 },
+      )
+      .toBeGreaterThan(0.005);
     const w = await windowState();
     const tracked = w.trackPresent.flatMap((p, i) => (p ? [i] : []));
     expect(tracked.length).toBeGreaterThan(10);
@@ -80,11 +100,14 @@ describe('live camera', () => {
     }
     expect(tracked.some((f) => w.idle[f] === 0)).toBe(true);
     // The panel explains the live frame like a recording's.
-    await expect.poll(() => s.page.locator('[data-testid=flags-summary]').getAttribute('data-state')).toMatch(/live|flagged|idle/);
+    await expect
+      .poll(() => s.page.locator('[data-testid=flags-summary]').getAttribute('data-state'))
+      .toMatch(/live|flagged|idle/);
   });
 
   it('shows the camera rate, the pose rate and the camera-to-avatar latency', async () => {
-    await expect.poll(async () => s.page.locator('[data-testid=live-stats]').textContent(), { timeout: 30_000 })
+    await expect
+      .poll(async () => s.page.locator('[data-testid=live-stats]').textContent(), { timeout: 30_000 })
       .toMatch(/[1-9]\d* fps camera · \d+ fps pose · \d+ ms to avatar/);
     const st = await s.page.evaluate(() => window.decorumLive!.stats());
     expect(st.cameraFps).toBeGreaterThan(5); // the clip is 15 fps
@@ -95,7 +118,9 @@ describe('live camera', () => {
   it('records the skeleton (not video) to Azure Kinect JSON that the readers open', async () => {
     const page = s.page;
     await page.locator('[data-testid=live-record]').click();
-    await expect.poll(() => page.locator('[data-testid=live-record-status]').textContent(), { timeout: 60_000 }).toMatch(/Recording 0:0[1-9]/);
+    await expect
+      .poll(() => page.locator('[data-testid=live-record-status]').textContent(), { timeout: 60_000 })
+      .toMatch(/Recording 0:0[1-9]/);
     await page.waitForTimeout(2500);
     const download = page.waitForEvent('download');
     await page.locator('[data-testid=live-record]').click();
@@ -109,17 +134,24 @@ describe('live camera', () => {
     // Skeleton only: a few kilobytes a frame, no image data.
     expect(text.length / rec.frameCount).toBeLessThan(8000);
     expect(text).not.toMatch(/data:image|base64/);
-    await expect.poll(() => page.locator('[data-testid=live-record-status]').textContent(), { timeout: 10_000 }).toMatch(/Saved decorum-live-.*frames/);
+    await expect
+      .poll(() => page.locator('[data-testid=live-record-status]').textContent(), { timeout: 10_000 })
+      .toMatch(/Saved decorum-live-.*frames/);
   });
 
   it('calibrates the thresholds to the person in view from the last minute of live frames', async () => {
     const page = s.page;
     const out = page.locator('[data-testid=live-calibrated]');
     // Each press calibrates on what the window holds by then; it needs 5 s of tracked motion.
-    await expect.poll(async () => {
-      await page.locator('[data-testid=live-calibrate]').click();
-      return out.textContent();
-    }, { timeout: 90_000, interval: 2000 }).toMatch(/^Calibrated on \d+ frames: [\d.]+% (were )?flagged/);
+    await expect
+      .poll(
+        async () => {
+          await page.locator('[data-testid=live-calibrate]').click();
+          return out.textContent();
+        },
+        { timeout: 90_000, interval: 2000 },
+      )
+      .toMatch(/^Calibrated on \d+ frames: [\d.]+% (were )?flagged/);
     const text = (await out.textContent())!;
     await page.screenshot({ path: '/tmp/decorum-e2e-live-calibrated.png' });
     const stored = await page.evaluate(() => localStorage.getItem('decorum.operator'));
@@ -141,7 +173,10 @@ describe('live camera', () => {
     const framesAtLoss = await page.evaluate(() => window.decorumLive!.stats().frames);
     // Recovery: the camera is retried every 2 s; meanwhile the avatar keeps moving (idle ticks).
     await waitForPhase(page, /running|loading/, 30_000);
-    await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.livePerson === 'true', null, { timeout: 120_000, polling: 250 });
+    await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.livePerson === 'true', null, {
+      timeout: 120_000,
+      polling: 250,
+    });
     expect(await page.evaluate(() => window.decorumLive!.stats().frames)).toBeGreaterThan(framesAtLoss);
     expect(await page.locator('[data-testid=live-banner]').isHidden()).toBe(true);
   });
@@ -150,8 +185,14 @@ describe('live camera', () => {
     const c = await openLiveApp(inject('appUrl'), '?live=1&delegate=cpu&frames=copy', { video: personVideo() });
     try {
       await waitForPhase(c.page, 'running');
-      await c.page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.livePerson === 'true', null, { timeout: 180_000, polling: 250 });
-      await expect.poll(() => c.page.evaluate(() => window.decorumLive!.stats().poseFps), { timeout: 30_000 }).toBeGreaterThan(0);
+      await c.page.waitForFunction(
+        () => document.querySelector<HTMLElement>('#app')?.dataset.livePerson === 'true',
+        null,
+        { timeout: 180_000, polling: 250 },
+      );
+      await expect
+        .poll(() => c.page.evaluate(() => window.decorumLive!.stats().poseFps), { timeout: 30_000 })
+        .toBeGreaterThan(0);
       expect(c.offOrigin).toEqual([]);
     } finally {
       await c.close();
@@ -163,7 +204,9 @@ describe('live camera', () => {
     try {
       await waitForPhase(c.page, 'running');
       await c.page.locator('[data-testid=live-record]').click();
-      await expect.poll(() => c.page.locator('[data-testid=live-record-status]').textContent(), { timeout: 60_000 }).toMatch(/Recording 0:0[1-9]/);
+      await expect
+        .poll(() => c.page.locator('[data-testid=live-record-status]').textContent(), { timeout: 60_000 })
+        .toMatch(/Recording 0:0[1-9]/);
       const download = c.page.waitForEvent('download');
       await c.page.locator('[data-testid=live-record]').click();
       const saved = (await download).suggestedFilename();
@@ -171,7 +214,9 @@ describe('live camera', () => {
       await c.page.waitForTimeout(1100);
       await c.page.locator('[data-testid=live-open-take]').click();
       // The take opens like any file, named as the file on disk (not a second, later time stamp).
-      await expect.poll(() => c.page.locator('[data-testid=recording-name]').textContent(), { timeout: 60_000 }).toContain(saved);
+      await expect
+        .poll(() => c.page.locator('[data-testid=recording-name]').textContent(), { timeout: 60_000 })
+        .toContain(saved);
       expect(c.errors.filter((e) => e !== CHROMIUM_VIDEOFRAME)).toEqual([]);
     } finally {
       await c.close();
@@ -182,15 +227,20 @@ describe('live camera', () => {
     // The GPU delegate on SwiftShader took ~1 s a frame against ~50 ms on the CPU (bench/live-camera.bench.ts).
     const g = await openLiveApp(inject('appUrl'), '?live=1&delegate=gpu', { video: personVideo() });
     try {
-      const renderer = await g.page.evaluate(`(() => {
+      const renderer = (await g.page.evaluate(`(() => {
         const gl = new OffscreenCanvas(1, 1).getContext('webgl2');
         if (!gl) return 'none';
         const info = gl.getExtension('WEBGL_debug_renderer_info');
         return String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
-      })()`) as string;
-      await g.page.waitForFunction(() => window.decorumLive!.stats().delegate !== null, null, { timeout: 120_000, polling: 250 });
+      })()`)) as string;
+      await g.page.waitForFunction(() => window.decorumLive!.stats().delegate !== null, null, {
+        timeout: 120_000,
+        polling: 250,
+      });
       const software = renderer === 'none' || /swiftshader|llvmpipe|softpipe|software/i.test(renderer);
-      console.log(`WebGL renderer: ${renderer}; pose delegate: ${await g.page.evaluate(() => window.decorumLive!.stats().delegate)}`);
+      console.log(
+        `WebGL renderer: ${renderer}; pose delegate: ${await g.page.evaluate(() => window.decorumLive!.stats().delegate)}`,
+      );
       expect(await g.page.evaluate(() => window.decorumLive!.stats().delegate)).toBe(software ? 'CPU' : 'GPU');
     } finally {
       await g.close();

@@ -15,10 +15,11 @@ import { openLiveApp, waitForPhase, type LiveSession } from '../fixtures/camera/
 import { personVideo } from '../fixtures/camera/person-video.js';
 import { decodePng, pixelStats } from './helpers/png.js';
 
-
 /** The 25 joint rotations of frame k of a features array. */
 function fromRotations(f: ArrayLike<number>, k: number): Quat[] {
-  return Array.from({ length: JOINT_COUNT }, (_, j) => fromRotationVector([f[k * 75 + j * 3]!, f[k * 75 + j * 3 + 1]!, f[k * 75 + j * 3 + 2]!]));
+  return Array.from({ length: JOINT_COUNT }, (_, j) =>
+    fromRotationVector([f[k * 75 + j * 3]!, f[k * 75 + j * 3 + 1]!, f[k * 75 + j * 3 + 2]!]),
+  );
 }
 
 // A small screen keeps the software renderer of a headless machine from starving pose estimation.
@@ -44,7 +45,9 @@ describe('kiosk', () => {
     expect(await page.locator('.topbar').isVisible()).toBe(false);
     expect(await page.locator('[data-testid=live-stats]').isVisible()).toBe(false);
     // The avatar is drawn (not a blank page).
-    await expect.poll(async () => pixelStats(decodePng(await page.screenshot())).distinctColours, { timeout: 30_000 }).toBeGreaterThan(150);
+    await expect
+      .poll(async () => pixelStats(decodePng(await page.screenshot())).distinctColours, { timeout: 30_000 })
+      .toBeGreaterThan(150);
     await page.screenshot({ path: '/tmp/decorum-e2e-kiosk.png' });
   });
 
@@ -53,17 +56,21 @@ describe('kiosk', () => {
   // now blends over them, and times the step-in blend (tests/unit/pipeline/run.test.ts).
   it('plays idle motion while nobody is in view and blends to the person who steps in', async () => {
     // Wait for a step-in: a run of frames without anyone, then frames with him.
-    const found = await s.page.waitForFunction(() => {
-      const w = window.decorumLive!.live.window!;
-      for (let f = 15; f + 45 < w.length; f++) {
-        let before = true;
-        for (let k = f - 15; k < f; k++) before &&= w.recording.present[k] === 0;
-        let after = true;
-        for (let k = f; k < f + 45; k++) after &&= w.recording.present[k] === 1;
-        if (before && after) return f;
-      }
-      return false;
-    }, null, { timeout: 200_000, polling: 500 });
+    const found = await s.page.waitForFunction(
+      () => {
+        const w = window.decorumLive!.live.window!;
+        for (let f = 15; f + 45 < w.length; f++) {
+          let before = true;
+          for (let k = f - 15; k < f; k++) before &&= w.recording.present[k] === 0;
+          let after = true;
+          for (let k = f; k < f + 45; k++) after &&= w.recording.present[k] === 1;
+          if (before && after) return f;
+        }
+        return false;
+      },
+      null,
+      { timeout: 200_000, polling: 500 },
+    );
     const at = (await found.jsonValue()) as number;
     const w = await s.page.evaluate((f) => {
       const win = window.decorumLive!.live.window!;
@@ -80,7 +87,9 @@ describe('kiosk', () => {
     expect(w.idle.slice(15, 45).some((v) => v === 0)).toBe(true);
     // The idle motion moves (it is motion, not a frozen pose).
     let idleMotion = 0;
-    for (let k = 1; k < 15; k++) for (let c = 0; c < FEATURE_SIZE; c++) idleMotion = Math.max(idleMotion, Math.abs(w.features[k * 75 + c]! - w.features[(k - 1) * 75 + c]!));
+    for (let k = 1; k < 15; k++)
+      for (let c = 0; c < FEATURE_SIZE; c++)
+        idleMotion = Math.max(idleMotion, Math.abs(w.features[k * 75 + c]! - w.features[(k - 1) * 75 + c]!));
     expect(idleMotion).toBeGreaterThan(0);
     // The step-in is a blend, not a jump: no feature changes by more than 0.5 rad in one frame.
     const steps: number[] = [];
@@ -98,36 +107,50 @@ describe('kiosk', () => {
       return person.reduce((sum, q, j) => sum + angleBetween(q, shown[j]!), 0) / JOINT_COUNT;
     };
     const gaps = [15, 30, 45, 59].map(gapAt);
-    console.log(`step-in: largest joint step ${Math.max(...steps).toFixed(3)} rad; mean gap to him ${gaps.map((g) => g.toFixed(3)).join(' -> ')} rad`);
+    console.log(
+      `step-in: largest joint step ${Math.max(...steps).toFixed(3)} rad; mean gap to him ${gaps.map((g) => g.toFixed(3)).join(' -> ')} rad`,
+    );
     expect(Math.max(...steps)).toBeLessThan(0.5);
     expect(gaps[3]!).toBeLessThan(gaps[0]! * 0.8);
   });
 
   it('releases the camera while the page is hidden, says so, and takes it back when visible', async () => {
     const page = s.page;
-    const setVisibility = (state: 'hidden' | 'visible'): Promise<void> => page.evaluate((v) => {
-      Object.defineProperty(document, 'visibilityState', { configurable: true, get: () => v });
-      Object.defineProperty(document, 'hidden', { configurable: true, get: () => v === 'hidden' });
-      document.dispatchEvent(new Event('visibilitychange'));
-    }, state);
+    const setVisibility = (state: 'hidden' | 'visible'): Promise<void> =>
+      page.evaluate((v) => {
+        Object.defineProperty(document, 'visibilityState', { configurable: true, get: () => v });
+        Object.defineProperty(document, 'hidden', { configurable: true, get: () => v === 'hidden' });
+        document.dispatchEvent(new Event('visibilitychange'));
+      }, state);
     await setVisibility('hidden');
     await waitForPhase(page, 'hidden', 10_000);
-    expect(await page.locator('[data-testid=live-banner-text]').textContent()).toMatch(/Paused while the page is hidden/);
+    expect(await page.locator('[data-testid=live-banner-text]').textContent()).toMatch(
+      /Paused while the page is hidden/,
+    );
     await setVisibility('visible');
     await waitForPhase(page, /running|loading/, 30_000);
     expect(await page.locator('[data-testid=live-banner]').isHidden()).toBe(true);
   });
 
-  it('stops MediaPipe\'s usage logger in the worker (it posts after a minute): nothing reaches the network', async () => {
+  it("stops MediaPipe's usage logger in the worker (it posts after a minute): nothing reaches the network", async () => {
     // MediaPipe Tasks flushes usage logs to a Google endpoint every 60 s; the worker's guard refuses it.
-    await expect.poll(() => s.page.evaluate(() => window.decorumLive!.stats().blockedRequests), { timeout: 150_000, interval: 2000 }).toBeGreaterThan(0);
+    await expect
+      .poll(() => s.page.evaluate(() => window.decorumLive!.stats().blockedRequests), {
+        timeout: 150_000,
+        interval: 2000,
+      })
+      .toBeGreaterThan(0);
     expect(s.offOrigin).toEqual([]);
   });
 });
 
 describe('kiosk without camera permission', () => {
   it('says the camera is blocked, and starts it without a reload once it is allowed', async () => {
-    const d = await openLiveApp(inject('appUrl'), '?kiosk=1&delegate=cpu', { video: personVideo(), viewport: VIEWPORT, camera: 'prompt-denied' });
+    const d = await openLiveApp(inject('appUrl'), '?kiosk=1&delegate=cpu', {
+      video: personVideo(),
+      viewport: VIEWPORT,
+      camera: 'prompt-denied',
+    });
     try {
       await waitForPhase(d.page, 'denied', 60_000);
       expect(await d.page.locator('[data-testid=live-banner-text]').textContent()).toMatch(/Camera access is blocked/);

@@ -23,20 +23,22 @@ const HOLD_MS = 14_000;
  * Models and pose model arrive late: at least HOLD_MS after they were asked for, and not before `until`
  * (the test says when). The phases the root element goes through are recorded.
  */
-const slowStart = (until: Promise<void>) => async (context: BrowserContext): Promise<void> => {
-  await context.route(/\/models\/|pose_landmarker_full\.task$/, async (route) => {
-    await Promise.all([until, new Promise((r) => setTimeout(r, HOLD_MS))]);
-    await route.fallback().catch(() => undefined);
-  });
-  await context.addInitScript(() => {
-    const w = window as unknown as { phases: string[]; navStart: number };
-    w.phases = [];
-    new MutationObserver(() => {
-      const p = document.querySelector<HTMLElement>('#app')?.dataset.live;
-      if (p && w.phases.at(-1) !== p) w.phases.push(p);
-    }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-live'] });
-  });
-};
+const slowStart =
+  (until: Promise<void>) =>
+  async (context: BrowserContext): Promise<void> => {
+    await context.route(/\/models\/|pose_landmarker_full\.task$/, async (route) => {
+      await Promise.all([until, new Promise((r) => setTimeout(r, HOLD_MS))]);
+      await route.fallback().catch(() => undefined);
+    });
+    await context.addInitScript(() => {
+      const w = window as unknown as { phases: string[]; navStart: number };
+      w.phases = [];
+      new MutationObserver(() => {
+        const p = document.querySelector<HTMLElement>('#app')?.dataset.live;
+        if (p && w.phases.at(-1) !== p) w.phases.push(p);
+      }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-live'] });
+    });
+  };
 
 /** Pixels of the replaced-part outline colour (HIGHLIGHT_COLOR, #ff9f2e) in a screenshot. */
 async function orangePixels(page: Page): Promise<number> {
@@ -51,11 +53,17 @@ async function orangePixels(page: Page): Promise<number> {
   return n;
 }
 
-type Bones = { bones: Record<string, [number, number, number, number]>; highlighted: string[]; outlined: string[]; outlines: boolean };
+type Bones = {
+  bones: Record<string, [number, number, number, number]>;
+  highlighted: string[];
+  outlined: string[];
+  outlines: boolean;
+};
 const inspect = (page: Page): Promise<Bones> => page.evaluate(() => window.decorumLive!.inspect() as Bones);
 /** Waits until the stage has been drawn `n` more times (a busy software renderer takes a second a frame). */
 async function draws(page: Page, n: number): Promise<void> {
-  const count = (): Promise<number> => page.evaluate(() => Number(document.querySelector<HTMLElement>('#app')?.dataset.stageDraws ?? 0));
+  const count = (): Promise<number> =>
+    page.evaluate(() => Number(document.querySelector<HTMLElement>('#app')?.dataset.stageDraws ?? 0));
   const from = await count();
   await expect.poll(count, { timeout: 30_000, interval: 100 }).toBeGreaterThanOrEqual(from + n);
 }
@@ -71,7 +79,10 @@ describe('kiosk start-up (models and pose model held back)', () => {
   });
 
   beforeAll(async () => {
-    s = await openLiveApp(inject('appUrl'), '?kiosk=1&delegate=cpu', { viewport: VIEWPORT, beforeOpen: slowStart(released) });
+    s = await openLiveApp(inject('appUrl'), '?kiosk=1&delegate=cpu', {
+      viewport: VIEWPORT,
+      beforeOpen: slowStart(released),
+    });
     s.page.on('console', (m: ConsoleMessage) => {
       if (m.text().startsWith('[MediaPipe]')) library.push(`${m.type()}: ${m.text()}`);
     });
@@ -81,7 +92,7 @@ describe('kiosk start-up (models and pose model held back)', () => {
     await s?.close();
   });
 
-  it('plays the avatar\'s idle motion at once, before any model has arrived', async () => {
+  it("plays the avatar's idle motion at once, before any model has arrived", async () => {
     const page = s.page;
     await page.waitForFunction(() => window.decorumLive?.inspect() != null, null, { timeout: 30_000 });
     await draws(page, 1);
@@ -94,7 +105,9 @@ describe('kiosk start-up (models and pose model held back)', () => {
     release();
     await page.screenshot({ path: '/tmp/decorum-e2e-kiosk-start.png' });
     const at = await page.evaluate(() => performance.now());
-    console.log(`kiosk: avatar seen in idle motion ${(at / 1000).toFixed(1)} s after navigation (models still held back)`);
+    console.log(
+      `kiosk: avatar seen in idle motion ${(at / 1000).toFixed(1)} s after navigation (models still held back)`,
+    );
   });
 
   it('never outlines or tints a replaced part on the kiosk screen', async () => {
@@ -106,7 +119,7 @@ describe('kiosk start-up (models and pose model held back)', () => {
     expect(info.highlighted).toEqual(['right_arm', 'left_arm']);
     expect(info.outlines).toBe(false);
     expect(info.outlined).toEqual([]);
-    expect(await orangePixels(page) - before).toBeLessThan(20);
+    expect((await orangePixels(page)) - before).toBeLessThan(20);
     await page.evaluate(() => window.decorumLive!.highlight([]));
   });
 
@@ -124,9 +137,11 @@ describe('kiosk start-up (models and pose model held back)', () => {
     expect(await page.locator('[data-testid=live-banner]').isHidden()).toBe(true);
   });
 
-  it('keeps the console\'s error channel clean: MediaPipe\'s own lines are marked and not errors', () => {
+  it("keeps the console's error channel clean: MediaPipe's own lines are marked and not errors", () => {
     console.log(`MediaPipe lines:\n  ${library.join('\n  ')}`);
-    expect(library.some((l) => /^info: \[MediaPipe\] INFO: Created TensorFlow Lite XNNPACK delegate/.test(l))).toBe(true);
+    expect(library.some((l) => /^info: \[MediaPipe\] INFO: Created TensorFlow Lite XNNPACK delegate/.test(l))).toBe(
+      true,
+    );
     expect(library.filter((l) => l.startsWith('error'))).toEqual([]);
     // The one line the app does not cause, matched exactly: Chromium's MediaStreamTrackProcessor
     // leaves a frame of its own unclosed when a processor's track ends (CHROMIUM_VIDEOFRAME in
@@ -139,7 +154,10 @@ describe('kiosk start-up (models and pose model held back)', () => {
 describe('live view outside kiosk: the outline is a setting', () => {
   it('outlines replaced parts by default, stops when switched off, and remembers it', async () => {
     // The models never arrive here: no scored frame ever sets the stage's highlight but the test.
-    const s = await openLiveApp(inject('appUrl'), '?live=1&delegate=cpu', { viewport: { width: 1280, height: 800 }, beforeOpen: slowStart(new Promise(() => {})) });
+    const s = await openLiveApp(inject('appUrl'), '?live=1&delegate=cpu', {
+      viewport: { width: 1280, height: 800 },
+      beforeOpen: slowStart(new Promise(() => {})),
+    });
     try {
       const page = s.page;
       await page.waitForFunction(() => window.decorumLive?.inspect() != null, null, { timeout: 30_000 });
@@ -150,11 +168,11 @@ describe('live view outside kiosk: the outline is a setting', () => {
       await page.evaluate(() => window.decorumLive!.highlight(['right_arm']));
       await draws(page, 2);
       expect((await inspect(page)).outlined).toEqual(['right_arm']);
-      expect(await orangePixels(page) - before).toBeGreaterThan(80);
+      expect((await orangePixels(page)) - before).toBeGreaterThan(80);
       await toggle.click();
       await draws(page, 2);
       expect((await inspect(page)).outlined).toEqual([]);
-      expect(await orangePixels(page) - before).toBeLessThan(20);
+      expect((await orangePixels(page)) - before).toBeLessThan(20);
       await page.reload();
       await page.waitForFunction(() => window.decorumLive?.inspect() != null, null, { timeout: 30_000 });
       expect(await page.locator('[data-testid=outline-toggle]').isChecked()).toBe(false);

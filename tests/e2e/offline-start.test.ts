@@ -42,7 +42,9 @@ afterAll(async () => {
 
 type Info = { version: string; files: number } | null;
 const offlineReady = (page: AppSession['page']): Promise<Info> =>
-  page.evaluate(() => (window as unknown as { decorumOffline?: { ready: Promise<Info> } }).decorumOffline?.ready ?? null);
+  page.evaluate(
+    () => (window as unknown as { decorumOffline?: { ready: Promise<Info> } }).decorumOffline?.ready ?? null,
+  );
 
 describe('offline start', () => {
   it('precaches the whole app on the first start', async () => {
@@ -57,24 +59,45 @@ describe('offline start', () => {
     expect(cached.names).toEqual([`decorum-precache-${info!.version}`]);
     expect(cached.paths.length).toBe(info!.files);
     const has = (re: RegExp): boolean => cached.paths.some((p) => re.test(p));
-    for (const re of [/\/index\.html$/, /\/assets\/index-[\w-]+\.js$/, /\/assets\/index-[\w-]+\.css$/, /\/assets\/ort-wasm[\w-]*\.wasm$/,
-      /\/models\/model-card\.json$/, /\/models\/reliability\.onnx$/, /\/vendor\/mediapipe\/wasm\/vision_wasm_internal\.wasm$/,
-      /\/vendor\/mediapipe\/pose_landmarker_full\.task$/, /\/samples\/index\.json$/, /\/samples\/generated\/receptionist\.json$/,
-      /\/assets\/inter-latin-wght-normal-[\w-]+\.woff2$/]) expect(has(re), String(re)).toBe(true);
+    for (const re of [
+      /\/index\.html$/,
+      /\/assets\/index-[\w-]+\.js$/,
+      /\/assets\/index-[\w-]+\.css$/,
+      /\/assets\/ort-wasm[\w-]*\.wasm$/,
+      /\/models\/model-card\.json$/,
+      /\/models\/reliability\.onnx$/,
+      /\/vendor\/mediapipe\/wasm\/vision_wasm_internal\.wasm$/,
+      /\/vendor\/mediapipe\/pose_landmarker_full\.task$/,
+      /\/samples\/index\.json$/,
+      /\/samples\/generated\/receptionist\.json$/,
+      /\/assets\/inter-latin-wght-normal-[\w-]+\.woff2$/,
+    ])
+      expect(has(re), String(re)).toBe(true);
   });
 
   it('starts with the network gone: models, the built-in sample and its avatar, nothing failing', async () => {
     const page = s.page;
     await s.context.setOffline(true);
     // The network really is gone for this page.
-    expect(await page.evaluate(() => fetch('/sw.js?probe', { cache: 'no-store' }).then(() => 'online', () => 'offline'))).toBe('offline');
+    expect(
+      await page.evaluate(() =>
+        fetch('/sw.js?probe', { cache: 'no-store' }).then(
+          () => 'online',
+          () => 'offline',
+        ),
+      ),
+    ).toBe('offline');
     s.errors.length = 0;
     await page.reload({ waitUntil: 'load' });
     expect(await page.evaluate(() => !!navigator.serviceWorker.controller)).toBe(true);
     // Scores for the sample's frames: the worker loaded onnxruntime-web's wasm and the models.
     await waitForReady(page, 30);
     expect(await page.locator('#app').getAttribute('data-recording')).toMatch(/^sample:/);
-    await page.waitForFunction(() => Number(document.querySelector<HTMLElement>('#app')?.dataset.stageDraws ?? 0) > 1, null, { timeout: 60_000 });
+    await page.waitForFunction(
+      () => Number(document.querySelector<HTMLElement>('#app')?.dataset.stageDraws ?? 0) > 1,
+      null,
+      { timeout: 60_000 },
+    );
     const stats = pixelStats(decodePng(await page.locator('[data-testid=stage-canvas]').screenshot()));
     expect(stats.distinctColours).toBeGreaterThan(150);
     expect(stats.lumaStd).toBeGreaterThan(12);
@@ -87,8 +110,15 @@ describe('offline start', () => {
 });
 
 const TYPES: Record<string, string> = {
-  '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.json': 'application/json', '.wasm': 'application/wasm',
-  '.woff2': 'font/woff2', '.md': 'text/markdown', '.txt': 'text/plain', '.csv': 'text/csv',
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.json': 'application/json',
+  '.wasm': 'application/wasm',
+  '.woff2': 'font/woff2',
+  '.md': 'text/markdown',
+  '.txt': 'text/plain',
+  '.csv': 'text/csv',
 };
 
 /** A static server whose folder the test switches: one address, two builds deployed one after the other. */
@@ -102,7 +132,10 @@ function folderServer(): { server: Server; serve(dir: string): void } {
       res.writeHead(404).end();
       return;
     }
-    res.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream', 'Cache-Control': 'no-cache' });
+    res.writeHead(200, {
+      'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream',
+      'Cache-Control': 'no-cache',
+    });
     res.end(readFileSync(file));
   });
   return { server, serve: (d) => void (dir = d) };
@@ -121,7 +154,10 @@ describe('a new build', () => {
     cpSync(join(ROOT, 'dist'), join(tmp, 'a'), { recursive: true });
     cpSync(join(ROOT, 'dist'), join(tmp, 'b'), { recursive: true });
     const page = readFileSync(join(tmp, 'b/index.html'), 'utf8');
-    writeFileSync(join(tmp, 'b/index.html'), page.replace('</title>', '</title>\n    <meta name="decorum-build" content="b" />'));
+    writeFileSync(
+      join(tmp, 'b/index.html'),
+      page.replace('</title>', '</title>\n    <meta name="decorum-build" content="b" />'),
+    );
     const sw = readFileSync(join(tmp, 'b/sw.js'), 'utf8');
     expect(sw).toMatch(/"version":"\w+"/);
     writeFileSync(join(tmp, 'b/sw.js'), sw.replace(/"version":"(\w+)"/, '"version":"$1b"'));
@@ -150,7 +186,9 @@ describe('a new build', () => {
     await waitForReady(page, 30);
     const b = await offlineReady(page);
     expect(b?.version).toBe(`${a!.version}b`);
-    expect(await page.evaluate(async () => (await caches.keys()).filter((n) => n.startsWith('decorum-precache-')))).toEqual([`decorum-precache-${b!.version}`]);
+    expect(
+      await page.evaluate(async () => (await caches.keys()).filter((n) => n.startsWith('decorum-precache-'))),
+    ).toEqual([`decorum-precache-${b!.version}`]);
     await u.context.setOffline(true);
     await page.reload({ waitUntil: 'load' });
     expect(await buildMeta(page)).toBe('b');

@@ -10,7 +10,11 @@ let s: AppSession;
 
 beforeAll(async () => {
   s = await openApp('?sample=receptionist&t=0', { viewport: { width: 1440, height: 900 } });
-  await s.page.waitForFunction(() => document.querySelector<HTMLElement>('[data-testid=output-panel]')?.dataset.ready === 'true', null, { timeout: 240_000 });
+  await s.page.waitForFunction(
+    () => document.querySelector<HTMLElement>('[data-testid=output-panel]')?.dataset.ready === 'true',
+    null,
+    { timeout: 240_000 },
+  );
 });
 
 afterAll(async () => {
@@ -28,7 +32,9 @@ describe('output panel', () => {
     // The measures behind it, as `decorum score` prints them.
     expect(await panel.locator('[data-testid=output-measures] tr[data-measure]').count()).toBe(5);
     // The evaluation view reports the same measures beside its confusion matrices.
-    expect(await page.locator('[data-testid=eval-output] [data-testid=output-measures] tr[data-measure]').count()).toBe(5);
+    expect(await page.locator('[data-testid=eval-output] [data-testid=output-measures] tr[data-measure]').count()).toBe(
+      5,
+    );
     const button = page.locator('[data-testid=output-worst-seek]');
     expect(await button.isVisible()).toBe(true);
     await button.click();

@@ -25,17 +25,25 @@ async function session(fragment = ''): Promise<AppSession> {
 
 /** Waits for the link to be open and fully scored; returns the per-frame flags:segment summary. */
 async function sharedTrack(s: AppSession): Promise<string> {
-  await s.page.waitForFunction(() => {
-    const app = document.querySelector<HTMLElement>('#app');
-    const panel = document.querySelector<HTMLElement>('[data-panel=share]');
-    return app?.dataset.linkState === 'open' && !!panel?.dataset.track && app.dataset.recording === app.dataset.sharedClip;
-  }, undefined, { timeout: 180_000 });
+  await s.page.waitForFunction(
+    () => {
+      const app = document.querySelector<HTMLElement>('#app');
+      const panel = document.querySelector<HTMLElement>('[data-panel=share]');
+      return (
+        app?.dataset.linkState === 'open' && !!panel?.dataset.track && app.dataset.recording === app.dataset.sharedClip
+      );
+    },
+    undefined,
+    { timeout: 180_000 },
+  );
   return (await s.page.locator('[data-panel=share]').getAttribute('data-track'))!;
 }
 
 // Your own ranges only: the list of other annotators' and the sample's lanes is not what a link carries.
 const labelRows = (s: AppSession): Promise<string[]> =>
-  s.page.locator('[data-panel=labels] .label-list:not(.label-others) li').evaluateAll((els) => els.map((e) => `${e.getAttribute('data-start')}-${e.getAttribute('data-end')}`));
+  s.page
+    .locator('[data-panel=labels] .label-list:not(.label-others) li')
+    .evaluateAll((els) => els.map((e) => `${e.getAttribute('data-start')}-${e.getAttribute('data-end')}`));
 
 describe('replay links', () => {
   it('copy a link in one browser, open it in another: same clip, flags and segments on every frame', async () => {
@@ -77,7 +85,10 @@ describe('replay links', () => {
     expect(trackA.split(',').filter((v) => !v.endsWith(':-1')).length).toBeGreaterThan(0);
     const frameA = await page.locator('#app').getAttribute('data-frame');
     // The sender now sees the clip as decoded from the link, its labels renumbered from the clip's start.
-    const [start, end] = (await page.locator('#app').getAttribute('data-shared-range'))!.split('-').map(Number) as [number, number];
+    const [start, end] = (await page.locator('#app').getAttribute('data-shared-range'))!.split('-').map(Number) as [
+      number,
+      number,
+    ];
     const expected = labelsBefore.flatMap((r) => {
       const [s0, e0] = r.split('-').map(Number) as [number, number];
       const s1 = Math.max(s0, start) - start;
@@ -90,7 +101,9 @@ describe('replay links', () => {
     const b = await session(fragment);
     const trackB = await sharedTrack(b);
     expect(trackB.split(',').length).toBe(trackA.split(',').length);
-    const diff = trackA.split(',').flatMap((v, i) => (v === trackB.split(',')[i] ? [] : [`frame ${i}: ${v} vs ${trackB.split(',')[i]}`]));
+    const diff = trackA
+      .split(',')
+      .flatMap((v, i) => (v === trackB.split(',')[i] ? [] : [`frame ${i}: ${v} vs ${trackB.split(',')[i]}`]));
     expect(diff).toEqual([]);
     expect(await b.page.locator('#app').getAttribute('data-frame')).toBe(frameA);
     await expect.poll(() => labelRows(b)).toEqual(labelsA);
@@ -126,13 +139,20 @@ describe('replay links', () => {
     expect(s.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
   });
 
-  it('asks before fetching a source link\'s file from another host; fetches its own origin\'s file by itself', async () => {
+  it("asks before fetching a source link's file from another host; fetches its own origin's file by itself", async () => {
     const file = 'public/samples/labanotation/Ges02_balancinghands.csv';
     const whole = await readRecordingFile(file);
-    const make = (src: string): string => encodeSourceLink({
-      src, frameCount: whole.frameCount, start: 20, end: 110, settings: { ...DEFAULT_SETTINGS, method: 'baseline' },
-      labels: null, playhead: 40, name: 'Ges02_balancinghands.csv',
-    });
+    const make = (src: string): string =>
+      encodeSourceLink({
+        src,
+        frameCount: whole.frameCount,
+        start: 20,
+        end: 110,
+        settings: { ...DEFAULT_SETTINGS, method: 'baseline' },
+        labels: null,
+        playhead: 40,
+        name: 'Ges02_balancinghands.csv',
+      });
     const s = await session(make('https://elsewhere.example/walk.csv'));
     const dialog = s.page.locator('[data-testid=share-confirm]');
     await dialog.waitFor({ state: 'visible', timeout: 60_000 });
@@ -150,12 +170,19 @@ describe('replay links', () => {
     expect(s.offOrigin).toEqual([]);
   });
 
-  it('a link opened while a declined link\'s fallback loads is not replaced by the default sample', async () => {
+  it("a link opened while a declined link's fallback loads is not replaced by the default sample", async () => {
     const whole = await readRecordingFile('public/samples/labanotation/Ges02_balancinghands.csv');
-    const make = (src: string): string => encodeSourceLink({
-      src, frameCount: whole.frameCount, start: 20, end: 110, settings: DEFAULT_SETTINGS,
-      labels: null, playhead: 40, name: 'Ges02_balancinghands.csv',
-    });
+    const make = (src: string): string =>
+      encodeSourceLink({
+        src,
+        frameCount: whole.frameCount,
+        start: 20,
+        end: 110,
+        settings: DEFAULT_SETTINGS,
+        labels: null,
+        playhead: 40,
+        name: 'Ges02_balancinghands.csv',
+      });
     const s = await session(make('https://elsewhere.example/walk.csv'));
     await s.page.locator('[data-testid=share-confirm]').waitFor({ state: 'visible', timeout: 60_000 });
     // Force the order: the fallback's sample index answers while the next link's file is still loading.
@@ -167,16 +194,22 @@ describe('replay links', () => {
       location.hash = f;
     }, make('samples/labanotation/Ges02_balancinghands.csv'));
     await linked.seen;
-    const indexDone = new Promise<void>((resolve) => s.context.on('requestfinished', (r) => {
-      if (r.url().endsWith('/samples/index.json')) resolve();
-    }));
+    const indexDone = new Promise<void>((resolve) =>
+      s.context.on('requestfinished', (r) => {
+        if (r.url().endsWith('/samples/index.json')) resolve();
+      }),
+    );
     index.release();
     await indexDone;
     // A moment for the page to act on the index (only the order matters, nothing here is timed).
     await s.page.evaluate(() => new Promise((r) => setTimeout(r, 200)));
     linked.release();
     // The first recording shown is the linked file (then its clip), never the sample.
-    await s.page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.recording !== undefined, undefined, { timeout: 120_000 });
+    await s.page.waitForFunction(
+      () => document.querySelector<HTMLElement>('#app')?.dataset.recording !== undefined,
+      undefined,
+      { timeout: 120_000 },
+    );
     expect(await s.page.locator('#app').getAttribute('data-recording')).not.toMatch(/^sample:/);
     const track = await sharedTrack(s);
     expect(track.split(',')).toHaveLength(90);
@@ -189,9 +222,30 @@ describe('the top bar with a long shared clip name', () => {
   it('truncates the name (whole in its title) and keeps every control on screen: 1280 and 1024 px, English and Japanese', async () => {
     const rec = await readRecordingFile('public/samples/labanotation/Ges01_wavehand.csv');
     const name = 'Receptionist_front_desk_morning_shift_camera2_take07_greeting_and_nose_scratch_final.json';
-    const s = await session(encodeClipLink({ recording: rec, start: 0, end: 60, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name }));
-    await s.page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.linkState === 'open', undefined, { timeout: 120_000 });
-    const measure = (): Promise<{ bar: number[]; page: number[]; name: number[]; title: string; text: string; boxes: Record<string, number[]> }> =>
+    const s = await session(
+      encodeClipLink({
+        recording: rec,
+        start: 0,
+        end: 60,
+        settings: DEFAULT_SETTINGS,
+        labels: null,
+        playhead: 0,
+        name,
+      }),
+    );
+    await s.page.waitForFunction(
+      () => document.querySelector<HTMLElement>('#app')?.dataset.linkState === 'open',
+      undefined,
+      { timeout: 120_000 },
+    );
+    const measure = (): Promise<{
+      bar: number[];
+      page: number[];
+      name: number[];
+      title: string;
+      text: string;
+      boxes: Record<string, number[]>;
+    }> =>
       s.page.evaluate(() => {
         const bar = document.querySelector<HTMLElement>('.topbar')!;
         const nameEl = document.querySelector<HTMLElement>('[data-testid=recording-name]')!;
@@ -200,7 +254,10 @@ describe('the top bar with a long shared clip name', () => {
           const b = document.querySelector(`[data-testid=${id}]`)!.getBoundingClientRect();
           boxes[id] = [b.left, b.right, b.top, b.bottom];
         }
-        for (const [id, sel] of [['stage-status', '[data-testid=stage-status]'], ['stage-tools', '.stage-tools']] as const) {
+        for (const [id, sel] of [
+          ['stage-status', '[data-testid=stage-status]'],
+          ['stage-tools', '.stage-tools'],
+        ] as const) {
           const b = document.querySelector(sel)!.getBoundingClientRect();
           boxes[id] = [b.left, b.right, b.top, b.bottom];
         }
@@ -228,7 +285,10 @@ describe('the top bar with a long shared clip name', () => {
         expect(m.text.startsWith(lang === 'ja' ? 'ファイル' : 'File'), where).toBe(true);
         expect(m.title, where).toContain(name);
         // The stage's status chip is never under its tools (at 1024 px they covered "Replacing Right arm").
-        expect(overlap(m.boxes['stage-status']!, m.boxes['stage-tools']!), `stage status under its tools at ${where}`).toBe(false);
+        expect(
+          overlap(m.boxes['stage-status']!, m.boxes['stage-tools']!),
+          `stage status under its tools at ${where}`,
+        ).toBe(false);
         // Every control lies inside the viewport, left to right, none on top of another.
         const order = ['sample-select', 'open-file', 'recording-name', 'live-toggle', 'lang-select'];
         for (const [i, id] of order.entries()) {
@@ -237,10 +297,14 @@ describe('the top bar with a long shared clip name', () => {
           expect(right, `${id} at ${where}`).toBeLessThanOrEqual(width);
           expect(top, `${id} at ${where}`).toBeGreaterThanOrEqual(0);
           expect(bottom, `${id} at ${where}`).toBeLessThanOrEqual(120);
-          if (i > 0) expect(left, `${id} after ${order[i - 1]} at ${where}`).toBeGreaterThanOrEqual(m.boxes[order[i - 1]!]![1]!);
+          if (i > 0)
+            expect(left, `${id} after ${order[i - 1]} at ${where}`).toBeGreaterThanOrEqual(m.boxes[order[i - 1]!]![1]!);
         }
         mkdirSync('test-results', { recursive: true });
-        await s.page.screenshot({ path: `test-results/topbar-${width}-${lang}.png`, clip: { x: 0, y: 0, width, height: 120 } });
+        await s.page.screenshot({
+          path: `test-results/topbar-${width}-${lang}.png`,
+          clip: { x: 0, y: 0, width, height: 120 },
+        });
       }
     }
     expect(s.errors.filter((e) => e.startsWith('pageerror'))).toEqual([]);
@@ -253,11 +317,15 @@ async function hold(s: AppSession, pattern: string): Promise<{ seen: Promise<voi
   let release!: () => void;
   const seenP = new Promise<void>((r) => (seen = r));
   const released = new Promise<void>((r) => (release = r));
-  await s.context.route(pattern, async (route) => {
-    seen();
-    await released;
-    await route.fallback();
-  }, { times: 1 });
+  await s.context.route(
+    pattern,
+    async (route) => {
+      seen();
+      await released;
+      await route.fallback();
+    },
+    { times: 1 },
+  );
   return { seen: seenP, release };
 }
 
@@ -283,8 +351,21 @@ describe('a link opened on a phone (390x844)', () => {
       sessions.push(s);
       await sharedTrack(s);
       const page = s.page;
-      const top = ['.brand', '[data-testid=sample-select]', '[data-testid=open-file]', '[data-testid=live-toggle]', '[data-testid=lang-select]'];
-      const first = ['[data-testid=stage-status]', '[data-testid=stage-tools-toggle]', '.strip-canvas', '[data-action=play]', '#speed', '.keys-help > summary'];
+      const top = [
+        '.brand',
+        '[data-testid=sample-select]',
+        '[data-testid=open-file]',
+        '[data-testid=live-toggle]',
+        '[data-testid=lang-select]',
+      ];
+      const first = [
+        '[data-testid=stage-status]',
+        '[data-testid=stage-tools-toggle]',
+        '.strip-canvas',
+        '[data-action=play]',
+        '#speed',
+        '.keys-help > summary',
+      ];
       const b = await boxesOf(s, [...top, ...first, '[data-testid=recording-name]']);
       // The header's controls side by side or in rows, none on top of another, all on screen.
       for (const [i, a] of top.entries()) {
@@ -306,27 +387,32 @@ describe('a link opened on a phone (390x844)', () => {
       await page.screenshot({ path: `/tmp/decorum-e2e-phone-${locale}.png` });
       // The stage tools are behind the menu button, and on screen once it is pressed.
       await page.locator('[data-testid=stage-tools-toggle]').click();
-      const tools = (await boxesOf(s, ['.stage-tools', '#ghost-side + span']));
+      const tools = await boxesOf(s, ['.stage-tools', '#ghost-side + span']);
       expect(tools['.stage-tools']![0]).toBeGreaterThanOrEqual(0);
       expect(tools['.stage-tools']![1]).toBeLessThanOrEqual(390);
       expect(tools['#ghost-side + span']).not.toBeNull();
       await page.screenshot({ path: `/tmp/decorum-e2e-phone-menu-${locale}.png` });
       await page.locator('[data-testid=stage-tools-toggle]').click();
       // "What is replaced" comes right after the timeline.
-      const order = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.side > [data-panel]')]
-        .filter((e) => e.getBoundingClientRect().height > 0)
-        .sort((x, y) => x.getBoundingClientRect().top - y.getBoundingClientRect().top).map((e) => e.dataset.panel));
+      const order = await page.evaluate(() =>
+        [...document.querySelectorAll<HTMLElement>('.side > [data-panel]')]
+          .filter((e) => e.getBoundingClientRect().height > 0)
+          .sort((x, y) => x.getBoundingClientRect().top - y.getBoundingClientRect().top)
+          .map((e) => e.dataset.panel),
+      );
       expect(order[0]).toBe('flags');
       // The evaluation dialog fits the screen.
       await page.locator('.label-toggle').click();
       await page.locator('[data-testid=eval-open]').click();
-      const d = (await boxesOf(s, ['[data-testid=eval-dialog]', '[data-testid=eval-close]', '.eval-methods']));
+      const d = await boxesOf(s, ['[data-testid=eval-dialog]', '[data-testid=eval-close]', '.eval-methods']);
       for (const k of Object.keys(d)) {
         expect(d[k], k).not.toBeNull();
         expect(d[k]![0], k).toBeGreaterThanOrEqual(0);
         expect(d[k]![1], k).toBeLessThanOrEqual(390);
       }
-      expect(await page.locator('[data-testid=eval-dialog]').evaluate((e) => e.scrollWidth <= e.clientWidth)).toBe(true);
+      expect(await page.locator('[data-testid=eval-dialog]').evaluate((e) => e.scrollWidth <= e.clientWidth)).toBe(
+        true,
+      );
       await page.screenshot({ path: `/tmp/decorum-e2e-phone-eval-${locale}.png` });
       expect(s.errors).toEqual([]);
     });
@@ -334,7 +420,7 @@ describe('a link opened on a phone (390x844)', () => {
 });
 
 describe('messages about what was asked for', () => {
-  it('keeps a damaged link\'s message after the fallback sample opens, until dismissed', async () => {
+  it("keeps a damaged link's message after the fallback sample opens, until dismissed", async () => {
     const at = Math.floor(FIXTURE.length / 2);
     const tampered = FIXTURE.slice(0, at) + (FIXTURE[at] === 'A' ? 'B' : 'A') + FIXTURE.slice(at + 1);
     const s = await session(tampered);
@@ -355,7 +441,9 @@ describe('messages about what was asked for', () => {
     expect(await s.page.locator('#app').getAttribute('data-recording')).toMatch(/^sample:/);
     await s.page.waitForTimeout(500);
     expect(await s.page.locator('[data-testid=error]').isVisible()).toBe(true);
-    expect(await s.page.locator('[data-testid=error-message]').textContent()).toBe('There is no built-in sample called “no<b>pe”; the default sample opened instead.');
+    expect(await s.page.locator('[data-testid=error-message]').textContent()).toBe(
+      'There is no built-in sample called “no<b>pe”; the default sample opened instead.',
+    );
     expect(await s.page.locator('[data-testid=error] b').count()).toBe(0);
     expect(s.errors).toEqual([]);
   });

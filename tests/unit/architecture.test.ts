@@ -21,7 +21,7 @@ function walk(dir: string, out: string[] = []): string[] {
 const SOURCES = walk(SRC).filter((f) => f.endsWith('.ts') && !f.endsWith('.d.ts'));
 
 /** Relative module specifiers of one file: static imports and re-exports, type-only ones too, and import(). */
-export function importsOf(text: string): string[] {
+function importsOf(text: string): string[] {
   const info = ts.preProcessFile(text, true, true);
   return info.importedFiles.map((f) => f.fileName).filter((s) => s.startsWith('.'));
 }
@@ -44,14 +44,14 @@ function importGraph(files: string[]): Map<string, string[]> {
   for (const f of files) {
     const targets = importsOf(readFileSync(f, 'utf8'))
       .map((s) => resolveImport(f, s))
-      .filter((t): t is string => t !== null && t.endsWith('.ts'));
+      .filter((t): t is string => typeof t === 'string' && t.endsWith('.ts'));
     g.set(f, targets);
   }
   return g;
 }
 
 /** Strongly connected components of more than one file (or a file importing itself): the cycles. */
-export function cyclesOf(g: Map<string, string[]>): string[][] {
+function cyclesOf(g: Map<string, string[]>): string[][] {
   let index = 0;
   const idx = new Map<string, number>();
   const low = new Map<string, number>();
@@ -94,12 +94,16 @@ describe('the pure core', () => {
   const graph = importGraph(SOURCES);
 
   it('imports nothing from src/app (only the app does)', () => {
-    const bad = [...graph].flatMap(([f, ts]) => (isApp(f) ? [] : ts.filter(isApp).map((t) => `${relative(SRC, f)} -> ${relative(SRC, t)}`)));
+    const bad = [...graph].flatMap(([f, ts]) =>
+      isApp(f) ? [] : ts.filter(isApp).map((t) => `${relative(SRC, f)} -> ${relative(SRC, t)}`),
+    );
     expect(bad).toEqual([]);
   });
 
   it('imports no CLI module and no node/ adapter', () => {
-    const bad = [...graph].flatMap(([f, ts]) => (isCore(f) ? ts.filter((t) => !isCore(t)).map((t) => `${relative(SRC, f)} -> ${relative(SRC, t)}`) : []));
+    const bad = [...graph].flatMap(([f, ts]) =>
+      isCore(f) ? ts.filter((t) => !isCore(t)).map((t) => `${relative(SRC, f)} -> ${relative(SRC, t)}`) : [],
+    );
     expect(bad).toEqual([]);
   });
 
@@ -107,7 +111,8 @@ describe('the pure core', () => {
     const fake = new Map(graph);
     const core = join(SRC, 'pipeline/compose.ts');
     fake.set(core, [...(graph.get(core) ?? []), join(SRC, 'app/dom.ts')]);
-    const count = (g: Map<string, string[]>): number => [...g].reduce((n, [f, ts]) => n + (isApp(f) ? 0 : ts.filter(isApp).length), 0);
+    const count = (g: Map<string, string[]>): number =>
+      [...g].reduce((n, [f, ts]) => n + (isApp(f) ? 0 : ts.filter(isApp).length), 0);
     expect(count(fake)).toBe(count(graph) + 1);
   });
 
@@ -130,10 +135,18 @@ describe('the pure core', () => {
   };
 
   it('compiles under tsconfig.core.json without DOM or Node types', () => {
-    expect(compile(`import { FEATURE_SIZE } from '../core/skeleton/joints.js';\nexport const n: number = FEATURE_SIZE + new TextEncoder().encode('a').length;\n`)).toEqual([]);
+    expect(
+      compile(
+        `import { FEATURE_SIZE } from '../core/skeleton/joints.js';\nexport const n: number = FEATURE_SIZE + new TextEncoder().encode('a').length;\n`,
+      ),
+    ).toEqual([]);
     expect(compile(`export const w = document.body.clientWidth;\n`).join('\n')).toMatch(/Cannot find name 'document'/);
-    expect(compile(`export const e = new HTMLCanvasElement();\n`).join('\n')).toMatch(/Cannot find name 'HTMLCanvasElement'/);
-    expect(compile(`import { readFileSync } from 'node:fs';\nexport const r = readFileSync;\n`).join('\n')).toMatch(/node:fs/);
+    expect(compile(`export const e = new HTMLCanvasElement();\n`).join('\n')).toMatch(
+      /Cannot find name 'HTMLCanvasElement'/,
+    );
+    expect(compile(`import { readFileSync } from 'node:fs';\nexport const r = readFileSync;\n`).join('\n')).toMatch(
+      /node:fs/,
+    );
     expect(compile(`export const p = process.argv;\n`).join('\n')).toMatch(/Cannot find name 'process'/);
   }, 60_000);
 });
@@ -155,18 +168,39 @@ describe('imports', () => {
   });
 
   it('have no cycle anywhere in src/ (type-only imports included)', () => {
-    const cycles = cyclesOf(importGraph(SOURCES)).map((c) => c.map((f) => relative(SRC, f)).sort().join(' <-> '));
+    const cycles = cyclesOf(importGraph(SOURCES)).map((c) =>
+      c
+        .map((f) => relative(SRC, f))
+        .sort()
+        .join(' <-> '),
+    );
     expect(cycles).toEqual([]);
   });
 
   it('a cycle is found when there is one', () => {
-    const g = new Map([['a', ['b']], ['b', ['c']], ['c', ['a']], ['d', ['a']]]);
+    const g = new Map([
+      ['a', ['b']],
+      ['b', ['c']],
+      ['c', ['a']],
+      ['d', ['a']],
+    ]);
     expect(cyclesOf(g).map((c) => c.sort())).toEqual([['a', 'b', 'c']]);
-    expect(cyclesOf(new Map([['a', ['b']], ['b', []]]))).toEqual([]);
+    expect(
+      cyclesOf(
+        new Map([
+          ['a', ['b']],
+          ['b', []],
+        ]),
+      ),
+    ).toEqual([]);
   });
 
   it('are read with type-only imports, re-exports and import() alike', () => {
-    expect(importsOf(`import type { A } from './a.js';\nexport { b } from '../b.js';\nconst c = await import('./c.js');\nimport x from 'three';`)).toEqual(['./a.js', '../b.js', './c.js']);
+    expect(
+      importsOf(
+        `import type { A } from './a.js';\nexport { b } from '../b.js';\nconst c = await import('./c.js');\nimport x from 'three';`,
+      ),
+    ).toEqual(['./a.js', '../b.js', './c.js']);
   });
 });
 
@@ -182,7 +216,11 @@ describe('the tree', () => {
   });
 
   it('lays the unit tests out as src/ is: each test folder is a src/ folder', () => {
-    const dirs = new Set(walk(join(ROOT, 'tests/unit')).map((f) => relative(join(ROOT, 'tests/unit'), dirname(f))).filter((d) => d !== ''));
+    const dirs = new Set(
+      walk(join(ROOT, 'tests/unit'))
+        .map((f) => relative(join(ROOT, 'tests/unit'), dirname(f)))
+        .filter((d) => d !== ''),
+    );
     const missing = [...dirs].filter((d) => {
       try {
         return !statSync(join(SRC, d)).isDirectory();

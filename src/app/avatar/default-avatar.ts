@@ -1,5 +1,14 @@
 import * as THREE from 'three';
-import { type BoneFrames, J, JOINT_COUNT, JOINT_NAMES, PARENT, PART_NAMES, type PartName, Random } from '../../core/index.js';
+import {
+  type BoneFrames,
+  J,
+  JOINT_COUNT,
+  JOINT_NAMES,
+  PARENT,
+  PART_NAMES,
+  type PartName,
+  Random,
+} from '../../core/index.js';
 import { buildBody, HEAD_CENTER, HEAD_RADII, PALETTE, REST_POSITION, soleContacts } from './default-body.js';
 import { HIGHLIGHT_COLOR, PartOutline } from './part-outline.js';
 import type { V3 } from './skin-builder.js';
@@ -37,15 +46,26 @@ export function createDefaultAvatar(): Avatar {
   object.updateMatrixWorld(true);
   const skeleton = new THREE.Skeleton(bones);
 
-  const meshes: { part: PartName; mesh: THREE.SkinnedMesh; material: THREE.MeshPhysicalMaterial; outline: PartOutline }[] = [];
+  const meshes: {
+    part: PartName;
+    mesh: THREE.SkinnedMesh;
+    material: THREE.MeshPhysicalMaterial;
+    outline: PartOutline;
+  }[] = [];
   for (const { part, geometry } of buildBody()) {
     // A little sheen reads as fabric; the head is skin and hair, so none there.
     const material = new THREE.MeshPhysicalMaterial({
-      vertexColors: true, roughness: 0.62, metalness: 0, sheen: part === 'head' ? 0 : 0.25, sheenRoughness: 0.8,
+      vertexColors: true,
+      roughness: 0.62,
+      metalness: 0,
+      sheen: part === 'head' ? 0 : 0.25,
+      sheenRoughness: 0.8,
       specularIntensity: part === 'head' ? 0.5 : 1,
       // The hair is an open shell: its inside must not show the background through the hairline.
       side: part === 'head' ? THREE.DoubleSide : THREE.FrontSide,
-      sheenColor: new THREE.Color(0x8899bb), emissive: HIGHLIGHT_COLOR, emissiveIntensity: 0,
+      sheenColor: new THREE.Color(0x8899bb),
+      emissive: HIGHLIGHT_COLOR,
+      emissiveIntensity: 0,
     });
     const mesh = new THREE.SkinnedMesh(geometry, material);
     mesh.name = `decorum-${part}`;
@@ -54,14 +74,20 @@ export function createDefaultAvatar(): Avatar {
     mesh.frustumCulled = false; // skinned bounds do not follow the pose
     object.add(mesh);
     mesh.bind(skeleton);
-    const outline = new PartOutline(mesh, new Float32Array(geometry.getAttribute('position').count).fill(PART_NAMES.indexOf(part)));
+    const outline = new PartOutline(
+      mesh,
+      new Float32Array(geometry.getAttribute('position').count).fill(PART_NAMES.indexOf(part)),
+    );
     meshes.push({ part, mesh, material, outline });
   }
   const face = buildFace(bones[J.Head]!);
 
   const contacts = soleContacts().map(({ bone, point }) => {
     const origin = REST_POSITION[PARENT[bone]!]!;
-    return { bone: bones[bone]!, local: new THREE.Vector3(point[0] - origin[0], point[1] - origin[1], point[2] - origin[2]) };
+    return {
+      bone: bones[bone]!,
+      local: new THREE.Vector3(point[0] - origin[0], point[1] - origin[1], point[2] - origin[2]),
+    };
   });
   const headTop = HEAD_CENTER[1] + HEAD_RADII[1] + 0.012;
   const legLength = REST_POSITION[J.HipLeft]![1];
@@ -127,7 +153,10 @@ export function createDefaultAvatar(): Avatar {
         rotations[b.name] = b.getWorldQuaternion(q).toArray() as [number, number, number, number];
         // Bone j sits at joint PARENT[j]; joint j is the far end of its segment.
         const p = PARENT[j]!;
-        const local = p < 0 ? new THREE.Vector3() : new THREE.Vector3(...REST_POSITION[j]!).sub(new THREE.Vector3(...REST_POSITION[p]!));
+        const local =
+          p < 0
+            ? new THREE.Vector3()
+            : new THREE.Vector3(...REST_POSITION[j]!).sub(new THREE.Vector3(...REST_POSITION[p]!));
         positions[b.name] = local.applyMatrix4(b.matrixWorld).toArray() as [number, number, number];
       }
       return { rotations, positions };
@@ -153,7 +182,9 @@ function buildFace(headBone: THREE.Bone): { eyes: THREE.Object3D[]; dispose: () 
   const onSurface = (dx: number, dy: number, lift: number): { pos: THREE.Vector3; normal: THREE.Vector3 } => {
     const z = r[2] * Math.sqrt(Math.max(0, 1 - (dx / r[0]) ** 2 - (dy / r[1]) ** 2));
     const normal = new THREE.Vector3(dx / r[0] ** 2, dy / r[1] ** 2, z / r[2] ** 2).normalize();
-    const pos = new THREE.Vector3(c[0] + dx, c[1] + dy, c[2] + z).addScaledVector(normal, lift).sub(new THREE.Vector3(...origin));
+    const pos = new THREE.Vector3(c[0] + dx, c[1] + dy, c[2] + z)
+      .addScaledVector(normal, lift)
+      .sub(new THREE.Vector3(...origin));
     return { pos, normal };
   };
   const disposables: { dispose: () => void }[] = [];
@@ -162,7 +193,14 @@ function buildFace(headBone: THREE.Bone): { eyes: THREE.Object3D[]; dispose: () 
     disposables.push(m);
     return m;
   };
-  const place = (geo: THREE.BufferGeometry, material: THREE.Material, dx: number, dy: number, lift: number, roll = 0): THREE.Mesh => {
+  const place = (
+    geo: THREE.BufferGeometry,
+    material: THREE.Material,
+    dx: number,
+    dy: number,
+    lift: number,
+    roll = 0,
+  ): THREE.Mesh => {
     disposables.push(geo);
     const m = new THREE.Mesh(geo, material);
     const { pos, normal } = onSurface(dx, dy, lift);
@@ -181,13 +219,26 @@ function buildFace(headBone: THREE.Bone): { eyes: THREE.Object3D[]; dispose: () 
   const noseMat = mat(0xe8b593, 0.6);
   const eyes: THREE.Object3D[] = [];
   for (const s of [1, -1]) {
-    const eye = place(new THREE.SphereGeometry(1, 20, 14).scale(0.0105, 0.0145, 0.005), eyeMat, s * 0.034, -0.004, -0.001);
+    const eye = place(
+      new THREE.SphereGeometry(1, 20, 14).scale(0.0105, 0.0145, 0.005),
+      eyeMat,
+      s * 0.034,
+      -0.004,
+      -0.001,
+    );
     const glint = new THREE.Mesh(new THREE.SphereGeometry(0.0032, 10, 8), lightMat);
     disposables.push(glint.geometry);
     glint.position.set(0.0035, 0.005, 0.004);
     eye.add(glint);
     eyes.push(eye);
-    place(new THREE.TorusGeometry(0.019, 0.0028, 6, 16, 1.3).rotateZ(Math.PI / 2 - 0.65), browMat, s * 0.036, 0.018, 0.0, s * -0.08);
+    place(
+      new THREE.TorusGeometry(0.019, 0.0028, 6, 16, 1.3).rotateZ(Math.PI / 2 - 0.65),
+      browMat,
+      s * 0.036,
+      0.018,
+      0.0,
+      s * -0.08,
+    );
   }
   place(new THREE.SphereGeometry(1, 14, 10).scale(0.011, 0.012, 0.009), noseMat, 0, -0.026, -0.003);
   place(new THREE.TorusGeometry(0.021, 0.0034, 8, 20, 1.9).rotateZ(-Math.PI / 2 - 0.95), mouthMat, 0, -0.036, -0.001);

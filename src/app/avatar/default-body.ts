@@ -37,7 +37,11 @@ const srgb = (hex: number): RGB => {
   const c = new THREE.Color().setHex(hex);
   return [c.r, c.g, c.b];
 };
-const mix = (a: RGB, b: RGB, t: number): RGB => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
+const mix = (a: RGB, b: RGB, t: number): RGB => [
+  a[0] + (b[0] - a[0]) * t,
+  a[1] + (b[1] - a[1]) * t,
+  a[2] + (b[2] - a[2]) * t,
+];
 
 export const PALETTE = {
   jacket: srgb(0x22385c),
@@ -58,7 +62,13 @@ const at = (j: number): V3 => P[j]!;
 
 /** Weights for a point on the segment bone `bone` (from joint PARENT[bone] to joint bone), blending
  * into the neighbouring segments within `blend` metres of each end. */
-function segmentWeights(bone: number, parentBone: number | null, childBone: number | null, blendA: number, blendB: number) {
+function segmentWeights(
+  bone: number,
+  parentBone: number | null,
+  childBone: number | null,
+  blendA: number,
+  blendB: number,
+) {
   const a = at(PARENT[bone]!);
   const b = at(bone);
   const d = sub3(b, a);
@@ -80,7 +90,13 @@ function segmentWeights(bone: number, parentBone: number | null, childBone: numb
  * Weights along a chain of bones laid end to end on one axis: bone i+1 takes over from bone i around
  * distance `ends[i]` from `origin`, over +-widths[i].
  */
-function chainWeights(origin: V3, dir: V3, bones: readonly number[], ends: readonly number[], widths: readonly number[]) {
+function chainWeights(
+  origin: V3,
+  dir: V3,
+  bones: readonly number[],
+  ends: readonly number[],
+  widths: readonly number[],
+) {
   return (p: V3): Influences => {
     const s = dot3(sub3(p, origin), dir);
     const out: Influences = [];
@@ -99,7 +115,15 @@ function chainWeights(origin: V3, dir: V3, bones: readonly number[], ends: reado
  * A limb: a round loft through (distance, radius) pairs, closed at both ends by hemispheres centred on the
  * first and last point, so the joint at either end turns inside a ball.
  */
-function limb(b: SkinBuilder, origin: V3, dir: V3, u: V3, profile: readonly [number, number][], radial: number, style: SurfaceStyle): void {
+function limb(
+  b: SkinBuilder,
+  origin: V3,
+  dir: V3,
+  u: V3,
+  profile: readonly [number, number][],
+  radial: number,
+  style: SurfaceStyle,
+): void {
   const st: Station[] = [];
   const [s0, r0] = profile[0]!;
   const [s1, r1] = profile[profile.length - 1]!;
@@ -142,11 +166,23 @@ function torso(): THREE.BufferGeometry {
   const b = new SkinBuilder();
   // Height above the pelvis, half width, half depth, forward offset, squareness.
   const rows: [number, number, number, number, number][] = [
-    [-0.125, 0, 0, 0, 2], [-0.118, 0.07, 0.05, 0, 2], [-0.1, 0.13, 0.09, 0, 2.2], [-0.07, 0.163, 0.106, 0, 2.4],
-    [-0.03, 0.175, 0.112, 0, 2.5], [0.05, 0.166, 0.106, 0, 2.5], [0.13, 0.152, 0.102, 0.004, 2.4],
-    [0.22, 0.16, 0.112, 0.01, 2.4], [0.31, 0.176, 0.122, 0.016, 2.5], [0.39, 0.188, 0.118, 0.012, 2.7],
-    [0.45, 0.19, 0.106, 0.006, 2.8], [0.49, 0.186, 0.094, 0, 2.8], [0.52, 0.173, 0.082, 0, 2.6],
-    [0.54, 0.14, 0.07, 0, 2.3], [0.555, 0.085, 0.058, 0, 2], [0.565, 0.05, 0.046, 0, 2], [0.57, 0, 0, 0, 2],
+    [-0.125, 0, 0, 0, 2],
+    [-0.118, 0.07, 0.05, 0, 2],
+    [-0.1, 0.13, 0.09, 0, 2.2],
+    [-0.07, 0.163, 0.106, 0, 2.4],
+    [-0.03, 0.175, 0.112, 0, 2.5],
+    [0.05, 0.166, 0.106, 0, 2.5],
+    [0.13, 0.152, 0.102, 0.004, 2.4],
+    [0.22, 0.16, 0.112, 0.01, 2.4],
+    [0.31, 0.176, 0.122, 0.016, 2.5],
+    [0.39, 0.188, 0.118, 0.012, 2.7],
+    [0.45, 0.19, 0.106, 0.006, 2.8],
+    [0.49, 0.186, 0.094, 0, 2.8],
+    [0.52, 0.173, 0.082, 0, 2.6],
+    [0.54, 0.14, 0.07, 0, 2.3],
+    [0.555, 0.085, 0.058, 0, 2],
+    [0.565, 0.05, 0.046, 0, 2],
+    [0.57, 0, 0, 0, 2],
   ];
   const stations = rows.map(([s, ru, rv, fwd, n]) => ({ s, ru, rv, cv: -fwd, n }));
   const style: SurfaceStyle = {
@@ -155,7 +191,10 @@ function torso(): THREE.BufferGeometry {
       const y = p[1];
       const h1 = smooth(sb[1] - 0.02, sb[1] + 0.12, y);
       const h2 = smooth(yM - 0.09, yM + 0.09, y);
-      const w: Influences = [[J.SpineBase, 1 - h1], [J.SpineMid, h1 * (1 - h2)]];
+      const w: Influences = [
+        [J.SpineBase, 1 - h1],
+        [J.SpineMid, h1 * (1 - h2)],
+      ];
       let upper = h1 * h2;
       const side = p[0] >= 0 ? 'Left' : 'Right';
       const clav = smooth(0.07, 0.17, Math.abs(p[0])) * smooth(yS - 0.15, yS - 0.03, y) * 0.85;
@@ -180,10 +219,29 @@ function torso(): THREE.BufferGeometry {
   collar.rotateX(Math.PI / 2);
   collar.scale(1.05, 1, 0.95);
   collar.translate(0, yS + 0.036, 0.004);
-  b.addGeometry(collar, { color: solid(PALETTE.scarf), weights: () => [[J.SpineShoulder, 0.6], [J.Neck, 0.4]] });
-  b.ellipsoid([0, yS + 0.004, 0.08], [0.026, 0.022, 0.018], { color: solid(PALETTE.scarf), weights: rigid(J.SpineShoulder) }, 16);
-  for (const [y, z] of [[0.2, 0.118], [0.29, 0.134]] as const) {
-    b.ellipsoid([0, sb[1] + y, z], [0.009, 0.009, 0.006], { color: solid(PALETTE.button), weights: rigid(y < 0.25 ? J.SpineMid : J.SpineShoulder) }, 12);
+  b.addGeometry(collar, {
+    color: solid(PALETTE.scarf),
+    weights: () => [
+      [J.SpineShoulder, 0.6],
+      [J.Neck, 0.4],
+    ],
+  });
+  b.ellipsoid(
+    [0, yS + 0.004, 0.08],
+    [0.026, 0.022, 0.018],
+    { color: solid(PALETTE.scarf), weights: rigid(J.SpineShoulder) },
+    16,
+  );
+  for (const [y, z] of [
+    [0.2, 0.118],
+    [0.29, 0.134],
+  ] as const) {
+    b.ellipsoid(
+      [0, sb[1] + y, z],
+      [0.009, 0.009, 0.006],
+      { color: solid(PALETTE.button), weights: rigid(y < 0.25 ? J.SpineMid : J.SpineShoulder) },
+      12,
+    );
   }
   collar.dispose();
   return b.build();
@@ -218,13 +276,26 @@ function shirtFront(b: SkinBuilder, stations: readonly Station[], sb: V3): void 
   };
   const weights = (p: V3): Influences => {
     const h = smooth(sb[1] + 0.36, sb[1] + 0.5, p[1]);
-    return [[J.SpineMid, 0.3 * (1 - h)], [J.SpineShoulder, 1 - 0.3 * (1 - h)]];
+    return [
+      [J.SpineMid, 0.3 * (1 - h)],
+      [J.SpineShoulder, 1 - 0.3 * (1 - h)],
+    ];
   };
-  b.grid(rows((y) => -half(y), (y) => half(y), 0.0025), { color: solid(PALETTE.shirt), weights });
+  b.grid(
+    rows(
+      (y) => -half(y),
+      (y) => half(y),
+      0.0025,
+    ),
+    { color: solid(PALETTE.shirt), weights },
+  );
   for (const s of [1, -1]) {
     const inner = (y: number): number => s * half(y);
     const outer = (y: number): number => s * (half(y) + 0.011);
-    b.grid(s > 0 ? rows(inner, outer, 0.004) : rows(outer, inner, 0.004), { color: solid(PALETTE.jacketDark), weights });
+    b.grid(s > 0 ? rows(inner, outer, 0.004) : rows(outer, inner, 0.004), {
+      color: solid(PALETTE.jacketDark),
+      weights,
+    });
   }
 }
 
@@ -246,21 +317,35 @@ function head(): THREE.BufferGeometry {
     weights: (p) => {
       const t = smooth(ss[1] + 0.01, nk[1] + 0.03, p[1]);
       const low = smooth(ss[1] + 0.03, ss[1] - 0.01, p[1]);
-      return [[J.SpineShoulder, low], [J.Neck, (1 - low) * (1 - t)], [J.Head, (1 - low) * t]];
+      return [
+        [J.SpineShoulder, low],
+        [J.Neck, (1 - low) * (1 - t)],
+        [J.Head, (1 - low) * t],
+      ];
     },
   });
   const c: V3 = HEAD_CENTER;
-  b.ellipsoid(c, HEAD_RADII, {
-    color: (p) => {
-      // Rosy cheeks on the skin.
-      const dl = len3(sub3(p, add3(c, [0.055, -0.03, 0.08])));
-      const dr = len3(sub3(p, add3(c, [-0.055, -0.03, 0.08])));
-      return mix(PALETTE.skin, PALETTE.blush, 0.55 * (1 - smooth(0.0, 0.03, Math.min(dl, dr))));
+  b.ellipsoid(
+    c,
+    HEAD_RADII,
+    {
+      color: (p) => {
+        // Rosy cheeks on the skin.
+        const dl = len3(sub3(p, add3(c, [0.055, -0.03, 0.08])));
+        const dr = len3(sub3(p, add3(c, [-0.055, -0.03, 0.08])));
+        return mix(PALETTE.skin, PALETTE.blush, 0.55 * (1 - smooth(0.0, 0.03, Math.min(dl, dr))));
+      },
+      weights: rigid(J.Head),
     },
-    weights: rigid(J.Head),
-  }, 40);
+    40,
+  );
   for (const s of [1, -1]) {
-    b.ellipsoid(add3(c, [s * (HEAD_RADII[0] - 0.002), -0.008, -0.005]), [0.014, 0.026, 0.018], { color: solid(PALETTE.skin), weights: rigid(J.Head) }, 14);
+    b.ellipsoid(
+      add3(c, [s * (HEAD_RADII[0] - 0.002), -0.008, -0.005]),
+      [0.014, 0.026, 0.018],
+      { color: solid(PALETTE.skin), weights: rigid(J.Head) },
+      14,
+    );
   }
   hair(b, c);
   return b.build();
@@ -303,20 +388,25 @@ function hair(b: SkinBuilder, c: V3): void {
   const ring = (r: number, k: number): number => 1 + (r - 1) * cols + (k % cols);
   for (let k = 0; k < cols; k++) faces.push(0, ring(1, k + 1), ring(1, k));
   for (let r = 1; r < rows; r++) {
-    for (let k = 0; k < cols; k++) faces.push(ring(r, k), ring(r, k + 1), ring(r + 1, k + 1), ring(r, k), ring(r + 1, k + 1), ring(r + 1, k));
+    for (let k = 0; k < cols; k++)
+      faces.push(ring(r, k), ring(r, k + 1), ring(r + 1, k + 1), ring(r, k), ring(r + 1, k + 1), ring(r + 1, k));
   }
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(geo, 3));
   g.setIndex(faces);
   b.addGeometry(g, { color: solid(PALETTE.hair), weights: rigid(J.Head) });
   g.dispose();
-  b.ellipsoid(add3(c, [0, -0.02, -0.115]), [0.045, 0.04, 0.035], { color: solid(PALETTE.hair), weights: rigid(J.Head) }, 20);
+  b.ellipsoid(
+    add3(c, [0, -0.02, -0.115]),
+    [0.045, 0.04, 0.035],
+    { color: solid(PALETTE.hair), weights: rigid(J.Head) },
+    20,
+  );
 }
 
 function arm(side: 'Left' | 'Right', s: number): THREE.BufferGeometry {
   const b = new SkinBuilder();
   const sh = at(J[`Shoulder${side}`]);
-  const el = at(J[`Elbow${side}`]);
   const wr = at(J[`Wrist${side}`]);
   const hd = at(J[`Hand${side}`]);
   const tip = at(J[`HandTip${side}`]);
@@ -336,29 +426,68 @@ function arm(side: 'Left' | 'Right', s: number): THREE.BufferGeometry {
   // Upper arm and forearm are one surface, weighted across the elbow, so a bent arm stays smooth.
   const L1 = BONE_LENGTH[upper]!;
   const L2 = BONE_LENGTH[fore]!;
-  limb(b, sh, [s, 0, 0], [0, 0, 1], [
-    [0, 0.054], [0.06, 0.052], [0.16, 0.047], [L1, 0.043], [L1 + 0.07, 0.042], [L1 + L2 - 0.05, 0.035], [L1 + L2 - 0.004, 0.033],
-  ], 32, {
-    color: sleeve,
-    weights: chainWeights(sh, [s, 0, 0], [clav, upper, fore, palm], [0, L1, L1 + L2], [0.035, 0.055, 0.03]),
-  });
+  limb(
+    b,
+    sh,
+    [s, 0, 0],
+    [0, 0, 1],
+    [
+      [0, 0.054],
+      [0.06, 0.052],
+      [0.16, 0.047],
+      [L1, 0.043],
+      [L1 + 0.07, 0.042],
+      [L1 + L2 - 0.05, 0.035],
+      [L1 + L2 - 0.004, 0.033],
+    ],
+    32,
+    {
+      color: sleeve,
+      weights: chainWeights(sh, [s, 0, 0], [clav, upper, fore, palm], [0, L1, L1 + L2], [0.035, 0.055, 0.03]),
+    },
+  );
   // Mitten hand: palm down in the T-pose, so it is flat in Y and wide in Z.
   const mitten = segmentWeights(palm, fore, fingers, 0.03, 0.03);
-  b.loft({ origin: wr, dir: [s, 0, 0], u: [0, 0, 1] }, [
-    { s: -0.012, ru: 0, rv: 0 }, { s: -0.006, ru: 0.026, rv: 0.016 }, { s: 0.02, ru: 0.036, rv: 0.02 },
-    { s: 0.07, ru: 0.042, rv: 0.019 }, { s: 0.11, ru: 0.04, rv: 0.016 }, { s: 0.14, ru: 0.032, rv: 0.013 },
-    { s: 0.155, ru: 0.018, rv: 0.009 }, { s: 0.16, ru: 0, rv: 0 },
-  ], 24, { color: solid(PALETTE.skin), weights: mitten });
-  void hd; void tip;
+  b.loft(
+    { origin: wr, dir: [s, 0, 0], u: [0, 0, 1] },
+    [
+      { s: -0.012, ru: 0, rv: 0 },
+      { s: -0.006, ru: 0.026, rv: 0.016 },
+      { s: 0.02, ru: 0.036, rv: 0.02 },
+      { s: 0.07, ru: 0.042, rv: 0.019 },
+      { s: 0.11, ru: 0.04, rv: 0.016 },
+      { s: 0.14, ru: 0.032, rv: 0.013 },
+      { s: 0.155, ru: 0.018, rv: 0.009 },
+      { s: 0.16, ru: 0, rv: 0 },
+    ],
+    24,
+    { color: solid(PALETTE.skin), weights: mitten },
+  );
+  void hd;
+  void tip;
   const thumbBase = add3(wr, [s * 0.025, -0.004, 0.022]);
   const thumbTip = add3(thumb, [s * 0.012, -0.006, 0.006]);
-  b.capsule(thumbBase, thumbTip, 0.014, 0.011, {
-    color: solid(PALETTE.skin),
-    weights: (p) => {
-      const t = smooth(0, 1, dot3(sub3(p, thumbBase), sub3(thumbTip, thumbBase)) / len3(sub3(thumbTip, thumbBase)) ** 2);
-      return [[palm, 1 - 0.6 * t], [thumbBone, 0.6 * t]];
+  b.capsule(
+    thumbBase,
+    thumbTip,
+    0.014,
+    0.011,
+    {
+      color: solid(PALETTE.skin),
+      weights: (p) => {
+        const t = smooth(
+          0,
+          1,
+          dot3(sub3(p, thumbBase), sub3(thumbTip, thumbBase)) / len3(sub3(thumbTip, thumbBase)) ** 2,
+        );
+        return [
+          [palm, 1 - 0.6 * t],
+          [thumbBone, 0.6 * t],
+        ];
+      },
     },
-  }, { radial: 12 });
+    { radial: 12 },
+  );
   return b.build();
 }
 
@@ -366,7 +495,6 @@ function leg(side: 'Left' | 'Right', s: number): THREE.BufferGeometry {
   void s;
   const b = new SkinBuilder();
   const hip = at(J[`Hip${side}`]);
-  const kn = at(J[`Knee${side}`]);
   const an = at(J[`Ankle${side}`]);
   const thigh = J[`Knee${side}`];
   const shin = J[`Ankle${side}`];
@@ -375,22 +503,43 @@ function leg(side: 'Left' | 'Right', s: number): THREE.BufferGeometry {
   const top = add3(hip, [0, 0.045, 0]);
   const k = 0.045 + BONE_LENGTH[thigh]!;
   const a = k + BONE_LENGTH[shin]!;
-  limb(b, top, [0, -1, 0], [1, 0, 0], [
-    [0, 0.09], [0.12, 0.082], [0.3, 0.068], [k - 0.02, 0.056], [k + 0.04, 0.054], [k + 0.12, 0.055], [a - 0.1, 0.045], [a - 0.01, 0.041],
-  ], 32, {
-    color: solid(PALETTE.trousers),
-    weights: chainWeights(top, [0, -1, 0], [J.SpineBase, thigh, shin, foot], [0.03, k, a], [0.06, 0.065, 0.035]),
-  });
+  limb(
+    b,
+    top,
+    [0, -1, 0],
+    [1, 0, 0],
+    [
+      [0, 0.09],
+      [0.12, 0.082],
+      [0.3, 0.068],
+      [k - 0.02, 0.056],
+      [k + 0.04, 0.054],
+      [k + 0.12, 0.055],
+      [a - 0.1, 0.045],
+      [a - 0.01, 0.041],
+    ],
+    32,
+    {
+      color: solid(PALETTE.trousers),
+      weights: chainWeights(top, [0, -1, 0], [J.SpineBase, thigh, shin, foot], [0.03, k, a], [0.06, 0.065, 0.035]),
+    },
+  );
   // Shoe: a rounded, flat-soled loft along +Z from heel to toe.
   const soleY = an[1] - SOLE_DEPTH;
   const shoe: SurfaceStyle = {
     color: (p) => (p[1] < soleY + 0.012 ? PALETTE.sole : PALETTE.shoes),
     weights: (p) => {
       const up = smooth(an[1] - 0.03, an[1] + 0.01, p[1]);
-      return [[foot, 1 - 0.5 * up], [shin, 0.5 * up]];
+      return [
+        [foot, 1 - 0.5 * up],
+        [shin, 0.5 * up],
+      ];
     },
   };
-  const h = (top: number): { rv: number; cv: number } => ({ rv: (top - soleY) / 2, cv: soleY + (top - soleY) / 2 - an[1] });
+  const h = (top: number): { rv: number; cv: number } => ({
+    rv: (top - soleY) / 2,
+    cv: soleY + (top - soleY) / 2 - an[1],
+  });
   const st = [
     { s: -0.07, ru: 0, rv: 0, cv: -0.045 },
     { s: -0.066, ru: 0.03, ...h(an[1] - 0.02), n: 2.6 },

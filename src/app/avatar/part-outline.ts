@@ -28,24 +28,38 @@ export class PartOutline {
     for (const p of vertexPart) if (p >= 0) this.partsPresent.add(p);
     this.uniforms.uThickness.value = thickness;
     this.material = new THREE.MeshBasicMaterial({
-      color: HIGHLIGHT_COLOR, side: THREE.BackSide, transparent: true, opacity: 1, depthWrite: false, toneMapped: false,
+      color: HIGHLIGHT_COLOR,
+      side: THREE.BackSide,
+      transparent: true,
+      opacity: 1,
+      depthWrite: false,
+      toneMapped: false,
     });
     this.material.onBeforeCompile = (shader) => {
       Object.assign(shader.uniforms, this.uniforms);
       shader.vertexShader = shader.vertexShader
-        .replace('#include <common>', '#include <common>\nattribute float outlinePart;\nuniform float uMask[6];\nuniform float uThickness;\nvarying float vFlag;')
-        .replace('#include <skinning_vertex>', [
+        .replace(
+          '#include <common>',
+          '#include <common>\nattribute float outlinePart;\nuniform float uMask[6];\nuniform float uThickness;\nvarying float vFlag;',
+        )
+        .replace(
           '#include <skinning_vertex>',
-          'vFlag = outlinePart < 0.0 ? 0.0 : uMask[int(outlinePart + 0.5)];',
-          'transformed += normalize(objectNormal) * uThickness * vFlag;',
-        ].join('\n'));
+          [
+            '#include <skinning_vertex>',
+            'vFlag = outlinePart < 0.0 ? 0.0 : uMask[int(outlinePart + 0.5)];',
+            'transformed += normalize(objectNormal) * uThickness * vFlag;',
+          ].join('\n'),
+        );
       shader.fragmentShader = shader.fragmentShader
         .replace('#include <common>', '#include <common>\nvarying float vFlag;\nuniform float uTime;')
-        .replace('#include <dithering_fragment>', [
+        .replace(
           '#include <dithering_fragment>',
-          'if (vFlag < 0.5) discard;',
-          'gl_FragColor.a *= 0.85 + 0.15 * sin(uTime * 3.0);',
-        ].join('\n'));
+          [
+            '#include <dithering_fragment>',
+            'if (vFlag < 0.5) discard;',
+            'gl_FragColor.a *= 0.85 + 0.15 * sin(uTime * 3.0);',
+          ].join('\n'),
+        );
     };
     this.mesh = new THREE.SkinnedMesh(geometry, this.material);
     this.mesh.name = `${source.name}-outline`;

@@ -90,7 +90,14 @@ export class SkinBuilder {
    * A capsule from a to b whose rounded ends are spheres centred on the two points, so a joint turning
    * inside it shows no gap. `flat` squashes the v extent (hands), `up` picks the u direction.
    */
-  capsule(a: V3, b: V3, ra: number, rb: number, style: SurfaceStyle, opts: { radial?: number; flat?: number; up?: V3; n?: number; ringsPerMetre?: number } = {}): void {
+  capsule(
+    a: V3,
+    b: V3,
+    ra: number,
+    rb: number,
+    style: SurfaceStyle,
+    opts: { radial?: number; flat?: number; up?: V3; n?: number; ringsPerMetre?: number } = {},
+  ): void {
     const d = sub3(b, a);
     const L = len3(d);
     const dir = scale3(d, 1 / L);
@@ -201,7 +208,14 @@ export function stationAt(st: readonly Station[], s: number): Station {
     const p0 = st[i - 1] ?? a;
     const p3 = st[i + 2] ?? b;
     const cr = (f: (x: Station) => number): number => catmull(f(p0), f(a), f(b), f(p3), t);
-    return { s, ru: cr((x) => x.ru), rv: cr((x) => x.rv), cu: cr((x) => x.cu ?? 0), cv: cr((x) => x.cv ?? 0), n: cr((x) => x.n ?? 2) };
+    return {
+      s,
+      ru: cr((x) => x.ru),
+      rv: cr((x) => x.rv),
+      cu: cr((x) => x.cu ?? 0),
+      cv: cr((x) => x.cv ?? 0),
+      n: cr((x) => x.n ?? 2),
+    };
   }
   return { ...st[st.length - 1]! };
 }
@@ -222,8 +236,18 @@ function resample(st: readonly Station[], perMetre: number): Station[] {
       const pole = k === 0 && a.ru < 1e-6 && a.rv < 1e-6;
       out.push({
         s: a.s + (b.s - a.s) * t,
-        ru: pole ? 0 : Math.max(0.001, cr((x) => x.ru)),
-        rv: pole ? 0 : Math.max(0.001, cr((x) => x.rv)),
+        ru: pole
+          ? 0
+          : Math.max(
+              0.001,
+              cr((x) => x.ru),
+            ),
+        rv: pole
+          ? 0
+          : Math.max(
+              0.001,
+              cr((x) => x.rv),
+            ),
         cu: cr((x) => x.cu ?? 0),
         cv: cr((x) => x.cv ?? 0),
         n: cr((x) => x.n ?? 2),
@@ -245,7 +269,11 @@ export const sub3 = (a: V3, b: V3): V3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]
 export const scale3 = (a: V3, s: number): V3 => [a[0] * s, a[1] * s, a[2] * s];
 export const dot3 = (a: V3, b: V3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 export const len3 = (a: V3): number => Math.hypot(a[0], a[1], a[2]);
-export const cross = (a: V3, b: V3): V3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+export const cross = (a: V3, b: V3): V3 => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
 
 function perpendicular(dir: V3, hint?: V3): V3 {
   let h: V3 = hint ?? (Math.abs(dir[1]) < 0.9 ? [0, 1, 0] : [0, 0, 1]);

@@ -28,7 +28,9 @@ export async function loadVrmAvatar(data: ArrayBuffer, file = 'avatar.vrm'): Pro
   const vrm = gltf.userData.vrm as VRM | undefined;
   if (!vrm) {
     VRMUtils.deepDispose(gltf.scene);
-    throw new DecorumError('a glTF model but not a VRM avatar (no VRM 0.x "VRM" or VRM 1.0 "VRMC_vrm" extension)', { file });
+    throw new DecorumError('a glTF model but not a VRM avatar (no VRM 0.x "VRM" or VRM 1.0 "VRMC_vrm" extension)', {
+      file,
+    });
   }
   const missing = REQUIRED_BONES.filter((b) => !vrm.humanoid.getNormalizedBoneNode(b));
   if (missing.length) {
@@ -55,7 +57,10 @@ class VrmAvatar implements Avatar {
   private readonly rng = new Random(11);
   private readonly v = new THREE.Vector3();
 
-  constructor(private readonly vrm: VRM, file: string) {
+  constructor(
+    private readonly vrm: VRM,
+    file: string,
+  ) {
     const meta = vrm.meta as { metaVersion: string; name?: string; title?: string };
     this.name = (meta.metaVersion === '0' ? meta.title : meta.name) || file;
     if (meta.metaVersion === '0') VRMUtils.rotateVRM0(vrm);
@@ -80,7 +85,8 @@ class VrmAvatar implements Avatar {
     const box = new THREE.Box3().setFromObject(vrm.scene, true);
     const soleY = box.min.y;
     this.height = box.max.y - soleY;
-    const pos = (b: VRMHumanBoneName): THREE.Vector3 | null => h.getNormalizedBoneNode(b)?.getWorldPosition(new THREE.Vector3()) ?? null;
+    const pos = (b: VRMHumanBoneName): THREE.Vector3 | null =>
+      h.getNormalizedBoneNode(b)?.getWorldPosition(new THREE.Vector3()) ?? null;
     const hipY = ((pos('leftUpperLeg')?.y ?? 0) + (pos('rightUpperLeg')?.y ?? 0)) / 2;
     this.legLength = Math.max(0.1, hipY - soleY);
 
@@ -95,14 +101,17 @@ class VrmAvatar implements Avatar {
         if (b && b.distanceTo(a) > 1e-4) restDir = b.sub(a).normalize();
       }
       nodes.set(node, this.rig.length);
-      this.rig.push({ mapping, node, restDir, parent: node.parent ? nodes.get(node.parent) ?? -1 : -1 });
+      this.rig.push({ mapping, node, restDir, parent: node.parent ? (nodes.get(node.parent) ?? -1) : -1 });
       this.world.push(new THREE.Quaternion());
     }
     for (const { bone, angle } of FINGER_CURL) {
       const node = h.getNormalizedBoneNode(bone);
       if (!node) continue;
       // Curl towards the palm (down in the T-pose): about -Z on the left, +Z on the right.
-      const q = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(0, 0, bone.startsWith('left') ? -1 : 1), angle);
+      const q = new THREE.Quaternion().setFromAxisAngle(
+        new THREE.Vector3(0, 0, bone.startsWith('left') ? -1 : 1),
+        angle,
+      );
       node.quaternion.copy(q.premultiply(this.toModel.clone().invert()).multiply(this.toModel));
     }
     // Heel and toe of each foot at sole height, fixed to the foot bone.
@@ -110,7 +119,10 @@ class VrmAvatar implements Avatar {
       const foot = h.getNormalizedBoneNode(`${side}Foot`)!;
       const a = pos(`${side}Foot`)!;
       const toe = pos(`${side}Toes`) ?? a.clone().add(new THREE.Vector3(0, 0, 0.09 * this.legLength));
-      for (const p of [new THREE.Vector3(a.x, soleY, a.z - 0.03 * this.legLength), new THREE.Vector3(toe.x, soleY, toe.z + 0.02 * this.legLength)]) {
+      for (const p of [
+        new THREE.Vector3(a.x, soleY, a.z - 0.03 * this.legLength),
+        new THREE.Vector3(toe.x, soleY, toe.z + 0.02 * this.legLength),
+      ]) {
         this.contacts.push({ node: foot, local: foot.worldToLocal(p) });
       }
     }

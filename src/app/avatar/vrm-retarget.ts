@@ -43,17 +43,31 @@ export const BONE_MAP: readonly BoneMapping[] = [
 
 /** Bones a VRM must have for us to drive it (the VRM 1.0 required set). */
 export const REQUIRED_BONES: readonly VRMHumanBoneName[] = [
-  'hips', 'spine', 'head', 'leftUpperArm', 'leftLowerArm', 'leftHand', 'rightUpperArm', 'rightLowerArm', 'rightHand',
-  'leftUpperLeg', 'leftLowerLeg', 'leftFoot', 'rightUpperLeg', 'rightLowerLeg', 'rightFoot',
+  'hips',
+  'spine',
+  'head',
+  'leftUpperArm',
+  'leftLowerArm',
+  'leftHand',
+  'rightUpperArm',
+  'rightLowerArm',
+  'rightHand',
+  'leftUpperLeg',
+  'leftLowerLeg',
+  'leftFoot',
+  'rightUpperLeg',
+  'rightLowerLeg',
+  'rightFoot',
 ];
 
 /** A relaxed hand: fingers curled a little, as people hold them (VRM T-poses have them straight). */
-export const FINGER_CURL: readonly { bone: VRMHumanBoneName; angle: number }[] = (['left', 'right'] as const).flatMap((s) =>
-  (['Index', 'Middle', 'Ring', 'Little'] as const).flatMap((f, i) => [
-    { bone: `${s}${f}Proximal` as VRMHumanBoneName, angle: 0.22 + 0.06 * i },
-    { bone: `${s}${f}Intermediate` as VRMHumanBoneName, angle: 0.32 + 0.05 * i },
-    { bone: `${s}${f}Distal` as VRMHumanBoneName, angle: 0.22 },
-  ]),
+export const FINGER_CURL: readonly { bone: VRMHumanBoneName; angle: number }[] = (['left', 'right'] as const).flatMap(
+  (s) =>
+    (['Index', 'Middle', 'Ring', 'Little'] as const).flatMap((f, i) => [
+      { bone: `${s}${f}Proximal` as VRMHumanBoneName, angle: 0.22 + 0.06 * i },
+      { bone: `${s}${f}Intermediate` as VRMHumanBoneName, angle: 0.32 + 0.05 * i },
+      { bone: `${s}${f}Distal` as VRMHumanBoneName, angle: 0.22 },
+    ]),
 );
 
 export function partOfBone(name: string): PartName {
@@ -82,7 +96,12 @@ const vb = new THREE.Vector3();
  * writes each normalized bone's local rotation. `toModel` is the rotation of the VRM scene (a half turn
  * for VRM 0.x after rotateVRM0): local rotations live in the model's own frame, so each is conjugated.
  */
-export function retarget(rig: readonly RigBone[], F: BoneFrames, toModel: THREE.Quaternion, world: THREE.Quaternion[]): void {
+export function retarget(
+  rig: readonly RigBone[],
+  F: BoneFrames,
+  toModel: THREE.Quaternion,
+  world: THREE.Quaternion[],
+): void {
   const inv = qb.copy(toModel).invert();
   for (let i = 0; i < rig.length; i++) {
     const r = rig[i]!;

@@ -36,9 +36,9 @@ export function splitWhere(message: string): { where: ErrorWhere | null; detail:
   let i = parts.length;
   const last = (): string => parts[i - 1]!;
   let m: RegExpExecArray | null;
-  if (i > 0 && (m = /^field "(.*)"$/.exec(last()))) (where.field = m[1]!, i--);
-  if (i > 0 && (m = /^frame (\d+)$/.exec(last()))) (where.frame = Number(m[1]), i--);
-  if (i > 0 && (m = /^line (\d+)$/.exec(last()))) (where.line = Number(m[1]), i--);
+  if (i > 0 && (m = /^field "(.*)"$/.exec(last()))) (where.field = m[1]!), i--;
+  if (i > 0 && (m = /^frame (\d+)$/.exec(last()))) (where.frame = Number(m[1])), i--;
+  if (i > 0 && (m = /^line (\d+)$/.exec(last()))) (where.line = Number(m[1])), i--;
   const file = parts.slice(0, i).join(', ');
   const located = where.field !== undefined || where.frame !== undefined || where.line !== undefined;
   // Without a line, frame or field the prefix is a location only when it looks like a file name;
@@ -83,6 +83,7 @@ export function describeError(message: string): DescribedError {
     sep: w ? t('error.where.end') : '',
     detail: text ?? detail,
     // Text with Japanese in it is the app's own (translated before it was thrown).
-    untranslatedLabel: text === null && locale() !== 'en' && !/[\u3040-\u30ff\u3400-\u9fff]/.test(detail) ? t('error.untranslated') : '',
+    untranslatedLabel:
+      text === null && locale() !== 'en' && !/[\u3040-\u30ff\u3400-\u9fff]/.test(detail) ? t('error.untranslated') : '',
   };
 }

@@ -24,12 +24,19 @@ export class ErrorNotice {
     this.title = h('strong', { class: 'notice-title' });
     this.message = h('p', { class: 'notice-message', attrs: { 'data-testid': 'error-message' } });
     this.kept = h('p', { class: 'notice-kept', i18n: 'error.kept' });
-    const close = h('button', { class: 'btn btn-icon btn-quiet', aria: 'error.dismiss', title: 'error.dismiss', attrs: { type: 'button' } }, icon('close', 18));
+    const close = h(
+      'button',
+      { class: 'btn btn-icon btn-quiet', aria: 'error.dismiss', title: 'error.dismiss', attrs: { type: 'button' } },
+      icon('close', 18),
+    );
     close.addEventListener('click', () => this.hide());
-    this.element = h('div', { class: 'notice', attrs: { role: 'alert', hidden: true, 'data-testid': 'error' } },
+    this.element = h(
+      'div',
+      { class: 'notice', attrs: { role: 'alert', hidden: true, 'data-testid': 'error' } },
       h('span', { class: 'notice-icon' }, icon('alert', 22)),
       h('div', { class: 'notice-body' }, this.title, this.message, this.kept),
-      close);
+      close,
+    );
     store.on('error', (n) => {
       this.show(n.title, n.message, store.recording !== null, n.note);
       this.sticky = n.sticky === true;
@@ -60,11 +67,17 @@ export class ErrorNotice {
     const detail = h('span', { class: 'notice-detail', text: d.detail });
     if (d.untranslatedLabel) detail.lang = 'en';
     // Outside English, a detail left as written goes on its own line, labelled, after the translated where.
-    const what = h('span', { class: d.untranslatedLabel ? 'notice-what notice-what-untranslated' : 'notice-what' },
+    const what = h(
+      'span',
+      { class: d.untranslatedLabel ? 'notice-what notice-what-untranslated' : 'notice-what' },
       ...(d.untranslatedLabel ? [h('span', { class: 'notice-untranslated', text: `${d.untranslatedLabel} ` })] : []),
       detail,
-      ...(this.noteKey ? [h('span', { class: 'notice-note', text: ` — ${t(this.noteKey)}` })] : []));
-    this.message.replaceChildren(...(d.where ? [h('span', { class: 'notice-where', text: d.where + d.sep })] : []), what);
+      ...(this.noteKey ? [h('span', { class: 'notice-note', text: ` — ${t(this.noteKey)}` })] : []),
+    );
+    this.message.replaceChildren(
+      ...(d.where ? [h('span', { class: 'notice-where', text: d.where + d.sep })] : []),
+      what,
+    );
   }
 
   hide(): void {

@@ -56,7 +56,10 @@ export function applyTranslations(root: ParentNode): void {
 
 /** Number formatting that follows the language (decimal point is the same in both, but keep one place). */
 export function fmt(n: number, digits = 2): string {
-  return n.toLocaleString(current === 'ja' ? 'ja-JP' : 'en-US', { minimumFractionDigits: digits, maximumFractionDigits: digits });
+  return n.toLocaleString(current === 'ja' ? 'ja-JP' : 'en-US', {
+    minimumFractionDigits: digits,
+    maximumFractionDigits: digits,
+  });
 }
 
 /** m:ss.s, rounded to the tenth first (59.96 s is 1:00.0, never 0:60.0; 9.96 s is 0:10.0, never 0:010.0). */

@@ -29,13 +29,29 @@ export const FEATURE_STRINGS = {
 } as const;
 
 export const en = {
-  ...shellEn, ...openEn, ...playbackEn, ...panelEn, ...labelEn, ...scoringEn, ...errorEn, ...shareEn, ...liveEn,
+  ...shellEn,
+  ...openEn,
+  ...playbackEn,
+  ...panelEn,
+  ...labelEn,
+  ...scoringEn,
+  ...errorEn,
+  ...shareEn,
+  ...liveEn,
 } as const;
 
 export type StringKey = keyof typeof en;
 
 export const ja: { readonly [K in StringKey]: string } = {
-  ...shellJa, ...openJa, ...playbackJa, ...panelJa, ...labelJa, ...scoringJa, ...errorJa, ...shareJa, ...liveJa,
+  ...shellJa,
+  ...openJa,
+  ...playbackJa,
+  ...panelJa,
+  ...labelJa,
+  ...scoringJa,
+  ...errorJa,
+  ...shareJa,
+  ...liveJa,
 };
 
 export const LOCALES = { en, ja } as const;

@@ -1,5 +1,19 @@
 import { JOINT_COUNT, type PartName } from '../../core/index.js';
-import { cohensKappa, type Disagreement, disagreements, EVAL_METHODS, type EvalMethod, evaluateMethod, type Kappa, type MethodEvaluation, operatingThreshold, partKappas, pickThreshold, type RecordingScores, type Roc } from '../../eval/index.js';
+import {
+  cohensKappa,
+  type Disagreement,
+  disagreements,
+  EVAL_METHODS,
+  type EvalMethod,
+  evaluateMethod,
+  type Kappa,
+  type MethodEvaluation,
+  operatingThreshold,
+  partKappas,
+  pickThreshold,
+  type RecordingScores,
+  type Roc,
+} from '../../eval/index.js';
 import { frameMask, type LabelFile, partMask } from '../../labels/index.js';
 import type { PipelineSettings } from '../../pipeline/index.js';
 import type { ScoreTrack } from '../../scoring/index.js';
@@ -17,7 +31,10 @@ export type EvalResults = Partial<Record<EvalMethod, MethodEvaluation>>;
 export type PickedThresholds = Record<EvalMethod, number | null>;
 
 /** The track's scores as `eval` reads them: the pipeline's outputs (scoreRecording), NaN where nobody was tracked. */
-export function trackScores(track: Pick<ScoreTrack, 'frameCount' | 'present' | 'scores' | 'baselineScores' | 'partFlags'>, modelThresholds: Float32Array): RecordingScores {
+export function trackScores(
+  track: Pick<ScoreTrack, 'frameCount' | 'present' | 'scores' | 'baselineScores' | 'partFlags'>,
+  modelThresholds: Float32Array,
+): RecordingScores {
   const n = track.frameCount;
   const scores: RecordingScores = {
     frameCount: n,
@@ -36,9 +53,15 @@ export function trackScores(track: Pick<ScoreTrack, 'frameCount' | 'present' | '
 }
 
 /** Both methods, each at the threshold picked for it, else at the settings' operating threshold. */
-export function evaluateBoth(scores: RecordingScores, labels: LabelFile, settings: PipelineSettings, picked: PickedThresholds): EvalResults {
+export function evaluateBoth(
+  scores: RecordingScores,
+  labels: LabelFile,
+  settings: PipelineSettings,
+  picked: PickedThresholds,
+): EvalResults {
   const out: EvalResults = {};
-  for (const m of EVAL_METHODS) out[m] = evaluateMethod(scores, labels, m, settings, picked[m] ?? operatingThreshold(m, settings));
+  for (const m of EVAL_METHODS)
+    out[m] = evaluateMethod(scores, labels, m, settings, picked[m] ?? operatingThreshold(m, settings));
   return out;
 }
 
@@ -47,9 +70,16 @@ export function evaluateBoth(scores: RecordingScores, labels: LabelFile, setting
  * precision, or Youden's J. 'range' when a recall or precision target is outside [0, 1] (or not a number),
  * 'none' when no point reaches it.
  */
-export function thresholdFor(roc: Roc, mode: PickMode, target: number): { threshold: number } | { error: 'range' | 'none' } {
+export function thresholdFor(
+  roc: Roc,
+  mode: PickMode,
+  target: number,
+): { threshold: number } | { error: 'range' | 'none' } {
   if (mode !== 'youden' && !(target >= 0 && target <= 1)) return { error: 'range' };
-  const p = pickThreshold(roc, mode === 'recall' ? { recall: target } : mode === 'precision' ? { precision: target } : { youden: true });
+  const p = pickThreshold(
+    roc,
+    mode === 'recall' ? { recall: target } : mode === 'precision' ? { precision: target } : { youden: true },
+  );
   return p ? { threshold: p.threshold } : { error: 'none' };
 }
 

@@ -35,7 +35,11 @@ export function statusLine(f: StatusFacts): string {
   if (!f.hasTrack || !labels) return t('eval.noRecording');
   if (!f.scoringDone) return t('eval.waiting');
   if (!positives) return t('eval.needLabels', { name });
-  return t(f.against?.shipped ? 'eval.againstShipped' : 'eval.against', { name, count: positives, total: labels.frameCount });
+  return t(f.against?.shipped ? 'eval.againstShipped' : 'eval.against', {
+    name,
+    count: positives,
+    total: labels.frameCount,
+  });
 }
 
 /** A method's measures table: the measure's name (a key) and its value. */
@@ -53,8 +57,20 @@ export function metricRows(s: EvalSummary, picked: boolean): [StringKey, string]
 /** The confusion matrix's rows: labelled inappropriate, then appropriate; cells flagged, then not (class, count). */
 export function confusionRows(s: EvalSummary): { label: StringKey; cells: [string, number][] }[] {
   return [
-    { label: 'eval.inappropriate', cells: [['tp', s.tp], ['fn', s.fn]] },
-    { label: 'eval.appropriate', cells: [['fp', s.fp], ['tn', s.tn]] },
+    {
+      label: 'eval.inappropriate',
+      cells: [
+        ['tp', s.tp],
+        ['fn', s.fn],
+      ],
+    },
+    {
+      label: 'eval.appropriate',
+      cells: [
+        ['fp', s.fp],
+        ['tn', s.tn],
+      ],
+    },
   ];
 }
 
@@ -62,7 +78,11 @@ export function confusionRows(s: EvalSummary): { label: StringKey; cells: [strin
 export function kappaRows(a: Agreement): [string, string, string][] {
   return [
     [t('eval.allFrames'), num(a.all.kappa), num(a.all.po)],
-    ...PART_NAMES.map((p): [string, string, string] => [t(`part.${p}` as StringKey), num(a.parts[p].kappa), num(a.parts[p].po)]),
+    ...PART_NAMES.map((p): [string, string, string] => [
+      t(`part.${p}` as StringKey),
+      num(a.parts[p].kappa),
+      num(a.parts[p].po),
+    ]),
   ];
 }
 

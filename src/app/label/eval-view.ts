@@ -1,5 +1,21 @@
-import { Chart, Legend, LineElement, LinearScale, PointElement, ScatterController, Tooltip, type ChartDataset } from 'chart.js';
-import { EVAL_METHODS, type EvalMethod, type EvalSummary, type MethodEvaluation, type RocPoint, withOperatingThreshold } from '../../eval/index.js';
+import {
+  Chart,
+  Legend,
+  LineElement,
+  LinearScale,
+  PointElement,
+  ScatterController,
+  Tooltip,
+  type ChartDataset,
+} from 'chart.js';
+import {
+  EVAL_METHODS,
+  type EvalMethod,
+  type EvalSummary,
+  type MethodEvaluation,
+  type RocPoint,
+  withOperatingThreshold,
+} from '../../eval/index.js';
 import { frameMask, type LabelFile } from '../../labels/index.js';
 import { MODEL_CARD_FILE, parseModelCard } from '../../models/index.js';
 import { serializeSettings } from '../../pipeline/index.js';
@@ -10,7 +26,15 @@ import type { StringKey } from '../i18n/strings.js';
 import { outputTable, worstMomentText } from '../panel/output-measures.js';
 import { calibrateOperator } from '../scoring/calibrate-operator.js';
 import { downloadText } from './download.js';
-import { agreementOf, evaluateBoth, thresholdFor, trackScores, type EvalResults, type PickMode, type PickedThresholds } from './eval-measures.js';
+import {
+  agreementOf,
+  evaluateBoth,
+  thresholdFor,
+  trackScores,
+  type EvalResults,
+  type PickMode,
+  type PickedThresholds,
+} from './eval-measures.js';
 import { agreementLine, confusionRows, disagreementText, kappaRows, metricRows, statusLine } from './eval-text.js';
 import type { LabelMode } from './label-mode.js';
 import { rocSeries } from './roc-series.js';
@@ -62,26 +86,42 @@ export class EvalView {
   /** The chart's text whose glyphs were asked for (see loadChartGlyphs). */
   private glyphsAsked = '';
 
-  constructor(private readonly store: AppStore, private readonly labels: LabelMode, private readonly modelsUrl: string) {
+  constructor(
+    private readonly store: AppStore,
+    private readonly labels: LabelMode,
+    private readonly modelsUrl: string,
+  ) {
     this.status = h('p', { class: 'eval-note eval-status', attrs: { role: 'status' } });
     this.chartBox = h('div', { class: 'eval-chart' });
     const canvas = h('canvas', { attrs: { role: 'img' }, aria: 'eval.rocLabel' });
     this.chartBox.append(canvas);
-    for (const m of EVAL_METHODS) this.blocks.set(m, h('section', { class: 'eval-method', attrs: { 'data-method': m } }));
+    for (const m of EVAL_METHODS)
+      this.blocks.set(m, h('section', { class: 'eval-method', attrs: { 'data-method': m } }));
     this.outputBox = h('section', { class: 'eval-method eval-output', attrs: { 'data-testid': 'eval-output' } });
 
-    this.pickMethod = h('select', { class: 'select', aria: 'eval.pickMethod' },
-      ...EVAL_METHODS.map((m) => h('option', { attrs: { value: m }, i18n: `eval.${m}` as StringKey })));
-    this.pickMode = h('select', { class: 'select', aria: 'eval.pickBy' },
+    this.pickMethod = h(
+      'select',
+      { class: 'select', aria: 'eval.pickMethod' },
+      ...EVAL_METHODS.map((m) => h('option', { attrs: { value: m }, i18n: `eval.${m}` as StringKey })),
+    );
+    this.pickMode = h(
+      'select',
+      { class: 'select', aria: 'eval.pickBy' },
       h('option', { attrs: { value: 'recall' }, i18n: 'eval.byRecall' }),
       h('option', { attrs: { value: 'precision' }, i18n: 'eval.byPrecision' }),
-      h('option', { attrs: { value: 'youden' }, i18n: 'eval.byYouden' }));
-    this.pickValue = h('input', { class: 'text-input', aria: 'eval.target', attrs: { type: 'number', min: 0, max: 1, step: 0.01, value: '0.9' } });
+      h('option', { attrs: { value: 'youden' }, i18n: 'eval.byYouden' }),
+    );
+    this.pickValue = h('input', {
+      class: 'text-input',
+      aria: 'eval.target',
+      attrs: { type: 'number', min: 0, max: 1, step: 0.01, value: '0.9' },
+    });
     this.pickMode.addEventListener('change', () => (this.pickValue.disabled = this.pickMode.value === 'youden'));
     const pickButton = smallButton('eval.pick', () => this.pickByTarget());
     this.applyButton = smallButton('eval.apply', () => this.applyPick());
     const exportButton = smallButton('eval.exportSettings', () =>
-      downloadText('decorum-settings.json', serializeSettings(this.store.settings) + '\n', 'application/json'));
+      downloadText('decorum-settings.json', serializeSettings(this.store.settings) + '\n', 'application/json'),
+    );
     this.pickResult = h('span', { class: 'eval-pick-result' });
 
     this.calibrateButton = smallButton('eval.calibrate', () => this.calibrate());
@@ -92,30 +132,63 @@ export class EvalView {
     this.compareSelect.addEventListener('change', () => void this.setCompare(this.compareSelect.value));
     this.agreeOut = h('div', { class: 'eval-agree-out' });
 
-    this.body = h('div', { class: 'eval-body' },
+    this.body = h(
+      'div',
+      { class: 'eval-body' },
       this.status,
-      h('div', { class: 'eval-grid' },
+      h(
+        'div',
+        { class: 'eval-grid' },
         h('div', {}, this.chartBox, h('p', { class: 'eval-note', i18n: 'eval.rocHint' })),
-        h('div', { class: 'eval-methods' }, ...this.blocks.values(), this.outputBox)),
-      h('div', { class: 'eval-pick' },
-        h('span', { i18n: 'eval.pickTitle' }), this.pickMethod, this.pickMode, this.pickValue, pickButton,
-        this.pickResult, this.applyButton, exportButton),
+        h('div', { class: 'eval-methods' }, ...this.blocks.values(), this.outputBox),
+      ),
+      h(
+        'div',
+        { class: 'eval-pick' },
+        h('span', { i18n: 'eval.pickTitle' }),
+        this.pickMethod,
+        this.pickMode,
+        this.pickValue,
+        pickButton,
+        this.pickResult,
+        this.applyButton,
+        exportButton,
+      ),
       h('p', { class: 'eval-note', i18n: 'eval.definition' }),
-      h('section', { class: 'eval-calibrate' },
+      h(
+        'section',
+        { class: 'eval-calibrate' },
         h('h3', { i18n: 'eval.calibrateTitle' }),
         h('p', { class: 'eval-note', i18n: 'eval.calibrateHint' }),
-        this.calibrateButton, this.calibrateOut),
-      h('section', { class: 'eval-agree' },
+        this.calibrateButton,
+        this.calibrateOut,
+      ),
+      h(
+        'section',
+        { class: 'eval-agree' },
         h('h3', { i18n: 'eval.agreement' }),
         h('label', { class: 'label-field' }, h('span', { i18n: 'eval.compareWith' }), this.compareSelect),
-        this.agreeOut));
+        this.agreeOut,
+      ),
+    );
     // A dialog over the app rather than another bottom panel: the stage keeps its room while labelling.
-    const close = h('button', { class: 'btn btn-small', i18n: 'eval.close', attrs: { type: 'button', 'data-testid': 'eval-close' } });
+    const close = h('button', {
+      class: 'btn btn-small',
+      i18n: 'eval.close',
+      attrs: { type: 'button', 'data-testid': 'eval-close' },
+    });
     close.addEventListener('click', () => this.close());
-    this.element = h('dialog', { class: 'card card-eval eval-dialog', attrs: { 'aria-labelledby': 'ev-h', 'data-testid': 'eval-dialog' } },
-      h('header', { class: 'card-head' }, h('h2', { id: 'ev-h', i18n: 'eval.title' }), close), this.body);
+    this.element = h(
+      'dialog',
+      { class: 'card card-eval eval-dialog', attrs: { 'aria-labelledby': 'ev-h', 'data-testid': 'eval-dialog' } },
+      h('header', { class: 'card-head' }, h('h2', { id: 'ev-h', i18n: 'eval.title' }), close),
+      this.body,
+    );
     document.body.append(this.element);
-    labels.addHeaderButton(smallButton('eval.open', () => this.open()), 'eval-open');
+    labels.addHeaderButton(
+      smallButton('eval.open', () => this.open()),
+      'eval-open',
+    );
 
     canvas.addEventListener('click', (e) => this.pickOnChart(e));
     labels.onLabels(() => {
@@ -198,7 +271,11 @@ export class EvalView {
   private render(): void {
     const against = this.labels.evalLabels();
     this.status.textContent = statusLine({
-      modelError: this.modelError, hasTrack: !!this.store.track, against, annotator: this.labels.annotator, scoringDone: this.scoringDone,
+      modelError: this.modelError,
+      hasTrack: !!this.store.track,
+      against,
+      annotator: this.labels.annotator,
+      scoringDone: this.scoringDone,
     });
     this.element.dataset.against = against?.shipped ? 'sample' : 'mine';
     const data: Record<string, EvalSummary> = {};
@@ -218,9 +295,13 @@ export class EvalView {
     const v = this.store.track?.output ?? null;
     this.outputBox.dataset.ready = String(v !== null);
     const worst = v ? worstMomentText(v, this.store.fps) : null;
-    this.outputBox.replaceChildren(h('h3', { i18n: 'eval.output' }), h('p', { class: 'eval-note', i18n: 'eval.outputNote' }),
-      ...(v ? [outputTable(v), h('p', { class: 'eval-note', text: worst ?? t('panel.output.clean') })]
-        : [h('p', { class: 'eval-note', text: this.store.track ? t('panel.output.pending') : '—' })]));
+    this.outputBox.replaceChildren(
+      h('h3', { i18n: 'eval.output' }),
+      h('p', { class: 'eval-note', i18n: 'eval.outputNote' }),
+      ...(v
+        ? [outputTable(v), h('p', { class: 'eval-note', text: worst ?? t('panel.output.clean') })]
+        : [h('p', { class: 'eval-note', text: this.store.track ? t('panel.output.pending') : '—' })]),
+    );
   }
 
   private renderBlock(m: EvalMethod, r: MethodEvaluation | null): void {
@@ -232,54 +313,118 @@ export class EvalView {
     }
     const s = r.summary;
     const picked = this.picked[m] !== null;
-    const metrics = h('table', { class: 'eval-table' },
-      h('tbody', {}, ...metricRows(s, picked).map(([key, v]) => h('tr', {}, h('td', { i18n: key }), h('td', { text: v })))));
-    const confusion = h('table', { class: 'eval-table confusion', attrs: { 'aria-label': t('eval.confusion') } },
-      h('thead', {}, h('tr', {}, h('th', { i18n: 'eval.labelled' }), h('th', { i18n: 'eval.flagged' }), h('th', { i18n: 'eval.notFlagged' }))),
-      h('tbody', {}, ...confusionRows(s).map((r) =>
-        h('tr', {}, h('td', { i18n: r.label }), ...r.cells.map(([cls, v]) => h('td', { class: cls, text: String(v) }))))));
-    block.replaceChildren(title, metrics, h('p', { class: 'eval-note', i18n: 'eval.confusion' }), confusion,
-      ...(s.skipped ? [h('p', { class: 'eval-note', text: t('eval.skipped', { count: s.skipped }) })] : []));
+    const metrics = h(
+      'table',
+      { class: 'eval-table' },
+      h(
+        'tbody',
+        {},
+        ...metricRows(s, picked).map(([key, v]) => h('tr', {}, h('td', { i18n: key }), h('td', { text: v }))),
+      ),
+    );
+    const confusion = h(
+      'table',
+      { class: 'eval-table confusion', attrs: { 'aria-label': t('eval.confusion') } },
+      h(
+        'thead',
+        {},
+        h(
+          'tr',
+          {},
+          h('th', { i18n: 'eval.labelled' }),
+          h('th', { i18n: 'eval.flagged' }),
+          h('th', { i18n: 'eval.notFlagged' }),
+        ),
+      ),
+      h(
+        'tbody',
+        {},
+        ...confusionRows(s).map((r) =>
+          h(
+            'tr',
+            {},
+            h('td', { i18n: r.label }),
+            ...r.cells.map(([cls, v]) => h('td', { class: cls, text: String(v) })),
+          ),
+        ),
+      ),
+    );
+    block.replaceChildren(
+      title,
+      metrics,
+      h('p', { class: 'eval-note', i18n: 'eval.confusion' }),
+      confusion,
+      ...(s.skipped ? [h('p', { class: 'eval-note', text: t('eval.skipped', { count: s.skipped }) })] : []),
+    );
   }
 
   private renderChart(): void {
     const cs = getComputedStyle(document.documentElement);
     const family = cs.getPropertyValue('--font').trim() || APP_FONT;
     Chart.defaults.font.family = family;
-    const colour = (m: EvalMethod) => cs.getPropertyValue(m === 'proposed' ? '--proposed' : '--baseline').trim() || (m === 'proposed' ? '#6a4fb3' : '#2b7bb9');
+    const colour = (m: EvalMethod) =>
+      cs.getPropertyValue(m === 'proposed' ? '--proposed' : '--baseline').trim() ||
+      (m === 'proposed' ? '#6a4fb3' : '#2b7bb9');
     const series = rocSeries(this.results);
     // The curves first, in EVAL_METHODS order (a hit's dataset index is its method), then the operating points.
     this.chartPoints = series.map((r) => r.curve);
     const datasets: ChartDataset<'scatter'>[] = series.map((r) => ({
       label: r.label,
       data: r.curve.map((p) => ({ x: p.fpr, y: p.tpr })),
-      showLine: true, borderColor: colour(r.method), backgroundColor: colour(r.method), borderWidth: 2, pointRadius: 0, pointHitRadius: 6,
+      showLine: true,
+      borderColor: colour(r.method),
+      backgroundColor: colour(r.method),
+      borderWidth: 2,
+      pointRadius: 0,
+      pointHitRadius: 6,
     }));
     for (const r of series) {
       datasets.push({
         label: r.operatingLabel,
         data: r.operating ? [r.operating] : [],
-        borderColor: colour(r.method), backgroundColor: '#ffffff', borderWidth: 2.5, pointRadius: 6, pointHoverRadius: 7,
+        borderColor: colour(r.method),
+        backgroundColor: '#ffffff',
+        borderWidth: 2.5,
+        pointRadius: 6,
+        pointHoverRadius: 7,
       });
     }
-    datasets.push({ label: t('eval.chance'), data: [{ x: 0, y: 0 }, { x: 1, y: 1 }], showLine: true, borderColor: '#b9b3a8', borderDash: [4, 4], borderWidth: 1, pointRadius: 0 });
+    datasets.push({
+      label: t('eval.chance'),
+      data: [
+        { x: 0, y: 0 },
+        { x: 1, y: 1 },
+      ],
+      showLine: true,
+      borderColor: '#b9b3a8',
+      borderDash: [4, 4],
+      borderWidth: 1,
+      pointRadius: 0,
+    });
     if (!this.chart) {
       this.chart = new Chart<'scatter'>(this.chartBox.querySelector('canvas')!, {
         type: 'scatter',
         data: { datasets },
         options: {
-          animation: false, responsive: true, maintainAspectRatio: false,
+          animation: false,
+          responsive: true,
+          maintainAspectRatio: false,
           scales: {
             x: { min: 0, max: 1, title: { display: true, text: t('eval.fpr') } },
             y: { min: 0, max: 1, title: { display: true, text: t('eval.tpr') } },
           },
           plugins: {
-            legend: { position: 'bottom', labels: { boxWidth: 12, filter: (item) => item.datasetIndex! < EVAL_METHODS.length } },
+            legend: {
+              position: 'bottom',
+              labels: { boxWidth: 12, filter: (item) => item.datasetIndex! < EVAL_METHODS.length },
+            },
             tooltip: {
               callbacks: {
                 label: (ctx) => {
                   const p = this.chartPoints[ctx.datasetIndex]?.[ctx.dataIndex];
-                  return p ? t('eval.tooltip', { threshold: fmt(p.threshold, 3), tpr: fmt(p.tpr, 3), fpr: fmt(p.fpr, 3) }) : '';
+                  return p
+                    ? t('eval.tooltip', { threshold: fmt(p.threshold, 3), tpr: fmt(p.tpr, 3), fpr: fmt(p.fpr, 3) })
+                    : '';
                 },
               },
             },
@@ -293,7 +438,10 @@ export class EvalView {
       sc.y.title.text = t('eval.tpr');
       this.chart.update('none');
     }
-    this.loadChartGlyphs(family, [t('eval.fpr'), t('eval.tpr'), ...datasets.map((d) => String(d.label ?? ''))].join(''));
+    this.loadChartGlyphs(
+      family,
+      [t('eval.fpr'), t('eval.tpr'), ...datasets.map((d) => String(d.label ?? ''))].join(''),
+    );
   }
 
   /**
@@ -307,18 +455,22 @@ export class EvalView {
     if (text === this.glyphsAsked || typeof document.fonts?.load !== 'function') return;
     this.glyphsAsked = text;
     canvas.dataset.glyphs = 'loading';
-    document.fonts.load(`12px ${family}`, text).then(() => {
-      if (text !== this.glyphsAsked) return;
-      this.chart?.update('none');
-      canvas.dataset.glyphs = 'loaded';
-    }, () => {
-      canvas.dataset.glyphs = 'failed';
-    });
+    document.fonts.load(`12px ${family}`, text).then(
+      () => {
+        if (text !== this.glyphsAsked) return;
+        this.chart?.update('none');
+        canvas.dataset.glyphs = 'loaded';
+      },
+      () => {
+        canvas.dataset.glyphs = 'failed';
+      },
+    );
   }
 
   private pickOnChart(e: MouseEvent): void {
     if (!this.chart) return;
-    const hits = this.chart.getElementsAtEventForMode(e, 'nearest', { intersect: false }, true)
+    const hits = this.chart
+      .getElementsAtEventForMode(e, 'nearest', { intersect: false }, true)
       .filter((hit) => hit.datasetIndex < EVAL_METHODS.length);
     const hit = hits[0];
     if (!hit) return;
@@ -343,7 +495,10 @@ export class EvalView {
 
   private setPick(m: EvalMethod, threshold: number): void {
     this.picked[m] = threshold;
-    this.pickResult.textContent = t('eval.picked', { method: t(`eval.${m}` as StringKey), threshold: fmt(threshold, 3) });
+    this.pickResult.textContent = t('eval.picked', {
+      method: t(`eval.${m}` as StringKey),
+      threshold: fmt(threshold, 3),
+    });
     this.pickResult.dataset.threshold = String(threshold);
     void this.compute();
   }
@@ -373,7 +528,13 @@ export class EvalView {
       return;
     }
     const excluded = labels ? frameMask(labels) : null;
-    this.calibrateOut.textContent = calibrateOperator(this.store, track, this.modelThresholds, { from: 0, to: track.frameCount }, excluded).text;
+    this.calibrateOut.textContent = calibrateOperator(
+      this.store,
+      track,
+      this.modelThresholds,
+      { from: 0, to: track.frameCount },
+      excluded,
+    ).text;
   }
 
   // ---- two annotators ----
@@ -384,7 +545,8 @@ export class EvalView {
     const keep = names.includes(this.compareName) ? this.compareName : '';
     this.compareSelect.replaceChildren(
       h('option', { attrs: { value: '' }, text: names.length ? t('eval.compareNone') : t('eval.noOthers') }),
-      ...names.map((n) => h('option', { attrs: { value: n }, text: n || t('label.unnamed') })));
+      ...names.map((n) => h('option', { attrs: { value: n }, text: n || t('label.unnamed') })),
+    );
     this.compareSelect.value = keep;
     if (keep !== this.compareName) await this.setCompare(keep);
     else await this.setCompare(keep, true);
@@ -418,21 +580,28 @@ export class EvalView {
     this.element.dataset.kappa = k.kappa === null ? 'null' : String(k.kappa);
     const me = this.labels.annotator || t('label.unnamed');
     const them = this.compareName || t('label.unnamed');
-    const table = h('table', { class: 'eval-table' },
+    const table = h(
+      'table',
+      { class: 'eval-table' },
       h('thead', {}, h('tr', {}, h('th', {}), h('th', { i18n: 'eval.kappa' }), h('th', { i18n: 'eval.observed' }))),
-      h('tbody', {}, ...kappaRows(agreement).map((cells) => h('tr', {}, ...cells.map((text) => h('td', { text }))))));
+      h('tbody', {}, ...kappaRows(agreement).map((cells) => h('tr', {}, ...cells.map((text) => h('td', { text }))))),
+    );
     const fps = mine.fps;
-    const list = h('ul', { class: 'eval-disagree' }, ...agreement.ranges.slice(0, 300).map((r) => {
-      const b2 = h('button', {
-        text: disagreementText(r, fps, me, them),
-        attrs: { type: 'button', 'data-marked': r.marked, 'data-start': r.start, 'data-end': r.end },
-      });
-      b2.addEventListener('click', () => {
-        this.store.pause();
-        this.store.seek(r.start);
-      });
-      return h('li', {}, b2);
-    }));
+    const list = h(
+      'ul',
+      { class: 'eval-disagree' },
+      ...agreement.ranges.slice(0, 300).map((r) => {
+        const b2 = h('button', {
+          text: disagreementText(r, fps, me, them),
+          attrs: { type: 'button', 'data-marked': r.marked, 'data-start': r.start, 'data-end': r.end },
+        });
+        b2.addEventListener('click', () => {
+          this.store.pause();
+          this.store.seek(r.start);
+        });
+        return h('li', {}, b2);
+      }),
+    );
     this.agreeOut.replaceChildren(table, h('p', { class: 'eval-note', text: agreementLine(agreement) }), list);
   }
 }

@@ -19,14 +19,27 @@ export class LabelLanes {
   private lanes: Lane[] = [];
   private paint: LanePaint | null = null;
   /** A drag in progress: which edge, where it started (frames) and where the range is now. */
-  private drag: { index: number; edge: Edge; from: number; grab: number; start: number; end: number; box: HTMLElement; pointer: number } | null = null;
+  private drag: {
+    index: number;
+    edge: Edge;
+    from: number;
+    grab: number;
+    start: number;
+    end: number;
+    box: HTMLElement;
+    pointer: number;
+  } | null = null;
 
   constructor(
     private readonly store: AppStore,
     private readonly view: TimelineView,
     private readonly onResize: (index: number, start: number, end: number) => void,
   ) {
-    this.element = h('div', { class: 'label-lanes', attrs: { role: 'group', 'data-testid': 'label-lanes', hidden: true }, aria: 'lane.label' });
+    this.element = h('div', {
+      class: 'label-lanes',
+      attrs: { role: 'group', 'data-testid': 'label-lanes', hidden: true },
+      aria: 'lane.label',
+    });
     view.onChange(() => this.render());
     this.element.addEventListener('pointerdown', (e) => this.onPointerDown(e));
     this.element.addEventListener('pointermove', (e) => this.onPointerMove(e));
@@ -60,8 +73,14 @@ export class LabelLanes {
   /** "kim · 0:12.0–0:16.0 · Right arm · scratches nose" */
   rangeText(l: Lane, s: Readonly<LabelSegment>, full = true): string {
     const fps = this.store.fps;
-    const parts = s.parts?.length ? s.parts.map((p) => t(`part.${p}` as StringKey)).join(t('list.sep')) : t('label.wholeBody');
-    return [...(full ? [this.laneName(l), fmtRange(s.start, s.end, fps)] : []), parts, ...(s.note ? [s.note] : [])].join(' · ');
+    const parts = s.parts?.length
+      ? s.parts.map((p) => t(`part.${p}` as StringKey)).join(t('list.sep'))
+      : t('label.wholeBody');
+    return [
+      ...(full ? [this.laneName(l), fmtRange(s.start, s.end, fps)] : []),
+      parts,
+      ...(s.note ? [s.note] : []),
+    ].join(' · ');
   }
 
   render(): void {
@@ -78,10 +97,14 @@ export class LabelLanes {
       const items = boxes.map((b) => {
         const s = lane.segments[b.index]!;
         const text = this.rangeText(lane, s);
-        const box = h('div', {
-          class: 'lane-range',
-          attrs: { title: text, 'data-index': b.index, 'data-start': s.start, 'data-end': s.end, 'aria-label': text },
-        }, h('span', { class: 'lane-range-text', text: this.rangeText(lane, s, false) }));
+        const box = h(
+          'div',
+          {
+            class: 'lane-range',
+            attrs: { title: text, 'data-index': b.index, 'data-start': s.start, 'data-end': s.end, 'aria-label': text },
+          },
+          h('span', { class: 'lane-range-text', text: this.rangeText(lane, s, false) }),
+        );
         box.style.left = `${b.x}px`;
         box.style.width = `${b.width}px`;
         box.style.top = `${b.row * ROW_PX + 1}px`;
@@ -102,7 +125,12 @@ export class LabelLanes {
           items.push(box);
         }
       }
-      const row = h('div', { class: 'lane', attrs: { 'data-kind': lane.kind, 'data-annotator': lane.name } }, head, ...items);
+      const row = h(
+        'div',
+        { class: 'lane', attrs: { 'data-kind': lane.kind, 'data-annotator': lane.name } },
+        head,
+        ...items,
+      );
       row.style.height = `${rowCount * ROW_PX + 2}px`;
       rows.push(row);
     }
@@ -128,7 +156,16 @@ export class LabelLanes {
       this.element.setPointerCapture(e.pointerId);
       const which = handle.dataset.edge as Edge;
       // The edge moves by as much as the pointer does, wherever on the handle it was grabbed.
-      this.drag = { index, edge: which, from: which === 'start' ? s.start : s.end, grab: this.view.position(this.laneX(e)), start: s.start, end: s.end, box, pointer: e.pointerId };
+      this.drag = {
+        index,
+        edge: which,
+        from: which === 'start' ? s.start : s.end,
+        grab: this.view.position(this.laneX(e)),
+        start: s.start,
+        end: s.end,
+        box,
+        pointer: e.pointerId,
+      };
       box.classList.add('is-dragging');
       this.store.pause();
       return;
@@ -143,7 +180,13 @@ export class LabelLanes {
     if (!d || e.pointerId !== d.pointer) return;
     const segs = this.mine()?.segments ?? [];
     if (!segs[d.index]) return;
-    const r = dragEdge(segs, d.index, d.edge, d.from + this.view.position(this.laneX(e)) - d.grab, this.store.frameCount);
+    const r = dragEdge(
+      segs,
+      d.index,
+      d.edge,
+      d.from + this.view.position(this.laneX(e)) - d.grab,
+      this.store.frameCount,
+    );
     d.start = r.start;
     d.end = r.end;
     const a = Math.max(this.view.x0, this.view.x(r.start));
@@ -171,5 +214,8 @@ export class LabelLanes {
 }
 
 function edge(which: Edge): HTMLElement {
-  return h('span', { class: 'lane-edge', attrs: { 'data-edge': which, title: t(which === 'start' ? 'lane.dragStart' : 'lane.dragEnd') } });
+  return h('span', {
+    class: 'lane-edge',
+    attrs: { 'data-edge': which, title: t(which === 'start' ? 'lane.dragStart' : 'lane.dragEnd') },
+  });
 }

@@ -1,5 +1,19 @@
 import type { PartName } from '../../core/index.js';
-import { type Brush, edgeFrom, evalTarget, LabelEditor, type LabelFile, type LabelFormat, type NamedLabels, othersOf, SaveQueue, type SaveState, setNoteAt, shippedName, togglePartAt } from '../../labels/index.js';
+import {
+  type Brush,
+  edgeFrom,
+  evalTarget,
+  LabelEditor,
+  type LabelFile,
+  type LabelFormat,
+  type NamedLabels,
+  othersOf,
+  SaveQueue,
+  type SaveState,
+  setNoteAt,
+  shippedName,
+  togglePartAt,
+} from '../../labels/index.js';
 import type { AppStore, OpenedRecording } from '../app-state.js';
 import { onLocale, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
@@ -26,7 +40,10 @@ import './label.css';
 const ANNOTATOR_KEY = 'decorum.annotator';
 const MODE_KEY = 'decorum.labelMode';
 
-const SAVE_STATUS: Record<Exclude<SaveState, 'saved'>, StringKey> = { saving: 'label.saving', failed: 'label.saveFailed' };
+const SAVE_STATUS: Record<Exclude<SaveState, 'saved'>, StringKey> = {
+  saving: 'label.saving',
+  failed: 'label.saveFailed',
+};
 
 export class LabelMode {
   readonly element: HTMLElement;
@@ -50,37 +67,51 @@ export class LabelMode {
   private readonly lanes: LabelLanes;
   private readonly panel: { id: string; title: StringKey; element: HTMLElement; area: 'side'; order: number };
 
-  constructor(private readonly store: AppStore, readonly labelStore: LabelStore) {
+  constructor(
+    private readonly store: AppStore,
+    readonly labelStore: LabelStore,
+  ) {
     this.annotatorName = readLocal(ANNOTATOR_KEY) ?? '';
     this.enabled = readLocal(MODE_KEY) === '1';
     this.saves = new SaveQueue(labelStore, (state, e) => {
-      this.view.setStatus(state === 'saved' ? (labelStore.persistent ? 'label.saved' : 'label.savedMemory') : SAVE_STATUS[state]);
+      this.view.setStatus(
+        state === 'saved' ? (labelStore.persistent ? 'label.saved' : 'label.savedMemory') : SAVE_STATUS[state],
+      );
       if (state === 'failed') store.showError({ title: 'label.saveError', message: (e as Error).message });
     });
 
-    this.view = new LabelPanel({
-      toggleMode: () => this.setEnabled(!this.enabled),
-      setAnnotator: (name) => void this.setAnnotator(name),
-      undo: () => this.editor?.undo(),
-      redo: () => this.editor?.redo(),
-      togglePaint: () => (this.paint ? this.endPaint() : this.startPaint(false)),
-      importFile: (f) => void this.importFile(f),
-      exportAs: (f) => this.exportAs(f),
-      togglePart: (p) => this.togglePart(p),
-      setNote: (note) => this.setNote(note),
-      resetNote: () => this.renderHere(),
-      removeHere: () => this.removeHere(),
-      seek: (frame) => {
-        this.store.pause();
-        this.store.seek(frame);
+    this.view = new LabelPanel(
+      {
+        toggleMode: () => this.setEnabled(!this.enabled),
+        setAnnotator: (name) => void this.setAnnotator(name),
+        undo: () => this.editor?.undo(),
+        redo: () => this.editor?.redo(),
+        togglePaint: () => (this.paint ? this.endPaint() : this.startPaint(false)),
+        importFile: (f) => void this.importFile(f),
+        exportAs: (f) => this.exportAs(f),
+        togglePart: (p) => this.togglePart(p),
+        setNote: (note) => this.setNote(note),
+        resetNote: () => this.renderHere(),
+        removeHere: () => this.removeHere(),
+        seek: (frame) => {
+          this.store.pause();
+          this.store.seek(frame);
+        },
+        rangeText: (l, s) => this.lanes.rangeText(l, s),
       },
-      rangeText: (l, s) => this.lanes.rangeText(l, s),
-    }, this.annotatorName);
+      this.annotatorName,
+    );
     this.element = this.view.element;
 
     // In the side column, so the stage keeps its height while labelling: first there in label mode, after
     // what is replaced otherwise. The ranges themselves are lanes under the timeline.
-    this.panel = { id: 'labels', title: 'label.title', element: this.element, area: 'side', order: this.enabled ? 5 : 30 };
+    this.panel = {
+      id: 'labels',
+      title: 'label.title',
+      element: this.element,
+      area: 'side',
+      order: this.enabled ? 5 : 30,
+    };
     store.addPanel(this.panel);
     this.lanes = new LabelLanes(store, timelineView(store), (i, start, end) => this.editor?.resize(i, start, end));
     timelineView(store).addLane(this.lanes.element);
@@ -203,7 +234,12 @@ export class LabelMode {
     }
     if (token !== this.loadToken) return;
     const rec = r.recording;
-    const editor = new LabelEditor(rec.frameCount, rec.fps, name, saved && saved.frameCount === rec.frameCount ? saved.segments : []);
+    const editor = new LabelEditor(
+      rec.frameCount,
+      rec.fps,
+      name,
+      saved && saved.frameCount === rec.frameCount ? saved.segments : [],
+    );
     this.editor = editor;
     this.unsubscribe = editor.onChange(() => this.changed(r.key, name, editor));
     if (damaged) this.view.say(t('label.damaged'));
@@ -214,7 +250,12 @@ export class LabelMode {
 
   /** Everyone else's saved labels of this recording, for their lanes. */
   private async loadOthers(key: string, me: string, token: number): Promise<void> {
-    const out = await othersOf(this.labelStore, key, me, (labels) => this.store.recording?.key === key && labels.frameCount === this.store.frameCount);
+    const out = await othersOf(
+      this.labelStore,
+      key,
+      me,
+      (labels) => this.store.recording?.key === key && labels.frameCount === this.store.frameCount,
+    );
     if (out && token === this.loadToken) this.others = out;
   }
 

@@ -71,8 +71,14 @@ export class LabelPanel {
   private readonly othersList: HTMLElement;
   private readonly othersHead: HTMLElement;
 
-  constructor(private readonly actions: LabelPanelActions, annotator: string) {
-    this.toggle = h('button', { class: 'btn btn-quiet label-toggle', attrs: { type: 'button', 'aria-pressed': 'false', 'aria-controls': 'label-body' } });
+  constructor(
+    private readonly actions: LabelPanelActions,
+    annotator: string,
+  ) {
+    this.toggle = h('button', {
+      class: 'btn btn-quiet label-toggle',
+      attrs: { type: 'button', 'aria-pressed': 'false', 'aria-controls': 'label-body' },
+    });
     this.toggle.addEventListener('click', () => actions.toggleMode());
     this.status = h('span', { class: 'card-meta label-status', attrs: { role: 'status' } });
 
@@ -92,7 +98,10 @@ export class LabelPanel {
     this.redoButton = button('label.redo', () => actions.redo(), 'label.redoLabel');
     this.paintButton = button('label.paintStart', () => actions.togglePaint());
 
-    this.fileInput = h('input', { class: 'visually-hidden', attrs: { type: 'file', accept: '.json,.csv,.eaf,.xml,application/json,text/csv', tabindex: -1 } });
+    this.fileInput = h('input', {
+      class: 'visually-hidden',
+      attrs: { type: 'file', accept: '.json,.csv,.eaf,.xml,application/json,text/csv', tabindex: -1 },
+    });
     this.fileInput.addEventListener('change', () => {
       const f = this.fileInput.files?.[0];
       this.fileInput.value = '';
@@ -100,20 +109,33 @@ export class LabelPanel {
     });
     const importButton = button('label.import', () => this.fileInput.click(), 'label.importLabel');
     const exportButtons = (['json', 'csv', 'eaf'] as const).map((f) =>
-      button(`label.export.${f}` as StringKey, () => actions.exportAs(f), `label.export.${f}Label` as StringKey));
+      button(`label.export.${f}` as StringKey, () => actions.exportAs(f), `label.export.${f}Label` as StringKey),
+    );
     exportButtons.forEach((b, i) => (b.dataset.export = ['json', 'csv', 'eaf'][i]));
 
     this.hereText = h('span', { class: 'label-here' });
     this.partsLegend = h('legend', {});
-    const parts = h('fieldset', { class: 'label-parts' }, this.partsLegend,
+    const parts = h(
+      'fieldset',
+      { class: 'label-parts' },
+      this.partsLegend,
       ...PART_NAMES.map((p, i) => {
-        const b = h('button', { class: 'chip', attrs: { type: 'button', 'aria-pressed': 'false', 'data-part': p } },
-          h('kbd', { text: String(i + 1) }), h('span', { i18n: `part.${p}` as StringKey }));
+        const b = h(
+          'button',
+          { class: 'chip', attrs: { type: 'button', 'aria-pressed': 'false', 'data-part': p } },
+          h('kbd', { text: String(i + 1) }),
+          h('span', { i18n: `part.${p}` as StringKey }),
+        );
         b.addEventListener('click', () => actions.togglePart(p));
         this.partButtons.set(p, b);
         return b;
-      }));
-    this.noteInput = h('input', { id: 'label-note', class: 'text-input', attrs: { type: 'text', autocomplete: 'off', maxlength: 2000 } });
+      }),
+    );
+    this.noteInput = h('input', {
+      id: 'label-note',
+      class: 'text-input',
+      attrs: { type: 'text', autocomplete: 'off', maxlength: 2000 },
+    });
     this.noteInput.setAttribute('data-i18n-placeholder', 'label.notePlaceholder');
     this.noteInput.placeholder = t('label.notePlaceholder');
     this.noteInput.addEventListener('change', () => actions.setNote(this.noteInput.value.trim()));
@@ -132,21 +154,55 @@ export class LabelPanel {
     this.othersHead = h('h3', { class: 'sub-head label-others-head', i18n: 'lane.others' });
     this.othersList = h('ul', { class: 'label-list label-others', attrs: { 'data-testid': 'label-others' } });
 
-    this.body = h('div', { id: 'label-body', class: 'label-body' },
-      h('div', { class: 'label-row' },
-        h('label', { class: 'label-field', attrs: { for: 'label-annotator' } }, h('span', { i18n: 'label.annotator' }), this.annotatorInput),
+    this.body = h(
+      'div',
+      { id: 'label-body', class: 'label-body' },
+      h(
+        'div',
+        { class: 'label-row' },
+        h(
+          'label',
+          { class: 'label-field', attrs: { for: 'label-annotator' } },
+          h('span', { i18n: 'label.annotator' }),
+          this.annotatorInput,
+        ),
         h('div', { class: 'label-actions' }, this.paintButton, this.undoButton, this.redoButton),
-        h('div', { class: 'label-actions' }, importButton, this.fileInput, h('span', { class: 'label-sep', i18n: 'label.export' }), ...exportButtons)),
-      h('div', { class: 'label-row label-row-here' },
-        this.hereText, parts,
-        h('label', { class: 'label-field label-note', attrs: { for: 'label-note' } }, h('span', { i18n: 'label.note' }), this.noteInput),
-        this.deleteButton),
+        h(
+          'div',
+          { class: 'label-actions' },
+          importButton,
+          this.fileInput,
+          h('span', { class: 'label-sep', i18n: 'label.export' }),
+          ...exportButtons,
+        ),
+      ),
+      h(
+        'div',
+        { class: 'label-row label-row-here' },
+        this.hereText,
+        parts,
+        h(
+          'label',
+          { class: 'label-field label-note', attrs: { for: 'label-note' } },
+          h('span', { i18n: 'label.note' }),
+          this.noteInput,
+        ),
+        this.deleteButton,
+      ),
       h('p', { class: 'label-keys muted', i18n: 'label.keys' }),
-      this.summary, this.message, this.list, this.othersHead, this.othersList);
+      this.summary,
+      this.message,
+      this.list,
+      this.othersHead,
+      this.othersList,
+    );
 
-    this.element = h('section', { class: 'card card-labels', attrs: { 'aria-labelledby': 'lb-h' } },
+    this.element = h(
+      'section',
+      { class: 'card card-labels', attrs: { 'aria-labelledby': 'lb-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'lb-h', i18n: 'label.title' }), this.status, this.toggle),
-      this.body);
+      this.body,
+    );
   }
 
   /** Adds a button beside the mode switch. */
@@ -211,7 +267,8 @@ export class LabelPanel {
     const fps = e?.fps ?? 30;
     if (paint) {
       this.hereText.textContent = t(paint.erase ? 'label.erasing' : 'label.painting', {
-        start: fmtTime(paint.lo / fps), end: fmtTime((paint.hi + 1) / fps),
+        start: fmtTime(paint.lo / fps),
+        end: fmtTime((paint.hi + 1) / fps),
       });
       this.hereText.dataset.state = paint.erase ? 'erasing' : 'painting';
     } else if (seg) {
@@ -228,19 +285,31 @@ export class LabelPanel {
     this.deleteButton.disabled = !seg;
     this.paintButton.textContent = t(paint && !paint.erase ? 'label.paintStop' : 'label.paintStart');
     this.paintButton.setAttribute('aria-pressed', String(!!paint));
-    for (const li of this.list.children) li.classList.toggle('is-here', Number((li as HTMLElement).dataset.index) === i);
+    for (const li of this.list.children)
+      li.classList.toggle('is-here', Number((li as HTMLElement).dataset.index) === i);
   }
 
   /** The other lanes' ranges in the panel too: whose, when, which parts, the note. */
   private renderOthers(s: LabelPanelState): void {
-    const rows = s.others.flatMap((l) => l.segments.map((seg) => {
-      const seek = h('button', { class: 'label-range', text: fmtRange(seg.start, seg.end, s.fps), attrs: { type: 'button', title: this.actions.rangeText(l, seg) } });
-      seek.addEventListener('click', () => this.actions.seek(seg.start));
-      const who = l.name || t('label.unnamed');
-      return h('li', { attrs: { 'data-start': seg.start, 'data-end': seg.end, 'data-annotator': l.name, 'data-kind': l.kind } },
-        seek, h('span', { class: 'label-row-who', text: l.kind === 'sample' ? t('lane.sample', { name: who }) : who }),
-        h('span', { class: 'label-row-parts', text: partsText(seg) }), h('span', { class: 'label-row-note', text: seg.note ?? '', attrs: { title: seg.note ?? '' } }));
-    }));
+    const rows = s.others.flatMap((l) =>
+      l.segments.map((seg) => {
+        const seek = h('button', {
+          class: 'label-range',
+          text: fmtRange(seg.start, seg.end, s.fps),
+          attrs: { type: 'button', title: this.actions.rangeText(l, seg) },
+        });
+        seek.addEventListener('click', () => this.actions.seek(seg.start));
+        const who = l.name || t('label.unnamed');
+        return h(
+          'li',
+          { attrs: { 'data-start': seg.start, 'data-end': seg.end, 'data-annotator': l.name, 'data-kind': l.kind } },
+          seek,
+          h('span', { class: 'label-row-who', text: l.kind === 'sample' ? t('lane.sample', { name: who }) : who }),
+          h('span', { class: 'label-row-parts', text: partsText(seg) }),
+          h('span', { class: 'label-row-note', text: seg.note ?? '', attrs: { title: seg.note ?? '' } }),
+        );
+      }),
+    );
     this.othersList.replaceChildren(...rows);
     this.othersHead.hidden = rows.length === 0;
     this.othersList.hidden = rows.length === 0;
@@ -253,8 +322,13 @@ export class LabelPanel {
       attrs: { type: 'button', title: t('label.frames', { start: s.start, end: s.end - 1 }) },
     });
     seek.addEventListener('click', () => this.actions.seek(s.start));
-    return h('li', { attrs: { 'data-index': i, 'data-start': s.start, 'data-end': s.end } },
-      seek, h('span', { class: 'label-row-parts', text: partsText(s) }), h('span', { class: 'label-row-note', text: s.note ?? '', attrs: { title: s.note ?? '' } }));
+    return h(
+      'li',
+      { attrs: { 'data-index': i, 'data-start': s.start, 'data-end': s.end } },
+      seek,
+      h('span', { class: 'label-row-parts', text: partsText(s) }),
+      h('span', { class: 'label-row-note', text: s.note ?? '', attrs: { title: s.note ?? '' } }),
+    );
   }
 }
 

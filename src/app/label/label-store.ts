@@ -17,7 +17,10 @@ interface LabelDb extends DBSchema {
 const DB_NAME = 'decorum-labels';
 
 export class LabelStore {
-  private constructor(private readonly db: IDBPDatabase<LabelDb> | null, private readonly memory = new Map<string, LabelFile>()) {}
+  private constructor(
+    private readonly db: IDBPDatabase<LabelDb> | null,
+    private readonly memory = new Map<string, LabelFile>(),
+  ) {}
 
   /** Falls back to memory (labels then last only for this page) when IndexedDB is unavailable. */
   static async open(): Promise<LabelStore> {
@@ -49,14 +52,19 @@ export class LabelStore {
 
   /** The stored labels, null when there are none; throws DecorumError when the record is damaged. */
   async load(recording: string, annotator: string): Promise<LabelFile | null> {
-    const raw = this.db ? (await this.db.get('labels', [recording, annotator]))?.labels : this.memory.get(memKey(recording, annotator));
+    const raw = this.db
+      ? (await this.db.get('labels', [recording, annotator]))?.labels
+      : this.memory.get(memKey(recording, annotator));
     return raw === undefined ? null : validateLabelFile(raw, `saved labels of "${annotator || 'unnamed'}"`);
   }
 
   /** Annotators with saved labels for this recording, sorted. */
   async annotators(recording: string): Promise<string[]> {
     if (!this.db) {
-      return [...this.memory.keys()].filter((k) => k.startsWith(recording + '\u0000')).map((k) => k.slice(recording.length + 1)).sort();
+      return [...this.memory.keys()]
+        .filter((k) => k.startsWith(recording + '\u0000'))
+        .map((k) => k.slice(recording.length + 1))
+        .sort();
     }
     const rows = await this.db.getAllFromIndex('labels', 'byRecording', recording);
     return rows.map((r) => r.annotator).sort();

@@ -26,7 +26,8 @@ export const labelEn = {
   'label.notePlaceholder': 'What happens (optional)',
   'label.delete': 'Delete range',
   'label.list': 'Labelled ranges',
-  'label.keys': 'Keys: Space play/pause · ←/→ or D/F one frame (Shift: ten) · hold L to mark, hold E to erase · 1–6 parts · N note · Delete removes · [ ] previous/next edge · Ctrl+Z undo · Ctrl+Shift+Z redo',
+  'label.keys':
+    'Keys: Space play/pause · ←/→ or D/F one frame (Shift: ten) · hold L to mark, hold E to erase · 1–6 parts · N note · Delete removes · [ ] previous/next edge · Ctrl+Z undo · Ctrl+Shift+Z redo',
   'label.here': 'Inappropriate {range}',
   'label.hereNone': 'Appropriate (not labelled)',
   'label.painting': 'Marking {start}–{end}…',
@@ -49,7 +50,8 @@ export const labelEn = {
   'label.tooBig': '{name} is too large for a label file.',
   'label.imported': 'Imported {count} ranges from {name}; Ctrl+Z undoes it.',
   'label.importedOthers': 'Labels of {names} are stored for comparison.',
-  'label.importedNone': '{name} holds labels by {names}: stored for comparison. Set your annotator name to one of them to edit theirs.',
+  'label.importedNone':
+    '{name} holds labels by {names}: stored for comparison. Set your annotator name to one of them to edit theirs.',
   'label.importedSuffix': 'imported',
   'label.importedEmpty': '{name} holds no labels; nothing changed.',
   'label.skipped': '{count} annotations skipped: {list}',
@@ -111,9 +113,11 @@ export const labelEn = {
   'eval.apply': 'Use as setting',
   'eval.applied': 'The pipeline now uses threshold {threshold} for {method}.',
   'eval.exportSettings': 'Export settings',
-  'eval.definition': 'Frame level: a frame is inappropriate when any part is; its score is the largest joint score divided by that joint’s threshold, flagged at or above the operating threshold (no hysteresis or dwell). Frames without a body are left out. The same numbers as “decorum eval”.',
+  'eval.definition':
+    'Frame level: a frame is inappropriate when any part is; its score is the largest joint score divided by that joint’s threshold, flagged at or above the operating threshold (no hysteresis or dwell). Frames without a body are left out. The same numbers as “decorum eval”.',
   'eval.calibrateTitle': 'Calibrate to this operator',
-  'eval.calibrateHint': 'For a take of one operator at their normal work: each joint’s threshold is raised just enough that at most 2% of the frames not labelled inappropriate are flagged. Thresholds are only ever raised. This browser keeps them for these models; export the settings to use them elsewhere (the same as “decorum calibrate”).',
+  'eval.calibrateHint':
+    'For a take of one operator at their normal work: each joint’s threshold is raised just enough that at most 2% of the frames not labelled inappropriate are flagged. Thresholds are only ever raised. This browser keeps them for these models; export the settings to use them elsewhere (the same as “decorum calibrate”).',
   'eval.calibrate': 'Calibrate',
   'eval.calibrateWait': 'Wait until the whole take is scored.',
   'eval.agreement': 'Two annotators',
@@ -126,7 +130,8 @@ export const labelEn = {
   'eval.onlyBy': 'only {name}',
   'eval.disagreeCount': 'They disagree in {count} ranges ({frames} frames):',
   'eval.agreeAll': 'They agree on every frame.',
-  'eval.againstShipped': 'Against the labels the sample ships with ({name}): {count} of {total} frames inappropriate. Mark a range to evaluate your own.',
+  'eval.againstShipped':
+    'Against the labels the sample ships with ({name}): {count} of {total} frames inappropriate. Mark a range to evaluate your own.',
   'eval.na': 'n/a',
 } as const;
 
@@ -155,7 +160,8 @@ export const labelJa: { readonly [K in keyof typeof labelEn]: string } = {
   'label.notePlaceholder': '何が起きているか (任意)',
   'label.delete': '区間を削除',
   'label.list': 'ラベル付きの区間',
-  'label.keys': 'キー: Space 再生/停止 · ←/→ または D/F で 1 フレーム (Shift で 10) · L を押し続けてマーク、E で消去 · 1–6 部位 · N メモ · Delete 削除 · [ ] 前/次の境界 · Ctrl+Z 元に戻す · Ctrl+Shift+Z やり直す',
+  'label.keys':
+    'キー: Space 再生/停止 · ←/→ または D/F で 1 フレーム (Shift で 10) · L を押し続けてマーク、E で消去 · 1–6 部位 · N メモ · Delete 削除 · [ ] 前/次の境界 · Ctrl+Z 元に戻す · Ctrl+Shift+Z やり直す',
   'label.here': '不適切 {range}',
   'label.hereNone': '適切 (ラベルなし)',
   'label.painting': 'マーク中 {start}–{end}…',
@@ -178,7 +184,8 @@ export const labelJa: { readonly [K in keyof typeof labelEn]: string } = {
   'label.tooBig': '{name} はラベルファイルとしては大きすぎます。',
   'label.imported': '{name} から {count} 区間を読み込みました。Ctrl+Z で取り消せます。',
   'label.importedOthers': '{names} のラベルを比較用に保存しました。',
-  'label.importedNone': '{name} には {names} のラベルがあり、比較用に保存しました。編集するにはアノテーター名をそのいずれかにしてください。',
+  'label.importedNone':
+    '{name} には {names} のラベルがあり、比較用に保存しました。編集するにはアノテーター名をそのいずれかにしてください。',
   'label.importedSuffix': '読み込み',
   'label.importedEmpty': '{name} にはラベルがありません。何も変更していません。',
   'label.skipped': '{count} 件の注釈を読み飛ばしました: {list}',
@@ -240,9 +247,11 @@ export const labelJa: { readonly [K in keyof typeof labelEn]: string } = {
   'eval.apply': '設定に使う',
   'eval.applied': '{method}のしきい値を {threshold} にしました。',
   'eval.exportSettings': '設定を書き出す',
-  'eval.definition': 'フレーム単位: どれかの部位が不適切ならそのフレームは不適切。スコアは各関節のスコアをその関節のしきい値で割った最大値で、動作しきい値以上なら検出 (ヒステリシスや保持時間なし)。人物のいないフレームは除外。「decorum eval」と同じ数値です。',
+  'eval.definition':
+    'フレーム単位: どれかの部位が不適切ならそのフレームは不適切。スコアは各関節のスコアをその関節のしきい値で割った最大値で、動作しきい値以上なら検出 (ヒステリシスや保持時間なし)。人物のいないフレームは除外。「decorum eval」と同じ数値です。',
   'eval.calibrateTitle': 'このオペレーターに合わせる',
-  'eval.calibrateHint': 'ひとりのオペレーターが普段どおりに働いたテイクで使います。不適切とラベルされていないフレームのうち、検出されるのが 2% 以下になるだけ、各関節のしきい値を上げます。しきい値は上げるだけで、下げません。このブラウザーはこのモデルに対して値を保存します。ほかで使うには設定を書き出してください（「decorum calibrate」と同じです）。',
+  'eval.calibrateHint':
+    'ひとりのオペレーターが普段どおりに働いたテイクで使います。不適切とラベルされていないフレームのうち、検出されるのが 2% 以下になるだけ、各関節のしきい値を上げます。しきい値は上げるだけで、下げません。このブラウザーはこのモデルに対して値を保存します。ほかで使うには設定を書き出してください（「decorum calibrate」と同じです）。',
   'eval.calibrate': '合わせる',
   'eval.calibrateWait': 'テイク全体のスコアが出るまでお待ちください。',
   'eval.agreement': '2 人のアノテーター',
@@ -255,6 +264,7 @@ export const labelJa: { readonly [K in keyof typeof labelEn]: string } = {
   'eval.onlyBy': '{name} のみ',
   'eval.disagreeCount': '{count} 区間 ({frames} フレーム) で不一致:',
   'eval.agreeAll': 'すべてのフレームで一致しています。',
-  'eval.againstShipped': 'サンプル付属のラベル（{name}）と比較: {total} フレーム中 {count} フレームが不適切。自分のラベルで評価するには区間を付けてください。',
+  'eval.againstShipped':
+    'サンプル付属のラベル（{name}）と比較: {total} フレーム中 {count} フレームが不適切。自分のラベルで評価するには区間を付けてください。',
   'eval.na': '—',
 };

@@ -1,4 +1,15 @@
-import { eafNotes, freeName, keptFile, LABEL_MIME, type LabelEditor, type LabelFile, type LabelFormat, planImport, readLabels, writeLabels } from '../../labels/index.js';
+import {
+  eafNotes,
+  freeName,
+  keptFile,
+  LABEL_MIME,
+  type LabelEditor,
+  type LabelFile,
+  type LabelFormat,
+  planImport,
+  readLabels,
+  writeLabels,
+} from '../../labels/index.js';
 import type { ErrorNotice } from '../app-state.js';
 import { t } from '../i18n/i18n.js';
 import { fileStem } from './download.js';
@@ -41,7 +52,10 @@ export async function importLabelFile(file: File, into: ImportInto): Promise<Imp
   let warnings: string[];
   try {
     if (file.size > MAX_IMPORT_BYTES) throw new Error(t('label.tooBig', { name: file.name }));
-    ({ labels, warnings } = readLabels(await file.text(), file.name, { frameCount: recording.frameCount, fps: recording.fps }));
+    ({ labels, warnings } = readLabels(await file.text(), file.name, {
+      frameCount: recording.frameCount,
+      fps: recording.fps,
+    }));
   } catch (e) {
     // Nothing has been touched yet: the labels being edited stay exactly as they were.
     into.showError({ title: 'label.importError', message: (e as Error).message, note: 'label.unchanged' });
@@ -64,13 +78,26 @@ export async function importLabelFile(file: File, into: ImportInto): Promise<Imp
     await into.store.save(recording.key, name, keptFile(labels, g, name));
     stored.push(name);
   }
-  if (stored.length) lines.push(t(plan.into === null ? 'label.importedNone' : 'label.importedOthers', { names: stored.join(', '), name: file.name }));
-  if (warnings.length) lines.push(t('label.skipped', { count: warnings.length, list: warnings.slice(0, 3).join('; ') }));
+  if (stored.length)
+    lines.push(
+      t(plan.into === null ? 'label.importedNone' : 'label.importedOthers', {
+        names: stored.join(', '),
+        name: file.name,
+      }),
+    );
+  if (warnings.length)
+    lines.push(t('label.skipped', { count: warnings.length, list: warnings.slice(0, 3).join('; ') }));
   return { text: lines.join(' '), stored: stored.length > 0, changed: true };
 }
 
 /** The file Export downloads: "<recording>.<annotator>.labels.json", ".labels.csv" or ".eaf". */
-export function exportFile(labels: LabelFile, format: LabelFormat, recordingName: string, annotator: string, date: string): { name: string; text: string; mime: string } {
+export function exportFile(
+  labels: LabelFile,
+  format: LabelFormat,
+  recordingName: string,
+  annotator: string,
+  date: string,
+): { name: string; text: string; mime: string } {
   // No media descriptor: a recording is a skeleton file (.json, .csv, ...), never a video ELAN could play.
   // The .eaf says so in a comment and opens in ELAN without media (README, "Label files").
   let text = writeLabels(labels, format, { date, author: annotator });

@@ -24,7 +24,11 @@ export interface LanePaint {
 }
 
 /** Every lane, in order: yours, the other annotators', the sample's own; none before your labels are open. */
-export function laneList(mine: { name: string; segments: readonly Readonly<LabelSegment>[] } | null, others: readonly NamedLabels[], sample: NamedLabels | null): Lane[] {
+export function laneList(
+  mine: { name: string; segments: readonly Readonly<LabelSegment>[] } | null,
+  others: readonly NamedLabels[],
+  sample: NamedLabels | null,
+): Lane[] {
   if (!mine) return [];
   return [
     { kind: 'mine', name: mine.name, segments: mine.segments },
@@ -56,7 +60,9 @@ export const MIN_BOX_PX = 3;
 
 /** Row per range: greedy, in start order, each range in the first row whose last range ended before it. */
 export function packRows(spans: readonly LaneSpan[]): { rows: number[]; count: number } {
-  const order = spans.map((_, i) => i).sort((a, b) => spans[a]!.start - spans[b]!.start || spans[a]!.end - spans[b]!.end);
+  const order = spans
+    .map((_, i) => i)
+    .sort((a, b) => spans[a]!.start - spans[b]!.start || spans[a]!.end - spans[b]!.end);
   const rowEnds: number[] = [];
   const rows = new Array<number>(spans.length).fill(0);
   for (const i of order) {
@@ -72,7 +78,12 @@ export function packRows(spans: readonly LaneSpan[]): { rows: number[]; count: n
 }
 
 /** The boxes of the ranges in view for frames x0..x1 at window w. */
-export function layoutLane(spans: readonly LaneSpan[], w: ZoomWindow, x0: number, x1: number): { boxes: LaneBox[]; rows: number } {
+export function layoutLane(
+  spans: readonly LaneSpan[],
+  w: ZoomWindow,
+  x0: number,
+  x1: number,
+): { boxes: LaneBox[]; rows: number } {
   const { rows, count } = packRows(spans);
   const boxes: LaneBox[] = [];
   spans.forEach((s, index) => {
@@ -86,7 +97,14 @@ export function layoutLane(spans: readonly LaneSpan[], w: ZoomWindow, x0: number
       left = Math.max(x0, Math.min(x1 - MIN_BOX_PX, mid - MIN_BOX_PX / 2));
       right = left + MIN_BOX_PX;
     }
-    boxes.push({ index, row: rows[index]!, x: left, width: right - left, startVisible: a >= x0 - 0.5, endVisible: b <= x1 + 0.5 });
+    boxes.push({
+      index,
+      row: rows[index]!,
+      x: left,
+      width: right - left,
+      startVisible: a >= x0 - 0.5,
+      endVisible: b <= x1 + 0.5,
+    });
   });
   return { boxes, rows: count };
 }

@@ -13,7 +13,10 @@ export class PaintStroke {
   /** Where the playhead was last seen. */
   last: number;
 
-  constructor(readonly erase: boolean, frame: number) {
+  constructor(
+    readonly erase: boolean,
+    frame: number,
+  ) {
     this.lo = frame;
     this.hi = frame;
     this.last = frame;

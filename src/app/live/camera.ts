@@ -15,7 +15,8 @@
  * Frames are only ever read in memory (by the live worker, or a video element nobody sees); nothing is
  * stored.
  */
-export type CameraState = 'off' | 'starting' | 'running' | 'denied' | 'no-camera' | 'busy' | 'lost' | 'hidden' | 'unsupported';
+export type CameraState =
+  'off' | 'starting' | 'running' | 'denied' | 'no-camera' | 'busy' | 'lost' | 'hidden' | 'unsupported';
 
 export interface CameraOptions {
   /** Preferred device; any camera when it is gone. */
@@ -52,7 +53,13 @@ export class Camera {
 
   constructor(opts: CameraOptions = {}) {
     this.deviceId = opts.deviceId ?? null;
-    this.opts = { width: opts.width ?? 640, height: opts.height ?? 480, retryMs: opts.retryMs ?? 2000, deniedRetryMs: opts.deniedRetryMs ?? 10_000, stallMs: opts.stallMs ?? 10_000 };
+    this.opts = {
+      width: opts.width ?? 640,
+      height: opts.height ?? 480,
+      retryMs: opts.retryMs ?? 2000,
+      deniedRetryMs: opts.deniedRetryMs ?? 10_000,
+      stallMs: opts.stallMs ?? 10_000,
+    };
 
     const onVisibility = (): void => {
       if (!this.wanted) return;
@@ -71,13 +78,16 @@ export class Camera {
       md.addEventListener('devicechange', onDevices);
       this.cleanups.push(() => md.removeEventListener('devicechange', onDevices));
     }
-    void navigator.permissions?.query({ name: 'camera' as PermissionName }).then((status) => {
-      const onChange = (): void => {
-        if (this.wanted && status.state !== 'denied' && this.state !== 'running') this.open();
-      };
-      status.addEventListener('change', onChange);
-      this.cleanups.push(() => status.removeEventListener('change', onChange));
-    }, () => undefined);
+    void navigator.permissions?.query({ name: 'camera' as PermissionName }).then(
+      (status) => {
+        const onChange = (): void => {
+          if (this.wanted && status.state !== 'denied' && this.state !== 'running') this.open();
+        };
+        status.addEventListener('change', onChange);
+        this.cleanups.push(() => status.removeEventListener('change', onChange));
+      },
+      () => undefined,
+    );
   }
 
   /** Turns the camera on (and keeps it on, recovering from failures) until stop(). */
@@ -181,47 +191,64 @@ export class Camera {
       return;
     }
     this.opening = true;
-    if (this.state !== 'lost' && this.state !== 'no-camera' && this.state !== 'busy' && this.state !== 'denied') this.set('starting');
+    if (this.state !== 'lost' && this.state !== 'no-camera' && this.state !== 'busy' && this.state !== 'denied')
+      this.set('starting');
     const session = ++this.session;
     const video: MediaTrackConstraints = {
-      width: { ideal: this.opts.width }, height: { ideal: this.opts.height }, frameRate: { ideal: 30 },
+      width: { ideal: this.opts.width },
+      height: { ideal: this.opts.height },
+      frameRate: { ideal: 30 },
       ...(this.deviceId ? { deviceId: { ideal: this.deviceId } } : {}),
     };
-    md.getUserMedia({ video, audio: false }).then((stream) => {
-      this.opening = false;
-      if (session !== this.session || !this.wanted || document.visibilityState === 'hidden') {
-        for (const t of stream.getTracks()) t.stop();
-        if (this.wanted) this.open();
-        return;
-      }
-      this.attach(stream);
-    }, (e: unknown) => {
-      this.opening = false;
-      if (session !== this.session || !this.wanted) return;
-      const name = (e as { name?: string }).name ?? 'Error';
-      this.detail = `${name}: ${(e as { message?: string }).message ?? ''}`;
-      if (name === 'NotAllowedError' || name === 'SecurityError' || name === 'PermissionDeniedError') this.fail('denied', this.opts.deniedRetryMs);
-      else if (name === 'NotFoundError' || name === 'OverconstrainedError' || name === 'DevicesNotFoundError') this.fail('no-camera', this.opts.retryMs);
-      else if (name === 'TypeError') this.fail('unsupported', this.opts.deniedRetryMs);
-      else this.fail('busy', this.opts.retryMs);
-    });
+    md.getUserMedia({ video, audio: false }).then(
+      (stream) => {
+        this.opening = false;
+        if (session !== this.session || !this.wanted || document.visibilityState === 'hidden') {
+          for (const t of stream.getTracks()) t.stop();
+          if (this.wanted) this.open();
+          return;
+        }
+        this.attach(stream);
+      },
+      (e: unknown) => {
+        this.opening = false;
+        if (session !== this.session || !this.wanted) return;
+        const name = (e as { name?: string }).name ?? 'Error';
+        this.detail = `${name}: ${(e as { message?: string }).message ?? ''}`;
+        if (name === 'NotAllowedError' || name === 'SecurityError' || name === 'PermissionDeniedError')
+          this.fail('denied', this.opts.deniedRetryMs);
+        else if (name === 'NotFoundError' || name === 'OverconstrainedError' || name === 'DevicesNotFoundError')
+          this.fail('no-camera', this.opts.retryMs);
+        else if (name === 'TypeError') this.fail('unsupported', this.opts.deniedRetryMs);
+        else this.fail('busy', this.opts.retryMs);
+      },
+    );
   }
 
   private attach(stream: MediaStream): void {
     this.stream = stream;
     const track = stream.getVideoTracks()[0];
-    track?.addEventListener('ended', () => {
-      if (this.stream !== stream) return;
-      this.release();
-      this.fail('lost', this.opts.retryMs);
-    }, { once: true });
+    track?.addEventListener(
+      'ended',
+      () => {
+        if (this.stream !== stream) return;
+        this.release();
+        this.fail('lost', this.opts.retryMs);
+      },
+      { once: true },
+    );
     this.lastFrameAt = performance.now();
     this.armed = false;
     this.detail = track?.label ?? '';
     this.set('running');
     if (track) this.onTrack(track);
     this.watchdog = setInterval(() => {
-      if (this.stream === stream && this.armed && performance.now() - this.lastFrameAt > this.opts.stallMs && document.visibilityState === 'visible') {
+      if (
+        this.stream === stream &&
+        this.armed &&
+        performance.now() - this.lastFrameAt > this.opts.stallMs &&
+        document.visibilityState === 'visible'
+      ) {
         // Frozen: treat as unplugged and reopen.
         this.release();
         this.fail('lost', this.opts.retryMs);

@@ -30,12 +30,15 @@ export function enterKiosk(root: HTMLElement, opts: KioskOptions = {}): () => vo
   let lock: WakeLock | null = null;
   const awake = (): void => {
     if (!nav.wakeLock || document.visibilityState !== 'visible' || lock) return;
-    nav.wakeLock.request('screen').then((l) => {
-      lock = l;
-      (l as unknown as EventTarget).addEventListener?.('release', () => {
-        lock = null;
-      });
-    }, () => undefined);
+    nav.wakeLock.request('screen').then(
+      (l) => {
+        lock = l;
+        (l as unknown as EventTarget).addEventListener?.('release', () => {
+          lock = null;
+        });
+      },
+      () => undefined,
+    );
   };
   awake();
   // The browser drops the lock when the page is hidden: take it again on return.

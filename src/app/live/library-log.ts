@@ -20,7 +20,12 @@ export const LIBRARY_PREFIX = '[MediaPipe]';
 export function libraryLevel(line: string): LibraryLevel {
   const s = line.trimStart();
   const tfl = /^(INFO|VERBOSE|DEBUG|WARNING|WARN|ERROR|FATAL)\b/.exec(s);
-  if (tfl) return tfl[1] === 'INFO' || tfl[1] === 'VERBOSE' || tfl[1] === 'DEBUG' ? 'info' : tfl[1]!.startsWith('WARN') ? 'warn' : 'error';
+  if (tfl)
+    return tfl[1] === 'INFO' || tfl[1] === 'VERBOSE' || tfl[1] === 'DEBUG'
+      ? 'info'
+      : tfl[1]!.startsWith('WARN')
+        ? 'warn'
+        : 'error';
   const glog = /^([IWEF])\d{4} /.exec(s);
   if (glog) return glog[1] === 'I' ? 'info' : glog[1] === 'W' ? 'warn' : 'error';
   return 'warn';
@@ -36,7 +41,10 @@ export interface LogSink {
  * Information goes to info; warnings and the library's own errors to warn, named as the library's, so
  * console.error stays the app's.
  */
-export function libraryLog(sink: LogSink = console): { print: (text: string) => void; printErr: (text: string) => void } {
+export function libraryLog(sink: LogSink = console): {
+  print: (text: string) => void;
+  printErr: (text: string) => void;
+} {
   const route = (text: string, fallback: LibraryLevel): void => {
     for (const line of String(text).split('\n')) {
       if (!line.trim()) continue;
@@ -59,7 +67,9 @@ const GLOG_HEADER = /^[IWEF]\d{4} \d\d:\d\d:[\d.]+ +\d+ /;
  * is therefore the library's: it is routed through libraryLog, marked and at the level it states. Every
  * other call goes to console.warn unchanged. Returns a function that puts console.warn back.
  */
-export function markLibraryWarnings(target: { warn: (...args: unknown[]) => void; info: (...args: unknown[]) => void } = console): () => void {
+export function markLibraryWarnings(
+  target: { warn: (...args: unknown[]) => void; info: (...args: unknown[]) => void } = console,
+): () => void {
   const warn = target.warn;
   const log = libraryLog({ info: (m) => target.info(m), warn: (m) => warn.call(target, m) });
   target.warn = (...args: unknown[]): void => {

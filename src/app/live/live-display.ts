@@ -1,5 +1,12 @@
 import type { AppStore } from '../app-state.js';
-import { DirtyRange, LatencyMeter, type LiveChunk, type LiveWindow, PlayoutDelay, PlayoutFollower } from '../../live/index.js';
+import {
+  DirtyRange,
+  LatencyMeter,
+  type LiveChunk,
+  type LiveWindow,
+  PlayoutDelay,
+  PlayoutFollower,
+} from '../../live/index.js';
 
 /** The shell hears of new scores, and the stats refresh, this often (ms): a few times a second is enough to read. */
 const FLUSH_MS = 250;
@@ -26,7 +33,10 @@ export class LiveDisplay {
   private readonly dirty = new DirtyRange();
   private lastFlush = 0;
 
-  constructor(private readonly store: AppStore, private readonly live: LiveSource) {
+  constructor(
+    private readonly store: AppStore,
+    private readonly live: LiveSource,
+  ) {
     const frame = (now: number): void => {
       this.onAnimationFrame(now);
       requestAnimationFrame(frame);

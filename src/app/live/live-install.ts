@@ -61,7 +61,10 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
   // Anything but a small whole number is ignored: the display keeps the model's default.
   const lookahead = la !== null && /^\d{1,3}$/.test(la) ? Number(la) : undefined;
   const live = new LiveMode(app, host, {
-    delegate, deviceId: prefs.deviceId, frames: params.get('frames') === 'copy' ? 'copy' : 'auto', ...(lookahead !== undefined ? { lookahead } : {}),
+    delegate,
+    deviceId: prefs.deviceId,
+    frames: params.get('frames') === 'copy' ? 'copy' : 'auto',
+    ...(lookahead !== undefined ? { lookahead } : {}),
   });
 
   const overlay = new LiveOverlay(live, !kiosk || flag(params.get('stats')));
@@ -80,13 +83,21 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
     stop: () => live.stop(),
     saveTake: () => {
       const take = live.stopTake();
-      if (take && take.frames) save(take);
+      if (take?.frames) save(take);
     },
     openTake: () => {
       if (!lastTake) return;
       const rec = lastTake.recording(t('live.name'));
       // Opening it replaces the live view (the camera stops) with the take, scored like any file.
-      app.scoring.openRecording({ recording: rec, name: lastFile || takeFileName(new Date()), sampleId: null, key: `file:live-take:${rec.frameCount}` }, { autoplay: true });
+      app.scoring.openRecording(
+        {
+          recording: rec,
+          name: lastFile || takeFileName(new Date()),
+          sampleId: null,
+          key: `file:live-take:${rec.frameCount}`,
+        },
+        { autoplay: true },
+      );
     },
   });
   live.onTakeFull = (take) => {
@@ -95,7 +106,10 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
   };
   app.store.addPanel({ id: 'live', title: 'live.title', element: panel.element, area: 'side', order: 5 });
 
-  const button = h('button', { class: 'btn btn-live', attrs: { type: 'button', 'aria-pressed': 'false', 'data-testid': 'live-toggle' } });
+  const button = h('button', {
+    class: 'btn btn-live',
+    attrs: { type: 'button', 'aria-pressed': 'false', 'data-testid': 'live-toggle' },
+  });
   button.addEventListener('click', () => (live.active ? live.stop() : live.start()));
   root.querySelector('.topbar-end')?.prepend(button);
 

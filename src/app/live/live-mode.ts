@@ -5,7 +5,14 @@ import { calibrateOperator } from '../scoring/calibrate-operator.js';
 import type { Settings } from '../scoring/app-settings.js';
 import { t } from '../i18n/i18n.js';
 import { Camera } from './camera.js';
-import { CameraFrameCount, type LiveChunk, LiveWindow, RateMeter, RecentSamples, TakeRecorder } from '../../live/index.js';
+import {
+  CameraFrameCount,
+  type LiveChunk,
+  LiveWindow,
+  RateMeter,
+  RecentSamples,
+  TakeRecorder,
+} from '../../live/index.js';
 import { LiveDisplay } from './live-display.js';
 import { isWorkerFailure, livePhase } from './live-phase.js';
 import type { LivePhase } from './live-phase.js';
@@ -62,8 +69,17 @@ export class LiveMode {
   phase: LivePhase = 'off';
   phaseDetail = '';
   readonly stats: LiveStats = {
-    cameraFps: 0, poseFps: 0, latencyMs: Number.NaN, detectMs: Number.NaN, stepMs: Number.NaN, bufferMs: 0, dropped: 0, person: false, frames: 0,
-    delegate: null, blockedRequests: 0,
+    cameraFps: 0,
+    poseFps: 0,
+    latencyMs: Number.NaN,
+    detectMs: Number.NaN,
+    stepMs: Number.NaN,
+    bufferMs: 0,
+    dropped: 0,
+    person: false,
+    frames: 0,
+    delegate: null,
+    blockedRequests: 0,
   };
   take: TakeRecorder | null = null;
   /** Called when phase, person or take state changes (UI). */
@@ -86,7 +102,11 @@ export class LiveMode {
   private readonly display: LiveDisplay;
   private readonly opts: Required<Omit<LiveOptions, 'lookahead'>> & Pick<LiveOptions, 'lookahead'>;
 
-  constructor(private readonly app: App, host: HTMLElement, opts: LiveOptions) {
+  constructor(
+    private readonly app: App,
+    host: HTMLElement,
+    opts: LiveOptions,
+  ) {
     this.opts = { capacity: 60 * 30, frames: 'auto', ...opts };
     this.camera = new Camera({ deviceId: opts.deviceId });
     this.camera.onState = () => {
@@ -105,7 +125,9 @@ export class LiveMode {
       }
     });
     this.pump.onHung = () => this.restartWorker(0);
-    document.addEventListener('visibilitychange', () => this.post({ type: 'visible', visible: document.visibilityState === 'visible' }));
+    document.addEventListener('visibilitychange', () =>
+      this.post({ type: 'visible', visible: document.visibilityState === 'visible' }),
+    );
     const store = app.store;
     store.on('recording', (o: OpenedRecording) => {
       // Another recording opened: the live view steps aside (its camera goes off).
@@ -236,7 +258,12 @@ export class LiveMode {
         const processor = new Ctor({ track: clone, maxBufferSize: 1 });
         this.streamSession = ++streamCounter;
         const fps = track.getSettings().frameRate ?? 30;
-        if (this.post({ type: 'stream', readable: processor.readable, session: this.streamSession, fps }, [processor.readable as unknown as Transferable])) return;
+        if (
+          this.post({ type: 'stream', readable: processor.readable, session: this.streamSession, fps }, [
+            processor.readable as unknown as Transferable,
+          ])
+        )
+          return;
       } catch {
         // No processor for this track.
       }
@@ -374,7 +401,13 @@ export class LiveMode {
   }
 
   private derivedPhase(): LivePhase {
-    return livePhase({ active: this.active, phase: this.phase, camera: this.camera.state, poseReady: this.poseReady, modelsReady: this.modelInfo !== null });
+    return livePhase({
+      active: this.active,
+      phase: this.phase,
+      camera: this.camera.state,
+      poseReady: this.poseReady,
+      modelsReady: this.modelInfo !== null,
+    });
   }
 
   private setPhase(p: LivePhase): void {

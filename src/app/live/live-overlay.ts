@@ -33,14 +33,30 @@ export class LiveOverlay {
   private readonly retry: HTMLButtonElement;
   private last = '';
 
-  constructor(private readonly live: LiveMode, showStats: boolean) {
+  constructor(
+    private readonly live: LiveMode,
+    showStats: boolean,
+  ) {
     this.statsMain = h('span', { class: 'live-stats-main num' });
     this.statsDetail = h('span', { class: 'live-stats-detail num' });
-    this.stats = h('div', { class: 'live-stats', attrs: { 'data-testid': 'live-stats', hidden: !showStats } }, this.statsMain, this.statsDetail);
+    this.stats = h(
+      'div',
+      { class: 'live-stats', attrs: { 'data-testid': 'live-stats', hidden: !showStats } },
+      this.statsMain,
+      this.statsDetail,
+    );
     this.bannerText = h('p', { class: 'live-banner-text', attrs: { 'data-testid': 'live-banner-text' } });
     this.retry = h('button', { class: 'btn', attrs: { type: 'button', 'data-testid': 'live-retry' } });
     this.retry.addEventListener('click', () => live.camera.retry());
-    this.banner = h('div', { class: 'live-banner', attrs: { role: 'status', 'aria-live': 'polite', hidden: true, 'data-testid': 'live-banner' } }, this.bannerText, this.retry);
+    this.banner = h(
+      'div',
+      {
+        class: 'live-banner',
+        attrs: { role: 'status', 'aria-live': 'polite', hidden: true, 'data-testid': 'live-banner' },
+      },
+      this.bannerText,
+      this.retry,
+    );
     this.element = h('div', { class: 'live-overlay', attrs: { hidden: true } }, this.stats, this.banner);
   }
 
@@ -50,8 +66,17 @@ export class LiveOverlay {
     if (!live.active) return;
     const s = live.stats;
     const ms = (v: number): string => (Number.isFinite(v) ? String(Math.round(v)) : '–');
-    const main = t('live.stats', { camera: s.cameraFps.toFixed(0), pose: s.poseFps.toFixed(0), latency: ms(s.latencyMs) });
-    const detail = t('live.statsDetail', { detect: ms(s.detectMs), step: Number.isFinite(s.stepMs) ? s.stepMs.toFixed(1) : '–', buffer: ms(s.bufferMs), dropped: s.dropped });
+    const main = t('live.stats', {
+      camera: s.cameraFps.toFixed(0),
+      pose: s.poseFps.toFixed(0),
+      latency: ms(s.latencyMs),
+    });
+    const detail = t('live.statsDetail', {
+      detect: ms(s.detectMs),
+      step: Number.isFinite(s.stepMs) ? s.stepMs.toFixed(1) : '–',
+      buffer: ms(s.bufferMs),
+      dropped: s.dropped,
+    });
     const key = PROBLEM[live.phase];
     const text = key ? t(key, { message: live.phaseDetail }) : '';
     const sig = `${main}|${detail}|${text}|${live.phase}`;

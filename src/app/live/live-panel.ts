@@ -26,7 +26,10 @@ const PREFS_KEY = 'decorum.live';
 export function loadPrefs(): LivePrefs {
   try {
     const v = JSON.parse(localStorage.getItem(PREFS_KEY) ?? '{}') as Partial<LivePrefs>;
-    return { deviceId: typeof v.deviceId === 'string' ? v.deviceId : null, delegate: v.delegate === 'CPU' ? 'CPU' : 'GPU' };
+    return {
+      deviceId: typeof v.deviceId === 'string' ? v.deviceId : null,
+      delegate: v.delegate === 'CPU' ? 'CPU' : 'GPU',
+    };
   } catch {
     return { deviceId: null, delegate: 'GPU' };
   }
@@ -56,7 +59,11 @@ export class LivePanel {
   private lastDevices = '';
   savedText = '';
 
-  constructor(private readonly live: LiveMode, private readonly prefs: LivePrefs, actions: LivePanelActions) {
+  constructor(
+    private readonly live: LiveMode,
+    private readonly prefs: LivePrefs,
+    actions: LivePanelActions,
+  ) {
     const label = (key: LiveStringKey, tag: 'span' | 'p' | 'h2' | 'label' = 'span', cls = ''): HTMLElement => {
       const el = h(tag, { class: cls, text: t(key) });
       this.labels.push({ el, key });
@@ -70,10 +77,16 @@ export class LivePanel {
       savePrefs(prefs);
       live.setDevice(id);
     });
-    this.modelSelect = h('select', { class: 'select', attrs: { id: 'live-model', 'data-testid': 'live-model' } },
-      ...POSE_VARIANTS.map((v) => h('option', { attrs: { value: v }, text: t('live.model.full') })));
-    this.delegateSelect = h('select', { class: 'select', attrs: { id: 'live-delegate', 'data-testid': 'live-delegate' } },
-      ...(['GPU', 'CPU'] as const).map((d) => h('option', { attrs: { value: d } })));
+    this.modelSelect = h(
+      'select',
+      { class: 'select', attrs: { id: 'live-model', 'data-testid': 'live-model' } },
+      ...POSE_VARIANTS.map((v) => h('option', { attrs: { value: v }, text: t('live.model.full') })),
+    );
+    this.delegateSelect = h(
+      'select',
+      { class: 'select', attrs: { id: 'live-delegate', 'data-testid': 'live-delegate' } },
+      ...(['GPU', 'CPU'] as const).map((d) => h('option', { attrs: { value: d } })),
+    );
     this.delegateSelect.value = prefs.delegate;
     this.delegateSelect.addEventListener('change', () => {
       const d = this.delegateSelect.value === 'CPU' ? 'CPU' : 'GPU';
@@ -89,11 +102,20 @@ export class LivePanel {
         live.startTake();
       }
     });
-    this.recordStatus = h('p', { class: 'live-record-status num', attrs: { 'aria-live': 'polite', 'data-testid': 'live-record-status' } });
-    this.openTakeBtn = h('button', { class: 'btn', attrs: { type: 'button', hidden: true, 'data-testid': 'live-open-take' } });
+    this.recordStatus = h('p', {
+      class: 'live-record-status num',
+      attrs: { 'aria-live': 'polite', 'data-testid': 'live-record-status' },
+    });
+    this.openTakeBtn = h('button', {
+      class: 'btn',
+      attrs: { type: 'button', hidden: true, 'data-testid': 'live-open-take' },
+    });
     this.openTakeBtn.addEventListener('click', () => actions.openTake());
     this.calibrateBtn = h('button', { class: 'btn', attrs: { type: 'button', 'data-testid': 'live-calibrate' } });
-    this.calibrateStatus = h('p', { class: 'live-record-status', attrs: { 'aria-live': 'polite', 'data-testid': 'live-calibrated' } });
+    this.calibrateStatus = h('p', {
+      class: 'live-record-status',
+      attrs: { 'aria-live': 'polite', 'data-testid': 'live-calibrated' },
+    });
     this.calibrateBtn.addEventListener('click', () => {
       this.calibrateStatus.textContent = live.calibrate();
     });
@@ -105,7 +127,9 @@ export class LivePanel {
       l.setAttribute('for', id);
       return h('div', { class: 'live-row' }, l, control);
     };
-    this.element = h('section', { class: 'card card-live', attrs: { 'aria-labelledby': 'live-h', hidden: true, 'data-testid': 'live-panel' } },
+    this.element = h(
+      'section',
+      { class: 'card card-live', attrs: { 'aria-labelledby': 'live-h', hidden: true, 'data-testid': 'live-panel' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'live-h', i18n: 'live.title' }), this.phase),
       row('live.camera', 'live-camera', this.cameraSelect),
       row('live.model', 'live-model', this.modelSelect),
@@ -116,7 +140,8 @@ export class LivePanel {
       h('div', { class: 'live-actions' }, this.calibrateBtn),
       label('live.calibrateNote', 'p', 'live-note'),
       this.calibrateStatus,
-      label('live.privacy', 'p', 'live-note'));
+      label('live.privacy', 'p', 'live-note'),
+    );
     this.translate();
   }
 
@@ -134,7 +159,8 @@ export class LivePanel {
   render(): void {
     const live = this.live;
     this.element.hidden = !live.active;
-    this.phase.textContent = live.phase === 'running' ? t('live.state.running') : live.phase === 'off' ? t('live.state.off') : '';
+    this.phase.textContent =
+      live.phase === 'running' ? t('live.state.running') : live.phase === 'off' ? t('live.state.off') : '';
     this.phase.dataset.phase = live.phase;
     this.recordBtn.textContent = live.take ? t('live.recordStop') : t('live.record');
     this.recordBtn.classList.toggle('recording', live.take !== null);
@@ -160,7 +186,12 @@ export class LivePanel {
     const current = this.prefs.deviceId ?? '';
     this.cameraSelect.replaceChildren(
       h('option', { attrs: { value: '' }, text: t('live.cameraDefault') }),
-      ...devices.filter((d) => d.deviceId).map((d, i) => h('option', { attrs: { value: d.deviceId }, text: d.label || t('live.cameraUnnamed', { n: i + 1 }) })));
+      ...devices
+        .filter((d) => d.deviceId)
+        .map((d, i) =>
+          h('option', { attrs: { value: d.deviceId }, text: d.label || t('live.cameraUnnamed', { n: i + 1 }) }),
+        ),
+    );
     this.cameraSelect.value = devices.some((d) => d.deviceId === current) ? current : '';
   }
 }

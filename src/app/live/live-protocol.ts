@@ -62,6 +62,14 @@ export type FromLive =
    * since the start: camera frames read and dropped by the worker, requests it refused (same-origin).
    */
   | {
-    type: 'frames'; chunk: LiveChunk; camera: boolean; detectMs: number; stepMs: number; person: boolean; delayFrames: number;
-    cameraFrames: number; droppedFrames: number; blocked: number;
-  };
+      type: 'frames';
+      chunk: LiveChunk;
+      camera: boolean;
+      detectMs: number;
+      stepMs: number;
+      person: boolean;
+      delayFrames: number;
+      cameraFrames: number;
+      droppedFrames: number;
+      blocked: number;
+    };

@@ -24,7 +24,8 @@ export const liveEn = {
   'live.saved': 'Saved {file} ({frames} frames).',
   'live.openTake': 'Open the take',
   'live.calibrate': 'Calibrate to me',
-  'live.calibrateNote': 'After a minute of your normal, polite work in view: the joints you move unlike the people the model was calibrated on get higher thresholds, so they stop being replaced. A brief slip (under 2% of the time) still counts. Settings, “Use the model’s” undoes it.',
+  'live.calibrateNote':
+    'After a minute of your normal, polite work in view: the joints you move unlike the people the model was calibrated on get higher thresholds, so they stop being replaced. A brief slip (under 2% of the time) still counts. Settings, “Use the model’s” undoes it.',
   'live.calibrateWait': 'Wait until the camera and the models are running.',
   'live.privacy': 'Camera images stay in this browser. Only the skeleton is used, and only the skeleton is recorded.',
   'live.stats': '{camera} fps camera · {pose} fps pose · {latency} ms to avatar',
@@ -71,11 +72,13 @@ export const liveJa: { readonly [K in LiveStringKey]: string } = {
   'live.saved': '{file} を保存しました ({frames} フレーム)。',
   'live.openTake': '記録を開く',
   'live.calibrate': '自分に合わせる',
-  'live.calibrateNote': 'カメラの前で 1 分ほど普段どおり丁寧に働いてから押してください。モデルが知る人たちと違う動かし方をする関節のしきい値が上がり、置き換えられなくなります。短いうっかり（時間の 2% 未満）は今までどおり検出されます。設定の「モデルの値に戻す」で元に戻せます。',
+  'live.calibrateNote':
+    'カメラの前で 1 分ほど普段どおり丁寧に働いてから押してください。モデルが知る人たちと違う動かし方をする関節のしきい値が上がり、置き換えられなくなります。短いうっかり（時間の 2% 未満）は今までどおり検出されます。設定の「モデルの値に戻す」で元に戻せます。',
   'live.calibrateWait': 'カメラとモデルが動き出すまでお待ちください。',
   'live.privacy': 'カメラの画像はこのブラウザの外に出ません。使うのも記録するのも骨格だけです。',
   'live.stats': 'カメラ {camera} fps · 姿勢 {pose} fps · アバターまで {latency} ms',
-  'live.statsDetail': '姿勢推定 {detect} ms · パイプライン {step} ms · バッファ {buffer} ms · 落としたフレーム {dropped}',
+  'live.statsDetail':
+    '姿勢推定 {detect} ms · パイプライン {step} ms · バッファ {buffer} ms · 落としたフレーム {dropped}',
   'live.retry': 'もう一度',
   'live.state.off': 'カメラ停止中',
   'live.state.starting': 'カメラを起動しています…',

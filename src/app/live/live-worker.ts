@@ -84,14 +84,17 @@ async function createLandmarker(init: LiveInit): Promise<void> {
 }
 
 async function init(msg: LiveInit): Promise<void> {
-  const models = loadModels(urlModelSource(msg.modelsUrl)).then((m) => {
-    post({ type: 'models', info: modelInfo(m) });
-    // Webcam estimates jump now and then, and people step in and leave: timed blends (see LIVE_BLEND).
-    // The delay asked for, never beyond the model's calibrated lookahead (the kiosk must start regardless).
-    const lookahead = Math.min(msg.lookahead ?? Number.POSITIVE_INFINITY, m.thresholds.lookaheadFrames ?? 0);
-    pipeline = createPipeline(m, msg.settings, { fps: feed.fps, liveBlend: LIVE_BLEND, lookahead });
-    held.clear();
-  }, (e: unknown) => post({ type: 'error', part: 'models', message: messageOf(e) }));
+  const models = loadModels(urlModelSource(msg.modelsUrl)).then(
+    (m) => {
+      post({ type: 'models', info: modelInfo(m) });
+      // Webcam estimates jump now and then, and people step in and leave: timed blends (see LIVE_BLEND).
+      // The delay asked for, never beyond the model's calibrated lookahead (the kiosk must start regardless).
+      const lookahead = Math.min(msg.lookahead ?? Number.POSITIVE_INFINITY, m.thresholds.lookaheadFrames ?? 0);
+      pipeline = createPipeline(m, msg.settings, { fps: feed.fps, liveBlend: LIVE_BLEND, lookahead });
+      held.clear();
+    },
+    (e: unknown) => post({ type: 'error', part: 'models', message: messageOf(e) }),
+  );
   // The models first (small, and all the idle motion needs: the avatar plays it while nobody is tracked),
   // then pose estimation (30 MB of WASM and model to compile), so the two do not share the CPU at the
   // start and the idle motion comes first.
@@ -134,7 +137,20 @@ async function run(ticks: LiveTick[], camera: boolean, detectMs: number): Promis
   }
   const stepMs = ticks.length ? (performance.now() - t0) / ticks.length : 0;
   const { chunk, transfer } = builder.take();
-  post({ type: 'frames', chunk, camera, detectMs, stepMs, person: feed.person, delayFrames: pipeline?.delay ?? 0, ...counters, blocked: blocked.count }, transfer);
+  post(
+    {
+      type: 'frames',
+      chunk,
+      camera,
+      detectMs,
+      stepMs,
+      person: feed.person,
+      delayFrames: pipeline?.delay ?? 0,
+      ...counters,
+      blocked: blocked.count,
+    },
+    transfer,
+  );
 }
 
 /** One camera image (ImageBitmap or VideoFrame) taken at page time `time`: pose, then the pipeline. */
@@ -158,7 +174,8 @@ async function onFrame(image: ImageBitmap | ImageData, time: number): Promise<vo
     }
   } catch (e) {
     pose = null;
-    if (reportError()) post({ type: 'error', part: 'frame', message: e instanceof DecorumError ? e.message : messageOf(e) });
+    if (reportError())
+      post({ type: 'error', part: 'frame', message: e instanceof DecorumError ? e.message : messageOf(e) });
   } finally {
     if ('close' in image) image.close();
   }
@@ -223,7 +240,8 @@ async function readStream(readable: ReadableStream<VideoFrame>, session: number,
       // seen between a frame's timestamp and its arrival.
       const tsMs = frame.timestamp / 1000;
       minOffset = Math.min(minOffset, performance.now() - tsMs);
-      if (Number.isFinite(prevTs) && fps > 0) counters.droppedFrames += Math.max(0, Math.round(((tsMs - prevTs) * fps) / 1000) - 1);
+      if (Number.isFinite(prevTs) && fps > 0)
+        counters.droppedFrames += Math.max(0, Math.round(((tsMs - prevTs) * fps) / 1000) - 1);
       prevTs = tsMs;
       const time = tsMs + minOffset + originDelta;
       let image: ImageData | ImageBitmap | null = null;
@@ -251,9 +269,12 @@ let queue: Promise<void> = Promise.resolve();
 let pending = 0;
 function enqueue(job: () => Promise<void>): Promise<void> {
   pending++;
-  const next = queue.then(job).catch((err: unknown) => post({ type: 'error', part: 'pipeline', message: messageOf(err) })).finally(() => {
-    pending--;
-  });
+  const next = queue
+    .then(job)
+    .catch((err: unknown) => post({ type: 'error', part: 'pipeline', message: messageOf(err) }))
+    .finally(() => {
+      pending--;
+    });
   queue = next;
   return next;
 }

@@ -22,7 +22,10 @@ export class VideoPump {
   /** Called when a frame has been in flight for 10 s (the worker hung). */
   onHung: () => void = () => {};
 
-  constructor(host: HTMLElement, private readonly send: (image: ImageBitmap, time: number) => void) {
+  constructor(
+    host: HTMLElement,
+    private readonly send: (image: ImageBitmap, time: number) => void,
+  ) {
     const v = document.createElement('video') as VideoWithFrames;
     v.muted = true;
     v.playsInline = true;
@@ -95,18 +98,26 @@ export class VideoPump {
     this.inFlight = true;
     this.inFlightSince = now;
     const s = Math.min(1, MAX_EDGE / Math.max(v.videoWidth, v.videoHeight));
-    const opts: ImageBitmapOptions = s < 1
-      ? { resizeWidth: Math.round(v.videoWidth * s), resizeHeight: Math.round(v.videoHeight * s), resizeQuality: 'low' }
-      : {};
+    const opts: ImageBitmapOptions =
+      s < 1
+        ? {
+            resizeWidth: Math.round(v.videoWidth * s),
+            resizeHeight: Math.round(v.videoHeight * s),
+            resizeQuality: 'low',
+          }
+        : {};
     const track = this.track;
-    createImageBitmap(v, opts).then((image) => {
-      if (this.track !== track) {
-        image.close();
-        return;
-      }
-      this.send(image, time);
-    }, () => {
-      this.inFlight = false;
-    });
+    createImageBitmap(v, opts).then(
+      (image) => {
+        if (this.track !== track) {
+          image.close();
+          return;
+        }
+        this.send(image, time);
+      },
+      () => {
+        this.inFlight = false;
+      },
+    );
   }
 }

@@ -47,7 +47,10 @@ async function start(): Promise<OfflineInfo | null> {
   }
   await loaded();
   await settled();
-  const reg = await container.register(new URL('sw.js', base).href, { scope: new URL('./', base).href, updateViaCache: 'none' });
+  const reg = await container.register(new URL('sw.js', base).href, {
+    scope: new URL('./', base).href,
+    updateViaCache: 'none',
+  });
   // A new build deployed since: found now (not only at the browser's next check), cached in the
   // background. Offline there is nothing to ask, and asking would only fail.
   if (navigator.onLine) await reg.update().catch(() => undefined);

@@ -33,37 +33,42 @@ declare const __DECORUM_PRECACHE__: { version: string; files: string[] };
   const PARALLEL = 4;
 
   sw.addEventListener('install', (event) => {
-    event.waitUntil((async () => {
-      const cache = await caches.open(CACHE);
-      // An install cut short (the page closed) keeps what it had: the next try fetches only the rest.
-      const have = new Set((await cache.keys()).map((r) => r.url));
-      const todo = listed.filter((u) => !have.has(u));
-      let next = 0;
-      const one = async (): Promise<void> => {
-        while (next < todo.length) {
-          const url = todo[next++]!;
-          const res = await fetch(url, { cache: 'no-cache', priority: 'low' } as RequestInit);
-          if (!res.ok) throw new Error(`precache ${url}: HTTP ${res.status}`);
-          await cache.put(url, res);
-        }
-      };
-      await Promise.all(Array.from({ length: PARALLEL }, one));
-      // A kiosk tab never closes: the new version takes over without waiting for that.
-      await sw.skipWaiting();
-    })());
+    event.waitUntil(
+      (async () => {
+        const cache = await caches.open(CACHE);
+        // An install cut short (the page closed) keeps what it had: the next try fetches only the rest.
+        const have = new Set((await cache.keys()).map((r) => r.url));
+        const todo = listed.filter((u) => !have.has(u));
+        let next = 0;
+        const one = async (): Promise<void> => {
+          while (next < todo.length) {
+            const url = todo[next++]!;
+            const res = await fetch(url, { cache: 'no-cache', priority: 'low' } as RequestInit);
+            if (!res.ok) throw new Error(`precache ${url}: HTTP ${res.status}`);
+            await cache.put(url, res);
+          }
+        };
+        await Promise.all(Array.from({ length: PARALLEL }, one));
+        // A kiosk tab never closes: the new version takes over without waiting for that.
+        await sw.skipWaiting();
+      })(),
+    );
   });
 
   sw.addEventListener('activate', (event) => {
-    event.waitUntil((async () => {
-      for (const name of await caches.keys()) {
-        if (name.startsWith(PREFIX) && name !== CACHE) await caches.delete(name);
-      }
-    })());
+    event.waitUntil(
+      (async () => {
+        for (const name of await caches.keys()) {
+          if (name.startsWith(PREFIX) && name !== CACHE) await caches.delete(name);
+        }
+      })(),
+    );
   });
 
   sw.addEventListener('message', (event) => {
     const data = event.data as { type?: unknown } | null;
-    if (data?.type === 'decorum-offline-version') event.ports[0]?.postMessage({ version: manifest.version, files: listed.length });
+    if (data?.type === 'decorum-offline-version')
+      event.ports[0]?.postMessage({ version: manifest.version, files: listed.length });
   });
 
   /** Vite's hashed output (assets/name-<hash>.ext): a name never names other bytes. */
@@ -121,7 +126,8 @@ declare const __DECORUM_PRECACHE__: { version: string; files: string[] };
     }
   };
 
-  const cacheFirst = async (request: Request, key: string): Promise<Response> => (await fromCache(key)) ?? fetch(request);
+  const cacheFirst = async (request: Request, key: string): Promise<Response> =>
+    (await fromCache(key)) ?? fetch(request);
   const networkFirst = async (request: Request, key: string): Promise<Response> => {
     try {
       return await fetch(request);

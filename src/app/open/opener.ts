@@ -26,32 +26,63 @@ export class Opener {
   private readonly notesList: HTMLElement;
   private samples: SampleEntry[] = [];
 
-  constructor(private readonly store: AppStore, private readonly actions: OpenerActions) {
-    this.select = h('select', { class: 'select sample-select', aria: 'open.sampleLabel', attrs: { id: 'sample-select', 'data-testid': 'sample-select' } });
+  constructor(
+    private readonly store: AppStore,
+    private readonly actions: OpenerActions,
+  ) {
+    this.select = h('select', {
+      class: 'select sample-select',
+      aria: 'open.sampleLabel',
+      attrs: { id: 'sample-select', 'data-testid': 'sample-select' },
+    });
     this.select.addEventListener('change', () => {
       const s = this.samples.find((x) => x.id === this.select.value);
       if (s) actions.openSample(s);
     });
     const input = h('input', {
       class: 'visually-hidden',
-      attrs: { type: 'file', accept: `${RECORDING_ACCEPT},.vrm`, id: 'file-input', 'data-testid': 'file-input', tabindex: -1 },
+      attrs: {
+        type: 'file',
+        accept: `${RECORDING_ACCEPT},.vrm`,
+        id: 'file-input',
+        'data-testid': 'file-input',
+        tabindex: -1,
+      },
     });
     input.addEventListener('change', () => {
       const f = input.files?.[0];
       if (f) this.route(f);
       input.value = '';
     });
-    const btn = h('button', { class: 'btn', aria: 'open.fileLabel', attrs: { type: 'button', 'data-testid': 'open-file' } }, icon('open', 18), h('span', { i18n: 'open.file' }));
+    const btn = h(
+      'button',
+      { class: 'btn', aria: 'open.fileLabel', attrs: { type: 'button', 'data-testid': 'open-file' } },
+      icon('open', 18),
+      h('span', { i18n: 'open.file' }),
+    );
     btn.addEventListener('click', () => input.click());
     this.fileName = h('span', { class: 'recording-name', attrs: { 'data-testid': 'recording-name' } });
     this.progress = h('span', { class: 'progress-chip', attrs: { 'aria-live': 'off' } });
     // What the reader noted about the file (bad frames treated as no body, resampling ...).
     this.notesSummary = h('summary', { class: 'notes-summary' });
     this.notesList = h('ul', { class: 'notes-list' });
-    this.notes = h('details', { class: 'notes', attrs: { hidden: true, 'data-testid': 'recording-notes' } }, this.notesSummary, this.notesList);
-    this.element = h('div', { class: 'opener' },
+    this.notes = h(
+      'details',
+      { class: 'notes', attrs: { hidden: true, 'data-testid': 'recording-notes' } },
+      this.notesSummary,
+      this.notesList,
+    );
+    this.element = h(
+      'div',
+      { class: 'opener' },
       h('label', { class: 'visually-hidden', i18n: 'open.sampleLabel', attrs: { for: 'sample-select' } }),
-      this.select, btn, input, this.fileName, this.notes, this.progress);
+      this.select,
+      btn,
+      input,
+      this.fileName,
+      this.notes,
+      this.progress,
+    );
 
     store.on('recording', (o) => {
       this.select.value = o.sampleId ?? '';
@@ -59,7 +90,8 @@ export class Opener {
       this.showNotes();
     });
     store.on('progress', (p) => {
-      this.progress.textContent = p.done || !p.total ? '' : `${t('stage.status.scoring')} ${Math.floor((100 * p.fresh) / p.total)}%`;
+      this.progress.textContent =
+        p.done || !p.total ? '' : `${t('stage.status.scoring')} ${Math.floor((100 * p.fresh) / p.total)}%`;
     });
     store.on('locale', () => {
       this.fillSamples();
@@ -102,7 +134,9 @@ export class Opener {
     }
     const opt = (s: SampleEntry): HTMLOptionElement =>
       h('option', { attrs: { value: s.id, title: s.description ?? '' }, text: s.titles?.[l] ?? s.title });
-    const children: HTMLElement[] = [h('option', { attrs: { value: '', disabled: true, hidden: true }, text: t('open.sample') })];
+    const children: HTMLElement[] = [
+      h('option', { attrs: { value: '', disabled: true, hidden: true }, text: t('open.sample') }),
+    ];
     for (const [g, list] of groups) {
       if (!g) children.push(...list.map(opt));
       else children.push(h('optgroup', { attrs: { label: groupLabel(g) } }, ...list.map(opt)));
@@ -117,7 +151,11 @@ export class Opener {
   }
 
   private installDrop(): void {
-    const overlay = h('div', { class: 'drop-overlay', attrs: { hidden: true, 'aria-hidden': 'true' } }, h('div', { i18n: 'open.drop' }));
+    const overlay = h(
+      'div',
+      { class: 'drop-overlay', attrs: { hidden: true, 'aria-hidden': 'true' } },
+      h('div', { i18n: 'open.drop' }),
+    );
     document.body.append(overlay);
     let depth = 0;
     const hasFiles = (e: DragEvent): boolean => !!e.dataTransfer && Array.from(e.dataTransfer.types).includes('Files');
@@ -153,10 +191,13 @@ export class Opener {
  */
 export function recordingLabel(o: OpenedRecording): string {
   switch (recordingSource(o)) {
-    case 'sample': return '';
-    case 'live': return t('open.live');
+    case 'sample':
+      return '';
+    case 'live':
+      return t('open.live');
     case 'link':
-    case 'file': return t('open.custom', { name: o.name });
+    case 'file':
+      return t('open.custom', { name: o.name });
   }
 }
 

@@ -35,7 +35,8 @@ export function parseSampleIndex(text: string, file = 'samples/index.json'): Sam
     const o = s as Record<string, unknown>;
     const field = (k: string): string => {
       const v = o[k];
-      if (typeof v !== 'string' || !v) throw new DecorumError('expected a non-empty string', { file, field: `samples[${i}].${k}` });
+      if (typeof v !== 'string' || !v)
+        throw new DecorumError('expected a non-empty string', { file, field: `samples[${i}].${k}` });
       return v;
     };
     const inside = (k: string): string => {
@@ -75,7 +76,10 @@ export async function loadSampleLabels(baseUrl: string, s: SampleEntry, frameCou
   if (text.length > MAX_LABEL_BYTES) throw new DecorumError('too large for a label file', { file: name });
   const labels = parseLabelFile(text, name);
   if (labels.frameCount !== frameCount) {
-    throw new DecorumError(`labels ${labels.frameCount} frames, the sample has ${frameCount}`, { file: name, field: 'frameCount' });
+    throw new DecorumError(`labels ${labels.frameCount} frames, the sample has ${frameCount}`, {
+      file: name,
+      field: 'frameCount',
+    });
   }
   return labels;
 }

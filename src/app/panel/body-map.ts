@@ -1,4 +1,13 @@
-import { J, JOINT_COUNT, JOINT_NAMES, JOINT_PART, PARENT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../../core/index.js';
+import {
+  J,
+  JOINT_COUNT,
+  JOINT_NAMES,
+  JOINT_PART,
+  PARENT,
+  PART_COUNT,
+  PART_JOINTS,
+  PART_NAMES,
+} from '../../core/index.js';
 import { svg } from '../dom.js';
 import { t } from '../i18n/i18n.js';
 import { ratioCss } from './colour.js';
@@ -19,7 +28,10 @@ put(J.Neck, 100, 60);
 put(J.SpineShoulder, 100, 76);
 put(J.SpineMid, 100, 118);
 put(J.SpineBase, 100, 156);
-for (const [side, s] of [['Left', 1], ['Right', -1]] as const) {
+for (const [side, s] of [
+  ['Left', 1],
+  ['Right', -1],
+] as const) {
   const x = (dx: number): number => 100 + s * dx;
   put(J[`Shoulder${side}`], x(30), 82);
   put(J[`Elbow${side}`], x(44), 124);
@@ -35,7 +47,12 @@ for (const [side, s] of [['Left', 1], ['Right', -1]] as const) {
 
 /** Limb width per part, in viewBox units. */
 const LIMB: Record<(typeof PART_NAMES)[number], number> = {
-  head: 14, torso: 30, left_arm: 13, right_arm: 13, left_leg: 17, right_leg: 17,
+  head: 14,
+  torso: 30,
+  left_arm: 13,
+  right_arm: 13,
+  left_leg: 17,
+  right_leg: 17,
 };
 
 export interface JointReading {

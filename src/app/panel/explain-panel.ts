@@ -43,10 +43,22 @@ export class ExplainPanel {
 
   constructor(private readonly store: AppStore) {
     this.frameLabel = h('span', { class: 'card-meta' });
-    const legend = h('ul', { class: 'legend', attrs: { 'aria-hidden': 'true' } },
-      legendItem(0.5, 'panel.legend.low'), legendItem(0.97, 'panel.legend.near'), legendItem(1.4, 'panel.legend.over'),
-      h('li', { attrs: { 'data-legend': 'untracked' } }, h('span', { class: 'swatch swatch-untracked' }), h('span', { i18n: 'panel.legend.untracked' })));
-    this.bodyMapSection = h('section', { class: 'card card-bodymap', attrs: { 'aria-labelledby': 'bm-h' } },
+    const legend = h(
+      'ul',
+      { class: 'legend', attrs: { 'aria-hidden': 'true' } },
+      legendItem(0.5, 'panel.legend.low'),
+      legendItem(0.97, 'panel.legend.near'),
+      legendItem(1.4, 'panel.legend.over'),
+      h(
+        'li',
+        { attrs: { 'data-legend': 'untracked' } },
+        h('span', { class: 'swatch swatch-untracked' }),
+        h('span', { i18n: 'panel.legend.untracked' }),
+      ),
+    );
+    this.bodyMapSection = h(
+      'section',
+      { class: 'card card-bodymap', attrs: { 'aria-labelledby': 'bm-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'bm-h', i18n: 'panel.bodyMap' }), this.frameLabel),
       h('div', { class: 'body-map-wrap' }, this.map.element),
       legend,
@@ -54,25 +66,52 @@ export class ExplainPanel {
     this.summary = h('p', { class: 'flags-summary', attrs: { 'aria-live': 'polite', 'data-testid': 'flags-summary' } });
     this.list = h('ul', { class: 'flag-list', attrs: { 'data-testid': 'flag-list' } });
     this.untrackedText = h('span');
-    this.untrackedNote = h('p', { class: 'untracked-note', attrs: { 'data-testid': 'untracked', hidden: true } },
-      h('span', { class: 'swatch swatch-untracked', attrs: { 'aria-hidden': 'true' } }), this.untrackedText);
+    this.untrackedNote = h(
+      'p',
+      { class: 'untracked-note', attrs: { 'data-testid': 'untracked', hidden: true } },
+      h('span', { class: 'swatch swatch-untracked', attrs: { 'aria-hidden': 'true' } }),
+      this.untrackedText,
+    );
     this.rawBody = h('tbody');
-    this.raw = h('details', { class: 'flag-raw', attrs: { 'data-testid': 'flag-raw', hidden: true } },
+    this.raw = h(
+      'details',
+      { class: 'flag-raw', attrs: { 'data-testid': 'flag-raw', hidden: true } },
       h('summary', { i18n: 'panel.flags.raw' }),
-      h('table', { class: 'flag-raw-table num' },
-        h('thead', {}, h('tr', {},
-          h('th', { i18n: 'panel.flags.raw.joint', attrs: { scope: 'col' } }),
-          h('th', { i18n: 'panel.flags.raw.method', attrs: { scope: 'col' } }),
-          h('th', { i18n: 'panel.flags.raw.score', attrs: { scope: 'col' } }),
-          h('th', { i18n: 'panel.flags.raw.threshold', attrs: { scope: 'col' } }),
-          h('th', { i18n: 'panel.flags.raw.ratio', attrs: { scope: 'col' } }))),
-        this.rawBody));
+      h(
+        'table',
+        { class: 'flag-raw-table num' },
+        h(
+          'thead',
+          {},
+          h(
+            'tr',
+            {},
+            h('th', { i18n: 'panel.flags.raw.joint', attrs: { scope: 'col' } }),
+            h('th', { i18n: 'panel.flags.raw.method', attrs: { scope: 'col' } }),
+            h('th', { i18n: 'panel.flags.raw.score', attrs: { scope: 'col' } }),
+            h('th', { i18n: 'panel.flags.raw.threshold', attrs: { scope: 'col' } }),
+            h('th', { i18n: 'panel.flags.raw.ratio', attrs: { scope: 'col' } }),
+          ),
+        ),
+        this.rawBody,
+      ),
+    );
     this.segBody = h('div', { class: 'segment-body', attrs: { 'data-testid': 'segment', 'aria-live': 'polite' } });
-    this.flagsSection = h('section', { class: 'card card-flags', attrs: { 'aria-labelledby': 'fl-h' } },
+    this.flagsSection = h(
+      'section',
+      { class: 'card card-flags', attrs: { 'aria-labelledby': 'fl-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'fl-h', i18n: 'panel.flags' })),
-      this.summary, this.list, this.raw, this.untrackedNote,
-      h('div', { class: 'segment-block', attrs: { role: 'group', 'aria-labelledby': 'sg-h' } },
-        h('h3', { id: 'sg-h', class: 'sub-head', i18n: 'panel.segment' }), this.segBody));
+      this.summary,
+      this.list,
+      this.raw,
+      this.untrackedNote,
+      h(
+        'div',
+        { class: 'segment-block', attrs: { role: 'group', 'aria-labelledby': 'sg-h' } },
+        h('h3', { id: 'sg-h', class: 'sub-head', i18n: 'panel.segment' }),
+        this.segBody,
+      ),
+    );
 
     store.on('frame', () => this.render());
     store.on('scores', (r) => {
@@ -93,7 +132,7 @@ export class ExplainPanel {
     const track = this.store.track;
     const f = this.store.frame;
     this.frameLabel.textContent = this.store.frameCount ? t('panel.frameInfo', { frame: f }) : '';
-    if (!track || !track.has(f)) {
+    if (!track?.has(f)) {
       this.map.update({ joints: null, jointFlags: null, partFlags: null, untracked: null });
       this.setSummary(t('panel.notScored'), 'pending');
       this.list.replaceChildren();
@@ -115,7 +154,13 @@ export class ExplainPanel {
     const idle = track.idle[f] === 1;
     if (idle) this.setSummary(t(track.present[f] ? 'stage.status.allFlagged' : 'stage.status.idle'), 'idle');
     else if (!flaggedParts.length) this.setSummary(t('panel.flags.none'), 'live');
-    else this.setSummary(t('stage.status.replacing', { parts: flaggedParts.map((p) => t(`part.${PART_NAMES[p]!}`)).join(t('list.sep')) }), 'flagged');
+    else
+      this.setSummary(
+        t('stage.status.replacing', {
+          parts: flaggedParts.map((p) => t(`part.${PART_NAMES[p]!}`)).join(t('list.sep')),
+        }),
+        'flagged',
+      );
 
     const rawRows: HTMLElement[] = [];
     const items = flaggedParts.map((p) => {
@@ -125,28 +170,50 @@ export class ExplainPanel {
       let shown = partJoints.filter((j) => jf[j]);
       if (!shown.length) shown = [partJoints.reduce((a, b) => (joints[b]!.ratio > joints[a]!.ratio ? b : a))];
       const methods = methodKeys(pf[p]!);
-      return h('li', { class: 'flag-item', attrs: { 'data-part': part, 'data-methods': methods.map((m) => m.slice(7)).join(' ') } },
-        h('div', { class: 'flag-head' },
+      return h(
+        'li',
+        { class: 'flag-item', attrs: { 'data-part': part, 'data-methods': methods.map((m) => m.slice(7)).join(' ') } },
+        h(
+          'div',
+          { class: 'flag-head' },
           h('span', { class: 'flag-part', text: t(`part.${part}`) }),
           ...methods.map((m) => h('span', { class: `badge badge-${m.slice(7)}`, text: t(m) })),
         ),
-        h('ul', { class: 'flag-joints' },
+        h(
+          'ul',
+          { class: 'flag-joints' },
           ...shown.map((j) => {
             const r = joints[j]!;
-            rawRows.push(h('tr', { attrs: { 'data-joint': JOINT_NAMES[j]! } },
-              h('th', { attrs: { scope: 'row' }, text: t(`joint.${JOINT_NAMES[j]!}`) }),
-              h('td', { text: t(`method.${r.method}`) }),
-              h('td', { text: r.score.toFixed(2) }),
-              h('td', { text: r.threshold.toFixed(2) }),
-              h('td', { text: fmtRatio(r.ratio) })));
-            return h('li', { class: 'flag-joint', attrs: { 'data-joint': JOINT_NAMES[j]!, 'data-method': r.method } },
+            rawRows.push(
+              h(
+                'tr',
+                { attrs: { 'data-joint': JOINT_NAMES[j]! } },
+                h('th', { attrs: { scope: 'row' }, text: t(`joint.${JOINT_NAMES[j]!}`) }),
+                h('td', { text: t(`method.${r.method}`) }),
+                h('td', { text: r.score.toFixed(2) }),
+                h('td', { text: r.threshold.toFixed(2) }),
+                h('td', { text: fmtRatio(r.ratio) }),
+              ),
+            );
+            return h(
+              'li',
+              { class: 'flag-joint', attrs: { 'data-joint': JOINT_NAMES[j]!, 'data-method': r.method } },
               h('span', { class: 'swatch', attrs: { style: `background:${ratioCss(r.ratio)}` } }),
-              h('span', { class: 'flag-joint-name' },
+              h(
+                'span',
+                { class: 'flag-joint-name' },
                 h('span', { text: t(`joint.${JOINT_NAMES[j]!}`) }),
                 // A joint scored by a contact channel: say in words what its number means.
                 ...(r.method === 'proposed' && this.store.contactHints[j]
-                  ? [h('span', { class: 'flag-joint-why', attrs: { 'data-testid': 'contact-hint', 'data-kind': this.store.contactHints[j]! }, text: t(`panel.flags.contact.${this.store.contactHints[j]!}`) })]
-                  : [])),
+                  ? [
+                      h('span', {
+                        class: 'flag-joint-why',
+                        attrs: { 'data-testid': 'contact-hint', 'data-kind': this.store.contactHints[j]! },
+                        text: t(`panel.flags.contact.${this.store.contactHints[j]!}`),
+                      }),
+                    ]
+                  : []),
+              ),
               ratioChip(r),
             );
           }),
@@ -164,12 +231,22 @@ export class ExplainPanel {
       const name = this.store.segmentNames[seg] ?? `#${seg}`;
       this.segBody.dataset.segment = name;
       this.segBody.replaceChildren(
-        h('div', { class: 'segment-name' },
+        h(
+          'div',
+          { class: 'segment-name' },
           h('span', { class: 'swatch', attrs: { style: `background:${segmentColour(seg)}` } }),
-          h('strong', { text: name })),
-        h('dl', { class: 'segment-facts' },
+          h('strong', { text: name }),
+        ),
+        h(
+          'dl',
+          { class: 'segment-facts' },
           h('div', {}, h('dt', { text: t('panel.segment.index') }), h('dd', { class: 'num', text: String(seg) })),
-          h('div', {}, h('dt', { text: t('panel.segment.tau') }), h('dd', { class: 'num', text: String(track.tau[f]) })),
+          h(
+            'div',
+            {},
+            h('dt', { text: t('panel.segment.tau') }),
+            h('dd', { class: 'num', text: String(track.tau[f]) }),
+          ),
         ),
       );
     }
@@ -186,7 +263,9 @@ export class ExplainPanel {
     this.lastUntracked = text;
     this.untrackedText.textContent = text;
     this.untrackedNote.hidden = !text;
-    this.untrackedNote.dataset.parts = untrackedParts(bits).map((p) => PART_NAMES[p]!).join(' ');
+    this.untrackedNote.dataset.parts = untrackedParts(bits)
+      .map((p) => PART_NAMES[p]!)
+      .join(' ');
   }
 
   private setSummary(text: string, state: string): void {
@@ -200,7 +279,11 @@ export class ExplainPanel {
 
 /** "12.2× threshold", with the raw numbers in its tooltip. */
 export function ratioChip(r: { score: number; threshold: number; ratio: number }): HTMLElement {
-  const long = t('panel.flags.ratioLong', { ratio: fmtRatio(r.ratio), score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) });
+  const long = t('panel.flags.ratioLong', {
+    ratio: fmtRatio(r.ratio),
+    score: r.score.toFixed(2),
+    threshold: r.threshold.toFixed(2),
+  });
   return h('span', {
     class: `num flag-ratio${r.ratio >= 1 ? ' flag-ratio-over' : ''}`,
     attrs: { title: long, 'data-testid': 'flag-ratio', 'data-score': r.score, 'data-threshold': r.threshold },
@@ -209,5 +292,10 @@ export function ratioChip(r: { score: number; threshold: number; ratio: number }
 }
 
 function legendItem(ratio: number, key: StringKey): HTMLElement {
-  return h('li', {}, h('span', { class: 'swatch', attrs: { style: `background:${ratioCss(ratio)}` } }), h('span', { i18n: key }));
+  return h(
+    'li',
+    {},
+    h('span', { class: 'swatch', attrs: { style: `background:${ratioCss(ratio)}` } }),
+    h('span', { i18n: key }),
+  );
 }

@@ -15,7 +15,11 @@ export class OutputPanel {
 
   constructor(private readonly store: AppStore) {
     this.status = h('p', { class: 'output-worst', attrs: { 'data-testid': 'output-worst', 'aria-live': 'polite' } });
-    this.seekButton = h('button', { class: 'btn btn-small', i18n: 'panel.output.seek', attrs: { type: 'button', 'data-testid': 'output-worst-seek', hidden: true } });
+    this.seekButton = h('button', {
+      class: 'btn btn-small',
+      i18n: 'panel.output.seek',
+      attrs: { type: 'button', 'data-testid': 'output-worst-seek', hidden: true },
+    });
     this.seekButton.addEventListener('click', () => {
       const w = this.store.track?.output?.worst;
       if (!w) return;
@@ -23,10 +27,13 @@ export class OutputPanel {
       this.store.seek(w.frame);
     });
     this.table = h('div', { class: 'output-measures' });
-    this.element = h('section', { class: 'card card-output', attrs: { 'aria-labelledby': 'out-h', 'data-testid': 'output-panel' } },
+    this.element = h(
+      'section',
+      { class: 'card card-output', attrs: { 'aria-labelledby': 'out-h', 'data-testid': 'output-panel' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'out-h', i18n: 'panel.output' })),
       h('div', { class: 'output-worst-row' }, this.status, this.seekButton),
-      h('details', { class: 'flag-raw' }, h('summary', { i18n: 'eval.output' }), this.table));
+      h('details', { class: 'flag-raw' }, h('summary', { i18n: 'eval.output' }), this.table),
+    );
     store.on('output', () => this.render());
     store.on('recording', () => this.render());
     onLocale(() => this.render());
@@ -48,7 +55,10 @@ export class OutputPanel {
     this.seekButton.hidden = !v.worst;
     if (v.worst) {
       this.element.dataset.worstFrame = String(v.worst.frame);
-      this.seekButton.setAttribute('aria-label', t('panel.output.seekLabel', { time: fmtTime(v.worst.frame / this.store.fps) }));
+      this.seekButton.setAttribute(
+        'aria-label',
+        t('panel.output.seekLabel', { time: fmtTime(v.worst.frame / this.store.fps) }),
+      );
     } else delete this.element.dataset.worstFrame;
     this.table.replaceChildren(outputTable(v));
   }

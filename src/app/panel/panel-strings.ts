@@ -5,7 +5,8 @@
 export const panelEn = {
   'panel.label': 'Explanation',
   'panel.bodyMap': 'Body map',
-  'panel.bodyMapDesc': 'Joints coloured by score against threshold; replaced parts are highlighted; joints of untracked parts are hollow.',
+  'panel.bodyMapDesc':
+    'Joints coloured by score against threshold; replaced parts are highlighted; joints of untracked parts are hollow.',
   'panel.flags': 'What is replaced',
   'panel.flags.none': 'Nothing: every part follows the person.',
   'panel.flags.part': '{part}',
@@ -64,8 +65,10 @@ export const panelEn = {
   'settings.method.proposed': 'Proposed (LSTM autoencoder)',
   'settings.method.baseline': 'Baseline (skeleton rules)',
   'settings.method.both': 'Both',
-  'settings.method.proposedNote': 'The LSTM autoencoder rates each joint over the last second: unsuitable poses that are well tracked (a nose scratch) score high.',
-  'settings.method.baselineNote': 'Rules on the skeleton (tracking confidence, bone lengths, joint limits, speed): catches broken tracking, not unsuitable poses.',
+  'settings.method.proposedNote':
+    'The LSTM autoencoder rates each joint over the last second: unsuitable poses that are well tracked (a nose scratch) score high.',
+  'settings.method.baselineNote':
+    'Rules on the skeleton (tracking confidence, bone lengths, joint limits, speed): catches broken tracking, not unsuitable poses.',
   'settings.method.bothNote': 'A part is replaced when either method flags it.',
   'settings.threshold': 'Threshold',
   'settings.thresholdLabel': 'Threshold scale: multiplies every joint threshold',
@@ -87,7 +90,8 @@ export const panelEn = {
   'method.both': 'Both',
 
   'strip.label': 'Scores over time',
-  'strip.desc': 'Joints by time: darker red is further over the threshold. Bars above mark replaced parts, ticks mark segment changes. Click to seek.',
+  'strip.desc':
+    'Joints by time: darker red is further over the threshold. Bars above mark replaced parts, ticks mark segment changes. Click to seek.',
   'strip.flagged': 'Replaced',
   'strip.joints': 'Joints',
   'strip.segments': 'Segments',
@@ -97,7 +101,8 @@ export const panelEn = {
 export const panelJa: { readonly [K in keyof typeof panelEn]: string } = {
   'panel.label': '説明',
   'panel.bodyMap': 'ボディマップ',
-  'panel.bodyMapDesc': '関節の色はしきい値に対するスコア、置き換え中の部位は強調表示、追跡されていない部位の関節は白抜きで表示されます。',
+  'panel.bodyMapDesc':
+    '関節の色はしきい値に対するスコア、置き換え中の部位は強調表示、追跡されていない部位の関節は白抜きで表示されます。',
   'panel.flags': '置き換えている部位',
   'panel.flags.none': 'なし: すべての部位が人の動きに追従しています。',
   'panel.flags.part': '{part}',
@@ -156,8 +161,10 @@ export const panelJa: { readonly [K in keyof typeof panelEn]: string } = {
   'settings.method.proposed': '提案手法（LSTM オートエンコーダ）',
   'settings.method.baseline': 'ベースライン（骨格ルール）',
   'settings.method.both': '両方',
-  'settings.method.proposedNote': 'LSTM オートエンコーダが直近 1 秒の各関節を評価します。正しくトラッキングされた不適切な姿勢（鼻をかくなど）で高いスコアになります。',
-  'settings.method.baselineNote': '骨格のルール（トラッキングの信頼度、骨の長さ、関節の可動域、速度）で判定します。トラッキングの破綻は検出しますが、不適切な姿勢は検出しません。',
+  'settings.method.proposedNote':
+    'LSTM オートエンコーダが直近 1 秒の各関節を評価します。正しくトラッキングされた不適切な姿勢（鼻をかくなど）で高いスコアになります。',
+  'settings.method.baselineNote':
+    '骨格のルール（トラッキングの信頼度、骨の長さ、関節の可動域、速度）で判定します。トラッキングの破綻は検出しますが、不適切な姿勢は検出しません。',
   'settings.method.bothNote': 'どちらかの手法が検出した部位を置き換えます。',
   'settings.threshold': 'しきい値',
   'settings.thresholdLabel': 'しきい値の倍率: すべての関節のしきい値に掛けます',
@@ -179,7 +186,8 @@ export const panelJa: { readonly [K in keyof typeof panelEn]: string } = {
   'method.both': '両方',
 
   'strip.label': 'スコアの推移',
-  'strip.desc': '関節 × 時間: 赤が濃いほどしきい値を大きく超えています。上の帯は置き換えた部位、目盛りはセグメントの切り替わりです。クリックで移動します。',
+  'strip.desc':
+    '関節 × 時間: 赤が濃いほどしきい値を大きく超えています。上の帯は置き換えた部位、目盛りはセグメントの切り替わりです。クリックで移動します。',
   'strip.flagged': '置き換え',
   'strip.joints': '関節',
   'strip.segments': 'セグメント',

@@ -20,19 +20,50 @@ interface SliderSpec {
 }
 
 const MAIN: SliderSpec[] = [
-  { key: 'thresholdScale', label: 'settings.threshold', min: 0.5, max: 2, step: 0.05, format: (v) => t('settings.thresholdValue', { value: fmt(v, 2) }) },
+  {
+    key: 'thresholdScale',
+    label: 'settings.threshold',
+    min: 0.5,
+    max: 2,
+    step: 0.05,
+    format: (v) => t('settings.thresholdValue', { value: fmt(v, 2) }),
+  },
 ];
 const ADVANCED: SliderSpec[] = [
-  { key: 'baselineThreshold', label: 'settings.baselineThreshold', min: 0.5, max: 2, step: 0.05, format: (v) => fmt(v, 2) },
+  {
+    key: 'baselineThreshold',
+    label: 'settings.baselineThreshold',
+    min: 0.5,
+    max: 2,
+    step: 0.05,
+    format: (v) => fmt(v, 2),
+  },
   { key: 'hysteresisExit', label: 'settings.hysteresis', min: 0.5, max: 1, step: 0.05, format: (v) => fmt(v, 2) },
-  { key: 'minDwellFrames', label: 'settings.dwell', min: 0, max: 30, step: 1, format: (v) => t('settings.seconds', { value: fmt(v / 30, 2) }) },
-  { key: 'blendHalfLife', label: 'settings.halfLife', min: 0.02, max: 0.5, step: 0.01, format: (v) => t('settings.seconds', { value: fmt(v, 2) }) },
+  {
+    key: 'minDwellFrames',
+    label: 'settings.dwell',
+    min: 0,
+    max: 30,
+    step: 1,
+    format: (v) => t('settings.seconds', { value: fmt(v / 30, 2) }),
+  },
+  {
+    key: 'blendHalfLife',
+    label: 'settings.halfLife',
+    min: 0.02,
+    max: 0.5,
+    step: 0.01,
+    format: (v) => t('settings.seconds', { value: fmt(v, 2) }),
+  },
 ];
 
 export class SettingsPanel {
   readonly element: HTMLElement;
   private readonly methodInputs = new Map<Method, HTMLInputElement>();
-  private readonly sliders = new Map<SliderSpec['key'], { input: HTMLInputElement; out: HTMLOutputElement; spec: SliderSpec }>();
+  private readonly sliders = new Map<
+    SliderSpec['key'],
+    { input: HTMLInputElement; out: HTMLOutputElement; spec: SliderSpec }
+  >();
   private pending: ReturnType<typeof setTimeout> | null = null;
   private readonly methodNote: HTMLElement;
   /** Shown while per-joint thresholds (an operator calibration) replace the model's. */
@@ -40,36 +71,72 @@ export class SettingsPanel {
 
   constructor(private readonly store: AppStore) {
     this.methodNote = h('p', { class: 'method-note' });
-    const options = h('div', { class: 'segmented method-options' },
+    const options = h(
+      'div',
+      { class: 'segmented method-options' },
       ...METHODS.map((m) => {
         const input = h('input', { attrs: { type: 'radio', name: 'method', value: m, id: `method-${m}` } });
         input.addEventListener('change', () => {
           if (input.checked) this.apply({ method: m });
         });
         this.methodInputs.set(m, input);
-        return h('label', { class: 'seg-option', attrs: { for: `method-${m}` } }, input, h('span', { i18n: `method.${m}` as StringKey }));
+        return h(
+          'label',
+          { class: 'seg-option', attrs: { for: `method-${m}` } },
+          input,
+          h('span', { i18n: `method.${m}` as StringKey }),
+        );
       }),
     );
-    const methods = h('fieldset', { class: 'method-group' }, h('legend', { i18n: 'settings.method' }), options, this.methodNote);
+    const methods = h(
+      'fieldset',
+      { class: 'method-group' },
+      h('legend', { i18n: 'settings.method' }),
+      options,
+      this.methodNote,
+    );
     const main = MAIN.map((s) => this.slider(s));
-    const useModel = h('button', { class: 'btn btn-quiet btn-small', i18n: 'settings.useModelThresholds', attrs: { type: 'button', 'data-testid': 'use-model-thresholds' } });
+    const useModel = h('button', {
+      class: 'btn btn-quiet btn-small',
+      i18n: 'settings.useModelThresholds',
+      attrs: { type: 'button', 'data-testid': 'use-model-thresholds' },
+    });
     useModel.addEventListener('click', () => {
       writeOperatorProfile(null);
       this.apply({ thresholds: null });
     });
-    this.ownThresholds = h('p', { class: 'method-note', attrs: { 'data-testid': 'own-thresholds', hidden: '' } },
-      h('span', { i18n: 'settings.ownThresholds' }), ' ', useModel);
-    const adv = h('details', { class: 'advanced' },
+    this.ownThresholds = h(
+      'p',
+      { class: 'method-note', attrs: { 'data-testid': 'own-thresholds', hidden: '' } },
+      h('span', { i18n: 'settings.ownThresholds' }),
+      ' ',
+      useModel,
+    );
+    const adv = h(
+      'details',
+      { class: 'advanced' },
       h('summary', { i18n: 'settings.advanced' }),
-      ...ADVANCED.map((s) => this.slider(s)));
-    const reset = h('button', { class: 'btn btn-quiet', i18n: 'settings.reset', aria: 'settings.resetLabel', attrs: { type: 'button' } });
+      ...ADVANCED.map((s) => this.slider(s)),
+    );
+    const reset = h('button', {
+      class: 'btn btn-quiet',
+      i18n: 'settings.reset',
+      aria: 'settings.resetLabel',
+      attrs: { type: 'button' },
+    });
     reset.addEventListener('click', () => {
       writeOperatorProfile(null);
       this.store.setSettings(this.store.defaults);
     });
-    this.element = h('section', { class: 'card card-settings', attrs: { 'aria-labelledby': 'st-h' } },
+    this.element = h(
+      'section',
+      { class: 'card card-settings', attrs: { 'aria-labelledby': 'st-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'st-h', i18n: 'settings.label' }), reset),
-      methods, ...main, this.ownThresholds, adv);
+      methods,
+      ...main,
+      this.ownThresholds,
+      adv,
+    );
     store.on('settings', (s) => this.show(s));
     store.on('locale', () => this.show(store.settings));
     this.show(store.settings);
@@ -88,9 +155,12 @@ export class SettingsPanel {
     });
     input.addEventListener('change', () => this.schedule({ [spec.key]: Number(input.value) } as Partial<Settings>, 0));
     this.sliders.set(spec.key, { input, out, spec });
-    return h('div', { class: 'field' },
+    return h(
+      'div',
+      { class: 'field' },
       h('label', { attrs: { for: id } }, h('span', { i18n: spec.label }), out),
-      input);
+      input,
+    );
   }
 
   private schedule(change: Partial<Settings>, ms: number): void {

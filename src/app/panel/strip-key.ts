@@ -5,13 +5,19 @@ import { ratioCss } from './colour.js';
 export class StripKey {
   readonly element: HTMLElement;
   constructor() {
-    const item = (colour: string, key: 'method.proposed' | 'method.baseline' | 'method.both' | 'panel.legend.low' | 'panel.legend.over'): HTMLElement =>
+    const item = (
+      colour: string,
+      key: 'method.proposed' | 'method.baseline' | 'method.both' | 'panel.legend.low' | 'panel.legend.over',
+    ): HTMLElement =>
       h('span', {}, h('span', { class: 'swatch', attrs: { style: `background:${colour}` } }), h('span', { i18n: key }));
-    this.element = h('div', { class: 'strip-key', attrs: { 'aria-hidden': 'true' } },
+    this.element = h(
+      'div',
+      { class: 'strip-key', attrs: { 'aria-hidden': 'true' } },
       item('var(--proposed)', 'method.proposed'),
       item('var(--baseline)', 'method.baseline'),
       item('var(--both)', 'method.both'),
       item(ratioCss(0.4), 'panel.legend.low'),
-      item(ratioCss(1.3), 'panel.legend.over'));
+      item(ratioCss(1.3), 'panel.legend.over'),
+    );
   }
 }

@@ -49,12 +49,29 @@ export class TimelineStrip {
   private glyphsAsked = '';
   /** Which frames are in view (zoom, src/app/playback/timeline-zoom.ts); shared with the lanes under the strip. */
   readonly view: TimelineView;
-  private colours = { ink: '#1d2327', ink2: '#5b6670', line: '#e3e0da', accent: '#1f6f78', proposed: METHOD_COLOURS.proposed as string, baseline: METHOD_COLOURS.baseline as string, both: METHOD_COLOURS.both as string, surface: '#fff', unscored: '#efede8' };
+  private colours = {
+    ink: '#1d2327',
+    ink2: '#5b6670',
+    line: '#e3e0da',
+    accent: '#1f6f78',
+    proposed: METHOD_COLOURS.proposed as string,
+    baseline: METHOD_COLOURS.baseline as string,
+    both: METHOD_COLOURS.both as string,
+    surface: '#fff',
+    unscored: '#efede8',
+  };
 
   constructor(private readonly store: AppStore) {
     this.canvas = h('canvas', {
       class: 'strip-canvas',
-      attrs: { role: 'slider', tabindex: 0, 'aria-valuemin': 0, 'aria-valuemax': 0, 'aria-valuenow': 0, 'aria-describedby': 'strip-desc' },
+      attrs: {
+        role: 'slider',
+        tabindex: 0,
+        'aria-valuemin': 0,
+        'aria-valuemax': 0,
+        'aria-valuenow': 0,
+        'aria-describedby': 'strip-desc',
+      },
       aria: 'transport.timeline',
     });
     this.readout = h('div', { class: 'strip-readout', attrs: { 'aria-hidden': 'true' } });
@@ -157,10 +174,15 @@ export class TimelineStrip {
     const cs = getComputedStyle(this.element);
     const v = (name: string, fallback: string): string => cs.getPropertyValue(name).trim() || fallback;
     this.colours = {
-      ink: v('--ink', this.colours.ink), ink2: v('--ink-2', this.colours.ink2), line: v('--line', this.colours.line),
-      accent: v('--accent', this.colours.accent), proposed: v('--proposed', this.colours.proposed),
-      baseline: v('--baseline', this.colours.baseline), both: v('--both', this.colours.both),
-      surface: v('--surface', this.colours.surface), unscored: v('--unscored', this.colours.unscored),
+      ink: v('--ink', this.colours.ink),
+      ink2: v('--ink-2', this.colours.ink2),
+      line: v('--line', this.colours.line),
+      accent: v('--accent', this.colours.accent),
+      proposed: v('--proposed', this.colours.proposed),
+      baseline: v('--baseline', this.colours.baseline),
+      both: v('--both', this.colours.both),
+      surface: v('--surface', this.colours.surface),
+      unscored: v('--unscored', this.colours.unscored),
     };
   }
 
@@ -212,7 +234,11 @@ export class TimelineStrip {
     this.canvas.setAttribute('aria-valuenow', String(f));
     this.canvas.setAttribute(
       'aria-valuetext',
-      t('transport.time', { time: fmtTime(f / this.store.fps), total: fmtTime(Math.max(0, n - 1) / this.store.fps), frame: f }),
+      t('transport.time', {
+        time: fmtTime(f / this.store.fps),
+        total: fmtTime(Math.max(0, n - 1) / this.store.fps),
+        frame: f,
+      }),
     );
   }
 
@@ -246,7 +272,12 @@ export class TimelineStrip {
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     ctx.font = FONT;
     ctx.textBaseline = 'middle';
-    this.loadGlyphs([t('strip.segments'), t('strip.joints'), ...PART_NAMES.map((p) => t(`part.${p}`)), ...this.store.segmentNames]);
+    this.loadGlyphs([
+      t('strip.segments'),
+      t('strip.joints'),
+      ...PART_NAMES.map((p) => t(`part.${p}`)),
+      ...this.store.segmentNames,
+    ]);
 
     // Gutter labels.
     ctx.fillStyle = c.ink2;
@@ -277,7 +308,7 @@ export class TimelineStrip {
   private drawBaseFrames(ctx: CanvasRenderingContext2D, x0: number, x1: number): void {
     const c = this.colours;
     const n = this.frameCount;
-    this.drawRuler(ctx, x0, x1);
+    this.drawRuler(ctx, x1);
     const track = this.store.track;
     if (!track) return;
 
@@ -342,12 +373,15 @@ export class TimelineStrip {
     const text = texts.join('');
     if (text === this.glyphsAsked || typeof document.fonts?.load !== 'function') return;
     this.glyphsAsked = text;
-    document.fonts.load(FONT, text).then(() => {
-      this.dirty = true;
-    }, () => {});
+    document.fonts.load(FONT, text).then(
+      () => {
+        this.dirty = true;
+      },
+      () => {},
+    );
   }
 
-  private drawRuler(ctx: CanvasRenderingContext2D, x0: number, x1: number): void {
+  private drawRuler(ctx: CanvasRenderingContext2D, x1: number): void {
     const c = this.colours;
     const fps = this.store.fps;
     // Seconds when the ticks are a second or more apart; zoomed in further, tenths, then frame numbers.

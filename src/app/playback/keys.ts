@@ -12,7 +12,10 @@ export function installKeys(store: AppStore): void {
     const el = e.target as HTMLElement | null;
     const tag = el?.tagName;
     const type = (el as HTMLInputElement | null)?.type;
-    const editing = tag === 'TEXTAREA' || tag === 'SELECT' || el?.isContentEditable ||
+    const editing =
+      tag === 'TEXTAREA' ||
+      tag === 'SELECT' ||
+      el?.isContentEditable ||
       (tag === 'INPUT' && type !== 'checkbox' && type !== 'button');
     if (editing) return false;
     const role = el?.getAttribute('role');

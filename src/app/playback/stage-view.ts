@@ -1,4 +1,12 @@
-import { encodePose, FEATURE_SIZE, JOINT_COUNT, medianBoneLengths, PART_COUNT, PART_NAMES, type PartName } from '../../core/index.js';
+import {
+  encodePose,
+  FEATURE_SIZE,
+  JOINT_COUNT,
+  medianBoneLengths,
+  PART_COUNT,
+  PART_NAMES,
+  type PartName,
+} from '../../core/index.js';
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { t } from '../i18n/i18n.js';
@@ -55,8 +63,15 @@ export class StageView {
   private outlinesLocked = false;
   private statusKey = '';
 
-  constructor(private readonly store: AppStore, host: HTMLElement, onVrmFile: (f: File) => void) {
-    this.canvas = h('canvas', { class: 'stage-canvas', attrs: { 'aria-hidden': 'true', 'data-testid': 'stage-canvas' } });
+  constructor(
+    private readonly store: AppStore,
+    host: HTMLElement,
+    onVrmFile: (f: File) => void,
+  ) {
+    this.canvas = h('canvas', {
+      class: 'stage-canvas',
+      attrs: { 'aria-hidden': 'true', 'data-testid': 'stage-canvas' },
+    });
     this.status = h('div', { class: 'stage-status', attrs: { role: 'status', 'data-testid': 'stage-status' } });
     let stage: Stage | null = null;
     try {
@@ -72,24 +87,44 @@ export class StageView {
     }
 
     const ghostLabel = h('span', { id: 'ghost-label', class: 'tools-label', i18n: 'stage.ghost' });
-    const ghost = h('div', { class: 'segmented ghost-group', attrs: { role: 'radiogroup', 'aria-labelledby': 'ghost-label' } },
+    const ghost = h(
+      'div',
+      { class: 'segmented ghost-group', attrs: { role: 'radiogroup', 'aria-labelledby': 'ghost-label' } },
       ...GHOST_MODES.map((m) => {
         const input = h('input', { attrs: { type: 'radio', name: 'ghost', value: m, id: `ghost-${m}` } });
         input.addEventListener('change', () => {
           if (input.checked) this.setGhostMode(m);
         });
         this.ghostInputs.set(m, input);
-        return h('label', { class: 'seg-option', attrs: { for: `ghost-${m}` } }, input, h('span', { i18n: `stage.ghost.${m}` as StringKey }));
-      }));
-    const vrmInput = h('input', { class: 'visually-hidden', attrs: { type: 'file', accept: '.vrm', id: 'vrm-input', 'data-testid': 'vrm-input', tabindex: -1 } });
+        return h(
+          'label',
+          { class: 'seg-option', attrs: { for: `ghost-${m}` } },
+          input,
+          h('span', { i18n: `stage.ghost.${m}` as StringKey }),
+        );
+      }),
+    );
+    const vrmInput = h('input', {
+      class: 'visually-hidden',
+      attrs: { type: 'file', accept: '.vrm', id: 'vrm-input', 'data-testid': 'vrm-input', tabindex: -1 },
+    });
     vrmInput.addEventListener('change', () => {
       const f = vrmInput.files?.[0];
       if (f) onVrmFile(f);
       vrmInput.value = '';
     });
-    const vrmBtn = h('button', { class: 'btn btn-quiet', i18n: 'stage.avatar.load', aria: 'stage.avatar.loadLabel', attrs: { type: 'button' } });
+    const vrmBtn = h('button', {
+      class: 'btn btn-quiet',
+      i18n: 'stage.avatar.load',
+      aria: 'stage.avatar.loadLabel',
+      attrs: { type: 'button' },
+    });
     vrmBtn.addEventListener('click', () => vrmInput.click());
-    const defaultBtn = h('button', { class: 'btn btn-quiet', i18n: 'stage.avatar.default', attrs: { type: 'button', hidden: true } });
+    const defaultBtn = h('button', {
+      class: 'btn btn-quiet',
+      i18n: 'stage.avatar.default',
+      attrs: { type: 'button', hidden: true },
+    });
     defaultBtn.addEventListener('click', () => {
       stage.useDefaultAvatar();
       defaultBtn.hidden = true;
@@ -97,17 +132,42 @@ export class StageView {
     this.onAvatarChanged = () => {
       defaultBtn.hidden = stage.inspect().avatar.kind === 'default';
     };
-    const outlineInput = h('input', { attrs: { type: 'checkbox', id: 'outline-toggle', 'data-testid': 'outline-toggle' } });
+    const outlineInput = h('input', {
+      attrs: { type: 'checkbox', id: 'outline-toggle', 'data-testid': 'outline-toggle' },
+    });
     outlineInput.checked = readOutlines();
     outlineInput.addEventListener('change', () => this.setOutlines(outlineInput.checked));
     this.outlineInput = outlineInput;
-    const outline = h('label', { class: 'tools-check', title: 'stage.outlineLabel', attrs: { for: 'outline-toggle' } }, outlineInput, h('span', { i18n: 'stage.outline' }));
-    const tools = h('div', { class: 'stage-tools', attrs: { id: 'stage-tools' } }, ghostLabel, ghost, h('span', { class: 'tools-sep' }), outline, h('span', { class: 'tools-sep' }), vrmBtn, defaultBtn, vrmInput);
+    const outline = h(
+      'label',
+      { class: 'tools-check', title: 'stage.outlineLabel', attrs: { for: 'outline-toggle' } },
+      outlineInput,
+      h('span', { i18n: 'stage.outline' }),
+    );
+    const tools = h(
+      'div',
+      { class: 'stage-tools', attrs: { id: 'stage-tools' } },
+      ghostLabel,
+      ghost,
+      h('span', { class: 'tools-sep' }),
+      outline,
+      h('span', { class: 'tools-sep' }),
+      vrmBtn,
+      defaultBtn,
+      vrmInput,
+    );
     // On a phone the tools would cover the stage and its status: a menu button shows them (CSS hides the
     // button wherever the tools fit).
     const more = h('button', {
-      class: 'btn btn-small stage-tools-toggle', i18n: 'menu.open', aria: 'menu.label',
-      attrs: { type: 'button', 'aria-expanded': 'false', 'aria-controls': 'stage-tools', 'data-testid': 'stage-tools-toggle' },
+      class: 'btn btn-small stage-tools-toggle',
+      i18n: 'menu.open',
+      aria: 'menu.label',
+      attrs: {
+        type: 'button',
+        'aria-expanded': 'false',
+        'aria-controls': 'stage-tools',
+        'data-testid': 'stage-tools-toggle',
+      },
     });
     more.addEventListener('click', () => {
       const open = !tools.classList.contains('is-open');
@@ -198,7 +258,10 @@ export class StageView {
     const shown = `${this.store.recording?.key ?? ''}|${ph}|${scored}|${this.ghostMode}`;
     const stale = shown !== this.drawnState;
     const gap = this.drawGapMs;
-    const draw = this.forceDraw || gap < SLOW_FRAME_MS || now - this.lastDrawAt >= 2 * gap ||
+    const draw =
+      this.forceDraw ||
+      gap < SLOW_FRAME_MS ||
+      now - this.lastDrawAt >= 2 * gap ||
       (stale && !this.store.playing && (now - this.lastDrawAt >= gap || (scored && !this.drawnScored)));
     this.forceDraw = false;
     if (draw) {
@@ -243,8 +306,10 @@ export class StageView {
       const pf = track.partFlagsAt(f0);
       const names: string[] = [];
       for (let p = 0; p < PART_COUNT; p++) if (pf[p]) names.push(t(`part.${PART_NAMES[p]!}`));
-      if (track.idle[f0]) this.setStatus('idle', t(track.present[f0] ? 'stage.status.allFlagged' : 'stage.status.idle'));
-      else if (names.length) this.setStatus('flagged', t('stage.status.replacing', { parts: names.join(t('list.sep')) }));
+      if (track.idle[f0])
+        this.setStatus('idle', t(track.present[f0] ? 'stage.status.allFlagged' : 'stage.status.idle'));
+      else if (names.length)
+        this.setStatus('flagged', t('stage.status.replacing', { parts: names.join(t('list.sep')) }));
       else this.setStatus('live', t('stage.status.live'));
     } else {
       this.setStatus('pending', rec ? t('stage.status.scoring') : t('app.loading'));

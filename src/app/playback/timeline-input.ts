@@ -9,23 +9,27 @@ import { isTextEntry } from '../dom.js';
  * runs off the edge (the strip calls follow()).
  */
 export function installTimelineZoom(store: AppStore, el: HTMLElement, view: TimelineView): void {
-  el.addEventListener('wheel', (e) => {
-    if (!store.frameCount || e.ctrlKey && e.deltaY === 0) return;
-    const rect = el.getBoundingClientRect();
-    const x = e.clientX - rect.left;
-    const dx = e.shiftKey ? e.deltaY || e.deltaX : e.deltaX;
-    const dy = e.shiftKey ? 0 : e.deltaY;
-    if (Math.abs(dx) > Math.abs(dy)) {
+  el.addEventListener(
+    'wheel',
+    (e) => {
+      if (!store.frameCount || (e.ctrlKey && e.deltaY === 0)) return;
+      const rect = el.getBoundingClientRect();
+      const x = e.clientX - rect.left;
+      const dx = e.shiftKey ? e.deltaY || e.deltaX : e.deltaX;
+      const dy = e.shiftKey ? 0 : e.deltaY;
+      if (Math.abs(dx) > Math.abs(dy)) {
+        e.preventDefault();
+        view.pan((dx / Math.max(1, view.x1 - view.x0)) * view.window.span);
+        return;
+      }
+      if (!dy) return;
       e.preventDefault();
-      view.pan((dx / Math.max(1, view.x1 - view.x0)) * view.window.span);
-      return;
-    }
-    if (!dy) return;
-    e.preventDefault();
-    // One notch (about 100 px of delta) is one step; trackpads send many small deltas.
-    const factor = Math.pow(ZOOM_STEP, -Math.max(-3, Math.min(3, dy / 100)));
-    view.zoom(factor, view.position(x));
-  }, { passive: false });
+      // One notch (about 100 px of delta) is one step; trackpads send many small deltas.
+      const factor = ZOOM_STEP ** -Math.max(-3, Math.min(3, dy / 100));
+      view.zoom(factor, view.position(x));
+    },
+    { passive: false },
+  );
 
   store.addKeyHandler((e) => {
     if (e.ctrlKey || e.metaKey || e.altKey || !store.frameCount || isTextEntry(e.target)) return false;

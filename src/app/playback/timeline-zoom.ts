@@ -42,7 +42,13 @@ export function clampWindow(w: ZoomWindow, frameCount: number, minSpan = MIN_SPA
  * Zooms by `factor` (> 1 in, < 1 out) keeping frame `anchor` where it is on screen (the frame under the
  * pointer for the wheel, the playhead for the keys).
  */
-export function zoomAt(w: ZoomWindow, frameCount: number, anchor: number, factor: number, minSpan = MIN_SPAN): ZoomWindow {
+export function zoomAt(
+  w: ZoomWindow,
+  frameCount: number,
+  anchor: number,
+  factor: number,
+  minSpan = MIN_SPAN,
+): ZoomWindow {
   if (!(factor > 0) || !Number.isFinite(factor)) return clampWindow(w, frameCount, minSpan);
   const span = clampWindow({ start: 0, span: w.span / factor }, frameCount, minSpan).span;
   const a = Math.min(fullSpan(frameCount), Math.max(0, anchor));

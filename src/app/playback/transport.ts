@@ -22,28 +22,62 @@ export class Transport {
   private readonly speed: HTMLSelectElement;
 
   constructor(private readonly store: AppStore) {
-    const btn = (name: IconName, label: 'transport.start' | 'transport.prev' | 'transport.next' | 'transport.end', fn: () => void): HTMLButtonElement => {
-      const b = h('button', { class: 'btn btn-icon', aria: label, title: label, attrs: { type: 'button', 'data-action': name } }, icon(name));
+    const btn = (
+      name: IconName,
+      label: 'transport.start' | 'transport.prev' | 'transport.next' | 'transport.end',
+      fn: () => void,
+    ): HTMLButtonElement => {
+      const b = h(
+        'button',
+        { class: 'btn btn-icon', aria: label, title: label, attrs: { type: 'button', 'data-action': name } },
+        icon(name),
+      );
       b.addEventListener('click', fn);
       return b;
     };
     this.playIcon = icon('play', 26);
-    this.playBtn = h('button', { class: 'btn btn-play', aria: 'transport.play', attrs: { type: 'button', 'data-action': 'play' } }, this.playIcon);
+    this.playBtn = h(
+      'button',
+      { class: 'btn btn-play', aria: 'transport.play', attrs: { type: 'button', 'data-action': 'play' } },
+      this.playIcon,
+    );
     this.playBtn.addEventListener('click', () => store.toggle());
-    this.time = h('div', { class: 'time num', attrs: { 'data-testid': 'time' } },
-      this.now, h('span', { class: 'time-sep', text: ' / ' }), this.total, this.frameNo);
+    this.time = h(
+      'div',
+      { class: 'time num', attrs: { 'data-testid': 'time' } },
+      this.now,
+      h('span', { class: 'time-sep', text: ' / ' }),
+      this.total,
+      this.frameNo,
+    );
     this.status = h('div', { class: 'transport-status', attrs: { role: 'status' } });
-    this.speed = h('select', { class: 'select', aria: 'transport.speed', attrs: { id: 'speed' } },
-      ...SPEEDS.map((s) => h('option', { attrs: { value: s, selected: s === 1 }, text: `${s}×` })));
+    this.speed = h(
+      'select',
+      { class: 'select', aria: 'transport.speed', attrs: { id: 'speed' } },
+      ...SPEEDS.map((s) => h('option', { attrs: { value: s, selected: s === 1 }, text: `${s}×` })),
+    );
     this.speed.addEventListener('change', () => store.setSpeed(Number(this.speed.value)));
 
-    this.element = h('div', { class: 'transport', attrs: { role: 'group', 'data-i18n-aria-label': 'transport.label', 'aria-label': t('transport.label') } },
-      h('div', { class: 'transport-buttons' },
-        btn('start', 'transport.start', () => { store.pause(); store.seek(0); }),
+    this.element = h(
+      'div',
+      {
+        class: 'transport',
+        attrs: { role: 'group', 'data-i18n-aria-label': 'transport.label', 'aria-label': t('transport.label') },
+      },
+      h(
+        'div',
+        { class: 'transport-buttons' },
+        btn('start', 'transport.start', () => {
+          store.pause();
+          store.seek(0);
+        }),
         btn('prev', 'transport.prev', () => store.step(-1)),
         this.playBtn,
         btn('next', 'transport.next', () => store.step(1)),
-        btn('end', 'transport.end', () => { store.pause(); store.seek(store.frameCount - 1); }),
+        btn('end', 'transport.end', () => {
+          store.pause();
+          store.seek(store.frameCount - 1);
+        }),
       ),
       this.time,
       this.status,
@@ -91,18 +125,30 @@ export class Transport {
 
 /** A small disclosure listing the playback keys (native <details>: keyboard and screen reader friendly). */
 function keysHelp(): HTMLElement {
-  const row = (keys: string[], what: 'keys.play' | 'keys.step' | 'keys.step10' | 'keys.ends' | 'keys.second' | 'keys.zoom' | 'keys.zoomReset'): HTMLElement =>
+  const row = (
+    keys: string[],
+    what: 'keys.play' | 'keys.step' | 'keys.step10' | 'keys.ends' | 'keys.second' | 'keys.zoom' | 'keys.zoomReset',
+  ): HTMLElement =>
     h('div', { class: 'keys-row' }, h('dt', {}, ...keys.map((k) => h('kbd', { text: k }))), h('dd', { i18n: what }));
-  return h('details', { class: 'keys-help' },
+  return h(
+    'details',
+    { class: 'keys-help' },
     h('summary', { class: 'btn btn-icon btn-quiet', aria: 'keys.title', title: 'keys.title', text: '⌨' }),
-    h('div', { class: 'keys-pop' },
+    h(
+      'div',
+      { class: 'keys-pop' },
       h('h3', { class: 'sub-head', i18n: 'keys.title' }),
-      h('dl', {},
+      h(
+        'dl',
+        {},
         row(['Space'], 'keys.play'),
         row(['←', '→'], 'keys.step'),
         row(['Shift', '←', '→'], 'keys.step10'),
         row(['Home', 'End'], 'keys.ends'),
         row(['PgUp', 'PgDn'], 'keys.second'),
         row(['+', '−'], 'keys.zoom'),
-        row(['0'], 'keys.zoomReset'))));
+        row(['0'], 'keys.zoomReset'),
+      ),
+    ),
+  );
 }

@@ -1,5 +1,10 @@
 import { JOINT_COUNT, JOINT_NAMES } from '../../core/index.js';
-import { calibrateThresholds, type CalibrationResult, effectiveThresholds, MIN_CALIBRATION_FRAMES } from '../../pipeline/index.js';
+import {
+  calibrateThresholds,
+  type CalibrationResult,
+  effectiveThresholds,
+  MIN_CALIBRATION_FRAMES,
+} from '../../pipeline/index.js';
 import type { AppStore } from '../app-state.js';
 import { fmt, t } from '../i18n/i18n.js';
 import { writeOperatorProfile } from './operator-profile.js';
@@ -23,17 +28,24 @@ export function calibrateOperator(
     if (track.present[f] && !exclude?.[f]) rows.push(track.scores.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT));
   }
   if (rows.length < MIN_CALIBRATION_FRAMES) {
-    return { text: t('calibrate.short', { seconds: fmt(rows.length / 30, 1), min: fmt(MIN_CALIBRATION_FRAMES / 30, 0) }), result: null };
+    return {
+      text: t('calibrate.short', { seconds: fmt(rows.length / 30, 1), min: fmt(MIN_CALIBRATION_FRAMES / 30, 0) }),
+      result: null,
+    };
   }
   const s = store.settings;
   const base = effectiveThresholds(s, modelThresholds);
   const r = calibrateThresholds(rows, base);
   const pct = (v: number): string => `${fmt(v * 100, 1)}%`;
-  if (!r.raised.length) return { text: t('calibrate.none', { frames: String(r.frames), before: pct(r.before) }), result: r };
+  if (!r.raised.length)
+    return { text: t('calibrate.none', { frames: String(r.frames), before: pct(r.before) }), result: r };
   const thresholds = r.thresholds.map((v) => v / s.thresholdScale);
   store.setSettings({ ...s, thresholds });
   // Kept in the browser, so a kiosk that reloads keeps this operator's thresholds.
   writeOperatorProfile({ thresholds, model: Array.from(modelThresholds) });
   const joints = r.raised.map((j) => `${JOINT_NAMES[j]} ×${fmt(r.thresholds[j]! / base[j]!, 2)}`).join(', ');
-  return { text: t('calibrate.done', { frames: String(r.frames), before: pct(r.before), after: pct(r.after), joints }), result: r };
+  return {
+    text: t('calibrate.done', { frames: String(r.frames), before: pct(r.before), after: pct(r.after), joints }),
+    result: r,
+  };
 }

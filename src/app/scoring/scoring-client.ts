@@ -19,7 +19,10 @@ export interface OpenOptions {
 }
 
 export class OpenFailed extends Error {
-  constructor(readonly fileName: string, message: string) {
+  constructor(
+    readonly fileName: string,
+    message: string,
+  ) {
     super(message);
   }
 }
@@ -28,15 +31,24 @@ export class ScoringClient {
   private readonly worker: Worker;
   private nextJob = 1;
   private nextRequest = 1;
-  private readonly pending = new Map<number, { job: number; opts: OpenOptions; resolve: (accepted: boolean) => void; reject: (e: OpenFailed) => void }>();
+  private readonly pending = new Map<
+    number,
+    { job: number; opts: OpenOptions; resolve: (accepted: boolean) => void; reject: (e: OpenFailed) => void }
+  >();
   private modelInfo: ModelInfo | null = null;
   private fresh = 0;
   /** The job of the newest open or openRecording: an older open that finishes later must not replace it. */
   private latestJob = 0;
   modelsReady = false;
 
-  constructor(private readonly store: AppStore, modelsUrl: string) {
-    this.worker = new Worker(new URL('../worker/scoring-worker.ts', import.meta.url), { type: 'module', name: 'decorum-scoring' });
+  constructor(
+    private readonly store: AppStore,
+    modelsUrl: string,
+  ) {
+    this.worker = new Worker(new URL('../worker/scoring-worker.ts', import.meta.url), {
+      type: 'module',
+      name: 'decorum-scoring',
+    });
     this.worker.onmessage = (e: MessageEvent<FromWorker>) => this.onMessage(e.data);
     this.worker.onerror = (e) => {
       store.showError({ title: 'error.scoringTitle', message: e.message || 'the scoring worker failed to start' });
@@ -55,7 +67,16 @@ export class ScoringClient {
     this.latestJob = job;
     return new Promise((resolve, reject) => {
       this.pending.set(request, { job, opts, resolve, reject });
-      this.send({ type: 'open', request, name, data, sampleId, settings: this.store.settings, job, from: Math.max(0, Math.round(opts.at ?? 0)) });
+      this.send({
+        type: 'open',
+        request,
+        name,
+        data,
+        sampleId,
+        settings: this.store.settings,
+        job,
+        from: Math.max(0, Math.round(opts.at ?? 0)),
+      });
     });
   }
 
@@ -64,7 +85,13 @@ export class ScoringClient {
     const job = this.nextJob++;
     this.latestJob = job;
     this.accept(opened, job, opts);
-    this.send({ type: 'score', recording: opened.recording, settings: this.store.settings, job, from: this.store.frame });
+    this.send({
+      type: 'score',
+      recording: opened.recording,
+      settings: this.store.settings,
+      job,
+      from: this.store.frame,
+    });
   }
 
   private rescore(s: Settings): void {
@@ -125,7 +152,16 @@ export class ScoringClient {
           p.resolve(false);
           break;
         }
-        this.accept({ recording: m.recording, name: m.name, sampleId: m.sampleId, key: recordingKey(m.sampleId, m.name, m.recording) }, p.job, p.opts);
+        this.accept(
+          {
+            recording: m.recording,
+            name: m.name,
+            sampleId: m.sampleId,
+            key: recordingKey(m.sampleId, m.name, m.recording),
+          },
+          p.job,
+          p.opts,
+        );
         p.resolve(true);
         break;
       }
@@ -143,7 +179,7 @@ export class ScoringClient {
       }
       case 'chunk': {
         const track = store.track;
-        if (!track || !track.write(m.job, m.chunk)) break;
+        if (!track?.write(m.job, m.chunk)) break;
         // Progress counts the full pass only; the preview's frames will be written again.
         if (!m.provisional) this.fresh += m.chunk.count;
         store.emit('scores', { start: m.chunk.start, end: m.chunk.start + m.chunk.count });
@@ -151,7 +187,8 @@ export class ScoringClient {
         break;
       }
       case 'done':
-        if (store.track?.currentJob === m.job) store.emit('progress', { fresh: store.track.frameCount, total: store.track.frameCount, done: true });
+        if (store.track?.currentJob === m.job)
+          store.emit('progress', { fresh: store.track.frameCount, total: store.track.frameCount, done: true });
         break;
       case 'output':
         if (store.track?.currentJob !== m.job) break;

@@ -1,5 +1,15 @@
 import { DecorumError, type Recording } from '../../core/index.js';
-import { type ClipOrigin, crc32, decodeLink, type GhostView, looksLikeLink, resolveSource, type SharedLink, type ShareView, sliceRecording } from '../../share/index.js';
+import {
+  type ClipOrigin,
+  crc32,
+  decodeLink,
+  type GhostView,
+  looksLikeLink,
+  resolveSource,
+  type SharedLink,
+  type ShareView,
+  sliceRecording,
+} from '../../share/index.js';
 import type { AppStore, OpenedRecording } from '../app-state.js';
 import { h } from '../dom.js';
 import { t } from '../i18n/i18n.js';
@@ -80,13 +90,20 @@ export class LinkOpener {
       const base = document.baseURI;
       const samples = await loadSampleIndex(base);
       const s = samples.find((x) => x.default) ?? samples[0];
-      if (s && !this.store.recording && token === this.token) await this.scoring.open(s.file.split('/').pop() ?? s.id, { url: sampleUrl(base, s) }, s.id, { autoplay: true });
+      if (s && !this.store.recording && token === this.token)
+        await this.scoring.open(s.file.split('/').pop() ?? s.id, { url: sampleUrl(base, s) }, s.id, { autoplay: true });
     } catch {
       // The error about the link is already shown; the sample picker still works.
     }
   }
 
-  private async show(key: string, link: SharedLink, recording: Recording, view: ShareView, origin: ClipOrigin): Promise<void> {
+  private async show(
+    key: string,
+    link: SharedLink,
+    recording: Recording,
+    view: ShareView,
+    origin: ClipOrigin,
+  ): Promise<void> {
     const name = t('share.clipName', {
       name: origin.name ?? t('share.unnamed'),
       from: (origin.start / recording.fps).toFixed(1),
@@ -134,7 +151,10 @@ export class LinkOpener {
     const whole = this.store.recording?.recording;
     if (!whole) throw new DecorumError('the linked recording did not open', { file: name });
     if (whole.frameCount !== origin.frameCount) {
-      throw new DecorumError(`the file now has ${whole.frameCount} frames; the link was made for ${origin.frameCount} (it changed since)`, { file: name });
+      throw new DecorumError(
+        `the file now has ${whole.frameCount} frames; the link was made for ${origin.frameCount} (it changed since)`,
+        { file: name },
+      );
     }
     return sliceRecording(whole, origin.start, origin.end);
   }
@@ -149,12 +169,23 @@ export function keyOf(text: string): string {
 /** Asks before fetching from another host: the page never calls another host unasked. */
 function confirmHost(host: string): Promise<boolean> {
   return new Promise((resolve) => {
-    const yes = h('button', { class: 'btn btn-primary', i18n: 'share.confirm.load', attrs: { type: 'button', 'data-testid': 'share-confirm-load' } });
-    const no = h('button', { class: 'btn', i18n: 'share.confirm.cancel', attrs: { type: 'button', 'data-testid': 'share-confirm-cancel' } });
-    const dialog = h('dialog', { class: 'share-confirm', attrs: { 'aria-labelledby': 'share-confirm-h', 'data-testid': 'share-confirm' } },
+    const yes = h('button', {
+      class: 'btn btn-primary',
+      i18n: 'share.confirm.load',
+      attrs: { type: 'button', 'data-testid': 'share-confirm-load' },
+    });
+    const no = h('button', {
+      class: 'btn',
+      i18n: 'share.confirm.cancel',
+      attrs: { type: 'button', 'data-testid': 'share-confirm-cancel' },
+    });
+    const dialog = h(
+      'dialog',
+      { class: 'share-confirm', attrs: { 'aria-labelledby': 'share-confirm-h', 'data-testid': 'share-confirm' } },
       h('h2', { id: 'share-confirm-h', i18n: 'share.confirm.title' }),
       h('p', { text: t('share.confirm.body', { host }) }),
-      h('div', { class: 'share-actions' }, no, yes));
+      h('div', { class: 'share-actions' }, no, yes),
+    );
     const done = (v: boolean): void => {
       dialog.close();
       dialog.remove();

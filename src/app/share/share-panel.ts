@@ -38,26 +38,61 @@ export class SharePanel {
       h('input', {
         id,
         class: 'text-input num share-time',
-        attrs: { type: 'number', min: 0, step: 0.1, inputmode: 'decimal', placeholder: t('share.auto'), 'data-i18n-placeholder': 'share.auto' },
+        attrs: {
+          type: 'number',
+          min: 0,
+          step: 0.1,
+          inputmode: 'decimal',
+          placeholder: t('share.auto'),
+          'data-i18n-placeholder': 'share.auto',
+        },
       });
     this.fromInput = num('share-from');
     this.toInput = num('share-to');
-    const around = h('button', { class: 'btn btn-quiet', i18n: 'share.around', title: 'share.aroundLabel', attrs: { type: 'button', 'data-testid': 'share-around' } });
+    const around = h('button', {
+      class: 'btn btn-quiet',
+      i18n: 'share.around',
+      title: 'share.aroundLabel',
+      attrs: { type: 'button', 'data-testid': 'share-around' },
+    });
     around.addEventListener('click', () => this.fillAround());
-    this.copyButton = h('button', { class: 'btn btn-primary', i18n: 'share.copy', title: 'share.copyLabel', attrs: { type: 'button', 'data-testid': 'share-copy' } });
+    this.copyButton = h('button', {
+      class: 'btn btn-primary',
+      i18n: 'share.copy',
+      title: 'share.copyLabel',
+      attrs: { type: 'button', 'data-testid': 'share-copy' },
+    });
     this.copyButton.addEventListener('click', () => void this.copy());
-    this.backButton = h('button', { class: 'btn btn-quiet', i18n: 'share.back', attrs: { type: 'button', hidden: true, 'data-testid': 'share-back' } });
+    this.backButton = h('button', {
+      class: 'btn btn-quiet',
+      i18n: 'share.back',
+      attrs: { type: 'button', hidden: true, 'data-testid': 'share-back' },
+    });
     this.backButton.addEventListener('click', () => this.back());
     this.status = h('p', { class: 'card-meta share-status', attrs: { role: 'status', 'data-testid': 'share-status' } });
-    this.output = h('input', { class: 'text-input share-output', aria: 'share.linkLabel', attrs: { type: 'text', readonly: true, hidden: true, 'data-testid': 'share-link' } });
+    this.output = h('input', {
+      class: 'text-input share-output',
+      aria: 'share.linkLabel',
+      attrs: { type: 'text', readonly: true, hidden: true, 'data-testid': 'share-link' },
+    });
     this.output.addEventListener('focus', () => this.output.select());
-    this.element = h('section', { class: 'card card-share', attrs: { 'aria-labelledby': 'sh-h' } },
+    this.element = h(
+      'section',
+      { class: 'card card-share', attrs: { 'aria-labelledby': 'sh-h' } },
       h('header', { class: 'card-head' }, h('h2', { id: 'sh-h', i18n: 'share.title' })),
-      h('div', { class: 'share-range' },
-        h('label', { attrs: { for: 'share-from' }, i18n: 'share.from' }), this.fromInput,
-        h('label', { attrs: { for: 'share-to' }, i18n: 'share.to' }), this.toInput, around),
+      h(
+        'div',
+        { class: 'share-range' },
+        h('label', { attrs: { for: 'share-from' }, i18n: 'share.from' }),
+        this.fromInput,
+        h('label', { attrs: { for: 'share-to' }, i18n: 'share.to' }),
+        this.toInput,
+        around,
+      ),
       h('div', { class: 'share-actions' }, this.copyButton, this.backButton),
-      this.status, this.output);
+      this.status,
+      this.output,
+    );
 
     store.on('recording', (r) => {
       if (!this.opener.current || this.opener.current.key !== r.key) {
@@ -70,7 +105,8 @@ export class SharePanel {
     });
     store.on('settings', () => delete this.element.dataset.track); // stale until the new job is done
     store.on('progress', (p) => {
-      if (p.done && this.opener.current && store.recording?.key === this.opener.current.key) this.element.dataset.track = this.trackSummary();
+      if (p.done && this.opener.current && store.recording?.key === this.opener.current.key)
+        this.element.dataset.track = this.trackSummary();
     });
   }
 
@@ -96,7 +132,9 @@ export class SharePanel {
       this.output.value = url;
       this.output.hidden = false;
       const copied = await copyText(url);
-      this.status.textContent = t(copied ? 'share.copied' : 'share.copyManually', { chars: url.length.toLocaleString() });
+      this.status.textContent = t(copied ? 'share.copied' : 'share.copyManually', {
+        chars: url.length.toLocaleString(),
+      });
       this.element.dataset.link = fragment;
       // The address bar shows the link (a reload reopens it), and the view becomes the decoded clip.
       if (!opened.key.startsWith('link:')) this.previous = { opened, frame: this.store.frame };
@@ -127,7 +165,14 @@ export class SharePanel {
     // Too long: a built-in sample can be shared by its address; anything else needs a shorter range.
     if (opened.sampleId) {
       const sample = (await loadSampleIndex(document.baseURI)).find((s) => s.id === opened.sampleId);
-      if (sample) return encodeSourceLink({ ...input, src: `samples/${sample.file}`, frameCount: rec.frameCount, start: range.start, end: range.end });
+      if (sample)
+        return encodeSourceLink({
+          ...input,
+          src: `samples/${sample.file}`,
+          frameCount: rec.frameCount,
+          start: range.start,
+          end: range.end,
+        });
     }
     const fit = fitClip(input, this.store.frame, budget);
     this.status.textContent = t('share.tooLongRange', {

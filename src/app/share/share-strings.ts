@@ -14,9 +14,11 @@ export const shareEn = {
   'share.back': 'Back to the whole recording',
   'share.linkLabel': 'Replay link',
   'share.copied': 'Link copied ({chars} characters). You are now watching the clip exactly as it opens from the link.',
-  'share.copyManually': 'The link ({chars} characters) is in the field below: select it and copy. You are now watching the clip as it opens from the link.',
+  'share.copyManually':
+    'The link ({chars} characters) is in the field below: select it and copy. You are now watching the clip as it opens from the link.',
   'share.tooLong': 'Even one frame does not fit in a {max}-character link.',
-  'share.tooLongRange': 'That clip needs {chars} characters; a link holds {max}. About {seconds} s around the playhead fit: choose a shorter range.',
+  'share.tooLongRange':
+    'That clip needs {chars} characters; a link holds {max}. About {seconds} s around the playhead fit: choose a shorter range.',
   'share.badRange': 'Choose a range inside the recording (0 to {total} s), with "to" after "from".',
   'share.makeError': 'Could not make a link',
   'share.openError': 'Could not open that replay link',
@@ -40,17 +42,21 @@ export const shareJa: { readonly [K in keyof typeof shareEn]: string } = {
   'share.copyLabel': 'この区間を設定・ラベル・再生位置ごと共有するリンクをコピーします',
   'share.back': '録画全体に戻る',
   'share.linkLabel': 'リプレイリンク',
-  'share.copied': 'リンクをコピーしました（{chars} 文字）。いまはリンクから開いたときとまったく同じ区間を表示しています。',
-  'share.copyManually': 'リンク（{chars} 文字）を下の欄に表示しました。選択してコピーしてください。いまはリンクから開いた区間を表示しています。',
+  'share.copied':
+    'リンクをコピーしました（{chars} 文字）。いまはリンクから開いたときとまったく同じ区間を表示しています。',
+  'share.copyManually':
+    'リンク（{chars} 文字）を下の欄に表示しました。選択してコピーしてください。いまはリンクから開いた区間を表示しています。',
   'share.tooLong': '1 フレームでも {max} 文字のリンクに収まりません。',
-  'share.tooLongRange': 'この区間には {chars} 文字が必要ですが、リンクは {max} 文字までです。再生位置の前後約 {seconds} 秒なら収まります。短い区間を選んでください。',
+  'share.tooLongRange':
+    'この区間には {chars} 文字が必要ですが、リンクは {max} 文字までです。再生位置の前後約 {seconds} 秒なら収まります。短い区間を選んでください。',
   'share.badRange': '録画の範囲内（0〜{total} 秒）で、終了を開始より後にしてください。',
   'share.makeError': 'リンクを作れませんでした',
   'share.openError': 'このリプレイリンクを開けませんでした',
   'share.clipName': '{name}、{from}〜{to} 秒（共有）',
   'share.unnamed': '共有された録画',
   'share.confirm.title': '別のサイトから録画を読み込みますか？',
-  'share.confirm.body': 'このリンクは {host} にある録画を再生します。許可したときだけ、Decorum はそのサイトに接続します。',
+  'share.confirm.body':
+    'このリンクは {host} にある録画を再生します。許可したときだけ、Decorum はそのサイトに接続します。',
   'share.confirm.load': '読み込む',
   'share.confirm.cancel': 'キャンセル',
 };

@@ -4,7 +4,15 @@
  * real Labanotation recording, &frame=N), play (loops the recording). Exposes window.decorumDev for
  * the browser tests.
  */
-import { encodePose, FEATURE_SIZE, JOINT_COUNT, medianBoneLengths, PART_NAMES, type PartName, type Recording } from '../../core/index.js';
+import {
+  encodePose,
+  FEATURE_SIZE,
+  JOINT_COUNT,
+  medianBoneLengths,
+  PART_NAMES,
+  type PartName,
+  type Recording,
+} from '../../core/index.js';
 import { readKinectReaderCsvText } from '../../io/index.js';
 import type { AvatarPose } from '../avatar/avatar-types.js';
 import { interpolatePose } from './interpolate.js';
@@ -15,10 +23,13 @@ import { createStage } from './stage.js';
 const q = new URLSearchParams(location.search);
 if (q.get('clean')) document.body.classList.add('clean');
 const canvas = document.getElementById('stage') as HTMLCanvasElement;
-const stage = createStage(canvas, { preserveDrawingBuffer: true, ...(q.get('ease') ? { cameraEase: Number(q.get('ease')) } : {}) });
-const fit = (): void => stage.resize(canvas.clientWidth, canvas.clientHeight);
-fit();
-addEventListener('resize', fit);
+const stage = createStage(canvas, {
+  preserveDrawingBuffer: true,
+  ...(q.get('ease') ? { cameraEase: Number(q.get('ease')) } : {}),
+});
+const fitCanvas = (): void => stage.resize(canvas.clientWidth, canvas.clientHeight);
+fitCanvas();
+addEventListener('resize', fitCanvas);
 
 const SAMPLE = q.get('sample') ?? 'Ges01_wavehand';
 let recording: Recording | null = null;
@@ -39,12 +50,19 @@ function recordingPose(i: number): AvatarPose {
 
 async function poseByName(name: string): Promise<AvatarPose> {
   switch (name) {
-    case 'tpose': return tPose();
-    case 'bow': return bowPose();
-    case 'wave': return wavePose();
-    case 'kneeup': return kneeUpPose();
-    case 'laban': await loadRecording(); return recordingPose(Number(q.get('frame') ?? 60));
-    default: return armsDownPose();
+    case 'tpose':
+      return tPose();
+    case 'bow':
+      return bowPose();
+    case 'wave':
+      return wavePose();
+    case 'kneeup':
+      return kneeUpPose();
+    case 'laban':
+      await loadRecording();
+      return recordingPose(Number(q.get('frame') ?? 60));
+    default:
+      return armsDownPose();
   }
 }
 
@@ -113,7 +131,9 @@ async function start(): Promise<void> {
     if (!ghostFromPlay) stage.setGhost(await poseByName(gp));
   }
   stage.setGhostMode((q.get('ghost') as GhostMode | null) ?? 'overlay');
-  const hl = (q.get('highlight') ?? '').split(',').filter((p): p is PartName => (PART_NAMES as readonly string[]).includes(p));
+  const hl = (q.get('highlight') ?? '')
+    .split(',')
+    .filter((p): p is PartName => (PART_NAMES as readonly string[]).includes(p));
   stage.highlightParts(hl);
   requestAnimationFrame(loop);
 }
@@ -121,11 +141,25 @@ async function start(): Promise<void> {
 declare global {
   interface Window {
     decorumDev: {
-      stage: typeof stage; ready: Promise<void>; poses: { tPose: typeof tPose; armsDownPose: typeof armsDownPose; bowPose: typeof bowPose; wavePose: typeof wavePose };
-      lastFrameTime: () => number; setAvatar: typeof setAvatar; setPose: typeof setPose;
+      stage: typeof stage;
+      ready: Promise<void>;
+      poses: {
+        tPose: typeof tPose;
+        armsDownPose: typeof armsDownPose;
+        bowPose: typeof bowPose;
+        wavePose: typeof wavePose;
+      };
+      lastFrameTime: () => number;
+      setAvatar: typeof setAvatar;
+      setPose: typeof setPose;
     };
   }
 }
 window.decorumDev = {
-  stage, ready: start(), poses: { tPose, armsDownPose, bowPose, wavePose }, lastFrameTime: () => lastFrameTime, setAvatar, setPose,
+  stage,
+  ready: start(),
+  poses: { tPose, armsDownPose, bowPose, wavePose },
+  lastFrameTime: () => lastFrameTime,
+  setAvatar,
+  setPose,
 };

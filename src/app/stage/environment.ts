@@ -26,7 +26,16 @@ export function buildEnvironment(renderer: THREE.WebGLRenderer, scene: THREE.Sce
   renderer.shadowMap.enabled = true;
   renderer.shadowMap.type = THREE.PCFShadowMap;
 
-  const bg = gradientTexture([[0, TOP], [0.55, MID], [1, BOTTOM]], 4, 512, false);
+  const bg = gradientTexture(
+    [
+      [0, TOP],
+      [0.55, MID],
+      [1, BOTTOM],
+    ],
+    4,
+    512,
+    false,
+  );
   scene.background = bg;
   disposables.push(bg);
 
@@ -60,8 +69,19 @@ export function buildEnvironment(renderer: THREE.WebGLRenderer, scene: THREE.Sce
   scene.add(fill, rim);
 
   const floorGeo = new THREE.CircleGeometry(7, 96).rotateX(-Math.PI / 2);
-  const floorFade = radialTexture([[0, '#ffffff'], [0.3, '#ffffff'], [1, '#000000']]);
-  const floorMat = new THREE.MeshStandardMaterial({ color: FLOOR, roughness: 0.92, metalness: 0, alphaMap: floorFade, transparent: true, depthWrite: false });
+  const floorFade = radialTexture([
+    [0, '#ffffff'],
+    [0.3, '#ffffff'],
+    [1, '#000000'],
+  ]);
+  const floorMat = new THREE.MeshStandardMaterial({
+    color: FLOOR,
+    roughness: 0.92,
+    metalness: 0,
+    alphaMap: floorFade,
+    transparent: true,
+    depthWrite: false,
+  });
   const floor = new THREE.Mesh(floorGeo, floorMat);
   floor.receiveShadow = true;
   floor.name = 'decorum-floor';
@@ -70,9 +90,18 @@ export function buildEnvironment(renderer: THREE.WebGLRenderer, scene: THREE.Sce
   disposables.push(floorGeo, floorFade, floorMat);
 
   // A soft darkening right under the figure grounds it even where the key light's shadow falls behind.
-  const blobTex = radialTexture([[0, 'rgba(0,0,0,0.55)'], [0.45, 'rgba(0,0,0,0.22)'], [1, 'rgba(0,0,0,0)']]);
+  const blobTex = radialTexture([
+    [0, 'rgba(0,0,0,0.55)'],
+    [0.45, 'rgba(0,0,0,0.22)'],
+    [1, 'rgba(0,0,0,0)'],
+  ]);
   const blobGeo = new THREE.PlaneGeometry(1, 1).rotateX(-Math.PI / 2);
-  const blobMat = new THREE.MeshBasicMaterial({ map: blobTex, transparent: true, depthWrite: false, toneMapped: false });
+  const blobMat = new THREE.MeshBasicMaterial({
+    map: blobTex,
+    transparent: true,
+    depthWrite: false,
+    toneMapped: false,
+  });
   const blob = new THREE.Mesh(blobGeo, blobMat);
   blob.position.y = 0.002;
   blob.renderOrder = -1;
@@ -86,7 +115,10 @@ export function buildEnvironment(renderer: THREE.WebGLRenderer, scene: THREE.Sce
       const cam = key.shadow.camera;
       const r = Math.max(1.2, radius);
       if (cam.right !== r) {
-        cam.left = -r; cam.right = r; cam.top = r; cam.bottom = -r;
+        cam.left = -r;
+        cam.right = r;
+        cam.top = r;
+        cam.bottom = -r;
         cam.updateProjectionMatrix();
       }
       blob.position.x = feet.x;
@@ -108,7 +140,9 @@ function gradientTexture(stops: [number, string][], w: number, h: number, radial
   c.width = w;
   c.height = h;
   const g = c.getContext('2d')!;
-  const grad = radial ? g.createRadialGradient(w / 2, h / 2, 0, w / 2, h / 2, w / 2) : g.createLinearGradient(0, 0, 0, h);
+  const grad = radial
+    ? g.createRadialGradient(w / 2, h / 2, 0, w / 2, h / 2, w / 2)
+    : g.createLinearGradient(0, 0, 0, h);
   for (const [t, col] of stops) grad.addColorStop(t, col);
   g.fillStyle = grad;
   g.fillRect(0, 0, w, h);

@@ -19,8 +19,14 @@ export class Ghost {
   constructor() {
     this.object.name = 'decorum-ghost';
     this.material = new THREE.MeshStandardMaterial({
-      color: 0x5aa9ff, emissive: 0x1d4f8f, emissiveIntensity: 0.6, roughness: 0.35, metalness: 0,
-      transparent: true, opacity: 0.42, depthWrite: false,
+      color: 0x5aa9ff,
+      emissive: 0x1d4f8f,
+      emissiveIntensity: 0.6,
+      roughness: 0.35,
+      metalness: 0,
+      transparent: true,
+      opacity: 0.42,
+      depthWrite: false,
     });
     const sphere = new THREE.SphereGeometry(1, 20, 14);
     const rod = new THREE.CylinderGeometry(0.7, 1, 1, 14, 1, false).translate(0, 0.5, 0);

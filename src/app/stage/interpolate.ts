@@ -22,7 +22,11 @@ export function interpolatePose(a: AvatarPose, b: AvatarPose, t: number, out?: A
   let dh = b.root.heading - a.root.heading;
   dh = Math.atan2(Math.sin(dh), Math.cos(dh));
   const root = {
-    position: [pa[0] + (pb[0] - pa[0]) * u, pa[1] + (pb[1] - pa[1]) * u, pa[2] + (pb[2] - pa[2]) * u] as [number, number, number],
+    position: [pa[0] + (pb[0] - pa[0]) * u, pa[1] + (pb[1] - pa[1]) * u, pa[2] + (pb[2] - pa[2]) * u] as [
+      number,
+      number,
+      number,
+    ],
     heading: a.root.heading + dh * u,
   };
   const result: AvatarPose = out ?? { features, root };
@@ -34,4 +38,8 @@ export function interpolatePose(a: AvatarPose, b: AvatarPose, t: number, out?: A
   return result;
 }
 
-const readRot = (f: ArrayLike<number>, j: number): [number, number, number] => [f[j * 3]!, f[j * 3 + 1]!, f[j * 3 + 2]!];
+const readRot = (f: ArrayLike<number>, j: number): [number, number, number] => [
+  f[j * 3]!,
+  f[j * 3 + 1]!,
+  f[j * 3 + 2]!,
+];

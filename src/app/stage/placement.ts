@@ -35,7 +35,10 @@ export class FloorTracker {
  * frame is blended to the flat one with the same heading; a raised foot keeps its tracked rotation.
  */
 export function flattenPlantedFeet(frames: BoneFrames, positions: ArrayLike<number>, floor: number): void {
-  for (const [ankle, foot] of [[J.AnkleLeft, J.FootLeft], [J.AnkleRight, J.FootRight]] as const) {
+  for (const [ankle, foot] of [
+    [J.AnkleLeft, J.FootLeft],
+    [J.AnkleRight, J.FootRight],
+  ] as const) {
     const f = frames[foot];
     if (!f) continue;
     const height = Math.min(positions[ankle * 3 + 1]!, positions[foot * 3 + 1]!) - floor;
@@ -50,8 +53,10 @@ export function flattenPlantedFeet(frames: BoneFrames, positions: ArrayLike<numb
 
 export function lowestFootJoint(positions: ArrayLike<number>): number {
   return Math.min(
-    positions[J.AnkleLeft * 3 + 1]!, positions[J.AnkleRight * 3 + 1]!,
-    positions[J.FootLeft * 3 + 1]!, positions[J.FootRight * 3 + 1]!,
+    positions[J.AnkleLeft * 3 + 1]!,
+    positions[J.AnkleRight * 3 + 1]!,
+    positions[J.FootLeft * 3 + 1]!,
+    positions[J.FootRight * 3 + 1]!,
   );
 }
 

@@ -21,44 +21,48 @@ const put = (f: Float32Array, j: number, x: number, y: number, z: number): void 
 export const tPose = (): AvatarPose => pose(() => {});
 
 /** Standing relaxed: arms down with a slight bend at the elbows, hands a little forward. */
-export const armsDownPose = (): AvatarPose => pose((f) => {
-  put(f, J.ElbowLeft, 0.06, 0, -1.32);
-  put(f, J.ElbowRight, 0.06, 0, 1.32);
-  put(f, J.WristLeft, 0, -0.22, 0);
-  put(f, J.WristRight, 0, 0.22, 0);
-  put(f, J.HandLeft, 0, -0.1, -0.1);
-  put(f, J.HandRight, 0, 0.1, 0.1);
-});
+export const armsDownPose = (): AvatarPose =>
+  pose((f) => {
+    put(f, J.ElbowLeft, 0.06, 0, -1.32);
+    put(f, J.ElbowRight, 0.06, 0, 1.32);
+    put(f, J.WristLeft, 0, -0.22, 0);
+    put(f, J.WristRight, 0, 0.22, 0);
+    put(f, J.HandLeft, 0, -0.1, -0.1);
+    put(f, J.HandRight, 0, 0.1, 0.1);
+  });
 
 /** A polite bow of about 35 degrees, hands together in front. */
-export const bowPose = (): AvatarPose => pose((f) => {
-  put(f, J.SpineMid, 0.32, 0, 0);
-  put(f, J.SpineShoulder, 0.22, 0, 0);
-  put(f, J.Head, 0.12, 0, 0);
-  put(f, J.ElbowLeft, 0.35, -0.1, -1.2);
-  put(f, J.ElbowRight, 0.35, 0.1, 1.2);
-  put(f, J.WristLeft, 0, -0.9, 0);
-  put(f, J.WristRight, 0, 0.9, 0);
-});
+export const bowPose = (): AvatarPose =>
+  pose((f) => {
+    put(f, J.SpineMid, 0.32, 0, 0);
+    put(f, J.SpineShoulder, 0.22, 0, 0);
+    put(f, J.Head, 0.12, 0, 0);
+    put(f, J.ElbowLeft, 0.35, -0.1, -1.2);
+    put(f, J.ElbowRight, 0.35, 0.1, 1.2);
+    put(f, J.WristLeft, 0, -0.9, 0);
+    put(f, J.WristRight, 0, 0.9, 0);
+  });
 
 /** A wave with the right hand: upper arm out, forearm up. */
-export const wavePose = (): AvatarPose => pose((f) => {
-  put(f, J.ElbowLeft, 0.06, 0, -1.32);
-  put(f, J.WristLeft, 0, -0.22, 0);
-  put(f, J.ElbowRight, 0, 0.3, 0.35);
-  put(f, J.WristRight, 0, 0, -1.7);
-  put(f, J.Head, 0, 0, -0.08);
-});
+export const wavePose = (): AvatarPose =>
+  pose((f) => {
+    put(f, J.ElbowLeft, 0.06, 0, -1.32);
+    put(f, J.WristLeft, 0, -0.22, 0);
+    put(f, J.ElbowRight, 0, 0.3, 0.35);
+    put(f, J.WristRight, 0, 0, -1.7);
+    put(f, J.Head, 0, 0, -0.08);
+  });
 
 /** Right knee raised: thigh forward and up, shin hanging down (a step onto a stair). */
-export const kneeUpPose = (): AvatarPose => pose((f) => {
-  put(f, J.ElbowLeft, 0.06, 0, -1.32);
-  put(f, J.ElbowRight, 0.06, 0, 1.32);
-  put(f, J.WristLeft, 0, -0.22, 0);
-  put(f, J.WristRight, 0, 0.22, 0);
-  put(f, J.KneeRight, -1.2, 0, 0);
-  put(f, J.AnkleRight, 1.1, 0, 0);
-});
+export const kneeUpPose = (): AvatarPose =>
+  pose((f) => {
+    put(f, J.ElbowLeft, 0.06, 0, -1.32);
+    put(f, J.ElbowRight, 0.06, 0, 1.32);
+    put(f, J.WristLeft, 0, -0.22, 0);
+    put(f, J.WristRight, 0, 0.22, 0);
+    put(f, J.KneeRight, -1.2, 0, 0);
+    put(f, J.AnkleRight, 1.1, 0, 0);
+  });
 
 /**
  * A stand-in idle motion, written out rather than taken from the library: the stage plays it from the

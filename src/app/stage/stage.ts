@@ -23,7 +23,14 @@
  * setPose every display frame. Before the first pose the avatar stands relaxed.
  */
 import * as THREE from 'three';
-import { type BoneFrames, decodePose, DEFAULT_BONE_LENGTH, FEATURE_SIZE, JOINT_COUNT, type PartName } from '../../core/index.js';
+import {
+  type BoneFrames,
+  decodePose,
+  DEFAULT_BONE_LENGTH,
+  FEATURE_SIZE,
+  JOINT_COUNT,
+  type PartName,
+} from '../../core/index.js';
 import { createDefaultAvatar } from '../avatar/default-avatar.js';
 import type { Avatar, AvatarPose } from '../avatar/avatar-types.js';
 import { loadVrmAvatar } from '../avatar/vrm-avatar.js';
@@ -98,7 +105,10 @@ const ELEVATION = THREE.MathUtils.degToRad(7);
 export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}): Stage {
   const followRoot = opts.followRoot ?? true;
   const renderer = new THREE.WebGLRenderer({
-    canvas, antialias: true, powerPreference: 'high-performance', preserveDrawingBuffer: opts.preserveDrawingBuffer ?? false,
+    canvas,
+    antialias: true,
+    powerPreference: 'high-performance',
+    preserveDrawingBuffer: opts.preserveDrawingBuffer ?? false,
   });
   renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, opts.maxPixelRatio ?? 2));
   const scene = new THREE.Scene();
@@ -152,7 +162,7 @@ export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}):
   function placeAvatar(dt: number): void {
     const L = pose.boneLengths ?? DEFAULT_BONE_LENGTH;
     decodePose(pose.features, pose.root, L, positions, frames);
-    const lift = floor.elevation(lowestFootJoint(positions), dt) * avatar.legLength / performerLegLength(L);
+    const lift = (floor.elevation(lowestFootJoint(positions), dt) * avatar.legLength) / performerLegLength(L);
     flattenPlantedFeet(frames, positions, floor.level ?? -Infinity);
     avatar.applyFrames(frames);
     const scale = avatar.legLength / performerLegLength(L);
@@ -274,7 +284,12 @@ export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}):
       cameraSnapped = true;
       const center = new THREE.Vector3(avatar.object.position.x, 0, avatar.object.position.z);
       if (ghost.object.visible && ghostMode === 'side') center.x += sideGap() / 2;
-      env.follow(center, avatar.height * (ghostMode === 'side' && ghost.object.visible ? 1.3 : 0.9), avatar.object.position, avatar.height);
+      env.follow(
+        center,
+        avatar.height * (ghostMode === 'side' && ghost.object.visible ? 1.3 : 0.9),
+        avatar.object.position,
+        avatar.height,
+      );
       renderer.render(scene, camera);
     },
     dispose() {
@@ -286,7 +301,13 @@ export function createStage(canvas: HTMLCanvasElement, opts: StageOptions = {}):
     },
     renderInfo() {
       const i = renderer.info;
-      return { textures: i.memory.textures, geometries: i.memory.geometries, programs: i.programs?.length ?? 0, calls: i.render.calls, triangles: i.render.triangles };
+      return {
+        textures: i.memory.textures,
+        geometries: i.memory.geometries,
+        programs: i.programs?.length ?? 0,
+        calls: i.render.calls,
+        triangles: i.render.triangles,
+      };
     },
     inspect() {
       const p = avatar.object.position;

@@ -14,7 +14,16 @@ export type ToWorker =
    * Read a file, or fetch a sample from the app's origin, in the worker (big files never block the
    * page), then score it as job `job`. On failure the current recording and its job carry on.
    */
-  | { type: 'open'; request: number; name: string; data: File | { url: string }; sampleId: string | null; settings: Settings; job: number; from: number }
+  | {
+      type: 'open';
+      request: number;
+      name: string;
+      data: File | { url: string };
+      sampleId: string | null;
+      settings: Settings;
+      job: number;
+      from: number;
+    }
   /** Score a recording the page already holds (e.g. from a replay link). */
   | { type: 'score'; recording: Recording; settings: Settings; job: number; from: number }
   /**

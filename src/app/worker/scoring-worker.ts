@@ -132,17 +132,24 @@ async function run(job: number, settings: Settings, from: number): Promise<void>
   const chunk = new FrameChunkBuilder(CHUNK);
   try {
     const warm = (cached?.size ?? 0) > 0;
-    if (plainModels && from >= (warm ? PREVIEW_WARM : PREVIEW_COLD)) await preview(job, rec, plainModels, settings, from);
+    if (plainModels && from >= (warm ? PREVIEW_WARM : PREVIEW_COLD))
+      await preview(job, rec, plainModels, settings, from);
     const shown = new OutputRecorder(rec);
-    await scoreRecording(rec, m, settings, async (out) => {
-      shown.add(out);
-      chunk.add(out, out.i);
-      if (chunk.full) {
-        send(job, chunk, false);
-        await yieldNow();
-        if (job !== activeJob) throw new Cancelled();
-      }
-    }, { batch: BATCH });
+    await scoreRecording(
+      rec,
+      m,
+      settings,
+      async (out) => {
+        shown.add(out);
+        chunk.add(out, out.i);
+        if (chunk.full) {
+          send(job, chunk, false);
+          await yieldNow();
+          if (job !== activeJob) throw new Cancelled();
+        }
+      },
+      { batch: BATCH },
+    );
     if (chunk.count) send(job, chunk, false);
     post({ type: 'done', job });
     // Then the output, judged (after 'done': the scores never wait for it).
@@ -173,16 +180,22 @@ async function preview(job: number, rec: Recording, m: Models, settings: Setting
     present: rec.present.subarray(start, end),
   };
   const chunk = new FrameChunkBuilder(CHUNK);
-  await scoreRecording(slice, m, settings, async (out) => {
-    const f = start + out.i;
-    if (f < from) return;
-    chunk.add(out, f);
-    if (chunk.full || f === from) {
-      send(job, chunk, true);
-      await yieldNow();
-      if (job !== activeJob) throw new Cancelled();
-    }
-  }, { batch: BATCH });
+  await scoreRecording(
+    slice,
+    m,
+    settings,
+    async (out) => {
+      const f = start + out.i;
+      if (f < from) return;
+      chunk.add(out, f);
+      if (chunk.full || f === from) {
+        send(job, chunk, true);
+        await yieldNow();
+        if (job !== activeJob) throw new Cancelled();
+      }
+    },
+    { batch: BATCH },
+  );
   if (chunk.count) send(job, chunk, true);
 }
 

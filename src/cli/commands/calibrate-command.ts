@@ -7,11 +7,18 @@ import { loadCliModels } from './score-command.js';
 import { DecorumError, JOINT_NAMES } from '../../core/index.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import { frameMask, readLabels } from '../../labels/index.js';
-import { calibrateThresholds, DEFAULT_CALIBRATION_RATE, effectiveThresholds, MIN_CALIBRATION_FRAMES, scoreRecording, serializeSettings } from '../../pipeline/index.js';
+import {
+  calibrateThresholds,
+  DEFAULT_CALIBRATION_RATE,
+  effectiveThresholds,
+  MIN_CALIBRATION_FRAMES,
+  scoreRecording,
+  serializeSettings,
+} from '../../pipeline/index.js';
 
 export const calibrate: Command = {
   name: 'calibrate',
-  summary: "lift the thresholds to one operator: settings in which their own appropriate take is not flagged",
+  summary: 'lift the thresholds to one operator: settings in which their own appropriate take is not flagged',
   help: `decorum calibrate <recording> [--labels labels.json] [--settings s.json] [--rate r] [-o settings.json]
                     [--models dir] [--lookahead n] [--force]
 
@@ -30,13 +37,16 @@ A summary (frames used, share flagged before and after, joints raised) goes to s
 Exit 0 on success, 2 with a one-line error on stderr for a bad file, a take under 5 s or bad usage.`,
   async run(argv) {
     const args = parseArgs(argv, {
-      values: ['labels', 'settings', 'rate', 'output', 'models', 'lookahead'], booleans: ['force'], aliases: { o: 'output' },
+      values: ['labels', 'settings', 'rate', 'output', 'models', 'lookahead'],
+      booleans: ['force'],
+      aliases: { o: 'output' },
     });
     if (args.positional.length !== 1) throw new UsageError('calibrate takes exactly one recording (see --help)');
     const rate = flagNumber(args, 'rate', DEFAULT_CALIBRATION_RATE)!;
     if (!(rate >= 0 && rate < 1)) throw new UsageError(`--rate must be in [0, 1), got ${rate}`);
     const output = flagString(args, 'output');
-    if (output && existsSync(output) && !args.flags.has('force')) throw new UsageError(`"${output}" exists (use --force to replace it)`);
+    if (output && existsSync(output) && !args.flags.has('force'))
+      throw new UsageError(`"${output}" exists (use --force to replace it)`);
 
     const settings = await settingsFromFlags(args, undefined);
     const recPath = args.positional[0]!;
@@ -49,14 +59,23 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, a take unde
     const models = await loadCliModels(flagString(args, 'models'));
     const lookahead = lookaheadFlag(args);
     const scores: Float32Array[] = [];
-    await scoreRecording(rec, models, settings, (f) => {
-      if (f.present && !excluded?.[f.i]) scores.push(f.scores.slice());
-    }, lookahead !== undefined ? { lookahead } : {});
+    await scoreRecording(
+      rec,
+      models,
+      settings,
+      (f) => {
+        if (f.present && !excluded?.[f.i]) scores.push(f.scores.slice());
+      },
+      lookahead !== undefined ? { lookahead } : {},
+    );
     const base = effectiveThresholds(settings, models.thresholds.joint);
     if (scores.length < MIN_CALIBRATION_FRAMES) {
-      throw new DecorumError(`calibration needs at least ${MIN_CALIBRATION_FRAMES} tracked appropriate frames (5 s), got ${scores.length}`, {
-        file: recPath,
-      });
+      throw new DecorumError(
+        `calibration needs at least ${MIN_CALIBRATION_FRAMES} tracked appropriate frames (5 s), got ${scores.length}`,
+        {
+          file: recPath,
+        },
+      );
     }
     const result = calibrateThresholds(scores, base, { targetRate: rate });
     // The settings keep their thresholdScale on top, so the thresholds in effect are the lifted ones.
@@ -68,7 +87,9 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, a take unde
     const raised = result.raised.map((j) => `${JOINT_NAMES[j]} x${(result.thresholds[j]! / base[j]!).toFixed(2)}`);
     process.stderr.write(
       `calibrated on ${result.frames} frames: ${pct(result.before)} flagged with the model's thresholds, ${pct(result.after)} after` +
-        (raised.length ? `; raised ${raised.join(', ')}` : '; no threshold needed raising') + (output ? `; wrote ${output}` : '') + '\n',
+        (raised.length ? `; raised ${raised.join(', ')}` : '; no threshold needed raising') +
+        (output ? `; wrote ${output}` : '') +
+        '\n',
     );
   },
 };

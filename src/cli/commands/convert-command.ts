@@ -39,26 +39,38 @@ flagged by --method (default proposed) with the committed models (or those in --
 Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage.`,
   async run(argv) {
     const args = parseArgs(argv, {
-      values: ['output', 'motion', 'method', 'models', 'as', 'depth-noise'], booleans: ['force'], aliases: { o: 'output' },
+      values: ['output', 'motion', 'method', 'models', 'as', 'depth-noise'],
+      booleans: ['force'],
+      aliases: { o: 'output' },
     });
     const motion = flagString(args, 'motion') ?? 'input';
-    if (motion !== 'input' && motion !== 'composed') throw new UsageError(`--motion must be input or composed, got "${motion}"`);
+    if (motion !== 'input' && motion !== 'composed')
+      throw new UsageError(`--motion must be input or composed, got "${motion}"`);
     const method = flagString(args, 'method') ?? 'proposed';
-    if (!METHODS.includes(method as Method)) throw new UsageError(`--method must be one of ${METHODS.join(', ')}, got "${method}"`);
+    if (!METHODS.includes(method as Method))
+      throw new UsageError(`--method must be one of ${METHODS.join(', ')}, got "${method}"`);
     const view = sourceViewFlag(args);
     const depthNoise = depthNoiseFlag(args, view);
     if (args.positional.length !== 1) throw new UsageError('convert takes exactly one input file (see --help)');
     const input = args.positional[0]!;
     const output = flagString(args, 'output');
     if (!output) throw new UsageError('convert needs -o <out.json|out.bvh|out.csv>');
-    if (!writerFor(output)) throw new UsageError(`cannot write "${output}": the extension must be one of ${Object.keys(WRITERS).map((e) => '.' + e).join(', ')}`);
+    if (!writerFor(output))
+      throw new UsageError(
+        `cannot write "${output}": the extension must be one of ${Object.keys(WRITERS)
+          .map((e) => '.' + e)
+          .join(', ')}`,
+      );
     if (existsSync(output)) {
-      if (existsSync(input) && realpathSync(output) === realpathSync(input)) throw new UsageError('the output is the input file');
+      if (existsSync(input) && realpathSync(output) === realpathSync(input))
+        throw new UsageError('the output is the input file');
       if (!args.flags.has('force')) throw new UsageError(`"${output}" exists (use --force to replace it)`);
     }
     let rec = await readRecordingFile(input);
     if (view) rec = await asSource(rec, view, { depthNoise });
-    if (motion === 'composed') rec = (await composeRecording(rec, await loadCliModels(flagString(args, 'models')), validateSettings({ method }))).recording;
+    if (motion === 'composed')
+      rec = (await composeRecording(rec, await loadCliModels(flagString(args, 'models')), validateSettings({ method })))
+        .recording;
     await writeRecording(rec, output);
     process.stdout.write(`wrote ${resolve(output)} (${writerFor(output)!.format}, ${rec.frameCount} frames)\n`);
   },
@@ -73,13 +85,17 @@ export function sourceViewFlag(args: ParsedArgs): SourceView | undefined {
 }
 
 /** `--depth-noise <m>`: metres (>= 0, at most 1), only with the webcam view. */
-export function depthNoiseFlag(args: ParsedArgs, view: SourceView | 'all' | readonly string[] | undefined): number | undefined {
+export function depthNoiseFlag(
+  args: ParsedArgs,
+  view: SourceView | 'all' | readonly string[] | undefined,
+): number | undefined {
   const v = flagString(args, 'depth-noise');
   if (v === undefined) return undefined;
   const webcam = view === 'webcam' || view === 'all' || (Array.isArray(view) && view.includes('webcam'));
   if (!webcam) throw new UsageError('--depth-noise is for the webcam view (--as webcam)');
   const n = Number(v);
-  if (v.trim() === '' || !Number.isFinite(n) || n < 0 || n > 1) throw new UsageError(`--depth-noise must be metres between 0 and 1, got "${v}"`);
+  if (v.trim() === '' || !Number.isFinite(n) || n < 0 || n > 1)
+    throw new UsageError(`--depth-noise must be metres between 0 and 1, got "${v}"`);
   return n;
 }
 

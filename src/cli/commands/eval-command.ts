@@ -5,7 +5,16 @@ import { evaluateFolder } from '../eval-folder.js';
 import { depthNoiseFlag } from './convert-command.js';
 import type { Command } from './command.js';
 import { DecorumError } from '../../core/index.js';
-import { confusion, EVAL_METHODS, type EvalMethod, evaluateMethod, metrics, replacedMask, rocToCsv, scoreForEvaluation } from '../../eval/index.js';
+import {
+  confusion,
+  EVAL_METHODS,
+  type EvalMethod,
+  evaluateMethod,
+  metrics,
+  replacedMask,
+  rocToCsv,
+  scoreForEvaluation,
+} from '../../eval/index.js';
 import { frameMask, type LabelFile, readLabels } from '../../labels/index.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import type { PipelineSettings } from '../../pipeline/index.js';
@@ -16,7 +25,7 @@ import { readTextFile, writeTextFile } from '../text-file.js';
 
 export const evalCommand: Command = {
   name: 'eval',
-  summary: 'measure a method against human labels (confusion matrix, AUC), or a folder\'s false alarms per source',
+  summary: "measure a method against human labels (confusion matrix, AUC), or a folder's false alarms per source",
   help: `decorum eval <recording> --labels <labels.json> [--method proposed|baseline] [--roc roc.csv]
                [--threshold k] [--settings s.json] [--annotator name] [--models dir] [--lookahead n]
 decorum eval <folder> [--as all|webcam|azure|kinect2|bvh|kinect1[,...]] [--depth-noise m]
@@ -56,15 +65,28 @@ flagged) is a false alarm. Prints one JSON object:
 Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage.`,
   async run(argv) {
     const args = parseArgs(argv, {
-      values: ['labels', 'method', 'roc', 'threshold', 'settings', 'annotator', 'models', 'lookahead', 'as', 'depth-noise'],
+      values: [
+        'labels',
+        'method',
+        'roc',
+        'threshold',
+        'settings',
+        'annotator',
+        'models',
+        'lookahead',
+        'as',
+        'depth-noise',
+      ],
     });
     if (args.positional.length !== 1) throw new UsageError('eval takes exactly one recording or folder (see --help)');
     if (await isFolder(args.positional[0]!)) return evalFolder(args);
-    for (const f of ['as', 'depth-noise']) if (args.flags.has(f)) throw new UsageError(`--${f} is for a folder (eval <folder> --${f} ...)`);
+    for (const f of ['as', 'depth-noise'])
+      if (args.flags.has(f)) throw new UsageError(`--${f} is for a folder (eval <folder> --${f} ...)`);
     const labelsPath = flagString(args, 'labels');
     if (!labelsPath) throw new UsageError('--labels <labels.json> is required');
     const method = (flagString(args, 'method') ?? 'proposed') as EvalMethod;
-    if (!EVAL_METHODS.includes(method)) throw new UsageError(`--method must be one of ${EVAL_METHODS.join(', ')}, got "${method}"`);
+    if (!EVAL_METHODS.includes(method))
+      throw new UsageError(`--method must be one of ${EVAL_METHODS.join(', ')}, got "${method}"`);
     const threshold = flagNumber(args, 'threshold');
     if (threshold !== undefined && !(threshold > 0)) throw new UsageError('--threshold must be > 0');
 
@@ -89,7 +111,15 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage
     // An undefined threshold takes the settings' operating threshold.
     const r = evaluateMethod(scores, labels, method, settings, threshold, labelsPath);
     const m = metrics(confusion(replacedMask(scores), frameMask(labels), scores.present));
-    const replaced = { tp: m.tp, fp: m.fp, tn: m.tn, fn: m.fn, recall: m.recall, precision: m.precision, accuracy: m.accuracy };
+    const replaced = {
+      tp: m.tp,
+      fp: m.fp,
+      tn: m.tn,
+      fn: m.fn,
+      recall: m.recall,
+      precision: m.precision,
+      accuracy: m.accuracy,
+    };
 
     const rocPath = flagString(args, 'roc');
     if (rocPath) await writeTextFile(rocPath, rocToCsv(r.roc), 'ROC');
@@ -111,13 +141,18 @@ function viewsFlag(args: ParsedArgs): SourceView[] {
   if (v === undefined) return [];
   if (v === 'all') return [...SOURCE_VIEWS];
   const views = v.split(',').map((s) => s.trim());
-  for (const s of views) if (!isSourceView(s)) throw new UsageError(`--as must be all or one or more of ${SOURCE_VIEWS.join(', ')}, got "${s}"`);
+  for (const s of views)
+    if (!isSourceView(s))
+      throw new UsageError(`--as must be all or one or more of ${SOURCE_VIEWS.join(', ')}, got "${s}"`);
   return [...new Set(views)] as SourceView[];
 }
 
 async function evalFolder(args: ParsedArgs): Promise<void> {
   for (const f of ['labels', 'roc', 'threshold', 'annotator']) {
-    if (args.flags.has(f)) throw new UsageError(`--${f} is for one recording; a folder is evaluated without labels (all its motion counts as polite)`);
+    if (args.flags.has(f))
+      throw new UsageError(
+        `--${f} is for one recording; a folder is evaluated without labels (all its motion counts as polite)`,
+      );
   }
   const views = viewsFlag(args);
   const depthNoise = depthNoiseFlag(args, views);

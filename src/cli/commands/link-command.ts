@@ -26,7 +26,9 @@ Append it to the app's address. The motion is quantised (every joint rotation wi
   --max-chars     fail (exit 2) if the link is longer than this (default ${DEFAULT_LINK_CHARS}; 0 = no limit)
 Exit 0 on success, 2 with a one-line error on stderr for a bad file, range or usage.`,
   async run(argv) {
-    const args = parseArgs(argv, { values: ['start', 'end', 'playhead', 'labels', 'settings', 'method', 'src', 'max-chars'] });
+    const args = parseArgs(argv, {
+      values: ['start', 'end', 'playhead', 'labels', 'settings', 'method', 'src', 'max-chars'],
+    });
     if (args.positional.length !== 1) throw new UsageError('link takes exactly one recording file (see --help)');
     const file = args.positional[0]!;
     const method = methodFlag(args);
@@ -40,7 +42,9 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, range or us
     const start = toFrame('start', 0);
     const end = toFrame('end', rec.frameCount);
     if (start < 0 || end > rec.frameCount || end <= start) {
-      throw new UsageError(`--start/--end must give a non-empty range within 0..${(rec.frameCount / rec.fps).toFixed(2)} s`);
+      throw new UsageError(
+        `--start/--end must give a non-empty range within 0..${(rec.frameCount / rec.fps).toFixed(2)} s`,
+      );
     }
     const playhead = toFrame('playhead', start);
     if (playhead < start || playhead >= end) throw new UsageError('--playhead must lie inside the clip');
@@ -62,6 +66,8 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, range or us
       );
     }
     process.stdout.write(fragment + '\n');
-    process.stderr.write(`${fragment.length} characters, ${((end - start) / rec.fps).toFixed(2)} s (frames ${start}..${end})\n`);
+    process.stderr.write(
+      `${fragment.length} characters, ${((end - start) / rec.fps).toFixed(2)} s (frames ${start}..${end})\n`,
+    );
   },
 };

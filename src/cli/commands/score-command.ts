@@ -49,20 +49,24 @@ exactly the clip its receiver sees, with the link's settings (--settings / --met
 Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad settings or bad usage.`,
   async run(argv) {
     const args = parseArgs(argv, {
-      values: ['method', 'output', 'settings', 'models', 'lookahead'], booleans: ['no-pose', 'force'], aliases: { o: 'output' },
+      values: ['method', 'output', 'settings', 'models', 'lookahead'],
+      booleans: ['no-pose', 'force'],
+      aliases: { o: 'output' },
     });
     if (args.positional.length !== 1) throw new UsageError('score takes exactly one input file (see --help)');
     const input = args.positional[0]!;
     const output = flagString(args, 'output');
     const method = methodFlag(args);
     if (output && existsSync(output)) {
-      if (existsSync(input) && realpathSync(output) === realpathSync(input)) throw new UsageError('the output is the input file');
+      if (existsSync(input) && realpathSync(output) === realpathSync(input))
+        throw new UsageError('the output is the input file');
       if (!args.flags.has('force')) throw new UsageError(`"${output}" exists (use --force to replace it)`);
     }
     const linked = looksLikeLink(input) && !existsSync(input) ? await recordingFromLink(input) : null;
-    const settings = linked && !args.flags.has('settings')
-      ? { ...linked.link.view.settings, ...(method ? { method } : {}) }
-      : await settingsFromFlags(args, method);
+    const settings =
+      linked && !args.flags.has('settings')
+        ? { ...linked.link.view.settings, ...(method ? { method } : {}) }
+        : await settingsFromFlags(args, method);
     const rec = linked ? linked.recording : await readRecordingFile(input);
     const models = await loadCliModels(flagString(args, 'models'));
     const withPose = !args.flags.has('no-pose');
@@ -71,23 +75,37 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
     const sink = output ? await fileSink(output) : stdoutSink();
     try {
       const thr = effectiveThresholds(settings, models.thresholds.joint);
-      await sink.write(`{"fps":${rec.fps},"file":${JSON.stringify(input)},"method":${JSON.stringify(settings.method)},` +
-        `"settings":${serializeSettings(settings)},"thresholds":{"proposed":${JSON.stringify(
-          Object.fromEntries(JOINT_NAMES.map((n, j) => [n, thr[j]])),
-        )},"baseline":${settings.baselineThreshold}},"lookahead":${lookahead ?? models.thresholds.lookaheadFrames ?? 0},\n"frames":[\n`);
+      await sink.write(
+        `{"fps":${rec.fps},"file":${JSON.stringify(input)},"method":${JSON.stringify(settings.method)},` +
+          `"settings":${serializeSettings(settings)},"thresholds":{"proposed":${JSON.stringify(
+            Object.fromEntries(JOINT_NAMES.map((n, j) => [n, thr[j]])),
+          )},"baseline":${settings.baselineThreshold}},"lookahead":${lookahead ?? models.thresholds.lookaheadFrames ?? 0},\n"frames":[\n`,
+      );
       let first = true;
       const shown = new OutputRecorder(rec);
-      const { summary } = await scoreRecording(rec, models, settings, async (f) => {
-        shown.add(f);
-        const o = frameToJson(f);
-        if (!withPose) {
-          delete o.features;
-          delete o.root;
-        }
-        await sink.write((first ? '' : ',\n') + JSON.stringify(o));
-        first = false;
-      }, lookahead !== undefined ? { lookahead } : {});
-      const judged = await judgeOutput(inputTrack(rec), shown.finish(), models, settings, lookahead !== undefined ? { lookahead } : {});
+      const { summary } = await scoreRecording(
+        rec,
+        models,
+        settings,
+        async (f) => {
+          shown.add(f);
+          const o = frameToJson(f);
+          if (!withPose) {
+            delete o.features;
+            delete o.root;
+          }
+          await sink.write((first ? '' : ',\n') + JSON.stringify(o));
+          first = false;
+        },
+        lookahead !== undefined ? { lookahead } : {},
+      );
+      const judged = await judgeOutput(
+        inputTrack(rec),
+        shown.finish(),
+        models,
+        settings,
+        lookahead !== undefined ? { lookahead } : {},
+      );
       // The pipeline's summary, then the corrected motion judged (src/eval/output-quality) as "output".
       const withOutput = { ...summary, output: judged.summary };
       await sink.write(`\n],\n"summary":${JSON.stringify(withOutput)}}\n`);
@@ -104,7 +122,9 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
 export async function loadCliModels(dir: string | undefined): Promise<Models> {
   const folder = dir ?? REPO_MODELS_DIR;
   if (!existsSync(`${folder.replace(/\/?$/, '/')}model-card.json`)) {
-    throw new DecorumError(dir ? 'no model-card.json in this folder' : 'no trained models yet (run `npm run train`)', { file: folder });
+    throw new DecorumError(dir ? 'no model-card.json in this folder' : 'no trained models yet (run `npm run train`)', {
+      file: folder,
+    });
   }
   return loadModels(fsModelSource(folder));
 }
@@ -170,7 +190,9 @@ async function fileSink(path: string): Promise<Sink> {
     write: b.write,
     async close() {
       await b.flush();
-      await new Promise<void>((resolve, reject) => stream.end((e?: Error | null) => (e ? reject(e) : resolve()))).catch(fail);
+      await new Promise<void>((resolve, reject) => stream.end((e?: Error | null) => (e ? reject(e) : resolve()))).catch(
+        fail,
+      );
       await rename(tmp, path).catch(fail);
     },
     async abort() {

@@ -35,7 +35,18 @@ The same options and seed always give the same bytes.
 Prints one JSON line: the files written, frames, labelled frames and the behaviours placed.`,
   async run(argv) {
     const args = parseArgs(argv, {
-      values: ['scenario', 'seconds', 'seed', 'output', 'hand', 'height', 'distance', 'yaw', 'camera-height', 'camera-tilt'],
+      values: [
+        'scenario',
+        'seconds',
+        'seed',
+        'output',
+        'hand',
+        'height',
+        'distance',
+        'yaw',
+        'camera-height',
+        'camera-tilt',
+      ],
       booleans: ['list', 'samples', 'no-noise', 'compact', 'force'],
       aliases: { o: 'output', s: 'scenario' },
     });
@@ -60,15 +71,22 @@ Prints one JSON line: the files written, frames, labelled frames and the behavio
     const output = flagString(args, 'output');
     if (!output) throw new UsageError('synth needs -o <rec.json>');
     const writer = writerFor(output);
-    if (!writer) throw new UsageError(`cannot write "${output}": the extension must be one of ${Object.keys(WRITERS).map((e) => '.' + e).join(', ')}`);
+    if (!writer)
+      throw new UsageError(
+        `cannot write "${output}": the extension must be one of ${Object.keys(WRITERS)
+          .map((e) => '.' + e)
+          .join(', ')}`,
+      );
     const labelsPath = output.replace(/\.[a-z0-9]+$/i, '') + '.labels.json';
     for (const p of [output, labelsPath]) {
       if (existsSync(p) && !args.flags.has('force')) throw new UsageError(`"${p}" exists (use --force to replace it)`);
     }
     const hand = flagString(args, 'hand');
-    if (hand !== undefined && hand !== 'left' && hand !== 'right') throw new UsageError(`--hand must be left or right, got "${hand}"`);
+    if (hand !== undefined && hand !== 'left' && hand !== 'right')
+      throw new UsageError(`--hand must be left or right, got "${hand}"`);
     const seed = flagNumber(args, 'seed', 1)!;
-    if (!Number.isSafeInteger(seed) || seed < 0) throw new UsageError(`--seed must be a whole number >= 0, got "${flagString(args, 'seed')}"`);
+    if (!Number.isSafeInteger(seed) || seed < 0)
+      throw new UsageError(`--seed must be a whole number >= 0, got "${flagString(args, 'seed')}"`);
     const opts: GenerateOptions = {
       scenario,
       seconds: flagNumber(args, 'seconds', 30)!,
@@ -89,25 +107,29 @@ Prints one JSON line: the files written, frames, labelled frames and the behavio
     num('camera-tilt', 'cameraTilt');
 
     const { recording, labels, truth } = generate(opts);
-    const chunks = output.toLowerCase().endsWith('.json') ? writeAzureJson(recording, { pretty: !args.flags.has('compact') }) : writer.write(recording);
+    const chunks = output.toLowerCase().endsWith('.json')
+      ? writeAzureJson(recording, { pretty: !args.flags.has('compact') })
+      : writer.write(recording);
     await writeTextFile(output, chunks);
     await writeTextFile(labelsPath, [serializeLabelFile(labels)]);
     let labelled = 0;
     const mask = new Uint8Array(labels.frameCount);
     for (const s of labels.segments) mask.fill(1, s.start, s.end);
     for (const m of mask) labelled += m;
-    process.stdout.write(JSON.stringify({
-      recording: resolve(output),
-      labels: resolve(labelsPath),
-      scenario,
-      seed,
-      frames: recording.frameCount,
-      labelledFrames: labelled,
-      framesWithoutBody: recording.present.reduce((a, p) => a + (p ? 0 : 1), 0),
-      height: Math.round(truth.performer.height * 1000) / 1000,
-      distance: Math.round(truth.placement.distance * 1000) / 1000,
-      behaviours: truth.events.map((e) => ({ kind: e.kind, note: e.note, frames: [e.startFrame, e.endFrame] })),
-    }) + '\n');
+    process.stdout.write(
+      JSON.stringify({
+        recording: resolve(output),
+        labels: resolve(labelsPath),
+        scenario,
+        seed,
+        frames: recording.frameCount,
+        labelledFrames: labelled,
+        framesWithoutBody: recording.present.reduce((a, p) => a + (p ? 0 : 1), 0),
+        height: Math.round(truth.performer.height * 1000) / 1000,
+        distance: Math.round(truth.placement.distance * 1000) / 1000,
+        behaviours: truth.events.map((e) => ({ kind: e.kind, note: e.note, frames: [e.startFrame, e.endFrame] })),
+      }) + '\n',
+    );
     return 0;
   },
 };

@@ -20,7 +20,11 @@ export function boneLengthsOf(positions: ArrayLike<number>): Float64Array {
  * A performer's bone lengths: the per-bone median over the frames that have a body, which shrugs off
  * the tracking glitches that stretch a bone for a few frames. Falls back to adult defaults.
  */
-export function medianBoneLengths(positions: Float32Array | Float64Array, present: ArrayLike<number>, frameCount: number): Float64Array {
+export function medianBoneLengths(
+  positions: Float32Array | Float64Array,
+  present: ArrayLike<number>,
+  frameCount: number,
+): Float64Array {
   const per: number[][] = Array.from({ length: JOINT_COUNT }, () => []);
   const stride = Math.max(1, Math.floor(frameCount / 2000)); // a sample is plenty for a median
   for (let f = 0; f < frameCount; f += stride) {

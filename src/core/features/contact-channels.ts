@@ -92,11 +92,13 @@ export function contactChannels(
   const mid = p[J.SpineShoulder * 3]!;
   const crossed = sigmoid(-Math.max(p[J.WristLeft * 3]! - mid, mid - p[J.WristRight * 3]!) / 0.02);
   const hip = (hand: number, wrist: number, hipJoint: number): number =>
-    sigmoid((0.1 - Math.min(counts(measured, hand) ? dist(p, hand, hipJoint) : Infinity, dist(p, wrist, hipJoint))) / 0.01);
+    sigmoid(
+      (0.1 - Math.min(counts(measured, hand) ? dist(p, hand, hipJoint) : Infinity, dist(p, wrist, hipJoint))) / 0.01,
+    );
   out[outOffset + 2] = Math.max(hip(J.HandLeft, J.WristLeft, J.HipLeft), crossed);
   out[outOffset + 3] = Math.max(hip(J.HandRight, J.WristRight, J.HipRight), crossed);
   const hipWidth = p[J.HipLeft * 3]! - p[J.HipRight * 3]!;
-  const passed = -(p[J.AnkleLeft * 3]! - p[J.AnkleRight * 3]!) / (hipWidth > 1e-6 ? hipWidth : 1e-6);
+  const passed = -(p[J.AnkleLeft * 3]! - p[J.AnkleRight * 3]!) / Math.max(hipWidth, 1e-6);
   const legs = sigmoid((passed - LEGS_CROSSED_AT) / LEGS_CROSSED_WIDTH);
   out[outOffset + 4] = legs;
   out[outOffset + 5] = legs;

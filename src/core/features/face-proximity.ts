@@ -58,8 +58,15 @@ export function canonicalPose(features: ArrayLike<number>, offset: number, scrat
 }
 
 /** faceProximity of a pose already decoded by canonicalPose. */
-export function faceProximityOf(p: ArrayLike<number>, out: { [i: number]: number }, outOffset: number, measured?: MeasuredJoints): void {
-  const hx = p[J.Head * 3]!, hy = p[J.Head * 3 + 1]!, hz = p[J.Head * 3 + 2]!;
+export function faceProximityOf(
+  p: ArrayLike<number>,
+  out: { [i: number]: number },
+  outOffset: number,
+  measured?: MeasuredJoints,
+): void {
+  const hx = p[J.Head * 3]!,
+    hy = p[J.Head * 3 + 1]!,
+    hz = p[J.Head * 3 + 2]!;
   for (let side = 0; side < 2; side++) {
     let best = Infinity;
     for (const j of HANDS[side]!) {

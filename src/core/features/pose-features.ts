@@ -1,6 +1,13 @@
 import type { Quat } from '../math/quat.js';
 import {
-  conjugate, fromBasis, fromRotationVector, fromUnitVectors, multiply, rotate, rotationY, toRotationVector,
+  conjugate,
+  fromBasis,
+  fromRotationVector,
+  fromUnitVectors,
+  multiply,
+  rotate,
+  rotationY,
+  toRotationVector,
 } from '../math/quat.js';
 import type { Vec3 } from '../math/vec3.js';
 import { cross, normalize, readVec3, sub } from '../math/vec3.js';

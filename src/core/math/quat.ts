@@ -30,11 +30,7 @@ export function rotate(q: Quat, v: Vec3): Vec3 {
   const tx = 2 * (y * v[2] - z * v[1]);
   const ty = 2 * (z * v[0] - x * v[2]);
   const tz = 2 * (x * v[1] - y * v[0]);
-  return [
-    v[0] + w * tx + (y * tz - z * ty),
-    v[1] + w * ty + (z * tx - x * tz),
-    v[2] + w * tz + (x * ty - y * tx),
-  ];
+  return [v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)];
 }
 
 export function fromAxisAngle(axis: Vec3, angle: number): Quat {
@@ -59,9 +55,15 @@ export function fromUnitVectors(a: Vec3, b: Vec3): Quat {
 
 /** Rotation whose columns are the given orthonormal axes (world-from-local). */
 export function fromBasis(x: Vec3, y: Vec3, z: Vec3): Quat {
-  const m00 = x[0], m01 = y[0], m02 = z[0];
-  const m10 = x[1], m11 = y[1], m12 = z[1];
-  const m20 = x[2], m21 = y[2], m22 = z[2];
+  const m00 = x[0],
+    m01 = y[0],
+    m02 = z[0];
+  const m10 = x[1],
+    m11 = y[1],
+    m12 = z[1];
+  const m20 = x[2],
+    m21 = y[2],
+    m22 = z[2];
   const tr = m00 + m11 + m22;
   let q: Quat;
   if (tr > 0) {
@@ -84,7 +86,10 @@ export function fromBasis(x: Vec3, y: Vec3, z: Vec3): Quat {
 export function toRotationVector(q: Quat): Vec3 {
   let [x, y, z, w] = q;
   if (w < 0) {
-    x = -x; y = -y; z = -z; w = -w;
+    x = -x;
+    y = -y;
+    z = -z;
+    w = -w;
   }
   const s = Math.sqrt(x * x + y * y + z * z);
   if (s < 1e-12) return [2 * x, 2 * y, 2 * z];
@@ -107,7 +112,11 @@ export function slerp(a: Quat, b: Quat, t: number): Quat {
   let [bx, by, bz, bw] = b;
   let d = a[0] * bx + a[1] * by + a[2] * bz + a[3] * bw;
   if (d < 0) {
-    bx = -bx; by = -by; bz = -bz; bw = -bw; d = -d;
+    bx = -bx;
+    by = -by;
+    bz = -bz;
+    bw = -bw;
+    d = -d;
   }
   if (d > 0.9995) {
     return normalizeQuat([

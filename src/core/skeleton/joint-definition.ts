@@ -90,14 +90,23 @@ export function applyJointDefinition(
   }
 }
 
-const midpoint = (a: readonly number[], b: readonly number[]): number[] => [0.5 * (a[0]! + b[0]!), 0.5 * (a[1]! + b[1]!), 0.5 * (a[2]! + b[2]!)];
+const midpoint = (a: readonly number[], b: readonly number[]): number[] => [
+  0.5 * (a[0]! + b[0]!),
+  0.5 * (a[1]! + b[1]!),
+  0.5 * (a[2]! + b[2]!),
+];
 
 /**
  * The midpoint of a and b moved by `drop` x half their distance along the line from the midpoint to
  * `towards`, made perpendicular to a-b (a negative drop moves away from `towards`): where the rest skeleton
  * hangs a pair of joints below (or above) the point between them. null for a degenerate pose.
  */
-function raisedMidpoint(a: readonly number[], b: readonly number[], towards: readonly number[], drop: number): number[] | null {
+function raisedMidpoint(
+  a: readonly number[],
+  b: readonly number[],
+  towards: readonly number[],
+  drop: number,
+): number[] | null {
   const mid = midpoint(a, b);
   const across = [a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!];
   const width = Math.hypot(across[0]!, across[1]!, across[2]!);
@@ -131,7 +140,10 @@ export function measuredSlots(confidence: ArrayLike<number>, out: Uint8Array, of
     const p = PARENT[j]!;
     const c = confidence[offset + j]!;
     if (p < 0) {
-      out[j] = isMeasured(c) && isMeasured(confidence[offset + J.HipLeft]!) && isMeasured(confidence[offset + J.HipRight]!) ? 1 : 0;
+      out[j] =
+        isMeasured(c) && isMeasured(confidence[offset + J.HipLeft]!) && isMeasured(confidence[offset + J.HipRight]!)
+          ? 1
+          : 0;
     } else out[j] = isMeasured(c) && isMeasured(confidence[offset + p]!) ? 1 : 0;
   }
   return out;

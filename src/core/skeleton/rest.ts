@@ -16,7 +16,10 @@ set(J.SpineMid, [0, 1, 0]);
 set(J.SpineShoulder, [0, 1, 0]);
 set(J.Neck, [0, 1, 0]);
 set(J.Head, [0, 1, 0]);
-for (const [side, s] of [['Left', 1], ['Right', -1]] as const) {
+for (const [side, s] of [
+  ['Left', 1],
+  ['Right', -1],
+] as const) {
   set(J[`Shoulder${side}`], [s, -0.15, 0]);
   set(J[`Elbow${side}`], [s, 0, 0]);
   set(J[`Wrist${side}`], [s, 0, 0]);
@@ -56,4 +59,6 @@ export const DEFAULT_BONE_LENGTH: readonly number[] = (() => {
 })();
 
 /** Bones as [parent, child] pairs (24). */
-export const BONES: readonly (readonly [number, number])[] = PARENT.flatMap((p, c) => (p >= 0 ? [[p, c] as const] : []));
+export const BONES: readonly (readonly [number, number])[] = PARENT.flatMap((p, c) =>
+  p >= 0 ? [[p, c] as const] : [],
+);

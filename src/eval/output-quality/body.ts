@@ -1,4 +1,16 @@
-import { add, dot, FEATURE_SIZE, J, JOINT_COUNT, PART_JOINTS, PART_NAMES, readVec3, scale, sub, type Vec3 } from '../../core/index.js';
+import {
+  add,
+  dot,
+  FEATURE_SIZE,
+  J,
+  JOINT_COUNT,
+  PART_JOINTS,
+  PART_NAMES,
+  readVec3,
+  scale,
+  sub,
+  type Vec3,
+} from '../../core/index.js';
 import { BASELINE_RULES, BaselineScorer } from '../../pipeline/index.js';
 import type { InputTrack, OutputTrack } from './tracks.js';
 import { FROM_SEGMENT } from './tracks.js';
@@ -62,10 +74,19 @@ export function segmentDistance(p1: Vec3, q1: Vec3, p2: Vec3, q2: Vec3): number 
 }
 
 const ARM_BONES = {
-  left: [[J.ElbowLeft, J.WristLeft, FOREARM_RADIUS], [J.WristLeft, J.HandTipLeft, HAND_RADIUS]],
-  right: [[J.ElbowRight, J.WristRight, FOREARM_RADIUS], [J.WristRight, J.HandTipRight, HAND_RADIUS]],
+  left: [
+    [J.ElbowLeft, J.WristLeft, FOREARM_RADIUS],
+    [J.WristLeft, J.HandTipLeft, HAND_RADIUS],
+  ],
+  right: [
+    [J.ElbowRight, J.WristRight, FOREARM_RADIUS],
+    [J.WristRight, J.HandTipRight, HAND_RADIUS],
+  ],
 } as const;
-const BODY = [[J.SpineBase, J.SpineShoulder, TORSO_RADIUS], [J.Neck, J.Head, HEAD_RADIUS]] as const;
+const BODY = [
+  [J.SpineBase, J.SpineShoulder, TORSO_RADIUS],
+  [J.Neck, J.Head, HEAD_RADIUS],
+] as const;
 
 /**
  * How deep (m) one arm's forearm or hand capsule goes into the torso or head capsule in one pose (75
@@ -132,12 +153,14 @@ export function footSlide(input: InputTrack, out: OutputTrack): FootSlide {
       const leg = partFromSegment(out, t, part);
       if (out.idle[t - 1] && !out.idle[t]) stepIn = true;
       if (stepIn && (!leg || !stillBlendingFromIdle(out, t, part))) stepIn = false;
-      const planted = input.present[t] && input.present[t - 1] && planarStep(input.positions, t, ankle, true) < PLANTED_STEP;
+      const planted =
+        input.present[t] && input.present[t - 1] && planarStep(input.positions, t, ankle, true) < PLANTED_STEP;
       if (!leg || !planted || stepIn) {
         run = 0;
         continue;
       }
-      const slide = Math.max(0, planarStep(out.positions, t, ankle, false) - planarStep(input.positions, t, ankle, false)) * 1000;
+      const slide =
+        Math.max(0, planarStep(out.positions, t, ankle, false) - planarStep(input.positions, t, ankle, false)) * 1000;
       mm[t] = Math.max(mm[t]!, slide);
       run += slide;
       if (run > worstMm) {

@@ -48,7 +48,9 @@ export function calmEpisodes(input: InputTrack, out: OutputTrack): CalmEpisode[]
       const op = handMotion(input.positions, input.present, hand, Math.max(0, start - before), start - 1, out.fps);
       const shown = handMotion(out.positions, null, hand, start, end, out.fps);
       episodes.push({
-        part, start, end,
+        part,
+        start,
+        end,
         handRiseM: op.frames ? Math.max(0, shown.rise - op.rise) : 0,
         speedRatio: shown.peakSpeed / Math.max(CALM_MIN_SPEED, op.peakSpeed),
         peakFrame: shown.peakFrame,
@@ -67,7 +69,12 @@ function replacedLive(out: OutputTrack, t: number, q: number): boolean {
  * (m) and its peak speed relative to SpineBase (m/s, between consecutive frames both there).
  */
 export function handMotion(
-  pos: ArrayLike<number>, present: ArrayLike<number> | null, hand: number, from: number, to: number, fps: number,
+  pos: ArrayLike<number>,
+  present: ArrayLike<number> | null,
+  hand: number,
+  from: number,
+  to: number,
+  fps: number,
 ): { rise: number; peakSpeed: number; peakFrame: number; frames: number } {
   let rise = -Infinity;
   let peakSpeed = 0;

@@ -7,7 +7,14 @@ import type { InputTrack, OutputTrack } from './tracks.js';
  * making it. What counts as an addressing segment, carrying it and making it is defined once, in
  * src/pipeline/addressing.ts, which the selector uses to avoid them.
  */
-export { ADDRESSING_GESTURES, GESTURE_FROM_REST, SAME_GESTURE, addressingGesture, partDistance, restPose } from '../../pipeline/index.js';
+export {
+  ADDRESSING_GESTURES,
+  GESTURE_FROM_REST,
+  SAME_GESTURE,
+  addressingGesture,
+  partDistance,
+  restPose,
+} from '../../pipeline/index.js';
 
 /** Per output frame, 1 where a replaced part plays an addressing gesture the operator is not making. */
 export function addedGestureFrames(

@@ -10,13 +10,30 @@ export { jointSteps, jointAccelerations, accelerationAt, percentile } from './st
 export { atSeam, inputMotionQuantiles, seamMeasure } from './seam.js';
 export type { SeamMeasure } from './seam.js';
 export {
-  armPenetration, footSlide, interpenetration, jointLimitFrames, partFromSegment, segmentDistance,
-  FOREARM_RADIUS, HAND_RADIUS, HEAD_RADIUS, PLANTED_STEP, TORSO_RADIUS,
+  armPenetration,
+  footSlide,
+  interpenetration,
+  jointLimitFrames,
+  partFromSegment,
+  segmentDistance,
+  FOREARM_RADIUS,
+  HAND_RADIUS,
+  HEAD_RADIUS,
+  PLANTED_STEP,
+  TORSO_RADIUS,
 } from './body.js';
 export type { FootSlide } from './body.js';
 export { calmEpisodes, handMotion, CALM_BEFORE_S, CALM_MIN_SPEED } from './calm.js';
 export type { CalmEpisode } from './calm.js';
-export { addedGestureFrames, addressingGesture, partDistance, restPose, ADDRESSING_GESTURES, GESTURE_FROM_REST, SAME_GESTURE } from './gesture.js';
+export {
+  addedGestureFrames,
+  addressingGesture,
+  partDistance,
+  restPose,
+  ADDRESSING_GESTURES,
+  GESTURE_FROM_REST,
+  SAME_GESTURE,
+} from './gesture.js';
 export { outputFlags } from './still-polite.js';
 export { judgeMotion, judgeOutput, OUTPUT_MEASURES } from './judge.js';
 export type { OutputMeasure, OutputReport, OutputSummary } from './judge.js';

@@ -24,7 +24,14 @@ export interface OutputSummary {
 }
 
 /** The measures that make the per-frame output score, and the worst moment's name. */
-export const OUTPUT_MEASURES = ['seam', 'flagged', 'addedGesture', 'interpenetration', 'footSlide', 'jointLimit'] as const;
+export const OUTPUT_MEASURES = [
+  'seam',
+  'flagged',
+  'addedGesture',
+  'interpenetration',
+  'footSlide',
+  'jointLimit',
+] as const;
 export type OutputMeasure = (typeof OUTPUT_MEASURES)[number];
 
 export interface OutputReport {
@@ -126,7 +133,8 @@ export function judgeMotion(
   }
   let worst: OutputReport['worst'] = null;
   for (let t = 0; t < n; t++) {
-    if (frameScore[t]! > (worst?.score ?? 0)) worst = { frame: t, measure: OUTPUT_MEASURES[frameMeasure[t]!]!, score: frameScore[t]! };
+    if (frameScore[t]! > (worst?.score ?? 0))
+      worst = { frame: t, measure: OUTPUT_MEASURES[frameMeasure[t]!]!, score: frameScore[t]! };
   }
   let flaggedFrames = 0;
   if (flagged) for (let t = 0; t < n; t++) flaggedFrames += flagged[t]!;
@@ -140,9 +148,16 @@ export function judgeMotion(
     },
     inputStepP99: own.pooled.step,
     inputAccelP99: own.pooled.accel,
-    worstSeam: seam.worst.frame >= 0
-      ? { frame: seam.worst.frame, joint: JOINT_NAMES[seam.worst.joint]!, step: seam.worst.step, inputP99: own.step[seam.worst.joint]!, ratio: seam.worst.ratio }
-      : null,
+    worstSeam:
+      seam.worst.frame >= 0
+        ? {
+            frame: seam.worst.frame,
+            joint: JOINT_NAMES[seam.worst.joint]!,
+            step: seam.worst.step,
+            inputP99: own.step[seam.worst.joint]!,
+            ratio: seam.worst.ratio,
+          }
+        : null,
     worstSeamAccelRatio: seam.worstAccel.ratio,
     jointLimitFrames: jointLimitCount,
     replacedFrames,

@@ -25,7 +25,10 @@ export function atSeam(out: OutputTrack, t: number, j: number): boolean {
  * geodesic step and acceleration over the tracked input; `pooled` over every joint. A joint the operator
  * never moved still may move at the pipeline's slowest blend (BLEND_MIN_SPEED), so no quantile is below it.
  */
-export function inputMotionQuantiles(input: InputTrack, p = 0.99): { step: Float64Array; accel: Float64Array; pooled: { step: number; accel: number } } {
+export function inputMotionQuantiles(
+  input: InputTrack,
+  p = 0.99,
+): { step: Float64Array; accel: Float64Array; pooled: { step: number; accel: number } } {
   const n = input.frames;
   const steps = jointSteps(input.features, n, input.present);
   const acc = new Float32Array(n * JOINT_COUNT).fill(NaN);
@@ -80,7 +83,10 @@ export function seamMeasure(out: OutputTrack, own: { step: ArrayLike<number>; ac
     for (let j = 0; j < JOINT_COUNT; j++) {
       if (!atSeam(out, t, j)) continue;
       any = true;
-      const s = angleBetween(jointRotation(out.features, t * FEATURE_SIZE, j), jointRotation(out.features, (t - 1) * FEATURE_SIZE, j));
+      const s = angleBetween(
+        jointRotation(out.features, t * FEATURE_SIZE, j),
+        jointRotation(out.features, (t - 1) * FEATURE_SIZE, j),
+      );
       const r = s / own.step[j]!;
       if (r > ratio[t]!) {
         ratio[t] = r;

@@ -1,4 +1,4 @@
-import { angleBetween, conjugate, FEATURE_SIZE, fromRotationVector, JOINT_COUNT, jointRotation, multiply, type Quat } from '../../core/index.js';
+import { angleBetween, conjugate, FEATURE_SIZE, JOINT_COUNT, jointRotation, multiply } from '../../core/index.js';
 
 /**
  * Per-frame joint motion as geodesic angles between consecutive local rotations. A difference of
@@ -16,7 +16,10 @@ export function jointSteps(features: ArrayLike<number>, frames: number, valid?: 
   for (let t = 1; t < frames; t++) {
     if (valid && (!valid[t] || !valid[t - 1])) continue;
     for (let j = 0; j < JOINT_COUNT; j++) {
-      out[t * JOINT_COUNT + j] = angleBetween(jointRotation(features, t * FEATURE_SIZE, j), jointRotation(features, (t - 1) * FEATURE_SIZE, j));
+      out[t * JOINT_COUNT + j] = angleBetween(
+        jointRotation(features, t * FEATURE_SIZE, j),
+        jointRotation(features, (t - 1) * FEATURE_SIZE, j),
+      );
     }
   }
   return out;
@@ -27,7 +30,11 @@ export function jointSteps(features: ArrayLike<number>, frames: number, valid?: 
  * joint's per-frame rotation changed (a geodesic acceleration, rad per frame squared). NaN where any of
  * the three frames is missing.
  */
-export function jointAccelerations(features: ArrayLike<number>, frames: number, valid?: ArrayLike<number>): Float32Array {
+export function jointAccelerations(
+  features: ArrayLike<number>,
+  frames: number,
+  valid?: ArrayLike<number>,
+): Float32Array {
   checkRows(features, frames);
   const out = new Float32Array(frames * JOINT_COUNT).fill(NaN);
   for (let t = 2; t < frames; t++) {
@@ -57,5 +64,6 @@ export function percentile(values: ArrayLike<number>, p: number): number {
 
 function checkRows(features: ArrayLike<number>, frames: number): void {
   if (!Number.isInteger(frames) || frames < 0) throw new RangeError(`frame count ${frames} is not a whole number`);
-  if (features.length < frames * FEATURE_SIZE) throw new RangeError(`${features.length} feature values for ${frames} frames of ${FEATURE_SIZE}`);
+  if (features.length < frames * FEATURE_SIZE)
+    throw new RangeError(`${features.length} feature values for ${frames} frames of ${FEATURE_SIZE}`);
 }

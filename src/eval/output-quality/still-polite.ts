@@ -19,15 +19,24 @@ export async function outputFlags(
   const ratio = new Float32Array(n);
   const thr = effectiveThresholds(settings, models.thresholds.joint);
   const rec = {
-    fps: out.fps, frameCount: n, positions: out.positions,
-    confidence: new Float32Array(n * JOINT_COUNT).fill(1), present: new Uint8Array(n).fill(1),
+    fps: out.fps,
+    frameCount: n,
+    positions: out.positions,
+    confidence: new Float32Array(n * JOINT_COUNT).fill(1),
+    present: new Uint8Array(n).fill(1),
   };
   if (out.positions.length !== n * FEATURE_SIZE) throw new RangeError('output track positions do not match its frames');
-  await scoreRecording(rec, models, settings, (f) => {
-    if (f.flaggedParts.length) flagged[f.i] = 1;
-    let r = 0;
-    for (let j = 0; j < JOINT_COUNT; j++) r = Math.max(r, f.scores[j]! / thr[j]!);
-    ratio[f.i] = r;
-  }, options.lookahead !== undefined ? { lookahead: options.lookahead } : {});
+  await scoreRecording(
+    rec,
+    models,
+    settings,
+    (f) => {
+      if (f.flaggedParts.length) flagged[f.i] = 1;
+      let r = 0;
+      for (let j = 0; j < JOINT_COUNT; j++) r = Math.max(r, f.scores[j]! / thr[j]!);
+      ratio[f.i] = r;
+    },
+    options.lookahead !== undefined ? { lookahead: options.lookahead } : {},
+  );
   return { flagged, ratio };
 }

@@ -1,4 +1,14 @@
-import { decodePose, DecorumError, encodePose, FEATURE_SIZE, JOINT_COUNT, JOINT_PART, medianBoneLengths, PART_COUNT, type RootTransform } from '../../core/index.js';
+import {
+  decodePose,
+  DecorumError,
+  encodePose,
+  FEATURE_SIZE,
+  JOINT_COUNT,
+  JOINT_PART,
+  medianBoneLengths,
+  PART_COUNT,
+  type RootTransform,
+} from '../../core/index.js';
 
 /** What the judge needs of each pipeline output frame (a FrameOutput has all of it). */
 export interface JudgedFrame {
@@ -51,7 +61,12 @@ export interface OutputTrack {
   positions: Float32Array;
 }
 
-export function inputTrack(rec: { fps: number; frameCount: number; positions: Float32Array; present: Uint8Array }): InputTrack {
+export function inputTrack(rec: {
+  fps: number;
+  frameCount: number;
+  positions: Float32Array;
+  present: Uint8Array;
+}): InputTrack {
   const n = rec.frameCount;
   const features = new Float32Array(n * FEATURE_SIZE);
   const tmp = new Float64Array(FEATURE_SIZE);
@@ -77,11 +92,19 @@ export class OutputRecorder {
     const n = rec.frameCount;
     this.bones = medianBoneLengths(rec.positions, rec.present, n);
     this.t = {
-      frames: n, fps: rec.fps,
-      present: new Uint8Array(n), idle: new Uint8Array(n), replaced: new Uint8Array(n * PART_COUNT),
-      source: new Uint8Array(n * JOINT_COUNT), blending: new Uint8Array(n * JOINT_COUNT), connected: new Uint8Array(n),
-      segment: new Int32Array(n).fill(-1), tau: new Int32Array(n), segmentNames: new Map(),
-      features: new Float32Array(n * FEATURE_SIZE), positions: new Float32Array(n * FEATURE_SIZE),
+      frames: n,
+      fps: rec.fps,
+      present: new Uint8Array(n),
+      idle: new Uint8Array(n),
+      replaced: new Uint8Array(n * PART_COUNT),
+      source: new Uint8Array(n * JOINT_COUNT),
+      blending: new Uint8Array(n * JOINT_COUNT),
+      connected: new Uint8Array(n),
+      segment: new Int32Array(n).fill(-1),
+      tau: new Int32Array(n),
+      segmentNames: new Map(),
+      features: new Float32Array(n * FEATURE_SIZE),
+      positions: new Float32Array(n * FEATURE_SIZE),
     };
   }
 
@@ -112,7 +135,8 @@ export class OutputRecorder {
 
   /** The track; every frame of the recording must have been added. */
   finish(): OutputTrack {
-    if (this.next !== this.t.frames) throw new DecorumError(`only ${this.next} of ${this.t.frames} output frames were recorded`, { field: 'frames' });
+    if (this.next !== this.t.frames)
+      throw new DecorumError(`only ${this.next} of ${this.t.frames} output frames were recorded`, { field: 'frames' });
     return this.t;
   }
 }

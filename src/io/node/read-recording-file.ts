@@ -11,7 +11,9 @@ export async function readRecordingFile(path: string, options?: ReadOptions): Pr
     if (s.isDirectory()) throw new DecorumError('is a directory, not a recording file', { file: path });
   } catch (e) {
     if (e instanceof DecorumError) throw e;
-    throw new DecorumError(`cannot read the file (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, { file: path });
+    throw new DecorumError(`cannot read the file (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`, {
+      file: path,
+    });
   }
   const stream = createReadStream(path, { highWaterMark: 1 << 20 });
   try {

@@ -1,4 +1,15 @@
-import { add, type BoneFrames, encodePose, FEATURE_SIZE, J, JOINT_COUNT, type Quat, type Recording, scale, type Vec3 } from '../../core/index.js';
+import {
+  add,
+  type BoneFrames,
+  encodePose,
+  FEATURE_SIZE,
+  J,
+  JOINT_COUNT,
+  type Quat,
+  type Recording,
+  scale,
+  type Vec3,
+} from '../../core/index.js';
 import { AZURE_FOR_JOINT, AZURE_JOINT_COUNT, AZURE_JOINT_NAMES, confidenceLevel } from '../azure-joints.js';
 import type { AzureBody } from '../azure-json-writer.js';
 import { azureJoints, writeAzureJsonFrames } from '../azure-json-writer.js';
@@ -58,13 +69,17 @@ export function azurePoints(pos: ArrayLike<number>, F: BoneFrames): { positions:
   const ss = pose.at(J.SpineShoulder);
   positions[A.NECK] = lerp(ss, pose.at(J.Neck), P.neckAt);
   const up = pose.headAxes().up;
-  for (const [side, S] of [['Left', 'LEFT'], ['Right', 'RIGHT']] as const) {
+  for (const [side, S] of [
+    ['Left', 'LEFT'],
+    ['Right', 'RIGHT'],
+  ] as const) {
     const c = lerp(ss, pose.at(J[`Shoulder${side}`]), P.clavicleAt);
     positions[A[`CLAVICLE_${S}`]] = add(add(c, scale(forward, P.clavicleForward)), scale(up, -P.clavicleDown));
   }
   const head = pose.at(J.Head);
   const h = pose.headAxes();
-  const inHead = (v: Vec3, side = 1): Vec3 => add(add(add(head, scale(h.left, v[0] * side)), scale(h.up, v[1])), scale(h.forward, v[2]));
+  const inHead = (v: Vec3, side = 1): Vec3 =>
+    add(add(add(head, scale(h.left, v[0] * side)), scale(h.up, v[1])), scale(h.forward, v[2]));
   positions[A.NOSE] = inHead(P.nose);
   positions[A.EYE_LEFT] = inHead(P.eye);
   positions[A.EYE_RIGHT] = inHead(P.eye, -1);
@@ -82,7 +97,8 @@ const SOURCES: number[][] = (() => {
   s[A.NECK] = [J.SpineShoulder, J.Neck];
   s[A.CLAVICLE_LEFT] = [J.SpineShoulder, J.ShoulderLeft];
   s[A.CLAVICLE_RIGHT] = [J.SpineShoulder, J.ShoulderRight];
-  for (const n of ['NOSE', 'EYE_LEFT', 'EYE_RIGHT', 'EAR_LEFT', 'EAR_RIGHT'] as const) s[A[n]] = [J.Neck, J.Head, J.ShoulderLeft, J.ShoulderRight];
+  for (const n of ['NOSE', 'EYE_LEFT', 'EYE_RIGHT', 'EAR_LEFT', 'EAR_RIGHT'] as const)
+    s[A[n]] = [J.Neck, J.Head, J.ShoulderLeft, J.ShoulderRight];
   return s;
 })();
 
@@ -100,18 +116,22 @@ export function asAzure(rec: Recording): Promise<Recording> {
   const withConfidence = rec.confidence.some((c) => c < 1);
   const features = new Float64Array(FEATURE_SIZE);
   const F: BoneFrames = new Array<Quat>(JOINT_COUNT);
-  return readBack(rec, 'azure', writeAzureJsonFrames({
-    frameCount: rec.frameCount,
-    timestamps: rec.timestamps,
-    bodyId: 1,
-    sdkVersion: 'none (Decorum source view: Azure Kinect joint definition)',
-    source: rec.info.source ?? '',
-    body(i): AzureBody | null {
-      if (!rec.present[i]) return null;
-      const pos = rec.positions.subarray(i * FEATURE_SIZE, (i + 1) * FEATURE_SIZE);
-      encodePose(pos, features, F);
-      const conf = rec.confidence.subarray(i * JOINT_COUNT, (i + 1) * JOINT_COUNT);
-      return { ...azurePoints(pos, F), levels: withConfidence ? azureLevels(conf) : null };
-    },
-  }));
+  return readBack(
+    rec,
+    'azure',
+    writeAzureJsonFrames({
+      frameCount: rec.frameCount,
+      timestamps: rec.timestamps,
+      bodyId: 1,
+      sdkVersion: 'none (Decorum source view: Azure Kinect joint definition)',
+      source: rec.info.source ?? '',
+      body(i): AzureBody | null {
+        if (!rec.present[i]) return null;
+        const pos = rec.positions.subarray(i * FEATURE_SIZE, (i + 1) * FEATURE_SIZE);
+        encodePose(pos, features, F);
+        const conf = rec.confidence.subarray(i * JOINT_COUNT, (i + 1) * JOINT_COUNT);
+        return { ...azurePoints(pos, F), levels: withConfidence ? azureLevels(conf) : null };
+      },
+    }),
+  );
 }

@@ -1,4 +1,23 @@
-import { add, conjugate, cross, DecorumError, dot, FEATURE_SIZE, fromBasis, fromUnitVectors, J, length, multiply, normalize, type Quat, type Recording, rotate, scale, sub, type Vec3 } from '../../core/index.js';
+import {
+  add,
+  conjugate,
+  cross,
+  DecorumError,
+  dot,
+  FEATURE_SIZE,
+  fromBasis,
+  fromUnitVectors,
+  J,
+  length,
+  multiply,
+  normalize,
+  type Quat,
+  type Recording,
+  rotate,
+  scale,
+  sub,
+  type Vec3,
+} from '../../core/index.js';
 import { quatToEulerZXY, unwrapDegrees } from '../euler.js';
 import { lerp, nearestTracked, Pose, readBack, restoreAbsence, spineMidAt } from './common.js';
 
@@ -35,7 +54,7 @@ export const BVH_PLACEMENT = {
 } as const;
 
 /** How a rig joint's world rotation is found each frame. */
-const enum Frame {
+enum Frame {
   /** Shortest arc from the parent's frame turning the rest direction onto the bone: twist comes down
    * the chain, as the pose features do it (pose-features.ts). */
   Arc,
@@ -67,37 +86,119 @@ function buildRig(): RigJoint[] {
   const rig: RigJoint[] = [];
   const add1 = (j: RigJoint): number => rig.push(j) - 1;
   const hips = add1({
-    name: 'Hips', parent: -1, rest: [0, 1, 0], frame: Frame.Cross,
-    across: (p) => sub(p.at(J.HipLeft), p.at(J.HipRight)), at: (p) => p.at(J.SpineBase),
+    name: 'Hips',
+    parent: -1,
+    rest: [0, 1, 0],
+    frame: Frame.Cross,
+    across: (p) => sub(p.at(J.HipLeft), p.at(J.HipRight)),
+    at: (p) => p.at(J.SpineBase),
   });
-  const spine = add1({ name: 'Spine', parent: hips, rest: [0, 1, 0], frame: Frame.Arc, at: (p) => along(p, P.spine.at, P.spine.forward) });
-  const spine1 = add1({ name: 'Spine1', parent: spine, rest: [0, 1, 0], frame: Frame.Arc, at: (p) => along(p, P.spine1.at, P.spine1.forward) });
+  const spine = add1({
+    name: 'Spine',
+    parent: hips,
+    rest: [0, 1, 0],
+    frame: Frame.Arc,
+    at: (p) => along(p, P.spine.at, P.spine.forward),
+  });
+  const spine1 = add1({
+    name: 'Spine1',
+    parent: spine,
+    rest: [0, 1, 0],
+    frame: Frame.Arc,
+    at: (p) => along(p, P.spine1.at, P.spine1.forward),
+  });
   const spine2 = add1({
-    name: 'Spine2', parent: spine1, rest: [0, 1, 0], frame: Frame.Cross,
-    across: (p) => sub(p.at(J.ShoulderLeft), p.at(J.ShoulderRight)), at: (p) => along(p, P.spine2.at, P.spine2.forward),
+    name: 'Spine2',
+    parent: spine1,
+    rest: [0, 1, 0],
+    frame: Frame.Cross,
+    across: (p) => sub(p.at(J.ShoulderLeft), p.at(J.ShoulderRight)),
+    at: (p) => along(p, P.spine2.at, P.spine2.forward),
   });
-  const neck = add1({ name: 'Neck', parent: spine2, rest: [0, 1, 0], frame: Frame.Arc, at: (p) => lerp(p.at(J.SpineShoulder), skullBase(p), P.neckAt) });
+  const neck = add1({
+    name: 'Neck',
+    parent: spine2,
+    rest: [0, 1, 0],
+    frame: Frame.Arc,
+    at: (p) => lerp(p.at(J.SpineShoulder), skullBase(p), P.neckAt),
+  });
   add1({
-    name: 'Head', parent: neck, rest: [0, 1, 0], frame: Frame.Arc, at: skullBase,
+    name: 'Head',
+    parent: neck,
+    rest: [0, 1, 0],
+    frame: Frame.Arc,
+    at: skullBase,
     end: (p) => add(p.at(J.Head), scale(p.headAxes().up, P.headTop)),
   });
-  for (const [side, s] of [['Left', 1], ['Right', -1]] as const) {
+  for (const [side, s] of [
+    ['Left', 1],
+    ['Right', -1],
+  ] as const) {
     const clav = add1({
-      name: `${side}Shoulder`, parent: spine2, rest: [s, 0, 0], frame: Frame.Arc,
-      at: (p) => add(lerp(p.at(J.SpineShoulder), p.at(J[`Shoulder${side}`]), P.clavicleAt), scale(p.forward(), P.clavicleForward)),
+      name: `${side}Shoulder`,
+      parent: spine2,
+      rest: [s, 0, 0],
+      frame: Frame.Arc,
+      at: (p) =>
+        add(
+          lerp(p.at(J.SpineShoulder), p.at(J[`Shoulder${side}`]), P.clavicleAt),
+          scale(p.forward(), P.clavicleForward),
+        ),
     });
-    const arm = add1({ name: `${side}Arm`, parent: clav, rest: [s, 0, 0], frame: Frame.Arc, at: (p) => p.at(J[`Shoulder${side}`]) });
-    const fore = add1({ name: `${side}ForeArm`, parent: arm, rest: [s, 0, 0], frame: Frame.Arc, at: (p) => p.at(J[`Elbow${side}`]) });
+    const arm = add1({
+      name: `${side}Arm`,
+      parent: clav,
+      rest: [s, 0, 0],
+      frame: Frame.Arc,
+      at: (p) => p.at(J[`Shoulder${side}`]),
+    });
+    const fore = add1({
+      name: `${side}ForeArm`,
+      parent: arm,
+      rest: [s, 0, 0],
+      frame: Frame.Arc,
+      at: (p) => p.at(J[`Elbow${side}`]),
+    });
     // LeftHand is the wrist in mocap rigs; its End Site stands for the fingers (no finger joints).
-    add1({ name: `${side}Hand`, parent: fore, rest: [s, 0, 0], frame: Frame.Arc, at: (p) => p.at(J[`Wrist${side}`]), end: (p) => p.at(J[`HandTip${side}`]) });
+    add1({
+      name: `${side}Hand`,
+      parent: fore,
+      rest: [s, 0, 0],
+      frame: Frame.Arc,
+      at: (p) => p.at(J[`Wrist${side}`]),
+      end: (p) => p.at(J[`HandTip${side}`]),
+    });
   }
   for (const side of ['Left', 'Right'] as const) {
-    const up = add1({ name: `${side}UpLeg`, parent: hips, rest: [0, -1, 0], frame: Frame.Arc, at: (p) => p.at(J[`Hip${side}`]) });
-    const leg = add1({ name: `${side}Leg`, parent: up, rest: [0, -1, 0], frame: Frame.Arc, at: (p) => p.at(J[`Knee${side}`]) });
-    const foot = add1({ name: `${side}Foot`, parent: leg, rest: normalize([0, -0.3, 1]), frame: Frame.Arc, at: (p) => p.at(J[`Ankle${side}`]) });
+    const up = add1({
+      name: `${side}UpLeg`,
+      parent: hips,
+      rest: [0, -1, 0],
+      frame: Frame.Arc,
+      at: (p) => p.at(J[`Hip${side}`]),
+    });
+    const leg = add1({
+      name: `${side}Leg`,
+      parent: up,
+      rest: [0, -1, 0],
+      frame: Frame.Arc,
+      at: (p) => p.at(J[`Knee${side}`]),
+    });
+    const foot = add1({
+      name: `${side}Foot`,
+      parent: leg,
+      rest: normalize([0, -0.3, 1]),
+      frame: Frame.Arc,
+      at: (p) => p.at(J[`Ankle${side}`]),
+    });
     add1({
-      name: `${side}ToeBase`, parent: foot, rest: [0, 0, 1], frame: Frame.Arc, at: (p) => p.at(J[`Foot${side}`]),
-      end: (p) => add(p.at(J[`Foot${side}`]), scale(normalize(sub(p.at(J[`Foot${side}`]), p.at(J[`Ankle${side}`]))), P.toeTip)),
+      name: `${side}ToeBase`,
+      parent: foot,
+      rest: [0, 0, 1],
+      frame: Frame.Arc,
+      at: (p) => p.at(J[`Foot${side}`]),
+      end: (p) =>
+        add(p.at(J[`Foot${side}`]), scale(normalize(sub(p.at(J[`Foot${side}`]), p.at(J[`Ankle${side}`]))), P.toeTip)),
     });
   }
   return rig;
@@ -117,7 +218,8 @@ export function* writeRigBvh(rec: Recording, options: BvhViewOptions = {}): Gene
   const rig = BVH_RIG;
   const n = rig.length;
   const nearest = nearestTracked(rec);
-  if (!rec.frameCount || nearest[0]! < 0) throw new DecorumError('nothing to write: no frame has a body', { file: rec.info.source });
+  if (!rec.frameCount || nearest[0]! < 0)
+    throw new DecorumError('nothing to write: no frame has a body', { file: rec.info.source });
   const first = (j: number): number => rig.findIndex((r) => r.parent === j);
   const primary = rig.map((_, j) => first(j));
 
@@ -160,8 +262,14 @@ export function* writeRigBvh(rec: Recording, options: BvhViewOptions = {}): Gene
   };
   const offsets: Vec3[] = rig.map((r, j) => {
     if (r.parent < 0) return [0, 0, 0];
-    if (primary[r.parent] === j) return scale(rig[r.parent]!.rest, median(frames.map((f) => length(sub(pos.get(f)![j]!, pos.get(f)![r.parent]!)))));
-    const local = frames.map((f) => rotate(conjugate(rot.get(f)![r.parent]!), sub(pos.get(f)![j]!, pos.get(f)![r.parent]!)));
+    if (primary[r.parent] === j)
+      return scale(
+        rig[r.parent]!.rest,
+        median(frames.map((f) => length(sub(pos.get(f)![j]!, pos.get(f)![r.parent]!)))),
+      );
+    const local = frames.map((f) =>
+      rotate(conjugate(rot.get(f)![r.parent]!), sub(pos.get(f)![j]!, pos.get(f)![r.parent]!)),
+    );
     return [0, 1, 2].map((k) => median(local.map((v) => v[k]!))) as Vec3;
   });
   const endOffsets: (Vec3 | null)[] = rig.map((r, j) => {
@@ -180,7 +288,9 @@ export function* writeRigBvh(rec: Recording, options: BvhViewOptions = {}): Gene
     const pad = '  '.repeat(depth);
     const r = rig[j]!;
     lines.push(`${pad}${r.parent < 0 ? 'ROOT' : 'JOINT'} ${r.name}`, `${pad}{`, `${pad}  OFFSET ${vec(offsets[j]!)}`);
-    lines.push(`${pad}  CHANNELS ${r.parent < 0 ? '6 Xposition Yposition Zposition' : '3'} Zrotation Xrotation Yrotation`);
+    lines.push(
+      `${pad}  CHANNELS ${r.parent < 0 ? '6 Xposition Yposition Zposition' : '3'} Zrotation Xrotation Yrotation`,
+    );
     const e = endOffsets[j];
     if (e) lines.push(`${pad}  End Site`, `${pad}  {`, `${pad}    OFFSET ${vec(e)}`, `${pad}  }`);
     rig.forEach((c, k) => {

@@ -1,4 +1,20 @@
-import { add, bodyFrame, cross, dot, emptyRecording, J, JOINT_COUNT, normalize, type Quat, readVec3, type Recording, rotate, scale, sub, type Vec3 } from '../../core/index.js';
+import {
+  add,
+  bodyFrame,
+  cross,
+  dot,
+  emptyRecording,
+  J,
+  JOINT_COUNT,
+  normalize,
+  type Quat,
+  readVec3,
+  type Recording,
+  rotate,
+  scale,
+  sub,
+  type Vec3,
+} from '../../core/index.js';
 import { readRecording } from '../read-recording.js';
 
 /** What every view shares: reading a written text back, frame alignment, a few pose helpers. */

@@ -1,4 +1,17 @@
-import { add, type BoneFrames, encodePose, FEATURE_SIZE, J, JOINT_COUNT, normalize, type Quat, type Recording, scale, sub, type Vec3 } from '../../core/index.js';
+import {
+  add,
+  type BoneFrames,
+  encodePose,
+  FEATURE_SIZE,
+  J,
+  JOINT_COUNT,
+  normalize,
+  type Quat,
+  type Recording,
+  scale,
+  sub,
+  type Vec3,
+} from '../../core/index.js';
 import { AZURE_JOINT_NAMES, confidenceLevel } from '../azure-joints.js';
 import type { AzureBody } from '../azure-json-writer.js';
 import { azureJoints, writeAzureJsonFrames } from '../azure-json-writer.js';
@@ -6,11 +19,26 @@ import { Pose, readBack } from './common.js';
 
 /** Kinect v1 (Kinect for Windows SDK 1.x) NUI_SKELETON_POSITION_INDEX order. */
 export const KINECT1_JOINT_NAMES = [
-  'HipCenter', 'Spine', 'ShoulderCenter', 'Head',
-  'ShoulderLeft', 'ElbowLeft', 'WristLeft', 'HandLeft',
-  'ShoulderRight', 'ElbowRight', 'WristRight', 'HandRight',
-  'HipLeft', 'KneeLeft', 'AnkleLeft', 'FootLeft',
-  'HipRight', 'KneeRight', 'AnkleRight', 'FootRight',
+  'HipCenter',
+  'Spine',
+  'ShoulderCenter',
+  'Head',
+  'ShoulderLeft',
+  'ElbowLeft',
+  'WristLeft',
+  'HandLeft',
+  'ShoulderRight',
+  'ElbowRight',
+  'WristRight',
+  'HandRight',
+  'HipLeft',
+  'KneeLeft',
+  'AnkleLeft',
+  'FootLeft',
+  'HipRight',
+  'KneeRight',
+  'AnkleRight',
+  'FootRight',
 ] as const;
 type K1 = (typeof KINECT1_JOINT_NAMES)[number];
 const K = Object.fromEntries(KINECT1_JOINT_NAMES.map((n, i) => [n, i])) as Record<K1, number>;
@@ -33,11 +61,15 @@ export function kinect1Points(pos: ArrayLike<number>): Vec3[] {
   const up = normalize(sub(at(J.SpineShoulder), at(J.SpineBase)));
   const out = new Array<Vec3>(KINECT1_JOINT_NAMES.length);
   out[K.HipCenter] = at(J.SpineBase);
-  out[K.Spine] = add(add(at(J.SpineBase), scale(up, KINECT1_PLACEMENT.spineUp)), scale(pose.forward(), -KINECT1_PLACEMENT.spineBack));
+  out[K.Spine] = add(
+    add(at(J.SpineBase), scale(up, KINECT1_PLACEMENT.spineUp)),
+    scale(pose.forward(), -KINECT1_PLACEMENT.spineBack),
+  );
   out[K.ShoulderCenter] = at(J.SpineShoulder);
   out[K.Head] = at(J.Head);
   for (const s of ['Left', 'Right'] as const) {
-    for (const p of ['Shoulder', 'Elbow', 'Wrist', 'Hand', 'Hip', 'Knee', 'Ankle', 'Foot'] as const) out[K[`${p}${s}`]] = at(J[`${p}${s}`]);
+    for (const p of ['Shoulder', 'Elbow', 'Wrist', 'Hand', 'Hip', 'Knee', 'Ankle', 'Foot'] as const)
+      out[K[`${p}${s}`]] = at(J[`${p}${s}`]);
   }
   return out;
 }
@@ -48,11 +80,21 @@ export function kinect1Points(pos: ArrayLike<number>): Vec3[] {
  */
 const FROM_K1: [(typeof AZURE_JOINT_NAMES)[number], K1, boolean][] = (() => {
   const m: [(typeof AZURE_JOINT_NAMES)[number], K1, boolean][] = [
-    ['PELVIS', 'HipCenter', false], ['SPINE_NAVEL', 'Spine', false],
-    ['SPINE_CHEST', 'ShoulderCenter', true], ['NECK', 'ShoulderCenter', false], ['HEAD', 'Head', false],
-    ['NOSE', 'Head', true], ['EYE_LEFT', 'Head', true], ['EAR_LEFT', 'Head', true], ['EYE_RIGHT', 'Head', true], ['EAR_RIGHT', 'Head', true],
+    ['PELVIS', 'HipCenter', false],
+    ['SPINE_NAVEL', 'Spine', false],
+    ['SPINE_CHEST', 'ShoulderCenter', true],
+    ['NECK', 'ShoulderCenter', false],
+    ['HEAD', 'Head', false],
+    ['NOSE', 'Head', true],
+    ['EYE_LEFT', 'Head', true],
+    ['EAR_LEFT', 'Head', true],
+    ['EYE_RIGHT', 'Head', true],
+    ['EAR_RIGHT', 'Head', true],
   ];
-  for (const [s, S] of [['Left', 'LEFT'], ['Right', 'RIGHT']] as const) {
+  for (const [s, S] of [
+    ['Left', 'LEFT'],
+    ['Right', 'RIGHT'],
+  ] as const) {
     m.push([`CLAVICLE_${S}`, 'ShoulderCenter', true]);
     for (const p of ['SHOULDER', 'ELBOW', 'WRIST', 'HAND', 'HIP', 'KNEE', 'ANKLE', 'FOOT'] as const) {
       m.push([`${p}_${S}`, `${p[0]}${p.slice(1).toLowerCase()}${s}` as K1, false]);
@@ -80,25 +122,29 @@ export function asKinect1(rec: Recording): Promise<Recording> {
   const features = new Float64Array(FEATURE_SIZE);
   const F: BoneFrames = new Array<Quat>(JOINT_COUNT);
   const index = Object.fromEntries(AZURE_JOINT_NAMES.map((n, i) => [n, i])) as Record<string, number>;
-  return readBack(rec, 'kinect1', writeAzureJsonFrames({
-    frameCount: rec.frameCount,
-    timestamps: rec.timestamps,
-    bodyId: 1,
-    sdkVersion: 'none (Decorum source view: Kinect v1, converted)',
-    source: rec.info.source ?? '',
-    body(i): AzureBody | null {
-      if (!rec.present[i]) return null;
-      const pos = rec.positions.subarray(i * FEATURE_SIZE, (i + 1) * FEATURE_SIZE);
-      const conf = rec.confidence.subarray(i * JOINT_COUNT, (i + 1) * JOINT_COUNT);
-      encodePose(pos, features, F);
-      const k1 = kinect1Points(pos);
-      const positions = new Array<Vec3>(AZURE_JOINT_NAMES.length);
-      const levels = new Array<number>(AZURE_JOINT_NAMES.length);
-      for (const [a, k, filled] of FROM_K1) {
-        positions[index[a]!] = k1[K[k]]!;
-        levels[index[a]!] = filled ? 1 : confidenceLevel(conf[K1_SOURCE[K[k]]!]!);
-      }
-      return { positions, orientations: azureJoints(pos, F).orientations, levels };
-    },
-  }));
+  return readBack(
+    rec,
+    'kinect1',
+    writeAzureJsonFrames({
+      frameCount: rec.frameCount,
+      timestamps: rec.timestamps,
+      bodyId: 1,
+      sdkVersion: 'none (Decorum source view: Kinect v1, converted)',
+      source: rec.info.source ?? '',
+      body(i): AzureBody | null {
+        if (!rec.present[i]) return null;
+        const pos = rec.positions.subarray(i * FEATURE_SIZE, (i + 1) * FEATURE_SIZE);
+        const conf = rec.confidence.subarray(i * JOINT_COUNT, (i + 1) * JOINT_COUNT);
+        encodePose(pos, features, F);
+        const k1 = kinect1Points(pos);
+        const positions = new Array<Vec3>(AZURE_JOINT_NAMES.length);
+        const levels = new Array<number>(AZURE_JOINT_NAMES.length);
+        for (const [a, k, filled] of FROM_K1) {
+          positions[index[a]!] = k1[K[k]]!;
+          levels[index[a]!] = filled ? 1 : confidenceLevel(conf[K1_SOURCE[K[k]]!]!);
+        }
+        return { positions, orientations: azureJoints(pos, F).orientations, levels };
+      },
+    }),
+  );
 }

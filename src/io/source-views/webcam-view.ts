@@ -1,4 +1,18 @@
-import { add, cross, dot, emptyRecording, FEATURE_SIZE, J, JOINT_COUNT, normalize, Random, type Recording, scale, sub, type Vec3 } from '../../core/index.js';
+import {
+  add,
+  cross,
+  dot,
+  emptyRecording,
+  FEATURE_SIZE,
+  J,
+  JOINT_COUNT,
+  normalize,
+  Random,
+  type Recording,
+  scale,
+  sub,
+  type Vec3,
+} from '../../core/index.js';
 import type { LandmarkLike, MappedPose } from '../mediapipe-landmarks.js';
 import { FOOT_AT, HAND_AT, HAND_TIP_AT, mapPoseLandmarks, MP, MP_LANDMARK_COUNT } from '../mediapipe-landmarks.js';
 import { Pose } from './common.js';
@@ -72,20 +86,36 @@ export function landmarksOf(pos: ArrayLike<number>, origin: Vec3 | null = null):
   };
   const h = pose.headAxes();
   const head = pose.at(J.Head);
-  const inHead = (l: number, u: number, f: number): Vec3 => add(add(add(head, scale(h.left, l)), scale(h.up, u)), scale(h.forward, f));
+  const inHead = (l: number, u: number, f: number): Vec3 =>
+    add(add(add(head, scale(h.left, l)), scale(h.up, u)), scale(h.forward, f));
   put(MP.leftEar, inHead(W.earHalfWidth, 0, 0));
   put(MP.rightEar, inHead(-W.earHalfWidth, 0, 0));
   put(MP.nose, inHead(W.nose[0], W.nose[1], W.nose[2]));
-  const eyes = [[MP.leftEyeInner, MP.leftEye, MP.leftEyeOuter], [MP.rightEyeInner, MP.rightEye, MP.rightEyeOuter]] as const;
-  for (const [s, side] of [[1, 0], [-1, 1]] as const) {
+  const eyes = [
+    [MP.leftEyeInner, MP.leftEye, MP.leftEyeOuter],
+    [MP.rightEyeInner, MP.rightEye, MP.rightEyeOuter],
+  ] as const;
+  for (const [s, side] of [
+    [1, 0],
+    [-1, 1],
+  ] as const) {
     eyes[side].forEach((i, k) => put(i, inHead(s * W.eyes[k]!, W.eyeUp, W.eyeForward)));
     put(side === 0 ? MP.mouthLeft : MP.mouthRight, inHead(s * W.mouth[0], W.mouth[1], W.mouth[2]));
   }
-  for (const [side, o] of [['Left', 0], ['Right', 1]] as const) {
+  for (const [side, o] of [
+    ['Left', 0],
+    ['Right', 1],
+  ] as const) {
     for (const [lmi, j] of [
-      [MP.leftShoulder, J[`Shoulder${side}`]], [MP.leftElbow, J[`Elbow${side}`]], [MP.leftWrist, J[`Wrist${side}`]],
-      [MP.leftThumb, J[`Thumb${side}`]], [MP.leftHip, J[`Hip${side}`]], [MP.leftKnee, J[`Knee${side}`]], [MP.leftAnkle, J[`Ankle${side}`]],
-    ] as const) put(lmi + o, pose.at(j));
+      [MP.leftShoulder, J[`Shoulder${side}`]],
+      [MP.leftElbow, J[`Elbow${side}`]],
+      [MP.leftWrist, J[`Wrist${side}`]],
+      [MP.leftThumb, J[`Thumb${side}`]],
+      [MP.leftHip, J[`Hip${side}`]],
+      [MP.leftKnee, J[`Knee${side}`]],
+      [MP.leftAnkle, J[`Ankle${side}`]],
+    ] as const)
+      put(lmi + o, pose.at(j));
     const w = pose.at(J[`Wrist${side}`]);
     const a = sub(pose.at(J[`Hand${side}`]), w);
     const b = sub(pose.at(J[`HandTip${side}`]), w);
@@ -121,18 +151,28 @@ export function landmarksOf(pos: ArrayLike<number>, origin: Vec3 | null = null):
  */
 export function asWebcam(rec: Recording, options: WebcamViewOptions = {}): Recording {
   const W = WEBCAM;
-  const sd = options.depthNoise === true ? DEFAULT_DEPTH_NOISE_M : typeof options.depthNoise === 'number' ? options.depthNoise : 0;
-  if (!(sd >= 0) || !Number.isFinite(sd)) throw new RangeError(`depthNoise must be a finite number of metres >= 0, got ${options.depthNoise}`);
+  const sd =
+    options.depthNoise === true
+      ? DEFAULT_DEPTH_NOISE_M
+      : typeof options.depthNoise === 'number'
+        ? options.depthNoise
+        : 0;
+  if (!(sd >= 0) || !Number.isFinite(sd))
+    throw new RangeError(`depthNoise must be a finite number of metres >= 0, got ${options.depthNoise}`);
   const rng = new Random(options.seed ?? 1);
-  const out = emptyRecording(rec.frameCount, {
-    format: 'webcam',
-    source: rec.info.source,
-    bodiesSeen: rec.info.bodyChosen === null ? [] : ['0'],
-    bodyChosen: rec.info.bodyChosen === null ? null : '0',
-    sourceFps: rec.fps,
-    resampled: false,
-    warnings: sd > 0 ? [`webcam view with ${sd} m depth noise (seed ${options.seed ?? 1})`] : [],
-  }, rec.fps);
+  const out = emptyRecording(
+    rec.frameCount,
+    {
+      format: 'webcam',
+      source: rec.info.source,
+      bodiesSeen: rec.info.bodyChosen === null ? [] : ['0'],
+      bodyChosen: rec.info.bodyChosen === null ? null : '0',
+      sourceFps: rec.fps,
+      resampled: false,
+      warnings: sd > 0 ? [`webcam view with ${sd} m depth noise (seed ${options.seed ?? 1})`] : [],
+    },
+    rec.fps,
+  );
   out.timestamps.set(rec.timestamps);
 
   // The camera: in front of the performer's median SpineBase (world), looking along -Z.

@@ -19,19 +19,24 @@ export async function recordingFromLink(text: string, baseDir = 'public'): Promi
   const link = decodeLink(text);
   if (link.kind === 'clip') return { link, recording: link.recording };
   if (/^[a-z][a-z0-9+.-]*:/i.test(link.src) || link.src.startsWith('//')) {
-    throw new DecorumError(`the link's recording is at ${link.src}; the CLI does not download: fetch it and pass the file`, { field: 'src' });
+    throw new DecorumError(
+      `the link's recording is at ${link.src}; the CLI does not download: fetch it and pass the file`,
+      { field: 'src' },
+    );
   }
   let rel: string;
   try {
     rel = decodeURI(link.src.split(/[?#]/)[0]!);
   } catch {
-    throw new DecorumError('the link\'s file address has a bad %-escape', { field: 'src' });
+    throw new DecorumError("the link's file address has a bad %-escape", { field: 'src' });
   }
   const path = join(baseDir, isAbsolute(rel) ? rel.slice(1) : rel);
   const whole = await readRecordingFile(path);
   const { origin } = link;
   if (whole.frameCount !== origin.frameCount) {
-    throw new DecorumError(`the file has ${whole.frameCount} frames; the link was made for ${origin.frameCount}`, { file: path });
+    throw new DecorumError(`the file has ${whole.frameCount} frames; the link was made for ${origin.frameCount}`, {
+      file: path,
+    });
   }
   return { link, recording: sliceRecording(whole, origin.start, origin.end) };
 }

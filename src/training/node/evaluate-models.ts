@@ -11,11 +11,39 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, PART_COUNT } from '../../core/index.js';
-import { baseThresholds, confusion, type Confusion, type EvalMethod, type EvalSummary, evaluateScores, flaggedShare, frameScores, inputTrack, type JudgedRecording, judgeOutput, metrics, operatingThreshold, outputQualityRow, type OutputQualityRow, OutputRecorder, partScores, type RecordingScores, replacedMask, type Roc, scoreForEvaluation } from '../../eval/index.js';
+import {
+  baseThresholds,
+  confusion,
+  type Confusion,
+  type EvalMethod,
+  type EvalSummary,
+  evaluateScores,
+  flaggedShare,
+  frameScores,
+  inputTrack,
+  type JudgedRecording,
+  judgeOutput,
+  metrics,
+  operatingThreshold,
+  outputQualityRow,
+  type OutputQualityRow,
+  OutputRecorder,
+  partScores,
+  type RecordingScores,
+  replacedMask,
+  type Roc,
+  scoreForEvaluation,
+} from '../../eval/index.js';
 import { frameMask } from '../../labels/index.js';
 import { loadModels, type Models } from '../../models/index.js';
 import { fsModelSource } from '../../models/node/fs-source.js';
-import { calibrateThresholds, DEFAULT_SETTINGS, type PipelineSettings, scoreRecording, validateSettings } from '../../pipeline/index.js';
+import {
+  calibrateThresholds,
+  DEFAULT_SETTINGS,
+  type PipelineSettings,
+  scoreRecording,
+  validateSettings,
+} from '../../pipeline/index.js';
 import type { DatasetItem, LoadedItem } from '../dataset-plan.js';
 import { loadItem, planDataset } from '../dataset-plan.js';
 import { asSource, SOURCE_VIEWS } from '../../io/index.js';
@@ -69,7 +97,12 @@ export interface Evaluation {
    * and the held-out real frames flagged, at multiples of the calibrated thresholds. Reported, not used to
    * pick the defaults (that would be tuning on the test set).
    */
-  thresholdScaleSweep: { scale: number; noseRecall: number | null; nosePrecision: number | null; realHeldOutFlagged: number }[];
+  thresholdScaleSweep: {
+    scale: number;
+    noseRecall: number | null;
+    nosePrecision: number | null;
+    realHeldOutFlagged: number;
+  }[];
   /**
    * The trade-off of the lookahead (the display delay; the live view's ?lookahead=): raw nose-scratching
    * figures and the held-out real frames flagged with the scores looking that many frames ahead, the
@@ -90,8 +123,14 @@ export interface Evaluation {
    * used in training or calibration, the test split's were not.
    */
   realViews: {
-    recording: string; split: string; view: string; frames: number; present: number; flagged: number;
-    share: number | null; topJoints: { joint: string; frames: number }[];
+    recording: string;
+    split: string;
+    view: string;
+    frames: number;
+    present: number;
+    flagged: number;
+    share: number | null;
+    topJoints: { joint: string; frames: number }[];
   }[];
   /**
    * The corrected motion judged (src/eval/output-quality): per scenario of the test split and per real
@@ -99,9 +138,13 @@ export interface Evaluation {
    */
   outputQuality?: { scenarios: OutputQualityRow[]; real: OutputQualityRow[] };
   operatorCalibration: {
-    recording: string; split: string; calibrationFrames: number; raised: string[];
+    recording: string;
+    split: string;
+    calibrationFrames: number;
+    raised: string[];
     secondHalf: { frames: number; flaggedBefore: number; flaggedAfter: number };
-    noseRecall: number | null; nosePrecision: number | null;
+    noseRecall: number | null;
+    nosePrecision: number | null;
   }[];
 }
 
@@ -119,7 +162,12 @@ export function groupOf(item: DatasetItem): string {
   return item.scenario === 'nose-scratch' ? 'nose scratching' : item.scenario;
 }
 
-export async function evaluate(modelsDir: string, dataDir: string, quick: boolean, log = (_: string) => {}): Promise<Evaluation> {
+export async function evaluate(
+  modelsDir: string,
+  dataDir: string,
+  quick: boolean,
+  log = (_: string) => {},
+): Promise<Evaluation> {
   const models = await loadModels(fsModelSource(modelsDir));
   const manifest = JSON.parse(readFileSync(join(dataDir, 'manifest.json'), 'utf8')) as DatasetManifest;
   const plan = planDataset(quick);
@@ -144,33 +192,63 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
   const addRows = (group: string, members: Scored[]): void => {
     for (const method of METHODS) {
       const r = summarise(members, method, settings);
-      rows.push({ method, group, scenarios: [...new Set(members.map((m) => m.item.scenario))], recordings: members.length, ...r.row });
-      if (group === 'nose scratching' || group === 'all inappropriate behaviours') rocs.push({ group, method, auc: r.roc.auc, points: thinRoc(r.roc) });
+      rows.push({
+        method,
+        group,
+        scenarios: [...new Set(members.map((m) => m.item.scenario))],
+        recordings: members.length,
+        ...r.row,
+      });
+      if (group === 'nose scratching' || group === 'all inappropriate behaviours')
+        rocs.push({ group, method, auc: r.roc.auc, points: thinRoc(r.roc) });
     }
   };
   const bad = test.filter((s) => !s.item.appropriate);
   const groups = [...new Set(bad.map((s) => groupOf(s.item)))].sort((a, b) =>
-    a === 'nose scratching' ? -1 : b === 'nose scratching' ? 1 : a.localeCompare(b));
-  for (const g of groups) addRows(g, bad.filter((s) => groupOf(s.item) === g));
-  if (bad.length) addRows('all inappropriate behaviours', bad.filter((s) => s.item.scenario !== 'day'));
+    a === 'nose scratching' ? -1 : b === 'nose scratching' ? 1 : a.localeCompare(b),
+  );
+  for (const g of groups)
+    addRows(
+      g,
+      bad.filter((s) => groupOf(s.item) === g),
+    );
+  if (bad.length)
+    addRows(
+      'all inappropriate behaviours',
+      bad.filter((s) => s.item.scenario !== 'day'),
+    );
   const good = test.filter((s) => s.item.appropriate);
   if (good.length) addRows('appropriate scenarios only', good);
 
   const real: RealRow[] = [];
   for (const method of METHODS) {
-    real.push(realRow('labanotation held out (test split)', method, realAll.filter((s) => s.item.split === 'test'), false, settings));
+    real.push(
+      realRow(
+        'labanotation held out (test split)',
+        method,
+        realAll.filter((s) => s.item.split === 'test'),
+        false,
+        settings,
+      ),
+    );
     real.push(realRow('labanotation, all 7 (train and validation ones included)', method, realAll, true, settings));
   }
 
   const nose = rows.find((r) => r.method === 'proposed' && r.group === 'nose scratching')?.summary ?? null;
   const heldOut = real.find((r) => r.method === 'proposed' && !r.seenInTraining)!;
-  const meets = (v: number | null | undefined, floor: number): boolean | null => (v === null || v === undefined ? null : v >= floor);
+  const meets = (v: number | null | undefined, floor: number): boolean | null =>
+    v === null || v === undefined ? null : v >= floor;
   const noseMembers = bad.filter((s) => groupOf(s.item) === 'nose scratching');
   const heldOutReal = realAll.filter((s) => s.item.split === 'test');
   const thresholdScaleSweep = [0.25, 0.5, 0.75, 1, 1.5, 2, 3].map((scale) => {
     const scaled = { ...settings, thresholdScale: scale };
     const nose = summarise(noseMembers, 'proposed', scaled).row.summary;
-    return { scale, noseRecall: nose.recall, nosePrecision: nose.precision, realHeldOutFlagged: realRow('', 'proposed', heldOutReal, false, scaled).fraction };
+    return {
+      scale,
+      noseRecall: nose.recall,
+      nosePrecision: nose.precision,
+      realHeldOutFlagged: realRow('', 'proposed', heldOutReal, false, scaled).fraction,
+    };
   });
   const calibrated = models.thresholds.lookaheadFrames ?? 0;
   const lookaheadSweep: Evaluation['lookaheadSweep'] = [];
@@ -178,7 +256,10 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
     const rescore = async (members: Scored[]): Promise<Scored[]> => {
       const out: Scored[] = [];
       for (const m of members) {
-        const scores = lookahead === calibrated ? m.scores : await scoreForEvaluation(m.loaded.recording, models, { ...settings, method: 'proposed' }, { lookahead });
+        const scores =
+          lookahead === calibrated
+            ? m.scores
+            : await scoreForEvaluation(m.loaded.recording, models, { ...settings, method: 'proposed' }, { lookahead });
         out.push({ ...m, scores });
       }
       return out;
@@ -189,13 +270,16 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
       nose: summarise(await rescore(noseMembers), 'proposed', settings).row.summary,
       realHeldOutFlagged: realRow('', 'proposed', await rescore(heldOutReal), false, settings).fraction,
     });
-    log(`  lookahead ${lookahead}: nose recall ${lookaheadSweep.at(-1)!.nose.recall}, real held out ${lookaheadSweep.at(-1)!.realHeldOutFlagged}`);
+    log(
+      `  lookahead ${lookahead}: nose recall ${lookaheadSweep.at(-1)!.nose.recall}, real held out ${lookaheadSweep.at(-1)!.realHeldOutFlagged}`,
+    );
   }
   const operatorCalibration: Evaluation['operatorCalibration'] = realAll.map((m) => {
     const rs = m.scores;
     const half = Math.floor(rs.frameCount / 2);
     const rows: Float32Array[] = [];
-    for (let f = 0; f < half; f++) if (rs.present[f]) rows.push(rs.proposed.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT));
+    for (let f = 0; f < half; f++)
+      if (rs.present[f]) rows.push(rs.proposed.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT));
     const base = Float64Array.from(rs.modelThresholds, (v) => v * settings.thresholdScale);
     const cal = calibrateThresholds(rows, base, { minFrames: 1 });
     const own = { ...settings, thresholds: cal.thresholds.map((v) => v / settings.thresholdScale) };
@@ -213,40 +297,71 @@ export async function evaluate(modelsDir: string, dataDir: string, quick: boolea
     const before = share(settings);
     const after = share(own);
     const nose = summarise(noseMembers, 'proposed', own).row.summary;
-    log(`  operator calibration on ${m.item.name}: second half ${before.flagged} -> ${after.flagged} of ${before.frames} flagged, nose recall ${nose.recall}`);
+    log(
+      `  operator calibration on ${m.item.name}: second half ${before.flagged} -> ${after.flagged} of ${before.frames} flagged, nose recall ${nose.recall}`,
+    );
     return {
-      recording: m.item.name, split: m.item.split, calibrationFrames: cal.frames, raised: cal.raised.map((j) => JOINT_NAMES[j]!),
+      recording: m.item.name,
+      split: m.item.split,
+      calibrationFrames: cal.frames,
+      raised: cal.raised.map((j) => JOINT_NAMES[j]!),
       secondHalf: { frames: before.frames, flaggedBefore: before.flagged, flaggedAfter: after.flagged },
-      noseRecall: nose.recall, nosePrecision: nose.precision,
+      noseRecall: nose.recall,
+      nosePrecision: nose.precision,
     };
   });
   const realViews: Evaluation['realViews'] = [];
   for (const m of realAll) {
     for (const view of ['as recorded', ...SOURCE_VIEWS] as const) {
-      const rec = view === 'as recorded' ? m.loaded.recording : await asSource(m.loaded.recording, view, { depthNoise: true, seed: 1 });
+      const rec =
+        view === 'as recorded'
+          ? m.loaded.recording
+          : await asSource(m.loaded.recording, view, { depthNoise: true, seed: 1 });
       const r = await flaggedShare(rec, models, settings);
       realViews.push({
-        recording: m.item.name, split: m.item.split, view, frames: r.frames, present: r.present, flagged: r.flagged,
-        share: r.share, topJoints: r.joints.slice(0, 3),
+        recording: m.item.name,
+        split: m.item.split,
+        view,
+        frames: r.frames,
+        present: r.present,
+        flagged: r.flagged,
+        share: r.share,
+        topJoints: r.joints.slice(0, 3),
       });
     }
-    log(`  real views of ${m.item.name}: ${realViews.slice(-1 - SOURCE_VIEWS.length).map((v) => `${v.view} ${v.flagged}/${v.present}`).join(', ')}`);
+    log(
+      `  real views of ${m.item.name}: ${realViews
+        .slice(-1 - SOURCE_VIEWS.length)
+        .map((v) => `${v.view} ${v.flagged}/${v.present}`)
+        .join(', ')}`,
+    );
   }
   log('  judging the corrected motion');
   const judged = async (members: Scored[]): Promise<JudgedRecording[]> => {
     const out: JudgedRecording[] = [];
-    for (const m of members) out.push({ name: m.item.name, fps: m.loaded.recording.fps, report: await judgeRecording(m.loaded.recording, models, settings) });
+    for (const m of members)
+      out.push({
+        name: m.item.name,
+        fps: m.loaded.recording.fps,
+        report: await judgeRecording(m.loaded.recording, models, settings),
+      });
     return out;
   };
   const testJudged = await judged(test);
   const realJudged = await judged(realAll);
-  const byName = (names: Scored[]): JudgedRecording[] => testJudged.filter((j) => names.some((m) => m.item.name === j.name));
+  const byName = (names: Scored[]): JudgedRecording[] =>
+    testJudged.filter((j) => names.some((m) => m.item.name === j.name));
   const outputQuality: Evaluation['outputQuality'] = {
     scenarios: [
-      ...[...groups, ...new Set(good.map((m) => groupOf(m.item)))].map((g) => outputQualityRow(g, byName(test.filter((m) => groupOf(m.item) === g)))),
+      ...[...groups, ...new Set(good.map((m) => groupOf(m.item)))].map((g) =>
+        outputQualityRow(g, byName(test.filter((m) => groupOf(m.item) === g))),
+      ),
       outputQualityRow('all test recordings', testJudged),
     ],
-    real: [...realJudged.map((j) => outputQualityRow(j.name, [j])), outputQualityRow('all real recordings', realJudged)],
+    real: [
+      ...realJudged.map((j) => outputQualityRow(j.name, [j])),
+      outputQualityRow('all real recordings', realJudged),
+    ],
   };
 
   return {
@@ -279,7 +394,11 @@ const FLAGGING =
   'part after hysteresis and minimum dwell, with the default method (proposed); the pipeline runs once per ' +
   'recording, so the baseline row has raw figures only. Frames with nobody tracked are left out';
 
-function summarise(members: Scored[], method: EvalMethod, settings: PipelineSettings): { row: Omit<EvalRow, 'method' | 'group' | 'scenarios' | 'recordings'>; roc: Roc } {
+function summarise(
+  members: Scored[],
+  method: EvalMethod,
+  settings: PipelineSettings,
+): { row: Omit<EvalRow, 'method' | 'group' | 'scenarios' | 'recordings'>; roc: Roc } {
   const scores: number[] = [];
   const truth: number[] = [];
   const repl: number[] = [];
@@ -313,23 +432,41 @@ function summarise(members: Scored[], method: EvalMethod, settings: PipelineSett
   return {
     row: {
       summary,
-      replaced: method === 'proposed'
-        ? { tp: rm.tp, fp: rm.fp, tn: rm.tn, fn: rm.fn, recall: rm.recall, precision: rm.precision, accuracy: rm.accuracy }
-        : null,
+      replaced:
+        method === 'proposed'
+          ? {
+              tp: rm.tp,
+              fp: rm.fp,
+              tn: rm.tn,
+              fn: rm.fn,
+              recall: rm.recall,
+              precision: rm.precision,
+              accuracy: rm.accuracy,
+            }
+          : null,
       partRecall: partAll ? partHit / partAll : null,
     },
     roc,
   };
 }
 
-function realRow(group: string, method: EvalMethod, members: Scored[], seen: boolean, settings: PipelineSettings): RealRow {
+function realRow(
+  group: string,
+  method: EvalMethod,
+  members: Scored[],
+  seen: boolean,
+  settings: PipelineSettings,
+): RealRow {
   let frames = 0;
   let flagged = 0;
   let replaced = 0;
   const threshold = operatingThreshold(method, settings);
   for (const m of members) {
     const rs = m.scores;
-    const fs = frameScores(method === 'proposed' ? rs.proposed : rs.baseline, baseThresholds(method, settings, rs.modelThresholds));
+    const fs = frameScores(
+      method === 'proposed' ? rs.proposed : rs.baseline,
+      baseThresholds(method, settings, rs.modelThresholds),
+    );
     const rm = replacedMask(rs);
     for (let f = 0; f < fs.length; f++) {
       if (Number.isNaN(fs[f]!)) continue;
@@ -339,7 +476,12 @@ function realRow(group: string, method: EvalMethod, members: Scored[], seen: boo
     }
   }
   return {
-    group, method, recordings: members.map((m) => m.item.name), frames, flagged, fraction: frames ? flagged / frames : 0,
+    group,
+    method,
+    recordings: members.map((m) => m.item.name),
+    frames,
+    flagged,
+    fraction: frames ? flagged / frames : 0,
     replaced: method === 'proposed' ? replaced : null,
     replacedFraction: method === 'proposed' ? (frames ? replaced / frames : 0) : null,
     seenInTraining: seen,
@@ -375,15 +517,19 @@ async function judgeRecording(rec: LoadedItem['recording'], models: Models, sett
 function checkAgainstManifest(test: Scored[], plan: DatasetItem[], manifest: DatasetManifest): void {
   const rows = manifest.splits.test.recordings;
   const planned = plan.filter((i) => i.split === 'test').map((i) => i.name);
-  if (rows.map((r) => r.name).join('\n') !== planned.join('\n')) throw new Error('evaluate: the test plan differs from the exported manifest');
+  if (rows.map((r) => r.name).join('\n') !== planned.join('\n'))
+    throw new Error('evaluate: the test plan differs from the exported manifest');
   const all = new Float32Array(manifest.splits.test.features.shape[0]! * FEATURE_SIZE);
   for (const s of test) {
     const r = rows.find((x) => x.name === s.item.name)!;
-    if (r.frames !== s.loaded.rows.frames) throw new Error(`evaluate: ${s.item.name} has ${s.loaded.rows.frames} frames, the manifest ${r.frames}`);
+    if (r.frames !== s.loaded.rows.frames)
+      throw new Error(`evaluate: ${s.item.name} has ${s.loaded.rows.frames} frames, the manifest ${r.frames}`);
     all.set(s.loaded.rows.features, r.start * FEATURE_SIZE);
   }
   if (sha256(float32LE(all)) !== manifest.splits.test.features.sha256) {
-    throw new Error('evaluate: regenerated test features differ from the exported ones (generator or encoder changed since the export?)');
+    throw new Error(
+      'evaluate: regenerated test features differ from the exported ones (generator or encoder changed since the export?)',
+    );
   }
 }
 
@@ -411,14 +557,24 @@ if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.ur
   const fmt = (v: number | null): string => (v === null ? 'n/a' : v.toFixed(3));
   for (const r of ev.rows) {
     const s = r.summary;
-    console.log(`${r.method.padEnd(8)} ${r.group.padEnd(28)} tp ${s.tp} fp ${s.fp} tn ${s.tn} fn ${s.fn} recall ${fmt(s.recall)} ` +
-      `precision ${fmt(s.precision)} accuracy ${fmt(s.accuracy)} auc ${fmt(s.auc)} | replaced recall ${fmt(r.replaced?.recall ?? null)} precision ${fmt(r.replaced?.precision ?? null)}`);
+    console.log(
+      `${r.method.padEnd(8)} ${r.group.padEnd(28)} tp ${s.tp} fp ${s.fp} tn ${s.tn} fn ${s.fn} recall ${fmt(s.recall)} ` +
+        `precision ${fmt(s.precision)} accuracy ${fmt(s.accuracy)} auc ${fmt(s.auc)} | replaced recall ${fmt(r.replaced?.recall ?? null)} precision ${fmt(r.replaced?.precision ?? null)}`,
+    );
   }
   for (const r of ev.operatorCalibration) {
-    console.log(`operator calibration, ${r.recording}: second half ${r.secondHalf.flaggedBefore} -> ${r.secondHalf.flaggedAfter} of ${r.secondHalf.frames} frames flagged, nose recall ${fmt(r.noseRecall)}`);
+    console.log(
+      `operator calibration, ${r.recording}: second half ${r.secondHalf.flaggedBefore} -> ${r.secondHalf.flaggedAfter} of ${r.secondHalf.frames} frames flagged, nose recall ${fmt(r.noseRecall)}`,
+    );
   }
-  for (const r of ev.thresholdScaleSweep) console.log(`thresholdScale ${r.scale}: nose recall ${fmt(r.noseRecall)} precision ${fmt(r.nosePrecision)}, held-out real flagged ${fmt(r.realHeldOutFlagged)}`);
-  for (const r of ev.real) console.log(`real ${r.method.padEnd(8)} ${r.group}: ${r.flagged}/${r.frames} flagged (${fmt(r.fraction)}), replaced ${fmt(r.replacedFraction)}`);
+  for (const r of ev.thresholdScaleSweep)
+    console.log(
+      `thresholdScale ${r.scale}: nose recall ${fmt(r.noseRecall)} precision ${fmt(r.nosePrecision)}, held-out real flagged ${fmt(r.realHeldOutFlagged)}`,
+    );
+  for (const r of ev.real)
+    console.log(
+      `real ${r.method.padEnd(8)} ${r.group}: ${r.flagged}/${r.frames} flagged (${fmt(r.fraction)}), replaced ${fmt(r.replacedFraction)}`,
+    );
   await writeEvaluation(modelsDir, ev);
   console.log(`evaluation written to ${join(modelsDir, 'model-card.json')} and MODEL_CARD.md`);
 }

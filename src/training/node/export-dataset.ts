@@ -9,7 +9,18 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { CONTACT_CHANNELS, CONTACT_CHANNELS_DESCRIPTION, CONTACT_KINDS, CONTACT_SCORED_WITH, contactChannelRows, FEATURE_SIZE, JOINT_COUNT, JOINT_NAMES, PART_COUNT, PART_NAMES } from '../../core/index.js';
+import {
+  CONTACT_CHANNELS,
+  CONTACT_CHANNELS_DESCRIPTION,
+  CONTACT_KINDS,
+  CONTACT_SCORED_WITH,
+  contactChannelRows,
+  FEATURE_SIZE,
+  JOINT_COUNT,
+  JOINT_NAMES,
+  PART_COUNT,
+  PART_NAMES,
+} from '../../core/index.js';
 import type { FlatFileEntry } from './flat-file.js';
 import { writeFlatFloat32 } from './flat-file.js';
 import type { DatasetItem, LoadedItem } from '../dataset-plan.js';
@@ -60,7 +71,10 @@ export interface DatasetManifest {
   splits: Record<Split, SplitManifest>;
 }
 
-export async function exportDataset(outDir: string, opts: { quick: boolean; log?: (s: string) => void }): Promise<DatasetManifest> {
+export async function exportDataset(
+  outDir: string,
+  opts: { quick: boolean; log?: (s: string) => void },
+): Promise<DatasetManifest> {
   mkdirSync(outDir, { recursive: true });
   const plan = planDataset(opts.quick);
   const splits = {} as Record<Split, SplitManifest>;
@@ -103,7 +117,12 @@ export async function exportDataset(outDir: string, opts: { quick: boolean; log?
       parts: writeFlatFloat32(outDir, `${split}.parts.f32`, parts, [frames, PART_COUNT]),
       tracked: writeFlatFloat32(outDir, `${split}.tracked.f32`, tracked, [frames]),
       clean: writeFlatFloat32(outDir, `${split}.clean.f32`, clean, [frames, FEATURE_SIZE]),
-      proximity: writeFlatFloat32(outDir, `${split}.proximity.f32`, contactChannelRows(features, frames, CONTACT_CHANNELS, measured), [frames, CONTACT_CHANNELS]),
+      proximity: writeFlatFloat32(
+        outDir,
+        `${split}.proximity.f32`,
+        contactChannelRows(features, frames, CONTACT_CHANNELS, measured),
+        [frames, CONTACT_CHANNELS],
+      ),
       activity: writeFlatFloat32(outDir, `${split}.activity.f32`, activity, [frames]),
       recordings,
     };

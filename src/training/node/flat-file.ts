@@ -26,7 +26,8 @@ export function sha256(bytes: Uint8Array): string {
 
 export function writeFlatFloat32(dir: string, file: string, values: Float32Array, shape: number[]): FlatFileEntry {
   const count = shape.reduce((a, b) => a * b, 1);
-  if (count !== values.length) throw new Error(`${file}: shape ${shape.join('x')} does not hold ${values.length} values`);
+  if (count !== values.length)
+    throw new Error(`${file}: shape ${shape.join('x')} does not hold ${values.length} values`);
   const bytes = float32LE(values);
   writeFileSync(join(dir, file), bytes);
   return { file, dtype: 'float32', shape, sha256: sha256(bytes) };

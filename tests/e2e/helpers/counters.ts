@@ -43,37 +43,59 @@ export async function attachCounters(context: BrowserContext, page: Page): Promi
   const children = new Map<string, Child>();
   type Attached = { sessionId: string; targetInfo: { type: string; url: string } };
   type Received = { sessionId: string; message: string };
-  cdp.on('Target.attachedToTarget' as never, ((e: Attached) => {
-    if (e.targetInfo.type !== 'worker') return;
-    children.set(e.sessionId, { name: workerName(e.targetInfo.url), sessionId: e.sessionId, nextId: 1, pending: new Map(), gone: false });
-  }) as never);
-  cdp.on('Target.detachedFromTarget' as never, ((e: { sessionId: string }) => {
-    const c = children.get(e.sessionId);
-    if (!c) return;
-    c.gone = true;
-    for (const p of c.pending.values()) p.reject(new Error(`worker ${c.name} went away`));
-    children.delete(e.sessionId);
-  }) as never);
-  cdp.on('Target.receivedMessageFromTarget' as never, ((e: Received) => {
-    const c = children.get(e.sessionId);
-    if (!c) return;
-    const m = JSON.parse(e.message) as { id?: number; result?: unknown; error?: { message: string } };
-    if (m.id === undefined) return;
-    const p = c.pending.get(m.id);
-    if (!p) return;
-    c.pending.delete(m.id);
-    if (m.error) p.reject(new Error(m.error.message));
-    else p.resolve(m.result);
-  }) as never);
-  await cdp.send('Target.setAutoAttach' as never, { autoAttach: true, waitForDebuggerOnStart: false, flatten: false } as never);
+  cdp.on(
+    'Target.attachedToTarget' as never,
+    ((e: Attached) => {
+      if (e.targetInfo.type !== 'worker') return;
+      children.set(e.sessionId, {
+        name: workerName(e.targetInfo.url),
+        sessionId: e.sessionId,
+        nextId: 1,
+        pending: new Map(),
+        gone: false,
+      });
+    }) as never,
+  );
+  cdp.on(
+    'Target.detachedFromTarget' as never,
+    ((e: { sessionId: string }) => {
+      const c = children.get(e.sessionId);
+      if (!c) return;
+      c.gone = true;
+      for (const p of c.pending.values()) p.reject(new Error(`worker ${c.name} went away`));
+      children.delete(e.sessionId);
+    }) as never,
+  );
+  cdp.on(
+    'Target.receivedMessageFromTarget' as never,
+    ((e: Received) => {
+      const c = children.get(e.sessionId);
+      if (!c) return;
+      const m = JSON.parse(e.message) as { id?: number; result?: unknown; error?: { message: string } };
+      if (m.id === undefined) return;
+      const p = c.pending.get(m.id);
+      if (!p) return;
+      c.pending.delete(m.id);
+      if (m.error) p.reject(new Error(m.error.message));
+      else p.resolve(m.result);
+    }) as never,
+  );
+  await cdp.send(
+    'Target.setAutoAttach' as never,
+    { autoAttach: true, waitForDebuggerOnStart: false, flatten: false } as never,
+  );
 
   const inWorker = async <T>(c: Child, method: string, params: object = {}): Promise<T> => {
     const id = c.nextId++;
     const answer = new Promise<unknown>((resolve, reject) => c.pending.set(id, { resolve, reject }));
-    await cdp.send('Target.sendMessageToTarget' as never, { sessionId: c.sessionId, message: JSON.stringify({ id, method, params }) } as never);
+    await cdp.send(
+      'Target.sendMessageToTarget' as never,
+      { sessionId: c.sessionId, message: JSON.stringify({ id, method, params }) } as never,
+    );
     return (await answer) as T;
   };
-  const send = <T>(method: string, params: object = {}): Promise<T> => cdp.send(method as never, params as never) as Promise<T>;
+  const send = <T>(method: string, params: object = {}): Promise<T> =>
+    cdp.send(method as never, params as never) as Promise<T>;
 
   return {
     async read() {
@@ -91,7 +113,13 @@ export async function attachCounters(context: BrowserContext, page: Page): Promi
       await send('HeapProfiler.collectGarbage');
       const heap = await send<{ usedSize: number }>('Runtime.getHeapUsage');
       const dom = await send<{ documents: number; nodes: number; jsEventListeners: number }>('Memory.getDOMCounters');
-      return { heapBytes: heap.usedSize, nodes: dom.nodes, documents: dom.documents, listeners: dom.jsEventListeners, workers };
+      return {
+        heapBytes: heap.usedSize,
+        nodes: dom.nodes,
+        documents: dom.documents,
+        listeners: dom.jsEventListeners,
+        workers,
+      };
     },
     async close() {
       await cdp.detach().catch(() => undefined);

@@ -15,7 +15,7 @@ declare module 'vitest' {
 
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
   if (!existsSync('/usr/bin/chromium')) {
-    throw new Error('The browser tests need Debian\'s Chromium: sudo apt-get install -y chromium');
+    throw new Error("The browser tests need Debian's Chromium: sudo apt-get install -y chromium");
   }
   // DECORUM_E2E_URL=http://127.0.0.1:5173/ runs the tests against a server you started yourself.
   const given = process.env.DECORUM_E2E_URL;

@@ -77,7 +77,10 @@ export interface KioskSoak {
 }
 
 /** Opens the kiosk on the in-and-out clip and waits until the camera runs and pose estimation is up. */
-export async function openKioskSoak(url: string, opts: { viewport?: { width: number; height: number } } = {}): Promise<KioskSoak> {
+export async function openKioskSoak(
+  url: string,
+  opts: { viewport?: { width: number; height: number } } = {},
+): Promise<KioskSoak> {
   const session = await openLiveApp(url, '?kiosk=1&delegate=cpu&stats=1&debug=1', {
     video: personInOutVideo(),
     // A small screen keeps the software renderer from starving pose estimation (as in the live tests).
@@ -88,7 +91,10 @@ export async function openKioskSoak(url: string, opts: { viewport?: { width: num
   });
   try {
     await waitForPhase(session.page, 'running', 240_000);
-    await session.page.waitForFunction('window.decorumLive.stats().poseFps > 0', null, { timeout: 240_000, polling: 500 });
+    await session.page.waitForFunction('window.decorumLive.stats().poseFps > 0', null, {
+      timeout: 240_000,
+      polling: 500,
+    });
   } catch (e) {
     await session.close();
     throw e;
@@ -99,7 +105,10 @@ export async function openKioskSoak(url: string, opts: { viewport?: { width: num
     counters,
     async sample(minute) {
       const c = await counters.read();
-      const p = (await session.page.evaluate(SAMPLE)) as Omit<SoakSample, 'minute' | 'heapMb' | 'nodes' | 'listeners' | 'documents' | 'workersMb' | 'errors' | 'videoFrameLines'>;
+      const p = (await session.page.evaluate(SAMPLE)) as Omit<
+        SoakSample,
+        'minute' | 'heapMb' | 'nodes' | 'listeners' | 'documents' | 'workersMb' | 'errors' | 'videoFrameLines'
+      >;
       const mb = (b: number): number => b / 2 ** 20;
       return {
         minute,
@@ -139,7 +148,12 @@ export interface FlatCheck {
  * `limit` (2%) of its value at the end of the first interval (5 minutes). Worker heaps are checked the
  * same way, per worker. Readings are taken at 0, interval, 2 x interval, ... minutes.
  */
-export function flatness(samples: SoakSample[], intervalMinutes: number, windowMinutes: number, limit = 0.02): FlatCheck[] {
+export function flatness(
+  samples: SoakSample[],
+  intervalMinutes: number,
+  windowMinutes: number,
+  limit = 0.02,
+): FlatCheck[] {
   const end = samples[samples.length - 1]!;
   const at = (m: number): SoakSample => [...samples].reverse().find((s) => s.minute <= m + 1e-9) ?? samples[0]!;
   const base = at(intervalMinutes);
@@ -158,9 +172,14 @@ export function flatness(samples: SoakSample[], intervalMinutes: number, windowM
 export function formatSample(s: SoakSample, prev: SoakSample | null): string {
   const dt = prev ? (s.minute - prev.minute) * 60 : 0;
   const shownRate = prev && dt > 0 ? ((s.framesShown - prev.framesShown) / dt).toFixed(1) : '-';
-  const workers = Object.entries(s.workersMb).map(([k, v]) => `${k} ${v.toFixed(1)} MB`).join(', ');
-  return `${s.minute.toFixed(1).padStart(5)} min: heap ${s.heapMb.toFixed(1)} MB, ${s.nodes} nodes (${s.elements} elements in the document), ${s.listeners} listeners, ` +
+  const workers = Object.entries(s.workersMb)
+    .map(([k, v]) => `${k} ${v.toFixed(1)} MB`)
+    .join(', ');
+  return (
+    `${s.minute.toFixed(1).padStart(5)} min: heap ${s.heapMb.toFixed(1)} MB, ${s.nodes} nodes (${s.elements} elements in the document), ${s.listeners} listeners, ` +
     `GL ${s.textures} textures / ${s.geometries} geometries / ${s.programs} programs; ${workers}; ` +
     `frames shown ${s.framesShown} (${shownRate}/s), live frames ${s.liveFrames}, pose ${s.poseFps.toFixed(1)} fps, ` +
-    `person in ${s.personIn} / out ${s.personOut}, ${s.phase}; errors ${s.errors}` + (s.videoFrameLines ? ` (+${s.videoFrameLines} Chromium VideoFrame)` : '');
+    `person in ${s.personIn} / out ${s.personOut}, ${s.phase}; errors ${s.errors}` +
+    (s.videoFrameLines ? ` (+${s.videoFrameLines} Chromium VideoFrame)` : '')
+  );
 }

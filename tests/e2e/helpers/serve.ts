@@ -19,7 +19,9 @@ function newestMtime(path: string): number {
 /** Runs `vite build` when dist/ is missing or older than anything it is built from. */
 export function buildIfStale(): void {
   const built = join(ROOT, 'dist/index.html');
-  const sources = ['index.html', 'src', 'public', 'models', 'vite.config.ts', 'package-lock.json'].map((p) => newestMtime(join(ROOT, p)));
+  const sources = ['index.html', 'src', 'public', 'models', 'vite.config.ts', 'package-lock.json'].map((p) =>
+    newestMtime(join(ROOT, p)),
+  );
   if (existsSync(built) && statSync(built).mtimeMs >= Math.max(...sources)) return;
   const r = spawnSync('npx', ['vite', 'build', '--logLevel', 'warn'], { cwd: ROOT, stdio: 'inherit' });
   if (r.status !== 0) throw new Error('vite build failed; the browser tests need the built app in dist/');

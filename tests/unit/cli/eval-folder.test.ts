@@ -21,7 +21,6 @@ const WAVE = join(SAMPLES, 'Ges01_wavehand.csv');
 const dir = mkdtempSync(join(tmpdir(), 'decorum-eval-folder-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
-
 describe('decorum convert --as', () => {
   it('writes the webcam view as Azure JSON that inspect reads, the same motion as asWebcam', async () => {
     const out = join(dir, 'wave-webcam.json');
@@ -35,13 +34,23 @@ describe('decorum convert --as', () => {
     const want = asWebcam(await readRecordingFile(WAVE));
     let worst = 0;
     for (const j of [4, 5, 6, 12, 13, 14]) {
-      for (let f = 0; f < 156; f++) for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(back.positions[(f * 25 + j) * 3 + k]! - want.positions[(f * 25 + j) * 3 + k]!));
+      for (let f = 0; f < 156; f++)
+        for (let k = 0; k < 3; k++)
+          worst = Math.max(
+            worst,
+            Math.abs(back.positions[(f * 25 + j) * 3 + k]! - want.positions[(f * 25 + j) * 3 + k]!),
+          );
     }
     expect(worst).toBeLessThan(1e-5);
   });
 
   it('writes every view with any writer, and the depth noise changes the file', async () => {
-    for (const [view, ext] of [['bvh', 'bvh'], ['azure', 'csv'], ['kinect2', 'json'], ['kinect1', 'json']] as const) {
+    for (const [view, ext] of [
+      ['bvh', 'bvh'],
+      ['azure', 'csv'],
+      ['kinect2', 'json'],
+      ['kinect1', 'json'],
+    ] as const) {
       const out = join(dir, `wave-${view}.${ext}`);
       const r = await inProcess('convert', WAVE, '--as', view, '-o', out);
       expect(r.code, `${view}: ${r.stderr}`).toBe(0);
@@ -104,7 +113,10 @@ describe('decorum eval <folder>: against the committed models', () => {
     copyFileSync(join(SAMPLES, 'Ges04_comehere.csv'), join(folder, 'day2', 'comehere.csv'));
     writeFileSync(join(folder, 'broken.json'), '{"frames": [{"timestamp_usec": 0, "bodies": [');
     writeFileSync(join(folder, 'wave.labels.json'), '{"version":1,"frameCount":156,"fps":30,"segments":[]}');
-    writeFileSync(join(folder, 'day2', 'comehere-labels.csv'), 'frame,time,label,parts,annotator,note\n0,0,appropriate,,,\n');
+    writeFileSync(
+      join(folder, 'day2', 'comehere-labels.csv'),
+      'frame,time,label,parts,annotator,note\n0,0,appropriate,,,\n',
+    );
     writeFileSync(join(folder, 'notes.txt'), 'recorded on monday\n');
   });
 
@@ -122,11 +134,24 @@ describe('decorum eval <folder>: against the committed models', () => {
     expect(out.errors[1].error).toMatch(/notes\.txt/);
 
     // The counts are the pipeline's own: scoreRecording's summary with the default settings.
-    for (const [file, frames] of [['wave.csv', 156], ['day2/comehere.csv', 177]] as const) {
+    for (const [file, frames] of [
+      ['wave.csv', 156],
+      ['day2/comehere.csv', 177],
+    ] as const) {
       const entry = out.recordings.find((x: { file: string }) => x.file === file);
-      const { summary } = await scoreRecording(await readRecordingFile(join(folder, file)), models, DEFAULT_SETTINGS, () => {});
+      const { summary } = await scoreRecording(
+        await readRecordingFile(join(folder, file)),
+        models,
+        DEFAULT_SETTINGS,
+        () => {},
+      );
       expect(entry.format).toBe('kinectreader-csv');
-      expect(entry.views['as-is']).toMatchObject({ frames, present: summary.present, flagged: summary.flagged, parts: summary.parts });
+      expect(entry.views['as-is']).toMatchObject({
+        frames,
+        present: summary.present,
+        flagged: summary.flagged,
+        parts: summary.parts,
+      });
       expect(entry.views['as-is'].share).toBeCloseTo(summary.flagged / summary.present, 12);
       expect(entry.views['as-is'].topJoints.length).toBeLessThanOrEqual(5);
     }
@@ -145,8 +170,16 @@ describe('decorum eval <folder>: against the committed models', () => {
     const rec = await readRecordingFile(join(folder, 'wave.csv'));
     const want = await flaggedShare(asWebcam(rec, { depthNoise: 0.02 }), models);
     const got = out.recordings.find((x: { file: string }) => x.file === 'wave.csv').views.webcam;
-    expect(got).toEqual({ frames: want.frames, present: want.present, flagged: want.flagged, share: want.share, parts: want.parts, topJoints: want.joints.slice(0, 5) });
-    for (const x of out.recordings) for (const v of out.views) expect(x.views[v].frames).toBe(x.file === 'wave.csv' ? 156 : 177);
+    expect(got).toEqual({
+      frames: want.frames,
+      present: want.present,
+      flagged: want.flagged,
+      share: want.share,
+      parts: want.parts,
+      topJoints: want.joints.slice(0, 5),
+    });
+    for (const x of out.recordings)
+      for (const v of out.views) expect(x.views[v].frames).toBe(x.file === 'wave.csv' ? 156 : 177);
   });
 });
 
@@ -163,9 +196,17 @@ describe('flaggedShare', () => {
     const counts = new Map<string, number>();
     for (const f of frames) for (const j of f.flaggedJoints) counts.set(String(j), (counts.get(String(j)) ?? 0) + 1);
     expect(s.joints.reduce((a, c) => a + c.frames, 0)).toBe([...counts.values()].reduce((a, c) => a + c, 0));
-    for (let k = 1; k < s.joints.length; k++) expect(s.joints[k - 1]!.frames).toBeGreaterThanOrEqual(s.joints[k]!.frames);
+    for (let k = 1; k < s.joints.length; k++)
+      expect(s.joints[k - 1]!.frames).toBeGreaterThanOrEqual(s.joints[k]!.frames);
     const sum = summarizeFlaggedShares([s, { ...s, present: 0, flagged: 0, share: null }]);
-    expect(sum).toMatchObject({ recordings: 1, meanShare: s.share, frames: 354, present: s.present, flagged: s.flagged, pooledShare: s.share });
+    expect(sum).toMatchObject({
+      recordings: 1,
+      meanShare: s.share,
+      frames: 354,
+      present: s.present,
+      flagged: s.flagged,
+      pooledShare: s.share,
+    });
   });
 });
 
@@ -174,7 +215,10 @@ describe('decorum eval <folder> (the real CLI process)', () => {
     const folder = mkdtempSync(join(dir, 'proc-'));
     copyFileSync(WAVE, join(folder, 'wave.csv'));
     writeFileSync(join(folder, 'half.bvh'), 'HIERARCHY\nROOT Hips\n{\n');
-    const r = spawnSync('npx', ['tsx', 'src/cli/decorum.ts', 'eval', folder, '--as', 'kinect2'], { cwd: ROOT, encoding: 'utf8' });
+    const r = spawnSync('npx', ['tsx', 'src/cli/decorum.ts', 'eval', folder, '--as', 'kinect2'], {
+      cwd: ROOT,
+      encoding: 'utf8',
+    });
     expect(r.status, r.stderr).toBe(0);
     const out = JSON.parse(r.stdout);
     expect(out.recordings).toHaveLength(1);

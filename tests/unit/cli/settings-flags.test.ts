@@ -14,7 +14,9 @@ describe('CLI settings flags', () => {
     expect(methodFlag(args())).toBeUndefined();
     expect(methodFlag(args('--method', 'both'))).toBe('both');
     expect(() => methodFlag(args('--method', 'magic'))).toThrow(UsageError);
-    expect(() => methodFlag(args('--method', 'magic'))).toThrow(/--method must be one of proposed, baseline, both, got "magic"/);
+    expect(() => methodFlag(args('--method', 'magic'))).toThrow(
+      /--method must be one of proposed, baseline, both, got "magic"/,
+    );
   });
 
   it('reads --settings (validated), with --method over its method; the defaults without it', async () => {
@@ -26,7 +28,9 @@ describe('CLI settings flags', () => {
     const s = await settingsFromFlags(args('--settings', file), undefined);
     expect([s.method, s.thresholdScale]).toEqual(['both', 0.5]);
     expect((await settingsFromFlags(args('--settings', file), 'proposed')).method).toBe('proposed');
-    await expect(settingsFromFlags(args('--settings', join(dir, 'none.json')), undefined)).rejects.toThrow(/none\.json: cannot read the settings \(ENOENT\)/);
+    await expect(settingsFromFlags(args('--settings', join(dir, 'none.json')), undefined)).rejects.toThrow(
+      /none\.json: cannot read the settings \(ENOENT\)/,
+    );
     writeFileSync(file, '{"thresholdScale": "big"}');
     await expect(settingsFromFlags(args('--settings', file), undefined)).rejects.toThrow(/thresholdScale/);
   });

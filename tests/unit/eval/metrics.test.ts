@@ -46,7 +46,11 @@ describe('ROC and AUC', () => {
 
   it('makes tied scores one diagonal step, counting ties half', () => {
     const roc = rocCurve([0.5, 0.5, 0.5, 0.2], [1, 0, 1, 0]);
-    expect(roc.points.map((p) => [p.fpr, p.tpr])).toEqual([[0, 0], [0.5, 1], [1, 1]]);
+    expect(roc.points.map((p) => [p.fpr, p.tpr])).toEqual([
+      [0, 0],
+      [0.5, 1],
+      [1, 1],
+    ]);
     expect(roc.auc).toBe(0.75);
     expect(mannWhitneyAuc([0.5, 0.5, 0.5, 0.2], [1, 0, 1, 0])).toBe(0.75);
     // All tied: chance.
@@ -58,7 +62,7 @@ describe('ROC and AUC', () => {
     for (let trial = 0; trial < 20; trial++) {
       const n = rnd.int(2, 400);
       const truth = Array.from({ length: n }, () => (rnd.chance(0.4) ? 1 : 0));
-      const scores = truth.map((t) => (rnd.chance(0.05) ? NaN : Math.round((rnd.normal(t * 0.8) * 4)) / 4));
+      const scores = truth.map((t) => (rnd.chance(0.05) ? NaN : Math.round(rnd.normal(t * 0.8) * 4) / 4));
       const roc = rocCurve(scores, truth);
       const mw = mannWhitneyAuc(scores, truth);
       if (roc.auc === null) expect(mw).toBeNull();
@@ -80,8 +84,15 @@ describe('ROC and AUC', () => {
   });
 
   it('writes the curve as CSV', () => {
-    const csv = rocToCsv(rocCurve([0.2, 0.6], [0, 1])).trimEnd().split('\n');
-    expect(csv).toEqual(['threshold,fpr,tpr,precision,tp,fp,tn,fn', 'inf,0,0,,0,0,1,1', '0.6,0,1,1,1,0,1,0', '0.2,1,1,0.5,1,1,0,0']);
+    const csv = rocToCsv(rocCurve([0.2, 0.6], [0, 1]))
+      .trimEnd()
+      .split('\n');
+    expect(csv).toEqual([
+      'threshold,fpr,tpr,precision,tp,fp,tn,fn',
+      'inf,0,0,,0,0,1,1',
+      '0.6,0,1,1,1,0,1,0',
+      '0.2,1,1,0.5,1,1,0,0',
+    ]);
   });
 });
 
@@ -106,7 +117,19 @@ describe('frame score', () => {
 
   it('evaluates scores at a threshold, leaving unscored frames out', () => {
     const { summary, roc } = evaluateScores([NaN, 0.5, 1.5, 2, 0.9, 1], [1, 0, 1, 1, 1, 0], 1);
-    expect(summary).toEqual({ tp: 2, fp: 1, tn: 1, fn: 1, recall: 2 / 3, precision: 2 / 3, accuracy: 0.6, auc: roc.auc, threshold: 1, frames: 5, skipped: 1 });
+    expect(summary).toEqual({
+      tp: 2,
+      fp: 1,
+      tn: 1,
+      fn: 1,
+      recall: 2 / 3,
+      precision: 2 / 3,
+      accuracy: 0.6,
+      auc: roc.auc,
+      threshold: 1,
+      frames: 5,
+      skipped: 1,
+    });
     expect(roc.auc).toBeCloseTo(5 / 6, 12); // pairs (pos > neg): 1.5 and 2 beat both; 0.9 beats 0.5 only
   });
 });
@@ -120,7 +143,10 @@ describe('annotator agreement', () => {
       return cohensKappa(a, b);
     };
     const k = mk(20, 5, 10, 15);
-    expect(k.table).toEqual([[15, 10], [5, 20]]);
+    expect(k.table).toEqual([
+      [15, 10],
+      [5, 20],
+    ]);
     expect(k.po).toBeCloseTo(0.7, 12);
     expect(k.pe).toBeCloseTo(0.5, 12);
     expect(k.kappa).toBeCloseTo(0.4, 12);
@@ -137,8 +163,18 @@ describe('annotator agreement', () => {
       { start: 5, end: 6, marked: 'b' },
       { start: 6, end: 7, marked: 'a' },
     ]);
-    const a: LabelFile = { version: 1, frameCount: 4, fps: 30, segments: [{ start: 0, end: 2, label: 'inappropriate', parts: ['right_arm'] }] };
-    const b: LabelFile = { version: 1, frameCount: 4, fps: 30, segments: [{ start: 1, end: 2, label: 'inappropriate', parts: ['right_arm', 'head'] }] };
+    const a: LabelFile = {
+      version: 1,
+      frameCount: 4,
+      fps: 30,
+      segments: [{ start: 0, end: 2, label: 'inappropriate', parts: ['right_arm'] }],
+    };
+    const b: LabelFile = {
+      version: 1,
+      frameCount: 4,
+      fps: 30,
+      segments: [{ start: 1, end: 2, label: 'inappropriate', parts: ['right_arm', 'head'] }],
+    };
     const k = partKappas(partMask(a), partMask(b));
     // right_arm: a 1100, b 0100 -> po 3/4, pa 1/2, pb 1/4, pe 1/2 -> kappa 0.5.
     expect(k.right_arm.kappa).toBeCloseTo(0.5, 12);

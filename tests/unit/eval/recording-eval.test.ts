@@ -24,7 +24,12 @@ function scores(): RecordingScores {
   return s;
 }
 
-const LABELS: LabelFile = { version: 1, frameCount: 10, fps: 30, segments: [{ start: 3, end: 8, label: 'inappropriate', parts: ['right_arm'] }] };
+const LABELS: LabelFile = {
+  version: 1,
+  frameCount: 10,
+  fps: 30,
+  segments: [{ start: 3, end: 8, label: 'inappropriate', parts: ['right_arm'] }],
+};
 
 describe('recording evaluation', () => {
   it('scores each method against the labels at the settings operating threshold', () => {
@@ -37,12 +42,19 @@ describe('recording evaluation', () => {
     const b = evaluateMethod(scores(), LABELS, 'baseline', settings);
     expect(b.summary).toMatchObject({ tp: 2, fp: 2, fn: 3, tn: 2 });
     // A higher operating threshold through the settings.
-    const strict = evaluateMethod(scores(), LABELS, 'proposed', validateSettings({ ...DEFAULT_SETTINGS, thresholdScale: 1.55 }));
+    const strict = evaluateMethod(
+      scores(),
+      LABELS,
+      'proposed',
+      validateSettings({ ...DEFAULT_SETTINGS, thresholdScale: 1.55 }),
+    );
     expect(strict.summary).toMatchObject({ tp: 2, fn: 3, threshold: 1.55 });
     expect([...replacedMask(scores())]).toEqual([0, 0, 0, 0, 0, 1, 0, 0, 0, 0]);
   });
 
   it('refuses labels of another length', () => {
-    expect(() => evaluateMethod(scores(), { ...LABELS, frameCount: 11 }, 'proposed', validateSettings({}), 1, 'l.json')).toThrow(/l\.json, field "frameCount": the labels are for 11 frames/);
+    expect(() =>
+      evaluateMethod(scores(), { ...LABELS, frameCount: 11 }, 'proposed', validateSettings({}), 1, 'l.json'),
+    ).toThrow(/l\.json, field "frameCount": the labels are for 11 frames/);
   });
 });

@@ -10,22 +10,49 @@ import { readRecording } from '../../../src/io/read-recording.js';
 const FIXTURES = new URL('../../fixtures/', import.meta.url);
 const TWO_BODIES = readFileSync(new URL('azure-two-bodies.json', FIXTURES), 'utf8');
 
-interface AzureBody { body_id: number; joint_positions: (number | null | string)[][]; confidence_level?: number[] }
-interface AzureDoc { frames: { bodies: AzureBody[]; timestamp_usec: number | string; num_bodies: number; frame_id: number }[]; joint_names: string[] }
+interface AzureBody {
+  body_id: number;
+  joint_positions: (number | null | string)[][];
+  confidence_level?: number[];
+}
+interface AzureDoc {
+  frames: { bodies: AzureBody[]; timestamp_usec: number | string; num_bodies: number; frame_id: number }[];
+  joint_names: string[];
+}
 const doc = (): AzureDoc => JSON.parse(TWO_BODIES) as AzureDoc;
 const text = (d: AzureDoc): string => JSON.stringify(d, null, 4);
 
 /** The mapping as formats.md and the issue describe it, written out independently of the reader. */
 const AZURE_NAME: Record<string, string> = {
-  SpineBase: 'PELVIS', SpineMid: 'SPINE_NAVEL', SpineShoulder: 'SPINE_CHEST', Neck: 'NECK', Head: 'HEAD',
-  ShoulderLeft: 'SHOULDER_LEFT', ElbowLeft: 'ELBOW_LEFT', WristLeft: 'WRIST_LEFT', HandLeft: 'HAND_LEFT',
-  HandTipLeft: 'HANDTIP_LEFT', ThumbLeft: 'THUMB_LEFT', ShoulderRight: 'SHOULDER_RIGHT', ElbowRight: 'ELBOW_RIGHT',
-  WristRight: 'WRIST_RIGHT', HandRight: 'HAND_RIGHT', HandTipRight: 'HANDTIP_RIGHT', ThumbRight: 'THUMB_RIGHT',
-  HipLeft: 'HIP_LEFT', KneeLeft: 'KNEE_LEFT', AnkleLeft: 'ANKLE_LEFT', FootLeft: 'FOOT_LEFT',
-  HipRight: 'HIP_RIGHT', KneeRight: 'KNEE_RIGHT', AnkleRight: 'ANKLE_RIGHT', FootRight: 'FOOT_RIGHT',
+  SpineBase: 'PELVIS',
+  SpineMid: 'SPINE_NAVEL',
+  SpineShoulder: 'SPINE_CHEST',
+  Neck: 'NECK',
+  Head: 'HEAD',
+  ShoulderLeft: 'SHOULDER_LEFT',
+  ElbowLeft: 'ELBOW_LEFT',
+  WristLeft: 'WRIST_LEFT',
+  HandLeft: 'HAND_LEFT',
+  HandTipLeft: 'HANDTIP_LEFT',
+  ThumbLeft: 'THUMB_LEFT',
+  ShoulderRight: 'SHOULDER_RIGHT',
+  ElbowRight: 'ELBOW_RIGHT',
+  WristRight: 'WRIST_RIGHT',
+  HandRight: 'HAND_RIGHT',
+  HandTipRight: 'HANDTIP_RIGHT',
+  ThumbRight: 'THUMB_RIGHT',
+  HipLeft: 'HIP_LEFT',
+  KneeLeft: 'KNEE_LEFT',
+  AnkleLeft: 'ANKLE_LEFT',
+  FootLeft: 'FOOT_LEFT',
+  HipRight: 'HIP_RIGHT',
+  KneeRight: 'KNEE_RIGHT',
+  AnkleRight: 'ANKLE_RIGHT',
+  FootRight: 'FOOT_RIGHT',
 };
 
-const pos = (rec: { positions: Float32Array }, f: number, j: number): number[] => Array.from(rec.positions.subarray((f * 25 + j) * 3, (f * 25 + j) * 3 + 3));
+const pos = (rec: { positions: Float32Array }, f: number, j: number): number[] =>
+  Array.from(rec.positions.subarray((f * 25 + j) * 3, (f * 25 + j) * 3 + 3));
 
 function error(fn: () => unknown): DecorumError {
   try {
@@ -42,7 +69,13 @@ describe('Azure Kinect JSON reader', () => {
     const rec = readAzureJsonText(TWO_BODIES, 'two.json');
     const d = doc();
     expect(rec.frameCount).toBe(4);
-    expect(rec.info).toMatchObject({ format: 'azure-json', bodiesSeen: ['1', '7'], bodyChosen: '7', resampled: false, sourceFps: 30 });
+    expect(rec.info).toMatchObject({
+      format: 'azure-json',
+      bodiesSeen: ['1', '7'],
+      bodyChosen: '7',
+      resampled: false,
+      sourceFps: 30,
+    });
     for (let f = 0; f < 4; f++) {
       const body = d.frames[f]!.bodies.find((b) => b.body_id === 7)!;
       JOINT_NAMES.forEach((name, j) => {
@@ -117,9 +150,15 @@ describe('Azure Kinect JSON reader', () => {
     const rec = readAzureJsonText(text(d), 'bad.json');
     expect(Array.from(rec.present)).toEqual([1, 0, 0, 0]);
     const w = rec.info.warnings.join('\n');
-    expect(w).toMatch(/frame 1, field "bodies\[0\]\.joint_positions\[5\]\[1\]": body 7: coordinate is null \(NaN or missing\)/);
-    expect(w).toMatch(/frame 2, field "bodies\[0\]\.joint_positions": body 7: wrong joint count: 31 joint positions, expected 32/);
-    expect(w).toMatch(/frame 3, field "bodies\[0\]\.joint_positions\[2\]\[0\]": body 7: coordinate is the string "12.5"/);
+    expect(w).toMatch(
+      /frame 1, field "bodies\[0\]\.joint_positions\[5\]\[1\]": body 7: coordinate is null \(NaN or missing\)/,
+    );
+    expect(w).toMatch(
+      /frame 2, field "bodies\[0\]\.joint_positions": body 7: wrong joint count: 31 joint positions, expected 32/,
+    );
+    expect(w).toMatch(
+      /frame 3, field "bodies\[0\]\.joint_positions\[2\]\[0\]": body 7: coordinate is the string "12.5"/,
+    );
   });
 
   it('reports NaN and Infinity literals, bad timestamps and bad confidence levels per frame', () => {
@@ -139,7 +178,9 @@ describe('Azure Kinect JSON reader', () => {
     const c = oneBody();
     c.frames[2]!.bodies[0]!.confidence_level![4] = 5;
     const withBadLevel = readAzureJsonText(text(c));
-    expect(withBadLevel.info.warnings.join()).toMatch(/frame 2, field "bodies\[0\]\.confidence_level\[4\]": body 7: confidence level must be 0..3, got 5/);
+    expect(withBadLevel.info.warnings.join()).toMatch(
+      /frame 2, field "bodies\[0\]\.confidence_level\[4\]": body 7: confidence level must be 0..3, got 5/,
+    );
     expect(Array.from(withBadLevel.present)).toEqual([1, 1, 0, 1]);
   });
 
@@ -159,7 +200,9 @@ describe('Azure Kinect JSON reader', () => {
 
     expect(error(() => readAzureJsonText('{"joint_names": []}', 'x.json')).message).toMatch(/no "frames" array/);
     expect(error(() => readAzureJsonText('{"frames": []}', 'x.json')).message).toMatch(/"frames" array is empty/);
-    expect(error(() => readAzureJsonText('{"frames": {"a": 1}}', 'x.json')).message).toMatch(/"frames" must be an array/);
+    expect(error(() => readAzureJsonText('{"frames": {"a": 1}}', 'x.json')).message).toMatch(
+      /"frames" must be an array/,
+    );
     const names = doc();
     names.joint_names[0] = 'HIPS';
     expect(error(() => readAzureJsonText(text(names), 'x.json')).message).toMatch(/joint_names has no PELVIS/);
@@ -201,7 +244,9 @@ describe('Azure Kinect JSON writer', () => {
     for (const [ours, name] of Object.entries(AZURE_NAME)) {
       if (DEFINED_JOINTS.includes(JOINT_NAMES.indexOf(ours as (typeof JOINT_NAMES)[number]))) continue; // placed by the definition
       const i = out.joint_names.indexOf(name);
-      (body.joint_positions[i] as number[]).forEach((v, k) => expect(v).toBeCloseTo(src.joint_positions[i]![k] as number, 2));
+      (body.joint_positions[i] as number[]).forEach((v, k) =>
+        expect(v).toBeCloseTo(src.joint_positions[i]![k] as number, 2),
+      );
     }
   });
 
@@ -211,7 +256,8 @@ describe('Azure Kinect JSON writer', () => {
     for (const compact of [false, true]) {
       const back = readAzureJsonText(collectText(writeAzureJson(rec, { pretty: !compact })));
       expect(back.frameCount).toBe(rec.frameCount);
-      for (let i = 0; i < rec.positions.length; i++) expect(Math.abs(back.positions[i]! - rec.positions[i]!)).toBeLessThan(1e-5);
+      for (let i = 0; i < rec.positions.length; i++)
+        expect(Math.abs(back.positions[i]! - rec.positions[i]!)).toBeLessThan(1e-5);
       expect(back.confidence).toEqual(rec.confidence);
     }
   });

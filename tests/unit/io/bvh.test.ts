@@ -1,5 +1,10 @@
 import { readFileSync } from 'node:fs';
-import { applyJointDefinition, NECK_PER_TRUNK, SHOULDER_DROP, SPINE_MID_AT } from '../../../src/core/skeleton/joint-definition.js';
+import {
+  applyJointDefinition,
+  NECK_PER_TRUNK,
+  SHOULDER_DROP,
+  SPINE_MID_AT,
+} from '../../../src/core/skeleton/joint-definition.js';
 import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../../src/core/errors.js';
 import { decodePose, encodePose } from '../../../src/core/features/pose-features.js';
@@ -32,7 +37,9 @@ function expectAt(rec: Recording, f: number, joint: number, want: number[]): voi
  */
 function expectBaseAt(rec: Recording, f: number, want: number[]): void {
   const got = at(rec, f, J.SpineBase);
-  expect(Math.hypot(got[0]! - want[0]!, got[1]! - want[1]!, got[2]! - want[2]!), `SpineBase frame ${f}`).toBeLessThan(0.012);
+  expect(Math.hypot(got[0]! - want[0]!, got[1]! - want[1]!, got[2]! - want[2]!), `SpineBase frame ${f}`).toBeLessThan(
+    0.012,
+  );
 }
 
 function error(fn: () => unknown): DecorumError {
@@ -58,9 +65,12 @@ function withLeftArm(channels: string, angles: [number, number, number]): string
 }
 
 describe('BVH reader', () => {
-  it('places Head from the head\'s own rotation when its End Site has no length', () => {
+  it("places Head from the head's own rotation when its End Site has no length", () => {
     // The Mixamo fixture with a zero-length head End Site and, in frame 1, the head pitched 30 degrees.
-    const lines = MIXAMO.replace(/(JOINT mixamorig:Head[\s\S]*?End Site\s*\{\s*OFFSET )[^\n]*/, '$10.000000 0.000000 0.000000').split('\n');
+    const lines = MIXAMO.replace(
+      /(JOINT mixamorig:Head[\s\S]*?End Site\s*\{\s*OFFSET )[^\n]*/,
+      '$10.000000 0.000000 0.000000',
+    ).split('\n');
     const motion = lines.indexOf('MOTION');
     const v = lines[motion + 4]!.split(' ');
     v.splice(19, 1, '30'); // Head: channels 18..20 (Z, X, Y rotation); its X rotation
@@ -124,7 +134,9 @@ describe('BVH reader', () => {
     expectAt(rec, 0, J.KneeRight, [-0.1, 0.48, 0]);
     expectBaseAt(rec, 1, [0.5, 0.95, -0.2]);
     expectAt(rec, 1, J.ElbowLeft, [0.5 + 0.17 + 0.3, 1.45, -0.2]); // upper arm stretched to 0.30
-    expect(rec.info.warnings.join()).toMatch(/no BVH joint for HandLeft, HandRight, HandTipLeft, ThumbLeft, HandTipRight, ThumbRight/);
+    expect(rec.info.warnings.join()).toMatch(
+      /no BVH joint for HandLeft, HandRight, HandTipLeft, ThumbLeft, HandTipRight, ThumbRight/,
+    );
     // Placed hands continue the forearm.
     const hand = at(rec, 0, J.HandLeft);
     expect(hand[0]!).toBeGreaterThan(0.7);
@@ -149,7 +161,9 @@ describe('BVH reader', () => {
     expect(normalizeBvhName('Bip01 L Thigh')).toBe('lthigh');
     const german = MIXAMO.replace('ROOT mixamorig:Hips', 'ROOT Becken');
     const e = error(() => readBvhText(german, 'de.bvh'));
-    expect(e.message).toMatch(/^de\.bvh, field "SpineBase": no BVH joint for SpineBase \(joints: Becken, mixamorig:Spine/);
+    expect(e.message).toMatch(
+      /^de\.bvh, field "SpineBase": no BVH joint for SpineBase \(joints: Becken, mixamorig:Spine/,
+    );
     const studio = extendBvhNames('studio', [{ joint: 'SpineBase', name: 'Becken' }]);
     const rec = readBvhText(german, 'de.bvh', { profiles: [studio, ...BVH_NAME_PROFILES] });
     expectBaseAt(rec, 1, [0.1, 1, 0.05]);
@@ -159,7 +173,9 @@ describe('BVH reader', () => {
   it('treats a bad motion line as a no-body frame', () => {
     const lines = MIXAMO.trimEnd().split('\n');
     const n = lines.length;
-    const shortLine = [...lines.slice(0, n - 2), lines[n - 2]!.split(' ').slice(0, 70).join(' '), lines[n - 1]!].join('\n');
+    const shortLine = [...lines.slice(0, n - 2), lines[n - 2]!.split(' ').slice(0, 70).join(' '), lines[n - 1]!].join(
+      '\n',
+    );
     const rec = readBvhText(shortLine, 'x.bvh');
     expect(Array.from(rec.present)).toEqual([1, 0, 1]);
     expect(rec.info.warnings.join()).toMatch(/line \d+, frame 1: 70 values, expected 75/);
@@ -174,15 +190,25 @@ describe('BVH reader', () => {
     expect(error(() => readBvhText(lines.slice(0, -1).join('\n'), 'cut.bvh')).message).toMatch(
       /^cut\.bvh, line \d+, frame 2: truncated: "Frames: 3" but the file ends after 2 frames/,
     );
-    expect(error(() => readBvhText(lines.slice(0, 40).join('\n'), 'cut.bvh')).message).toMatch(/truncated: the file ends before MOTION/);
-    expect(error(() => readBvhText(MIXAMO.replace('MOTION', '}\nMOTION'), 'x.bvh')).message).toMatch(/expected "ROOT", got "}"/);
-    expect(error(() => readBvhText(MIXAMO.replace('Zrotation Xrotation Yrotation', 'Zrotation Xrotation Wrotation'), 'x.bvh')).message).toMatch(
-      /x\.bvh, line 5, field "CHANNELS": mixamorig:Hips: unknown channel "Wrotation"/,
+    expect(error(() => readBvhText(lines.slice(0, 40).join('\n'), 'cut.bvh')).message).toMatch(
+      /truncated: the file ends before MOTION/,
     );
-    expect(error(() => readBvhText(MIXAMO.replace('Frame Time: 0.0333333', 'Frame Time: soon'), 'x.bvh')).message).toMatch(/Frame Time/);
-    expect(error(() => readBvhText(MIXAMO.replace('OFFSET 12.000000 0.000000 0.000000', 'OFFSET 12.000000 zero 0.000000'), 'x.bvh')).message).toMatch(
-      /field "mixamorig:LeftArm OFFSET": mixamorig:LeftArm OFFSET must be a number, got "zero"/,
+    expect(error(() => readBvhText(MIXAMO.replace('MOTION', '}\nMOTION'), 'x.bvh')).message).toMatch(
+      /expected "ROOT", got "}"/,
     );
+    expect(
+      error(() =>
+        readBvhText(MIXAMO.replace('Zrotation Xrotation Yrotation', 'Zrotation Xrotation Wrotation'), 'x.bvh'),
+      ).message,
+    ).toMatch(/x\.bvh, line 5, field "CHANNELS": mixamorig:Hips: unknown channel "Wrotation"/);
+    expect(
+      error(() => readBvhText(MIXAMO.replace('Frame Time: 0.0333333', 'Frame Time: soon'), 'x.bvh')).message,
+    ).toMatch(/Frame Time/);
+    expect(
+      error(() =>
+        readBvhText(MIXAMO.replace('OFFSET 12.000000 0.000000 0.000000', 'OFFSET 12.000000 zero 0.000000'), 'x.bvh'),
+      ).message,
+    ).toMatch(/field "mixamorig:LeftArm OFFSET": mixamorig:LeftArm OFFSET must be a number, got "zero"/);
   });
 });
 
@@ -203,10 +229,24 @@ describe('Euler angles', () => {
 function fkRecording(frames: number): { rec: Recording } {
   const rnd = new Random(11);
   const base = Float64Array.from({ length: FEATURE_SIZE }, () => rnd.uniform(-0.5, 0.5));
-  const rec = emptyRecording(frames, { format: 'test', bodiesSeen: ['0'], bodyChosen: '0', sourceFps: 30, resampled: false, warnings: [] });
+  const rec = emptyRecording(frames, {
+    format: 'test',
+    bodiesSeen: ['0'],
+    bodyChosen: '0',
+    sourceFps: 30,
+    resampled: false,
+    warnings: [],
+  });
   for (let f = 0; f < frames; f++) {
     const feat = base.map((v, i) => v + 0.3 * Math.sin(f / 7 + i));
-    rec.positions.set(decodePose(feat, { position: [0.3 * Math.sin(f / 9), 1, 0.1 * f / frames], heading: f / 20 }, DEFAULT_BONE_LENGTH) as Float64Array, f * 75);
+    rec.positions.set(
+      decodePose(
+        feat,
+        { position: [0.3 * Math.sin(f / 9), 1, (0.1 * f) / frames], heading: f / 20 },
+        DEFAULT_BONE_LENGTH,
+      ) as Float64Array,
+      f * 75,
+    );
     rec.present[f] = 1;
     rec.confidence.fill(1, f * 25, f * 25 + 25);
     applyJointDefinition(rec.positions, rec.confidence, f); // as every reader leaves a recording
@@ -216,7 +256,10 @@ function fkRecording(frames: number): { rec: Recording } {
 
 describe('BVH writer', () => {
   it('round-trips real Kinect v2 data (bones that stretch) within 1 mm', () => {
-    const csv = readFileSync(new URL('../../../public/samples/labanotation/Ges04_comehere.csv', import.meta.url), 'utf8');
+    const csv = readFileSync(
+      new URL('../../../public/samples/labanotation/Ges04_comehere.csv', import.meta.url),
+      'utf8',
+    );
     const rec = readKinectReaderCsvText(csv);
     const text = collectText(writeBvh(rec));
     expect(text).toMatch(/^HIERARCHY\nROOT SpineBase\n/);
@@ -225,7 +268,8 @@ describe('BVH writer', () => {
     const back = readBvhText(text, 'x.bvh');
     expect(back.frameCount).toBe(rec.frameCount);
     let worst = 0;
-    for (let i = 0; i < rec.positions.length; i++) worst = Math.max(worst, Math.abs(back.positions[i]! - rec.positions[i]!));
+    for (let i = 0; i < rec.positions.length; i++)
+      worst = Math.max(worst, Math.abs(back.positions[i]! - rec.positions[i]!));
     expect(worst).toBeLessThan(1e-3);
   });
 
@@ -234,16 +278,20 @@ describe('BVH writer', () => {
     const text = collectText(writeBvh(rec));
     const header = text.slice(0, text.indexOf('MOTION'));
     // Branch points keep position channels; chain joints with constant bones have 3 rotation channels.
-    const channels = (name: string): string => new RegExp(`JOINT ${name}\\n\\s*\\{\\n\\s*OFFSET [^\\n]*\\n\\s*CHANNELS (\\d)`).exec(header)![1]!;
+    const channels = (name: string): string =>
+      new RegExp(`JOINT ${name}\\n\\s*\\{\\n\\s*OFFSET [^\\n]*\\n\\s*CHANNELS (\\d)`).exec(header)![1]!;
     expect(channels('ElbowLeft')).toBe('3');
     expect(channels('KneeRight')).toBe('3');
     expect(channels('HipLeft')).toBe('6');
     expect(channels('ThumbRight')).toBe('6');
     const back = readBvhText(text);
-    for (let i = 0; i < rec.positions.length; i++) expect(Math.abs(back.positions[i]! - rec.positions[i]!)).toBeLessThan(1e-3);
+    for (let i = 0; i < rec.positions.length; i++)
+      expect(Math.abs(back.positions[i]! - rec.positions[i]!)).toBeLessThan(1e-3);
 
     // ElbowLeft's rotation is the local rotation of the bone Elbow -> Wrist: feature slot WristLeft.
-    const order: string[] = [...header.matchAll(/(?:ROOT|JOINT) (\w+)\n\s*\{\n\s*OFFSET [^\n]*\n\s*CHANNELS (\d)/g)].map((m) => `${m[1]}:${m[2]}`);
+    const order: string[] = [
+      ...header.matchAll(/(?:ROOT|JOINT) (\w+)\n\s*\{\n\s*OFFSET [^\n]*\n\s*CHANNELS (\d)/g),
+    ].map((m) => `${m[1]}:${m[2]}`);
     let start = 0;
     for (const o of order) {
       const [name, n] = o.split(':');
@@ -257,14 +305,21 @@ describe('BVH writer', () => {
     encodePose(rec.positions.subarray(frame * 75, frame * 75 + 75), f);
     const q = fromRotationVector([f[J.WristLeft * 3]!, f[J.WristLeft * 3 + 1]!, f[J.WristLeft * 3 + 2]!]);
     const fromFile = eulerToQuat(['Z', 'X', 'Y'], values.slice(start, start + 3));
-    expect(Math.abs(q[0] * fromFile[0] + q[1] * fromFile[1] + q[2] * fromFile[2] + q[3] * fromFile[3])).toBeGreaterThan(1 - 1e-7);
+    expect(Math.abs(q[0] * fromFile[0] + q[1] * fromFile[1] + q[2] * fromFile[2] + q[3] * fromFile[3])).toBeGreaterThan(
+      1 - 1e-7,
+    );
   });
 
   it('holds the nearest tracked pose where there is no body, and refuses a recording without one', () => {
     const { rec } = fkRecording(10);
     rec.present.fill(0, 0, 3);
     const back = readBvhText(collectText(writeBvh(rec)));
-    for (let f = 0; f < 3; f++) expect(at(back, f, J.HandLeft).map((v, k) => Math.abs(v - at(rec, 3, J.HandLeft)[k]!)).every((d) => d < 1e-3)).toBe(true);
+    for (let f = 0; f < 3; f++)
+      expect(
+        at(back, f, J.HandLeft)
+          .map((v, k) => Math.abs(v - at(rec, 3, J.HandLeft)[k]!))
+          .every((d) => d < 1e-3),
+      ).toBe(true);
     rec.present.fill(0);
     expect(() => collectText(writeBvh(rec))).toThrow(/no frame has a body/);
   });

@@ -7,7 +7,11 @@ import { JsonItemStream } from '../../../src/io/json-stream.js';
 function parse(text: string, size = text.length): { items: unknown[]; top: Record<string, unknown> } {
   const items: unknown[] = [];
   const top: Record<string, unknown> = {};
-  const p = new JsonItemStream('frames', { onItem: (v, i) => (items[i] = v), onTopKey: (k, v) => (top[k] = v) }, 'doc.json');
+  const p = new JsonItemStream(
+    'frames',
+    { onItem: (v, i) => (items[i] = v), onTopKey: (k, v) => (top[k] = v) },
+    'doc.json',
+  );
   for (let i = 0; i < text.length; i += size) p.write(text.slice(i, i + size));
   p.end();
   return { items, top };
@@ -24,9 +28,17 @@ function failure(text: string, size?: number): DecorumError {
 }
 
 const DOC = {
+  // biome-ignore lint/correctness/noPrecisionLoss: a number past 2^53 on purpose, read as JSON.parse reads it
   a: [1, -2.5, 3e-3, 1.7976931348623157e308, -0, 0.1, 123456789012345678, 12.345678901234567],
   frames: [
-    { s: 'plain', e: 'q"uote\\back\nnl\u00e9\ud83d\ude00', n: null, t: true, f: false, nested: [[], {}, [{ x: [1, [2]] }]] },
+    {
+      s: 'plain',
+      e: 'q"uote\\back\nnl\u00e9\ud83d\ude00',
+      n: null,
+      t: true,
+      f: false,
+      nested: [[], {}, [{ x: [1, [2]] }]],
+    },
     { timestamp_usec: 33333, bodies: [] },
     [1, 2, 3],
     'str',
@@ -47,7 +59,18 @@ describe('JsonItemStream', () => {
   });
 
   it('parses numbers to the same doubles as Number(), within 2 ulp beyond 15 digits', () => {
-    const exact = ['0', '-0.0', '1.5', '-123.456', '1e5', '2.5E-3', '-1.25e+2', '9007199254740993', '123456789012345', '-0.000001'];
+    const exact = [
+      '0',
+      '-0.0',
+      '1.5',
+      '-123.456',
+      '1e5',
+      '2.5E-3',
+      '-1.25e+2',
+      '9007199254740993',
+      '123456789012345',
+      '-0.000001',
+    ];
     expect(parse(`{"frames":[${exact.join(',')}]}`, 3).items).toEqual(exact.map(Number));
     // nlohmann's float32-as-double output, and other long mantissas.
     const rnd = new Random(5);
@@ -56,7 +79,9 @@ describe('JsonItemStream', () => {
     for (let i = 0; i < 2000; i++) long.push(String(rnd.uniform(-1, 1)));
     const all = [...long, ...float32];
     const got = parse(`{"frames":[${all.join(',')}]}`, 5).items as number[];
-    all.forEach((s, i) => expect(Math.abs(got[i]! - Number(s))).toBeLessThanOrEqual(2 * Number.EPSILON * Math.abs(Number(s))));
+    all.forEach((s, i) =>
+      expect(Math.abs(got[i]! - Number(s))).toBeLessThanOrEqual(2 * Number.EPSILON * Math.abs(Number(s))),
+    );
     // Values that were float32 (what the SDK measures) come back as exactly that float32.
     float32.forEach((s, i) => expect(Math.fround(got[long.length + i]!)).toBe(Number(s)));
   });

@@ -63,7 +63,10 @@ describe('KinectReader CSV reader on the real Labanotation recordings', () => {
 
 describe('KinectReader CSV bad input', () => {
   it('turns bad lines into no-body frames with line and field in the warning', () => {
-    const rec = readKinectReaderCsvText(readFileSync(new URL('kinectreader-bad-lines.csv', FIXTURES), 'utf8'), 'bad.csv');
+    const rec = readKinectReaderCsvText(
+      readFileSync(new URL('kinectreader-bad-lines.csv', FIXTURES), 'utf8'),
+      'bad.csv',
+    );
     expect(rec.frameCount).toBe(12);
     expect(Array.from(rec.present)).toEqual([1, 1, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1]);
     const w = rec.info.warnings.join('\n');
@@ -75,10 +78,19 @@ describe('KinectReader CSV bad input', () => {
   });
 
   it('fails when no line has a body', () => {
-    const untracked = read('Ges01_wavehand.csv').split('\n').slice(0, 5)
-      .map((l) => l.split(',').map((v, i) => (i > 0 && i % 4 === 0 ? '0' : v)).join(','));
+    const untracked = read('Ges01_wavehand.csv')
+      .split('\n')
+      .slice(0, 5)
+      .map((l) =>
+        l
+          .split(',')
+          .map((v, i) => (i > 0 && i % 4 === 0 ? '0' : v))
+          .join(','),
+      );
     expect(() => readKinectReaderCsvText(untracked.join('\n'), 'none.csv')).toThrow(DecorumError);
-    expect(() => readKinectReaderCsvText(untracked.join('\n'), 'none.csv')).toThrow(/^none\.csv: no body in any frame$/);
+    expect(() => readKinectReaderCsvText(untracked.join('\n'), 'none.csv')).toThrow(
+      /^none\.csv: no body in any frame$/,
+    );
     expect(() => readKinectReaderCsvText('1,2,3\n4,5,6\n', 'short.csv')).toThrow(
       /^short\.csv, line 1, frame 0: no body in any frame \(first problem: wrong joint count: 3 fields/,
     );
@@ -92,7 +104,8 @@ describe('KinectReader CSV writer', () => {
     expect(out.split('\n')[0]!.split(',').length).toBe(102); // trailing comma, as the tool writes
     const back = readKinectReaderCsvText(out);
     expect(back.frameCount).toBe(rec.frameCount);
-    for (let i = 0; i < rec.positions.length; i++) expect(Math.abs(back.positions[i]! - rec.positions[i]!)).toBeLessThan(1e-5);
+    for (let i = 0; i < rec.positions.length; i++)
+      expect(Math.abs(back.positions[i]! - rec.positions[i]!)).toBeLessThan(1e-5);
     for (let i = 0; i < rec.confidence.length; i++) {
       if (DEFINED_JOINTS.includes(i % JOINT_COUNT)) continue; // recomputed from the shoulders on reading
       const c = rec.confidence[i]!;

@@ -10,9 +10,22 @@ import { readVec3 } from '../../../src/core/math/vec3.js';
 import type { Vec3 } from '../../../src/core/math/vec3.js';
 import { FEATURE_SIZE, J, JOINT_COUNT } from '../../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../../src/core/skeleton/rest.js';
-import { HIP_DROP, NECK_PER_TRUNK, PLACED_CONFIDENCE, SHOULDER_DROP, SPINE_MID_AT } from '../../../src/core/skeleton/joint-definition.js';
 import {
-  FOOT_AT, HAND_AT, HAND_TIP_AT, MP, MP_LANDMARK_COUNT, landmarkConfidence, landmarksFromSkeleton, mapPoseLandmarks,
+  HIP_DROP,
+  NECK_PER_TRUNK,
+  PLACED_CONFIDENCE,
+  SHOULDER_DROP,
+  SPINE_MID_AT,
+} from '../../../src/core/skeleton/joint-definition.js';
+import {
+  FOOT_AT,
+  HAND_AT,
+  HAND_TIP_AT,
+  MP,
+  MP_LANDMARK_COUNT,
+  landmarkConfidence,
+  landmarksFromSkeleton,
+  mapPoseLandmarks,
 } from '../../../src/io/mediapipe-landmarks.js';
 import type { LandmarkLike } from '../../../src/io/mediapipe-landmarks.js';
 import { Random } from '../../../src/core/random.js';
@@ -29,7 +42,10 @@ function tPoseFacingCamera(): Lm[] {
   set(MP.nose, 0, -0.68, -0.1);
   set(MP.leftEar, 0.07, -0.66, 0);
   set(MP.rightEar, -0.07, -0.66, 0);
-  for (const [s, sign] of [[0, 1], [1, -1]] as const) {
+  for (const [s, sign] of [
+    [0, 1],
+    [1, -1],
+  ] as const) {
     set(MP.leftShoulder + s, 0.18 * sign, -0.5, 0);
     set(MP.leftElbow + s, 0.45 * sign, -0.5, 0);
     set(MP.leftWrist + s, 0.7 * sign, -0.5, 0);
@@ -48,7 +64,7 @@ function tPoseFacingCamera(): Lm[] {
 const joint = (pos: ArrayLike<number>, j: number): Vec3 => readVec3(pos, j);
 
 describe('mapPoseLandmarks: axes', () => {
-  it('puts up at +Y, the performer\'s left at +X and their front at +Z', () => {
+  it("puts up at +Y, the performer's left at +X and their front at +Z", () => {
     const { positions } = mapPoseLandmarks(tPoseFacingCamera());
     // SpineBase sits above the hip line by HIP_DROP x half the hip width (0.09 m).
     joint(positions, J.SpineBase).forEach((v, k) => expect(v).toBeCloseTo([0, HIP_DROP * 0.09, 0][k]!, 6));
@@ -71,13 +87,27 @@ describe('mapPoseLandmarks: axes', () => {
     const f = new Float64Array(FEATURE_SIZE);
     const root = encodePose(positions, f);
     expect(root.heading).toBeCloseTo(0, 6);
-    for (const j of [J.SpineBase, J.SpineMid, J.SpineShoulder, J.Neck, J.Head, J.ElbowLeft, J.WristLeft, J.ElbowRight, J.WristRight, J.KneeLeft, J.AnkleLeft, J.KneeRight, J.AnkleRight]) {
+    for (const j of [
+      J.SpineBase,
+      J.SpineMid,
+      J.SpineShoulder,
+      J.Neck,
+      J.Head,
+      J.ElbowLeft,
+      J.WristLeft,
+      J.ElbowRight,
+      J.WristRight,
+      J.KneeLeft,
+      J.AnkleLeft,
+      J.KneeRight,
+      J.AnkleRight,
+    ]) {
       const angle = Math.hypot(f[j * 3]!, f[j * 3 + 1]!, f[j * 3 + 2]!);
       expect(angle, `joint ${j}`).toBeLessThan(1e-6);
     }
   });
 
-  it('sees a raised right hand and a turn to the performer\'s left the right way round', () => {
+  it("sees a raised right hand and a turn to the performer's left the right way round", () => {
     const lm = tPoseFacingCamera();
     // Right wrist straight up over the right shoulder (image left, -x; up, -y).
     lm[MP.rightElbow] = { x: -0.18, y: -0.77, z: 0, visibility: 1 };
@@ -102,7 +132,11 @@ describe('mapPoseLandmarks: axes', () => {
     const p = mapPoseLandmarks(lm).positions;
     const mpToWorld = (i: number): Vec3 => [lm[i]!.x, -lm[i]!.y, -lm[i]!.z];
     const mid = (a: Vec3, b: Vec3): Vec3 => [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2];
-    const lerp = (a: Vec3, b: Vec3, t: number): Vec3 => [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])];
+    const lerp = (a: Vec3, b: Vec3, t: number): Vec3 => [
+      a[0] + t * (b[0] - a[0]),
+      a[1] + t * (b[1] - a[1]),
+      a[2] + t * (b[2] - a[2]),
+    ];
     const close = (got: Vec3, want: Vec3): void => got.forEach((v, k) => expect(v).toBeCloseTo(want[k]!, 6));
     // Facing the camera upright, "along the spine" is +Y.
     const hips = mid(mpToWorld(MP.leftHip), mpToWorld(MP.rightHip));
@@ -123,7 +157,10 @@ describe('mapPoseLandmarks: axes', () => {
     close(joint(p, J.ThumbLeft), mpToWorld(MP.leftThumb));
     close(joint(p, J.FootRight), lerp(mpToWorld(MP.rightAnkle), mpToWorld(MP.rightFootIndex), FOOT_AT));
     // The derived spine points keep the proportions of our rest skeleton.
-    expect(SPINE_MID_AT).toBeCloseTo(DEFAULT_BONE_LENGTH[J.SpineMid]! / (DEFAULT_BONE_LENGTH[J.SpineMid]! + DEFAULT_BONE_LENGTH[J.SpineShoulder]!), 12);
+    expect(SPINE_MID_AT).toBeCloseTo(
+      DEFAULT_BONE_LENGTH[J.SpineMid]! / (DEFAULT_BONE_LENGTH[J.SpineMid]! + DEFAULT_BONE_LENGTH[J.SpineShoulder]!),
+      12,
+    );
   });
 });
 
@@ -159,7 +196,16 @@ describe('mapPoseLandmarks: round trip', () => {
     lengths[J.SpineShoulder] = 0.3 * (1 / SPINE_MID_AT - 1);
     lengths[J.Neck] = NECK_PER_TRUNK * (lengths[J.SpineMid]! + lengths[J.SpineShoulder]!);
     // The hips and shoulders hang at their rest slopes (the raise of SpineBase and SpineShoulder assumes it).
-    const straight = new Set([J.SpineShoulder, J.Neck, J.HandTipLeft, J.HandTipRight, J.HipLeft, J.HipRight, J.ShoulderLeft, J.ShoulderRight]);
+    const straight = new Set([
+      J.SpineShoulder,
+      J.Neck,
+      J.HandTipLeft,
+      J.HandTipRight,
+      J.HipLeft,
+      J.HipRight,
+      J.ShoulderLeft,
+      J.ShoulderRight,
+    ]);
     for (let trial = 0; trial < 20; trial++) {
       const f = new Float64Array(FEATURE_SIZE);
       for (let j = 0; j < JOINT_COUNT; j++) {
@@ -188,7 +234,9 @@ describe('mapPoseLandmarks: round trip', () => {
       for (let i = 0; i < FEATURE_SIZE; i++) expect(back[i], `feature ${i}`).toBeCloseTo(want[i]!, 3);
       // Every landmark seen; the hand tips, placed past the knuckles, are never more than placed.
       const placed = (j: number): boolean => j === J.HandTipLeft || j === J.HandTipRight;
-      expect(Array.from(mapped.confidence)).toEqual(Array.from({ length: JOINT_COUNT }, (_, j) => (placed(j) ? PLACED_CONFIDENCE : 1)));
+      expect(Array.from(mapped.confidence)).toEqual(
+        Array.from({ length: JOINT_COUNT }, (_, j) => (placed(j) ? PLACED_CONFIDENCE : 1)),
+      );
     }
   });
 
@@ -201,7 +249,7 @@ describe('mapPoseLandmarks: round trip', () => {
 });
 
 describe('mapPoseLandmarks: sideways root and bad input', () => {
-  it('moves the whole body sideways by the hips\' offset from the image centre, in metres', () => {
+  it("moves the whole body sideways by the hips' offset from the image centre, in metres", () => {
     const world = tPoseFacingCamera();
     const image = world.map(() => ({ x: 0.5, y: 0.5, z: 0, visibility: 1 }));
     // Hips three quarters across a 4:3 image; shoulders 0.3 image heights above them.
@@ -222,7 +270,9 @@ describe('mapPoseLandmarks: sideways root and bad input', () => {
 
   it('throws DecorumError naming the field for a wrong count or a non-finite value', () => {
     expect(() => mapPoseLandmarks(tPoseFacingCamera().slice(0, 32), { frame: 4 })).toThrow(DecorumError);
-    expect(() => mapPoseLandmarks(tPoseFacingCamera().slice(0, 32), { frame: 4 })).toThrow(/frame 4.*worldLandmarks.*33/);
+    expect(() => mapPoseLandmarks(tPoseFacingCamera().slice(0, 32), { frame: 4 })).toThrow(
+      /frame 4.*worldLandmarks.*33/,
+    );
     const bad = tPoseFacingCamera();
     bad[MP.leftKnee] = { x: Number.NaN, y: 0, z: 0, visibility: 1 };
     expect(() => mapPoseLandmarks(bad)).toThrow(/worldLandmarks\[25\]/);

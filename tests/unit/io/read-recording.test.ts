@@ -58,7 +58,10 @@ describe('readRecording', () => {
   });
 
   it('decodes UTF-8 split between chunks and ignores a byte-order mark', async () => {
-    const json = readFileSync(new URL('azure-two-bodies.json', FIXTURES), 'utf8').replace('"fixture.mkv"', '"café—ünïcode.mkv"');
+    const json = readFileSync(new URL('azure-two-bodies.json', FIXTURES), 'utf8').replace(
+      '"fixture.mkv"',
+      '"café—ünïcode.mkv"',
+    );
     const bytes = new TextEncoder().encode('\uFEFF' + json);
     async function* oneByte(): AsyncGenerator<Uint8Array> {
       for (let i = 0; i < bytes.length; i += 1) yield bytes.subarray(i, i + 1);
@@ -71,11 +74,18 @@ describe('readRecording', () => {
   it('names the file when the format is unknown', async () => {
     const cases: [string | Uint8Array, RegExp][] = [
       ['', /^x: the file is empty$/],
-      [new Uint8Array([0x1a, 0x45, 0xdf, 0xa3, 0x9f, 0x42, 0x86, 0x81, 0x01]), /^x: unknown format: the file is binary/],
+      [
+        new Uint8Array([0x1a, 0x45, 0xdf, 0xa3, 0x9f, 0x42, 0x86, 0x81, 0x01]),
+        /^x: unknown format: the file is binary/,
+      ],
       ['{"labels": []}', /^x: unknown format: JSON, but not Azure Kinect offline_processor output/],
-      ['hello, world\n', /^x: unknown format: expected Azure Kinect offline_processor JSON, KinectReader CSV, NTU RGB\+D \.skeleton, BVH$/],
+      [
+        'hello, world\n',
+        /^x: unknown format: expected Azure Kinect offline_processor JSON, KinectReader CSV, NTU RGB\+D \.skeleton, BVH$/,
+      ],
     ];
-    for (const [data, message] of cases) expect((await rejection(readRecording({ name: 'x', data }))).message).toMatch(message);
+    for (const [data, message] of cases)
+      expect((await rejection(readRecording({ name: 'x', data }))).message).toMatch(message);
   });
 
   it('releases a browser stream when it stops early on a bad file', async () => {
@@ -112,7 +122,9 @@ describe('readRecordingFile', () => {
   });
 
   it('fails with the path for a missing file or a directory', async () => {
-    expect((await rejection(readRecordingFile('/no/such/file.json'))).message).toBe('/no/such/file.json: cannot read the file (ENOENT)');
+    expect((await rejection(readRecordingFile('/no/such/file.json'))).message).toBe(
+      '/no/such/file.json: cannot read the file (ENOENT)',
+    );
     expect((await rejection(readRecordingFile(new URL('.', FIXTURES).pathname))).message).toMatch(/is a directory/);
   });
 });

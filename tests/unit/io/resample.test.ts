@@ -51,7 +51,12 @@ describe('30 fps timeline', () => {
   });
 
   it('does not bring back a frame the source marked as no body', () => {
-    const rec = build(linear([0, 1, 2, 3].map((k) => k / 30), [1, 0, 1, 1]));
+    const rec = build(
+      linear(
+        [0, 1, 2, 3].map((k) => k / 30),
+        [1, 0, 1, 1],
+      ),
+    );
     expect(Array.from(rec.present)).toEqual([1, 0, 1, 1]);
     expect(rec.info.resampled).toBe(false);
   });
@@ -83,14 +88,19 @@ describe('30 fps timeline', () => {
   it('does not interpolate across gaps longer than 0.25 s when resampling', () => {
     const rec = build(linear([0, 0.04, 0.08, 0.5, 0.54]));
     expect(rec.info.resampled).toBe(true);
-    const absent = Array.from(rec.present).map((p, f) => (p ? -1 : f)).filter((f) => f >= 0);
+    const absent = Array.from(rec.present)
+      .map((p, f) => (p ? -1 : f))
+      .filter((f) => f >= 0);
     // Output frames more than half a frame from a source frame inside the gap (0.08 s .. 0.5 s).
     expect(absent).toEqual([3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14]);
     expect(rec.info.warnings.join()).toMatch(/in gaps longer than 0.25 s left as no body/);
   });
 
   it('places frames without a timestamp between their neighbours and drops frames that go back in time', () => {
-    const s = linear([0, 1, 2, 3, 4, 5].map((k) => k / 30), [1, 0, 1, 1, 1, 1]);
+    const s = linear(
+      [0, 1, 2, 3, 4, 5].map((k) => k / 30),
+      [1, 0, 1, 1, 1, 1],
+    );
     s.times[1] = NaN;
     s.times[4] = 2 / 30;
     const log = new WarningLog('t');

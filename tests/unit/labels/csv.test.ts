@@ -8,7 +8,14 @@ const LABELS: LabelFile = {
   frameCount: 8,
   fps: 30,
   segments: [
-    { start: 1, end: 4, label: 'inappropriate', parts: ['right_arm'], annotator: 'Ann, "A."', note: 'nose, then cheek' },
+    {
+      start: 1,
+      end: 4,
+      label: 'inappropriate',
+      parts: ['right_arm'],
+      annotator: 'Ann, "A."',
+      note: 'nose, then cheek',
+    },
     { start: 3, end: 5, label: 'inappropriate', parts: ['head'], annotator: 'Ann, "A."' },
     { start: 6, end: 8, label: 'inappropriate', annotator: 'bo' },
   ],
@@ -40,7 +47,8 @@ describe('label CSV', () => {
   });
 
   it('reads hand-made files: any column order, CRLF, BOM, no time column, fps from times', () => {
-    const text = '\ufeffLabel,Frame,Parts\r\ninappropriate,2,left_arm|torso\r\nappropriate,3,\r\ninappropriate,4,\r\n\r\n';
+    const text =
+      '\ufeffLabel,Frame,Parts\r\ninappropriate,2,left_arm|torso\r\nappropriate,3,\r\ninappropriate,4,\r\n\r\n';
     const l = csvToLabels(text, 'h.csv', { frameCount: 6 });
     expect(l.fps).toBe(30);
     expect(l.segments).toEqual([
@@ -63,7 +71,10 @@ describe('label CSV', () => {
       expect(err).toBeInstanceOf(DecorumError);
       expect((err as Error).message).toMatch(re);
     };
-    bad('frame,label\n0,appropriate\n1,rude\n', /^bad\.csv, line 3, field "label": must be "appropriate" or "inappropriate", got "rude"/);
+    bad(
+      'frame,label\n0,appropriate\n1,rude\n',
+      /^bad\.csv, line 3, field "label": must be "appropriate" or "inappropriate", got "rude"/,
+    );
     bad('frame,label,parts\n0,inappropriate,tail\n', /line 2, field "parts": "tail" is not a body part/);
     bad('frame,label\n-1,appropriate\n', /line 2, field "frame"/);
     bad('frame,label\n1.5,appropriate\n', /line 2, field "frame"/);
@@ -71,7 +82,9 @@ describe('label CSV', () => {
     bad('time,label\n0,appropriate\n', /no "frame" column/);
     bad('', /empty file/);
     bad('frame,label,note\n0,inappropriate,"never closed\n', /line 2: a quoted field is never closed/);
-    expect(() => csvToLabels('frame,label\n9,inappropriate\n', 'c.csv', { frameCount: 5 })).toThrow(/frame 9 is past the recording's 5 frames/);
+    expect(() => csvToLabels('frame,label\n9,inappropriate\n', 'c.csv', { frameCount: 5 })).toThrow(
+      /frame 9 is past the recording's 5 frames/,
+    );
   });
 
   it('parses RFC 4180 quoting, including newlines inside quotes, and keeps line numbers', () => {

@@ -9,7 +9,14 @@ const LABELS: LabelFile = {
   frameCount: 300,
   fps: 30,
   segments: [
-    { start: 45, end: 90, label: 'inappropriate', parts: ['right_arm', 'head'], annotator: 'Kim <K&K>', note: 'scratches nose | twice' },
+    {
+      start: 45,
+      end: 90,
+      label: 'inappropriate',
+      parts: ['right_arm', 'head'],
+      annotator: 'Kim <K&K>',
+      note: 'scratches nose | twice',
+    },
     { start: 100, end: 131, label: 'inappropriate', annotator: 'Kim <K&K>' },
     { start: 50, end: 95, label: 'inappropriate', parts: ['right_arm'], annotator: 'lee' },
     { start: 200, end: 210, label: 'inappropriate' },
@@ -55,7 +62,9 @@ describe('ELAN .eaf export', () => {
     }
     const kim = childrenNamed(tiers[1]!, 'ANNOTATION').map((a) => a.children[0]!.children[0]!.text);
     expect(kim).toEqual(['head, right_arm | scratches nose | twice', 'inappropriate']);
-    const lastId = childrenNamed(doc.children[0]!, 'PROPERTY').find((p) => p.attrs.NAME === 'lastUsedAnnotationId')!.text;
+    const lastId = childrenNamed(doc.children[0]!, 'PROPERTY').find(
+      (p) => p.attrs.NAME === 'lastUsedAnnotationId',
+    )!.text;
     expect(Number(lastId)).toBe(4);
   });
 
@@ -129,7 +138,14 @@ describe('ELAN .eaf export', () => {
     expect(labels.segments).toEqual([
       { start: 30, end: 60, label: 'inappropriate', annotator: 'gestures', note: 'touches face & hair' },
       { start: 30, end: 90, label: 'inappropriate', parts: ['head', 'torso'], annotator: 'Noor' },
-      { start: 90, end: 91, label: 'inappropriate', parts: ['left_leg', 'right_leg'], annotator: 'gestures', note: '<crossed>' },
+      {
+        start: 90,
+        end: 91,
+        label: 'inappropriate',
+        parts: ['left_leg', 'right_leg'],
+        annotator: 'gestures',
+        note: '<crossed>',
+      },
     ]);
     expect(warnings).toHaveLength(3);
     expect(warnings.join('\n')).toMatch(/a2 has an unaligned time slot/);
@@ -150,24 +166,40 @@ describe('ELAN .eaf export', () => {
       expect(e).toBeInstanceOf(DecorumError);
       expect((e as Error).message).toMatch(re);
     };
-    const doc = (body: string) => `<ANNOTATION_DOCUMENT><HEADER/><TIME_ORDER><TIME_SLOT TIME_SLOT_ID="ts1" TIME_VALUE="0"/><TIME_SLOT TIME_SLOT_ID="ts2" TIME_VALUE="500"/></TIME_ORDER>${body}</ANNOTATION_DOCUMENT>`;
+    const doc = (body: string) =>
+      `<ANNOTATION_DOCUMENT><HEADER/><TIME_ORDER><TIME_SLOT TIME_SLOT_ID="ts1" TIME_VALUE="0"/><TIME_SLOT TIME_SLOT_ID="ts2" TIME_VALUE="500"/></TIME_ORDER>${body}</ANNOTATION_DOCUMENT>`;
     err('<ANNOTATION_DOCUMENT>\n<HEADER>\n</TIER>', /^b\.eaf, line 3: not well-formed XML: <\/TIER> closes <HEADER>/);
     err('<ANNOTATION_DOCUMENT><HEADER/>', /<ANNOTATION_DOCUMENT> \(line 1\) is never closed/);
     err('<html/>', /not an ELAN file/);
     err('{"version":1}', /text outside the root element/);
-    err(doc('<TIER TIER_ID="t"><ANNOTATION><ALIGNABLE_ANNOTATION ANNOTATION_ID="a" TIME_SLOT_REF1="ts1" TIME_SLOT_REF2="ts9"/></ANNOTATION></TIER>'), /TIME_SLOT_REF2 "ts9" names no TIME_SLOT/);
+    err(
+      doc(
+        '<TIER TIER_ID="t"><ANNOTATION><ALIGNABLE_ANNOTATION ANNOTATION_ID="a" TIME_SLOT_REF1="ts1" TIME_SLOT_REF2="ts9"/></ANNOTATION></TIER>',
+      ),
+      /TIME_SLOT_REF2 "ts9" names no TIME_SLOT/,
+    );
     err(doc('<TIER TIER_ID="t"/><TIER TIER_ID="t"/>'), /TIER_ID "t" is used twice/);
     err(doc('').replace('TIME_VALUE="0"', 'TIME_VALUE="-5"'), /TIME_VALUE must be whole milliseconds/);
     err(doc('').replace('<HEADER/>', '<HEADER TIME_UNITS="NTSC-frames"/>'), /TIME_UNITS "NTSC-frames"/);
     // No entity expansion: a billion-laughs DOCTYPE is skipped and its entity is unknown.
-    err('<!DOCTYPE d [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;">]>\n<ANNOTATION_DOCUMENT>&lol2;</ANNOTATION_DOCUMENT>', /line 2: not well-formed XML: unknown entity &lol2;/);
-    err(doc('<TIER TIER_ID="t"><ANNOTATION><ALIGNABLE_ANNOTATION ANNOTATION_ID="a" TIME_SLOT_REF1="ts1" TIME_SLOT_REF2="ts2"/></ANNOTATION></TIER>').replace('<HEADER/>', '<HEADER><PROPERTY NAME="decorum:frameCount">10</PROPERTY></HEADER>'), /reach frame 15 but the recording has 10 frames/);
+    err(
+      '<!DOCTYPE d [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;">]>\n<ANNOTATION_DOCUMENT>&lol2;</ANNOTATION_DOCUMENT>',
+      /line 2: not well-formed XML: unknown entity &lol2;/,
+    );
+    err(
+      doc(
+        '<TIER TIER_ID="t"><ANNOTATION><ALIGNABLE_ANNOTATION ANNOTATION_ID="a" TIME_SLOT_REF1="ts1" TIME_SLOT_REF2="ts2"/></ANNOTATION></TIER>',
+      ).replace('<HEADER/>', '<HEADER><PROPERTY NAME="decorum:frameCount">10</PROPERTY></HEADER>'),
+      /reach frame 15 but the recording has 10 frames/,
+    );
   });
 });
 
 describe('XML reader', () => {
   it('reads attributes, entities, CDATA and comments and tracks lines', () => {
-    const el = parseXml(`<?xml version="1.0"?>\n<a x='1' y="&lt;&#65;&#x42;&quot;">\n  <!-- c -->\n  <b>t&amp;u<![CDATA[<v>]]></b>\n  <c/>\n</a>`);
+    const el = parseXml(
+      `<?xml version="1.0"?>\n<a x='1' y="&lt;&#65;&#x42;&quot;">\n  <!-- c -->\n  <b>t&amp;u<![CDATA[<v>]]></b>\n  <c/>\n</a>`,
+    );
     expect(el.attrs).toEqual({ x: '1', y: '<AB"' });
     expect(el.children.map((c) => [c.name, c.line, c.text])).toEqual([
       ['b', 4, 't&u<v>'],
@@ -181,6 +213,9 @@ describe('XML reader', () => {
 
   it('escapes what it writes so any annotator name survives', () => {
     const name = `Ann "A" <a&b> 'x'\ttab\nline`;
-    expect(parseXml(`<t n="${escapeXml(name)}">${escapeXml(name)}</t>`)).toMatchObject({ attrs: { n: name }, text: name });
+    expect(parseXml(`<t n="${escapeXml(name)}">${escapeXml(name)}</t>`)).toMatchObject({
+      attrs: { n: name },
+      text: name,
+    });
   });
 });

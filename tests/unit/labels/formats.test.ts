@@ -34,8 +34,14 @@ describe('label formats', () => {
   });
 
   it('refuses labels made for another recording', () => {
-    expect(() => readLabels(writeLabels(LABELS, 'json'), 'x.json', { frameCount: 121, fps: 30 })).toThrow(/x\.json, field "frameCount": the labels are for 120 frames but the recording has 121/);
-    expect(() => readLabels(writeLabels(LABELS, 'eaf'), 'x.eaf', { frameCount: 50, fps: 30 })).toThrow(/reach frame 71 but the recording has 50/);
-    expect(() => readLabels(writeLabels(LABELS, 'csv'), 'x.csv', { frameCount: 50, fps: 30 })).toThrow(/past the recording's 50 frames/);
+    expect(() => readLabels(writeLabels(LABELS, 'json'), 'x.json', { frameCount: 121, fps: 30 })).toThrow(
+      /x\.json, field "frameCount": the labels are for 120 frames but the recording has 121/,
+    );
+    expect(() => readLabels(writeLabels(LABELS, 'eaf'), 'x.eaf', { frameCount: 50, fps: 30 })).toThrow(
+      /reach frame 71 but the recording has 50/,
+    );
+    expect(() => readLabels(writeLabels(LABELS, 'csv'), 'x.csv', { frameCount: 50, fps: 30 })).toThrow(
+      /past the recording's 50 frames/,
+    );
   });
 });

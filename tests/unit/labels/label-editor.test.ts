@@ -2,7 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { LabelEditor } from '../../../src/labels/label-editor.js';
 import { frameMask, parseLabelFile, serializeLabelFile } from '../../../src/labels/label-file.js';
 
-const ranges = (e: LabelEditor) => e.segments.map((s) => [s.start, s.end, (s.parts ?? []).join('+') || '*', s.note ?? '']);
+const ranges = (e: LabelEditor) =>
+  e.segments.map((s) => [s.start, s.end, (s.parts ?? []).join('+') || '*', s.note ?? '']);
 
 describe('label editor', () => {
   it('paints ranges like a brush: overlaps are replaced, touching equal ranges merge', () => {
@@ -17,7 +18,10 @@ describe('label editor', () => {
       [25, 30, '*', ''],
     ]);
     e.erase(12, 27);
-    expect(ranges(e)).toEqual([[10, 12, '*', ''], [27, 30, '*', '']]);
+    expect(ranges(e)).toEqual([
+      [10, 12, '*', ''],
+      [27, 30, '*', ''],
+    ]);
     // A reversed or out-of-range drag is clamped; an empty one changes nothing (no undo step).
     e.mark(105, 95);
     expect(ranges(e).at(-1)).toEqual([95, 100, '*', '']);
@@ -71,7 +75,11 @@ describe('label editor', () => {
       { start: 5, end: 15, label: 'inappropriate', note: 'later' },
       { start: 25, end: 40, label: 'inappropriate' },
     ]);
-    expect(ranges(e)).toEqual([[0, 5, 'torso', ''], [5, 15, '*', 'later'], [25, 30, '*', '']]);
+    expect(ranges(e)).toEqual([
+      [0, 5, 'torso', ''],
+      [5, 15, '*', 'later'],
+      [25, 30, '*', ''],
+    ]);
     const file = parseLabelFile(serializeLabelFile(e.toLabelFile()));
     expect([...frameMask(file)].join('')).toBe('1'.repeat(15) + '0'.repeat(10) + '1'.repeat(5));
     expect(file.segments.every((s) => s.annotator === 'lee')).toBe(true);

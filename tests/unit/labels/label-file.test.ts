@@ -18,7 +18,14 @@ const SAMPLE: LabelFile = {
   fps: 30,
   segments: [
     { start: 6, end: 8, label: 'inappropriate', annotator: 'bo' },
-    { start: 2, end: 5, label: 'inappropriate', parts: ['right_arm', 'head'], annotator: 'ann', note: 'nose, "scratch"' },
+    {
+      start: 2,
+      end: 5,
+      label: 'inappropriate',
+      parts: ['right_arm', 'head'],
+      annotator: 'ann',
+      note: 'nose, "scratch"',
+    },
     { start: 4, end: 6, label: 'inappropriate', parts: ['left_leg'], annotator: 'ann' },
   ],
 };
@@ -38,11 +45,24 @@ describe('label file', () => {
     const text = serializeLabelFile(SAMPLE);
     const back = parseLabelFile(text, 'x.json');
     expect(back.frameCount).toBe(10);
-    expect(back.segments.map((s) => [s.start, s.end])).toEqual([[2, 5], [4, 6], [6, 8]]);
-    expect(back.segments[0]).toEqual({ start: 2, end: 5, label: 'inappropriate', parts: ['head', 'right_arm'], annotator: 'ann', note: 'nose, "scratch"' });
+    expect(back.segments.map((s) => [s.start, s.end])).toEqual([
+      [2, 5],
+      [4, 6],
+      [6, 8],
+    ]);
+    expect(back.segments[0]).toEqual({
+      start: 2,
+      end: 5,
+      label: 'inappropriate',
+      parts: ['head', 'right_arm'],
+      annotator: 'ann',
+      note: 'nose, "scratch"',
+    });
     expect(serializeLabelFile(back)).toBe(text);
     // The documented example shape parses.
-    const doc = parseLabelFile('{"version":1,"frameCount":90,"fps":30,"segments":[{"start":10,"end":40,"label":"inappropriate","parts":["right_arm"],"annotator":"kim","note":"nose"}]}');
+    const doc = parseLabelFile(
+      '{"version":1,"frameCount":90,"fps":30,"segments":[{"start":10,"end":40,"label":"inappropriate","parts":["right_arm"],"annotator":"kim","note":"nose"}]}',
+    );
     expect(frameMask(doc).reduce((a, b) => a + b, 0)).toBe(30);
   });
 
@@ -62,12 +82,18 @@ describe('label file', () => {
     for (let f = 0; f < 10; f++) expect(fm[f]).toBe(parts.subarray(f * 6, f * 6 + 6).some((v) => v === 1) ? 1 : 0);
     expect(annotators(SAMPLE)).toEqual(['ann', 'bo']);
     expect(maskRanges(fm)).toEqual([{ start: 2, end: 8 }]);
-    expect(maskRanges([1, 0, 1, 1])).toEqual([{ start: 0, end: 1 }, { start: 2, end: 4 }]);
+    expect(maskRanges([1, 0, 1, 1])).toEqual([
+      { start: 0, end: 1 },
+      { start: 2, end: 4 },
+    ]);
   });
 
   it('rejects malformed files naming the file and the field', () => {
     const ok = { version: 1, frameCount: 10, fps: 30, segments: [{ start: 1, end: 3, label: 'inappropriate' }] };
+    // The cases write wrong types into the file on purpose, so the file is untyped here.
+    // biome-ignore lint/suspicious/noExplicitAny: a malformed file has no type to give it
     const variant = (patch: (o: any) => void) => {
+      // biome-ignore lint/suspicious/noExplicitAny: as above
       const o = structuredClone(ok) as any;
       patch(o);
       return JSON.stringify(o);
@@ -83,7 +109,10 @@ describe('label file', () => {
       [variant((o) => (o.segments[0].start = '1')), /field "segments\[0\]\.start"/],
       [variant((o) => (o.segments[0].end = 1)), /field "segments\[0\]\.end".*\(1, 10\]/],
       [variant((o) => (o.segments[0].end = 11)), /field "segments\[0\]\.end"/],
-      [variant((o) => (o.segments[0].label = 'rude')), /field "segments\[0\]\.label": must be one of inappropriate, got "rude"/],
+      [
+        variant((o) => (o.segments[0].label = 'rude')),
+        /field "segments\[0\]\.label": must be one of inappropriate, got "rude"/,
+      ],
       [variant((o) => (o.segments[0].parts = ['tail'])), /field "segments\[0\]\.parts\[0\]": must be one of head/],
       [variant((o) => (o.segments[0].parts = ['head', 'head'])), /segments\[0\]\.parts\[1\].*twice/],
       [variant((o) => (o.segments[0].parts = 'head')), /field "segments\[0\]\.parts": must be an array/],

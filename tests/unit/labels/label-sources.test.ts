@@ -3,8 +3,15 @@ import type { LabelFile } from '../../../src/labels/label-file.js';
 import { evalTarget, othersOf, shippedName, type LabelReader } from '../../../src/labels/label-sources.js';
 
 const file = (frameCount: number, ...annotators: (string | undefined)[]): LabelFile => ({
-  version: 1, frameCount, fps: 30,
-  segments: annotators.map((a, i) => ({ start: i * 10, end: i * 10 + 5, label: 'inappropriate', ...(a !== undefined ? { annotator: a } : {}) })),
+  version: 1,
+  frameCount,
+  fps: 30,
+  segments: annotators.map((a, i) => ({
+    start: i * 10,
+    end: i * 10 + 5,
+    label: 'inappropriate',
+    ...(a !== undefined ? { annotator: a } : {}),
+  })),
 });
 
 function reader(saved: Record<string, LabelFile | Error>, listFails = false): LabelReader {
@@ -22,8 +29,13 @@ function reader(saved: Record<string, LabelFile | Error>, listFails = false): La
 }
 
 describe('the other labels of a recording', () => {
-  it('reads everyone else\'s that fit, leaving out yours and damaged records', async () => {
-    const store = reader({ ana: file(100, 'ana'), kim: file(100, 'kim'), lee: new Error('damaged'), bo: file(50, 'bo') });
+  it("reads everyone else's that fit, leaving out yours and damaged records", async () => {
+    const store = reader({
+      ana: file(100, 'ana'),
+      kim: file(100, 'kim'),
+      lee: new Error('damaged'),
+      bo: file(50, 'bo'),
+    });
     const out = await othersOf(store, 'rec', 'kim', (l) => l.frameCount === 100);
     expect(out?.map((o) => o.name)).toEqual(['ana']);
   });
@@ -33,7 +45,7 @@ describe('the other labels of a recording', () => {
     expect(await othersOf(reader({}), 'rec', 'kim', () => true)).toEqual([]);
   });
 
-  it('names a sample\'s shipped labels after their one annotator only', () => {
+  it("names a sample's shipped labels after their one annotator only", () => {
     expect(shippedName(file(100, 'generator', 'generator'))).toBe('generator');
     expect(shippedName(file(100, 'a', 'b'))).toBe('');
     expect(shippedName(file(100))).toBe('');

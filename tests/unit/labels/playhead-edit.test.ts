@@ -48,7 +48,7 @@ describe('edits at the playhead', () => {
     expect(e.segments[0]!.note).toBe('yawns');
   });
 
-  it('jump between range edges: a range\'s first and last frame, one-frame ranges once', () => {
+  it("jump between range edges: a range's first and last frame, one-frame ranges once", () => {
     const segs = editor().segments; // [10, 20) and [40, 41): edges 10, 19, 40
     expect(edgeFrom(segs, 0, 1)).toBe(10);
     expect(edgeFrom(segs, 10, 1)).toBe(19);

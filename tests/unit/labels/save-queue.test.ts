@@ -2,7 +2,12 @@ import { describe, expect, it } from 'vitest';
 import type { LabelFile } from '../../../src/labels/label-file.js';
 import { SaveQueue, type SaveState } from '../../../src/labels/save-queue.js';
 
-const labels = (n: number): LabelFile => ({ version: 1, frameCount: 100, fps: 30, segments: [{ start: 0, end: n, label: 'inappropriate' }] });
+const labels = (n: number): LabelFile => ({
+  version: 1,
+  frameCount: 100,
+  fps: 30,
+  segments: [{ start: 0, end: n, label: 'inappropriate' }],
+});
 
 /** A store whose writes finish when the test says so, in any order. */
 function fakeStore() {

@@ -10,7 +10,7 @@ describe('CameraFrameCount', () => {
     expect(c.dropped).toBe(10);
   });
 
-  it('carries the counts of earlier tracks: a new track\'s own count starts again from 0', () => {
+  it("carries the counts of earlier tracks: a new track's own count starts again from 0", () => {
     const c = new CameraFrameCount();
     c.sample(0, 0);
     c.fromWorker(90, 0);
@@ -25,7 +25,7 @@ describe('CameraFrameCount', () => {
     expect(c.fps(1500)).toBeCloseTo(125 / 1.5, 9);
   });
 
-  it('uses the worker\'s estimate where the browser has no count', () => {
+  it("uses the worker's estimate where the browser has no count", () => {
     const c = new CameraFrameCount();
     c.fromWorker(0, 0);
     c.sample(0, undefined);

@@ -13,7 +13,7 @@ function frames(length: number, t0 = 1000, noCamera: number[] = []): ShownFrames
 }
 
 describe('LatencyMeter', () => {
-  it('measures a frame from its tick, the playhead\'s fraction of a frame included', () => {
+  it("measures a frame from its tick, the playhead's fraction of a frame included", () => {
     const m = new LatencyMeter();
     const f = frames(20);
     m.shown(f, 5.5, 1400);

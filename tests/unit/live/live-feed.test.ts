@@ -22,7 +22,10 @@ interface Sim {
  * runs (reading and converting takes 30 ms), one estimate at a time, and idle ticks tried whenever no
  * job runs (the worker tries every 100 ms; any moment may be one).
  */
-function simulate(feed: LiveFeed, sim: Sim): { ticks: LiveTick[]; estimates: number; goneAt: number; lastFound: number } {
+function simulate(
+  feed: LiveFeed,
+  sim: Sim,
+): { ticks: LiveTick[]; estimates: number; goneAt: number; lastFound: number } {
   const ticks: LiveTick[] = [];
   let goneAt = Number.NaN;
   let lastFound = Number.NaN;

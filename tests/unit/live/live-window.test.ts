@@ -4,7 +4,14 @@
  * and the app's own reader.
  */
 import { describe, expect, it } from 'vitest';
-import { FEATURE_SIZE, J, JOINT_COUNT, PART_COUNT, PART_NAMES, type PartName } from '../../../src/core/skeleton/joints.js';
+import {
+  FEATURE_SIZE,
+  J,
+  JOINT_COUNT,
+  PART_COUNT,
+  PART_NAMES,
+  type PartName,
+} from '../../../src/core/skeleton/joints.js';
 import { decodePose } from '../../../src/core/features/pose-features.js';
 import { DEFAULT_BONE_LENGTH } from '../../../src/core/skeleton/rest.js';
 import { readRecording } from '../../../src/io/read-recording.js';
@@ -21,12 +28,21 @@ function output(i: number, present: boolean): FrameOutput {
   const partFlags = new Uint8Array(PART_COUNT);
   partFlags[i % PART_COUNT] = i % 3 === 0 ? 1 : 0;
   return {
-    i, present, idle: !present,
-    scores: new Float32Array(JOINT_COUNT).fill(i), baselineScores: new Float32Array(JOINT_COUNT).fill(i / 2),
-    jointFlags: new Uint8Array(JOINT_COUNT), partFlags, flaggedJoints: [], flaggedParts: [], untrackedParts: present ? untrackedOf(i) : [],
+    i,
+    present,
+    idle: !present,
+    scores: new Float32Array(JOINT_COUNT).fill(i),
+    baselineScores: new Float32Array(JOINT_COUNT).fill(i / 2),
+    jointFlags: new Uint8Array(JOINT_COUNT),
+    partFlags,
+    flaggedJoints: [],
+    flaggedParts: [],
+    untrackedParts: present ? untrackedOf(i) : [],
     segment: i % 2 ? { index: i % 7, name: 'x', tau: i } : null,
-    features: new Float32Array(FEATURE_SIZE).fill(i / 1000), root: { position: [i, 1, 2], heading: i / 100 },
-    blending: false, offsets: new Float32Array(JOINT_COUNT),
+    features: new Float32Array(FEATURE_SIZE).fill(i / 1000),
+    root: { position: [i, 1, 2], heading: i / 100 },
+    blending: false,
+    offsets: new Float32Array(JOINT_COUNT),
   };
 }
 
@@ -42,7 +58,13 @@ function untrackedOf(i: number): PartName[] {
 const untrackedBits = (i: number): number[] => PART_NAMES.map((p) => (untrackedOf(i).includes(p) ? 1 : 0));
 
 function tick(i: number, positions: Float32Array | null): LiveTick {
-  return { index: i, time: 1 + i / 30, positions, confidence: positions ? new Float32Array(JOINT_COUNT).fill(0.9) : null, sourceTime: 1 + (i + 0.5) / 30 };
+  return {
+    index: i,
+    time: 1 + i / 30,
+    positions,
+    confidence: positions ? new Float32Array(JOINT_COUNT).fill(0.9) : null,
+    sourceTime: 1 + (i + 0.5) / 30,
+  };
 }
 
 /** Frames [from, to) as chunks of `size`, inputs from `positionsAt`. */
@@ -61,7 +83,7 @@ function chunks(from: number, to: number, size: number, positionsAt: (i: number)
 const marked = (i: number): Float32Array => new Float32Array(FEATURE_SIZE).fill(i);
 
 describe('LiveWindow', () => {
-  it('fills the shell\'s recording and track from the left; unwritten frames stay unscored', () => {
+  it("fills the shell's recording and track from the left; unwritten frames stay unscored", () => {
     const w = new LiveWindow(100, 20);
     for (const c of chunks(0, 7, 3, (i) => (i === 4 ? null : marked(i)))) expect(w.append(c)).toBe(0);
     expect(w.length).toBe(7);
@@ -84,10 +106,11 @@ describe('LiveWindow', () => {
     expect(w.recording.info.bodyChosen).toBe('1');
   });
 
-  it('carries each frame\'s untracked parts from the live chunk to the track the panel reads', () => {
+  it("carries each frame's untracked parts from the live chunk to the track the panel reads", () => {
     const w = new LiveWindow(100, 20);
     for (const c of chunks(0, 12, 5, (i) => (i === 4 ? null : marked(i)))) w.append(c);
-    for (let i = 0; i < 12; i++) expect(Array.from(w.track.untrackedAt(i)), `frame ${i}`).toEqual(i === 4 ? [0, 0, 0, 0, 0, 0] : untrackedBits(i));
+    for (let i = 0; i < 12; i++)
+      expect(Array.from(w.track.untrackedAt(i)), `frame ${i}`).toEqual(i === 4 ? [0, 0, 0, 0, 0, 0] : untrackedBits(i));
     expect(Array.from(w.track.untrackedAt(7))).toEqual([0, 0, 0, 0, 1, 1]);
     expect(Array.from(w.track.untrackedAt(5))).toEqual([0, 0, 0, 0, 0, 1]);
     expect(w.track.untrackedAt(6).some(Boolean)).toBe(false);
@@ -115,7 +138,8 @@ describe('LiveWindow', () => {
       expect(w.tickTime[k]).toBeCloseTo(1000 + (i * 1000) / 30, 6);
     }
     // Untracked parts move with their frames too.
-    for (let k = 0; k < w.length; k++) expect(Array.from(w.track.untrackedAt(k)), `frame ${w.dropped + k}`).toEqual(untrackedBits(w.dropped + k));
+    for (let k = 0; k < w.length; k++)
+      expect(Array.from(w.track.untrackedAt(k)), `frame ${w.dropped + k}`).toEqual(untrackedBits(w.dropped + k));
     // The freed tail is empty again: no stale frame can be played.
     expect(w.length).toBeLessThan(100);
     for (let k = w.length; k < 110; k++) {
@@ -148,7 +172,10 @@ describe('TakeRecorder', () => {
       for (const j of [J.SpineBase, J.HandRight, J.FootLeft, J.Head]) {
         for (let k = 0; k < 3; k++) {
           // Azure JSON keeps millimetres to 0.001 mm.
-          expect(back.positions[i * FEATURE_SIZE + j * 3 + k]).toBeCloseTo(synth.positions[i * FEATURE_SIZE + j * 3 + k]!, 4);
+          expect(back.positions[i * FEATURE_SIZE + j * 3 + k]).toBeCloseTo(
+            synth.positions[i * FEATURE_SIZE + j * 3 + k]!,
+            4,
+          );
         }
       }
     }

@@ -2,7 +2,13 @@ import { describe, expect, it } from 'vitest';
 import type { LiveTick } from '../../../src/live/resampler.js';
 import { TickDelay } from '../../../src/live/tick-delay.js';
 
-const tick = (index: number): LiveTick => ({ index, time: index / 30, sourceTime: index / 30, positions: null, confidence: null });
+const tick = (index: number): LiveTick => ({
+  index,
+  time: index / 30,
+  sourceTime: index / 30,
+  positions: null,
+  confidence: null,
+});
 
 describe('tick delay', () => {
   it('pairs each delayed output with its own tick, oldest first, and forgets them on clear', () => {

@@ -37,11 +37,27 @@ describe('CachedReliability', () => {
     const withCache = { ...models, reliability: cached };
     const run = async (m: Models, method: 'proposed' | 'baseline' | 'both'): Promise<string> => {
       const out: string[] = [];
-      await scoreRecording(rec, m, { ...DEFAULT_SETTINGS, method }, (f) => {
-        // Every number at full precision: the comparison is exact.
-        out.push(JSON.stringify([Array.from(f.scores), Array.from(f.baselineScores), Array.from(f.jointFlags), Array.from(f.partFlags),
-          f.segment, Array.from(f.features), f.root, f.idle]));
-      }, { batch: 64 });
+      await scoreRecording(
+        rec,
+        m,
+        { ...DEFAULT_SETTINGS, method },
+        (f) => {
+          // Every number at full precision: the comparison is exact.
+          out.push(
+            JSON.stringify([
+              Array.from(f.scores),
+              Array.from(f.baselineScores),
+              Array.from(f.jointFlags),
+              Array.from(f.partFlags),
+              f.segment,
+              Array.from(f.features),
+              f.root,
+              f.idle,
+            ]),
+          );
+        },
+        { batch: 64 },
+      );
       return out.join('\n');
     };
     const fresh = await run(models, 'proposed');

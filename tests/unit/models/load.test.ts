@@ -12,8 +12,17 @@ import { loadModels } from '../../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
 import type { Models } from '../../../src/models/model-types.js';
 
-interface ReliabilityRef { shape: number[]; windows: number[]; scores: number[]; proximity?: number[] }
-interface SelectorRef { shape: number[]; poses: number[]; probabilities: number[] }
+interface ReliabilityRef {
+  shape: number[];
+  windows: number[];
+  scores: number[];
+  proximity?: number[];
+}
+interface SelectorRef {
+  shape: number[];
+  poses: number[];
+  probabilities: number[];
+}
 
 const ref = <T>(name: string): T => JSON.parse(readFileSync(join(REPO_MODELS_DIR, 'parity', name), 'utf8')) as T;
 /**
@@ -60,7 +69,8 @@ describe('committed models in onnxruntime-web', () => {
     const rows = recordingFeatures(rec);
     const W = models.reliability.window;
     const per = W * FEATURE_SIZE;
-    const windowAt = (end: number): Float32Array => rows.features.slice((end - W + 1) * FEATURE_SIZE, (end + 1) * FEATURE_SIZE);
+    const windowAt = (end: number): Float32Array =>
+      rows.features.slice((end - W + 1) * FEATURE_SIZE, (end + 1) * FEATURE_SIZE);
     // five consecutive windows (each shares 29 rows with the one before), and the same five with an
     // unrelated window between them, so nothing overlaps
     const ends = [60, 61, 62, 63, 64];
@@ -75,17 +85,24 @@ describe('committed models in onnxruntime-web', () => {
     const a = await models.reliability.score(overlapping, ends.length);
     const b = await fresh.reliability.score(apart, 2 * ends.length);
     for (let k = 0; k < ends.length; k++) {
-      expect(maxDiff(a.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT), b.subarray(2 * k * JOINT_COUNT, (2 * k + 1) * JOINT_COUNT))).toBeLessThan(1e-5);
+      expect(
+        maxDiff(
+          a.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT),
+          b.subarray(2 * k * JOINT_COUNT, (2 * k + 1) * JOINT_COUNT),
+        ),
+      ).toBeLessThan(1e-5);
     }
     // one window per call, as the live pipeline sends them: the overlap with the previous call is reused
     for (const e of [61, 62]) {
       const one = await models.reliability.score(Float32Array.from([...windowAt(e), ...windowAt(e)]), 2);
       const k = ends.indexOf(e);
-      expect(maxDiff(one.subarray(0, JOINT_COUNT), b.subarray(2 * k * JOINT_COUNT, (2 * k + 1) * JOINT_COUNT))).toBeLessThan(1e-5);
+      expect(
+        maxDiff(one.subarray(0, JOINT_COUNT), b.subarray(2 * k * JOINT_COUNT, (2 * k + 1) * JOINT_COUNT)),
+      ).toBeLessThan(1e-5);
     }
   });
 
-  it('batching does not change a window\'s scores (one at a time, and split into runs of 1)', async () => {
+  it("batching does not change a window's scores (one at a time, and split into runs of 1)", async () => {
     const r = ref<ReliabilityRef>('reliability.json');
     const per = r.shape[1]! * FEATURE_SIZE;
     const all = Float32Array.from(r.windows);
@@ -94,10 +111,15 @@ describe('committed models in onnxruntime-web', () => {
     const tiny = await loadModels(fsModelSource(REPO_MODELS_DIR), { maxBatch: 1 });
     // 5 windows: the reference pair repeated, so runs of 1 cross every boundary
     const five = new Float32Array(5 * per);
-    for (let b = 0; b < 5; b++) five.set(all.subarray((b % 2) * per, (b % 2 + 1) * per), b * per);
+    for (let b = 0; b < 5; b++) five.set(all.subarray((b % 2) * per, ((b % 2) + 1) * per), b * per);
     const s5 = await tiny.reliability.score(five, 5);
     for (let b = 0; b < 5; b++) {
-      expect(maxDiff(s5.subarray(b * JOINT_COUNT, (b + 1) * JOINT_COUNT), r.scores.slice((b % 2) * JOINT_COUNT, (b % 2 + 1) * JOINT_COUNT))).toBeLessThan(1e-4);
+      expect(
+        maxDiff(
+          s5.subarray(b * JOINT_COUNT, (b + 1) * JOINT_COUNT),
+          r.scores.slice((b % 2) * JOINT_COUNT, ((b % 2) + 1) * JOINT_COUNT),
+        ),
+      ).toBeLessThan(1e-4);
     }
     expect((await models.reliability.score(new Float32Array(0), 0)).length).toBe(0);
   });
@@ -171,12 +193,21 @@ describe('bad model files', () => {
     expect(hints.filter((k) => k !== null)).toHaveLength(card.proximity.scoredWith.length);
     // A card from before the kinds: its channels were the face ones.
     expect(contactHintsOf({ proximity: { scoredWith: ['HandTipLeft', 'HandTipRight'] } })[J.HandTipRight]).toBe('face');
-    const six = contactHintsOf({ proximity: { scoredWith: ['HandTipLeft', 'HandTipRight', 'ThumbLeft', 'ThumbRight', 'FootLeft', 'FootRight'], kinds: ['face', 'face', 'rest', 'rest', 'legs', 'legs'] } });
+    const six = contactHintsOf({
+      proximity: {
+        scoredWith: ['HandTipLeft', 'HandTipRight', 'ThumbLeft', 'ThumbRight', 'FootLeft', 'FootRight'],
+        kinds: ['face', 'face', 'rest', 'rest', 'legs', 'legs'],
+      },
+    });
     expect([six[J.ThumbLeft], six[J.FootRight], six[J.ElbowLeft]]).toEqual(['rest', 'legs', null]);
     // Unknown names and kinds, or no list at all: no hint, no error.
-    const odd = contactHintsOf({ proximity: { scoredWith: ['HandTipRight', 'Nose', 7], kinds: ['face', 'face', 'face'] } });
+    const odd = contactHintsOf({
+      proximity: { scoredWith: ['HandTipRight', 'Nose', 7], kinds: ['face', 'face', 'face'] },
+    });
     expect(odd.filter((k) => k !== null)).toEqual(['face']);
-    expect(contactHintsOf({ proximity: { scoredWith: ['HandTipRight'], kinds: ['toes'] } }).every((k) => k === null)).toBe(true);
+    expect(
+      contactHintsOf({ proximity: { scoredWith: ['HandTipRight'], kinds: ['toes'] } }).every((k) => k === null),
+    ).toBe(true);
     expect(contactHintsOf({}).every((k) => k === null)).toBe(true);
     expect(contactHintsOf({ proximity: { scoredWith: 'HandTipRight' } }).every((k) => k === null)).toBe(true);
   });
@@ -209,7 +240,8 @@ describe('bad model files', () => {
 
   it('a model file that does not match the card hash is refused', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'decorum-models-'));
-    for (const f of ['model-card.json', 'reliability.onnx', 'selector.onnx', 'library.bin']) copyFileSync(join(REPO_MODELS_DIR, f), join(dir, f));
+    for (const f of ['model-card.json', 'reliability.onnx', 'selector.onnx', 'library.bin'])
+      copyFileSync(join(REPO_MODELS_DIR, f), join(dir, f));
     const lib = readFileSync(join(dir, 'library.bin'));
     lib[10] = lib[10]! ^ 0xff;
     writeFileSync(join(dir, 'library.bin'), lib);

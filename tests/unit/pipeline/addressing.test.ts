@@ -10,7 +10,10 @@ import { FPS, noseScratchRecording, standingFeatures, BentArmReliability } from 
 /** A selector that always likes the segments in `order` best, in that order. */
 class FixedSelector implements SelectorModel {
   readonly window = 1;
-  constructor(private readonly count: number, private readonly order: number[]) {}
+  constructor(
+    private readonly count: number,
+    private readonly order: number[],
+  ) {}
   get segmentCount(): number {
     return this.count;
   }
@@ -25,7 +28,13 @@ const RA = PART_NAMES.indexOf('right_arm');
 const LA = PART_NAMES.indexOf('left_arm');
 const TORSO = PART_NAMES.indexOf('torso');
 
-function segmentOf(index: number, name: string, length: number, idle: boolean, pose: (t: number) => Float64Array): MotionSegment {
+function segmentOf(
+  index: number,
+  name: string,
+  length: number,
+  idle: boolean,
+  pose: (t: number) => Float64Array,
+): MotionSegment {
   const frames = new Float32Array(length * FEATURE_SIZE);
   for (let t = 0; t < length; t++) frames.set(pose(t / FPS), t * FEATURE_SIZE);
   return { index, name, frames, length, idle };
@@ -83,7 +92,7 @@ describe('selection adds no gesture', () => {
     expect(added.reduce((a, b) => a + b, 0)).toBe(0);
   });
 
-  it('still takes the selector\'s favourite when it addresses nobody', async () => {
+  it("still takes the selector's favourite when it addresses nobody", async () => {
     const { rec } = noseScratchRecording(330, { start: 60, reach: 15, hold: 90 });
     const { frames } = await scoreRecording(rec, models(library(), [2, 1]), DEFAULT_SETTINGS);
     expect(frames.some((f) => f.segment?.name === 'talk-a')).toBe(true);
@@ -115,7 +124,7 @@ describe('AddressingGate', () => {
     expect(gate.adds(1, parts(LA), standing)).toBe(false);
   });
 
-  it('lets a wave through when the operator\'s live arm is making it', () => {
+  it("lets a wave through when the operator's live arm is making it", () => {
     const leftUp = standingFeatures(0);
     leftUp[J.ElbowLeft * 3 + 2] = 0.6;
     expect(gate.adds(2, parts(RA), Float32Array.from(leftUp))).toBe(false);

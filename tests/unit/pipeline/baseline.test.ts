@@ -49,7 +49,9 @@ describe('baseline (structure and motion rules)', () => {
     for (let i = 0; i < 60; i++) expect(maxOver(scores[i]!, RIGHT_ARM), `frame ${i}`).toBeLessThan(1);
     for (let i = 93; i < 150; i++) expect(maxOver(scores[i]!, RIGHT_ARM), `frame ${i}`).toBeLessThan(1);
     // Other parts never.
-    const others = Array.from({ length: JOINT_COUNT }, (_, j) => j).filter((j) => JOINT_PART[j] !== JOINT_PART[J.ElbowRight]);
+    const others = Array.from({ length: JOINT_COUNT }, (_, j) => j).filter(
+      (j) => JOINT_PART[j] !== JOINT_PART[J.ElbowRight],
+    );
     for (const s of scores) expect(maxOver(s, others)).toBeLessThan(1);
   });
 
@@ -67,7 +69,8 @@ describe('baseline (structure and motion rules)', () => {
 
   it('flags a whole hand subtree that teleports, by its motion alone', () => {
     const rec = guidingRecording(120);
-    for (const j of [J.WristRight, J.HandRight, J.HandTipRight, J.ThumbRight]) injectJump(rec, j, 50, 51, [0, 0.3, 0.15]);
+    for (const j of [J.WristRight, J.HandRight, J.HandTipRight, J.ThumbRight])
+      injectJump(rec, j, 50, 51, [0, 0.3, 0.15]);
     const { scores, rules } = scoreAll(rec);
     expect(scores[50]![J.WristRight]!).toBeGreaterThanOrEqual(1);
     expect(rules[50]![J.WristRight]).toMatch(/acceleration|velocity|boneLength/);
@@ -114,7 +117,11 @@ describe('baseline (structure and motion rules)', () => {
     const rec = guidingRecording(31);
     const { scorer } = scoreAll(rec);
     const p = rec.positions;
-    const forearm = Math.hypot(p[J.WristRight * 3]! - p[J.ElbowRight * 3]!, p[J.WristRight * 3 + 1]! - p[J.ElbowRight * 3 + 1]!, p[J.WristRight * 3 + 2]! - p[J.ElbowRight * 3 + 2]!);
+    const forearm = Math.hypot(
+      p[J.WristRight * 3]! - p[J.ElbowRight * 3]!,
+      p[J.WristRight * 3 + 1]! - p[J.ElbowRight * 3 + 1]!,
+      p[J.WristRight * 3 + 2]! - p[J.ElbowRight * 3 + 2]!,
+    );
     expect(Math.abs(scorer.medianBoneLength(J.WristRight) - forearm)).toBeLessThan(0.002);
   });
 

@@ -13,12 +13,21 @@ function output(i: number): FrameOutput {
   const jointFlags = new Uint8Array(JOINT_COUNT);
   jointFlags[i % JOINT_COUNT] = 2;
   return {
-    i, present: i % 4 !== 0, idle: i % 4 === 0,
-    scores: Float32Array.from({ length: JOINT_COUNT }, (_, j) => i + j / 100), baselineScores: new Float32Array(JOINT_COUNT).fill(i / 2),
-    jointFlags, partFlags, flaggedJoints: [], flaggedParts: [], untrackedParts: [],
+    i,
+    present: i % 4 !== 0,
+    idle: i % 4 === 0,
+    scores: Float32Array.from({ length: JOINT_COUNT }, (_, j) => i + j / 100),
+    baselineScores: new Float32Array(JOINT_COUNT).fill(i / 2),
+    jointFlags,
+    partFlags,
+    flaggedJoints: [],
+    flaggedParts: [],
+    untrackedParts: [],
     segment: i % 2 ? { index: i % 7, name: 'x', tau: 3 * i } : null,
-    features: Float32Array.from({ length: FEATURE_SIZE }, (_, c) => i + c / 1000), root: { position: [i, 1, -i], heading: i / 100 },
-    blending: false, offsets: new Float32Array(JOINT_COUNT),
+    features: Float32Array.from({ length: FEATURE_SIZE }, (_, c) => i + c / 1000),
+    root: { position: [i, 1, -i], heading: i / 100 },
+    blending: false,
+    offsets: new Float32Array(JOINT_COUNT),
   };
 }
 
@@ -26,11 +35,18 @@ function output(i: number): FrameOutput {
 function expectFrame(c: ReturnType<FrameChunkBuilder['take']>['chunk'], k: number, i: number): void {
   const o = output(i);
   expect(Array.from(c.scores.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT))).toEqual(Array.from(o.scores));
-  expect(Array.from(c.baselineScores.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT))).toEqual(Array.from(o.baselineScores));
+  expect(Array.from(c.baselineScores.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT))).toEqual(
+    Array.from(o.baselineScores),
+  );
   expect(Array.from(c.jointFlags.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT))).toEqual(Array.from(o.jointFlags));
   expect(Array.from(c.partFlags.subarray(k * PART_COUNT, (k + 1) * PART_COUNT))).toEqual(Array.from(o.partFlags));
   expect(Array.from(c.features.subarray(k * FEATURE_SIZE, (k + 1) * FEATURE_SIZE))).toEqual(Array.from(o.features));
-  expect([c.present[k], c.idle[k], c.segment[k], c.tau[k]]).toEqual([o.present ? 1 : 0, o.idle ? 1 : 0, o.segment?.index ?? -1, o.segment?.tau ?? 0]);
+  expect([c.present[k], c.idle[k], c.segment[k], c.tau[k]]).toEqual([
+    o.present ? 1 : 0,
+    o.idle ? 1 : 0,
+    o.segment?.index ?? -1,
+    o.segment?.tau ?? 0,
+  ]);
   expect(Array.from(c.rootPos.subarray(k * 3, k * 3 + 3))).toEqual(o.root.position);
   expect(c.heading[k]).toBeCloseTo(o.root.heading, 6);
 }
@@ -71,7 +87,13 @@ describe('FrameChunkBuilder', () => {
     const plain = new FrameChunkBuilder(3);
     const positions = new Float32Array(FEATURE_SIZE).fill(0.5);
     for (let i = 7; i < 10; i++) {
-      const tick = { index: i, time: i / 30, positions: i === 8 ? null : positions, confidence: null, sourceTime: (i - 1) / 30 };
+      const tick = {
+        index: i,
+        time: i / 30,
+        positions: i === 8 ? null : positions,
+        confidence: null,
+        sourceTime: (i - 1) / 30,
+      };
       live.add(tick, output(i), i !== 9);
       plain.add(output(i));
     }
@@ -80,7 +102,9 @@ describe('FrameChunkBuilder', () => {
     for (const key of Object.keys(same) as (keyof typeof same)[]) expect(chunk[key]).toEqual(same[key]);
     expect(Array.from(chunk.inputPresent)).toEqual([1, 0, 1]);
     expect(Array.from(chunk.inputConfidence.subarray(0, JOINT_COUNT))).toEqual(new Array(JOINT_COUNT).fill(1));
-    expect(Array.from(chunk.inputConfidence.subarray(JOINT_COUNT, 2 * JOINT_COUNT))).toEqual(new Array(JOINT_COUNT).fill(0));
+    expect(Array.from(chunk.inputConfidence.subarray(JOINT_COUNT, 2 * JOINT_COUNT))).toEqual(
+      new Array(JOINT_COUNT).fill(0),
+    );
     expect(chunk.sourceTime[0]).toBeCloseTo((6 / 30) * 1000, 9);
     expect(chunk.sourceTime[2]).toBeNaN();
     expect(new Set(transfer).size).toBe(17);

@@ -39,7 +39,13 @@ describe('inertialization', () => {
   });
 
   /** Runs a switch of every joint from pose A to pose B at frame `at`; returns each frame's output. */
-  function run(a: (t: number) => Float64Array, b: (t: number) => Float64Array, at: number, frames: number, envelope: number) {
+  function run(
+    a: (t: number) => Float64Array,
+    b: (t: number) => Float64Array,
+    at: number,
+    frames: number,
+    envelope: number,
+  ) {
     const inert = new Inertializer();
     const outs: Float64Array[] = [];
     const none = new Uint8Array(JOINT_COUNT);
@@ -99,7 +105,8 @@ describe('inertialization', () => {
     const { outs } = run(A, B, 5, 200, cap);
     let reached = -1;
     for (let t = 1; t < 200; t++) {
-      for (let j = 0; j < JOINT_COUNT; j++) expect(angleBetween(q(outs[t]!, j), q(outs[t - 1]!, j))).toBeLessThanOrEqual(cap + 1e-9);
+      for (let j = 0; j < JOINT_COUNT; j++)
+        expect(angleBetween(q(outs[t]!, j), q(outs[t - 1]!, j))).toBeLessThanOrEqual(cap + 1e-9);
       if (reached < 0 && angleBetween(q(outs[t]!, 5), q(B(), 5)) < 1e-5) reached = t;
     }
     expect(reached).toBeGreaterThan(0);

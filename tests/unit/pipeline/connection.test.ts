@@ -58,7 +58,11 @@ describe('eq. 2: connection to the nearest frame', () => {
   });
 
   it('sums every channel', () => {
-    const seg = segment([{ 0: 1, 74: 1 }, { 0: 1, 74: 0.2 }, { 0: 0.5, 74: 0 }]);
+    const seg = segment([
+      { 0: 1, 74: 1 },
+      { 0: 1, 74: 0.2 },
+      { 0: 0.5, 74: 0 },
+    ]);
     expect(tauSimilar(seg, pose({ 0: 1 }), null, ones, 0, 0)).toBe(1);
   });
 });

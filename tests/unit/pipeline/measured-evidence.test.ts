@@ -55,13 +55,15 @@ describe('pipeline: scores read only from measured joints', () => {
 });
 
 describe('pipeline: contact channels read only measured hand points', () => {
-  it('hands the model each row\'s measured flags, in batches and live alike, and they change only the windows they are in', async () => {
+  it("hands the model each row's measured flags, in batches and live alike, and they change only the windows they are in", async () => {
     const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
     const rec = await readRecording({ name: 'Ges01_wavehand.csv', data: TEXT });
     const from = 60;
     const to = 90;
     const guessed: Recording = { ...rec, confidence: rec.confidence.slice() };
-    for (let f = from; f < to; f++) for (const j of [J.HandTipLeft, J.ThumbLeft, J.HandTipRight, J.ThumbRight]) guessed.confidence[f * JOINT_COUNT + j] = 0.5;
+    for (let f = from; f < to; f++)
+      for (const j of [J.HandTipLeft, J.ThumbLeft, J.HandTipRight, J.ThumbRight])
+        guessed.confidence[f * JOINT_COUNT + j] = 0.5;
     // A spy on the real model: the last row of each window is its own frame.
     const lastRows: number[][] = [];
     const spy = {
@@ -78,23 +80,29 @@ describe('pipeline: contact channels read only measured hand points', () => {
     const plain = await scoreRecording(rec, models, DEFAULT_SETTINGS);
     const batch = await scoreRecording(guessed, spied, DEFAULT_SETTINGS);
     expect(lastRows).toHaveLength(rec.frameCount);
-    for (let f = 0; f < rec.frameCount; f++) expect(lastRows[f]![J.HandTipLeft], `frame ${f}`).toBe(f >= from && f < to ? 0 : 1);
+    for (let f = 0; f < rec.frameCount; f++)
+      expect(lastRows[f]![J.HandTipLeft], `frame ${f}`).toBe(f >= from && f < to ? 0 : 1);
     // Live, frame by frame: the same flags (a lone window runs as a pair) and the same scores.
     lastRows.length = 0;
     const live = createPipeline(spied, DEFAULT_SETTINGS, { initialRoot: firstTrackedRoot(guessed) });
     const liveScores: Float32Array[] = [];
     for (let i = 0; i < guessed.frameCount; i++) {
-      const o = await live.step({ positions: guessed.positions.subarray(i * 75, (i + 1) * 75), confidence: guessed.confidence.subarray(i * 25, (i + 1) * 25) });
+      const o = await live.step({
+        positions: guessed.positions.subarray(i * 75, (i + 1) * 75),
+        confidence: guessed.confidence.subarray(i * 25, (i + 1) * 25),
+      });
       if (o) liveScores.push(o.scores);
     }
     for (const o of await live.flush()) liveScores.push(o.scores);
     for (let f = 0; f < rec.frameCount; f++) expect(lastRows[2 * f]![J.HandTipLeft]).toBe(f >= from && f < to ? 0 : 1);
-    for (let f = 0; f < rec.frameCount; f++) expect(Array.from(liveScores[f]!), `frame ${f}`).toEqual(Array.from(batch.frames[f]!.scores));
+    for (let f = 0; f < rec.frameCount; f++)
+      expect(Array.from(liveScores[f]!), `frame ${f}`).toEqual(Array.from(batch.frames[f]!.scores));
     // Same positions, fewer measured points: only frames whose windows hold a guessed row can differ.
     const W = models.reliability.window;
     const ahead = models.thresholds.lookaheadFrames ?? 0;
     const hold = models.thresholds.holdFrames ?? 1;
-    const differs = (f: number): boolean => Array.from(plain.frames[f]!.scores).some((v, j) => v !== batch.frames[f]!.scores[j]);
+    const differs = (f: number): boolean =>
+      Array.from(plain.frames[f]!.scores).some((v, j) => v !== batch.frames[f]!.scores[j]);
     for (let f = 0; f < from - ahead; f++) expect(differs(f), `frame ${f}`).toBe(false);
     for (let f = to + W + hold; f < rec.frameCount; f++) expect(differs(f), `frame ${f}`).toBe(false);
     expect(Array.from({ length: to - from }, (_, k) => differs(from + k)).some(Boolean)).toBe(true);

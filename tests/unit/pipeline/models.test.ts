@@ -34,20 +34,27 @@ interface Scratch {
 
 /** The nose scratches of a generated recording. */
 function scratches(synth: SynthResult): Scratch[] {
-  return synth.truth.events.filter((e) => e.kind === 'nose-scratch').map((e) => {
-    const side = e.contact!.side;
-    const tip = side === 'left' ? J.HandTipLeft : J.HandTipRight;
-    const { clean, nose } = synth.truth;
-    const near = (i: number): boolean => Math.hypot(...[0, 1, 2].map((k) => clean[i * 75 + tip * 3 + k]! - nose[i * 3 + k]!)) < 0.1;
-    let a = -1;
-    let l = -1;
-    for (let i = e.startFrame; i < e.endFrame; i++) {
-      if (!near(i)) continue;
-      if (a < 0) a = i;
-      l = i + 1;
-    }
-    return { arm: PART_NAMES.indexOf(side === 'left' ? 'left_arm' : 'right_arm'), event: [e.startFrame, e.endFrame], face: [a, l] };
-  });
+  return synth.truth.events
+    .filter((e) => e.kind === 'nose-scratch')
+    .map((e) => {
+      const side = e.contact!.side;
+      const tip = side === 'left' ? J.HandTipLeft : J.HandTipRight;
+      const { clean, nose } = synth.truth;
+      const near = (i: number): boolean =>
+        Math.hypot(...[0, 1, 2].map((k) => clean[i * 75 + tip * 3 + k]! - nose[i * 3 + k]!)) < 0.1;
+      let a = -1;
+      let l = -1;
+      for (let i = e.startFrame; i < e.endFrame; i++) {
+        if (!near(i)) continue;
+        if (a < 0) a = i;
+        l = i + 1;
+      }
+      return {
+        arm: PART_NAMES.indexOf(side === 'left' ? 'left_arm' : 'right_arm'),
+        event: [e.startFrame, e.endFrame],
+        face: [a, l],
+      };
+    });
 }
 
 /** The scripted demo (a right-hand nose scratch at about 12-16 s), with Kinect-like sensor noise. */
@@ -55,17 +62,31 @@ const receptionist = (seed: number, noise: boolean | typeof WELL_TRACKED = true)
   generate({ scenario: 'receptionist', seconds: 30, seed, noise });
 
 function bytesOf(frames: FrameOutput[]): Buffer {
-  return Buffer.concat(frames.map((f) => Buffer.concat([
-    Buffer.from(f.scores.buffer), Buffer.from(f.baselineScores.buffer), Buffer.from(f.features.buffer),
-    Buffer.from(f.partFlags.buffer), Buffer.from(Float64Array.from([...f.root.position, f.root.heading, f.segment?.index ?? -1, f.segment?.tau ?? -1]).buffer),
-  ])));
+  return Buffer.concat(
+    frames.map((f) =>
+      Buffer.concat([
+        Buffer.from(f.scores.buffer),
+        Buffer.from(f.baselineScores.buffer),
+        Buffer.from(f.features.buffer),
+        Buffer.from(f.partFlags.buffer),
+        Buffer.from(
+          Float64Array.from([...f.root.position, f.root.heading, f.segment?.index ?? -1, f.segment?.tau ?? -1]).buffer,
+        ),
+      ]),
+    ),
+  );
 }
 
 // The committed models are always there: missing ones fail here (loadModels names the file), never skip.
 describe(`pipeline with the trained models (${DIR})`, () => {
   it('flags the scratching arm within 0.5 s of the hand reaching the face and frees it within 0.5 s of the arm being back', async () => {
     const m = await models();
-    const cases = [receptionist(1), receptionist(2), receptionist(3), generate({ scenario: 'nose-scratch', seconds: 30, seed: 1 })];
+    const cases = [
+      receptionist(1),
+      receptionist(2),
+      receptionist(3),
+      generate({ scenario: 'nose-scratch', seconds: 30, seed: 1 }),
+    ];
     let checked = 0;
     for (const synth of cases) {
       const { frames } = await scoreRecording(synth.recording, m, DEFAULT_SETTINGS);
@@ -93,7 +114,10 @@ describe(`pipeline with the trained models (${DIR})`, () => {
       const { frames } = await scoreRecording(synth.recording, await models(), DEFAULT_SETTINGS);
       for (const { arm, event } of scratches(synth)) {
         for (let i = event[0]; i < event[1] + HALF_SECOND; i++) {
-          expect(frames[i]!.flaggedParts.filter((p) => p !== PART_NAMES[arm]), `seed ${seed} frame ${i}`).toEqual([]);
+          expect(
+            frames[i]!.flaggedParts.filter((p) => p !== PART_NAMES[arm]),
+            `seed ${seed} frame ${i}`,
+          ).toEqual([]);
         }
       }
     }
@@ -122,7 +146,8 @@ describe(`pipeline with the trained models (${DIR})`, () => {
       // Parts that have been live for the last second are the input, bit for bit.
       PART_NAMES.forEach((p, q) => {
         if (frames.slice(Math.max(0, i - 30), i + 1).some((g) => g.partFlags[q])) return;
-        for (const j of PART_JOINTS[p]) for (let a = 0; a < 3; a++) expect(f.features[j * 3 + a]).toBe(input[i * 75 + j * 3 + a]);
+        for (const j of PART_JOINTS[p])
+          for (let a = 0; a < 3; a++) expect(f.features[j * 3 + a]).toBe(input[i * 75 + j * 3 + a]);
       });
     }
     expect(settled).toBeGreaterThan(0);
@@ -147,9 +172,14 @@ describe(`pipeline with the trained models (${DIR})`, () => {
     const p = createPipeline(m, DEFAULT_SETTINGS, { initialRoot: firstTrackedRoot(rec) });
     const c: FrameOutput[] = [];
     for (let i = 0; i < rec.frameCount; i++) {
-      const o = await p.step(rec.present[i] ? {
-        positions: rec.positions.subarray(i * 75, (i + 1) * 75), confidence: rec.confidence.subarray(i * 25, (i + 1) * 25),
-      } : {});
+      const o = await p.step(
+        rec.present[i]
+          ? {
+              positions: rec.positions.subarray(i * 75, (i + 1) * 75),
+              confidence: rec.confidence.subarray(i * 25, (i + 1) * 25),
+            }
+          : {},
+      );
       // The trained card looks ahead: frame i comes out delay steps later, the last ones at the flush.
       expect(o === null, `step ${i}`).toBe(i < p.delay);
       if (o) c.push(o);

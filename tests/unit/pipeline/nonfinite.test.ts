@@ -33,7 +33,12 @@ const BAD = (() => {
 })();
 
 const inputOf = (f: number): PipelineInput =>
-  rec.present[f] ? { positions: rec.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE), confidence: rec.confidence.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT) } : {};
+  rec.present[f]
+    ? {
+        positions: rec.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE),
+        confidence: rec.confidence.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT),
+      }
+    : {};
 
 /** Frame f's 75 pose features as the pipeline computes them from its positions. */
 function featuresAt(f: number): Float32Array {
@@ -50,7 +55,12 @@ function endsWith(windows: Float32Array, W: number, b: number, last: Float32Arra
 }
 
 /** The real autoencoder, except that the window ending at frame `bad` scores `value` for `joint`. */
-function poisoned(inner: ReliabilityModel, bad: number, value: number, joint: number): ReliabilityModel & { hits: number } {
+function poisoned(
+  inner: ReliabilityModel,
+  bad: number,
+  value: number,
+  joint: number,
+): ReliabilityModel & { hits: number } {
   const last = featuresAt(bad);
   return {
     window: inner.window,
@@ -69,12 +79,21 @@ function poisoned(inner: ReliabilityModel, bad: number, value: number, joint: nu
 
 /** Every output's scores, baseline scores, features, flags, root and segment, as bytes. */
 function bytesOf(frames: FrameOutput[]): Buffer {
-  return Buffer.concat(frames.map((f) => Buffer.concat([
-    Buffer.from(Float64Array.from([f.i, f.present ? 1 : 0, f.idle ? 1 : 0]).buffer),
-    Buffer.from(f.scores.buffer), Buffer.from(f.baselineScores.buffer), Buffer.from(f.features.buffer),
-    Buffer.from(f.partFlags.buffer), Buffer.from(f.jointFlags.buffer),
-    Buffer.from(Float64Array.from([...f.root.position, f.root.heading, f.segment?.index ?? -1, f.segment?.tau ?? -1]).buffer),
-  ])));
+  return Buffer.concat(
+    frames.map((f) =>
+      Buffer.concat([
+        Buffer.from(Float64Array.from([f.i, f.present ? 1 : 0, f.idle ? 1 : 0]).buffer),
+        Buffer.from(f.scores.buffer),
+        Buffer.from(f.baselineScores.buffer),
+        Buffer.from(f.features.buffer),
+        Buffer.from(f.partFlags.buffer),
+        Buffer.from(f.jointFlags.buffer),
+        Buffer.from(
+          Float64Array.from([...f.root.position, f.root.heading, f.segment?.index ?? -1, f.segment?.tau ?? -1]).buffer,
+        ),
+      ]),
+    ),
+  );
 }
 
 const allFinite = (a: ArrayLike<number>): boolean => Array.from(a).every(Number.isFinite);
@@ -90,10 +109,14 @@ describe('a NaN or infinite reliability score (trained models)', () => {
     const want: (FrameOutput | null)[] = [];
     for (let f = 0; f < rec.frameCount; f++) {
       if (f === BAD) {
-        const err = await p.step(inputOf(f)).then(() => null, (e: unknown) => e);
+        const err = await p.step(inputOf(f)).then(
+          () => null,
+          (e: unknown) => e,
+        );
         expect(err).toBeInstanceOf(DecorumError);
         expect((err as Error).message).toBe(
-          `frame ${BAD}, field "scores": reliability model output "scores" is NaN for joint HandRight, so the frame cannot be scored`);
+          `frame ${BAD}, field "scores": reliability model output "scores" is NaN for joint HandRight, so the frame cannot be scored`,
+        );
         // Not taken: the next frame gets its index.
         expect(p.taken).toBe(BAD);
         continue;
@@ -101,8 +124,8 @@ describe('a NaN or infinite reliability score (trained models)', () => {
       got.push(await p.step(inputOf(f)));
       want.push(await ref.step(inputOf(f)));
     }
-    got.push(...await p.flush());
-    want.push(...await ref.flush());
+    got.push(...(await p.flush()));
+    want.push(...(await ref.flush()));
     // The poisoned window was asked for (a pair of it: live windows run two at a time) and refused once.
     expect(bad.hits).toBe(2);
     const out = got.filter((f): f is FrameOutput => f !== null);
@@ -125,14 +148,27 @@ describe('a NaN or infinite reliability score (trained models)', () => {
     const present = rec.present.slice();
     present.fill(0, 20, 27);
     const withGap = { ...rec, present };
-    for (const [value, batch] of [[Number.NaN, 256], [Number.POSITIVE_INFINITY, 16], [Number.NEGATIVE_INFINITY, 1]] as const) {
+    for (const [value, batch] of [
+      [Number.NaN, 256],
+      [Number.POSITIVE_INFINITY, 16],
+      [Number.NEGATIVE_INFINITY, 1],
+    ] as const) {
       const bad = poisoned(m.reliability, BAD, value, J.ElbowLeft);
       const frames: FrameOutput[] = [];
-      const err = await scoreRecording(withGap, { ...m, reliability: bad }, DEFAULT_SETTINGS, (f) => void frames.push(f), { batch })
-        .then(() => null, (e: unknown) => e);
+      const err = await scoreRecording(
+        withGap,
+        { ...m, reliability: bad },
+        DEFAULT_SETTINGS,
+        (f) => void frames.push(f),
+        { batch },
+      ).then(
+        () => null,
+        (e: unknown) => e,
+      );
       expect(err, `${value}, batch ${batch}`).toBeInstanceOf(DecorumError);
       expect((err as Error).message).toBe(
-        `frame ${BAD}, field "scores": reliability model output "scores" is ${value} for joint ElbowLeft, so the frame cannot be scored`);
+        `frame ${BAD}, field "scores": reliability model output "scores" is ${value} for joint ElbowLeft, so the frame cannot be scored`,
+      );
       // Nothing at or after the bad frame came out (the frames before it streamed out as usual).
       expect(frames.every((f) => f.i < BAD)).toBe(true);
     }
@@ -141,7 +177,11 @@ describe('a NaN or infinite reliability score (trained models)', () => {
   it('the ONNX wrapper checks its own output: NaN, infinity or the wrong count throws naming the output, window and joint', async () => {
     const W = 30;
     let reply: (n: number) => Float32Array = (n) => new Float32Array(n * JOINT_COUNT).fill(0.25);
-    const session = { run: async (feeds: Record<string, { dims: readonly number[] }>) => ({ scores: { data: reply(feeds.windows!.dims[0]!) } }) } as unknown as OrtSession;
+    const session = {
+      run: async (feeds: Record<string, { dims: readonly number[] }>) => ({
+        scores: { data: reply(feeds.windows!.dims[0]!) },
+      }),
+    } as unknown as OrtSession;
     const rel = new OnnxReliabilityModel(new SerialSession(session), W, 4);
     const windows = new Float32Array(10 * W * FEATURE_SIZE);
     expect(Array.from(await rel.score(windows, 10)).every((v) => v === 0.25)).toBe(true);
@@ -152,11 +192,15 @@ describe('a NaN or infinite reliability score (trained models)', () => {
       if (run++ === 1) out[2 * JOINT_COUNT + J.HandTipLeft] = Number.NaN;
       return out;
     };
-    await expect(rel.score(windows, 10)).rejects.toThrow(new ModelOutputError('reliability model output "scores" is NaN for joint HandTipLeft', 'scores', 6));
+    await expect(rel.score(windows, 10)).rejects.toThrow(
+      new ModelOutputError('reliability model output "scores" is NaN for joint HandTipLeft', 'scores', 6),
+    );
     await expect(rel.score(windows, 10)).resolves.toBeInstanceOf(Float32Array);
     const three = windows.subarray(0, 3 * W * FEATURE_SIZE);
     reply = (n) => new Float32Array(n * JOINT_COUNT).fill(Number.POSITIVE_INFINITY);
-    await expect(rel.score(three, 3)).rejects.toThrow(/^field "scores": reliability model output "scores" is Infinity for joint SpineBase \(window 0 of the batch\)$/);
+    await expect(rel.score(three, 3)).rejects.toThrow(
+      /^field "scores": reliability model output "scores" is Infinity for joint SpineBase \(window 0 of the batch\)$/,
+    );
     // Too few values would have left zeros behind.
     reply = (n) => new Float32Array(n * JOINT_COUNT - 1).fill(0.25);
     await expect(rel.score(three, 3)).rejects.toThrow(/reliability model output "scores" has 74 values for 3 x 25/);
@@ -164,17 +208,25 @@ describe('a NaN or infinite reliability score (trained models)', () => {
     // In the pipeline, the wrapper's window becomes the frame: the window of frame BAD is refused.
     const m = await models();
     const last = featuresAt(BAD);
-    const onnxBad = { run: async (feeds: Record<string, { data: Float32Array; dims: readonly number[] }>) => {
-      const n = feeds.windows!.dims[0]!;
-      const out = new Float32Array(n * JOINT_COUNT).fill(0.25);
-      for (let b = 0; b < n; b++) if (endsWith(feeds.windows!.data, W, b, last)) out[b * JOINT_COUNT + J.WristRight] = Number.NaN;
-      return { scores: { data: out } };
-    } } as unknown as OrtSession;
+    const onnxBad = {
+      run: async (feeds: Record<string, { data: Float32Array; dims: readonly number[] }>) => {
+        const n = feeds.windows!.dims[0]!;
+        const out = new Float32Array(n * JOINT_COUNT).fill(0.25);
+        for (let b = 0; b < n; b++)
+          if (endsWith(feeds.windows!.data, W, b, last)) out[b * JOINT_COUNT + J.WristRight] = Number.NaN;
+        return { scores: { data: out } };
+      },
+    } as unknown as OrtSession;
     const wrapped = new OnnxReliabilityModel(new SerialSession(onnxBad), W, 8);
     const present = rec.present.slice();
     present.fill(0, 20, 27);
-    await expect(scoreRecording({ ...rec, present }, { ...m, reliability: wrapped }, DEFAULT_SETTINGS, () => undefined, { batch: 64 }))
-      .rejects.toThrow(`frame ${BAD}, field "scores": reliability model output "scores" is NaN for joint WristRight, so the frame cannot be scored`);
+    await expect(
+      scoreRecording({ ...rec, present }, { ...m, reliability: wrapped }, DEFAULT_SETTINGS, () => undefined, {
+        batch: 64,
+      }),
+    ).rejects.toThrow(
+      `frame ${BAD}, field "scores": reliability model output "scores" is NaN for joint WristRight, so the frame cannot be scored`,
+    );
   });
 });
 
@@ -185,7 +237,8 @@ describe('a NaN selector probability (trained models)', () => {
     const session = { run: async () => ({ probabilities: { data: probs } }) } as unknown as OrtSession;
     const sel = new OnnxSelectorModel(new SerialSession(session), 1, K);
     await expect(sel.probabilities(new Float32Array(FEATURE_SIZE))).rejects.toThrow(
-      new ModelOutputError('selector model output "probabilities" is NaN for segment 2', 'probabilities', 0));
+      new ModelOutputError('selector model output "probabilities" is NaN for segment 2', 'probabilities', 0),
+    );
     probs = Float32Array.from([0.2, 0.2, 0.2, 0.4]);
     await expect(sel.probabilities(new Float32Array(FEATURE_SIZE))).rejects.toThrow(/has 4 values for 1 x 5/);
     probs = Float32Array.from([0.2, 0.2, 0.1, 0.1, 0.4]);
@@ -218,10 +271,12 @@ describe('a NaN selector probability (trained models)', () => {
         errors.push((e as Error).message);
       }
     }
-    out.push(...await p.flush());
+    out.push(...(await p.flush()));
     expect(errors).toHaveLength(1);
     const lost = Number(/^frame (\d+), /.exec(errors[0]!)?.[1]);
-    expect(errors[0]).toBe(`frame ${lost}, field "probabilities": selector model output "probabilities" is NaN for segment 1, so no segment can be picked`);
+    expect(errors[0]).toBe(
+      `frame ${lost}, field "probabilities": selector model output "probabilities" is NaN for segment 1, so no segment can be picked`,
+    );
     expect(lost).toBeGreaterThanOrEqual(60);
     // Every frame was taken; only the one being composed is missing, and the next goes idle on a segment.
     expect(p.taken).toBe(n);

@@ -78,7 +78,7 @@ describe('calibrateThresholds', () => {
     expect(r.thresholds).toEqual(high);
   });
 
-  it('with a target of 0 lets even the take\'s peak pass', () => {
+  it("with a target of 0 lets even the take's peak pass", () => {
     const scores = take(200, 0.2, 10, (f) => 1 + f / 100);
     const r = calibrateThresholds(scores, base, { targetRate: 0 });
     expect(r.after).toBe(0);

@@ -83,9 +83,17 @@ export interface ScratchTimes {
  * A well-tracked nose scratch with the right hand: stand, raise the hand to the nose, scratch (small
  * fast strokes), lower it, stand. Returns the recording and the frames the hand is at the face.
  */
-export function noseScratchRecording(frames: number, times: ScratchTimes = { start: 60, reach: 15, hold: 75 }): { rec: Recording; atFace: [number, number] } {
+export function noseScratchRecording(
+  frames: number,
+  times: ScratchTimes = { start: 60, reach: 15, hold: 75 },
+): { rec: Recording; atFace: [number, number] } {
   const rec = emptyRecording(frames, {
-    format: 'test', bodiesSeen: ['1'], bodyChosen: '1', sourceFps: FPS, resampled: false, warnings: [],
+    format: 'test',
+    bodiesSeen: ['1'],
+    bodyChosen: '1',
+    sourceFps: FPS,
+    resampled: false,
+    warnings: [],
   });
   const arrive = times.start + times.reach;
   const leave = arrive + times.hold;
@@ -96,7 +104,12 @@ export function noseScratchRecording(frames: number, times: ScratchTimes = { sta
     const head = readVec3(pos, J.Head);
     const nose: Vec3 = add(head, [-0.01, -0.07, 0.12]);
     const wristAtNose: Vec3 = add(nose, [-0.02, -0.1, 0.04]);
-    const k = i < arrive ? smoothstep((i - times.start) / times.reach) : i < leave ? 1 : 1 - smoothstep((i - leave) / times.reach);
+    const k =
+      i < arrive
+        ? smoothstep((i - times.start) / times.reach)
+        : i < leave
+          ? 1
+          : 1 - smoothstep((i - leave) / times.reach);
     if (k > 0) {
       const stroke = i >= arrive && i < leave ? 0.012 * Math.sin(2 * Math.PI * 4 * t) : 0;
       const target: Vec3 = add(add(scale(restWrist, 1 - k), scale(wristAtNose, k)), [stroke, stroke * 0.5, 0]);
@@ -112,7 +125,12 @@ export function noseScratchRecording(frames: number, times: ScratchTimes = { sta
 /** A guiding gesture: the right forearm held forward (elbow bent ~90 degrees) for the whole recording. */
 export function guidingRecording(frames: number): Recording {
   const rec = emptyRecording(frames, {
-    format: 'test', bodiesSeen: ['1'], bodyChosen: '1', sourceFps: FPS, resampled: false, warnings: [],
+    format: 'test',
+    bodiesSeen: ['1'],
+    bodyChosen: '1',
+    sourceFps: FPS,
+    resampled: false,
+    warnings: [],
   });
   for (let i = 0; i < frames; i++) {
     const t = i / FPS;
@@ -173,7 +191,12 @@ export const jointStep = (a: ArrayLike<number>, b: ArrayLike<number>, j: number,
  * joined within W frames of the switch (or the blend's minimum speed, for motions that stand still).
  * Returns the number of switches checked and a description of every one that fails.
  */
-export function popCheck(frames: FrameOutput[], input: Float32Array, segments: readonly MotionSegment[], W = 30): { transitions: number; violations: string[] } {
+export function popCheck(
+  frames: FrameOutput[],
+  input: Float32Array,
+  segments: readonly MotionSegment[],
+  W = 30,
+): { transitions: number; violations: string[] } {
   const n = frames.length;
   const bySegment = new Map(segments.map((s) => [s.index, s]));
   const inputPeak = (j: number, from: number, to: number): number => {
@@ -187,10 +210,12 @@ export function popCheck(frames: FrameOutput[], input: Float32Array, segments: r
   const segPeak = (k: number, j: number, from: number, to: number): number => {
     const s = bySegment.get(k)!;
     let peak = 0;
-    for (let t = Math.max(1, from); t <= Math.min(s.length - 1, to); t++) peak = Math.max(peak, jointStep(s.frames, s.frames, j, t * FEATURE_SIZE, (t - 1) * FEATURE_SIZE));
+    for (let t = Math.max(1, from); t <= Math.min(s.length - 1, to); t++)
+      peak = Math.max(peak, jointStep(s.frames, s.frames, j, t * FEATURE_SIZE, (t - 1) * FEATURE_SIZE));
     return peak;
   };
-  const onSegment = (f: FrameOutput, j: number): boolean => f.segment !== null && (f.idle || f.partFlags[JOINT_PART[j]!] !== 0);
+  const onSegment = (f: FrameOutput, j: number): boolean =>
+    f.segment !== null && (f.idle || f.partFlags[JOINT_PART[j]!] !== 0);
   const switches: { t: number; j: number }[] = [];
   for (let t = 1; t < n; t++) {
     const a = frames[t - 1]!;
@@ -207,10 +232,15 @@ export function popCheck(frames: FrameOutput[], input: Float32Array, segments: r
     const a = frames[t - 1]!;
     const b = frames[t]!;
     const next = switches.find((s) => s.j === j && s.t > t)?.t ?? n;
-    const oldPeak = onSegment(a, j) ? segPeak(a.segment!.index, j, a.segment!.tau - W, a.segment!.tau + W) : inputPeak(j, t - W, t + W);
-    const newPeak = onSegment(b, j) ? segPeak(b.segment!.index, j, b.segment!.tau - W, b.segment!.tau + W) : inputPeak(j, t - W, t + W);
+    const oldPeak = onSegment(a, j)
+      ? segPeak(a.segment!.index, j, a.segment!.tau - W, a.segment!.tau + W)
+      : inputPeak(j, t - W, t + W);
+    const newPeak = onSegment(b, j)
+      ? segPeak(b.segment!.index, j, b.segment!.tau - W, b.segment!.tau + W)
+      : inputPeak(j, t - W, t + W);
     let worst = 0;
-    for (let k = t; k < Math.min(next, t + W); k++) worst = Math.max(worst, jointStep(frames[k]!.features, frames[k - 1]!.features, j));
+    for (let k = t; k < Math.min(next, t + W); k++)
+      worst = Math.max(worst, jointStep(frames[k]!.features, frames[k - 1]!.features, j));
     const bound = Math.max(oldPeak, newPeak, BLEND_MIN_SPEED) + 1e-6;
     if (worst > bound) violations.push(`joint ${j} at frame ${t}: ${worst.toFixed(4)} rad/frame > ${bound.toFixed(4)}`);
   }

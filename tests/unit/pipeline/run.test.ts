@@ -1,11 +1,36 @@
 import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../../src/core/errors.js';
 import type { Recording } from '../../../src/core/recording/recording.js';
-import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_JOINTS, PART_NAMES } from '../../../src/core/skeleton/joints.js';
+import {
+  FEATURE_SIZE,
+  J,
+  JOINT_COUNT,
+  JOINT_PART,
+  PART_JOINTS,
+  PART_NAMES,
+} from '../../../src/core/skeleton/joints.js';
 import type { Models, MotionSegment, SelectorModel } from '../../../src/models/model-types.js';
-import { createPipeline, FLAG_BASELINE, FLAG_PROPOSED, type FrameOutput, LIVE_BLEND, scoreRecording } from '../../../src/pipeline/index.js';
+import {
+  createPipeline,
+  FLAG_BASELINE,
+  FLAG_PROPOSED,
+  type FrameOutput,
+  LIVE_BLEND,
+  scoreRecording,
+} from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS, validateSettings } from '../../../src/pipeline/settings.js';
-import { FPS, featuresOf, guidingRecording, injectElbowFlip, noseScratchRecording, jointStep, popCheck, positionsOf, standingFeatures, BentArmReliability } from './pipeline-fixtures.js';
+import {
+  FPS,
+  featuresOf,
+  guidingRecording,
+  injectElbowFlip,
+  noseScratchRecording,
+  jointStep,
+  popCheck,
+  positionsOf,
+  standingFeatures,
+  BentArmReliability,
+} from './pipeline-fixtures.js';
 import { emptyRecording } from '../../../src/core/recording/recording.js';
 
 // ---- Test doubles of the model ports -------------------------------------------------------------------
@@ -33,7 +58,13 @@ class NearestSelector implements SelectorModel {
   }
 }
 
-function segmentOf(index: number, name: string, length: number, idle: boolean, pose: (t: number) => Float64Array): MotionSegment {
+function segmentOf(
+  index: number,
+  name: string,
+  length: number,
+  idle: boolean,
+  pose: (t: number) => Float64Array,
+): MotionSegment {
   const frames = new Float32Array(length * FEATURE_SIZE);
   for (let t = 0; t < length; t++) frames.set(pose(t / FPS), t * FEATURE_SIZE);
   return { index, name, frames, length, idle };
@@ -77,21 +108,42 @@ async function stepAll(rec: Recording, m: Models, settings = DEFAULT_SETTINGS): 
   const p = createPipeline(m, settings);
   const out: FrameOutput[] = [];
   for (let i = 0; i < rec.frameCount; i++) {
-    out.push((await p.step(rec.present[i] ? {
-      positions: rec.positions.subarray(i * 75, (i + 1) * 75),
-      confidence: rec.confidence.subarray(i * 25, (i + 1) * 25),
-    } : {}))!); // no lookahead in these models: every step gives its own frame
+    out.push(
+      (await p.step(
+        rec.present[i]
+          ? {
+              positions: rec.positions.subarray(i * 75, (i + 1) * 75),
+              confidence: rec.confidence.subarray(i * 25, (i + 1) * 25),
+            }
+          : {},
+      ))!,
+    ); // no lookahead in these models: every step gives its own frame
   }
   return out;
 }
 
 /** Every number of every output, as bytes. */
 function bytesOf(frames: FrameOutput[]): Buffer {
-  return Buffer.concat(frames.map((f) => Buffer.concat([
-    Buffer.from(f.scores.buffer), Buffer.from(f.baselineScores.buffer), Buffer.from(f.features.buffer),
-    Buffer.from(f.jointFlags.buffer), Buffer.from(f.partFlags.buffer),
-    Buffer.from(Float64Array.from([...f.root.position, f.root.heading, f.segment?.index ?? -1, f.segment?.tau ?? -1, f.idle ? 1 : 0]).buffer),
-  ])));
+  return Buffer.concat(
+    frames.map((f) =>
+      Buffer.concat([
+        Buffer.from(f.scores.buffer),
+        Buffer.from(f.baselineScores.buffer),
+        Buffer.from(f.features.buffer),
+        Buffer.from(f.jointFlags.buffer),
+        Buffer.from(f.partFlags.buffer),
+        Buffer.from(
+          Float64Array.from([
+            ...f.root.position,
+            f.root.heading,
+            f.segment?.index ?? -1,
+            f.segment?.tau ?? -1,
+            f.idle ? 1 : 0,
+          ]).buffer,
+        ),
+      ]),
+    ),
+  );
 }
 
 // ---- Tests ------------------------------------------------------------------------------------------
@@ -132,7 +184,9 @@ describe('pipeline on a nose scratch (test-double models)', () => {
         for (let a = 0; a < 3; a++) expect(f.features[j * 3 + a]).toBe(input[f.i * 75 + j * 3 + a]);
       }
       // Once the blend has settled the arm is the segment's frame tau.
-      const err = Math.max(...PART_JOINTS.right_arm.map((j) => jointStep(f.features, seg.frames, j, 0, f.segment!.tau * 75)));
+      const err = Math.max(
+        ...PART_JOINTS.right_arm.map((j) => jointStep(f.features, seg.frames, j, 0, f.segment!.tau * 75)),
+      );
       if (!f.blending) {
         expect(err).toBeLessThan(1e-4);
         following++;
@@ -171,7 +225,7 @@ describe('pipeline on a nose scratch (test-double models)', () => {
     expect(a.summary.replacements).toBe(1);
   });
 
-  it('applies the thresholds to the scores held over the card\'s holdFrames, and holds the arm that long after', async () => {
+  it("applies the thresholds to the scores held over the card's holdFrames, and holds the arm that long after", async () => {
     const plain = (await scoreRecording(rec, models(), DEFAULT_SETTINGS)).frames;
     const held = models();
     held.thresholds.holdFrames = 15;
@@ -188,7 +242,7 @@ describe('pipeline on a nose scratch (test-double models)', () => {
     expect(lastOf(frames) - lastOf(plain)).toBeLessThanOrEqual(15);
   });
 
-  it('looks the card\'s lookaheadFrames ahead: earlier flags, output delayed that many steps, the same bits step by step', async () => {
+  it("looks the card's lookaheadFrames ahead: earlier flags, output delayed that many steps, the same bits step by step", async () => {
     const plain = (await scoreRecording(rec, models(), DEFAULT_SETTINGS)).frames;
     const ahead = models();
     ahead.thresholds.holdFrames = 15;
@@ -198,7 +252,8 @@ describe('pipeline on a nose scratch (test-double models)', () => {
     for (let i = 0; i < frames.length; i++) {
       for (let j = 0; j < JOINT_COUNT; j++) {
         let want = 0;
-        for (let k = Math.max(0, i - 14); k <= Math.min(frames.length - 1, i + 10); k++) want = Math.max(want, plain[k]!.scores[j]!);
+        for (let k = Math.max(0, i - 14); k <= Math.min(frames.length - 1, i + 10); k++)
+          want = Math.max(want, plain[k]!.scores[j]!);
         expect(frames[i]!.scores[j], `frame ${i} joint ${j}`).toBe(want);
       }
     }
@@ -209,7 +264,10 @@ describe('pipeline on a nose scratch (test-double models)', () => {
     expect(p.delay).toBe(10);
     const live: FrameOutput[] = [];
     for (let i = 0; i < rec.frameCount; i++) {
-      const o = await p.step({ positions: rec.positions.subarray(i * 75, (i + 1) * 75), confidence: rec.confidence.subarray(i * 25, (i + 1) * 25) });
+      const o = await p.step({
+        positions: rec.positions.subarray(i * 75, (i + 1) * 75),
+        confidence: rec.confidence.subarray(i * 25, (i + 1) * 25),
+      });
       if (i < 10) expect(o).toBeNull();
       else expect(o!.i).toBe(i - 10);
       if (o) live.push(o);
@@ -222,7 +280,9 @@ describe('pipeline on a nose scratch (test-double models)', () => {
     expect(firstOf(causal)).toBe(firstOf(plain));
     expect(createPipeline(ahead, DEFAULT_SETTINGS, { lookahead: 4 }).delay).toBe(4);
     for (const bad of [11, -1, 2.5]) {
-      expect(() => createPipeline(ahead, DEFAULT_SETTINGS, { lookahead: bad }), String(bad)).toThrow(/field "lookahead"/);
+      expect(() => createPipeline(ahead, DEFAULT_SETTINGS, { lookahead: bad }), String(bad)).toThrow(
+        /field "lookahead"/,
+      );
     }
   });
 
@@ -291,7 +351,9 @@ describe('pipeline idle fallback', () => {
       expect(f.segment).not.toBeNull();
       expect(m.library.segments[f.segment!.index]!.idle).toBe(true);
       // Never a T-pose: the arms stay down.
-      expect(Math.hypot(f.features[J.ElbowLeft * 3]!, f.features[J.ElbowLeft * 3 + 1]!, f.features[J.ElbowLeft * 3 + 2]!)).toBeGreaterThan(1);
+      expect(
+        Math.hypot(f.features[J.ElbowLeft * 3]!, f.features[J.ElbowLeft * 3 + 1]!, f.features[J.ElbowLeft * 3 + 2]!),
+      ).toBeGreaterThan(1);
       // The root holds where the person was.
       expect(f.root.position).toEqual(frames[99]!.root.position);
     }
@@ -300,7 +362,8 @@ describe('pipeline idle fallback', () => {
     // After the blend, the idle segment is shown as it is.
     const f = frames[170]!;
     const seg = m.library.segments[f.segment!.index]!;
-    for (let j = 0; j < JOINT_COUNT; j++) expect(jointStep(f.features, seg.frames, j, 0, f.segment!.tau * 75)).toBeLessThan(1e-4);
+    for (let j = 0; j < JOINT_COUNT; j++)
+      expect(jointStep(f.features, seg.frames, j, 0, f.segment!.tau * 75)).toBeLessThan(1e-4);
     // Back to the input once the person returns and the blend has settled.
     expect(frames[200]!.idle).toBe(false);
     expect(frames[200]!.segment).toBeNull();
@@ -308,7 +371,8 @@ describe('pipeline idle fallback', () => {
     for (let c = 0; c < FEATURE_SIZE; c++) expect(g.features[c]).toBe(input[260 * 75 + c]);
     // No jump on either edge.
     for (const t of [100, 200]) {
-      for (let j = 0; j < JOINT_COUNT; j++) expect(jointStep(frames[t]!.features, frames[t - 1]!.features, j)).toBeLessThan(0.05);
+      for (let j = 0; j < JOINT_COUNT; j++)
+        expect(jointStep(frames[t]!.features, frames[t - 1]!.features, j)).toBeLessThan(0.05);
     }
   });
 
@@ -336,7 +400,15 @@ describe('pipeline idle fallback', () => {
  */
 function webcamStepIn(): { rec: Recording; glitch: number; stall: [number, number] } {
   const n = 270;
-  const rec = emptyRecording(n, { format: 'test', source: 'test', bodiesSeen: ['1'], bodyChosen: '1', sourceFps: FPS, resampled: false, warnings: [] });
+  const rec = emptyRecording(n, {
+    format: 'test',
+    source: 'test',
+    bodiesSeen: ['1'],
+    bodyChosen: '1',
+    sourceFps: FPS,
+    resampled: false,
+    warnings: [],
+  });
   const glitch = 62;
   const stall: [number, number] = [90, 102];
   for (let i = 0; i < n; i++) {
@@ -376,7 +448,16 @@ describe('pipeline live blending (liveBlend): input that jumps, people who come 
     const p = createPipeline(models(), DEFAULT_SETTINGS, { liveBlend: LIVE_BLEND });
     const live: FrameOutput[] = [];
     for (let i = 0; i < rec.frameCount; i++) {
-      live.push((await p.step(rec.present[i] ? { positions: rec.positions.subarray(i * 75, (i + 1) * 75), confidence: rec.confidence.subarray(i * 25, (i + 1) * 25) } : {}))!);
+      live.push(
+        (await p.step(
+          rec.present[i]
+            ? {
+                positions: rec.positions.subarray(i * 75, (i + 1) * 75),
+                confidence: rec.confidence.subarray(i * 25, (i + 1) * 25),
+              }
+            : {},
+        ))!,
+      );
     }
     const worst = largestStep(live);
     expect(worst.step, `frame ${worst.at}`).toBeLessThanOrEqual(LIVE_BLEND.inputJump + 1e-6);
@@ -385,26 +466,37 @@ describe('pipeline live blending (liveBlend): input that jumps, people who come 
     // the avatar shows the input (the flipped forearm, then the idle motion, then him again).
     const input = featuresOf(rec);
     for (const i of [stall[1] + 30, 140, 240, 269]) {
-      for (let j = 0; j < JOINT_COUNT; j++) expect(jointStep(live[i]!.features, input, j, 0, i * 75), `frame ${i} joint ${j}`).toBeLessThan(1e-3);
+      for (let j = 0; j < JOINT_COUNT; j++)
+        expect(jointStep(live[i]!.features, input, j, 0, i * 75), `frame ${i} joint ${j}`).toBeLessThan(1e-3);
     }
     const idle = live[180]!;
     const seg = models().library.segments[idle.segment!.index]!;
-    for (let j = 0; j < JOINT_COUNT; j++) expect(jointStep(idle.features, seg.frames, j, 0, idle.segment!.tau * 75)).toBeLessThan(1e-3);
+    for (let j = 0; j < JOINT_COUNT; j++)
+      expect(jointStep(idle.features, seg.frames, j, 0, idle.segment!.tau * 75)).toBeLessThan(1e-3);
     // Off, the same step-in crawls at the motions' own speed: still far from him a second later.
-    expect(Math.max(...Array.from({ length: JOINT_COUNT }, (_, j) => jointStep(raw[240]!.features, input, j, 0, 240 * 75)))).toBeGreaterThan(0.1);
+    expect(
+      Math.max(...Array.from({ length: JOINT_COUNT }, (_, j) => jointStep(raw[240]!.features, input, j, 0, 240 * 75))),
+    ).toBeGreaterThan(0.1);
     // Only the shown pose changes: scores and flags see the raw input.
     for (let i = 0; i < rec.frameCount; i++) {
       expect(Array.from(live[i]!.scores)).toEqual(Array.from(raw[i]!.scores));
       expect(Array.from(live[i]!.partFlags)).toEqual(Array.from(raw[i]!.partFlags));
     }
     // Batched with the same option: the same bits.
-    const { frames } = await scoreRecording(rec, models(), DEFAULT_SETTINGS, undefined, { liveBlend: LIVE_BLEND, initialRoot: { position: [0, 0, 0], heading: 0 } });
+    const { frames } = await scoreRecording(rec, models(), DEFAULT_SETTINGS, undefined, {
+      liveBlend: LIVE_BLEND,
+      initialRoot: { position: [0, 0, 0], heading: 0 },
+    });
     expect(bytesOf(frames).equals(bytesOf(live))).toBe(true);
   });
 
   it('refuses a limit that is not a positive number', () => {
-    expect(() => createPipeline(models(), DEFAULT_SETTINGS, { liveBlend: { inputJump: 0, frames: 15 } })).toThrow(DecorumError);
-    expect(() => createPipeline(models(), DEFAULT_SETTINGS, { liveBlend: { inputJump: 0.35, frames: Number.NaN } })).toThrow(DecorumError);
+    expect(() => createPipeline(models(), DEFAULT_SETTINGS, { liveBlend: { inputJump: 0, frames: 15 } })).toThrow(
+      DecorumError,
+    );
+    expect(() =>
+      createPipeline(models(), DEFAULT_SETTINGS, { liveBlend: { inputJump: 0.35, frames: Number.NaN } }),
+    ).toThrow(DecorumError);
   });
 });
 

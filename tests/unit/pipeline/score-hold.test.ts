@@ -6,7 +6,7 @@ import type { HeldFrame } from '../../../src/pipeline/score-hold.js';
 /** Deterministic pseudo-random scores: frames x 25; null rows (nobody tracked) where gap(i). */
 function scores(frames: number, seed: number, gap: (i: number) => boolean = () => false): (Float32Array | null)[] {
   let s = seed;
-  const next = (): number => ((s = (s * 1103515245 + 12345) >>> 0) / 2 ** 32);
+  const next = (): number => (s = (s * 1103515245 + 12345) >>> 0) / 2 ** 32;
   return Array.from({ length: frames }, (_, i) => (gap(i) ? null : Float32Array.from({ length: JOINT_COUNT }, next)));
 }
 
@@ -37,7 +37,14 @@ function run(raw: (Float32Array | null)[], H: number, A: number): { out: HeldFra
 
 describe('score hold', () => {
   it('gives each joint its highest score over the last H frames and the next A, as a brute force does', () => {
-    for (const [H, A] of [[1, 0], [2, 0], [15, 0], [1, 3], [15, 10], [4, 12]] as const) {
+    for (const [H, A] of [
+      [1, 0],
+      [2, 0],
+      [15, 0],
+      [1, 3],
+      [15, 10],
+      [4, 12],
+    ] as const) {
       const raw = scores(80, H * 31 + A);
       const { out, firstAt } = run(raw, H, A);
       expect(out.length).toBe(raw.length);

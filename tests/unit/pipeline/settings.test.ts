@@ -1,6 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { DecorumError } from '../../../src/core/errors.js';
-import { DEFAULT_SETTINGS, effectiveThresholds, parseSettings, serializeSettings, validateSettings } from '../../../src/pipeline/settings.js';
+import {
+  DEFAULT_SETTINGS,
+  effectiveThresholds,
+  parseSettings,
+  serializeSettings,
+  validateSettings,
+} from '../../../src/pipeline/settings.js';
 
 describe('pipeline settings', () => {
   it('defaults validate and use the model card thresholds', () => {

@@ -53,7 +53,13 @@ describe('baseline on generated motion', () => {
   }
 
   it('flags an elbow flip injected into generated motion, on that arm only', () => {
-    const { recording, truth } = generate({ scenario: 'guide', seconds: 20, seed: 4, noise: WELL_TRACKED, hand: 'right' });
+    const { recording, truth } = generate({
+      scenario: 'guide',
+      seconds: 20,
+      seed: 4,
+      noise: WELL_TRACKED,
+      hand: 'right',
+    });
     const g = truth.events.find((e) => e.kind === 'guide')!;
     // Flip in the middle of the gesture, while the forearm is held out.
     const mid = Math.round(((g.start + g.end) / 2) * 30);

@@ -12,10 +12,19 @@ import { decodeLink } from '../../../src/share/link.js';
 const dir = new URL('../../fixtures/links/', import.meta.url);
 const link = readFileSync(new URL('v1-wavehand.link', dir), 'utf8').trim();
 const expected = JSON.parse(readFileSync(new URL('v1-wavehand.expected.json', dir), 'utf8')) as {
-  frameCount: number; fps: number; present: string; positionsSha256: string; confidenceSha256: string;
-  firstFramePositions: number[]; view: unknown; origin: unknown;
+  frameCount: number;
+  fps: number;
+  present: string;
+  positionsSha256: string;
+  confidenceSha256: string;
+  firstFramePositions: number[];
+  view: unknown;
+  origin: unknown;
 };
-const sha = (a: ArrayBufferView): string => createHash('sha256').update(new Uint8Array(a.buffer, a.byteOffset, a.byteLength)).digest('hex');
+const sha = (a: ArrayBufferView): string =>
+  createHash('sha256')
+    .update(new Uint8Array(a.buffer, a.byteOffset, a.byteLength))
+    .digest('hex');
 
 describe('v1 fixture link', () => {
   it('still opens to the same replay, bit for bit', () => {

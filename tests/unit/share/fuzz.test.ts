@@ -9,7 +9,13 @@ import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 import { decodeBase64url, encodeBase64url } from '../../../src/share/base64url.js';
 import { inflateBounded } from '../../../src/share/bounded-inflate.js';
 import { crc32 } from '../../../src/share/crc32.js';
-import { decodeLink, encodeClipLink, encodeSourceLink, MAX_INFLATED_BYTES, MAX_LINK_CHARS } from '../../../src/share/link.js';
+import {
+  decodeLink,
+  encodeClipLink,
+  encodeSourceLink,
+  MAX_INFLATED_BYTES,
+  MAX_LINK_CHARS,
+} from '../../../src/share/link.js';
 import { MAX_FRAMES } from '../../../src/share/motion-v1.js';
 
 /**
@@ -18,27 +24,55 @@ import { MAX_FRAMES } from '../../../src/share/motion-v1.js';
  * fails the test. Seeds are fixed, so a failure reproduces.
  */
 const SAMPLES = new URL('../../../public/samples/labanotation/', import.meta.url);
-const rec: Recording = readKinectReaderCsvText(readFileSync(new URL('Ges04_comehere.csv', SAMPLES), 'utf8'), 'Ges04_comehere.csv');
+const rec: Recording = readKinectReaderCsvText(
+  readFileSync(new URL('Ges04_comehere.csv', SAMPLES), 'utf8'),
+  'Ges04_comehere.csv',
+);
 const ALPHABET = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
 const JUNK = ALPHABET + '=&#%+/ .\u00e9\u0000\ud83d\ude00<>"\'';
 
 const labels = {
-  version: 1 as const, frameCount: rec.frameCount, fps: 30,
+  version: 1 as const,
+  frameCount: rec.frameCount,
+  fps: 30,
   segments: [{ start: 3, end: 20, label: 'inappropriate' as const, parts: ['head' as const], note: 'x' }],
 };
 const LINKS = [
-  encodeClipLink({ recording: rec, start: 40, end: 70, settings: DEFAULT_SETTINGS, labels, playhead: 50, name: 'a.csv' }),
-  encodeClipLink({ recording: rec, start: 0, end: 12, settings: { ...DEFAULT_SETTINGS, method: 'baseline' }, labels: null, playhead: 0, name: null }),
-  encodeSourceLink({ src: 'samples/x.json', frameCount: 900, start: 10, end: 400, settings: DEFAULT_SETTINGS, labels: null, playhead: 20, name: 'x' }),
+  encodeClipLink({
+    recording: rec,
+    start: 40,
+    end: 70,
+    settings: DEFAULT_SETTINGS,
+    labels,
+    playhead: 50,
+    name: 'a.csv',
+  }),
+  encodeClipLink({
+    recording: rec,
+    start: 0,
+    end: 12,
+    settings: { ...DEFAULT_SETTINGS, method: 'baseline' },
+    labels: null,
+    playhead: 0,
+    name: null,
+  }),
+  encodeSourceLink({
+    src: 'samples/x.json',
+    frameCount: 900,
+    start: 10,
+    end: 400,
+    settings: DEFAULT_SETTINGS,
+    labels: null,
+    playhead: 20,
+    name: 'x',
+  }),
 ];
 
-let opened = 0;
 let refused = 0;
 /** Decodes, and checks that whatever comes back is sane; rethrows anything that is not a DecorumError. */
 function attempt(text: string): void {
   try {
     const got = decodeLink(text);
-    opened++;
     expect(got.view.playhead).toBeGreaterThanOrEqual(0);
     if (got.kind === 'clip') {
       const r = got.recording;
@@ -131,7 +165,8 @@ describe('replay link decoder under fuzzing', () => {
           }
           break;
         default: // random bytes over the motion section
-          for (let p = Math.max(0, b.length - r.int(1, 400)); p < b.length; p++) if (r.chance(0.2)) b[p] = r.int(0, 256);
+          for (let p = Math.max(0, b.length - r.int(1, 400)); p < b.length; p++)
+            if (r.chance(0.2)) b[p] = r.int(0, 256);
       }
       attempt(linkOf(Uint8Array.from(b), prefix));
     }
@@ -148,9 +183,14 @@ describe('replay link decoder under fuzzing', () => {
   });
 
   it('refuses hand-made payloads with impossible counts, behind a valid checksum', () => {
-    const view = new TextEncoder().encode(JSON.stringify({
-      settings: DEFAULT_SETTINGS, labels: null, playhead: 0, origin: { name: null, start: 0, end: 1, frameCount: 1 },
-    }));
+    const view = new TextEncoder().encode(
+      JSON.stringify({
+        settings: DEFAULT_SETTINGS,
+        labels: null,
+        playhead: 0,
+        origin: { name: null, start: 0, end: 1, frameCount: 1 },
+      }),
+    );
     const header = [1, 1, ...varint(view.length), ...view];
     const cases: [number[], RegExp][] = [
       [[...header, ...varint(0xffffffff)], /frameCount/],
@@ -168,7 +208,9 @@ describe('replay link decoder under fuzzing', () => {
 
   it('never treats link text as markup: names and notes come back as the same plain strings', () => {
     const name = '<img src=x onerror=alert(1)>';
-    const got = decodeLink(encodeClipLink({ recording: rec, start: 0, end: 5, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name }));
+    const got = decodeLink(
+      encodeClipLink({ recording: rec, start: 0, end: 5, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name }),
+    );
     expect(got.origin.name).toBe(name);
   });
 });

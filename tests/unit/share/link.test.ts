@@ -28,7 +28,14 @@ const LABELS: LabelFile = {
   frameCount: 154,
   fps: 30,
   segments: [
-    { start: 5, end: 40, label: 'inappropriate', parts: ['right_arm'], annotator: 'ana', note: '<b>waves</b> & "quotes"' },
+    {
+      start: 5,
+      end: 40,
+      label: 'inappropriate',
+      parts: ['right_arm'],
+      annotator: 'ana',
+      note: '<b>waves</b> & "quotes"',
+    },
     { start: 60, end: 120, label: 'inappropriate' },
     { start: 130, end: 154, label: 'inappropriate', parts: ['head', 'left_leg'] },
   ],
@@ -48,7 +55,10 @@ function rotationErrors(a: Recording, b: Recording): { maxAngle: number; maxRoot
       const qb = fromRotationVector([fb[j * 3]!, fb[j * 3 + 1]!, fb[j * 3 + 2]!]);
       maxAngle = Math.max(maxAngle, angleBetween(qa, qb));
     }
-    maxRoot = Math.max(maxRoot, Math.hypot(ra.position[0] - rb.position[0], ra.position[1] - rb.position[1], ra.position[2] - rb.position[2]));
+    maxRoot = Math.max(
+      maxRoot,
+      Math.hypot(ra.position[0] - rb.position[0], ra.position[1] - rb.position[1], ra.position[2] - rb.position[2]),
+    );
   }
   return { maxAngle, maxRoot };
 }
@@ -57,7 +67,15 @@ describe('replay link round trip', () => {
   const rec = load('Ges01_wavehand.csv');
 
   it('decodes to the settings, labels (cut to the clip) and playhead it was made with', () => {
-    const link = encodeClipLink({ recording: rec, start: 20, end: 140, settings: SETTINGS, labels: LABELS, playhead: 70, name: 'Ges01_wavehand.csv' });
+    const link = encodeClipLink({
+      recording: rec,
+      start: 20,
+      end: 140,
+      settings: SETTINGS,
+      labels: LABELS,
+      playhead: 70,
+      name: 'Ges01_wavehand.csv',
+    });
     expect(link.startsWith('#v=1&d=')).toBe(true);
     const got = decodeLink(link);
     if (got.kind !== 'clip') throw new Error('expected a clip link');
@@ -69,7 +87,14 @@ describe('replay link round trip', () => {
       frameCount: 120,
       fps: 30,
       segments: [
-        { start: 0, end: 20, label: 'inappropriate', parts: ['right_arm'], annotator: 'ana', note: '<b>waves</b> & "quotes"' },
+        {
+          start: 0,
+          end: 20,
+          label: 'inappropriate',
+          parts: ['right_arm'],
+          annotator: 'ana',
+          note: '<b>waves</b> & "quotes"',
+        },
         { start: 40, end: 100, label: 'inappropriate' },
         { start: 110, end: 120, label: 'inappropriate', parts: ['head', 'left_leg'] },
       ],
@@ -79,9 +104,22 @@ describe('replay link round trip', () => {
   });
 
   it('keeps every rotation, as the receiver re-encodes it, within 0.5 degrees and the root within 1 mm', () => {
-    for (const name of ['Ges01_wavehand.csv', 'Ges03_drawlines.csv', 'Ges05_demopoint.csv', 'KinectReader_sample_joints.csv']) {
+    for (const name of [
+      'Ges01_wavehand.csv',
+      'Ges03_drawlines.csv',
+      'Ges05_demopoint.csv',
+      'KinectReader_sample_joints.csv',
+    ]) {
       const r = load(name);
-      const link = encodeClipLink({ recording: r, start: 0, end: r.frameCount, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name });
+      const link = encodeClipLink({
+        recording: r,
+        start: 0,
+        end: r.frameCount,
+        settings: DEFAULT_SETTINGS,
+        labels: null,
+        playhead: 0,
+        name,
+      });
       const got = decodeLink(link);
       if (got.kind !== 'clip') throw new Error('expected a clip link');
       const { maxAngle, maxRoot } = rotationErrors(r, got.recording);
@@ -92,7 +130,15 @@ describe('replay link round trip', () => {
   });
 
   it('decodes bit-identically every time, and clipForSharing gives the same recording as the link', () => {
-    const link = encodeClipLink({ recording: rec, start: 10, end: 100, settings: DEFAULT_SETTINGS, labels: null, playhead: 10, name: null });
+    const link = encodeClipLink({
+      recording: rec,
+      start: 10,
+      end: 100,
+      settings: DEFAULT_SETTINGS,
+      labels: null,
+      playhead: 10,
+      name: null,
+    });
     const a = decodeLink(link);
     const b = decodeLink(link);
     const c = clipForSharing(rec, 10, 100);
@@ -120,7 +166,17 @@ describe('replay link round trip', () => {
     r.present[r.frameCount - 1] = 0;
     r.confidence[50 * JOINT_COUNT + 7] = 0.5;
     r.confidence[51 * JOINT_COUNT + 7] = 0;
-    const got = decodeLink(encodeClipLink({ recording: r, start: 0, end: r.frameCount, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name: null }));
+    const got = decodeLink(
+      encodeClipLink({
+        recording: r,
+        start: 0,
+        end: r.frameCount,
+        settings: DEFAULT_SETTINGS,
+        labels: null,
+        playhead: 0,
+        name: null,
+      }),
+    );
     if (got.kind !== 'clip') throw new Error('expected a clip link');
     expect(Array.from(got.recording.present)).toEqual(Array.from(r.present));
     for (let f = 0; f < r.frameCount; f++) {
@@ -136,7 +192,15 @@ describe('replay link round trip', () => {
 
   it('fits a 10-second clip in 16,000 characters', () => {
     const r = load('KinectReader_sample_joints.csv');
-    const link = encodeClipLink({ recording: r, start: 0, end: 300, settings: SETTINGS, labels: null, playhead: 0, name: 'KinectReader_sample_joints.csv' });
+    const link = encodeClipLink({
+      recording: r,
+      start: 0,
+      end: 300,
+      settings: SETTINGS,
+      labels: null,
+      playhead: 0,
+      name: 'KinectReader_sample_joints.csv',
+    });
     expect(link.length).toBeLessThanOrEqual(16_000);
   });
 
@@ -161,7 +225,14 @@ describe('replay link round trip', () => {
 describe('source links', () => {
   it('carry the view state and a file address instead of the motion', () => {
     const link = encodeSourceLink({
-      src: 'samples/walk.json?take=2&part=b', frameCount: 18_000, start: 600, end: 754, settings: SETTINGS, labels: LABELS, playhead: 700, name: 'walk long.json',
+      src: 'samples/walk.json?take=2&part=b',
+      frameCount: 18_000,
+      start: 600,
+      end: 754,
+      settings: SETTINGS,
+      labels: LABELS,
+      playhead: 700,
+      name: 'walk long.json',
     });
     expect(link).toMatch(/^#v=1&src=samples%2Fwalk\.json%3Ftake%3D2%26part%3Db&d=/);
     const got = decodeLink('https://example.org/decorum/' + link);
@@ -174,11 +245,26 @@ describe('source links', () => {
   });
 
   it('resolve same-origin files for fetching and mark other hosts as needing confirmation', () => {
-    expect(resolveSource('samples/a.json', 'https://shop.example/app/#v=1')).toEqual({ url: 'https://shop.example/app/samples/a.json', sameOrigin: true, host: 'shop.example' });
+    expect(resolveSource('samples/a.json', 'https://shop.example/app/#v=1')).toEqual({
+      url: 'https://shop.example/app/samples/a.json',
+      sameOrigin: true,
+      host: 'shop.example',
+    });
     expect(resolveSource('https://evil.example/a.json', 'https://shop.example/app/').sameOrigin).toBe(false);
     expect(resolveSource('//evil.example/a.json', 'https://shop.example/app/').sameOrigin).toBe(false);
     for (const bad of ['javascript:alert(1)', 'data:text/plain,hi', 'file:///etc/passwd', 'a b.json', '']) {
-      expect(() => encodeSourceLink({ src: bad, frameCount: 10, start: 0, end: 10, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name: null })).toThrow(DecorumError);
+      expect(() =>
+        encodeSourceLink({
+          src: bad,
+          frameCount: 10,
+          start: 0,
+          end: 10,
+          settings: DEFAULT_SETTINGS,
+          labels: null,
+          playhead: 0,
+          name: null,
+        }),
+      ).toThrow(DecorumError);
     }
   });
 });

@@ -6,7 +6,15 @@ import { decodeBase64url, encodeBase64url } from '../../../src/share/base64url.j
 import { inflateBounded } from '../../../src/share/bounded-inflate.js';
 import { ByteReader, ByteWriter } from '../../../src/share/bytes.js';
 import { crc32 } from '../../../src/share/crc32.js';
-import { ROTATION_STEP, swingCoords, swingVector, tiltAngles, tiltVector, unwrapHeading, HEADING_STEPS } from '../../../src/share/quantise.js';
+import {
+  ROTATION_STEP,
+  swingCoords,
+  swingVector,
+  tiltAngles,
+  tiltVector,
+  unwrapHeading,
+  HEADING_STEPS,
+} from '../../../src/share/quantise.js';
 import { angleBetween, fromRotationVector, fromUnitVectors, toRotationVector } from '../../../src/core/math/quat.js';
 import { REST_DIRECTION } from '../../../src/core/skeleton/rest.js';
 import { normalize } from '../../../src/core/math/vec3.js';
@@ -82,7 +90,11 @@ describe('quantisation parameters', () => {
       const dir = normalize([r.normal(), r.normal(), r.normal()]);
       const v = toRotationVector(fromUnitVectors(REST_DIRECTION[j]!, dir));
       const [a, b] = swingCoords(j, v);
-      const back = swingVector(j, Math.round(a / ROTATION_STEP) * ROTATION_STEP, Math.round(b / ROTATION_STEP) * ROTATION_STEP);
+      const back = swingVector(
+        j,
+        Math.round(a / ROTATION_STEP) * ROTATION_STEP,
+        Math.round(b / ROTATION_STEP) * ROTATION_STEP,
+      );
       expect(angleBetween(fromRotationVector(v), fromRotationVector(back))).toBeLessThanOrEqual(BOUND);
       // Unrounded, the two coordinates carry the rotation exactly (it has no twist about the rest direction).
       expect(angleBetween(fromRotationVector(v), fromRotationVector(swingVector(j, a, b)))).toBeLessThan(1e-6);
@@ -98,7 +110,10 @@ describe('quantisation parameters', () => {
       const [a, b] = tiltAngles(t);
       expect(a).toBeCloseTo(alpha, 9);
       expect(b).toBeCloseTo(beta, 9);
-      const back = tiltVector(Math.round(a / ROTATION_STEP) * ROTATION_STEP, Math.round(b / ROTATION_STEP) * ROTATION_STEP);
+      const back = tiltVector(
+        Math.round(a / ROTATION_STEP) * ROTATION_STEP,
+        Math.round(b / ROTATION_STEP) * ROTATION_STEP,
+      );
       expect(angleBetween(fromRotationVector(t), fromRotationVector(back))).toBeLessThanOrEqual(BOUND);
     }
   });

@@ -34,24 +34,42 @@ describe('the raw-input view in a link', () => {
     const clip = decodeLink(fixture);
     if (clip.kind !== 'clip') throw new Error('expected a clip');
     const link = encodeClipLink({
-      recording: clip.recording, start: 0, end: 30, settings: defaultSettings() as never, labels: null, playhead: 5, name: 'x', ghost: 'off',
+      recording: clip.recording,
+      start: 0,
+      end: 30,
+      settings: defaultSettings() as never,
+      labels: null,
+      playhead: 5,
+      name: 'x',
+      ghost: 'off',
     });
     expect(decodeLink(link).view.ghost).toBe('off');
   });
 });
 
-describe('a built-in sample\'s labels', () => {
+describe("a built-in sample's labels", () => {
   it('are named by the sample index, inside samples/', () => {
     const list = parseSampleIndex(readFileSync(new URL('../../../public/samples/index.json', import.meta.url), 'utf8'));
     expect(list.find((s) => s.id === 'receptionist')?.labels).toBe('generated/receptionist.labels.json');
-    expect(() => parseSampleIndex(JSON.stringify([{ id: 'a', title: 'b', file: 'x.json', labels: '../secret.json' }]))).toThrow(/inside samples/);
-    expect(() => parseSampleIndex(JSON.stringify([{ id: 'a', title: 'b', file: 'x.json', labels: 'https://evil.example/l.json' }]))).toThrow(/inside samples/);
+    expect(() =>
+      parseSampleIndex(JSON.stringify([{ id: 'a', title: 'b', file: 'x.json', labels: '../secret.json' }])),
+    ).toThrow(/inside samples/);
+    expect(() =>
+      parseSampleIndex(
+        JSON.stringify([{ id: 'a', title: 'b', file: 'x.json', labels: 'https://evil.example/l.json' }]),
+      ),
+    ).toThrow(/inside samples/);
   });
 });
 
 describe('the ELAN export', () => {
   it('names no media and says in a comment how ELAN opens it; it still reads back', () => {
-    const labels = { version: 1 as const, frameCount: 90, fps: 30, segments: [{ start: 3, end: 30, label: 'inappropriate' as const, annotator: 'kim' }] };
+    const labels = {
+      version: 1 as const,
+      frameCount: 90,
+      fps: 30,
+      segments: [{ start: 3, end: 30, label: 'inappropriate' as const, annotator: 'kim' }],
+    };
     const eaf = eafNotes(labelsToEaf(labels, { date: '2025-01-01T00:00:00Z', author: 'kim' }), 'walk--take.json');
     expect(eaf.startsWith('<?xml version="1.0" encoding="UTF-8"?>\n<!--')).toBe(true);
     expect(eaf).not.toContain('MEDIA_DESCRIPTOR');

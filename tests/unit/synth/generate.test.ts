@@ -67,7 +67,10 @@ describe('synth: every scenario gives plausible skeletons', () => {
           maxBoneError = Math.max(maxBoneError, Math.abs(L[j]! - L0[j]!));
         }
         for (let j = 0; j < JOINT_COUNT; j++) lowestJoint = Math.min(lowestJoint, pos[j * 3 + 1]!);
-        highestStandingFoot = Math.max(highestStandingFoot, Math.min(pos[J.FootLeft * 3 + 1]!, pos[J.FootRight * 3 + 1]!));
+        highestStandingFoot = Math.max(
+          highestStandingFoot,
+          Math.min(pos[J.FootLeft * 3 + 1]!, pos[J.FootRight * 3 + 1]!),
+        );
         lowestHead = Math.min(lowestHead, pos[J.Head * 3 + 1]!);
         root = [Math.min(root[0]!, pos[1]! / H), Math.max(root[1]!, pos[1]! / H)];
       }
@@ -102,7 +105,7 @@ describe('synth: every scenario gives plausible skeletons', () => {
 });
 
 describe('synth: labels cover exactly the frames a behaviour moves', () => {
-  it('outside every behaviour the motion is the idle scenario\'s; inside a habit the arm has left it', () => {
+  it("outside every behaviour the motion is the idle scenario's; inside a habit the arm has left it", () => {
     for (const scenario of ['nose-scratch', 'arms-crossed', 'cross-legs', 'phone']) {
       const r = generate({ scenario, seconds: 30, seed: 9, noise: false });
       const idle = generate({ scenario: 'idle', seconds: 30, seed: 9, noise: false });
@@ -113,7 +116,8 @@ describe('synth: labels cover exactly the frames a behaviour moves', () => {
       for (let f = 0; f < r.recording.frameCount; f++) {
         if (busy[f]) continue;
         compared++;
-        for (let k = f * 75; k < (f + 1) * 75; k++) worst = Math.max(worst, Math.abs(r.recording.positions[k]! - idle.recording.positions[k]!));
+        for (let k = f * 75; k < (f + 1) * 75; k++)
+          worst = Math.max(worst, Math.abs(r.recording.positions[k]! - idle.recording.positions[k]!));
       }
       expect(compared).toBeGreaterThan(100);
       expect(worst, scenario).toBeLessThan(1e-6);
@@ -124,16 +128,23 @@ describe('synth: labels cover exactly the frames a behaviour moves', () => {
           const m = labelled(r, part);
           const first = m.indexOf(1, Math.max(0, e.startFrame - 2));
           expect(first, `${scenario} ${part}`).toBeGreaterThanOrEqual(e.startFrame);
-          const joints = part.endsWith('arm') ? [part.startsWith('left') ? J.HandLeft : J.HandRight]
-            : part.endsWith('leg') ? [J.AnkleLeft, J.AnkleRight] : [J.Head];
-          const moved = (f: number) => joints.some((j) => dist(at(r.recording.positions, f, j), at(idle.recording.positions, f, j)) > 1e-6);
+          const joints = part.endsWith('arm')
+            ? [part.startsWith('left') ? J.HandLeft : J.HandRight]
+            : part.endsWith('leg')
+              ? [J.AnkleLeft, J.AnkleRight]
+              : [J.Head];
+          const moved = (f: number) =>
+            joints.some((j) => dist(at(r.recording.positions, f, j), at(idle.recording.positions, f, j)) > 1e-6);
           // Minimum-jerk easing starts flat: a behaviour that begins a hair before a frame moves it by less than
           // float precision there (the same allowance as for the last frame below).
           expect(moved(first) || moved(first + 1), `${scenario} ${part} frame ${first}`).toBe(true);
           let last = first;
           while (last + 1 < m.length && m[last + 1]) last++;
           // Minimum-jerk easing ends flat, so the very last frame can be within float precision of idle.
-          expect(moved(last) || moved(last - 1), `${scenario} ${part} last frame ${last} of ${e.startFrame}-${e.endFrame}`).toBe(true);
+          expect(
+            moved(last) || moved(last - 1),
+            `${scenario} ${part} last frame ${last} of ${e.startFrame}-${e.endFrame}`,
+          ).toBe(true);
         }
       }
     }
@@ -178,7 +189,14 @@ describe('synth: nose scratching', () => {
         let n = 0;
         for (const e of r.truth.events.filter((x) => x.contact)) {
           const c = e.contact!;
-          const j = c.side === 'left' ? (c.effector === 'tip' ? J.HandTipLeft : J.HandLeft) : (c.effector === 'tip' ? J.HandTipRight : J.HandRight);
+          const j =
+            c.side === 'left'
+              ? c.effector === 'tip'
+                ? J.HandTipLeft
+                : J.HandLeft
+              : c.effector === 'tip'
+                ? J.HandTipRight
+                : J.HandRight;
           for (let f = Math.ceil(c.start * 30); f <= Math.floor(c.end * 30); f++) {
             const t = [r.truth.touch[f * 3]!, r.truth.touch[f * 3 + 1]!, r.truth.touch[f * 3 + 2]!];
             expect(dist(at(r.recording.positions, f, j), t), `${scenario} ${e.note} frame ${f}`).toBeLessThan(0.025);
@@ -200,9 +218,11 @@ describe('synth: crossing the legs', () => {
       const p = r.recording.positions;
       // Lateral axis of the body from the hips: the left ankle should be on the left (+) unless crossed.
       const side = (f: number) => {
-        const hl = at(p, f, J.HipLeft), hr = at(p, f, J.HipRight);
+        const hl = at(p, f, J.HipLeft),
+          hr = at(p, f, J.HipRight);
         const ax = [hl[0] - hr[0], hl[2] - hr[2]];
-        const al = at(p, f, J.AnkleLeft), ar = at(p, f, J.AnkleRight);
+        const al = at(p, f, J.AnkleLeft),
+          ar = at(p, f, J.AnkleRight);
         return (al[0] - ar[0]) * ax[0]! + (al[2] - ar[2]) * ax[1]!;
       };
       for (const e of r.truth.events.filter((x) => x.kind === 'cross-legs')) {
@@ -225,7 +245,9 @@ describe('synth: sensor', () => {
     const jitterOnly = generate({ ...base, noise: { inferred: false, flicker: false, dropouts: false } });
     expect(Buffer.from(exact.truth.clean.buffer).equals(Buffer.from(noisy.truth.clean.buffer))).toBe(true);
     expect(Buffer.from(exact.recording.positions.buffer).equals(Buffer.from(exact.truth.clean.buffer))).toBe(true);
-    expect(Buffer.from(noisy.recording.positions.buffer).equals(Buffer.from(exact.recording.positions.buffer))).toBe(false);
+    expect(Buffer.from(noisy.recording.positions.buffer).equals(Buffer.from(exact.recording.positions.buffer))).toBe(
+      false,
+    );
     expect(JSON.stringify(noisy.labels)).toBe(JSON.stringify(exact.labels));
     // Exact: all tracked. Noisy: inferred joints (crossed arms hide the hands), dropouts.
     expect(exact.recording.confidence.every((c) => c === 1)).toBe(true);
@@ -236,12 +258,21 @@ describe('synth: sensor', () => {
     // Hands hidden behind the crossed arms are inferred far more often than when the arms are down.
     const hands = [J.HandLeft, J.HandRight, J.HandTipLeft, J.HandTipRight];
     const arms = labelled(exact, 'left_arm');
-    let inHold = 0, inHoldN = 0, rest = 0, restN = 0;
+    let inHold = 0,
+      inHoldN = 0,
+      rest = 0,
+      restN = 0;
     for (let f = 0; f < arms.length; f++) {
       if (!noisy.recording.present[f]) continue;
       for (const j of hands) {
         const low = noisy.recording.confidence[f * JOINT_COUNT + j]! < 1 ? 1 : 0;
-        if (arms[f]) { inHold += low; inHoldN++; } else { rest += low; restN++; }
+        if (arms[f]) {
+          inHold += low;
+          inHoldN++;
+        } else {
+          rest += low;
+          restN++;
+        }
       }
     }
     expect(inHold / inHoldN).toBeGreaterThan(2 * (rest / restN));
@@ -249,7 +280,13 @@ describe('synth: sensor', () => {
 
   it('jitter grows with distance', () => {
     const spread = (distance: number) => {
-      const a = generate({ scenario: 'idle', seconds: 20, seed: 8, distance, noise: { inferred: false, flicker: false, dropouts: false } });
+      const a = generate({
+        scenario: 'idle',
+        seconds: 20,
+        seed: 8,
+        distance,
+        noise: { inferred: false, flicker: false, dropouts: false },
+      });
       let s = 0;
       for (let k = 0; k < a.recording.positions.length; k++) s += (a.recording.positions[k]! - a.truth.clean[k]!) ** 2;
       return Math.sqrt(s / a.recording.positions.length);
@@ -271,7 +308,10 @@ describe('synth: sensor', () => {
           let q = 0;
           for (let a = 0; a < 3; a++) {
             const k = j * 3 + a;
-            q += (rec.positions[f * 75 + k]! - (rec.positions[(f - 1) * 75 + k]! + rec.positions[(f + 1) * 75 + k]!) / 2) ** 2;
+            q +=
+              (rec.positions[f * 75 + k]! -
+                (rec.positions[(f - 1) * 75 + k]! + rec.positions[(f + 1) * 75 + k]!) / 2) **
+              2;
           }
           v.push(Math.sqrt(q));
         }
@@ -286,7 +326,13 @@ describe('synth: sensor', () => {
       thumbs: [J.ThumbLeft, J.ThumbRight],
     };
     const real = readLabanotation('KinectReader_sample_joints.csv');
-    const synth = generate({ scenario: 'idle', seconds: 20, seed: 8, distance: 2.5, noise: { flicker: false, dropouts: false } }).recording;
+    const synth = generate({
+      scenario: 'idle',
+      seconds: 20,
+      seed: 8,
+      distance: 2.5,
+      noise: { flicker: false, dropouts: false },
+    }).recording;
     for (const [name, joints] of Object.entries(groups)) {
       const r = roughness(real, joints);
       const g = roughness(synth, joints);

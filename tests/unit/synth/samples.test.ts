@@ -41,7 +41,11 @@ describe('synth: views and the Azure Kinect file', () => {
     for (let f = 0; f < room.recording.frameCount; f += 7) {
       for (let j = 0; j < JOINT_COUNT; j++) {
         const k = (f * JOINT_COUNT + j) * 3;
-        const c = roomToCamera(cam, [room.recording.positions[k]!, room.recording.positions[k + 1]!, room.recording.positions[k + 2]!]);
+        const c = roomToCamera(cam, [
+          room.recording.positions[k]!,
+          room.recording.positions[k + 1]!,
+          room.recording.positions[k + 2]!,
+        ]);
         for (let a = 0; a < 3; a++) expect(Math.abs(c[a]! - sensor.recording.positions[k + a]!)).toBeLessThan(1e-5);
       }
     }
@@ -54,7 +58,8 @@ describe('synth: views and the Azure Kinect file', () => {
     const back = readAzureJsonText(text, 'synth.json');
     expect(back.frameCount).toBe(sensor.recording.frameCount);
     let worst = 0;
-    for (let k = 0; k < back.positions.length; k++) worst = Math.max(worst, Math.abs(back.positions[k]! - sensor.recording.positions[k]!));
+    for (let k = 0; k < back.positions.length; k++)
+      worst = Math.max(worst, Math.abs(back.positions[k]! - sensor.recording.positions[k]!));
     expect(worst).toBeLessThan(1e-3);
     // Azure camera space: +Y down, +Z away from the lens; the head is above (smaller y) the pelvis.
     const frame0 = JSON.parse(text).frames[0].bodies[0].joint_positions as number[][];
@@ -65,7 +70,9 @@ describe('synth: views and the Azure Kinect file', () => {
   it('noise reaches the file: inferred joints as confidence_level 1 and frames with no body', () => {
     const sensor = generate({ scenario: 'arms-crossed', seconds: 60, seed: 3, view: 'sensor' });
     const doc = JSON.parse(collectText(writeAzureJson(sensor.recording, { pretty: false })));
-    const levels = doc.frames.flatMap((f: { bodies: { confidence_level?: number[] }[] }) => f.bodies.flatMap((b) => b.confidence_level ?? []));
+    const levels = doc.frames.flatMap((f: { bodies: { confidence_level?: number[] }[] }) =>
+      f.bodies.flatMap((b) => b.confidence_level ?? []),
+    );
     expect(levels).toContain(1);
     expect(doc.frames.some((f: { num_bodies: number }) => f.num_bodies === 0)).toBe(true);
   });
@@ -75,12 +82,25 @@ describe('synth: CLI', () => {
   it('writes the recording and rec.labels.json, deterministic byte for byte', async () => {
     const a = join(dir, 'a.json');
     const b = join(dir, 'b.json');
-    const r1 = await cli(['synth', '--scenario', 'nose-scratch', '--seconds', '12', '--seed', '5', '-o', a, '--compact']);
+    const r1 = await cli([
+      'synth',
+      '--scenario',
+      'nose-scratch',
+      '--seconds',
+      '12',
+      '--seed',
+      '5',
+      '-o',
+      a,
+      '--compact',
+    ]);
     expect(r1.code, r1.err).toBe(0);
     const summary = JSON.parse(r1.out);
     expect(summary.frames).toBe(360);
     expect(summary.labelledFrames).toBeGreaterThan(0);
-    expect((await cli(['synth', '--scenario', 'nose-scratch', '--seconds', '12', '--seed', '5', '-o', b, '--compact'])).code).toBe(0);
+    expect(
+      (await cli(['synth', '--scenario', 'nose-scratch', '--seconds', '12', '--seed', '5', '-o', b, '--compact'])).code,
+    ).toBe(0);
     expect(readFileSync(a).equals(readFileSync(b))).toBe(true);
     expect(readFileSync(join(dir, 'a.labels.json'), 'utf8')).toBe(readFileSync(join(dir, 'b.labels.json'), 'utf8'));
     const labels = parseLabelFile(readFileSync(join(dir, 'a.labels.json'), 'utf8'));
@@ -90,7 +110,9 @@ describe('synth: CLI', () => {
     expect(rec.frameCount).toBe(360);
     // Pretty (offline_processor's own layout) is the default and reads back the same.
     const p = join(dir, 'p.json');
-    expect((await cli(['synth', '--scenario', 'nose-scratch', '--seconds', '12', '--seed', '5', '-o', p])).code).toBe(0);
+    expect((await cli(['synth', '--scenario', 'nose-scratch', '--seconds', '12', '--seed', '5', '-o', p])).code).toBe(
+      0,
+    );
     const pretty = readAzureJsonText(readFileSync(p, 'utf8'), p);
     expect(Buffer.from(pretty.positions.buffer).equals(Buffer.from(rec.positions.buffer))).toBe(true);
     expect(readFileSync(p, 'utf8')).toContain('\n        {\n');
@@ -99,7 +121,8 @@ describe('synth: CLI', () => {
   it('lists the scenarios, and refuses bad usage with exit 2 and one line', async () => {
     const list = await cli(['synth', '--list']);
     expect(list.code).toBe(0);
-    for (const name of ['idle', 'bow-30', 'nose-scratch', 'cross-legs', 'day', 'receptionist']) expect(list.out).toMatch(new RegExp(`^${name} `, 'm'));
+    for (const name of ['idle', 'bow-30', 'nose-scratch', 'cross-legs', 'day', 'receptionist'])
+      expect(list.out).toMatch(new RegExp(`^${name} `, 'm'));
     const bad = [
       ['synth', '--scenario', 'nope', '-o', join(dir, 'x.json')],
       ['synth', '--scenario', 'idle', '--seconds', 'ten', '-o', join(dir, 'x.json')],
@@ -127,7 +150,9 @@ describe('synth: built-in samples', () => {
       expect(readFileSync(new URL(e.file as string, SAMPLES)).length).toBeGreaterThan(0);
       parseLabelFile(readFileSync(new URL(e.labels as string, SAMPLES), 'utf8'));
     }
-    const csvs = readdirSync(new URL('labanotation/', SAMPLES)).filter((f) => f.endsWith('.csv')).sort();
+    const csvs = readdirSync(new URL('labanotation/', SAMPLES))
+      .filter((f) => f.endsWith('.csv'))
+      .sort();
     expect(LABANOTATION_SAMPLES.map((s) => s.file).sort()).toEqual(csvs);
     for (const f of csvs) {
       const e = raw.find((x) => x.file === `labanotation/${f}`)!;

@@ -33,7 +33,8 @@ const sub = (a: V, b: V): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const lateral = (a: V, b: V) => Math.atan2(b[0] - a[0], b[1] - a[1]);
 /** Forward lean of a segment from vertical, radians. */
 const sagittal = (a: V, b: V) => Math.atan2(b[2] - a[2], b[1] - a[1]);
-const angle = (u: V, v: V) => Math.acos(Math.min(1, Math.max(-1, (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / Math.hypot(...u) / Math.hypot(...v))));
+const angle = (u: V, v: V) =>
+  Math.acos(Math.min(1, Math.max(-1, (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / Math.hypot(...u) / Math.hypot(...v))));
 const sd = (a: number[]) => {
   const m = a.reduce((x, y) => x + y, 0) / a.length;
   return Math.sqrt(a.reduce((x, y) => x + (y - m) ** 2, 0) / a.length);
@@ -98,7 +99,9 @@ describe('synth variety: trunk', () => {
     expect(Math.max(...lean) - Math.min(...lean)).toBeGreaterThan(0.15);
     // The trunk stays straight between its placed points (no second bend for the autoencoder to learn).
     const P = performerFrame(idle[0]!);
-    expect(angle(sub(P(0, J.SpineMid), P(0, J.SpineBase)), sub(P(0, J.SpineShoulder), P(0, J.SpineMid)))).toBeLessThan(1e-4);
+    expect(angle(sub(P(0, J.SpineMid), P(0, J.SpineBase)), sub(P(0, J.SpineShoulder), P(0, J.SpineMid)))).toBeLessThan(
+      1e-4,
+    );
     const roll = idle.map((r) => Math.abs(r.truth.performer.style.trunkRoll));
     expect(roll.filter((l) => l > 0.025).length).toBeGreaterThanOrEqual(5);
   });
@@ -139,7 +142,7 @@ describe('synth variety: stance', () => {
     expect(narrowest).toBeGreaterThanOrEqual(0.02);
   });
 
-  it('never crosses the legs in polite motion, steps and the habits\' unlabelled frames included', () => {
+  it("never crosses the legs in polite motion, steps and the habits' unlabelled frames included", () => {
     for (const scenario of ['step', 'day', 'cross-legs', 'bow-45']) {
       for (const seed of [1, 2, 3]) {
         const r = generate({ scenario, seconds: 40, seed, noise: false });
@@ -156,7 +159,11 @@ describe('synth variety: stance', () => {
       const start = [P(0, J.AnkleLeft), P(0, J.AnkleRight)];
       let moved = false;
       for (let f = 0; f < r.recording.frameCount && !moved; f += 5) {
-        if (Math.hypot(...sub(P(f, J.AnkleLeft), start[0]!)) > 0.04 || Math.hypot(...sub(P(f, J.AnkleRight), start[1]!)) > 0.04) moved = true;
+        if (
+          Math.hypot(...sub(P(f, J.AnkleLeft), start[0]!)) > 0.04 ||
+          Math.hypot(...sub(P(f, J.AnkleRight), start[1]!)) > 0.04
+        )
+          moved = true;
       }
       if (moved) changed++;
     }
@@ -200,7 +207,10 @@ describe('synth variety: movement styles', () => {
     for (const r of idle) {
       const P = performerFrame(r);
       for (let f = 0; f < r.recording.frameCount; f += 7) {
-        for (const [h, k, a] of [[J.HipLeft, J.KneeLeft, J.AnkleLeft], [J.HipRight, J.KneeRight, J.AnkleRight]] as const) {
+        for (const [h, k, a] of [
+          [J.HipLeft, J.KneeLeft, J.AnkleLeft],
+          [J.HipRight, J.KneeRight, J.AnkleRight],
+        ] as const) {
           knee = Math.max(knee, angle(sub(P(f, k), P(f, h)), sub(P(f, a), P(f, k))));
         }
       }
@@ -214,7 +224,8 @@ describe('synth variety: movement styles', () => {
       const P = performerFrame(r);
       const rest = sagittal(P(0, J.SpineBase), P(0, J.SpineShoulder));
       let most = 0;
-      for (let f = 0; f < r.recording.frameCount; f++) most = Math.max(most, sagittal(P(f, J.SpineBase), P(f, J.SpineShoulder)) - rest);
+      for (let f = 0; f < r.recording.frameCount; f++)
+        most = Math.max(most, sagittal(P(f, J.SpineBase), P(f, J.SpineShoulder)) - rest);
       return most;
     };
     /** Mean seconds a wave takes, and how far the hand swings from side to side (performer frame). */
@@ -226,7 +237,9 @@ describe('synth variety: movement styles', () => {
       for (const e of w) {
         const x: number[] = [];
         for (let f = e.startFrame; f < e.endFrame; f++) x.push(sub(P(f, J.HandTipRight), P(f, J.SpineShoulder))[0]);
-        swing += Math.max(...x.slice(x.length / 3, (2 * x.length) / 3)) - Math.min(...x.slice(x.length / 3, (2 * x.length) / 3));
+        swing +=
+          Math.max(...x.slice(x.length / 3, (2 * x.length) / 3)) -
+          Math.min(...x.slice(x.length / 3, (2 * x.length) / 3));
       }
       return { time: w.reduce((a, e) => a + e.end - e.start, 0) / w.length, swing: swing / w.length };
     };
@@ -239,14 +252,19 @@ describe('synth variety: movement styles', () => {
         expect(e.swing, `${slow} ${seed}`).toBeGreaterThan(o.swing);
       }
     }
-    const perf = (movement: (typeof MOVEMENT_STYLES)[number]) => [1, 2, 3, 4].map((seed) => generate({ scenario: 'idle', seconds: 1, seed, movement }).truth.performer);
+    const perf = (movement: (typeof MOVEMENT_STYLES)[number]) =>
+      [1, 2, 3, 4].map((seed) => generate({ scenario: 'idle', seconds: 1, seed, movement }).truth.performer);
     for (const p of perf('elderly')) expect(p.style.slouch).toBeGreaterThan(0.14);
     for (const p of perf('energetic')) expect(p.style.slouch).toBeLessThan(0.06);
     // Feminine stances are narrower than masculine ones, with more hip sway.
     const fem = perf('feminine');
     const masc = perf('masculine');
-    expect(Math.min(...fem.map((p) => p.manner.hipSway))).toBeGreaterThan(Math.max(...masc.map((p) => p.manner.hipSway)));
-    expect(fem.reduce((a, p) => a + p.stanceHalfWidth, 0)).toBeLessThan(masc.reduce((a, p) => a + p.stanceHalfWidth, 0));
+    expect(Math.min(...fem.map((p) => p.manner.hipSway))).toBeGreaterThan(
+      Math.max(...masc.map((p) => p.manner.hipSway)),
+    );
+    expect(fem.reduce((a, p) => a + p.stanceHalfWidth, 0)).toBeLessThan(
+      masc.reduce((a, p) => a + p.stanceHalfWidth, 0),
+    );
   });
 
   it('is deterministic: the same seed gives the same style, posture and bits; noise never changes them', () => {

@@ -51,7 +51,14 @@ describe('exportDataset', () => {
     expect(manifest.splits.test.features.sha256).toBe(m.splits.test.features.sha256);
     // Python builds the contact scoring and the card from these, not from a copy of its own.
     expect(manifest.contact.channels).toBe(m.splits.test.proximity.shape[1]);
-    expect(manifest.contact.scoredWith).toEqual(['HandTipLeft', 'HandTipRight', 'ThumbLeft', 'ThumbRight', 'FootLeft', 'FootRight']);
+    expect(manifest.contact.scoredWith).toEqual([
+      'HandTipLeft',
+      'HandTipRight',
+      'ThumbLeft',
+      'ThumbRight',
+      'FootLeft',
+      'FootRight',
+    ]);
     expect(manifest.contact.kinds).toEqual(['face', 'face', 'rest', 'rest', 'legs', 'legs']);
     expect(manifest.contact.description).toContain('contact-channels.ts');
   });
@@ -77,7 +84,8 @@ describe('training variety', () => {
     const r = generate({ scenario: 'nose-scratch', seconds: 10, seed: 7, hand: 'right', view: 'sensor' });
     const m = mirrorResult(r);
     const f = 100;
-    const at = (p: Float32Array, j: number) => Array.from(p.subarray((f * JOINT_COUNT + j) * 3, (f * JOINT_COUNT + j) * 3 + 3));
+    const at = (p: Float32Array, j: number) =>
+      Array.from(p.subarray((f * JOINT_COUNT + j) * 3, (f * JOINT_COUNT + j) * 3 + 3));
     const [x, y, z] = at(r.recording.positions, J.HandRight);
     expect(at(m.recording.positions, J.HandLeft)).toEqual([-x!, y, z]);
     expect(r.labels.segments.every((s) => s.parts?.includes('right_arm'))).toBe(true);

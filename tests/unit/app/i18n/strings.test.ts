@@ -6,7 +6,10 @@
 import { describe, expect, it } from 'vitest';
 import { en, FEATURE_STRINGS, ja } from '../../../../src/app/i18n/strings.js';
 
-const features = Object.entries(FEATURE_STRINGS) as [string, { en: Record<string, string>; ja: Record<string, string> }][];
+const features = Object.entries(FEATURE_STRINGS) as [
+  string,
+  { en: Record<string, string>; ja: Record<string, string> },
+][];
 
 describe('the dictionary registry', () => {
   it('defines each key in one feature only', () => {
@@ -23,7 +26,8 @@ describe('the dictionary registry', () => {
   });
 
   it('gives every feature a Japanese table with exactly its English keys', () => {
-    for (const [name, table] of features) expect(Object.keys(table.ja).sort(), name).toEqual(Object.keys(table.en).sort());
+    for (const [name, table] of features)
+      expect(Object.keys(table.ja).sort(), name).toEqual(Object.keys(table.en).sort());
   });
 
   it('merges every feature key, with its own text, into the one English and Japanese table', () => {
@@ -31,8 +35,10 @@ describe('the dictionary registry', () => {
     expect(Object.keys(en).length).toBe(total);
     expect(Object.keys(ja).length).toBe(total);
     for (const [name, table] of features) {
-      for (const [key, text] of Object.entries(table.en)) expect(en[key as keyof typeof en], `${name} ${key}`).toBe(text);
-      for (const [key, text] of Object.entries(table.ja)) expect(ja[key as keyof typeof ja], `${name} ${key}`).toBe(text);
+      for (const [key, text] of Object.entries(table.en))
+        expect(en[key as keyof typeof en], `${name} ${key}`).toBe(text);
+      for (const [key, text] of Object.entries(table.ja))
+        expect(ja[key as keyof typeof ja], `${name} ${key}`).toBe(text);
     }
   });
 });

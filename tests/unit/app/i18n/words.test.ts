@@ -68,7 +68,7 @@ describe('"Scoring ahead…" only while playback really waits for the worker', (
     expect(s.frame).toBe(25);
   });
 
-  it('never says it for the live view: its newest frame is the camera\'s, not the worker\'s', () => {
+  it("never says it for the live view: its newest frame is the camera's, not the worker's", () => {
     const s = store('live', 50);
     for (let k = 0; k < 10; k++) expect(s.tick(1 / 60)).toBe(false);
     expect(s.frame).toBe(49);
@@ -81,13 +81,25 @@ describe('"Scoring ahead…" only while playback really waits for the worker', (
   });
 });
 
-describe('error details in the reader\'s language', () => {
+describe("error details in the reader's language", () => {
   it('splits a DecorumError message into where and what', () => {
-    const e = new DecorumError('the file is truncated (it ends inside a frame)', { file: 'broken-take.json', frame: 3, field: 'bodies' });
-    expect(splitWhere(e.message)).toEqual({ where: { file: 'broken-take.json', frame: 3, field: 'bodies' }, detail: 'the file is truncated (it ends inside a frame)' });
-    expect(splitWhere(new DecorumError('not well-formed XML', { file: 'cut, final.eaf', line: 2 }).message))
-      .toEqual({ where: { file: 'cut, final.eaf', line: 2 }, detail: 'not well-formed XML' });
-    expect(splitWhere(new DecorumError('bad', { field: 'd' }).message)).toEqual({ where: { field: 'd' }, detail: 'bad' });
+    const e = new DecorumError('the file is truncated (it ends inside a frame)', {
+      file: 'broken-take.json',
+      frame: 3,
+      field: 'bodies',
+    });
+    expect(splitWhere(e.message)).toEqual({
+      where: { file: 'broken-take.json', frame: 3, field: 'bodies' },
+      detail: 'the file is truncated (it ends inside a frame)',
+    });
+    expect(splitWhere(new DecorumError('not well-formed XML', { file: 'cut, final.eaf', line: 2 }).message)).toEqual({
+      where: { file: 'cut, final.eaf', line: 2 },
+      detail: 'not well-formed XML',
+    });
+    expect(splitWhere(new DecorumError('bad', { field: 'd' }).message)).toEqual({
+      where: { field: 'd' },
+      detail: 'bad',
+    });
     // Not a location: a message with a colon in it stays whole.
     expect(splitWhere('Unexpected token: x')).toEqual({ where: null, detail: 'Unexpected token: x' });
     expect(splitWhere('plain words')).toEqual({ where: null, detail: 'plain words' });
@@ -108,16 +120,31 @@ describe('error details in the reader\'s language', () => {
     }
   });
 
-  it('translates the where and the app\'s own words in Japanese, and labels a reader\'s English', () => {
+  it("translates the where and the app's own words in Japanese, and labels a reader's English", () => {
     setLocale('ja');
-    const d = describeError(new DecorumError('the file is truncated (it ends inside a frame)', { file: 'broken-take.json', frame: 3, field: 'bodies' }).message);
+    const d = describeError(
+      new DecorumError('the file is truncated (it ends inside a frame)', {
+        file: 'broken-take.json',
+        frame: 3,
+        field: 'bodies',
+      }).message,
+    );
     expect(d.where).toBe('broken-take.json、フレーム 3、項目「bodies」');
     expect(d.detail).toBe('the file is truncated (it ends inside a frame)');
     expect(d.untranslatedLabel).toBe('詳細（英語のまま）:');
-    expect(describeError(new DecorumError('not well-formed XML', { file: 'cut.eaf', line: 2 }).message).where).toBe('cut.eaf、2 行目');
+    expect(describeError(new DecorumError('not well-formed XML', { file: 'cut.eaf', line: 2 }).message).where).toBe(
+      'cut.eaf、2 行目',
+    );
     const own = describeError(new DecorumError('the file holds no frames', { file: 'empty.json' }).message);
-    expect(own).toEqual({ where: 'empty.json', sep: ': ', detail: 'フレームがひとつもありません', untranslatedLabel: '' });
-    expect(describeError(new DecorumError('HTTP 404', { file: 'gone.json' }).message).detail).toBe('サーバーが HTTP 404 を返しました');
+    expect(own).toEqual({
+      where: 'empty.json',
+      sep: ': ',
+      detail: 'フレームがひとつもありません',
+      untranslatedLabel: '',
+    });
+    expect(describeError(new DecorumError('HTTP 404', { file: 'gone.json' }).message).detail).toBe(
+      'サーバーが HTTP 404 を返しました',
+    );
     expect(describeError('the scoring worker failed to start').detail).toBe('評価ワーカーを起動できませんでした');
     // A message the app translated before throwing it (label.tooBig) is not called English.
     expect(describeError('big.json はラベルファイルとしては大きすぎます。').untranslatedLabel).toBe('');
@@ -127,7 +154,8 @@ describe('error details in the reader\'s language', () => {
 
 describe('segment colours', () => {
   const lin = (c: number): number => (c / 255 <= 0.04045 ? c / 255 / 12.92 : ((c / 255 + 0.055) / 1.055) ** 2.4);
-  const rgb = (hex: string): [number, number, number] => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)) as [number, number, number];
+  const rgb = (hex: string): [number, number, number] =>
+    [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)) as [number, number, number];
   function lab([r8, g8, b8]: [number, number, number]): [number, number, number] {
     const [r, g, b] = [lin(r8), lin(g8), lin(b8)];
     const f = (v: number): number => (v > 0.008856 ? Math.cbrt(v) : 7.787 * v + 16 / 116);
@@ -141,9 +169,10 @@ describe('segment colours', () => {
     const [p, q] = [lab(a), lab(b)];
     return Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
   };
-  const luminance = (c: [number, number, number]): number => 0.2126 * lin(c[0]) + 0.7152 * lin(c[1]) + 0.0722 * lin(c[2]);
+  const luminance = (c: [number, number, number]): number =>
+    0.2126 * lin(c[0]) + 0.7152 * lin(c[1]) + 0.0722 * lin(c[2]);
 
-  it('the method colours are the stylesheet\'s', () => {
+  it("the method colours are the stylesheet's", () => {
     const css = readFileSync(`${ROOT}src/app/styles/app.css`, 'utf8');
     for (const [name, hex] of Object.entries(METHOD_COLOURS)) expect(css).toContain(`--${name}: ${hex};`);
   });
@@ -152,7 +181,8 @@ describe('segment colours', () => {
     const scale = [0.2, 0.6, 0.97, 1.0, 1.3, 1.8].map((r) => ratioRgb(r));
     for (let i = 0; i < 12; i++) {
       const c = rgb(segmentColour(i));
-      for (const [name, hex] of Object.entries(METHOD_COLOURS)) expect(dE(c, rgb(hex)), `segment ${i} vs ${name}`).toBeGreaterThan(25);
+      for (const [name, hex] of Object.entries(METHOD_COLOURS))
+        expect(dE(c, rgb(hex)), `segment ${i} vs ${name}`).toBeGreaterThan(25);
       for (const s of scale) expect(dE(c, s), `segment ${i} vs score colour ${s.join(',')}`).toBeGreaterThan(20);
       // White names on them stay readable (WCAG AA for small text).
       expect(1.05 / (luminance(c) + 0.05), `segment ${i} contrast with white`).toBeGreaterThanOrEqual(4.5);
@@ -162,7 +192,8 @@ describe('segment colours', () => {
   it('tell neighbouring segments apart', () => {
     const n = SEGMENT_PALETTE.length;
     for (let i = 0; i < n; i++) {
-      for (let j = i + 1; j < n; j++) expect(dE(rgb(SEGMENT_PALETTE[i]!), rgb(SEGMENT_PALETTE[j]!))).toBeGreaterThan(15);
+      for (let j = i + 1; j < n; j++)
+        expect(dE(rgb(SEGMENT_PALETTE[i]!), rgb(SEGMENT_PALETTE[j]!))).toBeGreaterThan(15);
       expect(dE(rgb(segmentColour(i)), rgb(segmentColour(i + 1)))).toBeGreaterThan(20);
     }
     expect(segmentColour(-1)).toBe(SEGMENT_PALETTE[n - 1]);

@@ -6,7 +6,12 @@ import { DEFAULT_SETTINGS } from '../../../../src/pipeline/settings.js';
 import { agreementOf, evaluateBoth, thresholdFor, trackScores } from '../../../../src/app/label/eval-measures.js';
 
 const N = 10;
-const seg = (start: number, end: number, parts?: LabelSegment['parts']): LabelSegment => ({ start, end, label: 'inappropriate', ...(parts ? { parts } : {}) });
+const seg = (start: number, end: number, parts?: LabelSegment['parts']): LabelSegment => ({
+  start,
+  end,
+  label: 'inappropriate',
+  ...(parts ? { parts } : {}),
+});
 const file = (...segments: LabelSegment[]): LabelFile => ({ version: 1, frameCount: N, fps: 30, segments });
 
 /** A track of N frames, every joint of frame f scoring perFrame[f]; frame 0 has nobody in it. */
@@ -15,7 +20,13 @@ function track(perFrame: number[]) {
   perFrame.forEach((v, f) => scores.fill(v, f * JOINT_COUNT, (f + 1) * JOINT_COUNT));
   const present = new Uint8Array(N).fill(1);
   present[0] = 0;
-  return { frameCount: N, present, scores, baselineScores: scores.map((v) => v * 2), partFlags: new Uint8Array(N * PART_COUNT) };
+  return {
+    frameCount: N,
+    present,
+    scores,
+    baselineScores: scores.map((v) => v * 2),
+    partFlags: new Uint8Array(N * PART_COUNT),
+  };
 }
 
 describe('what the evaluation view measures', () => {
@@ -23,7 +34,9 @@ describe('what the evaluation view measures', () => {
     const t = track([5, 0.1, 0.1, 0.1, 0.1, 2, 2, 2, 2, 2]);
     const s = trackScores(t, new Float32Array(JOINT_COUNT).fill(1));
     expect(s.frameCount).toBe(N);
-    expect(Number.isNaN(s.proposed[0]!) && Number.isNaN(s.proposed[JOINT_COUNT - 1]!) && Number.isNaN(s.baseline[0]!)).toBe(true);
+    expect(
+      Number.isNaN(s.proposed[0]!) && Number.isNaN(s.proposed[JOINT_COUNT - 1]!) && Number.isNaN(s.baseline[0]!),
+    ).toBe(true);
     expect(s.proposed[JOINT_COUNT]).toBeCloseTo(0.1);
     expect(s.baseline[5 * JOINT_COUNT]).toBe(4);
     t.scores[JOINT_COUNT] = 9;
@@ -31,7 +44,7 @@ describe('what the evaluation view measures', () => {
     expect(t.scores[0]).toBe(5); // and the track itself keeps its values
   });
 
-  it('evaluates each method at its picked threshold, else at the settings\' operating threshold', () => {
+  it("evaluates each method at its picked threshold, else at the settings' operating threshold", () => {
     const scores = trackScores(track([0, 0.1, 0.1, 0.1, 0.1, 2, 2, 2, 2, 2]), new Float32Array(JOINT_COUNT).fill(1));
     const r = evaluateBoth(scores, file(seg(5, 10)), DEFAULT_SETTINGS, { proposed: 3, baseline: null });
     expect(r.proposed!.summary.threshold).toBe(3);
@@ -56,7 +69,10 @@ describe('what the evaluation view measures', () => {
     const mine = file(seg(2, 6, ['head']));
     const other = file(seg(4, 8, ['head']));
     const a = agreementOf(mine, other)!;
-    expect(a.ranges).toEqual([{ start: 2, end: 4, marked: 'a' }, { start: 6, end: 8, marked: 'b' }]);
+    expect(a.ranges).toEqual([
+      { start: 2, end: 4, marked: 'a' },
+      { start: 6, end: 8, marked: 'b' },
+    ]);
     expect(a.frames).toBe(4);
     expect(a.all.po).toBeCloseTo(0.6);
     expect(a.parts.head.po).toBeCloseTo(0.6);

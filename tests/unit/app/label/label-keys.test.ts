@@ -1,7 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import { endsStroke, labelCommand, type KeyPress } from '../../../../src/app/label/label-keys.js';
 
-const key = (code: string, mods: Partial<KeyPress> = {}): KeyPress => ({ code, ctrlKey: false, metaKey: false, altKey: false, shiftKey: false, repeat: false, ...mods });
+const key = (code: string, mods: Partial<KeyPress> = {}): KeyPress => ({
+  code,
+  ctrlKey: false,
+  metaKey: false,
+  altKey: false,
+  shiftKey: false,
+  repeat: false,
+  ...mods,
+});
 
 describe('label mode keys', () => {
   it('undo with Ctrl/Cmd+Z, redo with Ctrl+Shift+Z or Ctrl+Y; other shortcuts are left alone', () => {
@@ -30,8 +38,9 @@ describe('label mode keys', () => {
   });
 
   it('maps 1-6 to the body parts in order, and N, Delete, Backspace, [ ]', () => {
-    expect(['Digit1', 'Digit2', 'Digit3', 'Digit4', 'Digit5', 'Digit6'].map((c) => labelCommand(key(c))))
-      .toEqual(['head', 'torso', 'left_arm', 'right_arm', 'left_leg', 'right_leg'].map((part) => ({ kind: 'part', part })));
+    expect(['Digit1', 'Digit2', 'Digit3', 'Digit4', 'Digit5', 'Digit6'].map((c) => labelCommand(key(c)))).toEqual(
+      ['head', 'torso', 'left_arm', 'right_arm', 'left_leg', 'right_leg'].map((part) => ({ kind: 'part', part })),
+    );
     expect(labelCommand(key('Digit7'))).toBeNull();
     expect(labelCommand(key('KeyN'))).toEqual({ kind: 'note' });
     expect(labelCommand(key('Delete'))).toEqual({ kind: 'remove' });
@@ -40,7 +49,7 @@ describe('label mode keys', () => {
     expect(labelCommand(key('BracketRight'))).toEqual({ kind: 'jump', dir: 1 });
   });
 
-  it('leaves Alt combinations and the shell\'s keys to the shell', () => {
+  it("leaves Alt combinations and the shell's keys to the shell", () => {
     expect(labelCommand(key('KeyL', { altKey: true }))).toBeNull();
     expect(labelCommand(key('Digit1', { altKey: true }))).toBeNull();
     expect(labelCommand(key('Space'))).toBeNull();

@@ -4,7 +4,11 @@ import { layoutLane, MIN_BOX_PX, packRows } from '../../../../src/app/label/lane
 import { dragEdge, edgeNear } from '../../../../src/labels/range-drag.js';
 import { fullWindow } from '../../../../src/app/playback/timeline-zoom.js';
 
-const segs = [{ start: 10, end: 20 }, { start: 30, end: 40 }, { start: 40, end: 50 }];
+const segs = [
+  { start: 10, end: 20 },
+  { start: 30, end: 40 },
+  { start: 40, end: 50 },
+];
 
 describe('dragging a range edge', () => {
   it('moves the edge to the nearest frame boundary', () => {
@@ -12,7 +16,7 @@ describe('dragging a range edge', () => {
     expect(dragEdge(segs, 0, 'end', 24.6, 100)).toEqual({ start: 10, end: 25 });
   });
 
-  it('stops at the neighbouring range and at the recording\'s ends', () => {
+  it("stops at the neighbouring range and at the recording's ends", () => {
     expect(dragEdge(segs, 0, 'end', 35, 100)).toEqual({ start: 10, end: 30 });
     expect(dragEdge(segs, 1, 'start', 12, 100)).toEqual({ start: 20, end: 40 });
     expect(dragEdge(segs, 0, 'start', -50, 100)).toEqual({ start: 0, end: 20 });
@@ -33,29 +37,68 @@ describe('dragging a range edge', () => {
   });
 
   it('is one undoable step in the editor, with the same rules', () => {
-    const e = new LabelEditor(100, 30, 'kim', [{ start: 10, end: 20, label: 'inappropriate' }, { start: 30, end: 40, label: 'inappropriate', note: 'x' }]);
+    const e = new LabelEditor(100, 30, 'kim', [
+      { start: 10, end: 20, label: 'inappropriate' },
+      { start: 30, end: 40, label: 'inappropriate', note: 'x' },
+    ]);
     expect(e.resize(0, 5, 35)).toBe(true);
-    expect(e.segments.map((s) => [s.start, s.end])).toEqual([[5, 30], [30, 40]]);
+    expect(e.segments.map((s) => [s.start, s.end])).toEqual([
+      [5, 30],
+      [30, 40],
+    ]);
     expect(e.segments[0]!.annotator).toBe('kim');
     e.undo();
-    expect(e.segments.map((s) => [s.start, s.end])).toEqual([[10, 20], [30, 40]]);
+    expect(e.segments.map((s) => [s.start, s.end])).toEqual([
+      [10, 20],
+      [30, 40],
+    ]);
     expect(e.resize(5, 0, 1)).toBe(false);
   });
 });
 
 describe('lane layout', () => {
   it('stacks overlapping ranges of one lane in rows, and keeps touching ones in one row', () => {
-    expect(packRows([{ start: 0, end: 10 }, { start: 10, end: 20 }])).toEqual({ rows: [0, 0], count: 1 });
-    expect(packRows([{ start: 0, end: 10 }, { start: 5, end: 20 }, { start: 12, end: 30 }])).toEqual({ rows: [0, 1, 0], count: 2 });
+    expect(
+      packRows([
+        { start: 0, end: 10 },
+        { start: 10, end: 20 },
+      ]),
+    ).toEqual({ rows: [0, 0], count: 1 });
+    expect(
+      packRows([
+        { start: 0, end: 10 },
+        { start: 5, end: 20 },
+        { start: 12, end: 30 },
+      ]),
+    ).toEqual({ rows: [0, 1, 0], count: 2 });
     expect(packRows([]).count).toBe(1);
   });
 
   it('places ranges where the strip draws those frames, clipped to what is in view', () => {
-    const { boxes } = layoutLane([{ start: 0, end: 50 }, { start: 60, end: 100 }], fullWindow(101), 100, 1100);
+    const { boxes } = layoutLane(
+      [
+        { start: 0, end: 50 },
+        { start: 60, end: 100 },
+      ],
+      fullWindow(101),
+      100,
+      1100,
+    );
     expect(boxes[0]).toMatchObject({ index: 0, x: 100, width: 500, startVisible: true, endVisible: true });
-    const zoomed = layoutLane([{ start: 0, end: 50 }, { start: 60, end: 100 }], { start: 40, span: 20 }, 0, 200);
+    const zoomed = layoutLane(
+      [
+        { start: 0, end: 50 },
+        { start: 60, end: 100 },
+      ],
+      { start: 40, span: 20 },
+      0,
+      200,
+    );
     // The first range's start is off to the left (not grabbable); the second starts at the right edge.
-    expect(zoomed.boxes.map((b) => [b.index, b.x, b.width, b.startVisible, b.endVisible])).toEqual([[0, 0, 100, false, true], [1, 200 - MIN_BOX_PX, MIN_BOX_PX, true, false]]);
+    expect(zoomed.boxes.map((b) => [b.index, b.x, b.width, b.startVisible, b.endVisible])).toEqual([
+      [0, 0, 100, false, true],
+      [1, 200 - MIN_BOX_PX, MIN_BOX_PX, true, false],
+    ]);
   });
 
   it('keeps a one-frame range of a long recording visible', () => {

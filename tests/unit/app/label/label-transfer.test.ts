@@ -7,7 +7,12 @@ import { exportFile, importLabelFile, type ImportInto } from '../../../../src/ap
 import { t } from '../../../../src/app/i18n/i18n.js';
 
 const N = 100;
-const seg = (start: number, end: number, annotator?: string): LabelSegment => ({ start, end, label: 'inappropriate', ...(annotator !== undefined ? { annotator } : {}) });
+const seg = (start: number, end: number, annotator?: string): LabelSegment => ({
+  start,
+  end,
+  label: 'inappropriate',
+  ...(annotator !== undefined ? { annotator } : {}),
+});
 const file = (...segments: LabelSegment[]): LabelFile => ({ version: 1, frameCount: N, fps: 30, segments });
 const json = (name: string, f: LabelFile) => new File([writeLabels(f, 'json')], name);
 
@@ -35,14 +40,19 @@ const spans = (segs: readonly LabelSegment[]) => segs.map((s) => [s.start, s.end
 describe('importing a label file', () => {
   it('merges your ranges into the editor and stores the others under free names', async () => {
     const x = target(undefined, ['lee']);
-    const done = await importLabelFile(json('day.labels.json', file(seg(0, 5, 'kim'), seg(10, 20, 'lee'), seg(30, 40))), x.into);
+    const done = await importLabelFile(
+      json('day.labels.json', file(seg(0, 5, 'kim'), seg(10, 20, 'lee'), seg(30, 40))),
+      x.into,
+    );
     expect(spans(x.editor.segments)).toEqual([[0, 5, 'kim']]);
     expect(x.editor.canUndo).toBe(true);
     // 'lee' already has saved labels here: the imported ones do not overwrite them.
     const unnamed = t('label.unnamed');
     expect([...x.store.keys()].sort()).toEqual([unnamed, 'lee', `lee (${t('label.importedSuffix')})`].sort());
     expect(x.store.get('lee')!.segments).toEqual([]);
-    expect(spans(x.store.get(`lee (${t('label.importedSuffix')})`)!.segments)).toEqual([[10, 20, `lee (${t('label.importedSuffix')})`]]);
+    expect(spans(x.store.get(`lee (${t('label.importedSuffix')})`)!.segments)).toEqual([
+      [10, 20, `lee (${t('label.importedSuffix')})`],
+    ]);
     expect(spans(x.store.get(unnamed)!.segments)).toEqual([[30, 40, unnamed]]);
     expect(done).toEqual({
       text: `${t('label.imported', { count: 1, name: 'day.labels.json' })} ${t('label.importedOthers', { names: `${unnamed}, lee (${t('label.importedSuffix')})`, name: 'day.labels.json' })}`,
@@ -84,7 +94,11 @@ describe('importing a label file', () => {
 
   it('says so, and changes nothing, for a file without ranges', async () => {
     const x = target();
-    expect(await importLabelFile(json('empty.json', file()), x.into)).toEqual({ text: t('label.importedEmpty', { name: 'empty.json' }), stored: false, changed: false });
+    expect(await importLabelFile(json('empty.json', file()), x.into)).toEqual({
+      text: t('label.importedEmpty', { name: 'empty.json' }),
+      stored: false,
+      changed: false,
+    });
     expect(x.store.size).toBe(0);
   });
 
@@ -93,7 +107,10 @@ describe('importing a label file', () => {
     expect(await importLabelFile(new File(['{"version": 1, "frameCount": 7'], 'bad.json'), x.into)).toBeNull();
     const huge = { name: 'huge.json', size: 65 * 1024 * 1024, text: async () => '' } as unknown as File;
     expect(await importLabelFile(huge, x.into)).toBeNull();
-    expect(x.errors.map((e) => [e.title, e.note])).toEqual([['label.importError', 'label.unchanged'], ['label.importError', 'label.unchanged']]);
+    expect(x.errors.map((e) => [e.title, e.note])).toEqual([
+      ['label.importError', 'label.unchanged'],
+      ['label.importError', 'label.unchanged'],
+    ]);
     expect(x.errors[1]!.message).toBe(t('label.tooBig', { name: 'huge.json' }));
     expect(spans(x.into.editor.segments)).toEqual([[1, 2, 'kim']]);
     expect(x.into.editor.canUndo).toBe(false);
@@ -113,7 +130,9 @@ describe('exporting', () => {
     const labels = file(seg(10, 20, 'kim'));
     const j = exportFile(labels, 'json', 'walk.json', 'kim', '2024-01-01T00:00:00.000Z');
     expect([j.name, j.mime]).toEqual(['walk.kim.labels.json', 'application/json']);
-    expect(readLabels(j.text, j.name, { frameCount: N, fps: 30 }).labels.segments.map((s) => [s.start, s.end])).toEqual([[10, 20]]);
+    expect(readLabels(j.text, j.name, { frameCount: N, fps: 30 }).labels.segments.map((s) => [s.start, s.end])).toEqual(
+      [[10, 20]],
+    );
     expect(exportFile(labels, 'csv', 'walk.json', 'kim', '').name).toBe('walk.kim.labels.csv');
     const eaf = exportFile(labels, 'eaf', 'walk.json', '', '2024-01-01T00:00:00.000Z');
     expect(eaf.name).toBe('walk.eaf');

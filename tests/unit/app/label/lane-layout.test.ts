@@ -6,10 +6,22 @@ const seg = (start: number, end: number): LabelSegment => ({ start, end, label: 
 const file = (...segments: LabelSegment[]): LabelFile => ({ version: 1, frameCount: 100, fps: 30, segments });
 
 describe('the lanes under the timeline', () => {
-  it('are yours first, then the other annotators\' in order, then the sample\'s', () => {
+  it("are yours first, then the other annotators' in order, then the sample's", () => {
     const mine = [seg(0, 5)];
-    const lanes = laneList({ name: 'kim', segments: mine }, [{ name: 'lee', labels: file(seg(10, 20)) }, { name: '', labels: file() }], { name: 'generator', labels: file(seg(30, 40)) });
-    expect(lanes.map((l) => [l.kind, l.name, l.segments.length])).toEqual([['mine', 'kim', 1], ['other', 'lee', 1], ['other', '', 0], ['sample', 'generator', 1]]);
+    const lanes = laneList(
+      { name: 'kim', segments: mine },
+      [
+        { name: 'lee', labels: file(seg(10, 20)) },
+        { name: '', labels: file() },
+      ],
+      { name: 'generator', labels: file(seg(30, 40)) },
+    );
+    expect(lanes.map((l) => [l.kind, l.name, l.segments.length])).toEqual([
+      ['mine', 'kim', 1],
+      ['other', 'lee', 1],
+      ['other', '', 0],
+      ['sample', 'generator', 1],
+    ]);
     expect(lanes[0]!.segments).toBe(mine);
   });
 

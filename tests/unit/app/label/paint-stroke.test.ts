@@ -2,7 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { LabelEditor } from '../../../../src/labels/label-editor.js';
 import { PaintStroke } from '../../../../src/app/label/paint-stroke.js';
 
-const ranges = (e: LabelEditor) => e.segments.map((s) => [s.start, s.end, (s.parts ?? []).join('+') || '*', s.note ?? '']);
+const ranges = (e: LabelEditor) =>
+  e.segments.map((s) => [s.start, s.end, (s.parts ?? []).join('+') || '*', s.note ?? '']);
 
 describe('painting a stroke', () => {
   it('covers every frame the playhead passed, stepping either way', () => {
@@ -29,7 +30,10 @@ describe('painting a stroke', () => {
     const erase = new PaintStroke(true, 12);
     erase.follow(14, false);
     erase.applyTo(e, { parts: [], note: '' });
-    expect(ranges(e)).toEqual([[10, 12, 'head', 'yawns'], [15, 20, 'head', 'yawns']]);
+    expect(ranges(e)).toEqual([
+      [10, 12, 'head', 'yawns'],
+      [15, 20, 'head', 'yawns'],
+    ]);
     e.undo();
     expect(ranges(e)).toEqual([[10, 20, 'head', 'yawns']]); // one stroke, one undo step
   });

@@ -4,8 +4,10 @@ import { LIBRARY_PREFIX, libraryLevel, libraryLog, markLibraryWarnings } from '.
 
 // Lines MediaPipe 1.2.3's WASM prints on stderr (Chromium, CPU delegate), and glog's other severities.
 const XNNPACK = 'INFO: Created TensorFlow Lite XNNPACK delegate for CPU.';
-const GLOG_W = 'W0000 00:00:1734512345.678901    1234 landmark_projection_calculator.cc:186] Using NORM_RECT without IMAGE_DIMENSIONS is only supported for the square ROI.';
-const GLOG_I = 'I0000 00:00:1734512345.123456    1234 gl_context_webgl.cc:85] Successfully created a WebGL context with major version 3';
+const GLOG_W =
+  'W0000 00:00:1734512345.678901    1234 landmark_projection_calculator.cc:186] Using NORM_RECT without IMAGE_DIMENSIONS is only supported for the square ROI.';
+const GLOG_I =
+  'I0000 00:00:1734512345.123456    1234 gl_context_webgl.cc:85] Successfully created a WebGL context with major version 3';
 const GLOG_E = 'E0000 00:00:1734512345.123456    1234 calculator_graph.cc:900] Something failed';
 
 describe('libraryLevel', () => {
@@ -22,11 +24,21 @@ describe('libraryLevel', () => {
 });
 
 describe('libraryLog', () => {
-  const sink = (): { info: string[]; warn: string[]; error: string[]; s: { info(m: string): void; warn(m: string): void; error(m: string): void } } => {
+  const sink = (): {
+    info: string[];
+    warn: string[];
+    error: string[];
+    s: { info(m: string): void; warn(m: string): void; error(m: string): void };
+  } => {
     const info: string[] = [];
     const warn: string[] = [];
     const error: string[] = [];
-    return { info, warn, error, s: { info: (m) => info.push(m), warn: (m) => warn.push(m), error: (m) => error.push(m) } };
+    return {
+      info,
+      warn,
+      error,
+      s: { info: (m) => info.push(m), warn: (m) => warn.push(m), error: (m) => error.push(m) },
+    };
   };
 
   it('logs the XNNPACK line as MediaPipe information, not as an error', () => {
@@ -60,9 +72,13 @@ describe('markLibraryWarnings', () => {
     const restore = markLibraryWarnings(target);
     target.warn(GLOG_W);
     target.warn(GLOG_I);
-    target.warn('the app\'s own warning');
+    target.warn("the app's own warning");
     target.warn(GLOG_W, 'and a second argument');
-    expect(warn).toEqual([[`${LIBRARY_PREFIX} ${GLOG_W}`], ['the app\'s own warning'], [GLOG_W, 'and a second argument']]);
+    expect(warn).toEqual([
+      [`${LIBRARY_PREFIX} ${GLOG_W}`],
+      ["the app's own warning"],
+      [GLOG_W, 'and a second argument'],
+    ]);
     // A line that states it is information goes to info, marked.
     expect(info).toEqual([[`${LIBRARY_PREFIX} ${GLOG_I}`]]);
     restore();

@@ -4,7 +4,14 @@ import type { CameraState } from '../../../../src/app/live/camera.js';
 import { isWorkerFailure, livePhase } from '../../../../src/app/live/live-phase.js';
 import type { LivePhaseInputs } from '../../../../src/app/live/live-phase.js';
 
-const on = (o: Partial<LivePhaseInputs>): LivePhaseInputs => ({ active: true, phase: 'running', camera: 'running', poseReady: true, modelsReady: true, ...o });
+const on = (o: Partial<LivePhaseInputs>): LivePhaseInputs => ({
+  active: true,
+  phase: 'running',
+  camera: 'running',
+  poseReady: true,
+  modelsReady: true,
+  ...o,
+});
 
 describe('livePhase', () => {
   it('is off while the view is off, whatever else holds', () => {
@@ -26,7 +33,7 @@ describe('livePhase', () => {
     expect(livePhase(on({}))).toBe('running');
   });
 
-  it('says starting before the camera has, and the camera\'s own state otherwise', () => {
+  it("says starting before the camera has, and the camera's own state otherwise", () => {
     expect(livePhase(on({ camera: 'off', poseReady: false }))).toBe('starting');
     const states: CameraState[] = ['starting', 'denied', 'no-camera', 'busy', 'lost', 'hidden', 'unsupported'];
     for (const camera of states) expect(livePhase(on({ camera, poseReady: false }))).toBe(camera);

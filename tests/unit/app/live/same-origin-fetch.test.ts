@@ -7,7 +7,7 @@ import { blocked, isLocalUrl } from '../../../../src/app/live/same-origin-fetch.
 import { CounterRate, RateMeter, RecentSamples } from '../../../../src/live/stats.js';
 
 describe('same-origin guard', () => {
-  it('tells the app\'s own URLs from everything else', () => {
+  it("tells the app's own URLs from everything else", () => {
     const base = 'http://127.0.0.1:4173/assets/live-worker.js';
     expect(isLocalUrl('/models/model-card.json', base)).toBe(true);
     expect(isLocalUrl('../vendor/mediapipe/pose_landmarker_full.task', base)).toBe(true);
@@ -19,10 +19,12 @@ describe('same-origin guard', () => {
     expect(isLocalUrl('https://cdn.jsdelivr.net/npm/@mediapipe/tasks-vision/wasm', base)).toBe(false);
   });
 
-  it('refuses MediaPipe\'s logging request in place, without touching the network', async () => {
+  it("refuses MediaPipe's logging request in place, without touching the network", async () => {
     const before = blocked.count;
     // The same call MediaPipe's logger makes (vision_bundle: fetch(url, {method: 'POST', ...})).
-    await expect(fetch('https://odml.pa.googleapis.com/v1/log', { method: 'POST', body: new Uint8Array([1, 2, 3]) })).rejects.toThrow(/blocked/);
+    await expect(
+      fetch('https://odml.pa.googleapis.com/v1/log', { method: 'POST', body: new Uint8Array([1, 2, 3]) }),
+    ).rejects.toThrow(/blocked/);
     expect(blocked.count).toBe(before + 1);
     expect(blocked.urls).toContain('https://odml.pa.googleapis.com/v1/log');
   });
@@ -31,7 +33,14 @@ describe('same-origin guard', () => {
 describe('live statistics', () => {
   it('keeps recent samples only, and gives quantiles of them', () => {
     const r = new RecentSamples(4, 1000);
-    for (const [v, t] of [[100, 0], [1, 900], [2, 950], [3, 1000], [4, 1050]] as const) r.push(v, t);
+    for (const [v, t] of [
+      [100, 0],
+      [1, 900],
+      [2, 950],
+      [3, 1000],
+      [4, 1050],
+    ] as const)
+      r.push(v, t);
     // Capacity 4 drops the 100; age 1000 ms at t = 2000 keeps only the samples from t >= 1000.
     expect(r.quantile(1, 1100)).toBe(4);
     expect(r.quantile(0.5, 1100)).toBeCloseTo(2.5, 9);

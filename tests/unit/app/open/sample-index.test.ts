@@ -4,10 +4,14 @@ import { parseSampleIndex } from '../../../../src/app/open/sample-index.js';
 
 describe('sample index', () => {
   it('reads entries and keeps optional fields', () => {
-    const list = parseSampleIndex(JSON.stringify({ samples: [
-      { id: 'a', title: 'A', file: 'generated/a.json', default: true, titles: { ja: 'エー' } },
-      { id: 'b', title: 'B', file: 'labanotation/b.csv', group: 'Real' },
-    ] }));
+    const list = parseSampleIndex(
+      JSON.stringify({
+        samples: [
+          { id: 'a', title: 'A', file: 'generated/a.json', default: true, titles: { ja: 'エー' } },
+          { id: 'b', title: 'B', file: 'labanotation/b.csv', group: 'Real' },
+        ],
+      }),
+    );
     expect(list.map((s) => s.id)).toEqual(['a', 'b']);
     expect(list[0]!.default).toBe(true);
     expect(list[0]!.titles?.ja).toBe('エー');

@@ -19,13 +19,17 @@ describe('untrackedLine', () => {
   it('names the untracked parts in English', () => {
     setLocale('en');
     expect(untrackedLine(bits('left_leg'))).toBe('Not tracked (sensor only inferred these joints): Left leg');
-    expect(untrackedLine(bits('right_leg', 'left_arm'))).toBe('Not tracked (sensor only inferred these joints): Left arm, Right leg');
+    expect(untrackedLine(bits('right_leg', 'left_arm'))).toBe(
+      'Not tracked (sensor only inferred these joints): Left arm, Right leg',
+    );
   });
 
   it('names them in Japanese, joined as a Japanese list', () => {
     setLocale('ja');
     expect(untrackedLine(bits('left_leg'))).toBe('追跡されていません（センサーが推定した関節のみ）: 左脚');
-    expect(untrackedLine(bits('left_arm', 'right_leg'))).toBe('追跡されていません（センサーが推定した関節のみ）: 左腕、右脚');
+    expect(untrackedLine(bits('left_arm', 'right_leg'))).toBe(
+      '追跡されていません（センサーが推定した関節のみ）: 左腕、右脚',
+    );
   });
 
   it('says nothing when every part is tracked or there is no frame', () => {

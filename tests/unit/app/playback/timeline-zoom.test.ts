@@ -1,6 +1,17 @@
 import { describe, expect, it } from 'vitest';
 import {
-  MIN_SPAN, clampWindow, follow, frameToX, fullWindow, isFull, panBy, tickStepFrames, TimelineView, visibleFrames, xToFrame, zoomAt,
+  MIN_SPAN,
+  clampWindow,
+  follow,
+  frameToX,
+  fullWindow,
+  isFull,
+  panBy,
+  tickStepFrames,
+  TimelineView,
+  visibleFrames,
+  xToFrame,
+  zoomAt,
 } from '../../../../src/app/playback/timeline-zoom.js';
 
 describe('timeline zoom maths', () => {

@@ -20,7 +20,11 @@ function track(): ScoreTrack {
 describe('calibrateOperator (the app side of operator calibration)', () => {
   beforeEach(() => {
     const map = new Map<string, string>();
-    vi.stubGlobal('localStorage', { getItem: (k: string) => map.get(k) ?? null, setItem: (k: string, v: string) => void map.set(k, v), removeItem: (k: string) => void map.delete(k) });
+    vi.stubGlobal('localStorage', {
+      getItem: (k: string) => map.get(k) ?? null,
+      setItem: (k: string, v: string) => void map.set(k, v),
+      removeItem: (k: string) => void map.delete(k),
+    });
   });
   afterEach(() => vi.unstubAllGlobals());
 
@@ -44,7 +48,9 @@ describe('calibrateOperator (the app side of operator calibration)', () => {
     const exclude = new Uint8Array(300).fill(1, 0, 120);
     const { text, result } = calibrateOperator(store, tr, model, { from: 0, to: 300 }, exclude);
     expect(result).toBeNull();
-    expect(text).toBe('Only 4.3 s of tracked motion (frames labelled inappropriate left out); calibration needs at least 5 s.');
+    expect(text).toBe(
+      'Only 4.3 s of tracked motion (frames labelled inappropriate left out); calibration needs at least 5 s.',
+    );
     expect(store.settings.thresholds).toBeNull();
   });
 });

@@ -1,11 +1,25 @@
 import { describe, expect, it, vi } from 'vitest';
 import { AppStore } from '../../../../src/app/app-state.js';
-import { installOperatorProfile, readOperatorProfile, writeOperatorProfile } from '../../../../src/app/scoring/operator-profile.js';
+import {
+  installOperatorProfile,
+  readOperatorProfile,
+  writeOperatorProfile,
+} from '../../../../src/app/scoring/operator-profile.js';
 import { defaultSettings } from '../../../../src/app/scoring/app-settings.js';
 
-function memory(): { getItem(k: string): string | null; setItem(k: string, v: string): void; removeItem(k: string): void; map: Map<string, string> } {
+function memory(): {
+  getItem(k: string): string | null;
+  setItem(k: string, v: string): void;
+  removeItem(k: string): void;
+  map: Map<string, string>;
+} {
   const map = new Map<string, string>();
-  return { map, getItem: (k) => map.get(k) ?? null, setItem: (k, v) => void map.set(k, v), removeItem: (k) => void map.delete(k) };
+  return {
+    map,
+    getItem: (k) => map.get(k) ?? null,
+    setItem: (k, v) => void map.set(k, v),
+    removeItem: (k) => void map.delete(k),
+  };
 }
 
 const model = Array.from({ length: 25 }, (_, j) => 1 + j);
@@ -17,7 +31,12 @@ describe('operator profile', () => {
     expect(readOperatorProfile(s)).toBeNull();
     writeOperatorProfile({ thresholds: own, model }, s);
     expect(readOperatorProfile(s)).toEqual({ thresholds: own, model });
-    for (const bad of ['{', '[]', '{"thresholds":[1,2],"model":[1,2]}', JSON.stringify({ thresholds: own.map(() => -1), model })]) {
+    for (const bad of [
+      '{',
+      '[]',
+      '{"thresholds":[1,2],"model":[1,2]}',
+      JSON.stringify({ thresholds: own.map(() => -1), model }),
+    ]) {
       s.map.set('decorum.operator', bad);
       expect(readOperatorProfile(s)).toBeNull();
     }

@@ -26,9 +26,13 @@ beforeAll(async () => {
     },
   });
   // A file's response waits until the test releases it.
-  vi.stubGlobal('fetch', (url: string) => new Promise<Response>((resolve) => {
-    held.set(url, () => resolve(new Response(CSV)));
-  }));
+  vi.stubGlobal(
+    'fetch',
+    (url: string) =>
+      new Promise<Response>((resolve) => {
+        held.set(url, () => resolve(new Response(CSV)));
+      }),
+  );
   await import('../../../../src/app/worker/scoring-worker.js');
 });
 afterAll(() => {
@@ -45,7 +49,8 @@ const release = (url: string): void => {
 /** The opened / superseded / error answer to a request, once the worker has read the file. */
 async function answerTo(request: number): Promise<FromWorker['type']> {
   await vi.waitFor(() => {
-    if (!posted.some((m) => 'request' in m && m.request === request)) throw new Error(`no answer to request ${request} yet`);
+    if (!posted.some((m) => 'request' in m && m.request === request))
+      throw new Error(`no answer to request ${request} yet`);
   });
   return posted.find((m) => 'request' in m && m.request === request)!.type;
 }

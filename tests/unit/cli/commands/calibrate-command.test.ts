@@ -11,7 +11,11 @@ const root = new URL('../../../..', import.meta.url).pathname;
 const SAMPLE = 'public/samples/labanotation/Ges03_drawlines.csv';
 
 function cli(...args: string[]): { code: number; out: string; err: string } {
-  const r = spawnSync('npx', ['tsx', 'src/cli/decorum.ts', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 64 * 1024 * 1024 });
+  const r = spawnSync('npx', ['tsx', 'src/cli/decorum.ts', ...args], {
+    cwd: root,
+    encoding: 'utf8',
+    maxBuffer: 64 * 1024 * 1024,
+  });
   return { code: r.status ?? -1, out: r.stdout, err: r.stderr };
 }
 
@@ -20,7 +24,10 @@ const dir = mkdtempSync(join(tmpdir(), 'decorum-calibrate-'));
 const strict = join(dir, 'strict.json');
 writeFileSync(strict, JSON.stringify({ thresholdScale: 0.1, minDwellFrames: 4 }));
 
-interface ScoreOut { thresholds: { proposed: Record<string, number> }; frames: { present: boolean; scores: number[] | null }[] }
+interface ScoreOut {
+  thresholds: { proposed: Record<string, number> };
+  frames: { present: boolean; scores: number[] | null }[];
+}
 const overShare = (o: ScoreOut): number => {
   const thr = JOINT_NAMES.map((n) => o.thresholds.proposed[n]!);
   const present = o.frames.filter((f) => f.present && f.scores);
@@ -33,9 +40,16 @@ describe('decorum calibrate', () => {
     const out = join(dir, 'me.json');
     const r = cli('calibrate', SAMPLE, '--settings', strict, '--rate', '0.05', '-o', out);
     expect(r.code, r.err).toBe(0);
-    const m = /^calibrated on (\d+) frames: ([\d.]+)% flagged with the model's thresholds, ([\d.]+)% after; raised (.+); wrote /.exec(r.err);
+    const m =
+      /^calibrated on (\d+) frames: ([\d.]+)% flagged with the model's thresholds, ([\d.]+)% after; raised (.+); wrote /.exec(
+        r.err,
+      );
     expect(m, r.err).not.toBeNull();
-    const s = JSON.parse(readFileSync(out, 'utf8')) as { thresholds: number[]; thresholdScale: number; minDwellFrames: number };
+    const s = JSON.parse(readFileSync(out, 'utf8')) as {
+      thresholds: number[];
+      thresholdScale: number;
+      minDwellFrames: number;
+    };
     expect(s.thresholds).toHaveLength(25);
     expect(s.thresholdScale).toBe(0.1);
     expect(s.minDwellFrames).toBe(4);
@@ -50,10 +64,12 @@ describe('decorum calibrate', () => {
     expect(overShare(after)).toBeLessThanOrEqual(0.05);
     // Raised: exactly the joints the summary names, each by the factor it prints; every other joint keeps
     // the threshold it had (thresholdScale stays on top: the file holds threshold / 0.1).
-    const raised = new Map(m![4]!.split(', ').map((x) => {
-      const [name, factor] = x.split(' x');
-      return [name!, Number(factor)] as const;
-    }));
+    const raised = new Map(
+      m![4]!.split(', ').map((x) => {
+        const [name, factor] = x.split(' x');
+        return [name!, Number(factor)] as const;
+      }),
+    );
     expect(raised.size).toBeGreaterThan(0);
     for (const [j, n] of JOINT_NAMES.entries()) {
       const was = before.thresholds.proposed[n]!;
@@ -76,9 +92,13 @@ describe('decorum calibrate', () => {
     const share = (overShare(score) * 100).toFixed(1);
     expect(Number(share)).toBeLessThanOrEqual(2);
     const frames = score.frames.filter((f) => f.present && f.scores).length;
-    expect(r.err.trim()).toBe(`calibrated on ${frames} frames: ${share}% flagged with the model's thresholds, ${share}% after; no threshold needed raising; wrote ${out}`);
+    expect(r.err.trim()).toBe(
+      `calibrated on ${frames} frames: ${share}% flagged with the model's thresholds, ${share}% after; no threshold needed raising; wrote ${out}`,
+    );
     // The model's own thresholds, bit for bit (the defaults' thresholdScale is 1).
-    const card = JSON.parse(readFileSync(join(root, 'models', 'model-card.json'), 'utf8')) as { thresholds: { joint: number[] } };
+    const card = JSON.parse(readFileSync(join(root, 'models', 'model-card.json'), 'utf8')) as {
+      thresholds: { joint: number[] };
+    };
     const s = JSON.parse(readFileSync(out, 'utf8')) as { thresholds: number[]; thresholdScale: number };
     expect(s.thresholdScale).toBe(1);
     expect(s.thresholds).toEqual(Array.from(Float32Array.from(card.thresholds.joint)));
@@ -87,10 +107,20 @@ describe('decorum calibrate', () => {
   it('leaves labelled frames out, and refuses a take that is too short or bad usage', () => {
     const labels = join(dir, 'labels.json');
     // Everything but the first 100 frames labelled inappropriate: too little appropriate motion is left.
-    writeFileSync(labels, serializeLabelFile({ version: 1, frameCount: 218, fps: 30, segments: [{ start: 100, end: 218, label: 'inappropriate' }] }));
+    writeFileSync(
+      labels,
+      serializeLabelFile({
+        version: 1,
+        frameCount: 218,
+        fps: 30,
+        segments: [{ start: 100, end: 218, label: 'inappropriate' }],
+      }),
+    );
     const short = cli('calibrate', SAMPLE, '--labels', labels);
     expect(short.code).toBe(2);
-    expect(short.err).toMatch(/^decorum calibrate: public\/samples\/labanotation\/Ges03_drawlines\.csv: calibration needs at least 150 tracked appropriate frames \(5 s\), got 100$/m);
+    expect(short.err).toMatch(
+      /^decorum calibrate: public\/samples\/labanotation\/Ges03_drawlines\.csv: calibration needs at least 150 tracked appropriate frames \(5 s\), got 100$/m,
+    );
     expect(short.err.trim().split('\n')).toHaveLength(1);
 
     const exists = join(dir, 'exists.json');

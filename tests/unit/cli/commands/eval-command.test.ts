@@ -14,7 +14,11 @@ const SAMPLE = 'public/samples/labanotation/Ges01_wavehand.csv';
 const MODELS = join(root, 'models');
 
 function cli(...args: string[]): { code: number; out: string; err: string } {
-  const r = spawnSync('npx', ['tsx', 'src/cli/decorum.ts', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 64 * 1024 * 1024 });
+  const r = spawnSync('npx', ['tsx', 'src/cli/decorum.ts', ...args], {
+    cwd: root,
+    encoding: 'utf8',
+    maxBuffer: 64 * 1024 * 1024,
+  });
   return { code: r.status ?? -1, out: r.stdout, err: r.stderr };
 }
 
@@ -38,14 +42,23 @@ describe('decorum eval: bad input', () => {
       [[SAMPLE, '--labels', labelsPath, '--method', 'both'], /--method must be one of proposed, baseline/],
       [[SAMPLE, '--labels', join(dir, 'missing.json')], /missing\.json: cannot read the labels \(ENOENT\)/],
       [[SAMPLE, '--labels', labelsPath, '--threshold', '-1'], /--threshold must be > 0/],
-      [[SAMPLE, '--labels', labelsPath, '--lookahead', 'ten'], /--lookahead must be a whole number of frames, got "ten"/],
+      [
+        [SAMPLE, '--labels', labelsPath, '--lookahead', 'ten'],
+        /--lookahead must be a whole number of frames, got "ten"/,
+      ],
     ];
     const bad = join(dir, 'bad.json');
-    writeFileSync(bad, '{"version":1,"frameCount":156,"fps":30,"segments":[{"start":5,"end":2,"label":"inappropriate"}]}');
+    writeFileSync(
+      bad,
+      '{"version":1,"frameCount":156,"fps":30,"segments":[{"start":5,"end":2,"label":"inappropriate"}]}',
+    );
     cases.push([[SAMPLE, '--labels', bad], /bad\.json, field "segments\[0\]\.end"/]);
     const other = join(dir, 'other.json');
     writeFileSync(other, serializeLabelFile({ ...LABELS, frameCount: 200 }));
-    cases.push([[SAMPLE, '--labels', other], /other\.json, field "frameCount": the labels are for 200 frames but the recording has 156/]);
+    cases.push([
+      [SAMPLE, '--labels', other],
+      /other\.json, field "frameCount": the labels are for 200 frames but the recording has 156/,
+    ]);
     for (const [args, re] of cases) {
       const r = cli('eval', ...args);
       expect(r.code, r.err).toBe(2);
@@ -86,7 +99,8 @@ describe('decorum eval: against the committed models', () => {
       else c.tn++;
     });
     // `score` rounds scores to 1e-5: allow a frame or two right at the threshold to differ.
-    for (const k of ['tp', 'fp', 'tn', 'fn'] as const) expect(Math.abs((ev[k] as number) - c[k])).toBeLessThanOrEqual(2);
+    for (const k of ['tp', 'fp', 'tn', 'fn'] as const)
+      expect(Math.abs((ev[k] as number) - c[k])).toBeLessThanOrEqual(2);
     expect(ev.frames).toBe(156 - skipped);
     expect(ev.skipped).toBe(skipped);
     expect(ev.threshold).toBe(1);
@@ -102,7 +116,9 @@ describe('decorum eval: against the committed models', () => {
     const eaf = join(dir, 'labels.eaf');
     writeFileSync(csv, labelsToCsv(LABELS));
     writeFileSync(eaf, labelsToEaf(LABELS));
-    const outs = [labelsPath, csv, eaf].map((p) => JSON.parse(cli('eval', SAMPLE, '--labels', p, '--method', 'baseline').out));
+    const outs = [labelsPath, csv, eaf].map((p) =>
+      JSON.parse(cli('eval', SAMPLE, '--labels', p, '--method', 'baseline').out),
+    );
     expect(outs[1]).toEqual(outs[0]);
     expect(outs[2]).toEqual(outs[0]);
     expect(outs[0].method).toBe('baseline');
@@ -110,8 +126,10 @@ describe('decorum eval: against the committed models', () => {
     expect(kim.tp + kim.fn).toBe(50);
   }, 180_000);
 
-  it('scores with less lookahead on request (never higher: a narrower window of the same scores), and refuses more than the model\'s', () => {
-    const card = JSON.parse(readFileSync(join(MODELS, 'model-card.json'), 'utf8')) as { thresholds: { lookaheadFrames?: number } };
+  it("scores with less lookahead on request (never higher: a narrower window of the same scores), and refuses more than the model's", () => {
+    const card = JSON.parse(readFileSync(join(MODELS, 'model-card.json'), 'utf8')) as {
+      thresholds: { lookaheadFrames?: number };
+    };
     const calibrated = card.thresholds.lookaheadFrames ?? 0;
     type Out = { frames: { scores: number[] | null }[] };
     const full = JSON.parse(cli('score', SAMPLE, '--no-pose').out) as Out;

@@ -27,7 +27,6 @@ function cli(...args: string[]): Promise<{ code: number; stdout: string; stderr:
   });
 }
 
-
 /** Spawning tsx takes seconds on a loaded machine. */
 const SLOW = { timeout: 180_000 };
 
@@ -58,7 +57,9 @@ describe('decorum inspect', () => {
       body_chosen: '7',
       frames_without_body: 0,
       resampled: false,
-      warnings: ['2 bodies seen: 1 (4 frames), 7 (4 frames); kept body 7 (the most moving of those tracked at least half as long as the longest); the others are ignored'],
+      warnings: [
+        '2 bodies seen: 1 (4 frames), 7 (4 frames); kept body 7 (the most moving of those tracked at least half as long as the longest); the others are ignored',
+      ],
     });
   });
 
@@ -68,10 +69,16 @@ describe('decorum inspect', () => {
     writeFileSync(truncated, text.slice(0, text.length >> 1));
     const bad = await cli('inspect', truncated);
     expect(bad.code).toBe(2);
-    expect(bad.stderr).toMatch(new RegExp(`^decorum inspect: ${truncated}, line \\d+, frame \\d: truncated JSON[^\\n]*\\n$`));
+    expect(bad.stderr).toMatch(
+      new RegExp(`^decorum inspect: ${truncated}, line \\d+, frame \\d: truncated JSON[^\\n]*\\n$`),
+    );
     expect(bad.stdout).toBe('');
     const usage = await cli('inspect');
-    expect(usage).toMatchObject({ code: 2, stdout: '', stderr: 'decorum inspect: inspect takes exactly one file (see --help)\n' });
+    expect(usage).toMatchObject({
+      code: 2,
+      stdout: '',
+      stderr: 'decorum inspect: inspect takes exactly one file (see --help)\n',
+    });
   });
 
   it('answers --help and names a missing file', async () => {
@@ -105,7 +112,9 @@ describe('decorum convert', () => {
     const azure = join(dir, 'demopoint.json');
     writeFileSync(azure, collectText(writeAzureJson(real)));
     expect((await inProcess('convert', azure, '-o', join(dir, 'demopoint.bvh'))).code).toBe(0);
-    expect((await inProcess('convert', join(dir, 'demopoint.bvh'), '-o', join(dir, 'demopoint-back.json'))).code).toBe(0);
+    expect((await inProcess('convert', join(dir, 'demopoint.bvh'), '-o', join(dir, 'demopoint-back.json'))).code).toBe(
+      0,
+    );
     const original = await readRecordingFile(azure);
     expect(maxDifference(original, await readRecordingFile(join(dir, 'demopoint-back.json')))).toBeLessThan(1e-3);
   });
@@ -122,7 +131,9 @@ describe('decorum convert', () => {
   it('exits 2 for a bad output name (process)', SLOW, async () => {
     const r = await cli('convert', join(FIXTURES, 'bvh-mixamo-cm.bvh'), '-o', join(dir, 'x.txt'));
     expect(r.code).toBe(2);
-    expect(r.stderr).toMatch(/^decorum convert: cannot write .*x\.txt": the extension must be one of \.json, \.bvh, \.csv\n$/);
+    expect(r.stderr).toMatch(
+      /^decorum convert: cannot write .*x\.txt": the extension must be one of \.json, \.bvh, \.csv\n$/,
+    );
   });
 
   it('exits 2 for bad usage and bad input without touching existing files', async () => {

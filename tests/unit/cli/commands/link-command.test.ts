@@ -9,7 +9,11 @@ import { recordingFromLink } from '../../../../src/share/node/open-link.js';
 const root = new URL('../../../..', import.meta.url).pathname;
 const SAMPLE = 'public/samples/labanotation/Ges01_wavehand.csv';
 function cli(...args: string[]): { code: number; out: string; err: string } {
-  const r = spawnSync('npx', ['tsx', 'src/cli/decorum.ts', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 64 * 1024 * 1024 });
+  const r = spawnSync('npx', ['tsx', 'src/cli/decorum.ts', ...args], {
+    cwd: root,
+    encoding: 'utf8',
+    maxBuffer: 64 * 1024 * 1024,
+  });
   return { code: r.status ?? -1, out: r.stdout, err: r.stderr };
 }
 
@@ -33,7 +37,11 @@ describe('decorum link', () => {
     expect(src.code).toBe(0);
     const link = decodeLink(src.out.trim());
     expect(link.kind).toBe('source');
-    for (const args of [['--start', '4', '--end', '1'], ['--max-chars', '100'], ['--end', '999']]) {
+    for (const args of [
+      ['--start', '4', '--end', '1'],
+      ['--max-chars', '100'],
+      ['--end', '999'],
+    ]) {
       const bad = cli('link', SAMPLE, ...args);
       expect(bad.code).toBe(2);
       expect(bad.err.split('\n')[0]).toMatch(/^decorum link: /);
@@ -42,16 +50,31 @@ describe('decorum link', () => {
 });
 
 describe('links in the CLI', () => {
-  it('reads a source link\'s file from the app\'s public folder and cuts the clip', async () => {
+  it("reads a source link's file from the app's public folder and cuts the clip", async () => {
     const whole = await readRecordingFile(SAMPLE);
     const fragment = encodeSourceLink({
-      src: 'samples/labanotation/Ges01_wavehand.csv', frameCount: whole.frameCount, start: 10, end: 50,
-      settings: DEFAULT_SETTINGS, labels: null, playhead: 20, name: 'Ges01_wavehand.csv',
+      src: 'samples/labanotation/Ges01_wavehand.csv',
+      frameCount: whole.frameCount,
+      start: 10,
+      end: 50,
+      settings: DEFAULT_SETTINGS,
+      labels: null,
+      playhead: 20,
+      name: 'Ges01_wavehand.csv',
     });
     const { recording } = await recordingFromLink(fragment, `${root}public`);
     expect(recording.frameCount).toBe(40);
     expect(Array.from(recording.positions)).toEqual(Array.from(whole.positions.subarray(10 * 75, 50 * 75)));
-    const remote = encodeSourceLink({ src: 'https://example.org/a.json', frameCount: 10, start: 0, end: 10, settings: DEFAULT_SETTINGS, labels: null, playhead: 0, name: null });
+    const remote = encodeSourceLink({
+      src: 'https://example.org/a.json',
+      frameCount: 10,
+      start: 0,
+      end: 10,
+      settings: DEFAULT_SETTINGS,
+      labels: null,
+      playhead: 0,
+      name: null,
+    });
     await expect(recordingFromLink(remote)).rejects.toThrow(/does not download/);
   });
 });

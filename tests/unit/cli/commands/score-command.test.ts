@@ -54,11 +54,25 @@ describe('decorum score and convert --motion composed (trained models)', () => {
     const rec = await readRecordingFile(SAMPLE);
     expect(doc.fps).toBe(30);
     expect(doc.method).toBe('both');
-    const card = JSON.parse(readFileSync(join(DIR, 'model-card.json'), 'utf8')) as { thresholds: { lookaheadFrames?: number } };
+    const card = JSON.parse(readFileSync(join(DIR, 'model-card.json'), 'utf8')) as {
+      thresholds: { lookaheadFrames?: number };
+    };
     expect(doc.lookahead).toBe(card.thresholds.lookaheadFrames ?? 0);
     expect(doc.frames).toHaveLength(rec.frameCount);
     const f = doc.frames.find((x: { present: boolean }) => x.present);
-    expect(Object.keys(f)).toEqual(['i', 'present', 'idle', 'scores', 'baselineScores', 'flaggedJoints', 'flaggedParts', 'flaggedBy', 'segment', 'root', 'features']);
+    expect(Object.keys(f)).toEqual([
+      'i',
+      'present',
+      'idle',
+      'scores',
+      'baselineScores',
+      'flaggedJoints',
+      'flaggedParts',
+      'flaggedBy',
+      'segment',
+      'root',
+      'features',
+    ]);
     expect(f.scores).toHaveLength(25);
     expect(f.features).toHaveLength(75);
     expect(doc.summary.frames).toBe(rec.frameCount);
@@ -101,7 +115,12 @@ describe('decorum score and convert --motion composed (trained models)', () => {
           toSegment.push(jointStep(file, seg.frames, j, o, f.segment!.tau * FEATURE_SIZE));
           toInput.push(jointStep(file, input, j, o, o));
         }
-      } else if (f.present && !f.idle && f.flaggedParts.length === 0 && settled(f, PART_JOINTS.left_arm.concat(PART_JOINTS.right_arm))) {
+      } else if (
+        f.present &&
+        !f.idle &&
+        f.flaggedParts.length === 0 &&
+        settled(f, PART_JOINTS.left_arm.concat(PART_JOINTS.right_arm))
+      ) {
         for (const j of [...PART_JOINTS.left_arm, ...PART_JOINTS.right_arm]) live.push(jointStep(file, input, j, o, o));
       }
     }

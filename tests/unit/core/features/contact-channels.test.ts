@@ -1,5 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { CONTACT_CHANNELS, contactChannelRows, contactChannels } from '../../../../src/core/features/contact-channels.js';
+import {
+  CONTACT_CHANNELS,
+  contactChannelRows,
+  contactChannels,
+} from '../../../../src/core/features/contact-channels.js';
 import { faceProximityRows } from '../../../../src/core/features/face-proximity.js';
 import { decodePose, encodePose } from '../../../../src/core/features/pose-features.js';
 import { FEATURE_SIZE, J } from '../../../../src/core/skeleton/joints.js';
@@ -31,7 +35,7 @@ function channelsOf(scenario: string, seed: number): { during: Float32Array[]; c
   return { during, calm };
 }
 
-describe('contact channels (the reliability model\'s second input)', () => {
+describe("contact channels (the reliability model's second input)", () => {
   it('rise for crossed arms (both hands), crossed legs (both feet) and hands in pockets, and stay low at rest', () => {
     const cases: [string, (v: Float32Array) => number][] = [
       ['arms-crossed', (v) => Math.min(v[2]!, v[3]!)],
@@ -68,7 +72,10 @@ describe('contact channels (the reliability model\'s second input)', () => {
     let worst = 0;
     let faceDiff = 0;
     for (let f = 0; f < a.frames; f++) {
-      for (const [l, rr] of [[0, 1], [2, 3]] as const) {
+      for (const [l, rr] of [
+        [0, 1],
+        [2, 3],
+      ] as const) {
         worst = Math.max(worst, Math.abs(pa[f * C + l]! - pb[f * C + rr]!), Math.abs(pa[f * C + rr]! - pb[f * C + l]!));
       }
       // Crossed legs are one relation of both feet: the same value on both, and in the mirror image.
@@ -107,7 +114,7 @@ describe('legs crossed: the shins cross, not feet that are merely close', () => 
     expect(out[4]).toBe(out[5]);
     return out[4]!;
   }
-  const hip = 2 * DEFAULT_BONE_LENGTH[J.HipLeft]! / Math.hypot(1, 0.6); // rest hip width, 0.154 m
+  const hip = (2 * DEFAULT_BONE_LENGTH[J.HipLeft]!) / Math.hypot(1, 0.6); // rest hip width, 0.154 m
 
   it('stays near 0 standing apart, feet together, one foot ahead or toes on a line', () => {
     expect(legsChannel({ x: 0, z: 0 }, { x: 0, z: 0 })).toBeLessThan(0.01);
@@ -135,7 +142,8 @@ describe('contacts come from measured hand points only', () => {
     const rows = recordingFeatures(r.recording);
     const ch = contactChannelRows(rows.features, rows.frames);
     let best = 0;
-    for (let f = 0; f < rows.frames; f++) if (Math.max(ch[f * C]!, ch[f * C + 1]!) > Math.max(ch[best * C]!, ch[best * C + 1]!)) best = f;
+    for (let f = 0; f < rows.frames; f++)
+      if (Math.max(ch[f * C]!, ch[f * C + 1]!) > Math.max(ch[best * C]!, ch[best * C + 1]!)) best = f;
     const f = Float64Array.from(rows.features.subarray(best * FEATURE_SIZE, (best + 1) * FEATURE_SIZE));
     return { f, p: decodePose(f, { position: [0, 0, 0], heading: 0 }, DEFAULT_BONE_LENGTH) };
   }
@@ -189,7 +197,20 @@ describe('contacts come from measured hand points only', () => {
     contactChannels(f, 0, placed, 0, C, undefined, { flags, offset: 0 });
     // Only the wrist's distance to the hip is left (the arms are not crossed in a pocket).
     const wrist = 1 / (1 + Math.exp(-(0.1 - dist(p, J.WristLeft, J.HipLeft)) / 0.01));
-    expect(placed[2]).toBeCloseTo(Math.max(wrist, 1 / (1 + Math.exp(-(-Math.max(p[J.WristLeft * 3]! - p[J.SpineShoulder * 3]!, p[J.SpineShoulder * 3]! - p[J.WristRight * 3]!)) / 0.02))), 6);
+    expect(placed[2]).toBeCloseTo(
+      Math.max(
+        wrist,
+        1 /
+          (1 +
+            Math.exp(
+              -(-Math.max(
+                p[J.WristLeft * 3]! - p[J.SpineShoulder * 3]!,
+                p[J.SpineShoulder * 3]! - p[J.WristRight * 3]!,
+              )) / 0.02,
+            )),
+      ),
+      6,
+    );
     expect(placed[2]).toBeLessThan(measured[2]!);
     // The other hand and the other channels do not depend on the left Hand's flag.
     for (const c of [0, 1, 3, 4, 5]) expect(placed[c]).toBe(measured[c]);
@@ -199,8 +220,11 @@ describe('contacts come from measured hand points only', () => {
     const r = generate({ scenario: 'nose-scratch', seconds: 10, seed: 5, noise: false });
     const rows = recordingFeatures(r.recording);
     const flags = new Uint8Array(rows.frames * 25).fill(1);
-    expect(contactChannelRows(rows.features, rows.frames, C, flags)).toEqual(contactChannelRows(rows.features, rows.frames));
-    for (let f = 0; f < rows.frames; f++) for (const j of [J.HandTipLeft, J.HandTipRight, J.ThumbLeft, J.ThumbRight]) flags[f * 25 + j] = 0;
+    expect(contactChannelRows(rows.features, rows.frames, C, flags)).toEqual(
+      contactChannelRows(rows.features, rows.frames),
+    );
+    for (let f = 0; f < rows.frames; f++)
+      for (const j of [J.HandTipLeft, J.HandTipRight, J.ThumbLeft, J.ThumbRight]) flags[f * 25 + j] = 0;
     const masked = contactChannelRows(rows.features, rows.frames, C, flags);
     const scratch = new Float64Array(FEATURE_SIZE);
     for (const f of [0, Math.floor(rows.frames / 2), rows.frames - 1]) {

@@ -1,10 +1,14 @@
 import { describe, expect, it } from 'vitest';
-import { FACE_PROXIMITY_CHANNELS, faceProximity, faceProximityRows } from '../../../../src/core/features/face-proximity.js';
+import {
+  FACE_PROXIMITY_CHANNELS,
+  faceProximity,
+  faceProximityRows,
+} from '../../../../src/core/features/face-proximity.js';
 import { generate } from '../../../../src/synth/generate.js';
 import { mirrorRecording } from '../../../../src/training/dataset-plan.js';
 import { recordingFeatures } from '../../../../src/training/recording-features.js';
 
-describe('face proximity (the reliability model\'s second input)', () => {
+describe("face proximity (the reliability model's second input)", () => {
   it('is high while a hand scratches the nose and near zero with the hands at rest', () => {
     const r = generate({ scenario: 'nose-scratch', seconds: 30, seed: 4, noise: false, hand: 'right' });
     const rows = recordingFeatures(r.recording);

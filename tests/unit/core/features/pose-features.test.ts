@@ -14,7 +14,11 @@ function randomPose(seed: number): Float64Array {
   let s = seed;
   const rnd = () => ((s = (s * 1664525 + 1013904223) >>> 0) / 2 ** 32) * 2 - 1;
   const f = new Float64Array(FEATURE_SIZE).map(() => rnd() * 0.8);
-  return decodePose(f, { position: [rnd(), 1 + rnd() * 0.1, rnd()], heading: rnd() * 3 }, DEFAULT_BONE_LENGTH) as Float64Array;
+  return decodePose(
+    f,
+    { position: [rnd(), 1 + rnd() * 0.1, rnd()], heading: rnd() * 3 },
+    DEFAULT_BONE_LENGTH,
+  ) as Float64Array;
 }
 
 describe('pose features', () => {
@@ -52,7 +56,10 @@ describe('pose features', () => {
   });
 
   it('real Kinect v2 frames round-trip within 1 mm', () => {
-    const rec = readKinectReaderCsvText(readFileSync(new URL('Ges01_wavehand.csv', SHARED), 'utf8'), 'Ges01_wavehand.csv');
+    const rec = readKinectReaderCsvText(
+      readFileSync(new URL('Ges01_wavehand.csv', SHARED), 'utf8'),
+      'Ges01_wavehand.csv',
+    );
     for (let i = 0; i < rec.frameCount; i += 10) {
       const pos = rec.positions.subarray(i * 75, i * 75 + 75);
       const f = new Float64Array(FEATURE_SIZE);

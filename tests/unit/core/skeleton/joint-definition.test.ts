@@ -7,7 +7,13 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { encodePose } from '../../../../src/core/features/pose-features.js';
 import {
-  applyJointDefinition, DEFINED_JOINTS, isMeasured, measuredSlots, NECK_PER_TRUNK, PLACED_CONFIDENCE, SPINE_MID_AT,
+  applyJointDefinition,
+  DEFINED_JOINTS,
+  isMeasured,
+  measuredSlots,
+  NECK_PER_TRUNK,
+  PLACED_CONFIDENCE,
+  SPINE_MID_AT,
 } from '../../../../src/core/skeleton/joint-definition.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, PART_NAMES } from '../../../../src/core/skeleton/joints.js';
 import { placeCollapsedJoints } from '../../../../src/io/place-missing-joints.js';
@@ -15,7 +21,10 @@ import { readRecording } from '../../../../src/io/read-recording.js';
 import { MeasuredEvidence, evidenceOf } from '../../../../src/pipeline/measured-evidence.js';
 import type { ContactKind } from '../../../../src/core/features/contact-channels.js';
 
-const GES01 = readFileSync(new URL('../../../../public/samples/labanotation/Ges01_wavehand.csv', import.meta.url), 'utf8');
+const GES01 = readFileSync(
+  new URL('../../../../public/samples/labanotation/Ges01_wavehand.csv', import.meta.url),
+  'utf8',
+);
 const v = (p: ArrayLike<number>, j: number): number[] => [p[j * 3]!, p[j * 3 + 1]!, p[j * 3 + 2]!];
 const dist = (a: number[], b: number[]): number => Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!);
 
@@ -55,7 +64,7 @@ describe('joint definition', () => {
     put(J.Head, 0.2 * Math.sin(tilt), 1.48 + 0.2 * Math.cos(tilt), 0);
     put(J.Neck, 0.1 * Math.sin(tilt), 1.48 + 0.1 * Math.cos(tilt), 0);
     put(J.SpineMid, 0.02, 1.25, -0.03); // a lumbar point off the line, as Kinect v1's "Spine"
-    put(J.SpineShoulder, 0, 1.40, 0.02); // Azure's SPINE_CHEST, below the base of the neck
+    put(J.SpineShoulder, 0, 1.4, 0.02); // Azure's SPINE_CHEST, below the base of the neck
     const conf = new Float64Array(JOINT_COUNT).fill(1);
     conf[J.ShoulderRight] = 0.5;
     conf[J.HipLeft] = 0.2; // with the right hip at 1: SpineBase 0.6

@@ -47,9 +47,11 @@ function models(): Models {
   }
   const seg: MotionSegment = { index: 0, name: 'idle-a', frames, length: 90, idle: true };
   return {
-    reliability: new BentArm(), selector: new Always(),
+    reliability: new BentArm(),
+    selector: new Always(),
     library: { segments: [seg], channelScale: new Float32Array(FEATURE_SIZE).fill(0.5) },
-    thresholds: { joint: new Float32Array(JOINT_COUNT).fill(1) }, card: {},
+    thresholds: { joint: new Float32Array(JOINT_COUNT).fill(1) },
+    card: {},
   };
 }
 
@@ -68,7 +70,8 @@ describe('a blend into the library', () => {
     const { frames } = await scoreRecording(rec, m, DEFAULT_SETTINGS);
     expect(frames[first]!.segment).not.toBeNull();
     let worst = 0;
-    for (let t = first; t < first + 30; t++) worst = Math.max(worst, jointStep(frames[t]!.features, frames[t - 1]!.features, J.HandTipRight));
+    for (let t = first; t < first + 30; t++)
+      worst = Math.max(worst, jointStep(frames[t]!.features, frames[t - 1]!.features, J.HandTipRight));
     // The 1.5 rad offset fades at the motions' own pace, not in a frame or two at the glitch's.
     expect(worst).toBeLessThan(0.35);
   });
@@ -82,13 +85,40 @@ describe('decorum score: the output summary', () => {
     const sample = new URL('../../../../public/samples/generated/nose-scratch-left.json', import.meta.url).pathname;
     const spy = vi.spyOn(process.stderr, 'write').mockImplementation(() => true);
     try {
-      expect(await runCli(['score', sample, '--models', process.env.DECORUM_MODELS ?? REPO_MODELS_DIR, '--no-pose', '-o', out])).toBe(0);
+      expect(
+        await runCli([
+          'score',
+          sample,
+          '--models',
+          process.env.DECORUM_MODELS ?? REPO_MODELS_DIR,
+          '--no-pose',
+          '-o',
+          out,
+        ]),
+      ).toBe(0);
     } finally {
       spy.mockRestore();
     }
     const doc = JSON.parse(readFileSync(out, 'utf8'));
-    expect(Object.keys(doc.summary)).toEqual(['frames', 'present', 'idle', 'flagged', 'parts', 'byMethod', 'replacements', 'segments', 'method', 'output']);
-    expect(Object.keys(doc.summary.output)).toEqual(['flaggedFrames', 'worstSeamStepRatio', 'addedGestures', 'interpenetrationFrames', 'footSlideMm']);
+    expect(Object.keys(doc.summary)).toEqual([
+      'frames',
+      'present',
+      'idle',
+      'flagged',
+      'parts',
+      'byMethod',
+      'replacements',
+      'segments',
+      'method',
+      'output',
+    ]);
+    expect(Object.keys(doc.summary.output)).toEqual([
+      'flaggedFrames',
+      'worstSeamStepRatio',
+      'addedGestures',
+      'interpenetrationFrames',
+      'footSlideMm',
+    ]);
     for (const v of Object.values(doc.summary.output)) expect(Number.isFinite(v)).toBe(true);
     expect(doc.summary.output.flaggedFrames).toBeLessThanOrEqual(doc.summary.frames);
   }, 60_000);

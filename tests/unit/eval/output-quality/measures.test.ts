@@ -12,8 +12,20 @@ import { FEATURE_SIZE, J, JOINT_COUNT, PART_COUNT, PART_NAMES } from '../../../.
 import type { PartName } from '../../../../src/core/skeleton/joints.js';
 import type { MotionSegment } from '../../../../src/models/model-types.js';
 import {
-  OutputRecorder, addedGestureFrames, addressingGesture, armPenetration, calmEpisodes, footSlide, inputTrack,
-  interpenetration, jointAccelerations, jointSteps, judgeMotion, percentile, restPose, segmentDistance,
+  OutputRecorder,
+  addedGestureFrames,
+  addressingGesture,
+  armPenetration,
+  calmEpisodes,
+  footSlide,
+  inputTrack,
+  interpenetration,
+  jointAccelerations,
+  jointSteps,
+  judgeMotion,
+  percentile,
+  restPose,
+  segmentDistance,
 } from '../../../../src/eval/output-quality/index.js';
 import type { JudgedFrame, OutputTrack } from '../../../../src/eval/output-quality/index.js';
 import { FPS, ROOT, placeRightArm, positionsOf, standingFeatures } from '../../pipeline/pipeline-fixtures.js';
@@ -22,7 +34,14 @@ import { FPS, ROOT, placeRightArm, positionsOf, standingFeatures } from '../../p
 
 /** An input recording of the given feature rows (FK with adult bones at ROOT, or per-frame roots). */
 function recordingOf(rows: Float64Array[], roots?: RootTransform[]): Recording {
-  const rec = emptyRecording(rows.length, { format: 'test', bodiesSeen: ['1'], bodyChosen: '1', sourceFps: FPS, resampled: false, warnings: [] });
+  const rec = emptyRecording(rows.length, {
+    format: 'test',
+    bodiesSeen: ['1'],
+    bodyChosen: '1',
+    sourceFps: FPS,
+    resampled: false,
+    warnings: [],
+  });
   rows.forEach((f, i) => {
     rec.positions.set(positionsOf(f, roots?.[i] ?? ROOT), i * FEATURE_SIZE);
     rec.present[i] = 1;
@@ -48,9 +67,14 @@ function outputOf(rec: Recording, shown: Shown[]): OutputTrack {
     const offsets = new Float32Array(JOINT_COUNT);
     for (const j of s.blending ?? []) offsets[j] = 0.1;
     const f: JudgedFrame = {
-      i, present: true, idle: false, partFlags,
+      i,
+      present: true,
+      idle: false,
+      partFlags,
       segment: s.segment ?? (s.replaced?.length ? { index: 0, name: 'idle-a', tau: i } : null),
-      features: Float32Array.from(s.features), root: s.root ?? ROOT, offsets,
+      features: Float32Array.from(s.features),
+      root: s.root ?? ROOT,
+      offsets,
     };
     r.add(f);
   });
@@ -110,15 +134,23 @@ describe('no seam', () => {
   const rows = standing(n);
   const rec = recordingOf(rows);
   /** The output: the input, with the right arm from a segment from frame 20 on, its elbow `drop` rad further down. */
-  const shown = (drop: (t: number) => number, blendFrames: number): Shown[] => rows.map((f, t) => {
-    if (t < 20) return { features: f };
-    const g = Float64Array.from(f);
-    g[J.ElbowRight * 3 + 2] = g[J.ElbowRight * 3 + 2]! + drop(t);
-    return { features: g, replaced: ['right_arm'], blending: t < 20 + blendFrames ? [J.ElbowRight] : [] };
-  });
+  const shown = (drop: (t: number) => number, blendFrames: number): Shown[] =>
+    rows.map((f, t) => {
+      if (t < 20) return { features: f };
+      const g = Float64Array.from(f);
+      g[J.ElbowRight * 3 + 2] = g[J.ElbowRight * 3 + 2]! + drop(t);
+      return { features: g, replaced: ['right_arm'], blending: t < 20 + blendFrames ? [J.ElbowRight] : [] };
+    });
 
-  it('a switch that jumps 0.5 rad in a frame is far over the joint\'s own p99', () => {
-    const r = judgeMotion(inputTrack(rec), outputOf(rec, shown(() => 0.5, 0)), []);
+  it("a switch that jumps 0.5 rad in a frame is far over the joint's own p99", () => {
+    const r = judgeMotion(
+      inputTrack(rec),
+      outputOf(
+        rec,
+        shown(() => 0.5, 0),
+      ),
+      [],
+    );
     expect(r.worstSeam?.joint).toBe('ElbowRight');
     expect(r.worstSeam?.frame).toBe(20);
     expect(r.summary.worstSeamStepRatio).toBeGreaterThan(50);
@@ -129,19 +161,35 @@ describe('no seam', () => {
     const back = shown(() => 0.5, 0).map((s, t): Shown => (t >= 40 ? { features: rows[t]! } : s));
     const r = judgeMotion(inputTrack(rec), outputOf(rec, back), []);
     expect(r.frameScore[40]).toBeGreaterThan(50);
-    const atEnd = judgeMotion(inputTrack(rec), outputOf(rec, back.map((s, t) => (t < 40 && t >= 20 ? { ...s, features: rows[t]!.map((v, c) => (c === J.ElbowRight * 3 + 2 ? v + 0.5 * Math.min(1, (t - 19) / 20) : v)) } : s))), []);
+    const atEnd = judgeMotion(
+      inputTrack(rec),
+      outputOf(
+        rec,
+        back.map((s, t) =>
+          t < 40 && t >= 20
+            ? {
+                ...s,
+                features: rows[t]!.map((v, c) =>
+                  c === J.ElbowRight * 3 + 2 ? v + 0.5 * Math.min(1, (t - 19) / 20) : v,
+                ),
+              }
+            : s,
+        ),
+      ),
+      [],
+    );
     expect(atEnd.worstSeam?.frame).toBe(40);
     expect(atEnd.summary.worstSeamStepRatio).toBeGreaterThan(50);
   });
 
   it('a blend that eases over 30 frames stays within it', () => {
-    const ease = (t: number): number => 0.08 * (1 - Math.cos((Math.PI * Math.min(30, t - 20 + 1)) / 30)) / 2;
+    const ease = (t: number): number => (0.08 * (1 - Math.cos((Math.PI * Math.min(30, t - 20 + 1)) / 30))) / 2;
     const r = judgeMotion(inputTrack(rec), outputOf(rec, shown(ease, 30)), []);
     expect(r.summary.worstSeamStepRatio).toBeGreaterThan(0);
     expect(r.summary.worstSeamStepRatio).toBeLessThanOrEqual(1);
   });
 
-  it('a live joint moving fast is the operator\'s own motion, not a seam', () => {
+  it("a live joint moving fast is the operator's own motion, not a seam", () => {
     const fast = rows.map((f, t) => {
       const g = Float64Array.from(f);
       if (t === 40) g[J.KneeLeft * 3] = 0.5;
@@ -160,14 +208,18 @@ describe('interpenetration', () => {
   });
 
   it('finds a forearm through the torso, and none in a standing pose or a hand on the chest', () => {
-    const through = positionsOf(armAt(0, (p) => {
-      const s = readVec3(p, J.SpineMid);
-      return [s[0] + 0.05, s[1] + 0.05, s[2] - 0.02]; // wrist behind the spine line: the forearm crosses it
-    }));
-    const onChest = positionsOf(armAt(0, (p) => {
-      const s = readVec3(p, J.SpineShoulder);
-      return [s[0] + 0.02, s[1] - 0.12, s[2] + 0.12]; // wrist on the chest, in front of the line
-    }));
+    const through = positionsOf(
+      armAt(0, (p) => {
+        const s = readVec3(p, J.SpineMid);
+        return [s[0] + 0.05, s[1] + 0.05, s[2] - 0.02]; // wrist behind the spine line: the forearm crosses it
+      }),
+    );
+    const onChest = positionsOf(
+      armAt(0, (p) => {
+        const s = readVec3(p, J.SpineShoulder);
+        return [s[0] + 0.02, s[1] - 0.12, s[2] + 0.12]; // wrist on the chest, in front of the line
+      }),
+    );
     expect(armPenetration(through, 'right')).toBeGreaterThan(0);
     expect(armPenetration(onChest, 'right')).toBeLessThan(0);
     expect(armPenetration(positionsOf(standingFeatures(0)), 'right')).toBeLessThan(0);
@@ -194,23 +246,46 @@ describe('foot slide', () => {
   const n = 20;
   const rows = standing(n);
   /** The shown body moves 5 mm a frame sideways from frame 5 on. */
-  const sliding = (t: number): RootTransform => ({ position: [ROOT.position[0] + 0.005 * Math.max(0, t - 5), ROOT.position[1], ROOT.position[2]], heading: 0 });
+  const sliding = (t: number): RootTransform => ({
+    position: [ROOT.position[0] + 0.005 * Math.max(0, t - 5), ROOT.position[1], ROOT.position[2]],
+    heading: 0,
+  });
 
   it('adds up how far a replaced leg slides while the operator stands planted', () => {
     const rec = recordingOf(rows);
-    const out = outputOf(rec, rows.map((f, t) => ({ features: f, root: sliding(t), replaced: ['left_leg'] as PartName[] })));
+    const out = outputOf(
+      rec,
+      rows.map((f, t) => ({ features: f, root: sliding(t), replaced: ['left_leg'] as PartName[] })),
+    );
     const s = footSlide(inputTrack(rec), out);
     expect(s.worstMm).toBeCloseTo(5 * (n - 6), 1);
     expect(judgeMotion(inputTrack(rec), out, []).summary.footSlideMm).toBeCloseTo(5 * (n - 6), 0);
   });
 
-  it('is nothing while the leg follows the input, or while the operator\'s own foot moves', () => {
+  it("is nothing while the leg follows the input, or while the operator's own foot moves", () => {
     const rec = recordingOf(rows);
-    expect(footSlide(inputTrack(rec), outputOf(rec, rows.map((f, t) => ({ features: f, root: sliding(t) })))).worstMm).toBe(0);
-    const walking = recordingOf(rows, rows.map((_, t) => ({ position: [ROOT.position[0] + 0.02 * t, ROOT.position[1], ROOT.position[2]], heading: 0 })));
+    expect(
+      footSlide(
+        inputTrack(rec),
+        outputOf(
+          rec,
+          rows.map((f, t) => ({ features: f, root: sliding(t) })),
+        ),
+      ).worstMm,
+    ).toBe(0);
+    const walking = recordingOf(
+      rows,
+      rows.map((_, t) => ({ position: [ROOT.position[0] + 0.02 * t, ROOT.position[1], ROOT.position[2]], heading: 0 })),
+    );
     // The shown body moves 3 cm a frame, the walking operator 2: faster, but no planted foot to slide off.
-    const faster = (t: number): RootTransform => ({ position: [ROOT.position[0] + 0.03 * t, ROOT.position[1], ROOT.position[2]], heading: 0 });
-    const out = outputOf(walking, rows.map((f, t) => ({ features: f, root: faster(t), replaced: ['left_leg'] as PartName[] })));
+    const faster = (t: number): RootTransform => ({
+      position: [ROOT.position[0] + 0.03 * t, ROOT.position[1], ROOT.position[2]],
+      heading: 0,
+    });
+    const out = outputOf(
+      walking,
+      rows.map((f, t) => ({ features: f, root: faster(t), replaced: ['left_leg'] as PartName[] })),
+    );
     expect(footSlide(inputTrack(walking), out).worstMm).toBe(0);
   });
 });
@@ -221,13 +296,17 @@ describe('calm', () => {
   const n = 150;
   const rows = standing(n);
   const rec = recordingOf(rows);
-  const raised = (t: number): Float64Array => armAt(t / FPS, (p) => {
-    const s = readVec3(p, J.ShoulderRight);
-    return [s[0] - 0.1, s[1] + 0.35, s[2] + 0.1];
-  });
+  const raised = (t: number): Float64Array =>
+    armAt(t / FPS, (p) => {
+      const s = readVec3(p, J.ShoulderRight);
+      return [s[0] - 0.1, s[1] + 0.35, s[2] + 0.1];
+    });
 
   it('a replaced hand that rises above anything the operator did in the seconds before', () => {
-    const out = outputOf(rec, rows.map((f, t): Shown => (t >= 100 ? { features: raised(t), replaced: ['right_arm'] } : { features: f })));
+    const out = outputOf(
+      rec,
+      rows.map((f, t): Shown => (t >= 100 ? { features: raised(t), replaced: ['right_arm'] } : { features: f })),
+    );
     const [e] = calmEpisodes(inputTrack(rec), out);
     expect(e).toMatchObject({ part: 'right_arm', start: 100, end: n - 1 });
     expect(e!.handRiseM).toBeGreaterThan(0.5);
@@ -235,7 +314,12 @@ describe('calm', () => {
 
   it('a replaced hand that stays where the operator held theirs rises by nothing and moves no faster', () => {
     const up = recordingOf(rows.map((_, t) => raised(t)));
-    const out = outputOf(up, rows.map((_, t): Shown => (t >= 100 ? { features: raised(t), replaced: ['right_arm'] } : { features: raised(t) })));
+    const out = outputOf(
+      up,
+      rows.map(
+        (_, t): Shown => (t >= 100 ? { features: raised(t), replaced: ['right_arm'] } : { features: raised(t) }),
+      ),
+    );
     const [e] = calmEpisodes(inputTrack(up), out);
     expect(e!.handRiseM).toBeLessThan(0.005);
     expect(e!.speedRatio).toBeLessThanOrEqual(1);
@@ -266,31 +350,59 @@ describe('added gestures', () => {
   const idle = segment(0, 'idle-a', standing(30), true);
 
   it('counts a replaced arm waving while the operator stands still', () => {
-    const wave = segment(1, 'wave-a', Array.from({ length: n }, (_, t) => waving(t, false)));
-    const out = outputOf(rec, rows.map((f, t): Shown => {
-      const g = Float64Array.from(f);
-      g.set(wave.frames.subarray(t * FEATURE_SIZE + J.ShoulderRight * 3, t * FEATURE_SIZE + J.ShoulderRight * 3 + 12), J.ShoulderRight * 3);
-      return { features: g, replaced: ['right_arm'], segment: { index: 1, name: 'wave-a', tau: t } };
-    }));
+    const wave = segment(
+      1,
+      'wave-a',
+      Array.from({ length: n }, (_, t) => waving(t, false)),
+    );
+    const out = outputOf(
+      rec,
+      rows.map((f, t): Shown => {
+        const g = Float64Array.from(f);
+        g.set(
+          wave.frames.subarray(t * FEATURE_SIZE + J.ShoulderRight * 3, t * FEATURE_SIZE + J.ShoulderRight * 3 + 12),
+          J.ShoulderRight * 3,
+        );
+        return { features: g, replaced: ['right_arm'], segment: { index: 1, name: 'wave-a', tau: t } };
+      }),
+    );
     const added = addedGestureFrames(inputTrack(rec), out, [idle, wave], restPose([idle, wave])!);
     expect(Array.from(added).every((a) => a === 1)).toBe(true);
     expect(judgeMotion(inputTrack(rec), out, [idle, wave]).summary.addedGestures).toBe(n);
   });
 
   it('does not count the same arm from a segment that addresses nobody, or a gesture the operator makes', () => {
-    const talk = segment(1, 'talk-a', Array.from({ length: n }, (_, t) => waving(t, false)));
-    const asTalk = outputOf(rec, rows.map((f): Shown => ({ features: f, replaced: ['right_arm'], segment: { index: 1, name: 'talk-a', tau: 0 } })));
+    const talk = segment(
+      1,
+      'talk-a',
+      Array.from({ length: n }, (_, t) => waving(t, false)),
+    );
+    const asTalk = outputOf(
+      rec,
+      rows.map((f): Shown => ({ features: f, replaced: ['right_arm'], segment: { index: 1, name: 'talk-a', tau: 0 } })),
+    );
     expect(judgeMotion(inputTrack(rec), asTalk, [idle, talk]).summary.addedGestures).toBe(0);
     // Both arms wave in the segment; the operator waves with the left, the right is replaced.
-    const wave = segment(1, 'wave-a', Array.from({ length: n }, (_, t) => waving(t, true)));
-    const leftWaving = recordingOf(Array.from({ length: n }, (_, t) => {
-      const f = standingFeatures(t / FPS);
-      f[J.ElbowLeft * 3 + 2] = 0.6;
-      return f;
-    }));
-    const out = outputOf(leftWaving, Array.from({ length: n }, (_, t) => ({
-      features: waving(t, true), replaced: ['right_arm'] as PartName[], segment: { index: 1, name: 'wave-a', tau: t },
-    })));
+    const wave = segment(
+      1,
+      'wave-a',
+      Array.from({ length: n }, (_, t) => waving(t, true)),
+    );
+    const leftWaving = recordingOf(
+      Array.from({ length: n }, (_, t) => {
+        const f = standingFeatures(t / FPS);
+        f[J.ElbowLeft * 3 + 2] = 0.6;
+        return f;
+      }),
+    );
+    const out = outputOf(
+      leftWaving,
+      Array.from({ length: n }, (_, t) => ({
+        features: waving(t, true),
+        replaced: ['right_arm'] as PartName[],
+        segment: { index: 1, name: 'wave-a', tau: t },
+      })),
+    );
     expect(judgeMotion(inputTrack(leftWaving), out, [idle, wave]).summary.addedGestures).toBe(0);
   });
 });
@@ -305,12 +417,34 @@ describe('judgeMotion', () => {
       const s = readVec3(p, J.SpineMid);
       return [s[0] + 0.05, s[1] + 0.05, s[2] - 0.02];
     });
-    const r = judgeMotion(inputTrack(rec), outputOf(rec, rows.map((f, t): Shown => (t === 7 ? { features: bad, replaced: ['right_arm'] } : { features: f }))), []);
+    const r = judgeMotion(
+      inputTrack(rec),
+      outputOf(
+        rec,
+        rows.map((f, t): Shown => (t === 7 ? { features: bad, replaced: ['right_arm'] } : { features: f })),
+      ),
+      [],
+    );
     expect(r.worst).toMatchObject({ frame: 7 });
     expect(['interpenetration', 'seam']).toContain(r.worst!.measure);
     expect(r.frameScore[7]).toBeGreaterThan(2);
-    expect(r.summary).toEqual({ flaggedFrames: 0, worstSeamStepRatio: expect.any(Number), addedGestures: 0, interpenetrationFrames: 1, footSlideMm: 0 });
-    expect(() => judgeMotion(inputTrack(recordingOf(standing(9))), outputOf(rec, rows.map((f) => ({ features: f }))), [])).toThrow(/9 frames/);
+    expect(r.summary).toEqual({
+      flaggedFrames: 0,
+      worstSeamStepRatio: expect.any(Number),
+      addedGestures: 0,
+      interpenetrationFrames: 1,
+      footSlideMm: 0,
+    });
+    expect(() =>
+      judgeMotion(
+        inputTrack(recordingOf(standing(9))),
+        outputOf(
+          rec,
+          rows.map((f) => ({ features: f })),
+        ),
+        [],
+      ),
+    ).toThrow(/9 frames/);
     const r2 = new OutputRecorder(rec);
     expect(() => r2.finish()).toThrow(/only 0 of 10/);
   });
@@ -326,12 +460,28 @@ describe('the model card section', () => {
       const s = readVec3(p, J.SpineMid);
       return [s[0] + 0.05, s[1] + 0.05, s[2] - 0.02];
     });
-    const report = judgeMotion(inputTrack(rec), outputOf(rec, rows.map((f, t): Shown => (t === 6 ? { features: bad, replaced: ['right_arm'] } : { features: f }))), []);
+    const report = judgeMotion(
+      inputTrack(rec),
+      outputOf(
+        rec,
+        rows.map((f, t): Shown => (t === 6 ? { features: bad, replaced: ['right_arm'] } : { features: f })),
+      ),
+      [],
+    );
     const row = outputQualityRow('nose scratching', [{ name: 'synth/test/nose-scratch/1', fps: FPS, report }]);
-    expect(row).toMatchObject({ recordings: 1, frames: 10, interpenetrationFrames: 1, worst: { recording: 'synth/test/nose-scratch/1', time: 0.2 } });
-    const md = renderModelCard({ evaluation: { outputQuality: { scenarios: [row], real: [outputQualityRow('Ges01_wavehand', [])] } } });
+    expect(row).toMatchObject({
+      recordings: 1,
+      frames: 10,
+      interpenetrationFrames: 1,
+      worst: { recording: 'synth/test/nose-scratch/1', time: 0.2 },
+    });
+    const md = renderModelCard({
+      evaluation: { outputQuality: { scenarios: [row], real: [outputQualityRow('Ges01_wavehand', [])] } },
+    });
     expect(md).toContain('## The corrected motion (output quality)');
-    expect(md).toMatch(/\| nose scratching \| 1 \| 10 \| 1 \| 0 \(0\.000\) \| [\d.]+ \(\w+, synth\/test\/nose-scratch\/1 at 0\.\d s\) \| 0 \| 1 \|/);
+    expect(md).toMatch(
+      /\| nose scratching \| 1 \| 10 \| 1 \| 0 \(0\.000\) \| [\d.]+ \(\w+, synth\/test\/nose-scratch\/1 at 0\.\d s\) \| 0 \| 1 \|/,
+    );
     expect(md).toContain('| Ges01_wavehand | 0 | 0 |');
     expect(renderModelCard({ evaluation: {} })).not.toContain('output quality');
   });

@@ -11,7 +11,17 @@ import { collectText } from '../../../../src/io/azure-json-writer.js';
 import { readRecordingFile } from '../../../../src/io/node/read-recording-file.js';
 import { Pose } from '../../../../src/io/source-views/common.js';
 import {
-  asAzure, asBvh, asKinect1, asKinect2, asSource, asWebcam, azurePoints, BVH_RIG, DEFAULT_DEPTH_NOISE_M, SOURCE_VIEWS, writeRigBvh,
+  asAzure,
+  asBvh,
+  asKinect1,
+  asKinect2,
+  asSource,
+  asWebcam,
+  azurePoints,
+  BVH_RIG,
+  DEFAULT_DEPTH_NOISE_M,
+  SOURCE_VIEWS,
+  writeRigBvh,
 } from '../../../../src/io/source-views/index.js';
 
 /** A real Kinect v2 recording (Labanotation Suite, MIT): 156 frames, two of them filled, 13 joints inferred. */
@@ -22,10 +32,17 @@ beforeAll(async () => {
 });
 
 const LIMBS = (['Left', 'Right'] as const).flatMap((s) => [
-  J[`Shoulder${s}`], J[`Elbow${s}`], J[`Wrist${s}`], J[`Hip${s}`], J[`Knee${s}`], J[`Ankle${s}`], J[`Foot${s}`],
+  J[`Shoulder${s}`],
+  J[`Elbow${s}`],
+  J[`Wrist${s}`],
+  J[`Hip${s}`],
+  J[`Knee${s}`],
+  J[`Ankle${s}`],
+  J[`Foot${s}`],
 ]);
 const HANDS = [J.HandLeft, J.HandRight];
-const at = (r: Recording, f: number, j: number): Vec3 => readVec3(r.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE), j);
+const at = (r: Recording, f: number, j: number): Vec3 =>
+  readVec3(r.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE), j);
 const hipsMid = (r: Recording, f: number): Vec3 => {
   const a = at(r, f, J.HipLeft);
   const b = at(r, f, J.HipRight);
@@ -72,8 +89,13 @@ describe('asKinect2', () => {
     expect(out.confidence).toEqual(rec.confidence);
   });
 
-  it('puts the frames back on the input\'s when the recording starts without a body', async () => {
-    const late: Recording = { ...rec, present: rec.present.slice(), positions: rec.positions.slice(), confidence: rec.confidence.slice() };
+  it("puts the frames back on the input's when the recording starts without a body", async () => {
+    const late: Recording = {
+      ...rec,
+      present: rec.present.slice(),
+      positions: rec.positions.slice(),
+      confidence: rec.confidence.slice(),
+    };
     for (let f = 0; f < 20; f++) {
       late.present[f] = 0;
       late.positions.fill(0, f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE);
@@ -87,7 +109,7 @@ describe('asKinect2', () => {
 });
 
 describe('asAzure', () => {
-  it('places Azure\'s own points where the SDK figure has them', () => {
+  it("places Azure's own points where the SDK figure has them", () => {
     const f = 60;
     const pos = rec.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE);
     const F: Quat[] = new Array<Quat>(JOINT_COUNT);
@@ -119,7 +141,12 @@ describe('asAzure', () => {
     expect(dot(sub(A('CLAVICLE_RIGHT'), ss), left)).toBeLessThan(-0.01);
     expect(distance(A('CLAVICLE_LEFT'), ss)).toBeLessThan(distance(pose.at(J.ShoulderLeft), ss) / 2);
     // Copied points.
-    for (const [a, j] of [['HEAD', J.Head], ['HAND_RIGHT', J.HandRight], ['KNEE_LEFT', J.KneeLeft], ['THUMB_LEFT', J.ThumbLeft]] as const) {
+    for (const [a, j] of [
+      ['HEAD', J.Head],
+      ['HAND_RIGHT', J.HandRight],
+      ['KNEE_LEFT', J.KneeLeft],
+      ['THUMB_LEFT', J.ThumbLeft],
+    ] as const) {
       expect(A(a)).toEqual(pose.at(j));
     }
     // Face: nose and eyes in front of the head (the head frame's forward is the body's, roughly), ears at its sides.
@@ -139,7 +166,8 @@ describe('asAzure', () => {
       expect(gap(rec, out, j).max, JOINT_NAMES[j]).toBeLessThan(1e-5);
     }
     for (const j of [...LIMBS, ...HANDS]) {
-      for (let f = 0; f < rec.frameCount; f++) expect(out.confidence[f * JOINT_COUNT + j]).toBe(rec.confidence[f * JOINT_COUNT + j]);
+      for (let f = 0; f < rec.frameCount; f++)
+        expect(out.confidence[f * JOINT_COUNT + j]).toBe(rec.confidence[f * JOINT_COUNT + j]);
     }
     expect(rec.confidence.some((c) => c === 0.5)).toBe(true);
   });
@@ -150,20 +178,43 @@ describe('asBvh', () => {
     const text = collectText(writeRigBvh(rec));
     const joints = [...text.matchAll(/^\s*(?:ROOT|JOINT) (\S+)$/gm)].map((m) => m[1]);
     expect(joints).toEqual([
-      'Hips', 'Spine', 'Spine1', 'Spine2', 'Neck', 'Head',
-      'LeftShoulder', 'LeftArm', 'LeftForeArm', 'LeftHand', 'RightShoulder', 'RightArm', 'RightForeArm', 'RightHand',
-      'LeftUpLeg', 'LeftLeg', 'LeftFoot', 'LeftToeBase', 'RightUpLeg', 'RightLeg', 'RightFoot', 'RightToeBase',
+      'Hips',
+      'Spine',
+      'Spine1',
+      'Spine2',
+      'Neck',
+      'Head',
+      'LeftShoulder',
+      'LeftArm',
+      'LeftForeArm',
+      'LeftHand',
+      'RightShoulder',
+      'RightArm',
+      'RightForeArm',
+      'RightHand',
+      'LeftUpLeg',
+      'LeftLeg',
+      'LeftFoot',
+      'LeftToeBase',
+      'RightUpLeg',
+      'RightLeg',
+      'RightFoot',
+      'RightToeBase',
     ]);
     expect(text).not.toMatch(/Thumb|Index|Tip|Finger/);
     expect(text.match(/CHANNELS 6 /g)).toHaveLength(1);
     expect(text.match(/CHANNELS 3 /g)).toHaveLength(21);
     expect(text).toMatch(/Frames: 156\nFrame Time: 0\.0333333\n/);
     // The Head's End Site: the top of the head, ~ 19 cm from the skull base on this performer.
-    const headEnd = /JOINT Head\n\s*\{\n\s*OFFSET [^\n]+\n[^\n]+\n\s*End Site\n\s*\{\n\s*OFFSET (\S+) (\S+) (\S+)/.exec(text)!;
+    const headEnd = /JOINT Head\n\s*\{\n\s*OFFSET [^\n]+\n[^\n]+\n\s*End Site\n\s*\{\n\s*OFFSET (\S+) (\S+) (\S+)/.exec(
+      text,
+    )!;
     expect(Number(headEnd[2])).toBeGreaterThan(15);
     expect(Number(headEnd[2])).toBeLessThan(25);
     const none = collectText(writeRigBvh(rec, { headEnd: 'none' }));
-    expect(none).toMatch(/JOINT Head\n\s*\{\n\s*OFFSET [^\n]+\n[^\n]+\n\s*End Site\n\s*\{\n\s*OFFSET 0\.0000 0\.0000 0\.0000\n/);
+    expect(none).toMatch(
+      /JOINT Head\n\s*\{\n\s*OFFSET [^\n]+\n[^\n]+\n\s*End Site\n\s*\{\n\s*OFFSET 0\.0000 0\.0000 0\.0000\n/,
+    );
   });
 
   it('bends the spine chain off the straight SpineBase-SpineShoulder line by 1-3 cm', () => {
@@ -191,10 +242,13 @@ describe('asBvh', () => {
     // Rotations carry the directions exactly (forearm, shin); lengths are the rig's, constant.
     const lengths: number[] = [];
     for (let f = 0; f < rec.frameCount; f++) {
-      for (const [p, c] of [[J.ElbowRight, J.WristRight], [J.KneeLeft, J.AnkleLeft]] as const) {
+      for (const [p, c] of [
+        [J.ElbowRight, J.WristRight],
+        [J.KneeLeft, J.AnkleLeft],
+      ] as const) {
         const a = normalize(sub(at(rec, f, c), at(rec, f, p)));
         const b = normalize(sub(at(out, f, c), at(out, f, p)));
-        expect(Math.acos(Math.min(1, dot(a, b))) * 180 / Math.PI).toBeLessThan(0.5);
+        expect((Math.acos(Math.min(1, dot(a, b))) * 180) / Math.PI).toBeLessThan(0.5);
       }
       lengths.push(distance(at(out, f, J.ElbowRight), at(out, f, J.WristRight)));
     }
@@ -217,14 +271,15 @@ describe('asBvh', () => {
 });
 
 describe('asWebcam', () => {
-  it('gives back, through the live view\'s mapping, the landmarks it copies (hip-centred, as BlazePose)', () => {
+  it("gives back, through the live view's mapping, the landmarks it copies (hip-centred, as BlazePose)", () => {
     const out = asWebcam(rec);
     expect(out.info.format).toBe('webcam');
     for (const j of [...LIMBS.filter((j) => !JOINT_NAMES[j]!.startsWith('Foot')), J.ThumbLeft, J.ThumbRight, J.Head]) {
       expect(gap(rec, out, j, true).max, JOINT_NAMES[j]).toBeLessThan(1e-5);
     }
     // Hand and HandTip through the knuckles (least squares for both), the foot through the foot index.
-    for (const j of [J.HandLeft, J.HandRight, J.HandTipLeft, J.HandTipRight]) expect(gap(rec, out, j, true).max, JOINT_NAMES[j]).toBeLessThan(0.02);
+    for (const j of [J.HandLeft, J.HandRight, J.HandTipLeft, J.HandTipRight])
+      expect(gap(rec, out, j, true).max, JOINT_NAMES[j]).toBeLessThan(0.02);
     for (const j of [J.FootLeft, J.FootRight]) expect(gap(rec, out, j, true).max, JOINT_NAMES[j]).toBeLessThan(1e-5);
     // Visibility 1 everywhere, so every joint measured but the hand tips, which the mapping places past
     // the knuckles (MediaPipe Pose sees no finger tips); Y and Z at the hips' midpoint, as the live view.
@@ -276,7 +331,8 @@ describe('asKinect1', () => {
     const out = await asKinect1(rec);
     expect(out.info.format).toBe('azure-json');
     expect(out.info.warnings.join()).toMatch(/on top of its parent joint placed from the limb/);
-    for (const j of [...LIMBS, ...HANDS, J.Head, J.SpineBase]) expect(gap(rec, out, j).max, JOINT_NAMES[j]).toBeLessThan(1e-5);
+    for (const j of [...LIMBS, ...HANDS, J.Head, J.SpineBase])
+      expect(gap(rec, out, j).max, JOINT_NAMES[j]).toBeLessThan(1e-5);
     for (let f = 0; f < rec.frameCount; f++) {
       if (!out.present[f]) continue;
       for (const s of ['Left', 'Right'] as const) {
@@ -312,8 +368,22 @@ describe('the same pose, whichever source saw it', () => {
     // Kinect v1 have none (placed, and not scored: src/pipeline/measured-evidence.ts).
     // Before SpineBase was placed by the rule, the webcam's hip and knee slots were 0.7 rad off here.
     const TRUNK = [J.SpineBase, J.SpineMid, J.SpineShoulder, J.Neck, J.Head];
-    const ARMS_LEGS = [J.ShoulderLeft, J.ShoulderRight, J.ElbowLeft, J.ElbowRight, J.WristLeft, J.WristRight,
-      J.HipLeft, J.HipRight, J.KneeLeft, J.KneeRight, J.AnkleLeft, J.AnkleRight, J.FootLeft, J.FootRight];
+    const ARMS_LEGS = [
+      J.ShoulderLeft,
+      J.ShoulderRight,
+      J.ElbowLeft,
+      J.ElbowRight,
+      J.WristLeft,
+      J.WristRight,
+      J.HipLeft,
+      J.HipRight,
+      J.KneeLeft,
+      J.KneeRight,
+      J.AnkleLeft,
+      J.AnkleRight,
+      J.FootLeft,
+      J.FootRight,
+    ];
     for (const view of SOURCE_VIEWS) {
       const got = features(await asSource(rec, view));
       for (const j of TRUNK) expect(angleOf(got, want, j), `${view} ${JOINT_NAMES[j]}`).toBeLessThan(0.02);
