@@ -1,4 +1,4 @@
-/**
+/*
  * The browser app, built and served as a user gets it, in headless Chromium (SwiftShader WebGL, so the
  * render numbers are a floor, not what a display with a GPU does): time to first scored frame and to
  * the whole default sample scored (worker, onnxruntime-web wasm, 1 thread), scoring throughput, the

@@ -1,4 +1,4 @@
-/**
+/*
  * Loading a long Azure Kinect offline_processor JSON: `npx tsx bench/io-azure.bench.ts` (or via
  * bench/run.ts). Prints numbers, asserts nothing.
  *   1. writes an 18,000-frame (10 min at 30 fps) one-body file to /tmp/decorum-bench/, numbers printed

@@ -1,9 +1,11 @@
-/**
+/*
  * The kiosk soak in the browser: `npm run bench -- kiosk-soak [--minutes=30] [--interval=5]` (or
  * KIOSK_SOAK_MINUTES / KIOSK_SOAK_INTERVAL). The built app in kiosk mode in headless Chromium, the fake
  * camera looping a clip of a man who steps in and out (tests/fixtures/camera/person-video.ts,
  * personInOutVideo), for 30 minutes by default. Every interval (5 minutes) it prints, after a full
- * garbage collection in the page and its workers (tests/e2e/helpers/counters.ts): the page's JS heap,
+ * garbage collection in the page and its workers (tests/e2e/helpers/counters.ts): the page's JS heap
+ * and, from a heap snapshot, what its JS objects hold without V8's compiled code (the figure judged:
+ * compiled code tiers up for tens of minutes under headless Chromium's slow software rendering),
  * DOM nodes and event listeners (Memory.getDOMCounters), what three's renderer holds on the GPU
  * (textures, geometries = vertex/index buffers, programs; ?debug=1's read-only hook), each worker's JS
  * heap, frames shown, pose fps, the person's comings and goings, errors. Then the verdict: flat when

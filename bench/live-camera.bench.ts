@@ -1,4 +1,4 @@
-/**
+/*
  * The live view end to end in headless Chromium: `npx tsx bench/live-camera.bench.ts` (or
  * `npm run bench -- live-camera`). The built app in kiosk mode with Chromium's fake camera playing the
  * test clip of a real person (tests/fixtures/camera/person-video.ts, 15 fps); for each pose delegate it

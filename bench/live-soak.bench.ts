@@ -1,4 +1,4 @@
-/**
+/*
  * Soak of the live loop in Node: `npx tsx --expose-gc bench/live-soak.bench.ts`. Prints numbers,
  * asserts nothing. The loop is the live worker's, minus MediaPipe and the camera: generated motion (a
  * day of the receptionist, people coming and going) as MediaPipe world landmarks with jitter, at a

@@ -1,4 +1,4 @@
-/**
+/*
  * The store display's start: from opening the kiosk URL (`?kiosk=1&delegate=cpu`, Chromium's fake
  * camera: a test pattern, nobody in view) to the first avatar frame, on the first start (empty browser
  * profile: everything from the server), the second (the service worker answers from its cache) and a

@@ -1,4 +1,4 @@
-/**
+/*
  * The live pipeline's per-frame latency in headless Chromium: `npx tsx bench/pipeline-browser.bench.ts`.
  * Same measurement (src/pipeline/bench.ts measureLatency), models (models/, onnxruntime-web wasm, 1 thread)
  * and generated minute as bench/pipeline.bench.ts's Node numbers, run on the main thread of

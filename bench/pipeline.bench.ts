@@ -1,4 +1,4 @@
-/**
+/*
  * The runtime pipeline's speed and memory in Node: `npx tsx --expose-gc bench/pipeline.bench.ts`.
  * Prints numbers, asserts nothing. Uses the committed models (models/) in onnxruntime-web (wasm, 1 thread).
  *   1. per-frame latency of the live path (createPipeline().step), whole and per stage: median/p95/p99

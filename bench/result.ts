@@ -1,4 +1,4 @@
-/**
+/*
  * The one place a benchmark's figures are written: `recordResult(name, figures)` writes
  * bench/results/<name>.json, a machine-readable copy of what the bench printed, with the machine it ran
  * on, the date and the git commit, so the README can quote a committed file a reader can check.

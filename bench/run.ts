@@ -1,4 +1,4 @@
-/**
+/*
  * `npm run bench [-- <name>...]`: imports every bench/*.bench.ts (or those whose file name contains one
  * of the given names), one after another; each prints its own numbers when imported and writes them to
  * bench/results/<name>.json through bench/result.ts. Add a benchmark by adding a file; nothing to

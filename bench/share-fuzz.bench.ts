@@ -1,4 +1,4 @@
-/**
+/*
  * Hostile-link decoding cost: `npx tsx bench/share-fuzz.bench.ts`. Decodes mutated links (text
  * mutations, and payload tampering behind a valid checksum, which reaches the deepest checks) and prints
  * how long the slowest took, so "no hang" is a number. Prints, asserts nothing.

@@ -1,4 +1,4 @@
-/**
+/*
  * Replay link sizes and speed: `npx tsx bench/share.bench.ts`. Prints numbers, asserts nothing.
  * Motion: (1) the real Kinect v2 clips in public/samples/labanotation played back to back (each forwards,
  * then backwards, so only clip changes jump) until the wanted length; (2) the generator's "day" scenario

@@ -1,4 +1,4 @@
-/**
+/*
  * Browser half of bench/pipeline-browser.bench.ts: loads the committed models from the dev server's
  * models/ (onnxruntime-web wasm, 1 thread, as the app does) and runs src/pipeline/bench.ts's per-frame
  * latency on the same generated minute as the Node bench, on the page's main thread.

@@ -4,7 +4,7 @@ import { DecorumError } from '../core/index.js';
  * A model gave a value that is not a finite number (NaN, +-Infinity) or the wrong number of values.
  * Never read as a score: a NaN compares false with every threshold, so it would pass as "appropriate".
  * `window` is the window of the batch it came from (the caller knows which frame that is and says so:
- * src/pipeline/pipeline.ts rethrows it naming the frame); `detail` is the message without where.
+ * src/pipeline/reliability-windows.ts and frame-step.ts rethrow it naming the frame); `detail` is the message without where.
  */
 export class ModelOutputError extends DecorumError {
   constructor(

@@ -116,7 +116,7 @@ export interface BaselineDetail {
 
 export class BaselineScorer {
   private readonly hist = new Int32Array(JOINT_COUNT * HIST_BINS);
-  private readonly histN = new Int32Array(JOINT_COUNT);
+  private readonly histogramCount = new Int32Array(JOINT_COUNT);
   private readonly medBin = new Int32Array(JOINT_COUNT);
   private readonly below = new Int32Array(JOINT_COUNT);
   /** The last two frames' positions, for the motion rules. */
@@ -144,14 +144,14 @@ export class BaselineScorer {
   reset(): void {
     this.resetMotion();
     this.hist.fill(0);
-    this.histN.fill(0);
+    this.histogramCount.fill(0);
     this.medBin.fill(0);
     this.below.fill(0);
   }
 
   /** Median length of the bone ending at j, metres (NaN before enough samples). */
   medianBoneLength(j: number): number {
-    return this.histN[j]! >= BONE_MIN_SAMPLES ? (this.medBin[j]! + 0.5) * HIST_BIN : NaN;
+    return this.histogramCount[j]! >= BONE_MIN_SAMPLES ? (this.medBin[j]! + 0.5) * HIST_BIN : NaN;
   }
 
   /**
@@ -312,16 +312,16 @@ export class BaselineScorer {
   private addLength(j: number, l: number): void {
     const bin = Math.min(HIST_BINS - 1, Math.max(0, Math.floor(l / HIST_BIN)));
     const base = j * HIST_BINS;
-    const n = this.histN[j]!;
+    const n = this.histogramCount[j]!;
     if (n === 0) {
       this.hist[base + bin] = 1;
-      this.histN[j] = 1;
+      this.histogramCount[j] = 1;
       this.medBin[j] = bin;
       this.below[j] = 0;
       return;
     }
     this.hist[base + bin]!++;
-    this.histN[j] = n + 1;
+    this.histogramCount[j] = n + 1;
     let m = this.medBin[j]!;
     let below = this.below[j]! + (bin < m ? 1 : 0);
     // Lower median: the bin holding rank k = floor((n - 1) / 2) of the n + 1 samples.

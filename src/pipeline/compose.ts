@@ -55,9 +55,11 @@ const SETTLED = 1e-5;
  * and the new source's current speed: the half-life sets the pace, the motions set the speed limit.
  */
 export class Inertializer {
-  private readonly x = new Float64Array(FEATURE_SIZE);
-  private readonly v = new Float64Array(FEATURE_SIZE);
-  private readonly cap = new Float64Array(JOINT_COUNT);
+  /** Per joint, the spring's offset (rotation vector) between what is shown and the source, and its velocity. */
+  private readonly offset = new Float64Array(FEATURE_SIZE);
+  private readonly velocity = new Float64Array(FEATURE_SIZE);
+  /** Per joint, the fastest a blend may turn it (rad per frame). */
+  private readonly speedLimit = new Float64Array(JOINT_COUNT);
   readonly active = new Uint8Array(JOINT_COUNT);
   /** Output and source of the last two frames. */
   private readonly out1 = new Float64Array(FEATURE_SIZE);
@@ -66,8 +68,8 @@ export class Inertializer {
   private frames = 0;
 
   reset(): void {
-    this.x.fill(0);
-    this.v.fill(0);
+    this.offset.fill(0);
+    this.velocity.fill(0);
     this.active.fill(0);
     this.frames = 0;
   }
@@ -80,7 +82,7 @@ export class Inertializer {
   /** Per joint, the angle (rad) still between what is shown and its source; 0 once settled. */
   offsets(out: Float32Array): Float32Array {
     for (let j = 0; j < JOINT_COUNT; j++) {
-      out[j] = this.active[j] ? Math.hypot(this.x[j * 3]!, this.x[j * 3 + 1]!, this.x[j * 3 + 2]!) : 0;
+      out[j] = this.active[j] ? Math.hypot(this.offset[j * 3]!, this.offset[j * 3 + 1]!, this.offset[j * 3 + 2]!) : 0;
     }
     return out;
   }
@@ -89,7 +91,7 @@ export class Inertializer {
    * target: the eq. 1 pose at t. switched[j]: joint j's source changed this frame; for those,
    * sourcePrev holds the new source at t-1 (its frame before, or the target itself when it has none) and
    * envelope[j] the joined motions' peak speed (rad/frame). timed[j] > 0 (live blending, see
-   * LiveBlend in pipeline.ts): that switch's blend may also go as fast as its offset / timed[j] per
+   * LiveBlend in live-blend.ts): that switch's blend may also go as fast as its offset / timed[j] per
    * frame, so it ends in about timed[j] frames. Writes the shown pose to out.
    */
   step(
@@ -115,13 +117,13 @@ export class Inertializer {
         const wOut = has2 ? toRotationVector(multiply(qo1, conjugate(rv2q(this.out2, o)))) : ([0, 0, 0] as const);
         const wSrc = toRotationVector(multiply(qs, conjugate(qb1)));
         for (let a = 0; a < 3; a++) {
-          this.x[o + a] = off[a]!;
-          this.v[o + a] = (wOut[a]! - wSrc[a]!) / dt;
+          this.offset[o + a] = off[a]!;
+          this.velocity[o + a] = (wOut[a]! - wSrc[a]!) / dt;
         }
         this.active[j] = 1;
-        this.cap[j] = Math.max(BLEND_MIN_SPEED, envelope[j]!);
+        this.speedLimit[j] = Math.max(BLEND_MIN_SPEED, envelope[j]!);
         const frames = timed ? timed[j]! : 0;
-        if (frames > 0) this.cap[j] = Math.max(this.cap[j]!, Math.hypot(off[0], off[1], off[2]) / frames);
+        if (frames > 0) this.speedLimit[j] = Math.max(this.speedLimit[j]!, Math.hypot(off[0], off[1], off[2]) / frames);
         qPrevSrc = qb1;
       }
       if (!this.active[j]) {
@@ -130,17 +132,17 @@ export class Inertializer {
         out[o + 2] = target[o + 2]!;
         continue;
       }
-      const x0 = [this.x[o]!, this.x[o + 1]!, this.x[o + 2]!];
+      const x0 = [this.offset[o]!, this.offset[o + 1]!, this.offset[o + 2]!];
       for (let a = 0; a < 3; a++) {
-        const [xn, vn] = decaySpring(this.x[o + a]!, this.v[o + a]!, halfLife, dt);
-        this.x[o + a] = xn;
-        this.v[o + a] = vn;
+        const [xn, vn] = decaySpring(this.offset[o + a]!, this.velocity[o + a]!, halfLife, dt);
+        this.offset[o + a] = xn;
+        this.velocity[o + a] = vn;
       }
-      let q = multiply(fromRotationVector([this.x[o]!, this.x[o + 1]!, this.x[o + 2]!]), qs);
+      let q = multiply(fromRotationVector([this.offset[o]!, this.offset[o + 1]!, this.offset[o + 2]!]), qs);
       if (has1) {
         const qo1 = rv2q(this.out1, o);
         const step = angleBetween(q, qo1);
-        const limit = Math.max(this.cap[j]!, qPrevSrc ? angleBetween(qs, qPrevSrc) : 0);
+        const limit = Math.max(this.speedLimit[j]!, qPrevSrc ? angleBetween(qs, qPrevSrc) : 0);
         if (step > limit) {
           // Along the geodesic from the shown pose, exactly `limit` far.
           const d = toRotationVector(multiply(q, conjugate(qo1)));
@@ -148,8 +150,8 @@ export class Inertializer {
           q = multiply(fromRotationVector([d[0] * k, d[1] * k, d[2] * k]), qo1);
           const off = toRotationVector(multiply(q, conjugate(qs)));
           for (let a = 0; a < 3; a++) {
-            this.v[o + a] = (off[a]! - x0[a]!) / dt;
-            this.x[o + a] = off[a]!;
+            this.velocity[o + a] = (off[a]! - x0[a]!) / dt;
+            this.offset[o + a] = off[a]!;
           }
         }
       }
@@ -157,12 +159,12 @@ export class Inertializer {
       out[o] = r[0];
       out[o + 1] = r[1];
       out[o + 2] = r[2];
-      const xm = Math.hypot(this.x[o]!, this.x[o + 1]!, this.x[o + 2]!);
-      const vm = Math.hypot(this.v[o]!, this.v[o + 1]!, this.v[o + 2]!) * dt;
+      const xm = Math.hypot(this.offset[o]!, this.offset[o + 1]!, this.offset[o + 2]!);
+      const vm = Math.hypot(this.velocity[o]!, this.velocity[o + 1]!, this.velocity[o + 2]!) * dt;
       if (xm < SETTLED && vm < SETTLED) {
         this.active[j] = 0;
-        this.x[o] = this.x[o + 1] = this.x[o + 2] = 0;
-        this.v[o] = this.v[o + 1] = this.v[o + 2] = 0;
+        this.offset[o] = this.offset[o + 1] = this.offset[o + 2] = 0;
+        this.velocity[o] = this.velocity[o + 1] = this.velocity[o + 2] = 0;
       }
     }
     this.out2.set(this.out1);
@@ -188,15 +190,16 @@ export class RootBlender {
   private last: RootTransform | null = null;
   /** Shown before anyone was ever tracked. */
   initial: RootTransform = { position: [0, 0, 0], heading: 0 };
-  private ox = [0, 0, 0, 0]; // position xyz, heading
-  private ov = [0, 0, 0, 0];
+  /** The root's offset from the input (position xyz, heading) and its velocity. */
+  private rootOffset = [0, 0, 0, 0];
+  private rootVelocity = [0, 0, 0, 0];
   private wasHolding = false;
 
   reset(): void {
     this.last = null;
     this.wasHolding = false;
-    this.ox = [0, 0, 0, 0];
-    this.ov = [0, 0, 0, 0];
+    this.rootOffset = [0, 0, 0, 0];
+    this.rootVelocity = [0, 0, 0, 0];
   }
 
   /** target: the input root, or null without a body (the held root is returned). */
@@ -208,39 +211,53 @@ export class RootBlender {
     }
     if (this.last && this.wasHolding) {
       const l = this.last;
-      this.ox = [
+      this.rootOffset = [
         l.position[0] - target.position[0],
         l.position[1] - target.position[1],
         l.position[2] - target.position[2],
         wrapAngle(l.heading - target.heading),
       ];
-      this.ov = [0, 0, 0, 0];
+      this.rootVelocity = [0, 0, 0, 0];
     }
     this.wasHolding = false;
-    const before = this.ox.slice();
-    for (let a = 0; a < 4; a++) [this.ox[a], this.ov[a]] = decaySpring(this.ox[a]!, this.ov[a]!, halfLife, dt);
+    const before = this.rootOffset.slice();
+    for (let a = 0; a < 4; a++)
+      [this.rootOffset[a], this.rootVelocity[a]] = decaySpring(
+        this.rootOffset[a]!,
+        this.rootVelocity[a]!,
+        halfLife,
+        dt,
+      );
     // Speed limits on the offset's own motion.
-    const dp = Math.hypot(this.ox[0]! - before[0]!, this.ox[1]! - before[1]!, this.ox[2]! - before[2]!);
+    const dp = Math.hypot(
+      this.rootOffset[0]! - before[0]!,
+      this.rootOffset[1]! - before[1]!,
+      this.rootOffset[2]! - before[2]!,
+    );
     const maxP = ROOT_MAX_SPEED * dt;
     if (dp > maxP) {
       for (let a = 0; a < 3; a++) {
-        this.ox[a] = before[a]! + ((this.ox[a]! - before[a]!) * maxP) / dp;
-        this.ov[a] = (this.ox[a]! - before[a]!) / dt;
+        this.rootOffset[a] = before[a]! + ((this.rootOffset[a]! - before[a]!) * maxP) / dp;
+        this.rootVelocity[a] = (this.rootOffset[a]! - before[a]!) / dt;
       }
     }
-    const dh = this.ox[3]! - before[3]!;
+    const dh = this.rootOffset[3]! - before[3]!;
     const maxH = ROOT_MAX_TURN * dt;
     if (Math.abs(dh) > maxH) {
-      this.ox[3] = before[3]! + Math.sign(dh) * maxH;
-      this.ov[3] = (this.ox[3]! - before[3]!) / dt;
+      this.rootOffset[3] = before[3]! + Math.sign(dh) * maxH;
+      this.rootVelocity[3] = (this.rootOffset[3]! - before[3]!) / dt;
     }
-    if (Math.hypot(...this.ox) < SETTLED && Math.hypot(...this.ov) * dt < SETTLED) {
-      this.ox = [0, 0, 0, 0];
-      this.ov = [0, 0, 0, 0];
+    if (Math.hypot(...this.rootOffset) < SETTLED && Math.hypot(...this.rootVelocity) * dt < SETTLED) {
+      this.rootOffset = [0, 0, 0, 0];
+      this.rootVelocity = [0, 0, 0, 0];
     }
     const r: RootTransform = {
-      position: [target.position[0] + this.ox[0]!, target.position[1] + this.ox[1]!, target.position[2] + this.ox[2]!],
-      heading: wrapAngle(target.heading + this.ox[3]!),
+      position: [
+        target.position[0] + this.rootOffset[0]!,
+        target.position[1] + this.rootOffset[1]!,
+        target.position[2] + this.rootOffset[2]!,
+      ],
+      heading: wrapAngle(target.heading + this.rootOffset[3]!),
     };
     this.last = cloneRoot(r);
     return r;

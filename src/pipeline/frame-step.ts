@@ -51,7 +51,7 @@ export class StageTimer {
 /**
  * Everything after the autoencoder, frame by frame: baseline scores, flags, selection, connection,
  * composition. The autoencoder's scores come in from outside, so a whole recording can batch them
- * (score-recording.ts) and a live display can score each frame as it comes (live-pipeline.ts).
+ * (batch-scoring.ts) and a live display can score each frame as it comes (live-pipeline.ts).
  */
 export class FrameStep {
   settings!: PipelineSettings;

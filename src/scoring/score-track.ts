@@ -1,6 +1,6 @@
 import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../core/index.js';
 
-/**
+/*
  * The pipeline's per-frame outputs for a whole recording, on the main thread, as flat typed arrays (a
  * 10-minute recording is 18,000 frames; objects per frame would be megabytes of garbage). The worker
  * streams chunks in this same layout (see src/app/worker/scoring-protocol.ts) and they are copied in place.

@@ -1,4 +1,4 @@
-/**
+/*
  * models/MODEL_CARD.md, rendered from model-card.json so the people's version never disagrees with the
  * machine's. Everything here is read from the card; nothing is typed in by hand but the explanations.
  */

@@ -1,4 +1,4 @@
-/**
+/*
  * The kiosk soak's 2-minute smoke version (the 30-minute one is `npm run bench -- kiosk-soak`, which
  * prints the figures and the flatness verdict): the built app in kiosk mode, the fake camera looping a
  * man who steps in and out every 16 s (tests/fixtures/camera/person-video.ts, personInOutVideo). Read
@@ -53,7 +53,7 @@ describe('kiosk soak, 2 minutes of a person coming and going', () => {
       await soak.session.page.waitForTimeout(EVERY_MS);
       const s = await soak.sample((k * EVERY_MS) / 60_000);
       console.log(
-        `kiosk soak ${s.minute.toFixed(1)} min: heap ${s.heapMb.toFixed(1)} MB, ${s.nodes} nodes, ${s.elements} elements, ${s.listeners} listeners, ` +
+        `kiosk soak ${s.minute.toFixed(1)} min: heap ${s.heapMb.toFixed(1)} MB (JS objects ${s.jsObjectsMb.toFixed(2)} MB), ${s.nodes} nodes, ${s.elements} elements, ${s.listeners} listeners, ` +
           `GL ${s.textures}/${s.geometries}/${s.programs}, workers ${JSON.stringify(s.workersMb)}, shown ${s.framesShown}, live ${s.liveFrames}, in ${s.personIn} out ${s.personOut}`,
       );
       const prev = samples[samples.length - 1]!;
@@ -87,6 +87,10 @@ describe('kiosk soak, 2 minutes of a person coming and going', () => {
         expect(s[k]).toBeLessThanOrEqual(most((x) => x[k]) + 2);
       }
       expect(s.heapMb).toBeLessThanOrEqual(most((x) => x.heapMb) * 1.5);
+      // What the app's own objects hold (the heap without compiled code): a real figure, and bounded.
+      expect(s.jsObjectsMb).toBeGreaterThan(0.5);
+      expect(s.jsObjectsMb).toBeLessThan(s.heapMb);
+      expect(s.jsObjectsMb).toBeLessThanOrEqual(most((x) => x.jsObjectsMb) * 1.2);
       expect(Object.keys(s.workersMb)).toContain('live-worker');
       for (const [w, mb] of Object.entries(s.workersMb))
         expect(mb).toBeLessThanOrEqual(most((x) => x.workersMb[w] ?? 0) * 1.5);

@@ -1,4 +1,4 @@
-/**
+/*
  * The live webcam in Chromium, with a fake camera playing a clip made from a real photo of a person
  * (tests/fixtures/camera/person-video.ts): MediaPipe finds him, his skeleton arrives in our world axes,
  * the pipeline scores every 30 fps frame and the avatar moves; the overlay shows the rates and the

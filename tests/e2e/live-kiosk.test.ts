@@ -1,4 +1,4 @@
-/**
+/*
  * Kiosk mode (?kiosk=1) with the fake camera: full screen, no controls, the camera on by itself; idle
  * motion while nobody is in view and a smooth blend when the person steps in (the clip is 2 s of an
  * empty wall, then the man slides in; Chromium loops it); a hidden page releases the camera and says

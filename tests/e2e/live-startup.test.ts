@@ -1,4 +1,4 @@
-/**
+/*
  * The store screen's first minute, with Chromium's own fake camera (a test pattern: nobody in view) and
  * the models and the pose model held back on the way (a slow, busy start):
  * - the avatar plays its idle motion at once, before any model has arrived;

@@ -102,6 +102,11 @@ describe('offline start', () => {
     expect(stats.distinctColours).toBeGreaterThan(150);
     expect(stats.lumaStd).toBeGreaterThan(12);
     await page.screenshot({ path: '/tmp/decorum-e2e-offline-start.png' });
+    // The offline status is set once the whole sample is scored (register.ts waits for the page to settle),
+    // which can come after the 30 frames above on a busy machine: wait for it, do not read it at once.
+    await page.waitForFunction(() => document.documentElement.dataset.offline !== undefined, null, {
+      timeout: 120_000,
+    });
     expect(await page.evaluate(() => document.documentElement.dataset.offline)).toBe('ready');
     expect(s.errors).toEqual([]);
     expect(problems.filter((p) => !p.includes('/sw.js?probe'))).toEqual([]);

@@ -215,6 +215,22 @@ describe('the tree', () => {
     expect([...seen.values()].filter((v) => v.length > 1)).toEqual([]);
   });
 
+  it('keeps doc comments on what they describe: a file-level comment is a plain header, never a /** on an import', () => {
+    const misplaced: string[] = [];
+    for (const f of SOURCES) {
+      const text = readFileSync(f, 'utf8');
+      const sf = ts.createSourceFile(f, text, ts.ScriptTarget.ES2022, true);
+      for (const st of sf.statements) {
+        if (!ts.isImportDeclaration(st) && !(ts.isExportDeclaration(st) && st.moduleSpecifier)) continue;
+        const docs = (ts.getLeadingCommentRanges(text, st.getFullStart()) ?? []).filter((r) =>
+          text.startsWith('/**', r.pos),
+        );
+        if (docs.length) misplaced.push(relative(SRC, f));
+      }
+    }
+    expect(misplaced).toEqual([]);
+  });
+
   it('lays the unit tests out as src/ is: each test folder is a src/ folder', () => {
     const dirs = new Set(
       walk(join(ROOT, 'tests/unit'))
@@ -229,5 +245,36 @@ describe('the tree', () => {
       }
     });
     expect(missing).toEqual([]);
+  });
+});
+
+describe('the architecture document', () => {
+  const docs = ['docs/architecture.md', 'README.md'].map((f) => [f, readFileSync(join(ROOT, f), 'utf8')] as const);
+
+  it('names only paths that exist', () => {
+    const missing: string[] = [];
+    for (const [doc, text] of docs) {
+      for (const m of text.matchAll(/\b((?:src|tests|bench|scripts|models|docs)\/[A-Za-z0-9_./-]*[A-Za-z0-9_])/g)) {
+        const p = m[1]!;
+        if (p.includes('*')) continue;
+        try {
+          statSync(join(ROOT, p));
+        } catch {
+          missing.push(`${doc}: ${p}`);
+        }
+      }
+    }
+    expect(missing).toEqual([]);
+  });
+
+  it('maps every folder of src/ (and of src/app) in its diagram', () => {
+    const text = docs[0]![1];
+    const folders = readdirSync(SRC).filter((d) => statSync(join(SRC, d)).isDirectory());
+    const appFolders = readdirSync(join(SRC, 'app')).filter((d) => statSync(join(SRC, 'app', d)).isDirectory());
+    const unnamed = [
+      ...folders.filter((d) => !text.includes(`src/${d}/`)),
+      ...appFolders.filter((d) => !new RegExp(`\\b${d}/`).test(text)).map((d) => `app/${d}`),
+    ];
+    expect(unnamed).toEqual([]);
   });
 });

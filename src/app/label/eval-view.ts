@@ -231,6 +231,12 @@ export class EvalView {
 
   /** Recomputes on the next frame (several events often arrive together). */
   private schedule(): void {
+    // Closed, nothing shows it, and a live view reports progress four times a second: forget the old
+    // results and compute nothing until open() schedules a fresh pass.
+    if (!this.isOpen) {
+      this.results = {};
+      return;
+    }
     if (this.pending) return;
     this.pending = requestAnimationFrame(() => {
       this.pending = 0;

@@ -1,4 +1,4 @@
-/**
+/*
  * Dev page for the stage: `npx vite`, then /src/app/stage/dev.html?pose=bow&avatar=vrm1&ghost=side&
  * ghostPose=laban&highlight=right_arm&clean=1. Poses: tpose, armsdown, bow, wave, laban (a frame of a
  * real Labanotation recording, &frame=N), play (loops the recording). Exposes window.decorumDev for

@@ -1,4 +1,4 @@
-/**
+/*
  * The 3D stage: the avatar (built-in or VRM), the ghost of the raw input, lights, floor and camera.
  *
  *   createStage(canvas: HTMLCanvasElement, opts?: StageOptions): Stage

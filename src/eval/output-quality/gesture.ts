@@ -2,7 +2,7 @@ import { FEATURE_SIZE, PART_COUNT } from '../../core/index.js';
 import { addressingGesture, carriesGesture, makesGesture } from '../../pipeline/index.js';
 import type { InputTrack, OutputTrack } from './tracks.js';
 
-/**
+/*
  * Added gestures: a replaced part playing a gesture that addresses someone while the operator is not
  * making it. What counts as an addressing segment, carrying it and making it is defined once, in
  * src/pipeline/addressing.ts, which the selector uses to avoid them.

@@ -1,4 +1,4 @@
-/**
+/*
  * The corrected motion, judged: what the customer sees of every replacement, per frame and over a
  * recording. Pure core (no DOM, no Node). Feed the pipeline's output frames to an OutputRecorder, make an
  * InputTrack of the recording, and judgeOutput (or judgeMotion without the models) gives the report;

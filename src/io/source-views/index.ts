@@ -7,7 +7,7 @@ import { asKinect2 } from './kinect2-view.js';
 import type { WebcamViewOptions } from './webcam-view.js';
 import { asWebcam } from './webcam-view.js';
 
-/**
+/*
  * Source views: a recording re-expressed "as another source would have produced it", each through that
  * source's own joint definition and the real reader path (issue #15, "How it is measured"). Pure: no
  * DOM, no Node APIs; deterministic. Each keeps the input's frame count and fps.

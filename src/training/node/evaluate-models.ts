@@ -1,4 +1,4 @@
-/**
+/*
  * The model card's evaluation (table 1 and fig. 3 of the paper, on our held-out synthetic test split, plus
  * false positives on the real Labanotation gestures). Test recordings are regenerated from the dataset
  * plan (the same code the export used; their features are checked against the exported hashes) and run

@@ -1,4 +1,4 @@
-/**
+/*
  * Builds the training data for models/train/*.py: every recording of the plan (dataset-plan.ts) is
  * converted with encodePose (recording-features.ts) and written per split as flat little-endian float32
  * files plus a JSON manifest (shapes, sources, seeds, frame counts, sha256). Python reads only these, so

@@ -4,7 +4,7 @@ import type { BrowserContext, CDPSession, Page } from 'playwright-core';
  * What a page and its workers hold, read over the Chrome DevTools Protocol after a full garbage
  * collection (HeapProfiler.collectGarbage), so garbage that is merely waiting does not count:
  *   the page: JS heap used (Runtime.getHeapUsage), DOM nodes, documents and JS event listeners
- *   (Memory.getDOMCounters);
+ *   (Memory.getDOMCounters), and what its JS objects hold without V8's compiled code (a heap snapshot);
  *   each dedicated worker (the live worker, the scoring worker): its JS heap used, keyed by the worker's
  *   script name without its build hash ("live-worker", "scoring-worker").
  * Workers are reached through the page session's Target.setAutoAttach (flatten off, so their protocol
@@ -13,6 +13,14 @@ import type { BrowserContext, CDPSession, Page } from 'playwright-core';
  */
 export interface PageCounters {
   heapBytes: number;
+  /**
+   * The page's JS heap without V8's compiled code (bytecode, machine code and their metadata) and
+   * without Blink's native objects, from a heap snapshot: what the app's own objects hold. The whole
+   * heap also carries the code of every function V8 compiles and recompiles as it tiers up, which in
+   * headless Chromium's slow software rendering keeps growing for tens of minutes (bounded: about as
+   * many functions hold code at 14 minutes as at 5) and moves by up to 0.75 MB between two readings.
+   */
+  jsObjectBytes: number;
   nodes: number;
   documents: number;
   listeners: number;
@@ -112,9 +120,11 @@ export async function attachCounters(context: BrowserContext, page: Page): Promi
       }
       await send('HeapProfiler.collectGarbage');
       const heap = await send<{ usedSize: number }>('Runtime.getHeapUsage');
+      const jsObjectBytes = await jsObjectsInSnapshot(cdp);
       const dom = await send<{ documents: number; nodes: number; jsEventListeners: number }>('Memory.getDOMCounters');
       return {
         heapBytes: heap.usedSize,
+        jsObjectBytes,
         nodes: dom.nodes,
         documents: dom.documents,
         listeners: dom.jsEventListeners,
@@ -125,4 +135,36 @@ export async function attachCounters(context: BrowserContext, page: Page): Promi
       await cdp.detach().catch(() => undefined);
     },
   };
+}
+
+/** Self sizes of a heap snapshot's nodes, less compiled code and native (Blink) objects, in bytes. */
+async function jsObjectsInSnapshot(cdp: CDPSession): Promise<number> {
+  const chunks: string[] = [];
+  const on = (e: { chunk: string }): void => void chunks.push(e.chunk);
+  cdp.on('HeapProfiler.addHeapSnapshotChunk' as never, on as never);
+  try {
+    await cdp.send('HeapProfiler.takeHeapSnapshot' as never, { reportProgress: false } as never);
+  } finally {
+    cdp.off('HeapProfiler.addHeapSnapshotChunk' as never, on as never);
+  }
+  return jsObjectBytesOf(JSON.parse(chunks.join('')) as HeapSnapshot);
+}
+
+export interface HeapSnapshot {
+  snapshot: { meta: { node_fields: string[]; node_types: [string[], ...unknown[]] } };
+  nodes: number[];
+}
+
+/** What a snapshot's objects hold: every node but V8's code and Blink's native and synthetic nodes. */
+export function jsObjectBytesOf(s: HeapSnapshot): number {
+  const fields = s.snapshot.meta.node_fields;
+  const types = s.snapshot.meta.node_types[0];
+  const T = fields.indexOf('type');
+  const SIZE = fields.indexOf('self_size');
+  let bytes = 0;
+  for (let i = 0; i < s.nodes.length; i += fields.length) {
+    const t = types[s.nodes[i + T]!];
+    if (t !== 'code' && t !== 'native' && t !== 'synthetic') bytes += s.nodes[i + SIZE]!;
+  }
+  return bytes;
 }

@@ -16,7 +16,10 @@ export { CHROMIUM_VIDEOFRAME };
 export interface SoakSample {
   /** Minutes since the first reading. */
   minute: number;
+  /** The page's whole JS heap, MB (printed; V8's compiled code in it tiers up for tens of minutes). */
   heapMb: number;
+  /** The page's JS objects without compiled code, MB (counters.ts jsObjectBytes): the figure judged flat. */
+  jsObjectsMb: number;
   /** DOM nodes alive (CDP Memory.getDOMCounters: in the document or detached and still held). */
   nodes: number;
   /** Elements in the document now (a node appended per frame shows here at once). */
@@ -107,12 +110,21 @@ export async function openKioskSoak(
       const c = await counters.read();
       const p = (await session.page.evaluate(SAMPLE)) as Omit<
         SoakSample,
-        'minute' | 'heapMb' | 'nodes' | 'listeners' | 'documents' | 'workersMb' | 'errors' | 'videoFrameLines'
+        | 'minute'
+        | 'heapMb'
+        | 'jsObjectsMb'
+        | 'nodes'
+        | 'listeners'
+        | 'documents'
+        | 'workersMb'
+        | 'errors'
+        | 'videoFrameLines'
       >;
       const mb = (b: number): number => b / 2 ** 20;
       return {
         minute,
         heapMb: mb(c.heapBytes),
+        jsObjectsMb: mb(c.jsObjectBytes),
         nodes: c.nodes,
         listeners: c.listeners,
         documents: c.documents,
@@ -130,7 +142,15 @@ export async function openKioskSoak(
 }
 
 /** The figures that must stay flat over a day (a leak shows in one of them). */
-export const FLAT_KEYS = ['heapMb', 'nodes', 'elements', 'listeners', 'textures', 'geometries', 'programs'] as const;
+export const FLAT_KEYS = [
+  'jsObjectsMb',
+  'nodes',
+  'elements',
+  'listeners',
+  'textures',
+  'geometries',
+  'programs',
+] as const;
 
 export interface FlatCheck {
   figure: string;
@@ -176,7 +196,7 @@ export function formatSample(s: SoakSample, prev: SoakSample | null): string {
     .map(([k, v]) => `${k} ${v.toFixed(1)} MB`)
     .join(', ');
   return (
-    `${s.minute.toFixed(1).padStart(5)} min: heap ${s.heapMb.toFixed(1)} MB, ${s.nodes} nodes (${s.elements} elements in the document), ${s.listeners} listeners, ` +
+    `${s.minute.toFixed(1).padStart(5)} min: heap ${s.heapMb.toFixed(1)} MB (JS objects ${s.jsObjectsMb.toFixed(2)} MB), ${s.nodes} nodes (${s.elements} elements in the document), ${s.listeners} listeners, ` +
     `GL ${s.textures} textures / ${s.geometries} geometries / ${s.programs} programs; ${workers}; ` +
     `frames shown ${s.framesShown} (${shownRate}/s), live frames ${s.liveFrames}, pose ${s.poseFps.toFixed(1)} fps, ` +
     `person in ${s.personIn} / out ${s.personOut}, ${s.phase}; errors ${s.errors}` +

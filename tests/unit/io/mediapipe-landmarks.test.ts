@@ -1,4 +1,4 @@
-/**
+/*
  * MediaPipe's 33 landmarks -> our 25 joints: axes checked on hand-made landmark sets written in
  * MediaPipe's own convention (x image-right, y down, z away from the camera), derived joints against
  * their definitions, and a round trip positions -> landmarks -> positions -> encodePose.

@@ -1,4 +1,4 @@
-/** Camera fps and dropped frames, from the browser's own count (carried across tracks) or the worker's. */
+/* Camera fps and dropped frames, from the browser's own count (carried across tracks) or the worker's. */
 import { describe, expect, it } from 'vitest';
 import { CameraFrameCount } from '../../../src/live/camera-frame-count.js';
 

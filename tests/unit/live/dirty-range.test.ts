@@ -1,4 +1,4 @@
-/** The frames of the live window the shell must redraw: everything written since it was last told. */
+/* The frames of the live window the shell must redraw: everything written since it was last told. */
 import { describe, expect, it } from 'vitest';
 import { DirtyRange } from '../../../src/live/dirty-range.js';
 

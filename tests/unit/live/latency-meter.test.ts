@@ -1,4 +1,4 @@
-/** Camera-to-avatar latency: each frame counted once, the first time it is shown, from its tick. */
+/* Camera-to-avatar latency: each frame counted once, the first time it is shown, from its tick. */
 import { describe, expect, it } from 'vitest';
 import { LatencyMeter } from '../../../src/live/latency-meter.js';
 import type { ShownFrames } from '../../../src/live/latency-meter.js';

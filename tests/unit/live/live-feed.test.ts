@@ -1,4 +1,4 @@
-/**
+/*
  * The live worker's feed, in simulated time: slow and missed estimates of a person in view never reach
  * the pipeline as "nobody" (the flicker of "Nobody tracked: idle motion"), and a person who leaves does.
  */

@@ -1,4 +1,4 @@
-/**
+/*
  * The live view's buffers: frames land in the shell's Recording + ScoreTrack layout, the window drops
  * its oldest frames when full (memory flat), and a recorded take round-trips through Azure Kinect JSON
  * and the app's own reader.

@@ -1,4 +1,4 @@
-/** The live view's playout delay covers recent lateness at once and gives it back slowly, within bounds. */
+/* The live view's playout delay covers recent lateness at once and gives it back slowly, within bounds. */
 import { describe, expect, it } from 'vitest';
 import { PlayoutDelay } from '../../../src/live/playout-delay.js';
 

@@ -1,4 +1,4 @@
-/** The live playhead follows its target like motion: no leaps on a late batch or a longer delay. */
+/* The live playhead follows its target like motion: no leaps on a late batch or a longer delay. */
 import { describe, expect, it } from 'vitest';
 import { PlayoutFollower } from '../../../src/live/playout.js';
 

@@ -1,4 +1,4 @@
-/** The presence rule: a missed or slow estimate is not "nobody"; the person leaves after N misses and T s. */
+/* The presence rule: a missed or slow estimate is not "nobody"; the person leaves after N misses and T s. */
 import { describe, expect, it } from 'vitest';
 import { PRESENCE_RULE, PresenceHold } from '../../../src/live/presence.js';
 

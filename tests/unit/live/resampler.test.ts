@@ -1,4 +1,4 @@
-/** Camera rate -> 30 fps: tick times, blends between detections, nearest at a body's edges, jumps. */
+/* Camera rate -> 30 fps: tick times, blends between detections, nearest at a body's edges, jumps. */
 import { describe, expect, it } from 'vitest';
 import { FEATURE_SIZE, JOINT_COUNT } from '../../../src/core/skeleton/joints.js';
 import { LiveResampler } from '../../../src/live/resampler.js';

@@ -1,4 +1,4 @@
-/** FrameChunkBuilder: the one packing of pipeline outputs that the scoring worker and the live worker post. */
+/* FrameChunkBuilder: the one packing of pipeline outputs that the scoring worker and the live worker post. */
 import { describe, expect, it } from 'vitest';
 import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../../../src/core/skeleton/joints.js';
 import { ScoreTrack } from '../../../src/scoring/score-track.js';

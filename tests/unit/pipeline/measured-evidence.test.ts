@@ -1,4 +1,4 @@
-/**
+/*
  * The pipeline with the committed models on a real Kinect v2 recording, and a tracking fault of real
  * sensors: the lower leg jumps 25 cm across the other for a third of a second. Marked tracked, that is a
  * crossed leg to replace; marked inferred (Kinect's guess), it is not evidence, and nothing is replaced.

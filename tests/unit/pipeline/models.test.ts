@@ -1,4 +1,4 @@
-/**
+/*
  * The pipeline with the trained models (models/, or the folder in DECORUM_MODELS) in onnxruntime-web, on
  * generated recordings of the paper's case: the receptionist scratching their nose.
  */

@@ -1,4 +1,4 @@
-/**
+/*
  * A NaN or infinite model output is an error, never a score: a NaN compares false with every threshold,
  * so read as a score it would pass as "appropriate". The trained models (models/) wrapped so that one
  * chosen window's score is not finite: the live pipeline refuses that frame with a message naming it and

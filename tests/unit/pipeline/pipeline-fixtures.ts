@@ -1,4 +1,4 @@
-/**
+/*
  * Hand-built motion for the pipeline's unit tests: a standing performer (FK from features with adult bone
  * lengths), an arm placed by two-bone IK (a nose scratch, a guiding gesture), and the tracking faults the
  * baseline must catch (a flipped elbow, a jumping joint). Deterministic, no generator needed.

@@ -1,4 +1,4 @@
-/**
+/*
  * The one dictionary is the features' tables merged (src/app/i18n/strings.ts). A spread lets a key that
  * two features define win silently, and a Japanese table built by a cast could lose keys the type would
  * have caught: both are checked here on the tables themselves.

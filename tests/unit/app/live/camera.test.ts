@@ -1,4 +1,4 @@
-/**
+/*
  * The camera's stall watchdog (src/app/live/camera.ts) with a fake getUserMedia and fake timers: it says
  * "lost" only for a real stall (estimates that came back and then stopped), never while the pose model
  * loads before the first estimate (the false "The camera was disconnected" at start-up).

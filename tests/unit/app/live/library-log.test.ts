@@ -1,4 +1,4 @@
-/** MediaPipe's own log lines: marked as the library's, at their own level, never on console.error. */
+/* MediaPipe's own log lines: marked as the library's, at their own level, never on console.error. */
 import { describe, expect, it } from 'vitest';
 import { LIBRARY_PREFIX, libraryLevel, libraryLog, markLibraryWarnings } from '../../../../src/app/live/library-log.js';
 

@@ -1,4 +1,4 @@
-/** What the live view says it is doing, from the camera's state and the worker's readiness. */
+/* What the live view says it is doing, from the camera's state and the worker's readiness. */
 import { describe, expect, it } from 'vitest';
 import type { CameraState } from '../../../../src/app/live/camera.js';
 import { isWorkerFailure, livePhase } from '../../../../src/app/live/live-phase.js';

@@ -1,4 +1,4 @@
-/**
+/*
  * The live worker's same-origin guard (MediaPipe Tasks carries a usage logger that posts to a Google
  * endpoint; it must fail before it leaves the machine), and the bounded statistics of the overlay.
  */

@@ -1,4 +1,4 @@
-/**
+/*
  * The explanation panel's line for untracked parts (only inferred joints): which parts, in both
  * languages, and nothing at all when every part is tracked. Never worded as a replacement.
  */

@@ -1,4 +1,4 @@
-/**
+/*
  * The one joint definition (src/core/skeleton/joint-definition.ts) and the measured-evidence mask
  * (src/pipeline/measured-evidence.ts): the trunk points every source gets, and scores read only from
  * measured joints.

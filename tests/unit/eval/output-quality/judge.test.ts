@@ -1,4 +1,4 @@
-/**
+/*
  * The corrected motion judged through the pipeline: a blend never borrows a tracking glitch's speed,
  * and `decorum score` reports the output measures in its summary.
  */

@@ -1,4 +1,4 @@
-/**
+/*
  * The corrected motion, judged (src/eval/output-quality): each measure on hand-made motion, once where it
  * must pass and once where it must fail.
  */
