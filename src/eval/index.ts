@@ -12,8 +12,8 @@ export { baseThresholds, EVAL_METHODS, operatingThreshold, withOperatingThreshol
 export type { EvalMethod } from './operating-point.js';
 export { outputQualityMarkdown, outputQualityRow } from './output-quality/card-rows.js';
 export type { JudgedRecording, OutputQualityRow } from './output-quality/card-rows.js';
-export { judgeOutput } from './output-quality/judge.js';
-export type { OutputReport } from './output-quality/judge.js';
+export { judgeOutput, OUTPUT_MEASURES } from './output-quality/judge.js';
+export type { OutputMeasure, OutputReport } from './output-quality/judge.js';
 export { inputTrack, OutputRecorder } from './output-quality/tracks.js';
 export { evaluateMethod, replacedMask, scoreForEvaluation } from './recording-eval.js';
 export type { MethodEvaluation, RecordingScores } from './recording-eval.js';

@@ -128,8 +128,9 @@ describe('in English', () => {
     const page = s.page;
     const box = (await page.locator('.strip-canvas').boundingBox())!;
     const readout = page.locator('.strip-readout');
-    // Over the heat map: time, joint, how far over its threshold.
-    await page.mouse.move(box.x + box.width / 2, box.y + box.height - 20);
+    // Over the heat map (above the output lane): time, joint, how far over its threshold.
+    const lane = Number(await page.locator('.strip-canvas').getAttribute('data-output-lane-y'));
+    await page.mouse.move(box.x + box.width / 2, box.y + lane - 20);
     await expect
       .poll(() => readout.textContent())
       .toMatch(/^\d:\d\d\.\d · .+ [\d.,]+× threshold \(score [\d.]+ \/ threshold [\d.]+\)$/);

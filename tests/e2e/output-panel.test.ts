@@ -43,6 +43,26 @@ describe('output panel', () => {
     expect(s.errors).toEqual([]);
   });
 
+  it('draws the output score in its own timeline lane, and the lane names the measure under the pointer', async () => {
+    const page = s.page;
+    const strip = page.locator('.strip-canvas');
+    const worst = Number(await page.locator('[data-testid=output-panel]').getAttribute('data-worst-frame'));
+    await expect.poll(() => strip.getAttribute('data-output-lane'), { timeout: 10_000 }).toBe(String(worst));
+    const box = (await strip.boundingBox())!;
+    const gutter = Number(await strip.getAttribute('data-gutter'));
+    const right = Number(await strip.getAttribute('data-pad-right'));
+    const y = Number(await strip.getAttribute('data-output-lane-y'));
+    const frames = Number(await strip.getAttribute('data-frames'));
+    expect(frames).toBeGreaterThan(worst);
+    const x = gutter + ((worst + 0.5) / frames) * (box.width - gutter - right);
+    await page.mouse.move(box.x + x, box.y + y);
+    await expect
+      .poll(() => page.locator('.strip-readout').textContent(), { timeout: 5_000 })
+      .toMatch(/ · Output \d+\.\d\d: /);
+    await strip.screenshot({ path: '/tmp/decorum-e2e-output-lane.png' });
+    expect(s.errors).toEqual([]);
+  });
+
   it('says it in Japanese, and the evaluation view shows the measures beside the confusion matrix', async () => {
     const page = s.page;
     await page.locator('[data-testid=lang-select]').selectOption('ja');

@@ -94,6 +94,9 @@ export const panelEn = {
     'Joints by time: darker red is further over the threshold. Bars above mark replaced parts, ticks mark segment changes. Click to seek.',
   'strip.flagged': 'Replaced',
   'strip.joints': 'Joints',
+  'strip.output': 'Output',
+  'strip.outputWaiting': 'being judged',
+  'strip.outputClean': 'nothing to mend',
   'strip.segments': 'Segments',
 } as const;
 
@@ -190,5 +193,8 @@ export const panelJa: { readonly [K in keyof typeof panelEn]: string } = {
     '関節 × 時間: 赤が濃いほどしきい値を大きく超えています。上の帯は置き換えた部位、目盛りはセグメントの切り替わりです。クリックで移動します。',
   'strip.flagged': '置き換え',
   'strip.joints': '関節',
+  'strip.output': '出力',
+  'strip.outputWaiting': '判定中',
+  'strip.outputClean': '問題なし',
   'strip.segments': 'セグメント',
 };

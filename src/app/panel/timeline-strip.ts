@@ -2,8 +2,11 @@ import { JOINT_COUNT, JOINT_NAMES, PART_COUNT, PART_JOINTS, PART_NAMES } from '.
 import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmtRatio, fmtTime, t } from '../i18n/i18n.js';
+import type { StringKey } from '../i18n/strings.js';
 import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/index.js';
+import { OUTPUT_MEASURES } from '../../eval/index.js';
 import { METHOD_COLOURS, ratioIndex, ratioLut, segmentColour } from './colour.js';
+import { outputLaneColumns } from './output-lane.js';
 import { installTimelineZoom } from '../playback/timeline-input.js';
 import { tickStepFrames, timelineView, visibleFrames, type TimelineView } from '../playback/timeline-zoom.js';
 
@@ -35,7 +38,10 @@ const Y_HEAT = Y_FLAGS + PART_COUNT * FLAG_LANE + GAP;
 const FAMILY = '"Inter Variable", "Noto Sans JP Variable", system-ui, sans-serif';
 const FONT = `10.5px ${FAMILY}`;
 export const LANE_FONT = `${LANE_FONT_PX}px ${FAMILY}`;
-export const STRIP_HEIGHT = Y_HEAT + JOINT_COUNT * HEAT_ROW + 4;
+/** The output lane: what the customer sees, judged per frame (src/eval/output-quality). */
+const OUT_LANE = 10;
+const Y_OUT = Y_HEAT + JOINT_COUNT * HEAT_ROW + GAP;
+export const STRIP_HEIGHT = Y_OUT + OUT_LANE + 4;
 
 export class TimelineStrip {
   readonly element: HTMLElement;
@@ -80,6 +86,10 @@ export class TimelineStrip {
     this.canvas.style.height = `${STRIP_HEIGHT}px`;
     this.canvas.dataset.laneFont = LANE_FONT;
     this.canvas.dataset.lanePitch = String(FLAG_LANE);
+    // Where the output lane runs (CSS px from the top) and where frames start, for the browser tests.
+    this.canvas.dataset.outputLaneY = String(Y_OUT + OUT_LANE / 2);
+    this.canvas.dataset.gutter = String(GUTTER);
+    this.canvas.dataset.padRight = String(PAD_R);
 
     this.canvas.addEventListener('pointerdown', (e) => {
       if (e.button !== 0) return;
@@ -113,6 +123,9 @@ export class TimelineStrip {
 
     new ResizeObserver(() => this.resize()).observe(this.element);
     store.on('scores', () => {
+      this.dirty = true;
+    });
+    store.on('output', () => {
       this.dirty = true;
     });
     // The hover readout describes the recording and language it was made for: a new one clears it.
@@ -255,6 +268,15 @@ export class TimelineStrip {
       const j = ROW_ORDER[row]!;
       const r = track.explain(f, j);
       text += ` · ${t(`joint.${JOINT_NAMES[j]!}`)} ${t('panel.flags.ratio', { ratio: fmtRatio(r.ratio) })} (${t('panel.flags.score', { score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) })})`;
+    } else if (y >= Y_OUT && y < Y_OUT + OUT_LANE) {
+      const o = track.output;
+      const m = o ? o.frameMeasure[f] : undefined;
+      if (!o) text += ` · ${t('strip.output')}: ${t('strip.outputWaiting')}`;
+      else if (m === undefined || m < 0) text += ` · ${t('strip.output')}: ${t('strip.outputClean')}`;
+      else {
+        const measure = OUTPUT_MEASURES[m]!;
+        text += ` · ${t('strip.output')} ${o.frameScore[f]!.toFixed(2)}: ${t(`output.measure.${measure}` as StringKey, { ratio: fmtRatio(o.frameScore[f]!) })}`;
+      }
     } else if (y >= Y_SEG && y < Y_SEG + SEG_LANE && track.has(f)) {
       const seg = track.segment[f]!;
       if (seg >= 0) text += ` · ${this.store.segmentNames[seg] ?? `#${seg}`} (τ ${track.tau[f]})`;
@@ -275,6 +297,7 @@ export class TimelineStrip {
     this.loadGlyphs([
       t('strip.segments'),
       t('strip.joints'),
+      t('strip.output'),
       ...PART_NAMES.map((p) => t(`part.${p}`)),
       ...this.store.segmentNames,
     ]);
@@ -290,6 +313,7 @@ export class TimelineStrip {
     ctx.font = FONT;
     ctx.fillStyle = c.ink2;
     ctx.fillText(t('strip.joints'), GUTTER - 8, Y_HEAT + (JOINT_COUNT * HEAT_ROW) / 2);
+    ctx.fillText(t('strip.output'), GUTTER - 8, Y_OUT + OUT_LANE / 2);
 
     const n = this.frameCount;
     const x0 = GUTTER;
@@ -298,6 +322,7 @@ export class TimelineStrip {
     ctx.fillStyle = c.unscored;
     ctx.fillRect(x0, Y_SEG, x1 - x0, SEG_LANE);
     for (let p = 0; p < PART_COUNT; p++) ctx.fillRect(x0, Y_FLAGS + p * FLAG_LANE + 1.5, x1 - x0, FLAG_LANE - 3);
+    ctx.fillRect(x0, Y_OUT, x1 - x0, OUT_LANE);
     if (!n) return;
     ctx.save();
     this.clipToFrames(ctx);
@@ -313,6 +338,7 @@ export class TimelineStrip {
     if (!track) return;
 
     this.drawHeat(ctx, x0, x1);
+    this.drawOutput(ctx, x0, x1);
     // Thin white rules between the body parts' rows.
     let row = 0;
     ctx.fillStyle = 'rgba(255,255,255,0.9)';
@@ -444,6 +470,36 @@ export class TimelineStrip {
     ctx.imageSmoothingEnabled = false;
     ctx.drawImage(tmp, x0, Y_HEAT, x1 - x0, rows * HEAT_ROW);
     ctx.imageSmoothingEnabled = true;
+  }
+
+  /** The output lane, once the worker has judged the output (until then it stays the unscored grey). */
+  private drawOutput(ctx: CanvasRenderingContext2D, x0: number, x1: number): void {
+    const o = this.store.track?.output;
+    if (!o) return;
+    const cols = Math.max(1, Math.floor((x1 - x0) * this.dpr));
+    const w = this.view.window;
+    const best = outputLaneColumns(o.frameScore, w.start, w.span, cols, this.frameCount);
+    const img = new ImageData(cols, 1);
+    const lut = ratioLut();
+    const un = hexRgb(this.colours.unscored);
+    for (let col = 0; col < cols; col++) {
+      const v = best[col]!;
+      const k = col * 4;
+      const li = v < 0 ? -1 : ratioIndex(v) * 3;
+      img.data[k] = li < 0 ? un[0] : lut[li]!;
+      img.data[k + 1] = li < 0 ? un[1] : lut[li + 1]!;
+      img.data[k + 2] = li < 0 ? un[2] : lut[li + 2]!;
+      img.data[k + 3] = 255;
+    }
+    const tmp = document.createElement('canvas');
+    tmp.width = cols;
+    tmp.height = 1;
+    tmp.getContext('2d')!.putImageData(img, 0, 0);
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(tmp, x0, Y_OUT, x1 - x0, OUT_LANE);
+    ctx.imageSmoothingEnabled = true;
+    this.canvas.dataset.outputLane = o.worst ? String(o.worst.frame) : 'clean';
+    this.canvas.dataset.frames = String(this.frameCount);
   }
 
   private drawPlayhead(ctx: CanvasRenderingContext2D): void {
