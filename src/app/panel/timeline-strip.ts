@@ -6,7 +6,7 @@ import type { StringKey } from '../i18n/strings.js';
 import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/index.js';
 import { OUTPUT_MEASURES } from '../../eval/index.js';
 import { METHOD_COLOURS, ratioIndex, ratioLut, segmentColour } from './colour.js';
-import { outputLaneColumns } from './output-lane.js';
+import { columnFrames, outputLaneColumns } from './output-lane.js';
 import { installTimelineZoom } from '../playback/timeline-input.js';
 import { tickStepFrames, timelineView, visibleFrames, type TimelineView } from '../playback/timeline-zoom.js';
 
@@ -437,10 +437,8 @@ export class TimelineStrip {
     const un = hexRgb(this.colours.unscored);
     // Each column takes the frames under it (zoomed in, one frame spans many columns).
     const w = this.view.window;
-    const at = (u: number): number => Math.min(n, Math.max(0, Math.floor(w.start + u * w.span + 0.5)));
     for (let col = 0; col < cols; col++) {
-      const f0 = Math.min(n - 1, at(col / cols));
-      const f1 = Math.max(f0 + 1, at((col + 1) / cols));
+      const [f0, f1] = columnFrames(col, cols, w.start, w.span, n);
       for (let r = 0; r < rows; r++) {
         const j = ROW_ORDER[r]!;
         let best = -1;
@@ -463,13 +461,7 @@ export class TimelineStrip {
         img.data[o + 3] = 255;
       }
     }
-    const tmp = document.createElement('canvas');
-    tmp.width = cols;
-    tmp.height = rows;
-    tmp.getContext('2d')!.putImageData(img, 0, 0);
-    ctx.imageSmoothingEnabled = false;
-    ctx.drawImage(tmp, x0, Y_HEAT, x1 - x0, rows * HEAT_ROW);
-    ctx.imageSmoothingEnabled = true;
+    blitPixels(ctx, img, x0, Y_HEAT, x1 - x0, rows * HEAT_ROW);
   }
 
   /** The output lane, once the worker has judged the output (until then it stays the unscored grey). */
@@ -491,13 +483,7 @@ export class TimelineStrip {
       img.data[k + 2] = li < 0 ? un[2] : lut[li + 2]!;
       img.data[k + 3] = 255;
     }
-    const tmp = document.createElement('canvas');
-    tmp.width = cols;
-    tmp.height = 1;
-    tmp.getContext('2d')!.putImageData(img, 0, 0);
-    ctx.imageSmoothingEnabled = false;
-    ctx.drawImage(tmp, x0, Y_OUT, x1 - x0, OUT_LANE);
-    ctx.imageSmoothingEnabled = true;
+    blitPixels(ctx, img, x0, Y_OUT, x1 - x0, OUT_LANE);
     this.canvas.dataset.outputLane = o.worst ? String(o.worst.frame) : 'clean';
     this.canvas.dataset.frames = String(this.frameCount);
   }
@@ -521,6 +507,17 @@ export class TimelineStrip {
     ctx.closePath();
     ctx.fill();
   }
+}
+
+/** Draws one pixel per cell of `img` stretched over the rectangle, unsmoothed (each cell a crisp block). */
+function blitPixels(ctx: CanvasRenderingContext2D, img: ImageData, x: number, y: number, w: number, h: number): void {
+  const tmp = document.createElement('canvas');
+  tmp.width = img.width;
+  tmp.height = img.height;
+  tmp.getContext('2d')!.putImageData(img, 0, 0);
+  ctx.imageSmoothingEnabled = false;
+  ctx.drawImage(tmp, x, y, w, h);
+  ctx.imageSmoothingEnabled = true;
 }
 
 function hexRgb(hex: string): [number, number, number] {
