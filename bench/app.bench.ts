@@ -1,13 +1,19 @@
 /*
  * The browser app, built and served as a user gets it, in headless Chromium (SwiftShader WebGL, so the
  * render numbers are a floor, not what a display with a GPU does): time to first scored frame and to
- * the whole default sample scored (worker, onnxruntime-web wasm, 1 thread), scoring throughput, the
+ * the whole default sample scored (worker, onnxruntime-web wasm on a pool of workers), scoring throughput
+ * on it and on a 10-minute recording opened through the file input, the
  * render loop's frame rate while playing, and how fast a settings change re-scores.
  * Numbers are printed, never asserted. DECORUM_BENCH_URL=<url> measures an app you serve yourself.
  */
 import { buildIfStale, serveDist } from '../tests/e2e/helpers/serve.js';
 import { openAppAt } from '../tests/e2e/helpers/app.js';
 import { recordResult, type Json } from './result.js';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { writerFor } from '../src/io/index.js';
+import { generate } from '../src/synth/generate.js';
 
 // In-page code is passed as text: tsx would otherwise wrap named functions in helpers the page lacks.
 // Installed before the page's scripts: notes when the first frame is scored and when the sample is done.
@@ -54,6 +60,28 @@ const RESCORE = (method: string): string => `new Promise((resolve) => {
   setTimeout(poll, 2);
 })`;
 
+// Resolves once a newly opened recording is wholly scored: when its first frame and its last were.
+const OPEN_LONG = `new Promise((resolve) => {
+  const root = document.querySelector('#app');
+  const before = root.dataset.recording;
+  const t0 = performance.now();
+  let first = 0;
+  let busy = false;
+  const poll = () => {
+    const now = performance.now();
+    if (root.dataset.recording !== before) {
+      if (root.dataset.scoringDone !== 'true') busy = true;
+      if (!first && busy && Number(root.dataset.scored || 0) > 0) first = now;
+      if (busy && root.dataset.scoringDone === 'true') {
+        resolve({ first: first - t0, done: now - t0, frames: Number(root.dataset.scored), threads: root.dataset.scoringThreads });
+        return;
+      }
+    }
+    setTimeout(poll, 5);
+  };
+  poll();
+})`;
+
 const given = process.env.DECORUM_BENCH_URL;
 if (!given) buildIfStale();
 const server = given ? { url: given, close: async () => {} } : await serveDist();
@@ -86,6 +114,27 @@ try {
       `method -> ${method}: playhead frame re-scored after ${r.follow.toFixed(0)} ms, whole sample after ${r.done.toFixed(0)} ms (autoencoder scores cached)`,
     );
   }
+  // A 10-minute recording through the file input: the worker's throughput where it counts.
+  const long = join(mkdtempSync(join(tmpdir(), 'decorum-app-bench-')), 'day-600s.csv');
+  writeFileSync(
+    long,
+    [...writerFor(long)!.write(generate({ scenario: 'day', seconds: 600, seed: 11 }).recording)].join(''),
+  );
+  const opened = page.evaluate(OPEN_LONG);
+  await page.locator('[data-testid=file-input]').setInputFiles(long);
+  const lt = (await opened) as { first: number; done: number; frames: number; threads: string };
+  const longFps = lt.frames / Math.max(1e-3, (lt.done - lt.first) / 1000);
+  console.log(
+    `10-minute day (${lt.frames} frames, KinectReader CSV) through the file input: first frame scored ${(lt.first / 1000).toFixed(2)} s after choosing it, ` +
+      `all scored ${(lt.done / 1000).toFixed(2)} s: ${longFps.toFixed(0)} frames/s on ${lt.threads} worker(s) (goal 3,000)`,
+  );
+  figures.longRecording = {
+    frames: lt.frames,
+    firstScoredS: lt.first / 1000,
+    allScoredS: lt.done / 1000,
+    scoringFramesPerS: longFps,
+    scoringThreads: Number(lt.threads),
+  };
   figures.renderLoop = { fps: fr.fps, intervalMsP50: fr.p50, intervalMsP95: fr.p95, intervalMsMax: fr.max };
   figures.requests = s.requests.length;
   figures.offOrigin = s.offOrigin.length;

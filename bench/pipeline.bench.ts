@@ -2,7 +2,9 @@
  * The runtime pipeline's speed and memory in Node: `npx tsx --expose-gc bench/pipeline.bench.ts`.
  * Prints numbers, asserts nothing. Uses the committed models (models/) in onnxruntime-web (wasm, 1 thread).
  *   1. per-frame latency of the live path (createPipeline().step), whole and per stage: median/p95/p99
- *   2. score throughput on a 10-minute generated recording (batched autoencoder); goal >= 3,000 frames/s
+ *   2. score throughput on a 10-minute generated recording (batched autoencoder), in one thread and on the
+ *      CLI's worker threads; goal >= 3,000 frames/s; beside it the bare network's rate in the same runtime
+ *      and the multiply-adds a window needs
  *   3. heap at the start and end of a simulated hour of live frames (PIPELINE_BENCH_LIVE_FRAMES to change)
  *   4. eq. 2 with and without the velocity term: how far apart the joined poses are and how long blends run
  *      (the largest step of a blending joint beyond its source's own was 1.05-1.54 rad: a real jump, the
@@ -15,6 +17,12 @@ import { angleBetween, fromRotationVector } from '../src/core/math/quat.js';
 import type { Recording } from '../src/core/recording/recording.js';
 import { JOINT_COUNT, JOINT_PART } from '../src/core/skeleton/joints.js';
 import { loadCliModels } from '../src/cli/commands/score-command.js';
+import { createSession, floatTensor } from '../src/models/ort.js';
+import { multiplyAddsPerWindow } from '../src/models/network-cost.js';
+import { defaultScoreThreads } from '../src/models/node/thread-scorers.js';
+import { REPO_MODELS_DIR } from '../src/models/node/fs-source.js';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import type { Models } from '../src/models/model-types.js';
 import type { LatencyStats } from '../src/pipeline/bench.js';
 import { recordResult, type Json } from './result.js';
@@ -36,7 +44,8 @@ const heap = (): number => {
 
 let loaded: Models | null = null;
 try {
-  loaded = await loadCliModels(process.env.DECORUM_MODELS);
+  // One thread: the live step's figures and the one-thread throughput; section 2 adds the threads.
+  loaded = await loadCliModels(process.env.DECORUM_MODELS, 1);
 } catch (e) {
   // Not an exit: bench/run.ts goes on with the other benchmarks.
   console.log(`pipeline bench: skipped (${(e as Error).message})`);
@@ -64,17 +73,47 @@ async function run(models: Models): Promise<void> {
   figures.liveStepBoth = stats(both.total);
   figures.scoreFramesPerSecond = {};
 
-  // 2. Throughput on 10 minutes.
+  // 2. Throughput on 10 minutes: in one thread, then on the CLI's worker threads (same bits).
   const t0 = clock();
   const day = generate({ scenario: 'day', seconds: 600, seed: 11 }).recording;
   console.log(`generated a 10-minute day (${day.frameCount} frames) in ${((clock() - t0) / 1000).toFixed(1)} s`);
+  const fpsLine = (what: string, tp: { fps: number; ms: number }): string =>
+    `score, ${what}: ${tp.fps.toFixed(0)} frames/s (${(tp.ms / 1000).toFixed(2)} s, ${(tp.fps / 30).toFixed(0)}x real time; goal 3,000 = 100x)`;
   for (const batch of [64, 256, 512]) {
     const tp = await measureThroughput(models, settings, day, clock, batch);
-    console.log(
-      `score, batch ${String(batch).padStart(3)}: ${tp.fps.toFixed(0)} frames/s (${(tp.ms / 1000).toFixed(2)} s, ${(tp.fps / 30).toFixed(0)}x real time)`,
-    );
+    console.log(fpsLine(`one thread, batch ${String(batch).padStart(3)}`, tp));
     (figures.scoreFramesPerSecond as { [k: string]: Json })[`batch${batch}`] = Math.round(tp.fps);
   }
+  const threads = defaultScoreThreads();
+  if (threads > 1) {
+    const pooled = await loadCliModels(process.env.DECORUM_MODELS, threads);
+    if ((pooled.reliability.parallelism ?? 1) > 1) {
+      await measureThroughput(
+        pooled,
+        settings,
+        generate({ scenario: 'receptionist', seconds: 30, seed: 1 }).recording,
+        clock,
+      );
+      const tp = await measureThroughput(pooled, settings, day, clock, 256);
+      console.log(fpsLine(`${threads} worker threads (the CLI's default here), batch 256`, tp));
+      (figures.scoreFramesPerSecond as { [k: string]: Json })[`threads${threads}`] = Math.round(tp.fps);
+      (pooled.reliability as { close?: () => void }).close?.();
+    } else console.log(`score, worker threads: could not start (see above); scored in one thread`);
+  }
+  // The references: the bare network in the same runtime, and the arithmetic a window needs.
+  const plain = await plainRuntimeRate(models);
+  const macs = multiplyAddsPerWindow(models.card);
+  const oneThread = (figures.scoreFramesPerSecond as { batch256: number }).batch256;
+  console.log(
+    `reference, the network alone in onnxruntime-web (batch 256, zero contact channels, no checks): ${plain.toFixed(0)} windows/s in one thread`,
+  );
+  if (macs) {
+    console.log(
+      `reference, arithmetic: ${(macs / 1e6).toFixed(2)} M multiply-adds a window (one window a frame): ` +
+        `${((macs * plain) / 1e9).toFixed(2)} G/s in the bare runtime, ${((macs * oneThread) / 1e9).toFixed(2)} G/s in the whole score, one thread`,
+    );
+  }
+  figures.scoreReference = { plainRuntimeWindowsPerS: Math.round(plain), multiplyAddsPerWindow: macs, realTimeFps: 30 };
 
   // 3. Memory over a simulated hour of live frames.
   const liveFrames = Number(process.env.PIPELINE_BENCH_LIVE_FRAMES ?? 108_000);
@@ -207,4 +246,28 @@ function connections(
     blendFrames += k - t;
   }
   return { count, offset, blendFrames, worstStep };
+}
+
+/** Windows a second through the bare reliability network: one session, batches of 256, 30 runs. */
+async function plainRuntimeRate(models: Models): Promise<number> {
+  const card = models.card as {
+    reliability: { file: string; window: number; inputs: { name: string; shape: unknown[] }[] };
+  };
+  const dir = process.env.DECORUM_MODELS ?? REPO_MODELS_DIR;
+  const session = await createSession(new Uint8Array(readFileSync(join(dir, card.reliability.file))));
+  const B = 256;
+  const W = card.reliability.window;
+  const feeds = Object.fromEntries(
+    card.reliability.inputs.map((inp) => {
+      const c = Number(inp.shape[2]);
+      // Small varied values: all-zero inputs could take a shortcut somewhere.
+      const data = new Float32Array(B * W * c).map((_, i) => Math.sin(i) * 0.1);
+      return [inp.name, floatTensor(data, [B, W, c])];
+    }),
+  );
+  for (let i = 0; i < 3; i++) await session.run(feeds);
+  const t0 = clock();
+  const runs = 30;
+  for (let i = 0; i < runs; i++) await session.run(feeds);
+  return (runs * B * 1000) / (clock() - t0);
 }

@@ -1,6 +1,7 @@
 // Prints the sha256 of `decorum score` on every built-in sample (public/samples/index.json), with each
 // method, so a change that must not change behaviour (a refactor, a move) can show the same bytes out
 // before and after: `node scripts/score-fingerprint.mjs > before.txt`, change, run again, `diff`.
+// Arguments after the script go to every `decorum score` (e.g. `--threads 1`: the same bytes as the default).
 import { spawnSync } from 'node:child_process';
 import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
@@ -12,11 +13,16 @@ const tsx = join(root, 'node_modules/.bin/tsx');
 let failed = false;
 for (const sample of index.samples) {
   for (const method of ['proposed', 'baseline', 'both']) {
-    const file = join(root, 'public/samples', sample.file);
-    const r = spawnSync(tsx, [join(root, 'src/cli/decorum.ts'), 'score', file, '--method', method], {
-      cwd: root,
-      maxBuffer: 1 << 30,
-    });
+    // Relative to the checkout (the output names its input file), so two checkouts can be compared.
+    const file = join('public/samples', sample.file);
+    const r = spawnSync(
+      tsx,
+      [join(root, 'src/cli/decorum.ts'), 'score', file, '--method', method, ...process.argv.slice(2)],
+      {
+        cwd: root,
+        maxBuffer: 1 << 30,
+      },
+    );
     if (r.status !== 0) {
       failed = true;
       console.log(`${sample.id} ${method} FAILED: ${String(r.stderr).trim().split('\n')[0]}`);

@@ -158,6 +158,9 @@ export function startApp(root: HTMLElement): App {
     root.dataset.scored = String(p.fresh);
     root.dataset.scoringDone = String(p.done);
   });
+  store.on('models', (m) => {
+    root.dataset.scoringThreads = String(m.scoringThreads);
+  });
   store.on('play', (p) => {
     root.dataset.playing = String(p);
   });

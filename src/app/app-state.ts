@@ -64,7 +64,7 @@ export interface AppEvents {
   /** A panel was added (the layout mounts it). */
   panel: PanelSpec;
   /** The models are loaded: their calibrated per-joint thresholds. */
-  models: { thresholds: number[] };
+  models: { thresholds: number[]; scoringThreads: number };
   /** The current track's output was judged (null: cleared, a new job is running). */
   output: OutputView | null;
 }

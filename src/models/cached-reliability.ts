@@ -25,6 +25,10 @@ export class CachedReliability implements ReliabilityModel {
     return this.inner.window;
   }
 
+  get parallelism(): number | undefined {
+    return this.inner.parallelism;
+  }
+
   async score(windows: Float32Array, batch: number, measured?: Uint8Array): Promise<Float32Array> {
     // The measured flags change the contact channels, so they are part of the key.
     const key = `${batch}:${hashFloats(windows)}:${measured ? hashBytes(measured) : 'all'}`;

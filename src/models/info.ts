@@ -10,10 +10,17 @@ export interface ModelInfo {
   thresholds: number[];
   /** Per joint, what its score says when a contact channel gives it (contactHintsOf); null: its rotation. */
   contactHints: (ContactKind | null)[];
+  /** Workers the autoencoder runs on at once (1: the worker's own thread). */
+  scoringThreads: number;
 }
 
 export function modelInfo(m: Models): ModelInfo {
   const segmentNames: string[] = [];
   for (const s of m.library.segments) segmentNames[s.index] = s.name;
-  return { segmentNames, thresholds: Array.from(m.thresholds.joint), contactHints: contactHintsOf(m.card) };
+  return {
+    segmentNames,
+    thresholds: Array.from(m.thresholds.joint),
+    contactHints: contactHintsOf(m.card),
+    scoringThreads: m.reliability.parallelism ?? 1,
+  };
 }

@@ -3,15 +3,23 @@ import type { ModelCard } from './card.js';
 import { MODEL_CARD_FILE, parseModelCard } from './card.js';
 import { parseLibrary } from './library.js';
 import type { OrtOptions } from './ort.js';
-import { SerialSession, createSession } from './ort.js';
+import { type OrtSession, SerialSession, createSession } from './ort.js';
+import { ReliabilityPool } from './reliability-pool.js';
+import type { ReliabilitySpec, ScorerPort } from './reliability-protocol.js';
 import { OnnxReliabilityModel } from './reliability.js';
 import { OnnxSelectorModel } from './selector.js';
 import type { ModelSource } from './source.js';
-import type { Models } from './model-types.js';
+import type { Models, ReliabilityModel } from './model-types.js';
 
 export interface LoadOptions extends OrtOptions {
   /** Largest batch per reliability run (default 512). */
   maxBatch?: number;
+  /**
+   * Workers to run the autoencoder on, each with its own session (a ReliabilityPool, for batch scoring).
+   * Without it, or when they cannot start, the autoencoder runs in this thread; `onPoolFailed` says why.
+   */
+  scorers?: () => ScorerPort[];
+  onPoolFailed?: (reason: string) => void;
 }
 
 /**
@@ -43,16 +51,24 @@ export async function loadModels(source: ModelSource, opts: LoadOptions = {}): P
   input(rel, card.reliability.inputs[0]!.name, card.reliability.file);
   input(sel, card.selector.inputs[0]!.name, card.selector.file);
   const contact = proximityInput(card, rel.inputNames);
+  const spec: ReliabilitySpec = {
+    window: card.reliability.window,
+    maxBatch: opts.maxBatch ?? 512,
+    inputName: card.reliability.inputs[0]!.name,
+    outputName: card.reliability.outputs[0]!.name,
+    proximityName: contact?.name,
+    channels: contact?.channels,
+  };
+  let reliability: ReliabilityModel = reliabilityOn(rel, spec);
+  if (opts.scorers) {
+    try {
+      reliability = await ReliabilityPool.start(opts.scorers(), relBytes, spec, opts.wasmPaths);
+    } catch (e) {
+      opts.onPoolFailed?.(e instanceof Error ? e.message : String(e));
+    }
+  }
   return {
-    reliability: new OnnxReliabilityModel(
-      new SerialSession(rel),
-      card.reliability.window,
-      opts.maxBatch ?? 512,
-      card.reliability.inputs[0]!.name,
-      card.reliability.outputs[0]!.name,
-      contact?.name,
-      contact?.channels,
-    ),
+    reliability,
     selector: new OnnxSelectorModel(
       new SerialSession(sel),
       card.selector.window,
@@ -91,6 +107,27 @@ function proximityInput(
   if (!sessionInputs.includes(spec.name))
     throw new DecorumError(`no input "${spec.name}" (has ${sessionInputs.join(', ')})`, { file });
   return { name: spec.name, channels };
+}
+
+function reliabilityOn(session: OrtSession, spec: ReliabilitySpec): OnnxReliabilityModel {
+  return new OnnxReliabilityModel(
+    new SerialSession(session),
+    spec.window,
+    spec.maxBatch,
+    spec.inputName,
+    spec.outputName,
+    spec.proximityName,
+    spec.channels,
+  );
+}
+
+/** The autoencoder from its ONNX bytes as loadModels built it (what a pool worker runs). */
+export async function createReliabilityModel(
+  bytes: Uint8Array,
+  spec: ReliabilitySpec,
+  opts: OrtOptions = {},
+): Promise<ReliabilityModel> {
+  return reliabilityOn(await createSession(bytes, opts), spec);
 }
 
 async function checkHash(bytes: Uint8Array, expected: string, file: string): Promise<void> {

@@ -12,6 +12,11 @@ export interface ReliabilityModel {
    * 1 where the row's joint was measured (the contact channels leave the others out); absent: all measured.
    */
   score(windows: Float32Array, batch: number, measured?: Uint8Array): Promise<Float32Array>;
+  /**
+   * Calls it can run at once (a pool of workers, src/models/reliability-pool.ts); absent: one. Batch
+   * scoring keeps that many in flight; the scores do not depend on it.
+   */
+  readonly parallelism?: number;
 }
 
 export interface SelectorModel {

@@ -47,10 +47,17 @@ export async function scoreRecording(
   step.liveBlend = checkLiveBlend(options.liveBlend);
   const W = models.reliability.window;
   const B = Math.max(1, Math.floor(options.batch ?? 256));
+  // With a pool of workers, that many batches are scored at once while this thread runs the frames of
+  // the oldest (in frame order, as ever); one more is prepared meanwhile. One thread: one at a time.
+  const depth = Math.max(1, Math.floor(models.reliability.parallelism ?? 1));
+  const ahead = depth > 1 ? depth + 1 : 1;
   const inputs = new PoseHistory(W);
   const masks = new PoseHistory(W, JOINT_COUNT);
-  const windows = new Float32Array(Math.max(2, B) * W * FEATURE_SIZE);
-  const windowMasks = new Uint8Array(Math.max(2, B) * W * JOINT_COUNT);
+  const buffers = Array.from({ length: ahead }, () => ({
+    windows: new Float32Array(Math.max(2, B) * W * FEATURE_SIZE),
+    masks: new Uint8Array(Math.max(2, B) * W * JOINT_COUNT),
+    frames: new Int32Array(B),
+  }));
   const flags = new Uint8Array(JOINT_COUNT);
   const hold = scoreHoldFor(models, options.lookahead);
   const evidence = evidenceFor(models);
@@ -68,9 +75,22 @@ export async function scoreRecording(
   // and none has a per-frame recovery that would not hide it (left out, the frames after it would shift
   // and their windows would join motion across it; scored 0 or untracked, it would count as appropriate
   // or as nobody there). The live pipeline (createPipeline) refuses the frame and goes on instead.
-  const windowFrames = new Int32Array(B);
-  for (let start = 0; start < n; start += B) {
+  const batches: { prepared: (PreparedFrame | null)[]; scores: Promise<Float32Array> }[] = [];
+  const runFrames = async (batch: (typeof batches)[number]): Promise<void> => {
+    const scores = await batch.scores;
+    let k = 0;
+    for (const p of batch.prepared) {
+      // In frame order, as the live path does: the evidence runs over consecutive tracked frames.
+      const own = p ? scores.subarray(k * JOINT_COUNT, ++k * JOINT_COUNT) : null;
+      if (p) useMeasured(evidence, p, own!);
+      else evidence.reset();
+      const ready = hold.push(p, own);
+      if (ready) await emit(ready);
+    }
+  };
+  for (let start = 0, b = 0; start < n; start += B, b = (b + 1) % ahead) {
     const end = Math.min(n, start + B);
+    const { windows, masks: windowMasks, frames: windowFrames } = buffers[b]!;
     const prepared: (PreparedFrame | null)[] = [];
     let count = 0;
     for (let f = start; f < end; f++) {
@@ -97,18 +117,15 @@ export async function scoreRecording(
       }
     }
     const scores = count
-      ? await scoreWindows(models, windows, windowMasks, count, (k) => windowFrames[k]!)
-      : new Float32Array(0);
-    let k = 0;
-    for (const p of prepared) {
-      // In frame order, as the live path does: the evidence runs over consecutive tracked frames.
-      const own = p ? scores.subarray(k * JOINT_COUNT, ++k * JOINT_COUNT) : null;
-      if (p) useMeasured(evidence, p, own!);
-      else evidence.reset();
-      const ready = hold.push(p, own);
-      if (ready) await emit(ready);
-    }
+      ? scoreWindows(models, windows, windowMasks, count, (k) => windowFrames[k]!)
+      : Promise.resolve(new Float32Array(0));
+    // Awaited in order below; until then a failure must not count as unhandled.
+    scores.catch(() => undefined);
+    batches.push({ prepared, scores });
+    // A buffer is reused `ahead` batches later, once its batch's frames have run.
+    if (batches.length >= ahead) await runFrames(batches.shift()!);
   }
+  while (batches.length) await runFrames(batches.shift()!);
   for (const f of hold.flush()) await emit(f);
   return { frames, summary: counter.summary };
 }

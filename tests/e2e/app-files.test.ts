@@ -23,6 +23,12 @@ afterAll(async () => {
 const recordingKey = (): Promise<string | null> => s.page.locator('#app').getAttribute('data-recording');
 
 describe('opening files', () => {
+  it('scores on a pool of workers: one per core, up to 4 (the scores are the same bits as in one)', async () => {
+    const cores = await s.page.evaluate(() => navigator.hardwareConcurrency);
+    const want = cores < 2 ? 1 : Math.min(4, cores);
+    await expect.poll(() => s.page.locator('#app').getAttribute('data-scoring-threads')).toBe(String(want));
+  });
+
   it('plays a file loaded through the input', async () => {
     await s.page.locator('[data-testid=file-input]').setInputFiles(CSV);
     await expect.poll(recordingKey, { timeout: 30_000 }).toMatch(/^file:Ges04_comehere\.csv:/);

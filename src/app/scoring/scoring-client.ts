@@ -135,7 +135,7 @@ export class ScoringClient {
         this.modelsReady = true;
         store.segmentNames = m.info.segmentNames;
         store.contactHints = m.info.contactHints;
-        store.emit('models', { thresholds: m.info.thresholds });
+        store.emit('models', { thresholds: m.info.thresholds, scoringThreads: m.info.scoringThreads });
         if (store.track) this.applyThresholds(store.track, store.settings);
         store.emit('scores', { start: 0, end: store.frameCount });
         break;

@@ -8,6 +8,7 @@ import type { Settings } from '../scoring/app-settings.js';
 import { OutputRecorder } from '../../eval/index.js';
 import { judgeForPage } from '../../scoring/index.js';
 import type { FromWorker, ToWorker } from './scoring-protocol.js';
+import { scoringWorkerCount, workerScorers } from './worker-scorers.js';
 
 /**
  * The scoring worker: reads recordings (so a 200 MB file never blocks the page), loads the models once,
@@ -79,7 +80,12 @@ function messageOf(e: unknown): string {
 
 function ensureModels(modelsUrl: string): Promise<Models> {
   if (!models) {
-    models = loadModels(urlModelSource(modelsUrl)).then((m) => {
+    const threads = scoringWorkerCount();
+    models = loadModels(urlModelSource(modelsUrl), {
+      ...(threads ? { scorers: () => workerScorers(threads) } : {}),
+      // Scoring goes on in this worker, only slower; the page needs no error for that.
+      onPoolFailed: (reason) => console.warn(`decorum: scoring in one worker (${reason})`),
+    }).then((m) => {
       cached = new CachedReliability(m.reliability);
       post({ type: 'models', info: modelInfo(m) });
       plainModels = m;

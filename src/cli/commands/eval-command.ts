@@ -18,7 +18,7 @@ import {
 import { frameMask, type LabelFile, readLabels } from '../../labels/index.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import type { PipelineSettings } from '../../pipeline/index.js';
-import { loadCliModels } from './score-command.js';
+import { loadCliModels, threadsFlag } from './score-command.js';
 import { isSourceView, SOURCE_VIEWS, type SourceView } from '../../io/index.js';
 import { lookaheadFlag, methodFlag, settingsFromFlags } from '../settings-flags.js';
 import { readTextFile, writeTextFile } from '../text-file.js';
@@ -27,9 +27,9 @@ export const evalCommand: Command = {
   name: 'eval',
   summary: "measure a method against human labels (confusion matrix, AUC), or a folder's false alarms per source",
   help: `decorum eval <recording> --labels <labels.json> [--method proposed|baseline] [--roc roc.csv]
-               [--threshold k] [--settings s.json] [--annotator name] [--models dir] [--lookahead n]
+               [--threshold k] [--settings s.json] [--annotator name] [--models dir] [--lookahead n] [--threads n]
 decorum eval <folder> [--as all|webcam|azure|kinect2|bvh|kinect1[,...]] [--depth-noise m]
-               [--method proposed|baseline|both] [--settings s.json] [--models dir] [--lookahead n]
+               [--method proposed|baseline|both] [--settings s.json] [--models dir] [--lookahead n] [--threads n]
 
 Runs the pipeline over the recording and compares each frame with the labels (the label file format is
 in README.md, "Label files"; CSV and ELAN .eaf label files are read too). A frame is inappropriate when
@@ -48,6 +48,7 @@ pipeline actually replaced a part (after hysteresis and dwell) with this method.
   --annotator   count only this annotator's segments (default: every segment in the file)
   --models      folder with model-card.json and the model files (default: the committed models/)
   --lookahead   frames the scores look ahead (default: the model's calibrated lookahead; 0 = causal)
+  --threads     worker threads the autoencoder runs on (default: one per core; same results with any)
 
 A folder instead of a recording: every recording in it (recursively; label files *.labels.json, .eaf
 and label CSV/JSON are left out, "skipped"; a file that is not a recording is listed in "errors" with
@@ -76,6 +77,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage
         'lookahead',
         'as',
         'depth-noise',
+        'threads',
       ],
     });
     if (args.positional.length !== 1) throw new UsageError('eval takes exactly one recording or folder (see --help)');
@@ -105,7 +107,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage
       labels = { ...labels, segments };
     }
 
-    const models = await loadCliModels(flagString(args, 'models'));
+    const models = await loadCliModels(flagString(args, 'models'), threadsFlag(args));
     const lookahead = lookaheadFlag(args);
     const scores = await scoreForEvaluation(rec, models, settings, lookahead !== undefined ? { lookahead } : {});
     // An undefined threshold takes the settings' operating threshold.
@@ -157,7 +159,7 @@ async function evalFolder(args: ParsedArgs): Promise<void> {
   const views = viewsFlag(args);
   const depthNoise = depthNoiseFlag(args, views);
   const settings = await settingsFromFlags(args, methodFlag(args));
-  const models = await loadCliModels(flagString(args, 'models'));
+  const models = await loadCliModels(flagString(args, 'models'), threadsFlag(args));
   const lookahead = lookaheadFlag(args);
   const r = await evaluateFolder(args.positional[0]!, models, settings, views, {
     score: lookahead !== undefined ? { lookahead } : {},

@@ -1,7 +1,7 @@
 import { createWriteStream, existsSync, realpathSync } from 'node:fs';
 import { rename, rm } from 'node:fs/promises';
 import type { Writable } from 'node:stream';
-import { flagString, parseArgs, UsageError } from '../args.js';
+import { flagNumber, flagString, type ParsedArgs, parseArgs, UsageError } from '../args.js';
 import { lookaheadFlag, methodFlag, settingsFromFlags } from '../settings-flags.js';
 import { ioReason } from '../text-file.js';
 import type { Command } from './command.js';
@@ -9,6 +9,7 @@ import { DecorumError, JOINT_NAMES } from '../../core/index.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import { loadModels, type Models } from '../../models/index.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../models/node/fs-source.js';
+import { defaultScoreThreads, threadScorers } from '../../models/node/thread-scorers.js';
 import { inputTrack, judgeOutput, OutputRecorder } from '../../eval/index.js';
 import { effectiveThresholds, scoreRecording, serializeSettings } from '../../pipeline/index.js';
 import { frameToJson } from '../frame-json.js';
@@ -19,7 +20,7 @@ export const score: Command = {
   name: 'score',
   summary: 'run the pipeline over a recording: per-frame scores, flags, segment and output pose as JSON',
   help: `decorum score <file|link> [--method proposed|baseline|both] [-o out.json] [--settings s.json]
-                [--models dir] [--lookahead n] [--no-pose] [--force]
+                [--models dir] [--lookahead n] [--threads n] [--no-pose] [--force]
 
 Runs the runtime pipeline (reliability -> part flags -> segment selection -> connection -> composition)
 over any recording \`decorum inspect\` reads and writes one JSON object, streamed frame by frame:
@@ -42,6 +43,8 @@ and the largest slide (mm) of a replaced leg's ankle while the operator's foot w
   --models      folder with model-card.json and the model files (default: the committed models/)
   --lookahead   frames the scores look ahead (default: the model's calibrated lookahead; 0 = causal,
                 what a live display with no added delay shows)
+  --threads     worker threads the autoencoder runs on (default: one per core; 1 = none). The output is
+                the same, byte for byte, with any number
   --no-pose     leave out "features" and "root" (a much smaller file)
   -o            write to this file instead of stdout (not replaced unless --force)
 In place of a file, a replay link ('#v=1&d=...' or a URL with it, from \`decorum link\` or the app) scores
@@ -49,7 +52,7 @@ exactly the clip its receiver sees, with the link's settings (--settings / --met
 Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad settings or bad usage.`,
   async run(argv) {
     const args = parseArgs(argv, {
-      values: ['method', 'output', 'settings', 'models', 'lookahead'],
+      values: ['method', 'output', 'settings', 'models', 'lookahead', 'threads'],
       booleans: ['no-pose', 'force'],
       aliases: { o: 'output' },
     });
@@ -68,7 +71,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
         ? { ...linked.link.view.settings, ...(method ? { method } : {}) }
         : await settingsFromFlags(args, method);
     const rec = linked ? linked.recording : await readRecordingFile(input);
-    const models = await loadCliModels(flagString(args, 'models'));
+    const models = await loadCliModels(flagString(args, 'models'), threadsFlag(args));
     const withPose = !args.flags.has('no-pose');
     const lookahead = lookaheadFlag(args);
 
@@ -119,14 +122,30 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
 };
 
 /** The models for the CLI: the committed ones unless --models names a folder. */
-export async function loadCliModels(dir: string | undefined): Promise<Models> {
+/**
+ * The models of `dir` (default: the committed models/), the autoencoder on `threads` worker threads
+ * (default: one per core; 1 = this thread only). The scores are the same bits however many.
+ */
+export async function loadCliModels(dir: string | undefined, threads = defaultScoreThreads()): Promise<Models> {
   const folder = dir ?? REPO_MODELS_DIR;
   if (!existsSync(`${folder.replace(/\/?$/, '/')}model-card.json`)) {
     throw new DecorumError(dir ? 'no model-card.json in this folder' : 'no trained models yet (run `npm run train`)', {
       file: folder,
     });
   }
-  return loadModels(fsModelSource(folder));
+  return loadModels(fsModelSource(folder), {
+    ...(threads > 1 ? { scorers: () => threadScorers(threads) } : {}),
+    // Scoring goes on in this thread, only slower: say so, as the run is still right.
+    onPoolFailed: (reason) =>
+      process.stderr.write(`decorum: scoring in one thread (worker threads failed: ${reason})\n`),
+  });
+}
+
+/** --threads: worker threads for the autoencoder, a whole number from 1 to 64 (default: one per core). */
+export function threadsFlag(args: ParsedArgs): number {
+  const n = flagNumber(args, 'threads', defaultScoreThreads())!;
+  if (!Number.isInteger(n) || n < 1 || n > 64) throw new UsageError(`--threads must be a whole number from 1 to 64`);
+  return n;
 }
 
 interface Sink {

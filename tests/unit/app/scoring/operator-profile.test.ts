@@ -50,7 +50,7 @@ describe('operator profile', () => {
     const store = new AppStore(defaultSettings());
     installOperatorProfile(store, false, s);
     expect(store.settings.thresholds).toBeNull();
-    store.emit('models', { thresholds: model });
+    store.emit('models', { thresholds: model, scoringThreads: 1 });
     expect(store.settings.thresholds).toEqual(own);
   });
 
@@ -60,13 +60,13 @@ describe('operator profile', () => {
     writeOperatorProfile({ thresholds: own, model }, s);
     const linked = new AppStore(defaultSettings());
     installOperatorProfile(linked, true, s);
-    linked.emit('models', { thresholds: model });
+    linked.emit('models', { thresholds: model, scoringThreads: 1 });
     expect(linked.settings.thresholds).toBeNull();
     expect(readOperatorProfile(s)).not.toBeNull();
 
     const retrained = new AppStore(defaultSettings());
     installOperatorProfile(retrained, false, s);
-    retrained.emit('models', { thresholds: model.map((v) => v * 1.1) });
+    retrained.emit('models', { thresholds: model.map((v) => v * 1.1), scoringThreads: 1 });
     expect(retrained.settings.thresholds).toBeNull();
     expect(readOperatorProfile(s)).toBeNull();
     expect(warn).toHaveBeenCalledOnce();

@@ -42,6 +42,11 @@ describe('decorum score: usage', () => {
     const s = await cli(['score', SAMPLE, '--settings', settings]);
     expect(s.code).toBe(2);
     expect(s.err).toMatch(/field "minDwellFrames"/);
+    for (const n of ['0', '1.5', '65', 'many']) {
+      const t = await cli(['score', SAMPLE, '--threads', n]);
+      expect(t.code).toBe(2);
+      expect(t.err).toMatch(/--threads must be a (whole )?number/);
+    }
   });
 });
 
@@ -83,6 +88,20 @@ describe('decorum score and convert --motion composed (trained models)', () => {
     expect((await cli(['score', SAMPLE, '--models', DIR, '-o', out, '--force', '--no-pose'])).code).toBe(0);
     const lean = JSON.parse(readFileSync(out, 'utf8'));
     expect(lean.frames[0].features).toBeUndefined();
+  });
+
+  it('writes the same bytes on worker threads as in one thread', async () => {
+    const runs: Buffer[] = [];
+    for (const threads of ['1', '2', '3']) {
+      const out = join(tmp, `threads-${threads}.json`);
+      const r = await cli(['score', SAMPLE, '--models', DIR, '--method', 'both', '--threads', threads, '-o', out]);
+      // No word of falling back to one thread: the workers ran.
+      expect(r).toEqual({ code: 0, err: `wrote ${out} (600 frames)\n` });
+      runs.push(readFileSync(out));
+    }
+    expect(runs[0]!.length).toBeGreaterThan(100_000);
+    expect(runs[1]!.equals(runs[0]!)).toBe(true);
+    expect(runs[2]!.equals(runs[0]!)).toBe(true);
   });
 
   it('convert --motion composed writes the corrected motion as BVH', async () => {
