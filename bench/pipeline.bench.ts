@@ -171,7 +171,7 @@ async function run(models: Models): Promise<void> {
     const r = await judgeOutput(inputTrack(rec), shown.finish(), models, settings);
     const w = r.worstSeam;
     console.log(
-      `  ${names[k]!.padEnd(15)} ${JSON.stringify(r.summary)}${w ? ` worst seam ${w.joint} at ${(w.frame / 30).toFixed(1)} s, ${w.step.toFixed(3)} rad vs p99 ${w.inputP99.toFixed(3)}` : ''}`,
+      `  ${names[k]!.padEnd(15)} ${JSON.stringify(r.summary)}${w ? ` worst seam ${w.joint} at ${(w.frame / 30).toFixed(1)} s, ${w.step.toFixed(3)} rad vs ${w.allowed.toFixed(3)} (its p99 ${w.inputP99.toFixed(3)}, or its source's own step when larger)` : ''}`,
     );
     figures.output ??= {} as { [k: string]: Json };
     (figures.output as { [k: string]: Json })[names[k]!] = r.summary as unknown as Json;

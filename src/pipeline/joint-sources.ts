@@ -1,6 +1,7 @@
 import { angleBetween, FEATURE_SIZE, fromRotationVector, JOINT_COUNT, JOINT_PART } from '../core/index.js';
 import type { MotionSegment } from '../models/index.js';
 import { LIVE_BLEND, type LiveBlend } from './live-blend.js';
+import { OperatorSpeed } from './operator-speed.js';
 
 /** Frames of motion each side of a switch whose peak speed bounds the blend. */
 const ENVELOPE_FRAMES = 15;
@@ -9,6 +10,8 @@ const ENVELOPE_FRAMES = 15;
  * motions is a tracking glitch (the live view's inputJump, for the same reason), not a speed to copy.
  */
 const ENVELOPE_MAX_STEP = LIVE_BLEND.inputJump;
+/** The share of the operator's own steps a blend back to the operator stays under. */
+const OPERATOR_QUANTILE = 0.99;
 /** Where a joint's shown rotation comes from (0: nothing shown yet). */
 const FROM_SEGMENT = 1;
 const FROM_INPUT = 2;
@@ -37,9 +40,13 @@ export class JointSources {
   /** Live blending: frames a switching joint's blend is timed to (0: untimed). */
   readonly timed = new Float64Array(JOINT_COUNT);
 
+  /** The operator's own speed per joint, over the whole session. */
+  private readonly operator = new OperatorSpeed();
+
   constructor(private readonly segments: readonly MotionSegment[]) {}
 
   reset(): void {
+    this.operator.reset();
     this.source.fill(0);
     this.previousInput = null;
     this.inputSpeed.fill(0);
@@ -59,6 +66,7 @@ export class JointSources {
       const jump = live !== null && step > live.inputJump;
       this.jumped[j] = jump ? 1 : 0;
       this.inputSpeed[o + j] = jump || step > ENVELOPE_MAX_STEP ? 0 : step;
+      if (prev && !jump && step <= ENVELOPE_MAX_STEP) this.operator.push(j, step);
     }
   }
 
@@ -126,6 +134,10 @@ export class JointSources {
       const newPeak =
         source === FROM_SEGMENT ? this.segmentPeak(segment!, j, tau - 1, tau + ENVELOPE_FRAMES) : this.inputPeak(j);
       this.envelope[j] = Math.max(oldPeak, newPeak);
+      // No faster than the operator's own fast motion (its 99th percentile), even out of or into a faster
+      // segment: the blend takes a few frames longer and the customer sees no flick. (The inertializer
+      // still lets the joint move as fast as its source itself does.)
+      this.envelope[j] = Math.min(this.envelope[j]!, this.operator.quantile(j, OPERATOR_QUANTILE));
     }
   }
 

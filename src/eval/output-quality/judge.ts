@@ -13,7 +13,10 @@ import type { InputTrack, OutputTrack } from './tracks.js';
 export interface OutputSummary {
   /** Output frames our own detector would replace (goal 0). */
   flaggedFrames: number;
-  /** Largest joint step at a seam over that joint's own 99th-percentile input step (goal <= 1). */
+  /**
+   * Largest joint step at a seam over that joint's own 99th-percentile input step, or over its source's
+   * own step that frame when that is larger (goal <= 1).
+   */
   worstSeamStepRatio: number;
   /** Replaced frames playing an addressing gesture the operator was not making (goal 0). */
   addedGestures: number;
@@ -43,7 +46,15 @@ export interface OutputReport {
    * The largest seam step over that joint's own 99th-percentile input step: frame, joint, its step and
    * the joint's p99 (rad), and the ratio (null: no seam at all).
    */
-  worstSeam: { frame: number; joint: string; step: number; inputP99: number; ratio: number } | null;
+  worstSeam: {
+    frame: number;
+    joint: string;
+    step: number;
+    inputP99: number;
+    /** What the step was held against: the p99, or the source's own step that frame when larger. */
+    allowed: number;
+    ratio: number;
+  } | null;
   /** The largest seam acceleration over that joint's own p99 input acceleration. */
   worstSeamAccelRatio: number;
   /** Frames where a replaced joint breaks a joint limit (the baseline's bend and hinge rules). */
@@ -86,7 +97,7 @@ export function judgeMotion(
   if (input.frames !== out.frames) throw new RangeError(`input has ${input.frames} frames, output ${out.frames}`);
   const n = out.frames;
   const own = inputMotionQuantiles(input);
-  const seam = seamMeasure(out, own);
+  const seam = seamMeasure(out, own, { input, segments });
   const depth = interpenetration(out);
   const slide = footSlide(input, out);
   const limits = jointLimitFrames(out);
@@ -155,6 +166,7 @@ export function judgeMotion(
             joint: JOINT_NAMES[seam.worst.joint]!,
             step: seam.worst.step,
             inputP99: own.step[seam.worst.joint]!,
+            allowed: seam.worst.allowed,
             ratio: seam.worst.ratio,
           }
         : null,

@@ -1,6 +1,7 @@
 import { angleBetween, FEATURE_SIZE, JOINT_COUNT, jointRotation } from '../../core/index.js';
 import { accelerationAt, jointSteps, percentile } from './steps.js';
 import { BLEND_MIN_SPEED } from '../../pipeline/index.js';
+import type { MotionSegment } from '../../models/index.js';
 import type { InputTrack, OutputTrack } from './tracks.js';
 import { FROM_SEGMENT } from './tracks.js';
 
@@ -57,8 +58,11 @@ export interface SeamMeasure {
   joint: Int8Array;
   /** Per frame, the largest geodesic acceleration of a joint at a seam over that joint's own quantile. */
   accelRatio: Float32Array;
-  /** The largest seam step ratio over the recording, where, which joint, its step (rad) (frame -1: no seam). */
-  worst: { frame: number; joint: number; step: number; ratio: number };
+  /**
+   * The largest seam step ratio over the recording, where, which joint, its step and what it was held
+   * against (rad: the joint's p99, or its source's own step when larger) (frame -1: no seam).
+   */
+  worst: { frame: number; joint: number; step: number; allowed: number; ratio: number };
   /** The largest seam acceleration ratio over the recording and its frame. */
   worstAccel: { frame: number; joint: number; accel: number; ratio: number };
   /** Frames with a joint at a seam. */
@@ -66,16 +70,52 @@ export interface SeamMeasure {
 }
 
 /**
- * Every seam of the output against the operator's own motion (`own`: per joint quantiles, as
- * inputMotionQuantiles gives): per frame the worst joint's step ratio and acceleration ratio.
+ * How far joint j's source itself turned into output frame t (rad): the operator's input from t-1 to t,
+ * or the segment's own frames tau-1 to tau (a new connection's jump is the seam's, not the source's).
+ * 0 where the source has no frame before (the first tracked frame, a segment's first frame).
  */
-export function seamMeasure(out: OutputTrack, own: { step: ArrayLike<number>; accel: ArrayLike<number> }): SeamMeasure {
+export function sourceStep(
+  out: OutputTrack,
+  input: InputTrack,
+  segments: readonly MotionSegment[],
+  t: number,
+  j: number,
+): number {
+  if (out.source[t * JOINT_COUNT + j] === FROM_SEGMENT) {
+    const seg = segments[out.segment[t]!];
+    const tau = out.tau[t]!;
+    if (!seg || tau < 1 || tau >= seg.length) return 0;
+    return angleBetween(
+      jointRotation(seg.frames, tau * FEATURE_SIZE, j),
+      jointRotation(seg.frames, (tau - 1) * FEATURE_SIZE, j),
+    );
+  }
+  if (t < 1 || !input.present[t] || !input.present[t - 1]) return 0;
+  return angleBetween(
+    jointRotation(input.features, t * FEATURE_SIZE, j),
+    jointRotation(input.features, (t - 1) * FEATURE_SIZE, j),
+  );
+}
+
+/**
+ * Every seam of the output against the operator's own motion (`own`: per joint quantiles, as
+ * inputMotionQuantiles gives): per frame the worst joint's step ratio and acceleration ratio. A seam
+ * joint's step is held against the larger of its own input p99 and what its source itself did that
+ * frame: a joint that follows a fast frame of the operator's (or of the segment) through a blend that
+ * has all but settled shows that motion, not a seam (measured: the worst "seams" of the test split
+ * were such frames). With `input` and `segments` absent, the p99 alone.
+ */
+export function seamMeasure(
+  out: OutputTrack,
+  own: { step: ArrayLike<number>; accel: ArrayLike<number> },
+  source?: { input: InputTrack; segments: readonly MotionSegment[] },
+): SeamMeasure {
   const n = out.frames;
   const ratio = new Float32Array(n);
   const step = new Float32Array(n);
   const accelRatio = new Float32Array(n);
   const joint = new Int8Array(n).fill(-1);
-  const worst = { frame: -1, joint: -1, step: 0, ratio: 0 };
+  const worst = { frame: -1, joint: -1, step: 0, allowed: 0, ratio: 0 };
   const worstAccel = { frame: -1, joint: -1, accel: 0, ratio: 0 };
   let seamFrames = 0;
   for (let t = 1; t < n; t++) {
@@ -87,13 +127,16 @@ export function seamMeasure(out: OutputTrack, own: { step: ArrayLike<number>; ac
         jointRotation(out.features, t * FEATURE_SIZE, j),
         jointRotation(out.features, (t - 1) * FEATURE_SIZE, j),
       );
-      const r = s / own.step[j]!;
+      const allowed = source
+        ? Math.max(own.step[j]!, sourceStep(out, source.input, source.segments, t, j))
+        : own.step[j]!;
+      const r = s / allowed;
       if (r > ratio[t]!) {
         ratio[t] = r;
         step[t] = s;
         joint[t] = j;
       }
-      if (r > worst.ratio) Object.assign(worst, { frame: t, joint: j, step: s, ratio: r });
+      if (r > worst.ratio) Object.assign(worst, { frame: t, joint: j, step: s, allowed, ratio: r });
       if (t >= 2) {
         const a = accelerationAt(out.features, t, j);
         const ra = a / own.accel[j]!;

@@ -197,6 +197,41 @@ describe('no seam', () => {
     });
     expect(judgeMotion(inputTrack(rec), outputOf(rec, fast), []).summary.worstSeamStepRatio).toBe(0);
   });
+
+  it("a blending joint that only follows its source's own fast frame is held to that frame, not to the p99", () => {
+    // 10 s of standing with one fast knee turn (0.5 rad in frame 150): far over the knee's p99.
+    const long = standing(300).map((f, t) => {
+      const g = Float64Array.from(f);
+      if (t >= 150) g[J.KneeLeft * 3] = 0.5;
+      return g;
+    });
+    const input = recordingOf(long);
+    const blendingKnee = (t: number): number[] => (t >= 140 && t < 160 ? [J.KneeLeft] : []);
+    // The shown knee is the input's (its blend all but settled): the operator's own motion.
+    const follows = judgeMotion(
+      inputTrack(input),
+      outputOf(
+        input,
+        long.map((f, t) => ({ features: f, blending: blendingKnee(t) })),
+      ),
+      [],
+    );
+    expect(follows.worstSeam?.frame).toBe(150);
+    expect(follows.worstSeam?.allowed).toBeCloseTo(0.5, 4);
+    expect(follows.summary.worstSeamStepRatio).toBeLessThanOrEqual(1);
+    // The same turn made by the blend while the operator's knee stands still is the seam's own.
+    const still = standing(300);
+    const own = judgeMotion(
+      inputTrack(recordingOf(still)),
+      outputOf(
+        recordingOf(still),
+        long.map((f, t) => ({ features: f, blending: blendingKnee(t) })),
+      ),
+      [],
+    );
+    expect(own.worstSeam?.frame).toBe(150);
+    expect(own.summary.worstSeamStepRatio).toBeGreaterThan(50);
+  });
 });
 
 // ---- A body that holds together ---------------------------------------------------------------------

@@ -1,0 +1,74 @@
+import { describe, expect, it } from 'vitest';
+import { FEATURE_SIZE, J, JOINT_PART, PART_COUNT } from '../../../src/core/index.js';
+import type { MotionSegment } from '../../../src/models/model-types.js';
+import { JointSources } from '../../../src/pipeline/joint-sources.js';
+
+/** The right elbow turning `speed` rad a frame about x, from `from`; every other joint still. */
+function turning(frames: number, speed: number, from = 0): Float32Array[] {
+  return Array.from({ length: frames }, (_, t) => {
+    const f = new Float32Array(FEATURE_SIZE);
+    f[J.ElbowRight * 3] = from + speed * t;
+    return f;
+  });
+}
+
+function segmentOf(rows: Float32Array[]): MotionSegment {
+  const frames = new Float32Array(rows.length * FEATURE_SIZE);
+  rows.forEach((r, t) => frames.set(r, t * FEATURE_SIZE));
+  return { index: 0, name: 'fast', frames, length: rows.length, idle: false };
+}
+
+describe('JointSources: the speed a blend may take', () => {
+  const arm = JOINT_PART[J.ElbowRight]!;
+  const mask = (on: boolean): Uint8Array => {
+    const m = new Uint8Array(PART_COUNT);
+    if (on) m[arm] = 1;
+    return m;
+  };
+
+  /** 5 s of the operator's elbow at `operator` rad/frame, 1 s of a segment at 0.2, then back. */
+  function backToOperator(operator: number): number {
+    const src = new JointSources([segmentOf(turning(60, 0.2))]);
+    const input = turning(181, operator);
+    for (let t = 0; t < 180; t++) {
+      src.trackInput(input[t]!, null);
+      const replaced = t >= 120;
+      src.switchSources(
+        mask(replaced),
+        replaced ? 0 : null,
+        t - 120,
+        t === 120 ? 0 : -1,
+        { segment: replaced ? 0 : null, tau: t - 121 },
+        input[t]!,
+        null,
+        false,
+      );
+      src.endFrame(input[t]!);
+    }
+    src.trackInput(input[180]!, null);
+    src.switchSources(mask(false), null, 0, -1, { segment: 0, tau: 59 }, input[180]!, null, false);
+    expect(src.switched[J.ElbowRight]).toBe(1);
+    return src.envelope[J.ElbowRight]!;
+  }
+
+  it("holds a blend back to the operator to the operator's own 99th-percentile speed, not the segment's", () => {
+    expect(backToOperator(0.01)).toBeLessThanOrEqual(0.01);
+    expect(backToOperator(0.01)).toBeGreaterThan(0.0095);
+    // An operator faster than the segment: the joined motions' peak stands.
+    expect(backToOperator(0.25)).toBeGreaterThanOrEqual(0.2);
+  });
+
+  it("takes the joined motions' peak while too little of the operator was seen to know its speed", () => {
+    const src = new JointSources([segmentOf(turning(60, 0.2))]);
+    const input = turning(11, 0.01);
+    for (let t = 0; t < 10; t++) {
+      src.trackInput(input[t]!, null);
+      src.switchSources(mask(false), null, 0, -1, { segment: null, tau: 0 }, input[t]!, null, false);
+      src.endFrame(input[t]!);
+    }
+    src.trackInput(input[10]!, null);
+    src.switchSources(mask(true), 0, 0, 0, { segment: null, tau: 0 }, input[10]!, null, false);
+    expect(src.switched[J.ElbowRight]).toBe(1);
+    expect(src.envelope[J.ElbowRight]).toBeCloseTo(0.2, 3);
+  });
+});
