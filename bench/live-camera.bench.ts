@@ -4,18 +4,26 @@
  * test clip of a real person (tests/fixtures/camera/person-video.ts, 15 fps); for each pose delegate it
  * reads the stats the overlay chip shows (camera fps, pose fps, camera-to-avatar latency, pose
  * estimation and pipeline time per frame, dropped frames) once a second and prints their medians and
- * worst. Prints numbers, asserts nothing.
+ * worst, and the latency per hop (capture, estimate, resample, lookahead, pipeline, playout: they add
+ * up to it; draw comes on top), from stage times each frame carries (src/live/frame-stamps.ts). Prints
+ * numbers, asserts nothing.
  *
  * The delegate that actually ran is printed: without a usable GPU in the worker (this build machine:
  * SwiftShader, --disable-gpu) a GPU request falls back to the CPU, and its numbers are CPU numbers.
  *   LIVE_BENCH_SECONDS   seconds measured per delegate (default 20)
  *   LIVE_BENCH_LOOKAHEAD the live view's ?lookahead= (default: the model's; 0 shows what the delay costs)
  *   LIVE_BENCH_DELEGATES comma-separated, default "cpu,gpu"
+ * bench/results/live-camera.json keeps the default run at the top of `figures` and a run with
+ * LIVE_BENCH_LOOKAHEAD=n under `figures.lookahead<n>` (with its own settings): each run replaces only
+ * its own part, so the default and the lookahead-0 runs are both on record.
  */
 import { openLiveApp, waitForPhase } from '../tests/fixtures/camera/chromium.js';
 import { personVideo } from '../tests/fixtures/camera/person-video.js';
 import { buildIfStale, serveDist } from '../tests/e2e/helpers/serve.js';
-import { recordResult, type Json } from './result.js';
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { RESULTS_DIR, recordResult, type Json } from './result.js';
+import { HOPS, type HopTimes } from '../src/live/index.js';
 
 interface Sample {
   cameraFps: number;
@@ -26,6 +34,8 @@ interface Sample {
   dropped: number;
   frames: number;
   delegate: string | null;
+  hops: HopTimes;
+  hopsAtMedian: HopTimes;
 }
 
 const seconds = Number(process.env.LIVE_BENCH_SECONDS ?? 20);
@@ -75,6 +85,26 @@ try {
       console.log(
         `  pose estimation ${f1(quantile(col('detectMs'), 0.5))} ms a frame, pipeline ${quantile(col('stepMs'), 0.5).toFixed(2)} ms a 30 fps frame, ${last.dropped - first.dropped} camera frames dropped`,
       );
+      // Each second's stats, then the median over the run: per-hop medians, and the breakdown of the
+      // frames around the median latency (which adds up to it).
+      const perHop = (pick: (x: Sample) => HopTimes): { [k: string]: number } =>
+        Object.fromEntries(
+          HOPS.map((h) => [
+            `${h}Ms`,
+            quantile(
+              samples.map((x) => pick(x)[h]),
+              0.5,
+            ),
+          ]),
+        );
+      const line = (v: { [k: string]: number }): string => {
+        const sum = HOPS.filter((h) => h !== 'draw').reduce((a, h) => a + v[`${h}Ms`]!, 0);
+        return `${HOPS.map((h) => `${h} ${f1(v[`${h}Ms`]!)}`).join(', ')}; sum without draw ${f1(sum)}`;
+      };
+      const hops = perHop((x) => x.hops);
+      const hopsAtMedian = perHop((x) => x.hopsAtMedian);
+      console.log(`  per hop, medians (ms): ${line(hops)}`);
+      console.log(`  per hop, frames at the median latency (ms): ${line(hopsAtMedian)}`);
       figures[d] = {
         ranOn: last.delegate ?? null,
         cameraFps: quantile(col('cameraFps'), 0.5),
@@ -86,6 +116,8 @@ try {
         detectMs: quantile(col('detectMs'), 0.5),
         stepMs: quantile(col('stepMs'), 0.5),
         droppedFrames: last.dropped - first.dropped,
+        hops,
+        hopsAtMedian,
       };
     } finally {
       await s.close();
@@ -94,10 +126,28 @@ try {
 } finally {
   await server.close();
 }
-recordResult('live-camera', figures, {
+const settings: { [k: string]: Json } = {
   seconds,
   delegates: delegates.join(','),
   lookahead: process.env.LIVE_BENCH_LOOKAHEAD ?? null,
   viewport: '800x500',
   clip: 'personVideo 480x360 15 fps',
-});
+};
+// The other runs already on record stay: a lookahead run goes under its own key, the default on top.
+const dir = process.env.DECORUM_BENCH_RESULTS ?? RESULTS_DIR;
+const file = join(dir, 'live-camera.json');
+const before =
+  dir !== 'off' && existsSync(file)
+    ? (JSON.parse(readFileSync(file, 'utf8')) as { figures: { [k: string]: Json }; settings: { [k: string]: Json } })
+    : null;
+const la = process.env.LIVE_BENCH_LOOKAHEAD;
+if (la) {
+  recordResult(
+    'live-camera',
+    { ...(before?.figures ?? {}), [`lookahead${la}`]: { settings, ...figures } },
+    before?.settings ?? {},
+  );
+} else {
+  const kept = Object.fromEntries(Object.entries(before?.figures ?? {}).filter(([k]) => k.startsWith('lookahead')));
+  recordResult('live-camera', { ...figures, ...kept }, settings);
+}

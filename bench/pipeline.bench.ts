@@ -102,7 +102,11 @@ async function run(models: Models): Promise<void> {
   }
   // The references: the bare network in the same runtime, and the arithmetic a window needs.
   const plain = await plainRuntimeRate(models);
-  const macs = multiplyAddsPerWindow(models.card);
+  // The raw card: the parsed one keeps only what the runtime reads (no architecture line).
+  const rawCard = JSON.parse(
+    readFileSync(join(process.env.DECORUM_MODELS ?? REPO_MODELS_DIR, 'model-card.json'), 'utf8'),
+  ) as { reliability?: unknown };
+  const macs = multiplyAddsPerWindow(rawCard);
   const oneThread = (figures.scoreFramesPerSecond as { batch256: number }).batch256;
   console.log(
     `reference, the network alone in onnxruntime-web (batch 256, zero contact channels, no checks): ${plain.toFixed(0)} windows/s in one thread`,

@@ -1,5 +1,6 @@
 import { FEATURE_SIZE, JOINT_COUNT } from '../core/index.js';
 import { type FrameChunk, FrameChunkBuilder, type FrameOutput } from '../pipeline/index.js';
+import { STAMP_COUNT } from './frame-stamps.js';
 import type { LiveTick } from './resampler.js';
 
 /**
@@ -19,6 +20,8 @@ export interface LiveChunk extends FrameChunk {
   sourceTime: Float64Array;
   /** Page-clock time (ms) of each 30 fps tick: where the frame sits on the live timeline. */
   tickTime: Float64Array;
+  /** count * STAMP_COUNT: when each frame passed each stage (frame-stamps.ts), page ms; NaN unknown. */
+  stamps: Float64Array;
 }
 
 export class LiveChunkBuilder {
@@ -28,6 +31,7 @@ export class LiveChunkBuilder {
   private readonly inputPresent: Uint8Array;
   private readonly sourceTime: Float64Array;
   private readonly tickTime: Float64Array;
+  private readonly stamps: Float64Array;
 
   constructor(readonly capacity: number) {
     this.frames = new FrameChunkBuilder(capacity);
@@ -36,6 +40,7 @@ export class LiveChunkBuilder {
     this.inputPresent = new Uint8Array(capacity);
     this.sourceTime = new Float64Array(capacity);
     this.tickTime = new Float64Array(capacity);
+    this.stamps = new Float64Array(capacity * STAMP_COUNT);
   }
 
   get count(): number {
@@ -48,9 +53,10 @@ export class LiveChunkBuilder {
 
   /**
    * One resampled tick (its times in seconds on the page clock) and its pipeline output; `camera` false
-   * for ticks made without a camera frame (no source time).
+   * for ticks made without a camera frame (no source time); `stamps` its row of frame-stamps.ts (none:
+   * all unknown).
    */
-  add(tick: LiveTick, o: FrameOutput, camera = true): void {
+  add(tick: LiveTick, o: FrameOutput, camera = true, stamps?: ArrayLike<number>): void {
     const k = this.frames.count;
     this.frames.add(o);
     if (tick.positions) {
@@ -65,6 +71,7 @@ export class LiveChunkBuilder {
     }
     this.sourceTime[k] = camera ? tick.sourceTime * 1000 : Number.NaN;
     this.tickTime[k] = tick.time * 1000;
+    for (let j = 0; j < STAMP_COUNT; j++) this.stamps[k * STAMP_COUNT + j] = stamps?.[j] ?? Number.NaN;
   }
 
   /** The frames added so far (trimmed copies, safe to transfer) and their buffers; starts a new chunk. */
@@ -78,8 +85,16 @@ export class LiveChunkBuilder {
       inputPresent: this.inputPresent.slice(0, n),
       sourceTime: this.sourceTime.slice(0, n),
       tickTime: this.tickTime.slice(0, n),
+      stamps: this.stamps.slice(0, n * STAMP_COUNT),
     };
-    for (const a of [chunk.inputPositions, chunk.inputConfidence, chunk.inputPresent, chunk.sourceTime, chunk.tickTime])
+    for (const a of [
+      chunk.inputPositions,
+      chunk.inputConfidence,
+      chunk.inputPresent,
+      chunk.sourceTime,
+      chunk.tickTime,
+      chunk.stamps,
+    ])
       transfer.push(a.buffer as ArrayBuffer);
     return { chunk, transfer };
   }

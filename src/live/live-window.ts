@@ -1,5 +1,6 @@
 import { CANONICAL_FPS, emptyRecording, FEATURE_SIZE, JOINT_COUNT, PART_COUNT, type Recording } from '../core/index.js';
 import { ScoreTrack } from '../scoring/index.js';
+import { STAMP, STAMP_COUNT } from './frame-stamps.js';
 import type { LiveChunk } from './live-chunk.js';
 
 /**
@@ -21,6 +22,8 @@ export class LiveWindow {
   readonly sourceTime: Float64Array;
   /** Page-clock time (ms) of each frame's tick (NaN: not written). */
   readonly tickTime: Float64Array;
+  /** capacity * STAMP_COUNT: when each frame passed each stage (frame-stamps.ts), page ms. */
+  readonly stamps: Float64Array;
   /** Frames that may be filled: capacity - headroom. */
   readonly usable: number;
   /** Frames written so far (<= capacity). */
@@ -49,17 +52,21 @@ export class LiveWindow {
     this.track.currentJob = LIVE_JOB;
     this.sourceTime = new Float64Array(capacity).fill(Number.NaN);
     this.tickTime = new Float64Array(capacity).fill(Number.NaN);
+    this.stamps = new Float64Array(capacity * STAMP_COUNT).fill(Number.NaN);
   }
 
-  /** Writes a chunk after the frames so far; returns how many old frames were dropped to make room. */
-  append(c: LiveChunk): number {
+  /**
+   * Writes a chunk after the frames so far, received at `receivedAt` (page ms; its frames' `received`
+   * stamp); returns how many old frames were dropped to make room.
+   */
+  append(c: LiveChunk, receivedAt = Number.NaN): number {
     let shifted = 0;
     for (let k = 0; k < c.count; k++) {
       if (this.length === this.usable) {
         this.dropFront(this.shift);
         shifted += this.shift;
       }
-      this.writeFrame(this.length++, c, k);
+      this.writeFrame(this.length++, c, k, receivedAt);
     }
     return shifted;
   }
@@ -69,7 +76,7 @@ export class LiveWindow {
     return this.length - 1;
   }
 
-  private writeFrame(f: number, c: LiveChunk, k: number): void {
+  private writeFrame(f: number, c: LiveChunk, k: number, receivedAt: number): void {
     const r = this.recording;
     const t = this.track;
     r.positions.set(c.inputPositions.subarray(k * FEATURE_SIZE, (k + 1) * FEATURE_SIZE), f * FEATURE_SIZE);
@@ -94,6 +101,9 @@ export class LiveWindow {
     t.job[f] = LIVE_JOB;
     this.sourceTime[f] = c.sourceTime[k]!;
     this.tickTime[f] = c.tickTime[k]!;
+    const row = f * STAMP_COUNT;
+    this.stamps.set(c.stamps.subarray(k * STAMP_COUNT, (k + 1) * STAMP_COUNT), row);
+    this.stamps[row + STAMP.received] = receivedAt;
   }
 
   /**
@@ -151,6 +161,7 @@ export class LiveWindow {
     move(t.job, 1);
     move(this.sourceTime, 1, Number.NaN);
     move(this.tickTime, 1, Number.NaN);
+    move(this.stamps, STAMP_COUNT, Number.NaN);
     this.length = len - n;
     this.dropped += n;
   }

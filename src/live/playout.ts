@@ -6,7 +6,8 @@
  * the target at between `minRate` and `maxRate` times real time, never backwards and never past the
  * newest frame, so what is shown always moves like motion (a little faster or slower while it catches
  * up); only a target more than `maxLag` frames away is jumped to (after a long stall nothing else
- * helps). Pure: times come from the caller.
+ * helps), or one ahead after skipAhead() (a stall the playout delay does not cover: replayed at 1.5x,
+ * its frames would be shown late for twice its length). Pure: times come from the caller.
  */
 export interface PlayoutOptions {
   /** Frames per second of the live view (default 30). */
@@ -26,6 +27,7 @@ export class PlayoutFollower {
   private readonly maxLag: number;
   private pos: number | null = null;
   private last = 0;
+  private skip = false;
 
   constructor(opts: PlayoutOptions = {}) {
     this.fps = opts.fps ?? 30;
@@ -37,6 +39,12 @@ export class PlayoutFollower {
   /** Forget the position: the next target is taken as it is. */
   reset(): void {
     this.pos = null;
+    this.skip = false;
+  }
+
+  /** The next target, when ahead, is jumped to (never one behind). */
+  skipAhead(): void {
+    this.skip = true;
   }
 
   /** The window dropped its first n frames: the position moves with its frame. */
@@ -51,7 +59,9 @@ export class PlayoutFollower {
   next(target: number, newest: number, now: number): number {
     const dt = Math.max(0, now - this.last);
     this.last = now;
-    if (this.pos === null || Math.abs(target - this.pos) > this.maxLag) {
+    const skip = this.skip;
+    this.skip = false;
+    if (this.pos === null || Math.abs(target - this.pos) > this.maxLag || (skip && target > this.pos)) {
       this.pos = Math.min(target, newest);
       return this.pos;
     }

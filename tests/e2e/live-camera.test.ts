@@ -113,6 +113,19 @@ describe('live camera', () => {
     expect(st.cameraFps).toBeGreaterThan(5); // the clip is 15 fps
     expect(st.latencyMs).toBeGreaterThan(0);
     expect(st.delegate).toBe('CPU');
+    // The latency per hop, from the stage times each frame carries (src/live/frame-stamps.ts).
+    await expect
+      .poll(() => s.page.evaluate(() => Object.values(window.decorumLive!.stats().hops).every(Number.isFinite)), {
+        timeout: 30_000,
+      })
+      .toBe(true);
+    const { hops } = await s.page.evaluate(() => window.decorumLive!.stats());
+    expect(hops.estimate).toBeGreaterThan(0);
+    expect(hops.capture).toBeGreaterThanOrEqual(0);
+    expect(hops.draw).toBeGreaterThan(0);
+    expect(await s.page.locator('[data-testid=live-stats-hops]').textContent()).toMatch(
+      /^ms: capture \d+ · pose \d+ · resample -?\d+ · lookahead \d+ · pipeline \d+ · playout -?\d+ · draw \d+$/,
+    );
   });
 
   it('records the skeleton (not video) to Azure Kinect JSON that the readers open', async () => {

@@ -1,6 +1,7 @@
 import type { AppStore } from '../app-state.js';
 import {
   DirtyRange,
+  type HopTimes,
   LatencyMeter,
   type LiveChunk,
   type LiveWindow,
@@ -15,6 +16,8 @@ const FLUSH_MS = 250;
 export interface LiveSource {
   readonly window: LiveWindow | null;
   readonly active: boolean;
+  /** Stage frames drawn so far (StageView.draws): the draw hop ends at the next one. */
+  readonly stageDraws: number;
 }
 
 /**
@@ -32,6 +35,7 @@ export class LiveDisplay {
   private readonly latency = new LatencyMeter();
   private readonly dirty = new DirtyRange();
   private lastFlush = 0;
+  private draws = 0;
 
   constructor(
     private readonly store: AppStore,
@@ -54,6 +58,16 @@ export class LiveDisplay {
     return this.latency.median(now);
   }
 
+  /** The camera-to-avatar latency per hop (medians of the last two seconds), ms. */
+  hopMedians(now: number): HopTimes {
+    return this.latency.hopMedians(now);
+  }
+
+  /** The hops of the frames around the median latency (they add up to it), ms. */
+  hopsAtMedian(now: number): HopTimes {
+    return this.latency.hopsAtMedian(now);
+  }
+
   /** The pipeline's lookahead, frames: a fixed delay on top of the jitter buffer. */
   setLookahead(frames: number): void {
     this.delay.setLookahead(frames);
@@ -66,11 +80,15 @@ export class LiveDisplay {
     this.latency.reset();
   }
 
-  /** Writes a chunk into the window; when that drops its oldest frames, what is shown moves with them. */
-  append(win: LiveWindow, c: LiveChunk): void {
-    this.delay.arrived(performance.now(), c.tickTime[c.count - 1]!);
+  /**
+   * Writes a chunk received at `receivedAt` into the window; when that drops its oldest frames, what is
+   * shown moves with them.
+   */
+  append(win: LiveWindow, c: LiveChunk, receivedAt = performance.now()): void {
+    // After a stall the delay does not cover, the playhead goes straight on rather than replay it late.
+    if (this.delay.arrived(receivedAt, c.tickTime[c.count - 1]!)) this.playout.skipAhead();
     const start = win.length;
-    const shifted = win.append(c);
+    const shifted = win.append(c, receivedAt);
     const store = this.store;
     if (shifted) {
       this.latency.shift(shifted);
@@ -81,6 +99,13 @@ export class LiveDisplay {
   }
 
   private onAnimationFrame(now: number): void {
+    // The shell's render loop runs before this one in each display frame: a new stage draw has just
+    // drawn what this loop chose last frame.
+    const draws = this.live.stageDraws;
+    if (draws !== this.draws) {
+      this.draws = draws;
+      this.latency.drawn(performance.now());
+    }
     const win = this.live.window;
     const store = this.store;
     if (!win || store.recording?.recording !== win.recording) return;

@@ -7,6 +7,8 @@ import { t } from '../i18n/i18n.js';
 import { Camera } from './camera.js';
 import {
   CameraFrameCount,
+  HOPS,
+  type HopTimes,
   type LiveChunk,
   LiveWindow,
   RateMeter,
@@ -42,6 +44,10 @@ export interface LiveStats {
   stepMs: number;
   /** Playout delay (the jitter buffer), ms. */
   bufferMs: number;
+  /** latencyMs per hop (medians, ms; src/live/frame-stamps.ts), draw on top of it. */
+  hops: HopTimes;
+  /** The mean hops of the frames around the median latency: these add up to latencyMs (draw on top). */
+  hopsAtMedian: HopTimes;
   dropped: number;
   person: boolean;
   frames: number;
@@ -75,6 +81,8 @@ export class LiveMode {
     detectMs: Number.NaN,
     stepMs: Number.NaN,
     bufferMs: 0,
+    hops: Object.fromEntries(HOPS.map((h) => [h, Number.NaN])) as HopTimes,
+    hopsAtMedian: Object.fromEntries(HOPS.map((h) => [h, Number.NaN])) as HopTimes,
     dropped: 0,
     person: false,
     frames: 0,
@@ -140,6 +148,10 @@ export class LiveMode {
     });
     this.display = new LiveDisplay(store, this);
     this.display.onFlush = (now) => this.refreshStats(now);
+  }
+
+  get stageDraws(): number {
+    return this.app.stage.draws;
   }
 
   get delegate(): Delegate {
@@ -305,6 +317,7 @@ export class LiveMode {
   }
 
   private onMessage(m: FromLive): void {
+    const receivedAt = performance.now();
     switch (m.type) {
       case 'models':
         this.modelInfo = m.info;
@@ -347,15 +360,15 @@ export class LiveMode {
         if (m.chunk.count) this.step.push(m.stepMs);
         this.display.setLookahead(m.delayFrames);
         this.stats.blockedRequests = m.blocked;
-        this.onFrames(m.chunk);
+        this.onFrames(m.chunk, receivedAt);
         break;
     }
   }
 
-  private onFrames(c: LiveChunk): void {
+  private onFrames(c: LiveChunk, receivedAt: number): void {
     const win = this.window;
     if (!win || !this.active || !c.count) return;
-    this.display.append(win, c);
+    this.display.append(win, c, receivedAt);
     this.stats.frames += c.count;
     if (this.take && !this.take.add(c)) {
       const take = this.take;
@@ -378,6 +391,8 @@ export class LiveMode {
     s.detectMs = this.detect.quantile(0.5);
     s.stepMs = this.step.quantile(0.5);
     s.bufferMs = this.display.bufferMs;
+    s.hops = this.display.hopMedians(now);
+    s.hopsAtMedian = this.display.hopsAtMedian(now);
     this.onChange();
   }
 

@@ -28,6 +28,7 @@ export class LiveOverlay {
   private readonly stats: HTMLElement;
   private readonly statsMain: HTMLElement;
   private readonly statsDetail: HTMLElement;
+  private readonly statsHops: HTMLElement;
   private readonly banner: HTMLElement;
   private readonly bannerText: HTMLElement;
   private readonly retry: HTMLButtonElement;
@@ -39,11 +40,13 @@ export class LiveOverlay {
   ) {
     this.statsMain = h('span', { class: 'live-stats-main num' });
     this.statsDetail = h('span', { class: 'live-stats-detail num' });
+    this.statsHops = h('span', { class: 'live-stats-detail num', attrs: { 'data-testid': 'live-stats-hops' } });
     this.stats = h(
       'div',
       { class: 'live-stats', attrs: { 'data-testid': 'live-stats', hidden: !showStats } },
       this.statsMain,
       this.statsDetail,
+      this.statsHops,
     );
     this.bannerText = h('p', { class: 'live-banner-text', attrs: { 'data-testid': 'live-banner-text' } });
     this.retry = h('button', { class: 'btn', attrs: { type: 'button', 'data-testid': 'live-retry' } });
@@ -77,13 +80,23 @@ export class LiveOverlay {
       buffer: ms(s.bufferMs),
       dropped: s.dropped,
     });
+    const hops = t('live.statsHops', {
+      capture: ms(s.hops.capture),
+      estimate: ms(s.hops.estimate),
+      resample: ms(s.hops.resample),
+      lookahead: ms(s.hops.lookahead),
+      pipeline: ms(s.hops.pipeline),
+      playout: ms(s.hops.playout),
+      draw: ms(s.hops.draw),
+    });
     const key = PROBLEM[live.phase];
     const text = key ? t(key, { message: live.phaseDetail }) : '';
-    const sig = `${main}|${detail}|${text}|${live.phase}`;
+    const sig = `${main}|${detail}|${hops}|${text}|${live.phase}`;
     if (sig === this.last) return;
     this.last = sig;
     this.statsMain.textContent = main;
     this.statsDetail.textContent = detail;
+    this.statsHops.textContent = hops;
     this.banner.hidden = !key;
     this.banner.dataset.phase = live.phase;
     this.bannerText.textContent = text;

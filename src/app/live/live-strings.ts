@@ -30,6 +30,8 @@ export const liveEn = {
   'live.privacy': 'Camera images stay in this browser. Only the skeleton is used, and only the skeleton is recorded.',
   'live.stats': '{camera} fps camera · {pose} fps pose · {latency} ms to avatar',
   'live.statsDetail': 'pose {detect} ms · pipeline {step} ms · buffer {buffer} ms · {dropped} frames dropped',
+  'live.statsHops':
+    'ms: capture {capture} · pose {estimate} · resample {resample} · lookahead {lookahead} · pipeline {pipeline} · playout {playout} · draw {draw}',
   'live.retry': 'Try again',
   'live.state.off': 'Camera off',
   'live.state.starting': 'Starting the camera…',
@@ -79,6 +81,8 @@ export const liveJa: { readonly [K in LiveStringKey]: string } = {
   'live.stats': 'カメラ {camera} fps · 姿勢 {pose} fps · アバターまで {latency} ms',
   'live.statsDetail':
     '姿勢推定 {detect} ms · パイプライン {step} ms · バッファ {buffer} ms · 落としたフレーム {dropped}',
+  'live.statsHops':
+    'ms: 取り込み {capture} · 姿勢推定 {estimate} · リサンプル {resample} · 先読み {lookahead} · パイプライン {pipeline} · 再生待ち {playout} · 描画 {draw}',
   'live.retry': 'もう一度',
   'live.state.off': 'カメラ停止中',
   'live.state.starting': 'カメラを起動しています…',

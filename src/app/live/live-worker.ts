@@ -5,8 +5,18 @@ import { FilesetResolver, PoseLandmarker } from '@mediapipe/tasks-vision';
 import { DecorumError, FEATURE_SIZE, JOINT_COUNT } from '../../core/index.js';
 import { type MappedPose, mapPoseLandmarks } from '../../io/index.js';
 import { loadModels, modelInfo, urlModelSource } from '../../models/index.js';
-import { createPipeline, LIVE_BLEND, type Pipeline } from '../../pipeline/index.js';
-import { LiveChunkBuilder, LiveFeed, type LiveTick, TickDelay } from '../../live/index.js';
+import { createPipeline, type FrameOutput, LIVE_BLEND, type Pipeline } from '../../pipeline/index.js';
+import {
+  type EstimateTimes,
+  frameToRgba,
+  isConvertible,
+  LiveChunkBuilder,
+  LiveFeed,
+  type LiveTick,
+  STAMP,
+  STAMP_COUNT,
+  TickDelay,
+} from '../../live/index.js';
 import type { Delegate, FromLive, LiveInit, ToLive } from './live-protocol.js';
 import { libraryLog, markLibraryWarnings } from './library-log.js';
 
@@ -109,20 +119,29 @@ const pageNow = (): number => performance.now() + originDelta;
 let visible = true;
 const counters = { cameraFrames: 0, droppedFrames: 0 };
 
+const NO_ESTIMATE: EstimateTimes = { start: Number.NaN, end: Number.NaN };
+/** One frame's stage times as the chunk carries them (frame-stamps.ts); the page adds `received`. */
+const stamps = new Float64Array(STAMP_COUNT);
+
 /** Pipeline steps for the ticks an estimate or idle tick released; posts them. */
-async function run(ticks: LiveTick[], camera: boolean, detectMs: number): Promise<void> {
+async function run(ticks: LiveTick[], camera: boolean, detectMs: number, estimate = NO_ESTIMATE): Promise<void> {
   const builder = new LiveChunkBuilder(Math.max(1, ticks.length));
   const t0 = performance.now();
+  const stepStart = pageNow();
+  const add = (w: { tick: LiveTick; camera: boolean; estimate: EstimateTimes }, out: FrameOutput): void => {
+    stamps.fill(Number.NaN);
+    stamps[STAMP.estimateStart] = w.estimate.start;
+    stamps[STAMP.estimateEnd] = w.estimate.end;
+    stamps[STAMP.stepStart] = stepStart;
+    builder.add(w.tick, out, w.camera, stamps);
+  };
   if (pipeline) {
     for (const t of ticks) {
       const taken = pipeline.taken;
       try {
         const out = await pipeline.step({ positions: t.positions, confidence: t.confidence });
-        held.push(t, camera);
-        if (out) {
-          const w = held.take();
-          builder.add(w.tick, out, w.camera);
-        }
+        held.push(t, camera, estimate);
+        if (out) add(held.take(), out);
       } catch (e) {
         // A refused frame (malformed, or scores that are not finite numbers) leaves the pipeline's state
         // untouched (see Pipeline.step): report, go on. One it took whose output was lost (the selector
@@ -158,7 +177,8 @@ async function onFrame(image: ImageBitmap | ImageData, time: number): Promise<vo
   let pose: MappedPose | null = null;
   let detectMs = 0;
   counters.cameraFrames++;
-  feed.cameraFrame(pageNow());
+  const start = pageNow();
+  feed.cameraFrame(start);
   try {
     if (landmarker) {
       // VIDEO mode needs strictly increasing timestamps (ms).
@@ -180,16 +200,49 @@ async function onFrame(image: ImageBitmap | ImageData, time: number): Promise<vo
     if ('close' in image) image.close();
   }
   // The estimate's end counts as camera activity too: a slow estimate is never a pause in the camera.
-  await run(feed.estimate(time, pose, pageNow()), true, detectMs);
+  const end = pageNow();
+  await run(feed.estimate(time, pose, end), true, detectMs, { start, end });
 }
 
 /**
- * A camera VideoFrame (YUV) as RGBA pixels for MediaPipe, which reads RGBA far faster than a YUV frame
- * (measured ~10x on a software GL). VideoFrame.copyTo converts it; createImageBitmap is the fallback
- * where copyTo cannot (it was twice as slow when the page's WebGL kept a software GPU busy).
+ * A camera VideoFrame as RGBA pixels for MediaPipe, which reads RGBA far faster than a YUV frame
+ * (measured ~10x on a software GL). The frame is copied in its own format (a memory copy) and converted
+ * here (src/live/frame-to-rgba.ts): copyTo's own RGBA conversion waits on the GPU process, and on a
+ * software renderer it stalled 0.6-1 s whenever the page's WebGL frame was being drawn. Other formats
+ * take copyTo's conversion, and createImageBitmap is the last fallback (it was twice as slow when the
+ * page's WebGL kept a software GPU busy).
  */
+const MAX_EDGE = 640;
+let planeBuffer: Uint8Array<ArrayBuffer> | null = null;
 let rgbaBuffer: Uint8ClampedArray<ArrayBuffer> | null = null;
 async function rgbaOf(frame: VideoFrame): Promise<ImageData | ImageBitmap> {
+  const format = frame.format;
+  const rect = frame.visibleRect;
+  if (isConvertible(format) && rect) {
+    try {
+      const r = { x: rect.x, y: rect.y, width: rect.width, height: rect.height };
+      const size = frame.allocationSize({ rect: r });
+      if (!planeBuffer || planeBuffer.length < size) planeBuffer = new Uint8Array(size);
+      const planes = await frame.copyTo(planeBuffer, { rect: r });
+      const img = frameToRgba(
+        {
+          format,
+          data: planeBuffer,
+          planes,
+          width: r.width,
+          height: r.height,
+          matrix: frame.colorSpace?.matrix ?? null,
+          fullRange: frame.colorSpace?.fullRange ?? null,
+        },
+        MAX_EDGE,
+        rgbaBuffer ?? undefined,
+      );
+      rgbaBuffer = img.pixels;
+      return new ImageData(img.pixels, img.width, img.height);
+    } catch {
+      // Not copyable in its own format here: the browser converts.
+    }
+  }
   const w = frame.displayWidth;
   const h = frame.displayHeight;
   try {
@@ -198,7 +251,7 @@ async function rgbaOf(frame: VideoFrame): Promise<ImageData | ImageBitmap> {
     await frame.copyTo(rgbaBuffer, { format: 'RGBA', rect: { x: 0, y: 0, width: w, height: h } });
     return new ImageData(rgbaBuffer, w, h);
   } catch {
-    const s = Math.min(1, 640 / Math.max(w, h));
+    const s = Math.min(1, MAX_EDGE / Math.max(w, h));
     return createImageBitmap(frame, s < 1 ? { resizeWidth: Math.round(w * s), resizeHeight: Math.round(h * s) } : {});
   }
 }

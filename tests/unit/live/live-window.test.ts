@@ -20,6 +20,7 @@ import type { LiveChunk } from '../../../src/live/live-chunk.js';
 import { LIVE_JOB, LiveWindow } from '../../../src/live/live-window.js';
 import { TakeRecorder } from '../../../src/live/take.js';
 import type { LiveTick } from '../../../src/live/resampler.js';
+import { STAMP, STAMP_COUNT } from '../../../src/live/frame-stamps.js';
 import type { FrameOutput } from '../../../src/pipeline/index.js';
 import { generate } from '../../../src/synth/generate.js';
 
@@ -155,6 +156,32 @@ describe('LiveWindow', () => {
 });
 
 describe('TakeRecorder', () => {
+  it("keeps each frame's stage times, stamps it received, and moves them with the frames it drops", () => {
+    const w = new LiveWindow(40, 10, 10);
+    const b = new LiveChunkBuilder(5);
+    for (let i = 0; i < 35; i++) {
+      // Frame i: handed to pose estimation at 10 i, estimated at 10 i + 5, stepped at 10 i + 6.
+      b.add(tick(i, marked(i)), output(i, true), true, [10 * i, 10 * i + 5, 10 * i + 6, Number.NaN]);
+      if (b.full) w.append(b.take().chunk, 10 * i + 9);
+    }
+    // 35 frames through 30 usable: 10 dropped once.
+    expect(w.dropped).toBe(10);
+    for (let k = 0; k < w.length; k++) {
+      const i = w.dropped + k;
+      const row = k * STAMP_COUNT;
+      expect(w.stamps[row + STAMP.estimateStart]).toBe(10 * i);
+      expect(w.stamps[row + STAMP.estimateEnd]).toBe(10 * i + 5);
+      expect(w.stamps[row + STAMP.stepStart]).toBe(10 * i + 6);
+      // Received with the last frame of its chunk of five.
+      expect(w.stamps[row + STAMP.received]).toBe(10 * (i - (i % 5) + 4) + 9);
+    }
+    expect(w.stamps[w.length * STAMP_COUNT]).toBeNaN();
+    // Without stamps (idle ticks) they are unknown.
+    b.add(tick(35, null), output(35, false));
+    w.append(b.take().chunk);
+    expect(w.stamps[(w.length - 1) * STAMP_COUNT + STAMP.estimateStart]).toBeNaN();
+  });
+
   it('records the input skeleton and writes Azure Kinect JSON that the reader gives back', async () => {
     const synth = generate({ scenario: 'wave', seconds: 5, seed: 3 }).recording;
     const take = new TakeRecorder();

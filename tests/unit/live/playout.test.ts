@@ -43,6 +43,18 @@ describe('PlayoutFollower', () => {
     expect(pos).toBeCloseTo(40 + 99 * 0.5, 9); // converged
   });
 
+  it('after skipAhead, jumps to the next target ahead once (never to one behind)', () => {
+    const p = new PlayoutFollower();
+    p.next(10, 10, 0);
+    p.skipAhead();
+    expect(p.next(25, 40, RAF)).toBe(25);
+    // Once: the next leap is caught up with like motion again.
+    expect(p.next(35, 40, 2 * RAF)).toBeCloseTo(25 + 0.75, 9);
+    p.skipAhead();
+    expect(p.next(20, 40, 3 * RAF)).toBeCloseTo(25.75 + 0.25, 9);
+    expect(p.next(40, 40, 4 * RAF)).toBeCloseTo(26 + 0.75, 9);
+  });
+
   it('jumps only to a target more than a second away, and moves with the window when it drops frames', () => {
     const p = new PlayoutFollower();
     p.next(10, 100, 0);

@@ -25,8 +25,18 @@ describe('tick delay', () => {
     }
     expect(paired).toEqual([0, 1, 2, 3, 4, 5, 6]);
     expect(d.length).toBe(3);
+    // Without estimate times they are unknown.
+    expect(d.take().estimate.start).toBeNaN();
     d.clear();
     expect(d.length).toBe(0);
     expect(() => d.take()).toThrow(/more frames than it took/);
+  });
+
+  it("keeps each tick's estimate times with it while it waits", () => {
+    const d = new TickDelay();
+    d.push(tick(0), true, { start: 10, end: 60 });
+    d.push(tick(1), true, { start: 70, end: 120 });
+    expect(d.take().estimate).toEqual({ start: 10, end: 60 });
+    expect(d.take().estimate).toEqual({ start: 70, end: 120 });
   });
 });

@@ -107,7 +107,7 @@ describe('FrameChunkBuilder', () => {
     );
     expect(chunk.sourceTime[0]).toBeCloseTo((6 / 30) * 1000, 9);
     expect(chunk.sourceTime[2]).toBeNaN();
-    expect(new Set(transfer).size).toBe(17);
+    expect(new Set(transfer).size).toBe(18);
     structuredClone(chunk, { transfer });
     expect(chunk.tickTime.byteLength).toBe(0);
   });
