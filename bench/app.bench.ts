@@ -93,15 +93,19 @@ try {
   const rec = await page.locator('#app').getAttribute('data-recording');
   console.log(`default sample ${rec}: ${t.frames} frames`);
   console.log(`  first scored frame ${(t.first / 1000).toFixed(2)} s after navigation (page, worker, models, file)`);
+  // With the pool the first chunk may come only once several batches are scored: a short sample is then
+  // done at once, and its throughput is no figure (the 10-minute file below is).
+  const span = (t.done - t.first) / 1000;
+  const sampleFps = span >= 0.05 ? t.frames / span : null;
   console.log(
-    `  whole sample scored ${(t.done / 1000).toFixed(2)} s after navigation: ${(t.frames / Math.max(1e-3, (t.done - t.first) / 1000)).toFixed(0)} frames/s`,
+    `  whole sample scored ${(t.done / 1000).toFixed(2)} s after navigation: ${sampleFps ? `${sampleFps.toFixed(0)} frames/s` : 'with its first frames'}`,
   );
   Object.assign(figures, {
     sample: rec,
     frames: t.frames,
     firstScoredS: t.first / 1000,
     wholeSampleScoredS: t.done / 1000,
-    scoringFramesPerS: t.frames / Math.max(1e-3, (t.done - t.first) / 1000),
+    scoringFramesPerS: sampleFps,
   });
   const fr = (await page.evaluate(FRAME_RATE)) as { fps: number; p50: number; p95: number; max: number };
   console.log(

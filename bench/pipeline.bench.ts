@@ -88,14 +88,15 @@ async function run(models: Models): Promise<void> {
   if (threads > 1) {
     const pooled = await loadCliModels(process.env.DECORUM_MODELS, threads);
     if ((pooled.reliability.parallelism ?? 1) > 1) {
-      await measureThroughput(
-        pooled,
-        settings,
-        generate({ scenario: 'receptionist', seconds: 30, seed: 1 }).recording,
-        clock,
+      // Three runs, the median printed: each thread's code warms up on its own.
+      const runs: { fps: number; ms: number }[] = [];
+      for (let k = 0; k < 3; k++) runs.push(await measureThroughput(pooled, settings, day, clock, 256));
+      runs.sort((a, b) => a.fps - b.fps);
+      const tp = runs[1]!;
+      console.log(
+        fpsLine(`${threads} worker threads (the CLI's default here), batch 256, median of 3`, tp) +
+          ` [runs ${runs.map((r) => r.fps.toFixed(0)).join(', ')}]`,
       );
-      const tp = await measureThroughput(pooled, settings, day, clock, 256);
-      console.log(fpsLine(`${threads} worker threads (the CLI's default here), batch 256`, tp));
       (figures.scoreFramesPerSecond as { [k: string]: Json })[`threads${threads}`] = Math.round(tp.fps);
       (pooled.reliability as { close?: () => void }).close?.();
     } else console.log(`score, worker threads: could not start (see above); scored in one thread`);
