@@ -3,7 +3,7 @@ import { flagNumber, flagString, parseArgs, UsageError } from '../args.js';
 import { lookaheadFlag, settingsFromFlags } from '../settings-flags.js';
 import { readTextFile, writeTextFile } from '../text-file.js';
 import type { Command } from './command.js';
-import { loadCliModels } from './score-command.js';
+import { loadCliModels, threadsFor } from './score-command.js';
 import { DecorumError, JOINT_NAMES } from '../../core/index.js';
 import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import { frameMask, readLabels } from '../../labels/index.js';
@@ -56,7 +56,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, a take unde
     if (labelsPath) {
       excluded = frameMask(readLabels(await readTextFile(labelsPath, 'labels'), labelsPath, rec).labels);
     }
-    const models = await loadCliModels(flagString(args, 'models'));
+    const models = await loadCliModels(flagString(args, 'models'), threadsFor(rec.frameCount));
     const lookahead = lookaheadFlag(args);
     const scores: Float32Array[] = [];
     await scoreRecording(

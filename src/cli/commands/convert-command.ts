@@ -8,7 +8,7 @@ import { readRecordingFile } from '../../io/node/read-recording-file.js';
 import { writeTextFile } from '../../io/node/write-text-file.js';
 import { asSource, isSourceView, SOURCE_VIEWS, type SourceView, writerFor, WRITERS } from '../../io/index.js';
 import { composeRecording, type Method, METHODS, validateSettings } from '../../pipeline/index.js';
-import { loadCliModels } from './score-command.js';
+import { loadCliModels, threadsFor } from './score-command.js';
 
 export const convert: Command = {
   name: 'convert',
@@ -69,8 +69,13 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage
     let rec = await readRecordingFile(input);
     if (view) rec = await asSource(rec, view, { depthNoise });
     if (motion === 'composed')
-      rec = (await composeRecording(rec, await loadCliModels(flagString(args, 'models')), validateSettings({ method })))
-        .recording;
+      rec = (
+        await composeRecording(
+          rec,
+          await loadCliModels(flagString(args, 'models'), threadsFor(rec.frameCount)),
+          validateSettings({ method }),
+        )
+      ).recording;
     await writeRecording(rec, output);
     process.stdout.write(`wrote ${resolve(output)} (${writerFor(output)!.format}, ${rec.frameCount} frames)\n`);
   },

@@ -48,7 +48,8 @@ pipeline actually replaced a part (after hysteresis and dwell) with this method.
   --annotator   count only this annotator's segments (default: every segment in the file)
   --models      folder with model-card.json and the model files (default: the committed models/)
   --lookahead   frames the scores look ahead (default: the model's calibrated lookahead; 0 = causal)
-  --threads     worker threads the autoencoder runs on (default: one per core; same results with any)
+  --threads     worker threads the autoencoder runs on (default: one per core for a folder or 5 minutes
+                or more; same results with any)
 
 A folder instead of a recording: every recording in it (recursively; label files *.labels.json, .eaf
 and label CSV/JSON are left out, "skipped"; a file that is not a recording is listed in "errors" with
@@ -107,7 +108,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file or bad usage
       labels = { ...labels, segments };
     }
 
-    const models = await loadCliModels(flagString(args, 'models'), threadsFlag(args));
+    const models = await loadCliModels(flagString(args, 'models'), threadsFlag(args, rec.frameCount));
     const lookahead = lookaheadFlag(args);
     const scores = await scoreForEvaluation(rec, models, settings, lookahead !== undefined ? { lookahead } : {});
     // An undefined threshold takes the settings' operating threshold.

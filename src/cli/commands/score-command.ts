@@ -43,8 +43,9 @@ and the largest slide (mm) of a replaced leg's ankle while the operator's foot w
   --models      folder with model-card.json and the model files (default: the committed models/)
   --lookahead   frames the scores look ahead (default: the model's calibrated lookahead; 0 = causal,
                 what a live display with no added delay shows)
-  --threads     worker threads the autoencoder runs on (default: one per core; 1 = none). The output is
-                the same, byte for byte, with any number
+  --threads     worker threads the autoencoder runs on (default: one per core for 5 minutes or more,
+                else 1 = none: starting them costs about a second). The output is the same, byte for
+                byte, with any number
   --no-pose     leave out "features" and "root" (a much smaller file)
   -o            write to this file instead of stdout (not replaced unless --force)
 In place of a file, a replay link ('#v=1&d=...' or a URL with it, from \`decorum link\` or the app) scores
@@ -71,7 +72,7 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
         ? { ...linked.link.view.settings, ...(method ? { method } : {}) }
         : await settingsFromFlags(args, method);
     const rec = linked ? linked.recording : await readRecordingFile(input);
-    const models = await loadCliModels(flagString(args, 'models'), threadsFlag(args));
+    const models = await loadCliModels(flagString(args, 'models'), threadsFlag(args, rec.frameCount));
     const withPose = !args.flags.has('no-pose');
     const lookahead = lookaheadFlag(args);
 
@@ -124,9 +125,9 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
 /** The models for the CLI: the committed ones unless --models names a folder. */
 /**
  * The models of `dir` (default: the committed models/), the autoencoder on `threads` worker threads
- * (default: one per core; 1 = this thread only). The scores are the same bits however many.
+ * (default 1 = this thread only; threadsFor picks by length). The scores are the same bits however many.
  */
-export async function loadCliModels(dir: string | undefined, threads = defaultScoreThreads()): Promise<Models> {
+export async function loadCliModels(dir: string | undefined, threads = 1): Promise<Models> {
   const folder = dir ?? REPO_MODELS_DIR;
   if (!existsSync(`${folder.replace(/\/?$/, '/')}model-card.json`)) {
     throw new DecorumError(dir ? 'no model-card.json in this folder' : 'no trained models yet (run `npm run train`)', {
@@ -141,9 +142,23 @@ export async function loadCliModels(dir: string | undefined, threads = defaultSc
   });
 }
 
-/** --threads: worker threads for the autoencoder, a whole number from 1 to 64 (default: one per core). */
-export function threadsFlag(args: ParsedArgs): number {
-  const n = flagNumber(args, 'threads', defaultScoreThreads())!;
+/**
+ * Frames from which worker threads pay by default: starting them costs 0.5-1.5 s on the 2-core build
+ * machine, what they save on about 5 minutes of recording (bench/pipeline.bench.ts).
+ */
+const THREADS_FROM_FRAMES = 9000;
+
+/** The default worker threads for scoring `frames` frames (see THREADS_FROM_FRAMES). */
+export function threadsFor(frames: number): number {
+  return frames >= THREADS_FROM_FRAMES ? defaultScoreThreads() : 1;
+}
+
+/**
+ * --threads: worker threads for the autoencoder, a whole number from 1 to 64. Default: one per core for
+ * `frames` of THREADS_FROM_FRAMES or more (a folder: always), else this thread alone.
+ */
+export function threadsFlag(args: ParsedArgs, frames = Number.POSITIVE_INFINITY): number {
+  const n = flagNumber(args, 'threads', threadsFor(frames))!;
   if (!Number.isInteger(n) || n < 1 || n > 64) throw new UsageError(`--threads must be a whole number from 1 to 64`);
   return n;
 }

@@ -2,6 +2,8 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it, vi } from 'vitest';
+import { availableParallelism } from 'node:os';
+import { threadsFor } from '../../../../src/cli/commands/score-command.js';
 import { runCli } from '../../../../src/cli/run.js';
 import { readRecordingFile } from '../../../../src/io/node/read-recording-file.js';
 import { FEATURE_SIZE, J, PART_JOINTS, PART_NAMES } from '../../../../src/core/skeleton/joints.js';
@@ -42,6 +44,9 @@ describe('decorum score: usage', () => {
     const s = await cli(['score', SAMPLE, '--settings', settings]);
     expect(s.code).toBe(2);
     expect(s.err).toMatch(/field "minDwellFrames"/);
+    // Worker threads pay from about 5 minutes of recording on: shorter ones score in this thread.
+    expect(threadsFor(600)).toBe(1);
+    expect(threadsFor(9000)).toBe(availableParallelism());
     for (const n of ['0', '1.5', '65', 'many']) {
       const t = await cli(['score', SAMPLE, '--threads', n]);
       expect(t.code).toBe(2);
