@@ -14,5 +14,5 @@ export { PlayoutFollower } from './playout.js';
 export type { LiveTick } from './resampler.js';
 export { RateMeter, RecentSamples } from './stats.js';
 export { TakeRecorder } from './take.js';
-export { TickDelay } from './tick-delay.js';
+export { NO_ESTIMATE, TickDelay } from './tick-delay.js';
 export type { EstimateTimes } from './tick-delay.js';

@@ -6,7 +6,8 @@ export interface EstimateTimes {
   end: number;
 }
 
-const UNKNOWN: EstimateTimes = { start: Number.NaN, end: Number.NaN };
+/** A tick whose estimate's times are not known (idle ticks, frames without an estimate). */
+export const NO_ESTIMATE: EstimateTimes = { start: Number.NaN, end: Number.NaN };
 
 interface Waiting {
   tick: LiveTick;
@@ -24,7 +25,7 @@ export class TickDelay {
   private readonly waiting: Waiting[] = [];
 
   /** A tick the pipeline has taken. */
-  push(tick: LiveTick, camera: boolean, estimate: EstimateTimes = UNKNOWN): void {
+  push(tick: LiveTick, camera: boolean, estimate: EstimateTimes = NO_ESTIMATE): void {
     this.waiting.push({ tick, camera, estimate });
   }
 

@@ -63,6 +63,8 @@ export async function loadModels(source: ModelSource, opts: LoadOptions = {}): P
   if (opts.scorers) {
     try {
       reliability = await ReliabilityPool.start(opts.scorers(), relBytes, spec, opts.wasmPaths);
+      // The pool's workers hold their own sessions: this thread's (built to check the model) is not used.
+      await rel.release();
     } catch (e) {
       opts.onPoolFailed?.(e instanceof Error ? e.message : String(e));
     }

@@ -52,8 +52,9 @@ export class ReliabilityPool implements ReliabilityModel {
             },
           );
           port.busy?.(true);
-          // Each worker gets its own copy: a transferred buffer is gone from this side.
-          port.post({ type: 'init', bytes: bytes.slice(), spec, wasmPaths });
+          // Each worker gets its own copy, transferred (not cloned a second time).
+          const copy = bytes.slice();
+          port.post({ type: 'init', bytes: copy, spec, wasmPaths }, [copy.buffer]);
         }),
     );
     try {

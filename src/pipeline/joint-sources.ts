@@ -10,7 +10,7 @@ const ENVELOPE_FRAMES = 15;
  * motions is a tracking glitch (the live view's inputJump, for the same reason), not a speed to copy.
  */
 const ENVELOPE_MAX_STEP = LIVE_BLEND.inputJump;
-/** The share of the operator's own steps a blend back to the operator stays under. */
+/** The share of the operator's own steps a blend (into a segment or back to the operator) stays under. */
 const OPERATOR_QUANTILE = 0.99;
 /** Where a joint's shown rotation comes from (0: nothing shown yet). */
 const FROM_SEGMENT = 1;
@@ -65,8 +65,9 @@ export class JointSources {
       // turn the tip 1.5 rad in one frame (bench/pipeline.bench.ts).
       const jump = live !== null && step > live.inputJump;
       this.jumped[j] = jump ? 1 : 0;
-      this.inputSpeed[o + j] = jump || step > ENVELOPE_MAX_STEP ? 0 : step;
-      if (prev && !jump && step <= ENVELOPE_MAX_STEP) this.operator.push(j, step);
+      const glitch = jump || step > ENVELOPE_MAX_STEP;
+      this.inputSpeed[o + j] = glitch ? 0 : step;
+      if (prev && !glitch) this.operator.push(j, step);
     }
   }
 

@@ -10,9 +10,9 @@ const MIN_FRAMES = 90;
 
 /**
  * How fast the operator moves each joint: a histogram of every tracked frame's per-joint step (rad per
- * frame), for a high quantile of it. A blend back to the operator must not turn a joint faster than the
- * operator's own fast motion does (issue #18's "no seam": the 99th percentile), even when the segment it
- * leaves moved faster. Counts only, so memory is fixed however long the session runs, and the same
+ * frame), for a high quantile of it. A blend must not turn a joint faster than the operator's own fast
+ * motion does (issue #18's "no seam": the 99th percentile), even when the segment it leaves or enters
+ * moves faster. Counts only, so memory is fixed however long the session runs, and the same
  * frames give the same answer live and in batch.
  */
 export class OperatorSpeed {

@@ -13,6 +13,7 @@ import {
   LiveChunkBuilder,
   LiveFeed,
   type LiveTick,
+  NO_ESTIMATE,
   STAMP,
   STAMP_COUNT,
   TickDelay,
@@ -119,7 +120,6 @@ const pageNow = (): number => performance.now() + originDelta;
 let visible = true;
 const counters = { cameraFrames: 0, droppedFrames: 0 };
 
-const NO_ESTIMATE: EstimateTimes = { start: Number.NaN, end: Number.NaN };
 /** One frame's stage times as the chunk carries them (frame-stamps.ts); the page adds `received`. */
 const stamps = new Float64Array(STAMP_COUNT);
 

@@ -122,9 +122,8 @@ Exit 0 on success, 2 with a one-line error on stderr for a bad file, bad setting
   },
 };
 
-/** The models for the CLI: the committed ones unless --models names a folder. */
 /**
- * The models of `dir` (default: the committed models/), the autoencoder on `threads` worker threads
+ * The models for the CLI: those of `dir` (default: the committed models/), the autoencoder on `threads` worker threads
  * (default 1 = this thread only; threadsFor picks by length). The scores are the same bits however many.
  */
 export async function loadCliModels(dir: string | undefined, threads = 1): Promise<Models> {

@@ -102,8 +102,8 @@ export function sourceStep(
  * inputMotionQuantiles gives): per frame the worst joint's step ratio and acceleration ratio. A seam
  * joint's step is held against the larger of its own input p99 and what its source itself did that
  * frame: a joint that follows a fast frame of the operator's (or of the segment) through a blend that
- * has all but settled shows that motion, not a seam (measured: the worst "seams" of the test split
- * were such frames). With `input` and `segments` absent, the p99 alone.
+ * has all but settled shows that motion, not a seam (measured on the validation split and the bench's
+ * recordings: most of the worst "seams" were such frames). With `input` and `segments` absent, the p99 alone.
  */
 export function seamMeasure(
   out: OutputTrack,
