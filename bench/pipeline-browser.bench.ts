@@ -1,8 +1,10 @@
 /*
  * The live pipeline's per-frame latency in headless Chromium: `npx tsx bench/pipeline-browser.bench.ts`.
  * Same measurement (src/pipeline/bench.ts measureLatency), models (models/, onnxruntime-web wasm, 1 thread)
- * and generated minute as bench/pipeline.bench.ts's Node numbers, run on the main thread of
- * bench/browser/pipeline.html served by a vite dev server. Prints numbers, asserts nothing.
+ * and generated minute as bench/pipeline.bench.ts's Node numbers, run in a dedicated worker (where the
+ * app's live pipeline runs) started by bench/browser/pipeline.html served by a vite dev server: one frame
+ * at a time, and three together as one pose estimate releases them (stepMany, one autoencoder batch).
+ * Prints numbers beside the goal (1 ms median, 5 ms p99 a frame), asserts nothing.
  * PIPELINE_BENCH_FRAMES=<n> measures n frames (default 3000; method both gets half).
  */
 import { join } from 'node:path';
@@ -36,12 +38,15 @@ const url = `http://127.0.0.1:${port}/`;
 const s = await openAppAt(url, `bench/browser/pipeline.html?frames=${frames}`);
 try {
   const r = (await s.page.evaluate('window.__pipelineBench')) as BrowserPipelineResult;
-  console.log(`# pipeline (headless Chromium, main thread, onnxruntime-web wasm, 1 thread)`);
+  console.log(
+    `# pipeline (headless Chromium, ${r.thread}, onnxruntime-web wasm, 1 thread; goal 1 ms median, 5 ms p99)`,
+  );
   console.log(
     `${r.userAgent}; cross-origin isolated: ${r.crossOriginIsolated}; models loaded in ${r.loadMs.toFixed(0)} ms`,
   );
   for (const run of r.runs) {
-    console.log(`live step, ${run.label}, ${run.frames} frames:  ${fmt(run.total)}`);
+    console.log(`live step a frame, ${run.label}, ${run.frames} frames:  ${fmt(run.total)}`);
+    if (run.group > 1) console.log(`  the group of ${run.group}: ${fmt(run.groupMs)}`);
     for (const [stage, st] of Object.entries(run.stages)) console.log(`  ${stage.padEnd(12)} ${fmt(st)}`);
   }
   if (s.offOrigin.length) console.log(`requests outside the origin (aborted): ${s.offOrigin.join(', ')}`);
@@ -50,6 +55,7 @@ try {
     {
       userAgent: r.userAgent,
       crossOriginIsolated: r.crossOriginIsolated,
+      thread: r.thread,
       loadMs: r.loadMs,
       runs: r.runs as unknown as Json,
     },

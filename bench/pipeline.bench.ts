@@ -66,11 +66,16 @@ async function run(models: Models): Promise<void> {
   const lat = await measureLatency(models, settings, demo, clock, 3000, 300);
   console.log(`live step, ${lat.frames} frames:  ${fmt(lat.total)}`);
   for (const [stage, s] of Object.entries(lat.stages)) console.log(`  ${stage.padEnd(12)} ${fmt(s)}`);
+  // Three frames together, as one pose estimate at 10 fps releases them (stepMany: one autoencoder batch).
+  const grouped = await measureLatency(models, settings, demo, clock, 3000, 300, 3);
+  console.log(`live step a frame, 3 together:  ${fmt(grouped.total)}  (the group: ${fmt(grouped.groupMs)})`);
   const both = await measureLatency(models, validateSettings({ method: 'both' }), demo, clock, 1500, 150);
   console.log(`live step, method both:  ${fmt(both.total)}`);
   figures.liveStep = stats(lat.total);
   figures.liveStepStages = Object.fromEntries(Object.entries(lat.stages).map(([k, v]) => [k, stats(v)]));
   figures.liveStepBoth = stats(both.total);
+  figures.liveStepGrouped3 = stats(grouped.total);
+  figures.liveStepGroup3Ms = stats(grouped.groupMs);
   figures.scoreFramesPerSecond = {};
 
   // 2. Throughput on 10 minutes: in one thread, then on the CLI's worker threads (same bits).

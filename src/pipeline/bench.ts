@@ -37,8 +37,11 @@ function inputOf(rec: Recording, i: number): PipelineInput {
 }
 
 /**
- * Per-frame latency of the live path (createPipeline().step), whole and per stage, over `frames` frames
- * of the recording (looped), after `warmup` frames that are not counted.
+ * Per-frame latency of the live path, whole and per stage, over `frames` frames of the recording
+ * (looped), after `warmup` frames that are not counted. `group` 1 steps one frame at a time
+ * (createPipeline().step); more steps that many frames together (stepMany, as a pose estimate releases
+ * a few ticks at once), each frame's figure being its group's time over its size. `groupMs` is the
+ * whole group's time: how long the worker is busy per estimate.
  */
 export async function measureLatency(
   models: Models,
@@ -47,21 +50,43 @@ export async function measureLatency(
   clock: () => number,
   frames = 3000,
   warmup = 300,
-): Promise<{ frames: number; total: LatencyStats; stages: Record<Stage, LatencyStats> }> {
+  group = 1,
+): Promise<{
+  frames: number;
+  group: number;
+  total: LatencyStats;
+  groupMs: LatencyStats;
+  stages: Record<Stage, LatencyStats>;
+}> {
   const p = createPipeline(models, settings, { fps: rec.fps, clock });
-  for (let i = 0; i < warmup; i++) await p.step(inputOf(rec, i));
-  const total = new Float64Array(frames);
-  const per = STAGES.map(() => new Float64Array(frames));
-  for (let i = 0; i < frames; i++) {
+  const g = Math.max(1, Math.floor(group));
+  for (let i = 0; i < warmup; i += g) {
+    if (g === 1) await p.step(inputOf(rec, i));
+    else await p.stepMany(Array.from({ length: g }, (_, k) => inputOf(rec, i + k)));
+  }
+  const n = Math.ceil(frames / g) * g;
+  const total = new Float64Array(n);
+  const whole = new Float64Array(n / g);
+  const per = STAGES.map(() => new Float64Array(n));
+  for (let i = 0; i < n; i += g) {
     const t0 = clock();
-    await p.step(inputOf(rec, warmup + i));
-    total[i] = clock() - t0;
+    if (g === 1) await p.step(inputOf(rec, warmup + i));
+    else {
+      const rs = await p.stepMany(Array.from({ length: g }, (_, k) => inputOf(rec, warmup + i + k)));
+      for (const r of rs) if (!('output' in r)) throw r.error;
+    }
+    const ms = clock() - t0;
+    whole[i / g] = ms;
+    total.fill(ms / g, i, i + g);
+    // The stage times of the group's last frame (its shared stages shared out), for each of its frames.
     const s = p.stageMs!;
-    for (let k = 0; k < STAGES.length; k++) per[k]![i] = s[k]!;
+    for (let k = 0; k < STAGES.length; k++) per[k]!.fill(s[k]!, i, i + g);
   }
   return {
-    frames,
+    frames: n,
+    group: g,
     total: stats(total),
+    groupMs: stats(whole),
     stages: Object.fromEntries(STAGES.map((name, k) => [name, stats(per[k]!)])) as Record<Stage, LatencyStats>,
   };
 }

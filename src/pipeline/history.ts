@@ -20,6 +20,14 @@ export class PoseHistory {
     return this.count;
   }
 
+  /** Becomes a copy of `other` (same capacity and width): a checkpoint to go back to. */
+  copyFrom(other: PoseHistory): void {
+    if (other.capacity !== this.capacity || other.width !== this.width) throw new RangeError('history shapes differ');
+    this.buf.set(other.buf);
+    this.head = other.head;
+    this.count = other.count;
+  }
+
   clear(): void {
     this.count = 0;
     this.head = 0;

@@ -21,7 +21,7 @@ export { LIVE_BLEND } from './live-blend.js';
 export { createPipeline } from './live-pipeline.js';
 export { calibrateThresholds, DEFAULT_CALIBRATION_RATE, MIN_CALIBRATION_FRAMES } from './operator-calibration.js';
 export type { CalibrationResult } from './operator-calibration.js';
-export type { FrameOutput, Pipeline, PipelineInput } from './pipeline-types.js';
+export type { FrameOutput, Pipeline, PipelineInput, StepResult } from './pipeline-types.js';
 export {
   DEFAULT_SETTINGS,
   effectiveThresholds,

@@ -4,7 +4,8 @@ import { FrameStep, StageTimer } from './frame-step.js';
 import { PoseHistory } from './history.js';
 import { measuredFlags, prepareInput } from './input-check.js';
 import { checkLiveBlend } from './live-blend.js';
-import type { FrameOutput, Pipeline, PipelineInput, PipelineOptions } from './pipeline-types.js';
+import type { PreparedFrame } from './input-check.js';
+import type { FrameOutput, Pipeline, PipelineInput, PipelineOptions, StepResult } from './pipeline-types.js';
 import { evidenceFor, scoreHoldFor, scoreWindows, useMeasured } from './reliability-windows.js';
 import type { PipelineSettings } from './settings.js';
 
@@ -18,8 +19,11 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   const W = models.reliability.window;
   const inputs = new PoseHistory(W);
   const masks = new PoseHistory(W, JOINT_COUNT);
-  const window = new Float32Array(2 * W * FEATURE_SIZE);
-  const windowMask = new Uint8Array(2 * W * JOINT_COUNT);
+  let window = new Float32Array(2 * W * FEATURE_SIZE);
+  let windowMask = new Uint8Array(2 * W * JOINT_COUNT);
+  // stepMany's checkpoint: the histories as they were before its frames, should their batch fail.
+  const inputsBefore = new PoseHistory(W);
+  const masksBefore = new PoseHistory(W, JOINT_COUNT);
   const flags = new Uint8Array(JOINT_COUNT);
   const hold = scoreHoldFor(models, options.lookahead);
   const evidence = evidenceFor(models);
@@ -59,6 +63,99 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     }
     return ready ? step.step(ready.item, ready.scores) : null;
   };
+  /** Room for `n` windows (and two at least: a lone window runs as a pair). */
+  const roomFor = (n: number): void => {
+    if (window.length >= n * W * FEATURE_SIZE) return;
+    window = new Float32Array(n * W * FEATURE_SIZE);
+    windowMask = new Uint8Array(n * W * JOINT_COUNT);
+  };
+  const runMany = async (batch: readonly PipelineInput[]): Promise<StepResult[]> => {
+    const one = async (input: PipelineInput): Promise<StepResult> => {
+      const before = taken;
+      try {
+        return { output: await run(input) };
+      } catch (error) {
+        return { error, taken: taken > before };
+      }
+    };
+    const oneByOne = async (): Promise<StepResult[]> => {
+      const out: StepResult[] = [];
+      for (const input of batch) out.push(await one(input));
+      return out;
+    };
+    if (batch.length < 2) return oneByOne();
+    const clock = options.clock;
+    const t0 = clock ? clock() : 0;
+    inputsBefore.copyFrom(inputs);
+    masksBefore.copyFrom(masks);
+    // Input checks in order, each frame's window built as run() builds it; nothing but the histories
+    // changes until the batch is scored.
+    const results: (StepResult | null)[] = [];
+    const accepted: (PreparedFrame | null)[] = [];
+    const windowFrames: number[] = [];
+    roomFor(Math.max(2, batch.length));
+    for (const input of batch) {
+      const frame = taken + accepted.length;
+      let p: PreparedFrame | null;
+      try {
+        p = prepareInput(input, frame, step.settings);
+      } catch (error) {
+        results.push({ error, taken: false });
+        continue;
+      }
+      results.push(null);
+      accepted.push(p);
+      if (p) {
+        const k = windowFrames.length;
+        inputs.push(p.features);
+        inputs.window(W, window.subarray(k * W * FEATURE_SIZE, (k + 1) * W * FEATURE_SIZE));
+        masks.push(measuredFlags(p, flags));
+        masks.window(W, windowMask.subarray(k * W * JOINT_COUNT, (k + 1) * W * JOINT_COUNT));
+        windowFrames.push(frame);
+      } else {
+        inputs.clear();
+        masks.clear();
+      }
+    }
+    const t1 = clock ? clock() : 0;
+    let scores: Float32Array;
+    try {
+      scores = windowFrames.length
+        ? await scoreWindows(models, window, windowMask, windowFrames.length, (k) => windowFrames[k]!)
+        : new Float32Array(0);
+    } catch {
+      // A window the model cannot score (not finite): back to the checkpoint, and frame by frame, so
+      // that frame alone is refused, as step() refuses it.
+      inputs.copyFrom(inputsBefore);
+      masks.copyFrom(masksBefore);
+      return oneByOne();
+    }
+    const t2 = clock ? clock() : 0;
+    let k = 0;
+    let a = 0;
+    for (let r = 0; r < results.length; r++) {
+      if (results[r]) continue;
+      const p = accepted[a++]!;
+      let own: Float32Array | null = null;
+      if (p) {
+        own = scores.slice(k * JOINT_COUNT, ++k * JOINT_COUNT);
+        useMeasured(evidence, p, own);
+      } else evidence.reset();
+      taken++;
+      const ready = hold.push(p, own);
+      try {
+        if (timer) {
+          // The batch's shared work, shared out: each frame's stage times as if it had run alone.
+          timer.record('features', (t1 - t0) / batch.length);
+          timer.record('reliability', (t2 - t1) / batch.length);
+        }
+        results[r] = { output: ready ? await step.step(ready.item, ready.scores) : null };
+      } catch (error) {
+        results[r] = { error, taken: true };
+      }
+    }
+    return results as StepResult[];
+  };
   const flush = async (): Promise<FrameOutput[]> => {
     const out: FrameOutput[] = [];
     for (const f of hold.flush()) out.push(await step.step(f.item, f.scores));
@@ -76,6 +173,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   };
   return {
     step: (input) => chain(() => run(input)),
+    stepMany: (batch) => chain(() => runMany(batch)),
     flush: () => chain(flush),
     delay: hold.ahead,
     get taken() {

@@ -73,6 +73,9 @@ export interface PipelineOptions {
   lookahead?: number;
 }
 
+/** One frame's result from Pipeline.stepMany. */
+export type StepResult = { output: FrameOutput | null; error?: undefined } | { error: unknown; taken: boolean };
+
 export interface Pipeline {
   /**
    * One frame in; out comes the frame `delay` frames before it (null while the first frames fill the
@@ -86,6 +89,14 @@ export interface Pipeline {
    * and the next step composes as usual.
    */
   step(input: PipelineInput): Promise<FrameOutput | null>;
+  /**
+   * Frames that arrived together (a pose estimate releases a few 30 fps ticks at once), stepped as
+   * step() would one by one, with the same outputs bit for bit, but their windows scored by the
+   * autoencoder in one batch: a batch of n costs the runtime little more than the pair one frame runs
+   * (reliability-windows.ts). One result per input, in order: its output, or what step() would have
+   * thrown for it (`taken`: whether the frame was taken all the same, as after a selector failure).
+   */
+  stepMany(inputs: readonly PipelineInput[]): Promise<StepResult[]>;
   /** Frames taken in since the last reset (refused ones not counted): the index the next one gets. */
   readonly taken: number;
   /**

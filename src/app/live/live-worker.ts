@@ -136,23 +136,24 @@ async function run(ticks: LiveTick[], camera: boolean, detectMs: number, estimat
     builder.add(w.tick, out, w.camera, stamps);
   };
   if (pipeline) {
-    for (const t of ticks) {
-      const taken = pipeline.taken;
-      try {
-        const out = await pipeline.step({ positions: t.positions, confidence: t.confidence });
+    // The ticks of one estimate go through as one group: their windows are scored in one batch.
+    const results = await pipeline.stepMany(ticks.map((t) => ({ positions: t.positions, confidence: t.confidence })));
+    results.forEach((r, k) => {
+      const t = ticks[k]!;
+      if ('output' in r) {
         held.push(t, camera, estimate);
-        if (out) add(held.take(), out);
-      } catch (e) {
-        // A refused frame (malformed, or scores that are not finite numbers) leaves the pipeline's state
-        // untouched (see Pipeline.step): report, go on. One it took whose output was lost (the selector
-        // failed) still holds its tick, and the lost output's tick goes, so each output keeps its own.
-        if (pipeline.taken > taken) {
-          held.push(t, camera);
-          held.take();
-        }
-        if (reportError()) post({ type: 'error', part: 'pipeline', message: messageOf(e) });
+        if (r.output) add(held.take(), r.output);
+        return;
       }
-    }
+      // A refused frame (malformed, or scores that are not finite numbers) leaves the pipeline's state
+      // untouched (see Pipeline.step): report, go on. One it took whose output was lost (the selector
+      // failed) still holds its tick, and the lost output's tick goes, so each output keeps its own.
+      if (r.taken) {
+        held.push(t, camera);
+        held.take();
+      }
+      if (reportError()) post({ type: 'error', part: 'pipeline', message: messageOf(r.error) });
+    });
   }
   const stepMs = ticks.length ? (performance.now() - t0) / ticks.length : 0;
   const { chunk, transfer } = builder.take();

@@ -11,7 +11,7 @@ import { createPipeline, firstTrackedRoot, type FrameOutput, scoreRecording } fr
 import { DEFAULT_SETTINGS, validateSettings } from '../../../src/pipeline/settings.js';
 import { generate } from '../../../src/synth/generate.js';
 import type { SynthResult } from '../../../src/synth/generate.js';
-import { featuresOf, jointStep, popCheck } from './pipeline-fixtures.js';
+import { featuresOf, jointStep, outputBytes, popCheck } from './pipeline-fixtures.js';
 
 const DIR = process.env.DECORUM_MODELS ?? REPO_MODELS_DIR;
 const HALF_SECOND = 15;
@@ -60,22 +60,6 @@ function scratches(synth: SynthResult): Scratch[] {
 /** The scripted demo (a right-hand nose scratch at about 12-16 s), with Kinect-like sensor noise. */
 const receptionist = (seed: number, noise: boolean | typeof WELL_TRACKED = true): SynthResult =>
   generate({ scenario: 'receptionist', seconds: 30, seed, noise });
-
-function bytesOf(frames: FrameOutput[]): Buffer {
-  return Buffer.concat(
-    frames.map((f) =>
-      Buffer.concat([
-        Buffer.from(f.scores.buffer),
-        Buffer.from(f.baselineScores.buffer),
-        Buffer.from(f.features.buffer),
-        Buffer.from(f.partFlags.buffer),
-        Buffer.from(
-          Float64Array.from([...f.root.position, f.root.heading, f.segment?.index ?? -1, f.segment?.tau ?? -1]).buffer,
-        ),
-      ]),
-    ),
-  );
-}
 
 // The committed models are always there: missing ones fail here (loadModels names the file), never skip.
 describe(`pipeline with the trained models (${DIR})`, () => {
@@ -187,9 +171,9 @@ describe(`pipeline with the trained models (${DIR})`, () => {
     c.push(...(await p.flush()));
     expect(p.delay).toBe(m.thresholds.lookaheadFrames);
     expect(c.map((f) => f.i)).toEqual(Array.from({ length: rec.frameCount }, (_, i) => i));
-    const ab = bytesOf(a.frames);
-    expect(ab.equals(bytesOf(b.frames))).toBe(true);
-    expect(ab.equals(bytesOf(c))).toBe(true);
+    const ab = outputBytes(a.frames);
+    expect(ab.equals(outputBytes(b.frames))).toBe(true);
+    expect(ab.equals(outputBytes(c))).toBe(true);
   });
 
   it('the baseline leaves the well-tracked nose scratch alone', async () => {

@@ -19,6 +19,7 @@ import type { Models, ReliabilityModel, SelectorModel } from '../../../src/model
 import { createPipeline, type FrameOutput, type PipelineInput, scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 import { generate } from '../../../src/synth/generate.js';
+import { outputBytes } from './pipeline-fixtures.js';
 
 let cached: Promise<Models> | null = null;
 const models = (): Promise<Models> => (cached ??= loadModels(fsModelSource(REPO_MODELS_DIR)));
@@ -77,25 +78,6 @@ function poisoned(
   };
 }
 
-/** Every output's scores, baseline scores, features, flags, root and segment, as bytes. */
-function bytesOf(frames: FrameOutput[]): Buffer {
-  return Buffer.concat(
-    frames.map((f) =>
-      Buffer.concat([
-        Buffer.from(Float64Array.from([f.i, f.present ? 1 : 0, f.idle ? 1 : 0]).buffer),
-        Buffer.from(f.scores.buffer),
-        Buffer.from(f.baselineScores.buffer),
-        Buffer.from(f.features.buffer),
-        Buffer.from(f.partFlags.buffer),
-        Buffer.from(f.jointFlags.buffer),
-        Buffer.from(
-          Float64Array.from([...f.root.position, f.root.heading, f.segment?.index ?? -1, f.segment?.tau ?? -1]).buffer,
-        ),
-      ]),
-    ),
-  );
-}
-
 const allFinite = (a: ArrayLike<number>): boolean => Array.from(a).every(Number.isFinite);
 
 describe('a NaN or infinite reliability score (trained models)', () => {
@@ -134,7 +116,7 @@ describe('a NaN or infinite reliability score (trained models)', () => {
     // Every frame after it is exactly what the pipeline gives when frame BAD never came: its NaN reached
     // no score, no hold, no flag and no pose (a NaN held, or read as 0, would change the frames around it).
     expect(got.map((f) => f === null)).toEqual(want.map((f) => f === null));
-    expect(bytesOf(out).equals(bytesOf(want.filter((f): f is FrameOutput => f !== null)))).toBe(true);
+    expect(outputBytes(out).equals(outputBytes(want.filter((f): f is FrameOutput => f !== null)))).toBe(true);
     for (const f of out) {
       expect(allFinite(f.scores) && allFinite(f.features), `frame ${f.i}`).toBe(true);
     }

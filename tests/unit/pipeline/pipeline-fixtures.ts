@@ -269,3 +269,26 @@ export class BentArmReliability implements ReliabilityModel {
     return out;
   }
 }
+
+/**
+ * Every number of every output (index, presence, idle, both scores, pose, flags, root, segment, blend
+ * offsets), as bytes: two runs that must agree bit for bit compare these.
+ */
+export function outputBytes(frames: readonly FrameOutput[]): Buffer {
+  return Buffer.concat(
+    frames.map((f) =>
+      Buffer.concat([
+        Buffer.from(Float64Array.from([f.i, f.present ? 1 : 0, f.idle ? 1 : 0, f.blending ? 1 : 0]).buffer),
+        Buffer.from(f.scores.buffer, f.scores.byteOffset, f.scores.byteLength),
+        Buffer.from(f.baselineScores.buffer, f.baselineScores.byteOffset, f.baselineScores.byteLength),
+        Buffer.from(f.features.buffer, f.features.byteOffset, f.features.byteLength),
+        Buffer.from(f.partFlags.buffer, f.partFlags.byteOffset, f.partFlags.byteLength),
+        Buffer.from(f.jointFlags.buffer, f.jointFlags.byteOffset, f.jointFlags.byteLength),
+        Buffer.from(f.offsets.buffer, f.offsets.byteOffset, f.offsets.byteLength),
+        Buffer.from(
+          Float64Array.from([...f.root.position, f.root.heading, f.segment?.index ?? -1, f.segment?.tau ?? -1]).buffer,
+        ),
+      ]),
+    ),
+  );
+}

@@ -26,6 +26,7 @@ import {
   injectElbowFlip,
   noseScratchRecording,
   jointStep,
+  outputBytes,
   popCheck,
   positionsOf,
   standingFeatures,
@@ -122,30 +123,6 @@ async function stepAll(rec: Recording, m: Models, settings = DEFAULT_SETTINGS): 
   return out;
 }
 
-/** Every number of every output, as bytes. */
-function bytesOf(frames: FrameOutput[]): Buffer {
-  return Buffer.concat(
-    frames.map((f) =>
-      Buffer.concat([
-        Buffer.from(f.scores.buffer),
-        Buffer.from(f.baselineScores.buffer),
-        Buffer.from(f.features.buffer),
-        Buffer.from(f.jointFlags.buffer),
-        Buffer.from(f.partFlags.buffer),
-        Buffer.from(
-          Float64Array.from([
-            ...f.root.position,
-            f.root.heading,
-            f.segment?.index ?? -1,
-            f.segment?.tau ?? -1,
-            f.idle ? 1 : 0,
-          ]).buffer,
-        ),
-      ]),
-    ),
-  );
-}
-
 // ---- Tests ------------------------------------------------------------------------------------------
 
 describe('pipeline on a nose scratch (test-double models)', () => {
@@ -218,8 +195,8 @@ describe('pipeline on a nose scratch (test-double models)', () => {
     const a = await scoreRecording(rec, models(), DEFAULT_SETTINGS);
     const b = await scoreRecording(rec, models(), DEFAULT_SETTINGS, undefined, { batch: 7 });
     const c = await stepAll(rec, models());
-    expect(bytesOf(a.frames).equals(bytesOf(b.frames))).toBe(true);
-    expect(bytesOf(a.frames).equals(bytesOf(c))).toBe(true);
+    expect(outputBytes(a.frames).equals(outputBytes(b.frames))).toBe(true);
+    expect(outputBytes(a.frames).equals(outputBytes(c))).toBe(true);
     expect(JSON.stringify(a.summary)).toBe(JSON.stringify(b.summary));
     expect(a.summary.parts.right_arm).toBe(a.frames.filter((f) => f.partFlags[RA]).length);
     expect(a.summary.replacements).toBe(1);
@@ -274,7 +251,7 @@ describe('pipeline on a nose scratch (test-double models)', () => {
     }
     const tail = await p.flush();
     expect(tail.map((f) => f.i)).toEqual(Array.from({ length: 10 }, (_, k) => rec.frameCount - 10 + k));
-    expect(bytesOf([...live, ...tail]).equals(bytesOf(frames))).toBe(true);
+    expect(outputBytes([...live, ...tail]).equals(outputBytes(frames))).toBe(true);
     // A lookahead of 0 is the causal hold; more than the card's is refused, naming the option.
     const causal = (await scoreRecording(rec, ahead, DEFAULT_SETTINGS, undefined, { lookahead: 0 })).frames;
     expect(firstOf(causal)).toBe(firstOf(plain));
@@ -487,7 +464,7 @@ describe('pipeline live blending (liveBlend): input that jumps, people who come 
       liveBlend: LIVE_BLEND,
       initialRoot: { position: [0, 0, 0], heading: 0 },
     });
-    expect(bytesOf(frames).equals(bytesOf(live))).toBe(true);
+    expect(outputBytes(frames).equals(outputBytes(live))).toBe(true);
   });
 
   it('refuses a limit that is not a positive number', () => {
