@@ -260,6 +260,34 @@ describe('live camera', () => {
     }
   });
 
+  it('switches to the lite pose model from the panel, finds him with it, and keeps the choice', async () => {
+    const person = (): Promise<boolean> =>
+      s.page.evaluate(() => document.querySelector<HTMLElement>('#app')?.dataset.livePerson === 'true');
+    expect(await s.page.evaluate(() => window.decorumLive!.stats().poseModel)).toBe('full');
+    await s.page.locator('[data-testid=live-model]').selectOption('lite');
+    await s.page.waitForFunction(() => window.decorumLive!.stats().poseModel === 'lite', null, {
+      timeout: 120_000,
+      polling: 250,
+    });
+    // The worker restarted with the lite bundle; he is found again and his skeleton comes in upright.
+    const since = await s.page.evaluate(() => window.decorumLive!.live.window!.length);
+    await expect.poll(person, { timeout: 120_000, interval: 250 }).toBe(true);
+    await expect
+      .poll(async () => (await windowState()).present.slice(since).filter((p) => p === 1).length, { timeout: 60_000 })
+      .toBeGreaterThan(10);
+    const w = await windowState();
+    const f = w.present.lastIndexOf(1);
+    expect(w.positions[f * 75 + J.Head * 3 + 1]! - w.positions[f * 75 + J.SpineBase * 3 + 1]!).toBeGreaterThan(0.35);
+    // The choice is kept for the next start (localStorage), and the panel shows it.
+    const prefs = await s.page.evaluate(() => JSON.parse(localStorage.getItem('decorum.live') ?? '{}') as object);
+    expect(prefs).toMatchObject({ poseModel: 'lite' });
+    await s.page.locator('[data-testid=live-model]').selectOption('full');
+    await s.page.waitForFunction(() => window.decorumLive!.stats().poseModel === 'full', null, {
+      timeout: 120_000,
+      polling: 250,
+    });
+  });
+
   it('sends nothing off the origin (camera frames never leave the page)', async () => {
     const refused = await s.page.evaluate(() => window.decorumLive!.stats().blockedRequests);
     console.log(`live worker refused ${refused} off-origin request(s); the network saw ${s.offOrigin.length}`);

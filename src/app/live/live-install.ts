@@ -4,6 +4,7 @@ import type { StageRenderInfo } from '../stage/stage.js';
 import { h } from '../dom.js';
 import { onLocale, t } from '../i18n/i18n.js';
 import { enterKiosk } from './kiosk.js';
+import type { PoseModelName } from '../../live/index.js';
 import { LiveMode } from './live-mode.js';
 import type { LiveStats } from './live-mode.js';
 import { LiveOverlay } from './live-overlay.js';
@@ -22,6 +23,8 @@ import './live.css';
  *                    outline or tint on replaced parts (those are for staff)
  *   ?stats=1         with kiosk: show the fps / latency chip anyway
  *   ?delegate=cpu    run pose estimation on the CPU (default: GPU, falling back to the CPU)
+ *   ?pose=lite       the lite pose model, a third faster a frame on the CPU, hands less exact (default:
+ *                    the live panel's choice, full; see src/live/pose-models.ts)
  *   ?camera=<text>   prefer the camera whose name contains <text> (or whose device id is <text>)
  *   ?lookahead=<n>   frames the detector looks ahead, which is how far the avatar lags the camera: 0 = no
  *                    added delay (the paper's causal detector, catches each reach later); at most, and by
@@ -57,11 +60,14 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
   const prefs = loadPrefs();
   const d = params.get('delegate')?.toUpperCase();
   const delegate: Delegate = d === 'CPU' || d === 'GPU' ? d : prefs.delegate;
+  const pose = params.get('pose');
+  const poseModel: PoseModelName = pose === 'lite' || pose === 'full' ? pose : prefs.poseModel;
   const la = params.get('lookahead');
   // Anything but a small whole number is ignored: the display keeps the model's default.
   const lookahead = la !== null && /^\d{1,3}$/.test(la) ? Number(la) : undefined;
   const live = new LiveMode(app, host, {
     delegate,
+    poseModel,
     deviceId: prefs.deviceId,
     frames: params.get('frames') === 'copy' ? 'copy' : 'auto',
     ...(lookahead !== undefined ? { lookahead } : {}),

@@ -11,6 +11,8 @@ import {
   type HopTimes,
   type LiveChunk,
   LiveWindow,
+  POSE_MODELS,
+  type PoseModelName,
   RateMeter,
   RecentSamples,
   TakeRecorder,
@@ -52,11 +54,15 @@ export interface LiveStats {
   person: boolean;
   frames: number;
   delegate: Delegate | null;
+  /** The pose model the worker runs (pose-models.ts); null until it is ready. */
+  poseModel: PoseModelName | null;
   blockedRequests: number;
 }
 
 export interface LiveOptions {
   delegate: Delegate;
+  /** Which pose landmarker: full, or lite for weak PCs (src/live/pose-models.ts). */
+  poseModel: PoseModelName;
   deviceId: string | null;
   /** Ring of the live view, frames (default 60 s). */
   capacity?: number;
@@ -87,6 +93,7 @@ export class LiveMode {
     person: false,
     frames: 0,
     delegate: null,
+    poseModel: null,
     blockedRequests: 0,
   };
   take: TakeRecorder | null = null;
@@ -190,8 +197,19 @@ export class LiveMode {
     this.worker = null;
     this.poseReady = false;
     this.stats.delegate = null;
+    this.stats.poseModel = null;
     if (this.app.store.recording?.recording === this.window?.recording) this.app.store.pause();
     this.setPhase('off');
+  }
+
+  get poseModel(): PoseModelName {
+    return this.opts.poseModel;
+  }
+
+  setPoseModel(m: PoseModelName): void {
+    if (m === this.opts.poseModel) return;
+    this.opts.poseModel = m;
+    if (this.active) this.restartWorker(0);
   }
 
   setDelegate(d: Delegate): void {
@@ -239,7 +257,7 @@ export class LiveMode {
       type: 'init',
       modelsUrl: new URL('models/', base).href,
       wasmUrl: new URL('vendor/mediapipe/wasm/', base).href,
-      poseModelUrl: new URL('vendor/mediapipe/pose_landmarker_full.task', base).href,
+      poseModelUrl: new URL(`vendor/mediapipe/${POSE_MODELS[this.opts.poseModel].file}`, base).href,
       delegate: this.opts.delegate,
       settings: this.app.store.settings,
       ...(this.opts.lookahead !== undefined ? { lookahead: this.opts.lookahead } : {}),
@@ -330,6 +348,7 @@ export class LiveMode {
       case 'pose-ready':
         this.poseReady = true;
         this.stats.delegate = m.delegate;
+        this.stats.poseModel = this.opts.poseModel;
         this.setPhase(this.derivedPhase());
         break;
       case 'error':

@@ -2,7 +2,7 @@ import { h } from '../dom.js';
 import { fmtTime, t } from '../i18n/i18n.js';
 import type { LiveMode } from './live-mode.js';
 import type { LiveStringKey } from './live-strings.js';
-import { POSE_VARIANTS } from './live-protocol.js';
+import { POSE_MODEL_NAMES, type PoseModelName } from '../../live/index.js';
 import type { Delegate } from './live-protocol.js';
 
 /**
@@ -19,6 +19,7 @@ export interface LivePanelActions {
 export interface LivePrefs {
   deviceId: string | null;
   delegate: Delegate;
+  poseModel: PoseModelName;
 }
 
 const PREFS_KEY = 'decorum.live';
@@ -29,9 +30,10 @@ export function loadPrefs(): LivePrefs {
     return {
       deviceId: typeof v.deviceId === 'string' ? v.deviceId : null,
       delegate: v.delegate === 'CPU' ? 'CPU' : 'GPU',
+      poseModel: v.poseModel === 'lite' ? 'lite' : 'full',
     };
   } catch {
-    return { deviceId: null, delegate: 'GPU' };
+    return { deviceId: null, delegate: 'GPU', poseModel: 'full' };
   }
 }
 
@@ -80,8 +82,15 @@ export class LivePanel {
     this.modelSelect = h(
       'select',
       { class: 'select', attrs: { id: 'live-model', 'data-testid': 'live-model' } },
-      ...POSE_VARIANTS.map((v) => h('option', { attrs: { value: v }, text: t('live.model.full') })),
+      ...POSE_MODEL_NAMES.map((v) => h('option', { attrs: { value: v } })),
     );
+    this.modelSelect.value = live.poseModel;
+    this.modelSelect.addEventListener('change', () => {
+      const m = this.modelSelect.value === 'lite' ? 'lite' : 'full';
+      prefs.poseModel = m;
+      savePrefs(prefs);
+      live.setPoseModel(m);
+    });
     this.delegateSelect = h(
       'select',
       { class: 'select', attrs: { id: 'live-delegate', 'data-testid': 'live-delegate' } },
@@ -148,7 +157,7 @@ export class LivePanel {
   translate(): void {
     for (const { el, key } of this.labels) el.textContent = t(key);
     for (const o of Array.from(this.delegateSelect.options)) o.textContent = t(`live.delegate.${o.value as Delegate}`);
-    for (const o of Array.from(this.modelSelect.options)) o.textContent = t('live.model.full');
+    for (const o of Array.from(this.modelSelect.options)) o.textContent = t(`live.model.${o.value as PoseModelName}`);
     this.stopBtn.textContent = t('live.stop');
     this.calibrateBtn.textContent = t('live.calibrate');
     this.lastDevices = '';

@@ -15,10 +15,6 @@ import type { LiveChunk } from '../../live/index.js';
  */
 export type Delegate = 'GPU' | 'CPU';
 
-/** Model variants of the pose landmarker; only 'full' ships with the app (see public/vendor/mediapipe). */
-export const POSE_VARIANTS = ['full'] as const;
-export type PoseVariant = (typeof POSE_VARIANTS)[number];
-
 export interface LiveInit {
   type: 'init';
   /** Absolute URLs on the app's own origin. */
