@@ -13,6 +13,8 @@
  *   LIVE_BENCH_SECONDS   seconds measured per delegate (default 20)
  *   LIVE_BENCH_LOOKAHEAD the live view's ?lookahead= (default: the model's; 0 shows what the delay costs)
  *   LIVE_BENCH_DELEGATES comma-separated, default "cpu,gpu"
+ *   LIVE_BENCH_POSE      pose models, comma-separated, default "full" ("full,lite" runs both in turn; a
+ *                        lite run is recorded as `<delegate>-lite`)
  * bench/results/live-camera.json keeps the default run at the top of `figures` and a run with
  * LIVE_BENCH_LOOKAHEAD=n under `figures.lookahead<n>` (with its own settings): each run replaces only
  * its own part, so the default and the lookahead-0 runs are both on record.
@@ -43,6 +45,11 @@ const delegates = (process.env.LIVE_BENCH_DELEGATES ?? 'cpu,gpu')
   .split(',')
   .map((d) => d.trim())
   .filter(Boolean);
+const poses = (process.env.LIVE_BENCH_POSE ?? 'full')
+  .split(',')
+  .map((p) => p.trim())
+  .filter((p) => p === 'full' || p === 'lite');
+const runs = delegates.flatMap((d) => poses.map((pose) => ({ d, pose, key: pose === 'full' ? d : `${d}-${pose}` })));
 const quantile = (xs: number[], p: number): number => {
   const v = xs.filter(Number.isFinite).sort((a, b) => a - b);
   return v.length ? v[Math.min(v.length - 1, Math.floor(p * v.length))]! : Number.NaN;
@@ -53,13 +60,17 @@ const figures: { [delegate: string]: Json } = {};
 buildIfStale();
 const server = await serveDist();
 try {
-  for (const d of delegates) {
+  for (const { d, pose, key } of runs) {
     // A small screen keeps the software renderer from starving pose estimation (as in the e2e tests).
     const la = process.env.LIVE_BENCH_LOOKAHEAD;
-    const s = await openLiveApp(server.url, `?kiosk=1&stats=1&delegate=${d}${la ? `&lookahead=${la}` : ''}`, {
-      video: personVideo(),
-      viewport: { width: 800, height: 500 },
-    });
+    const s = await openLiveApp(
+      server.url,
+      `?kiosk=1&stats=1&delegate=${d}&pose=${pose}${la ? `&lookahead=${la}` : ''}`,
+      {
+        video: personVideo(),
+        viewport: { width: 800, height: 500 },
+      },
+    );
     try {
       await waitForPhase(s.page, 'running', 180_000);
       await s.page.waitForFunction(
@@ -75,7 +86,9 @@ try {
       const col = (key: keyof Sample): number[] => samples.map((x) => x[key] as number);
       const last = samples[samples.length - 1]!;
       const first = samples[0]!;
-      console.log(`delegate ${d} (ran on ${last.delegate ?? '?'}), ${seconds} s${la ? `, lookahead ${la}` : ''}:`);
+      console.log(
+        `delegate ${d} (ran on ${last.delegate ?? '?'}), pose model ${pose}, ${seconds} s${la ? `, lookahead ${la}` : ''}:`,
+      );
       console.log(
         `  camera ${f1(quantile(col('cameraFps'), 0.5))} fps, pose ${f1(quantile(col('poseFps'), 0.5))} fps (worst ${f1(quantile(col('poseFps'), 0))}), avatar frames ${((last.frames - first.frames) / Math.max(1, seconds - 1)).toFixed(1)}/s`,
       );
@@ -105,8 +118,9 @@ try {
       const hopsAtMedian = perHop((x) => x.hopsAtMedian);
       console.log(`  per hop, medians (ms): ${line(hops)}`);
       console.log(`  per hop, frames at the median latency (ms): ${line(hopsAtMedian)}`);
-      figures[d] = {
+      figures[key] = {
         ranOn: last.delegate ?? null,
+        poseModel: pose,
         cameraFps: quantile(col('cameraFps'), 0.5),
         poseFps: quantile(col('poseFps'), 0.5),
         poseFpsWorst: quantile(col('poseFps'), 0),
@@ -129,6 +143,7 @@ try {
 const settings: { [k: string]: Json } = {
   seconds,
   delegates: delegates.join(','),
+  poseModels: poses.join(','),
   lookahead: process.env.LIVE_BENCH_LOOKAHEAD ?? null,
   viewport: '800x500',
   clip: 'personVideo 480x360 15 fps',

@@ -235,6 +235,38 @@ DEVELOPMENT_NOTES = [
     '0.99-1.00; the cost: arms crossed 0.17 -> 0.00. The common percentile of the calibration came down from '
     '100 to 99.95 (the synthetic step could meet its 1% target this time); which part of the recall gained '
     'comes from that and which from the channels was not separated.',
+    (
+        "Seams (issue #18), measured on the validation split only, after the last release's test table below had shown "
+        "worst seam step ratios of 1.2-11 (it is that release's, scored with the measure and blends before this change,"
+        ' and is re-scored at the next release). Most of the worst "seams" were a measuring artefact: a joint whose '
+        "blend had all but settled, following a fast frame of the operator's own (an ankle's 0.14 rad step when its "
+        "99th percentile is 0.019); the measure now holds a seam step to the larger of the joint's own input p99 and "
+        "its source's own step that frame. The rest were real: a blend took the speed of the segment it left or entered"
+        " (an elbow at 0.103 rad a frame for the operator's 0.066). Now a blend is also held to the operator's own "
+        '99th-percentile speed of that joint, counted over the session so far (src/pipeline/operator-speed.ts; not '
+        'before 3 s of that joint are seen). Validation worst seam ratio over all synthetic and real recordings: 7.50 '
+        'before, 4.60 with the new measure alone, 1.38 with both (the rest: a blend in the first 3 s of a recording, '
+        "before the operator's speed is known, nose-scratch at 2.7 s); output frames flagged by our own detector "
+        'unchanged (cross-legs 1110 of 1800, nose-scratch 129, face-touch 29, gesture 27, nod 25); the detector is '
+        'unchanged.'
+    ),
+    (
+        "Foot slide (issue #18), validation only, not adopted: a hold that keeps a replaced leg's ankle where the "
+        "operator keeps theirs planted (two-bone IK of hip, knee and ankle on the output pose, fading with the blends' "
+        "half-life once the operator's foot moves) was measured in three forms, on the validation cross-legs recording "
+        '(200034; without it foot slide 573 mm, output frames flagged 1,110, worst seam ratio 1.15) and on a 60 s '
+        'cross-legs recording generated with the same seed (1,032 mm, 530, 1.00). Held through the blends too: 42 mm on'
+        ' the second, but the blend that takes a crossed leg out of its crossing was held as well, so the foot stayed '
+        'crossed (flagged 530 -> 670). Held only once the blend into the segment is done: validation unchanged (the '
+        'legs there never settle: the short bow segment they get reconnects about every second), the second 566 mm, '
+        'flagged 606, seam 1.87 (a foot held while the hips move makes a leg the autoencoder scores high at the hips). '
+        "The held foot moved only by the leg's own motion against the hips: validation 641 mm, flagged 1,084, seam "
+        "2.76. So the slide is the legs' own motion (the uncrossing blend and the segment's legs), not the operator's "
+        "hips carrying a segment's leg; what it needs is a stepping transition (lift the foot, set it down) and a slide"
+        ' measure that tells a step from a slide. Most of the output frames flagged on cross-legs are crossings the '
+        "detector does not catch (their legs' evidence is inferred, and head or torso are flagged instead), not the "
+        'replacement.'
+    ),
 ]
 
 
