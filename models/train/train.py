@@ -267,6 +267,18 @@ DEVELOPMENT_NOTES = [
         "detector does not catch (their legs' evidence is inferred, and head or torso are flagged instead), not the "
         'replacement.'
     ),
+    (
+        "Unseen legs rested (issue #18), validation only, not adopted: legs shown from the library's motion while a "
+        'knee or an ankle is not measured (after 0.33 s of it; back to the operator after 0.5 s seen), since the '
+        "sensor's guess cannot be judged. Cross-legs 200034: output frames flagged 1,110 -> 1,001, foot slide 573 -> "
+        '2,483 mm, worst seam ratio 1.15 -> 1.40; the polite step recordings (0 output frames flagged before) got 30 '
+        'and 35, with 352 and 502 mm of slide (Kinect infers an ankle during a step, and the legs rested). Legs played '
+        "from a segment under the operator's own hips and torso score 1.0-2.2 times their thresholds at the hips on our"
+        " own detector, from the bow that the head's flag picked and from the idle motion alike, and the blend out of a"
+        " crossing still shows the crossing in its first frames. So the composition of a segment's legs with the live "
+        "torso is itself what the detector flags; a leg replacement needs legs fitted to the operator's own hips and "
+        "planted feet (a stance solved for them) rather than a segment's legs."
+    ),
 ]
 
 
