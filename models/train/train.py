@@ -279,6 +279,22 @@ DEVELOPMENT_NOTES = [
         "torso is itself what the detector flags; a leg replacement needs legs fitted to the operator's own hips and "
         "planted feet (a stance solved for them) rather than a segment's legs."
     ),
+    (
+        "Limb roots kept (issue #18, adopted), validation only: a replaced arm or leg keeps the operator's own clavicle"
+        ' or pelvis bone, held from the start of the replacement, and its upper arm or thigh turns by the difference so'
+        " that the limb points as the segment's does in the body's frame (src/pipeline/compose.ts LimbRoots). Found "
+        'while measuring the foot hold above: on the validation nose scratch 200026 the legs, replaced between two '
+        'stances that are both apart (0.5 and 0.6 hip widths), crossed for about a second in between (-0.84): the '
+        "segment's pelvis bone sits 0.24 rad from the operator's, its blend held to the operator's hip speed (0.005 rad"
+        " a frame) crawled while the knee's settled, and the whole leg swung across. Holding a part's joints to one "
+        "pace (the slowest joint's) was measured first and not kept: 1,320 -> 1,262 output frames flagged, but the "
+        'polite clasp recordings got 34 and 33 (0 before) and interpenetration rose 1 -> 10 frames, as arms lingered in'
+        ' their blends. With the limb roots kept, over all 54 validation recordings: output frames flagged 1,320 -> '
+        '1,143 (nose scratch 200026 129 -> 0, cross-legs 1,110 -> 1,062), worst seam ratio 1.381 -> 1.345, worst foot '
+        'slide 1,512 -> 1,229 mm (cross-legs 573 -> 724), interpenetration 1 frame and added gestures 0 as before, the '
+        "detector's flags unchanged. The seam measure's 'source step' of a limb root is now 0 and of the bone it "
+        "carries the segment's root and bone together, as shown. The test split was not looked at."
+    ),
 ]
 
 

@@ -3,9 +3,11 @@ import {
   conjugate,
   FEATURE_SIZE,
   fromRotationVector,
+  J,
   JOINT_COUNT,
   JOINT_PART,
   multiply,
+  PART_NAMES,
   type Quat,
   type RootTransform,
   toRotationVector,
@@ -30,6 +32,112 @@ export function composeEq1(
   }
   return out;
 }
+
+/** The limb roots (a bone from the torso to the limb: pelvis or clavicle) and the bone each one carries. */
+export const LIMB_ROOTS = [
+  { part: PART_NAMES.indexOf('left_arm'), root: J.ShoulderLeft, child: J.ElbowLeft },
+  { part: PART_NAMES.indexOf('right_arm'), root: J.ShoulderRight, child: J.ElbowRight },
+  { part: PART_NAMES.indexOf('left_leg'), root: J.HipLeft, child: J.KneeLeft },
+  { part: PART_NAMES.indexOf('right_leg'), root: J.HipRight, child: J.KneeRight },
+] as const;
+
+/**
+ * A replaced limb keeps the operator's own limb root: the pelvis or clavicle bone is the body's build
+ * (where this person's hip or shoulder sits), not motion, and a segment's differs by up to a quarter
+ * radian (another performer). Taken from the segment, that difference swung the whole limb as it
+ * blended, the legs across each other in between two stances that are both apart, and left the hips
+ * of a played leg scored high by our own detector. So the limb root stays as the operator's was when
+ * the replacement began (held: the sensor's jitter in it is not the segment's motion), and the bone it
+ * carries (thigh, upper arm) turns by the difference, so it points where the segment's does in the
+ * body's frame: the limb's pose is the segment's, on the operator's build. Without an input pose
+ * (nobody tracked) the segment stays as it is.
+ */
+export class LimbRoots {
+  /**
+   * Per LIMB_ROOTS entry, the operator's limb root held for the replacement; null: not replaced, or
+   * replaced since a frame without anyone (the idle motion), which plays as it is until it ends, so that
+   * no limb root jumps in the middle of a replacement.
+   */
+  private readonly held: (Quat | null)[] = LIMB_ROOTS.map(() => null);
+  private readonly heldRv = LIMB_ROOTS.map(() => new Float64Array(3));
+  private readonly replaced = LIMB_ROOTS.map(() => false);
+
+  reset(): void {
+    this.held.fill(null);
+    this.replaced.fill(false);
+  }
+
+  /** In place on `composed` (eq. 1's pose, segmentParts as it was composed with). */
+  apply(
+    composed: { [i: number]: number },
+    input: ArrayLike<number> | null,
+    segmentFrame: ArrayLike<number> | null,
+    segmentParts: ArrayLike<number>,
+  ): void {
+    for (let k = 0; k < LIMB_ROOTS.length; k++) {
+      const { part, root, child } = LIMB_ROOTS[k]!;
+      if (!segmentParts[part] || !segmentFrame) {
+        this.held[k] = null;
+        this.replaced[k] = false;
+        continue;
+      }
+      if (!this.replaced[k]) {
+        this.replaced[k] = true;
+        if (input) {
+          this.held[k] = rq(input, root);
+          for (let a = 0; a < 3; a++) this.heldRv[k]![a] = input[root * 3 + a]!;
+        }
+      }
+      const own = this.held[k];
+      if (!own) continue;
+      const carried = multiply(multiply(conjugate(own), rq(segmentFrame, root)), rq(segmentFrame, child));
+      const v = toRotationVector(carried);
+      for (let a = 0; a < 3; a++) {
+        composed[root * 3 + a] = this.heldRv[k]![a]!;
+        composed[child * 3 + a] = v[a]!;
+      }
+    }
+  }
+
+  /**
+   * The same for the new source's previous frame of the joints that switch this frame (JointSources'
+   * sourcePrevious, read raw off the segment), so that the blend's offset is taken against the pose as
+   * shown: a new connection inside the library would otherwise jump by the build difference. `held` is
+   * told each limb root so treated (its blend goes at the operator's pace).
+   */
+  applyToPrevious(sourcePrevious: Float64Array, switched: ArrayLike<number>, held: (root: number) => void): void {
+    for (let k = 0; k < LIMB_ROOTS.length; k++) {
+      const { root, child } = LIMB_ROOTS[k]!;
+      const own = this.held[k];
+      if (!own || !switched[root] || !switched[child]) continue;
+      held(root);
+      const carried = multiply(multiply(conjugate(own), rq(sourcePrevious, root)), rq(sourcePrevious, child));
+      const v = toRotationVector(carried);
+      for (let a = 0; a < 3; a++) {
+        sourcePrevious[root * 3 + a] = this.heldRv[k]![a]!;
+        sourcePrevious[child * 3 + a] = v[a]!;
+      }
+    }
+  }
+}
+
+/**
+ * How far joint j turns between two frames of a segment (rows `a` and `b` of `frames`) as the pipeline
+ * shows it: a limb root stays the operator's (LimbRoots), so not at all; the bone it carries turns by a
+ * constant, so as the segment's root and bone together; any other joint as its own rotation.
+ */
+export function segmentStepAsShown(frames: ArrayLike<number>, j: number, a: number, b: number): number {
+  const limb = LIMB_ROOTS.find((l) => l.root === j || l.child === j);
+  const at = (t: number, k: number): Quat => {
+    const o = t * FEATURE_SIZE + k * 3;
+    return fromRotationVector([frames[o]!, frames[o + 1]!, frames[o + 2]!]);
+  };
+  if (!limb) return angleBetween(at(a, j), at(b, j));
+  if (limb.root === j) return 0;
+  return angleBetween(multiply(at(a, limb.root), at(a, j)), multiply(at(b, limb.root), at(b, j)));
+}
+
+const rq = (f: ArrayLike<number>, j: number): Quat => fromRotationVector([f[j * 3]!, f[j * 3 + 1]!, f[j * 3 + 2]!]);
 
 /** Critically damped decay of (x, v) over dt with the given half-life (Holden's spring, exact form). */
 export function decaySpring(x: number, v: number, halfLife: number, dt: number): [number, number] {

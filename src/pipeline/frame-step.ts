@@ -10,7 +10,7 @@ import {
 import { checkModelOutput, ModelOutputError, type Models, type MotionSegment } from '../models/index.js';
 import { AddressingGate } from './addressing.js';
 import { BaselineScorer } from './baseline.js';
-import { Inertializer, RootBlender, composeEq1 } from './compose.js';
+import { Inertializer, LimbRoots, RootBlender, composeEq1 } from './compose.js';
 import { inverseScale, tauConnect, tauSimilar } from './connection.js';
 import { PartFlagger } from './flags.js';
 import { PoseHistory } from './history.js';
@@ -69,6 +69,8 @@ export class FrameStep {
   private readonly flagger = new PartFlagger();
   private readonly sources: JointSources;
   private readonly inertializer = new Inertializer();
+  /** A replaced limb's pelvis or clavicle bone stays the operator's (compose.ts says why). */
+  private readonly limbRoots = new LimbRoots();
   readonly rootBlend = new RootBlender();
   /** The recent output poses: what the selector and each new connection start from. */
   private readonly outputs: PoseHistory;
@@ -146,6 +148,7 @@ export class FrameStep {
     this.baseline.reset();
     this.flagger.reset();
     this.inertializer.reset();
+    this.limbRoots.reset();
     this.rootBlend.reset();
     this.outputs.clear();
   }
@@ -283,11 +286,13 @@ export class FrameStep {
     const segFrame = seg ? seg.frames.subarray(this.tau * FEATURE_SIZE, (this.tau + 1) * FEATURE_SIZE) : null;
     for (let q = 0; q < PART_COUNT; q++) this.partMask[q] = seg && (idle || this.flagger.state[q]) ? 1 : 0;
     composeEq1(p ? p.features : segFrame!, segFrame, this.partMask, this.target);
+    this.limbRoots.apply(this.target, p ? p.features : null, segFrame, this.partMask);
     const live = this.liveBlend;
     const edge = live !== null && i > 0 && present !== this.wasPresent;
     this.wasPresent = present;
     const src = this.sources;
     src.switchSources(this.partMask, this.segment, this.tau, connectedAt, was, p ? p.features : null, live, edge);
+    this.limbRoots.applyToPrevious(src.sourcePrevious, src.switched, (j) => src.operatorPace(j));
     this.inertializer.step(
       this.target,
       src.switched,

@@ -14,7 +14,7 @@ export { firstTrackedRoot, scoreRecording } from './batch-scoring.js';
 export type { ScoreOptions } from './batch-scoring.js';
 export { FrameChunkBuilder } from './chunk.js';
 export type { FrameChunk } from './chunk.js';
-export { BLEND_MIN_SPEED } from './compose.js';
+export { BLEND_MIN_SPEED, LIMB_ROOTS, segmentStepAsShown } from './compose.js';
 export { composeRecording } from './composed.js';
 export { FLAG_BASELINE, FLAG_PROPOSED, methodsOf } from './flags.js';
 export { LIVE_BLEND } from './live-blend.js';

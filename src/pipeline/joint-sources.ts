@@ -142,6 +142,14 @@ export class JointSources {
     }
   }
 
+  /**
+   * A switching joint that shows the operator's own value on both sides (a held limb root, compose.ts
+   * LimbRoots): its blend keeps the operator's pace, not the segment's it was never shown at.
+   */
+  operatorPace(j: number): void {
+    this.envelope[j] = Math.min(this.inputPeak(j), this.operator.quantile(j, OPERATOR_QUANTILE));
+  }
+
   /** The frame is done: its input (null: nobody tracked) is the next frame's previous input. */
   endFrame(input: Float32Array | null): void {
     this.previousInput = input;

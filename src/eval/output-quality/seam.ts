@@ -1,6 +1,6 @@
 import { angleBetween, FEATURE_SIZE, JOINT_COUNT, jointRotation } from '../../core/index.js';
 import { accelerationAt, jointSteps, percentile } from './steps.js';
-import { BLEND_MIN_SPEED } from '../../pipeline/index.js';
+import { BLEND_MIN_SPEED, segmentStepAsShown } from '../../pipeline/index.js';
 import type { MotionSegment } from '../../models/index.js';
 import type { InputTrack, OutputTrack } from './tracks.js';
 import { FROM_SEGMENT } from './tracks.js';
@@ -85,10 +85,7 @@ export function sourceStep(
     const seg = segments[out.segment[t]!];
     const tau = out.tau[t]!;
     if (!seg || tau < 1 || tau >= seg.length) return 0;
-    return angleBetween(
-      jointRotation(seg.frames, tau * FEATURE_SIZE, j),
-      jointRotation(seg.frames, (tau - 1) * FEATURE_SIZE, j),
-    );
+    return segmentStepAsShown(seg.frames, j, tau, tau - 1);
   }
   if (t < 1 || !input.present[t] || !input.present[t - 1]) return 0;
   return angleBetween(

@@ -1,7 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import { angleBetween, fromRotationVector } from '../../../src/core/math/quat.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_NAMES } from '../../../src/core/skeleton/joints.js';
-import { BLEND_MIN_SPEED, Inertializer, RootBlender, composeEq1, decaySpring } from '../../../src/pipeline/compose.js';
+import {
+  BLEND_MIN_SPEED,
+  Inertializer,
+  LimbRoots,
+  RootBlender,
+  composeEq1,
+  decaySpring,
+} from '../../../src/pipeline/compose.js';
+import { decodePose, DEFAULT_BONE_LENGTH, multiply, PART_COUNT } from '../../../src/core/index.js';
 
 const DT = 1 / 30;
 const HL = 0.1;
@@ -24,6 +32,85 @@ describe('eq. 1: composition per part', () => {
     // The root tilt (slot SpineBase) is the torso's; without a segment everything is live.
     expect(out[J.SpineBase * 3]).toBe(2);
     expect(Array.from(composeEq1(input, null, mask, new Float64Array(FEATURE_SIZE)))).toEqual(Array.from(input));
+  });
+});
+
+describe('a replaced limb on the operator’s build', () => {
+  const LEG = PART_NAMES.indexOf('left_leg');
+  const legMask = (): Uint8Array => {
+    const m = new Uint8Array(PART_COUNT);
+    m[LEG] = 1;
+    return m;
+  };
+  /** The operator: hip slot straight (SpineBase placed between the hips); the segment's turned 0.24 rad. */
+  const operator = (jitter = 0): Float64Array => {
+    const f = filled(0);
+    f[J.HipLeft * 3 + 2] = jitter;
+    f[J.KneeLeft * 3] = 0.1;
+    return f;
+  };
+  const segment = (t: number): Float64Array => {
+    const f = filled(0);
+    f[J.HipLeft * 3 + 2] = -0.24;
+    f[J.KneeLeft * 3] = 0.3 * Math.sin(t / 5);
+    f[J.KneeLeft * 3 + 2] = 0.24;
+    f[J.AnkleLeft * 3] = -0.2;
+    return f;
+  };
+  const compose = (roots: LimbRoots, input: Float64Array | null, seg: Float64Array, mask = legMask()): Float64Array => {
+    const out = new Float64Array(FEATURE_SIZE);
+    composeEq1(input ?? seg, seg, mask, out);
+    roots.apply(out, input, seg, mask);
+    return out;
+  };
+  const close = (a: ReturnType<typeof q>, b: ReturnType<typeof q>): number => angleBetween(a, b);
+
+  it('keeps the operator’s pelvis bone and turns the thigh so the leg points as the segment’s does', () => {
+    const roots = new LimbRoots();
+    for (let t = 0; t < 20; t++) {
+      const seg = segment(t);
+      const out = compose(roots, operator(t ? 0.03 * Math.sin(t) : 0), seg);
+      expect(out[J.HipLeft * 3 + 2]).toBe(0); // held as it was when the replacement began, jitter and all left out
+      // The thigh's frame relative to the body is the segment's, and the limb below it is the segment's.
+      expect(
+        close(multiply(q(out, J.HipLeft), q(out, J.KneeLeft)), multiply(q(seg, J.HipLeft), q(seg, J.KneeLeft))),
+      ).toBeLessThan(1e-6);
+      expect(out[J.AnkleLeft * 3]).toBe(seg[J.AnkleLeft * 3]);
+      // In positions: the knee and the ankle sit where the segment puts them, from the operator's hip.
+      const mine = decodePose(out, { position: [0, 1, 0], heading: 0 }, DEFAULT_BONE_LENGTH);
+      const theirs = decodePose(seg, { position: [0, 1, 0], heading: 0 }, DEFAULT_BONE_LENGTH);
+      const rel = (pos: ArrayLike<number>, j: number): number[] =>
+        [0, 1, 2].map((a) => pos[j * 3 + a]! - pos[J.HipLeft * 3 + a]!);
+      for (const j of [J.KneeLeft, J.AnkleLeft, J.FootLeft])
+        for (let a = 0; a < 3; a++) expect(rel(mine, j)[a]).toBeCloseTo(rel(theirs, j)[a]!, 9);
+    }
+    // A part that plays the input is left alone.
+    const none = new Uint8Array(PART_COUNT);
+    expect(Array.from(compose(roots, operator(), segment(0), none))).toEqual(Array.from(operator()));
+  });
+
+  it('plays a replacement begun without anyone as it is, with no jump when someone comes', () => {
+    const roots = new LimbRoots();
+    const a = compose(roots, null, segment(0));
+    expect(a[J.HipLeft * 3 + 2]).toBeCloseTo(-0.24, 12);
+    const b = compose(roots, operator(), segment(1));
+    expect(b[J.HipLeft * 3 + 2]).toBeCloseTo(-0.24, 12);
+    // Once that replacement ends, the next one holds the operator's build again.
+    compose(roots, operator(), segment(2), new Uint8Array(PART_COUNT));
+    expect(compose(roots, operator(), segment(3))[J.HipLeft * 3 + 2]).toBe(0);
+  });
+
+  it('takes a new connection’s blend against the pose as shown (no jump by the build difference)', () => {
+    const roots = new LimbRoots();
+    compose(roots, operator(), segment(0));
+    const prev = segment(7);
+    const switched = new Uint8Array(JOINT_COUNT);
+    for (const j of [J.HipLeft, J.KneeLeft, J.AnkleLeft, J.FootLeft]) switched[j] = 1;
+    const held: number[] = [];
+    roots.applyToPrevious(prev, switched, (j) => held.push(j));
+    expect(held).toEqual([J.HipLeft]);
+    const shown = compose(roots, operator(), segment(7));
+    for (const j of [J.HipLeft, J.KneeLeft, J.AnkleLeft]) expect(close(q(prev, j), q(shown, j))).toBeLessThan(1e-6);
   });
 });
 

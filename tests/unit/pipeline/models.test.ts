@@ -3,12 +3,15 @@
  * generated recordings of the paper's case: the receptionist scratching their nose.
  */
 import { describe, expect, it } from 'vitest';
+import { angleBetween, multiply } from '../../../src/core/math/quat.js';
+import { jointRotation } from '../../../src/core/features/pose-features.js';
 import { J, PART_JOINTS, PART_NAMES } from '../../../src/core/skeleton/joints.js';
 import { loadModels } from '../../../src/models/load.js';
 import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
 import type { Models } from '../../../src/models/model-types.js';
 import { createPipeline, firstTrackedRoot, type FrameOutput, scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS, validateSettings } from '../../../src/pipeline/settings.js';
+import { LIMB_ROOTS } from '../../../src/pipeline/compose.js';
 import { generate } from '../../../src/synth/generate.js';
 import type { SynthResult } from '../../../src/synth/generate.js';
 import { featuresOf, jointStep, outputBytes, popCheck } from './pipeline-fixtures.js';
@@ -119,9 +122,24 @@ describe(`pipeline with the trained models (${DIR})`, () => {
       const f = frames[i]!;
       expect(f.segment).not.toBeNull();
       const seg = bySegment.get(f.segment!.index)!;
-      // Settled joints show the segment's frame tau; blending ones are on their way to it.
+      // Settled joints show the segment's frame tau; blending ones are on their way to it. The limb root
+      // (the clavicle) stays the operator's, and the upper arm points where the segment's does in the
+      // body's frame (compose.ts LimbRoots).
+      const limb = LIMB_ROOTS.find((l) => l.part === arm)!;
+      for (let a = 0; a < 3; a++)
+        expect(f.features[limb.root * 3 + a]).toBe(frames[face[0] + HALF_SECOND]!.features[limb.root * 3 + a]);
       for (const j of PART_JOINTS[PART_NAMES[arm]!]) {
-        const err = jointStep(f.features, seg.frames, j, 0, f.segment!.tau * 75);
+        if (j === limb.root) continue;
+        const err =
+          j === limb.child
+            ? angleBetween(
+                multiply(jointRotation(f.features, 0, limb.root), jointRotation(f.features, 0, j)),
+                multiply(
+                  jointRotation(seg.frames, f.segment!.tau * 75, limb.root),
+                  jointRotation(seg.frames, f.segment!.tau * 75, j),
+                ),
+              )
+            : jointStep(f.features, seg.frames, j, 0, f.segment!.tau * 75);
         if (f.offsets[j] === 0) {
           expect(err, `frame ${i}`).toBeLessThan(1e-4);
           settled++;

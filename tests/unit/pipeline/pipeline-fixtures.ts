@@ -12,7 +12,7 @@ import { emptyRecording } from '../../../src/core/recording/recording.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_JOINTS } from '../../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../../src/core/skeleton/rest.js';
 import type { MotionSegment, ReliabilityModel } from '../../../src/models/model-types.js';
-import { BLEND_MIN_SPEED } from '../../../src/pipeline/compose.js';
+import { BLEND_MIN_SPEED, segmentStepAsShown } from '../../../src/pipeline/compose.js';
 import type { FrameOutput } from '../../../src/pipeline/index.js';
 
 export const FPS = 30;
@@ -211,7 +211,7 @@ export function popCheck(
     const s = bySegment.get(k)!;
     let peak = 0;
     for (let t = Math.max(1, from); t <= Math.min(s.length - 1, to); t++)
-      peak = Math.max(peak, jointStep(s.frames, s.frames, j, t * FEATURE_SIZE, (t - 1) * FEATURE_SIZE));
+      peak = Math.max(peak, segmentStepAsShown(s.frames, j, t, t - 1));
     return peak;
   };
   const onSegment = (f: FrameOutput, j: number): boolean =>
