@@ -295,6 +295,17 @@ DEVELOPMENT_NOTES = [
         "detector's flags unchanged. The seam measure's 'source step' of a limb root is now 0 and of the bone it "
         "carries the segment's root and bone together, as shown. The test split was not looked at."
     ),
+    (
+        'Unseen legs rested again once the limb roots were kept (issue #18), validation only, not adopted: over all 54 '
+        'validation recordings output frames flagged 1,143 -> 258 (cross-legs 1,062 -> 180), but legs rested in 33 of '
+        'them, the polite ones included (Kinect infers an ankle for a third of a second often enough), and a rested leg'
+        " under the operator's swaying hips slides: worst foot slide 1,229 -> 2,726 mm (a polite bow whose legs the "
+        'sensor never measured), worst seam ratio 1.35 -> 3.08. Starting the rest only after 1 s unseen: the polite '
+        'recordings rest only where the legs are never measured (talk 200017: 1,019 mm of slide), cross-legs 1,062 -> '
+        "313 flagged, but 51 frames there played a bow's legs that the head's flag had picked. So resting unseen legs "
+        "needs, first, a stance that stays planted under the operator's hips (the foot hold above did not give one) and"
+        ' a rest source of its own rather than the segment the other parts play.'
+    ),
 ]
 
 
