@@ -8,7 +8,14 @@
 import { FilesetResolver, type NormalizedLandmark, PoseLandmarker } from '@mediapipe/tasks-vision';
 import { JOINT_COUNT, PART_NAMES } from '../../src/core/index.js';
 import { mapPoseLandmarks } from '../../src/io/index.js';
-import { frameToRgba, LiveFeed, POSE_MODEL_NAMES, POSE_MODELS, type PoseModelName } from '../../src/live/index.js';
+import {
+  frameToRgba,
+  LANDMARKER_OPTIONS,
+  LiveFeed,
+  POSE_MODEL_NAMES,
+  POSE_MODELS,
+  type PoseModelName,
+} from '../../src/live/index.js';
 import { loadModels, urlModelSource } from '../../src/models/index.js';
 import { createPipeline, LIVE_BLEND } from '../../src/pipeline/index.js';
 import { validateSettings } from '../../src/pipeline/settings.js';
@@ -120,12 +127,7 @@ async function run(): Promise<{ userAgent: string; clips: ClipRun[]; parts: read
   for (const model of POSE_MODEL_NAMES) {
     landmarkers[model] = await PoseLandmarker.createFromOptions(fileset, {
       baseOptions: { modelAssetPath: `/vendor/mediapipe/${POSE_MODELS[model].file}`, delegate: 'CPU' },
-      runningMode: 'VIDEO',
-      numPoses: 1,
-      minPoseDetectionConfidence: 0.5,
-      minPosePresenceConfidence: 0.5,
-      minTrackingConfidence: 0.5,
-      outputSegmentationMasks: false,
+      ...LANDMARKER_OPTIONS,
     });
   }
   const out: ClipRun[] = [];

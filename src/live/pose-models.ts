@@ -27,6 +27,19 @@ const DETECTOR = 'pose_detector.tflite';
 const LANDMARKS = 'pose_landmarks_detector.tflite';
 
 /**
+ * How the pose landmarker runs, the app's live worker and the pose-model bench alike (so the bench
+ * measures what the app runs): video frames, one person, MediaPipe's default confidences, no masks.
+ */
+export const LANDMARKER_OPTIONS = {
+  runningMode: 'VIDEO',
+  numPoses: 1,
+  minPoseDetectionConfidence: 0.5,
+  minPosePresenceConfidence: 0.5,
+  minTrackingConfidence: 0.5,
+  outputSegmentationMasks: false,
+} as const;
+
+/**
  * The lite bundle, assembled from openly licensed Google files: the full bundle's detector as it is,
  * and the lite landmark network of @mediapipe/pose (pose_landmark_lite.tflite) with the full bundle's
  * landmark metadata added (the input normalization and output names MediaPipe Tasks needs; the two

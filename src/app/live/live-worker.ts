@@ -10,6 +10,7 @@ import {
   type EstimateTimes,
   frameToRgba,
   isConvertible,
+  LANDMARKER_OPTIONS,
   LiveChunkBuilder,
   LiveFeed,
   type LiveTick,
@@ -71,12 +72,7 @@ async function createLandmarker(init: LiveInit): Promise<void> {
     (self as unknown as { Module?: object }).Module = libraryLog();
     return PoseLandmarker.createFromOptions(fileset, {
       baseOptions: { modelAssetPath: init.poseModelUrl, delegate },
-      runningMode: 'VIDEO',
-      numPoses: 1,
-      minPoseDetectionConfidence: 0.5,
-      minPosePresenceConfidence: 0.5,
-      minTrackingConfidence: 0.5,
-      outputSegmentationMasks: false,
+      ...LANDMARKER_OPTIONS,
       ...(delegate === 'GPU' && typeof OffscreenCanvas !== 'undefined' ? { canvas: new OffscreenCanvas(1, 1) } : {}),
     });
   };
