@@ -6,11 +6,15 @@ import {
   J,
   JOINT_COUNT,
   JOINT_PART,
+  jointRotation,
   multiply,
   PART_NAMES,
   type Quat,
+  readVec3,
   type RootTransform,
   toRotationVector,
+  type Vec3,
+  writeVec3,
 } from '../core/index.js';
 
 /**
@@ -54,12 +58,11 @@ export const LIMB_ROOTS = [
  */
 export class LimbRoots {
   /**
-   * Per LIMB_ROOTS entry, the operator's limb root held for the replacement; null: not replaced, or
-   * replaced since a frame without anyone (the idle motion), which plays as it is until it ends, so that
-   * no limb root jumps in the middle of a replacement.
+   * Per LIMB_ROOTS entry, the operator's limb root (rotation vector) held for the replacement; null: not
+   * replaced, or replaced since a frame without anyone (the idle motion), which plays as it is until it
+   * ends, so that no limb root jumps in the middle of a replacement.
    */
-  private readonly held: (Quat | null)[] = LIMB_ROOTS.map(() => null);
-  private readonly heldRv = LIMB_ROOTS.map(() => new Float64Array(3));
+  private readonly held: (Vec3 | null)[] = LIMB_ROOTS.map(() => null);
   private readonly replaced = LIMB_ROOTS.map(() => false);
 
   reset(): void {
@@ -69,13 +72,13 @@ export class LimbRoots {
 
   /** In place on `composed` (eq. 1's pose, segmentParts as it was composed with). */
   apply(
-    composed: { [i: number]: number },
+    composed: { [i: number]: number; length: number },
     input: ArrayLike<number> | null,
     segmentFrame: ArrayLike<number> | null,
     segmentParts: ArrayLike<number>,
   ): void {
     for (let k = 0; k < LIMB_ROOTS.length; k++) {
-      const { part, root, child } = LIMB_ROOTS[k]!;
+      const { part, root } = LIMB_ROOTS[k]!;
       if (!segmentParts[part] || !segmentFrame) {
         this.held[k] = null;
         this.replaced[k] = false;
@@ -83,19 +86,9 @@ export class LimbRoots {
       }
       if (!this.replaced[k]) {
         this.replaced[k] = true;
-        if (input) {
-          this.held[k] = rq(input, root);
-          for (let a = 0; a < 3; a++) this.heldRv[k]![a] = input[root * 3 + a]!;
-        }
+        if (input) this.held[k] = readVec3(input, root);
       }
-      const own = this.held[k];
-      if (!own) continue;
-      const carried = multiply(multiply(conjugate(own), rq(segmentFrame, root)), rq(segmentFrame, child));
-      const v = toRotationVector(carried);
-      for (let a = 0; a < 3; a++) {
-        composed[root * 3 + a] = this.heldRv[k]![a]!;
-        composed[child * 3 + a] = v[a]!;
-      }
+      this.retarget(k, segmentFrame, composed);
     }
   }
 
@@ -108,16 +101,23 @@ export class LimbRoots {
   applyToPrevious(sourcePrevious: Float64Array, switched: ArrayLike<number>, held: (root: number) => void): void {
     for (let k = 0; k < LIMB_ROOTS.length; k++) {
       const { root, child } = LIMB_ROOTS[k]!;
-      const own = this.held[k];
-      if (!own || !switched[root] || !switched[child]) continue;
+      if (!this.held[k] || !switched[root] || !switched[child]) continue;
       held(root);
-      const carried = multiply(multiply(conjugate(own), rq(sourcePrevious, root)), rq(sourcePrevious, child));
-      const v = toRotationVector(carried);
-      for (let a = 0; a < 3; a++) {
-        sourcePrevious[root * 3 + a] = this.heldRv[k]![a]!;
-        sourcePrevious[child * 3 + a] = v[a]!;
-      }
+      this.retarget(k, sourcePrevious, sourcePrevious);
     }
+  }
+
+  /** Limb k of segment pose `from` on the held build, written into `to` (its root and child slots). */
+  private retarget(k: number, from: ArrayLike<number>, to: { [i: number]: number; length: number }): void {
+    const own = this.held[k];
+    if (!own) return;
+    const { root, child } = LIMB_ROOTS[k]!;
+    const carried = multiply(
+      multiply(conjugate(fromRotationVector(own)), jointRotation(from, 0, root)),
+      jointRotation(from, 0, child),
+    );
+    writeVec3(to, root, own);
+    writeVec3(to, child, toRotationVector(carried));
   }
 }
 
@@ -128,16 +128,11 @@ export class LimbRoots {
  */
 export function segmentStepAsShown(frames: ArrayLike<number>, j: number, a: number, b: number): number {
   const limb = LIMB_ROOTS.find((l) => l.root === j || l.child === j);
-  const at = (t: number, k: number): Quat => {
-    const o = t * FEATURE_SIZE + k * 3;
-    return fromRotationVector([frames[o]!, frames[o + 1]!, frames[o + 2]!]);
-  };
+  const at = (t: number, k: number): Quat => jointRotation(frames, t * FEATURE_SIZE, k);
   if (!limb) return angleBetween(at(a, j), at(b, j));
   if (limb.root === j) return 0;
   return angleBetween(multiply(at(a, limb.root), at(a, j)), multiply(at(b, limb.root), at(b, j)));
 }
-
-const rq = (f: ArrayLike<number>, j: number): Quat => fromRotationVector([f[j * 3]!, f[j * 3 + 1]!, f[j * 3 + 2]!]);
 
 /** Critically damped decay of (x, v) over dt with the given half-life (Holden's spring, exact form). */
 export function decaySpring(x: number, v: number, halfLife: number, dt: number): [number, number] {

@@ -30,6 +30,16 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   let queue: Promise<unknown> = Promise.resolve();
   /** Frames taken in since the reset: this frame's index (step.frame lags it by the lookahead). */
   let taken = 0;
+  /**
+   * A frame with its scores in (or nobody tracked): the evidence mask, the frame count and the score hold
+   * move on, step() and stepMany() alike; gives the frame the hold releases, if any.
+   */
+  const admit = (p: PreparedFrame | null, scores: Float32Array | null) => {
+    if (p) useMeasured(evidence, p, scores!);
+    else evidence.reset();
+    taken++;
+    return hold.push(p, scores);
+  };
   const run = async (input: PipelineInput): Promise<FrameOutput | null> => {
     // A malformed frame, or one whose scores are not finite numbers, throws here, before any state
     // changes (the window is scored before the frame joins the history), so the pipeline carries on
@@ -46,14 +56,11 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
       proposed = await scoreWindows(models, window, windowMask, 1, () => frame);
       inputs.push(p.features);
       masks.push(flags);
-      useMeasured(evidence, p, proposed);
     } else {
       inputs.clear();
       masks.clear();
-      evidence.reset();
     }
-    taken++;
-    const ready = hold.push(p, proposed);
+    const ready = admit(p, proposed);
     if (clock && timer) {
       const t2 = clock();
       const out = ready ? await step.step(ready.item, ready.scores) : null;
@@ -136,13 +143,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     for (let r = 0; r < results.length; r++) {
       if (results[r]) continue;
       const p = accepted[a++]!;
-      let own: Float32Array | null = null;
-      if (p) {
-        own = scores.slice(k * JOINT_COUNT, ++k * JOINT_COUNT);
-        useMeasured(evidence, p, own);
-      } else evidence.reset();
-      taken++;
-      const ready = hold.push(p, own);
+      const ready = admit(p, p ? scores.slice(k * JOINT_COUNT, ++k * JOINT_COUNT) : null);
       try {
         if (timer) {
           // The batch's shared work, shared out: each frame's stage times as if it had run alone.
