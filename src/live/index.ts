@@ -14,7 +14,7 @@ export { PlayoutFollower } from './playout.js';
 export type { LiveTick } from './resampler.js';
 export { RateMeter, RecentSamples } from './stats.js';
 export { TakeRecorder } from './take.js';
-export { LANDMARKER_OPTIONS, POSE_MODEL_NAMES, POSE_MODELS } from './pose-models.js';
+export { isPoseModelName, LANDMARKER_OPTIONS, POSE_MODEL_NAMES, POSE_MODELS } from './pose-models.js';
 export type { PoseModelName } from './pose-models.js';
 export { NO_ESTIMATE, TickDelay } from './tick-delay.js';
 export type { EstimateTimes } from './tick-delay.js';

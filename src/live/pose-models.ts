@@ -11,6 +11,9 @@ import { tfliteMetadata, withTfliteMetadata } from './tflite-metadata.js';
 export const POSE_MODEL_NAMES = ['full', 'lite'] as const;
 export type PoseModelName = (typeof POSE_MODEL_NAMES)[number];
 
+/** `x` names a shipped pose model (a URL parameter, a stored preference, a select's value). */
+export const isPoseModelName = (x: unknown): x is PoseModelName => (POSE_MODEL_NAMES as readonly unknown[]).includes(x);
+
 export const POSE_MODELS: Record<PoseModelName, { file: string; sha256: string }> = {
   full: {
     file: 'pose_landmarker_full.task',

@@ -4,7 +4,7 @@ import type { StageRenderInfo } from '../stage/stage.js';
 import { h } from '../dom.js';
 import { onLocale, t } from '../i18n/i18n.js';
 import { enterKiosk } from './kiosk.js';
-import type { PoseModelName } from '../../live/index.js';
+import { isPoseModelName, type PoseModelName } from '../../live/index.js';
 import { LiveMode } from './live-mode.js';
 import type { LiveStats } from './live-mode.js';
 import { LiveOverlay } from './live-overlay.js';
@@ -61,7 +61,7 @@ export function installLive(app: App, root: HTMLElement): LiveMode | null {
   const d = params.get('delegate')?.toUpperCase();
   const delegate: Delegate = d === 'CPU' || d === 'GPU' ? d : prefs.delegate;
   const pose = params.get('pose');
-  const poseModel: PoseModelName = pose === 'lite' || pose === 'full' ? pose : prefs.poseModel;
+  const poseModel: PoseModelName = isPoseModelName(pose) ? pose : prefs.poseModel;
   const la = params.get('lookahead');
   // Anything but a small whole number is ignored: the display keeps the model's default.
   const lookahead = la !== null && /^\d{1,3}$/.test(la) ? Number(la) : undefined;

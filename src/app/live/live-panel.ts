@@ -2,7 +2,7 @@ import { h } from '../dom.js';
 import { fmtTime, t } from '../i18n/i18n.js';
 import type { LiveMode } from './live-mode.js';
 import type { LiveStringKey } from './live-strings.js';
-import { POSE_MODEL_NAMES, type PoseModelName } from '../../live/index.js';
+import { isPoseModelName, POSE_MODEL_NAMES, type PoseModelName } from '../../live/index.js';
 import type { Delegate } from './live-protocol.js';
 
 /**
@@ -30,7 +30,7 @@ export function loadPrefs(): LivePrefs {
     return {
       deviceId: typeof v.deviceId === 'string' ? v.deviceId : null,
       delegate: v.delegate === 'CPU' ? 'CPU' : 'GPU',
-      poseModel: v.poseModel === 'lite' ? 'lite' : 'full',
+      poseModel: isPoseModelName(v.poseModel) ? v.poseModel : 'full',
     };
   } catch {
     return { deviceId: null, delegate: 'GPU', poseModel: 'full' };
@@ -86,7 +86,7 @@ export class LivePanel {
     );
     this.modelSelect.value = live.poseModel;
     this.modelSelect.addEventListener('change', () => {
-      const m = this.modelSelect.value === 'lite' ? 'lite' : 'full';
+      const m = isPoseModelName(this.modelSelect.value) ? this.modelSelect.value : 'full';
       prefs.poseModel = m;
       savePrefs(prefs);
       live.setPoseModel(m);

@@ -9,7 +9,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { unzipSync } from 'fflate';
 import { describe, expect, it } from 'vitest';
-import { POSE_MODELS } from '../../../src/live/pose-models.js';
+import { isPoseModelName, POSE_MODELS } from '../../../src/live/pose-models.js';
 import {
   TfliteFormatError,
   tfliteBuffers,
@@ -59,6 +59,14 @@ describe('the installed pose bundles', () => {
     }
     expect(starts).toHaveLength(2);
     for (const s of starts) expect(s % 16).toBe(0);
+  });
+});
+
+describe('a pose model name from a URL, a stored preference or a select', () => {
+  it('is one of the shipped models, exactly, or nothing', () => {
+    for (const ok of ['full', 'lite']) expect(isPoseModelName(ok)).toBe(true);
+    for (const bad of ['LITE', 'heavy', ' lite', '', null, undefined, 1, {}, ['lite']])
+      expect(isPoseModelName(bad)).toBe(false);
   });
 });
 
