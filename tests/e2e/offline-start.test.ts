@@ -73,6 +73,10 @@ describe('offline start', () => {
       /\/assets\/inter-latin-wght-normal-[\w-]+\.woff2$/,
     ])
       expect(has(re), String(re)).toBe(true);
+    // The precache's fetches are told apart from the app's own (a test that counts the app's requests must
+    // not see them): the worker fetched the sample to cache it, and the page fetched it to open it.
+    expect(s.serviceWorkerRequests.some((u) => u.endsWith('/samples/generated/receptionist.json'))).toBe(true);
+    expect(s.requests.some((u) => u.endsWith('/samples/generated/receptionist.json'))).toBe(true);
   });
 
   it('starts with the network gone: models, the built-in sample and its avatar, nothing failing', async () => {

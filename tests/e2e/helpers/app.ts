@@ -14,7 +14,13 @@ export interface AppSession {
   context: BrowserContext;
   /** The app's base URL, e.g. http://127.0.0.1:41234/ */
   url: string;
+  /** What the page and its workers asked for (the app's own requests). */
   requests: string[];
+  /**
+   * What the offline service worker fetched to precache the build (src/app/offline/). It starts once the
+   * app has settled, or after 30 s, whatever the test is doing then, so it is kept apart from `requests`.
+   */
+  serviceWorkerRequests: string[];
   offOrigin: string[];
   /** Page errors and console errors, for diagnosing a failure. */
   errors: string[];
@@ -56,11 +62,12 @@ export async function openAppAt(url: string, query = '', opts: OpenOptions = {})
     locale: opts.locale ?? 'en-US',
   });
   const requests: string[] = [];
+  const serviceWorkerRequests: string[] = [];
   const offOrigin: string[] = [];
   const errors: string[] = [];
   await context.route('**/*', async (route) => {
     const u = route.request().url();
-    requests.push(u);
+    (route.request().serviceWorker() ? serviceWorkerRequests : requests).push(u);
     if (isSameOrigin(u, origin)) await route.continue();
     else {
       offOrigin.push(u);
@@ -84,6 +91,7 @@ export async function openAppAt(url: string, query = '', opts: OpenOptions = {})
     context,
     url,
     requests,
+    serviceWorkerRequests,
     offOrigin,
     errors,
     async close() {
