@@ -64,10 +64,19 @@ export class LimbRoots {
    */
   private readonly held: (Vec3 | null)[] = LIMB_ROOTS.map(() => null);
   private readonly replaced = LIMB_ROOTS.map(() => false);
+  /**
+   * Per LIMB_ROOTS entry, this frame's turn from the segment's pelvis tilt to the one shown (legs only;
+   * null: none). Legs stand on the floor, so a replaced leg points where the segment's does in the room,
+   * not in the body's frame: a bow's legs stay under it while its pelvis tips forward, and played under
+   * an upright operator in the body's frame they swung back and forth with every bow, the feet sliding
+   * (validation cross-legs: 11.7 m of ankle path against the operator's 2.5 m). Arms go with the torso.
+   */
+  private readonly tiltFix: (Quat | null)[] = LIMB_ROOTS.map(() => null);
 
   reset(): void {
     this.held.fill(null);
     this.replaced.fill(false);
+    this.tiltFix.fill(null);
   }
 
   /** In place on `composed` (eq. 1's pose, segmentParts as it was composed with). */
@@ -88,6 +97,7 @@ export class LimbRoots {
         this.replaced[k] = true;
         if (input) this.held[k] = readVec3(input, root);
       }
+      this.tiltFix[k] = LEG_ROOT[k] ? tiltDifference(composed, segmentFrame) : null;
       this.retarget(k, segmentFrame, composed);
     }
   }
@@ -112,26 +122,49 @@ export class LimbRoots {
     const own = this.held[k];
     if (!own) return;
     const { root, child } = LIMB_ROOTS[k]!;
-    const carried = multiply(
-      multiply(conjugate(fromRotationVector(own)), jointRotation(from, 0, root)),
-      jointRotation(from, 0, child),
-    );
+    const fix = this.tiltFix[k];
+    const bone = multiply(jointRotation(from, 0, root), jointRotation(from, 0, child));
+    const carried = multiply(conjugate(fromRotationVector(own)), fix ? multiply(fix, bone) : bone);
     writeVec3(to, root, own);
     writeVec3(to, child, toRotationVector(carried));
   }
 }
 
+/** Per LIMB_ROOTS entry: a leg (its bone is carried in the room's upright frame, not the body's). */
+const LEG_ROOT = LIMB_ROOTS.map((l) => l.root === J.HipLeft || l.root === J.HipRight);
+
+/**
+ * The turn from the segment row's pelvis tilt to the composed pose's (SpineBase's rotation, the body
+ * frame without its heading); null where they are the same (the torso from the segment too).
+ */
+function tiltDifference(composed: ArrayLike<number>, segmentFrame: ArrayLike<number>): Quat | null {
+  const o = J.SpineBase * 3;
+  if (
+    composed[o] === segmentFrame[o] &&
+    composed[o + 1] === segmentFrame[o + 1] &&
+    composed[o + 2] === segmentFrame[o + 2]
+  )
+    return null;
+  return multiply(conjugate(jointRotation(composed, 0, J.SpineBase)), jointRotation(segmentFrame, 0, J.SpineBase));
+}
+
 /**
  * How far joint j turns between two frames of a segment (rows `a` and `b` of `frames`) as the pipeline
  * shows it: a limb root stays the operator's (LimbRoots), so not at all; the bone it carries turns by a
- * constant, so as the segment's root and bone together; any other joint as its own rotation.
+ * constant, so as the segment's root and bone together (a leg's with the segment's pelvis tilt too, the
+ * operator's held still); any other joint as its own rotation.
  */
 export function segmentStepAsShown(frames: ArrayLike<number>, j: number, a: number, b: number): number {
-  const limb = LIMB_ROOTS.find((l) => l.root === j || l.child === j);
-  const at = (t: number, k: number): Quat => jointRotation(frames, t * FEATURE_SIZE, k);
-  if (!limb) return angleBetween(at(a, j), at(b, j));
+  const k = LIMB_ROOTS.findIndex((l) => l.root === j || l.child === j);
+  const at = (t: number, q: number): Quat => jointRotation(frames, t * FEATURE_SIZE, q);
+  if (k < 0) return angleBetween(at(a, j), at(b, j));
+  const limb = LIMB_ROOTS[k]!;
   if (limb.root === j) return 0;
-  return angleBetween(multiply(at(a, limb.root), at(a, j)), multiply(at(b, limb.root), at(b, j)));
+  const bone = (t: number): Quat => {
+    const b = multiply(at(t, limb.root), at(t, j));
+    return LEG_ROOT[k] ? multiply(at(t, J.SpineBase), b) : b;
+  };
+  return angleBetween(bone(a), bone(b));
 }
 
 /** Critically damped decay of (x, v) over dt with the given half-life (Holden's spring, exact form). */

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { angleBetween, fromRotationVector } from '../../../src/core/math/quat.js';
+import { angleBetween, conjugate, fromRotationVector, toRotationVector } from '../../../src/core/math/quat.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_NAMES } from '../../../src/core/skeleton/joints.js';
 import {
   BLEND_MIN_SPEED,
@@ -98,6 +98,35 @@ describe('a replaced limb on the operator’s build', () => {
     // Once that replacement ends, the next one holds the operator's build again.
     compose(roots, operator(), segment(2), new Uint8Array(PART_COUNT));
     expect(compose(roots, operator(), segment(3))[J.HipLeft * 3 + 2]).toBe(0);
+  });
+
+  it('stands a replaced leg as the segment’s stands in the room while its pelvis tips (a bow under an upright operator)', () => {
+    const roots = new LimbRoots();
+    const hipAt = (pos: ArrayLike<number>, j: number): number[] =>
+      [0, 1, 2].map((a) => pos[j * 3 + a]! - pos[J.HipLeft * 3 + a]!);
+    const ankles: number[][] = [];
+    for (let t = 0; t < 20; t++) {
+      // The segment bows (its pelvis tips forward up to 0.4 rad) over legs that stay upright in its room:
+      // each frame its thigh's rotation in the body undoes the tilt.
+      const seg = segment(0);
+      seg[J.SpineBase * 3] = 0.4 * Math.sin(t / 6);
+      const tiltHip = multiply(q(seg, J.SpineBase), q(seg, J.HipLeft));
+      const knee = toRotationVector(conjugate(tiltHip));
+      for (let a = 0; a < 3; a++) seg[J.KneeLeft * 3 + a] = knee[a]!;
+      const out = compose(roots, operator(), seg);
+      expect(out[J.SpineBase * 3]).toBe(0); // the torso is the operator's, upright
+      expect(out[J.HipLeft * 3 + 2]).toBe(0); // the operator's pelvis bone, as before
+      // The thigh's frame in the room is the segment's in its room.
+      expect(
+        close(
+          multiply(multiply(q(out, J.SpineBase), q(out, J.HipLeft)), q(out, J.KneeLeft)),
+          multiply(tiltHip, q(seg, J.KneeLeft)),
+        ),
+      ).toBeLessThan(1e-6);
+      ankles.push(hipAt(decodePose(out, { position: [0, 1, 0], heading: 0 }, DEFAULT_BONE_LENGTH), J.AnkleLeft));
+    }
+    // So the foot does not swing under the hip with every bow (in the body's frame it swung 0.4 rad).
+    for (const a of ankles) for (let k = 0; k < 3; k++) expect(a[k]).toBeCloseTo(ankles[0]![k]!, 9);
   });
 
   it('takes a new connection’s blend against the pose as shown (no jump by the build difference)', () => {
