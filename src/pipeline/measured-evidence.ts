@@ -22,7 +22,12 @@ import {
  *   exactly when Kinect infers the Head, so the head is not required;
  * - a thumb scored for a hand at rest where it should not be ('rest'): that side's hand and wrist (a hand
  *   placed along the forearm of a rig without hands hangs by the hip like a hand in a pocket);
- * - a foot scored for crossed legs ('legs'): both knees and both ankles.
+ * - a foot scored for crossed legs ('legs'): both hips and both ankles. The crossing is read from the
+ *   ankles' sideways places (contact-channels.ts), and a guessed knee hardly moves those: the thigh and
+ *   shin are decoded with the canonical lengths, so a knee misplaced sideways turns both bones by about
+ *   the same angle the opposite ways and the ankle stays (a unit test moves the knee 15 cm). Requiring the
+ *   knees as well left Kinect's crossings unscored: the leg behind is hidden at the knee first (validation
+ *   cross-legs, 93 of 1,105 labelled frames caught; 457 with the hips instead, no new false flag).
  * A score counts when these were measured in each of the frames it averages (the model card's
  * scoreFrames for rotations, proximityFrames for contacts), so a jump while inferred cannot leak in
  * from the window either; the first frame after a gap counts for the whole window, which the
@@ -83,7 +88,7 @@ export function evidenceOf(j: number, kind: ContactKind | null): number[] {
   const side = (left: number, right: number): number => (isLeft(j) ? left : right);
   if (kind === 'face') return [side(J.WristLeft, J.WristRight)];
   if (kind === 'rest') return [side(J.WristLeft, J.WristRight), side(J.HandLeft, J.HandRight)];
-  if (kind === 'legs') return [J.KneeLeft, J.KneeRight, J.AnkleLeft, J.AnkleRight];
+  if (kind === 'legs') return [J.HipLeft, J.HipRight, J.AnkleLeft, J.AnkleRight];
   const p = PARENT[j]!;
   return p < 0 ? [j, J.HipLeft, J.HipRight] : [j, p];
 }

@@ -1,7 +1,8 @@
 /*
  * The pipeline with the committed models on a real Kinect v2 recording, and a tracking fault of real
  * sensors: the lower leg jumps 25 cm across the other for a third of a second. Marked tracked, that is a
- * crossed leg to replace; marked inferred (Kinect's guess), it is not evidence, and nothing is replaced.
+ * crossed leg to replace; marked inferred (Kinect's guess), it is not evidence, and nothing is replaced;
+ * guessed only at the knee, with the ankles measured, it is a crossing still.
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
@@ -15,14 +16,21 @@ import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 
 const TEXT = readFileSync(new URL('../../../public/samples/labanotation/Ges01_wavehand.csv', import.meta.url), 'utf8');
 
-function withAnkleJump(rec: Recording, confidence: number, from: number, to: number): Recording {
+/** `guessed`: the joints of the shin given `confidence` (the rest of it stays measured). */
+function withAnkleJump(
+  rec: Recording,
+  confidence: number,
+  from: number,
+  to: number,
+  guessed: readonly number[] = [J.KneeLeft, J.AnkleLeft, J.FootLeft],
+): Recording {
   const positions = rec.positions.slice();
   const conf = rec.confidence.slice();
   for (let f = from; f < to; f++) {
     for (const j of [J.KneeLeft, J.AnkleLeft, J.FootLeft]) {
       const i = (f * JOINT_COUNT + j) * 3;
       positions[i] = positions[i]! - 0.25; // 25 cm towards the performer's right, then back
-      conf[f * JOINT_COUNT + j] = confidence;
+      if (guessed.includes(j)) conf[f * JOINT_COUNT + j] = confidence;
     }
   }
   return { ...rec, positions, confidence: conf };
@@ -42,6 +50,9 @@ describe('pipeline: scores read only from measured joints', () => {
     expect(await legFlagged(withAnkleJump(rec, 1, from, to))).toBeGreaterThan(5);
     const inferred = withAnkleJump(rec, 0.5, from, to);
     expect(await legFlagged(inferred)).toBe(0);
+    // Measured at the ankles and guessed at the knee (Kinect hides the knee behind the other leg first):
+    // the crossing is still seen, since a guessed knee hardly moves where the ankles are read to be.
+    expect(await legFlagged(withAnkleJump(rec, 0.5, from, to, [J.KneeLeft]))).toBeGreaterThan(5);
     // Only the knee, ankle and foot were guessed: the leg is still tracked (its hip bone is measured).
     const { frames } = await scoreRecording(inferred, models, DEFAULT_SETTINGS);
     expect(frames.some((o) => o.untrackedParts.includes('left_leg'))).toBe(false);

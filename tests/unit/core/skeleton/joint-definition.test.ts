@@ -19,7 +19,13 @@ import { FEATURE_SIZE, J, JOINT_COUNT, PART_NAMES } from '../../../../src/core/s
 import { placeCollapsedJoints } from '../../../../src/io/place-missing-joints.js';
 import { readRecording } from '../../../../src/io/read-recording.js';
 import { MeasuredEvidence, evidenceOf } from '../../../../src/pipeline/measured-evidence.js';
-import type { ContactKind } from '../../../../src/core/features/contact-channels.js';
+import {
+  CONTACT_CHANNELS,
+  type ContactKind,
+  contactChannels,
+  LEGS_CROSSED_AT,
+  LEGS_CROSSED_WIDTH,
+} from '../../../../src/core/features/contact-channels.js';
 
 const GES01 = readFileSync(
   new URL('../../../../public/samples/labanotation/Ges01_wavehand.csv', import.meta.url),
@@ -107,7 +113,7 @@ describe('measured evidence', () => {
     expect(evidenceOf(J.SpineBase, null)).toEqual([J.SpineBase, J.HipLeft, J.HipRight]);
     expect(evidenceOf(J.HandTipRight, 'face')).toEqual([J.WristRight]);
     expect(evidenceOf(J.ThumbLeft, 'rest')).toEqual([J.WristLeft, J.HandLeft]);
-    expect(evidenceOf(J.FootRight, 'legs')).toEqual([J.KneeLeft, J.KneeRight, J.AnkleLeft, J.AnkleRight]);
+    expect(evidenceOf(J.FootRight, 'legs')).toEqual([J.HipLeft, J.HipRight, J.AnkleLeft, J.AnkleRight]);
   });
 
   it('drops a score while its joints are inferred and for the frames its average still sees them', () => {
@@ -135,6 +141,56 @@ describe('measured evidence', () => {
     e.push(tracked);
     expect(e.usable[J.AnkleLeft]).toBe(1);
     expect(e.untracked.every((u) => u === 0)).toBe(true);
+  });
+
+  it('lets a guessed knee stand: moved 15 cm any way, it barely moves the crossing the legs score reads', async () => {
+    // The legs contact reads the ankles' sideways places, decoded on the canonical skeleton: a knee out of
+    // place turns the thigh and the shin about equally the opposite ways, so the ankle hardly moves. An
+    // ankle moved as far moves the crossing seven times as much: that is why the ankles must be measured.
+    const rec = await readRecording({ name: 'Ges01_wavehand.csv', data: GES01 });
+    const standing = Float64Array.from(rec.positions.subarray(40 * FEATURE_SIZE, 41 * FEATURE_SIZE));
+    const crossing = (p: Float64Array): number => {
+      const features = new Float64Array(FEATURE_SIZE);
+      encodePose(p, features);
+      const ch = new Float64Array(CONTACT_CHANNELS);
+      contactChannels(features, 0, ch, 0);
+      const y = ch[4]!;
+      return LEGS_CROSSED_AT + LEGS_CROSSED_WIDTH * Math.log(y / (1 - y)); // hip widths past each other
+    };
+    // The same person with the right shin over the left: the right ankle 0.45 hip widths past the left one.
+    const crossed = Float64Array.from(standing);
+    const hl = v(standing, J.HipLeft);
+    const hr = v(standing, J.HipRight);
+    const side = [hl[0]! - hr[0]!, 0, hl[2]! - hr[2]!];
+    const w = Math.hypot(side[0]!, side[2]!);
+    const hipWidth = dist(hl, hr);
+    const al = v(standing, J.AnkleLeft);
+    const ar = v(standing, J.AnkleRight);
+    for (const j of [J.AnkleRight, J.FootRight])
+      for (const a of [0, 2]) crossed[j * 3 + a]! += al[a]! + (side[a]! / w) * 0.45 * hipWidth - ar[a]!;
+    const c0 = { standing: crossing(standing), crossed: crossing(crossed) };
+    expect(c0.standing).toBeLessThan(-0.5);
+    expect(c0.crossed).toBeGreaterThan(0.3);
+    const moved = (p: Float64Array, j: number, dir: number[]): Float64Array => {
+      const m = Float64Array.from(p);
+      for (let a = 0; a < 3; a++) m[j * 3 + a]! += dir[a]! * 0.15;
+      return m;
+    };
+    const dirs = [
+      [1, 0, 0],
+      [-1, 0, 0],
+      [0, 1, 0],
+      [0, -1, 0],
+      [0, 0, 1],
+      [0, 0, -1],
+    ];
+    for (const dir of dirs) {
+      expect(Math.abs(crossing(moved(standing, J.KneeLeft, dir)) - c0.standing)).toBeLessThan(0.2);
+      expect(Math.abs(crossing(moved(crossed, J.KneeLeft, dir)) - c0.crossed)).toBeLessThan(0.2);
+      expect(crossing(moved(crossed, J.KneeLeft, dir))).toBeGreaterThan(LEGS_CROSSED_AT); // still crossed
+    }
+    const sideways = [side[0]! / w, 0, side[2]! / w];
+    expect(Math.abs(crossing(moved(crossed, J.AnkleLeft, sideways)) - c0.crossed)).toBeGreaterThan(0.9);
   });
 
   it('calls a part untracked when none of its scores is usable', () => {
