@@ -306,6 +306,33 @@ DEVELOPMENT_NOTES = [
         "needs, first, a stance that stays planted under the operator's hips (the foot hold above did not give one) and"
         ' a rest source of its own rather than the segment the other parts play.'
     ),
+    (
+        "Crossed legs read at the hips and ankles, and a replaced leg stood in the room's frame (issue #18), validation "
+        "only, adopted. (1) The legs contact's evidence was both knees and both ankles; Kinect hides the knee of the leg "
+        "behind first, so most crossings went unscored and were shown. A guessed knee hardly moves the crossing the "
+        "contact reads (decoded on the canonical skeleton, a knee 15 cm out of place in any direction moved it at most "
+        "0.15 hip widths on a real Kinect v2 frame; the ankle moved as far, 1.0), so the evidence is now both hips and "
+        "both ankles. Validation legs frames caught 93 -> 457 of the 1,105 labelled; false legs frames 92 -> 92 (a nose "
+        "scratch's, as before); any part: 5,516 -> 5,556 caught, 203 -> 203 false. The training split's real recordings "
+        "(KinectReader and its views): 153 -> 153 false legs frames. (2) With more legs replaced, the cross-legs foot "
+        "slide rose 724 -> 2,418 mm: a bow segment played its legs, and LimbRoots pointed them as the segment's in the "
+        "body's frame, so under an upright operator they swung with each bow (the ankle's path in those frames 12.0 m "
+        "against the operator's 2.5 m). A replaced leg now points as the segment's does in the room's upright frame (the "
+        "segment's pelvis tilt against the one shown; arms stay in the body's frame). Alone, it took the worst foot slide "
+        "1,229 -> 672 mm (cross-legs 724 -> 327) and flagged output 1,143 -> 1,178; both together: flagged output 1,143 "
+        "-> 767 (cross-legs 1,062 -> 686), worst foot slide 1,229 -> 672 mm (nose scratch 200026; cross-legs 542), worst "
+        "seam 1.345 unchanged, interpenetration 1 frame and added gestures 0 unchanged; the real views unchanged (nothing "
+        "replaced in them). The test split was not looked at."
+    ),
+    (
+        "A joint the sensor only guessed held at its last measured rotation for up to 1 s, then blended back (issue #18), "
+        "validation only, not adopted. All of the nod, face-touch and gesture recordings' flagged output frames (25, 29 "
+        "and 27, nothing replaced there) are guesses shown as they came: an ankle guessed for a third of a second "
+        "crossing the other, a wrist after a dropout. Holding every joint: nod and face-touch 0, but flagged output 1,143 "
+        "-> 1,214 (head-scratch 0 -> 57, a hand held at the head after the operator's had left it; cross-legs 1,062 -> "
+        "1,103) and the held legs slid under the hips (worst foot slide 1,229 -> 3,900 mm). Arms and head only: 1,318 "
+        "(clasp 0 -> 30, face-touch 29 -> 37). Where a hidden hand went is better told by the guess than by where it was."
+    ),
 ]
 
 
