@@ -333,6 +333,19 @@ DEVELOPMENT_NOTES = [
         "1,103) and the held legs slid under the hips (worst foot slide 1,229 -> 3,900 mm). Arms and head only: 1,318 "
         "(clasp 0 -> 30, face-touch 29 -> 37). Where a hidden hand went is better told by the guess than by where it was."
     ),
+    (
+        "Blends held to the operator's 97th-percentile speed so far instead of the 99th (issue #18), validation only, "
+        "adopted: the seam goal is the session's 99th percentile, but live only the frames so far are known, and their "
+        "99th ran over the session's by up to 9% (cross-legs AnkleLeft 1.154, a gesture's ShoulderLeft 1.091, face-touch "
+        "WristRight 1.044, all after the first 3 s). With the 97th: every seam after the first 3.5 s at or under 1.000; "
+        "flagged output 767 -> 764, foot slide unchanged (the 95th: the same seams, foot slide 672 -> 677 mm, so not "
+        "lower). What stays: blends in the first 3.5 s, before the operator's own speed is known (nose scratches 1.345 "
+        "and 1.307, yawn 1.130, head-scratch 1.129, the scratch itself the fastest motion seen so far). A prior for those "
+        "first seconds, the lower quartile of the training recordings' own 99th percentiles, took the worst to 1.088 with "
+        "nothing else changed; not adopted yet: the training recordings' per-joint figures are bimodal (views whose hands "
+        "are placed, 0.005, against 0.1-0.3) and a fitted table needs a home in the training export and the card first. "
+        "The test split was not looked at."
+    ),
 ]
 
 

@@ -10,8 +10,14 @@ const ENVELOPE_FRAMES = 15;
  * motions is a tracking glitch (the live view's inputJump, for the same reason), not a speed to copy.
  */
 const ENVELOPE_MAX_STEP = LIVE_BLEND.inputJump;
-/** The share of the operator's own steps a blend (into a segment or back to the operator) stays under. */
-const OPERATOR_QUANTILE = 0.99;
+/**
+ * The share of the operator's own steps a blend (into a segment or back to the operator) stays under.
+ * The seam goal is the session's 99th percentile, but live only the frames so far are known, and their
+ * 99th percentile ran over the session's by up to 9% (a fast gesture early on weighs more in fewer
+ * frames): the 97th keeps every blend after the first 3.5 s under it (validation: worst such seam 1.154
+ * -> 1.000 of the session's p99; flagged output 767 -> 764, foot slide unchanged).
+ */
+const OPERATOR_QUANTILE = 0.97;
 /** Where a joint's shown rotation comes from (0: nothing shown yet). */
 const FROM_SEGMENT = 1;
 const FROM_INPUT = 2;
@@ -135,7 +141,7 @@ export class JointSources {
       const newPeak =
         source === FROM_SEGMENT ? this.segmentPeak(segment!, j, tau - 1, tau + ENVELOPE_FRAMES) : this.inputPeak(j);
       this.envelope[j] = Math.max(oldPeak, newPeak);
-      // No faster than the operator's own fast motion (its 99th percentile), even out of or into a faster
+      // No faster than the operator's own fast motion (OPERATOR_QUANTILE), even out of or into a faster
       // segment: the blend takes a few frames longer and the customer sees no flick. (The inertializer
       // still lets the joint move as fast as its source itself does.)
       this.envelope[j] = Math.min(this.envelope[j]!, this.operator.quantile(j, OPERATOR_QUANTILE));

@@ -11,9 +11,9 @@ const MIN_FRAMES = 90;
 /**
  * How fast the operator moves each joint: a histogram of every tracked frame's per-joint step (rad per
  * frame), for a high quantile of it. A blend must not turn a joint faster than the operator's own fast
- * motion does (issue #18's "no seam": the 99th percentile), even when the segment it leaves or enters
- * moves faster. Counts only, so memory is fixed however long the session runs, and the same
- * frames give the same answer live and in batch.
+ * motion does (issue #18's "no seam": the 99th percentile; joint-sources.ts holds blends to a lower one,
+ * for a margin), even when the segment it leaves or enters moves faster. Counts only, so memory is fixed
+ * however long the session runs, and the same frames give the same answer live and in batch.
  */
 export class OperatorSpeed {
   private readonly counts = new Uint32Array(JOINT_COUNT * BINS);

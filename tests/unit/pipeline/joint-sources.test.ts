@@ -51,11 +51,35 @@ describe('JointSources: the speed a blend may take', () => {
     return src.envelope[J.ElbowRight]!;
   }
 
-  it("holds a blend back to the operator to the operator's own 99th-percentile speed, not the segment's", () => {
+  it("holds a blend back to the operator to the operator's own fast speed, not the segment's", () => {
     expect(backToOperator(0.01)).toBeLessThanOrEqual(0.01);
     expect(backToOperator(0.01)).toBeGreaterThan(0.0095);
     // An operator faster than the segment: the joined motions' peak stands.
     expect(backToOperator(0.25)).toBeGreaterThanOrEqual(0.2);
+  });
+
+  it("keeps a margin under the operator's fastest moments: a few quick frames in 4 s do not set the pace", () => {
+    // 4 s of the elbow at 0.01 rad a frame with three quick frames (0.2) at the start: 2.5% of the frames,
+    // over the session's 1% but under the 3% the blends leave out (the frames so far overstate the tail).
+    const steps = Array.from({ length: 120 }, (_, t) => (t >= 5 && t < 8 ? 0.2 : 0.01));
+    const input: Float32Array[] = [];
+    let angle = 0;
+    for (const st of steps) {
+      angle += st;
+      const f = new Float32Array(FEATURE_SIZE);
+      f[J.ElbowRight * 3] = angle;
+      input.push(f);
+    }
+    const src = new JointSources([segmentOf(turning(60, 0.2))]);
+    for (let t = 0; t < 119; t++) {
+      src.trackInput(input[t]!, null);
+      src.switchSources(mask(false), null, 0, -1, { segment: null, tau: 0 }, input[t]!, null, false);
+      src.endFrame(input[t]!);
+    }
+    src.trackInput(input[119]!, null);
+    src.switchSources(mask(true), 0, 0, 0, { segment: null, tau: 0 }, input[119]!, null, false);
+    expect(src.switched[J.ElbowRight]).toBe(1);
+    expect(src.envelope[J.ElbowRight]).toBeLessThanOrEqual(0.01);
   });
 
   it("takes the joined motions' peak while too little of the operator was seen to know its speed", () => {
