@@ -52,8 +52,8 @@ export const LIMB_ROOTS = [
  * blended, the legs across each other in between two stances that are both apart, and left the hips
  * of a played leg scored high by our own detector. So the limb root stays as the operator's was when
  * the replacement began (held: the sensor's jitter in it is not the segment's motion), and the bone it
- * carries (thigh, upper arm) turns by the difference, so it points where the segment's does in the
- * body's frame: the limb's pose is the segment's, on the operator's build. Without an input pose
+ * carries (thigh, upper arm) turns by the difference, so it points where the segment's does (an arm in
+ * the body's frame, a leg in the room's): the limb's pose is the segment's, on the operator's build. Without an input pose
  * (nobody tracked) the segment stays as it is.
  */
 export class LimbRoots {
@@ -69,7 +69,7 @@ export class LimbRoots {
    * null: none). Legs stand on the floor, so a replaced leg points where the segment's does in the room,
    * not in the body's frame: a bow's legs stay under it while its pelvis tips forward, and played under
    * an upright operator in the body's frame they swung back and forth with every bow, the feet sliding
-   * (validation cross-legs: 11.7 m of ankle path against the operator's 2.5 m). Arms go with the torso.
+   * (validation cross-legs: 12.0 m of ankle path against the operator's 2.5 m). Arms go with the torso.
    */
   private readonly tiltFix: (Quat | null)[] = LIMB_ROOTS.map(() => null);
 
