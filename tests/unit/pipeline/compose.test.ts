@@ -8,6 +8,7 @@ import {
   RootBlender,
   composeEq1,
   decaySpring,
+  segmentStepAsShown,
 } from '../../../src/pipeline/compose.js';
 import { decodePose, DEFAULT_BONE_LENGTH, multiply, PART_COUNT } from '../../../src/core/index.js';
 
@@ -127,6 +128,24 @@ describe('a replaced limb on the operator’s build', () => {
     }
     // So the foot does not swing under the hip with every bow (in the body's frame it swung 0.4 rad).
     for (const a of ankles) for (let k = 0; k < 3; k++) expect(a[k]).toBeCloseTo(ankles[0]![k]!, 9);
+  });
+
+  it('reads a segment’s step as it is shown: a bow’s standing legs do not move, its arms go with the body', () => {
+    const rows = 10;
+    const frames = new Float64Array(rows * FEATURE_SIZE);
+    for (let t = 0; t < rows; t++) {
+      const f = frames.subarray(t * FEATURE_SIZE, (t + 1) * FEATURE_SIZE);
+      f[J.SpineBase * 3] = 0.04 * t; // the pelvis tips 0.04 rad a frame
+      f[J.HipLeft * 3 + 2] = -0.24;
+      // The thigh undoes the tilt (the leg stands still in the room) and the arm hangs still in the body.
+      const knee = toRotationVector(conjugate(multiply(q(f, J.SpineBase), q(f, J.HipLeft))));
+      for (let a = 0; a < 3; a++) f[J.KneeLeft * 3 + a] = knee[a]!;
+      f[J.ElbowLeft * 3] = 0.3;
+    }
+    expect(segmentStepAsShown(frames, J.KneeLeft, 5, 4)).toBeLessThan(1e-6); // stands in the room
+    expect(segmentStepAsShown(frames, J.HipLeft, 5, 4)).toBe(0); // a limb root is the operator's
+    expect(segmentStepAsShown(frames, J.ElbowLeft, 5, 4)).toBeLessThan(1e-6); // still in the body's frame
+    expect(segmentStepAsShown(frames, J.SpineBase, 5, 4)).toBeCloseTo(0.04, 6); // any other joint: its own turn
   });
 
   it('takes a new connection’s blend against the pose as shown (no jump by the build difference)', () => {
