@@ -346,6 +346,14 @@ DEVELOPMENT_NOTES = [
         "are placed, 0.005, against 0.1-0.3) and a fitted table needs a home in the training export and the card first. "
         "The test split was not looked at."
     ),
+    (
+        "Replaced legs held at the library's rest pose (the mean of its idle segments) instead of playing the segment's "
+        "legs (issue #18), validation only, not adopted: with legs in the room's frame and the ankle evidence in place, "
+        "flagged output 767 -> 728 (measured before the 97th-percentile blends) but worst foot slide 672 -> 3,350 mm and "
+        "worst seam 1.345 -> 6.87 (cross-legs): the rest stance is far from the operator's own, and every flag's start "
+        "and end blends the feet across to it and back. A still stance has to be the operator's own, planted under their "
+        "hips, not the library's."
+    ),
 ]
 
 
