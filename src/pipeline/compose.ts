@@ -53,8 +53,8 @@ export const LIMB_ROOTS = [
  * of a played leg scored high by our own detector. So the limb root stays as the operator's was when
  * the replacement began (held: the sensor's jitter in it is not the segment's motion), and the bone it
  * carries (thigh, upper arm) turns by the difference, so it points where the segment's does (an arm in
- * the body's frame, a leg in the room's): the limb's pose is the segment's, on the operator's build. Without an input pose
- * (nobody tracked) the segment stays as it is.
+ * the body's frame, a leg in the room's): the limb's pose is the segment's, on the operator's build.
+ * Without an input pose (nobody tracked) the segment stays as it is.
  */
 export class LimbRoots {
   /**
@@ -65,18 +65,18 @@ export class LimbRoots {
   private readonly held: (Vec3 | null)[] = LIMB_ROOTS.map(() => null);
   private readonly replaced = LIMB_ROOTS.map(() => false);
   /**
-   * Per LIMB_ROOTS entry, this frame's turn from the segment's pelvis tilt to the one shown (legs only;
-   * null: none). Legs stand on the floor, so a replaced leg points where the segment's does in the room,
+   * This frame's turn from the segment's pelvis tilt to the one shown, for both legs (null: none, or no
+   * leg replaced). Legs stand on the floor, so a replaced leg points where the segment's does in the room,
    * not in the body's frame: a bow's legs stay under it while its pelvis tips forward, and played under
    * an upright operator in the body's frame they swung back and forth with every bow, the feet sliding
    * (validation cross-legs: 12.0 m of ankle path against the operator's 2.5 m). Arms go with the torso.
    */
-  private readonly tiltFix: (Quat | null)[] = LIMB_ROOTS.map(() => null);
+  private legTilt: Quat | null = null;
 
   reset(): void {
     this.held.fill(null);
     this.replaced.fill(false);
-    this.tiltFix.fill(null);
+    this.legTilt = null;
   }
 
   /** In place on `composed` (eq. 1's pose, segmentParts as it was composed with). */
@@ -86,6 +86,8 @@ export class LimbRoots {
     segmentFrame: ArrayLike<number> | null,
     segmentParts: ArrayLike<number>,
   ): void {
+    this.legTilt = null;
+    let tiltTaken = false;
     for (let k = 0; k < LIMB_ROOTS.length; k++) {
       const { part, root } = LIMB_ROOTS[k]!;
       if (!segmentParts[part] || !segmentFrame) {
@@ -97,7 +99,11 @@ export class LimbRoots {
         this.replaced[k] = true;
         if (input) this.held[k] = readVec3(input, root);
       }
-      this.tiltFix[k] = LEG_ROOT[k] ? tiltDifference(composed, segmentFrame) : null;
+      // Once for both legs: retargeting writes limb slots only, never the pelvis tilt it is read from.
+      if (LEG_ROOT[k] && !tiltTaken) {
+        this.legTilt = tiltDifference(composed, segmentFrame);
+        tiltTaken = true;
+      }
       this.retarget(k, segmentFrame, composed);
     }
   }
@@ -122,7 +128,7 @@ export class LimbRoots {
     const own = this.held[k];
     if (!own) return;
     const { root, child } = LIMB_ROOTS[k]!;
-    const fix = this.tiltFix[k];
+    const fix = LEG_ROOT[k] ? this.legTilt : null;
     const bone = multiply(jointRotation(from, 0, root), jointRotation(from, 0, child));
     const carried = multiply(conjugate(fromRotationVector(own)), fix ? multiply(fix, bone) : bone);
     writeVec3(to, root, own);
