@@ -51,6 +51,21 @@ describe('JointSources: the speed a blend may take', () => {
     return src.envelope[J.ElbowRight]!;
   }
 
+  /** The operator's `input` frames, then, on its last frame, a switch into a segment at 0.2: its envelope. */
+  function intoSegment(input: Float32Array[]): number {
+    const src = new JointSources([segmentOf(turning(60, 0.2))]);
+    const last = input.length - 1;
+    for (let t = 0; t < last; t++) {
+      src.trackInput(input[t]!, null);
+      src.switchSources(mask(false), null, 0, -1, { segment: null, tau: 0 }, input[t]!, null, false);
+      src.endFrame(input[t]!);
+    }
+    src.trackInput(input[last]!, null);
+    src.switchSources(mask(true), 0, 0, 0, { segment: null, tau: 0 }, input[last]!, null, false);
+    expect(src.switched[J.ElbowRight]).toBe(1);
+    return src.envelope[J.ElbowRight]!;
+  }
+
   it("holds a blend back to the operator to the operator's own fast speed, not the segment's", () => {
     expect(backToOperator(0.01)).toBeLessThanOrEqual(0.01);
     expect(backToOperator(0.01)).toBeGreaterThan(0.0095);
@@ -70,29 +85,10 @@ describe('JointSources: the speed a blend may take', () => {
       f[J.ElbowRight * 3] = angle;
       input.push(f);
     }
-    const src = new JointSources([segmentOf(turning(60, 0.2))]);
-    for (let t = 0; t < 119; t++) {
-      src.trackInput(input[t]!, null);
-      src.switchSources(mask(false), null, 0, -1, { segment: null, tau: 0 }, input[t]!, null, false);
-      src.endFrame(input[t]!);
-    }
-    src.trackInput(input[119]!, null);
-    src.switchSources(mask(true), 0, 0, 0, { segment: null, tau: 0 }, input[119]!, null, false);
-    expect(src.switched[J.ElbowRight]).toBe(1);
-    expect(src.envelope[J.ElbowRight]).toBeLessThanOrEqual(0.01);
+    expect(intoSegment(input)).toBeLessThanOrEqual(0.01);
   });
 
   it("takes the joined motions' peak while too little of the operator was seen to know its speed", () => {
-    const src = new JointSources([segmentOf(turning(60, 0.2))]);
-    const input = turning(11, 0.01);
-    for (let t = 0; t < 10; t++) {
-      src.trackInput(input[t]!, null);
-      src.switchSources(mask(false), null, 0, -1, { segment: null, tau: 0 }, input[t]!, null, false);
-      src.endFrame(input[t]!);
-    }
-    src.trackInput(input[10]!, null);
-    src.switchSources(mask(true), 0, 0, 0, { segment: null, tau: 0 }, input[10]!, null, false);
-    expect(src.switched[J.ElbowRight]).toBe(1);
-    expect(src.envelope[J.ElbowRight]).toBeCloseTo(0.2, 3);
+    expect(intoSegment(turning(11, 0.01))).toBeCloseTo(0.2, 3);
   });
 });
