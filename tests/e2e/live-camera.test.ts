@@ -29,6 +29,8 @@ afterAll(async () => {
 /** What the live window holds now (copied out of the page). */
 async function windowState(): Promise<{
   length: number;
+  /** Frames the window has dropped from its front so far: index i here is frame dropped + i of the run. */
+  dropped: number;
   present: number[];
   idle: number[];
   trackPresent: number[];
@@ -40,6 +42,7 @@ async function windowState(): Promise<{
     const n = w.length;
     return {
       length: n,
+      dropped: w.dropped,
       present: Array.from(w.recording.present.subarray(0, n)),
       idle: Array.from(w.track.idle.subarray(0, n)),
       trackPresent: Array.from(w.track.present.subarray(0, n)),
@@ -270,10 +273,21 @@ describe('live camera', () => {
       polling: 250,
     });
     // The worker restarted with the lite bundle; he is found again and his skeleton comes in upright.
-    const since = await s.page.evaluate(() => window.decorumLive!.live.window!.length);
+    // Counted in frames of the whole run, not window indices: the window drops 10 s from its front when
+    // full, so an index taken near its end may never be reached again (CI failed so once).
+    const since = await s.page.evaluate(() => {
+      const w = window.decorumLive!.live.window!;
+      return w.dropped + w.length;
+    });
     await expect.poll(person, { timeout: 120_000, interval: 250 }).toBe(true);
     await expect
-      .poll(async () => (await windowState()).present.slice(since).filter((p) => p === 1).length, { timeout: 60_000 })
+      .poll(
+        async () => {
+          const w = await windowState();
+          return w.present.slice(Math.max(0, since - w.dropped)).filter((p) => p === 1).length;
+        },
+        { timeout: 60_000 },
+      )
       .toBeGreaterThan(10);
     const w = await windowState();
     const f = w.present.lastIndexOf(1);
