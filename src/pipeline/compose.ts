@@ -207,13 +207,41 @@ export class Inertializer {
   private readonly out1 = new Float64Array(FEATURE_SIZE);
   private readonly out2 = new Float64Array(FEATURE_SIZE);
   private readonly src1 = new Float64Array(FEATURE_SIZE);
+  /** The last frame as shown after a later stage corrected it (showCorrected), for the next switch. */
+  private readonly shown1 = new Float64Array(FEATURE_SIZE);
+  private corrected = false;
+  /** Joints whose corrected pose blends to their source from the next frame (handOver), and their pace. */
+  private readonly handover = new Uint8Array(JOINT_COUNT);
+  private readonly handoverPace = new Float64Array(JOINT_COUNT);
   private frames = 0;
 
   reset(): void {
     this.offset.fill(0);
     this.velocity.fill(0);
     this.active.fill(0);
+    this.corrected = false;
+    this.handover.fill(0);
     this.frames = 0;
+  }
+
+  /**
+   * The frame just stepped was shown as `pose`, after a later stage changed it (FootLock): a joint that
+   * switches source next frame blends from that, so a correction is handed over, not dropped in a jump.
+   * Joints that do not switch keep the inertializer's own output as their reference.
+   */
+  showCorrected(pose: ArrayLike<number>): void {
+    for (let c = 0; c < FEATURE_SIZE; c++) this.shown1[c] = pose[c]!;
+    this.corrected = true;
+  }
+
+  /**
+   * Before this frame's step: joint j's correction (shown last frame, showCorrected) is released, and it
+   * blends from the corrected pose to its source as at a switch (the source's previous frame is the last
+   * target), at most `pace` rad per frame beyond the source's own motion.
+   */
+  handOver(j: number, pace: number): void {
+    this.handover[j] = 1;
+    this.handoverPace[j] = pace;
   }
 
   /** True while any joint is still blending. */
@@ -252,9 +280,14 @@ export class Inertializer {
       const o = j * 3;
       const qs = rv2q(target, o);
       let qPrevSrc: Quat | null = has1 ? rv2q(this.src1, o) : null;
-      if (switched[j] && has1) {
-        const qo1 = rv2q(this.out1, o);
-        const qb1 = rv2q(sourcePrev, o);
+      // A released correction starts a blend as a switch does, from the source's last frame.
+      const again = !switched[j] && this.handover[j] === 1;
+      const switches = switched[j] === 1 || again;
+      // What was shown last frame: as corrected, for a joint that switches now (also its step's limit).
+      const shownBefore = switches && this.corrected ? this.shown1 : this.out1;
+      if (switches && has1) {
+        const qo1 = rv2q(shownBefore, o);
+        const qb1 = again ? rv2q(this.src1, o) : rv2q(sourcePrev, o);
         const off = toRotationVector(multiply(qo1, conjugate(qb1)));
         const wOut = has2 ? toRotationVector(multiply(qo1, conjugate(rv2q(this.out2, o)))) : ([0, 0, 0] as const);
         const wSrc = toRotationVector(multiply(qs, conjugate(qb1)));
@@ -263,8 +296,8 @@ export class Inertializer {
           this.velocity[o + a] = (wOut[a]! - wSrc[a]!) / dt;
         }
         this.active[j] = 1;
-        this.speedLimit[j] = Math.max(BLEND_MIN_SPEED, envelope[j]!);
-        const frames = timed ? timed[j]! : 0;
+        this.speedLimit[j] = Math.max(BLEND_MIN_SPEED, again ? this.handoverPace[j]! : envelope[j]!);
+        const frames = timed && !again ? timed[j]! : 0;
         if (frames > 0) this.speedLimit[j] = Math.max(this.speedLimit[j]!, Math.hypot(off[0], off[1], off[2]) / frames);
         qPrevSrc = qb1;
       }
@@ -282,7 +315,7 @@ export class Inertializer {
       }
       let q = multiply(fromRotationVector([this.offset[o]!, this.offset[o + 1]!, this.offset[o + 2]!]), qs);
       if (has1) {
-        const qo1 = rv2q(this.out1, o);
+        const qo1 = rv2q(shownBefore, o);
         const step = angleBetween(q, qo1);
         const limit = Math.max(this.speedLimit[j]!, qPrevSrc ? angleBetween(qs, qPrevSrc) : 0);
         if (step > limit) {
@@ -309,8 +342,10 @@ export class Inertializer {
         this.velocity[o] = this.velocity[o + 1] = this.velocity[o + 2] = 0;
       }
     }
-    this.out2.set(this.out1);
+    this.out2.set(this.corrected ? this.shown1 : this.out1);
     this.out1.set(out);
+    this.corrected = false;
+    this.handover.fill(0);
     for (let c = 0; c < FEATURE_SIZE; c++) this.src1[c] = target[c]!;
     this.frames = Math.min(2, this.frames + 1);
     return out;
@@ -336,6 +371,11 @@ export class RootBlender {
   private rootOffset = [0, 0, 0, 0];
   private rootVelocity = [0, 0, 0, 0];
   private wasHolding = false;
+
+  /** The root still walks over from where it was held (a blend after nobody was tracked). */
+  settling(): boolean {
+    return this.rootOffset.some((v) => v !== 0) || this.rootVelocity.some((v) => v !== 0);
+  }
 
   reset(): void {
     this.last = null;

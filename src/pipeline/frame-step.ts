@@ -10,9 +10,10 @@ import {
 import { checkModelOutput, ModelOutputError, type Models, type MotionSegment } from '../models/index.js';
 import { AddressingGate } from './addressing.js';
 import { BaselineScorer } from './baseline.js';
-import { Inertializer, LimbRoots, RootBlender, composeEq1 } from './compose.js';
+import { BLEND_MIN_SPEED, Inertializer, LimbRoots, RootBlender, composeEq1 } from './compose.js';
 import { inverseScale, tauConnect, tauSimilar } from './connection.js';
 import { PartFlagger } from './flags.js';
+import { FOOT_LEGS, FootLock } from './foot-lock.js';
 import { PoseHistory } from './history.js';
 import type { PreparedFrame } from './input-check.js';
 import { JointSources } from './joint-sources.js';
@@ -23,6 +24,13 @@ import { allCandidates, idleCandidates, pickSegment } from './selection.js';
 import type { SelectReason } from './selection.js';
 import type { PipelineSettings } from './settings.js';
 import { effectiveThresholds, validateSettings } from './settings.js';
+
+/**
+ * A replaced leg's foot locks once its blend into the segment has less than this left (rad, at any of
+ * its joints): the foot then stands about where the segment's does, not where the operator's crossed
+ * foot was.
+ */
+const LOCK_AFTER_BLEND = 0.1;
 
 /** Milliseconds per stage (STAGES order) of the last step, when a clock is given (benchmarks). */
 export class StageTimer {
@@ -72,6 +80,10 @@ export class FrameStep {
   /** A replaced limb's pelvis or clavicle bone stays the operator's (compose.ts says why). */
   private readonly limbRoots = new LimbRoots();
   readonly rootBlend = new RootBlender();
+  /** A replaced leg's foot stays where it stands while the operator's does (foot-lock.ts says why). */
+  private readonly footLock = new FootLock();
+  private readonly legActive = [false, false];
+  private readonly legOffsets = new Float32Array(JOINT_COUNT);
   /** The recent output poses: what the selector and each new connection start from. */
   private readonly outputs: PoseHistory;
   private readonly selectorWindow: Float32Array;
@@ -150,6 +162,7 @@ export class FrameStep {
     this.inertializer.reset();
     this.limbRoots.reset();
     this.rootBlend.reset();
+    this.footLock.reset();
     this.outputs.clear();
   }
 
@@ -273,7 +286,7 @@ export class FrameStep {
     return pickSegment(probs, candidates, this.segment, this.settings.reselectMargin);
   }
 
-  /** 5. Composition (eq. 1) and inertialization at every switch of a joint's source; returns the root. */
+  /** 5. Composition (eq. 1), inertialization at every switch of a joint's source, planted feet; returns the root. */
   private compose(
     p: PreparedFrame | null,
     i: number,
@@ -293,6 +306,7 @@ export class FrameStep {
     const src = this.sources;
     src.switchSources(this.partMask, this.segment, this.tau, connectedAt, was, p ? p.features : null, live, edge);
     this.limbRoots.applyToPrevious(src.sourcePrevious, src.switched, (j) => src.operatorPace(j));
+    this.decideFootLocks(p, idle);
     this.inertializer.step(
       this.target,
       src.switched,
@@ -303,10 +317,49 @@ export class FrameStep {
       this.out,
       live ? src.timed : null,
     );
-    this.outputs.push(this.out);
     const root = this.rootBlend.step(p ? p.root : null, this.dt, this.settings.blendHalfLife);
+    // The IK turns a joint no faster than a blend may (the operator's pace) beyond the pose's own step.
+    this.footLock.apply(this.out, root, (j) => Math.max(BLEND_MIN_SPEED, src.operatorSpeed(j)));
+    if (this.footLock.correcting()) this.inertializer.showCorrected(this.out);
+    this.outputs.push(this.out);
     src.endFrame(p ? p.features : null);
     return root;
+  }
+
+  /**
+   * Which replaced legs hold their foot this frame (FootLock), before the inertializer steps: a lock that
+   * ends hands its correction to the blend. A leg locks once it shows the segment's leg for a flag, its
+   * blend in nearly done (a lock begun at the switch held the operator's crossed foot where it was), and
+   * stays locked through its blend back. Not in the idle motion or the blend out of it (someone stepping
+   * in: the root walks over, feet and all).
+   */
+  private decideFootLocks(p: PreparedFrame | null, idle: boolean): void {
+    const lock = this.footLock;
+    const src = this.sources;
+    // The blend left is last frame's, unless the leg switches source now (its blend begins this frame).
+    const off = this.inertializer.offsets(this.legOffsets);
+    const sw = src.switched;
+    for (let k = 0; k < FOOT_LEGS.length; k++) {
+      const { part, hip, knee, ankle, foot } = FOOT_LEGS[k]!;
+      const switching = sw[hip]! + sw[knee]! + sw[ankle]! + sw[foot]! > 0;
+      const left = switching ? Number.POSITIVE_INFINITY : Math.max(off[hip]!, off[knee]!, off[ankle]!, off[foot]!);
+      const replaced = !idle && this.partMask[part] !== 0;
+      this.legActive[k] = lock.locked[k] === 1 ? replaced || left > 0 : replaced && left < LOCK_AFTER_BLEND;
+    }
+    lock.decide(p, this.legActive, !this.rootBlend.settling());
+    for (let k = 0; k < FOOT_LEGS.length; k++) {
+      if (!lock.released[k]) continue;
+      const { knee, ankle, foot } = FOOT_LEGS[k]!;
+      for (const j of [knee, ankle, foot]) this.inertializer.handOver(j, src.operatorSpeed(j));
+    }
+  }
+
+  /** Per joint, the angle between the shown pose and its source: the blend's offset, or a foot lock's. */
+  private offsets(): Float32Array {
+    const o = this.inertializer.offsets(new Float32Array(JOINT_COUNT));
+    const lock = this.footLock.offsets;
+    for (let j = 0; j < JOINT_COUNT; j++) o[j] = Math.max(o[j]!, lock[j]!);
+    return o;
   }
 
   /** 6. The frame's outputs. */
@@ -345,8 +398,8 @@ export class FrameStep {
       segment: seg ? { index: seg.index, name: seg.name, tau: this.tau } : null,
       features: Float32Array.from(this.out),
       root,
-      blending: this.inertializer.blending(),
-      offsets: this.inertializer.offsets(new Float32Array(JOINT_COUNT)),
+      blending: this.inertializer.blending() || this.footLock.correcting(),
+      offsets: this.offsets(),
     };
   }
 }

@@ -156,6 +156,11 @@ export class JointSources {
     this.envelope[j] = Math.min(this.inputPeak(j), this.operator.quantile(j, OPERATOR_QUANTILE));
   }
 
+  /** The fastest a transition may turn joint j (rad per frame): the operator's own pace, as blends go. */
+  operatorSpeed(j: number): number {
+    return this.operator.quantile(j, OPERATOR_QUANTILE);
+  }
+
   /** The frame is done: its input (null: nobody tracked) is the next frame's previous input. */
   endFrame(input: Float32Array | null): void {
     this.previousInput = input;

@@ -11,7 +11,7 @@ import {
   sub,
   type Vec3,
 } from '../../core/index.js';
-import { BASELINE_RULES, BaselineScorer } from '../../pipeline/index.js';
+import { BASELINE_RULES, BaselineScorer, PLANTED_STEP } from '../../pipeline/index.js';
 import type { InputTrack, OutputTrack } from './tracks.js';
 import { FROM_SEGMENT } from './tracks.js';
 
@@ -119,8 +119,8 @@ export function interpenetration(out: OutputTrack): Float32Array {
   return depth;
 }
 
-/** The input foot counts as planted while its ankle moves less than this (m) in a frame (0.3 m/s). */
-export const PLANTED_STEP = 0.01;
+/** The input foot counts as planted as the pipeline's FootLock counts it (one definition). */
+export { PLANTED_STEP };
 
 const LEGS = [
   { part: PART_NAMES.indexOf('left_leg'), ankle: J.AnkleLeft },

@@ -1,0 +1,257 @@
+import {
+  add,
+  angleBetween,
+  conjugate,
+  cross,
+  decodePose,
+  DEFAULT_BONE_LENGTH,
+  distance,
+  dot,
+  FEATURE_SIZE,
+  fromUnitVectors,
+  isMeasured,
+  J,
+  JOINT_COUNT,
+  jointRotation,
+  length,
+  multiply,
+  normalize,
+  PARENT,
+  PART_NAMES,
+  type Quat,
+  readVec3,
+  REST_DIRECTION,
+  type RootTransform,
+  rotate,
+  scale,
+  slerp,
+  sub,
+  toRotationVector,
+  type Vec3,
+  writeVec3,
+} from '../core/index.js';
+
+/** The input foot counts as planted while its ankle moves less than this (m) in a frame (0.3 m/s). */
+export const PLANTED_STEP = 0.01;
+
+/** The legs, each with the slots a lock rewrites (thigh at the knee, shin at the ankle, foot). */
+export const FOOT_LEGS = [
+  { part: PART_NAMES.indexOf('left_leg'), hip: J.HipLeft, knee: J.KneeLeft, ankle: J.AnkleLeft, foot: J.FootLeft },
+  { part: PART_NAMES.indexOf('right_leg'), hip: J.HipRight, knee: J.KneeRight, ankle: J.AnkleRight, foot: J.FootRight },
+] as const;
+
+/**
+ * The farthest a locked leg stretches, of thigh + shin. Near 1: a standing leg is nearly straight, and a
+ * lower reach bent every such knee at once when its lock began (validation: 0.08 rad in one frame).
+ */
+const REACH = 0.9999;
+/** The nearest a locked ankle comes to its hip, of thigh + shin (the knee folded to about 50 degrees). */
+const FOLD = 0.45;
+/** The least a locked knee points forward of its hip-ankle line, in its bend direction (m). */
+const POLE_FORWARD = 0.03;
+/** Bone lengths outside [1/LENGTH_RANGE, LENGTH_RANGE] x the adult default are glitches, not this person. */
+const LENGTH_RANGE = 2;
+
+/**
+ * Feet that stay planted. A replaced leg plays a stored segment's leg on the operator's hips, so where
+ * the operator stands still and the segment's leg or the operator's hips move, the shown foot slid over
+ * the floor (validation: up to 672 mm in one stance). While a replaced leg's input ankle is planted, its
+ * shown ankle is held where it stood when the stance began, by two-bone IK on the thigh and shin: the
+ * knee bends in the plane the segment's knee points in (never backwards), the foot keeps its own
+ * direction, and no joint turns faster than the caller's pace beyond the pose's own step. The
+ * correction is part of the shown pose, so the selector sees it and a new blend starts from it
+ * (Inertializer.showCorrected); when the stance or the replacement ends, the inertializer blends it out
+ * at the operator's own pace (Inertializer.handOver). FrameStep says when a leg may lock. Positions are
+ * decoded with this operator's running bone lengths (measured joints only), as the judge decodes the
+ * output with the recording's median.
+ */
+export class FootLock {
+  /** Per leg, where the shown ankle is held (world m); null: not locked. */
+  private readonly anchor: (Vec3 | null)[] = [null, null];
+  private readonly lastInputAnkle: (Vec3 | null)[] = [null, null];
+  private readonly lastShownAnkle: (Vec3 | null)[] = [null, null];
+  private readonly lengths = new RunningBoneLengths();
+  /** Last frame's pose as shown (after the lock) and as given (before it). */
+  private readonly lastShown = new Float64Array(FEATURE_SIZE);
+  private readonly lastGiven = new Float64Array(FEATURE_SIZE);
+  private hasLast = false;
+  private readonly frames: Quat[] = new Array<Quat>(JOINT_COUNT);
+  private readonly pos = new Float64Array(FEATURE_SIZE);
+  /** Per joint, the angle (rad) the correction adds to the pose the inertializer gave; 0: none. */
+  readonly offsets = new Float32Array(JOINT_COUNT);
+  /** Per leg (FOOT_LEGS order), 1 while its ankle is held. */
+  readonly locked = new Uint8Array(FOOT_LEGS.length);
+  /**
+   * Per leg, 1 on the frame its lock ended: the caller hands the last correction to the inertializer
+   * (Inertializer.handOver), to blend out at the operator's pace in the same blend as any other on those
+   * joints (a fade of its own on top of a blend back moved the knee faster than the operator's 99th
+   * percentile).
+   */
+  readonly released = new Uint8Array(FOOT_LEGS.length);
+
+  reset(): void {
+    for (let k = 0; k < FOOT_LEGS.length; k++) {
+      this.anchor[k] = null;
+      this.lastInputAnkle[k] = null;
+      this.lastShownAnkle[k] = null;
+    }
+    this.lengths.reset();
+    this.hasLast = false;
+    this.offsets.fill(0);
+    this.locked.fill(0);
+    this.released.fill(0);
+  }
+
+  /** Some leg is locked this frame (its correction is part of the shown pose). */
+  correcting(): boolean {
+    return this.locked[0]! + this.locked[1]! > 0;
+  }
+
+  /**
+   * Before the inertializer steps: which legs lock this frame. `input`: the operator's frame (null:
+   * nobody tracked); `legActive[k]`: leg k is replaced, or blends back from a lock; `rootSettled`: the
+   * root follows the operator (not walking over after a dropout). A leg whose lock ends is marked in
+   * `released`, for the inertializer to take its last correction on this very frame (Inertializer.handOver).
+   */
+  decide(
+    input: { positions: ArrayLike<number>; confidence: ArrayLike<number> | null } | null,
+    legActive: ArrayLike<boolean>,
+    rootSettled: boolean,
+  ): void {
+    if (input) this.lengths.add(input.positions, input.confidence);
+    for (let k = 0; k < FOOT_LEGS.length; k++) {
+      const inAnkle = input ? readVec3(input.positions, FOOT_LEGS[k]!.ankle) : null;
+      const before = this.lastInputAnkle[k] ?? null;
+      this.lastInputAnkle[k] = inAnkle;
+      const planted = inAnkle !== null && before !== null && distance(inAnkle, before) < PLANTED_STEP;
+      const lock = legActive[k] === true && planted && rootSettled;
+      this.released[k] = !lock && this.locked[k] ? 1 : 0;
+      this.locked[k] = lock ? 1 : 0;
+      if (!lock) this.anchor[k] = null;
+    }
+  }
+
+  /**
+   * After the inertializer: the locked legs' IK, in place on `shown` (its pose, 75) at `root`. `pace(j)`:
+   * the fastest (rad per frame) the correction may turn joint j beyond the pose's own step, so that the
+   * IK never moves a knee faster than the operator's own motion does (where it would, the foot gives).
+   */
+  apply(shown: Float64Array, root: RootTransform, pace: (j: number) => number): void {
+    const L = this.lengths.lengths;
+    decodePose(shown, root, L, this.pos, this.frames);
+    this.offsets.fill(0);
+    let changed = false;
+    for (let k = 0; k < FOOT_LEGS.length; k++) {
+      const leg = FOOT_LEGS[k]!;
+      const slots = [leg.knee, leg.ankle, leg.foot];
+      if (this.locked[k]) {
+        this.anchor[k] ??= this.lastShownAnkle[k] ?? readVec3(this.pos, leg.ankle);
+        const was = slots.map((j) => jointRotation(shown, 0, j));
+        this.solve(k, shown, L, this.anchor[k]!);
+        for (let s = 0; s < slots.length; s++) {
+          const j = slots[s]!;
+          let q = jointRotation(shown, 0, j);
+          if (this.hasLast) {
+            // No faster than the pose's own step or the operator's pace, from what was shown last.
+            const before = jointRotation(this.lastShown, 0, j);
+            const limit = Math.max(pace(j), angleBetween(was[s]!, jointRotation(this.lastGiven, 0, j)));
+            const step = angleBetween(q, before);
+            if (step > limit) {
+              q = slerp(before, q, limit / step);
+              writeVec3(shown, j, toRotationVector(q));
+            }
+          }
+          this.offsets[j] = angleBetween(was[s]!, q);
+          writeVec3(this.lastGiven, j, toRotationVector(was[s]!));
+        }
+        changed = true;
+      } else {
+        for (const j of slots) writeVec3(this.lastGiven, j, readVec3(shown, j));
+      }
+    }
+    for (let c = 0; c < FEATURE_SIZE; c++) this.lastShown[c] = shown[c]!;
+    this.hasLast = true;
+    if (changed) decodePose(shown, root, L, this.pos, this.frames);
+    for (let k = 0; k < FOOT_LEGS.length; k++) this.lastShownAnkle[k] = readVec3(this.pos, FOOT_LEGS[k]!.ankle);
+  }
+
+  /**
+   * Two-bone IK of leg k towards `target`, written into `shown` as the knee, ankle and foot slots'
+   * shortest-arc rotations (as encodePose writes them), from the pose decoded into pos/frames.
+   */
+  private solve(k: number, shown: Float64Array, L: ArrayLike<number>, target: Vec3): void {
+    const { hip, knee, ankle, foot } = FOOT_LEGS[k]!;
+    const P = this.pos;
+    const F = this.frames;
+    const a = readVec3(P, hip);
+    const l1 = L[knee]!;
+    const l2 = L[ankle]!;
+    const toTarget = sub(target, a);
+    const far = length(toTarget);
+    if (!(far > 1e-6)) return;
+    const u = scale(toTarget, 1 / far);
+    const d = Math.min(REACH * (l1 + l2), Math.max(FOLD * (l1 + l2), Math.abs(l1 - l2) * 1.01, far));
+    // Law of cosines: the knee's distance along the hip-ankle line and off it.
+    const along = (l1 * l1 - l2 * l2 + d * d) / (2 * d);
+    const off = Math.sqrt(Math.max(0, l1 * l1 - along * along));
+    // The bend direction: where the knee points now, off the hip-ankle line, but at least POLE_FORWARD
+    // forward of it, so a straight or backward knee bends forwards. Continuous in the pose (a switch
+    // between two rules flipped a knee 0.15 rad in one frame).
+    let forward = rotate(F[J.SpineBase]!, [0, 0, 1]);
+    forward = sub(forward, scale(u, dot(forward, u)));
+    if (length(forward) < 1e-6) forward = cross(u, rotate(F[J.SpineBase]!, [1, 0, 0]));
+    forward = normalize(forward);
+    const thigh = sub(readVec3(P, knee), a);
+    const side = sub(thigh, scale(u, dot(thigh, u)));
+    const ahead = dot(side, forward);
+    const pole = normalize(add(sub(side, scale(forward, ahead)), scale(forward, Math.max(POLE_FORWARD, ahead))));
+    const kneeAt: Vec3 = [
+      a[0] + u[0] * along + pole[0] * off,
+      a[1] + u[1] * along + pole[1] * off,
+      a[2] + u[2] * along + pole[2] * off,
+    ];
+    const ankleAt: Vec3 = [a[0] + u[0] * d, a[1] + u[1] * d, a[2] + u[2] * d];
+    const footDirection = rotate(F[foot]!, REST_DIRECTION[foot]!);
+    const Fk = this.writeBone(shown, knee, F[hip]!, sub(kneeAt, a));
+    const Fa = this.writeBone(shown, ankle, Fk, sub(ankleAt, kneeAt));
+    this.writeBone(shown, foot, Fa, footDirection);
+  }
+
+  /** Joint j's slot as the shortest arc from its rest direction to world direction `d` under parent frame Fp. */
+  private writeBone(shown: Float64Array, j: number, Fp: Quat, d: Vec3): Quat {
+    const local = fromUnitVectors(REST_DIRECTION[j]!, normalize(rotate(conjugate(Fp), normalize(d))));
+    writeVec3(shown, j, toRotationVector(local));
+    return multiply(Fp, local);
+  }
+}
+
+/**
+ * This operator's bone lengths as far as seen: the mean over frames where both ends of a bone were
+ * measured (all frames without confidences), the adult default until then. A mean, not a median, so
+ * memory is fixed; lengths far from any adult's (a glitch) are left out.
+ */
+export class RunningBoneLengths {
+  readonly lengths = Float64Array.from(DEFAULT_BONE_LENGTH);
+  private readonly sum = new Float64Array(JOINT_COUNT);
+  private readonly count = new Uint32Array(JOINT_COUNT);
+
+  reset(): void {
+    this.lengths.set(DEFAULT_BONE_LENGTH);
+    this.sum.fill(0);
+    this.count.fill(0);
+  }
+
+  add(positions: ArrayLike<number>, confidence: ArrayLike<number> | null): void {
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const p = PARENT[j]!;
+      if (p < 0) continue;
+      if (confidence && !(isMeasured(confidence[j]!) && isMeasured(confidence[p]!))) continue;
+      const l = distance(readVec3(positions, j), readVec3(positions, p));
+      const ref = DEFAULT_BONE_LENGTH[j]!;
+      if (!(l > ref / LENGTH_RANGE && l < ref * LENGTH_RANGE)) continue;
+      this.sum[j]! += l;
+      this.count[j]!++;
+      this.lengths[j] = this.sum[j]! / this.count[j]!;
+    }
+  }
+}
