@@ -34,6 +34,10 @@ import {
 /** The input foot counts as planted while its ankle moves less than this (m) in a frame (0.3 m/s). */
 export const PLANTED_STEP = 0.01;
 
+/** A held foot is let go once the operator's moves this fast (m per frame) or this far from where it was. */
+const UNPLANT_STEP = 2 * PLANTED_STEP;
+const UNPLANT_DISTANCE = 0.05;
+
 /** The legs, each with the slots a lock rewrites (thigh at the knee, shin at the ankle, foot). */
 export const FOOT_LEGS = [
   { part: PART_NAMES.indexOf('left_leg'), hip: J.HipLeft, knee: J.KneeLeft, ankle: J.AnkleLeft, foot: J.FootLeft },
@@ -69,11 +73,16 @@ export class FootLock {
   /** Per leg, where the shown ankle is held (world m); null: not locked. */
   private readonly anchor: (Vec3 | null)[] = [null, null];
   private readonly lastInputAnkle: (Vec3 | null)[] = [null, null];
-  private readonly lastShownAnkle: (Vec3 | null)[] = [null, null];
+  /** Per leg, where the operator's ankle was when the lock began. */
+  private readonly inputAtLock: (Vec3 | null)[] = [null, null];
   private readonly lengths = new RunningBoneLengths();
-  /** Last frame's pose as shown (after the lock) and as given (before it). */
+  /** The lengths the locks decode with (held while any leg is locked). */
+  private readonly heldLengths = Float64Array.from(DEFAULT_BONE_LENGTH);
+  private wasCorrecting = false;
+  /** Last frame's pose as shown (after the locks) and as given (before them), and this frame's as given. */
   private readonly lastShown = new Float64Array(FEATURE_SIZE);
   private readonly lastGiven = new Float64Array(FEATURE_SIZE);
+  private readonly given = new Float64Array(FEATURE_SIZE);
   private hasLast = false;
   private readonly frames: Quat[] = new Array<Quat>(JOINT_COUNT);
   private readonly pos = new Float64Array(FEATURE_SIZE);
@@ -93,9 +102,11 @@ export class FootLock {
     for (let k = 0; k < FOOT_LEGS.length; k++) {
       this.anchor[k] = null;
       this.lastInputAnkle[k] = null;
-      this.lastShownAnkle[k] = null;
+      this.inputAtLock[k] = null;
     }
     this.lengths.reset();
+    this.heldLengths.set(DEFAULT_BONE_LENGTH);
+    this.wasCorrecting = false;
     this.hasLast = false;
     this.offsets.fill(0);
     this.locked.fill(0);
@@ -123,8 +134,16 @@ export class FootLock {
       const inAnkle = input ? readVec3(input.positions, FOOT_LEGS[k]!.ankle) : null;
       const before = this.lastInputAnkle[k] ?? null;
       this.lastInputAnkle[k] = inAnkle;
-      const planted = inAnkle !== null && before !== null && distance(inAnkle, before) < PLANTED_STEP;
+      // Hysteresis: a real ankle's jitter crosses PLANTED_STEP now and then, and every release and new
+      // anchor moved the shown foot (training KinectReader: 6 -> 88 mm of slide without it).
+      const held = this.locked[k] === 1 && this.inputAtLock[k] !== null;
+      const step = inAnkle !== null && before !== null ? distance(inAnkle, before) : Number.POSITIVE_INFINITY;
+      const planted = held
+        ? step < UNPLANT_STEP && distance(inAnkle!, this.inputAtLock[k]!) < UNPLANT_DISTANCE
+        : step < PLANTED_STEP;
       const lock = legActive[k] === true && planted && rootSettled;
+      if (lock && !held) this.inputAtLock[k] = inAnkle;
+      if (!lock) this.inputAtLock[k] = null;
       this.released[k] = !lock && this.locked[k] ? 1 : 0;
       this.locked[k] = lock ? 1 : 0;
       if (!lock) this.anchor[k] = null;
@@ -133,51 +152,53 @@ export class FootLock {
 
   /**
    * After the inertializer: the locked legs' IK, in place on `shown` (its pose, 75) at `root`. `pace(j)`:
-   * the fastest (rad per frame) the correction may turn joint j beyond the pose's own step, so that the
-   * IK never moves a knee faster than the operator's own motion does (where it would, the foot gives).
+   * the fastest (rad per frame) joint j's correction may change, so that the IK moves a knee no faster
+   * than the operator's own motion does beyond the pose's own step (where it would, the foot gives).
    */
   apply(shown: Float64Array, root: RootTransform, pace: (j: number) => number): void {
-    const L = this.lengths.lengths;
+    // The lengths a lock holds its foot with stay as they were when it began: a running estimate that
+    // moved under a held foot turned the leg to keep the ankle in its own space, and moved it in anyone
+    // else's (the judge's median lengths, the avatar's).
+    const L = this.heldLengths;
+    if (!this.correcting() || !this.wasCorrecting) L.set(this.lengths.lengths);
+    this.wasCorrecting = this.correcting();
     decodePose(shown, root, L, this.pos, this.frames);
     this.offsets.fill(0);
-    let changed = false;
+    for (let c = 0; c < FEATURE_SIZE; c++) this.given[c] = shown[c]!;
     for (let k = 0; k < FOOT_LEGS.length; k++) {
       const leg = FOOT_LEGS[k]!;
       const slots = [leg.knee, leg.ankle, leg.foot];
-      if (this.locked[k]) {
-        this.anchor[k] ??= this.lastShownAnkle[k] ?? readVec3(this.pos, leg.ankle);
-        const was = slots.map((j) => jointRotation(shown, 0, j));
-        this.solve(k, shown, L, this.anchor[k]!);
+      if (!this.locked[k]) continue;
+      // Where the ankle is shown now: the lock's first frame changes nothing (a foot held where it was a
+      // frame before, decoded with other lengths, jumped 9 cm on a real Kinect recording).
+      this.anchor[k] ??= readVec3(this.pos, leg.ankle);
+      const was = slots.map((j) => jointRotation(shown, 0, j));
+      this.solve(k, shown, L, this.anchor[k]!);
+      if (this.hasLast) {
         for (let s = 0; s < slots.length; s++) {
           const j = slots[s]!;
+          // No faster than the pose's own step or the pace, from what was shown last.
           let q = jointRotation(shown, 0, j);
-          if (this.hasLast) {
-            // No faster than the pose's own step or the operator's pace, from what was shown last.
-            const before = jointRotation(this.lastShown, 0, j);
-            const limit = Math.max(pace(j), angleBetween(was[s]!, jointRotation(this.lastGiven, 0, j)));
-            const step = angleBetween(q, before);
-            if (step > limit) {
-              q = slerp(before, q, limit / step);
-              writeVec3(shown, j, toRotationVector(q));
-            }
+          const before = jointRotation(this.lastShown, 0, j);
+          const limit = Math.max(pace(j), angleBetween(was[s]!, jointRotation(this.lastGiven, 0, j)));
+          const step = angleBetween(q, before);
+          if (step > limit) {
+            q = slerp(before, q, limit / step);
+            writeVec3(shown, j, toRotationVector(q));
           }
-          this.offsets[j] = angleBetween(was[s]!, q);
-          writeVec3(this.lastGiven, j, toRotationVector(was[s]!));
         }
-        changed = true;
-      } else {
-        for (const j of slots) writeVec3(this.lastGiven, j, readVec3(shown, j));
       }
+      for (let s = 0; s < slots.length; s++)
+        this.offsets[slots[s]!] = angleBetween(was[s]!, jointRotation(shown, 0, slots[s]!));
     }
+    this.lastGiven.set(this.given);
     for (let c = 0; c < FEATURE_SIZE; c++) this.lastShown[c] = shown[c]!;
     this.hasLast = true;
-    if (changed) decodePose(shown, root, L, this.pos, this.frames);
-    for (let k = 0; k < FOOT_LEGS.length; k++) this.lastShownAnkle[k] = readVec3(this.pos, FOOT_LEGS[k]!.ankle);
   }
 
   /**
-   * Two-bone IK of leg k towards `target`, written into `shown` as the knee, ankle and foot slots'
-   * shortest-arc rotations (as encodePose writes them), from the pose decoded into pos/frames.
+   * Two-bone IK of leg k towards `target`, written into `shown` as the knee, ankle and foot slots, from
+   * the pose decoded into pos/frames: thigh and shin turned the shortest way, the foot kept in the room.
    */
   private solve(k: number, shown: Float64Array, L: ArrayLike<number>, target: Vec3): void {
     const { hip, knee, ankle, foot } = FOOT_LEGS[k]!;
@@ -195,8 +216,9 @@ export class FootLock {
     const along = (l1 * l1 - l2 * l2 + d * d) / (2 * d);
     const off = Math.sqrt(Math.max(0, l1 * l1 - along * along));
     // The bend direction: where the knee points now, off the hip-ankle line, but at least POLE_FORWARD
-    // forward of it, so a straight or backward knee bends forwards. Continuous in the pose (a switch
-    // between two rules flipped a knee 0.15 rad in one frame).
+    // forward of it, so a straight or backward knee bends forwards (a given leg swinging back behind the
+    // held foot bent the knee backwards). Continuous in the pose: a switch between two rules flipped a
+    // knee 0.15 rad in one frame.
     let forward = rotate(F[J.SpineBase]!, [0, 0, 1]);
     forward = sub(forward, scale(u, dot(forward, u)));
     if (length(forward) < 1e-6) forward = cross(u, rotate(F[J.SpineBase]!, [1, 0, 0]));
@@ -211,18 +233,21 @@ export class FootLock {
       a[2] + u[2] * along + pole[2] * off,
     ];
     const ankleAt: Vec3 = [a[0] + u[0] * d, a[1] + u[1] * d, a[2] + u[2] * d];
-    const footDirection = rotate(F[foot]!, REST_DIRECTION[foot]!);
-    const Fk = this.writeBone(shown, knee, F[hip]!, sub(kneeAt, a));
-    const Fa = this.writeBone(shown, ankle, Fk, sub(ankleAt, kneeAt));
-    this.writeBone(shown, foot, Fa, footDirection);
+    // Each bone turns the shortest way from where it points to where it must, its twist kept (LimbRoots'
+    // retargeted thigh carries one: rewritten as a bare swing it jumped 0.3 rad as a lock began).
+    const turnThigh = fromUnitVectors(rotate(F[knee]!, REST_DIRECTION[knee]!), normalize(sub(kneeAt, a)));
+    const Fk = multiply(turnThigh, F[knee]!);
+    const shinBefore = rotate(multiply(turnThigh, F[ankle]!), REST_DIRECTION[ankle]!);
+    const Fa = multiply(fromUnitVectors(shinBefore, normalize(sub(ankleAt, kneeAt))), multiply(turnThigh, F[ankle]!));
+    writeLocal(shown, knee, F[hip]!, Fk);
+    writeLocal(shown, ankle, Fk, Fa);
+    writeLocal(shown, foot, Fa, F[foot]!); // the foot as it was in the room
   }
+}
 
-  /** Joint j's slot as the shortest arc from its rest direction to world direction `d` under parent frame Fp. */
-  private writeBone(shown: Float64Array, j: number, Fp: Quat, d: Vec3): Quat {
-    const local = fromUnitVectors(REST_DIRECTION[j]!, normalize(rotate(conjugate(Fp), normalize(d))));
-    writeVec3(shown, j, toRotationVector(local));
-    return multiply(Fp, local);
-  }
+/** Joint j's slot for world frame Fj under parent frame Fp. */
+function writeLocal(shown: Float64Array, j: number, Fp: Quat, Fj: Quat): void {
+  writeVec3(shown, j, toRotationVector(multiply(conjugate(Fp), Fj)));
 }
 
 /**

@@ -318,8 +318,8 @@ export class FrameStep {
       live ? src.timed : null,
     );
     const root = this.rootBlend.step(p ? p.root : null, this.dt, this.settings.blendHalfLife);
-    // The IK turns a joint no faster than a blend may (the operator's pace) beyond the pose's own step.
-    this.footLock.apply(this.out, root, (j) => Math.max(BLEND_MIN_SPEED, src.operatorSpeed(j)));
+    // The IK turns a joint no faster than the operator's own pace beyond the pose's own step.
+    this.footLock.apply(this.out, root, (j) => Math.max(BLEND_MIN_SPEED, src.correctionPace(j)));
     if (this.footLock.correcting()) this.inertializer.showCorrected(this.out);
     this.outputs.push(this.out);
     src.endFrame(p ? p.features : null);
@@ -350,7 +350,7 @@ export class FrameStep {
     for (let k = 0; k < FOOT_LEGS.length; k++) {
       if (!lock.released[k]) continue;
       const { knee, ankle, foot } = FOOT_LEGS[k]!;
-      for (const j of [knee, ankle, foot]) this.inertializer.handOver(j, src.operatorSpeed(j));
+      for (const j of [knee, ankle, foot]) this.inertializer.handOver(j, src.correctionPace(j));
     }
   }
 

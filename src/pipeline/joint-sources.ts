@@ -153,12 +153,15 @@ export class JointSources {
    * LimbRoots): its blend keeps the operator's pace, not the segment's it was never shown at.
    */
   operatorPace(j: number): void {
-    this.envelope[j] = Math.min(this.inputPeak(j), this.operator.quantile(j, OPERATOR_QUANTILE));
+    this.envelope[j] = this.correctionPace(j);
   }
 
-  /** The fastest a transition may turn joint j (rad per frame): the operator's own pace, as blends go. */
-  operatorSpeed(j: number): number {
-    return this.operator.quantile(j, OPERATOR_QUANTILE);
+  /**
+   * The fastest a correction may turn joint j (rad per frame): the operator's own pace, as a held limb
+   * root's blend goes (operatorPace), their recent peak until the session's quantile is known.
+   */
+  correctionPace(j: number): number {
+    return Math.min(this.inputPeak(j), this.operator.quantile(j, OPERATOR_QUANTILE));
   }
 
   /** The frame is done: its input (null: nobody tracked) is the next frame's previous input. */

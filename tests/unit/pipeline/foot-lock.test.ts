@@ -60,7 +60,8 @@ const operator = { positions: positions(standing()), confidence: null };
 describe('FootLock: a replaced leg keeps a planted foot where it stands', () => {
   it('holds the ankle while the segment’s thigh swings, bending the knee forwards, the foot as it was', () => {
     const lock = new FootLock();
-    const start = readVec3(positions(standing()), J.AnkleLeft);
+    // Frame 0 has no frame before it to tell a planted foot by: the lock begins at frame 1, where it stands.
+    const start = readVec3(positions(swung(0.01)), J.AnkleLeft);
     let worst = 0;
     let unlocked = 0;
     for (let t = 0; t <= 30; t++) {
@@ -69,8 +70,9 @@ describe('FootLock: a replaced leg keeps a planted foot where it stands', () => 
       unlocked = Math.max(unlocked, dist(readVec3(free, J.AnkleLeft), start));
       lock.decide(operator, LEFT_ONLY, true);
       lock.apply(shown, ROOT, () => Number.POSITIVE_INFINITY);
+      if (t === 1) expect(maxDifference(shown, swung(0.01))).toBeLessThan(1e-9); // its first frame changes nothing
       const p = positions(shown);
-      worst = Math.max(worst, dist(readVec3(p, J.AnkleLeft), start));
+      if (t >= 1) worst = Math.max(worst, dist(readVec3(p, J.AnkleLeft), start));
       if (t === 30) {
         // The knee ahead of the hip-ankle line (+Z is forward), the foot pointing as the segment's did.
         const hip = readVec3(p, J.HipLeft);
@@ -85,6 +87,24 @@ describe('FootLock: a replaced leg keeps a planted foot where it stands', () => 
     }
     expect(unlocked).toBeGreaterThan(0.1); // without the lock the foot would slide 10 cm and more
     expect(worst).toBeLessThan(0.001);
+    expect(lock.locked[0]).toBe(1);
+  });
+
+  it('begins without a jump: its first frame writes the pose it was given, a thigh’s twist and all', () => {
+    // LimbRoots' retargeted thigh carries a twist about the bone; rewritten as a bare swing it jumped.
+    const twisted = (): Float64Array => {
+      const f = swung(0.05);
+      const roll = fromAxisAngle([0, -1, 0], 0.3); // about the thigh's rest direction
+      writeVec3(f, J.KneeLeft, toRotationVector(multiply(jointRotation(f, 0, J.KneeLeft), roll)));
+      return f;
+    };
+    const lock = new FootLock();
+    for (let t = 0; t < 3; t++) {
+      const shown = twisted();
+      lock.decide(operator, LEFT_ONLY, true);
+      lock.apply(shown, ROOT, () => 0.001);
+      expect(maxDifference(shown, twisted())).toBeLessThan(1e-9);
+    }
     expect(lock.locked[0]).toBe(1);
   });
 
@@ -106,7 +126,7 @@ describe('FootLock: a replaced leg keeps a planted foot where it stands', () => 
       const lock = new FootLock();
       let step = 0;
       let last: Float64Array | null = null;
-      const start = readVec3(positions(standing()), J.AnkleLeft);
+      const start = readVec3(positions(standing(), { position: [0, 0.95, 0.006], heading: 0 }), J.AnkleLeft);
       let slide = 0;
       for (let t = 0; t <= 20; t++) {
         // The hips sway forward 6 mm a frame over a pose that stands still: only the IK turns the leg.
@@ -301,6 +321,13 @@ describe('FootLock in the pipeline: a replaced leg stands where the segment stan
         const a = ankle(pos, t - 1);
         const b = ankle(pos, t);
         sum += Math.hypot(b[0] - a[0], b[2] - a[2]);
+        if (process.env.DEBUG_LOCK && Math.hypot(b[0] - a[0], b[2] - a[2]) > 0.0005)
+          console.log(
+            'step',
+            t,
+            Math.hypot(b[0] - a[0], b[2] - a[2]).toFixed(4),
+            frames[t]!.offsets[J.KneeLeft]!.toFixed(3),
+          );
       }
       return sum;
     };
@@ -314,3 +341,9 @@ describe('FootLock in the pipeline: a replaced leg stands where the segment stan
     expect(shown[0] - ankle(rec.positions, 290)[0]).toBeGreaterThan(0.15);
   });
 });
+
+const maxDifference = (a: ArrayLike<number>, b: ArrayLike<number>): number => {
+  let m = 0;
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i]! - b[i]!));
+  return m;
+};
