@@ -149,6 +149,31 @@ describe('FootLock: a replaced leg keeps a planted foot where it stands', () => 
     expect(held.slide).toBeGreaterThan(0.01);
   });
 
+  it('holds through a real ankle’s jitter, and lets go once the operator’s foot has moved 5 cm', () => {
+    const lock = new FootLock();
+    const at = (dz: number) => {
+      const p = positions(standing());
+      p[J.AnkleLeft * 3 + 2]! += dz;
+      return { positions: p, confidence: null };
+    };
+    lock.decide(at(0), LEFT_ONLY, true);
+    lock.decide(at(0), LEFT_ONLY, true);
+    expect(lock.locked[0]).toBe(1);
+    // A 1.5 cm flick and back (over the 1 cm a frame that starts a lock): still held.
+    lock.decide(at(0.015), LEFT_ONLY, true);
+    expect(lock.locked[0]).toBe(1);
+    lock.decide(at(0), LEFT_ONLY, true);
+    expect(lock.locked[0]).toBe(1);
+    // Creeping 1.5 cm a frame: let go once 5 cm from where it stood when the lock began.
+    const held: number[] = [];
+    for (let k = 1; k <= 4; k++) {
+      lock.decide(at(0.015 * k), LEFT_ONLY, true);
+      held.push(lock.locked[0]!);
+    }
+    expect(held).toEqual([1, 1, 1, 0]);
+    expect(lock.released[0]).toBe(1);
+  });
+
   it('does not lock without a replaced leg, without a planted frame before, or while the root walks over', () => {
     for (const [active, settled] of [
       [[false, false], true],
