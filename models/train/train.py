@@ -354,6 +354,28 @@ DEVELOPMENT_NOTES = [
         "and end blends the feet across to it and back. A still stance has to be the operator's own, planted under their "
         "hips, not the library's."
     ),
+    (
+        "Replaced legs' feet held planted (issue #18, FootLock in src/pipeline/foot-lock.ts), validation and the training "
+        "split's real views only, adopted: while a replaced leg's input ankle is planted (under 1 cm a frame), its shown "
+        "ankle is held where it stands by two-bone IK on thigh and shin. Choices in order, each after the validation "
+        "figures of the one before: (1) a lock from the first replaced frame, released by a fade of its own: worst foot "
+        "slide 672 -> 172 mm, but flagged output 764 -> 816 and a cross-legs knee seam of 1.298 (the fade on top of the "
+        "blend back); (2) the release handed to the inertializer instead (one blend at the operator's pace): that seam "
+        "gone, flagged output 1,009 (a lock begun at the switch held the operator's crossed foot where it was); (3) a lock "
+        "begins only once the leg's blend into the segment has under 0.1 rad left, read after the frame's switch: flagged "
+        "754; (4) no IK step faster than the operator's pace beyond the pose's own step: every seam after 3.5 s at or under"
+        " 1.000, worst slide 331 mm. On the training split's real KinectReader views that version slid more (the recording "
+        "as it is 6 -> 88 mm): (5) a lock begins where the ankle is shown now, decodes with the lengths it began with, "
+        "keeps each bone's twist (a bare-swing rewrite turned a LimbRoots-retargeted thigh 0.3 rad at once) and is paced by"
+        " the operator's recent peak until the session's quantile is known. Final, real views before -> after: 6 -> 6, "
+        "mirror 114 -> 114, webcam 41 -> 18, BVH 231 -> 236, Kinect v1 24 -> 13 mm, flagged output 209 -> 209, seams at or "
+        "under 1.000; validation: worst slide 672 -> 408 mm (nose scratch 200026: the one move into a bow's stance and "
+        "back), cross-legs 542 -> 325 mm, flagged output 764 -> 754, seams after 3.5 s at or under 1.000, worst seam 1.345 "
+        "unchanged (the first seconds), interpenetration 1, added gestures 0, joint-limit frames 0. Kept though no figure "
+        "moved: a release hysteresis (2 cm a frame, or 5 cm from where the operator's ankle stood) for real ankles' jitter."
+        " Tried and dropped: a held thigh's frame carried on from the last shown one (its twist not following the given "
+        "pose), worst slide 408 -> 440 mm. The test split was not looked at."
+    ),
 ]
 
 
