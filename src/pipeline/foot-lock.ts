@@ -162,9 +162,10 @@ export class FootLock {
     const L = this.heldLengths;
     if (!this.correcting() || !this.wasCorrecting) L.set(this.lengths.lengths);
     this.wasCorrecting = this.correcting();
-    decodePose(shown, root, L, this.pos, this.frames);
     this.offsets.fill(0);
     for (let c = 0; c < FEATURE_SIZE; c++) this.given[c] = shown[c]!;
+    // Nothing held (most frames): no pose to decode.
+    if (this.correcting()) decodePose(shown, root, L, this.pos, this.frames);
     for (let k = 0; k < FOOT_LEGS.length; k++) {
       const leg = FOOT_LEGS[k]!;
       const slots = [leg.knee, leg.ankle, leg.foot];
