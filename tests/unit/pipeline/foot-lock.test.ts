@@ -14,15 +14,15 @@ import {
   writeVec3,
 } from '../../../src/core/index.js';
 import { fromAxisAngle } from '../../../src/core/math/quat.js';
-import { emptyRecording, type Recording } from '../../../src/core/recording/recording.js';
+import type { Recording } from '../../../src/core/recording/recording.js';
 import { JOINT_COUNT, PART_JOINTS } from '../../../src/core/skeleton/joints.js';
 import { footSlide } from '../../../src/eval/output-quality/body.js';
 import { inputTrack, OutputRecorder } from '../../../src/eval/output-quality/tracks.js';
-import type { Models, MotionSegment, ReliabilityModel, SelectorModel } from '../../../src/models/model-types.js';
+import type { Models, MotionSegment, ReliabilityModel } from '../../../src/models/model-types.js';
 import { Inertializer } from '../../../src/pipeline/compose.js';
 import { scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
-import { FPS, positionsOf, standingFeatures } from './pipeline-fixtures.js';
+import { FPS, OneSegmentSelector, positionsOf, standingFeatures, testRecording } from './pipeline-fixtures.js';
 import { FootLock, RunningBoneLengths } from '../../../src/pipeline/foot-lock.js';
 
 const ROOT: RootTransform = { position: [0, 0.95, 0], heading: 0 };
@@ -278,14 +278,6 @@ class CrossedLeftLeg implements ReliabilityModel {
   }
 }
 
-class OnlySegment implements SelectorModel {
-  readonly window = 1;
-  readonly segmentCount = 1;
-  async probabilities(): Promise<Float32Array> {
-    return Float32Array.of(1);
-  }
-}
-
 /** Standing, legs apart, the left knee swaying 0.25 rad at 0.5 Hz: a segment whose foot moves. */
 function swayingLegModels(): Models {
   const n = 120;
@@ -298,7 +290,7 @@ function swayingLegModels(): Models {
   const seg: MotionSegment = { index: 0, name: 'stand-a', frames, length: n, idle: false };
   return {
     reliability: new CrossedLeftLeg(),
-    selector: new OnlySegment(),
+    selector: new OneSegmentSelector(),
     library: { segments: [seg], channelScale: new Float32Array(FEATURE_SIZE).fill(0.5) },
     thresholds: { joint: new Float32Array(JOINT_COUNT).fill(1) },
     card: {},
@@ -307,14 +299,7 @@ function swayingLegModels(): Models {
 
 /** The operator stands, crosses the left leg over the right in 0.5 s from frame 30, and holds it. */
 function crossingRecording(frames: number): Recording {
-  const rec = emptyRecording(frames, {
-    format: 'test',
-    bodiesSeen: ['1'],
-    bodyChosen: '1',
-    sourceFps: FPS,
-    resampled: false,
-    warnings: [],
-  });
+  const rec = testRecording(frames);
   for (let i = 0; i < frames; i++) {
     const f = standingFeatures(i / FPS);
     const k = Math.min(1, Math.max(0, (i - 30) / 15));

@@ -11,7 +11,7 @@ import type { Recording } from '../../../src/core/recording/recording.js';
 import { emptyRecording } from '../../../src/core/recording/recording.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_JOINTS } from '../../../src/core/skeleton/joints.js';
 import { DEFAULT_BONE_LENGTH } from '../../../src/core/skeleton/rest.js';
-import type { MotionSegment, ReliabilityModel } from '../../../src/models/model-types.js';
+import type { MotionSegment, ReliabilityModel, SelectorModel } from '../../../src/models/model-types.js';
 import { BLEND_MIN_SPEED, segmentStepAsShown } from '../../../src/pipeline/compose.js';
 import type { FrameOutput } from '../../../src/pipeline/index.js';
 
@@ -70,6 +70,27 @@ const smoothstep = (x: number): number => {
   return t * t * (3 - 2 * t);
 };
 
+/** An empty recording of `frames` frames at FPS, as a test builds one (one body, not resampled). */
+export function testRecording(frames: number): Recording {
+  return emptyRecording(frames, {
+    format: 'test',
+    bodiesSeen: ['1'],
+    bodyChosen: '1',
+    sourceFps: FPS,
+    resampled: false,
+    warnings: [],
+  });
+}
+
+/** A selector over a library of one segment: always that one. */
+export class OneSegmentSelector implements SelectorModel {
+  readonly window = 1;
+  readonly segmentCount = 1;
+  async probabilities(): Promise<Float32Array> {
+    return Float32Array.of(1);
+  }
+}
+
 export interface ScratchTimes {
   /** Frame the hand starts to rise. */
   start: number;
@@ -87,14 +108,7 @@ export function noseScratchRecording(
   frames: number,
   times: ScratchTimes = { start: 60, reach: 15, hold: 75 },
 ): { rec: Recording; atFace: [number, number] } {
-  const rec = emptyRecording(frames, {
-    format: 'test',
-    bodiesSeen: ['1'],
-    bodyChosen: '1',
-    sourceFps: FPS,
-    resampled: false,
-    warnings: [],
-  });
+  const rec = testRecording(frames);
   const arrive = times.start + times.reach;
   const leave = arrive + times.hold;
   for (let i = 0; i < frames; i++) {
@@ -124,14 +138,7 @@ export function noseScratchRecording(
 
 /** A guiding gesture: the right forearm held forward (elbow bent ~90 degrees) for the whole recording. */
 export function guidingRecording(frames: number): Recording {
-  const rec = emptyRecording(frames, {
-    format: 'test',
-    bodiesSeen: ['1'],
-    bodyChosen: '1',
-    sourceFps: FPS,
-    resampled: false,
-    warnings: [],
-  });
+  const rec = testRecording(frames);
   for (let i = 0; i < frames; i++) {
     const t = i / FPS;
     const pos = positionsOf(standingFeatures(t));

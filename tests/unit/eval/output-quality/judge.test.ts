@@ -8,12 +8,18 @@ import { join } from 'node:path';
 import { afterAll, describe, expect, it, vi } from 'vitest';
 import { readVec3, writeVec3 } from '../../../../src/core/math/vec3.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, PART_JOINTS } from '../../../../src/core/skeleton/joints.js';
-import type { Models, MotionSegment, ReliabilityModel, SelectorModel } from '../../../../src/models/model-types.js';
+import type { Models, MotionSegment, ReliabilityModel } from '../../../../src/models/model-types.js';
 import { scoreRecording } from '../../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../../src/pipeline/settings.js';
 import { runCli } from '../../../../src/cli/run.js';
 import { REPO_MODELS_DIR } from '../../../../src/models/node/fs-source.js';
-import { FPS, jointStep, noseScratchRecording, standingFeatures } from '../../pipeline/pipeline-fixtures.js';
+import {
+  FPS,
+  jointStep,
+  noseScratchRecording,
+  OneSegmentSelector,
+  standingFeatures,
+} from '../../pipeline/pipeline-fixtures.js';
 
 /** Flags the right arm while its forearm is bent more than 1.9 rad (the last frame of the window). */
 class BentArm implements ReliabilityModel {
@@ -29,14 +35,6 @@ class BentArm implements ReliabilityModel {
   }
 }
 
-class Always implements SelectorModel {
-  readonly window = 1;
-  readonly segmentCount = 1;
-  async probabilities(): Promise<Float32Array> {
-    return Float32Array.of(1);
-  }
-}
-
 /** One segment: standing, its right hand tip turned 1.5 rad from the forearm's line. */
 function models(): Models {
   const frames = new Float32Array(90 * FEATURE_SIZE);
@@ -48,7 +46,7 @@ function models(): Models {
   const seg: MotionSegment = { index: 0, name: 'idle-a', frames, length: 90, idle: true };
   return {
     reliability: new BentArm(),
-    selector: new Always(),
+    selector: new OneSegmentSelector(),
     library: { segments: [seg], channelScale: new Float32Array(FEATURE_SIZE).fill(0.5) },
     thresholds: { joint: new Float32Array(JOINT_COUNT).fill(1) },
     card: {},

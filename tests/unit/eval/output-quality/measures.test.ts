@@ -7,7 +7,6 @@ import type { RootTransform } from '../../../../src/core/features/pose-features.
 import { encodePose } from '../../../../src/core/features/pose-features.js';
 import { readVec3 } from '../../../../src/core/math/vec3.js';
 import type { Recording } from '../../../../src/core/recording/recording.js';
-import { emptyRecording } from '../../../../src/core/recording/recording.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, PART_COUNT, PART_NAMES } from '../../../../src/core/skeleton/joints.js';
 import type { PartName } from '../../../../src/core/skeleton/joints.js';
 import type { MotionSegment } from '../../../../src/models/model-types.js';
@@ -28,20 +27,20 @@ import {
   segmentDistance,
 } from '../../../../src/eval/output-quality/index.js';
 import type { JudgedFrame, OutputTrack } from '../../../../src/eval/output-quality/index.js';
-import { FPS, ROOT, placeRightArm, positionsOf, standingFeatures } from '../../pipeline/pipeline-fixtures.js';
+import {
+  FPS,
+  ROOT,
+  placeRightArm,
+  positionsOf,
+  standingFeatures,
+  testRecording,
+} from '../../pipeline/pipeline-fixtures.js';
 
 // ---- Hand-made tracks --------------------------------------------------------------------------------
 
 /** An input recording of the given feature rows (FK with adult bones at ROOT, or per-frame roots). */
 function recordingOf(rows: Float64Array[], roots?: RootTransform[]): Recording {
-  const rec = emptyRecording(rows.length, {
-    format: 'test',
-    bodiesSeen: ['1'],
-    bodyChosen: '1',
-    sourceFps: FPS,
-    resampled: false,
-    warnings: [],
-  });
+  const rec = testRecording(rows.length);
   rows.forEach((f, i) => {
     rec.positions.set(positionsOf(f, roots?.[i] ?? ROOT), i * FEATURE_SIZE);
     rec.present[i] = 1;
