@@ -38,11 +38,20 @@ export const PLANTED_STEP = 0.01;
 const UNPLANT_STEP = 2 * PLANTED_STEP;
 const UNPLANT_DISTANCE = 0.05;
 
-/** The legs, each with the slots a lock rewrites (thigh at the knee, shin at the ankle, foot). */
-export const FOOT_LEGS = [
-  { part: PART_NAMES.indexOf('left_leg'), hip: J.HipLeft, knee: J.KneeLeft, ankle: J.AnkleLeft, foot: J.FootLeft },
-  { part: PART_NAMES.indexOf('right_leg'), hip: J.HipRight, knee: J.KneeRight, ankle: J.AnkleRight, foot: J.FootRight },
-] as const;
+/** The legs' joints, and the slots a lock rewrites (thigh at the knee, shin at the ankle, foot). */
+export const FOOT_LEGS = (['Left', 'Right'] as const).map((side) => {
+  const knee = J[`Knee${side}`];
+  const ankle = J[`Ankle${side}`];
+  const foot = J[`Foot${side}`];
+  return {
+    part: PART_NAMES.indexOf(side === 'Left' ? 'left_leg' : 'right_leg'),
+    hip: J[`Hip${side}`],
+    knee,
+    ankle,
+    foot,
+    slots: [knee, ankle, foot] as const,
+  };
+});
 
 /**
  * The farthest a locked leg stretches, of thigh + shin. Near 1: a standing leg is nearly straight, and a
@@ -79,10 +88,9 @@ export class FootLock {
   /** The lengths the locks decode with (held while any leg is locked). */
   private readonly heldLengths = Float64Array.from(DEFAULT_BONE_LENGTH);
   private wasCorrecting = false;
-  /** Last frame's pose as shown (after the locks) and as given (before them), and this frame's as given. */
+  /** Last frame's pose as shown (after the locks) and, in the legs' slots, as given (before them). */
   private readonly lastShown = new Float64Array(FEATURE_SIZE);
   private readonly lastGiven = new Float64Array(FEATURE_SIZE);
-  private readonly given = new Float64Array(FEATURE_SIZE);
   private hasLast = false;
   private readonly frames: Quat[] = new Array<Quat>(JOINT_COUNT);
   private readonly pos = new Float64Array(FEATURE_SIZE);
@@ -136,7 +144,7 @@ export class FootLock {
       this.lastInputAnkle[k] = inAnkle;
       // Hysteresis: a real ankle's jitter crosses PLANTED_STEP now and then, and every release and new
       // anchor moved the shown foot (training KinectReader: 6 -> 88 mm of slide without it).
-      const held = this.locked[k] === 1 && this.inputAtLock[k] !== null;
+      const held = this.locked[k] === 1; // inputAtLock[k] is set while locked
       const step = inAnkle !== null && before !== null ? distance(inAnkle, before) : Number.POSITIVE_INFINITY;
       const planted = held
         ? step < UNPLANT_STEP && distance(inAnkle!, this.inputAtLock[k]!) < UNPLANT_DISTANCE
@@ -163,13 +171,15 @@ export class FootLock {
     if (!this.correcting() || !this.wasCorrecting) L.set(this.lengths.lengths);
     this.wasCorrecting = this.correcting();
     this.offsets.fill(0);
-    for (let c = 0; c < FEATURE_SIZE; c++) this.given[c] = shown[c]!;
     // Nothing held (most frames): no pose to decode.
     if (this.correcting()) decodePose(shown, root, L, this.pos, this.frames);
     for (let k = 0; k < FOOT_LEGS.length; k++) {
       const leg = FOOT_LEGS[k]!;
-      const slots = [leg.knee, leg.ankle, leg.foot];
-      if (!this.locked[k]) continue;
+      const slots = leg.slots;
+      if (!this.locked[k]) {
+        for (const j of slots) copySlot(shown, this.lastGiven, j);
+        continue;
+      }
       // Where the ankle is shown now: the lock's first frame changes nothing (a foot held where it was a
       // frame before, decoded with other lengths, jumped 9 cm on a real Kinect recording).
       this.anchor[k] ??= readVec3(this.pos, leg.ankle);
@@ -189,10 +199,11 @@ export class FootLock {
           }
         }
       }
-      for (let s = 0; s < slots.length; s++)
+      for (let s = 0; s < slots.length; s++) {
         this.offsets[slots[s]!] = angleBetween(was[s]!, jointRotation(shown, 0, slots[s]!));
+        writeVec3(this.lastGiven, slots[s]!, toRotationVector(was[s]!));
+      }
     }
-    this.lastGiven.set(this.given);
     for (let c = 0; c < FEATURE_SIZE; c++) this.lastShown[c] = shown[c]!;
     this.hasLast = true;
   }
@@ -244,6 +255,11 @@ export class FootLock {
     writeLocal(shown, ankle, Fk, Fa);
     writeLocal(shown, foot, Fa, F[foot]!); // the foot as it was in the room
   }
+}
+
+/** Joint j's slot (3 values) from one pose into another. */
+function copySlot(from: ArrayLike<number>, to: Float64Array, j: number): void {
+  for (let a = 0; a < 3; a++) to[j * 3 + a] = from[j * 3 + a]!;
 }
 
 /** Joint j's slot for world frame Fj under parent frame Fp. */

@@ -349,8 +349,7 @@ export class FrameStep {
     lock.decide(p, this.legActive, !this.rootBlend.settling());
     for (let k = 0; k < FOOT_LEGS.length; k++) {
       if (!lock.released[k]) continue;
-      const { knee, ankle, foot } = FOOT_LEGS[k]!;
-      for (const j of [knee, ankle, foot]) this.inertializer.handOver(j, src.correctionPace(j));
+      for (const j of FOOT_LEGS[k]!.slots) this.inertializer.handOver(j, src.correctionPace(j));
     }
   }
 

@@ -17,7 +17,7 @@ export type { FrameChunk } from './chunk.js';
 export { BLEND_MIN_SPEED, LIMB_ROOTS, segmentStepAsShown } from './compose.js';
 export { composeRecording } from './composed.js';
 export { FLAG_BASELINE, FLAG_PROPOSED, methodsOf } from './flags.js';
-export { PLANTED_STEP } from './foot-lock.js';
+export { FOOT_LEGS, PLANTED_STEP } from './foot-lock.js';
 export { LIVE_BLEND } from './live-blend.js';
 export { createPipeline } from './live-pipeline.js';
 export { calibrateThresholds, DEFAULT_CALIBRATION_RATE, MIN_CALIBRATION_FRAMES } from './operator-calibration.js';

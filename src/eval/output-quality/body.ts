@@ -11,7 +11,7 @@ import {
   sub,
   type Vec3,
 } from '../../core/index.js';
-import { BASELINE_RULES, BaselineScorer, PLANTED_STEP } from '../../pipeline/index.js';
+import { BASELINE_RULES, BaselineScorer, FOOT_LEGS, PLANTED_STEP } from '../../pipeline/index.js';
 import type { InputTrack, OutputTrack } from './tracks.js';
 import { FROM_SEGMENT } from './tracks.js';
 
@@ -122,11 +122,6 @@ export function interpenetration(out: OutputTrack): Float32Array {
 /** The input foot counts as planted as the pipeline's FootLock counts it (one definition). */
 export { PLANTED_STEP };
 
-const LEGS = [
-  { part: PART_NAMES.indexOf('left_leg'), ankle: J.AnkleLeft },
-  { part: PART_NAMES.indexOf('right_leg'), ankle: J.AnkleRight },
-] as const;
-
 export interface FootSlide {
   /** Per frame, mm the output ankle slid beyond the input's while a replaced leg's input foot was planted. */
   mm: Float32Array;
@@ -144,7 +139,7 @@ export function footSlide(input: InputTrack, out: OutputTrack): FootSlide {
   const mm = new Float32Array(out.frames);
   let worstMm = 0;
   let worstFrame = -1;
-  for (const { part, ankle } of LEGS) {
+  for (const { part, ankle } of FOOT_LEGS) {
     let run = 0;
     // The blend from idle motion to someone stepping in walks the whole avatar over (the root blends
     // too): that is a presence edge, not a replaced leg, and is left out until the leg settles.
