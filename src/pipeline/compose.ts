@@ -138,6 +138,8 @@ export class LimbRoots {
 
 /** Per LIMB_ROOTS entry: a leg (its bone is carried in the room's upright frame, not the body's). */
 const LEG_ROOT = LIMB_ROOTS.map((l) => l.root === J.HipLeft || l.root === J.HipRight);
+/** The legs' LIMB_ROOTS entries: their thigh's rotation is read against the pelvis shown (tiltDifference). */
+export const LEG_LIMBS = LIMB_ROOTS.filter((_, k) => LEG_ROOT[k]);
 
 /**
  * The turn from the segment row's pelvis tilt to the composed pose's (SpineBase's rotation, the body

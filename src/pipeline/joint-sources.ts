@@ -1,4 +1,5 @@
-import { angleBetween, FEATURE_SIZE, fromRotationVector, JOINT_COUNT, JOINT_PART } from '../core/index.js';
+import { angleBetween, FEATURE_SIZE, fromRotationVector, J, JOINT_COUNT, JOINT_PART } from '../core/index.js';
+import { LEG_LIMBS } from './compose.js';
 import type { MotionSegment } from '../models/index.js';
 import { LIVE_BLEND, type LiveBlend } from './live-blend.js';
 import { OperatorSpeed } from './operator-speed.js';
@@ -121,31 +122,58 @@ export class JointSources {
         this.envelope[j] = this.inputPeak(j);
         continue;
       }
-      let src: ArrayLike<number>;
-      let srcOff: number;
-      if (source === FROM_SEGMENT) {
-        const prevTau = connectedAt >= 0 ? Math.min(connectedAt, tau) : Math.max(0, tau - 1);
-        src = this.segments[segment!]!.frames;
-        srcOff = prevTau * FEATURE_SIZE + o;
-      } else {
-        src = this.previousInput ?? input!;
-        srcOff = o;
-      }
-      this.sourcePrevious[o] = src[srcOff]!;
-      this.sourcePrevious[o + 1] = src[srcOff + 1]!;
-      this.sourcePrevious[o + 2] = src[srcOff + 2]!;
-      const oldPeak =
-        before === FROM_SEGMENT && was.segment !== null
-          ? this.segmentPeak(was.segment, j, was.tau - ENVELOPE_FRAMES, was.tau)
-          : this.inputPeak(j);
-      const newPeak =
-        source === FROM_SEGMENT ? this.segmentPeak(segment!, j, tau - 1, tau + ENVELOPE_FRAMES) : this.inputPeak(j);
-      this.envelope[j] = Math.max(oldPeak, newPeak);
-      // No faster than the operator's own fast motion (OPERATOR_QUANTILE), even out of or into a faster
-      // segment: the blend takes a few frames longer and the customer sees no flick. (The inertializer
-      // still lets the joint move as fast as its source itself does.)
-      this.envelope[j] = Math.min(this.envelope[j]!, this.operator.quantile(j, OPERATOR_QUANTILE));
+      this.takeSwitch(j, source, before, segment, tau, connectedAt, was, input);
     }
+    // A replaced leg is carried in the room's frame, its thigh turned by the segment's pelvis tilt against
+    // the one shown (compose.ts LimbRoots). When the pelvis changes source under a leg that stays replaced,
+    // what the thigh's rotation means changes at once: the thigh blends across it as at a switch
+    // (validation cross-legs: the torso joining the legs' replacement flicked a knee 0.095 rad in a frame).
+    if (!this.switched[J.SpineBase] || segment === null) return;
+    for (const { part, root, child } of LEG_LIMBS) {
+      if (!partMask[part] || this.switched[child]) continue;
+      for (const j of [root, child]) {
+        this.switched[j] = 1;
+        if (live && presenceEdge) this.timed[j] = live.frames;
+        this.takeSwitch(j, FROM_SEGMENT, FROM_SEGMENT, segment, tau, connectedAt, was, input);
+      }
+    }
+  }
+
+  /** Joint j's new source's previous frame and its blend's speed limit (a switch, not an input jump). */
+  private takeSwitch(
+    j: number,
+    source: number,
+    before: number,
+    segment: number | null,
+    tau: number,
+    connectedAt: number,
+    was: { segment: number | null; tau: number },
+    input: Float32Array | null,
+  ): void {
+    const o = j * 3;
+    let src: ArrayLike<number>;
+    let srcOff: number;
+    if (source === FROM_SEGMENT) {
+      const prevTau = connectedAt >= 0 ? Math.min(connectedAt, tau) : Math.max(0, tau - 1);
+      src = this.segments[segment!]!.frames;
+      srcOff = prevTau * FEATURE_SIZE + o;
+    } else {
+      src = this.previousInput ?? input!;
+      srcOff = o;
+    }
+    this.sourcePrevious[o] = src[srcOff]!;
+    this.sourcePrevious[o + 1] = src[srcOff + 1]!;
+    this.sourcePrevious[o + 2] = src[srcOff + 2]!;
+    const oldPeak =
+      before === FROM_SEGMENT && was.segment !== null
+        ? this.segmentPeak(was.segment, j, was.tau - ENVELOPE_FRAMES, was.tau)
+        : this.inputPeak(j);
+    const newPeak =
+      source === FROM_SEGMENT ? this.segmentPeak(segment!, j, tau - 1, tau + ENVELOPE_FRAMES) : this.inputPeak(j);
+    // No faster than the operator's own fast motion (OPERATOR_QUANTILE), even out of or into a faster
+    // segment: the blend takes a few frames longer and the customer sees no flick. (The inertializer
+    // still lets the joint move as fast as its source itself does.)
+    this.envelope[j] = Math.min(Math.max(oldPeak, newPeak), this.operator.quantile(j, OPERATOR_QUANTILE));
   }
 
   /**

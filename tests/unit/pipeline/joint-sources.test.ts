@@ -91,4 +91,48 @@ describe('JointSources: the speed a blend may take', () => {
   it("takes the joined motions' peak while too little of the operator was seen to know its speed", () => {
     expect(intoSegment(turning(11, 0.01))).toBeCloseTo(0.2, 3);
   });
+
+  it('blends a replaced thigh when the pelvis under it changes source (its leg tilt changes at once)', () => {
+    const legs = [JOINT_PART[J.KneeLeft]!, JOINT_PART[J.KneeRight]!];
+    const torso = JOINT_PART[J.SpineBase]!;
+    const rows = turning(60, 0.01);
+    rows.forEach((r, t) => {
+      r[J.KneeLeft * 3] = 0.3 + 0.001 * t;
+      r[J.SpineBase * 3] = 0.2;
+    });
+    const src = new JointSources([segmentOf(rows)]);
+    const input = turning(12, 0.01);
+    const parts = (withTorso: boolean): Uint8Array => {
+      const m = new Uint8Array(PART_COUNT);
+      for (const q of legs) m[q] = 1;
+      if (withTorso) m[torso] = 1;
+      return m;
+    };
+    for (let t = 0; t < 12; t++) {
+      src.trackInput(input[t]!, null);
+      // Legs from the segment from frame 2 on; the torso joins them at frame 10 (the same segment playing).
+      const m = t < 2 ? new Uint8Array(PART_COUNT) : parts(t >= 10);
+      src.switchSources(
+        m,
+        t < 2 ? null : 0,
+        t,
+        t === 2 ? 0 : -1,
+        { segment: t < 3 ? null : 0, tau: t - 1 },
+        input[t]!,
+        null,
+        false,
+      );
+      if (t === 10) {
+        expect(src.switched[J.SpineBase]).toBe(1);
+        for (const j of [J.HipLeft, J.KneeLeft, J.HipRight, J.KneeRight]) expect(src.switched[j]).toBe(1);
+        // From the segment's own previous frame (LimbRoots retargets it with the new tilt).
+        expect(src.sourcePrevious[J.KneeLeft * 3]).toBeCloseTo(0.3 + 0.001 * 9, 6);
+        // The shin and foot hang from the knee: their rotations mean the same under any pelvis.
+        expect(src.switched[J.AnkleLeft]).toBe(0);
+      } else if (t > 2) {
+        expect(src.switched[J.KneeLeft]).toBe(0);
+      }
+      src.endFrame(input[t]!);
+    }
+  });
 });
