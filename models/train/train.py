@@ -376,6 +376,28 @@ DEVELOPMENT_NOTES = [
         " Tried and dropped: a held thigh's frame carried on from the last shown one (its twist not following the given "
         "pose), worst slide 408 -> 440 mm. The test split was not looked at."
     ),
+    (
+        "Early blends into the library and two tries at the flagged output (issue #18), validation and the training split's "
+        "real views only. Adopted: until 10 s (300 frames) of the operator's motion were seen, a blend into the library goes"
+        " no faster than the stored motion's own pace either (the 97th percentile of every segment's per-joint steps, "
+        "src/pipeline/joint-sources.ts), because the first seconds are often a person's fastest (the first reach) and a "
+        "blend held only to them ran over the session's own p99: validation's four worst seams, all in the first 3.5 s, were"
+        " nose scratches 1.345 and 1.307, a yawn 1.130 (after 93 frames, past the 90 a quantile needs) and a head scratch "
+        "1.129. Choices in order, each after the figures of the one before: (1) the library's pace on blends both ways, its "
+        "steps as shown: validation worst seam 1.000, but on the real views flagged output 209 -> 297 and foot slide as "
+        "recorded 6 -> 131 mm (the first seconds' false flags blended out slower); (2) on blends into the library only: real"
+        " views 210, validation 1.000; (3) each segment's own pace instead of the library's (no library-wide scan): 1.129, "
+        "not enough; (4) final, the library's raw steps (the same speeds the blend's peak is read from), into the library "
+        "only: validation worst seam 1.345 -> 1.000 (every seam at or under the operator's p99), flagged output 754, foot "
+        "slide 408 mm, interpenetration 1, all unchanged; real views unchanged (flagged output 209, slides 6 / 114 / 15 / "
+        "224 / 13 mm). Also adopted: a replaced thigh blends when the pelvis under it changes source (the leg tilt LimbRoots"
+        " turns it by changes at once): no validation figure moved, the BVH view's foot slide 236 -> 224 mm, webcam 18 -> 15"
+        " mm. Tried and dropped: holding a flagged part while the joint holding it rests on guessed joints (unknown is not "
+        "appropriate): validation flagged output 754 -> 543, but on the real views the parts replaced 229 -> 1,186 of 1,865 "
+        "frames (a first-frame false flag held for as long as a leg was out of view), flagged output 209 -> 374; held at "
+        "most 1 s or 3 s: real 296 or 473 replaced, validation worst foot slide 833 or 706 mm. The test split was not looked"
+        " at."
+    ),
 ]
 
 

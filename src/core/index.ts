@@ -24,6 +24,7 @@ export {
   multiply,
   normalizeQuat,
   rotate,
+  rotationVectorAngle,
   rotationY,
   slerp,
   toRotationVector,

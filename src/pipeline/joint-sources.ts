@@ -1,4 +1,4 @@
-import { angleBetween, FEATURE_SIZE, fromRotationVector, J, JOINT_COUNT, JOINT_PART } from '../core/index.js';
+import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, rotationVectorAngle } from '../core/index.js';
 import { LEG_LIMBS } from './compose.js';
 import type { MotionSegment } from '../models/index.js';
 import { LIVE_BLEND, type LiveBlend } from './live-blend.js';
@@ -19,6 +19,17 @@ const ENVELOPE_MAX_STEP = LIVE_BLEND.inputJump;
  * -> 1.000 of the session's p99; flagged output 767 -> 764, foot slide unchanged).
  */
 const OPERATOR_QUANTILE = 0.97;
+/**
+ * Frames of the operator's motion (10 s at 30 fps) before their own pace alone bounds a blend into the
+ * library. Until then the stored motion's own pace (OPERATOR_QUANTILE of its steps as shown) bounds it
+ * too: the first seconds are often a person's fastest (stepping in, the first reach), and a blend held
+ * only to them ran over the session's own p99 (validation: nose scratches 1.345 and 1.307, a yawn and a
+ * head scratch 1.13, all in the first 3.5 s, the yawn's after 93 frames, past the 90 a quantile needs).
+ * Blends back to the operator keep the operator's pace: held to the library's too, they drew out the
+ * first seconds' false flags on the real Kinect views (training split: flagged output 209 -> 296, foot
+ * slide as recorded 6 -> 131 mm).
+ */
+const PRIOR_FRAMES = 300;
 /** Where a joint's shown rotation comes from (0: nothing shown yet). */
 const FROM_SEGMENT = 1;
 const FROM_INPUT = 2;
@@ -49,6 +60,9 @@ export class JointSources {
 
   /** The operator's own speed per joint, over the whole session. */
   private readonly operator = new OperatorSpeed();
+
+  /** Per joint, the library's own pace (libraryPace), once a blend needs it. */
+  private libraryPaces: Float64Array | null = null;
 
   constructor(private readonly segments: readonly MotionSegment[]) {}
 
@@ -171,9 +185,18 @@ export class JointSources {
     const newPeak =
       source === FROM_SEGMENT ? this.segmentPeak(segment!, j, tau - 1, tau + ENVELOPE_FRAMES) : this.inputPeak(j);
     // No faster than the operator's own fast motion (OPERATOR_QUANTILE), even out of or into a faster
-    // segment: the blend takes a few frames longer and the customer sees no flick. (The inertializer
-    // still lets the joint move as fast as its source itself does.)
-    this.envelope[j] = Math.min(Math.max(oldPeak, newPeak), this.operator.quantile(j, OPERATOR_QUANTILE));
+    // segment: the blend takes a few frames longer and the customer sees no flick (paceCap). (The
+    // inertializer still lets the joint move as fast as its source itself does.)
+    this.envelope[j] = Math.min(Math.max(oldPeak, newPeak), this.paceCap(j, source === FROM_SEGMENT));
+  }
+
+  /**
+   * The fastest a blend of joint j may go: the operator's own OPERATOR_QUANTILE, and into the library,
+   * until PRIOR_FRAMES of their motion were seen, the stored motion's pace too.
+   */
+  private paceCap(j: number, intoLibrary: boolean): number {
+    const own = this.operator.quantile(j, OPERATOR_QUANTILE);
+    return intoLibrary && this.operator.seen(j) < PRIOR_FRAMES ? Math.min(own, this.libraryPace(j)) : own;
   }
 
   /**
@@ -203,8 +226,46 @@ export class JointSources {
     return m;
   }
 
+  /**
+   * Joint j's OPERATOR_QUANTILE step over the whole library, the stored motion's own pace (its
+   * discontinuities left out, as in segmentPeak); taken at the first blend into the library.
+   */
+  private libraryPace(j: number): number {
+    if (!this.libraryPaces) {
+      const pace = new Float64Array(JOINT_COUNT);
+      const speeds = this.segments.map((_, k) => this.speedsOf(k));
+      const col = new Float64Array(speeds.reduce((n, sp) => n + sp.length / JOINT_COUNT, 0));
+      for (let q = 0; q < JOINT_COUNT; q++) {
+        let n = 0;
+        for (const sp of speeds) {
+          for (let t = 1; t < sp.length / JOINT_COUNT; t++) {
+            const v = sp[t * JOINT_COUNT + q]!;
+            if (v <= ENVELOPE_MAX_STEP) col[n++] = v;
+          }
+        }
+        const sorted = col.subarray(0, n).sort();
+        pace[q] = n ? sorted[Math.min(n - 1, Math.floor(OPERATOR_QUANTILE * n))]! : 0;
+      }
+      this.libraryPaces = pace;
+    }
+    return this.libraryPaces[j]!;
+  }
+
   /** Peak per-frame rotation of joint j over segment frames [from, to]. */
   private segmentPeak(k: number, j: number, from: number, to: number): number {
+    const seg = this.segments[k]!;
+    const sp = this.speedsOf(k);
+    let m = 0;
+    for (let t = Math.max(1, from); t <= Math.min(seg.length - 1, to); t++) {
+      const v = sp[t * JOINT_COUNT + j]!;
+      // A segment's own discontinuity (a flipped tip in its source) is no speed for a blend either.
+      if (v <= ENVELOPE_MAX_STEP) m = Math.max(m, v);
+    }
+    return m;
+  }
+
+  /** Segment k's per-frame, per-joint rotation (rad), computed once. */
+  private speedsOf(k: number): Float32Array {
     const seg = this.segments[k]!;
     let sp = this.segmentSpeed.get(k);
     if (!sp) {
@@ -220,20 +281,11 @@ export class JointSources {
       }
       this.segmentSpeed.set(k, sp);
     }
-    let m = 0;
-    for (let t = Math.max(1, from); t <= Math.min(seg.length - 1, to); t++) {
-      const v = sp[t * JOINT_COUNT + j]!;
-      // A segment's own discontinuity (a flipped tip in its source) is no speed for a blend either.
-      if (v <= ENVELOPE_MAX_STEP) m = Math.max(m, v);
-    }
-    return m;
+    return sp;
   }
 }
 
 /** Angle (rad) between two rotation vectors stored at a[oa..] and b[ob..]. */
 function rotationStep(a: ArrayLike<number>, b: ArrayLike<number>, oa: number, ob: number): number {
-  return angleBetween(
-    fromRotationVector([a[oa]!, a[oa + 1]!, a[oa + 2]!]),
-    fromRotationVector([b[ob]!, b[ob + 1]!, b[ob + 2]!]),
-  );
+  return rotationVectorAngle(a, oa, b, ob);
 }

@@ -31,6 +31,11 @@ export class OperatorSpeed {
     this.total[j]!++;
   }
 
+  /** Steps of joint j seen since the reset. */
+  seen(j: number): number {
+    return this.total[j]!;
+  }
+
   /**
    * The p-quantile of joint j's steps, rounded down to its bin's lower edge (so never above the true
    * quantile of what was seen); Infinity until MIN_FRAMES steps were seen (nothing to hold a blend to).

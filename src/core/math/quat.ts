@@ -138,3 +138,38 @@ export function angleBetween(a: Quat, b: Quat): number {
   const d = Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
   return 2 * Math.acos(Math.min(1, d));
 }
+
+const QA = new Float64Array(4);
+const QB = new Float64Array(4);
+
+/** fromRotationVector of a[o..o+2] into q, without allocating (the same numbers). */
+function rotationVectorInto(a: ArrayLike<number>, o: number, q: Float64Array): void {
+  const x = a[o]!;
+  const y = a[o + 1]!;
+  const z = a[o + 2]!;
+  const angle = Math.sqrt(x * x + y * y + z * z);
+  if (angle < 1e-12) {
+    const l = Math.hypot(x / 2, y / 2, z / 2, 1);
+    q[0] = x / 2 / l;
+    q[1] = y / 2 / l;
+    q[2] = z / 2 / l;
+    q[3] = 1 / l;
+    return;
+  }
+  const s = Math.sin(angle / 2) / angle;
+  q[0] = x * s;
+  q[1] = y * s;
+  q[2] = z * s;
+  q[3] = Math.cos(angle / 2);
+}
+
+/**
+ * angleBetween(fromRotationVector(a[oa..]), fromRotationVector(b[ob..])), the same number without
+ * allocating: per-frame speeds of every joint over a whole segment library.
+ */
+export function rotationVectorAngle(a: ArrayLike<number>, oa: number, b: ArrayLike<number>, ob: number): number {
+  rotationVectorInto(a, oa, QA);
+  rotationVectorInto(b, ob, QB);
+  const d = Math.abs(QA[0]! * QB[0]! + QA[1]! * QB[1]! + QA[2]! * QB[2]! + QA[3]! * QB[3]!);
+  return 2 * Math.acos(Math.min(1, d));
+}

@@ -135,4 +135,62 @@ describe('JointSources: the speed a blend may take', () => {
       src.endFrame(input[t]!);
     }
   });
+
+  describe('the first 10 s: the stored motion bounds a blend into the library', () => {
+    // A library whose motion is mostly slow (0.01 rad a frame) with one fast segment (0.2): its 97th
+    // percentile is the slow pace.
+    const library = (): MotionSegment[] => [
+      segmentOf(turning(60, 0.2)),
+      { ...segmentOf(turning(2000, 0.01)), index: 1, name: 'slow' },
+    ];
+    /** `frames` of the operator's elbow at `speed`, then a switch into (or out of) the fast segment. */
+    function blend(frames: number, speed: number, into: boolean): number {
+      const src = new JointSources(library());
+      const input = turning(frames + 1, speed);
+      for (let t = 0; t < frames; t++) {
+        src.trackInput(input[t]!, null);
+        src.switchSources(
+          mask(!into),
+          into ? null : 0,
+          t,
+          t === 0 && !into ? 0 : -1,
+          { segment: into ? null : 0, tau: t - 1 },
+          input[t]!,
+          null,
+          false,
+        );
+        src.endFrame(input[t]!);
+      }
+      src.trackInput(input[frames]!, null);
+      src.switchSources(
+        mask(into),
+        into ? 0 : null,
+        0,
+        into ? 0 : -1,
+        { segment: into ? null : 0, tau: 20 },
+        input[frames]!,
+        null,
+        false,
+      );
+      expect(src.switched[J.ElbowRight]).toBe(1);
+      return src.envelope[J.ElbowRight]!;
+    }
+
+    it("holds an early blend into the library to the library's own pace, however fast the operator", () => {
+      // 2 s of a fast operator (0.3): their quantile is not known yet, the fast segment's peak is 0.2.
+      expect(blend(60, 0.3, true)).toBeCloseTo(0.01, 6);
+      // 5 s: their own quantile (0.3) is known, but the first seconds are often a person's fastest.
+      expect(blend(150, 0.3, true)).toBeCloseTo(0.01, 6);
+    });
+
+    it("then the operator's own pace alone", () => {
+      expect(blend(320, 0.05, true)).toBeGreaterThan(0.045);
+      expect(blend(320, 0.05, true)).toBeLessThanOrEqual(0.05);
+    });
+
+    it("never holds a blend back to the operator to the library's pace", () => {
+      // Back from the fast segment after 2 s: the joined motions' peak (the operator's 0.3).
+      expect(blend(60, 0.3, false)).toBeCloseTo(0.3, 4);
+    });
+  });
 });

@@ -148,8 +148,9 @@ describe('decorum score and convert --motion composed (trained models)', () => {
         for (const j of [...PART_JOINTS.left_arm, ...PART_JOINTS.right_arm]) live.push(jointStep(file, input, j, o, o));
       }
     }
-    // Both scratches (frames 70-206 and 489-570) are flagged for most of their length.
-    expect(toSegment.length / upper.length).toBeGreaterThan(120);
+    // Both scratches (frames 70-206 and 489-570) are flagged and settled for most of their length (the
+    // first one's blend in goes at the library's own pace: it is in the first 10 s, joint-sources.ts).
+    expect(toSegment.length / upper.length).toBeGreaterThan((137 + 82) / 2);
     expect(live.length).toBeGreaterThan(200);
     const median = (xs: number[]): number => [...xs].sort((a, b) => a - b)[xs.length >> 1]!;
     // The BVH round trip (FK, Euler angles, the reader's joint definition) keeps a rotation within ~0.03 rad.
