@@ -395,8 +395,11 @@ DEVELOPMENT_NOTES = [
         " mm. Tried and dropped: holding a flagged part while the joint holding it rests on guessed joints (unknown is not "
         "appropriate): validation flagged output 754 -> 543, but on the real views the parts replaced 229 -> 1,186 of 1,865 "
         "frames (a first-frame false flag held for as long as a leg was out of view), flagged output 209 -> 374; held at "
-        "most 1 s or 3 s: real 296 or 473 replaced, validation worst foot slide 833 or 706 mm. The test split was not looked"
-        " at."
+        "most 1 s or 3 s: real 296 or 473 replaced, validation worst foot slide 833 or 706 mm. Tried and dropped: a joint "
+        "whose rotation rests on a guessed joint shown held at its rotation from when the guess began, for up to 1 s, then "
+        "blended to the input (as a live jump): validation flagged output 754 -> 1,922, worst foot slide 408 -> 2,578 mm, "
+        "interpenetration 1 -> 11 frames; real views flagged output 209 -> 1,162 (a hand or shin frozen while the rest of "
+        "the limb moves is a pose of its own). The test split was not looked at."
     ),
 ]
 
