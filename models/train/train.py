@@ -395,11 +395,17 @@ DEVELOPMENT_NOTES = [
         " mm. Tried and dropped: holding a flagged part while the joint holding it rests on guessed joints (unknown is not "
         "appropriate): validation flagged output 754 -> 543, but on the real views the parts replaced 229 -> 1,186 of 1,865 "
         "frames (a first-frame false flag held for as long as a leg was out of view), flagged output 209 -> 374; held at "
-        "most 1 s or 3 s: real 296 or 473 replaced, validation worst foot slide 833 or 706 mm. Tried and dropped: a joint "
-        "whose rotation rests on a guessed joint shown held at its rotation from when the guess began, for up to 1 s, then "
-        "blended to the input (as a live jump): validation flagged output 754 -> 1,922, worst foot slide 408 -> 2,578 mm, "
-        "interpenetration 1 -> 11 frames; real views flagged output 209 -> 1,162 (a hand or shin frozen while the rest of "
-        "the limb moves is a pose of its own). The test split was not looked at."
+        "most 1 s or 3 s: real 296 or 473 replaced, validation worst foot slide 833 or 706 mm. Then, adopted: as someone "
+        "steps in, a joint whose rotation rests on a guessed joint keeps the rotation the idle motion showed while it stays "
+        "guessed (at most 1 s), then blends to the input as a live input jump does (src/pipeline/step-in-hold.ts): "
+        "validation gesture 200023, a hand guessed upside down at a step-in that swung half a turn through the torso, "
+        "flagged output 27 -> 0 and its one interpenetration frame gone; over validation flagged output 754 -> 727, "
+        "interpenetration 1 -> 0, worst seam 1.000 and foot slide 408 mm unchanged; real views unchanged. Holding every "
+        "guessed joint so, not only at a step-in, was tried and dropped: validation flagged output 727 -> 709, but worst "
+        "foot slide 408 -> 3,900 mm and worst seam 1.000 -> 1.324, and on the real views flagged output 209 -> 1,140 (a hand"
+        " or shin frozen while the rest of the limb moves is a pose of its own). A first measurement of both holds ran with "
+        "a bug (the held input's buffer reused as the frame before's, so every joint's speed read 0) and is not counted. The"
+        " test split was not looked at."
     ),
 ]
 

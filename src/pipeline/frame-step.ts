@@ -14,6 +14,7 @@ import { BLEND_MIN_SPEED, Inertializer, LimbRoots, RootBlender, composeEq1 } fro
 import { inverseScale, tauConnect, tauSimilar } from './connection.js';
 import { PartFlagger } from './flags.js';
 import { FOOT_LEGS, FootLock } from './foot-lock.js';
+import { StepInHold } from './step-in-hold.js';
 import { PoseHistory } from './history.js';
 import type { PreparedFrame } from './input-check.js';
 import { JointSources } from './joint-sources.js';
@@ -84,6 +85,10 @@ export class FrameStep {
   private readonly footLock = new FootLock();
   private readonly legActive = [false, false];
   private readonly legOffsets = new Float32Array(JOINT_COUNT);
+  /** As someone steps in, a guessed joint keeps the idle motion's rotation (step-in-hold.ts says why). */
+  private readonly stepInHold = new StepInHold();
+  /** This frame's input as shown (StepInHold; null: nobody tracked). */
+  private shownInput: Float32Array | null = null;
   /** The recent output poses: what the selector and each new connection start from. */
   private readonly outputs: PoseHistory;
   private readonly selectorWindow: Float32Array;
@@ -163,6 +168,8 @@ export class FrameStep {
     this.limbRoots.reset();
     this.rootBlend.reset();
     this.footLock.reset();
+    this.stepInHold.reset();
+    this.shownInput = null;
     this.outputs.clear();
   }
 
@@ -205,6 +212,8 @@ export class FrameStep {
     if (!p) {
       this.flagger.reset();
       this.sources.forgetInput();
+      this.stepInHold.lost();
+      this.shownInput = null;
       return;
     }
     const s = this.settings;
@@ -217,7 +226,9 @@ export class FrameStep {
       this.usesBaseline ? this.baselineRatio : null,
       s,
     );
-    this.sources.trackInput(p.features, this.liveBlend);
+    const shown = this.outputs.length ? this.outputs.get(0) : null;
+    this.shownInput = this.stepInHold.apply(p, shown);
+    this.sources.trackInput(this.shownInput, this.liveBlend, this.stepInHold.released);
   }
 
   /**
@@ -298,13 +309,15 @@ export class FrameStep {
     const seg = this.segment === null ? null : this.segments[this.segment]!;
     const segFrame = seg ? seg.frames.subarray(this.tau * FEATURE_SIZE, (this.tau + 1) * FEATURE_SIZE) : null;
     for (let q = 0; q < PART_COUNT; q++) this.partMask[q] = seg && (idle || this.flagger.state[q]) ? 1 : 0;
-    composeEq1(p ? p.features : segFrame!, segFrame, this.partMask, this.target);
-    this.limbRoots.apply(this.target, p ? p.features : null, segFrame, this.partMask);
+    const input = p ? this.shownInput : null;
+    composeEq1(input ?? segFrame!, segFrame, this.partMask, this.target);
+    this.limbRoots.apply(this.target, input, segFrame, this.partMask);
     const live = this.liveBlend;
     const edge = live !== null && i > 0 && present !== this.wasPresent;
     this.wasPresent = present;
     const src = this.sources;
-    src.switchSources(this.partMask, this.segment, this.tau, connectedAt, was, p ? p.features : null, live, edge);
+    const released = input ? this.stepInHold.released : null;
+    src.switchSources(this.partMask, this.segment, this.tau, connectedAt, was, input, live, edge, released);
     this.limbRoots.applyToPrevious(src.sourcePrevious, src.switched, (j) => src.operatorPace(j));
     this.decideFootLocks(p, idle);
     this.inertializer.step(
@@ -322,7 +335,7 @@ export class FrameStep {
     this.footLock.apply(this.out, root, (j) => Math.max(BLEND_MIN_SPEED, src.correctionPace(j)));
     if (this.footLock.correcting()) this.inertializer.showCorrected(this.out);
     this.outputs.push(this.out);
-    src.endFrame(p ? p.features : null);
+    src.endFrame(input);
     return root;
   }
 

@@ -74,8 +74,11 @@ export class JointSources {
     this.jumped.fill(0);
   }
 
-  /** A tracked frame's input: its per-joint speed, and (live) which joints jumped. */
-  trackInput(f: Float32Array, live: LiveBlend | null): void {
+  /**
+   * A tracked frame's input: its per-joint speed, and (live) which joints jumped. `released`: joints
+   * whose step-in hold ended this frame (StepInHold): their step to the input is no motion of the operator's.
+   */
+  trackInput(f: Float32Array, live: LiveBlend | null, released: ArrayLike<number> | null = null): void {
     this.inputSpeedHead = (this.inputSpeedHead + 1) % ENVELOPE_FRAMES;
     const o = this.inputSpeedHead * JOINT_COUNT;
     const prev = this.previousInput;
@@ -86,7 +89,7 @@ export class JointSources {
       // turn the tip 1.5 rad in one frame (bench/pipeline.bench.ts).
       const jump = live !== null && step > live.inputJump;
       this.jumped[j] = jump ? 1 : 0;
-      const glitch = jump || step > ENVELOPE_MAX_STEP;
+      const glitch = jump || step > ENVELOPE_MAX_STEP || (released !== null && released[j] !== 0);
       this.inputSpeed[o + j] = glitch ? 0 : step;
       if (prev && !glitch) this.operator.push(j, step);
     }
@@ -102,7 +105,7 @@ export class JointSources {
    * Sets every joint's source for this frame (segment where its part is masked, else the input) and
    * fills switched, sourcePrevious, envelope and timed for the joints that switch. `connectedAt` is the
    * segment frame a new connection was made at this frame (-1: none); `was` the segment and frame shown
-   * the frame before.
+   * the frame before; `released` the joints whose step-in hold ended (StepInHold), blended like a jump.
    */
   switchSources(
     partMask: Uint8Array,
@@ -113,6 +116,7 @@ export class JointSources {
     input: Float32Array | null,
     live: LiveBlend | null,
     presenceEdge: boolean,
+    released: ArrayLike<number> | null = null,
   ): void {
     this.switched.fill(0);
     this.timed.fill(0);
@@ -121,7 +125,8 @@ export class JointSources {
       const before = this.source[j]!;
       const switches = before !== 0 && (before !== source || (source === FROM_SEGMENT && connectedAt >= 0));
       // A live joint whose input jumped: blend from what was shown to the input's new place.
-      const jump = !switches && before === FROM_INPUT && source === FROM_INPUT && this.jumped[j] !== 0;
+      const release = released !== null && released[j] !== 0;
+      const jump = !switches && before === FROM_INPUT && source === FROM_INPUT && (this.jumped[j] !== 0 || release);
       this.source[j] = source;
       if (!switches && !jump) continue;
       this.switched[j] = 1;
@@ -133,7 +138,8 @@ export class JointSources {
         this.sourcePrevious[o] = input![o]!;
         this.sourcePrevious[o + 1] = input![o + 1]!;
         this.sourcePrevious[o + 2] = input![o + 2]!;
-        this.envelope[j] = this.inputPeak(j);
+        // A step-in hold's release: the input was held still, so the operator's fast pace, not its peak.
+        this.envelope[j] = release && !this.jumped[j] ? this.paceCap(j, true) : this.inputPeak(j);
         continue;
       }
       this.takeSwitch(j, source, before, segment, tau, connectedAt, was, input);

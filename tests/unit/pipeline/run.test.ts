@@ -320,6 +320,31 @@ describe('pipeline methods', () => {
 });
 
 describe('pipeline idle fallback', () => {
+  it("keeps the idle motion's hand for a hand guessed as someone steps in, and blends to it once measured", async () => {
+    const { rec } = noseScratchRecording(240, { start: 1000, reach: 15, hold: 10 }); // just standing
+    for (let i = 0; i < 100; i++) rec.present[i] = 0;
+    // The sensor guesses the right hand upside down for the first 10 frames (mirrored about the wrist).
+    for (let i = 100; i < 110; i++) {
+      const p = rec.positions.subarray(i * 75, (i + 1) * 75);
+      for (const j of [J.HandRight, J.HandTipRight, J.ThumbRight]) {
+        for (let a = 0; a < 3; a++) p[j * 3 + a] = 2 * p[J.WristRight * 3 + a]! - p[j * 3 + a]!;
+        rec.confidence[i * JOINT_COUNT + j] = 0.5;
+      }
+    }
+    const { frames } = await scoreRecording(rec, models(), DEFAULT_SETTINGS);
+    const input = featuresOf(rec);
+    // The hand as the idle motion last showed it while guessed (its bone, tip and thumb rest on the guess).
+    for (let i = 100; i < 110; i++) {
+      for (const j of [J.HandRight, J.HandTipRight, J.ThumbRight])
+        expect(jointStep(frames[i]!.features, frames[99]!.features, j), `frame ${i}`).toBeLessThan(1e-6);
+    }
+    // The guess was half a turn away; measured, the hand blends over, no faster than a live jump allows.
+    expect(jointStep(frames[109]!.features, input, J.HandRight, 0, 105 * 75)).toBeGreaterThan(2);
+    for (let i = 110; i < 240; i++)
+      expect(jointStep(frames[i]!.features, frames[i - 1]!.features, J.HandRight)).toBeLessThan(0.2);
+    expect(jointStep(frames[239]!.features, input, J.HandRight, 0, 239 * 75)).toBeLessThan(1e-4);
+  });
+
   it('blends into idle motion when nobody is tracked and back when the person returns', async () => {
     const { rec } = noseScratchRecording(300, { start: 1000, reach: 15, hold: 10 }); // no scratch: just standing
     for (let i = 100; i < 200; i++) rec.present[i] = 0;
