@@ -403,9 +403,11 @@ DEVELOPMENT_NOTES = [
         "interpenetration 1 -> 0, worst seam 1.000 and foot slide 408 mm unchanged; real views unchanged. Holding every "
         "guessed joint so, not only at a step-in, was tried and dropped: validation flagged output 727 -> 709, but worst "
         "foot slide 408 -> 3,900 mm and worst seam 1.000 -> 1.324, and on the real views flagged output 209 -> 1,140 (a hand"
-        " or shin frozen while the rest of the limb moves is a pose of its own). A first measurement of both holds ran with "
-        "a bug (the held input's buffer reused as the frame before's, so every joint's speed read 0) and is not counted. The"
-        " test split was not looked at."
+        " or shin frozen while the rest of the limb moves is a pose of its own). Holding only the legs' guessed joints so "
+        "(the guessed ankle jumps) was tried and dropped too: validation flagged output 727 -> 635, but cross-legs foot "
+        "slide 325 -> 3,900 mm (each release blends the foot across to where the sensor puts it). A first measurement of "
+        "both holds ran with a bug (the held input's buffer reused as the frame before's, so every joint's speed read 0) and"
+        " is not counted. The test split was not looked at."
     ),
 ]
 
