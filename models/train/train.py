@@ -407,7 +407,21 @@ DEVELOPMENT_NOTES = [
         "(the guessed ankle jumps) was tried and dropped too: validation flagged output 727 -> 635, but cross-legs foot "
         "slide 325 -> 3,900 mm (each release blends the foot across to where the sensor puts it). A first measurement of "
         "both holds ran with a bug (the held input's buffer reused as the frame before's, so every joint's speed read 0) and"
-        " is not counted. The test split was not looked at."
+        " is not counted. Last, adopted: crossings that go on while Kinect guesses the ankle behind are scored "
+        "(src/pipeline/measured-evidence.ts): with both hips measured and one ankle guessed, the measured ankle past the "
+        "hips' midline by 0.3 hip widths (on the canonical skeleton) is evidence for the legs contact. The cue was read "
+        "first, on validation frames with one ankle guessed: labelled crossings a median 0.43 past the midline (95% past "
+        "0.03), 388 of the 5,454 others past 0.3 (341 in nose scratch 200038), the real training views never past (1.36 or "
+        "more on their own side); 0.2 measured the same but for 3 frames caught. Validation: flagged output 727 -> 127 "
+        "(cross-legs 673 -> 73, the rest a guessed ankle's jumps and feet brought together while guessed, carried over the "
+        "score window), the detector's frames caught 5,556 -> 5,577 with none more false (203), the real recordings still "
+        "never replaced; the real training views unchanged. That first showed a knee seam of 1.636 in cross-legs (a bow "
+        "segment reconnecting at its end under a held foot: FootLock's pace read the pose's own step from the pose given the"
+        " frame before, which left out the correction the inertializer had since taken in), so FootLock now reads it from "
+        "what was shown for a joint that switched that frame: worst seam 1.000 again, cross-legs foot slide 310 -> 300 mm; "
+        "the built-in crossing sample's seam 1.61 -> 1.0 with it, its foot slide 195 -> 242 mm (legs replaced 349 -> 354 "
+        "frames). The synthetic foot-lock test's foot now gives about 3 mm where its one segment reconnects, three times "
+        "(path 0 -> 11 mm). The test split was not looked at."
     ),
 ]
 

@@ -163,7 +163,12 @@ export class FootLock {
    * the fastest (rad per frame) joint j's correction may change, so that the IK moves a knee no faster
    * than the operator's own motion does beyond the pose's own step (where it would, the foot gives).
    */
-  apply(shown: Float64Array, root: RootTransform, pace: (j: number) => number): void {
+  apply(
+    shown: Float64Array,
+    root: RootTransform,
+    pace: (j: number) => number,
+    switched: ArrayLike<number> | null = null,
+  ): void {
     // The lengths a lock holds its foot with stay as they were when it began: a running estimate that
     // moved under a held foot turned the leg to keep the ankle in its own space, and moved it in anyone
     // else's (the judge's median lengths, the avatar's).
@@ -191,7 +196,12 @@ export class FootLock {
           // No faster than the pose's own step or the pace, from what was shown last.
           let q = jointRotation(shown, 0, j);
           const before = jointRotation(this.lastShown, 0, j);
-          const limit = Math.max(pace(j), angleBetween(was[s]!, jointRotation(this.lastGiven, 0, j)));
+          // A joint that switched source this frame was given from what was shown, its correction in it
+          // (Inertializer.showCorrected): its own step is from there, not from last frame's given pose
+          // (which left the correction out, so the step read as the whole correction: a knee 0.057 rad
+          // in one frame at a new connection under a held foot, validation cross-legs).
+          const from = switched?.[j] ? this.lastShown : this.lastGiven;
+          const limit = Math.max(pace(j), angleBetween(was[s]!, jointRotation(from, 0, j)));
           const step = angleBetween(q, before);
           if (step > limit) {
             q = slerp(before, q, limit / step);

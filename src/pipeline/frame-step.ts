@@ -332,7 +332,7 @@ export class FrameStep {
     );
     const root = this.rootBlend.step(p ? p.root : null, this.dt, this.settings.blendHalfLife);
     // The IK turns a joint no faster than the operator's own pace beyond the pose's own step.
-    this.footLock.apply(this.out, root, (j) => Math.max(BLEND_MIN_SPEED, src.correctionPace(j)));
+    this.footLock.apply(this.out, root, (j) => Math.max(BLEND_MIN_SPEED, src.correctionPace(j)), src.switched);
     if (this.footLock.correcting()) this.inertializer.showCorrected(this.out);
     this.outputs.push(this.out);
     src.endFrame(input);

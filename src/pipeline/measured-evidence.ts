@@ -1,5 +1,7 @@
 import {
+  canonicalPose,
   type ContactKind,
+  FEATURE_SIZE,
   isMeasured,
   J,
   JOINT_COUNT,
@@ -27,7 +29,10 @@ import {
  *   shin are decoded with the canonical lengths, so a knee misplaced sideways turns both bones by about
  *   the same angle the opposite ways and the ankle stays (a unit test moves the knee 15 cm). Requiring the
  *   knees as well left Kinect's crossings unscored: the leg behind is hidden at the knee first (validation
- *   cross-legs, 93 of 1,105 labelled frames caught; 457 with the hips instead, no new false flag).
+ *   cross-legs, 93 of 1,105 labelled frames caught; 457 with the hips instead, no new false flag). The
+ *   ankle behind is hidden next, as the crossing goes on: with one ankle guessed, the measured one past
+ *   the hips' midline (CROSS_PAST) is evidence enough, the front leg has crossed over (validation: the
+ *   output frames our own detector flagged 727 -> 127, no new false flag; the real views unchanged).
  * A score counts when these were measured in each of the frames it averages (the model card's
  * scoreFrames for rotations, proximityFrames for contacts), so a jump while inferred cannot leak in
  * from the window either; the first frame after a gap counts for the whole window, which the
@@ -42,6 +47,9 @@ export class MeasuredEvidence {
   private readonly frames: Int32Array;
   /** Per joint: frames in a row its sources have been measured. */
   private readonly run = new Int32Array(JOINT_COUNT);
+  /** Per joint, 1 for a joint scored by the legs contact. */
+  private readonly legs: Uint8Array;
+  private readonly scratch = new Float64Array(FEATURE_SIZE);
   /** No frame since the reset: the first one fills the window (the autoencoder repeats it in front). */
   private fresh = true;
 
@@ -51,6 +59,7 @@ export class MeasuredEvidence {
    */
   constructor(contactKinds: readonly (ContactKind | null)[], scoreFrames: number, proximityFrames: number) {
     this.sources = contactKinds.map((kind, j) => evidenceOf(j, kind));
+    this.legs = Uint8Array.from(contactKinds, (kind) => (kind === 'legs' ? 1 : 0));
     this.frames = Int32Array.from(contactKinds, (kind) => Math.max(1, kind ? proximityFrames : scoreFrames));
   }
 
@@ -62,11 +71,13 @@ export class MeasuredEvidence {
     this.fresh = true;
   }
 
-  /** The next tracked frame's confidence (25; null = every joint measured). */
-  push(confidence: ArrayLike<number> | null): void {
+  /** The next tracked frame's confidence (25; null = every joint measured) and its pose features (75). */
+  push(confidence: ArrayLike<number> | null, features: ArrayLike<number> | null = null): void {
+    const crossed = confidence && features ? measuredAnkleCrossed(confidence, features, this.scratch) : false;
     for (let j = 0; j < JOINT_COUNT; j++) {
       let ok = true;
       if (confidence) for (const s of this.sources[j]!) if (!isMeasured(confidence[s]!)) ok = false;
+      if (!ok && crossed && this.legs[j]) ok = true;
       this.run[j] = !ok ? 0 : this.fresh ? this.frames[j]! : this.run[j]! + 1;
       this.usable[j] = this.run[j]! >= this.frames[j]! ? 1 : 0;
     }
@@ -106,3 +117,33 @@ const LEFT = new Set<number>([
   J.FootLeft,
 ]);
 const isLeft = (j: number): boolean => LEFT.has(j);
+
+/**
+ * How far past the hips' midline (hip widths, on the canonical skeleton) a measured ankle is a leg that
+ * has crossed over. Validation frames with one ankle guessed and both hips measured: labelled crossings
+ * sit a median 0.43 past it (95% past 0.03); of the 5,454 others, 388 are past 0.3 (341 in one nose
+ * scratch, whose guessed ankle then reads no crossing: no false flag came of it); the real training views
+ * never past it (1.36 or more on their own side). 0.2 measured the same but for 3 frames caught.
+ */
+const CROSS_PAST = 0.3;
+
+/**
+ * Both hips measured, one ankle guessed, and the measured one past the hips' midline by CROSS_PAST hip
+ * widths: the leg in front has crossed over, so the crossing the legs contact reads is measured evidence.
+ */
+function measuredAnkleCrossed(
+  confidence: ArrayLike<number>,
+  features: ArrayLike<number>,
+  scratch: Float64Array,
+): boolean {
+  if (!isMeasured(confidence[J.HipLeft]!) || !isMeasured(confidence[J.HipRight]!)) return false;
+  const mL = isMeasured(confidence[J.AnkleLeft]!);
+  const mR = isMeasured(confidence[J.AnkleRight]!);
+  if (mL === mR) return false;
+  const p = canonicalPose(features, 0, scratch);
+  const mid = (p[J.HipLeft * 3]! + p[J.HipRight * 3]!) / 2;
+  const hw = p[J.HipLeft * 3]! - p[J.HipRight * 3]!;
+  if (!(hw > 1e-6)) return false;
+  const own = mL ? (p[J.AnkleLeft * 3]! - mid) / hw : (mid - p[J.AnkleRight * 3]!) / hw;
+  return own < -CROSS_PAST;
+}

@@ -64,7 +64,7 @@ export function evidenceFor(models: Models): MeasuredEvidence {
 
 /** Masks a tracked frame's raw scores (in place) to what measured joints support, and marks its parts. */
 export function useMeasured(evidence: MeasuredEvidence, p: PreparedFrame, scores: Float32Array): void {
-  evidence.push(p.confidence);
+  evidence.push(p.confidence, p.features);
   evidence.mask(scores);
   p.untracked = evidence.untracked.slice();
 }

@@ -24,6 +24,11 @@ import { scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 import { FPS, OneSegmentSelector, positionsOf, standingFeatures, testRecording } from './pipeline-fixtures.js';
 import { FootLock, RunningBoneLengths } from '../../../src/pipeline/foot-lock.js';
+import { judgeMotion } from '../../../src/eval/output-quality/judge.js';
+import { loadModels } from '../../../src/models/load.js';
+import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
+import { loadItem, planDataset } from '../../../src/training/dataset-plan.js';
+import { readLabanotation } from '../../../src/training/node/labanotation-files.js';
 
 const ROOT: RootTransform = { position: [0, 0.95, 0], heading: 0 };
 const LEFT_ONLY = [true, false];
@@ -343,7 +348,9 @@ describe('FootLock in the pipeline: a replaced leg stands where the segment stan
     };
     const shownPath = path(out.positions);
     console.log(`replaced ankle's path while planted: ${(shownPath * 1000).toFixed(0)} mm`);
-    expect(shownPath).toBeLessThan(0.01);
+    // Where the one segment reconnects at its end (three times here) the lock's pace is read from what was
+    // shown, and the foot gives about 3 mm rather than the knee flicking (see the validation test below).
+    expect(shownPath).toBeLessThan(0.015);
     expect(footSlide(inputTrack(rec), out).worstMm).toBeLessThan(300); // the one move over, from crossed
     // Where it stands is near the segment's stance, not at the crossed foot's place (which it left).
     const shown = ankle(out.positions, 290);
@@ -357,3 +364,20 @@ const maxDifference = (a: ArrayLike<number>, b: ArrayLike<number>): number => {
   for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i]! - b[i]!));
   return m;
 };
+
+describe('FootLock on the validation crossing (committed models)', () => {
+  it('keeps every seam within the operator’s p99 while a held foot’s leg reconnects in the library', async () => {
+    // Legs replaced through a crossing whose ankle behind Kinect guesses, the bow segment playing them
+    // reconnecting at its end under a held foot: the lock's pace was read from the pose given before the
+    // inertializer took the correction in, and a knee turned 0.057 rad in one frame (1.64 of its p99).
+    const item = planDataset(false).find((i) => i.name === 'synth/validation/cross-legs/200034')!;
+    const rec = (await loadItem(item, readLabanotation)).recording;
+    const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
+    const s = { ...DEFAULT_SETTINGS, method: 'proposed' as const };
+    const recorder = new OutputRecorder(rec);
+    await scoreRecording(rec, models, s, (f) => recorder.add(f));
+    const judged = judgeMotion(inputTrack(rec), recorder.finish(), models.library.segments);
+    expect(judged.summary.worstSeamStepRatio).toBeLessThanOrEqual(1.0005);
+    expect(judged.replacedFrames).toBeGreaterThan(300);
+  });
+});

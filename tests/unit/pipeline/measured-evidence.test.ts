@@ -63,6 +63,28 @@ describe('pipeline: scores read only from measured joints', () => {
     expect(out.frames[from + 2]!.untrackedParts).toEqual(['left_leg']);
     expect(out.frames[to + 20]!.untrackedParts).toEqual([]);
   });
+
+  it('sees a crossing whose ankle behind is guessed once the measured ankle in front is past the midline', async () => {
+    const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
+    const rec = await readRecording({ name: 'Ges01_wavehand.csv', data: TEXT });
+    const from = 60;
+    const to = 70;
+    const flagged = async (r: Recording): Promise<number> => {
+      const { frames } = await scoreRecording(r, models, DEFAULT_SETTINGS);
+      return frames.filter((o) => o.flaggedParts.includes('left_leg') || o.flaggedParts.includes('right_leg')).length;
+    };
+    /** Kinect guesses the right leg's knee, ankle and foot (behind the left) over the same frames. */
+    const behindGuessed = (r: Recording): Recording => {
+      const confidence = r.confidence.slice();
+      for (let f = from; f < to; f++)
+        for (const j of [J.KneeRight, J.AnkleRight, J.FootRight]) confidence[f * JOINT_COUNT + j] = 0.5;
+      return { ...r, confidence };
+    };
+    // The measured left shin crosses 25 cm over, in front of the guessed right one: replaced.
+    expect(await flagged(behindGuessed(withAnkleJump(rec, 1, from, to)))).toBeGreaterThan(5);
+    // The right leg guessed while the left stands on its own side: nothing to read, nothing replaced.
+    expect(await flagged(behindGuessed(rec))).toBe(0);
+  });
 });
 
 describe('pipeline: contact channels read only measured hand points', () => {
