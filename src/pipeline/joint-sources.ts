@@ -21,7 +21,7 @@ const ENVELOPE_MAX_STEP = LIVE_BLEND.inputJump;
 const OPERATOR_QUANTILE = 0.97;
 /**
  * Frames of the operator's motion (10 s at 30 fps) before their own pace alone bounds a blend into the
- * library. Until then the stored motion's own pace (OPERATOR_QUANTILE of its steps as shown) bounds it
+ * library. Until then the stored motion's own pace (OPERATOR_QUANTILE of its raw steps) bounds it
  * too: the first seconds are often a person's fastest (stepping in, the first reach), and a blend held
  * only to them ran over the session's own p99 (validation: nose scratches 1.345 and 1.307, a yawn and a
  * head scratch 1.13, all in the first 3.5 s, the yawn's after 93 frames, past the 90 a quantile needs).
