@@ -40,6 +40,7 @@ export {
   applyJointDefinition,
   applyJointDefinitionToFrames,
   isMeasured,
+  measuredSlots,
   PLACED_CONFIDENCE,
 } from './skeleton/joint-definition.js';
 export {

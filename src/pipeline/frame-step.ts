@@ -212,7 +212,7 @@ export class FrameStep {
     if (!p) {
       this.flagger.reset();
       this.sources.forgetInput();
-      this.stepInHold.lost();
+      this.stepInHold.reset();
       this.shownInput = null;
       return;
     }
@@ -309,14 +309,14 @@ export class FrameStep {
     const seg = this.segment === null ? null : this.segments[this.segment]!;
     const segFrame = seg ? seg.frames.subarray(this.tau * FEATURE_SIZE, (this.tau + 1) * FEATURE_SIZE) : null;
     for (let q = 0; q < PART_COUNT; q++) this.partMask[q] = seg && (idle || this.flagger.state[q]) ? 1 : 0;
-    const input = p ? this.shownInput : null;
+    const input = this.shownInput; // null without a body (updateFlags)
     composeEq1(input ?? segFrame!, segFrame, this.partMask, this.target);
     this.limbRoots.apply(this.target, input, segFrame, this.partMask);
     const live = this.liveBlend;
     const edge = live !== null && i > 0 && present !== this.wasPresent;
     this.wasPresent = present;
     const src = this.sources;
-    const released = input ? this.stepInHold.released : null;
+    const released = this.stepInHold.released; // all 0 without a body (reset)
     src.switchSources(this.partMask, this.segment, this.tau, connectedAt, was, input, live, edge, released);
     this.limbRoots.applyToPrevious(src.sourcePrevious, src.switched, (j) => src.operatorPace(j));
     this.decideFootLocks(p, idle);

@@ -83,7 +83,7 @@ export class JointSources {
     const o = this.inputSpeedHead * JOINT_COUNT;
     const prev = this.previousInput;
     for (let j = 0; j < JOINT_COUNT; j++) {
-      const step = prev ? rotationStep(prev, f, j * 3, j * 3) : 0;
+      const step = prev ? rotationVectorAngle(prev, j * 3, f, j * 3) : 0;
       // A jump is a glitch, not motion: it never widens the speed a later blend may take. Recordings
       // too: a sensor's hand tip that flips and flips back (2.4 rad twice) let a blend into the library
       // turn the tip 1.5 rad in one frame (bench/pipeline.bench.ts).
@@ -239,13 +239,18 @@ export class JointSources {
   private libraryPace(j: number): number {
     if (!this.libraryPaces) {
       const pace = new Float64Array(JOINT_COUNT);
-      const speeds = this.segments.map((_, k) => this.speedsOf(k));
-      const col = new Float64Array(speeds.reduce((n, sp) => n + sp.length / JOINT_COUNT, 0));
+      const speeds: Float32Array[] = [];
+      let frames = 0;
+      this.segments.forEach((seg, k) => {
+        speeds.push(this.speedsOf(k));
+        frames += seg.length;
+      });
+      const col = new Float64Array(frames);
       for (let q = 0; q < JOINT_COUNT; q++) {
         let n = 0;
         for (const sp of speeds) {
-          for (let t = 1; t < sp.length / JOINT_COUNT; t++) {
-            const v = sp[t * JOINT_COUNT + q]!;
+          for (let t = JOINT_COUNT + q; t < sp.length; t += JOINT_COUNT) {
+            const v = sp[t]!;
             if (v <= ENVELOPE_MAX_STEP) col[n++] = v;
           }
         }
@@ -278,10 +283,10 @@ export class JointSources {
       sp = new Float32Array(seg.length * JOINT_COUNT);
       for (let t = 1; t < seg.length; t++) {
         for (let q = 0; q < JOINT_COUNT; q++)
-          sp[t * JOINT_COUNT + q] = rotationStep(
-            seg.frames,
+          sp[t * JOINT_COUNT + q] = rotationVectorAngle(
             seg.frames,
             (t - 1) * FEATURE_SIZE + q * 3,
+            seg.frames,
             t * FEATURE_SIZE + q * 3,
           );
       }
@@ -289,9 +294,4 @@ export class JointSources {
     }
     return sp;
   }
-}
-
-/** Angle (rad) between two rotation vectors stored at a[oa..] and b[ob..]. */
-function rotationStep(a: ArrayLike<number>, b: ArrayLike<number>, oa: number, ob: number): number {
-  return rotationVectorAngle(a, oa, b, ob);
 }

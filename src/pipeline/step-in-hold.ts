@@ -1,14 +1,8 @@
-import { FEATURE_SIZE, isMeasured, JOINT_COUNT } from '../core/index.js';
+import { FEATURE_SIZE, JOINT_COUNT, measuredSlots } from '../core/index.js';
 import type { PreparedFrame } from './input-check.js';
-import { evidenceOf } from './measured-evidence.js';
 
 /** The longest a joint guessed as someone steps in keeps the idle motion's rotation (1 s at 30 fps). */
 export const STEP_IN_HOLD_FRAMES = 30;
-
-/** Per joint, the joints its rotation is read from: its bone's two ends (the root: SpineBase and hips). */
-const ROTATION_SOURCES: readonly (readonly number[])[] = Array.from({ length: JOINT_COUNT }, (_, j) =>
-  evidenceOf(j, null),
-);
 
 /**
  * As someone steps in, a joint the sensor only guesses is no pose to blend the avatar to: a hand guessed
@@ -33,18 +27,16 @@ export class StepInHold {
   /** Per joint, frames held so far (0: not held). */
   private readonly held = new Int32Array(JOINT_COUNT);
   private readonly rotations = new Float32Array(FEATURE_SIZE);
+  /** Per joint, 1 where its rotation's bone was measured this frame (measuredSlots). */
+  private readonly measured = new Uint8Array(JOINT_COUNT);
   /** The next tracked frame is the first after nobody (or the very first). */
   private stepIn = true;
 
+  /** Start over, or nobody tracked this frame: the next tracked one is a step-in. */
   reset(): void {
     this.held.fill(0);
     this.released.fill(0);
     this.stepIn = true;
-  }
-
-  /** Nobody tracked this frame: the next tracked one is a step-in. */
-  lost(): void {
-    this.reset();
   }
 
   /**
@@ -56,12 +48,12 @@ export class StepInHold {
     const f = this.buffers[this.turn]!;
     f.set(p.features);
     this.released.fill(0);
-    const c = p.confidence;
+    if (p.confidence) measuredSlots(p.confidence, this.measured);
+    else this.measured.fill(1);
     const first = this.stepIn;
     this.stepIn = false;
     for (let j = 0; j < JOINT_COUNT; j++) {
-      let guess = false;
-      if (c) for (const s of ROTATION_SOURCES[j]!) if (!isMeasured(c[s]!)) guess = true;
+      const guess = this.measured[j] === 0;
       const o = j * 3;
       if (first && guess && shown) {
         this.rotations[o] = shown[o]!;

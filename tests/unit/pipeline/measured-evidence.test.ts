@@ -7,6 +7,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { Recording } from '../../../src/core/recording/recording.js';
+import type { PartName } from '../../../src/core/skeleton/joints.js';
 import { J, JOINT_COUNT } from '../../../src/core/skeleton/joints.js';
 import { readRecording } from '../../../src/io/read-recording.js';
 import { loadModels } from '../../../src/models/load.js';
@@ -36,16 +37,22 @@ function withAnkleJump(
   return { ...rec, positions, confidence: conf };
 }
 
+let models: ReturnType<typeof loadModels> | undefined;
+/** The frames of the wave recording `r` (scored with the committed models) that flag any of `legs`. */
+async function legFrames(r: Recording, legs: readonly PartName[] = ['left_leg']): Promise<number> {
+  models ??= loadModels(fsModelSource(REPO_MODELS_DIR));
+  const { frames } = await scoreRecording(r, await models, DEFAULT_SETTINGS);
+  return frames.filter((o) => o.flaggedParts.some((q) => legs.includes(q))).length;
+}
+const waveRecording = (): Promise<Recording> => readRecording({ name: 'Ges01_wavehand.csv', data: TEXT });
+
 describe('pipeline: scores read only from measured joints', () => {
   it('replaces a leg whose tracked shin jumps across the other, not one whose inferred shin does', async () => {
     const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
-    const rec = await readRecording({ name: 'Ges01_wavehand.csv', data: TEXT });
+    const rec = await waveRecording();
     const from = 60;
     const to = 70;
-    const legFlagged = async (r: Recording): Promise<number> => {
-      const { frames } = await scoreRecording(r, models, DEFAULT_SETTINGS);
-      return frames.filter((o) => o.flaggedParts.includes('left_leg')).length;
-    };
+    const legFlagged = (r: Recording): Promise<number> => legFrames(r);
     expect(await legFlagged(rec)).toBe(0);
     expect(await legFlagged(withAnkleJump(rec, 1, from, to))).toBeGreaterThan(5);
     const inferred = withAnkleJump(rec, 0.5, from, to);
@@ -65,14 +72,10 @@ describe('pipeline: scores read only from measured joints', () => {
   });
 
   it('sees a crossing whose ankle behind is guessed once the measured ankle in front is past the midline', async () => {
-    const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
-    const rec = await readRecording({ name: 'Ges01_wavehand.csv', data: TEXT });
+    const rec = await waveRecording();
     const from = 60;
     const to = 70;
-    const flagged = async (r: Recording): Promise<number> => {
-      const { frames } = await scoreRecording(r, models, DEFAULT_SETTINGS);
-      return frames.filter((o) => o.flaggedParts.includes('left_leg') || o.flaggedParts.includes('right_leg')).length;
-    };
+    const flagged = (r: Recording): Promise<number> => legFrames(r, ['left_leg', 'right_leg']);
     /** Kinect guesses the right leg's knee, ankle and foot (behind the left) over the same frames. */
     const behindGuessed = (r: Recording): Recording => {
       const confidence = r.confidence.slice();

@@ -20,7 +20,7 @@ const wrist = (f: ArrayLike<number>): number[] => [0, 1, 2].map((a) => f[J.Wrist
 describe('StepInHold: a joint guessed as someone steps in keeps what the idle motion showed', () => {
   it('holds the guessed joint (and the bone it ends) at the shown rotation, and lets go once measured', () => {
     const h = new StepInHold();
-    h.lost();
+    h.reset();
     const first = h.apply(frame(1, [J.WristRight]), shown);
     // The wrist's rotation and the hand's (its bone starts at the wrist) rest on the guess.
     expect(wrist(first)).toEqual([0.25, 0.25, 0.25]);
@@ -41,7 +41,7 @@ describe('StepInHold: a joint guessed as someone steps in keeps what the idle mo
 
   it('holds no longer than STEP_IN_HOLD_FRAMES: a lasting guess is the sensor’s estimate of a hidden limb', () => {
     const h = new StepInHold();
-    h.lost();
+    h.reset();
     const held: number[] = [];
     for (let t = 0; t < STEP_IN_HOLD_FRAMES + 3; t++)
       held.push(h.apply(frame(1, [J.WristRight]), shown)[J.WristRight * 3]!);
@@ -51,7 +51,7 @@ describe('StepInHold: a joint guessed as someone steps in keeps what the idle mo
 
   it('holds nothing mid-session, nor before anything was shown', () => {
     const h = new StepInHold();
-    h.lost();
+    h.reset();
     h.apply(frame(1), shown);
     expect(wrist(h.apply(frame(2, [J.WristRight]), shown))).toEqual([2, 2, 2]);
     const fresh = new StepInHold();
