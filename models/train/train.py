@@ -423,6 +423,29 @@ DEVELOPMENT_NOTES = [
         "frames). The synthetic foot-lock test's foot now gives about 3 mm where its one segment reconnects, three times "
         "(path 0 -> 11 mm). The test split was not looked at."
     ),
+    (
+        "Guessed legs held apart, and legs that leave a replacement together (issue #18), validation and the training "
+        "split's real views only, adopted. (1) A leg joint whose bone the sensor only guessed (thigh, shin or foot) keeps "
+        "the rotation shown the frame before while the input would bring the ankles past -0.3 hip widths (the legs contact's"
+        " c: the edge of feet together), and blends to the input once measured or back apart (src/pipeline/guess-hold.ts, "
+        "which the step-in hold moved into): validation nod 200014 and face-touch 200027, a guessed ankle sliding in until "
+        "the feet nearly met, flagged output 25 and 29 -> 0; over validation 127 -> 67 (cross-legs 73 -> 67), cross-legs "
+        "foot slide 300 -> 379 mm (each release moves the held foot to where the sensor measures it), worst seam 1.000 and "
+        "worst foot slide 408 mm unchanged, the detector unchanged (its input is never held); real views unchanged. Limits "
+        "of -0.2, -0.3 and -0.4 measured the same flagged output; at -0.4 the worst foot slide was 417 mm. (2) A leg "
+        "replaced the frame before stays replaced, reported as held by the other leg's method, while the other still is "
+        "(keepLegsTogether in src/pipeline/frame-step.ts): in cross-legs the right leg went back to the operator while the "
+        "left stayed stored, and the avatar's shins crossed (c -0.25 -> +0.22) as the operator uncrossed. Validation flagged"
+        " output 67 -> 33, all in cross-legs frames 1081-1111, the start of a crossing whose ankle behind Kinect guessed, "
+        "before the detector flags the legs (a detector latency, not a composition); the BVH view's foot slide 224 -> 262 "
+        "mm, nothing else moved. The built-in nose scratch's foot slide 0 -> 33 mm (a held guessed foot released), the "
+        "crossing sample's 242 -> 245 mm. Tried first and dropped: scoring the legs contact on guessed ankles (both hips "
+        "measured): validation flagged output 127 -> 0, but the detector's false frames 203 -> 302 (it judged the operator "
+        "by a guess, which the joint definition forbids) and foot slide nod 0 -> 329, face-touch 0 -> 109 mm. Also dropped: "
+        "holding the guessed joints of a recording's first frame at the idle motion's first pose (a recording that starts "
+        "with someone in view): real views flagged output 209 -> 376, seams up to 12.6 times the p99. The test split was not"
+        " looked at."
+    ),
 ]
 
 

@@ -7,6 +7,7 @@ export {
   CONTACT_CHANNELS_DESCRIPTION,
   CONTACT_KINDS,
   CONTACT_SCORED_WITH,
+  anklesPassed,
   contactChannelRows,
   contactChannels,
 } from './features/contact-channels.js';

@@ -14,7 +14,7 @@ import { BLEND_MIN_SPEED, Inertializer, LimbRoots, RootBlender, composeEq1 } fro
 import { inverseScale, tauConnect, tauSimilar } from './connection.js';
 import { PartFlagger } from './flags.js';
 import { FOOT_LEGS, FootLock } from './foot-lock.js';
-import { StepInHold } from './step-in-hold.js';
+import { GuessHold } from './guess-hold.js';
 import { PoseHistory } from './history.js';
 import type { PreparedFrame } from './input-check.js';
 import { JointSources } from './joint-sources.js';
@@ -32,6 +32,8 @@ import { effectiveThresholds, validateSettings } from './settings.js';
  * foot was.
  */
 const LOCK_AFTER_BLEND = 0.1;
+const LEFT_LEG = PART_NAMES.indexOf('left_leg');
+const RIGHT_LEG = PART_NAMES.indexOf('right_leg');
 
 /** Milliseconds per stage (STAGES order) of the last step, when a clock is given (benchmarks). */
 export class StageTimer {
@@ -84,10 +86,12 @@ export class FrameStep {
   /** A replaced leg's foot stays where it stands while the operator's does (foot-lock.ts says why). */
   private readonly footLock = new FootLock();
   private readonly legActive = [false, false];
+  /** Per part, the methods holding it replaced: the flagger's state, a leg kept with the other (keepLegsTogether). */
+  private readonly partState = new Uint8Array(PART_COUNT);
   private readonly legOffsets = new Float32Array(JOINT_COUNT);
-  /** As someone steps in, a guessed joint keeps the idle motion's rotation (step-in-hold.ts says why). */
-  private readonly stepInHold = new StepInHold();
-  /** This frame's input as shown (StepInHold; null: nobody tracked). */
+  /** A guessed joint keeps what was shown at a step-in or where it would bring the legs together (guess-hold.ts). */
+  private readonly guessHold = new GuessHold();
+  /** This frame's input as shown (GuessHold; null: nobody tracked). */
   private shownInput: Float32Array | null = null;
   /** The recent output poses: what the selector and each new connection start from. */
   private readonly outputs: PoseHistory;
@@ -168,8 +172,9 @@ export class FrameStep {
     this.limbRoots.reset();
     this.rootBlend.reset();
     this.footLock.reset();
-    this.stepInHold.reset();
+    this.guessHold.reset();
     this.shownInput = null;
+    this.partState.fill(0);
     this.outputs.clear();
   }
 
@@ -211,8 +216,9 @@ export class FrameStep {
   private updateFlags(p: PreparedFrame | null, scores: Float32Array, baselineScores: Float32Array): void {
     if (!p) {
       this.flagger.reset();
+      this.partState.fill(0);
       this.sources.forgetInput();
-      this.stepInHold.reset();
+      this.guessHold.reset();
       this.shownInput = null;
       return;
     }
@@ -226,9 +232,10 @@ export class FrameStep {
       this.usesBaseline ? this.baselineRatio : null,
       s,
     );
+    this.keepLegsTogether();
     const shown = this.outputs.length ? this.outputs.get(0) : null;
-    this.shownInput = this.stepInHold.apply(p, shown);
-    this.sources.trackInput(this.shownInput, this.liveBlend, this.stepInHold.released);
+    this.shownInput = this.guessHold.apply(p, shown);
+    this.sources.trackInput(this.shownInput, this.liveBlend, this.guessHold.released);
   }
 
   /**
@@ -297,6 +304,22 @@ export class FrameStep {
     return pickSegment(probs, candidates, this.segment, this.settings.reselectMargin);
   }
 
+  /**
+   * A leg leaves a replacement only with the other. A stored leg beside the operator's own is a pose
+   * neither made, and it can cross them: in validation cross-legs the right leg went back to the operator
+   * while the left stayed replaced, and the avatar's shins crossed (the legs contact's c -0.25 -> +0.22)
+   * where the operator had just uncrossed. So a leg replaced the frame before stays replaced, held by the
+   * other's methods, while the other still is; a leg not replaced is never pulled in.
+   */
+  private keepLegsTogether(): void {
+    const st = this.partState;
+    const wasLeft = st[LEFT_LEG] !== 0;
+    const wasRight = st[RIGHT_LEG] !== 0;
+    st.set(this.flagger.state);
+    if (st[LEFT_LEG] && !st[RIGHT_LEG] && wasRight) st[RIGHT_LEG] = st[LEFT_LEG]!;
+    else if (st[RIGHT_LEG] && !st[LEFT_LEG] && wasLeft) st[LEFT_LEG] = st[RIGHT_LEG]!;
+  }
+
   /** 5. Composition (eq. 1), inertialization at every switch of a joint's source, planted feet; returns the root. */
   private compose(
     p: PreparedFrame | null,
@@ -308,7 +331,7 @@ export class FrameStep {
     const present = p !== null;
     const seg = this.segment === null ? null : this.segments[this.segment]!;
     const segFrame = seg ? seg.frames.subarray(this.tau * FEATURE_SIZE, (this.tau + 1) * FEATURE_SIZE) : null;
-    for (let q = 0; q < PART_COUNT; q++) this.partMask[q] = seg && (idle || this.flagger.state[q]) ? 1 : 0;
+    for (let q = 0; q < PART_COUNT; q++) this.partMask[q] = seg && (idle || this.partState[q]) ? 1 : 0;
     const input = this.shownInput; // null without a body (updateFlags)
     composeEq1(input ?? segFrame!, segFrame, this.partMask, this.target);
     this.limbRoots.apply(this.target, input, segFrame, this.partMask);
@@ -316,7 +339,7 @@ export class FrameStep {
     const edge = live !== null && i > 0 && present !== this.wasPresent;
     this.wasPresent = present;
     const src = this.sources;
-    const released = this.stepInHold.released; // all 0 without a body (reset)
+    const released = this.guessHold.released; // all 0 without a body (reset)
     src.switchSources(this.partMask, this.segment, this.tau, connectedAt, was, input, live, edge, released);
     this.limbRoots.applyToPrevious(src.sourcePrevious, src.switched, (j) => src.operatorPace(j));
     this.decideFootLocks(p, idle);
@@ -387,7 +410,7 @@ export class FrameStep {
     const partFlags = new Uint8Array(PART_COUNT);
     if (p) {
       jointFlags.set(this.flagger.jointFlags);
-      partFlags.set(this.flagger.state);
+      partFlags.set(this.partState);
     }
     const flaggedJoints: number[] = [];
     for (let j = 0; j < JOINT_COUNT; j++) if (jointFlags[j]) flaggedJoints.push(j);

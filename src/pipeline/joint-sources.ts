@@ -76,7 +76,7 @@ export class JointSources {
 
   /**
    * A tracked frame's input: its per-joint speed, and (live) which joints jumped. `released`: joints
-   * whose step-in hold ended this frame (StepInHold): their step to the input is no motion of the operator's.
+   * whose hold of a guess ended this frame (GuessHold): their step to the input is no motion of the operator's.
    */
   trackInput(f: Float32Array, live: LiveBlend | null, released: ArrayLike<number> | null = null): void {
     this.inputSpeedHead = (this.inputSpeedHead + 1) % ENVELOPE_FRAMES;
@@ -105,7 +105,7 @@ export class JointSources {
    * Sets every joint's source for this frame (segment where its part is masked, else the input) and
    * fills switched, sourcePrevious, envelope and timed for the joints that switch. `connectedAt` is the
    * segment frame a new connection was made at this frame (-1: none); `was` the segment and frame shown
-   * the frame before; `released` the joints whose step-in hold ended (StepInHold), blended like a jump.
+   * the frame before; `released` the joints whose hold of a guess ended (GuessHold), blended like a jump.
    */
   switchSources(
     partMask: Uint8Array,
@@ -138,7 +138,7 @@ export class JointSources {
         this.sourcePrevious[o] = input![o]!;
         this.sourcePrevious[o + 1] = input![o + 1]!;
         this.sourcePrevious[o + 2] = input![o + 2]!;
-        // A step-in hold's release: the input was held still, so the operator's fast pace, not its peak.
+        // A held guess's release: the input was held still, so the operator's fast pace, not its peak.
         this.envelope[j] = release && !this.jumped[j] ? this.paceCap(j, true) : this.inputPeak(j);
         continue;
       }

@@ -76,6 +76,15 @@ function dist(p: ArrayLike<number>, a: number, b: number): number {
   return Math.hypot(p[a * 3]! - p[b * 3]!, p[a * 3 + 1]! - p[b * 3 + 1]!, p[a * 3 + 2]! - p[b * 3 + 2]!);
 }
 
+/**
+ * The legs channel's c for a pose decoded by canonicalPose: how far the ankles have passed each other
+ * sideways, in hip widths (standing apart about -0.5 to -2.5, feet together -0.3 to -0.6, crossed 0.3-0.7).
+ */
+export function anklesPassed(p: ArrayLike<number>): number {
+  const hipWidth = p[J.HipLeft * 3]! - p[J.HipRight * 3]!;
+  return -(p[J.AnkleLeft * 3]! - p[J.AnkleRight * 3]!) / Math.max(hipWidth, 1e-6);
+}
+
 /** Writes the first `channels` (2 or 6) channels of the pose at features[offset..] to out[outOffset..]. */
 export function contactChannels(
   features: ArrayLike<number>,
@@ -97,9 +106,7 @@ export function contactChannels(
     );
   out[outOffset + 2] = Math.max(hip(J.HandLeft, J.WristLeft, J.HipLeft), crossed);
   out[outOffset + 3] = Math.max(hip(J.HandRight, J.WristRight, J.HipRight), crossed);
-  const hipWidth = p[J.HipLeft * 3]! - p[J.HipRight * 3]!;
-  const passed = -(p[J.AnkleLeft * 3]! - p[J.AnkleRight * 3]!) / Math.max(hipWidth, 1e-6);
-  const legs = sigmoid((passed - LEGS_CROSSED_AT) / LEGS_CROSSED_WIDTH);
+  const legs = sigmoid((anklesPassed(p) - LEGS_CROSSED_AT) / LEGS_CROSSED_WIDTH);
   out[outOffset + 4] = legs;
   out[outOffset + 5] = legs;
 }

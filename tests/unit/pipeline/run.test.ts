@@ -319,6 +319,50 @@ describe('pipeline methods', () => {
   });
 });
 
+describe('pipeline legs', () => {
+  /** Scores each leg's joints 2 (over the double's threshold of 1) while its frame is in the leg's span. */
+  class ScriptedLegs extends BentArmReliability {
+    frame = 0;
+    constructor(private readonly spans: Record<'left_leg' | 'right_leg', readonly [number, number]>) {
+      super();
+    }
+    override async score(windows: Float32Array, batch: number): Promise<Float32Array> {
+      const out = await super.score(windows, batch);
+      for (let b = 0; b < batch; b++, this.frame++) {
+        for (const part of ['left_leg', 'right_leg'] as const) {
+          const [from, to] = this.spans[part];
+          if (this.frame >= from && this.frame < to) for (const j of PART_JOINTS[part]) out[b * JOINT_COUNT + j] = 2;
+        }
+      }
+      return out;
+    }
+  }
+
+  it('lets a leg leave a replacement only with the other, and never pulls a live leg in', async () => {
+    const { rec } = noseScratchRecording(260, { start: 1000, reach: 15, hold: 10 }); // just standing
+    const run = async (spans: ConstructorParameters<typeof ScriptedLegs>[0]) => {
+      const m = { ...models(), reliability: new ScriptedLegs(spans) };
+      return (await scoreRecording(rec, m, DEFAULT_SETTINGS)).frames;
+    };
+    const LL = PART_NAMES.indexOf('left_leg');
+    const RL = PART_NAMES.indexOf('right_leg');
+    // Both legs flagged from frame 100; the right leg's scores fall at 130, the left's at 170.
+    const frames = await run({ left_leg: [100, 170], right_leg: [100, 130] });
+    for (let i = 101; i < 170; i++) {
+      expect(frames[i]!.partFlags[LL], `frame ${i}`).not.toBe(0);
+      // Kept with the left (held by the left's method), so the two are never half stored, half the operator's.
+      expect(frames[i]!.partFlags[RL], `frame ${i}`).toBe(frames[i]!.partFlags[LL]);
+      expect(frames[i]!.flaggedJoints.some((j) => JOINT_PART[j] === RL)).toBe(i < 130);
+    }
+    expect(frames[200]!.partFlags[LL]).toBe(0);
+    expect(frames[200]!.partFlags[RL]).toBe(0);
+    // A leg flagged alone stays alone: the live one is not pulled into the replacement.
+    const alone = await run({ left_leg: [100, 170], right_leg: [0, 0] });
+    expect(alone[150]!.partFlags[LL]).not.toBe(0);
+    expect(alone.every((f) => f.partFlags[RL] === 0)).toBe(true);
+  });
+});
+
 describe('pipeline idle fallback', () => {
   it("keeps the idle motion's hand for a hand guessed as someone steps in, and blends to it once measured", async () => {
     const { rec } = noseScratchRecording(240, { start: 1000, reach: 15, hold: 10 }); // just standing

@@ -1,0 +1,159 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { anklesPassed, canonicalPose, FEATURE_SIZE, J, JOINT_COUNT } from '../../../src/core/index.js';
+import { inputTrack, judgeOutput, OutputRecorder } from '../../../src/eval/output-quality/index.js';
+import { readRecording } from '../../../src/io/read-recording.js';
+import { loadModels } from '../../../src/models/load.js';
+import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
+import { scoreRecording } from '../../../src/pipeline/index.js';
+import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
+import { loadItem, planDataset } from '../../../src/training/dataset-plan.js';
+import { readLabanotation } from '../../../src/training/node/labanotation-files.js';
+import { GUESSED_LEGS_LIMIT, GuessHold, STEP_IN_HOLD_FRAMES } from '../../../src/pipeline/guess-hold.js';
+import type { PreparedFrame } from '../../../src/pipeline/input-check.js';
+import { featuresOf } from './pipeline-fixtures.js';
+
+/** A tracked frame whose features are all `v`, the joints in `guessed` only inferred (confidence 0.5). */
+function frame(v: number, guessed: readonly number[] = []): PreparedFrame {
+  const confidence = new Float32Array(JOINT_COUNT).fill(1);
+  for (const j of guessed) confidence[j] = 0.5;
+  return {
+    features: new Float32Array(FEATURE_SIZE).fill(v),
+    root: { position: [0, 0, 0], heading: 0 },
+    positions: new Float32Array(FEATURE_SIZE),
+    confidence,
+  };
+}
+const shown = new Float64Array(FEATURE_SIZE).fill(0.25);
+const wrist = (f: ArrayLike<number>): number[] => [0, 1, 2].map((a) => f[J.WristRight * 3 + a]!);
+
+describe('GuessHold: a joint guessed as someone steps in keeps what the idle motion showed', () => {
+  it('holds the guessed joint (and the bone it ends) at the shown rotation, and lets go once measured', () => {
+    const h = new GuessHold();
+    h.reset();
+    const first = h.apply(frame(1, [J.WristRight]), shown);
+    // The wrist's rotation and the hand's (its bone starts at the wrist) rest on the guess.
+    expect(wrist(first)).toEqual([0.25, 0.25, 0.25]);
+    expect(first[J.HandRight * 3]).toBe(0.25);
+    expect(first[J.ElbowRight * 3]).toBe(1);
+    expect(Array.from(h.released).some((r) => r)).toBe(false);
+    // Still guessed: still held.
+    expect(wrist(h.apply(frame(2, [J.WristRight]), shown))).toEqual([0.25, 0.25, 0.25]);
+    // Measured: the input, and marked for a blend from what was shown.
+    const back = h.apply(frame(3), shown);
+    expect(wrist(back)).toEqual([3, 3, 3]);
+    expect(h.released[J.WristRight]).toBe(1);
+    expect(h.released[J.HandRight]).toBe(1);
+    expect(h.released[J.ElbowRight]).toBe(0);
+    h.apply(frame(4), shown);
+    expect(h.released[J.WristRight]).toBe(0);
+  });
+
+  it('holds no longer than STEP_IN_HOLD_FRAMES: a lasting guess is the sensor’s estimate of a hidden limb', () => {
+    const h = new GuessHold();
+    h.reset();
+    const held: number[] = [];
+    for (let t = 0; t < STEP_IN_HOLD_FRAMES + 3; t++)
+      held.push(h.apply(frame(1, [J.WristRight]), shown)[J.WristRight * 3]!);
+    expect(held.slice(0, STEP_IN_HOLD_FRAMES)).toEqual(Array(STEP_IN_HOLD_FRAMES).fill(0.25));
+    expect(held.slice(STEP_IN_HOLD_FRAMES)).toEqual([1, 1, 1]);
+  });
+
+  it('holds nothing mid-session, nor before anything was shown', () => {
+    const h = new GuessHold();
+    h.reset();
+    h.apply(frame(1), shown);
+    expect(wrist(h.apply(frame(2, [J.WristRight]), shown))).toEqual([2, 2, 2]);
+    const fresh = new GuessHold();
+    expect(wrist(fresh.apply(frame(1, [J.WristRight]), null))).toEqual([1, 1, 1]);
+  });
+
+  it('returns each frame in its own buffer, so the frame before stays as it was', () => {
+    const h = new GuessHold();
+    const a = h.apply(frame(1), shown);
+    const b = h.apply(frame(2), shown);
+    expect(a[0]).toBe(1);
+    expect(b[0]).toBe(2);
+  });
+});
+
+describe('GuessHold: guessed leg joints that would show the legs together keep what was shown', () => {
+  const text = readFileSync(
+    new URL('../../../public/samples/labanotation/Ges01_wavehand.csv', import.meta.url),
+    'utf8',
+  );
+  /** Frame 60 of a real Kinect v2 recording, its left ankle and foot moved `dx` m sideways, `guessed` inferred. */
+  async function legFrame(dx: number, guessed: readonly number[]): Promise<PreparedFrame> {
+    const rec = await readRecording({ name: 'Ges01_wavehand.csv', data: text });
+    const one = { ...rec, frameCount: 1, positions: rec.positions.slice(60 * 75, 61 * 75) };
+    for (const j of [J.AnkleLeft, J.FootLeft]) one.positions[j * 3]! -= dx;
+    const confidence = new Float32Array(JOINT_COUNT).fill(1);
+    for (const j of guessed) confidence[j] = 0.5;
+    return {
+      features: featuresOf(one),
+      root: { position: [0, 0, 0], heading: 0 },
+      positions: one.positions,
+      confidence,
+    };
+  }
+  const passed = (f: ArrayLike<number>): number => anklesPassed(canonicalPose(f, 0, new Float64Array(FEATURE_SIZE)));
+  const slots = [J.AnkleLeft, J.FootLeft];
+  const rotations = (f: ArrayLike<number>): number[] => slots.flatMap((j) => [0, 1, 2].map((a) => f[j * 3 + a]!));
+
+  it('holds a guessed shin sliding in towards the other, and lets go once it is measured', async () => {
+    const apart = await legFrame(0, []);
+    const together = await legFrame(0.15, [J.AnkleLeft, J.FootLeft]);
+    // The frame is real: apart, the ankles stand well clear; the guess brings them past the limit.
+    expect(passed(apart.features)).toBeLessThan(GUESSED_LEGS_LIMIT - 0.1);
+    expect(passed(together.features)).toBeGreaterThan(GUESSED_LEGS_LIMIT);
+    const h = new GuessHold();
+    h.apply(apart, null); // not a step-in any more
+    const shown = apart.features;
+    const held = h.apply(together, shown);
+    expect(rotations(held)).toEqual(rotations(shown));
+    expect(passed(held)).toBeLessThan(GUESSED_LEGS_LIMIT);
+    // The measured thigh is the operator's (only guessed bones are held).
+    expect(held[J.KneeLeft * 3]).toBe(together.features[J.KneeLeft * 3]);
+    expect(rotations(h.apply(together, held))).toEqual(rotations(shown));
+    // Measured in the same place: the detector's to judge, shown as it is, and blended from the hold.
+    const measured = await legFrame(0.15, []);
+    expect(rotations(h.apply(measured, held))).toEqual(rotations(measured.features));
+    for (const j of slots) expect(h.released[j]).toBe(1);
+  });
+
+  it('holds nothing for a guess that keeps the feet apart, nor for legs measured together', async () => {
+    const h = new GuessHold();
+    const apart = await legFrame(0, []);
+    h.apply(apart, null);
+    const guessedApart = await legFrame(0.02, [J.AnkleLeft, J.FootLeft]);
+    expect(rotations(h.apply(guessedApart, apart.features))).toEqual(rotations(guessedApart.features));
+    const measuredTogether = await legFrame(0.15, []);
+    expect(rotations(h.apply(measuredTogether, apart.features))).toEqual(rotations(measuredTogether.features));
+    expect(Array.from(h.released).some((r) => r)).toBe(false);
+  });
+});
+
+describe('GuessHold on the validation nod (committed models)', () => {
+  it('does not show a guessed ankle sliding in to the other, which our own detector read as a crossing', async () => {
+    // Kinect guesses the left ankle and foot over frames 1506-1520 and slides them in until the feet
+    // nearly meet (c -0.59 -> -0.10); shown as guessed, 25 output frames were flagged for the legs.
+    const item = planDataset(false).find((i) => i.name === 'synth/validation/nod/200014')!;
+    const rec = (await loadItem(item, readLabanotation)).recording;
+    const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
+    const s = { ...DEFAULT_SETTINGS, method: 'proposed' as const };
+    const recorder = new OutputRecorder(rec);
+    const shown: number[] = [];
+    const scratch = new Float64Array(FEATURE_SIZE);
+    await scoreRecording(rec, models, s, (f) => {
+      recorder.add(f);
+      shown.push(anklesPassed(canonicalPose(f.features, 0, scratch)));
+    });
+    const input = featuresOf(rec);
+    const inputPassed = (t: number): number => anklesPassed(canonicalPose(input, t * FEATURE_SIZE, scratch));
+    expect(Math.max(...[1510, 1514, 1518].map(inputPassed))).toBeGreaterThan(GUESSED_LEGS_LIMIT);
+    for (let t = 1500; t < 1530; t++) expect(shown[t], `frame ${t}`).toBeLessThan(GUESSED_LEGS_LIMIT);
+    const judged = await judgeOutput(inputTrack(rec), recorder.finish(), models, s);
+    expect(judged.summary.flaggedFrames).toBe(0);
+    expect(judged.summary.worstSeamStepRatio).toBeLessThanOrEqual(1.0005);
+  });
+});
