@@ -446,6 +446,22 @@ DEVELOPMENT_NOTES = [
         "with someone in view): real views flagged output 209 -> 376, seams up to 12.6 times the p99. The test split was not"
         " looked at."
     ),
+    (
+        "Limb roots flag nothing (issue #18), validation and the training split's real views only, adopted. A limb root (the"
+        " pelvis or clavicle bone: HipLeft, HipRight, ShoulderLeft, ShoulderRight) no longer flags its limb, and every "
+        "evaluation's frame score (src/eval/frame-score.ts) and the output judge's ratio read the same joints (flagsItsPart "
+        "in src/pipeline/flags.ts): a replaced limb keeps the operator's own limb root (LimbRoots), so replacing it for that"
+        " score could not change what was scored. The cue: the worst foot slide, 408 mm in nose scratch 200026, came from "
+        "both legs flagged by HipLeft and HipRight alone (1.0 to 2.4 times their thresholds; knees, ankles and feet under "
+        "0.2), the pelvis bones being read in a body frame whose up is the spine, which the scratch's upper-body lean turns."
+        " Validation: the detector's false frames 203 -> 199 with none caught fewer (5,577), worst foot slide 408 -> 379 mm "
+        "(now cross-legs), flagged output 33, seams and interpenetration unchanged; real views unchanged. The hips alone "
+        "measured the same as all four roots; all four were kept, the clavicle being held by LimbRoots too. Tried and not "
+        "adopted: reading a rotation's evidence from the bone it turns from as well (a slot's local rotation is taken in its"
+        " parent bone's frame, which its grandparent joint places): validation unchanged, real views replaced 229 -> 220 of "
+        "1,865 frames, but their flagged output 209 -> 231 (the Kinect v1 view's first second showed the sensor's guessed "
+        "legs, which a false flag had replaced). The test split was not looked at."
+    ),
 ]
 
 

@@ -1,4 +1,5 @@
 import { JOINT_COUNT, JOINT_PART, PART_COUNT } from '../core/index.js';
+import { flagsItsPart } from '../pipeline/index.js';
 
 /**
  * THE frame score of every evaluation (CLI `eval`, the app's evaluation view, the model card): the
@@ -8,6 +9,8 @@ import { JOINT_COUNT, JOINT_PART, PART_COUNT } from '../core/index.js';
  *
  * so a frame is flagged at operating threshold k when some joint reaches k times its own threshold
  * (k = 1: the thresholds as calibrated). A frame is inappropriate when any body part is, hence the max.
+ * The max runs over the joints that can flag their part (flagsItsPart: not the limb roots, which a
+ * replacement keeps as the operator's), so an evaluation counts what the pipeline would replace.
  * Frames whose scores are NaN (nobody tracked, or no scores yet) stay NaN and are left out of the metrics.
  */
 export function frameScores(jointScores: ArrayLike<number>, thresholds: ArrayLike<number>): Float32Array {
@@ -17,6 +20,7 @@ export function frameScores(jointScores: ArrayLike<number>, thresholds: ArrayLik
   for (let f = 0; f < n; f++) {
     let best = -Infinity;
     for (let j = 0; j < JOINT_COUNT; j++) {
+      if (!flagsItsPart(j)) continue;
       const v = jointScores[f * JOINT_COUNT + j]! / thresholds[j]!;
       if (Number.isNaN(v)) {
         best = NaN;
@@ -36,6 +40,7 @@ export function partScores(jointScores: ArrayLike<number>, thresholds: ArrayLike
   const out = new Float32Array(n * PART_COUNT).fill(-Infinity);
   for (let f = 0; f < n; f++) {
     for (let j = 0; j < JOINT_COUNT; j++) {
+      if (!flagsItsPart(j)) continue;
       const k = f * PART_COUNT + JOINT_PART[j]!;
       const v = jointScores[f * JOINT_COUNT + j]! / thresholds[j]!;
       if (Number.isNaN(v) || Number.isNaN(out[k]!)) out[k] = NaN;

@@ -1,10 +1,25 @@
 import { JOINT_COUNT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../core/index.js';
+import { LIMB_ROOTS } from './compose.js';
 
 /** Which method raised a flag (bits; the app's score track uses the same values). */
 export const FLAG_PROPOSED = 1;
 export const FLAG_BASELINE = 2;
 
-const PART_JOINT_LIST: readonly (readonly number[])[] = PART_NAMES.map((p) => PART_JOINTS[p]);
+/**
+ * A limb root (the pelvis or clavicle bone: HipLeft, HipRight, ShoulderLeft, ShoulderRight) flags nothing.
+ * A replaced limb keeps the operator's own limb root (compose.ts LimbRoots), so replacing the limb for it
+ * cannot change what was scored, and only swaps the rest of the limb for no reason. The pelvis bone is
+ * read in the body frame, whose up is the spine: a lean of the upper body turns it, and during a nose
+ * scratch the hips' scores flagged both legs, whose replacement slid a foot 408 mm (validation 200026).
+ * Their scores are still computed and shown.
+ */
+const FLAGS_NOTHING: ReadonlySet<number> = new Set(LIMB_ROOTS.map((r) => r.root));
+/** Whether joint j's score can flag its part (every evaluation's frame score reads the same joints). */
+export const flagsItsPart = (j: number): boolean => !FLAGS_NOTHING.has(j);
+/** Per part, the joints whose scores flag it. */
+const PART_JOINT_LIST: readonly (readonly number[])[] = PART_NAMES.map((p) =>
+  PART_JOINTS[p].filter((j) => !FLAGS_NOTHING.has(j)),
+);
 
 export interface FlagSettings {
   hysteresisEnter: number;
@@ -14,7 +29,7 @@ export interface FlagSettings {
 
 /**
  * Scores -> flagged joints -> flagged parts, exactly:
- * - a joint is flagged by a method when its score / threshold >= enter;
+ * - a joint is flagged by a method when its score / threshold >= enter (never a limb root: FLAGS_NOTHING);
  * - a live part becomes flagged when any of its joints is flagged by a method in use, once it has been
  *   live for at least minDwell frames;
  * - a flagged part becomes live when every joint's score / threshold is below exit for every method in
@@ -51,6 +66,10 @@ export class PartFlagger {
     const exit = s.hysteresisExit;
     for (let j = 0; j < JOINT_COUNT; j++) {
       let bits = 0;
+      if (FLAGS_NOTHING.has(j)) {
+        this.jointFlags[j] = 0;
+        continue;
+      }
       if (proposed && proposed[j]! >= enter) bits |= FLAG_PROPOSED;
       if (baseline && baseline[j]! >= enter) bits |= FLAG_BASELINE;
       this.jointFlags[j] = bits;

@@ -1,6 +1,12 @@
 import { FEATURE_SIZE, JOINT_COUNT } from '../../core/index.js';
 import type { Models } from '../../models/index.js';
-import { effectiveThresholds, type PipelineSettings, type ScoreOptions, scoreRecording } from '../../pipeline/index.js';
+import {
+  effectiveThresholds,
+  flagsItsPart,
+  type PipelineSettings,
+  type ScoreOptions,
+  scoreRecording,
+} from '../../pipeline/index.js';
 import type { OutputTrack } from './tracks.js';
 
 /**
@@ -33,7 +39,7 @@ export async function outputFlags(
     (f) => {
       if (f.flaggedParts.length) flagged[f.i] = 1;
       let r = 0;
-      for (let j = 0; j < JOINT_COUNT; j++) r = Math.max(r, f.scores[j]! / thr[j]!);
+      for (let j = 0; j < JOINT_COUNT; j++) if (flagsItsPart(j)) r = Math.max(r, f.scores[j]! / thr[j]!);
       ratio[f.i] = r;
     },
     options.lookahead !== undefined ? { lookahead: options.lookahead } : {},

@@ -115,6 +115,16 @@ describe('frame score', () => {
     expect(() => frameScores(scores, new Float32Array(JOINT_COUNT))).toThrow(/must be > 0/);
   });
 
+  it('reads only the joints that can flag their part: a limb root over its threshold is no flagged frame', () => {
+    const thresholds = new Float32Array(JOINT_COUNT).fill(1);
+    const scores = new Float32Array(JOINT_COUNT).fill(0.5);
+    for (const j of [J.HipLeft, J.HipRight, J.ShoulderLeft, J.ShoulderRight]) scores[j] = 9;
+    expect(frameScores(scores, thresholds)[0]).toBe(0.5);
+    expect(partScores(scores, thresholds)[PART_NAMES.indexOf('left_leg')]).toBe(0.5);
+    scores[J.KneeLeft] = 3;
+    expect(frameScores(scores, thresholds)[0]).toBe(3);
+  });
+
   it('evaluates scores at a threshold, leaving unscored frames out', () => {
     const { summary, roc } = evaluateScores([NaN, 0.5, 1.5, 2, 0.9, 1], [1, 0, 1, 1, 1, 0], 1);
     expect(summary).toEqual({

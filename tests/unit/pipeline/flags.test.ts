@@ -1,6 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { J, JOINT_COUNT, PART_NAMES } from '../../../src/core/skeleton/joints.js';
-import { FLAG_BASELINE, FLAG_PROPOSED, PartFlagger, methodsOf } from '../../../src/pipeline/flags.js';
+import { loadModels } from '../../../src/models/load.js';
+import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
+import { effectiveThresholds, scoreRecording } from '../../../src/pipeline/index.js';
+import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
+import { loadItem, planDataset } from '../../../src/training/dataset-plan.js';
+import { readLabanotation } from '../../../src/training/node/labanotation-files.js';
+import { J, JOINT_COUNT, JOINT_NAMES, PART_NAMES } from '../../../src/core/skeleton/joints.js';
+import { FLAG_BASELINE, FLAG_PROPOSED, PartFlagger, flagsItsPart, methodsOf } from '../../../src/pipeline/flags.js';
 
 const S = { hysteresisEnter: 1, hysteresisExit: 0.8, minDwellFrames: 4 };
 const RA = PART_NAMES.indexOf('right_arm');
@@ -20,6 +26,23 @@ function feed(values: number[], settings = S): number[] {
 }
 
 describe('flags: joints -> parts with hysteresis and dwell', () => {
+  it('never flags a limb for its root (the pelvis or clavicle bone a replacement keeps as the operator’s)', () => {
+    for (const root of [J.HipLeft, J.HipRight, J.ShoulderLeft, J.ShoulderRight]) {
+      const f = new PartFlagger();
+      f.update(ratios(root, 5), ratios(root, 5), S);
+      expect(f.anyFlagged(), JOINT_NAMES[root]).toBe(false);
+      expect(f.jointFlags[root]).toBe(0);
+      expect(flagsItsPart(root)).toBe(false);
+    }
+    const f = new PartFlagger();
+    f.update(ratios(J.KneeLeft, 5), null, S);
+    expect(f.state[PART_NAMES.indexOf('left_leg')]).toBe(FLAG_PROPOSED);
+    // A root over the exit does not hold its limb either: the knee's own scores decide.
+    const r = ratios(J.HipLeft, 5);
+    for (let i = 0; i < S.minDwellFrames; i++) f.update(r, null, S);
+    expect(f.state[PART_NAMES.indexOf('left_leg')]).toBe(0);
+  });
+
   it('flags a part as soon as one of its joints reaches the threshold, and only that part', () => {
     const f = new PartFlagger();
     f.update(ratios(J.HandRight, 1), null, S);
@@ -55,5 +78,28 @@ describe('flags: joints -> parts with hysteresis and dwell', () => {
     const g = new PartFlagger();
     g.update(null, ratios(J.Head, 0.2), S);
     expect(g.anyFlagged()).toBe(false);
+  });
+});
+
+describe('flags on the validation nose scratch (committed models)', () => {
+  it('leaves the legs to the operator while the hips’ scores rise with the upper body’s lean', async () => {
+    // Validation 200026: the pelvis bones, read in a body frame whose up is the spine, scored over their
+    // thresholds during the scratch and flagged both legs; their replacement slid a foot 408 mm.
+    const item = planDataset(false).find((i) => i.name === 'synth/validation/nose-scratch/200026')!;
+    const rec = (await loadItem(item, readLabanotation)).recording;
+    const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
+    const s = { ...DEFAULT_SETTINGS, method: 'proposed' as const };
+    const thr = effectiveThresholds(s, models.thresholds.joint);
+    let hipsOver = 0;
+    let legs = 0;
+    let arm = 0;
+    await scoreRecording(rec, models, s, (f) => {
+      if (f.scores[J.HipLeft]! >= thr[J.HipLeft]! || f.scores[J.HipRight]! >= thr[J.HipRight]!) hipsOver++;
+      if (f.flaggedParts.some((p) => p.endsWith('_leg'))) legs++;
+      if (f.flaggedParts.includes('left_arm')) arm++;
+    });
+    expect(hipsOver).toBeGreaterThan(20);
+    expect(legs).toBe(0);
+    expect(arm).toBeGreaterThan(20); // the scratch itself is still replaced
   });
 });
