@@ -6,7 +6,7 @@ import type { StringKey } from '../i18n/strings.js';
 import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/index.js';
 import { OUTPUT_MEASURES } from '../../eval/index.js';
 import { METHOD_COLOURS, ratioIndex, ratioLut, segmentColour } from './colour.js';
-import { columnFrames, outputLaneColumns } from './output-lane.js';
+import { columnFrames, outputLaneColumns, outputLaneRatio } from './output-lane.js';
 import { installTimelineZoom } from '../playback/timeline-input.js';
 import { tickStepFrames, timelineView, visibleFrames, type TimelineView } from '../playback/timeline-zoom.js';
 
@@ -477,7 +477,7 @@ export class TimelineStrip {
     for (let col = 0; col < cols; col++) {
       const v = best[col]!;
       const k = col * 4;
-      const li = v < 0 ? -1 : ratioIndex(v) * 3;
+      const li = v < 0 ? -1 : ratioIndex(outputLaneRatio(v)) * 3;
       img.data[k] = li < 0 ? un[0] : lut[li]!;
       img.data[k + 1] = li < 0 ? un[1] : lut[li + 1]!;
       img.data[k + 2] = li < 0 ? un[2] : lut[li + 2]!;

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { outputLaneColumns } from '../../../../src/app/panel/output-lane.js';
+import { ratioRgb } from '../../../../src/app/panel/colour.js';
+import { AT_LIMIT, outputLaneColumns, outputLaneRatio } from '../../../../src/app/panel/output-lane.js';
 
 describe('the output lane', () => {
   it('shows each column the worst frame under it, so a one-frame seam is never averaged away', () => {
@@ -26,5 +27,17 @@ describe('the output lane', () => {
 
   it('has nothing to show without a judged output', () => {
     expect(Array.from(outputLaneColumns(new Float32Array(0), 0, 10, 4, 10))).toEqual([-1, -1, -1, -1]);
+  });
+
+  it('shows a goal met at its limit in amber, and only a score past it in the red of a threshold crossed', () => {
+    const amber = ratioRgb(0.999);
+    expect(ratioRgb(outputLaneRatio(1))).toEqual(amber);
+    expect(ratioRgb(outputLaneRatio(1.0003))).toEqual(amber); // a seam at the limit, float rounding
+    expect(ratioRgb(outputLaneRatio(0.5))).toEqual(ratioRgb(0.5));
+    const past = ratioRgb(outputLaneRatio(AT_LIMIT + 0.01));
+    expect(past).toEqual(ratioRgb(1.01));
+    expect(past).not.toEqual(amber);
+    // The input's scale itself is untouched: a joint at exactly its threshold is red.
+    expect(ratioRgb(1)).not.toEqual(amber);
   });
 });
