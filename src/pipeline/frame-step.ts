@@ -257,7 +257,7 @@ export class FrameStep {
       // A part replaced on its own never plays a wave, point, bow or guide the operator is not making.
       const candidates = idle
         ? this.idleSegments
-        : this.addressing.allowed(this.allSegments, this.flagger.state, p!.features);
+        : this.addressing.allowed(this.allSegments, this.partState, p!.features);
       const k = await this.select(candidates, p, i);
       if (k === this.segment && this.tau + 1 < this.segments[k]!.length) {
         this.tau++;

@@ -33,7 +33,10 @@ export interface FrameOutput {
   baselineScores: Float32Array;
   /** Per joint, FLAG_PROPOSED | FLAG_BASELINE of the methods in use that flag it. */
   jointFlags: Uint8Array;
-  /** Per part (PART_NAMES order), the methods holding it flagged (after hysteresis and dwell); 0 = live. */
+  /**
+   * Per part (PART_NAMES order), the methods holding it flagged (after hysteresis and dwell; a leg kept
+   * replaced with the other, FrameStep.keepLegsTogether, reports the other's); 0 = live.
+   */
   partFlags: Uint8Array;
   flaggedJoints: number[];
   flaggedParts: PartName[];

@@ -1,10 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { loadModels } from '../../../src/models/load.js';
-import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
+import { validationCase } from './validation-case.js';
 import { effectiveThresholds, scoreRecording } from '../../../src/pipeline/index.js';
-import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
-import { loadItem, planDataset } from '../../../src/training/dataset-plan.js';
-import { readLabanotation } from '../../../src/training/node/labanotation-files.js';
 import { J, JOINT_COUNT, JOINT_NAMES, PART_NAMES } from '../../../src/core/skeleton/joints.js';
 import { FLAG_BASELINE, FLAG_PROPOSED, PartFlagger, flagsItsPart, methodsOf } from '../../../src/pipeline/flags.js';
 
@@ -85,10 +81,7 @@ describe('flags on the validation nose scratch (committed models)', () => {
   it('leaves the legs to the operator while the hips’ scores rise with the upper body’s lean', async () => {
     // Validation 200026: the pelvis bones, read in a body frame whose up is the spine, scored over their
     // thresholds during the scratch and flagged both legs; their replacement slid a foot 408 mm.
-    const item = planDataset(false).find((i) => i.name === 'synth/validation/nose-scratch/200026')!;
-    const rec = (await loadItem(item, readLabanotation)).recording;
-    const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
-    const s = { ...DEFAULT_SETTINGS, method: 'proposed' as const };
+    const { rec, models, settings: s } = await validationCase('synth/validation/nose-scratch/200026');
     const thr = effectiveThresholds(s, models.thresholds.joint);
     let hipsOver = 0;
     let legs = 0;

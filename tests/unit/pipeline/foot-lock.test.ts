@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { validationCase } from './validation-case.js';
 import {
   angleBetween,
   decodePose,
@@ -25,10 +26,6 @@ import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 import { FPS, OneSegmentSelector, positionsOf, standingFeatures, testRecording } from './pipeline-fixtures.js';
 import { FootLock, RunningBoneLengths } from '../../../src/pipeline/foot-lock.js';
 import { judgeMotion } from '../../../src/eval/output-quality/judge.js';
-import { loadModels } from '../../../src/models/load.js';
-import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
-import { loadItem, planDataset } from '../../../src/training/dataset-plan.js';
-import { readLabanotation } from '../../../src/training/node/labanotation-files.js';
 
 const ROOT: RootTransform = { position: [0, 0.95, 0], heading: 0 };
 const LEFT_ONLY = [true, false];
@@ -370,10 +367,7 @@ describe('FootLock on the validation crossing (committed models)', () => {
     // Legs replaced through a crossing whose ankle behind Kinect guesses, the bow segment playing them
     // reconnecting at its end under a held foot: the lock's pace was read from the pose given before the
     // inertializer took the correction in, and a knee turned 0.057 rad in one frame (1.64 of its p99).
-    const item = planDataset(false).find((i) => i.name === 'synth/validation/cross-legs/200034')!;
-    const rec = (await loadItem(item, readLabanotation)).recording;
-    const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
-    const s = { ...DEFAULT_SETTINGS, method: 'proposed' as const };
+    const { rec, models, settings: s } = await validationCase('synth/validation/cross-legs/200034');
     const recorder = new OutputRecorder(rec);
     await scoreRecording(rec, models, s, (f) => recorder.add(f));
     const judged = judgeMotion(inputTrack(rec), recorder.finish(), models.library.segments);

@@ -1,14 +1,10 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { validationCase } from './validation-case.js';
 import { anklesPassed, canonicalPose, FEATURE_SIZE, J, JOINT_COUNT } from '../../../src/core/index.js';
 import { inputTrack, judgeOutput, OutputRecorder } from '../../../src/eval/output-quality/index.js';
 import { readRecording } from '../../../src/io/read-recording.js';
-import { loadModels } from '../../../src/models/load.js';
-import { REPO_MODELS_DIR, fsModelSource } from '../../../src/models/node/fs-source.js';
 import { scoreRecording } from '../../../src/pipeline/index.js';
-import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
-import { loadItem, planDataset } from '../../../src/training/dataset-plan.js';
-import { readLabanotation } from '../../../src/training/node/labanotation-files.js';
 import { GUESSED_LEGS_LIMIT, GuessHold, STEP_IN_HOLD_FRAMES } from '../../../src/pipeline/guess-hold.js';
 import type { PreparedFrame } from '../../../src/pipeline/input-check.js';
 import { featuresOf } from './pipeline-fixtures.js';
@@ -137,10 +133,7 @@ describe('GuessHold on the validation nod (committed models)', () => {
   it('does not show a guessed ankle sliding in to the other, which our own detector read as a crossing', async () => {
     // Kinect guesses the left ankle and foot over frames 1506-1520 and slides them in until the feet
     // nearly meet (c -0.59 -> -0.10); shown as guessed, 25 output frames were flagged for the legs.
-    const item = planDataset(false).find((i) => i.name === 'synth/validation/nod/200014')!;
-    const rec = (await loadItem(item, readLabanotation)).recording;
-    const models = await loadModels(fsModelSource(REPO_MODELS_DIR));
-    const s = { ...DEFAULT_SETTINGS, method: 'proposed' as const };
+    const { rec, models, settings: s } = await validationCase('synth/validation/nod/200014');
     const recorder = new OutputRecorder(rec);
     const shown: number[] = [];
     const scratch = new Float64Array(FEATURE_SIZE);
