@@ -462,6 +462,23 @@ DEVELOPMENT_NOTES = [
         "1,865 frames, but their flagged output 209 -> 231 (the Kinect v1 view's first second showed the sensor's guessed "
         "legs, which a false flag had replaced). The test split was not looked at."
     ),
+    (
+        "The step-in hold gated on a turned-over guess (issue #18), validation and the training split's real views only, "
+        "adopted. The real views had never been scored with someone stepping in (each recording starts with its person in "
+        "view), so each was also scored after 1 s of nobody (the idle motion playing first, as on the store display). There "
+        "the step-in hold held a reader's placed joints (the BVH view's hands along the forearm, the Kinect v1 and webcam "
+        "views' hand tips), which stay \"guessed\" for good, for its whole second, and each then turned to the input by "
+        "itself: worst seam 12.6 times that joint's own p99 step (training views 12.6, validation's real views 12.6, as-"
+        "kinect1 and as-webcam 4.06). Without the hold the seams were within p99 but the training views' flagged output rose"
+        " 167 -> 242. Adopted: a joint guessed at the step-in is held only when it is more than 1 rad from what the idle "
+        "motion showed (turned over: validation 200023's upside-down hand was 2.9 rad away): with someone stepping in, "
+        "training views worst seam 12.6 -> 1.000, flagged output 167 -> 161; validation's real views worst seam 12.6 -> "
+        "1.000, flagged output 0. Scored from their first frame as before, nothing moved on validation (flagged output 33, "
+        "worst seam 1.000, 200023 still held) nor on the real views. Also measured with the step-in, not adopted: a "
+        "rotation's evidence from its grandparent joint too, training views flagged output 167 -> 269 (replaced 229 -> 220)."
+        " With the step-in the training views' worst foot slide reads 445 mm (the mirror view; 114 mm from its first frame),"
+        " the same with the hold or without it: left open. The test split was not looked at."
+    ),
 ]
 
 

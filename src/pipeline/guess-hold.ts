@@ -1,8 +1,26 @@
-import { anklesPassed, canonicalPose, FEATURE_SIZE, J, JOINT_COUNT, measuredSlots } from '../core/index.js';
+import {
+  anklesPassed,
+  canonicalPose,
+  FEATURE_SIZE,
+  J,
+  JOINT_COUNT,
+  measuredSlots,
+  rotationVectorAngle,
+} from '../core/index.js';
 import type { PreparedFrame } from './input-check.js';
 
 /** The longest a joint guessed as someone steps in keeps the idle motion's rotation (1 s at 30 fps). */
 export const STEP_IN_HOLD_FRAMES = 30;
+/**
+ * How far (rad) a joint guessed at a step-in must be from what the idle motion showed to be held: a guess
+ * turned over (the upside-down hand was 2.9 rad away), not a placed one near it. A reader's placed joint (a
+ * BVH rig's hand along the forearm, Kinect v1's and the webcam's hand tips) stays "guessed" for good, so it
+ * was held the whole second and then turned to the input by itself, 4 to 12.6 times that joint's own 99th
+ * percentile step (the real Kinect views with someone stepping in after 1 s of nobody; validation's as
+ * well as training's). With this gate those seams are within the operator's p99 again and the upside-down
+ * hand is still held.
+ */
+export const STEP_IN_FLIP = 1;
 
 /**
  * The closest a guess may bring the ankles sideways (the legs contact's c, in hip widths; contact-channels.ts):
@@ -27,7 +45,7 @@ const LEGS = 2;
  *   way from the idle motion (validation gesture 200023: the one frame of an arm in the torso, and 27
  *   frames our own detector flagged). So a joint whose rotation rests on a guessed joint in the first frame
  *   after nobody was tracked keeps what the idle motion showed, while it stays guessed (at most
- *   STEP_IN_HOLD_FRAMES frames).
+ *   STEP_IN_HOLD_FRAMES frames), when the guess is turned over from it (STEP_IN_FLIP).
  * - Legs the guess brings together. Kinect guesses a hidden ankle, and the guess wanders: during a nod it slid
  *   one ankle in until the feet nearly met, which our own detector on the output reads as a crossing
  *   (validation: 54 of the 127 output frames it flagged). While a leg joint is guessed and the input would
@@ -82,7 +100,8 @@ export class GuessHold {
     this.stepIn = false;
     for (let j = 0; j < JOINT_COUNT; j++) {
       const guess = this.measured[j] === 0;
-      if (first && guess && shown) this.start(j, STEP_IN, shown);
+      if (first && guess && shown && rotationVectorAngle(shown, j * 3, f, j * 3) > STEP_IN_FLIP)
+        this.start(j, STEP_IN, shown);
       else if (this.reason[j] === STEP_IN) {
         if (guess && this.held[j]! < STEP_IN_HOLD_FRAMES) this.held[j]!++;
         else this.release(j);

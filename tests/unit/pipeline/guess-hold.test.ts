@@ -2,10 +2,11 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { validationCase } from './validation-case.js';
 import { anklesPassed, canonicalPose, FEATURE_SIZE, J, JOINT_COUNT } from '../../../src/core/index.js';
-import { inputTrack, judgeOutput, OutputRecorder } from '../../../src/eval/output-quality/index.js';
+import { inputTrack, judgeMotion, judgeOutput, OutputRecorder } from '../../../src/eval/output-quality/index.js';
+import { placeMissingJoints } from '../../../src/io/place-missing-joints.js';
 import { readRecording } from '../../../src/io/read-recording.js';
 import { scoreRecording } from '../../../src/pipeline/index.js';
-import { GUESSED_LEGS_LIMIT, GuessHold, STEP_IN_HOLD_FRAMES } from '../../../src/pipeline/guess-hold.js';
+import { GUESSED_LEGS_LIMIT, GuessHold, STEP_IN_FLIP, STEP_IN_HOLD_FRAMES } from '../../../src/pipeline/guess-hold.js';
 import type { PreparedFrame } from '../../../src/pipeline/input-check.js';
 import { featuresOf } from './pipeline-fixtures.js';
 
@@ -62,6 +63,21 @@ describe('GuessHold: a joint guessed as someone steps in keeps what the idle mot
     expect(wrist(h.apply(frame(2, [J.WristRight]), shown))).toEqual([2, 2, 2]);
     const fresh = new GuessHold();
     expect(wrist(fresh.apply(frame(1, [J.WristRight]), null))).toEqual([1, 1, 1]);
+  });
+
+  it('holds a step-in guess only when it is turned over from what was shown, not a placed joint near it', () => {
+    // A reader's placed hand stays "guessed" for good: held, it would turn to the input by itself 1 s on.
+    const near = new Float64Array(FEATURE_SIZE).fill(0.8); // (1,1,1) vs (0.8,0.8,0.8): 0.35 rad apart
+    const h = new GuessHold();
+    h.reset();
+    expect(wrist(h.apply(frame(1, [J.WristRight]), near))).toEqual([1, 1, 1]);
+    const far = new Float64Array(FEATURE_SIZE).fill(-0.2); // 2.08 rad apart
+    const g = new GuessHold();
+    g.reset();
+    expect(wrist(g.apply(frame(1, [J.WristRight]), far)).map((v) => Math.round(v * 10) / 10)).toEqual([
+      -0.2, -0.2, -0.2,
+    ]);
+    expect(STEP_IN_FLIP).toBeLessThan(2.08);
   });
 
   it('returns each frame in its own buffer, so the frame before stays as it was', () => {
@@ -147,6 +163,37 @@ describe('GuessHold on the validation nod (committed models)', () => {
     for (let t = 1500; t < 1530; t++) expect(shown[t], `frame ${t}`).toBeLessThan(GUESSED_LEGS_LIMIT);
     const judged = await judgeOutput(inputTrack(rec), recorder.finish(), models, s);
     expect(judged.summary.flaggedFrames).toBe(0);
+    expect(judged.summary.worstSeamStepRatio).toBeLessThanOrEqual(1.0005);
+  });
+});
+
+describe('GuessHold as someone steps in with placed hand tips (committed models, a real Kinect v2 take)', () => {
+  it('leaves a placed joint near the idle pose to the input: no seam over the operator’s own p99', async () => {
+    // 1 s of nobody (the idle motion plays), then the wave take with its hand tips and thumbs placed by a
+    // reader, as Kinect v1 and a webcam give them: guessed in every frame. Held at the idle rotation, a tip
+    // turned to the input by itself 1 s on, at 4 times its own 99th-percentile step.
+    const text = readFileSync(
+      new URL('../../../public/samples/labanotation/Ges01_wavehand.csv', import.meta.url),
+      'utf8',
+    );
+    const take = await readRecording({ name: 'Ges01_wavehand.csv', data: text });
+    const lead = 30;
+    const n = take.frameCount + lead;
+    const positions = new Float32Array(n * FEATURE_SIZE);
+    positions.set(take.positions, lead * FEATURE_SIZE);
+    const confidence = new Float32Array(n * JOINT_COUNT);
+    confidence.set(take.confidence, lead * JOINT_COUNT);
+    const tips = new Set([J.HandTipLeft, J.ThumbLeft, J.HandTipRight, J.ThumbRight]);
+    for (let t = lead; t < n; t++) {
+      placeMissingJoints(positions.subarray(t * FEATURE_SIZE, (t + 1) * FEATURE_SIZE), tips);
+      for (const j of tips) confidence[t * JOINT_COUNT + j] = 0.5;
+    }
+    const present = new Uint8Array(n).fill(1, lead);
+    const rec = { ...take, frameCount: n, positions, confidence, present };
+    const { models, settings } = await validationCase('synth/validation/nod/200014');
+    const recorder = new OutputRecorder(rec);
+    await scoreRecording(rec, models, settings, (f) => recorder.add(f));
+    const judged = judgeMotion(inputTrack(rec), recorder.finish(), models.library.segments);
     expect(judged.summary.worstSeamStepRatio).toBeLessThanOrEqual(1.0005);
   });
 });
