@@ -18,6 +18,7 @@ import {
   LIVE_BLEND,
   scoreRecording,
 } from '../../../src/pipeline/index.js';
+import { STEP_IN_FLIP } from '../../../src/pipeline/guess-hold.js';
 import { DEFAULT_SETTINGS, validateSettings } from '../../../src/pipeline/settings.js';
 import {
   FPS,
@@ -377,10 +378,14 @@ describe('pipeline idle fallback', () => {
     }
     const { frames } = await scoreRecording(rec, models(), DEFAULT_SETTINGS);
     const input = featuresOf(rec);
-    // The hand as the idle motion last showed it while guessed (its bone, tip and thumb rest on the guess).
+    // The hand and thumb as the idle motion last showed them while guessed: each turned over, half a turn
+    // from it. The tip's own rotation (from the hand) is straight along it, as the idle's: within
+    // STEP_IN_FLIP, so it is not held, and shows no different.
     for (let i = 100; i < 110; i++) {
-      for (const j of [J.HandRight, J.HandTipRight, J.ThumbRight])
+      for (const j of [J.HandRight, J.ThumbRight])
         expect(jointStep(frames[i]!.features, frames[99]!.features, j), `frame ${i}`).toBeLessThan(1e-6);
+      expect(jointStep(input, frames[99]!.features, J.HandTipRight, i * 75)).toBeLessThan(STEP_IN_FLIP);
+      expect(jointStep(frames[i]!.features, frames[99]!.features, J.HandTipRight), `frame ${i}`).toBeLessThan(1e-5);
     }
     // The guess was half a turn away; measured, the hand blends over, no faster than a live jump allows.
     expect(jointStep(frames[109]!.features, input, J.HandRight, 0, 105 * 75)).toBeGreaterThan(2);
