@@ -479,6 +479,26 @@ DEVELOPMENT_NOTES = [
         " With the step-in the training views' worst foot slide reads 445 mm (the mirror view; 114 mm from its first frame),"
         " the same with the hold or without it: left open. The test split was not looked at."
     ),
+    (
+        "2026-12-24, after the figures of the 7478751 note (validation and the training split's real views; the test split "
+        "not looked at): the last 33 validation output frames our own detector flagged, all at the start of cross-legs "
+        "200034's crossing while Kinect guessed the ankle behind it (frames 1089-1099), were detector latency our output "
+        "showed. Two runtime choices, no model retrained. (1) GuessHold's legs reason now keeps every leg joint, measured "
+        "too, while a guessed one would bring the ankles past GUESSED_LEGS_LIMIT: with only the guessed joints held, the "
+        "measured front leg walked on and brought the shown ankles from c -0.13 to +0.17. Alone this took validation's "
+        "flagged output 33 -> 27 and its worst foot slide 379 -> 364 mm; the real views unchanged. (2) GuessedLegsGuard "
+        "(src/pipeline/legs-guard.ts) replaces both legs from the library while GuessHold keeps them and what is shown is "
+        "already nearly crossed (c over GUESSED_LEGS_SHOWN_AT = -0.2), reported as FLAG_GUESS ('guess'), never as a method's"
+        " flag. Measured in order: starting at the first held frame, the legs' velocity carried into the blend and crossed "
+        "the shown legs further (flagged output 46, synthetic replaced-but-unlabelled frames 199 -> 241); starting a frame "
+        "after the hold began, with the shown limit at -0.3, flagged output 0 but a person standing feet together with both "
+        "ankles guessed (point 200013) had 26 frames of legs replaced and a 52 mm foot slide (unlabelled replaced 241); with"
+        " -0.2 only the crossing's start is replaced: validation flagged output 33 -> 0, worst seam 1.000, interpenetration "
+        "0, added gestures 0, worst foot slide 379 -> 364 mm, synthetic replaced frames caught 5,577 and unlabelled 199 as "
+        "before, real validation recordings replaced 0 of 2,830; the training split's real views unchanged (flagged output "
+        "209, replaced 229 of 1,865, foot slides 6 / 114 / 15 / 262 / 13 mm). Built-in samples: flagged 0, seam 1.0 on all; "
+        "foot slide cross-legs 244 -> 242 mm, nose scratch 33 -> 34 mm."
+    ),
 ]
 
 

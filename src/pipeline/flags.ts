@@ -4,6 +4,11 @@ import { LIMB_ROOTS } from './compose.js';
 /** Which method raised a flag (bits; the app's score track uses the same values). */
 export const FLAG_PROPOSED = 1;
 export const FLAG_BASELINE = 2;
+/**
+ * Not a method: both legs replaced because the sensor's guess would bring them together while what is shown
+ * is nearly crossed (legs-guard.ts). Only a part's bits carry it, never a joint's.
+ */
+export const FLAG_GUESS = 4;
 
 /**
  * A limb root (the pelvis or clavicle bone: HipLeft, HipRight, ShoulderLeft, ShoulderRight) flags nothing.
@@ -110,7 +115,13 @@ export class PartFlagger {
   }
 }
 
-/** 'proposed' | 'baseline' | 'both' for a set of FLAG_* bits. */
-export function methodsOf(bits: number): 'proposed' | 'baseline' | 'both' {
-  return bits === (FLAG_PROPOSED | FLAG_BASELINE) ? 'both' : bits === FLAG_BASELINE ? 'baseline' : 'proposed';
+/**
+ * What holds a replaced part (its FLAG_* bits, not 0): 'proposed' | 'baseline' | 'both' for the methods
+ * flagging it, whether or not the guess holds it too; 'guess' for the sensor's guess alone.
+ */
+export function methodsOf(bits: number): 'proposed' | 'baseline' | 'both' | 'guess' {
+  const m = bits & (FLAG_PROPOSED | FLAG_BASELINE);
+  if (m === (FLAG_PROPOSED | FLAG_BASELINE)) return 'both';
+  if (m === FLAG_BASELINE) return 'baseline';
+  return m === FLAG_PROPOSED ? 'proposed' : 'guess';
 }

@@ -12,9 +12,10 @@ import { AddressingGate } from './addressing.js';
 import { BaselineScorer } from './baseline.js';
 import { BLEND_MIN_SPEED, Inertializer, LimbRoots, RootBlender, composeEq1 } from './compose.js';
 import { inverseScale, tauConnect, tauSimilar } from './connection.js';
-import { PartFlagger } from './flags.js';
+import { FLAG_GUESS, PartFlagger } from './flags.js';
 import { FOOT_LEGS, FootLock } from './foot-lock.js';
 import { GuessHold } from './guess-hold.js';
+import { GuessedLegsGuard } from './legs-guard.js';
 import { PoseHistory } from './history.js';
 import type { PreparedFrame } from './input-check.js';
 import { JointSources } from './joint-sources.js';
@@ -91,6 +92,10 @@ export class FrameStep {
   private readonly legOffsets = new Float32Array(JOINT_COUNT);
   /** A guessed joint keeps what was shown at a step-in or where it would bring the legs together (guess-hold.ts). */
   private readonly guessHold = new GuessHold();
+  /** Both legs replaced while a guess would bring them together and what is shown is nearly crossed. */
+  private readonly legsGuard = new GuessedLegsGuard();
+  /** The guard replaced the legs this frame, and they were not replaced before: a segment is picked. */
+  private guardEntered = false;
   /** This frame's input as shown (GuessHold; null: nobody tracked). */
   private shownInput: Float32Array | null = null;
   /** The recent output poses: what the selector and each new connection start from. */
@@ -168,6 +173,8 @@ export class FrameStep {
     this.wasPresent = false;
     this.baseline.reset();
     this.flagger.reset();
+    this.legsGuard.reset();
+    this.guardEntered = false;
     this.inertializer.reset();
     this.limbRoots.reset();
     this.rootBlend.reset();
@@ -216,6 +223,8 @@ export class FrameStep {
   private updateFlags(p: PreparedFrame | null, scores: Float32Array, baselineScores: Float32Array): void {
     if (!p) {
       this.flagger.reset();
+      this.legsGuard.reset();
+      this.guardEntered = false;
       this.partState.fill(0);
       this.sources.forgetInput();
       this.guessHold.reset();
@@ -235,6 +244,7 @@ export class FrameStep {
     this.keepLegsTogether();
     const shown = this.outputs.length ? this.outputs.get(0) : null;
     this.shownInput = this.guessHold.apply(p, shown);
+    this.guardLegs(shown);
     this.sources.trackInput(this.shownInput, this.liveBlend, this.guessHold.released);
   }
 
@@ -243,7 +253,7 @@ export class FrameStep {
    * most similar frame. Returns that frame (tau_similar) when a new connection was made, else -1.
    */
   private async selectAndConnect(p: PreparedFrame | null, i: number, idle: boolean): Promise<number> {
-    if (!idle && !this.flagger.anyFlagged()) {
+    if (!idle && !this.partState.some((b) => b !== 0)) {
       this.segment = null;
       return -1;
     }
@@ -251,7 +261,7 @@ export class FrameStep {
     let connectedAt = -1;
     let reason: SelectReason | null = null;
     if (this.segment === null || idle !== this.segmentIsIdle) reason = idle ? 'idle' : 'flagged';
-    else if (!idle && this.flagger.entered.some((e) => e !== 0)) reason = 'flagged';
+    else if (!idle && (this.guardEntered || this.flagger.entered.some((e) => e !== 0))) reason = 'flagged';
     else if (this.tau + 1 >= this.segments[this.segment]!.length) reason = 'ended';
     if (reason) {
       // A part replaced on its own never plays a wave, point, bow or guide the operator is not making.
@@ -318,6 +328,22 @@ export class FrameStep {
     st.set(this.flagger.state);
     if (st[LEFT_LEG] && !st[RIGHT_LEG] && wasRight) st[RIGHT_LEG] = st[LEFT_LEG]!;
     else if (st[RIGHT_LEG] && !st[LEFT_LEG] && wasLeft) st[LEFT_LEG] = st[RIGHT_LEG]!;
+  }
+
+  /**
+   * Both legs replaced for the sensor's guess (legs-guard.ts): while GuessHold keeps the legs because a
+   * guessed leg would bring them together, and what is shown is already at a crossing's edge.
+   */
+  private guardLegs(shown: ArrayLike<number> | null): void {
+    const g = this.legsGuard;
+    const before = this.partState[LEFT_LEG] !== 0 || this.partState[RIGHT_LEG] !== 0;
+    if (!g.update(this.guessHold.legsTogether, shown)) {
+      this.guardEntered = false;
+      return;
+    }
+    this.guardEntered = g.entered && !before;
+    this.partState[LEFT_LEG]! |= FLAG_GUESS;
+    this.partState[RIGHT_LEG]! |= FLAG_GUESS;
   }
 
   /** 5. Composition (eq. 1), inertialization at every switch of a joint's source, planted feet; returns the root. */

@@ -30,7 +30,7 @@ export const STEP_IN_FLIP = 1;
  */
 export const GUESSED_LEGS_LIMIT = -0.3;
 
-/** The leg joints a legs-contact hold may keep: each rotation's bone (thigh, shin, foot) moves an ankle. */
+/** The leg joints a legs-contact hold keeps: each rotation's bone (thigh, shin, foot) moves an ankle. */
 const LEG_SLOTS = [J.KneeLeft, J.AnkleLeft, J.FootLeft, J.KneeRight, J.AnkleRight, J.FootRight];
 
 /** Why a joint is held (0: not held). */
@@ -49,8 +49,11 @@ const LEGS = 2;
  * - Legs the guess brings together. Kinect guesses a hidden ankle, and the guess wanders: during a nod it slid
  *   one ankle in until the feet nearly met, which our own detector on the output reads as a crossing
  *   (validation: 54 of the 127 output frames it flagged). While a leg joint is guessed and the input would
- *   show the ankles past GUESSED_LEGS_LIMIT, the guessed leg joints keep what was shown; they let go once
- *   measured or once the guess is back on its own side.
+ *   show the ankles past GUESSED_LEGS_LIMIT, the leg joints keep what was shown; they let go once the legs
+ *   are measured or the guess is back on its own side. The measured leg joints are kept too: where the
+ *   operator began a crossing with the ankle behind guessed, the measured front leg walked on beside the
+ *   held guess and brought the shown ankles past each other (validation cross-legs 200034, c -0.13 ->
+ *   +0.17). What is then shown nearly crossed is replaced (legs-guard.ts).
  * Holding every guess was measured and dropped: a frozen hand or shin while the rest of the limb moves is a
  * pose of its own (the real Kinect views: flagged output 209 -> 1,140; validation foot slide 408 -> 3,900 mm),
  * and holding the legs' guesses always slid the feet 3.9 m, each release blending the foot across to where
@@ -76,6 +79,8 @@ export class GuessHold {
   private readonly scratch = new Float64Array(FEATURE_SIZE);
   /** The next tracked frame is the first after nobody (or the very first). */
   private stepIn = true;
+  /** This frame a guessed leg joint would bring the ankles past GUESSED_LEGS_LIMIT, and the legs are held. */
+  legsTogether = false;
 
   /** Start over, or nobody tracked this frame: the next tracked one is a step-in. */
   reset(): void {
@@ -83,6 +88,7 @@ export class GuessHold {
     this.held.fill(0);
     this.released.fill(0);
     this.stepIn = true;
+    this.legsTogether = false;
   }
 
   /**
@@ -124,16 +130,19 @@ export class GuessHold {
     }
   }
 
-  /** The legs reason, read from `f`: the input as shown so far (its step-in holds in). */
+  /**
+   * The legs reason, read from `f`: the input as shown so far (its step-in holds in), never the held legs,
+   * so a hold ends when the input's guess does.
+   */
   private holdGuessedLegs(f: Float32Array, shown: ArrayLike<number> | null): void {
     let guessed = false;
     for (const j of LEG_SLOTS) if (!this.measured[j]) guessed = true;
     const together = guessed && anklesPassed(canonicalPose(f, 0, this.scratch)) > GUESSED_LEGS_LIMIT;
+    this.legsTogether = together && shown !== null;
     for (const j of LEG_SLOTS) {
-      const guess = this.measured[j] === 0;
       if (this.reason[j] === LEGS) {
-        if (!guess || !together) this.release(j);
-      } else if (!this.reason[j] && together && guess && shown) this.start(j, LEGS, shown);
+        if (!together) this.release(j);
+      } else if (!this.reason[j] && together && shown) this.start(j, LEGS, shown);
     }
   }
 

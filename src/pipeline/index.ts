@@ -16,7 +16,7 @@ export { FrameChunkBuilder } from './chunk.js';
 export type { FrameChunk } from './chunk.js';
 export { BLEND_MIN_SPEED, LIMB_ROOTS, segmentStepAsShown } from './compose.js';
 export { composeRecording } from './composed.js';
-export { FLAG_BASELINE, FLAG_PROPOSED, flagsItsPart, methodsOf } from './flags.js';
+export { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED, flagsItsPart, methodsOf } from './flags.js';
 export { FOOT_LEGS, PLANTED_STEP } from './foot-lock.js';
 export { LIVE_BLEND } from './live-blend.js';
 export { createPipeline } from './live-pipeline.js';

@@ -1,5 +1,5 @@
 import { PART_COUNT, PART_NAMES, type PartName } from '../core/index.js';
-import { FLAG_BASELINE, FLAG_PROPOSED } from './flags.js';
+import { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED } from './flags.js';
 import type { FrameOutput } from './pipeline-types.js';
 import type { PipelineSettings } from './settings.js';
 
@@ -13,8 +13,8 @@ export interface ScoreSummary {
   flagged: number;
   /** Frames each part was flagged. */
   parts: Record<PartName, number>;
-  /** Frames where a part was held by each method. */
-  byMethod: { proposed: number; baseline: number };
+  /** Frames where a part was held by each method, and by the sensor's guess (both legs; legs-guard.ts). */
+  byMethod: { proposed: number; baseline: number; guess: number };
   /** Times a replacement began (some part went from live to flagged while none was). */
   replacements: number;
   /** Frames each segment was shown, by name. */
@@ -34,7 +34,7 @@ export class SummaryCounter {
       idle: 0,
       flagged: 0,
       parts: Object.fromEntries(PART_NAMES.map((p) => [p, 0])) as Record<PartName, number>,
-      byMethod: { proposed: 0, baseline: 0 },
+      byMethod: { proposed: 0, baseline: 0, guess: 0 },
       replacements: 0,
       segments: {},
       method,
@@ -57,6 +57,7 @@ export class SummaryCounter {
     }
     if (bits & FLAG_PROPOSED) s.byMethod.proposed++;
     if (bits & FLAG_BASELINE) s.byMethod.baseline++;
+    if (bits & FLAG_GUESS) s.byMethod.guess++;
     if (f.segment) s.segments[f.segment.name] = (s.segments[f.segment.name] ?? 0) + 1;
   }
 }

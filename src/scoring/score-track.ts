@@ -7,7 +7,7 @@ import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../core/index.js';
  *
  * Flags carry which method raised them: bit 1 = proposed (autoencoder), bit 2 = baseline (rules).
  */
-export { FLAG_BASELINE, FLAG_PROPOSED } from '../pipeline/index.js';
+export { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED } from '../pipeline/index.js';
 import type { FrameChunk, Method } from '../pipeline/index.js';
 import type { OutputView } from './judge-output.js';
 

@@ -50,9 +50,10 @@ export function ratioLut(): Uint8Array {
 
 /**
  * What the method colours are (the flag lanes, badges and the strip key: app.css --proposed, --baseline,
- * --both; a test keeps the two in step). Nothing else on the timeline may look like them.
+ * --both, and --guess for legs replaced for the sensor's guess alone; a test keeps the two in step).
+ * Nothing else on the timeline may look like them.
  */
-export const METHOD_COLOURS = { proposed: '#6a4fb3', baseline: '#2b7bb9', both: '#3b2a66' } as const;
+export const METHOD_COLOURS = { proposed: '#6a4fb3', baseline: '#2b7bb9', both: '#3b2a66', guess: '#a21caf' } as const;
 
 /**
  * The replacement segments' own colours: earthy, muted tones (ochre, slate, plum, moss, mauve, brown), far

@@ -3,7 +3,7 @@ import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmtRatio, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
-import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/index.js';
+import { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED } from '../../scoring/index.js';
 import { BodyMap } from './body-map.js';
 import { ratioCss } from './colour.js';
 import { segmentColour } from './colour.js';
@@ -20,6 +20,7 @@ export function methodKeys(flags: number): StringKey[] {
   const out: StringKey[] = [];
   if (flags & FLAG_PROPOSED) out.push('method.proposed');
   if (flags & FLAG_BASELINE) out.push('method.baseline');
+  if (flags & FLAG_GUESS) out.push('method.guess');
   return out;
 }
 
@@ -167,8 +168,11 @@ export class ExplainPanel {
       const part = PART_NAMES[p]!;
       const partJoints = PART_JOINTS[part];
       // The joints that flagged it; when the part is held by hysteresis or dwell, its highest-scoring joint.
+      // Held for the sensor's guess alone, no score flagged it: say why instead.
+      const guessOnly = (pf[p]! & (FLAG_PROPOSED | FLAG_BASELINE)) === 0;
       let shown = partJoints.filter((j) => jf[j]);
-      if (!shown.length) shown = [partJoints.reduce((a, b) => (joints[b]!.ratio > joints[a]!.ratio ? b : a))];
+      if (!shown.length && !guessOnly)
+        shown = [partJoints.reduce((a, b) => (joints[b]!.ratio > joints[a]!.ratio ? b : a))];
       const methods = methodKeys(pf[p]!);
       return h(
         'li',
@@ -179,6 +183,9 @@ export class ExplainPanel {
           h('span', { class: 'flag-part', text: t(`part.${part}`) }),
           ...methods.map((m) => h('span', { class: `badge badge-${m.slice(7)}`, text: t(m) })),
         ),
+        ...(guessOnly
+          ? [h('p', { class: 'flag-why', attrs: { 'data-testid': 'guess-why' }, text: t('panel.flags.guess') })]
+          : []),
         h(
           'ul',
           { class: 'flag-joints' },

@@ -23,6 +23,8 @@ export const panelEn = {
   'panel.flags.contact.face': 'hand at the face',
   'panel.flags.contact.rest': 'hand in a pocket or arms crossed',
   'panel.flags.contact.legs': 'legs crossed',
+  'panel.flags.guess':
+    'The sensor only guesses a leg, and its guess would bring the legs together: the stored legs are shown until it measures them.',
   'panel.flags.joints': 'Flagged joints',
   'panel.segment': 'Replacement motion',
   'panel.segment.none': 'None playing',
@@ -88,6 +90,7 @@ export const panelEn = {
   'method.proposed': 'Proposed',
   'method.baseline': 'Baseline',
   'method.both': 'Both',
+  'method.guess': 'Sensor guess',
 
   'strip.label': 'Scores over time',
   'strip.desc':
@@ -122,6 +125,8 @@ export const panelJa: { readonly [K in keyof typeof panelEn]: string } = {
   'panel.flags.contact.face': '手が顔に',
   'panel.flags.contact.rest': 'ポケットに手、または腕組み',
   'panel.flags.contact.legs': '脚を組んでいる',
+  'panel.flags.guess':
+    'センサーは脚の位置を推定しているだけで、その推定では両脚が近づきます。計測できるまで保存された脚の動きを表示します。',
   'panel.flags.joints': '検出された関節',
   'panel.segment': '置き換えモーション',
   'panel.segment.none': '再生なし',
@@ -187,6 +192,7 @@ export const panelJa: { readonly [K in keyof typeof panelEn]: string } = {
   'method.proposed': '提案手法',
   'method.baseline': 'ベースライン',
   'method.both': '両方',
+  'method.guess': 'センサーの推定',
 
   'strip.label': 'スコアの推移',
   'strip.desc':

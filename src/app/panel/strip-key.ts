@@ -7,7 +7,13 @@ export class StripKey {
   constructor() {
     const item = (
       colour: string,
-      key: 'method.proposed' | 'method.baseline' | 'method.both' | 'panel.legend.low' | 'panel.legend.over',
+      key:
+        | 'method.proposed'
+        | 'method.baseline'
+        | 'method.both'
+        | 'method.guess'
+        | 'panel.legend.low'
+        | 'panel.legend.over',
     ): HTMLElement =>
       h('span', {}, h('span', { class: 'swatch', attrs: { style: `background:${colour}` } }), h('span', { i18n: key }));
     this.element = h(
@@ -16,6 +22,7 @@ export class StripKey {
       item('var(--proposed)', 'method.proposed'),
       item('var(--baseline)', 'method.baseline'),
       item('var(--both)', 'method.both'),
+      item('var(--guess)', 'method.guess'),
       item(ratioCss(0.4), 'panel.legend.low'),
       item(ratioCss(1.3), 'panel.legend.over'),
     );

@@ -63,6 +63,7 @@ export class TimelineStrip {
     proposed: METHOD_COLOURS.proposed as string,
     baseline: METHOD_COLOURS.baseline as string,
     both: METHOD_COLOURS.both as string,
+    guess: METHOD_COLOURS.guess as string,
     surface: '#fff',
     unscored: '#efede8',
   };
@@ -194,6 +195,7 @@ export class TimelineStrip {
       proposed: v('--proposed', this.colours.proposed),
       baseline: v('--baseline', this.colours.baseline),
       both: v('--both', this.colours.both),
+      guess: v('--guess', this.colours.guess),
       surface: v('--surface', this.colours.surface),
       unscored: v('--unscored', this.colours.unscored),
     };
@@ -347,11 +349,17 @@ export class TimelineStrip {
       row += PART_JOINTS[p].length;
     }
 
-    // Replaced parts, coloured by which method flagged them.
+    // Replaced parts, coloured by which method flagged them (the sensor's guess only where none did).
     for (let p = 0; p < PART_COUNT; p++) {
       for (const run of track.flaggedRuns(p)) {
         const both = (run.flags & FLAG_PROPOSED) !== 0 && (run.flags & FLAG_BASELINE) !== 0;
-        ctx.fillStyle = both ? c.both : run.flags & FLAG_BASELINE ? c.baseline : c.proposed;
+        ctx.fillStyle = both
+          ? c.both
+          : run.flags & FLAG_BASELINE
+            ? c.baseline
+            : run.flags & FLAG_PROPOSED
+              ? c.proposed
+              : c.guess;
         const a = this.x(run.start);
         const b = Math.max(a + 1.5, this.x(run.end));
         ctx.fillRect(a, Y_FLAGS + p * FLAG_LANE + 1.5, b - a, FLAG_LANE - 3);

@@ -26,13 +26,15 @@ Runs the runtime pipeline (reliability -> part flags -> segment selection -> con
 over any recording \`decorum inspect\` reads and writes one JSON object, streamed frame by frame:
   {"fps":30,"file":...,"method":...,"settings":{...},"thresholds":{...},"lookahead":10,
    "frames":[{"i":0,"present":true,"idle":false,"scores":[25],"baselineScores":[25],
-              "flaggedJoints":[names],"flaggedParts":[names],"flaggedBy":["proposed"|"baseline"|"both"],
+              "flaggedJoints":[names],"flaggedParts":[names],"flaggedBy":["proposed"|"baseline"|"both"|"guess"],
               "segment":{"index":3,"name":"...","tau":12}|null,
               "root":{"position":[x,y,z],"heading":h},"features":[75]}, ...],
    "summary":{frames, present, idle, flagged, parts, byMethod, replacements, segments, method,
               "output":{flaggedFrames, worstSeamStepRatio, addedGestures, interpenetrationFrames, footSlideMm}}}
 "scores" are the autoencoder's (proposed), "baselineScores" the rules'; both are null without a body.
-"flaggedBy" says, per flagged part, which method holds it. "features" + "root" are the output pose.
+"flaggedBy" says, per flagged part, which method holds it ("guess": both legs, held for the sensor's guess
+alone, which would bring them together while the avatar's are nearly crossed). "features" + "root" are the
+output pose.
 "output" judges the corrected motion (src/eval/output-quality): frames our own detector flags in it, the
 largest joint step at a seam over that joint's own 99th-percentile input step, replaced frames playing a
 wave/point/bow/guide the operator is not making, frames where a replaced arm goes into the torso or head,

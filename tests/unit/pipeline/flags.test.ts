@@ -2,7 +2,14 @@ import { describe, expect, it } from 'vitest';
 import { validationCase } from './validation-case.js';
 import { effectiveThresholds, scoreRecording } from '../../../src/pipeline/index.js';
 import { J, JOINT_COUNT, JOINT_NAMES, PART_NAMES } from '../../../src/core/skeleton/joints.js';
-import { FLAG_BASELINE, FLAG_PROPOSED, PartFlagger, flagsItsPart, methodsOf } from '../../../src/pipeline/flags.js';
+import {
+  FLAG_BASELINE,
+  FLAG_GUESS,
+  FLAG_PROPOSED,
+  PartFlagger,
+  flagsItsPart,
+  methodsOf,
+} from '../../../src/pipeline/flags.js';
 
 const S = { hysteresisEnter: 1, hysteresisExit: 0.8, minDwellFrames: 4 };
 const RA = PART_NAMES.indexOf('right_arm');
@@ -70,6 +77,11 @@ describe('flags: joints -> parts with hysteresis and dwell', () => {
     f.update(ratios(J.KneeLeft, 1.5), ratios(J.KneeLeft, 1.5), S);
     expect(f.state[PART_NAMES.indexOf('left_leg')]).toBe(FLAG_PROPOSED | FLAG_BASELINE);
     expect(methodsOf(FLAG_PROPOSED | FLAG_BASELINE)).toBe('both');
+    // The sensor's guess is no method: a method holding the part too is named; alone it is 'guess'.
+    expect(methodsOf(FLAG_GUESS)).toBe('guess');
+    expect(methodsOf(FLAG_GUESS | FLAG_BASELINE)).toBe('baseline');
+    expect(methodsOf(FLAG_GUESS | FLAG_PROPOSED)).toBe('proposed');
+    expect(methodsOf(FLAG_PROPOSED)).toBe('proposed');
     // A method not in use (null) flags nothing.
     const g = new PartFlagger();
     g.update(null, ratios(J.Head, 0.2), S);

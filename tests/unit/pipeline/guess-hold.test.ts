@@ -124,13 +124,22 @@ describe('GuessHold: guessed leg joints that would show the legs together keep w
     const held = h.apply(together, shown);
     expect(rotations(held)).toEqual(rotations(shown));
     expect(passed(held)).toBeLessThan(GUESSED_LEGS_LIMIT);
-    // The measured thigh is the operator's (only guessed bones are held).
-    expect(held[J.KneeLeft * 3]).toBe(together.features[J.KneeLeft * 3]);
-    expect(rotations(h.apply(together, held))).toEqual(rotations(shown));
+    expect(h.legsTogether).toBe(true);
+    // The measured leg joints are kept too: a measured leg moving on beside a held guess brought the
+    // shown ankles past each other (validation cross-legs 200034).
+    const legJoints = [J.KneeLeft, J.KneeRight, J.AnkleRight, J.FootRight];
+    const turned = { ...together, features: together.features.slice() };
+    for (const j of legJoints) turned.features[j * 3]! += 0.2;
+    const kept = h.apply(turned, held);
+    expect(rotations(kept)).toEqual(rotations(shown));
+    for (const j of legJoints) expect(kept[j * 3], `joint ${j}`).toBe(shown[j * 3]);
+    // The rest of the body is the input's.
+    expect(kept[J.ElbowLeft * 3]).toBe(turned.features[J.ElbowLeft * 3]);
     // Measured in the same place: the detector's to judge, shown as it is, and blended from the hold.
     const measured = await legFrame(0.15, []);
-    expect(rotations(h.apply(measured, held))).toEqual(rotations(measured.features));
-    for (const j of slots) expect(h.released[j]).toBe(1);
+    expect(rotations(h.apply(measured, kept))).toEqual(rotations(measured.features));
+    for (const j of [...slots, ...legJoints]) expect(h.released[j], `joint ${j}`).toBe(1);
+    expect(h.legsTogether).toBe(false);
   });
 
   it('holds nothing for a guess that keeps the feet apart, nor for legs measured together', async () => {
@@ -142,6 +151,7 @@ describe('GuessHold: guessed leg joints that would show the legs together keep w
     const measuredTogether = await legFrame(0.15, []);
     expect(rotations(h.apply(measuredTogether, apart.features))).toEqual(rotations(measuredTogether.features));
     expect(Array.from(h.released).some((r) => r)).toBe(false);
+    expect(h.legsTogether).toBe(false);
   });
 });
 
