@@ -9,6 +9,7 @@ import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../core/index.js';
  */
 export { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED } from '../pipeline/index.js';
 import type { FrameChunk, Method } from '../pipeline/index.js';
+import { FLAG_BASELINE, FLAG_PROPOSED } from '../pipeline/index.js';
 import type { OutputView } from './judge-output.js';
 
 /** A worker's chunk of frames: the pure core's FrameChunk (src/pipeline/chunk.ts). */
@@ -143,22 +144,26 @@ export class ScoreTrack {
     return this.features.subarray(frame * FEATURE_SIZE, (frame + 1) * FEATURE_SIZE);
   }
 
-  /** Contiguous runs [start, end) where a part is flagged, for the timeline. */
+  /**
+   * Contiguous runs [start, end) where a part is flagged, with the union of their bits, for the timeline.
+   * A run held by the sensor's guess alone (FLAG_GUESS, no method) is its own run, so the lane shows where
+   * the guess, not a score, replaced the part.
+   */
   flaggedRuns(part: number): { start: number; end: number; flags: number }[] {
     const runs: { start: number; end: number; flags: number }[] = [];
+    const guessOnly = (f: number): boolean => (f & (FLAG_PROPOSED | FLAG_BASELINE)) === 0;
     let start = -1;
     let flags = 0;
     for (let i = 0; i <= this.frameCount; i++) {
       const f = i < this.frameCount ? this.partFlags[i * PART_COUNT + part]! : 0;
-      if (f && start < 0) {
-        start = i;
-        flags = f;
-      } else if (f && start >= 0) flags |= f;
-      else if (!f && start >= 0) {
+      if (start >= 0 && (!f || guessOnly(f) !== guessOnly(flags))) {
         runs.push({ start, end: i, flags });
         start = -1;
         flags = 0;
       }
+      if (!f) continue;
+      if (start < 0) start = i;
+      flags |= f;
     }
     return runs;
   }

@@ -1,6 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { FEATURE_SIZE, J, JOINT_COUNT, PART_COUNT } from '../../../src/core/skeleton/joints.js';
-import { FLAG_BASELINE, FLAG_PROPOSED, ScoreTrack, type TrackChunk } from '../../../src/scoring/score-track.js';
+import {
+  FLAG_BASELINE,
+  FLAG_GUESS,
+  FLAG_PROPOSED,
+  ScoreTrack,
+  type TrackChunk,
+} from '../../../src/scoring/score-track.js';
 
 function chunk(start: number, count: number, fill: (c: TrackChunk, k: number) => void): TrackChunk {
   const c: TrackChunk = {
@@ -102,6 +108,23 @@ describe('ScoreTrack', () => {
       { start: 9, end: 12, flags: FLAG_PROPOSED | FLAG_BASELINE },
     ]);
     expect(t.flaggedRuns(0)).toEqual([]);
+    // Held by the sensor's guess alone (the legs' guard) is a run of its own, beside a method's.
+    const g = new ScoreTrack(8);
+    g.currentJob = 1;
+    g.write(
+      1,
+      chunk(0, 8, (c, k) => {
+        if (k >= 1 && k < 3) c.partFlags[k * PART_COUNT + 4] = FLAG_GUESS;
+        if (k >= 3 && k < 5) c.partFlags[k * PART_COUNT + 4] = FLAG_GUESS | FLAG_PROPOSED;
+        if (k === 5) c.partFlags[k * PART_COUNT + 4] = FLAG_PROPOSED;
+        if (k === 6) c.partFlags[k * PART_COUNT + 4] = FLAG_GUESS;
+      }),
+    );
+    expect(g.flaggedRuns(4)).toEqual([
+      { start: 1, end: 3, flags: FLAG_GUESS },
+      { start: 3, end: 6, flags: FLAG_GUESS | FLAG_PROPOSED },
+      { start: 6, end: 7, flags: FLAG_GUESS },
+    ]);
     expect(t.segmentChanges()).toEqual([
       { frame: 3, segment: 4 },
       { frame: 7, segment: -1 },
