@@ -72,6 +72,11 @@ describe('explanation panel on the nose scratch', () => {
     expect(await s.page.locator('[data-testid=segment]').getAttribute('data-segment')).toBeTruthy();
     expect(await s.page.locator(`.bm-part[data-part=${arm}]`).getAttribute('class')).toContain('flagged');
     expect(await s.page.locator('[data-testid=stage-status]').getAttribute('data-state')).toBe('flagged');
+    // A limb root is drawn faded and says why its score never flags its limb; a knee is not.
+    const hip = s.page.locator('.bm-dot[data-joint=HipLeft]');
+    expect(await hip.getAttribute('class')).toContain('bm-root');
+    expect(await hip.locator('title').textContent()).toContain('never flags the limb');
+    expect(await s.page.locator('.bm-dot[data-joint=KneeLeft]').getAttribute('class')).not.toContain('bm-root');
     await s.page.screenshot({ path: '/tmp/decorum-e2e-nose-scratch.png' });
   });
 

@@ -10,6 +10,7 @@ import {
 } from '../../core/index.js';
 import { svg } from '../dom.js';
 import { t } from '../i18n/i18n.js';
+import { flagsItsPart } from '../../pipeline/flags.js';
 import { ratioCss } from './colour.js';
 
 /**
@@ -122,7 +123,9 @@ export class BodyMap {
       const [x, y] = P[j]!;
       const small = JOINT_NAMES[j]!.startsWith('Thumb') || JOINT_NAMES[j]!.startsWith('HandTip');
       const ring = svg('circle', { cx: x, cy: y, r: small ? 6 : 8.5, class: 'bm-ring' });
-      const dot = svg('circle', { cx: x, cy: y, r: small ? 3.2 : 5.5, class: 'bm-dot', 'data-joint': JOINT_NAMES[j]! });
+      // A limb root is drawn faded: scored and shown, but it never flags its limb.
+      const cls = flagsItsPart(j) ? 'bm-dot' : 'bm-dot bm-root';
+      const dot = svg('circle', { cx: x, cy: y, r: small ? 3.2 : 5.5, class: cls, 'data-joint': JOINT_NAMES[j]! });
       const title = svg('title');
       dot.append(title);
       dots.append(ring, dot);
@@ -174,7 +177,11 @@ export class BodyMap {
       this.rings[j]!.classList.toggle('on', flagged);
       dot.classList.toggle('flagged', flagged);
       const reading = t('panel.flags.score', { score: score.toFixed(2), threshold: thr.toFixed(2) });
-      this.dotTitles[j]!.textContent = untracked ? `${name}: ${t('panel.untracked.joint')}` : `${name}: ${reading}`;
+      // A limb root's score is shown, faded, but never flags its limb (flags.ts says why): say so.
+      const why = flagsItsPart(j) ? '' : ` (${t('panel.root.joint')})`;
+      this.dotTitles[j]!.textContent = untracked
+        ? `${name}: ${t('panel.untracked.joint')}`
+        : `${name}: ${reading}${why}`;
     }
   }
 }
