@@ -499,6 +499,18 @@ DEVELOPMENT_NOTES = [
         "209, replaced 229 of 1,865, foot slides 6 / 114 / 15 / 262 / 13 mm). Built-in samples: flagged 0, seam 1.0 on all; "
         "foot slide cross-legs 244 -> 242 mm, nose scratch 33 -> 34 mm."
     ),
+    (
+        "2026-12-24, measured after the guard (c6214db) and dropped: showing every untracked part (no score resting on a "
+        "measured joint, measured-evidence.ts; both legs when either is) from the library, held for the guess like the "
+        "guard's legs. The training split's real views went from 209 flagged output frames to 132, but their replaced frames"
+        " from 229 to 391 of 1,865, their worst foot slide from 262 to 685 mm, interpenetration from 0 to 2 frames and added"
+        " gestures from 0 to 10 (a part the sensor cannot see played a stored wave beside the operator's own arm); "
+        "validation stayed at 0 flagged output frames. Seen in the same run: the 99 real-view output frames flagged at a "
+        "placed hand tip (the webcam, BVH and Kinect v1 views) fall in the frames where the as-recorded Kinect view's own "
+        "detector replaces that arm for the hand at the face (its measured tip); with the tip placed the detector reads the "
+        "wrist and hand only, as the joint definition says, and misses it. The output judge agrees with the Kinect view "
+        "there; I left both as they are."
+    ),
 ]
 
 
