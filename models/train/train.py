@@ -511,6 +511,13 @@ DEVELOPMENT_NOTES = [
         "wrist and hand only, as the joint definition says, and misses it. The output judge agrees with the Kinect view "
         "there; I left both as they are."
     ),
+    (
+        "2026-12-24, measured and dropped: a recording's (or a step-in's) first frame no longer counting as measured for its"
+        " whole score window, so no score is used until its joints have been measured for the window's own frames. The "
+        "training split's real views replaced 229 -> 179 of 1,865 frames (their first second), but their flagged output went"
+        " 209 -> 260: the first second then shows the sensor's mid-acquisition guesses as they are (the webcam view 38 -> "
+        "67, Kinect v1 40 -> 65). Validation did not move (flagged output 0, caught 5,577, unlabelled replaced 199)."
+    ),
 ]
 
 
