@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { currentFrame, openApp, waitForReady, type AppSession } from './helpers/app.js';
+import { currentFrame, openApp, waitForReady, waitForScoringDone, type AppSession } from './helpers/app.js';
 
 /**
  * The explanation panel when the legs are replaced for the sensor's guess, not for a score: a real
@@ -22,11 +22,7 @@ beforeAll(async () => {
     null,
     { timeout: 30_000 },
   );
-  await s.page.waitForFunction(
-    () => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true',
-    null,
-    { timeout: 180_000 },
-  );
+  await waitForScoringDone(s.page);
 });
 
 afterAll(async () => {

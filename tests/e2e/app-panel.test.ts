@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { currentFrame, openApp, type AppSession } from './helpers/app.js';
+import { currentFrame, openApp, waitForScoringDone, type AppSession } from './helpers/app.js';
 
 /**
  * The explanation panel against the real models and pipeline, on the default sample (a generated
@@ -42,11 +42,7 @@ beforeAll(async () => {
   s = await openApp(`?sample=${sample.id}&t=${(during / labels.fps).toFixed(2)}`, {
     viewport: { width: 1440, height: 900 },
   });
-  await s.page.waitForFunction(
-    () => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true',
-    null,
-    { timeout: 180_000 },
-  );
+  await waitForScoringDone(s.page);
 });
 
 afterAll(async () => {
@@ -100,11 +96,7 @@ describe('explanation panel on the nose scratch', () => {
     // The baseline judges tracking, not manners: a well-tracked nose scratch is not its to flag.
     await expect.poll(async () => (await flaggedParts()).includes(arm), { timeout: 60_000, interval: 100 }).toBe(false);
     const followed = Date.now() - t0;
-    await page.waitForFunction(
-      () => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true',
-      null,
-      { timeout: 120_000 },
-    );
+    await waitForScoringDone(page, 120_000);
     const whole = Date.now() - t0;
     console.log(`re-score after a method change: panel followed in ${followed} ms, whole recording in ${whole} ms`);
     await page.locator('label[for=method-proposed]').click();

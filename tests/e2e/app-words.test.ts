@@ -2,7 +2,7 @@ import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { SEGMENT_PALETTE } from '../../src/app/panel/colour.js';
-import { currentFrame, openApp, type AppSession } from './helpers/app.js';
+import { currentFrame, openApp, waitForScoringDone, type AppSession } from './helpers/app.js';
 
 /**
  * The words and numbers everyone reads, in English and Japanese, on the default sample (a receptionist
@@ -41,9 +41,7 @@ const at = `?sample=${sample.id}&t=${(during / labels.fps).toFixed(2)}`;
 
 const attr = (page: Page, name: string): Promise<string | null> => page.locator('#app').getAttribute(name);
 async function scored(page: Page): Promise<void> {
-  await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true', null, {
-    timeout: 180_000,
-  });
+  await waitForScoringDone(page);
 }
 async function seekTo(page: Page, frame: number): Promise<void> {
   await page.locator('.strip-canvas').focus();

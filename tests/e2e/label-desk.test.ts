@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { currentFrame, openApp, type AppSession } from './helpers/app.js';
+import { currentFrame, openApp, waitForScoringDone, type AppSession } from './helpers/app.js';
 
 /**
  * The annotator's desk at 1440x900 on the receptionist sample: the stage stays large in label mode, the
@@ -29,11 +29,7 @@ const ownRanges = (page: Page): Promise<string[]> =>
 beforeAll(async () => {
   s = await openApp('?sample=receptionist&t=1', { viewport: { width: 1440, height: 900 } });
   s.page.setDefaultTimeout(90_000);
-  await s.page.waitForFunction(
-    () => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true',
-    undefined,
-    { timeout: 180_000 },
-  );
+  await waitForScoringDone(s.page);
   await labelMode(s.page);
 });
 

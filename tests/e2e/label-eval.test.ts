@@ -6,7 +6,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { parseLabelFile } from '../../src/labels/label-file.js';
 import { parseSettings } from '../../src/pipeline/settings.js';
-import { currentFrame, openApp, type AppSession } from './helpers/app.js';
+import { currentFrame, openApp, waitForScoringDone, type AppSession } from './helpers/app.js';
 
 /**
  * The evaluation view against the CLI: labels painted while playing, exported, and `decorum eval` on the
@@ -42,9 +42,7 @@ function cli(...args: string[]): Record<string, unknown> {
 const pick = (o: Record<string, unknown>) => Object.fromEntries(FIELDS.map((k) => [k, o[k]]));
 
 async function scored(page: Page): Promise<void> {
-  await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true', null, {
-    timeout: 180_000,
-  });
+  await waitForScoringDone(page);
 }
 
 async function viewNumbers(page: Page): Promise<Record<string, Record<string, unknown>>> {

@@ -122,6 +122,13 @@ export async function waitForReady(page: Page, frames = 1): Promise<void> {
   );
 }
 
+/** Waits until the app has scored the whole recording (the root element's data-scoring-done). */
+export async function waitForScoringDone(page: Page, timeout = 180_000): Promise<void> {
+  await page.waitForFunction(() => document.querySelector<HTMLElement>('#app')?.dataset.scoringDone === 'true', null, {
+    timeout,
+  });
+}
+
 /** The app's current playhead frame (integer), from the root element's data attribute. */
 export async function currentFrame(page: Page): Promise<number> {
   return page.evaluate(() => Number(document.querySelector<HTMLElement>('#app')?.dataset.frame ?? NaN));
