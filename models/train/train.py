@@ -518,6 +518,16 @@ DEVELOPMENT_NOTES = [
         " 209 -> 260: the first second then shows the sensor's mid-acquisition guesses as they are (the webcam view 38 -> "
         "67, Kinect v1 40 -> 65). Validation did not move (flagged output 0, caught 5,577, unlabelled replaced 199)."
     ),
+    (
+        "2026-12-24, the worst foot slide looked into (validation cross-legs 200034, 364 mm, its run of frames 394-607): "
+        "while the replaced right (support) leg is locked (frames 424-600) its shown ankle stays where it was (net 0 mm; the"
+        " operator's 2 mm), and the metric's 150 mm there are the sum of mm-level frame-to-frame movement beyond the "
+        "operator's own; the real slide is the 30 frames of blend into the segment before the lock begins, 122 mm net while "
+        "the operator's foot stood still. Measured and dropped: locking a planted leg whose ankle is on its own side of the "
+        "hips' midline (0.3 hip widths) from the switch instead of after the blend: validation's worst foot slide 364 -> 416"
+        " mm, the training BVH view's 262 -> 269 mm, nothing else moved. A stepping transition (lift the foot over to the "
+        "segment's stance) is still what the blend-in needs."
+    ),
 ]
 
 
