@@ -57,6 +57,14 @@ describe('explanation panel on legs replaced for the sensor’s guess', () => {
     while ((await currentFrame(page)) < 60) await page.keyboard.press('ArrowRight');
     expect(await item('left_leg').getAttribute('data-methods')).toContain('proposed');
     expect(await item('left_leg').locator('[data-testid=guess-why]').count()).toBe(0);
+    // The legs contact, its threshold at the calibration's floor, reads no more than "over 1,000×"; its
+    // raw numbers stay in the tooltip.
+    const chip = item('left_leg').locator('[data-testid=flag-ratio]').first();
+    expect(await chip.textContent()).toBe('over 1,000× threshold');
+    expect(
+      Number(await chip.getAttribute('data-score')) / Number(await chip.getAttribute('data-threshold')),
+    ).toBeGreaterThan(1000);
+    await page.screenshot({ path: '/tmp/decorum-e2e-guess-detected.png' });
   });
 
   it('made no request outside its origin', () => {

@@ -6,6 +6,7 @@ import type { StringKey } from '../i18n/strings.js';
 import { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED } from '../../scoring/index.js';
 import { BodyMap } from './body-map.js';
 import { ratioCss } from './colour.js';
+import { ratioLabel } from './ratio-label.js';
 import { segmentColour } from './colour.js';
 import { untrackedLine, untrackedParts } from './untracked-line.js';
 
@@ -294,7 +295,7 @@ export function ratioChip(r: { score: number; threshold: number; ratio: number }
   return h('span', {
     class: `num flag-ratio${r.ratio >= 1 ? ' flag-ratio-over' : ''}`,
     attrs: { title: long, 'data-testid': 'flag-ratio', 'data-score': r.score, 'data-threshold': r.threshold },
-    text: t('panel.flags.ratio', { ratio: fmtRatio(r.ratio) }),
+    text: ratioLabel(r.ratio),
   });
 }
 

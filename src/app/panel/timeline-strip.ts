@@ -6,6 +6,7 @@ import type { StringKey } from '../i18n/strings.js';
 import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/index.js';
 import { OUTPUT_MEASURES } from '../../eval/index.js';
 import { METHOD_COLOURS, ratioIndex, ratioLut, segmentColour } from './colour.js';
+import { ratioLabel } from './ratio-label.js';
 import { columnFrames, outputLaneColumns, outputLaneRatio } from './output-lane.js';
 import { installTimelineZoom } from '../playback/timeline-input.js';
 import { tickStepFrames, timelineView, visibleFrames, type TimelineView } from '../playback/timeline-zoom.js';
@@ -269,7 +270,7 @@ export class TimelineStrip {
     if (row >= 0 && row < JOINT_COUNT && track.has(f)) {
       const j = ROW_ORDER[row]!;
       const r = track.explain(f, j);
-      text += ` · ${t(`joint.${JOINT_NAMES[j]!}`)} ${t('panel.flags.ratio', { ratio: fmtRatio(r.ratio) })} (${t('panel.flags.score', { score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) })})`;
+      text += ` · ${t(`joint.${JOINT_NAMES[j]!}`)} ${ratioLabel(r.ratio)} (${t('panel.flags.score', { score: r.score.toFixed(2), threshold: r.threshold.toFixed(2) })})`;
     } else if (y >= Y_OUT && y < Y_OUT + OUT_LANE) {
       const o = track.output;
       const m = o ? o.frameMeasure[f] : undefined;
