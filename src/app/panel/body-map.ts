@@ -10,7 +10,7 @@ import {
 } from '../../core/index.js';
 import { svg } from '../dom.js';
 import { t } from '../i18n/i18n.js';
-import { flagsItsPart } from '../../pipeline/flags.js';
+import { flagsItsPart } from '../../pipeline/index.js';
 import { ratioCss } from './colour.js';
 
 /**
