@@ -5,11 +5,12 @@ import { FEATURE_SIZE, JOINT_COUNT, PART_COUNT } from '../core/index.js';
  * 10-minute recording is 18,000 frames; objects per frame would be megabytes of garbage). The worker
  * streams chunks in this same layout (see src/app/worker/scoring-protocol.ts) and they are copied in place.
  *
- * Flags carry which method raised them: bit 1 = proposed (autoencoder), bit 2 = baseline (rules).
+ * Flags carry which method raised them: bit 1 = proposed (autoencoder), bit 2 = baseline (rules); a part's
+ * bit 4 = legs replaced for the sensor's guess (pipeline/legs-guard.ts).
  */
 export { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED } from '../pipeline/index.js';
 import type { FrameChunk, Method } from '../pipeline/index.js';
-import { FLAG_BASELINE, FLAG_PROPOSED } from '../pipeline/index.js';
+import { methodsOf } from '../pipeline/index.js';
 import type { OutputView } from './judge-output.js';
 
 /** A worker's chunk of frames: the pure core's FrameChunk (src/pipeline/chunk.ts). */
@@ -151,7 +152,7 @@ export class ScoreTrack {
    */
   flaggedRuns(part: number): { start: number; end: number; flags: number }[] {
     const runs: { start: number; end: number; flags: number }[] = [];
-    const guessOnly = (f: number): boolean => (f & (FLAG_PROPOSED | FLAG_BASELINE)) === 0;
+    const guessOnly = (f: number): boolean => methodsOf(f) === 'guess';
     let start = -1;
     let flags = 0;
     for (let i = 0; i <= this.frameCount; i++) {

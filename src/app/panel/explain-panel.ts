@@ -4,6 +4,7 @@ import { h } from '../dom.js';
 import { fmtRatio, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED } from '../../scoring/index.js';
+import { methodsOf } from '../../pipeline/index.js';
 import { BodyMap } from './body-map.js';
 import { ratioCss } from './colour.js';
 import { ratioLabel } from './ratio-label.js';
@@ -170,7 +171,7 @@ export class ExplainPanel {
       const partJoints = PART_JOINTS[part];
       // The joints that flagged it; when the part is held by hysteresis or dwell, its highest-scoring joint.
       // Held for the sensor's guess alone, no score flagged it: say why instead.
-      const guessOnly = (pf[p]! & (FLAG_PROPOSED | FLAG_BASELINE)) === 0;
+      const guessOnly = methodsOf(pf[p]!) === 'guess';
       let shown = partJoints.filter((j) => jf[j]);
       if (!shown.length && !guessOnly)
         shown = [partJoints.reduce((a, b) => (joints[b]!.ratio > joints[a]!.ratio ? b : a))];

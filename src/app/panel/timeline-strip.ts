@@ -3,7 +3,7 @@ import type { AppStore } from '../app-state.js';
 import { h } from '../dom.js';
 import { fmtRatio, fmtTime, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
-import { FLAG_BASELINE, FLAG_PROPOSED } from '../../scoring/index.js';
+import { methodsOf } from '../../pipeline/index.js';
 import { OUTPUT_MEASURES } from '../../eval/index.js';
 import { METHOD_COLOURS, ratioIndex, ratioLut, segmentColour } from './colour.js';
 import { ratioLabel } from './ratio-label.js';
@@ -353,14 +353,7 @@ export class TimelineStrip {
     // Replaced parts, coloured by which method flagged them (the sensor's guess only where none did).
     for (let p = 0; p < PART_COUNT; p++) {
       for (const run of track.flaggedRuns(p)) {
-        const both = (run.flags & FLAG_PROPOSED) !== 0 && (run.flags & FLAG_BASELINE) !== 0;
-        ctx.fillStyle = both
-          ? c.both
-          : run.flags & FLAG_BASELINE
-            ? c.baseline
-            : run.flags & FLAG_PROPOSED
-              ? c.proposed
-              : c.guess;
+        ctx.fillStyle = c[methodsOf(run.flags)];
         const a = this.x(run.start);
         const b = Math.max(a + 1.5, this.x(run.end));
         ctx.fillRect(a, Y_FLAGS + p * FLAG_LANE + 1.5, b - a, FLAG_LANE - 3);
