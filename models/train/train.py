@@ -528,6 +528,34 @@ DEVELOPMENT_NOTES = [
         " mm, the training BVH view's 262 -> 269 mm, nothing else moved. A stepping transition (lift the foot over to the "
         "segment's stance) is still what the blend-in needs."
     ),
+    (
+        "2026-12-24, two step-in experiments on the training split's real views (also scored after 1 s of nobody, LEAD 30 "
+        "frames, as on the store display), measured and dropped; validation and the test split not looked at for them. (1) A"
+        " tracked stretch's first frames shown as nobody tracked (the idle motion), so that a tracker's first, least "
+        "reliable frames never enter a score window (KinectReader's first frame crosses the legs by 0.26 hip widths, 0.3 m "
+        "from where the next frame has the ankle, and the window's edge padding repeats that frame 29 times): after 5, 10 or"
+        " 15 frames replaced 229 -> 210, 134 or 123 of 1,865 frames, but flagged output 209 -> 224, 663 or 812 (with the "
+        "lead 161 -> 225, 684 or 819) and worst foot slide 262 -> 368, 171 or 238 mm. (2) A limb replaced since the idle "
+        "motion taking the operator's own limb root at the first frame someone is tracked (LimbRoots, its root and carried "
+        "bone blended across it as at a pelvis change), for the mirror view's step-in slide of 445 mm (its right leg keeps "
+        "the idle motion's pelvis bone, 0.40 rad from the operator's, then blends back at the operator's standing pace over "
+        "80 frames with no lock): with the lead the worst slide 445 -> 271 mm (mirror 241), but flagged output 161 -> 219 "
+        "(the as-recorded view 0 -> 43: the idle motion's left leg under the operator's own pelvis crossed the operator's "
+        "right, frames 30-75); from the first frame nothing moved (209, 262 mm)."
+    ),
+    (
+        "2026-12-24, release scoring, at commit e4cf9f5 (every choice in the notes above made before it; no model retrained "
+        "since the released training): the test split's tables in this card (detector and output measures, the real "
+        "recordings and their views) were scored once, by the evaluate step of `npm run train` on a fresh export, after the "
+        "two step-in experiments above were dropped. The previous tables were scored before this round's runtime changes "
+        "(issue #18). Output on the test split: 336 of 95,400 frames flagged by our own detector (goal 0, missed: arms-"
+        "crossed 167, nose scratching 68, day 42, stretch 31, face-touch 28); worst seam 37.0 times the joint's own p99 step"
+        " (FootRight, nose scratch 300013 at 7.3 s; stretch 3.10, cross-legs 2.89, every other behaviour at or under 1.00; "
+        "goal missed); added gestures 0 and interpenetration 0 (goals met); worst foot slide 654 mm (cross-legs). The held-"
+        "out real recordings: none of their frames replaced and none of their output flagged. Detector: nose scratching "
+        "recall 0.887, precision 0.993, AUC 0.962 (the paper's floor met); cross-legs recall 0.454 -> 0.674 since the "
+        "previous scoring (the guessed-ankle crossing cue). Anything chosen after these figures says so."
+    ),
 ]
 
 
