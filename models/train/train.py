@@ -556,6 +556,26 @@ DEVELOPMENT_NOTES = [
         "recall 0.887, precision 0.993, AUC 0.962 (the paper's floor met); cross-legs recall 0.454 -> 0.674 since the "
         "previous scoring (the guessed-ankle crossing cue). Anything chosen after these figures says so."
     ),
+    (
+        "2026-12-24, after the release scoring above, so chosen after its test figures (which the next release's scoring "
+        "must count as a second look): the test split showed failure classes that validation's 39 synthetic recordings never"
+        " had (a seam 37 times p99, 336 flagged output frames). To find them without the test split, a development set "
+        "beyond validation was generated: fresh seeds in validation's recording style (sensor view, jitter 1), 2 per "
+        "inappropriate behaviour and a day (600000-600023) and 6 each (610000-610071), in no split, never trained or "
+        "calibrated on, never shipped. On 610000-610071 as released: output flagged 1,010 frames, worst seam 35.1 (hands-on-"
+        "hips 610043, FootLeft), interpenetration 73 frames (stretch 610058), added gestures 75, worst foot slide 1,243 mm. "
+        "Adopted, a bug fix: GuessHold's legs hold keeps the input as shown the frame before, not the pose shown. The pose "
+        "shown carries a running blend's offset (a hold released a few frames before), which the inertializer goes on adding"
+        " to what is held, so it counted twice and the shown legs jumped by it as the hold began (yawn 600009: c -0.27 -> "
+        "-0.02 in one frame, 66 output frames read as crossed legs, seam 5.7, foot slide 508 mm; after: 0, 1.00, 72 mm). "
+        "610000-610071: flagged output 1,010 -> 964, worst seam 35.1 -> 2.76 (hands-on-hips 610043 and 610046 flagged 43 and"
+        " 31 -> 0), but cross-legs 610050 0 -> 29 (the blend into a crossing goes on under the held legs before the guard "
+        "replaces them). Validation: flagged output 0, worst seam 1.000, foot slide 364 -> 358 mm; the real views unchanged;"
+        " the built-in crossing sample's foot slide 242 -> 235 mm. Measured and dropped: a hold's start made a blend's start"
+        " instead (no offset, the shown velocity carried on): the same validation figures, 610000-610071 flagged 994, seam "
+        "2.08, but a second development set (610042-610053, cross-legs and hands-on-hips) flagged 424 against 360; a hard "
+        "stop (offset and velocity dropped): validation foot slide 438 mm."
+    ),
 ]
 
 

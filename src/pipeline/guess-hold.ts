@@ -39,8 +39,9 @@ const LEGS = 2;
 
 /**
  * A joint the sensor only guesses is no pose to show where the guess is what the customer should not see.
- * Such a joint keeps the rotation shown the frame before while the reason lasts, then blends from there to
- * the input like any live input jump (JointSources). Two reasons, each narrow:
+ * Such a joint keeps its rotation of the frame before while the reason lasts (at a step-in the idle
+ * motion's, for the legs the input as shown: holdGuessedLegs says why), then blends from there to the input
+ * like any live input jump (JointSources). Two reasons, each narrow:
  * - A step-in. A hand guessed upside down as a person walked in swung half a turn through the body on its
  *   way from the idle motion (validation gesture 200023: the one frame of an arm in the torso, and 27
  *   frames our own detector flagged). So a joint whose rotation rests on a guessed joint in the first frame
@@ -49,7 +50,7 @@ const LEGS = 2;
  * - Legs the guess brings together. Kinect guesses a hidden ankle, and the guess wanders: during a nod it slid
  *   one ankle in until the feet nearly met, which our own detector on the output reads as a crossing
  *   (validation: 54 of the 127 output frames it flagged). While a leg joint is guessed and the input would
- *   show the ankles past GUESSED_LEGS_LIMIT, the leg joints keep what was shown; they let go once the legs
+ *   show the ankles past GUESSED_LEGS_LIMIT, the leg joints keep what they were; they let go once the legs
  *   are measured or the guess is back on its own side. The measured leg joints are kept too: where the
  *   operator began a crossing with the ankle behind guessed, the measured front leg walked on beside the
  *   held guess and brought the shown ankles past each other (validation cross-legs 200034, c -0.13 ->
@@ -79,6 +80,8 @@ export class GuessHold {
   private readonly scratch = new Float64Array(FEATURE_SIZE);
   /** The next tracked frame is the first after nobody (or the very first). */
   private stepIn = true;
+  /** The other buffer holds the frame before's input as shown (a tracked frame since the reset). */
+  private hasBefore = false;
   /** This frame a guessed leg joint would bring the ankles past GUESSED_LEGS_LIMIT, and the legs are held. */
   legsTogether = false;
 
@@ -89,6 +92,7 @@ export class GuessHold {
     this.released.fill(0);
     this.stepIn = true;
     this.legsTogether = false;
+    this.hasBefore = false;
   }
 
   /**
@@ -114,8 +118,9 @@ export class GuessHold {
       }
     }
     this.put(f, STEP_IN);
-    this.holdGuessedLegs(f, shown);
+    this.holdGuessedLegs(f, shown, this.hasBefore ? this.buffers[this.turn ^ 1]! : shown);
     this.put(f, LEGS);
+    this.hasBefore = true;
     return f;
   }
 
@@ -132,9 +137,14 @@ export class GuessHold {
 
   /**
    * The legs reason, read from `f`: the input as shown so far (its step-in holds in), never the held legs,
-   * so a hold ends when the input's guess does.
+   * so a hold ends when the input's guess does. A hold keeps `before`, the input as shown the frame before,
+   * not the pose shown: while a blend still runs (a hold released a few frames back) the pose shown
+   * carries the inertializer's offset, which goes on being added to what is held, so keeping the shown
+   * pose counted it twice and the shown legs jumped by it as the hold began (a development recording beyond
+   * validation, yawn 600009: c -0.27 -> -0.02 in one frame, our own detector then read the legs crossed for
+   * 66 frames, and a 5.7x seam). Kept so, the blend goes on to the held input as it would have.
    */
-  private holdGuessedLegs(f: Float32Array, shown: ArrayLike<number> | null): void {
+  private holdGuessedLegs(f: Float32Array, shown: ArrayLike<number> | null, before: ArrayLike<number> | null): void {
     let guessed = false;
     for (const j of LEG_SLOTS) if (!this.measured[j]) guessed = true;
     const together = guessed && anklesPassed(canonicalPose(f, 0, this.scratch)) > GUESSED_LEGS_LIMIT;
@@ -142,7 +152,7 @@ export class GuessHold {
     for (const j of LEG_SLOTS) {
       if (this.reason[j] === LEGS) {
         if (!together) this.release(j);
-      } else if (!this.reason[j] && together && shown) this.start(j, LEGS, shown);
+      } else if (!this.reason[j] && together && shown) this.start(j, LEGS, before ?? shown);
     }
   }
 

@@ -142,6 +142,28 @@ describe('GuessHold: guessed leg joints that would show the legs together keep w
     expect(h.legsTogether).toBe(false);
   });
 
+  it('keeps the input as shown the frame before, not the pose shown while a blend still runs', async () => {
+    // The pose shown carries a blend's offset on top of its source; the inertializer goes on adding it to
+    // what is held, so holding the shown pose counted it twice and the legs jumped as the hold began.
+    const apart = await legFrame(0, []);
+    const together = await legFrame(0.15, [J.AnkleLeft, J.FootLeft]);
+    const h = new GuessHold();
+    h.apply(apart, null);
+    const blending = Float64Array.from(apart.features);
+    for (const j of [J.KneeLeft, J.AnkleLeft, J.FootLeft, J.KneeRight, J.AnkleRight]) blending[j * 3]! += 0.1;
+    const held = h.apply(together, blending);
+    expect(rotations(held)).toEqual(rotations(apart.features));
+    for (const j of [J.KneeLeft, J.KneeRight, J.AnkleRight])
+      expect(held[j * 3], `joint ${j}`).toBe(apart.features[j * 3]);
+    expect(h.legsTogether).toBe(true);
+    // After nobody was tracked there is no input before: what was shown is kept.
+    h.reset();
+    h.apply(apart, null);
+    h.reset();
+    const afterGap = h.apply(together, blending);
+    expect(rotations(afterGap)).toEqual(rotations(blending).map((v) => Math.fround(v)));
+  });
+
   it('holds nothing for a guess that keeps the feet apart, nor for legs measured together', async () => {
     const h = new GuessHold();
     const apart = await legFrame(0, []);
