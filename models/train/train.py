@@ -576,6 +576,16 @@ DEVELOPMENT_NOTES = [
         "2.08, but a second development set (610042-610053, cross-legs and hands-on-hips) flagged 424 against 360; a hard "
         "stop (offset and velocity dropped): validation foot slide 438 mm."
     ),
+    (
+        "2026-12-24, after the release figures too, measured on the development set and dropped: the idle motion after a "
+        "dropout played on the operator's own build (LimbRoots holding the limb roots of the last tracked frame for a "
+        "replacement begun without anyone), for the blend into the idle motion that swung a leg across the other (yawn "
+        "610029, the pelvis bone 0.40 rad and the thigh 1.04 rad from the idle motion's, c -0.36 -> +0.60 while nobody was "
+        "tracked). 610000-610071: flagged output 964 -> 941 (610029 83 -> 60: the thigh's own 0.9 rad still swings it), "
+        "worst seam 2.76 -> 1.93, foot slides of hands-on-hips 610043 and 610046 209 and 240 -> 92 and 67 mm, but day "
+        "610071's 486 -> 816 mm (after a dropout the crossed legs it came back with were replaced by another segment, which "
+        "slid into its stance) and interpenetration 73 -> 74; validation and the real views unchanged."
+    ),
 ]
 
 
