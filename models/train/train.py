@@ -586,6 +586,12 @@ DEVELOPMENT_NOTES = [
         "610071's 486 -> 816 mm (after a dropout the crossed legs it came back with were replaced by another segment, which "
         "slid into its stance) and interpenetration 73 -> 74; validation and the real views unchanged."
     ),
+    (
+        "2026-12-24, after the release figures, measured and dropped: GuessedLegsGuard kept for at least 8 frames (the "
+        "flags' own minimum dwell) once it begins, against a replacement of a frame or two whose blends in and out "
+        "overshoot. With the legs-hold fix above: validation and 600000-600023 unchanged (flagged output 0 and 59), "
+        "610000-610071 flagged output 964 -> 983."
+    ),
 ]
 
 
