@@ -80,8 +80,6 @@ export class GuessHold {
   private readonly scratch = new Float64Array(FEATURE_SIZE);
   /** The next tracked frame is the first after nobody (or the very first). */
   private stepIn = true;
-  /** The other buffer holds the frame before's input as shown (a tracked frame since the reset). */
-  private hasBefore = false;
   /** This frame a guessed leg joint would bring the ankles past GUESSED_LEGS_LIMIT, and the legs are held. */
   legsTogether = false;
 
@@ -92,7 +90,6 @@ export class GuessHold {
     this.released.fill(0);
     this.stepIn = true;
     this.legsTogether = false;
-    this.hasBefore = false;
   }
 
   /**
@@ -118,9 +115,9 @@ export class GuessHold {
       }
     }
     this.put(f, STEP_IN);
-    this.holdGuessedLegs(f, shown, this.hasBefore ? this.buffers[this.turn ^ 1]! : shown);
+    // Past the first frame since the reset, the other buffer holds the frame before's input as shown.
+    this.holdGuessedLegs(f, shown, first ? shown : this.buffers[this.turn ^ 1]!);
     this.put(f, LEGS);
-    this.hasBefore = true;
     return f;
   }
 
@@ -152,7 +149,7 @@ export class GuessHold {
     for (const j of LEG_SLOTS) {
       if (this.reason[j] === LEGS) {
         if (!together) this.release(j);
-      } else if (!this.reason[j] && together && shown) this.start(j, LEGS, before ?? shown);
+      } else if (!this.reason[j] && together && shown && before) this.start(j, LEGS, before);
     }
   }
 
