@@ -40,9 +40,6 @@ const after = Math.min(scratch.end + 45, next ? Math.round((scratch.end + next.s
 const at = `?sample=${sample.id}&t=${(during / labels.fps).toFixed(2)}`;
 
 const attr = (page: Page, name: string): Promise<string | null> => page.locator('#app').getAttribute(name);
-async function scored(page: Page): Promise<void> {
-  await waitForScoringDone(page);
-}
 async function seekTo(page: Page, frame: number): Promise<void> {
   await page.locator('.strip-canvas').focus();
   await page.keyboard.press('Home');
@@ -55,7 +52,7 @@ describe('in English', () => {
   let s: AppSession;
   beforeAll(async () => {
     s = await openApp(at, { viewport: { width: 1440, height: 900 } });
-    await scored(s.page);
+    await waitForScoringDone(s.page);
   });
   afterAll(async () => {
     await s?.close();
@@ -157,7 +154,7 @@ describe('in Japanese', () => {
   let s: AppSession;
   beforeAll(async () => {
     s = await openApp(at, { viewport: { width: 1440, height: 900 }, locale: 'ja-JP' });
-    await scored(s.page);
+    await waitForScoringDone(s.page);
   });
   afterAll(async () => {
     await s?.close();

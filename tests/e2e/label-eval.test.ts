@@ -41,10 +41,6 @@ function cli(...args: string[]): Record<string, unknown> {
 
 const pick = (o: Record<string, unknown>) => Object.fromEntries(FIELDS.map((k) => [k, o[k]]));
 
-async function scored(page: Page): Promise<void> {
-  await waitForScoringDone(page);
-}
-
 async function viewNumbers(page: Page): Promise<Record<string, Record<string, unknown>>> {
   await page.waitForFunction(
     () => document.querySelector<HTMLElement>('[data-testid=eval-dialog]')?.dataset.ready === 'true',
@@ -76,7 +72,7 @@ beforeAll(async () => {
   await s.page.waitForFunction((k) => document.querySelector<HTMLElement>('#app')?.dataset.recording === k, KEY, {
     timeout: 60_000,
   });
-  await scored(s.page);
+  await waitForScoringDone(s.page);
   if ((await s.page.locator('.card-labels').getAttribute('data-enabled')) !== 'true')
     await s.page.locator('.label-toggle').click();
 });
@@ -143,7 +139,7 @@ describe('evaluation view', () => {
     const picked = Number(await dialog.locator('.eval-pick-result').getAttribute('data-threshold'));
     expect(picked).toBeGreaterThan(0);
     await dialog.getByRole('button', { name: 'Use as setting' }).click();
-    await scored(page);
+    await waitForScoringDone(page);
     const view = await viewNumbers(page);
     expect(view.proposed!.threshold).toBeCloseTo(picked, 9);
     expect(view.proposed!.recall as number).toBeGreaterThanOrEqual(0.5);
@@ -184,7 +180,7 @@ describe('evaluation view', () => {
       null,
       { timeout: 60_000 },
     );
-    await scored(page);
+    await waitForScoringDone(page);
     await page.locator('[data-testid=eval-open]').click();
     await dialog.locator('[data-testid=eval-calibrate]').click();
     await expect
