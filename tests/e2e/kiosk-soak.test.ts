@@ -9,11 +9,12 @@
  * - the camera stays running, frames keep coming back from the live worker and the avatar keeps being
  *   drawn between every two readings;
  * - the display sees the man arrive and leave again, more than once;
- * - nothing piles up: in the second minute the document's elements stay under the first minute's most
- *   + 25 and DOM nodes (held ones included) under its most + 25%, event
- *   listeners under its most + 10, three's textures, geometries and programs under its most + 2, and
- *   the page's and each worker's JS heap under 1.5 x the first minute's most (a leak of one DOM node or
- *   one camera image per frame breaks these bounds within seconds).
+ * - nothing piles up: in the second minute the document's elements (the fewest of 3 s of readings, as the
+ *   panel's items come and go) stay under the first minute's most + 25 and DOM nodes (held ones
+ *   included) under its most + 25%, event listeners under its most + 10, three's textures, geometries
+ *   and programs under its most + 2, and the page's and each worker's JS heap under 1.5 x the first
+ *   minute's most (a leak of one DOM node or one camera image per frame breaks these bounds within
+ *   seconds).
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { inject } from 'vitest';

@@ -22,7 +22,12 @@ export interface SoakSample {
   jsObjectsMb: number;
   /** DOM nodes alive (CDP Memory.getDOMCounters: in the document or detached and still held). */
   nodes: number;
-  /** Elements in the document now (a node appended per frame shows here at once). */
+  /**
+   * Elements in the document: the fewest over ELEMENTS_WINDOW_MS of readings. The panel's content follows
+   * what the display sees (a flagged part's item and table rows come and go in under a second as the man
+   * steps in: up to about 45 elements), so a single reading can land on one; a node appended per frame
+   * still shows, since the fewest grows with it.
+   */
   elements: number;
   listeners: number;
   documents: number;
@@ -58,12 +63,19 @@ const PERSON_WATCH = `(() => {
   }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-live-person'] });
 })()`;
 
-const SAMPLE = `(() => {
+const ELEMENTS_WINDOW_MS = 3000;
+
+const SAMPLE = `(async () => {
+  let elements = Infinity;
+  for (const until = performance.now() + ${ELEMENTS_WINDOW_MS}; performance.now() < until; ) {
+    elements = Math.min(elements, document.getElementsByTagName('*').length);
+    await new Promise((r) => setTimeout(r, 100));
+  }
   const d = window.decorumLive;
   const s = d.stats();
   const r = d.debug ? d.debug.renderInfo() : null;
   return {
-    elements: document.getElementsByTagName('*').length,
+    elements,
     framesShown: Number(document.querySelector('#app')?.dataset.stageDraws ?? 0),
     liveFrames: s.frames, poseFps: s.poseFps, cameraFps: s.cameraFps, phase: s.phase,
     textures: r ? r.textures : NaN, geometries: r ? r.geometries : NaN, programs: r ? r.programs : NaN,
