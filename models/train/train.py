@@ -592,6 +592,24 @@ DEVELOPMENT_NOTES = [
         "overshoot. With the legs-hold fix above: validation and 600000-600023 unchanged (flagged output 0 and 59), "
         "610000-610071 flagged output 964 -> 983."
     ),
+    (
+        "2026-12-24, after the release figures, kept: ShownGuard (src/pipeline/shown-guard.ts). An arm the sensor only "
+        "guesses is replaced from the library while a second PartFlagger, on the autoencoder's scores before the evidence "
+        "mask (the pose as it would be shown, what the output's judge rates), holds it and the detector does not, a score of"
+        " the arm being masked for the sensor's own guess (MeasuredEvidence.guessed: every joint it rests on measured since "
+        "the person came in, never a reader's placed joint). Found on the development set beyond validation: arms-crossed "
+        "with the hand tucked under the other arm, guessed for seconds, was 358 of its 964 flagged output frames. Measured "
+        "in order: (1) a fixed ratio on the masked-out scores (0.25 of the threshold) took the development set's subset 464 "
+        "-> 89 but replaced 33 of 2,830 frames of validation's real wave (polite), dropped for the judge's own flagger; (2) "
+        "the same guard on every part: validation cross-legs 200034 flagged output 0 -> 44 and synthetic false replacements "
+        "199 -> 284 (legs have GuessHold and GuessedLegsGuard), and the head and torso were replaced for the first 18 frames"
+        " of the training real Kinect v1 view (a fresh window's scores at a step-in), so arms only. Kept: development "
+        "610000-610071 flagged output 964 -> 572 (arms-crossed 358 -> 0, nose scratching 79 -> 45, the rest unchanged), "
+        "synthetic false replacements 825 -> 829, added gestures 75 -> 128 (one arms-crossed recording, a bow played on the "
+        "arm: the next note); 600000-600023 unchanged (59); validation unchanged (flagged output 0, false replacements 199, "
+        "real views 0 of 2,830 replaced); the training split's real views unchanged (209 flagged output, 229 of 1,865 "
+        "replaced; with 30 frames of nobody before, 161)."
+    ),
 ]
 
 

@@ -65,7 +65,7 @@ export async function scoreRecording(
   const counter = new SummaryCounter(step.settings.method);
   const n = recording.frameCount;
   const emit = async (f: HeldFrame<PreparedFrame>): Promise<void> => {
-    const out = await step.step(f.item, f.scores);
+    const out = await step.stepHeld(f);
     counter.add(out);
     if (onFrame) await onFrame(out);
     else frames.push(out);
@@ -82,9 +82,8 @@ export async function scoreRecording(
     for (const p of batch.prepared) {
       // In frame order, as the live path does: the evidence runs over consecutive tracked frames.
       const own = p ? scores.subarray(k * JOINT_COUNT, ++k * JOINT_COUNT) : null;
-      if (p) useMeasured(evidence, p, own!);
-      else evidence.reset();
-      const ready = hold.push(p, own);
+      if (!p) evidence.reset();
+      const ready = hold.push(p, p ? useMeasured(evidence, p, own!) : null);
       if (ready) await emit(ready);
     }
   };

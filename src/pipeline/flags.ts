@@ -5,8 +5,9 @@ import { LIMB_ROOTS } from './compose.js';
 export const FLAG_PROPOSED = 1;
 export const FLAG_BASELINE = 2;
 /**
- * Not a method: both legs replaced because the sensor's guess would bring them together while what is shown
- * is nearly crossed (legs-guard.ts). Only a part's bits carry it, never a joint's.
+ * Not a method: a part replaced for the sensor's guess, both legs while it would bring them together and
+ * what is shown is nearly crossed (legs-guard.ts), an arm while the guess as shown would be flagged
+ * (shown-guard.ts). Only a part's bits carry it, never a joint's.
  */
 export const FLAG_GUESS = 4;
 

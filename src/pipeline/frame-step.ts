@@ -16,6 +16,8 @@ import { FLAG_GUESS, PartFlagger } from './flags.js';
 import { FOOT_LEGS, FootLock } from './foot-lock.js';
 import { GuessHold } from './guess-hold.js';
 import { GuessedLegsGuard } from './legs-guard.js';
+import type { HeldFrame } from './score-hold.js';
+import { ratiosOf, ShownGuard } from './shown-guard.js';
 import { PoseHistory } from './history.js';
 import type { PreparedFrame } from './input-check.js';
 import { JointSources } from './joint-sources.js';
@@ -94,7 +96,10 @@ export class FrameStep {
   private readonly guessHold = new GuessHold();
   /** Both legs replaced while a guess would bring them together and what is shown is nearly crossed. */
   private readonly legsGuard = new GuessedLegsGuard();
-  /** The guard replaced the legs this frame, and they were not replaced before: a segment is picked. */
+  /** A part replaced while the sensor's guess, as shown, is what the customer should not see. */
+  private readonly shownGuard = new ShownGuard();
+  private readonly shownRatio = new Float64Array(JOINT_COUNT);
+  /** A guard replaced a part this frame that was not replaced before: a segment is picked. */
   private guardEntered = false;
   /** This frame's input as shown (GuessHold; null: nobody tracked). */
   private shownInput: Float32Array | null = null;
@@ -185,13 +190,26 @@ export class FrameStep {
     this.outputs.clear();
   }
 
-  /** One frame, with its held autoencoder scores (ScoreHold), or nulls when nobody is tracked. */
-  async step(p: PreparedFrame | null, proposed: ArrayLike<number> | null): Promise<FrameOutput> {
+  /** A frame as the score hold gives it (scoreHoldFor: the masked scores, then the raw ones). */
+  stepHeld(f: HeldFrame<PreparedFrame>): Promise<FrameOutput> {
+    const held = f.scores;
+    return this.step(f.item, held ? held.subarray(0, JOINT_COUNT) : null, held ? held.subarray(JOINT_COUNT) : null);
+  }
+
+  /**
+   * One frame, with its held autoencoder scores (ScoreHold), or nulls when nobody is tracked. `shown`: the
+   * held scores before the evidence mask (the pose as shown, ShownGuard); null: none, no guard.
+   */
+  async step(
+    p: PreparedFrame | null,
+    proposed: ArrayLike<number> | null,
+    shown: ArrayLike<number> | null = null,
+  ): Promise<FrameOutput> {
     const i = this.frame++;
     this.timer?.start();
     const { scores, baselineScores } = this.reliability(p, proposed);
     this.timer?.lap('baseline');
-    this.updateFlags(p, scores, baselineScores);
+    this.updateFlags(p, scores, baselineScores, shown);
     this.timer?.lap('flags');
     const idle = p === null || this.flagger.allFlagged();
     const was = { segment: this.segment, tau: this.tau };
@@ -220,10 +238,16 @@ export class FrameStep {
   }
 
   /** 2. Part flags from each method's score over its threshold (hysteresis and dwell in PartFlagger). */
-  private updateFlags(p: PreparedFrame | null, scores: Float32Array, baselineScores: Float32Array): void {
+  private updateFlags(
+    p: PreparedFrame | null,
+    scores: Float32Array,
+    baselineScores: Float32Array,
+    shownScores: ArrayLike<number> | null,
+  ): void {
     if (!p) {
       this.flagger.reset();
       this.legsGuard.reset();
+      this.shownGuard.reset();
       this.guardEntered = false;
       this.partState.fill(0);
       this.sources.forgetInput();
@@ -245,6 +269,7 @@ export class FrameStep {
     const shown = this.outputs.length ? this.outputs.get(0) : null;
     this.shownInput = this.guessHold.apply(p, shown);
     this.guardLegs(shown);
+    this.guardShown(p, shownScores);
     this.sources.trackInput(this.shownInput, this.liveBlend, this.guessHold.released);
   }
 
@@ -344,6 +369,24 @@ export class FrameStep {
     this.guardEntered = g.entered && !before;
     this.partState[LEFT_LEG]! |= FLAG_GUESS;
     this.partState[RIGHT_LEG]! |= FLAG_GUESS;
+  }
+
+  /**
+   * Parts replaced for the sensor's guess as shown (shown-guard.ts), with the proposed method in use: the
+   * judge of the output is its autoencoder. A part the detector or the legs guard already replaces is left.
+   */
+  private guardShown(p: PreparedFrame, shownScores: ArrayLike<number> | null): void {
+    const g = this.shownGuard;
+    if (!shownScores || !this.usesProposed) {
+      g.reset();
+      return;
+    }
+    g.update(ratiosOf(shownScores, this.proposedThresholds, this.shownRatio), this.partState, p.guessed, this.settings);
+    for (let q = 0; q < PART_COUNT; q++) {
+      if (!g.guarding[q]) continue;
+      if (g.entered[q]) this.guardEntered = true;
+      this.partState[q]! |= FLAG_GUESS;
+    }
   }
 
   /** 5. Composition (eq. 1), inertialization at every switch of a joint's source, planted feet; returns the root. */

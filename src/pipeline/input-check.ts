@@ -21,6 +21,8 @@ export interface PreparedFrame {
   confidence: ArrayLike<number> | null;
   /** Per part, 1 when untracked (MeasuredEvidence); set once the frame's scores are masked. */
   untracked?: Uint8Array;
+  /** Per joint, 1 where the score is masked for the sensor's own guess (MeasuredEvidence.guessed); set with untracked. */
+  guessed?: Uint8Array;
 }
 
 /**

@@ -35,10 +35,9 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
    * move on, step() and stepMany() alike; gives the frame the hold releases, if any.
    */
   const admit = (p: PreparedFrame | null, scores: Float32Array | null) => {
-    if (p) useMeasured(evidence, p, scores!);
-    else evidence.reset();
+    if (!p) evidence.reset();
     taken++;
-    return hold.push(p, scores);
+    return hold.push(p, p ? useMeasured(evidence, p, scores!) : null);
   };
   const run = async (input: PipelineInput): Promise<FrameOutput | null> => {
     // A malformed frame, or one whose scores are not finite numbers, throws here, before any state
@@ -63,12 +62,12 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     const ready = admit(p, proposed);
     if (clock && timer) {
       const t2 = clock();
-      const out = ready ? await step.step(ready.item, ready.scores) : null;
+      const out = ready ? await step.stepHeld(ready) : null;
       timer.record('features', t1 - t0);
       timer.record('reliability', t2 - t1);
       return out;
     }
-    return ready ? step.step(ready.item, ready.scores) : null;
+    return ready ? step.stepHeld(ready) : null;
   };
   /** Room for `n` windows (and two at least: a lone window runs as a pair). */
   const roomFor = (n: number): void => {
@@ -150,7 +149,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
           timer.record('features', (t1 - t0) / batch.length);
           timer.record('reliability', (t2 - t1) / batch.length);
         }
-        results[r] = { output: ready ? await step.step(ready.item, ready.scores) : null };
+        results[r] = { output: ready ? await step.stepHeld(ready) : null };
       } catch (error) {
         results[r] = { error, taken: true };
       }
@@ -159,7 +158,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   };
   const flush = async (): Promise<FrameOutput[]> => {
     const out: FrameOutput[] = [];
-    for (const f of hold.flush()) out.push(await step.step(f.item, f.scores));
+    for (const f of hold.flush()) out.push(await step.stepHeld(f));
     inputs.clear();
     masks.clear();
     hold.reset();

@@ -43,6 +43,14 @@ export class MeasuredEvidence {
   readonly usable = new Uint8Array(JOINT_COUNT);
   /** Per part: 1 when none of its joints' scores may be used for the frame last pushed. */
   readonly untracked = new Uint8Array(PART_COUNT);
+  /**
+   * Per joint: 1 when its score may not be used only for the sensor's own guess: every joint it is read from
+   * has been measured since the reset. A joint a reader placed (a BVH rig's hand, the webcam's hand tips)
+   * is never measured, so a score resting on it is never the sensor's guess (ShownGuard).
+   */
+  readonly guessed = new Uint8Array(JOINT_COUNT);
+  /** Per joint: 1 once it has been measured since the reset. */
+  private readonly seen = new Uint8Array(JOINT_COUNT);
   private readonly sources: readonly (readonly number[])[];
   private readonly frames: Int32Array;
   /** Per joint: frames in a row its sources have been measured. */
@@ -68,18 +76,22 @@ export class MeasuredEvidence {
     this.run.fill(0);
     this.usable.fill(0);
     this.untracked.fill(1);
+    this.guessed.fill(0);
+    this.seen.fill(0);
     this.fresh = true;
   }
 
   /** The next tracked frame's confidence (25; null = every joint measured) and its pose features (75). */
   push(confidence: ArrayLike<number> | null, features: ArrayLike<number> | null = null): void {
     const crossed = confidence && features ? measuredAnkleCrossed(confidence, features, this.scratch) : false;
+    for (let j = 0; j < JOINT_COUNT; j++) if (!confidence || isMeasured(confidence[j]!)) this.seen[j] = 1;
     for (let j = 0; j < JOINT_COUNT; j++) {
       let ok = true;
       if (confidence) for (const s of this.sources[j]!) if (!isMeasured(confidence[s]!)) ok = false;
       if (!ok && crossed && this.legs[j]) ok = true;
       this.run[j] = !ok ? 0 : this.fresh ? this.frames[j]! : this.run[j]! + 1;
       this.usable[j] = this.run[j]! >= this.frames[j]! ? 1 : 0;
+      this.guessed[j] = !this.usable[j] && this.sources[j]!.every((s) => this.seen[s]) ? 1 : 0;
     }
     this.fresh = false;
     for (let q = 0; q < PART_COUNT; q++) {

@@ -35,8 +35,8 @@ export interface FrameOutput {
   jointFlags: Uint8Array;
   /**
    * Per part (PART_NAMES order), the methods holding it flagged (after hysteresis and dwell; a leg kept
-   * replaced with the other, FrameStep.keepLegsTogether, reports the other's), and FLAG_GUESS on both legs
-   * while the guard replaces them for the sensor's guess (legs-guard.ts); 0 = live.
+   * replaced with the other, FrameStep.keepLegsTogether, reports the other's), and FLAG_GUESS on a part a
+   * guard replaces for the sensor's guess (both legs: legs-guard.ts; an arm: shown-guard.ts); 0 = live.
    */
   partFlags: Uint8Array;
   flaggedJoints: number[];

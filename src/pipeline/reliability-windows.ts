@@ -62,11 +62,23 @@ export function evidenceFor(models: Models): MeasuredEvidence {
   return e;
 }
 
-/** Masks a tracked frame's raw scores (in place) to what measured joints support, and marks its parts. */
-export function useMeasured(evidence: MeasuredEvidence, p: PreparedFrame, scores: Float32Array): void {
+/** Scores per frame in the hold: the detector's (masked), then the pose as shown (raw). */
+export const HELD_WIDTH = 2 * JOINT_COUNT;
+
+/**
+ * Masks a tracked frame's raw scores (in place) to what measured joints support, and marks its parts.
+ * Returns what the score hold carries (HELD_WIDTH): the masked scores, then the raw ones, which rate the
+ * pose as it would be shown, guesses and all (ShownGuard).
+ */
+export function useMeasured(evidence: MeasuredEvidence, p: PreparedFrame, scores: Float32Array): Float32Array {
+  const held = new Float32Array(HELD_WIDTH);
+  held.set(scores, JOINT_COUNT);
   evidence.push(p.confidence, p.features);
   evidence.mask(scores);
+  held.set(scores, 0);
   p.untracked = evidence.untracked.slice();
+  p.guessed = evidence.guessed.slice();
+  return held;
 }
 
 /** The score hold of the model card, looking `lookahead` frames ahead (default: as calibrated). */
@@ -79,5 +91,5 @@ export function scoreHoldFor(models: Models, lookahead: number | undefined): Sco
       { field: 'lookahead' },
     );
   }
-  return new ScoreHold<PreparedFrame>(models.thresholds.holdFrames ?? 1, ahead);
+  return new ScoreHold<PreparedFrame>(models.thresholds.holdFrames ?? 1, ahead, HELD_WIDTH);
 }

@@ -28,17 +28,23 @@ export class ScoreHold<T> {
   private pushed = 0;
   private emitted = 0;
 
-  /** `ahead` is also how many frames a pushed frame waits before it comes out. */
+  /**
+   * `ahead` is also how many frames a pushed frame waits before it comes out; `width`: scores per frame,
+   * each held on its own (the pipeline's: the masked and the raw scores of each joint, HELD_WIDTH).
+   */
   constructor(
     readonly frames: number,
     readonly ahead = 0,
+    readonly width = JOINT_COUNT,
   ) {
     if (!Number.isInteger(frames) || frames < 1)
       throw new RangeError(`score hold: ${frames} is not a positive whole number of frames`);
     if (!Number.isInteger(ahead) || ahead < 0)
       throw new RangeError(`score hold: a lookahead of ${ahead} is not a whole number of frames`);
     this.cap = frames + ahead;
-    this.ring = new Float32Array(this.cap * JOINT_COUNT);
+    if (!Number.isInteger(width) || width < 1)
+      throw new RangeError(`score hold: ${width} is not a positive whole number of scores`);
+    this.ring = new Float32Array(this.cap * width);
     this.items = new Array<T | null>(this.cap).fill(null);
     this.tracked = new Uint8Array(this.cap);
   }
@@ -50,14 +56,14 @@ export class ScoreHold<T> {
   }
 
   /**
-   * The next frame in: its item and raw scores (25), or nulls when nobody is tracked. Returns the frame
+   * The next frame in: its item and scores (width), or nulls when nobody is tracked. Returns the frame
    * `ahead` frames before it, now that its window is complete, or null while the first frames fill it.
    */
   push(item: T | null, scores: ArrayLike<number> | null): HeldFrame<T> | null {
     const slot = this.pushed % this.cap;
     this.items[slot] = item;
     this.tracked[slot] = scores ? 1 : 0;
-    if (scores) for (let j = 0; j < JOINT_COUNT; j++) this.ring[slot * JOINT_COUNT + j] = scores[j]!;
+    if (scores) for (let j = 0; j < this.width; j++) this.ring[slot * this.width + j] = scores[j]!;
     this.pushed++;
     return this.pushed - this.emitted > this.ahead ? this.emit() : null;
   }
@@ -74,7 +80,7 @@ export class ScoreHold<T> {
     const slot = t % this.cap;
     const item = this.items[slot]!;
     if (!this.tracked[slot]) return { item, scores: null };
-    const held = this.ring.slice(slot * JOINT_COUNT, (slot + 1) * JOINT_COUNT);
+    const held = this.ring.slice(slot * this.width, (slot + 1) * this.width);
     // Back to the frame (frames - 1) before, forward to the newest within ahead, stopping at a gap.
     for (let s = t - 1; s >= Math.max(0, t - this.frames + 1) && this.merge(s, held); s--);
     for (let s = t + 1; s <= Math.min(this.pushed - 1, t + this.ahead) && this.merge(s, held); s++);
@@ -85,8 +91,8 @@ export class ScoreHold<T> {
   private merge(s: number, held: Float32Array): boolean {
     const slot = s % this.cap;
     if (!this.tracked[slot]) return false;
-    const o = slot * JOINT_COUNT;
-    for (let j = 0; j < JOINT_COUNT; j++) {
+    const o = slot * this.width;
+    for (let j = 0; j < this.width; j++) {
       const v = this.ring[o + j]!;
       if (v > held[j]!) held[j] = v;
     }

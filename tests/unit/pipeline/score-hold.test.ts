@@ -74,6 +74,29 @@ describe('score hold', () => {
     expect(Math.max(...before)).toBeLessThan(100);
   });
 
+  it('holds each of `width` scores on its own (the pipeline carries the masked and the raw scores)', () => {
+    const W = 2 * JOINT_COUNT;
+    const hold = new ScoreHold<number>(3, 1, W);
+    const rows = Array.from({ length: 6 }, (_, i) =>
+      Float32Array.from({ length: W }, (_, c) => ((i * 7 + c * 3) % 11) / 10),
+    );
+    const out: HeldFrame<number>[] = [];
+    rows.forEach((r, i) => {
+      const f = hold.push(i, r);
+      if (f) out.push(f);
+    });
+    out.push(...hold.flush());
+    expect(out.length).toBe(rows.length);
+    out.forEach((f, i) => {
+      expect(f.scores!.length).toBe(W);
+      for (let c = 0; c < W; c++) {
+        const span = rows.slice(Math.max(0, i - 2), Math.min(rows.length, i + 2)).map((r) => r[c]!);
+        expect(f.scores![c], `frame ${i} score ${c}`).toBe(Math.max(...span));
+      }
+    });
+    for (const bad of [0, -2, 1.5]) expect(() => new ScoreHold(3, 1, bad)).toThrow(RangeError);
+  });
+
   it('forgets everything on reset, frames still waiting included', () => {
     const hold = new ScoreHold<number>(10, 3);
     for (let i = 0; i < 5; i++) hold.push(i, new Float32Array(JOINT_COUNT).fill(9));
