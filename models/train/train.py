@@ -610,6 +610,17 @@ DEVELOPMENT_NOTES = [
         "real views 0 of 2,830 replaced); the training split's real views unchanged (209 flagged output, 229 of 1,865 "
         "replaced; with 30 frames of nobody before, 161)."
     ),
+    (
+        "2026-12-24, after the release figures, kept: a segment that addresses someone is left as soon as it would add its "
+        "gesture (AddressingGate.addsAt, the output judge's own per-frame rule: a replaced part carries it at the frame "
+        "played and no live part carrying it there makes it), and a connection landing on such a frame is made again among "
+        "the segments that carry no gesture on the replaced parts (AddressingGate.quiet). The gate had been read only at the"
+        " pick, against any frame of the segment: with ShownGuard's long arm replacements, bow-45-a played on a lone left "
+        "arm of development arms-crossed 610033 for 128 frames while the operator's torso matched the bow only at the pick. "
+        "Development 610000-610071: added gestures 128 -> 0 (75 before ShownGuard), flagged output 572, worst seam 2.76, "
+        "interpenetration 73 and worst foot slide 1,243 mm unchanged; 600000-600023, validation and the training real views "
+        "unchanged."
+    ),
 ]
 
 

@@ -132,6 +132,34 @@ export class AddressingGate {
     return true;
   }
 
+  /**
+   * Whether segment k's frame tau adds a gesture now, as the output's judge counts it (addedGestureFrames):
+   * a replaced part carries it there and no live part carrying it there makes it (the operator's row at `io`).
+   */
+  addsAt(k: number, tau: number, replaced: ArrayLike<number>, input: ArrayLike<number>, io = 0): boolean {
+    const c = this.carries.get(k);
+    if (!c || tau < 0 || tau >= c.length) return false;
+    let onReplaced = false;
+    for (let q = 0; q < PART_COUNT; q++) if (replaced[q] && c.at[tau * PART_COUNT + q]) onReplaced = true;
+    if (!onReplaced) return false;
+    for (let q = 0; q < PART_COUNT; q++) {
+      if (replaced[q] || !c.at[tau * PART_COUNT + q]) continue;
+      if (makesGesture(input, io, c.frames, tau * FEATURE_SIZE, q)) return false;
+    }
+    return true;
+  }
+
+  /** The candidates none of whose frames carries a gesture on a replaced part; all of them if none. */
+  quiet(candidates: readonly number[], replaced: ArrayLike<number>): readonly number[] {
+    const ok = candidates.filter((k) => {
+      const c = this.carries.get(k);
+      if (!c) return true;
+      for (let q = 0; q < PART_COUNT; q++) if (replaced[q] && c.any[q]) return false;
+      return true;
+    });
+    return ok.length ? ok : candidates;
+  }
+
   /** The candidates (ascending) that add no gesture on the replaced parts; all of them if none would. */
   allowed(
     candidates: readonly number[],

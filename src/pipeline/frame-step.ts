@@ -288,29 +288,47 @@ export class FrameStep {
     if (this.segment === null || idle !== this.segmentIsIdle) reason = idle ? 'idle' : 'flagged';
     else if (!idle && (this.guardEntered || this.flagger.entered.some((e) => e !== 0))) reason = 'flagged';
     else if (this.tau + 1 >= this.segments[this.segment]!.length) reason = 'ended';
+    else if (!idle && this.addressing.addsAt(this.segment, this.tau + 1, this.partState, p!.features))
+      reason = 'gesture';
     if (reason) {
-      // A part replaced on its own never plays a wave, point, bow or guide the operator is not making.
+      // A part replaced on its own never plays a wave, point, bow or guide the operator is not making:
+      // not at the pick, nor at any frame it plays (the operator stops bowing, the stored arm bows on).
+      const gate = this.addressing;
       const candidates = idle
         ? this.idleSegments
-        : this.addressing.allowed(this.allSegments, this.partState, p!.features);
+        : reason === 'gesture'
+          ? gate.quiet(this.allSegments, this.partState)
+          : gate.allowed(this.allSegments, this.partState, p!.features);
       const k = await this.select(candidates, p, i);
       if (k === this.segment && this.tau + 1 < this.segments[k]!.length) {
         this.tau++;
       } else {
-        const seg = this.segments[k]!;
-        const prev = this.outputs.length ? this.outputs.get(0) : p ? p.features : seg.frames.subarray(0, FEATURE_SIZE);
-        const vel = this.outputs.length >= 2 ? velocity(this.outputs.get(0), this.outputs.get(1)) : null;
-        connectedAt =
-          this.outputs.length || p
-            ? tauSimilar(seg, prev, vel, this.inverseChannelScale, s.velocityWeight, s.segmentTailFrames)
-            : 0;
-        this.segment = k;
-        this.tau = this.outputs.length || p ? tauConnect(seg, connectedAt) : 0;
+        connectedAt = this.connect(k, p);
+        // The gate's pick reads the operator against any frame of the segment; where it connects, it
+        // must hold there too, or the segment adds the gesture from its first frame.
+        if (!idle && gate.addsAt(k, this.tau, this.partState, p!.features)) {
+          connectedAt = this.connect(await this.select(gate.quiet(this.allSegments, this.partState), p, i), p);
+        }
       }
     } else {
       this.tau++;
     }
     this.segmentIsIdle = idle;
+    return connectedAt;
+  }
+
+  /** Connects segment k at its frame most similar to the last output (eq. 2); returns tau_similar. */
+  private connect(k: number, p: PreparedFrame | null): number {
+    const s = this.settings;
+    const seg = this.segments[k]!;
+    const prev = this.outputs.length ? this.outputs.get(0) : p ? p.features : seg.frames.subarray(0, FEATURE_SIZE);
+    const vel = this.outputs.length >= 2 ? velocity(this.outputs.get(0), this.outputs.get(1)) : null;
+    const connectedAt =
+      this.outputs.length || p
+        ? tauSimilar(seg, prev, vel, this.inverseChannelScale, s.velocityWeight, s.segmentTailFrames)
+        : 0;
+    this.segment = k;
+    this.tau = this.outputs.length || p ? tauConnect(seg, connectedAt) : 0;
     return connectedAt;
   }
 

@@ -2,11 +2,13 @@ import type { MotionSegment } from '../models/index.js';
 
 /**
  * Segment selection. The selector (an LSTM over the recent OUTPUT poses) is asked only when something
- * changes: a part becomes flagged, the playing segment reaches its last frame, or the avatar goes idle.
+ * changes: a part becomes flagged, the playing segment reaches its last frame, the avatar goes idle, or
+ * the playing segment would add a gesture on a replaced part (AddressingGate.addsAt).
  * The pick is the argmax over the allowed segments, except that the playing one is kept unless another
  * beats it by more than the re-pick margin: switching costs a transition, staying costs nothing.
  */
-export type SelectReason = 'flagged' | 'ended' | 'idle';
+/** Why a segment is picked: a part newly flagged, the segment's end, nobody or all flagged, or it would add a gesture. */
+export type SelectReason = 'flagged' | 'ended' | 'idle' | 'gesture';
 
 /**
  * probs: K selector probabilities; candidates: allowed segment indices (ascending); current: the playing

@@ -5,7 +5,7 @@ import { OutputRecorder, addedGestureFrames, inputTrack, restPose } from '../../
 import { AddressingGate } from '../../../src/pipeline/addressing.js';
 import { type FrameOutput, scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
-import { FPS, noseScratchRecording, standingFeatures, BentArmReliability } from './pipeline-fixtures.js';
+import { BentArmReliability, FPS, noseScratchRecording, positionsOf, standingFeatures } from './pipeline-fixtures.js';
 
 /** A selector that always likes the segments in `order` best, in that order. */
 class FixedSelector implements SelectorModel {
@@ -133,5 +133,70 @@ describe('AddressingGate', () => {
 
   it('never empties the candidates', () => {
     expect(gate.allowed([1], parts(RA), standing)).toEqual([1]);
+    expect(gate.quiet([1, 2], parts(RA))).toEqual([1, 2]);
+  });
+
+  it('judges a frame as the output judge does: the live part must make the gesture at that very frame', () => {
+    // The both-arms wave, the right arm replaced: the operator's left arm raised matches it.
+    const leftUp = standingFeatures(0);
+    leftUp[J.ElbowLeft * 3 + 2] = 0.6;
+    const up = Float32Array.from(leftUp);
+    expect(gate.addsAt(2, 10, parts(RA), up)).toBe(false);
+    expect(gate.addsAt(2, 10, parts(RA), standing)).toBe(true);
+    // A frame where the replaced part carries nothing adds nothing; nor does a segment that addresses nobody.
+    expect(gate.addsAt(1, 10, parts(LA), standing)).toBe(false);
+    expect(gate.addsAt(4, 10, parts(RA), standing)).toBe(false);
+    expect(gate.addsAt(1, 60, parts(RA), standing)).toBe(false); // past its end
+    // quiet: no segment whose frames carry a gesture on a replaced part.
+    expect(gate.quiet([0, 1, 2, 3, 4], parts(RA))).toEqual([0, 3, 4]);
+    expect(gate.quiet([0, 1, 2, 3, 4], parts(TORSO))).toEqual([0, 1, 2, 4]);
+  });
+});
+
+/** Frames [from, to) of `rec` with the left arm as in the both-arms wave (the rest of the body unchanged). */
+function raiseLeftArm(rec: { positions: Float32Array }, from: number, to: number): void {
+  const arm = [J.ElbowLeft, J.WristLeft, J.HandLeft, J.HandTipLeft, J.ThumbLeft];
+  for (let i = from; i < to; i++) {
+    const f = standingFeatures(i / FPS);
+    f[J.ElbowLeft * 3 + 2] = 0.6;
+    const up = positionsOf(f);
+    for (const j of arm) for (let c = 0; c < 3; c++) rec.positions[i * FEATURE_SIZE + j * 3 + c] = up[j * 3 + c]!;
+  }
+}
+
+describe('selection adds no gesture while the segment plays', () => {
+  it('leaves a wave the operator stops making, for a segment that addresses nobody', async () => {
+    // The right arm is replaced during a nose scratch while the operator's left arm is up (as in the
+    // both-arms wave) for the first 30 frames of the replacement, then down. The gate lets the wave in at the
+    // pick; once the left arm is down the stored right arm would wave on alone.
+    const { rec } = noseScratchRecording(330, { start: 60, reach: 15, hold: 90 });
+    const positions = rec.positions.slice();
+    const segs = [
+      segmentOf(0, 'idle-a', 120, true, (t) => standingFeatures(t + 3)),
+      segmentOf(1, 'wave-a', 120, false, (t) => waving(t, true)),
+      segmentOf(2, 'talk-a', 120, false, (t) => standingFeatures(t + 5)),
+    ];
+    const ms = models(segs, [1, 2]);
+    const probe = await scoreRecording(rec, ms, DEFAULT_SETTINGS);
+    const first = probe.frames.find((f) => f.partFlags[RA])!.i;
+    const liftUntil = first + 30;
+    const raised = { ...rec, positions };
+    raiseLeftArm(raised, 0, liftUntil);
+    const shown = new OutputRecorder(raised);
+    const names: (string | undefined)[] = [];
+    await scoreRecording(raised, ms, DEFAULT_SETTINGS, (f) => {
+      shown.add(f);
+      names.push(f.partFlags[RA] && !f.idle ? f.segment?.name : undefined);
+    });
+    // The wave played while the operator's left arm was up, and no longer once it was down.
+    expect(names.slice(first, liftUntil)).toContain('wave-a');
+    const after = names.slice(liftUntil + 2).filter((n) => n !== undefined);
+    expect(after.length).toBeGreaterThan(10);
+    expect(
+      after.every((n) => n === 'talk-a'),
+      after.join(','),
+    ).toBe(true);
+    const added = addedGestureFrames(inputTrack(raised), shown.finish(), segs, restPose(segs)!);
+    expect(added.reduce((a, b) => a + b, 0)).toBe(0);
   });
 });
