@@ -621,6 +621,15 @@ DEVELOPMENT_NOTES = [
         "interpenetration 73 and worst foot slide 1,243 mm unchanged; 600000-600023, validation and the training real views "
         "unchanged."
     ),
+    (
+        "2026-12-24, after the release figures, measured and dropped: a leg's joints blended together (each frame the pelvis"
+        " bone, thigh, shin and foot go the same fraction of the way to their source, the one its speed limit holds back "
+        "most setting it), against each joint at its own limit (at a step-in the shin settled first and the pelvis bone "
+        "last, and a leg between the idle stance and the operator's wide one crossed the other: development nose scratch "
+        "610005, 45 output frames flagged). Nose scratching, yawn and head scratching 610000-610017: flagged output 71 -> 32"
+        " (610005 and 610014 to 0, but 610001 0 -> 32, at a guessed-legs hold's release); all of 610000-610071: flagged "
+        "output 572 -> 560, worst foot slide 1,243 -> 2,266 mm (stretch 610059). Not kept."
+    ),
 ]
 
 
