@@ -282,7 +282,6 @@ export class FrameStep {
       this.segment = null;
       return -1;
     }
-    const s = this.settings;
     let connectedAt = -1;
     let reason: SelectReason | null = null;
     if (this.segment === null || idle !== this.segmentIsIdle) reason = idle ? 'idle' : 'flagged';
