@@ -630,6 +630,20 @@ DEVELOPMENT_NOTES = [
         " (610005 and 610014 to 0, but 610001 0 -> 32, at a guessed-legs hold's release); all of 610000-610071: flagged "
         "output 572 -> 560, worst foot slide 1,243 -> 2,266 mm (stretch 610059). Not kept."
     ),
+    (
+        "2026-12-24, after the release figures, kept: back from nobody tracked, a joint blending from the idle motion to the"
+        " operator may go at half the operator's own fast pace (BACK_AT_OWN_PACE in src/pipeline/joint-sources.ts, "
+        "OPERATOR_QUANTILE of what was seen; a new person's pace is not known yet, so a step-in blends as before). Both "
+        "joined motions can stand still there (the idle motion, the operator's first frame back), so the blend's limit was "
+        "BLEND_MIN_SPEED: development stretch 610058 lowered the arms during a 0.27 s dropout and the shown upper arm, 2.8 "
+        "rad off, took 10 s to come down, through the head. Measured in order: at the operator's whole pace, development "
+        "610000-610071 flagged output 572 -> 411 and interpenetration 73 -> 8, but two validation seams went over the "
+        "input's p99 (bow-30 200004 1.06, yawn 200030 1.13: the pace seen so far overstates the recording's); at half the "
+        "pace (kept), development flagged output 572 -> 430, interpenetration 73 -> 16, worst seam 2.76 and worst foot slide"
+        " 1,243 mm unchanged, added gestures 0; validation unchanged (flagged output 0, worst seam 1.000, false replacements"
+        " 199, real views 0 of 2,830 replaced); the training real views unchanged (209 flagged, 229 of 1,865 replaced; with "
+        "30 frames of nobody before, 161)."
+    ),
 ]
 
 

@@ -423,10 +423,11 @@ export class FrameStep {
     this.limbRoots.apply(this.target, input, segFrame, this.partMask);
     const live = this.liveBlend;
     const edge = live !== null && i > 0 && present !== this.wasPresent;
+    const back = present && !this.wasPresent && i > 0;
     this.wasPresent = present;
     const src = this.sources;
     const released = this.guessHold.released; // all 0 without a body (reset)
-    src.switchSources(this.partMask, this.segment, this.tau, connectedAt, was, input, live, edge, released);
+    src.switchSources(this.partMask, this.segment, this.tau, connectedAt, was, input, live, edge, released, back);
     this.limbRoots.applyToPrevious(src.sourcePrevious, src.switched, (j) => src.operatorPace(j));
     this.decideFootLocks(p, idle);
     this.inertializer.step(

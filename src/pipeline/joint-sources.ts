@@ -30,6 +30,21 @@ const OPERATOR_QUANTILE = 0.97;
  * slide as recorded 6 -> 131 mm).
  */
 const PRIOR_FRAMES = 300;
+
+/*
+ * BACK_AT_OWN_PACE. When someone is tracked again after nobody was, a joint blending from the idle motion
+ * back to them may go at half their own fast pace (OPERATOR_QUANTILE), not only at the joined motions'
+ * peak. What they did during the gap is unseen, and both sides can stand still
+ * (the idle motion, their first frame back), so that peak is near zero and a large offset crawled at
+ * BLEND_MIN_SPEED: in development stretch 610058 the operator lowered the arms during a 0.27 s dropout,
+ * and the shown upper arm (2.8 rad off) took 10 s to come down, through the head (73 interpenetration
+ * frames; our own detector flagged the slow swing). A new person's pace is not known yet (the quantile
+ * needs 3 s of motion), so a step-in blends as before. Half that pace (BACK_PACE): at the whole of it two
+ * validation seams went over the operator's own 99th percentile (1.13 and 1.06: the pace seen so far
+ * overstates the recording's); at half, none, and the development set kept most of the gain (flagged
+ * output 572 -> 430 against 411, interpenetration 73 -> 16 against 8).
+ */
+export const BACK_PACE = 0.5;
 /** Where a joint's shown rotation comes from (0: nothing shown yet). */
 const FROM_SEGMENT = 1;
 const FROM_INPUT = 2;
@@ -105,7 +120,8 @@ export class JointSources {
    * Sets every joint's source for this frame (segment where its part is masked, else the input) and
    * fills switched, sourcePrevious, envelope and timed for the joints that switch. `connectedAt` is the
    * segment frame a new connection was made at this frame (-1: none); `was` the segment and frame shown
-   * the frame before; `released` the joints whose hold of a guess ended (GuessHold), blended like a jump.
+   * the frame before; `released` the joints whose hold of a guess ended (GuessHold), blended like a jump;
+   * `back`: the first frame with a body after nobody was tracked (BACK_AT_OWN_PACE).
    */
   switchSources(
     partMask: Uint8Array,
@@ -117,6 +133,7 @@ export class JointSources {
     live: LiveBlend | null,
     presenceEdge: boolean,
     released: ArrayLike<number> | null = null,
+    back = false,
   ): void {
     this.switched.fill(0);
     this.timed.fill(0);
@@ -143,6 +160,11 @@ export class JointSources {
         continue;
       }
       this.takeSwitch(j, source, before, segment, tau, connectedAt, was, input);
+      if (back && source === FROM_INPUT) {
+        // BACK_AT_OWN_PACE: half the operator's own fast pace, once it is known (a new person's is not).
+        const own = BACK_PACE * this.paceCap(j, false);
+        if (Number.isFinite(own)) this.envelope[j] = Math.max(this.envelope[j]!, own);
+      }
     }
     // A replaced leg is carried in the room's frame, its thigh turned by the segment's pelvis tilt against
     // the one shown (compose.ts LimbRoots). When the pelvis changes source under a leg that stays replaced,

@@ -88,6 +88,44 @@ describe('JointSources: the speed a blend may take', () => {
     expect(intoSegment(input)).toBeLessThanOrEqual(0.01);
   });
 
+  /**
+   * `seen` frames of the operator's elbow at 0.03 rad/frame, then nobody for 8 frames (a still idle
+   * segment shown), then the operator again, still, far from the idle pose: the elbow's envelope back.
+   */
+  function backAfterNobody(seen: number, back: boolean): number {
+    const still = new Float32Array(FEATURE_SIZE);
+    const idle: MotionSegment = { ...segmentOf(Array.from({ length: 60 }, () => still)), name: 'idle-a', idle: true };
+    const src = new JointSources([idle]);
+    const input = turning(seen, 0.03);
+    for (let t = 0; t < seen; t++) {
+      src.trackInput(input[t]!, null);
+      src.switchSources(mask(false), null, 0, -1, { segment: null, tau: 0 }, input[t]!, null, false);
+      src.endFrame(input[t]!);
+    }
+    const all = new Uint8Array(PART_COUNT).fill(1);
+    src.forgetInput();
+    for (let k = 0; k < 8; k++) {
+      src.switchSources(all, 0, k, k === 0 ? 0 : -1, { segment: k === 0 ? null : 0, tau: k - 1 }, null, null, false);
+      src.endFrame(null);
+    }
+    const there = new Float32Array(FEATURE_SIZE);
+    there[J.ElbowRight * 3] = 2.8; // the arm lowered during the gap
+    src.trackInput(there, null);
+    src.switchSources(mask(false), null, 0, -1, { segment: 0, tau: 7 }, there, null, false, null, back);
+    expect(src.switched[J.ElbowRight]).toBe(1);
+    return src.envelope[J.ElbowRight]!;
+  }
+
+  it("blends back after nobody was tracked at half the operator's own fast pace, once it is known", () => {
+    // Both sides stood still: the joined motions' peak is nothing, and 2.8 rad crawled at the least speed.
+    expect(backAfterNobody(150, false)).toBeLessThan(0.005);
+    const own = backAfterNobody(150, true);
+    expect(own).toBeGreaterThan(0.0125);
+    expect(own).toBeLessThanOrEqual(0.015);
+    // A person seen too briefly to know their pace (a step-in) blends as before.
+    expect(backAfterNobody(20, true)).toBeLessThan(0.005);
+  });
+
   it("takes the joined motions' peak while too little of the operator was seen to know its speed", () => {
     expect(intoSegment(turning(11, 0.01))).toBeCloseTo(0.2, 3);
   });

@@ -13,6 +13,7 @@ import { FEATURE_SIZE, J, JOINT_COUNT, JOINT_PART, PART_JOINTS } from '../../../
 import { DEFAULT_BONE_LENGTH } from '../../../src/core/skeleton/rest.js';
 import type { MotionSegment, ReliabilityModel, SelectorModel } from '../../../src/models/model-types.js';
 import { BLEND_MIN_SPEED, segmentStepAsShown } from '../../../src/pipeline/compose.js';
+import { BACK_PACE } from '../../../src/pipeline/joint-sources.js';
 import type { FrameOutput } from '../../../src/pipeline/index.js';
 
 export const FPS = 30;
@@ -214,6 +215,17 @@ export function popCheck(
     }
     return peak;
   };
+  /** Joint j's p-quantile step of the input before frame `before` (0 with fewer than 90 steps seen). */
+  const inputQuantile = (j: number, before: number, p: number): number => {
+    const steps: number[] = [];
+    for (let t = 1; t < before; t++) {
+      if (frames[t]!.present && frames[t - 1]!.present)
+        steps.push(jointStep(input, input, j, t * FEATURE_SIZE, (t - 1) * FEATURE_SIZE));
+    }
+    if (steps.length < 90) return 0;
+    steps.sort((x, y) => x - y);
+    return steps[Math.min(steps.length - 1, Math.floor(p * steps.length))]!;
+  };
   const segPeak = (k: number, j: number, from: number, to: number): number => {
     const s = bySegment.get(k)!;
     let peak = 0;
@@ -248,7 +260,10 @@ export function popCheck(
     let worst = 0;
     for (let k = t; k < Math.min(next, t + W); k++)
       worst = Math.max(worst, jointStep(frames[k]!.features, frames[k - 1]!.features, j));
-    const bound = Math.max(oldPeak, newPeak, BLEND_MIN_SPEED) + 1e-6;
+    // Back from nobody tracked, a blend may also go at BACK_PACE of the operator's own 97th-percentile
+    // step so far (joint-sources.ts BACK_AT_OWN_PACE; the pipeline's binned quantile is never above this).
+    const back = !a.present && b.present ? BACK_PACE * inputQuantile(j, t, 0.97) : 0;
+    const bound = Math.max(oldPeak, newPeak, BLEND_MIN_SPEED, back) + 1e-6;
     if (worst > bound) violations.push(`joint ${j} at frame ${t}: ${worst.toFixed(4)} rad/frame > ${bound.toFixed(4)}`);
   }
   return { transitions: switches.length, violations };
