@@ -186,7 +186,14 @@ export class ExplainPanel {
           ...methods.map((m) => h('span', { class: `badge badge-${m.slice(7)}`, text: t(m) })),
         ),
         ...(guessOnly
-          ? [h('p', { class: 'flag-why', attrs: { 'data-testid': 'guess-why' }, text: t('panel.flags.guess') })]
+          ? [
+              h('p', {
+                class: 'flag-why',
+                attrs: { 'data-testid': 'guess-why' },
+                // An arm is replaced for its guess as shown (ShownGuard), legs for a guess bringing them together.
+                text: t(part.endsWith('_arm') ? 'panel.flags.guessArm' : 'panel.flags.guess'),
+              }),
+            ]
           : []),
         h(
           'ul',
