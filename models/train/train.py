@@ -644,6 +644,30 @@ DEVELOPMENT_NOTES = [
         " 199, real views 0 of 2,830 replaced); the training real views unchanged (209 flagged, 229 of 1,865 replaced; with "
         "30 frames of nobody before, 161)."
     ),
+    (
+        "2026-12-24, after the release figures, kept: held feet never show the legs crossing (FootLock.keepUncrossed in "
+        "src/pipeline/foot-lock.ts). A locked leg's IK holds its ankle in the room; near a straight knee its answer turns "
+        "fast for a small sink of the operator's hips, faster than the operator's still pace lets the shown leg follow, "
+        "and the foot that gave drifted inwards: in development cross-legs 610052 the held ankles went from c = -0.50 to "
+        "+0.20 in 0.7 s while the stored legs stood at -0.55, and our own detector, reading the output, saw crossed legs. "
+        "Where the locks would show the ankles nearer than both the pose they correct and the edge of feet together "
+        "(GUESSED_LEGS_LIMIT), and nearer than last frame, the locked legs keep what they showed last frame. Measured on "
+        "development cross-legs, stretch and hands-on-hips (flagged output, worst seam, worst foot slide; before: 240, "
+        "2.76, 1,243 mm): the anchors moved apart instead (cross-legs alone 144 -> 112: the IK's drift, not the anchors, "
+        "crossed the feet); the pace limit as one fraction for a leg's three joints (cross-legs alone 144 -> 92, its foot "
+        "slide 599 -> 695 mm; with this rule 61 and 968 mm); the held foot giving towards the stored leg's own foot (253, "
+        "2.41, 2,007 mm); the anchor moved to where a paced foot gave (421; with this rule 205, 2.56, 1,059 mm); only the "
+        "leg whose turn crossed kept still (157, 1.98, 1,542 mm); the anchors moved to the kept feet (157, 1.97, 1,366 "
+        "mm; about the same, not kept: the simpler rule). Kept (157, 1.88, 1,372 mm); all of 610000-610071: flagged "
+        "output 430 -> 347 (cross-legs 144 -> 61: 610050 29 -> 0, 610052 115 -> 61), worst seam 2.76 -> 1.88 "
+        "(hands-on-hips 610043 2.76 -> 1.00), added gestures 0 and interpenetration 16 unchanged, but the worst foot "
+        "slide 1,243 -> 1,372 mm (stretch) and cross-legs' 599 -> 902 mm (a leg kept still while the hips sway slides "
+        "with them); 600000-600023 unchanged (59, 1.00); validation unchanged (flagged output 0, worst seam 1.000, foot "
+        "slide 358 mm); the training and validation real recordings in every source view unchanged; the built-in samples "
+        "unchanged. Measured after it and dropped: a flagged leg kept replaced while the measured ankles have passed each "
+        "other (c above 0), for a sustained crossing the autoencoder lets go (610052: its window fills with the crossing "
+        "and reconstructs it): cross-legs 61 -> 121."
+    ),
 ]
 
 

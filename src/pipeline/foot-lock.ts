@@ -30,6 +30,7 @@ import {
   type Vec3,
   writeVec3,
 } from '../core/index.js';
+import { GUESSED_LEGS_LIMIT } from './guess-hold.js';
 
 /** The input foot counts as planted while its ankle moves less than this (m) in a frame (0.3 m/s). */
 export const PLANTED_STEP = 0.01;
@@ -94,6 +95,9 @@ export class FootLock {
   private hasLast = false;
   private readonly frames: Quat[] = new Array<Quat>(JOINT_COUNT);
   private readonly pos = new Float64Array(FEATURE_SIZE);
+  private readonly check = new Float64Array(FEATURE_SIZE);
+  /** Per joint, the locked legs' rotations as given this frame (before the IK). */
+  private readonly givenRotations: Quat[] = new Array<Quat>(JOINT_COUNT);
   /** Per joint, the angle (rad) the correction adds to the pose the inertializer gave; 0: none. */
   readonly offsets = new Float32Array(JOINT_COUNT);
   /** Per leg (FOOT_LEGS order), 1 while its ankle is held. */
@@ -178,6 +182,8 @@ export class FootLock {
     this.offsets.fill(0);
     // Nothing held (most frames): no pose to decode.
     if (this.correcting()) decodePose(shown, root, L, this.pos, this.frames);
+    const given = this.correcting() ? anklesApart(this.pos) : 0;
+    const givenNow = this.givenRotations;
     for (let k = 0; k < FOOT_LEGS.length; k++) {
       const leg = FOOT_LEGS[k]!;
       const slots = leg.slots;
@@ -210,12 +216,38 @@ export class FootLock {
         }
       }
       for (let s = 0; s < slots.length; s++) {
-        this.offsets[slots[s]!] = angleBetween(was[s]!, jointRotation(shown, 0, slots[s]!));
+        givenNow[slots[s]!] = was[s]!;
         writeVec3(this.lastGiven, slots[s]!, toRotationVector(was[s]!));
       }
     }
+    if (this.correcting()) {
+      this.keepUncrossed(shown, root, L, given);
+      for (let k = 0; k < FOOT_LEGS.length; k++)
+        if (this.locked[k])
+          for (const j of FOOT_LEGS[k]!.slots) this.offsets[j] = angleBetween(givenNow[j]!, jointRotation(shown, 0, j));
+    }
     for (let c = 0; c < FEATURE_SIZE; c++) this.lastShown[c] = shown[c]!;
     this.hasLast = true;
+  }
+
+  /**
+   * Held feet never bring the legs nearer crossing than the pose they correct does, or than the edge of
+   * feet together (GUESSED_LEGS_LIMIT; c as anklesPassed, along the hips), whichever is nearer. Near a
+   * straight knee the IK's answer turns fast for a small sink of the hips, faster than the operator's still
+   * pace lets the shown leg follow, and the foot that gives drifted inwards: at development cross-legs
+   * 610052 the held ankles went from c = -0.50 to +0.20 in 0.7 s while the stored pose stood at -0.55, and
+   * our own detector, reading the output, saw crossed legs. Where the correction would pass that bound and
+   * come nearer than last frame's, the locked legs keep what they showed last frame: a still leg, no seam.
+   */
+  private keepUncrossed(shown: Float64Array, root: RootTransform, L: ArrayLike<number>, given: number): void {
+    if (!this.hasLast) return;
+    const bound = Math.max(given, GUESSED_LEGS_LIMIT);
+    const now = anklesApart(decodePose(shown, root, L, this.check));
+    if (!(now > bound)) return;
+    const before = anklesApart(decodePose(this.lastShown, root, L, this.check));
+    if (!(now > before)) return;
+    for (let k = 0; k < FOOT_LEGS.length; k++)
+      if (this.locked[k]) for (const j of FOOT_LEGS[k]!.slots) copySlot(this.lastShown, shown, j);
   }
 
   /**
@@ -265,6 +297,18 @@ export class FootLock {
     writeLocal(shown, ankle, Fk, Fa);
     writeLocal(shown, foot, Fa, F[foot]!); // the foot as it was in the room
   }
+}
+
+/**
+ * How far the ankles have passed each other sideways, in hip widths, in the room (anklesPassed's c along
+ * the line of the hips, level): below 0 apart, above 0 crossed.
+ */
+function anklesApart(pos: ArrayLike<number>): number {
+  const hips = sub(readVec3(pos, J.HipLeft), readVec3(pos, J.HipRight));
+  hips[1] = 0;
+  const width = length(hips);
+  if (!(width > 1e-6)) return 0;
+  return -dot(sub(readVec3(pos, J.AnkleLeft), readVec3(pos, J.AnkleRight)), hips) / (width * width);
 }
 
 /** Joint j's slot (3 values) from one pose into another. */

@@ -25,6 +25,7 @@ import { scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
 import { FPS, OneSegmentSelector, positionsOf, standingFeatures, testRecording } from './pipeline-fixtures.js';
 import { FootLock, RunningBoneLengths } from '../../../src/pipeline/foot-lock.js';
+import { GUESSED_LEGS_LIMIT } from '../../../src/pipeline/guess-hold.js';
 import { judgeMotion } from '../../../src/eval/output-quality/judge.js';
 
 const ROOT: RootTransform = { position: [0, 0.95, 0], heading: 0 };
@@ -151,6 +152,42 @@ describe('FootLock: a replaced leg keeps a planted foot where it stands', () => 
     expect(held.slide).toBeGreaterThan(0.01);
   });
 
+  it('never shows the held feet crossing while the hips turn over them (they keep the last uncrossed pose)', () => {
+    // The left foot a stride ahead; the hips turn 1 degree a frame over the planted feet. Held in the room,
+    // the ankles pass each other along the hips once the turn is past about 35 degrees.
+    const given = swung(0.35);
+    const lock = new FootLock();
+    const both = [true, true];
+    let start: [Vec3, Vec3] | null = null;
+    let worstHeld = Number.NEGATIVE_INFINITY;
+    let worstShown = Number.NEGATIVE_INFINITY;
+    let heldSlide = 0;
+    for (let t = 0; t <= 60; t++) {
+      const root: RootTransform = { position: [0, 0.95, 0], heading: (t * Math.PI) / 180 };
+      const shown = Float64Array.from(given);
+      lock.decide(operator, both, true);
+      lock.apply(shown, root, () => Number.POSITIVE_INFINITY);
+      const p = positions(shown, root);
+      if (t === 1) start = [readVec3(p, J.AnkleLeft), readVec3(p, J.AnkleRight)];
+      if (!start) continue;
+      // Where the feet held in the room stand along the turned hips, and where the shown ones do.
+      const held = anklesAlongHips(p, start[0], start[1]);
+      const own = anklesAlongHips(p, readVec3(p, J.AnkleLeft), readVec3(p, J.AnkleRight));
+      worstHeld = Math.max(worstHeld, held);
+      worstShown = Math.max(worstShown, own);
+      if (held < GUESSED_LEGS_LIMIT - 0.05)
+        heldSlide = Math.max(
+          heldSlide,
+          dist(readVec3(p, J.AnkleLeft), start[0]),
+          dist(readVec3(p, J.AnkleRight), start[1]),
+        );
+    }
+    expect(Array.from(lock.locked)).toEqual([1, 1]);
+    expect(worstHeld).toBeGreaterThan(0.3); // held in the room, the feet would show crossed
+    expect(worstShown).toBeLessThanOrEqual(GUESSED_LEGS_LIMIT + 0.02); // shown, they stop at feet together
+    expect(heldSlide).toBeLessThan(0.001); // and until then they stand where they stood
+  });
+
   it('holds through a real ankle’s jitter, and lets go once the operator’s foot has moved 5 cm', () => {
     const lock = new FootLock();
     const at = (dz: number) => {
@@ -239,6 +276,15 @@ describe('RunningBoneLengths', () => {
     expect(b.lengths[J.KneeRight]).toBeCloseTo(DEFAULT_BONE_LENGTH[J.KneeRight]!, 9);
   });
 });
+
+/** anklesPassed's c for ankles l and r along the hips of pose p (hip widths; above 0: crossed). */
+function anklesAlongHips(p: ArrayLike<number>, l: Vec3, r: Vec3): number {
+  const hl = readVec3(p, J.HipLeft);
+  const hr = readVec3(p, J.HipRight);
+  const x: Vec3 = [hl[0] - hr[0], 0, hl[2] - hr[2]];
+  const w2 = x[0] * x[0] + x[2] * x[2];
+  return -((l[0] - r[0]) * x[0] + (l[2] - r[2]) * x[2]) / w2;
+}
 
 const dist = (a: Vec3, b: Vec3): number => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 const lerp = (a: Vec3, b: Vec3, k: number): Vec3 => [
