@@ -668,6 +668,20 @@ DEVELOPMENT_NOTES = [
         "other (c above 0), for a sustained crossing the autoencoder lets go (610052: its window fills with the crossing "
         "and reconstructs it): cross-legs 61 -> 121."
     ),
+    (
+        "2026-12-24, after the release figures, measured and not kept: a blending leg kept as shown last frame where the "
+        "blend would show the ankles nearer than both its source and the edge of feet together (GUESSED_LEGS_LIMIT), and "
+        "nearer than last frame, the kept pose handed to the inertializer (showCorrected, then handOver at the operator's "
+        "pace) to blend on from. The blends between two stances that are both apart cross the legs when a bent thigh "
+        "rides on a pelvis bone the other motion holds otherwise (development yawn 610029, into the idle motion during a "
+        "dropout; nose scratch 610005 at a step-in). Development 610000-610071 after FootLock.keepUncrossed: flagged "
+        "output 347 -> 160 (nose scratch 45 -> 0, head scratch 26 -> 0, yawn 119 -> 50, stretch 96 -> 49), worst seam "
+        "1.88 -> 1.90, but the worst foot slide 1,372 -> 1,880 mm (stretch 610059), and the legs stood still for seconds "
+        "while the operator's moved (stretch 610059 frames 32-437, yawn 610029 453-700, nose scratch 610005 26-246): the "
+        "blend started again from the kept pose meets the same crossing, so the legs stay until the source moves. Not "
+        "kept; it needs a path between the two stances that does not cross (the pelvis bone turned over first, or the "
+        "legs blended in the room), not a stop."
+    ),
 ]
 
 
