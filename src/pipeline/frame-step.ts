@@ -256,10 +256,8 @@ export class FrameStep {
       return;
     }
     const s = this.settings;
-    for (let j = 0; j < JOINT_COUNT; j++) {
-      this.proposedRatio[j] = scores[j]! / this.proposedThresholds[j]!;
-      this.baselineRatio[j] = baselineScores[j]! / s.baselineThreshold;
-    }
+    ratiosOf(scores, this.proposedThresholds, this.proposedRatio);
+    for (let j = 0; j < JOINT_COUNT; j++) this.baselineRatio[j] = baselineScores[j]! / s.baselineThreshold;
     this.flagger.update(
       this.usesProposed ? this.proposedRatio : null,
       this.usesBaseline ? this.baselineRatio : null,

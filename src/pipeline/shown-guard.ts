@@ -1,8 +1,6 @@
 import { JOINT_COUNT, PART_COUNT, PART_JOINTS, PART_NAMES } from '../core/index.js';
 import { type FlagSettings, flagsItsPart, PartFlagger } from './flags.js';
 
-const LEFT_LEG = PART_NAMES.indexOf('left_leg');
-const RIGHT_LEG = PART_NAMES.indexOf('right_leg');
 const LEFT_ARM = PART_NAMES.indexOf('left_arm');
 const RIGHT_ARM = PART_NAMES.indexOf('right_arm');
 
@@ -17,9 +15,9 @@ const RIGHT_ARM = PART_NAMES.indexOf('right_arm');
  * evidence mask, the same thresholds, hysteresis and dwell, which is what the output's judge runs. Where it
  * holds a part the detector does not, and one of the part's scores was masked for the sensor's own guess
  * (MeasuredEvidence.guessed: never for a joint a reader placed), the part is replaced from the library
- * until it lets go. A leg is guarded with the other (a stored leg beside the operator's crosses them,
- * FrameStep.keepLegsTogether). This is the output's rule, not a detection: the part carries FLAG_GUESS,
- * and the detector's evaluations never read it.
+ * until it lets go. Arms only: legs have GuessHold and GuessedLegsGuard, and on every part the guard flagged
+ * validation cross-legs. This is the output's rule, not a detection: the part carries FLAG_GUESS, and the
+ * detector's evaluations never read it.
  */
 export class ShownGuard {
   private readonly flagger = new PartFlagger();
@@ -55,10 +53,6 @@ export class ShownGuard {
       let guess = false;
       if (guessed) for (const j of PART_JOINTS[PART_NAMES[q]!]) if (guessed[j] && flagsItsPart(j)) guess = true;
       this.next[q] = held[q] !== 0 && detected[q] === 0 && (guess || this.guarding[q] !== 0) ? 1 : 0;
-    }
-    if (this.next[LEFT_LEG] || this.next[RIGHT_LEG]) {
-      this.next[LEFT_LEG] = detected[LEFT_LEG] === 0 ? 1 : 0;
-      this.next[RIGHT_LEG] = detected[RIGHT_LEG] === 0 ? 1 : 0;
     }
     for (let q = 0; q < PART_COUNT; q++) {
       this.entered[q] = this.next[q] && !this.guarding[q] ? 1 : 0;
