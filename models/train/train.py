@@ -682,6 +682,32 @@ DEVELOPMENT_NOTES = [
         "kept; it needs a path between the two stances that does not cross (the pelvis bone turned over first, or the "
         "legs blended in the room), not a stop."
     ),
+    (
+        "LegsApart (after the development set's figures 610000-610071, flagged output 347; not the test split). Between "
+        "two stances that are both apart, the legs' joints blending each the short way on its own swung an ankle across "
+        "the other: stepping in from the idle motion (whose pelvis bones are another performer's, 0.34 rad of twist, "
+        "blending at the operator's still pace of 0.005 rad a frame while the thighs settle at theirs), development nose "
+        "scratch 610005 showed the ankles at c = +0.08 between stances at -0.51 (idle) and -0.86 (the operator), 45 "
+        "flagged output frames; yawn 610029 the same into and out of a dropout's idle motion (69). Where the blended legs "
+        "would pass max(the pose they blend to, GUESSED_LEGS_LIMIT = -0.3), the blending ankles now move apart along the "
+        "hips in the room by what they pass it by, shared between the legs that blend, by FootLock's two-bone IK (now "
+        "leg-ik.ts), never a held foot, each joint no faster than the operator's own p97 pace beyond the given pose's own "
+        "step (from what was shown where the joint switched source), and back to the given pose the same way. Development "
+        "610000-610071: flagged output 347 -> 136 (nose scratch 45 -> 0, head scratch 26 -> 0, yawn 119 -> 50, cross-legs "
+        "61 -> 37, stretch 96 -> 49), worst seam 1.88 unchanged, interpenetration 16 unchanged, added gestures 0, worst "
+        "foot slide 1,372 -> 1,380 mm; 600000-600023 flagged output 59 -> 30, seam 1.00, slide 433 mm unchanged; "
+        "validation flagged 0, seam 1.000, slide 358 mm unchanged; real views unchanged (validation 417 of 16,980 "
+        "replaced, 0 flagged output; training 1,447 of 11,190 replaced, 1,259 flagged). The unit fixture of a crossing's "
+        "move over to the segment's stance slides 264 -> 307 mm (it leaves the crossing along the hips at once). Measured "
+        "and dropped on the way: (1) the correction without a pace limit: also 136, but a seam 3.04 x p99 (yawn 610029, "
+        "an ankle where a new blend took up the correction); (2) the pace limit at the operator's recent peak "
+        "(correctionPace, nothing during a dropout): seam 1.00 but yawn 610029 27 flagged frames (the correction lagged "
+        "behind the idle blend); (3) a limb's carried bone blended as one bone with its limb root (thigh with pelvis "
+        "bone) in the inertializer: with the step limit on the composite bone, flagged output 215 but seams up to 1.13 in "
+        "eight behaviours (the thigh's own rotation took up the root's turn on top of its pace); with the limit on the "
+        "thigh's own rotation, seams 1.00 but flagged output 423 (the thigh's pace was spent on the root's turn and the "
+        "legs crossed more). Patch of (3) not kept."
+    ),
 ]
 
 

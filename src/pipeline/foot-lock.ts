@@ -1,36 +1,23 @@
 import {
-  add,
   angleBetween,
-  conjugate,
-  cross,
   decodePose,
   DEFAULT_BONE_LENGTH,
   distance,
-  dot,
   FEATURE_SIZE,
-  fromUnitVectors,
   isMeasured,
-  J,
   JOINT_COUNT,
   jointRotation,
-  length,
-  multiply,
-  normalize,
   PARENT,
-  PART_NAMES,
   type Quat,
   readVec3,
-  REST_DIRECTION,
   type RootTransform,
-  rotate,
-  scale,
   slerp,
-  sub,
   toRotationVector,
   type Vec3,
   writeVec3,
 } from '../core/index.js';
 import { GUESSED_LEGS_LIMIT } from './guess-hold.js';
+import { anklesApart, copySlot, FOOT_LEGS, solveLeg } from './leg-ik.js';
 
 /** The input foot counts as planted while its ankle moves less than this (m) in a frame (0.3 m/s). */
 export const PLANTED_STEP = 0.01;
@@ -39,30 +26,6 @@ export const PLANTED_STEP = 0.01;
 const UNPLANT_STEP = 2 * PLANTED_STEP;
 const UNPLANT_DISTANCE = 0.05;
 
-/** The legs' joints, and the slots a lock rewrites (thigh at the knee, shin at the ankle, foot). */
-export const FOOT_LEGS = (['Left', 'Right'] as const).map((side) => {
-  const knee = J[`Knee${side}`];
-  const ankle = J[`Ankle${side}`];
-  const foot = J[`Foot${side}`];
-  return {
-    part: PART_NAMES.indexOf(side === 'Left' ? 'left_leg' : 'right_leg'),
-    hip: J[`Hip${side}`],
-    knee,
-    ankle,
-    foot,
-    slots: [knee, ankle, foot] as const,
-  };
-});
-
-/**
- * The farthest a locked leg stretches, of thigh + shin. Near 1: a standing leg is nearly straight, and a
- * lower reach bent every such knee at once when its lock began (validation: 0.08 rad in one frame).
- */
-const REACH = 0.9999;
-/** The nearest a locked ankle comes to its hip, of thigh + shin (the knee folded to about 50 degrees). */
-const FOLD = 0.45;
-/** The least a locked knee points forward of its hip-ankle line, in its bend direction (m). */
-const POLE_FORWARD = 0.03;
 /** Bone lengths outside [1/LENGTH_RANGE, LENGTH_RANGE] x the adult default are glitches, not this person. */
 const LENGTH_RANGE = 2;
 
@@ -123,6 +86,19 @@ export class FootLock {
     this.offsets.fill(0);
     this.locked.fill(0);
     this.released.fill(0);
+  }
+
+  /** The bone lengths this frame's pose is decoded with (the locks', held while any leg is locked). */
+  get decodeLengths(): ArrayLike<number> {
+    return this.heldLengths;
+  }
+
+  /**
+   * The frame was shown as `pose` after a later stage moved a leg (LegsApart): a lock's pace is from
+   * what was shown, so a lock that begins under a moved leg starts from where it was seen.
+   */
+  shownAs(pose: ArrayLike<number>): void {
+    for (let c = 0; c < FEATURE_SIZE; c++) this.lastShown[c] = pose[c]!;
   }
 
   /** Some leg is locked this frame (its correction is part of the shown pose). */
@@ -195,7 +171,7 @@ export class FootLock {
       // frame before, decoded with other lengths, jumped 9 cm on a real Kinect recording).
       this.anchor[k] ??= readVec3(this.pos, leg.ankle);
       const was = slots.map((j) => jointRotation(shown, 0, j));
-      this.solve(k, shown, L, this.anchor[k]!);
+      solveLeg(k, shown, this.pos, this.frames, L, this.anchor[k]!);
       if (this.hasLast) {
         for (let s = 0; s < slots.length; s++) {
           const j = slots[s]!;
@@ -249,76 +225,6 @@ export class FootLock {
     for (let k = 0; k < FOOT_LEGS.length; k++)
       if (this.locked[k]) for (const j of FOOT_LEGS[k]!.slots) copySlot(this.lastShown, shown, j);
   }
-
-  /**
-   * Two-bone IK of leg k towards `target`, written into `shown` as the knee, ankle and foot slots, from
-   * the pose decoded into pos/frames: thigh and shin turned the shortest way, the foot kept in the room.
-   */
-  private solve(k: number, shown: Float64Array, L: ArrayLike<number>, target: Vec3): void {
-    const { hip, knee, ankle, foot } = FOOT_LEGS[k]!;
-    const P = this.pos;
-    const F = this.frames;
-    const a = readVec3(P, hip);
-    const l1 = L[knee]!;
-    const l2 = L[ankle]!;
-    const toTarget = sub(target, a);
-    const far = length(toTarget);
-    if (!(far > 1e-6)) return;
-    const u = scale(toTarget, 1 / far);
-    const d = Math.min(REACH * (l1 + l2), Math.max(FOLD * (l1 + l2), Math.abs(l1 - l2) * 1.01, far));
-    // Law of cosines: the knee's distance along the hip-ankle line and off it.
-    const along = (l1 * l1 - l2 * l2 + d * d) / (2 * d);
-    const off = Math.sqrt(Math.max(0, l1 * l1 - along * along));
-    // The bend direction: where the knee points now, off the hip-ankle line, but at least POLE_FORWARD
-    // forward of it, so a straight or backward knee bends forwards (a given leg swinging back behind the
-    // held foot bent the knee backwards). Continuous in the pose: a switch between two rules flipped a
-    // knee 0.15 rad in one frame.
-    let forward = rotate(F[J.SpineBase]!, [0, 0, 1]);
-    forward = sub(forward, scale(u, dot(forward, u)));
-    if (length(forward) < 1e-6) forward = cross(u, rotate(F[J.SpineBase]!, [1, 0, 0]));
-    forward = normalize(forward);
-    const thigh = sub(readVec3(P, knee), a);
-    const side = sub(thigh, scale(u, dot(thigh, u)));
-    const ahead = dot(side, forward);
-    const pole = normalize(add(sub(side, scale(forward, ahead)), scale(forward, Math.max(POLE_FORWARD, ahead))));
-    const kneeAt: Vec3 = [
-      a[0] + u[0] * along + pole[0] * off,
-      a[1] + u[1] * along + pole[1] * off,
-      a[2] + u[2] * along + pole[2] * off,
-    ];
-    const ankleAt: Vec3 = [a[0] + u[0] * d, a[1] + u[1] * d, a[2] + u[2] * d];
-    // Each bone turns the shortest way from where it points to where it must, its twist kept (LimbRoots'
-    // retargeted thigh carries one: rewritten as a bare swing it jumped 0.3 rad as a lock began).
-    const turnThigh = fromUnitVectors(rotate(F[knee]!, REST_DIRECTION[knee]!), normalize(sub(kneeAt, a)));
-    const Fk = multiply(turnThigh, F[knee]!);
-    const shinBefore = rotate(multiply(turnThigh, F[ankle]!), REST_DIRECTION[ankle]!);
-    const Fa = multiply(fromUnitVectors(shinBefore, normalize(sub(ankleAt, kneeAt))), multiply(turnThigh, F[ankle]!));
-    writeLocal(shown, knee, F[hip]!, Fk);
-    writeLocal(shown, ankle, Fk, Fa);
-    writeLocal(shown, foot, Fa, F[foot]!); // the foot as it was in the room
-  }
-}
-
-/**
- * How far the ankles have passed each other sideways, in hip widths, in the room (anklesPassed's c along
- * the line of the hips, level): below 0 apart, above 0 crossed.
- */
-function anklesApart(pos: ArrayLike<number>): number {
-  const hips = sub(readVec3(pos, J.HipLeft), readVec3(pos, J.HipRight));
-  hips[1] = 0;
-  const width = length(hips);
-  if (!(width > 1e-6)) return 0;
-  return -dot(sub(readVec3(pos, J.AnkleLeft), readVec3(pos, J.AnkleRight)), hips) / (width * width);
-}
-
-/** Joint j's slot (3 values) from one pose into another. */
-function copySlot(from: ArrayLike<number>, to: Float64Array, j: number): void {
-  for (let a = 0; a < 3; a++) to[j * 3 + a] = from[j * 3 + a]!;
-}
-
-/** Joint j's slot for world frame Fj under parent frame Fp. */
-function writeLocal(shown: Float64Array, j: number, Fp: Quat, Fj: Quat): void {
-  writeVec3(shown, j, toRotationVector(multiply(conjugate(Fp), Fj)));
 }
 
 /**

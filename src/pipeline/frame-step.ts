@@ -13,7 +13,9 @@ import { BaselineScorer } from './baseline.js';
 import { BLEND_MIN_SPEED, Inertializer, LimbRoots, RootBlender, composeEq1 } from './compose.js';
 import { inverseScale, tauConnect, tauSimilar } from './connection.js';
 import { FLAG_GUESS, PartFlagger } from './flags.js';
-import { FOOT_LEGS, FootLock } from './foot-lock.js';
+import { FootLock } from './foot-lock.js';
+import { FOOT_LEGS } from './leg-ik.js';
+import { LegsApart } from './legs-apart.js';
 import { GuessHold } from './guess-hold.js';
 import { GuessedLegsGuard } from './legs-guard.js';
 import type { HeldFrame } from './score-hold.js';
@@ -88,6 +90,10 @@ export class FrameStep {
   readonly rootBlend = new RootBlender();
   /** A replaced leg's foot stays where it stands while the operator's does (foot-lock.ts says why). */
   private readonly footLock = new FootLock();
+  /** Blending legs never shown crossing (legs-apart.ts says why); which legs blend, and whether it moved one. */
+  private readonly legsApart = new LegsApart();
+  private readonly legBlending = [false, false];
+  private legsMoved = false;
   private readonly legActive = [false, false];
   /** Per part, the methods holding it replaced: the flagger's state, a leg kept with the other (keepLegsTogether). */
   private readonly partState = new Uint8Array(PART_COUNT);
@@ -184,6 +190,8 @@ export class FrameStep {
     this.limbRoots.reset();
     this.rootBlend.reset();
     this.footLock.reset();
+    this.legsApart.reset();
+    this.legsMoved = false;
     this.guessHold.reset();
     this.shownInput = null;
     this.partState.fill(0);
@@ -441,7 +449,24 @@ export class FrameStep {
     const root = this.rootBlend.step(p ? p.root : null, this.dt, this.settings.blendHalfLife);
     // The IK turns a joint no faster than the operator's own pace beyond the pose's own step.
     this.footLock.apply(this.out, root, (j) => Math.max(BLEND_MIN_SPEED, src.correctionPace(j)), src.switched);
-    if (this.footLock.correcting()) this.inertializer.showCorrected(this.out);
+    // Blending legs that would cross are moved apart (legs-apart.ts); a held foot stays where it is.
+    const off = this.inertializer.offsets(this.legOffsets);
+    for (let k = 0; k < FOOT_LEGS.length; k++) {
+      const { hip, knee, ankle, foot } = FOOT_LEGS[k]!;
+      this.legBlending[k] = off[hip]! + off[knee]! + off[ankle]! + off[foot]! > 0;
+    }
+    this.legsMoved = this.legsApart.apply(
+      this.out,
+      this.target,
+      root,
+      this.footLock.decodeLengths,
+      this.legBlending,
+      this.footLock.locked,
+      (j) => Math.max(BLEND_MIN_SPEED, src.ownPace(j)),
+      src.switched,
+    );
+    if (this.legsMoved) this.footLock.shownAs(this.out);
+    if (this.footLock.correcting() || this.legsMoved) this.inertializer.showCorrected(this.out);
     this.outputs.push(this.out);
     src.endFrame(input);
     return root;
@@ -478,7 +503,8 @@ export class FrameStep {
   private offsets(): Float32Array {
     const o = this.inertializer.offsets(new Float32Array(JOINT_COUNT));
     const lock = this.footLock.offsets;
-    for (let j = 0; j < JOINT_COUNT; j++) o[j] = Math.max(o[j]!, lock[j]!);
+    const apart = this.legsApart.offsets;
+    for (let j = 0; j < JOINT_COUNT; j++) o[j] = Math.max(o[j]!, lock[j]!, apart[j]!);
     return o;
   }
 
@@ -518,7 +544,7 @@ export class FrameStep {
       segment: seg ? { index: seg.index, name: seg.name, tau: this.tau } : null,
       features: Float32Array.from(this.out),
       root,
-      blending: this.inertializer.blending() || this.footLock.correcting(),
+      blending: this.inertializer.blending() || this.footLock.correcting() || this.legsMoved,
       offsets: this.offsets(),
     };
   }

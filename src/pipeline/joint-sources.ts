@@ -243,6 +243,16 @@ export class JointSources {
     return Math.min(this.inputPeak(j), this.operator.quantile(j, OPERATOR_QUANTILE));
   }
 
+  /**
+   * The fastest a correction that comes and goes on its own (LegsApart) may turn joint j: the operator's
+   * own fast pace over the session (OPERATOR_QUANTILE), which holds while nobody is tracked too (their
+   * recent peak is then nothing); correctionPace until it is known.
+   */
+  ownPace(j: number): number {
+    const own = this.operator.quantile(j, OPERATOR_QUANTILE);
+    return Number.isFinite(own) ? own : this.correctionPace(j);
+  }
+
   /** The frame is done: its input (null: nobody tracked) is the next frame's previous input. */
   endFrame(input: Float32Array | null): void {
     this.previousInput = input;

@@ -394,7 +394,9 @@ describe('FootLock in the pipeline: a replaced leg stands where the segment stan
     // Where the one segment reconnects at its end (three times here) the lock's pace is read from what was
     // shown, and the foot gives about 3 mm rather than the knee flicking (see the validation test below).
     expect(shownPath).toBeLessThan(0.015);
-    expect(footSlide(inputTrack(rec), out).worstMm).toBeLessThan(300); // the one move over, from crossed
+    // The one move over, from crossed: 264 mm before LegsApart, 307 mm with it (the blend leaves the
+    // crossing along the hips at once, not along its own curve through it).
+    expect(footSlide(inputTrack(rec), out).worstMm).toBeLessThan(320);
     // Where it stands is near the segment's stance, not at the crossed foot's place (which it left).
     const shown = ankle(out.positions, 290);
     expect(shown[0] - ankle(out.positions, 290, J.AnkleRight)[0]).toBeGreaterThan(0.05);

@@ -1,0 +1,122 @@
+import {
+  add,
+  conjugate,
+  cross,
+  dot,
+  fromUnitVectors,
+  J,
+  length,
+  multiply,
+  normalize,
+  PART_NAMES,
+  type Quat,
+  readVec3,
+  REST_DIRECTION,
+  rotate,
+  scale,
+  sub,
+  toRotationVector,
+  type Vec3,
+  writeVec3,
+} from '../core/index.js';
+
+/** The legs' joints, and the slots a leg's IK rewrites (thigh at the knee, shin at the ankle, foot). */
+export const FOOT_LEGS = (['Left', 'Right'] as const).map((side) => {
+  const knee = J[`Knee${side}`];
+  const ankle = J[`Ankle${side}`];
+  const foot = J[`Foot${side}`];
+  return {
+    part: PART_NAMES.indexOf(side === 'Left' ? 'left_leg' : 'right_leg'),
+    hip: J[`Hip${side}`],
+    knee,
+    ankle,
+    foot,
+    slots: [knee, ankle, foot] as const,
+  };
+});
+
+/**
+ * The farthest a solved leg stretches, of thigh + shin. Near 1: a standing leg is nearly straight, and a
+ * lower reach bent every such knee at once when its lock began (validation: 0.08 rad in one frame).
+ */
+const REACH = 0.9999;
+/** The nearest a solved ankle comes to its hip, of thigh + shin (the knee folded to about 50 degrees). */
+const FOLD = 0.45;
+/** The least a solved knee points forward of its hip-ankle line, in its bend direction (m). */
+const POLE_FORWARD = 0.03;
+
+/**
+ * Two-bone IK of leg k (FOOT_LEGS) towards `target`, written into `shown` as the knee, ankle and foot
+ * slots, from that pose decoded into P (positions) and F (world frames) with lengths L: thigh and shin
+ * turned the shortest way, the foot kept in the room.
+ */
+export function solveLeg(
+  k: number,
+  shown: Float64Array,
+  P: ArrayLike<number>,
+  F: readonly Quat[],
+  L: ArrayLike<number>,
+  target: Vec3,
+): void {
+  const { hip, knee, ankle, foot } = FOOT_LEGS[k]!;
+  const a = readVec3(P, hip);
+  const l1 = L[knee]!;
+  const l2 = L[ankle]!;
+  const toTarget = sub(target, a);
+  const far = length(toTarget);
+  if (!(far > 1e-6)) return;
+  const u = scale(toTarget, 1 / far);
+  const d = Math.min(REACH * (l1 + l2), Math.max(FOLD * (l1 + l2), Math.abs(l1 - l2) * 1.01, far));
+  // Law of cosines: the knee's distance along the hip-ankle line and off it.
+  const along = (l1 * l1 - l2 * l2 + d * d) / (2 * d);
+  const off = Math.sqrt(Math.max(0, l1 * l1 - along * along));
+  // The bend direction: where the knee points now, off the hip-ankle line, but at least POLE_FORWARD
+  // forward of it, so a straight or backward knee bends forwards (a given leg swinging back behind the
+  // held foot bent the knee backwards). Continuous in the pose: a switch between two rules flipped a
+  // knee 0.15 rad in one frame.
+  let forward = rotate(F[J.SpineBase]!, [0, 0, 1]);
+  forward = sub(forward, scale(u, dot(forward, u)));
+  if (length(forward) < 1e-6) forward = cross(u, rotate(F[J.SpineBase]!, [1, 0, 0]));
+  forward = normalize(forward);
+  const thigh = sub(readVec3(P, knee), a);
+  const side = sub(thigh, scale(u, dot(thigh, u)));
+  const ahead = dot(side, forward);
+  const pole = normalize(add(sub(side, scale(forward, ahead)), scale(forward, Math.max(POLE_FORWARD, ahead))));
+  const kneeAt: Vec3 = [
+    a[0] + u[0] * along + pole[0] * off,
+    a[1] + u[1] * along + pole[1] * off,
+    a[2] + u[2] * along + pole[2] * off,
+  ];
+  const ankleAt: Vec3 = [a[0] + u[0] * d, a[1] + u[1] * d, a[2] + u[2] * d];
+  // Each bone turns the shortest way from where it points to where it must, its twist kept (LimbRoots'
+  // retargeted thigh carries one: rewritten as a bare swing it jumped 0.3 rad as a lock began).
+  const turnThigh = fromUnitVectors(rotate(F[knee]!, REST_DIRECTION[knee]!), normalize(sub(kneeAt, a)));
+  const Fk = multiply(turnThigh, F[knee]!);
+  const shinBefore = rotate(multiply(turnThigh, F[ankle]!), REST_DIRECTION[ankle]!);
+  const Fa = multiply(fromUnitVectors(shinBefore, normalize(sub(ankleAt, kneeAt))), multiply(turnThigh, F[ankle]!));
+  writeLocal(shown, knee, F[hip]!, Fk);
+  writeLocal(shown, ankle, Fk, Fa);
+  writeLocal(shown, foot, Fa, F[foot]!); // the foot as it was in the room
+}
+
+/**
+ * How far the ankles have passed each other sideways, in hip widths, in the room (anklesPassed's c along
+ * the line of the hips, level): below 0 apart, above 0 crossed.
+ */
+export function anklesApart(pos: ArrayLike<number>): number {
+  const hips = sub(readVec3(pos, J.HipLeft), readVec3(pos, J.HipRight));
+  hips[1] = 0;
+  const width = length(hips);
+  if (!(width > 1e-6)) return 0;
+  return -dot(sub(readVec3(pos, J.AnkleLeft), readVec3(pos, J.AnkleRight)), hips) / (width * width);
+}
+
+/** Joint j's slot for world frame Fj under parent frame Fp. */
+function writeLocal(shown: Float64Array, j: number, Fp: Quat, Fj: Quat): void {
+  writeVec3(shown, j, toRotationVector(multiply(conjugate(Fp), Fj)));
+}
+
+/** Joint j's slot (3 values) from one pose into another. */
+export function copySlot(from: ArrayLike<number>, to: Float64Array, j: number): void {
+  for (let a = 0; a < 3; a++) to[j * 3 + a] = from[j * 3 + a]!;
+}
