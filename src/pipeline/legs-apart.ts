@@ -28,8 +28,11 @@ import { anklesApart, copySlot, FOOT_LEGS, solveLeg } from './leg-ik.js';
  * reading the output, saw crossed legs for 45 frames. Where the blended pose would pass that bound, the
  * blending legs' ankles are moved apart along the hips, in the room, by what it passes it by (shared
  * between the legs that blend), by the same two-bone IK as a held foot (leg-ik.ts); a leg whose foot
- * is held (FootLock) is not moved. The correction grows and shrinks with the blend's own crossing, so it
- * starts and ends without a jump; it is part of the shown pose (Inertializer.showCorrected).
+ * is held (FootLock) is not moved. The correction grows and shrinks with the blend's own crossing, and
+ * no joint turns faster than the operator's own fast pace beyond the pose's own step, on the way in and
+ * back to the pose given (unpaced, a new blend that took the correction up moved an ankle 3.04 x its
+ * p99; at the operator's recent peak, which is nothing during a dropout, the correction lagged and
+ * yawn 610029 kept 27 flagged frames). It is part of the shown pose (Inertializer.showCorrected).
  */
 export class LegsApart {
   private readonly pos = new Float64Array(FEATURE_SIZE);
