@@ -708,6 +708,19 @@ DEVELOPMENT_NOTES = [
         "thigh's own rotation, seams 1.00 but flagged output 423 (the thigh's pace was spent on the root's turn and the "
         "legs crossed more). Patch of (3) not kept."
     ),
+    (
+        "A held guess let go as a replacement ends (after the development set's figures with LegsApart; not the test "
+        "split). The worst development seam, cross-legs 610052 KneeLeft at 55.2 s (1.88 x its p99), was a knee turning "
+        "0.107 rad in one frame as both legs went back to the operator on the frame GuessHold let go of a legs-together "
+        "hold: the switch's blend took the source's previous frame from the input as shown the frame before (the held "
+        "guess), so the source's own step read as the release's 0.268 rad jump and the inertializer let the blend go that "
+        "fast. A joint switching to the input on the frame its hold is released now takes the input as it is now as its "
+        "source's previous frame: the blend starts from what was shown, at the blend's own pace (0.005 rad on that "
+        "frame). Development 610000-610071: worst seam 1.88 -> 1.14 (cross-legs 1.88 -> 1.08; the worst is now stretch "
+        "610059's KneeRight at 19.3 s, a blend over a fast bow), flagged output 136, interpenetration 16, added gestures "
+        "0 and worst foot slide 1,380 mm unchanged; validation unchanged (flagged 0, seam 1.000, slide 358 mm; real views "
+        "417 of 16,980 replaced, 0 flagged)."
+    ),
 ]
 
 

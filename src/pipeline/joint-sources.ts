@@ -159,7 +159,7 @@ export class JointSources {
         this.envelope[j] = release && !this.jumped[j] ? this.paceCap(j, true) : this.inputPeak(j);
         continue;
       }
-      this.takeSwitch(j, source, before, segment, tau, connectedAt, was, input);
+      this.takeSwitch(j, source, before, segment, tau, connectedAt, was, input, release);
       if (back && source === FROM_INPUT) {
         // BACK_AT_OWN_PACE: half the operator's own fast pace, once it is known (a new person's is not).
         const own = BACK_PACE * this.paceCap(j, false);
@@ -191,6 +191,7 @@ export class JointSources {
     connectedAt: number,
     was: { segment: number | null; tau: number },
     input: Float32Array | null,
+    released = false,
   ): void {
     const o = j * 3;
     let src: ArrayLike<number>;
@@ -200,7 +201,11 @@ export class JointSources {
       src = this.segments[segment!]!.frames;
       srcOff = prevTau * FEATURE_SIZE + o;
     } else {
-      src = this.previousInput ?? input!;
+      // A guess held until this frame (GuessHold) steps to the input now, and that is no motion of the
+      // operator's: the input as its own previous frame, or the inertializer let the blend go as fast as
+      // that step (development cross-legs 610052: a knee 0.107 rad in one frame, 1.88 x its p99, as a
+      // replacement ended on the frame a legs-together hold let go).
+      src = released && input ? input : (this.previousInput ?? input!);
       srcOff = o;
     }
     this.sourcePrevious[o] = src[srcOff]!;

@@ -232,3 +232,34 @@ describe('JointSources: the speed a blend may take', () => {
     });
   });
 });
+
+describe('JointSources: a replacement that ends as a held guess is let go', () => {
+  const arm = JOINT_PART[J.ElbowRight]!;
+  /** 2 s replaced, then back to the input, whose elbow GuessHold held at 0 and lets go at 0.3 on that frame. */
+  function endWith(released: boolean): { prev: number; now: number } {
+    const src = new JointSources([segmentOf(turning(90, 0.01))]);
+    const held = new Float32Array(FEATURE_SIZE);
+    const let_go = new Float32Array(FEATURE_SIZE);
+    let_go[J.ElbowRight * 3] = 0.3;
+    const on = new Uint8Array(PART_COUNT);
+    on[arm] = 1;
+    for (let t = 0; t < 60; t++) {
+      src.trackInput(held, null);
+      src.switchSources(on, 0, t, t === 0 ? 0 : -1, { segment: 0, tau: t - 1 }, held, null, false);
+      src.endFrame(held);
+    }
+    const rel = new Uint8Array(25);
+    if (released) rel[J.ElbowRight] = 1;
+    src.trackInput(let_go, null, rel);
+    src.switchSources(new Uint8Array(PART_COUNT), null, 0, -1, { segment: 0, tau: 59 }, let_go, null, false, rel);
+    expect(src.switched[J.ElbowRight]).toBe(1);
+    return { prev: src.sourcePrevious[J.ElbowRight * 3]!, now: let_go[J.ElbowRight * 3]! };
+  }
+
+  it('takes the input as its own previous frame, so the release is no source motion for the blend to copy', () => {
+    const { prev, now } = endWith(true);
+    expect(prev).toBeCloseTo(now, 6);
+    // An ordinary end of a replacement blends from the input's previous frame.
+    expect(endWith(false).prev).toBe(0);
+  });
+});
