@@ -11,13 +11,12 @@ import {
   type Quat,
   readVec3,
   type RootTransform,
-  slerp,
   toRotationVector,
   type Vec3,
   writeVec3,
 } from '../core/index.js';
 import { GUESSED_LEGS_LIMIT } from './guess-hold.js';
-import { anklesApart, copySlot, FOOT_LEGS, solveLeg } from './leg-ik.js';
+import { anklesApart, copySlot, FOOT_LEGS, paceSlot, solveLeg } from './leg-ik.js';
 
 /** The input foot counts as planted while its ankle moves less than this (m) in a frame (0.3 m/s). */
 export const PLANTED_STEP = 0.01;
@@ -172,25 +171,9 @@ export class FootLock {
       this.anchor[k] ??= readVec3(this.pos, leg.ankle);
       const was = slots.map((j) => jointRotation(shown, 0, j));
       solveLeg(k, shown, this.pos, this.frames, L, this.anchor[k]!);
-      if (this.hasLast) {
-        for (let s = 0; s < slots.length; s++) {
-          const j = slots[s]!;
-          // No faster than the pose's own step or the pace, from what was shown last.
-          let q = jointRotation(shown, 0, j);
-          const before = jointRotation(this.lastShown, 0, j);
-          // A joint that switched source this frame was given from what was shown, its correction in it
-          // (Inertializer.showCorrected): its own step is from there, not from last frame's given pose
-          // (which left the correction out, so the step read as the whole correction: a knee 0.057 rad
-          // in one frame at a new connection under a held foot, validation cross-legs).
-          const from = switched?.[j] ? this.lastShown : this.lastGiven;
-          const limit = Math.max(pace(j), angleBetween(was[s]!, jointRotation(from, 0, j)));
-          const step = angleBetween(q, before);
-          if (step > limit) {
-            q = slerp(before, q, limit / step);
-            writeVec3(shown, j, toRotationVector(q));
-          }
-        }
-      }
+      if (this.hasLast)
+        for (let s = 0; s < slots.length; s++)
+          paceSlot(shown, slots[s]!, was[s]!, this.lastShown, this.lastGiven, switched, pace);
       for (let s = 0; s < slots.length; s++) {
         givenNow[slots[s]!] = was[s]!;
         writeVec3(this.lastGiven, slots[s]!, toRotationVector(was[s]!));

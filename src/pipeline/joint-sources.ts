@@ -254,7 +254,7 @@ export class JointSources {
    * recent peak is then nothing); correctionPace until it is known.
    */
   ownPace(j: number): number {
-    const own = this.operator.quantile(j, OPERATOR_QUANTILE);
+    const own = this.paceCap(j, false);
     return Number.isFinite(own) ? own : this.correctionPace(j);
   }
 

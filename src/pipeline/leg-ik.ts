@@ -1,10 +1,12 @@
 import {
   add,
+  angleBetween,
   conjugate,
   cross,
   dot,
   fromUnitVectors,
   J,
+  jointRotation,
   length,
   multiply,
   normalize,
@@ -14,6 +16,7 @@ import {
   REST_DIRECTION,
   rotate,
   scale,
+  slerp,
   sub,
   toRotationVector,
   type Vec3,
@@ -109,6 +112,35 @@ export function anklesApart(pos: ArrayLike<number>): number {
   const width = length(hips);
   if (!(width > 1e-6)) return 0;
   return -dot(sub(readVec3(pos, J.AnkleLeft), readVec3(pos, J.AnkleRight)), hips) / (width * width);
+}
+
+/**
+ * Joint j of a corrected leg in `shown`, turned no faster from what was shown last frame (`lastShown`)
+ * than the larger of `pace(j)` and the step of the pose it corrects (`given` now, `lastGiven` before);
+ * written back in place, and returned. A joint that switched source this frame was given from what was
+ * shown, its correction in it (Inertializer.showCorrected): its own step is from there, not from last
+ * frame's given pose (which left the correction out, so the step read as the whole correction: a knee
+ * 0.057 rad in one frame at a new connection under a held foot, validation cross-legs).
+ */
+export function paceSlot(
+  shown: Float64Array,
+  j: number,
+  given: Quat,
+  lastShown: ArrayLike<number>,
+  lastGiven: ArrayLike<number>,
+  switched: ArrayLike<number> | null,
+  pace: (j: number) => number,
+): Quat {
+  let q = jointRotation(shown, 0, j);
+  const before = jointRotation(lastShown, 0, j);
+  const from = switched?.[j] ? lastShown : lastGiven;
+  const limit = Math.max(pace(j), angleBetween(given, jointRotation(from, 0, j)));
+  const step = angleBetween(q, before);
+  if (step > limit) {
+    q = slerp(before, q, limit / step);
+    writeVec3(shown, j, toRotationVector(q));
+  }
+  return q;
 }
 
 /** Joint j's slot for world frame Fj under parent frame Fp. */

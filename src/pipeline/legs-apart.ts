@@ -9,14 +9,11 @@ import {
   type Quat,
   readVec3,
   type RootTransform,
-  slerp,
   sub,
-  toRotationVector,
   type Vec3,
-  writeVec3,
 } from '../core/index.js';
 import { GUESSED_LEGS_LIMIT } from './guess-hold.js';
-import { anklesApart, copySlot, FOOT_LEGS, solveLeg } from './leg-ik.js';
+import { anklesApart, copySlot, FOOT_LEGS, paceSlot, solveLeg } from './leg-ik.js';
 
 /**
  * Blending legs are never shown nearer crossing than the pose they blend to, or than the edge of feet
@@ -107,20 +104,11 @@ export class LegsApart {
       // comes or goes with a fast blend goes with it, and back to the pose given over a few frames.
       let off = 0;
       for (const j of leg.slots) {
-        let q = jointRotation(shown, 0, j);
-        if (this.hasLast) {
-          const before = jointRotation(this.lastShown, 0, j);
-          // A joint that switched source blends from what was shown (Inertializer.showCorrected): its own
-          // step is from there (from last frame's given it read as the whole correction taken up).
-          const from = switched[j] ? this.lastShown : this.lastGiven;
-          const limit = Math.max(pace(j), angleBetween(jointRotation(this.given, 0, j), jointRotation(from, 0, j)));
-          const step = angleBetween(q, before);
-          if (step > limit) {
-            q = slerp(before, q, limit / step);
-            writeVec3(shown, j, toRotationVector(q));
-          }
-        }
-        this.offsets[j] = angleBetween(q, jointRotation(this.given, 0, j));
+        const given = jointRotation(this.given, 0, j);
+        const q = this.hasLast
+          ? paceSlot(shown, j, given, this.lastShown, this.lastGiven, switched, pace)
+          : jointRotation(shown, 0, j);
+        this.offsets[j] = angleBetween(q, given);
         off = Math.max(off, this.offsets[j]!);
       }
       this.settling[k] = off > SETTLED;
