@@ -23,7 +23,14 @@ import type { Models, MotionSegment, ReliabilityModel } from '../../../src/model
 import { Inertializer } from '../../../src/pipeline/compose.js';
 import { scoreRecording } from '../../../src/pipeline/index.js';
 import { DEFAULT_SETTINGS } from '../../../src/pipeline/settings.js';
-import { FPS, OneSegmentSelector, positionsOf, standingFeatures, testRecording } from './pipeline-fixtures.js';
+import {
+  FPS,
+  OneSegmentSelector,
+  positionsOf,
+  standingFeatures,
+  standingLegs,
+  testRecording,
+} from './pipeline-fixtures.js';
 import { FootLock, RunningBoneLengths } from '../../../src/pipeline/foot-lock.js';
 import { GUESSED_LEGS_LIMIT } from '../../../src/pipeline/guess-hold.js';
 import { judgeMotion } from '../../../src/eval/output-quality/judge.js';
@@ -32,17 +39,7 @@ const ROOT: RootTransform = { position: [0, 0.95, 0], heading: 0 };
 const LEFT_ONLY = [true, false];
 
 /** A standing pose, knees a little bent (forward), as a segment's leg would be shown. */
-function standing(): Float64Array {
-  const f = new Float64Array(FEATURE_SIZE);
-  for (const [knee, ankle] of [
-    [J.KneeLeft, J.AnkleLeft],
-    [J.KneeRight, J.AnkleRight],
-  ] as const) {
-    writeVec3(f, knee, toRotationVector(fromAxisAngle([1, 0, 0], -0.15)));
-    writeVec3(f, ankle, toRotationVector(fromAxisAngle([1, 0, 0], 0.3)));
-  }
-  return f;
-}
+const standing = standingLegs;
 
 /** The pose with the left thigh swung forward by `angle` (a segment's leg moving). */
 function swung(angle: number): Float64Array {

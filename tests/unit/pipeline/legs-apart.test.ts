@@ -20,6 +20,7 @@ import { anklesApart, FOOT_LEGS } from '../../../src/pipeline/leg-ik.js';
 import { LegsApart } from '../../../src/pipeline/legs-apart.js';
 import { scoreRecording } from '../../../src/pipeline/index.js';
 import { inputTrack, judgeOutput, OutputRecorder } from '../../../src/eval/index.js';
+import { standingLegs } from './pipeline-fixtures.js';
 import { freshSynthCase } from './validation-case.js';
 
 const ROOT: RootTransform = { position: [0, 0.95, 0], heading: 0 };
@@ -32,14 +33,7 @@ const NONE = new Uint8Array(25);
 
 /** Standing, knees a little bent, the left thigh swung sideways by `angle` about the forward axis. */
 function pose(angle: number): Float64Array {
-  const f = new Float64Array(FEATURE_SIZE);
-  for (const [knee, ankle] of [
-    [J.KneeLeft, J.AnkleLeft],
-    [J.KneeRight, J.AnkleRight],
-  ] as const) {
-    writeVec3(f, knee, toRotationVector(fromAxisAngle([1, 0, 0], -0.15)));
-    writeVec3(f, ankle, toRotationVector(fromAxisAngle([1, 0, 0], 0.3)));
-  }
+  const f = standingLegs();
   writeVec3(
     f,
     J.KneeLeft,

@@ -4,7 +4,7 @@
  * baseline must catch (a flipped elbow, a jumping joint). Deterministic, no generator needed.
  */
 import { decodePose, encodePose } from '../../../src/core/features/pose-features.js';
-import { angleBetween, fromRotationVector } from '../../../src/core/math/quat.js';
+import { angleBetween, fromAxisAngle, fromRotationVector, toRotationVector } from '../../../src/core/math/quat.js';
 import type { Vec3 } from '../../../src/core/math/vec3.js';
 import { add, cross, dot, length, normalize, readVec3, scale, sub, writeVec3 } from '../../../src/core/math/vec3.js';
 import type { Recording } from '../../../src/core/recording/recording.js';
@@ -18,6 +18,19 @@ import type { FrameOutput } from '../../../src/pipeline/index.js';
 
 export const FPS = 30;
 export const ROOT = { position: [0, 1, 2] as Vec3, heading: 0 };
+
+/** A standing pose of the legs alone, knees a little bent (forward), as a segment's leg would be shown. */
+export function standingLegs(): Float64Array {
+  const f = new Float64Array(FEATURE_SIZE);
+  for (const [knee, ankle] of [
+    [J.KneeLeft, J.AnkleLeft],
+    [J.KneeRight, J.AnkleRight],
+  ] as const) {
+    writeVec3(f, knee, toRotationVector(fromAxisAngle([1, 0, 0], -0.15)));
+    writeVec3(f, ankle, toRotationVector(fromAxisAngle([1, 0, 0], 0.3)));
+  }
+  return f;
+}
 
 /** Features of a relaxed standing pose at time t (s): arms down, slight breathing and sway. */
 export function standingFeatures(t: number): Float64Array {
