@@ -3,14 +3,15 @@ import type { Models } from '../models/index.js';
 import { FrameStep } from './frame-step.js';
 import { PoseHistory } from './history.js';
 import type { PreparedFrame } from './input-check.js';
-import { measuredFlags, prepareInput } from './input-check.js';
+import { prepareInput } from './input-check.js';
 import type { LiveBlend } from './live-blend.js';
 import { checkLiveBlend } from './live-blend.js';
 import type { FrameOutput } from './pipeline-types.js';
-import { evidenceFor, scoreHoldFor, scoreWindows, useMeasured } from './reliability-windows.js';
+import { evidenceFor, scoreHoldFor, scoreWindows, useMeasured, type WindowScores } from './reliability-windows.js';
 import type { HeldFrame } from './score-hold.js';
 import { SummaryCounter, type ScoreSummary } from './score-summary.js';
 import type { PipelineSettings } from './settings.js';
+import { WindowMasks } from './window-masks.js';
 
 export interface ScoreOptions {
   /** Autoencoder windows per batch (throughput only; the outputs do not depend on it). */
@@ -52,13 +53,13 @@ export async function scoreRecording(
   const depth = Math.max(1, Math.floor(models.reliability.parallelism ?? 1));
   const ahead = depth > 1 ? depth + 1 : 1;
   const inputs = new PoseHistory(W);
-  const masks = new PoseHistory(W, JOINT_COUNT);
+  const masks = new WindowMasks(W, models);
   const buffers = Array.from({ length: ahead }, () => ({
     windows: new Float32Array(Math.max(2, B) * W * FEATURE_SIZE),
     masks: new Uint8Array(Math.max(2, B) * W * JOINT_COUNT),
+    shown: { masks: new Uint8Array(B * W * JOINT_COUNT), sides: new Uint8Array(B) },
     frames: new Int32Array(B),
   }));
-  const flags = new Uint8Array(JOINT_COUNT);
   const hold = scoreHoldFor(models, options.lookahead);
   const evidence = evidenceFor(models);
   const frames: FrameOutput[] = [];
@@ -75,21 +76,20 @@ export async function scoreRecording(
   // and none has a per-frame recovery that would not hide it (left out, the frames after it would shift
   // and their windows would join motion across it; scored 0 or untracked, it would count as appropriate
   // or as nobody there). The live pipeline (createPipeline) refuses the frame and goes on instead.
-  const batches: { prepared: (PreparedFrame | null)[]; scores: Promise<Float32Array> }[] = [];
+  const batches: { prepared: (PreparedFrame | null)[]; scores: Promise<WindowScores | null> }[] = [];
   const runFrames = async (batch: (typeof batches)[number]): Promise<void> => {
     const scores = await batch.scores;
     let k = 0;
     for (const p of batch.prepared) {
       // In frame order, as the live path does: the evidence runs over consecutive tracked frames.
-      const own = p ? scores.subarray(k * JOINT_COUNT, ++k * JOINT_COUNT) : null;
       if (!p) evidence.reset();
-      const ready = hold.push(p, p ? useMeasured(evidence, p, own!) : null);
+      const ready = hold.push(p, p ? useMeasured(evidence, p, scores!, k++) : null);
       if (ready) await emit(ready);
     }
   };
   for (let start = 0, b = 0; start < n; start += B, b = (b + 1) % ahead) {
     const end = Math.min(n, start + B);
-    const { windows, masks: windowMasks, frames: windowFrames } = buffers[b]!;
+    const { windows, masks: windowMasks, shown, frames: windowFrames } = buffers[b]!;
     const prepared: (PreparedFrame | null)[] = [];
     let count = 0;
     for (let f = start; f < end; f++) {
@@ -107,8 +107,10 @@ export async function scoreRecording(
       if (p) {
         inputs.push(p.features);
         inputs.window(W, windows.subarray(count * W * FEATURE_SIZE, (count + 1) * W * FEATURE_SIZE));
-        masks.push(measuredFlags(p, flags));
-        masks.window(W, windowMasks.subarray(count * W * JOINT_COUNT, (count + 1) * W * JOINT_COUNT));
+        masks.take(p);
+        masks.push();
+        const rows = [count * W * JOINT_COUNT, (count + 1) * W * JOINT_COUNT] as const;
+        shown.sides[count] = masks.window(W, windowMasks.subarray(...rows), shown.masks.subarray(...rows));
         windowFrames[count++] = f;
       } else {
         inputs.clear();
@@ -116,8 +118,8 @@ export async function scoreRecording(
       }
     }
     const scores = count
-      ? scoreWindows(models, windows, windowMasks, count, (k) => windowFrames[k]!)
-      : Promise.resolve(new Float32Array(0));
+      ? scoreWindows(models, windows, windowMasks, count, (k) => windowFrames[k]!, shown)
+      : Promise.resolve(null);
     // Awaited in order below; until then a failure must not count as unhandled.
     scores.catch(() => undefined);
     batches.push({ prepared, scores });

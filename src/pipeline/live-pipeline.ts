@@ -2,12 +2,13 @@ import { FEATURE_SIZE, JOINT_COUNT } from '../core/index.js';
 import type { Models } from '../models/index.js';
 import { FrameStep, StageTimer } from './frame-step.js';
 import { PoseHistory } from './history.js';
-import { measuredFlags, prepareInput } from './input-check.js';
+import { prepareInput } from './input-check.js';
 import { checkLiveBlend } from './live-blend.js';
 import type { PreparedFrame } from './input-check.js';
 import type { FrameOutput, Pipeline, PipelineInput, PipelineOptions, StepResult } from './pipeline-types.js';
-import { evidenceFor, scoreHoldFor, scoreWindows, useMeasured } from './reliability-windows.js';
+import { evidenceFor, scoreHoldFor, scoreWindows, useMeasured, type WindowScores } from './reliability-windows.js';
 import type { PipelineSettings } from './settings.js';
+import { WindowMasks } from './window-masks.js';
 
 /** Creates a live pipeline: one frame in, one FrameOutput out, in order. */
 export function createPipeline(models: Models, settings: PipelineSettings, options: PipelineOptions = {}): Pipeline {
@@ -18,13 +19,13 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
   step.liveBlend = checkLiveBlend(options.liveBlend);
   const W = models.reliability.window;
   const inputs = new PoseHistory(W);
-  const masks = new PoseHistory(W, JOINT_COUNT);
+  const masks = new WindowMasks(W, models);
   let window = new Float32Array(2 * W * FEATURE_SIZE);
   let windowMask = new Uint8Array(2 * W * JOINT_COUNT);
+  let shown = { masks: new Uint8Array(2 * W * JOINT_COUNT), sides: new Uint8Array(2) };
   // stepMany's checkpoint: the histories as they were before its frames, should their batch fail.
   const inputsBefore = new PoseHistory(W);
-  const masksBefore = new PoseHistory(W, JOINT_COUNT);
-  const flags = new Uint8Array(JOINT_COUNT);
+  const masksBefore = new WindowMasks(W, models);
   const hold = scoreHoldFor(models, options.lookahead);
   const evidence = evidenceFor(models);
   let queue: Promise<unknown> = Promise.resolve();
@@ -34,10 +35,10 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
    * A frame with its scores in (or nobody tracked): the evidence mask, the frame count and the score hold
    * move on, step() and stepMany() alike; gives the frame the hold releases, if any.
    */
-  const admit = (p: PreparedFrame | null, scores: Float32Array | null) => {
+  const admit = (p: PreparedFrame | null, scores: WindowScores | null, k: number) => {
     if (!p) evidence.reset();
     taken++;
-    return hold.push(p, p ? useMeasured(evidence, p, scores!) : null);
+    return hold.push(p, p ? useMeasured(evidence, p, scores!, k) : null);
   };
   const run = async (input: PipelineInput): Promise<FrameOutput | null> => {
     // A malformed frame, or one whose scores are not finite numbers, throws here, before any state
@@ -48,18 +49,19 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     const t0 = clock ? clock() : 0;
     const p = prepareInput(input, frame, step.settings);
     const t1 = clock ? clock() : 0;
-    let proposed: Float32Array | null = null;
+    let proposed: WindowScores | null = null;
     if (p) {
       inputs.windowWith(W, p.features, window.subarray(0, W * FEATURE_SIZE));
-      masks.windowWith(W, measuredFlags(p, flags), windowMask.subarray(0, W * JOINT_COUNT));
-      proposed = await scoreWindows(models, window, windowMask, 1, () => frame);
+      masks.take(p);
+      shown.sides[0] = masks.windowWith(W, windowMask.subarray(0, W * JOINT_COUNT), shown.masks);
+      proposed = await scoreWindows(models, window, windowMask, 1, () => frame, shown);
       inputs.push(p.features);
-      masks.push(flags);
+      masks.push();
     } else {
       inputs.clear();
       masks.clear();
     }
-    const ready = admit(p, proposed);
+    const ready = admit(p, proposed, 0);
     if (clock && timer) {
       const t2 = clock();
       const out = ready ? await step.stepHeld(ready) : null;
@@ -74,6 +76,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     if (window.length >= n * W * FEATURE_SIZE) return;
     window = new Float32Array(n * W * FEATURE_SIZE);
     windowMask = new Uint8Array(n * W * JOINT_COUNT);
+    shown = { masks: new Uint8Array(n * W * JOINT_COUNT), sides: new Uint8Array(n) };
   };
   const runMany = async (batch: readonly PipelineInput[]): Promise<StepResult[]> => {
     const one = async (input: PipelineInput): Promise<StepResult> => {
@@ -115,8 +118,10 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
         const k = windowFrames.length;
         inputs.push(p.features);
         inputs.window(W, window.subarray(k * W * FEATURE_SIZE, (k + 1) * W * FEATURE_SIZE));
-        masks.push(measuredFlags(p, flags));
-        masks.window(W, windowMask.subarray(k * W * JOINT_COUNT, (k + 1) * W * JOINT_COUNT));
+        masks.take(p);
+        masks.push();
+        const rows = [k * W * JOINT_COUNT, (k + 1) * W * JOINT_COUNT] as const;
+        shown.sides[k] = masks.window(W, windowMask.subarray(...rows), shown.masks.subarray(...rows));
         windowFrames.push(frame);
       } else {
         inputs.clear();
@@ -124,11 +129,11 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
       }
     }
     const t1 = clock ? clock() : 0;
-    let scores: Float32Array;
+    let scores: WindowScores | null;
     try {
       scores = windowFrames.length
-        ? await scoreWindows(models, window, windowMask, windowFrames.length, (k) => windowFrames[k]!)
-        : new Float32Array(0);
+        ? await scoreWindows(models, window, windowMask, windowFrames.length, (k) => windowFrames[k]!, shown)
+        : null;
     } catch {
       // A window the model cannot score (not finite): back to the checkpoint, and frame by frame, so
       // that frame alone is refused, as step() refuses it.
@@ -142,7 +147,7 @@ export function createPipeline(models: Models, settings: PipelineSettings, optio
     for (let r = 0; r < results.length; r++) {
       if (results[r]) continue;
       const p = accepted[a++]!;
-      const ready = admit(p, p ? scores.slice(k * JOINT_COUNT, ++k * JOINT_COUNT) : null);
+      const ready = admit(p, scores, p ? k++ : 0);
       try {
         if (timer) {
           // The batch's shared work, shared out: each frame's stage times as if it had run alone.

@@ -3,22 +3,69 @@ import { checkModelOutput, contactHintsOf, ModelOutputError, type Models } from 
 import type { PreparedFrame } from './input-check.js';
 import { MeasuredEvidence } from './measured-evidence.js';
 import { ScoreHold } from './score-hold.js';
+import { SIDE_SCORED } from './window-masks.js';
 
 /**
  * The autoencoder's side of the pipeline, shared by the live step and batch scoring so both give the
  * same bits: running windows through the model, masking scores to measured joints, and the score hold.
  */
 
+/** A batch's scores: the detector's (raw, before the evidence mask) and the pose as shown, per window. */
+export interface WindowScores {
+  /** count * 25: the model on the measured flags. */
+  scores: Float32Array;
+  /** count * 25: the model on the shown flags where a hand's guess moves its channels, else the same. */
+  shown: Float32Array;
+  /** Per window, the hands (bit 0 left, bit 1 right) whose guess was counted in `shown` (WindowMasks). */
+  sides: Uint8Array;
+}
+
+/** The shown side of a batch (WindowMasks.window): count * window * 25 flags and each window's sides. */
+export interface ShownWindows {
+  masks: Uint8Array;
+  sides: Uint8Array;
+}
+
 /**
- * Runs the autoencoder on the `count` windows at the start of `buf`. onnxruntime's kernels round a batch
- * of one window differently (by an ulp, now and then) from a batch of two or more, which agree with each
- * other exactly; so a lone window runs as a pair with itself, and live frames, recordings and every batch
- * size give the same bits. buf must have room for two windows.
+ * Runs the autoencoder on the `count` windows at the start of `buf`, and once more on those whose shown
+ * flags count a hand's guess (WindowMasks: the pose as the avatar shows it, for ShownGuard). onnxruntime's
+ * kernels round a batch of one window differently (by an ulp, now and then) from a batch of two or more,
+ * which agree with each other exactly; so a lone window runs as a pair with itself, and live frames,
+ * recordings and every batch size give the same bits. buf must have room for two windows.
  *
  * Every score must be a finite number, whatever model gave it: a NaN or infinite score (or the wrong
  * number of them) throws DecorumError naming the frame of its window (`frameOf(window)`), never a score.
  */
 export async function scoreWindows(
+  models: Models,
+  buf: Float32Array,
+  mask: Uint8Array,
+  count: number,
+  frameOf: (window: number) => number,
+  shownWindows: ShownWindows | null = null,
+): Promise<WindowScores> {
+  const scores = await runModel(models, buf, mask, count, frameOf);
+  const sides = new Uint8Array(count);
+  if (shownWindows) sides.set(shownWindows.sides.subarray(0, count));
+  const again: number[] = [];
+  for (let k = 0; k < count; k++) if (sides[k]) again.push(k);
+  if (!again.length) return { scores, shown: scores, sides };
+  const per = models.reliability.window * FEATURE_SIZE;
+  const perMask = models.reliability.window * JOINT_COUNT;
+  const n = again.length;
+  const rows = new Float32Array(Math.max(2, n) * per);
+  const flags = new Uint8Array(Math.max(2, n) * perMask);
+  again.forEach((k, i) => {
+    rows.set(buf.subarray(k * per, (k + 1) * per), i * per);
+    flags.set(shownWindows!.masks.subarray(k * perMask, (k + 1) * perMask), i * perMask);
+  });
+  const redone = await runModel(models, rows, flags, n, (i) => frameOf(again[i]!));
+  const shown = scores.slice();
+  again.forEach((k, i) => shown.set(redone.subarray(i * JOINT_COUNT, (i + 1) * JOINT_COUNT), k * JOINT_COUNT));
+  return { scores, shown, sides };
+}
+
+async function runModel(
   models: Models,
   buf: Float32Array,
   mask: Uint8Array,
@@ -66,18 +113,27 @@ export function evidenceFor(models: Models): MeasuredEvidence {
 export const HELD_WIDTH = 2 * JOINT_COUNT;
 
 /**
- * Masks a tracked frame's raw scores (in place) to what measured joints support, and marks its parts.
- * Returns what the score hold carries (HELD_WIDTH): the masked scores, then the raw ones, which rate the
- * pose as it would be shown, guesses and all (ShownGuard).
+ * Masks window k's raw scores to what measured joints support, and marks the frame's parts. Returns what
+ * the score hold carries (HELD_WIDTH): the masked scores, then the shown ones, which rate the pose as it
+ * would be shown, guesses and all (ShownGuard). A hand's guess counted in the shown scores marks the
+ * scores resting on it as the sensor's guess, as a masked score is.
  */
-export function useMeasured(evidence: MeasuredEvidence, p: PreparedFrame, scores: Float32Array): Float32Array {
+export function useMeasured(
+  evidence: MeasuredEvidence,
+  p: PreparedFrame,
+  batch: WindowScores,
+  k: number,
+): Float32Array {
   const held = new Float32Array(HELD_WIDTH);
-  held.set(scores, JOINT_COUNT);
+  const scores = batch.scores.slice(k * JOINT_COUNT, (k + 1) * JOINT_COUNT);
+  held.set(batch.shown.subarray(k * JOINT_COUNT, (k + 1) * JOINT_COUNT), JOINT_COUNT);
   evidence.push(p.confidence, p.features);
   evidence.mask(scores);
   held.set(scores, 0);
   p.untracked = evidence.untracked.slice();
   p.guessed = evidence.guessed.slice();
+  const sides = batch.sides[k]!;
+  for (let s = 0; s < 2; s++) if (sides & (1 << s)) for (const j of SIDE_SCORED[s]!) p.guessed[j] = 1;
   return held;
 }
 

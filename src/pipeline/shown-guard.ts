@@ -12,10 +12,12 @@ const RIGHT_ARM = PART_NAMES.indexOf('right_arm');
  * of its 336 flagged output frames; the development set, 433 of 964).
  *
  * So a second PartFlagger rates the pose as it would be shown: the same autoencoder scores before the
- * evidence mask, the same thresholds, hysteresis and dwell, which is what the output's judge runs. Where it
- * holds a part the detector does not, and one of the part's scores was masked for the sensor's own guess
- * (MeasuredEvidence.guessed: never for a joint a reader placed), the part is replaced from the library
- * until it lets go. Arms only: legs have GuessHold and GuessedLegsGuard, and on every part the guard flagged
+ * evidence mask, with the sensor's guessed hand points counted in the contact channels (window-masks.ts:
+ * the avatar shows a guessed hand tip at the mouth too), the same thresholds, hysteresis and dwell, which
+ * is what the output's judge runs. Where it holds a part the detector does not, and one of the part's
+ * scores was masked for the sensor's own guess or rests on a hand point the sensor guessed
+ * (MeasuredEvidence.guessed, useMeasured: never for a joint a reader placed), the part is replaced from
+ * the library until it lets go. Arms only: legs have GuessHold and GuessedLegsGuard, and on every part the guard flagged
  * validation cross-legs. This is the output's rule, not a detection: the part carries FLAG_GUESS, and the
  * detector's evaluations never read it.
  */

@@ -100,37 +100,48 @@ describe('pipeline: contact channels read only measured hand points', () => {
     for (let f = from; f < to; f++)
       for (const j of [J.HandTipLeft, J.ThumbLeft, J.HandTipRight, J.ThumbRight])
         guessed.confidence[f * JOINT_COUNT + j] = 0.5;
-    // A spy on the real model: the last row of each window is its own frame.
-    const lastRows: number[][] = [];
+    // A spy on the real model: per call, the last row of each window (its own frame). The detector's
+    // windows come first; a second call scores again, as shown, the windows whose hand guess moves a
+    // contact channel (window-masks.ts), with the guessed points counted.
+    const calls: number[][][] = [];
     const spy = {
       window: models.reliability.window,
       score: (w: Float32Array, b: number, m?: Uint8Array) => {
+        const rows: number[][] = [];
         for (let k = 0; k < b; k++) {
           const row = (k * spy.window + spy.window - 1) * JOINT_COUNT;
-          lastRows.push(m ? Array.from(m.subarray(row, row + JOINT_COUNT)) : []);
+          rows.push(m ? Array.from(m.subarray(row, row + JOINT_COUNT)) : []);
         }
+        calls.push(rows);
         return models.reliability.score(w, b, m);
       },
     };
     const spied = { ...models, reliability: spy };
     const plain = await scoreRecording(rec, models, DEFAULT_SETTINGS);
-    const batch = await scoreRecording(guessed, spied, DEFAULT_SETTINGS);
+    const batch = await scoreRecording(guessed, spied, DEFAULT_SETTINGS, undefined, { batch: rec.frameCount });
+    const lastRows = calls[0]!;
     expect(lastRows).toHaveLength(rec.frameCount);
     for (let f = 0; f < rec.frameCount; f++)
       expect(lastRows[f]![J.HandTipLeft], `frame ${f}`).toBe(f >= from && f < to ? 0 : 1);
+    const shownRows = calls.slice(1).flat();
+    expect(calls.length).toBeLessThanOrEqual(2);
+    for (const r of shownRows) expect(r[J.HandTipLeft]).toBe(1);
     // Live, frame by frame: the same flags (a lone window runs as a pair) and the same scores.
-    lastRows.length = 0;
+    calls.length = 0;
     const live = createPipeline(spied, DEFAULT_SETTINGS, { initialRoot: firstTrackedRoot(guessed) });
     const liveScores: Float32Array[] = [];
+    const liveRows: number[][] = [];
     for (let i = 0; i < guessed.frameCount; i++) {
+      const first = calls.length;
       const o = await live.step({
         positions: guessed.positions.subarray(i * 75, (i + 1) * 75),
         confidence: guessed.confidence.subarray(i * 25, (i + 1) * 25),
       });
+      liveRows.push(calls[first]![0]!);
       if (o) liveScores.push(o.scores);
     }
     for (const o of await live.flush()) liveScores.push(o.scores);
-    for (let f = 0; f < rec.frameCount; f++) expect(lastRows[2 * f]![J.HandTipLeft]).toBe(f >= from && f < to ? 0 : 1);
+    for (let f = 0; f < rec.frameCount; f++) expect(liveRows[f]![J.HandTipLeft]).toBe(f >= from && f < to ? 0 : 1);
     for (let f = 0; f < rec.frameCount; f++)
       expect(Array.from(liveScores[f]!), `frame ${f}`).toEqual(Array.from(batch.frames[f]!.scores));
     // Same positions, fewer measured points: only frames whose windows hold a guessed row can differ.
