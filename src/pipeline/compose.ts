@@ -159,20 +159,31 @@ function tiltDifference(composed: ArrayLike<number>, segmentFrame: ArrayLike<num
 /**
  * How far joint j turns between two frames of a segment (rows `a` and `b` of `frames`) as the pipeline
  * shows it: a limb root stays the operator's (LimbRoots), so not at all; the bone it carries turns by a
- * constant, so as the segment's root and bone together (a leg's with the segment's pelvis tilt too, the
- * operator's held still); any other joint as its own rotation.
+ * constant, so as the segment's root and bone together (a leg's with the segment's pelvis tilt too);
+ * any other joint as its own rotation. A leg stands in the room, so its thigh is shown under the pelvis
+ * shown: `pelvis` gives that pelvis's rotation (SpineBase) at the two frames where it is the operator's
+ * (the torso live), and the thigh's turn then counts the operator's pelvis moving under it (a bow tips
+ * it while the played leg stands still); without it, the operator's pelvis is taken as held still.
  */
-export function segmentStepAsShown(frames: ArrayLike<number>, j: number, a: number, b: number): number {
+export function segmentStepAsShown(
+  frames: ArrayLike<number>,
+  j: number,
+  a: number,
+  b: number,
+  pelvis: { a: Quat; b: Quat } | null = null,
+): number {
   const k = LIMB_ROOTS.findIndex((l) => l.root === j || l.child === j);
   const at = (t: number, q: number): Quat => jointRotation(frames, t * FEATURE_SIZE, q);
   if (k < 0) return angleBetween(at(a, j), at(b, j));
   const limb = LIMB_ROOTS[k]!;
   if (limb.root === j) return 0;
-  const bone = (t: number): Quat => {
+  const bone = (t: number, shown: Quat | null): Quat => {
     const b = multiply(at(t, limb.root), at(t, j));
-    return LEG_ROOT[k] ? multiply(at(t, J.SpineBase), b) : b;
+    if (!LEG_ROOT[k]) return b;
+    const inRoom = multiply(at(t, J.SpineBase), b);
+    return shown ? multiply(conjugate(shown), inRoom) : inRoom;
   };
-  return angleBetween(bone(a), bone(b));
+  return angleBetween(bone(a, pelvis?.a ?? null), bone(b, pelvis?.b ?? null));
 }
 
 /** Critically damped decay of (x, v) over dt with the given half-life (Holden's spring, exact form). */

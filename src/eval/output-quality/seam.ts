@@ -1,9 +1,9 @@
-import { angleBetween, FEATURE_SIZE, JOINT_COUNT, jointRotation } from '../../core/index.js';
+import { angleBetween, FEATURE_SIZE, J, JOINT_COUNT, jointRotation, type Quat } from '../../core/index.js';
 import { accelerationAt, jointSteps, percentile } from './steps.js';
 import { BLEND_MIN_SPEED, segmentStepAsShown } from '../../pipeline/index.js';
 import type { MotionSegment } from '../../models/index.js';
 import type { InputTrack, OutputTrack } from './tracks.js';
-import { FROM_SEGMENT } from './tracks.js';
+import { FROM_INPUT, FROM_SEGMENT } from './tracks.js';
 
 /**
  * "No seam": at every replacement edge and inside every blend, how fast the shown joints turn, against
@@ -85,13 +85,28 @@ export function sourceStep(
     const seg = segments[out.segment[t]!];
     const tau = out.tau[t]!;
     if (!seg || tau < 1 || tau >= seg.length) return 0;
-    return segmentStepAsShown(seg.frames, j, tau, tau - 1);
+    return segmentStepAsShown(seg.frames, j, tau, tau - 1, operatorPelvis(out, input, t));
   }
   if (t < 1 || !input.present[t] || !input.present[t - 1]) return 0;
   return angleBetween(
     jointRotation(input.features, t * FEATURE_SIZE, j),
     jointRotation(input.features, (t - 1) * FEATURE_SIZE, j),
   );
+}
+
+/**
+ * The operator's pelvis (SpineBase) at frames t and t-1 where the output shows it from the input in
+ * both, as a played leg stands under it (segmentStepAsShown); null otherwise.
+ */
+function operatorPelvis(out: OutputTrack, input: InputTrack, t: number): { a: Quat; b: Quat } | null {
+  const k = J.SpineBase;
+  if (t < 1 || !input.present[t] || !input.present[t - 1]) return null;
+  if (out.source[t * JOINT_COUNT + k] !== FROM_INPUT || out.source[(t - 1) * JOINT_COUNT + k] !== FROM_INPUT)
+    return null;
+  return {
+    a: jointRotation(input.features, t * FEATURE_SIZE, k),
+    b: jointRotation(input.features, (t - 1) * FEATURE_SIZE, k),
+  };
 }
 
 /**

@@ -146,6 +146,14 @@ describe('a replaced limb on the operator’s build', () => {
     expect(segmentStepAsShown(frames, J.HipLeft, 5, 4)).toBe(0); // a limb root is the operator's
     expect(segmentStepAsShown(frames, J.ElbowLeft, 5, 4)).toBeLessThan(1e-6); // still in the body's frame
     expect(segmentStepAsShown(frames, J.SpineBase, 5, 4)).toBeCloseTo(0.04, 6); // any other joint: its own turn
+    // Under the operator's pelvis (the torso live), tipping 0.03 rad a frame in a bow: the leg standing in
+    // the room turns against it by as much; the arm and the limb root are as before.
+    const pelvis = { a: fromRotationVector([0.15, 0, 0]), b: fromRotationVector([0.12, 0, 0]) };
+    expect(segmentStepAsShown(frames, J.KneeLeft, 5, 4, pelvis)).toBeCloseTo(0.03, 6);
+    expect(segmentStepAsShown(frames, J.HipLeft, 5, 4, pelvis)).toBe(0);
+    expect(segmentStepAsShown(frames, J.ElbowLeft, 5, 4, pelvis)).toBeLessThan(1e-6);
+    // The same pelvis both frames: nothing but the segment's own stillness.
+    expect(segmentStepAsShown(frames, J.KneeLeft, 5, 4, { a: pelvis.a, b: pelvis.a })).toBeLessThan(1e-6);
   });
 
   it('takes a new connection’s blend against the pose as shown (no jump by the build difference)', () => {

@@ -5,7 +5,8 @@
 import { describe, expect, it } from 'vitest';
 import type { RootTransform } from '../../../../src/core/features/pose-features.js';
 import { encodePose } from '../../../../src/core/features/pose-features.js';
-import { readVec3 } from '../../../../src/core/math/vec3.js';
+import { conjugate, fromRotationVector, multiply, toRotationVector } from '../../../../src/core/math/quat.js';
+import { readVec3, writeVec3 } from '../../../../src/core/math/vec3.js';
 import type { Recording } from '../../../../src/core/recording/recording.js';
 import { FEATURE_SIZE, J, JOINT_COUNT, PART_COUNT, PART_NAMES } from '../../../../src/core/skeleton/joints.js';
 import type { PartName } from '../../../../src/core/skeleton/joints.js';
@@ -230,6 +231,42 @@ describe('no seam', () => {
     );
     expect(own.worstSeam?.frame).toBe(150);
     expect(own.summary.worstSeamStepRatio).toBeGreaterThan(50);
+  });
+
+  it("a played leg standing in the room under the operator's bowing pelvis follows the pelvis, not a seam", () => {
+    // The operator tips the pelvis 0.3 rad in frame 150 (the torso stays live); the left leg plays a
+    // segment that stands still, shown in the room (compose.ts LimbRoots): its thigh turns against the
+    // pelvis by as much in the body's frame, as the pipeline shows it.
+    const still = standing(300);
+    const q = (f: ArrayLike<number>, j: number) => fromRotationVector(readVec3(f, j));
+    const inRoom = (f: ArrayLike<number>) => multiply(multiply(q(f, J.SpineBase), q(f, J.HipLeft)), q(f, J.KneeLeft));
+    const bowed = still.map((f, t) => {
+      const g = Float64Array.from(f);
+      if (t >= 150)
+        writeVec3(g, J.SpineBase, toRotationVector(multiply(fromRotationVector([0.3, 0, 0]), q(f, J.SpineBase))));
+      return g;
+    });
+    const input = recordingOf(bowed);
+    const seg = segment(0, 'stand', still);
+    const shownLeg = bowed.map((f, t): Shown => {
+      const g = Float64Array.from(f);
+      const knee = multiply(conjugate(multiply(q(g, J.SpineBase), q(g, J.HipLeft))), inRoom(still[t]!));
+      writeVec3(g, J.KneeLeft, toRotationVector(knee));
+      return {
+        features: g,
+        replaced: ['left_leg'],
+        segment: { index: 0, name: 'stand', tau: t },
+        blending: t >= 140 && t < 160 ? [J.KneeLeft] : [],
+      };
+    });
+    const r = judgeMotion(inputTrack(input), outputOf(input, shownLeg), [seg]);
+    expect(r.worstSeam?.frame).toBe(150);
+    expect(r.worstSeam?.allowed).toBeCloseTo(0.3, 4);
+    expect(r.summary.worstSeamStepRatio).toBeLessThanOrEqual(1.0001);
+    // The same thigh turn with the operator's pelvis still is the blend's own.
+    const upright = recordingOf(still);
+    const own = judgeMotion(inputTrack(upright), outputOf(upright, shownLeg), [seg]);
+    expect(own.summary.worstSeamStepRatio).toBeGreaterThan(10);
   });
 });
 
