@@ -19,6 +19,7 @@ export type { BoneFrames, RootTransform } from './features/pose-features.js';
 export {
   angleBetween,
   conjugate,
+  fromAxisAngle,
   fromBasis,
   fromRotationVector,
   fromUnitVectors,
@@ -59,3 +60,14 @@ export {
 } from './skeleton/joints.js';
 export type { JointName, PartName } from './skeleton/joints.js';
 export { BONES, DEFAULT_BONE_LENGTH, REST_DIRECTION } from './skeleton/rest.js';
+export {
+  ARM_BONES,
+  armPenetration,
+  BODY,
+  closestPoints,
+  FOREARM_RADIUS,
+  HAND_RADIUS,
+  HEAD_RADIUS,
+  segmentDistance,
+  TORSO_RADIUS,
+} from './skeleton/body-capsules.js';

@@ -16,6 +16,7 @@ import { FLAG_GUESS, PartFlagger } from './flags.js';
 import { FootLock } from './foot-lock.js';
 import { FOOT_LEGS } from './leg-ik.js';
 import { LegsApart } from './legs-apart.js';
+import { ArmsClear, CLEAR_ARMS } from './arms-clear.js';
 import { GuessHold } from './guess-hold.js';
 import { GuessedLegsGuard } from './legs-guard.js';
 import type { HeldFrame } from './score-hold.js';
@@ -94,6 +95,9 @@ export class FrameStep {
   private readonly legsApart = new LegsApart();
   private readonly legBlending = [false, false];
   private legsMoved = false;
+  private readonly armsClear = new ArmsClear();
+  private readonly armBlending = [false, false];
+  private armsMoved = false;
   private readonly legActive = [false, false];
   /** Per part, the methods holding it replaced: the flagger's state, a leg kept with the other (keepLegsTogether). */
   private readonly partState = new Uint8Array(PART_COUNT);
@@ -192,6 +196,8 @@ export class FrameStep {
     this.footLock.reset();
     this.legsApart.reset();
     this.legsMoved = false;
+    this.armsClear.reset();
+    this.armsMoved = false;
     this.guessHold.reset();
     this.shownInput = null;
     this.partState.fill(0);
@@ -466,7 +472,20 @@ export class FrameStep {
       src.switched,
     );
     if (this.legsMoved) this.footLock.shownAs(this.out);
-    if (this.footLock.correcting() || this.legsMoved) this.inertializer.showCorrected(this.out);
+    // Blending arms are kept out of the head and torso (arms-clear.ts).
+    for (let k = 0; k < CLEAR_ARMS.length; k++) {
+      const { shoulder, carried } = CLEAR_ARMS[k]!;
+      this.armBlending[k] = off[shoulder]! + carried.reduce((a, j) => a + off[j]!, 0) > 0;
+    }
+    this.armsMoved = this.armsClear.apply(
+      this.out,
+      root,
+      this.footLock.decodeLengths,
+      this.armBlending,
+      (j) => Math.max(BLEND_MIN_SPEED, src.ownPace(j)),
+      src.switched,
+    );
+    if (this.footLock.correcting() || this.legsMoved || this.armsMoved) this.inertializer.showCorrected(this.out);
     this.outputs.push(this.out);
     src.endFrame(input);
     return root;
@@ -504,7 +523,8 @@ export class FrameStep {
     const o = this.inertializer.offsets(new Float32Array(JOINT_COUNT));
     const lock = this.footLock.offsets;
     const apart = this.legsApart.offsets;
-    for (let j = 0; j < JOINT_COUNT; j++) o[j] = Math.max(o[j]!, lock[j]!, apart[j]!);
+    const clear = this.armsClear.offsets;
+    for (let j = 0; j < JOINT_COUNT; j++) o[j] = Math.max(o[j]!, lock[j]!, apart[j]!, clear[j]!);
     return o;
   }
 
@@ -544,7 +564,7 @@ export class FrameStep {
       segment: seg ? { index: seg.index, name: seg.name, tau: this.tau } : null,
       features: Float32Array.from(this.out),
       root,
-      blending: this.inertializer.blending() || this.footLock.correcting() || this.legsMoved,
+      blending: this.inertializer.blending() || this.footLock.correcting() || this.legsMoved || this.armsMoved,
       offsets: this.offsets(),
     };
   }
