@@ -27,7 +27,7 @@ export const panelEn = {
   'panel.flags.guess':
     'The sensor only guesses a leg, and its guess would bring the legs together: the stored legs are shown until it measures them.',
   'panel.flags.guessArm':
-    'The sensor only guesses this arm, and shown as guessed it would be what the customer should not see: the stored arm is shown until the sensor measures it.',
+    'The sensor only guesses part of this arm, and shown as guessed it would be what the customer should not see: the stored arm is shown until that passes.',
   'panel.flags.joints': 'Flagged joints',
   'panel.segment': 'Replacement motion',
   'panel.segment.none': 'None playing',
@@ -133,7 +133,7 @@ export const panelJa: { readonly [K in keyof typeof panelEn]: string } = {
   'panel.flags.guess':
     'センサーは脚の位置を推定しているだけで、その推定では両脚が近づきます。計測できるまで保存された脚の動きを表示します。',
   'panel.flags.guessArm':
-    'センサーはこの腕の位置を推定しているだけで、推定どおりに表示するとお客様に見せるべきでない姿勢になります。計測できるまで保存された腕の動きを表示します。',
+    'センサーはこの腕の一部の位置を推定しているだけで、推定どおりに表示するとお客様に見せるべきでない姿勢になります。それが収まるまで保存された腕の動きを表示します。',
   'panel.flags.joints': '検出された関節',
   'panel.segment': '置き換えモーション',
   'panel.segment.none': '再生なし',
