@@ -721,6 +721,56 @@ DEVELOPMENT_NOTES = [
         "0 and worst foot slide 1,380 mm unchanged; validation unchanged (flagged 0, seam 1.000, slide 358 mm; real views "
         "417 of 16,980 replaced, 0 flagged)."
     ),
+    (
+        "The pose as shown counts the sensor's guessed hand points (after the development set's figures with the "
+        "held-guess release; not the test split). The 50 flagged output frames left in development yawn 610028 were a "
+        "hand at the mouth whose tip and thumb Kinect only inferred: the detector's contact channels leave an inferred "
+        "hand point out (the wrist stands in), so the detector read 0.98 of the hand tip's threshold, while the judge, "
+        "which reads every shown joint, read 1.07-1.67 on the same pose, and ShownGuard rated the pose as shown with the "
+        "same masked channels. WindowMasks (src/pipeline/window-masks.ts) now keeps, beside each window row's measured "
+        "flags, the flags of the pose as shown: a joint measured since the person came in counts (a reader's placed joint "
+        "never does). Only windows where such a guess moves a hand's face or rest channel are scored again, on the shown "
+        "flags, and the scores resting on that hand (its tip and thumb) count as the sensor's guess for ShownGuard, which "
+        "then replaces the arm (\"Sensor guess\"). The detector's own scores, flags and evaluations do not change. "
+        "Development 610000-610071: flagged output 136 -> 86 (yawn 50 -> 0), every other figure unchanged; 600000-600023 "
+        "unchanged (flagged 30, all in face-touch 600002: a hand rising to the face as tracking is lost, the blend into "
+        "the idle motion carrying it on; not fixed); validation unchanged (flagged 0, seam 1.000, slide 358 mm; real "
+        "views 417 of 16,980 replaced, 0 flagged); the training split's real views unchanged (1,447 of 11,190 replaced, "
+        "1,259 flagged)."
+    ),
+    (
+        "The judge reads a played leg's thigh under the operator's pelvis (a measurement fix, after the figures above; "
+        "not the test split). The worst development seam, stretch 610059 KneeRight at 19.3 s (1.14 x its p99), was the "
+        "output following its source exactly: LimbRoots stands a played leg in the room under the pelvis shown, and the "
+        "operator was bowing, so the thigh turned 0.0655 rad in the body's frame while the leg stood still in the room; "
+        "the judge's allowance (segmentStepAsShown) took the operator's pelvis as held still and counted that turn as the "
+        "blend's own. segmentStepAsShown now takes the pelvis shown at the two frames where it is the operator's (the "
+        "torso live, the input tracked), and the judge passes it. Development worst seam 1.14 -> 1.08 (stretch 1.14 -> "
+        "1.00; the worst is now cross-legs 610050 SpineBase at 17.5 s, a new connection inside a bow held to the "
+        "operator's 97th-percentile pace so far, 0.0170 rad, over the session's p99 of 0.0158); validation's worst seam "
+        "1.000 and the real views' unchanged (training split 5.783, KinectReader's mirrored BVH view, a hand). Flagged "
+        "output, gestures, interpenetration and foot slide are not read by it. Measured and dropped after it: the "
+        "operator's pace at their 95th percentile so far instead of the 97th (OPERATOR_QUANTILE), for that SpineBase: "
+        "development worst seam 1.08 -> 1.00, but interpenetration 16 -> 19 and flagged output 86 -> 87 (stretch), and "
+        "validation's worst seam 1.000 -> 1.091 (nose scratch 200037, ElbowRight) and foot slide 358 -> 384 mm. Not kept."
+    ),
+    (
+        "A blending arm kept out of the head and torso (ArmsClear, after the figures above; not the test split). All 16 "
+        "interpenetration frames left on the development set were stretch 610058's blend back from nobody tracked: the "
+        "operator had lowered the arms during a 0.27 s dropout while the shown ones were still raised, the upper arms "
+        "blended about 3 rad the short way on their own, and the forearms swung down in front, through the head "
+        "(26.2-26.4 s, up to 2.4 cm deep) and then the torso (26.9-27.2 s, up to 4 cm). ArmsClear "
+        "(src/pipeline/arms-clear.ts), after LegsApart: where a blending arm's forearm or hand would enter the body's "
+        "capsules (the judge's own, moved to src/core/skeleton/body-capsules.ts so both read one definition), the upper "
+        "arm turns about the shoulder away from the body line until they are 2 cm clear; the elbow, wrist and hand keep "
+        "their own rotations. The correction comes and goes no faster than the operator's own fast pace beyond the pose's "
+        "own step, as LegsApart's, and is part of the shown pose. At 5 mm clear the paced correction lagged the blend (4 "
+        "frames left, up to 8 mm deep); at 2 cm, none. Development 610000-610071: interpenetration 16 -> 0, flagged "
+        "output 86 -> 87 (stretch 49 -> 50: the judge still reads the swing, now outside the body, one frame longer), "
+        "worst seam 1.08, added gestures 0 and worst foot slide 1,380 mm unchanged; 600000-600023 unchanged; validation "
+        "unchanged (flagged 0, seam 1.000, slide 358 mm; real views 417 of 16,980 replaced, 0 flagged); the training "
+        "split's real views unchanged (1,447 of 11,190 replaced, 1,259 flagged, seam 5.783)."
+    ),
 ]
 
 
