@@ -1,7 +1,6 @@
 import {
   add,
   ARM_BONES,
-  angleBetween,
   BODY,
   closestPoints,
   conjugate,
@@ -11,7 +10,6 @@ import {
   fromAxisAngle,
   J,
   JOINT_COUNT,
-  jointRotation,
   length,
   multiply,
   normalize,
@@ -24,7 +22,7 @@ import {
   type Vec3,
   writeVec3,
 } from '../core/index.js';
-import { copySlot, paceSlot } from './leg-ik.js';
+import { PacedCorrection } from './leg-ik.js';
 
 /** The arms: the shoulder they turn about, the upper arm's slot, and the joints that upper arm carries. */
 export const CLEAR_ARMS = (['Left', 'Right'] as const).map((side) => ({
@@ -59,19 +57,12 @@ const MAX_TURN = 0.5;
 export class ArmsClear {
   private readonly pos = new Float64Array(FEATURE_SIZE);
   private readonly frames: Quat[] = new Array<Quat>(JOINT_COUNT);
-  private readonly lastShown = new Float64Array(FEATURE_SIZE);
-  private readonly lastGiven = new Float64Array(FEATURE_SIZE);
-  private readonly given = new Float64Array(FEATURE_SIZE);
-  private hasLast = false;
-  /** Per arm, its correction has not yet come back to the pose given. */
-  private readonly settling = [false, false];
+  private readonly paced = new PacedCorrection(CLEAR_ARMS.map((arm) => [arm.elbow]));
   /** Per joint, the angle (rad) between the pose given and the one shown; 0: none. */
-  readonly offsets = new Float32Array(JOINT_COUNT);
+  readonly offsets = this.paced.offsets;
 
   reset(): void {
-    this.offsets.fill(0);
-    this.hasLast = false;
-    this.settling.fill(false);
+    this.paced.reset();
   }
 
   /**
@@ -87,32 +78,13 @@ export class ArmsClear {
     pace: (j: number) => number,
     switched: ArrayLike<number>,
   ): boolean {
-    this.offsets.fill(0);
-    for (const arm of CLEAR_ARMS) copySlot(shown, this.given, arm.elbow);
+    this.paced.begin(shown);
     const moves = [false, false];
     if (blending[0] || blending[1]) {
       decodePose(shown, root, L, this.pos, this.frames);
       for (let k = 0; k < CLEAR_ARMS.length; k++) if (blending[k]) moves[k] = this.clear(k, shown);
     }
-    let differs = false;
-    for (let k = 0; k < CLEAR_ARMS.length; k++) {
-      const { elbow } = CLEAR_ARMS[k]!;
-      if (!moves[k] && !this.settling[k]) continue;
-      const given = jointRotation(this.given, 0, elbow);
-      const q = this.hasLast
-        ? paceSlot(shown, elbow, given, this.lastShown, this.lastGiven, switched, pace)
-        : jointRotation(shown, 0, elbow);
-      this.offsets[elbow] = angleBetween(q, given);
-      this.settling[k] = this.offsets[elbow]! > SETTLED;
-      if (!this.settling[k]) copySlot(this.given, shown, elbow);
-      else differs = true;
-    }
-    for (const arm of CLEAR_ARMS) {
-      copySlot(shown, this.lastShown, arm.elbow);
-      copySlot(this.given, this.lastGiven, arm.elbow);
-    }
-    this.hasLast = true;
-    return differs;
+    return this.paced.end(shown, moves, switched, pace);
   }
 
   /** Turns arm k's upper arm out of the capsules (this.pos and this.frames kept in step); true if it moved. */
@@ -152,6 +124,3 @@ export class ArmsClear {
     return moved;
   }
 }
-
-/** A correction this small (rad) is over: the pose given is shown as it is. */
-const SETTLED = 1e-5;

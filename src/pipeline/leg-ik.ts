@@ -1,5 +1,7 @@
 import {
   add,
+  FEATURE_SIZE,
+  JOINT_COUNT,
   angleBetween,
   conjugate,
   cross,
@@ -142,6 +144,80 @@ export function paceSlot(
   }
   return q;
 }
+
+/**
+ * A correction of some slots of the shown pose (LegsApart's legs, ArmsClear's upper arms), one group of
+ * slots a limb: it comes and goes no faster than `pace` beyond the pose's own step (paceSlot), and once a
+ * limb is no longer corrected it goes back to the pose given the same way, then the pose is shown as it is.
+ */
+export class PacedCorrection {
+  private readonly lastShown = new Float64Array(FEATURE_SIZE);
+  private readonly lastGiven = new Float64Array(FEATURE_SIZE);
+  private readonly given = new Float64Array(FEATURE_SIZE);
+  private hasLast = false;
+  /** Per group, its correction has not yet come back to the pose given. */
+  private readonly settling: boolean[];
+  /** Per joint, the angle (rad) between the pose given and the one shown; 0: none. */
+  readonly offsets = new Float32Array(JOINT_COUNT);
+
+  constructor(private readonly groups: readonly (readonly number[])[]) {
+    this.settling = groups.map(() => false);
+  }
+
+  reset(): void {
+    this.offsets.fill(0);
+    this.hasLast = false;
+    this.settling.fill(false);
+  }
+
+  /** Before the frame's correction: keeps the pose given (the groups' slots of `shown`). */
+  begin(shown: ArrayLike<number>): void {
+    this.offsets.fill(0);
+    for (const g of this.groups) for (const j of g) copySlot(shown, this.given, j);
+  }
+
+  /**
+   * After it, in place on `shown`: each group `moved` (or still going back) paced; `dropped[k]`: group k
+   * goes back to the pose given at once (a leg whose foot FootLock holds). True where `shown` differs
+   * from the pose given.
+   */
+  end(
+    shown: Float64Array,
+    moved: readonly boolean[],
+    switched: ArrayLike<number>,
+    pace: (j: number) => number,
+    dropped: ArrayLike<number> | null = null,
+  ): boolean {
+    let differs = false;
+    for (let k = 0; k < this.groups.length; k++) {
+      const slots = this.groups[k]!;
+      if (dropped?.[k]) this.settling[k] = false;
+      if (!moved[k] && !this.settling[k]) continue;
+      let off = 0;
+      for (const j of slots) {
+        const given = jointRotation(this.given, 0, j);
+        const q = this.hasLast
+          ? paceSlot(shown, j, given, this.lastShown, this.lastGiven, switched, pace)
+          : jointRotation(shown, 0, j);
+        this.offsets[j] = angleBetween(q, given);
+        off = Math.max(off, this.offsets[j]!);
+      }
+      this.settling[k] = off > SETTLED;
+      if (!this.settling[k]) for (const j of slots) copySlot(this.given, shown, j);
+      else differs = true;
+    }
+    for (const g of this.groups)
+      for (const j of g) {
+        copySlot(shown, this.lastShown, j);
+        copySlot(this.given, this.lastGiven, j);
+      }
+    this.hasLast = true;
+    return differs;
+  }
+}
+
+/** A correction this small (rad) is over: the pose given is shown as it is. */
+const SETTLED = 1e-5;
 
 /** Joint j's slot for world frame Fj under parent frame Fp. */
 function writeLocal(shown: Float64Array, j: number, Fp: Quat, Fj: Quat): void {

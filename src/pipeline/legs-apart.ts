@@ -1,10 +1,8 @@
 import {
-  angleBetween,
   decodePose,
   FEATURE_SIZE,
   J,
   JOINT_COUNT,
-  jointRotation,
   length,
   type Quat,
   readVec3,
@@ -13,7 +11,7 @@ import {
   type Vec3,
 } from '../core/index.js';
 import { GUESSED_LEGS_LIMIT } from './guess-hold.js';
-import { anklesApart, copySlot, FOOT_LEGS, paceSlot, solveLeg } from './leg-ik.js';
+import { anklesApart, FOOT_LEGS, PacedCorrection, solveLeg } from './leg-ik.js';
 
 /**
  * Blending legs are never shown nearer crossing than the pose they blend to, or than the edge of feet
@@ -35,20 +33,12 @@ export class LegsApart {
   private readonly pos = new Float64Array(FEATURE_SIZE);
   private readonly frames: Quat[] = new Array<Quat>(JOINT_COUNT);
   private readonly check = new Float64Array(FEATURE_SIZE);
-  /** Last frame's legs as shown (after this) and as given (before it). */
-  private readonly lastShown = new Float64Array(FEATURE_SIZE);
-  private readonly lastGiven = new Float64Array(FEATURE_SIZE);
-  private readonly given = new Float64Array(FEATURE_SIZE);
-  private hasLast = false;
-  /** Per leg, its correction has not yet come back to the pose given. */
-  private readonly settling = [false, false];
+  private readonly paced = new PacedCorrection(FOOT_LEGS.map((leg) => leg.slots));
   /** Per joint, the angle (rad) between the pose given and the one shown; 0: none. */
-  readonly offsets = new Float32Array(JOINT_COUNT);
+  readonly offsets = this.paced.offsets;
 
   reset(): void {
-    this.offsets.fill(0);
-    this.hasLast = false;
-    this.settling.fill(false);
+    this.paced.reset();
   }
 
   /**
@@ -68,8 +58,7 @@ export class LegsApart {
     pace: (j: number) => number,
     switched: ArrayLike<number>,
   ): boolean {
-    this.offsets.fill(0);
-    for (const leg of FOOT_LEGS) for (const j of leg.slots) copySlot(shown, this.given, j);
+    this.paced.begin(shown);
     const moves = [false, false];
     const n = FOOT_LEGS.reduce((m, _, k) => m + (blending[k] && !held[k] ? 1 : 0), 0);
     if (n > 0) {
@@ -95,35 +84,8 @@ export class LegsApart {
         }
       }
     }
-    let differs = false;
-    for (let k = 0; k < FOOT_LEGS.length; k++) {
-      const leg = FOOT_LEGS[k]!;
-      if (held[k]) this.settling[k] = false;
-      if (!moves[k] && !this.settling[k]) continue;
-      // No faster than the pace beyond the given pose's own step, from what was shown: a correction that
-      // comes or goes with a fast blend goes with it, and back to the pose given over a few frames.
-      let off = 0;
-      for (const j of leg.slots) {
-        const given = jointRotation(this.given, 0, j);
-        const q = this.hasLast
-          ? paceSlot(shown, j, given, this.lastShown, this.lastGiven, switched, pace)
-          : jointRotation(shown, 0, j);
-        this.offsets[j] = angleBetween(q, given);
-        off = Math.max(off, this.offsets[j]!);
-      }
-      this.settling[k] = off > SETTLED;
-      if (!this.settling[k]) for (const j of leg.slots) copySlot(this.given, shown, j);
-      if (this.settling[k]) differs = true;
-    }
-    for (const leg of FOOT_LEGS)
-      for (const j of leg.slots) {
-        copySlot(shown, this.lastShown, j);
-        copySlot(this.given, this.lastGiven, j);
-      }
-    this.hasLast = true;
-    return differs;
+    // No faster than the pace beyond the given pose's own step, from what was shown: a correction that
+    // comes or goes with a fast blend goes with it, and back to the pose given over a few frames.
+    return this.paced.end(shown, moves, switched, pace, held);
   }
 }
-
-/** A correction this small (rad) is over: the pose given is shown as it is. */
-const SETTLED = 1e-5;

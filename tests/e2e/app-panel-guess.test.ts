@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { currentFrame, openApp, waitForReady, waitForScoringDone, type AppSession } from './helpers/app.js';
+import { currentFrame, openApp, openFile, stepToFrame, waitForReady, type AppSession } from './helpers/app.js';
 
 /**
  * The explanation panel when the legs are replaced for the sensor's guess, not for a score: a real
@@ -16,13 +16,7 @@ let s: AppSession;
 beforeAll(async () => {
   s = await openApp('', { viewport: { width: 1440, height: 900 } });
   await waitForReady(s.page, 30);
-  await s.page.locator('[data-testid=file-input]').setInputFiles(CSV);
-  await s.page.waitForFunction(
-    () => /^file:guessed-crossing\.csv:/.test(document.querySelector<HTMLElement>('#app')?.dataset.recording ?? ''),
-    null,
-    { timeout: 30_000 },
-  );
-  await waitForScoringDone(s.page);
+  await openFile(s.page, CSV);
 });
 
 afterAll(async () => {
@@ -34,11 +28,7 @@ const item = (part: string) => s.page.locator(`[data-testid=flag-list] > li[data
 describe('explanation panel on legs replaced for the sensor’s guess', () => {
   it(`names the guess for both legs at frame ${GUESS_FRAME}, with why in words and no flagging joint`, async () => {
     const page = s.page;
-    await page.locator('.strip-canvas').focus();
-    if ((await page.locator('#app').getAttribute('data-playing')) === 'true') await page.keyboard.press(' ');
-    await expect.poll(() => page.locator('#app').getAttribute('data-playing')).toBe('false');
-    await page.keyboard.press('Home');
-    while ((await currentFrame(page)) < GUESS_FRAME) await page.keyboard.press('ArrowRight');
+    await stepToFrame(page, GUESS_FRAME);
     expect(await currentFrame(page)).toBe(GUESS_FRAME);
     for (const leg of ['left_leg', 'right_leg']) {
       expect(await item(leg).getAttribute('data-methods')).toBe('guess');

@@ -2,7 +2,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium, type BrowserContext, type ConsoleMessage, type Page } from 'playwright-core';
-import { inject } from 'vitest';
+import { expect, inject } from 'vitest';
 
 /**
  * One browser session against the built app (served by global-setup.ts). Every request the page or its
@@ -132,4 +132,25 @@ export async function waitForScoringDone(page: Page, timeout = 180_000): Promise
 /** The app's current playhead frame (integer), from the root element's data attribute. */
 export async function currentFrame(page: Page): Promise<number> {
   return page.evaluate(() => Number(document.querySelector<HTMLElement>('#app')?.dataset.frame ?? NaN));
+}
+
+/** Opens a file through the app's file input and waits until the whole recording is scored. */
+export async function openFile(page: Page, path: string): Promise<void> {
+  const name = path.split('/').pop()!;
+  await page.locator('[data-testid=file-input]').setInputFiles(path);
+  await page.waitForFunction(
+    (n) => (document.querySelector<HTMLElement>('#app')?.dataset.recording ?? '').startsWith(`file:${n}:`),
+    name,
+    { timeout: 30_000 },
+  );
+  await waitForScoringDone(page);
+}
+
+/** Pauses playback and steps the playhead from the start to `frame` with the keyboard, as a user does. */
+export async function stepToFrame(page: Page, frame: number): Promise<void> {
+  await page.locator('.strip-canvas').focus();
+  if ((await page.locator('#app').getAttribute('data-playing')) === 'true') await page.keyboard.press(' ');
+  await expect.poll(() => page.locator('#app').getAttribute('data-playing')).toBe('false');
+  await page.keyboard.press('Home');
+  while ((await currentFrame(page)) < frame) await page.keyboard.press('ArrowRight');
 }
