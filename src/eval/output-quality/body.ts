@@ -3,12 +3,12 @@ import { BASELINE_RULES, BaselineScorer, FOOT_LEGS, PLANTED_STEP } from '../../p
 import type { InputTrack, OutputTrack } from './tracks.js';
 import { FROM_SEGMENT } from './tracks.js';
 
-/**
+/*
  * "A body that holds together": a replaced arm does not pass through the torso or the head, a replaced
  * leg keeps its foot where the operator's planted foot is, and replaced joints keep the joint limits.
  */
 
-/** The body's capsules live in the core, one definition with the pipeline's ArmsClear. */
+// The body's capsules live in the core, one definition with the pipeline's ArmsClear.
 export {
   armPenetration,
   FOREARM_RADIUS,
