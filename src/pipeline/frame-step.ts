@@ -369,19 +369,20 @@ export class FrameStep {
   }
 
   /**
-   * A leg leaves a replacement only with the other. A stored leg beside the operator's own is a pose
-   * neither made, and it can cross them: in validation cross-legs the right leg went back to the operator
-   * while the left stayed replaced, and the avatar's shins crossed (the legs contact's c -0.25 -> +0.22)
-   * where the operator had just uncrossed. So a leg replaced the frame before stays replaced, held by the
-   * other's methods, while the other still is; a leg not replaced is never pulled in.
+   * The legs are replaced together: while either is, both are, the other held by its methods (its own
+   * scores flag nothing). A stored leg beside the operator's own is a pose neither made. Leaving: it can
+   * cross them (validation cross-legs: the right leg went back to the operator while the left stayed
+   * replaced, and the avatar's shins crossed, the legs contact's c -0.25 -> +0.22, where the operator had
+   * just uncrossed). Entering: a leg flagged alone and played beside the operator's other read as
+   * inappropriate to our own detector on the output (the training split's real views, a leg flagged as
+   * tracking begins: flagged output 1,259 -> 1,051 with both legs replaced; validation and the development
+   * sets unchanged).
    */
   private keepLegsTogether(): void {
     const st = this.partState;
-    const wasLeft = st[LEFT_LEG] !== 0;
-    const wasRight = st[RIGHT_LEG] !== 0;
     st.set(this.flagger.state);
-    if (st[LEFT_LEG] && !st[RIGHT_LEG] && wasRight) st[RIGHT_LEG] = st[LEFT_LEG]!;
-    else if (st[RIGHT_LEG] && !st[LEFT_LEG] && wasLeft) st[LEFT_LEG] = st[RIGHT_LEG]!;
+    if (st[LEFT_LEG] && !st[RIGHT_LEG]) st[RIGHT_LEG] = st[LEFT_LEG]!;
+    else if (st[RIGHT_LEG] && !st[LEFT_LEG]) st[LEFT_LEG] = st[RIGHT_LEG]!;
   }
 
   /**

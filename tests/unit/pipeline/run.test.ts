@@ -339,7 +339,7 @@ describe('pipeline legs', () => {
     }
   }
 
-  it('lets a leg leave a replacement only with the other, and never pulls a live leg in', async () => {
+  it('replaces the legs together: a leg leaves a replacement only with the other, and enters with it', async () => {
     const { rec } = noseScratchRecording(260, { start: 1000, reach: 15, hold: 10 }); // just standing
     const run = async (spans: ConstructorParameters<typeof ScriptedLegs>[0]) => {
       const m = { ...models(), reliability: new ScriptedLegs(spans) };
@@ -357,10 +357,14 @@ describe('pipeline legs', () => {
     }
     expect(frames[200]!.partFlags[LL]).toBe(0);
     expect(frames[200]!.partFlags[RL]).toBe(0);
-    // A leg flagged alone stays alone: the live one is not pulled into the replacement.
+    // A leg flagged alone brings the other in, held by its method: its own joints flag nothing. Played
+    // beside the operator's own leg, a stored one is a pose neither made.
     const alone = await run({ left_leg: [100, 170], right_leg: [0, 0] });
     expect(alone[150]!.partFlags[LL]).not.toBe(0);
-    expect(alone.every((f) => f.partFlags[RL] === 0)).toBe(true);
+    for (let i = 0; i < alone.length; i++) {
+      expect(alone[i]!.partFlags[RL], `frame ${i}`).toBe(alone[i]!.partFlags[LL]);
+      expect(alone[i]!.flaggedJoints.some((j) => JOINT_PART[j] === RL)).toBe(false);
+    }
   });
 });
 
