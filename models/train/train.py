@@ -771,6 +771,22 @@ DEVELOPMENT_NOTES = [
         "unchanged (flagged 0, seam 1.000, slide 358 mm; real views 417 of 16,980 replaced, 0 flagged); the training "
         "split's real views unchanged (1,447 of 11,190 replaced, 1,259 flagged, seam 5.783)."
     ),
+    (
+        "The legs are replaced together, entering as well as leaving (after the figures above; not the test split). The "
+        "training split's real views (one KinectReader recording in 30 views) kept 1,259 flagged output frames, in two "
+        "kinds: a leg the detector flags as tracking begins (the first 1-1.6 s, an ankle scored 16-45 times its "
+        "threshold) played from the library beside the operator's other leg, which our own detector on the output then "
+        "flagged, the operator's own leg included; and a hand at the face at 3.6-5 s whose tip the sensor measures in the "
+        "recording as made (the detector flags it there, 1.98) but which the Kinect v1, BVH and webcam views only place, "
+        "so the detector leaves it out and the judge does not. FrameStep already kept a leg in a replacement while the "
+        "other was replaced (a stored leg beside the operator's can cross them); it now also brings the other leg in when "
+        "one is flagged, held by its methods, its own scores flagging nothing. Training real views: flagged output 1,259 "
+        "-> 1,051, replaced frames 1,447 of 11,190 unchanged (frames with any part replaced), worst seam 5.783 unchanged; "
+        "validation unchanged (flagged output 0, seam 1.000, foot slide 358 mm; real views 417 of 16,980 replaced, 0 "
+        "flagged); development 610000-610071 and 600000-600023 unchanged (87 and 30 flagged output frames). The second "
+        "kind, a placed hand point the judge counts and the detector by design does not, is left for the team: ShownGuard "
+        "counts the sensor's guesses only, never a reader's placed joint."
+    ),
 ]
 
 
