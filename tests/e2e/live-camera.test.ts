@@ -116,19 +116,28 @@ describe('live camera', () => {
     expect(st.cameraFps).toBeGreaterThan(5); // the clip is 15 fps
     expect(st.latencyMs).toBeGreaterThan(0);
     expect(st.delegate).toBe('CPU');
-    // The latency per hop, from the stage times each frame carries (src/live/frame-stamps.ts).
+    // The latency per hop, from the stage times each frame carries (src/live/frame-stamps.ts). Each hop is
+    // a median over the last two seconds, so one snapshot is read and judged: read again later, a hop
+    // whose samples have all aged out (a draw on a loaded machine) is NaN again.
+    type Hops = ReturnType<NonNullable<typeof window.decorumLive>['stats']>['hops'];
+    let hops = {} as Hops;
     await expect
-      .poll(() => s.page.evaluate(() => Object.values(window.decorumLive!.stats().hops).every(Number.isFinite)), {
-        timeout: 30_000,
-      })
+      .poll(
+        async () => {
+          hops = (await s.page.evaluate(() => window.decorumLive!.stats())).hops;
+          return Object.values(hops).every(Number.isFinite);
+        },
+        { timeout: 30_000 },
+      )
       .toBe(true);
-    const { hops } = await s.page.evaluate(() => window.decorumLive!.stats());
     expect(hops.estimate).toBeGreaterThan(0);
     expect(hops.capture).toBeGreaterThanOrEqual(0);
     expect(hops.draw).toBeGreaterThan(0);
-    expect(await s.page.locator('[data-testid=live-stats-hops]').textContent()).toMatch(
-      /^ms: capture \d+ · pose \d+ · resample -?\d+ · lookahead \d+ · pipeline \d+ · playout -?\d+ · draw \d+$/,
-    );
+    await expect
+      .poll(() => s.page.locator('[data-testid=live-stats-hops]').textContent(), { timeout: 30_000 })
+      .toMatch(
+        /^ms: capture \d+ · pose \d+ · resample -?\d+ · lookahead \d+ · pipeline \d+ · playout -?\d+ · draw \d+$/,
+      );
   });
 
   it('records the skeleton (not video) to Azure Kinect JSON that the readers open', async () => {
