@@ -10,6 +10,7 @@ export {
   anklesPassed,
   contactChannelRows,
   contactChannels,
+  contactChannelsOf,
 } from './features/contact-channels.js';
 export type { ContactKind } from './features/contact-channels.js';
 export { canonicalPose } from './features/face-proximity.js';

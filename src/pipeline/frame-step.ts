@@ -101,7 +101,8 @@ export class FrameStep {
   private readonly legActive = [false, false];
   /** Per part, the methods holding it replaced: the flagger's state, a leg kept with the other (keepLegsTogether). */
   private readonly partState = new Uint8Array(PART_COUNT);
-  private readonly legOffsets = new Float32Array(JOINT_COUNT);
+  /** Scratch: the inertializer's offsets, read to tell which legs and arms blend. */
+  private readonly blendOffsets = new Float32Array(JOINT_COUNT);
   /** A guessed joint keeps what was shown at a step-in or where it would bring the legs together (guess-hold.ts). */
   private readonly guessHold = new GuessHold();
   /** Both legs replaced while a guess would bring them together and what is shown is nearly crossed. */
@@ -457,7 +458,7 @@ export class FrameStep {
     // The IK turns a joint no faster than the operator's own pace beyond the pose's own step.
     this.footLock.apply(this.out, root, (j) => Math.max(BLEND_MIN_SPEED, src.correctionPace(j)), src.switched);
     // Blending legs that would cross are moved apart (legs-apart.ts); a held foot stays where it is.
-    const off = this.inertializer.offsets(this.legOffsets);
+    const off = this.inertializer.offsets(this.blendOffsets);
     for (let k = 0; k < FOOT_LEGS.length; k++) {
       const { hip, knee, ankle, foot } = FOOT_LEGS[k]!;
       this.legBlending[k] = off[hip]! + off[knee]! + off[ankle]! + off[foot]! > 0;
@@ -503,7 +504,7 @@ export class FrameStep {
     const lock = this.footLock;
     const src = this.sources;
     // The blend left is last frame's, unless the leg switches source now (its blend begins this frame).
-    const off = this.inertializer.offsets(this.legOffsets);
+    const off = this.inertializer.offsets(this.blendOffsets);
     const sw = src.switched;
     for (let k = 0; k < FOOT_LEGS.length; k++) {
       const { part, hip, knee, ankle, foot } = FOOT_LEGS[k]!;

@@ -1,7 +1,8 @@
 import {
   CONTACT_CHANNELS,
   CONTACT_SCORED_WITH,
-  contactChannels,
+  canonicalPose,
+  contactChannelsOf,
   FEATURE_SIZE,
   J,
   JOINT_COUNT,
@@ -91,8 +92,9 @@ export class WindowMasks {
     if (sides) {
       // Only a guess that moves its hand's channels (near the face or the hip) needs the pose scored again.
       const c = this.channels;
-      contactChannels(p.features, 0, c, 0, CONTACT_CHANNELS, this.scratch, this.mask);
-      contactChannels(p.features, 0, c, CONTACT_CHANNELS, CONTACT_CHANNELS, this.scratch, this.shownMask);
+      const pose = canonicalPose(p.features, 0, this.scratch);
+      contactChannelsOf(pose, c, 0, CONTACT_CHANNELS, this.mask);
+      contactChannelsOf(pose, c, CONTACT_CHANNELS, CONTACT_CHANNELS, this.shownMask);
       for (let s = 0; s < 2; s++) {
         const moved = SIDE_CHANNELS[s]!.some((k) => Math.abs(c[k]! - c[CONTACT_CHANNELS + k]!) > MOVED);
         if (!moved) sides &= ~(1 << s);

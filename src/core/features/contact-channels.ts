@@ -95,7 +95,17 @@ export function contactChannels(
   scratch: Float64Array = new Float64Array(FEATURE_SIZE),
   measured?: MeasuredJoints,
 ): void {
-  const p = canonicalPose(features, offset, scratch);
+  contactChannelsOf(canonicalPose(features, offset, scratch), out, outOffset, channels, measured);
+}
+
+/** contactChannels of a pose already decoded by canonicalPose (one decode for several masks). */
+export function contactChannelsOf(
+  p: ArrayLike<number>,
+  out: { [i: number]: number },
+  outOffset: number,
+  channels: number = CONTACT_CHANNELS,
+  measured?: MeasuredJoints,
+): void {
   faceProximityOf(p, out, outOffset, measured);
   if (channels <= FACE_PROXIMITY_CHANNELS) return;
   const mid = p[J.SpineShoulder * 3]!;
