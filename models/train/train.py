@@ -787,6 +787,26 @@ DEVELOPMENT_NOTES = [
         "kind, a placed hand point the judge counts and the detector by design does not, is left for the team: ShownGuard "
         "counts the sensor's guesses only, never a reader's placed joint."
     ),
+    (
+        "The output's judge reads the output with the evidence the source gives (after the development figures above; not "
+        "the test split). Of the training split's real views' 1,051 flagged output frames (one KinectReader recording in "
+        "30 views), most were a hand at the face at 3.6-5 s in the views whose reader places the hand tip straight along "
+        "the hand (Kinect v1, BVH, webcam): the detector leaves a placed tip out (a straight guessed finger reaches 4 cm "
+        "nearer the face than the curled real one), the judge read it as measured and flagged the polite output. The "
+        "judge (src/eval/output-quality/still-polite.ts) now leaves out a joint the source measured in no present frame "
+        "(InputTrack.neverMeasured; the sensor's own guesses of joints it measures at other times still count, as the "
+        "avatar shows them), and counts only a method's flags: with those joints read as guessed, the output's own rules "
+        "for guesses (GuessHold's legs, GuessedLegsGuard: FLAG_GUESS) acted in the judge's run, which flagged 49 frames "
+        "of development head-scratch 610014 (Kinect guesses its left ankle and both feet throughout) and 5 of "
+        "hands-on-hips 610043 until that was added. Training real views: flagged output 1,051 -> 270, replaced frames and "
+        "worst seam unchanged (1,447 of 11,190; 5.783); development 610000-610071 unchanged (87 flagged, seam 1.08, "
+        "interpenetration 0, added gestures 0, slide 1,380 mm); 600000-600023 unchanged (30); validation unchanged "
+        "(synthetic flagged 0, seam 1.000, slide 358 mm; real views 417 of 16,980 replaced, 0 flagged). The 270 left: the "
+        "mirror view as recorded, as Azure Kinect and as Kinect v2 sees it, 58 each (the legs leaving a replacement at "
+        "1.2 s blend 2.3-2.4 rad towards Kinect's guessed legs, swinging an ankle across the other; and at 10.3-11.2 s "
+        "the sensor's guessed legs themselves, a thigh raised 1.8 rad), the mirror as Kinect v1 sees it 75 and the webcam "
+        "view of the webcam recording 21."
+    ),
 ]
 
 

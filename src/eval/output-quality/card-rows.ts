@@ -85,7 +85,9 @@ export function outputQualityMarkdown(section: {
     w ? `${f(ratio, 2)} (${w.joint}, ${w.recording} at ${f(w.time, 1)} s)` : f(ratio, 2);
   const L: string[] = [
     'The corrected motion itself, judged as the customer sees it (src/eval/output-quality; `decorum score` prints the same',
-    'measures per recording as `summary.output`). Goals: output flagged by our own detector 0 frames; the largest joint step at',
+    'measures per recording as `summary.output`). Goals: output flagged by our own detector 0 frames (every shown joint read',
+    "as measured, the sensor's own guesses too, but for a joint the source never measures, such as a reader's placed hand tip,",
+    'which is left out as the detector leaves it out on the input); the largest joint step at',
     "a seam (every replacement edge and blend, geodesic angle between consecutive local rotations) at most the same joint's own",
     "99th-percentile input step, or its source's own step that frame when larger (ratio <= 1); no replaced frame playing a",
     'wave, point, bow or guide the operator is not making;',

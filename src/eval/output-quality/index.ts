@@ -34,7 +34,7 @@ export {
   GESTURE_FROM_REST,
   SAME_GESTURE,
 } from './gesture.js';
-export { outputFlags } from './still-polite.js';
+export { judgedRecording, outputFlags } from './still-polite.js';
 export { judgeMotion, judgeOutput, OUTPUT_MEASURES } from './judge.js';
 export type { OutputMeasure, OutputReport, OutputSummary } from './judge.js';
 export { outputQualityMarkdown, outputQualityRow } from './card-rows.js';

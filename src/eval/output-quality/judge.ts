@@ -190,7 +190,7 @@ export async function judgeOutput(
   settings: PipelineSettings,
   options: Pick<ScoreOptions, 'lookahead'> = {},
 ): Promise<OutputReport> {
-  const { flagged } = await outputFlags(out, models, settings, options);
+  const { flagged } = await outputFlags(out, models, settings, options, input.neverMeasured);
   return judgeMotion(input, out, models.library.segments, flagged);
 }
 

@@ -1,7 +1,9 @@
-import { FEATURE_SIZE, JOINT_COUNT } from '../../core/index.js';
+import { FEATURE_SIZE, JOINT_COUNT, PLACED_CONFIDENCE } from '../../core/index.js';
 import type { Models } from '../../models/index.js';
 import {
   effectiveThresholds,
+  FLAG_BASELINE,
+  FLAG_PROPOSED,
   flagsItsPart,
   type PipelineSettings,
   type ScoreOptions,
@@ -12,32 +14,33 @@ import type { OutputTrack } from './tracks.js';
 /**
  * "Still polite": the shown motion, a body in every frame (idle motion where nobody was tracked), run
  * through the same pipeline and settings as the input. A frame counts when the pipeline would replace
- * some part of it: the correction itself looks inappropriate to our own detector.
+ * some part of it for a method's flag: the correction itself looks inappropriate to our own detector. The
+ * output's own rules for the sensor's guesses (FLAG_GUESS) are not the detector's verdict and do not count.
+ *
+ * Every shown joint counts as measured (the sensor's own guesses too: the avatar shows them) but those in
+ * `neverMeasured` (InputTrack): a point the source never measures, such as a Kinect v1 or webcam hand tip
+ * a reader placed straight along the hand, is read as the detector reads it on the input, in every frame.
+ * Taken as measured, that straight guess reached the face where the real curled finger did not, and the
+ * judge flagged the output of polite people the detector had rightly passed.
  */
 export async function outputFlags(
   out: OutputTrack,
   models: Models,
   settings: PipelineSettings,
   options: Pick<ScoreOptions, 'lookahead'> = {},
+  neverMeasured: ArrayLike<number> | null = null,
 ): Promise<{ flagged: Uint8Array; ratio: Float32Array }> {
   const n = out.frames;
   const flagged = new Uint8Array(n);
   const ratio = new Float32Array(n);
   const thr = effectiveThresholds(settings, models.thresholds.joint);
-  const rec = {
-    fps: out.fps,
-    frameCount: n,
-    positions: out.positions,
-    confidence: new Float32Array(n * JOINT_COUNT).fill(1),
-    present: new Uint8Array(n).fill(1),
-  };
-  if (out.positions.length !== n * FEATURE_SIZE) throw new RangeError('output track positions do not match its frames');
+  const rec = judgedRecording(out, neverMeasured);
   await scoreRecording(
     rec,
     models,
     settings,
     (f) => {
-      if (f.flaggedParts.length) flagged[f.i] = 1;
+      for (let q = 0; q < f.partFlags.length; q++) if (f.partFlags[q]! & BY_A_METHOD) flagged[f.i] = 1;
       let r = 0;
       for (let j = 0; j < JOINT_COUNT; j++) if (flagsItsPart(j)) r = Math.max(r, f.scores[j]! / thr[j]!);
       ratio[f.i] = r;
@@ -45,4 +48,20 @@ export async function outputFlags(
     options.lookahead !== undefined ? { lookahead: options.lookahead } : {},
   );
   return { flagged, ratio };
+}
+
+const BY_A_METHOD = FLAG_PROPOSED | FLAG_BASELINE;
+
+/** The recording outputFlags scores: the shown poses, someone in every frame, confidence as said above. */
+export function judgedRecording(
+  out: OutputTrack,
+  neverMeasured: ArrayLike<number> | null,
+): { fps: number; frameCount: number; positions: Float32Array; confidence: Float32Array; present: Uint8Array } {
+  const n = out.frames;
+  if (out.positions.length !== n * FEATURE_SIZE) throw new RangeError('output track positions do not match its frames');
+  const confidence = new Float32Array(n * JOINT_COUNT).fill(1);
+  if (neverMeasured)
+    for (let j = 0; j < JOINT_COUNT; j++)
+      if (neverMeasured[j]) for (let t = 0; t < n; t++) confidence[t * JOINT_COUNT + j] = PLACED_CONFIDENCE;
+  return { fps: out.fps, frameCount: n, positions: out.positions, confidence, present: new Uint8Array(n).fill(1) };
 }

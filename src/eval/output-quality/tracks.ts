@@ -3,6 +3,7 @@ import {
   DecorumError,
   encodePose,
   FEATURE_SIZE,
+  isMeasured,
   JOINT_COUNT,
   JOINT_PART,
   medianBoneLengths,
@@ -31,6 +32,12 @@ export interface InputTrack {
   features: Float32Array;
   /** frames * 75 world metres, as recorded. */
   positions: Float32Array;
+  /**
+   * Per joint (25), 1 where the source measured it in no present frame: a reader's placed point (a Kinect
+   * v1 or BVH hand tip, the webcam's finger tip) or one the sensor only ever guessed. The detector never
+   * reads such a point as measured (face-proximity.ts), so the output's judge leaves it out too.
+   */
+  neverMeasured: Uint8Array;
 }
 
 /** Source of a joint in an output frame. */
@@ -61,21 +68,27 @@ export interface OutputTrack {
   positions: Float32Array;
 }
 
+/** `confidence` absent: every joint counts as measured. */
 export function inputTrack(rec: {
   fps: number;
   frameCount: number;
   positions: Float32Array;
   present: Uint8Array;
+  confidence?: Float32Array;
 }): InputTrack {
   const n = rec.frameCount;
   const features = new Float32Array(n * FEATURE_SIZE);
   const tmp = new Float64Array(FEATURE_SIZE);
+  const measured = new Uint8Array(JOINT_COUNT).fill(rec.confidence ? 0 : 1);
   for (let t = 0; t < n; t++) {
     if (!rec.present[t]) continue;
     encodePose(rec.positions.subarray(t * FEATURE_SIZE, (t + 1) * FEATURE_SIZE), tmp);
     features.set(tmp, t * FEATURE_SIZE);
+    if (rec.confidence)
+      for (let j = 0; j < JOINT_COUNT; j++) if (isMeasured(rec.confidence[t * JOINT_COUNT + j]!)) measured[j] = 1;
   }
-  return { frames: n, fps: rec.fps, present: rec.present, features, positions: rec.positions };
+  const neverMeasured = measured.map((m) => 1 - m);
+  return { frames: n, fps: rec.fps, present: rec.present, features, positions: rec.positions, neverMeasured };
 }
 
 /**
