@@ -68,7 +68,7 @@ export interface OutputTrack {
   positions: Float32Array;
 }
 
-/** `confidence` absent: every joint counts as measured. */
+/** `confidence` absent (or nobody in any frame): every joint counts as measured. */
 export function inputTrack(rec: {
   fps: number;
   frameCount: number;
@@ -80,14 +80,17 @@ export function inputTrack(rec: {
   const features = new Float32Array(n * FEATURE_SIZE);
   const tmp = new Float64Array(FEATURE_SIZE);
   const measured = new Uint8Array(JOINT_COUNT).fill(rec.confidence ? 0 : 1);
+  let anyone = false;
   for (let t = 0; t < n; t++) {
     if (!rec.present[t]) continue;
+    anyone = true;
     encodePose(rec.positions.subarray(t * FEATURE_SIZE, (t + 1) * FEATURE_SIZE), tmp);
     features.set(tmp, t * FEATURE_SIZE);
     if (rec.confidence)
       for (let j = 0; j < JOINT_COUNT; j++) if (isMeasured(rec.confidence[t * JOINT_COUNT + j]!)) measured[j] = 1;
   }
-  const neverMeasured = measured.map((m) => 1 - m);
+  // Nobody in any frame: no source to read the output like, which is idle motion throughout.
+  const neverMeasured = anyone ? measured.map((m) => 1 - m) : new Uint8Array(JOINT_COUNT);
   return { frames: n, fps: rec.fps, present: rec.present, features, positions: rec.positions, neverMeasured };
 }
 

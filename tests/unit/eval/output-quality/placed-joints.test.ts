@@ -42,8 +42,10 @@ describe('inputTrack: the joints the source never measured', () => {
     expect([...never].reduce((a, b) => a + b, 0)).toBe(2);
   });
 
-  it('counts every joint as measured when the source gives no confidence', () => {
+  it('counts every joint as measured when the source gives no confidence, or nobody is in any frame', () => {
     expect([...inputTrack(rec()).neverMeasured].every((v) => v === 0)).toBe(true);
+    const none = new Float32Array(frames * JOINT_COUNT).fill(0.5);
+    expect([...inputTrack(rec(none, new Uint8Array(frames))).neverMeasured].every((v) => v === 0)).toBe(true);
   });
 });
 
