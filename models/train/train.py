@@ -807,6 +807,16 @@ DEVELOPMENT_NOTES = [
         "the sensor's guessed legs themselves, a thigh raised 1.8 rad), the mirror as Kinect v1 sees it 75 and the webcam "
         "view of the webcam recording 21."
     ),
+    (
+        "Measured after the judge's reading above and dropped (development, validation and the training split's real "
+        "views; not the test split). (1) Both legs replaced from the library while a leg is untracked (every score of it "
+        "resting on the sensor's guesses), for the mirror view's guessed legs at 10.3-11.2 s (a thigh shown raised 1.8 "
+        "rad): training real views flagged output 270 -> 363, replaced frames 1,447 -> 2,059, foot slide 262 -> 695 mm. "
+        "(2) LegsApart's and ArmsClear's correction unpaced until the operator's own pace is known (the first 3 s), for "
+        "the mirror view's legs leaving a replacement at 1.2 s, whose blend swings one ankle across the other for one "
+        "frame: training real views unchanged (270; the correction is held to the blend's own step there, not to the "
+        "pace), development worst seam 1.08 -> 1.36 (nose scratch 610005, AnkleLeft at 3.1 s)."
+    ),
 ]
 
 
