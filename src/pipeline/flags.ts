@@ -10,6 +10,8 @@ export const FLAG_BASELINE = 2;
  * (shown-guard.ts). Only a part's bits carry it, never a joint's.
  */
 export const FLAG_GUESS = 4;
+/** The methods' bits: a part these hold is flagged by a detector, not only replaced for a guess. */
+export const FLAG_METHODS = FLAG_PROPOSED | FLAG_BASELINE;
 
 /**
  * A limb root (the pelvis or clavicle bone: HipLeft, HipRight, ShoulderLeft, ShoulderRight) flags nothing.
@@ -121,8 +123,8 @@ export class PartFlagger {
  * flagging it, whether or not the guess holds it too; 'guess' for the sensor's guess alone.
  */
 export function methodsOf(bits: number): 'proposed' | 'baseline' | 'both' | 'guess' {
-  const m = bits & (FLAG_PROPOSED | FLAG_BASELINE);
-  if (m === (FLAG_PROPOSED | FLAG_BASELINE)) return 'both';
+  const m = bits & FLAG_METHODS;
+  if (m === FLAG_METHODS) return 'both';
   if (m === FLAG_BASELINE) return 'baseline';
   return m === FLAG_PROPOSED ? 'proposed' : 'guess';
 }

@@ -16,7 +16,7 @@ export { FrameChunkBuilder } from './chunk.js';
 export type { FrameChunk } from './chunk.js';
 export { BLEND_MIN_SPEED, LIMB_ROOTS, segmentStepAsShown } from './compose.js';
 export { composeRecording } from './composed.js';
-export { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED, flagsItsPart, methodsOf } from './flags.js';
+export { FLAG_BASELINE, FLAG_GUESS, FLAG_METHODS, FLAG_PROPOSED, flagsItsPart, methodsOf } from './flags.js';
 export { PLANTED_STEP } from './foot-lock.js';
 export { FOOT_LEGS } from './leg-ik.js';
 export { LIVE_BLEND } from './live-blend.js';

@@ -2,8 +2,7 @@ import { FEATURE_SIZE, JOINT_COUNT, PLACED_CONFIDENCE } from '../../core/index.j
 import type { Models } from '../../models/index.js';
 import {
   effectiveThresholds,
-  FLAG_BASELINE,
-  FLAG_PROPOSED,
+  FLAG_METHODS,
   flagsItsPart,
   type PipelineSettings,
   type ScoreOptions,
@@ -20,8 +19,8 @@ import type { OutputTrack } from './tracks.js';
  * Every shown joint counts as measured (the sensor's own guesses too: the avatar shows them) but those in
  * `neverMeasured` (InputTrack): a point the source never measures, such as a Kinect v1 or webcam hand tip
  * a reader placed straight along the hand, is read as the detector reads it on the input, in every frame.
- * Taken as measured, that straight guess reached the face where the real curled finger did not, and the
- * judge flagged the output of polite people the detector had rightly passed.
+ * Taken as measured, that straight guess reached the face where the real curled finger may not, and the
+ * judge flagged output the detector, by that rule, had passed (the training split's real views, 1,051 -> 270).
  */
 export async function outputFlags(
   out: OutputTrack,
@@ -40,7 +39,7 @@ export async function outputFlags(
     models,
     settings,
     (f) => {
-      for (let q = 0; q < f.partFlags.length; q++) if (f.partFlags[q]! & BY_A_METHOD) flagged[f.i] = 1;
+      for (let q = 0; q < f.partFlags.length; q++) if (f.partFlags[q]! & FLAG_METHODS) flagged[f.i] = 1;
       let r = 0;
       for (let j = 0; j < JOINT_COUNT; j++) if (flagsItsPart(j)) r = Math.max(r, f.scores[j]! / thr[j]!);
       ratio[f.i] = r;
@@ -50,13 +49,11 @@ export async function outputFlags(
   return { flagged, ratio };
 }
 
-const BY_A_METHOD = FLAG_PROPOSED | FLAG_BASELINE;
-
 /** The recording outputFlags scores: the shown poses, someone in every frame, confidence as said above. */
 export function judgedRecording(
   out: OutputTrack,
   neverMeasured: ArrayLike<number> | null,
-): { fps: number; frameCount: number; positions: Float32Array; confidence: Float32Array; present: Uint8Array } {
+): Parameters<typeof scoreRecording>[0] {
   const n = out.frames;
   if (out.positions.length !== n * FEATURE_SIZE) throw new RangeError('output track positions do not match its frames');
   const confidence = new Float32Array(n * JOINT_COUNT).fill(1);
