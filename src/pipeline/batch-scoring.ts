@@ -1,4 +1,4 @@
-import { bodyFrame, FEATURE_SIZE, headingOf, JOINT_COUNT, type RootTransform } from '../core/index.js';
+import { bodyFrame, bridgeShortGaps, FEATURE_SIZE, headingOf, JOINT_COUNT, type RootTransform } from '../core/index.js';
 import type { Models } from '../models/index.js';
 import { FrameStep } from './frame-step.js';
 import { PoseHistory } from './history.js';
@@ -29,9 +29,14 @@ export interface ScoreOptions {
  * input alone); everything else runs frame by frame exactly as createPipeline's step and then its flush,
  * so the outputs are the same (bit for bit, given the same initialRoot: here the first tracked frame's by
  * default). With onFrame the frames stream out and are not kept; without it they come back in `frames`.
+ *
+ * A gap of nobody of up to 1 s between two bodies is first bridged (bridgeShortGaps), as the live camera's
+ * presence rule bridges it before createPipeline sees it: the frames play the motion between the bodies,
+ * never idle motion and a swing back (development stretch 610058: arms up, lost twice for 0.8 s, came
+ * back down and up again 3 rad, and our own detector flagged 50 output frames of it).
  */
 export async function scoreRecording(
-  recording: {
+  source: {
     fps: number;
     frameCount: number;
     positions: Float32Array;
@@ -43,6 +48,7 @@ export async function scoreRecording(
   onFrame?: (f: FrameOutput) => void | Promise<void>,
   options: ScoreOptions = {},
 ): Promise<{ frames: FrameOutput[]; summary: ScoreSummary }> {
+  const recording = bridgeShortGaps(source);
   const step = new FrameStep(models, settings, recording.fps);
   step.rootBlend.initial = options.initialRoot ?? firstTrackedRoot(recording);
   step.liveBlend = checkLiveBlend(options.liveBlend);
@@ -65,6 +71,8 @@ export async function scoreRecording(
   const frames: FrameOutput[] = [];
   const counter = new SummaryCounter(step.settings.method);
   const n = recording.frameCount;
+  if (recording !== source)
+    for (let f = 0; f < n; f++) if (!source.present[f]) counter.summary.bridged += recording.present[f]!;
   const emit = async (f: HeldFrame<PreparedFrame>): Promise<void> => {
     const out = await step.stepHeld(f);
     counter.add(out);

@@ -6,8 +6,13 @@ import type { PipelineSettings } from './settings.js';
 /** A scored recording in numbers (`decorum score`'s summary; the CLI adds the judged output to it). */
 export interface ScoreSummary {
   frames: number;
-  /** Frames with a tracked body. */
+  /** Frames with a tracked body, the bridged ones too. */
   present: number;
+  /**
+   * Frames of nobody played as the motion between the bodies either side (a gap of up to 1 s,
+   * bridgeShortGaps in scoreRecording); 0 from createPipeline, whose live input arrives bridged.
+   */
+  bridged: number;
   idle: number;
   /** Frames where any part was flagged. */
   flagged: number;
@@ -31,6 +36,7 @@ export class SummaryCounter {
     this.summary = {
       frames: 0,
       present: 0,
+      bridged: 0,
       idle: 0,
       flagged: 0,
       parts: Object.fromEntries(PART_NAMES.map((p) => [p, 0])) as Record<PartName, number>,

@@ -1,8 +1,8 @@
 /*
  * ArmsClear: a blending arm's forearm or hand is never shown through the head or the torso. Hand-made
  * poses (the right wrist placed so the forearm crosses the spine or the head), then the committed models
- * on development stretch 610058, where the blend back from nobody tracked swung both forearms through
- * the head and then the torso.
+ * on development stretch 610058 with its second dropout made longer than a bridged gap, where the blend
+ * back from nobody tracked swung both forearms through the head and then the torso.
  */
 import { describe, expect, it } from 'vitest';
 import { angleBetween } from '../../../src/core/math/quat.js';
@@ -95,11 +95,14 @@ describe('ArmsClear on hand-made poses', () => {
 describe('ArmsClear on development stretch 610058 (committed models)', () => {
   it('keeps the forearms out of the head and torso as they blend back from nobody tracked', async () => {
     const { rec, models, settings } = await freshSynthCase('stretch', 610058);
+    // Its second dropout (25.30-26.13 s) made longer than a bridged gap (BRIDGE_SECONDS), so the arms
+    // lowered meanwhile come back from the idle motion.
+    for (let t = Math.round(25.3 * rec.fps); t < Math.round(26.6 * rec.fps); t++) rec.present[t] = 0;
     const recorder = new OutputRecorder(rec);
     await scoreRecording(rec, models, settings, (f) => recorder.add(f));
     const out = recorder.finish();
     const depth = interpenetration(out);
-    // Without it: 16 frames, down to 4 cm through the head and then the torso (26.2-27.2 s).
+    // Without it: 18 frames, down to 4 cm through the head and then the torso.
     let deepest = 0;
     let frames = 0;
     for (let t = 0; t < out.frames; t++) {

@@ -34,6 +34,7 @@ import {
   BentArmReliability,
 } from './pipeline-fixtures.js';
 import { emptyRecording } from '../../../src/core/recording/recording.js';
+import { bridgeShortGaps } from '../../../src/core/recording/gap-bridge.js';
 
 // ---- Test doubles of the model ports -------------------------------------------------------------------
 
@@ -434,6 +435,24 @@ describe('pipeline idle fallback', () => {
       for (let j = 0; j < JOINT_COUNT; j++)
         expect(jointStep(frames[t]!.features, frames[t - 1]!.features, j)).toBeLessThan(0.05);
     }
+  });
+
+  it('plays a gap of nobody of up to 1 s as the motion between the bodies (as live), a longer one as idle motion', async () => {
+    const { rec } = noseScratchRecording(300, { start: 1000, reach: 15, hold: 10 }); // just standing
+    for (let i = 100; i < 125; i++) rec.present[i] = 0; // body to body 26 frames: bridged
+    for (let i = 200; i < 230; i++) rec.present[i] = 0; // 31 frames: nobody
+    const { frames, summary } = await scoreRecording(rec, models(), DEFAULT_SETTINGS);
+    expect(summary.bridged).toBe(25);
+    expect(summary.present).toBe(270);
+    const bridged = featuresOf(bridgeShortGaps(rec));
+    for (let i = 100; i < 125; i++) {
+      const f = frames[i]!;
+      expect(f.present, `frame ${i}`).toBe(true);
+      expect(f.idle, `frame ${i}`).toBe(false);
+      expect(f.segment).toBeNull();
+      for (let c = 0; c < FEATURE_SIZE; c++) expect(f.features[c]).toBe(bridged[i * 75 + c]);
+    }
+    for (let i = 200; i < 230; i++) expect(frames[i]!.idle, `frame ${i}`).toBe(true);
   });
 
   it('starts in idle motion when the first frames have no body', async () => {

@@ -101,6 +101,7 @@ describe('decorum score: the output summary', () => {
     expect(Object.keys(doc.summary)).toEqual([
       'frames',
       'present',
+      'bridged',
       'idle',
       'flagged',
       'parts',
