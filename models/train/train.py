@@ -817,6 +817,20 @@ DEVELOPMENT_NOTES = [
         "frame: training real views unchanged (270; the correction is held to the blend's own step there, not to the "
         "pace), development worst seam 1.08 -> 1.36 (nose scratch 610005, AnkleLeft at 3.1 s)."
     ),
+    (
+        "2026-12-25, after the development sets' figures (610000-610071 and 600000-600023), validation and the training "
+        "split's real views (not the test split), kept: a gap of nobody of up to 1 s between two bodies is bridged before "
+        "scoring (src/core/recording/gap-bridge.ts, called by scoreRecording), as the live camera's presence rule already "
+        "bridges a missed person. Each joint's rotation is slerped, the root moved in a straight line, the bones' lengths "
+        "blended and the pose decoded (a straight line between positions shrank the bones); every bridged joint is "
+        "placed, not measured (confidence at most 0.5). Development flagged output 87 -> 37 (stretch 610058 50 -> 0: the "
+        "operator's raised arms, lost twice for 0.8 s, came down into the idle motion and swung back up 3 rad), "
+        "600000-600023 30 -> 0 (face-touch 600002), worst seam unchanged (1.08), foot slide unchanged (1,380 mm; day "
+        "610071 486 -> 613 mm); validation (synthetic and real views) and the training split's real views unchanged. "
+        "Measured first and not kept: the bridged joints taken as measured (the blended confidence, as the live resampler "
+        "gives it): development 87 -> 69, stretch 610059 0 -> 32 (its neck read 1.05 of its threshold under the legs the "
+        "library played through a bridged gap, 0.72 on the input), day 610071 foot slide 486 -> 1,083 mm."
+    ),
 ]
 
 
