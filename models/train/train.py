@@ -831,6 +831,21 @@ DEVELOPMENT_NOTES = [
         "gives it): development 87 -> 69, stretch 610059 0 -> 32 (its neck read 1.05 of its threshold under the legs the "
         "library played through a bridged gap, 0.72 on the input), day 610071 foot slide 486 -> 1,083 mm."
     ),
+    (
+        "2026-12-25, after the development sets' figures with the short-gap bridge above (validation and the training "
+        "split's real views; not the test split), kept: CrossingLatch (src/pipeline/crossing-latch.ts). Legs a method "
+        "replaced while the operator's ankles have passed each other (the legs contact's c > 0) keep that method's flag "
+        "until the ankles are back past the edge of feet together (c <= -0.3); nobody tracked ends it. The autoencoder "
+        "scores a still, crossed pose low once its window is full of it: in development cross-legs 610052 it flagged the "
+        "crossing at 3.0-3.9 s, the legs went back to the operator's still crossed, and the avatar showed them crossed "
+        "for 2.3 s (71 frames, 37 of them flagged by our own detector on the output). Earlier sessions measured a latch "
+        "released at c <= 0.25 and dropped it (37 -> 82); released only once the legs are apart: development flagged "
+        "output 37 -> 0 (610052: crossed legs shown 71 -> 0 frames), worst seam unchanged (1.08), foot slide unchanged "
+        "(1,380 mm); 600000-600023 flagged 0, foot slide 433 -> 289 mm; validation unchanged (flagged output 0, seam "
+        "1.000, foot slide 358 mm; replaced frames changed only in cross-legs 200034, 1,027 -> 1,097 of 1,793); the "
+        "training split's real views unchanged (270 flagged, 1,447 of 11,190 replaced). The detector's scores and its "
+        "evaluations are untouched."
+    ),
 ]
 
 

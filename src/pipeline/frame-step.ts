@@ -18,6 +18,7 @@ import { FOOT_LEGS } from './leg-ik.js';
 import { LegsApart } from './legs-apart.js';
 import { ArmsClear, CLEAR_ARMS } from './arms-clear.js';
 import { GuessHold } from './guess-hold.js';
+import { CrossingLatch } from './crossing-latch.js';
 import { GuessedLegsGuard } from './legs-guard.js';
 import type { HeldFrame } from './score-hold.js';
 import { ratiosOf, ShownGuard } from './shown-guard.js';
@@ -107,6 +108,7 @@ export class FrameStep {
   private readonly guessHold = new GuessHold();
   /** Both legs replaced while a guess would bring them together and what is shown is nearly crossed. */
   private readonly legsGuard = new GuessedLegsGuard();
+  private readonly crossingLatch = new CrossingLatch();
   /** A part replaced while the sensor's guess, as shown, is what the customer should not see. */
   private readonly shownGuard = new ShownGuard();
   private readonly shownRatio = new Float64Array(JOINT_COUNT);
@@ -190,6 +192,7 @@ export class FrameStep {
     this.baseline.reset();
     this.flagger.reset();
     this.legsGuard.reset();
+    this.crossingLatch.reset();
     this.guardEntered = false;
     this.inertializer.reset();
     this.limbRoots.reset();
@@ -262,6 +265,7 @@ export class FrameStep {
     if (!p) {
       this.flagger.reset();
       this.legsGuard.reset();
+      this.crossingLatch.reset();
       this.shownGuard.reset();
       this.guardEntered = false;
       this.partState.fill(0);
@@ -279,6 +283,7 @@ export class FrameStep {
       s,
     );
     this.keepLegsTogether();
+    this.crossingLatch.apply(this.partState, p.features);
     const shown = this.outputs.length ? this.outputs.get(0) : null;
     this.shownInput = this.guessHold.apply(p, shown);
     this.guardLegs(shown);

@@ -1,0 +1,41 @@
+import { anklesPassed, canonicalPose, FEATURE_SIZE, PART_NAMES } from '../core/index.js';
+import { FLAG_METHODS } from './flags.js';
+import { GUESSED_LEGS_LIMIT } from './guess-hold.js';
+
+const LEFT_LEG = PART_NAMES.indexOf('left_leg');
+const RIGHT_LEG = PART_NAMES.indexOf('right_leg');
+
+/**
+ * Crossed legs stay replaced while they stay crossed. The autoencoder flags a crossing as it happens, but
+ * once its window fills with the still, crossed pose it reconstructs it and the score falls (development
+ * cross-legs 610052: flagged 3.0-3.9 s, then the legs went back to the operator's, still crossed, and the
+ * avatar showed them crossed for 2.3 s). No appropriate motion has the ankles past each other (the model
+ * card's posture channels), so legs a method replaced for a crossing keep that method's flag until the
+ * operator's legs are apart again: the ankles back past the edge of feet together (GUESSED_LEGS_LIMIT).
+ * Nobody tracked ends it.
+ */
+export class CrossingLatch {
+  /** The method bits the legs are held by (0: not latched). */
+  private held = 0;
+  private readonly scratch = new Float64Array(FEATURE_SIZE);
+
+  reset(): void {
+    this.held = 0;
+  }
+
+  /** Whether the legs are held this frame beyond their own flags. */
+  get holding(): boolean {
+    return this.held !== 0;
+  }
+
+  /** `state`: part flags after the legs were put together (changed in place); `features`: the input pose. */
+  apply(state: Uint8Array, features: ArrayLike<number>): void {
+    const bits = (state[LEFT_LEG]! | state[RIGHT_LEG]!) & FLAG_METHODS;
+    const c = anklesPassed(canonicalPose(features, 0, this.scratch));
+    if (c <= GUESSED_LEGS_LIMIT) this.held = 0;
+    else if (bits && c > 0) this.held = bits;
+    if (!this.held) return;
+    state[LEFT_LEG]! |= this.held;
+    state[RIGHT_LEG]! |= this.held;
+  }
+}
