@@ -11,6 +11,7 @@ import { FEATURE_SIZE, J, PART_COUNT, PART_NAMES } from '../../../src/core/skele
 import { DEFAULT_BONE_LENGTH } from '../../../src/core/skeleton/rest.js';
 import { inputTrack, judgeOutput, OutputRecorder } from '../../../src/eval/output-quality/index.js';
 import { CrossingLatch } from '../../../src/pipeline/crossing-latch.js';
+import { GUESSED_LEGS_SHOWN_AT } from '../../../src/pipeline/legs-guard.js';
 import { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED, scoreRecording } from '../../../src/pipeline/index.js';
 import { standingFeatures } from './pipeline-fixtures.js';
 import { freshSynthCase } from './validation-case.js';
@@ -46,9 +47,9 @@ describe('CrossingLatch', () => {
   const together = legsAt(0.85);
   const crossed = legsAt(1.6);
 
-  it('has poses apart, at the edge of feet together and crossed', () => {
-    expect(apart.c).toBeLessThan(-0.3);
-    expect(together.c).toBeGreaterThan(-0.3);
+  it('has poses apart, nearly crossed and crossed', () => {
+    expect(apart.c).toBeLessThan(GUESSED_LEGS_SHOWN_AT);
+    expect(together.c).toBeGreaterThan(GUESSED_LEGS_SHOWN_AT);
     expect(together.c).toBeLessThan(0);
     expect(crossed.c).toBeGreaterThan(0);
   });
@@ -77,7 +78,7 @@ describe('CrossingLatch', () => {
 
   it('starts only on a crossing a method flagged, and nobody tracked ends it', () => {
     const latch = new CrossingLatch();
-    // Flagged with the legs only together, or for the sensor's guess alone: not a crossing to hold.
+    // Flagged with the legs only nearly crossed, or for the sensor's guess alone: not a crossing to hold.
     latch.apply(state(FLAG_PROPOSED), together.features);
     latch.apply(state(FLAG_GUESS), crossed.features);
     let s = state();
