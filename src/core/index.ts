@@ -15,7 +15,7 @@ export {
 export type { ContactKind } from './features/contact-channels.js';
 export { canonicalPose } from './features/face-proximity.js';
 export type { MeasuredJoints } from './features/face-proximity.js';
-export { bodyFrame, decodePose, encodePose, headingOf, jointRotation } from './features/pose-features.js';
+export { blendPose, bodyFrame, decodePose, encodePose, headingOf, jointRotation } from './features/pose-features.js';
 export type { BoneFrames, RootTransform } from './features/pose-features.js';
 export {
   angleBetween,

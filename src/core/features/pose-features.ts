@@ -7,6 +7,7 @@ import {
   multiply,
   rotate,
   rotationY,
+  slerp,
   toRotationVector,
 } from '../math/quat.js';
 import type { Vec3 } from '../math/vec3.js';
@@ -124,4 +125,34 @@ function writeRotation(out: { [i: number]: number }, j: number, v: Vec3): void {
 export function jointRotation(features: ArrayLike<number>, offset: number, j: number): Quat {
   const o = offset + j * 3;
   return fromRotationVector([features[o]!, features[o + 1]!, features[o + 2]!]);
+}
+
+/**
+ * The pose u of the way from pose a to pose b (u in [0, 1]): each joint's rotation slerped (a rotation
+ * vector lerp would take a wrong path for large rotations), the root position lerped, the heading the
+ * short way round. Features go into `out`; the root comes back. The stage's frame interpolation and the
+ * bridge over a short gap of nobody (gap-bridge.ts) both move between poses this way.
+ */
+export function blendPose(
+  a: ArrayLike<number>,
+  rootA: RootTransform,
+  b: ArrayLike<number>,
+  rootB: RootTransform,
+  u: number,
+  out: { [i: number]: number },
+): RootTransform {
+  for (let j = 0; j < JOINT_COUNT; j++) {
+    const v = toRotationVector(
+      slerp(fromRotationVector(readRotation(a, j)), fromRotationVector(readRotation(b, j)), u),
+    );
+    writeRotation(out, j, v);
+  }
+  const pa = rootA.position;
+  const pb = rootB.position;
+  let dh = rootB.heading - rootA.heading;
+  dh = Math.atan2(Math.sin(dh), Math.cos(dh));
+  return {
+    position: [pa[0] + (pb[0] - pa[0]) * u, pa[1] + (pb[1] - pa[1]) * u, pa[2] + (pb[2] - pa[2]) * u],
+    heading: rootA.heading + dh * u,
+  };
 }

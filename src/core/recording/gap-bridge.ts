@@ -1,6 +1,5 @@
 import { boneLengthsOf } from '../features/bone-lengths.js';
-import { decodePose, encodePose } from '../features/pose-features.js';
-import { fromRotationVector, slerp, toRotationVector } from '../math/quat.js';
+import { blendPose, decodePose, encodePose } from '../features/pose-features.js';
 import { PLACED_CONFIDENCE } from '../skeleton/joint-definition.js';
 import { FEATURE_SIZE, JOINT_COUNT } from '../skeleton/joints.js';
 
@@ -23,8 +22,8 @@ export interface BridgedRecording {
 
 /**
  * The recording with every gap of nobody no longer than `seconds` between two bodies filled by the motion
- * between them: each joint's rotation (pose features, relative to its parent) slerped, the root moved and
- * turned in a straight line, the bones' lengths blended; the result decoded to positions, so no bone
+ * between them: the pose blended (blendPose: each joint's rotation relative to its parent slerped, the root
+ * moved and turned in a straight line), the bones' lengths blended; the result decoded to positions, so no bone
  * shrinks as a straight line between two positions would (an arm that went from raised to lowered in a
  * dropout swings down, not through the body). Every bridged joint is placed, not measured: its confidence
  * is the two bodies' blended and at most PLACED_CONFIDENCE, so the detector never scores it as measured and
@@ -63,30 +62,14 @@ function fillGap(rec: BridgedRecording, a: number, b: number, out: BridgedRecord
   const rb = encodePose(pb, fb);
   const la = boneLengthsOf(pa);
   const lb = boneLengthsOf(pb);
-  // The heading the short way round.
-  let turn = rb.heading - ra.heading;
-  turn -= 2 * Math.PI * Math.round(turn / (2 * Math.PI));
   const feat = new Float64Array(FEATURE_SIZE);
   const len = new Float64Array(JOINT_COUNT);
   const pos = new Float64Array(FEATURE_SIZE);
   for (let f = a + 1; f < b; f++) {
     const u = (f - a) / (b - a);
-    for (let j = 0; j < JOINT_COUNT; j++) {
-      const o = j * 3;
-      const q = slerp(
-        fromRotationVector([fa[o]!, fa[o + 1]!, fa[o + 2]!]),
-        fromRotationVector([fb[o]!, fb[o + 1]!, fb[o + 2]!]),
-        u,
-      );
-      const v = toRotationVector(q);
-      feat[o] = v[0];
-      feat[o + 1] = v[1];
-      feat[o + 2] = v[2];
-      len[j] = la[j]! + u * (lb[j]! - la[j]!);
-    }
-    const position: [number, number, number] = [0, 0, 0];
-    for (let k = 0; k < 3; k++) position[k] = ra.position[k]! + u * (rb.position[k]! - ra.position[k]!);
-    decodePose(feat, { position, heading: ra.heading + u * turn }, len, pos);
+    const root = blendPose(fa, ra, fb, rb, u, feat);
+    for (let j = 0; j < JOINT_COUNT; j++) len[j] = la[j]! + u * (lb[j]! - la[j]!);
+    decodePose(feat, root, len, pos);
     out.positions.set(pos, f * FEATURE_SIZE);
     for (let j = 0; j < JOINT_COUNT; j++) {
       const ca = rec.confidence[a * JOINT_COUNT + j]!;
