@@ -32,6 +32,8 @@ export class CrossingLatch {
   /** `state`: part flags after the legs were put together (changed in place); `features`: the input pose. */
   apply(state: Uint8Array, features: ArrayLike<number>): void {
     const bits = (state[LEFT_LEG]! | state[RIGHT_LEG]!) & FLAG_METHODS;
+    // Nothing flagged and nothing held: nothing to start or end, so the pose is not decoded.
+    if (!bits && !this.held) return;
     const c = anklesPassed(canonicalPose(features, 0, this.scratch));
     if (c <= GUESSED_LEGS_SHOWN_AT) this.held = 0;
     else if (bits && c > 0) this.held = bits;
