@@ -38,7 +38,13 @@ export { add, cross, distance, dot, length, normalize, readVec3, scale, sub, wri
 export type { Vec3 } from './math/vec3.js';
 export { Random } from './random.js';
 export { CANONICAL_FPS, emptyRecording } from './recording/recording.js';
-export { BRIDGE_SECONDS, type BridgedRecording, bridgeShortGaps } from './recording/gap-bridge.js';
+export {
+  BRIDGE_SECONDS,
+  type BridgedRecording,
+  bridgeShortGaps,
+  MEASURED_GAP_SECONDS,
+  PoseBridge,
+} from './recording/gap-bridge.js';
 export type { Recording, RecordingInfo } from './recording/recording.js';
 export {
   applyJointDefinition,

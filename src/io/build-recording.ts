@@ -3,6 +3,7 @@ import {
   CANONICAL_FPS,
   emptyRecording,
   JOINT_COUNT,
+  MEASURED_GAP_SECONDS,
   PLACED_CONFIDENCE,
   type Recording,
   type RecordingInfo,
@@ -22,18 +23,27 @@ export interface SourceFrames {
   confidence: Float32Array;
 }
 
+/** What a reader's note on gaps left as no body adds: where they go next. */
+const BRIDGED_WHEN_SCORED = ' (up to 1 s between two bodies, scoring bridges them as placed joints)';
+
 /** A frame counts as on the 30 fps grid when it is this close to a multiple of 1/30 s. */
 const GRID_TOLERANCE_S = 0.002;
-/** Two tracked frames further apart than this are not interpolated across: the gap stays "no body". */
-export const MAX_INTERPOLATION_GAP_S = 0.25;
+/**
+ * Two tracked frames further apart than this are not interpolated across: the gap stays "no body" here,
+ * and scoring bridges it as placed joints when it is at most BRIDGE_SECONDS (src/core/recording/gap-bridge.ts),
+ * the one bridge of files and the live camera. Only frames between measured ones this close count as measured.
+ */
+export const MAX_INTERPOLATION_GAP_S = MEASURED_GAP_SECONDS;
 
 /**
  * Every reader ends here: frames at source times -> the canonical 30 fps Recording.
  * - Timestamps on the 30 fps grid (within 2 ms) are kept as they are. Grid slots with no frame (the
- *   sensor dropped it) are interpolated between the tracked frames around them, up to 0.25 s, and the
- *   recording is then marked resampled; longer gaps stay "no body".
+ *   sensor dropped it) are interpolated between the tracked frames around them, up to 0.1 s
+ *   (MAX_INTERPOLATION_GAP_S), and the recording is then marked resampled; longer gaps stay "no body" (scoring
+ *   bridges them up to 1 s, placed).
  * - Anything else (15 fps, even on the grid, or 60 fps, Kinect v2's 33/34 ms jitter, irregular clocks) is resampled to 30 fps
- *   by linear interpolation of positions and confidence; gaps longer than 0.25 s are not bridged.
+ *   by linear interpolation of positions and confidence; gaps longer than 0.1 s, or than one and a half
+ *   of the source's own frame steps where those are longer (an 8 fps source), are not interpolated.
  * - SpineBase, SpineShoulder, SpineMid and Neck are then placed by the one joint definition (joint-definition.ts),
  *   so every reader's output follows it, and hand, tip, thumb and foot points collapsed onto their
  *   parent are placed from the limb and marked placed (place-missing-joints.ts).
@@ -93,7 +103,7 @@ export function buildTimeline(
     }
     if (left) {
       const why = `gaps over ${MAX_INTERPOLATION_GAP_S} s or next to no body`;
-      log.note(`${plural(left, 'frame')} missing from the timestamps (${why}) left as no body`);
+      log.note(`${plural(left, 'frame')} missing from the timestamps (${why}) left as no body${BRIDGED_WHEN_SCORED}`);
     }
   } else {
     info.sourceFps = round2(estimateFps(rel));
@@ -105,7 +115,7 @@ export function buildTimeline(
   return rec;
 }
 
-/** Fills grid slots the source skipped, between two tracked frames at most 0.25 s apart. */
+/** Fills grid slots the source skipped, between two tracked frames at most MAX_INTERPOLATION_GAP_S apart. */
 function bridgeDrops(
   src: SourceFrames,
   keep: number[],
@@ -121,7 +131,7 @@ function bridgeDrops(
     if (s1 - s0 < 2) continue;
     const a = keep[k - 1]!;
     const b = keep[k]!;
-    if (!src.present[a] || !src.present[b] || (s1 - s0) / CANONICAL_FPS > MAX_INTERPOLATION_GAP_S) {
+    if (!src.present[a] || !src.present[b] || (s1 - s0) / CANONICAL_FPS > MAX_INTERPOLATION_GAP_S + 1e-9) {
       left += s1 - s0 - 1;
       continue;
     }
@@ -236,6 +246,8 @@ function resample(
   const count = Math.floor(last * CANONICAL_FPS + 1e-6) + 1;
   const rec = emptyRecording(count, info);
   const half = 0.5 / CANONICAL_FPS;
+  // A source slower than 10 fps is still interpolated between its own frames; only a dropout is not.
+  const maxSpan = Math.max(MAX_INTERPOLATION_GAP_S, 1.5 / info.sourceFps) + 1e-9;
   let a = 0;
   let longGaps = 0;
   const P = JOINT_COUNT * 3;
@@ -250,7 +262,7 @@ function resample(
     const ib = keep[a + 1]!;
     const span = rel[a + 1]! - rel[a]!;
     const w = (t - rel[a]!) / span;
-    if (src.present[ia] && src.present[ib] && span <= MAX_INTERPOLATION_GAP_S) {
+    if (src.present[ia] && src.present[ib] && span <= maxSpan) {
       for (let i = 0; i < P; i++) {
         rec.positions[k * P + i] = src.positions[ia * P + i]! * (1 - w) + src.positions[ib * P + i]! * w;
       }
@@ -270,7 +282,9 @@ function resample(
       'to 30 fps by linear interpolation of positions',
   );
   if (longGaps)
-    log.note(`${plural(longGaps, 'frame')} in gaps longer than ${MAX_INTERPOLATION_GAP_S} s left as no body`);
+    log.note(
+      `${plural(longGaps, 'frame')} in gaps longer than ${round2(maxSpan)} s left as no body${BRIDGED_WHEN_SCORED}`,
+    );
   return rec;
 }
 

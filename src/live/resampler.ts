@@ -1,11 +1,15 @@
-import { FEATURE_SIZE, JOINT_COUNT } from '../core/index.js';
+import { FEATURE_SIZE, JOINT_COUNT, MEASURED_GAP_SECONDS, PoseBridge } from '../core/index.js';
 
 /**
  * Camera rate -> the pipeline's 30 fps. Cameras run at 15, 24, 30 or 60 fps and pose estimation drops
  * frames when it falls behind, so detections arrive at irregular times. Each new detection releases
- * every 30 fps tick up to its own time: a tick between two tracked detections is their linear blend, a
- * tick next to an untracked one takes the nearer detection (a body does not fade in). Ticks never wait
- * for a future detection, so resampling adds at most one tick (33 ms) of delay.
+ * every 30 fps tick up to its own time. A tick between two tracked detections close together (a 15 fps
+ * camera's every other tick) is their linear blend, still measured. Across a longer gap (estimates that
+ * found nobody held by the presence rule, a stall in pose estimation) nothing was measured: the ticks are
+ * the same bridge as a file's short dropout (PoseBridge: rotations slerped, bones kept, joints placed, so
+ * the detector never scores them as measured). A tick next to an untracked detection takes the nearer
+ * one (a body does not fade in). Ticks never wait for a future detection, so resampling adds at most one
+ * tick (33 ms) of delay.
  *
  * After a long silence (tab hidden, camera lost) the clock jumps to the present instead of replaying
  * the gap, so the pipeline never runs a backlog. Pure and deterministic: times come from the caller.
@@ -31,6 +35,11 @@ export interface ResamplerOptions {
    * between the estimates either side, not a held pose and then a jump.
    */
   maxBlendGap?: number;
+  /**
+   * The longest gap between two tracked detections whose ticks still count as measured (s). Default
+   * MEASURED_GAP_SECONDS (0.1), as a file's: longer gaps are bridged, placed.
+   */
+  measuredGap?: number;
   /** More than this many seconds of ticks owed at once: jump to the present. Default 1. */
   maxBacklog?: number;
 }
@@ -44,6 +53,7 @@ interface Sample {
 export class LiveResampler {
   readonly fps: number;
   private readonly maxBlendGap: number;
+  private readonly measuredGap: number;
   private readonly maxBacklog: number;
   private start = 0;
   /** Next tick to emit. */
@@ -55,6 +65,7 @@ export class LiveResampler {
   constructor(opts: ResamplerOptions = {}) {
     this.fps = opts.fps ?? 30;
     this.maxBlendGap = opts.maxBlendGap ?? 1;
+    this.measuredGap = opts.measuredGap ?? MEASURED_GAP_SECONDS;
     this.maxBacklog = opts.maxBacklog ?? 1;
   }
 
@@ -101,14 +112,27 @@ export class LiveResampler {
       this.prev = cur;
       return [this.tick(k, this.tickTime(k), cur, cur, 1)];
     }
+    let bridge: PoseBridge | null = null; // one per gap, built on its first tick
     while (this.tickTime(this.next) <= time + 1e-9) {
       const t = this.tickTime(this.next);
       const u = (t - prev.time) / (time - prev.time);
-      out.push(this.tick(this.next, t, prev, cur, u));
+      if (this.bridged(prev, cur) && u > 0 && u < 1) {
+        bridge ??= new PoseBridge(prev.positions!, prev.confidence!, cur.positions!, cur.confidence!);
+        const p = new Float32Array(FEATURE_SIZE);
+        const c = new Float32Array(JOINT_COUNT);
+        bridge.at(u, p, c);
+        out.push({ index: this.next, time: t, sourceTime: cur.time, positions: p, confidence: c });
+      } else out.push(this.tick(this.next, t, prev, cur, u));
       this.next++;
     }
     this.prev = cur;
     return out;
+  }
+
+  /** Two tracked detections too far apart to count the ticks between them as measured, close enough to blend. */
+  private bridged(a: Sample, b: Sample): boolean {
+    const gap = b.time - a.time;
+    return !!a.positions && !!b.positions && gap > this.measuredGap && gap <= this.maxBlendGap;
   }
 
   private tickTime(k: number): number {

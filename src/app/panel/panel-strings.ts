@@ -28,6 +28,10 @@ export const panelEn = {
     'The sensor only guesses a leg, and its guess would bring the legs together: the stored legs are shown until it measures them.',
   'panel.flags.guessArm':
     'The sensor only guesses part of this arm, and shown as guessed it would be what the customer should not see: the stored arm is shown until that passes.',
+  'panel.flags.held':
+    'Still replaced, though no joint is over its threshold now: a part stays replaced until every joint is well under it.',
+  'panel.flags.heldLeg':
+    'Still replaced, though no joint is over its threshold now: the legs are replaced together, and crossed legs stay replaced until the ankles are apart again.',
   'panel.flags.joints': 'Flagged joints',
   'panel.segment': 'Replacement motion',
   'panel.segment.none': 'None playing',
@@ -45,9 +49,10 @@ export const panelEn = {
   'panel.legend.near': 'Near threshold',
   'panel.legend.over': 'Over threshold',
   'panel.legend.untracked': 'Not tracked',
-  'panel.untracked': 'Not tracked (sensor only inferred these joints): {parts}',
+  'panel.untracked':
+    'Not tracked (not measured: guessed by the sensor, or filled in while the person was briefly lost): {parts}',
   'panel.untracked.sep': ', ',
-  'panel.untracked.joint': 'not tracked (only inferred)',
+  'panel.untracked.joint': 'not tracked (guessed or filled in, not measured)',
   'panel.root.joint': 'a limb root: a replaced limb keeps it, so it never flags the limb',
   'panel.frameInfo': 'Frame {frame}',
   'panel.side.right': 'R',
@@ -134,6 +139,10 @@ export const panelJa: { readonly [K in keyof typeof panelEn]: string } = {
     'センサーは脚の位置を推定しているだけで、その推定では両脚が近づきます。計測できるまで保存された脚の動きを表示します。',
   'panel.flags.guessArm':
     'センサーはこの腕の一部の位置を推定しているだけで、推定どおりに表示するとお客様に見せるべきでない姿勢になります。それが収まるまで保存された腕の動きを表示します。',
+  'panel.flags.held':
+    'いまはしきい値を超える関節はありませんが、置き換えを続けています。すべての関節が十分に下がるまで、部位は置き換えたままです。',
+  'panel.flags.heldLeg':
+    'いまはしきい値を超える関節はありませんが、置き換えを続けています。脚は両方まとめて置き換え、組んだ脚は足首が離れるまで置き換えたままです。',
   'panel.flags.joints': '検出された関節',
   'panel.segment': '置き換えモーション',
   'panel.segment.none': '再生なし',
@@ -151,9 +160,9 @@ export const panelJa: { readonly [K in keyof typeof panelEn]: string } = {
   'panel.legend.near': 'しきい値付近',
   'panel.legend.over': 'しきい値超過',
   'panel.legend.untracked': '追跡なし',
-  'panel.untracked': '追跡されていません（センサーが推定した関節のみ）: {parts}',
+  'panel.untracked': '追跡されていません（測定なし: センサーの推定、または一時的に見失った間の補間）: {parts}',
   'panel.untracked.sep': '、',
-  'panel.untracked.joint': '追跡されていません（推定のみ）',
+  'panel.untracked.joint': '追跡されていません（推定または補間のみ、測定なし）',
   'panel.root.joint': '四肢の付け根: 置き換えてもこの関節は本人のままなので、四肢を置き換える理由にはなりません',
   'panel.frameInfo': 'フレーム {frame}',
   'panel.side.right': '右',

@@ -5,7 +5,9 @@ import type { StringKey } from '../i18n/strings.js';
 /**
  * The panel's word on untracked parts (ScoreTrack.untrackedAt: parts none of whose scores rests on a
  * measured joint, so the autoencoder never flags them). They are neither replaced nor inappropriate:
- * the line says only that the sensor did not really see them. Pure, so it is tested without a DOM.
+ * the line says only that nothing measured them: the sensor guessed them (Kinect's inferred joints, a
+ * placed hand tip), or Decorum filled them in across a short loss of tracking (the gap bridge). Pure, so
+ * it is tested without a DOM.
  */
 export type Translate = (key: StringKey, params?: Record<string, string | number>) => string;
 
@@ -18,7 +20,7 @@ export function untrackedParts(bits: ArrayLike<number> | null | undefined): numb
 }
 
 /**
- * "Not tracked (sensor only inferred these joints): Left leg, Right arm", or '' when every part is
+ * "Not tracked (not measured: ...): Left leg, Right arm", or '' when every part is
  * tracked. The parts are in the body's order (PART_NAMES), joined as the language joins a list.
  */
 export function untrackedLine(bits: ArrayLike<number> | null | undefined, tr: Translate = t): string {

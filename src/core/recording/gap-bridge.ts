@@ -1,5 +1,5 @@
 import { boneLengthsOf } from '../features/bone-lengths.js';
-import { blendPose, decodePose, encodePose } from '../features/pose-features.js';
+import { blendPose, decodePose, encodePose, type RootTransform } from '../features/pose-features.js';
 import { PLACED_CONFIDENCE } from '../skeleton/joint-definition.js';
 import { FEATURE_SIZE, JOINT_COUNT } from '../skeleton/joints.js';
 
@@ -10,6 +10,15 @@ import { FEATURE_SIZE, JOINT_COUNT } from '../skeleton/joints.js';
  * dropout (Kinect loses a body for a few frames, often while the arms are raised) gets the same.
  */
 export const BRIDGE_SECONDS = 1;
+
+/**
+ * The longest gap between two measured frames across which the frames between still count as measured:
+ * their positions blended linearly (a reader's resampling, the live resampler's ticks). 0.1 s: a 15 fps
+ * camera's every other tick, with jitter, and a frame or two dropped at 24-30 fps (every drop in the
+ * Kinect v2 recordings we have is one frame, 67 ms). Across a longer gap nothing was measured: it is
+ * bridged, up to BRIDGE_SECONDS, and placed.
+ */
+export const MEASURED_GAP_SECONDS = 0.1;
 
 /** The frames a recording's bridged gaps fill in: present and positions/confidence, one frame each. */
 export interface BridgedRecording {
@@ -54,28 +63,59 @@ export function bridgeShortGaps<R extends BridgedRecording>(rec: R, seconds = BR
 
 /** Frames a+1 .. b-1 of `out` from bodies a and b of `rec`. */
 function fillGap(rec: BridgedRecording, a: number, b: number, out: BridgedRecording): void {
-  const pa = rec.positions.subarray(a * FEATURE_SIZE, (a + 1) * FEATURE_SIZE);
-  const pb = rec.positions.subarray(b * FEATURE_SIZE, (b + 1) * FEATURE_SIZE);
-  const fa = new Float64Array(FEATURE_SIZE);
-  const fb = new Float64Array(FEATURE_SIZE);
-  const ra = encodePose(pa, fa);
-  const rb = encodePose(pb, fb);
-  const la = boneLengthsOf(pa);
-  const lb = boneLengthsOf(pb);
-  const feat = new Float64Array(FEATURE_SIZE);
-  const len = new Float64Array(JOINT_COUNT);
-  const pos = new Float64Array(FEATURE_SIZE);
+  const bridge = new PoseBridge(
+    rec.positions.subarray(a * FEATURE_SIZE, (a + 1) * FEATURE_SIZE),
+    rec.confidence.subarray(a * JOINT_COUNT, (a + 1) * JOINT_COUNT),
+    rec.positions.subarray(b * FEATURE_SIZE, (b + 1) * FEATURE_SIZE),
+    rec.confidence.subarray(b * JOINT_COUNT, (b + 1) * JOINT_COUNT),
+  );
   for (let f = a + 1; f < b; f++) {
-    const u = (f - a) / (b - a);
-    const root = blendPose(fa, ra, fb, rb, u, feat);
-    for (let j = 0; j < JOINT_COUNT; j++) len[j] = la[j]! + u * (lb[j]! - la[j]!);
-    decodePose(feat, root, len, pos);
-    out.positions.set(pos, f * FEATURE_SIZE);
-    for (let j = 0; j < JOINT_COUNT; j++) {
-      const ca = rec.confidence[a * JOINT_COUNT + j]!;
-      const blended = ca + u * (rec.confidence[b * JOINT_COUNT + j]! - ca);
-      out.confidence[f * JOINT_COUNT + j] = Math.min(blended, PLACED_CONFIDENCE);
-    }
+    bridge.at(
+      (f - a) / (b - a),
+      out.positions.subarray(f * FEATURE_SIZE, (f + 1) * FEATURE_SIZE),
+      out.confidence.subarray(f * JOINT_COUNT, (f + 1) * JOINT_COUNT),
+    );
     out.present[f] = 1;
+  }
+}
+
+/**
+ * The motion between two bodies seen either side of a gap in tracking, at any point of it: the one bridge
+ * of a file's short dropout (bridgeShortGaps) and of the live camera's held estimates (LiveResampler). The
+ * two bodies are encoded once; each `at` blends the pose (blendPose), the bones' lengths, and decodes. Every
+ * joint it gives is placed: confidence the two bodies' blended, at most PLACED_CONFIDENCE.
+ */
+export class PoseBridge {
+  private readonly fa = new Float64Array(FEATURE_SIZE);
+  private readonly fb = new Float64Array(FEATURE_SIZE);
+  private readonly ra: RootTransform;
+  private readonly rb: RootTransform;
+  private readonly la: Float64Array;
+  private readonly lb: Float64Array;
+  private readonly ca: Float32Array;
+  private readonly cb: Float32Array;
+  private readonly feat = new Float64Array(FEATURE_SIZE);
+  private readonly len = new Float64Array(JOINT_COUNT);
+  private readonly pos = new Float64Array(FEATURE_SIZE);
+
+  constructor(pa: ArrayLike<number>, ca: ArrayLike<number>, pb: ArrayLike<number>, cb: ArrayLike<number>) {
+    this.ra = encodePose(pa, this.fa);
+    this.rb = encodePose(pb, this.fb);
+    this.la = boneLengthsOf(pa);
+    this.lb = boneLengthsOf(pb);
+    this.ca = Float32Array.from(ca);
+    this.cb = Float32Array.from(cb);
+  }
+
+  /** The bridged body at `u` (0 = the first body's time, 1 = the second's) into `positions` and `confidence`. */
+  at(u: number, positions: Float32Array, confidence: Float32Array): void {
+    const root = blendPose(this.fa, this.ra, this.fb, this.rb, u, this.feat);
+    for (let j = 0; j < JOINT_COUNT; j++) this.len[j] = this.la[j]! + u * (this.lb[j]! - this.la[j]!);
+    decodePose(this.feat, root, this.len, this.pos);
+    positions.set(this.pos);
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      const blended = this.ca[j]! + u * (this.cb[j]! - this.ca[j]!);
+      confidence[j] = Math.min(blended, PLACED_CONFIDENCE);
+    }
   }
 }

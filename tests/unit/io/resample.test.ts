@@ -36,7 +36,7 @@ describe('30 fps timeline', () => {
     expect(rec.timestamps[89]).toBeCloseTo(89 / 30, 12);
   });
 
-  it('fills frames the sensor dropped, up to 0.25 s, and leaves longer gaps as no body', () => {
+  it('fills frames the sensor dropped, up to 0.1 s, and leaves longer gaps as no body for scoring to bridge', () => {
     const slots = [0, 1, 2, 4, 5, 20, 21];
     const rec = build(linear(slots.map((k) => k / 30)));
     expect(rec.frameCount).toBe(22);
@@ -46,8 +46,16 @@ describe('30 fps timeline', () => {
     expect(Array.from(rec.present.subarray(6, 20)).every((p) => p === 0)).toBe(true);
     expect(rec.info.warnings).toEqual([
       '1 frame dropped by the sensor filled by interpolating positions',
-      '14 frames missing from the timestamps (gaps over 0.25 s or next to no body) left as no body',
+      '14 frames missing from the timestamps (gaps over 0.1 s or next to no body) left as no body (up to 1 s between two bodies, scoring bridges them as placed joints)',
     ]);
+  });
+
+  it('counts as measured only frames between measured ones 0.1 s apart at most: a longer dropout is not read as measured', () => {
+    // Two frames dropped (0.1 s between the frames either side): blended, measured. Four dropped (0.167 s):
+    // nothing measured them, so they stay no body here and the gap bridge places them when scored.
+    const rec = build(linear([0, 1, 2, 5, 6, 11, 12].map((k) => k / 30)));
+    expect(Array.from(rec.present)).toEqual([1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1, 1]);
+    expect(value(rec, 4)).toBeCloseTo(1 + 2 * (4 / 30), 5);
   });
 
   it('does not bring back a frame the source marked as no body', () => {
@@ -85,7 +93,7 @@ describe('30 fps timeline', () => {
     expect(Array.from(rec.confidence).some((c) => c > 0 && c < 1)).toBe(true);
   });
 
-  it('does not interpolate across gaps longer than 0.25 s when resampling', () => {
+  it('does not interpolate across a dropout when resampling, only between the source’s own frames', () => {
     const rec = build(linear([0, 0.04, 0.08, 0.5, 0.54]));
     expect(rec.info.resampled).toBe(true);
     const absent = Array.from(rec.present)
@@ -93,7 +101,13 @@ describe('30 fps timeline', () => {
       .filter((f) => f >= 0);
     // Output frames more than half a frame from a source frame inside the gap (0.08 s .. 0.5 s).
     expect(absent).toEqual([3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14]);
-    expect(rec.info.warnings.join()).toMatch(/in gaps longer than 0.25 s left as no body/);
+    expect(rec.info.warnings.join()).toMatch(
+      /in gaps longer than 0.1 s left as no body \(up to 1 s between two bodies/,
+    );
+    // An 8 fps source is interpolated between its own frames (125 ms apart), not left as gaps.
+    const slow = build(linear(Array.from({ length: 17 }, (_, k) => k / 8)));
+    expect(slow.info.sourceFps).toBe(8);
+    expect(Array.from(slow.present).every((p) => p === 1)).toBe(true);
   });
 
   it('places frames without a timestamp between their neighbours and drops frames that go back in time', () => {

@@ -4,10 +4,18 @@
  */
 import { describe, expect, it } from 'vitest';
 import { FEATURE_SIZE, JOINT_COUNT } from '../../../src/core/skeleton/joints.js';
+import { PLACED_CONFIDENCE } from '../../../src/core/skeleton/joint-definition.js';
 import { LiveFeed } from '../../../src/live/live-feed.js';
 import type { LiveTick } from '../../../src/live/resampler.js';
+import { generate } from '../../../src/synth/generate.js';
 
-const body = { positions: new Float32Array(FEATURE_SIZE).fill(0.5), confidence: new Float32Array(JOINT_COUNT).fill(1) };
+/** A real standing body (a generated idle's first), so a bridge between estimates decodes a real pose. */
+const idle = generate({ scenario: 'idle', seconds: 2, seed: 4 }).recording;
+const first = idle.present.indexOf(1);
+const body = {
+  positions: idle.positions.slice(first * FEATURE_SIZE, (first + 1) * FEATURE_SIZE),
+  confidence: new Float32Array(JOINT_COUNT).fill(1),
+};
 
 interface Sim {
   /** How long one estimate takes, ms. */
@@ -74,6 +82,11 @@ describe('LiveFeed', () => {
       const { ticks } = simulate(feed, { detectMs, found: (_, k) => k % 3 === 0, seconds: 20 });
       expect(nobody(ticks), `detect ${detectMs} ms`).toEqual([]);
       expect(feed.person).toBe(true);
+      // The ticks across the missed estimates were not measured: the bridge places them, as a file's dropout
+      // (at 900 ms the found estimates are 2.7 s apart, past the resampler's 1 s blend: the nearest is held).
+      const placed = ticks.filter((t) => t.confidence!.every((c) => c === PLACED_CONFIDENCE));
+      if (detectMs < 900) expect(placed.length, `detect ${detectMs} ms`).toBeGreaterThan(ticks.length / 3);
+      expect(ticks.every((t) => t.positions!.every(Number.isFinite))).toBe(true);
     }
   });
 

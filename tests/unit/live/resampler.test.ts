@@ -1,10 +1,33 @@
-/* Camera rate -> 30 fps: tick times, blends between detections, nearest at a body's edges, jumps. */
+/* Camera rate -> 30 fps: tick times, blends between detections, the bridge across a gap, nearest at a body's edges, jumps. */
 import { describe, expect, it } from 'vitest';
 import { FEATURE_SIZE, JOINT_COUNT } from '../../../src/core/skeleton/joints.js';
+import { boneLengthsOf } from '../../../src/core/features/bone-lengths.js';
+import { decodePose, encodePose } from '../../../src/core/features/pose-features.js';
+import { fromAxisAngle, fromRotationVector, multiply, toRotationVector } from '../../../src/core/math/quat.js';
+import { bridgeShortGaps } from '../../../src/core/recording/gap-bridge.js';
+import { PLACED_CONFIDENCE } from '../../../src/core/skeleton/joint-definition.js';
+import { J } from '../../../src/core/skeleton/joints.js';
 import { LiveResampler } from '../../../src/live/resampler.js';
+import { generate } from '../../../src/synth/generate.js';
 
 const pose = (v: number): Float32Array => new Float32Array(FEATURE_SIZE).fill(v);
 const conf = (v: number): Float32Array => new Float32Array(JOINT_COUNT).fill(v);
+const dist = (p: Float32Array, i: number, j: number): number =>
+  Math.hypot(p[i * 3]! - p[j * 3]!, p[i * 3 + 1]! - p[j * 3 + 1]!, p[i * 3 + 2]! - p[j * 3 + 2]!);
+
+/** A person standing (a generated idle's first body), then with the right upper arm raised 2.4 rad, 0.2 m on. */
+function twoBodies(): { a: Float32Array; b: Float32Array } {
+  const src = generate({ scenario: 'idle', seconds: 3, seed: 4 }).recording;
+  const first = src.present.indexOf(1);
+  const a = src.positions.slice(first * FEATURE_SIZE, (first + 1) * FEATURE_SIZE);
+  const fa = new Float64Array(FEATURE_SIZE);
+  const root = encodePose(a, fa);
+  const o = J.ElbowRight * 3;
+  const q = multiply(fromRotationVector([fa[o]!, fa[o + 1]!, fa[o + 2]!]), fromAxisAngle([0, 0, 1], 2.4));
+  fa.set(toRotationVector(q), o);
+  root.position = [root.position[0] + 0.2, root.position[1], root.position[2]];
+  return { a, b: Float32Array.from(decodePose(fa, root, boneLengthsOf(a))) };
+}
 
 describe('LiveResampler', () => {
   it('turns a 15 fps camera into 30 fps ticks, blending between detections', () => {
@@ -55,13 +78,55 @@ describe('LiveResampler', () => {
     expect(t.map((x) => x.positions![0])).toEqual([0, 0, 0, 0, 0, 0, 10, 10, 10, 10, 10, 10, 10]);
   });
 
-  it('blends across a stall in pose estimation by default (a held pose and a jump would pop)', () => {
+  it('bridges a stall in pose estimation by default (a held pose and a jump would pop), as a file bridges a dropout', () => {
+    const { a, b } = twoBodies();
     const r = new LiveResampler();
-    r.push(0, pose(0), null);
-    const t = r.push(0.8, pose(24), null); // 24 ticks owed
-    const xs = t.map((x) => x.positions![0]!);
-    expect(xs).toHaveLength(24);
-    for (let k = 1; k < xs.length; k++) expect(xs[k]! - xs[k - 1]!).toBeCloseTo(1, 4);
+    r.push(0, a, conf(1));
+    const t = r.push(0.8, b, conf(1)); // 24 ticks owed, the last on b
+    expect(t).toHaveLength(24);
+    // The same frames as a 30 fps file with those two bodies and 23 frames of nobody between them.
+    const n = 25;
+    const file = {
+      fps: 30,
+      frameCount: n,
+      positions: new Float32Array(n * FEATURE_SIZE),
+      confidence: new Float32Array(n * JOINT_COUNT).fill(1),
+      present: new Uint8Array(n),
+    };
+    file.positions.set(a, 0);
+    file.positions.set(b, 24 * FEATURE_SIZE);
+    file.present[0] = file.present[24] = 1;
+    const bridged = bridgeShortGaps(file);
+    for (let k = 1; k < 24; k++) {
+      const tick = t[k - 1]!;
+      const want = bridged.positions.subarray(k * FEATURE_SIZE, (k + 1) * FEATURE_SIZE);
+      for (let i = 0; i < FEATURE_SIZE; i++) expect(tick.positions![i]).toBeCloseTo(want[i]!, 5);
+      // Nothing between the two was measured: every joint placed, never scored as measured.
+      expect([...tick.confidence!].every((c) => c === PLACED_CONFIDENCE)).toBe(true);
+    }
+    // The last tick is the estimate itself, measured.
+    expect(t[23]!.positions).toEqual(b);
+    expect(t[23]!.confidence![0]).toBe(1);
+    // The arm swings, it does not shorten: the forearm keeps its length through the gap.
+    const forearm = (p: Float32Array) => dist(p, J.ElbowRight, J.WristRight);
+    const L = forearm(a);
+    for (const tick of t) expect(forearm(tick.positions!)).toBeCloseTo(L, 4);
+  });
+
+  it('keeps the ticks between detections close together measured (a 15 fps camera, one frame dropped at 30 fps)', () => {
+    const { a, b } = twoBodies();
+    for (const gap of [1 / 15, 0.1]) {
+      const r = new LiveResampler();
+      r.push(0, a, conf(0.9));
+      const t = r.push(gap, b, conf(0.9));
+      const mid = t.filter((x) => x.time > 1e-9 && x.time < gap - 1e-9);
+      expect(mid.length, `gap ${gap}`).toBeGreaterThan(0);
+      for (const x of mid) {
+        expect(x.confidence![0], `gap ${gap}`).toBeCloseTo(0.9, 6);
+        const u = x.time / gap;
+        expect(x.positions![0]).toBeCloseTo(a[0]! + u * (b[0]! - a[0]!), 5);
+      }
+    }
   });
 
   it('jumps to the present after a long silence instead of running the backlog', () => {

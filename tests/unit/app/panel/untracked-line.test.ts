@@ -1,5 +1,5 @@
 /*
- * The explanation panel's line for untracked parts (only inferred joints): which parts, in both
+ * The explanation panel's line for untracked parts (guessed or filled-in joints, never measured): which parts, in both
  * languages, and nothing at all when every part is tracked. Never worded as a replacement.
  */
 import { afterEach, describe, expect, it } from 'vitest';
@@ -18,17 +18,21 @@ describe('untrackedLine', () => {
 
   it('names the untracked parts in English', () => {
     setLocale('en');
-    expect(untrackedLine(bits('left_leg'))).toBe('Not tracked (sensor only inferred these joints): Left leg');
+    expect(untrackedLine(bits('left_leg'))).toBe(
+      'Not tracked (not measured: guessed by the sensor, or filled in while the person was briefly lost): Left leg',
+    );
     expect(untrackedLine(bits('right_leg', 'left_arm'))).toBe(
-      'Not tracked (sensor only inferred these joints): Left arm, Right leg',
+      'Not tracked (not measured: guessed by the sensor, or filled in while the person was briefly lost): Left arm, Right leg',
     );
   });
 
   it('names them in Japanese, joined as a Japanese list', () => {
     setLocale('ja');
-    expect(untrackedLine(bits('left_leg'))).toBe('追跡されていません（センサーが推定した関節のみ）: 左脚');
+    expect(untrackedLine(bits('left_leg'))).toBe(
+      '追跡されていません（測定なし: センサーの推定、または一時的に見失った間の補間）: 左脚',
+    );
     expect(untrackedLine(bits('left_arm', 'right_leg'))).toBe(
-      '追跡されていません（センサーが推定した関節のみ）: 左腕、右脚',
+      '追跡されていません（測定なし: センサーの推定、または一時的に見失った間の補間）: 左腕、右脚',
     );
   });
 
