@@ -4,7 +4,7 @@ import { h } from '../dom.js';
 import { fmtRatio, t } from '../i18n/i18n.js';
 import type { StringKey } from '../i18n/strings.js';
 import { FLAG_BASELINE, FLAG_GUESS, FLAG_PROPOSED } from '../../scoring/index.js';
-import { methodsOf } from '../../pipeline/index.js';
+import { flagsItsPart, methodsOf } from '../../pipeline/index.js';
 import { BodyMap } from './body-map.js';
 import { ratioCss } from './colour.js';
 import { ratioLabel } from './ratio-label.js';
@@ -169,12 +169,17 @@ export class ExplainPanel {
     const items = flaggedParts.map((p) => {
       const part = PART_NAMES[p]!;
       const partJoints = PART_JOINTS[part];
-      // The joints that flagged it; when the part is held by hysteresis or dwell, its highest-scoring joint.
-      // Held for the sensor's guess alone, no score flagged it: say why instead.
+      // The joints that flagged it. Held for the sensor's guess alone, no score flagged it: say why instead.
+      // Held by a method with none of its joints over the threshold now (hysteresis, dwell, the legs kept
+      // together, crossed legs kept until they uncross): say why, and list its highest-scoring joint that
+      // can flag it, if any scores at all (a limb root never flags; nothing measured scores 0).
       const guessOnly = methodsOf(pf[p]!) === 'guess';
       let shown = partJoints.filter((j) => jf[j]);
-      if (!shown.length && !guessOnly)
-        shown = [partJoints.reduce((a, b) => (joints[b]!.ratio > joints[a]!.ratio ? b : a))];
+      const held = !guessOnly && !shown.length;
+      if (held) {
+        const best = partJoints.filter(flagsItsPart).reduce((a, b) => (joints[b]!.ratio > joints[a]!.ratio ? b : a));
+        if (joints[best]!.ratio > 0) shown = [best];
+      }
       const methods = methodKeys(pf[p]!);
       return h(
         'li',
@@ -192,6 +197,15 @@ export class ExplainPanel {
                 attrs: { 'data-testid': 'guess-why' },
                 // An arm is replaced for its guess as shown (ShownGuard), legs for a guess bringing them together.
                 text: t(part.endsWith('_arm') ? 'panel.flags.guessArm' : 'panel.flags.guess'),
+              }),
+            ]
+          : []),
+        ...(held
+          ? [
+              h('p', {
+                class: 'flag-why',
+                attrs: { 'data-testid': 'held-why' },
+                text: t(part.endsWith('_leg') ? 'panel.flags.heldLeg' : 'panel.flags.held'),
               }),
             ]
           : []),
