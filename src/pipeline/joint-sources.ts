@@ -45,6 +45,16 @@ const PRIOR_FRAMES = 300;
  * output 572 -> 430 against 411, interpenetration 73 -> 16 against 8).
  */
 export const BACK_PACE = 0.5;
+/*
+ * LIBRARY_SEAM_PACE. A blend from one stored motion into another (a segment that ends and is picked again,
+ * or the selector's next pick) joins no motion of the operator's, so nothing makes it hurry: it goes at
+ * half the pace a blend into the library may take (paceCap). At the whole of it, the pace seen so far ran
+ * over the session's own 99th percentile (development cross-legs 610050: the torso's bow-15-a ended and
+ * reconnected to itself 0.13 rad away at 17.5 s, SpineBase at 0.017 rad a frame, 1.08 x its p99). At half:
+ * development worst seam 1.08 -> 1.00, flagged output 0 and foot slide 1,380 mm unchanged; validation
+ * synthetic foot slide 358 -> 344 mm, the rest unchanged.
+ */
+const LIBRARY_SEAM_PACE = 0.5;
 /** Where a joint's shown rotation comes from (0: nothing shown yet). */
 const FROM_SEGMENT = 1;
 const FROM_INPUT = 2;
@@ -220,7 +230,9 @@ export class JointSources {
     // No faster than the operator's own fast motion (OPERATOR_QUANTILE), even out of or into a faster
     // segment: the blend takes a few frames longer and the customer sees no flick (paceCap). (The
     // inertializer still lets the joint move as fast as its source itself does.)
-    this.envelope[j] = Math.min(Math.max(oldPeak, newPeak), this.paceCap(j, source === FROM_SEGMENT));
+    const cap = this.paceCap(j, source === FROM_SEGMENT);
+    const libraryToLibrary = before === FROM_SEGMENT && source === FROM_SEGMENT;
+    this.envelope[j] = Math.min(Math.max(oldPeak, newPeak), libraryToLibrary ? LIBRARY_SEAM_PACE * cap : cap);
   }
 
   /**

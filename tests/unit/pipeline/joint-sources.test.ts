@@ -126,6 +126,34 @@ describe('JointSources: the speed a blend may take', () => {
     expect(backAfterNobody(20, true)).toBeLessThan(0.005);
   });
 
+  it('blends one stored motion into another at half the pace a blend into the library may take', () => {
+    // 400 frames of the operator's elbow at 0.01 rad a frame (past the first 10 s, so their pace alone
+    // bounds a blend), then the segment (0.2 rad a frame) shown, and 30 frames on it reconnects to itself.
+    const src = new JointSources([segmentOf(turning(60, 0.2))]);
+    const input = turning(431, 0.01);
+    for (let t = 0; t < 400; t++) {
+      src.trackInput(input[t]!, null);
+      src.switchSources(mask(false), null, 0, -1, { segment: null, tau: 0 }, input[t]!, null, false);
+      src.endFrame(input[t]!);
+    }
+    src.trackInput(input[400]!, null);
+    src.switchSources(mask(true), 0, 0, 0, { segment: null, tau: 0 }, input[400]!, null, false);
+    const into = src.envelope[J.ElbowRight]!;
+    expect(into).toBeCloseTo(0.01, 3);
+    src.endFrame(input[400]!);
+    for (let k = 1; k < 30; k++) {
+      src.trackInput(input[400 + k]!, null);
+      src.switchSources(mask(true), 0, k, -1, { segment: 0, tau: k - 1 }, input[400 + k]!, null, false);
+      expect(src.switched[J.ElbowRight]).toBe(0);
+      src.endFrame(input[400 + k]!);
+    }
+    src.trackInput(input[430]!, null);
+    src.switchSources(mask(true), 0, 10, 10, { segment: 0, tau: 29 }, input[430]!, null, false);
+    expect(src.switched[J.ElbowRight]).toBe(1);
+    // No motion of the operator's in it: half the pace, though both stored motions run at 0.2.
+    expect(src.envelope[J.ElbowRight]).toBeCloseTo(into / 2, 4);
+  });
+
   it("takes the joined motions' peak while too little of the operator was seen to know its speed", () => {
     expect(intoSegment(turning(11, 0.01))).toBeCloseTo(0.2, 3);
   });
