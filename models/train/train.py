@@ -849,6 +849,32 @@ DEVELOPMENT_NOTES = [
         "two crossings (replaced frames 1,027 -> 1,097 of 1,793), so -0.2 was kept. The detector's scores and its "
         "evaluations are untouched."
     ),
+    (
+        "2026-12-25, no model retrained: readers now interpolate only gaps up to 0.1 s between two tracked frames "
+        "(MEASURED_GAP_SECONDS; was 0.25 s), whose frames still count as measured; a longer gap stays \"no body\" and "
+        "scoring bridges it up to 1 s with its joints placed (the gap bridge), and the live resampler bridges estimates "
+        "more than 0.1 s apart with the same PoseBridge. Every drop in the real Kinect v2 recordings is one frame (67 "
+        "ms), so the real recordings and their views read as before (validation real views: flagged output 0, 417 of "
+        "16,980 replaced; the training split's real views: 270, 1,447 of 11,190, both unchanged). The committed models "
+        "were trained with the 0.25 s reader: training items seen through another source's view that a reader reads back "
+        "(Kinect v1, BVH) could differ where a generated dropout lasts 0.1-0.25 s. Counted item by item with both "
+        "readers, the 102 training items seen through another source (webcam, BVH, Kinect v1) have the same number of "
+        "frames with a body (180,269 of 182,019 in all): no such gap was filled by the old reader, so the models were not "
+        "retrained."
+    ),
+    (
+        "2026-12-25, after the development sets' and validation figures with the crossing latch above (not the test "
+        "split), kept: LIBRARY_SEAM_PACE (src/pipeline/joint-sources.ts). A blend from one stored motion into another (a "
+        "segment that ends and is picked again, or the selector's next pick) joins no motion of the operator's, so it "
+        "goes at half the pace a blend into the library may take (the operator's 97th-percentile step so far). At the "
+        "whole of it, development cross-legs 610050's torso (bow-15-a, ending at 17.5 s and picked again 0.13 rad from "
+        "where it ended) turned SpineBase 0.017 rad a frame, 1.08 x the session's own 99th percentile (0.0158): the pace "
+        "seen so far overstated the session's. At half: development worst seam 1.08 -> 1.00, flagged output 0, foot slide "
+        "1,380 mm and replaced frames 30,941 unchanged; 600000-600023 unchanged (flagged 0, seam 1.00, foot slide 289 "
+        "mm); validation synthetic foot slide 358 -> 344 mm, flagged output 0, seam 1.000 and replaced frames 5,894 "
+        "unchanged; validation real views and the training split's real views unchanged (0 and 270 flagged, worst seam "
+        "1.000 and 5.783). Only one value was tried."
+    ),
 ]
 
 
