@@ -9,9 +9,9 @@ import type { PresenceRule } from './presence.js';
  * ms on the page clock), so the worker's timing is tested in Node (tests/unit/live/live-feed.test.ts).
  *
  * - An estimate that finds a body goes to the resampler.
- * - One that finds nobody while the person still counts as present is held: nothing goes to the
- *   resampler, so no "nobody" frame reaches the pipeline and the avatar moves on from the last body seen
- *   to the next one. Only when the person has left (the rule) does an empty frame go in: idle motion.
+ * - One that finds nobody while the person still counts as present is held: the resampler only notes
+ *   the miss (`miss`), so no "nobody" frame reaches the pipeline and the avatar moves on from the last
+ *   body seen to the next one, bridged, its joints placed. Only when the person has left (the rule) does an empty frame go in: idle motion.
  * - Idle ticks keep the pipeline running when no camera frame comes at all (no camera, camera lost, pose
  *   still loading). They start only after a clear pause in camera frames, counted from the last frame
  *   read or estimate finished, whichever is later: a slow estimate is never a pause.
@@ -60,7 +60,10 @@ export class LiveFeed {
    */
   estimate(timeMs: number, pose: FeedPose | null, nowMs: number): LiveTick[] {
     this.cameraFrame(nowMs);
-    if (this.presence.estimate(timeMs / 1000, pose !== null) === 'hold') return [];
+    if (this.presence.estimate(timeMs / 1000, pose !== null) === 'hold') {
+      this.resampler.miss(timeMs / 1000);
+      return [];
+    }
     return this.resampler.push(timeMs / 1000, pose?.positions ?? null, pose?.confidence ?? null);
   }
 

@@ -3,11 +3,12 @@ import { FEATURE_SIZE, JOINT_COUNT, MEASURED_GAP_SECONDS, PoseBridge } from '../
 /**
  * Camera rate -> the pipeline's 30 fps. Cameras run at 15, 24, 30 or 60 fps and pose estimation drops
  * frames when it falls behind, so detections arrive at irregular times. Each new detection releases
- * every 30 fps tick up to its own time. A tick between two tracked detections close together (a 15 fps
- * camera's every other tick) is their linear blend, still measured. Across a longer gap (estimates that
- * found nobody held by the presence rule, a stall in pose estimation) nothing was measured: the ticks are
- * the same bridge as a file's short dropout (PoseBridge: rotations slerped, bones kept, joints placed, so
- * the detector never scores them as measured). A tick next to an untracked detection takes the nearer
+ * every 30 fps tick up to its own time. A tick between two tracked detections at the pose rate's own pace
+ * (a 15 fps camera's every other tick, a slow PC's 5 estimates a second) is their linear blend, still
+ * measured, as a reader reads a 15 or 5 fps file. Across a held miss (an estimate that found nobody, held
+ * by the presence rule: `miss`) or a gap longer than the pace (a stall in pose estimation) nothing was
+ * measured: the ticks are the same bridge as a file's short dropout (PoseBridge: rotations slerped, bones
+ * kept, joints placed, so the detector never scores them as measured). A tick next to an untracked detection takes the nearer
  * one (a body does not fade in). Ticks never wait for a future detection, so resampling adds at most one
  * tick (33 ms) of delay.
  *
@@ -36,13 +37,17 @@ export interface ResamplerOptions {
    */
   maxBlendGap?: number;
   /**
-   * The longest gap between two tracked detections whose ticks still count as measured (s). Default
-   * MEASURED_GAP_SECONDS (0.1), as a file's: longer gaps are bridged, placed.
+   * The longest gap between two tracked detections whose ticks always count as measured (s). Default
+   * MEASURED_GAP_SECONDS (0.1), as a file's; a gap up to 1.5 times the estimates' own median step counts
+   * too (a reader's rule for a slow source); longer gaps, or one with a held miss, are bridged, placed.
    */
   measuredGap?: number;
   /** More than this many seconds of ticks owed at once: jump to the present. Default 1. */
   maxBacklog?: number;
 }
+
+/** Steps between estimates the pose rate is read from (half a second at 30 fps, 3 s at 5). */
+const PACE_HISTORY = 15;
 
 interface Sample {
   time: number;
@@ -59,6 +64,12 @@ export class LiveResampler {
   /** Next tick to emit. */
   private next = 0;
   private prev: Sample | null = null;
+  /** The last PACE_HISTORY steps between estimates (found or missed), s: their median is the pose rate's. */
+  private readonly steps = new Float64Array(PACE_HISTORY);
+  private stepCount = 0;
+  private lastEstimate = Number.NaN;
+  /** An estimate that found nobody was held since the last sample. */
+  private missed = false;
   /** Ticks skipped by jumps (for the overlay). */
   skipped = 0;
 
@@ -72,6 +83,9 @@ export class LiveResampler {
   /** Forget everything; the next sample starts tick 0. */
   reset(): void {
     this.prev = null;
+    this.stepCount = 0;
+    this.lastEstimate = Number.NaN;
+    this.missed = false;
     this.next = 0;
     this.skipped = 0;
   }
@@ -96,12 +110,17 @@ export class LiveResampler {
       throw new RangeError(`positions need ${FEATURE_SIZE} values`);
     const prev = this.prev;
     if (!prev) {
+      this.noteEstimate(time);
       this.prev = cur;
       this.start = time;
       this.next = 1;
       return [this.tick(0, time, cur, cur, 1)];
     }
     if (time <= prev.time) return [];
+    // Whether the ticks between prev and this sample are measured, by the pace known before this step.
+    const measured = !this.missed && time - prev.time <= this.measuredLimit();
+    this.missed = false;
+    this.noteEstimate(time);
     const out: LiveTick[] = [];
     const owed = time - this.tickTime(this.next);
     if (owed > this.maxBacklog) {
@@ -116,7 +135,7 @@ export class LiveResampler {
     while (this.tickTime(this.next) <= time + 1e-9) {
       const t = this.tickTime(this.next);
       const u = (t - prev.time) / (time - prev.time);
-      if (this.bridged(prev, cur) && u > 0 && u < 1) {
+      if (!measured && this.bridged(prev, cur) && u > 0 && u < 1) {
         bridge ??= new PoseBridge(prev.positions!, prev.confidence!, cur.positions!, cur.confidence!);
         const p = new Float32Array(FEATURE_SIZE);
         const c = new Float32Array(JOINT_COUNT);
@@ -129,10 +148,35 @@ export class LiveResampler {
     return out;
   }
 
-  /** Two tracked detections too far apart to count the ticks between them as measured, close enough to blend. */
+  /**
+   * An estimate of the frame at `time` (s) found nobody and the presence rule holds the person: nothing
+   * goes to the pipeline, but the pose rate counts it, and the ticks across it will be bridged, placed.
+   */
+  miss(time: number): void {
+    if (!Number.isFinite(time) || !(time > this.lastEstimate)) return;
+    this.noteEstimate(time);
+    this.missed = true;
+  }
+
+  private noteEstimate(time: number): void {
+    if (this.lastEstimate < time) {
+      this.steps[this.stepCount % PACE_HISTORY] = time - this.lastEstimate;
+      this.stepCount++;
+    }
+    this.lastEstimate = time;
+  }
+
+  /** The longest gap whose ticks count as measured: measuredGap, or 1.5 of the estimates' median step. */
+  private measuredLimit(): number {
+    const n = Math.min(this.stepCount, PACE_HISTORY);
+    if (!n) return this.measuredGap;
+    const sorted = this.steps.slice(0, n).sort();
+    return Math.max(this.measuredGap, 1.5 * sorted[n >> 1]!);
+  }
+
+  /** Two tracked detections close enough to blend. */
   private bridged(a: Sample, b: Sample): boolean {
-    const gap = b.time - a.time;
-    return !!a.positions && !!b.positions && gap > this.measuredGap && gap <= this.maxBlendGap;
+    return !!a.positions && !!b.positions && b.time - a.time <= this.maxBlendGap;
   }
 
   private tickTime(k: number): number {

@@ -15,8 +15,9 @@ export const BRIDGE_SECONDS = 1;
  * The longest gap between two measured frames across which the frames between still count as measured:
  * their positions blended linearly (a reader's resampling, the live resampler's ticks). 0.1 s: a 15 fps
  * camera's every other tick, with jitter, and a frame or two dropped at 24-30 fps (every drop in the
- * Kinect v2 recordings we have is one frame, 67 ms). Across a longer gap nothing was measured: it is
- * bridged, up to BRIDGE_SECONDS, and placed.
+ * Kinect v2 recordings we have is one frame, 67 ms). A slower source's own step (a 5 fps file, a slow
+ * PC's pose rate) counts up to 1.5 times itself. Across a longer gap nothing was measured: it is bridged,
+ * up to BRIDGE_SECONDS, and placed.
  */
 export const MEASURED_GAP_SECONDS = 0.1;
 

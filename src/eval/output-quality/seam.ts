@@ -1,4 +1,4 @@
-import { angleBetween, FEATURE_SIZE, J, JOINT_COUNT, jointRotation, type Quat } from '../../core/index.js';
+import { angleBetween, FEATURE_SIZE, J, JOINT_COUNT, jointRotation, PARENT, type Quat } from '../../core/index.js';
 import { accelerationAt, jointSteps, percentile } from './steps.js';
 import { BLEND_MIN_SPEED, segmentStepAsShown } from '../../pipeline/index.js';
 import type { MotionSegment } from '../../models/index.js';
@@ -24,7 +24,8 @@ export function atSeam(out: OutputTrack, t: number, j: number): boolean {
 /**
  * The operator's own motion, per joint: the p-quantile (default the 99th percentile) of its per-frame
  * geodesic step and acceleration over the tracked input; `pooled` over every joint. A joint the operator
- * never moved still may move at the pipeline's slowest blend (BLEND_MIN_SPEED), so no quantile is below it.
+ * never moved still may move at the pipeline's slowest blend (BLEND_MIN_SPEED), so no quantile is below it;
+ * a joint the source never measures takes its nearest measured ancestor's where that is larger.
  */
 export function inputMotionQuantiles(
   input: InputTrack,
@@ -45,6 +46,22 @@ export function inputMotionQuantiles(
     step[j] = Math.max(BLEND_MIN_SPEED, percentile(col, p) || 0);
     for (let t = 0; t < n; t++) col[t] = acc[t * JOINT_COUNT + j]!;
     accel[j] = Math.max(BLEND_MIN_SPEED, percentile(col, p) || 0);
+  }
+  // A joint the source never measures (a reader's placed hand, kept straight along the forearm) has no
+  // motion of the operator's to hold a seam to: its own "steps" are the placement's, 0 for a rigid one. Its
+  // seams are held to its nearest measured ancestor's motion, the limb it hangs from (training real views:
+  // a BVH rig's placed hand, its p99 the floor, read a segment's gentle wrist turn as 5.8 times it).
+  if (input.neverMeasured.some((v) => v !== 0)) {
+    const ownStep = step.slice();
+    const ownAccel = accel.slice();
+    for (let j = 0; j < JOINT_COUNT; j++) {
+      if (!input.neverMeasured[j]) continue;
+      let a = PARENT[j]!;
+      while (a >= 0 && input.neverMeasured[a]) a = PARENT[a]!;
+      if (a < 0) continue;
+      step[j] = Math.max(ownStep[j]!, ownStep[a]!);
+      accel[j] = Math.max(ownAccel[j]!, ownAccel[a]!);
+    }
   }
   return { step, accel, pooled: { step: percentile(steps, p), accel: percentile(acc, p) } };
 }

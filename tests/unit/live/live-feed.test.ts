@@ -90,6 +90,17 @@ describe('LiveFeed', () => {
     }
   });
 
+  it('keeps a slow machine’s estimates measured (one every 0.2-0.33 s), so the detector still scores him', () => {
+    for (const detectMs of [170, 300]) {
+      const feed = new LiveFeed();
+      const { ticks } = simulate(feed, { detectMs, found: () => true, seconds: 10 });
+      const placed = ticks.filter((t) => t.confidence!.every((c) => c === PLACED_CONFIDENCE));
+      // Only the first step, before the pace is known, is bridged.
+      expect(placed.length, `detect ${detectMs} ms`).toBeLessThan(12);
+      expect(ticks.length).toBeGreaterThan(250);
+    }
+  });
+
   it('lets him go once he has left: 4 estimates in a row and 1 s without him, then idle motion', () => {
     const feed = new LiveFeed();
     const leftAt = 5000;

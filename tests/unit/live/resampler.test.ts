@@ -7,7 +7,7 @@ import { fromAxisAngle, fromRotationVector, multiply, toRotationVector } from '.
 import { bridgeShortGaps } from '../../../src/core/recording/gap-bridge.js';
 import { PLACED_CONFIDENCE } from '../../../src/core/skeleton/joint-definition.js';
 import { J } from '../../../src/core/skeleton/joints.js';
-import { LiveResampler } from '../../../src/live/resampler.js';
+import { LiveResampler, type LiveTick } from '../../../src/live/resampler.js';
 import { generate } from '../../../src/synth/generate.js';
 
 const pose = (v: number): Float32Array => new Float32Array(FEATURE_SIZE).fill(v);
@@ -127,6 +127,34 @@ describe('LiveResampler', () => {
         expect(x.positions![0]).toBeCloseTo(a[0]! + u * (b[0]! - a[0]!), 5);
       }
     }
+  });
+
+  it('keeps a slow PC’s pose rate measured (5 estimates a second), and bridges a held miss among them', () => {
+    const { a, b } = twoBodies();
+    const r = new LiveResampler();
+    const ticks: LiveTick[] = [];
+    // 2 s of estimates 0.2 s apart, then one that found nobody held (miss) at 2.2 s, the next found at 2.4 s.
+    for (let k = 0; k <= 10; k++) ticks.push(...r.push(k * 0.2, k % 2 ? b : a, conf(0.9)));
+    r.miss(2.2);
+    ticks.push(...r.push(2.4, a, conf(0.9)));
+    const placed = (t: LiveTick) => t.confidence!.every((c) => c === PLACED_CONFIDENCE);
+    const between = (from: number, to: number) => ticks.filter((t) => t.time > from + 1e-6 && t.time < to - 1e-6);
+    // The first step, before the pace is known, is over 0.1 s: bridged. After it, the pose rate's own pace.
+    expect(between(0, 0.2).every(placed)).toBe(true);
+    for (let k = 1; k < 10; k++) expect(between(k * 0.2, (k + 1) * 0.2).some(placed), `step ${k}`).toBe(false);
+    // Across the held miss nothing was measured.
+    const gap = between(2.0, 2.4);
+    expect(gap.length).toBe(11);
+    expect(gap.every(placed)).toBe(true);
+  });
+
+  it('bridges a stall of the pose rate: a gap over 1.5 of its own step', () => {
+    const { a, b } = twoBodies();
+    const r = new LiveResampler();
+    for (let k = 0; k <= 10; k++) r.push(k * 0.2, a, conf(0.9));
+    const t = r.push(2.0 + 0.35, b, conf(0.9)).filter((x) => x.time < 2.35 - 1e-6);
+    expect(t.length).toBeGreaterThan(5);
+    expect(t.every((x) => x.confidence!.every((c) => c === PLACED_CONFIDENCE))).toBe(true);
   });
 
   it('jumps to the present after a long silence instead of running the backlog', () => {

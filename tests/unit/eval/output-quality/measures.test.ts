@@ -189,6 +189,34 @@ describe('no seam', () => {
     expect(r.summary.worstSeamStepRatio).toBeLessThanOrEqual(1);
   });
 
+  it('holds a joint the source never measures to the limb it hangs from, not to its placement', () => {
+    // The operator’s forearm bends up to 0.03 rad a frame (back and forth); the hand is kept straight along it,
+    // as a reader places a BVH rig's hand. A replacement's hand turns 0.02 rad a frame in a blend.
+    const arm = rows.map((f, t) => {
+      const g = Float64Array.from(f);
+      g[J.WristRight * 3 + 2] = 0.1 * Math.sin((2 * Math.PI * t) / 20);
+      return g;
+    });
+    const input = recordingOf(arm);
+    const out = arm.map((f, t): Shown => {
+      if (t < 20) return { features: f };
+      const g = Float64Array.from(f);
+      g[J.HandRight * 3 + 2] = 0.02 * (t - 19);
+      return { features: g, replaced: ['right_arm'], blending: [J.HandRight] };
+    });
+    // Measured, the hand never moved: the blend's turn is far over its own p99 (the floor).
+    const measured = judgeMotion(inputTrack(input), outputOf(input, out), []);
+    expect(measured.worstSeam?.joint).toBe('HandRight');
+    expect(measured.summary.worstSeamStepRatio).toBeGreaterThan(3);
+    // Placed (never measured), its seams are held to the forearm's own motion, the wrist's p99.
+    const placed = { ...input, confidence: input.confidence.slice() };
+    for (let t = 0; t < n; t++) placed.confidence[t * JOINT_COUNT + J.HandRight] = 0.5;
+    const track = inputTrack(placed);
+    expect(track.neverMeasured[J.HandRight]).toBe(1);
+    const r = judgeMotion(track, outputOf(placed, out), []);
+    expect(r.summary.worstSeamStepRatio).toBeLessThanOrEqual(1);
+  });
+
   it("a live joint moving fast is the operator's own motion, not a seam", () => {
     const fast = rows.map((f, t) => {
       const g = Float64Array.from(f);
