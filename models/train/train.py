@@ -875,6 +875,28 @@ DEVELOPMENT_NOTES = [
         "unchanged; validation real views and the training split's real views unchanged (0 and 270 flagged, worst seam "
         "1.000 and 5.783). Only one value was tried."
     ),
+    (
+        "2026-12-25, correcting the reader note above (no figure of this card moved): the live resampler first bridged "
+        "every gap between two estimates longer than 0.1 s, and the clean-clone browser test of the live camera caught "
+        "what that does on a slow machine. Headless Chromium there estimates a pose every 0.2-0.3 s, so every tick "
+        "between two estimates was placed and the detector, which scores only measured joints, scored nothing (every "
+        "score 0). Now, as a reader does for a slow source, ticks between estimates at the pose rate's own pace (up to "
+        "1.5 times the median of the last 15 steps between estimates, and at least 0.1 s) stay a measured blend; the "
+        "ticks across an estimate that found nobody (held by the presence rule) or across a stall longer than that pace "
+        "are bridged and placed."
+    ),
+    (
+        "2026-12-25, the seam measure, not the motion (after the LIBRARY_SEAM_PACE figures above; not the test split): a "
+        "joint the source never measures (a reader's placed hand, kept straight along a BVH rig's forearm) has no motion "
+        "of the operator's to hold a seam to; its own steps are the placement's, 0 for a rigid one, read at the floor "
+        "(0.005 rad a frame). Its seams are now held to its nearest measured ancestor's own p99 step and acceleration "
+        "where larger (src/eval/output-quality/seam.ts inputMotionQuantiles), as the judge's detector already leaves such "
+        "joints out (still-polite.ts). The training split's real views' worst seam, 5.783 (the BVH view of the mirrored "
+        "KinectReader recording, HandLeft at 0.5 s: a bow segment's hand turning 0.029 rad a frame in an early blend into "
+        "the library, at the library's own pace), was such a joint: worst seam 5.783 -> 1.000, flagged output 270 and "
+        "foot slide 262 mm unchanged. The development set: unchanged (worst seam 1.00, flagged output 0). Validation: "
+        "unchanged (synthetic: flagged output 0, worst seam 1.000, foot slide 344 mm; real views: 0, 1.000, 211 mm)."
+    ),
 ]
 
 
