@@ -181,6 +181,13 @@ export class ExplainPanel {
         if (joints[best]!.ratio > 0) shown = [best];
       }
       const methods = methodKeys(pf[p]!);
+      // Why in words where no joint's score says it: an arm is replaced for its guess as shown (ShownGuard),
+      // legs for a guess bringing them together; a part held with no joint over its threshold.
+      const why: { id: string; key: StringKey } | null = guessOnly
+        ? { id: 'guess-why', key: part.endsWith('_arm') ? 'panel.flags.guessArm' : 'panel.flags.guess' }
+        : held
+          ? { id: 'held-why', key: part.endsWith('_leg') ? 'panel.flags.heldLeg' : 'panel.flags.held' }
+          : null;
       return h(
         'li',
         { class: 'flag-item', attrs: { 'data-part': part, 'data-methods': methods.map((m) => m.slice(7)).join(' ') } },
@@ -190,25 +197,7 @@ export class ExplainPanel {
           h('span', { class: 'flag-part', text: t(`part.${part}`) }),
           ...methods.map((m) => h('span', { class: `badge badge-${m.slice(7)}`, text: t(m) })),
         ),
-        ...(guessOnly
-          ? [
-              h('p', {
-                class: 'flag-why',
-                attrs: { 'data-testid': 'guess-why' },
-                // An arm is replaced for its guess as shown (ShownGuard), legs for a guess bringing them together.
-                text: t(part.endsWith('_arm') ? 'panel.flags.guessArm' : 'panel.flags.guess'),
-              }),
-            ]
-          : []),
-        ...(held
-          ? [
-              h('p', {
-                class: 'flag-why',
-                attrs: { 'data-testid': 'held-why' },
-                text: t(part.endsWith('_leg') ? 'panel.flags.heldLeg' : 'panel.flags.held'),
-              }),
-            ]
-          : []),
+        ...(why ? [h('p', { class: 'flag-why', attrs: { 'data-testid': why.id }, text: t(why.key) })] : []),
         h(
           'ul',
           { class: 'flag-joints' },
