@@ -8,9 +8,9 @@ import { FEATURE_SIZE, JOINT_COUNT, MEASURED_GAP_SECONDS, PoseBridge } from '../
  * measured, as a reader reads a 15 or 5 fps file. Across a held miss (an estimate that found nobody, held
  * by the presence rule: `miss`) or a gap longer than the pace (a stall in pose estimation) nothing was
  * measured: the ticks are the same bridge as a file's short dropout (PoseBridge: rotations slerped, bones
- * kept, joints placed, so the detector never scores them as measured). A tick next to an untracked detection takes the nearer
- * one (a body does not fade in). Ticks never wait for a future detection, so resampling adds at most one
- * tick (33 ms) of delay.
+ * kept, joints placed, so the detector never scores them as measured). A tick next to an untracked
+ * detection takes the nearer one (a body does not fade in). Ticks never wait for a future detection, so
+ * resampling adds at most one tick (33 ms) of delay.
  *
  * After a long silence (tab hidden, camera lost) the clock jumps to the present instead of replaying
  * the gap, so the pipeline never runs a backlog. Pure and deterministic: times come from the caller.
@@ -135,7 +135,7 @@ export class LiveResampler {
     while (this.tickTime(this.next) <= time + 1e-9) {
       const t = this.tickTime(this.next);
       const u = (t - prev.time) / (time - prev.time);
-      if (!measured && this.bridged(prev, cur) && u > 0 && u < 1) {
+      if (!measured && this.blendable(prev, cur) && u > 0 && u < 1) {
         bridge ??= new PoseBridge(prev.positions!, prev.confidence!, cur.positions!, cur.confidence!);
         const p = new Float32Array(FEATURE_SIZE);
         const c = new Float32Array(JOINT_COUNT);
@@ -174,8 +174,8 @@ export class LiveResampler {
     return Math.max(this.measuredGap, 1.5 * sorted[n >> 1]!);
   }
 
-  /** Two tracked detections close enough to blend. */
-  private bridged(a: Sample, b: Sample): boolean {
+  /** Two tracked detections close enough to blend (maxBlendGap). */
+  private blendable(a: Sample, b: Sample): boolean {
     return !!a.positions && !!b.positions && b.time - a.time <= this.maxBlendGap;
   }
 
