@@ -42,6 +42,7 @@ export {
   BRIDGE_SECONDS,
   type BridgedRecording,
   bridgeShortGaps,
+  longestMeasuredGap,
   MEASURED_GAP_SECONDS,
   PoseBridge,
 } from './recording/gap-bridge.js';

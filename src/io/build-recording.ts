@@ -3,6 +3,7 @@ import {
   CANONICAL_FPS,
   emptyRecording,
   JOINT_COUNT,
+  longestMeasuredGap,
   MEASURED_GAP_SECONDS,
   PLACED_CONFIDENCE,
   type Recording,
@@ -28,18 +29,12 @@ const BRIDGED_WHEN_SCORED = ' (up to 1 s between two bodies, scoring bridges the
 
 /** A frame counts as on the 30 fps grid when it is this close to a multiple of 1/30 s. */
 const GRID_TOLERANCE_S = 0.002;
-/**
- * Two tracked frames further apart than this are not interpolated across: the gap stays "no body" here,
- * and scoring bridges it as placed joints when it is at most BRIDGE_SECONDS (src/core/recording/gap-bridge.ts),
- * the one bridge of files and the live camera. Only frames between measured ones this close count as measured.
- */
-export const MAX_INTERPOLATION_GAP_S = MEASURED_GAP_SECONDS;
 
 /**
  * Every reader ends here: frames at source times -> the canonical 30 fps Recording.
  * - Timestamps on the 30 fps grid (within 2 ms) are kept as they are. Grid slots with no frame (the
  *   sensor dropped it) are interpolated between the tracked frames around them, up to 0.1 s
- *   (MAX_INTERPOLATION_GAP_S), and the recording is then marked resampled; longer gaps stay "no body" (scoring
+ *   (MEASURED_GAP_SECONDS), and the recording is then marked resampled; longer gaps stay "no body" (scoring
  *   bridges them up to 1 s, placed).
  * - Anything else (15 fps, even on the grid, or 60 fps, Kinect v2's 33/34 ms jitter, irregular clocks) is resampled to 30 fps
  *   by linear interpolation of positions and confidence; gaps longer than 0.1 s, or than one and a half
@@ -102,7 +97,7 @@ export function buildTimeline(
       log.note(`${plural(bridged, 'frame')} dropped by the sensor filled by interpolating positions`);
     }
     if (left) {
-      const why = `gaps over ${MAX_INTERPOLATION_GAP_S} s or next to no body`;
+      const why = `gaps over ${MEASURED_GAP_SECONDS} s or next to no body`;
       log.note(`${plural(left, 'frame')} missing from the timestamps (${why}) left as no body${BRIDGED_WHEN_SCORED}`);
     }
   } else {
@@ -115,7 +110,12 @@ export function buildTimeline(
   return rec;
 }
 
-/** Fills grid slots the source skipped, between two tracked frames at most MAX_INTERPOLATION_GAP_S apart. */
+/**
+ * Fills grid slots the source skipped, between two tracked frames at most MEASURED_GAP_SECONDS apart (the
+ * 30 fps grid's own step is shorter): only frames between measured ones this close count as measured. A
+ * longer gap stays "no body" here, and scoring bridges it as placed joints up to BRIDGE_SECONDS
+ * (src/core/recording/gap-bridge.ts), the one bridge of files and the live camera.
+ */
 function bridgeDrops(
   src: SourceFrames,
   keep: number[],
@@ -131,7 +131,7 @@ function bridgeDrops(
     if (s1 - s0 < 2) continue;
     const a = keep[k - 1]!;
     const b = keep[k]!;
-    if (!src.present[a] || !src.present[b] || (s1 - s0) / CANONICAL_FPS > MAX_INTERPOLATION_GAP_S + 1e-9) {
+    if (!src.present[a] || !src.present[b] || (s1 - s0) / CANONICAL_FPS > MEASURED_GAP_SECONDS + 1e-9) {
       left += s1 - s0 - 1;
       continue;
     }
@@ -247,7 +247,7 @@ function resample(
   const rec = emptyRecording(count, info);
   const half = 0.5 / CANONICAL_FPS;
   // A source slower than 10 fps is still interpolated between its own frames; only a dropout is not.
-  const maxSpan = Math.max(MAX_INTERPOLATION_GAP_S, 1.5 / info.sourceFps) + 1e-9;
+  const maxSpan = longestMeasuredGap(1 / info.sourceFps) + 1e-9;
   let a = 0;
   let longGaps = 0;
   const P = JOINT_COUNT * 3;

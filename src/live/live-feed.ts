@@ -11,7 +11,8 @@ import type { PresenceRule } from './presence.js';
  * - An estimate that finds a body goes to the resampler.
  * - One that finds nobody while the person still counts as present is held: the resampler only notes
  *   the miss (`miss`), so no "nobody" frame reaches the pipeline and the avatar moves on from the last
- *   body seen to the next one, bridged, its joints placed. Only when the person has left (the rule) does an empty frame go in: idle motion.
+ *   body seen to the next one, bridged, its joints placed. Only when the person has left (the rule) does
+ *   an empty frame go in: idle motion.
  * - Idle ticks keep the pipeline running when no camera frame comes at all (no camera, camera lost, pose
  *   still loading). They start only after a clear pause in camera frames, counted from the last frame
  *   read or estimate finished, whichever is later: a slow estimate is never a pause.

@@ -1,4 +1,4 @@
-import { FEATURE_SIZE, JOINT_COUNT, MEASURED_GAP_SECONDS, PoseBridge } from '../core/index.js';
+import { FEATURE_SIZE, JOINT_COUNT, longestMeasuredGap, MEASURED_GAP_SECONDS, PoseBridge } from '../core/index.js';
 
 /**
  * Camera rate -> the pipeline's 30 fps. Cameras run at 15, 24, 30 or 60 fps and pose estimation drops
@@ -36,12 +36,6 @@ export interface ResamplerOptions {
    * between the estimates either side, not a held pose and then a jump.
    */
   maxBlendGap?: number;
-  /**
-   * The longest gap between two tracked detections whose ticks always count as measured (s). Default
-   * MEASURED_GAP_SECONDS (0.1), as a file's; a gap up to 1.5 times the estimates' own median step counts
-   * too (a reader's rule for a slow source); longer gaps, or one with a held miss, are bridged, placed.
-   */
-  measuredGap?: number;
   /** More than this many seconds of ticks owed at once: jump to the present. Default 1. */
   maxBacklog?: number;
 }
@@ -58,7 +52,6 @@ interface Sample {
 export class LiveResampler {
   readonly fps: number;
   private readonly maxBlendGap: number;
-  private readonly measuredGap: number;
   private readonly maxBacklog: number;
   private start = 0;
   /** Next tick to emit. */
@@ -76,7 +69,6 @@ export class LiveResampler {
   constructor(opts: ResamplerOptions = {}) {
     this.fps = opts.fps ?? 30;
     this.maxBlendGap = opts.maxBlendGap ?? 1;
-    this.measuredGap = opts.measuredGap ?? MEASURED_GAP_SECONDS;
     this.maxBacklog = opts.maxBacklog ?? 1;
   }
 
@@ -166,12 +158,15 @@ export class LiveResampler {
     this.lastEstimate = time;
   }
 
-  /** The longest gap whose ticks count as measured: measuredGap, or 1.5 of the estimates' median step. */
+  /**
+   * The longest gap whose ticks count as measured, as a reader's (longestMeasuredGap) for the estimates'
+   * median step; MEASURED_GAP_SECONDS before any step is known.
+   */
   private measuredLimit(): number {
     const n = Math.min(this.stepCount, PACE_HISTORY);
-    if (!n) return this.measuredGap;
+    if (!n) return MEASURED_GAP_SECONDS;
     const sorted = this.steps.slice(0, n).sort();
-    return Math.max(this.measuredGap, 1.5 * sorted[n >> 1]!);
+    return longestMeasuredGap(sorted[n >> 1]!);
   }
 
   /** Two tracked detections close enough to blend (maxBlendGap). */
@@ -185,7 +180,7 @@ export class LiveResampler {
 
   private tick(index: number, time: number, a: Sample, b: Sample, u: number): LiveTick {
     const sourceTime = b.time;
-    const blend = a.positions && b.positions && b.time - a.time <= this.maxBlendGap && a !== b;
+    const blend = a !== b && this.blendable(a, b);
     if (!blend) {
       const s = u < 0.5 ? a : b;
       return {

@@ -52,7 +52,9 @@ export const BACK_PACE = 0.5;
  * over the session's own 99th percentile (development cross-legs 610050: the torso's bow-15-a ended and
  * reconnected to itself 0.13 rad away at 17.5 s, SpineBase at 0.017 rad a frame, 1.08 x its p99). At half:
  * development worst seam 1.08 -> 1.00, flagged output 0 and foot slide 1,380 mm unchanged; validation
- * synthetic foot slide 358 -> 344 mm, the rest unchanged.
+ * synthetic foot slide 358 -> 344 mm, the rest unchanged. A replaced thigh re-blended because the pelvis
+ * under it changed source takes the same segment-to-segment path (takeSwitch) and so the same half pace;
+ * the figures above include it.
  */
 const LIBRARY_SEAM_PACE = 0.5;
 /** Where a joint's shown rotation comes from (0: nothing shown yet). */

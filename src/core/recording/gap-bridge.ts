@@ -21,6 +21,15 @@ export const BRIDGE_SECONDS = 1;
  */
 export const MEASURED_GAP_SECONDS = 0.1;
 
+/**
+ * The longest gap between two measured frames whose frames between count as measured, for a source whose
+ * own step between frames (or estimates) is `ownStep` seconds: 1.5 of it, and at least MEASURED_GAP_SECONDS.
+ * The readers' resampling and the live resampler both ask this.
+ */
+export function longestMeasuredGap(ownStep: number): number {
+  return Math.max(MEASURED_GAP_SECONDS, 1.5 * ownStep);
+}
+
 /** The frames a recording's bridged gaps fill in: present and positions/confidence, one frame each. */
 export interface BridgedRecording {
   fps: number;

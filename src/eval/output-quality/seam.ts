@@ -51,17 +51,14 @@ export function inputMotionQuantiles(
   // motion of the operator's to hold a seam to: its own "steps" are the placement's, 0 for a rigid one. Its
   // seams are held to its nearest measured ancestor's motion, the limb it hangs from (training real views:
   // a BVH rig's placed hand, its p99 the floor, read a segment's gentle wrist turn as 5.8 times it).
-  if (input.neverMeasured.some((v) => v !== 0)) {
-    const ownStep = step.slice();
-    const ownAccel = accel.slice();
-    for (let j = 0; j < JOINT_COUNT; j++) {
-      if (!input.neverMeasured[j]) continue;
-      let a = PARENT[j]!;
-      while (a >= 0 && input.neverMeasured[a]) a = PARENT[a]!;
-      if (a < 0) continue;
-      step[j] = Math.max(ownStep[j]!, ownStep[a]!);
-      accel[j] = Math.max(ownAccel[j]!, ownAccel[a]!);
-    }
+  // The ancestor found is measured, so its own quantiles are never the ones rewritten here.
+  for (let j = 0; j < JOINT_COUNT; j++) {
+    if (!input.neverMeasured[j]) continue;
+    let a = PARENT[j]!;
+    while (a >= 0 && input.neverMeasured[a]) a = PARENT[a]!;
+    if (a < 0) continue;
+    step[j] = Math.max(step[j]!, step[a]!);
+    accel[j] = Math.max(accel[j]!, accel[a]!);
   }
   return { step, accel, pooled: { step: percentile(steps, p), accel: percentile(acc, p) } };
 }
